@@ -1,0 +1,173 @@
+//! The model every robot knows: the hidden Markov model `(P, G, mu_bar)` of the paper.
+
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+
+/// What a robot may know about the swarm: motion, initial distribution, cell areas, swarm
+/// size and robot radius. Never positions, never another robot's data.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Model {
+    /// Column-stochastic `P[i][j] = Prob(q(k+1) = i | q(k) = j)`, stored as rows.
+    pub transition: Vec<Vec<f64>>,
+    /// `mu_bar`: the distribution of the first tick's cell.
+    pub initial: Vec<f64>,
+    /// `|D_j|` in m², computed from the geometry.
+    pub areas: Vec<f64>,
+    /// `N`, the number of robots in the swarm.
+    pub robots: usize,
+    /// `r`, the robot disc radius in metres.
+    pub radius: f64,
+    /// Whether cell `M-1` neighbours cell `0`.
+    pub ring: bool,
+    #[serde(skip)]
+    matrix: DMatrix<f64>,
+}
+
+impl Model {
+    pub fn new(
+        transition: Vec<Vec<f64>>,
+        initial: Vec<f64>,
+        areas: Vec<f64>,
+        robots: usize,
+        radius: f64,
+        ring: bool,
+    ) -> Self {
+        let m = areas.len();
+        let matrix = DMatrix::from_fn(m, m, |i, j| transition[i][j]);
+        Self {
+            transition,
+            initial,
+            areas,
+            robots,
+            radius,
+            ring,
+            matrix,
+        }
+    }
+
+    pub fn cells(&self) -> usize {
+        self.areas.len()
+    }
+
+    /// `P` as a matrix.
+    pub fn transition_matrix(&self) -> &DMatrix<f64> {
+        &self.matrix
+    }
+
+    pub fn initial_vector(&self) -> DVector<f64> {
+        DVector::from_column_slice(&self.initial)
+    }
+
+    /// Area of the disc a second robot's centre must fall into for the two to overlap:
+    /// `A = pi (2r)^2`.
+    pub fn contact_area(&self) -> f64 {
+        std::f64::consts::PI * (2.0 * self.radius).powi(2)
+    }
+
+    /// Mean-field collision probability per cell for a given occupancy `mu` (fractions of the
+    /// swarm per cell), from the Poisson point-process model:
+    /// `lambda_j = mu_j N / |D_j|`, `phi_j = 1 - exp(-lambda_j A)`.
+    pub fn collision_probability(&self, occupancy: &DVector<f64>) -> DVector<f64> {
+        let a = self.contact_area();
+        let n = self.robots as f64;
+        DVector::from_iterator(
+            self.cells(),
+            occupancy
+                .iter()
+                .zip(&self.areas)
+                .map(|(mu, area)| 1.0 - (-(mu * n / area) * a).exp()),
+        )
+    }
+
+    /// Signed localization error `estimate - truth`, wrapped into `(-M/2, M/2]` on a ring.
+    pub fn cell_error(&self, estimate: usize, truth: usize) -> i64 {
+        let m = self.cells() as i64;
+        let raw = estimate as i64 - truth as i64;
+        if !self.ring {
+            return raw;
+        }
+        let mut e = raw.rem_euclid(m);
+        if 2 * e > m {
+            e -= m;
+        }
+        e
+    }
+}
+
+/// The unique stationary distribution `pi = P pi`, `sum pi = 1`, or `None` when `P` has
+/// none or several (for example `P = I`).
+pub fn stationary_distribution(transition: &[Vec<f64>]) -> Option<Vec<f64>> {
+    let m = transition.len();
+    // Solve (P - I) pi = 0 with the last equation replaced by sum(pi) = 1.
+    let mut a = DMatrix::from_fn(m, m, |i, j| transition[i][j] - f64::from(u8::from(i == j)));
+    let mut b = DVector::zeros(m);
+    for j in 0..m {
+        a[(m - 1, j)] = 1.0;
+    }
+    b[m - 1] = 1.0;
+    let lu = a.lu();
+    let pi = lu.solve(&b)?;
+    let p = DMatrix::from_fn(m, m, |i, j| transition[i][j]);
+    let residual = (&p * &pi - &pi).amax();
+    if residual > 1e-9 || pi.iter().any(|v| !v.is_finite() || *v < -1e-12) {
+        return None;
+    }
+    Some(pi.iter().map(|v| v.max(0.0)).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn two_cell() -> Model {
+        Model::new(
+            vec![vec![0.9, 0.2], vec![0.1, 0.8]],
+            vec![0.5, 0.5],
+            vec![1.0, 2.0],
+            10,
+            0.05,
+            false,
+        )
+    }
+
+    #[test]
+    fn collision_probability_follows_the_poisson_formula() {
+        let model = two_cell();
+        let phi = model.collision_probability(&DVector::from_vec(vec![0.5, 0.5]));
+        let a = std::f64::consts::PI * 0.01;
+        assert!((phi[0] - (1.0 - (-5.0 * a).exp())).abs() < 1e-15);
+        assert!((phi[1] - (1.0 - (-2.5 * a).exp())).abs() < 1e-15);
+    }
+
+    #[test]
+    fn stationary_distribution_of_a_two_state_chain_is_exact() {
+        let pi = stationary_distribution(&two_cell().transition).unwrap();
+        // Balance: 0.1 pi_0 = 0.2 pi_1.
+        assert!((pi[0] - 2.0 / 3.0).abs() < 1e-12);
+        assert!((pi[1] - 1.0 / 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn identity_has_no_unique_stationary_distribution() {
+        assert!(stationary_distribution(&[vec![1.0, 0.0], vec![0.0, 1.0]]).is_none());
+    }
+
+    #[test]
+    fn ring_errors_wrap_into_half_open_interval() {
+        let mut model = Model::new(
+            vec![vec![0.1; 10]; 10],
+            vec![0.1; 10],
+            vec![1.0; 10],
+            1,
+            0.01,
+            true,
+        );
+        assert_eq!(model.cell_error(5, 0), 5);
+        assert_eq!(model.cell_error(0, 5), 5);
+        assert_eq!(model.cell_error(9, 0), -1);
+        assert_eq!(model.cell_error(0, 9), 1);
+        assert_eq!(model.cell_error(6, 0), -4);
+        model.ring = false;
+        assert_eq!(model.cell_error(9, 0), 9);
+    }
+}

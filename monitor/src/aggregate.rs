@@ -1,0 +1,390 @@
+//! Joining truth with estimates by `(tick, robot)`, tick by tick, in order.
+
+use std::collections::{BTreeMap, BTreeSet, VecDeque};
+use std::io::Write;
+
+use hdrhistogram::Histogram;
+use nalgebra::DVector;
+use swarm_config::Model;
+use swarm_robot::argmax_lowest;
+
+use crate::report::{Accuracy, Baselines, Counts, EntropyStats, Latency};
+
+/// One robot's report for one tick, as the monitor receives it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EstimateRecord {
+    pub robot: u32,
+    pub tick: u32,
+    pub cell: u16,
+    pub entropy: f64,
+    pub pid: u32,
+    pub gap: u32,
+    /// Observation publish to estimate receipt, in nanoseconds.
+    pub latency_ns: u64,
+}
+
+/// One robot's truth for one tick.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TruthRecord {
+    pub cell: u16,
+    pub collided: bool,
+    pub delivered: bool,
+}
+
+#[derive(Debug)]
+struct PendingTick {
+    tick: u32,
+    truth: Option<Vec<TruthRecord>>,
+    estimates: Vec<Option<(u16, f64)>>,
+    received: usize,
+}
+
+impl PendingTick {
+    fn new(tick: u32, robots: usize) -> Self {
+        Self {
+            tick,
+            truth: None,
+            estimates: vec![None; robots],
+            received: 0,
+        }
+    }
+}
+
+/// The monitor's state: pending ticks, running statistics and the trace being written.
+///
+/// A tick is finalised (its rows written, its statistics counted) once its truth and an
+/// estimate from every robot have arrived, or when [`Aggregator::flush`] gives up on it.
+pub struct Aggregator<W: Write> {
+    model: Model,
+    robots: usize,
+    ticks: u32,
+    pending: VecDeque<PendingTick>,
+    next_tick: u32,
+    trace: csv::Writer<W>,
+    prediction: DVector<f64>,
+    scratch: DVector<f64>,
+    latency: Histogram<u64>,
+    pids: BTreeSet<u32>,
+    errors: BTreeMap<i64, u64>,
+    exact: u64,
+    within_one: u64,
+    prediction_exact: u64,
+    scored: u64,
+    counts: Counts,
+    entropy_per_tick: Vec<f64>,
+    /// Robots with at least one estimate missing, and the first tick it was missing.
+    missing_from: BTreeMap<u32, u32>,
+}
+
+impl<W: Write> Aggregator<W> {
+    /// An aggregator for a run of `ticks` ticks; the trace CSV goes to `trace`.
+    pub fn new(model: &Model, ticks: u32, trace: W) -> std::io::Result<Self> {
+        let mut trace = csv::Writer::from_writer(trace);
+        trace.write_record([
+            "tick",
+            "robot",
+            "true_cell",
+            "estimate",
+            "collided",
+            "entropy",
+        ])?;
+        Ok(Self {
+            model: model.clone(),
+            robots: model.robots,
+            ticks,
+            pending: VecDeque::new(),
+            next_tick: 1,
+            trace,
+            prediction: model.initial_vector(),
+            scratch: model.initial_vector(),
+            latency: Histogram::new_with_bounds(1, 3_600_000_000_000, 3).expect("valid bounds"),
+            pids: BTreeSet::new(),
+            errors: BTreeMap::new(),
+            exact: 0,
+            within_one: 0,
+            prediction_exact: 0,
+            scored: 0,
+            counts: Counts::default(),
+            entropy_per_tick: Vec::with_capacity(ticks as usize),
+            missing_from: BTreeMap::new(),
+        })
+    }
+
+    fn slot(&mut self, tick: u32) -> Option<&mut PendingTick> {
+        if tick < self.next_tick || tick > self.ticks {
+            return None;
+        }
+        let index = (tick - self.next_tick) as usize;
+        while self.pending.len() <= index {
+            let t = self.next_tick + self.pending.len() as u32;
+            self.pending.push_back(PendingTick::new(t, self.robots));
+        }
+        Some(&mut self.pending[index])
+    }
+
+    /// Records the world's truth for `tick`.
+    pub fn add_truth(&mut self, tick: u32, truth: Vec<TruthRecord>) -> std::io::Result<()> {
+        let delivered = truth.iter().filter(|t| t.delivered).count() as u64;
+        if let Some(slot) = self.slot(tick) {
+            if slot.truth.is_none() {
+                slot.truth = Some(truth);
+                self.counts.observations_sent += delivered;
+            }
+        }
+        self.finalize_ready()
+    }
+
+    /// Records one estimate. Estimates for a tick already finalised, or a second one for
+    /// the same `(tick, robot)`, are counted as duplicates and otherwise ignored.
+    pub fn add_estimate(&mut self, estimate: EstimateRecord) -> std::io::Result<()> {
+        self.pids.insert(estimate.pid);
+        self.counts.gaps += u64::from(estimate.gap);
+        let robot = estimate.robot as usize;
+        let accepted = robot < self.robots
+            && match self.slot(estimate.tick) {
+                Some(slot) if slot.estimates[robot].is_none() => {
+                    slot.estimates[robot] = Some((estimate.cell, estimate.entropy));
+                    slot.received += 1;
+                    true
+                }
+                _ => false,
+            };
+        if accepted {
+            self.counts.estimates_received += 1;
+            let _ = self.latency.record(estimate.latency_ns.max(1));
+        } else {
+            self.counts.duplicates += 1;
+        }
+        self.finalize_ready()
+    }
+
+    /// Notes that a robot process said hello (its pid counts as a robot process).
+    pub fn add_robot_process(&mut self, pid: u32) {
+        self.pids.insert(pid);
+    }
+
+    fn finalize_ready(&mut self) -> std::io::Result<()> {
+        while let Some(front) = self.pending.front() {
+            if front.truth.is_some() && front.received == self.robots {
+                self.finalize_front()?;
+            } else {
+                break;
+            }
+        }
+        Ok(())
+    }
+
+    fn finalize_front(&mut self) -> std::io::Result<()> {
+        let slot = self.pending.pop_front().expect("a pending tick");
+        let tick = slot.tick;
+        let prediction_cell = argmax_lowest(self.prediction.as_slice());
+        let mut entropy_sum = 0.0;
+        let mut entropy_count = 0usize;
+        let truth = slot.truth.unwrap_or_default();
+        for robot in 0..self.robots {
+            let t = truth.get(robot).copied();
+            let e = slot.estimates[robot];
+            let fields = [
+                tick.to_string(),
+                robot.to_string(),
+                t.map(|t| t.cell.to_string()).unwrap_or_default(),
+                e.map(|e| e.0.to_string()).unwrap_or_default(),
+                t.map(|t| u8::from(t.collided).to_string())
+                    .unwrap_or_default(),
+                e.map(|e| e.1.to_string()).unwrap_or_default(),
+            ];
+            self.trace.write_record(&fields)?;
+            if let Some((cell, entropy)) = e {
+                entropy_sum += entropy;
+                entropy_count += 1;
+                if let Some(t) = t {
+                    let err = self.model.cell_error(cell as usize, t.cell as usize);
+                    *self.errors.entry(err).or_default() += 1;
+                    self.exact += u64::from(err == 0);
+                    self.within_one += u64::from(err.abs() <= 1);
+                    self.prediction_exact += u64::from(prediction_cell == t.cell as usize);
+                    self.scored += 1;
+                }
+            } else {
+                self.counts.lost += 1;
+                self.missing_from.entry(robot as u32).or_insert(tick);
+            }
+        }
+        self.entropy_per_tick.push(if entropy_count > 0 {
+            entropy_sum / entropy_count as f64
+        } else {
+            f64::NAN
+        });
+        self.model
+            .transition_matrix()
+            .mul_to(&self.prediction, &mut self.scratch);
+        std::mem::swap(&mut self.prediction, &mut self.scratch);
+        self.next_tick = tick + 1;
+        Ok(())
+    }
+
+    /// Highest tick `k` such that every tick up to `k` is finalised (0 before the first).
+    pub fn completed_tick(&self) -> u32 {
+        self.next_tick - 1
+    }
+
+    pub fn is_complete(&self) -> bool {
+        self.next_tick > self.ticks
+    }
+
+    /// Gives up waiting: finalises every tick up to `through` with what arrived, counting
+    /// the missing estimates as lost.
+    pub fn flush(&mut self, through: u32) -> std::io::Result<()> {
+        while self.next_tick <= through.min(self.ticks) {
+            self.slot(self.next_tick);
+            self.finalize_front()?;
+        }
+        self.trace.flush()
+    }
+
+    pub fn counts(&self) -> Counts {
+        self.counts
+    }
+
+    /// Distinct robot process ids seen.
+    pub fn robot_processes(&self) -> usize {
+        self.pids.len()
+    }
+
+    /// Robots with missing estimates and the first tick each went missing.
+    pub fn missing_from(&self) -> &BTreeMap<u32, u32> {
+        &self.missing_from
+    }
+
+    pub fn accuracy(&self) -> Accuracy {
+        let n = self.scored.max(1) as f64;
+        Accuracy {
+            exact: self.exact as f64 / n,
+            within_one: self.within_one as f64 / n,
+            scored: self.scored,
+            error_histogram: self
+                .errors
+                .iter()
+                .map(|(e, c)| (e.to_string(), *c))
+                .collect(),
+        }
+    }
+
+    pub fn baselines(&self) -> Baselines {
+        Baselines {
+            prediction_only_exact: self.prediction_exact as f64 / self.scored.max(1) as f64,
+            uniform_exact: 1.0 / self.model.cells() as f64,
+        }
+    }
+
+    pub fn entropy(&self) -> EntropyStats {
+        EntropyStats {
+            first_tick: self.entropy_per_tick.first().copied().unwrap_or(f64::NAN),
+            last_tick: self.entropy_per_tick.last().copied().unwrap_or(f64::NAN),
+            maximum: (self.model.cells() as f64).ln(),
+            mean_per_tick: self.entropy_per_tick.clone(),
+        }
+    }
+
+    pub fn latency(&self) -> Latency {
+        let us = |q: f64| self.latency.value_at_quantile(q) as f64 / 1000.0;
+        Latency {
+            p50: us(0.5),
+            p99: us(0.99),
+            max: self.latency.max() as f64 / 1000.0,
+        }
+    }
+
+    /// Flushes and returns the trace writer.
+    pub fn into_trace(self) -> std::io::Result<W> {
+        self.trace
+            .into_inner()
+            .map_err(|e| std::io::Error::other(e.to_string()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model() -> Model {
+        Model::new(
+            vec![
+                vec![1.0, 0.0, 0.0],
+                vec![0.0, 1.0, 0.0],
+                vec![0.0, 0.0, 1.0],
+            ],
+            vec![0.5, 0.3, 0.2],
+            vec![1.0, 1.0, 1.0],
+            2,
+            0.01,
+            true,
+        )
+    }
+
+    fn est(robot: u32, tick: u32, cell: u16) -> EstimateRecord {
+        EstimateRecord {
+            robot,
+            tick,
+            cell,
+            entropy: 0.5,
+            pid: 100 + robot,
+            gap: 0,
+            latency_ns: 1000,
+        }
+    }
+
+    fn truth(cells: [u16; 2]) -> Vec<TruthRecord> {
+        cells
+            .iter()
+            .map(|&cell| TruthRecord {
+                cell,
+                collided: false,
+                delivered: true,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn ticks_are_finalised_in_order_once_truth_and_every_estimate_arrived() {
+        let mut agg = Aggregator::new(&model(), 3, Vec::new()).unwrap();
+        agg.add_estimate(est(0, 2, 1)).unwrap();
+        agg.add_truth(2, truth([1, 1])).unwrap();
+        agg.add_estimate(est(1, 2, 1)).unwrap();
+        assert_eq!(agg.completed_tick(), 0, "tick 1 still open");
+        agg.add_truth(1, truth([0, 2])).unwrap();
+        agg.add_estimate(est(0, 1, 0)).unwrap();
+        agg.add_estimate(est(1, 1, 0)).unwrap();
+        assert_eq!(agg.completed_tick(), 2);
+        let acc = agg.accuracy();
+        assert_eq!(acc.scored, 4);
+        assert_eq!(acc.exact, 0.75);
+        // Robot 1 at tick 1: estimate 0, truth 2 on a 3-ring wraps to +1.
+        assert_eq!(acc.error_histogram.get("1"), Some(&1));
+        assert_eq!(agg.baselines().prediction_only_exact, 0.25);
+        let csv = String::from_utf8(agg.into_trace().unwrap()).unwrap();
+        assert_eq!(
+            csv,
+            "tick,robot,true_cell,estimate,collided,entropy\n\
+             1,0,0,0,0,0.5\n1,1,2,0,0,0.5\n2,0,1,1,0,0.5\n2,1,1,1,0,0.5\n"
+        );
+    }
+
+    #[test]
+    fn duplicates_and_missing_estimates_are_counted_never_silent() {
+        let mut agg = Aggregator::new(&model(), 2, Vec::new()).unwrap();
+        agg.add_truth(1, truth([0, 0])).unwrap();
+        agg.add_estimate(est(0, 1, 0)).unwrap();
+        agg.add_estimate(est(0, 1, 0)).unwrap();
+        agg.add_truth(2, truth([0, 0])).unwrap();
+        agg.add_estimate(est(0, 2, 0)).unwrap();
+        agg.flush(2).unwrap();
+        let counts = agg.counts();
+        assert_eq!(counts.duplicates, 1);
+        assert_eq!(counts.lost, 2);
+        assert_eq!(counts.estimates_received, 2);
+        assert_eq!(counts.observations_sent, 4);
+        assert_eq!(agg.missing_from().get(&1), Some(&1));
+        assert!(agg.is_complete());
+    }
+}

@@ -1,0 +1,62 @@
+//! The monitor: joins the world's truth with the robots' estimates, keeps the error
+//! statistics and writes the trace and the report. Knows nothing of processes or IPC.
+
+pub mod aggregate;
+pub mod report;
+
+pub use aggregate::{Aggregator, EstimateRecord, TruthRecord};
+pub use report::{Counts, MissingRobot, Report, Timing};
+
+use std::io::Write;
+
+/// Meta data of a run that the aggregator does not know.
+#[derive(Debug, Clone)]
+pub struct RunInfo {
+    pub scenario: String,
+    pub seed: u64,
+    pub mode: String,
+    pub window: u32,
+    pub wall_s: f64,
+}
+
+impl<W: Write> Aggregator<W> {
+    /// The report of what has been aggregated so far.
+    pub fn report(&self, info: &RunInfo, model: &swarm_config::Model, ticks: u32) -> Report {
+        let counts = self.counts();
+        let latency = self.latency();
+        Report {
+            scenario: info.scenario.clone(),
+            robots: model.robots,
+            ticks,
+            seed: info.seed,
+            complete: self.is_complete() && counts.lost == 0,
+            mode: info.mode.clone(),
+            window: info.window,
+            robot_processes: self.robot_processes(),
+            ticks_completed: self.completed_tick(),
+            observations_sent: counts.observations_sent,
+            estimates_received: counts.estimates_received,
+            lost: counts.lost,
+            duplicates: counts.duplicates,
+            gaps: counts.gaps,
+            missing_robots: self
+                .missing_from()
+                .iter()
+                .map(|(robot, tick)| MissingRobot {
+                    robot: *robot,
+                    first_missing_tick: *tick,
+                })
+                .collect(),
+            accuracy: self.accuracy(),
+            baselines: self.baselines(),
+            entropy: self.entropy(),
+            timing: Timing::new(
+                info.wall_s,
+                self.completed_tick(),
+                counts.estimates_received,
+                latency,
+            ),
+            model: model.clone(),
+        }
+    }
+}

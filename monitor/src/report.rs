@@ -1,0 +1,121 @@
+//! `report.json`: what a run measured, in a form other tools can read.
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+use swarm_config::Model;
+
+/// Message counts. `lost` counts `(tick, robot)` pairs whose estimate never arrived.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct Counts {
+    pub observations_sent: u64,
+    pub estimates_received: u64,
+    pub lost: u64,
+    pub duplicates: u64,
+    /// Ticks robots reported they never received (they predicted through them).
+    pub gaps: u64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Accuracy {
+    /// Fraction of `(tick, robot)` estimates equal to the true cell.
+    pub exact: f64,
+    /// Fraction at most one cell off (wrapped on a ring).
+    pub within_one: f64,
+    /// Number of estimates scored.
+    pub scored: u64,
+    /// Count of each error `estimate - truth` (wrapped into `(-M/2, M/2]` on a ring).
+    pub error_histogram: BTreeMap<String, u64>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Baselines {
+    /// Accuracy of guessing `argmax P^(k-1) mu_bar`, i.e. ignoring every bit.
+    pub prediction_only_exact: f64,
+    /// Accuracy of a uniform guess, `1/M`.
+    pub uniform_exact: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EntropyStats {
+    /// Mean posterior entropy (nats) over robots at the first and last tick.
+    pub first_tick: f64,
+    pub last_tick: f64,
+    /// `ln M`, the entropy of knowing nothing.
+    pub maximum: f64,
+    pub mean_per_tick: Vec<f64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Latency {
+    /// Microseconds from the world publishing a tick to the monitor receiving an estimate.
+    pub p50: f64,
+    pub p99: f64,
+    pub max: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Timing {
+    pub wall_s: f64,
+    pub ticks_per_s: f64,
+    pub robot_updates_per_s: f64,
+    pub latency_us_p50: f64,
+    pub latency_us_p99: f64,
+    pub latency_us_max: f64,
+}
+
+impl Timing {
+    pub fn new(wall_s: f64, ticks: u32, updates: u64, latency: Latency) -> Self {
+        let wall = wall_s.max(1e-9);
+        Self {
+            wall_s,
+            ticks_per_s: f64::from(ticks) / wall,
+            robot_updates_per_s: updates as f64 / wall,
+            latency_us_p50: latency.p50,
+            latency_us_p99: latency.p99,
+            latency_us_max: latency.max,
+        }
+    }
+}
+
+/// A robot whose estimates stopped arriving.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MissingRobot {
+    pub robot: u32,
+    pub first_missing_tick: u32,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Report {
+    pub scenario: String,
+    pub robots: usize,
+    pub ticks: u32,
+    pub seed: u64,
+    /// False when the run ended before its last tick (a fault or an interrupt).
+    pub complete: bool,
+    /// `"multi-process"` or `"in-process"`.
+    pub mode: String,
+    /// Ticks the world could run ahead of the slowest robot.
+    pub window: u32,
+    /// Distinct robot process ids the monitor saw.
+    pub robot_processes: usize,
+    pub ticks_completed: u32,
+    pub observations_sent: u64,
+    pub estimates_received: u64,
+    pub lost: u64,
+    pub duplicates: u64,
+    pub gaps: u64,
+    pub missing_robots: Vec<MissingRobot>,
+    pub accuracy: Accuracy,
+    pub baselines: Baselines,
+    pub entropy: EntropyStats,
+    pub timing: Timing,
+    pub model: Model,
+}
+
+impl Report {
+    pub fn to_json(&self) -> String {
+        // NaN (an empty run) is not JSON; serde_json writes it as null.
+        serde_json::to_string_pretty(self).expect("report serialises")
+    }
+}

@@ -1,0 +1,119 @@
+//! The HMM forward filter (the paper's Algorithm 1), normalised at every step.
+
+use nalgebra::{DMatrix, DVector};
+
+/// Posterior over cells from a robot's own collision bits.
+///
+/// Holds the prediction for the next tick, `P delta_k` (or `mu_bar` before the first
+/// tick). An observation with likelihood `G_gamma(k)` turns it into
+/// `delta_k = (P delta_{k-1}) .* G_gamma(k) / sum(...)`; normalising every step is the
+/// scaled forward algorithm, so `alpha` never underflows however long the run.
+#[derive(Debug, Clone)]
+pub struct ForwardFilter {
+    transition: DMatrix<f64>,
+    prediction: DVector<f64>,
+    posterior: DVector<f64>,
+}
+
+impl ForwardFilter {
+    /// A filter whose first prediction is `initial` (`mu_bar`, or `P^(k-1) mu_bar` for a
+    /// robot that joins at tick `k`).
+    pub fn new(transition: DMatrix<f64>, initial: DVector<f64>) -> Self {
+        Self {
+            transition,
+            posterior: initial.clone(),
+            prediction: initial,
+        }
+    }
+
+    /// Folds in one tick's observation given as its likelihood per cell,
+    /// `likelihood[j] = Prob(gamma(k) | q(k) = j)`, and moves the prediction on by `P`.
+    ///
+    /// If no cell can explain the observation (all products zero), the observation is
+    /// ignored and the posterior is the prediction: the filter never divides by zero.
+    pub fn observe(&mut self, likelihood: &DVector<f64>) {
+        self.posterior.copy_from(&self.prediction);
+        self.posterior.component_mul_assign(likelihood);
+        let total = self.posterior.sum();
+        if total > 0.0 && total.is_finite() {
+            self.posterior /= total;
+        } else {
+            self.posterior.copy_from(&self.prediction);
+        }
+        self.advance();
+    }
+
+    /// A tick without observation (a message that never came): the posterior is the
+    /// prediction, and the prediction moves on by `P`.
+    pub fn skip(&mut self) {
+        self.posterior.copy_from(&self.prediction);
+        self.advance();
+    }
+
+    fn advance(&mut self) {
+        self.transition
+            .mul_to(&self.posterior, &mut self.prediction);
+        // P is column-stochastic, so this only corrects rounding drift.
+        let total = self.prediction.sum();
+        self.prediction /= total;
+    }
+
+    /// `delta_k`, the posterior after the last tick.
+    pub fn posterior(&self) -> &DVector<f64> {
+        &self.posterior
+    }
+
+    /// PMAP estimate `argmax_j delta_k(j)`; ties go to the lowest cell index.
+    pub fn estimate(&self) -> usize {
+        argmax_lowest(self.posterior.as_slice())
+    }
+
+    /// Entropy `E_k = -sum_j delta_k(j) ln delta_k(j)` in nats (`0 ln 0 = 0`).
+    pub fn entropy(&self) -> f64 {
+        entropy(self.posterior.as_slice())
+    }
+}
+
+/// Index of the largest value; ties go to the lowest index.
+pub fn argmax_lowest(values: &[f64]) -> usize {
+    let mut best = 0;
+    for (i, v) in values.iter().enumerate().skip(1) {
+        if *v > values[best] {
+            best = i;
+        }
+    }
+    best
+}
+
+/// Shannon entropy in nats of a distribution, with `0 ln 0 = 0`.
+pub fn entropy(p: &[f64]) -> f64 {
+    -p.iter()
+        .filter(|v| **v > 0.0)
+        .map(|v| v * v.ln())
+        .sum::<f64>()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ties_go_to_the_lowest_index() {
+        assert_eq!(argmax_lowest(&[0.25, 0.5, 0.5, 0.25]), 1);
+        assert_eq!(argmax_lowest(&[0.5, 0.5]), 0);
+    }
+
+    #[test]
+    fn entropy_of_uniform_is_log_m_and_of_point_mass_is_zero() {
+        assert!((entropy(&[0.25; 4]) - 4f64.ln()).abs() < 1e-15);
+        assert_eq!(entropy(&[0.0, 1.0, 0.0]), 0.0);
+    }
+
+    #[test]
+    fn impossible_observation_leaves_the_prediction() {
+        let p = DMatrix::identity(2, 2);
+        let mut f = ForwardFilter::new(p, DVector::from_vec(vec![0.3, 0.7]));
+        f.observe(&DVector::from_vec(vec![0.0, 0.0]));
+        assert_eq!(f.posterior().as_slice(), &[0.3, 0.7]);
+    }
+}

@@ -1,0 +1,8 @@
+//! A robot's own localization from its collision bits: the mean-field emission model and
+//! the HMM forward filter. Knows nothing of processes or IPC.
+
+pub mod filter;
+pub mod localizer;
+
+pub use filter::{ForwardFilter, argmax_lowest, entropy};
+pub use localizer::{Estimate, Localizer, MeanFieldEmission};

@@ -1,0 +1,146 @@
+//! Command-line interface.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "swarm",
+    version,
+    about = "Robots that localize themselves from collisions alone, one OS process per robot",
+    long_about = "Runs a swarm whose robots each estimate which cell they are in from a single \
+                  collision bit per tick. With no subcommand, `swarm` runs the default scenario \
+                  (ring10, 45 robot processes)."
+)]
+pub struct Cli {
+    /// Log filter for this process and the ones it spawns (e.g. `info`, `swarm=debug`);
+    /// defaults to RUST_LOG, else `info`.
+    #[arg(long, global = true)]
+    pub log_level: Option<String>,
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run a scenario: a world, a monitor and one process per robot (or all in one process).
+    Run(RunArgs),
+    /// Remove shared memory left behind by runs whose processes are gone.
+    Clean(CleanArgs),
+    /// [process] The world of a run (spawned by `swarm run`).
+    #[command(hide = true)]
+    World(ProcessArgs),
+    /// [process] One robot of a run (spawned by `swarm run`).
+    #[command(hide = true)]
+    Robot(RobotArgs),
+    /// [process] The monitor of a run (spawned by `swarm run`).
+    #[command(hide = true)]
+    Monitor(MonitorArgs),
+}
+
+impl Default for Command {
+    fn default() -> Self {
+        Command::Run(RunArgs::default())
+    }
+}
+
+impl Command {
+    pub fn is_process(&self) -> bool {
+        matches!(
+            self,
+            Command::World(_) | Command::Robot(_) | Command::Monitor(_)
+        )
+    }
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct RunArgs {
+    /// Built-in scenario name (ring10, static10) or path to a scenario TOML file.
+    #[arg(long, default_value = "ring10")]
+    pub scenario: String,
+    /// Number of robots (overrides the scenario's).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub robots: Option<u32>,
+    /// Number of ticks (overrides the scenario's).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub ticks: Option<u32>,
+    /// Seed of the world (defaults to the scenario's).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Output directory; must not hold an earlier run. Default: runs/<scenario>-seed<S>-<time>.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Run world, filters and monitor in this one process, without IPC (the baseline).
+    #[arg(long)]
+    pub in_process: bool,
+    /// Ticks the world may run ahead of the slowest robot (1 = lockstep). Robots are woken
+    /// once per batch, which is where shared memory pays.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub window: u32,
+    /// Seconds to wait for every process to connect before giving up.
+    #[arg(long, default_value_t = 60.0)]
+    pub connect_timeout: f64,
+    /// Print nothing but errors.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+impl Default for RunArgs {
+    fn default() -> Self {
+        Self {
+            scenario: "ring10".into(),
+            robots: None,
+            ticks: None,
+            seed: None,
+            out: None,
+            in_process: false,
+            window: 1,
+            connect_timeout: 60.0,
+            quiet: false,
+        }
+    }
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct CleanArgs {
+    /// Only list what would be removed.
+    #[arg(long)]
+    pub dry_run: bool,
+}
+
+/// What every process of a run is told.
+#[derive(Debug, Args, Clone)]
+pub struct ProcessArgs {
+    /// Run id: namespaces every service and shared-memory file of the run.
+    #[arg(long)]
+    pub run: String,
+    #[arg(long)]
+    pub scenario: String,
+    #[arg(long)]
+    pub robots: u32,
+    #[arg(long)]
+    pub ticks: u32,
+    #[arg(long)]
+    pub seed: u64,
+    #[arg(long)]
+    pub window: u32,
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct RobotArgs {
+    #[command(flatten)]
+    pub common: ProcessArgs,
+    /// This robot's index.
+    #[arg(long)]
+    pub robot: u32,
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct MonitorArgs {
+    #[command(flatten)]
+    pub common: ProcessArgs,
+    /// Directory the trace and report are written to.
+    #[arg(long)]
+    pub out: PathBuf,
+}

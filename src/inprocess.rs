@@ -1,0 +1,91 @@
+//! `swarm run --in-process`: the same world, filters and monitor as the multi-process run,
+//! in one process and one loop, without IPC. Produces the same trace for the same seed.
+
+use std::fs::File;
+use std::io::BufWriter;
+use std::process::ExitCode;
+use std::time::Instant;
+
+use swarm_monitor::{Aggregator, EstimateRecord, RunInfo, TruthRecord};
+use swarm_robot::Localizer;
+use swarm_world::MarkovWorld;
+
+use crate::cli::RunArgs;
+use crate::launcher::Plan;
+use crate::output;
+use crate::signals::monotonic_ns;
+
+pub fn run(plan: &Plan, args: &RunArgs) -> ExitCode {
+    match run_inner(plan) {
+        Ok(()) => {
+            if !args.quiet {
+                if let Some(report) = output::read_report(&plan.out) {
+                    print!("{}", output::summary(&report, &plan.out));
+                }
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            tracing::error!("{e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run_inner(plan: &Plan) -> Result<(), String> {
+    let scenario = &plan.scenario;
+    let model = &scenario.model;
+    let trace =
+        File::create(plan.out.join(output::TRACE)).map_err(|e| format!("creating trace: {e}"))?;
+    let io = |e: std::io::Error| format!("writing trace: {e}");
+    let mut agg = Aggregator::new(model, scenario.ticks, BufWriter::new(trace)).map_err(io)?;
+    let mut world = MarkovWorld::new(scenario, plan.seed);
+    let mut robots: Vec<Localizer> = (0..model.robots).map(|_| Localizer::new(model)).collect();
+
+    let start = Instant::now();
+    for _ in 0..scenario.ticks {
+        let state = world.step();
+        let tick = state.tick;
+        let published = monotonic_ns();
+        let truth = state
+            .cells
+            .iter()
+            .zip(state.collided)
+            .map(|(&cell, &collided)| TruthRecord {
+                cell,
+                collided,
+                delivered: true,
+            })
+            .collect();
+        let bits: Vec<bool> = state.collided.to_vec();
+        agg.add_truth(tick, truth).map_err(io)?;
+        for (robot, (localizer, collided)) in robots.iter_mut().zip(bits).enumerate() {
+            let estimate = localizer
+                .observe(tick, collided)
+                .expect("ticks increase by one");
+            agg.add_estimate(EstimateRecord {
+                robot: robot as u32,
+                tick,
+                cell: estimate.cell as u16,
+                entropy: estimate.entropy,
+                pid: 0,
+                gap: estimate.gap,
+                latency_ns: monotonic_ns() - published,
+            })
+            .map_err(io)?;
+        }
+    }
+    let info = RunInfo {
+        scenario: scenario.name.clone(),
+        seed: plan.seed,
+        mode: "in-process".into(),
+        window: 1,
+        wall_s: start.elapsed().as_secs_f64(),
+    };
+    let mut report = agg.report(&info, model, scenario.ticks);
+    report.robot_processes = 0;
+    agg.into_trace()
+        .and_then(|w| w.into_inner().map_err(|e| e.into_error()))
+        .map_err(io)?;
+    output::write_report(&plan.out, &report)
+}

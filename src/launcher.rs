@@ -1,0 +1,466 @@
+//! `swarm run`: spawns the monitor, the world and one process per robot, supervises them,
+//! shows progress, cleans up, and prints the summary.
+
+use std::collections::HashMap;
+use std::io::{BufRead, BufReader, IsTerminal};
+use std::os::unix::process::{CommandExt, ExitStatusExt};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, ExitCode, ExitStatus, Stdio};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use swarm_config::{Overrides, Scenario};
+use swarm_transport::cleanup;
+
+use crate::cli::{CleanArgs, RunArgs};
+use crate::output;
+use crate::process::Status;
+use crate::signals::StopFlag;
+
+/// Exit code of a run stopped by SIGINT (128 + 2); SIGTERM gives 143.
+pub const EXIT_INTERRUPTED: u8 = 130;
+
+/// Grace period between asking a process to stop (SIGTERM) and killing it (SIGKILL).
+const GRACE: Duration = Duration::from_secs(2);
+
+fn bad_input(message: impl std::fmt::Display) -> ExitCode {
+    eprintln!("error: {message}");
+    ExitCode::from(crate::EXIT_BAD_INPUT)
+}
+
+/// Everything `swarm run` resolved from its arguments before anything is started.
+pub struct Plan {
+    pub scenario: Scenario,
+    pub seed: u64,
+    pub out: PathBuf,
+    pub window: u32,
+}
+
+/// Validates the arguments; nothing is written.
+pub fn plan(args: &RunArgs) -> Result<Plan, String> {
+    let overrides = Overrides {
+        robots: args.robots,
+        ticks: args.ticks,
+    };
+    let scenario = Scenario::load(&args.scenario, overrides).map_err(|e| e.to_string())?;
+    let seed = args.seed.unwrap_or(scenario.seed);
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| output::default_out_dir(&scenario.name, seed));
+    output::check_out_dir(&out)?;
+    Ok(Plan {
+        scenario,
+        seed,
+        out,
+        window: args.window,
+    })
+}
+
+pub fn run(args: RunArgs) -> ExitCode {
+    let plan = match plan(&args) {
+        Ok(p) => p,
+        Err(e) => return bad_input(e),
+    };
+    if let Err(e) = std::fs::create_dir_all(&plan.out) {
+        return bad_input(format!("--out {}: {e}", plan.out.display()));
+    }
+    if args.in_process {
+        return crate::inprocess::run(&plan, &args);
+    }
+    raise_open_file_limit();
+    remove_stale_runs();
+    let stop = StopFlag::install();
+    let code = match Supervisor::start(&plan, &args, &stop) {
+        Ok(mut s) => s.supervise(),
+        Err(e) => {
+            tracing::error!("{e}");
+            ExitCode::FAILURE
+        }
+    };
+    if !args.quiet {
+        if let Some(report) = output::read_report(&plan.out) {
+            print!("{}", output::summary(&report, &plan.out));
+        }
+    }
+    code
+}
+
+/// Raises the soft open-file limit to the hard one (the launcher's children inherit it).
+fn raise_open_file_limit() {
+    let mut limit = libc::rlimit {
+        rlim_cur: 0,
+        rlim_max: 0,
+    };
+    // SAFETY: plain syscalls on a valid struct.
+    unsafe {
+        if libc::getrlimit(libc::RLIMIT_NOFILE, &mut limit) == 0 && limit.rlim_cur < limit.rlim_max
+        {
+            limit.rlim_cur = limit.rlim_max;
+            libc::setrlimit(libc::RLIMIT_NOFILE, &limit);
+        }
+    }
+}
+
+/// Removes the shared memory of earlier runs none of whose processes is alive.
+fn remove_stale_runs() -> usize {
+    let mut removed = 0;
+    for run in cleanup::runs_with_files() {
+        if let Ok(n) = cleanup::remove_run(&run) {
+            if n > 0 {
+                tracing::info!("removed {n} stale shared-memory files of run {run}");
+            }
+            removed += n;
+        }
+    }
+    removed
+}
+
+pub fn clean(args: CleanArgs) -> ExitCode {
+    let runs = cleanup::runs_with_files();
+    if args.dry_run {
+        for run in &runs {
+            let nodes = cleanup::remove_dead_nodes(run).unwrap_or_default();
+            println!(
+                "run {run}: {} files, {} live nodes",
+                cleanup::run_files(run).len(),
+                nodes.alive
+            );
+        }
+        return ExitCode::SUCCESS;
+    }
+    let removed = remove_stale_runs();
+    println!("removed {removed} files of {} runs", runs.len());
+    ExitCode::SUCCESS
+}
+
+/// A fresh run id: namespaces the run's services and shared memory.
+fn new_run_id() -> String {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_nanos() as u64)
+        .unwrap_or(0);
+    let mixed =
+        (nanos ^ u64::from(std::process::id()).rotate_left(32)).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    format!("{:010x}", mixed >> 24)
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+enum Role {
+    World,
+    Monitor,
+    Robot(u32),
+}
+
+impl std::fmt::Display for Role {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Role::World => write!(f, "world"),
+            Role::Monitor => write!(f, "monitor"),
+            Role::Robot(i) => write!(f, "robot {i}"),
+        }
+    }
+}
+
+fn describe(status: ExitStatus) -> String {
+    match (status.code(), status.signal()) {
+        (Some(c), _) => format!("exited with code {c}"),
+        (_, Some(s)) => format!("was killed by signal {s}"),
+        _ => "ended".into(),
+    }
+}
+
+struct Supervisor {
+    run: String,
+    ticks: u32,
+    out: PathBuf,
+    connect_timeout: Duration,
+    stop: StopFlag,
+    pgid: i32,
+    children: HashMap<i32, (Role, Child)>,
+    exited: HashMap<Role, ExitStatus>,
+    status: mpsc::Receiver<(Role, Status)>,
+    readers: Vec<std::thread::JoinHandle<()>>,
+    bar: ProgressBar,
+}
+
+impl Supervisor {
+    fn start(plan: &Plan, args: &RunArgs, stop: &StopFlag) -> Result<Self, String> {
+        let run = new_run_id();
+        let robots = plan.scenario.model.robots as u32;
+        let ticks = plan.scenario.ticks;
+        let exe = std::env::current_exe().map_err(|e| format!("locating own binary: {e}"))?;
+        let common: Vec<String> = vec![
+            "--run".into(),
+            run.clone(),
+            "--scenario".into(),
+            plan.scenario.source.argument(),
+            "--robots".into(),
+            robots.to_string(),
+            "--ticks".into(),
+            ticks.to_string(),
+            "--seed".into(),
+            plan.seed.to_string(),
+            "--window".into(),
+            plan.window.to_string(),
+        ];
+        let bar = if args.quiet || !std::io::stdout().is_terminal() {
+            ProgressBar::with_draw_target(Some(u64::from(ticks)), ProgressDrawTarget::hidden())
+        } else {
+            ProgressBar::new(u64::from(ticks))
+        };
+        bar.set_style(
+            ProgressStyle::with_template(
+                "{spinner} {msg:<12} [{bar:40}] {pos}/{len} ticks  {per_sec}  eta {eta}",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
+        );
+        bar.set_message("starting");
+        tracing::info!(
+            "run {run}: {} with {robots} robot processes, {ticks} ticks, seed {}, window {}, out {}",
+            plan.scenario.name,
+            plan.seed,
+            plan.window,
+            plan.out.display()
+        );
+        let (tx, rx) = mpsc::channel();
+        let mut s = Self {
+            run,
+            ticks,
+            out: plan.out.clone(),
+            connect_timeout: Duration::from_secs_f64(args.connect_timeout.max(1.0)),
+            stop: stop.clone(),
+            pgid: 0,
+            children: HashMap::new(),
+            exited: HashMap::new(),
+            status: rx,
+            readers: Vec::new(),
+            bar,
+        };
+        let out = plan.out.display().to_string();
+        let mut monitor_args = vec!["monitor".to_string(), "--out".into(), out];
+        monitor_args.extend(common.iter().cloned());
+        s.spawn(&exe, Role::Monitor, &monitor_args, Some(tx.clone()))?;
+        let mut world_args = vec!["world".to_string()];
+        world_args.extend(common.iter().cloned());
+        s.spawn(&exe, Role::World, &world_args, Some(tx))?;
+        s.await_ready()?;
+        for i in 0..robots {
+            let mut robot_args = vec!["robot".to_string(), "--robot".into(), i.to_string()];
+            robot_args.extend(common.iter().cloned());
+            s.spawn(&exe, Role::Robot(i), &robot_args, None)?;
+        }
+        s.bar.set_message("connecting");
+        Ok(s)
+    }
+
+    fn spawn(
+        &mut self,
+        exe: &Path,
+        role: Role,
+        args: &[String],
+        status: Option<mpsc::Sender<(Role, Status)>>,
+    ) -> Result<(), String> {
+        let mut cmd = Command::new(exe);
+        cmd.args(args)
+            .stdin(Stdio::null())
+            .stdout(if status.is_some() {
+                Stdio::piped()
+            } else {
+                Stdio::null()
+            })
+            .stderr(Stdio::inherit());
+        let pgid = self.pgid;
+        let parent = std::process::id() as i32;
+        // SAFETY: only async-signal-safe calls between fork and exec.
+        unsafe {
+            cmd.pre_exec(move || {
+                // One process group for the whole run, so one signal reaches every child,
+                // and none of them gets the terminal's Ctrl-C directly.
+                libc::setpgid(0, pgid);
+                // Die with the launcher, even if it is SIGKILLed.
+                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGTERM);
+                if libc::getppid() != parent {
+                    libc::_exit(1);
+                }
+                Ok(())
+            });
+        }
+        let mut child = cmd.spawn().map_err(|e| format!("spawning {role}: {e}"))?;
+        let pid = child.id() as i32;
+        if self.pgid == 0 {
+            self.pgid = pid;
+        }
+        if let (Some(tx), Some(stdout)) = (status, child.stdout.take()) {
+            self.readers.push(std::thread::spawn(move || {
+                for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                    if let Some(s) = Status::parse(&line) {
+                        if tx.send((role, s)).is_err() {
+                            break;
+                        }
+                    }
+                }
+            }));
+        }
+        self.children.insert(pid, (role, child));
+        Ok(())
+    }
+
+    /// Reaps every child that has exited; returns the ones that ended now.
+    fn reap(&mut self) -> Vec<(Role, ExitStatus)> {
+        let mut ended = Vec::new();
+        loop {
+            let mut raw = 0;
+            // SAFETY: plain waitpid on our own children.
+            let pid = unsafe { libc::waitpid(-1, &mut raw, libc::WNOHANG) };
+            if pid <= 0 {
+                break;
+            }
+            if let Some((role, _child)) = self.children.remove(&pid) {
+                let status = ExitStatus::from_raw(raw);
+                self.exited.insert(role, status);
+                ended.push((role, status));
+            }
+        }
+        ended
+    }
+
+    fn await_ready(&mut self) -> Result<(), String> {
+        let deadline = Instant::now() + self.connect_timeout;
+        let mut ready = 0;
+        while ready < 2 {
+            if let Some((role, status)) = self.reap().first() {
+                return Err(format!("{role} {} during start-up", describe(*status)));
+            }
+            if self.stop.is_set() || Instant::now() > deadline {
+                return Err("world and monitor did not start in time".into());
+            }
+            if let Ok((_, Status::Ready)) = self.status.recv_timeout(Duration::from_millis(20)) {
+                ready += 1;
+            }
+        }
+        Ok(())
+    }
+
+    fn signal_all(&self, signal: i32) {
+        // SAFETY: signalling our own process group and children.
+        unsafe {
+            if self.pgid > 0 {
+                libc::kill(-self.pgid, signal);
+            }
+            for pid in self.children.keys() {
+                libc::kill(*pid, signal);
+            }
+        }
+    }
+
+    /// Asks every child to stop, kills what is left after the grace period, reaps all.
+    fn shut_down(&mut self) {
+        if self.children.is_empty() {
+            return;
+        }
+        self.signal_all(libc::SIGTERM);
+        let deadline = Instant::now() + GRACE;
+        while !self.children.is_empty() && Instant::now() < deadline {
+            self.reap();
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        if !self.children.is_empty() {
+            tracing::warn!(
+                "{} processes ignored SIGTERM; killing them",
+                self.children.len()
+            );
+            self.signal_all(libc::SIGKILL);
+            while !self.children.is_empty() {
+                self.reap();
+                std::thread::sleep(Duration::from_millis(5));
+            }
+        }
+    }
+
+    fn supervise(&mut self) -> ExitCode {
+        let started = Instant::now();
+        let mut connected = false;
+        let mut monitor_done = false;
+        let mut failure: Option<String> = None;
+        let mut interrupted = None;
+
+        while !self.children.is_empty() {
+            for (role, status) in self.reap() {
+                if !status.success() && failure.is_none() {
+                    failure = Some(format!("{role} {}", describe(status)));
+                }
+            }
+            if failure.is_some() || interrupted.is_some() {
+                break;
+            }
+            if let Some(sig) = self.stop.signal() {
+                interrupted = Some(sig);
+                break;
+            }
+            match self.status.recv_timeout(Duration::from_millis(50)) {
+                Ok((Role::Monitor, Status::Connected(n))) => {
+                    connected = true;
+                    self.bar.set_message("running");
+                    tracing::info!(
+                        "{n} robots connected after {:.2} s",
+                        started.elapsed().as_secs_f64()
+                    );
+                }
+                Ok((Role::Monitor, Status::Progress(k))) => self.bar.set_position(u64::from(k)),
+                Ok((Role::Monitor, Status::Done)) => {
+                    monitor_done = true;
+                    self.bar.set_position(u64::from(self.ticks));
+                }
+                _ => {}
+            }
+            if !connected && started.elapsed() > self.connect_timeout {
+                failure = Some(format!(
+                    "not every robot connected within {:.0} s",
+                    self.connect_timeout.as_secs_f64()
+                ));
+                break;
+            }
+        }
+        self.bar.finish_and_clear();
+        self.shut_down();
+        // The readers end at the children's EOF; then every status line is in the channel.
+        for reader in self.readers.drain(..) {
+            let _ = reader.join();
+        }
+        while let Ok((role, s)) = self.status.try_recv() {
+            if role == Role::Monitor && s == Status::Done {
+                monitor_done = true;
+            }
+        }
+        match cleanup::remove_run(&self.run) {
+            Ok(_) => {}
+            Err(e) => tracing::warn!("cleaning shared memory of run {}: {e}", self.run),
+        }
+        let left = cleanup::run_files(&self.run);
+        if !left.is_empty() {
+            tracing::warn!(
+                "{} shared-memory files of run {} remain",
+                left.len(),
+                self.run
+            );
+        }
+
+        if let Some(sig) = interrupted {
+            tracing::warn!("interrupted by signal {sig}; the report is partial");
+            return ExitCode::from(128 + sig as u8);
+        }
+        if let Some(f) = failure {
+            tracing::error!("run failed: {f}");
+            return ExitCode::FAILURE;
+        }
+        if !monitor_done {
+            tracing::error!("the monitor ended without finishing its report");
+            return ExitCode::FAILURE;
+        }
+        tracing::info!("output in {}", self.out.display());
+        ExitCode::SUCCESS
+    }
+}

@@ -1,0 +1,57 @@
+//! `swarm`: the launcher and every process of a swarm run in one binary.
+//!
+//! `swarm run` is what users call; `swarm world`, `swarm robot` and `swarm monitor` are the
+//! processes the launcher spawns (one binary, so a launcher can never start a stale or
+//! missing robot build).
+
+mod cli;
+mod inprocess;
+mod launcher;
+mod output;
+mod process;
+mod signals;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+use cli::{Cli, Command};
+
+/// Exit code for input the program cannot use: a bad flag, scenario or path.
+pub const EXIT_BAD_INPUT: u8 = 2;
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { EXIT_BAD_INPUT } else { 0 });
+        }
+    };
+    let command = cli.command.unwrap_or_default();
+    let quiet = matches!(&command, Command::Run(a) if a.quiet);
+    init_logging(cli.log_level.as_deref(), command.is_process() || quiet);
+    swarm_transport::quiet_iceoryx_log();
+    match command {
+        Command::Run(args) => launcher::run(args),
+        Command::Clean(args) => launcher::clean(args),
+        Command::World(args) => process::world::main(args),
+        Command::Robot(args) => process::robot::main(args),
+        Command::Monitor(args) => process::monitor::main(args),
+    }
+}
+
+fn init_logging(level: Option<&str>, is_process: bool) {
+    use tracing_subscriber::EnvFilter;
+    let default = if is_process { "warn" } else { "info" };
+    let filter = level
+        .map(EnvFilter::new)
+        .or_else(|| EnvFilter::try_from_default_env().ok())
+        .unwrap_or_else(|| EnvFilter::new(default));
+    tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr)
+        .with_target(false)
+        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
+        .init();
+}

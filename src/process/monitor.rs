@@ -1,0 +1,161 @@
+//! The monitor process: gathers every robot's estimates and the world's truth, tells the
+//! world how far the swarm has got, and writes the trace and the report.
+
+use std::collections::BTreeSet;
+use std::fs::File;
+use std::io::BufWriter;
+use std::process::ExitCode;
+use std::time::Instant;
+
+use swarm_config::wire::{HELLO_TICK, Progress};
+use swarm_monitor::{Aggregator, EstimateRecord, RunInfo, TruthRecord};
+use swarm_transport::MonitorPorts;
+
+use super::{POLL, Status, fail, load};
+use crate::cli::MonitorArgs;
+use crate::output;
+use crate::signals::{StopFlag, monotonic_ns};
+
+pub fn main(args: MonitorArgs) -> ExitCode {
+    let stop = StopFlag::install();
+    let common = &args.common;
+    let (scenario, limits) = match load(common) {
+        Ok(v) => v,
+        Err(code) => return code,
+    };
+    let ports = match MonitorPorts::create(&common.run, limits) {
+        Ok(p) => p,
+        Err(e) => return fail("monitor", e),
+    };
+    let trace = match File::create(args.out.join(output::TRACE)) {
+        Ok(f) => BufWriter::new(f),
+        Err(e) => return fail("monitor", format!("creating trace: {e}")),
+    };
+    let mut agg = match Aggregator::new(&scenario.model, common.ticks, trace) {
+        Ok(a) => a,
+        Err(e) => return fail("monitor", e),
+    };
+    Status::Ready.emit();
+
+    let result = run(&ports, &mut agg, common.robots, &stop);
+    let wall_s = result.as_ref().map(|(_, t)| *t).unwrap_or(0.0);
+    let info = RunInfo {
+        scenario: scenario.name.clone(),
+        seed: common.seed,
+        mode: "multi-process".into(),
+        window: common.window,
+        wall_s,
+    };
+    let interrupted = !matches!(result, Ok((true, _)));
+    if interrupted {
+        let _ = agg.flush(agg.completed_tick());
+    }
+    let mut report = agg.report(&info, &scenario.model, common.ticks);
+    report.complete &= !interrupted;
+    if let Err(e) = agg
+        .into_trace()
+        .and_then(|w| w.into_inner().map_err(|e| e.into_error()))
+        .and_then(|f| f.sync_all())
+    {
+        return fail("monitor", format!("writing trace: {e}"));
+    }
+    if let Err(e) = output::write_report(&args.out, &report) {
+        return fail("monitor", e);
+    }
+    match result {
+        Ok((true, _)) => {
+            Status::Done.emit();
+            ExitCode::SUCCESS
+        }
+        Ok((false, _)) => ExitCode::from(crate::launcher::EXIT_INTERRUPTED),
+        Err(e) => fail("monitor", e),
+    }
+}
+
+/// Returns whether the run completed and the wall time from "go" to the last tick.
+fn run(
+    ports: &MonitorPorts,
+    agg: &mut Aggregator<BufWriter<File>>,
+    robots: u32,
+    stop: &StopFlag,
+) -> Result<(bool, f64), swarm_transport::Error> {
+    let mut hello = BTreeSet::new();
+    let mut early = Vec::new();
+    while (hello.len() as u32) < robots {
+        if stop.is_set() {
+            return Ok((false, 0.0));
+        }
+        ports.wait(POLL)?;
+        ports.drain_estimates(|m| {
+            if m.tick == HELLO_TICK {
+                hello.insert(m.robot);
+                agg.add_robot_process(m.pid);
+            } else {
+                early.push(*m);
+            }
+        })?;
+    }
+    if !early.is_empty() {
+        return Err(format!("{} estimates arrived before the run started", early.len()).into());
+    }
+    Status::Connected(robots).emit();
+    let start = Instant::now();
+    ports.publish_progress(Progress {
+        completed_tick: 0,
+        connected: robots,
+    })?;
+
+    let mut reported = 0;
+    let mut io_error = None;
+    while !agg.is_complete() {
+        if stop.is_set() {
+            return Ok((false, start.elapsed().as_secs_f64()));
+        }
+        ports.wait(POLL)?;
+        ports.drain_truth(|header, truth| {
+            let records = truth
+                .iter()
+                .map(|t| TruthRecord {
+                    cell: t.cell,
+                    collided: t.collided != 0,
+                    delivered: t.delivered != 0,
+                })
+                .collect();
+            if let Err(e) = agg.add_truth(header.tick, records) {
+                io_error = Some(e);
+            }
+        })?;
+        let now = monotonic_ns();
+        ports.drain_estimates(|m| {
+            if m.tick == HELLO_TICK {
+                agg.add_robot_process(m.pid);
+                return;
+            }
+            let record = EstimateRecord {
+                robot: m.robot,
+                tick: m.tick,
+                cell: m.estimate,
+                entropy: m.entropy,
+                pid: m.pid,
+                gap: m.gap,
+                latency_ns: now.saturating_sub(m.observation_published_ns),
+            };
+            if let Err(e) = agg.add_estimate(record) {
+                io_error = Some(e);
+            }
+        })?;
+        if let Some(e) = io_error.take() {
+            return Err(format!("writing trace: {e}").into());
+        }
+        let completed = agg.completed_tick();
+        if completed > reported {
+            ports.publish_progress(Progress {
+                completed_tick: completed,
+                connected: robots,
+            })?;
+            Status::Progress(completed).emit();
+            reported = completed;
+        }
+    }
+    Ok((true, start.elapsed().as_secs_f64()))
+}

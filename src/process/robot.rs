@@ -1,0 +1,93 @@
+//! A robot process: its own bits in, its own estimates out. It never learns its true cell
+//! and has no port that reaches another robot.
+
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+use swarm_config::wire::{EstimateMsg, MAX_CELLS};
+use swarm_robot::Localizer;
+use swarm_transport::RobotPorts;
+
+use super::{POLL, fail, load};
+use crate::cli::RobotArgs;
+use crate::signals::StopFlag;
+
+/// How long a robot keeps trying to say hello before it gives up.
+const HELLO_TIMEOUT: Duration = Duration::from_secs(30);
+
+pub fn main(args: RobotArgs) -> ExitCode {
+    let stop = StopFlag::install();
+    let (scenario, limits) = match load(&args.common) {
+        Ok(v) => v,
+        Err(code) => return code,
+    };
+    let ports = match RobotPorts::open(&args.common.run, args.robot, limits) {
+        Ok(p) => p,
+        Err(e) => return fail(&format!("robot {}", args.robot), e),
+    };
+    let mut localizer = Localizer::new(&scenario.model);
+    match run(&ports, &mut localizer, &args, &stop) {
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::from(crate::launcher::EXIT_INTERRUPTED),
+        Err(e) => fail(&format!("robot {}", args.robot), e),
+    }
+}
+
+fn run(
+    ports: &RobotPorts,
+    localizer: &mut Localizer,
+    args: &RobotArgs,
+    stop: &StopFlag,
+) -> Result<bool, swarm_transport::Error> {
+    let pid = std::process::id();
+    let started = Instant::now();
+    while !ports.publish(&EstimateMsg::hello(args.robot, pid))? {
+        if stop.is_set() {
+            return Ok(false);
+        }
+        if started.elapsed() > HELLO_TIMEOUT {
+            return Err("no monitor received the hello".into());
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    ports.wake_monitor()?;
+
+    let last = args.common.ticks;
+    let mut msg = EstimateMsg::hello(args.robot, pid);
+    while localizer.last_tick() < last {
+        if stop.is_set() {
+            return Ok(false);
+        }
+        ports.wait(POLL)?;
+        let mut published = false;
+        while let Some(obs) = ports.receive()? {
+            let Some(estimate) = localizer.observe(obs.tick, obs.collided != 0) else {
+                tracing::warn!("robot {}: duplicate tick {}", args.robot, obs.tick);
+                continue;
+            };
+            msg.tick = estimate.tick;
+            msg.estimate = estimate.cell as u16;
+            msg.entropy = estimate.entropy;
+            msg.gap = estimate.gap;
+            msg.observation_published_ns = obs.published_ns;
+            let posterior = localizer.posterior();
+            msg.cells = posterior.len() as u16;
+            for (slot, p) in msg
+                .posterior
+                .iter_mut()
+                .zip(posterior.iter())
+                .take(MAX_CELLS)
+            {
+                *slot = *p as f32;
+            }
+            if !ports.publish(&msg)? {
+                return Err(format!("estimate of tick {} reached no monitor", obs.tick).into());
+            }
+            published = true;
+        }
+        if published {
+            ports.wake_monitor()?;
+        }
+    }
+    Ok(true)
+}

@@ -1,0 +1,59 @@
+//! Termination requests (SIGINT, SIGTERM) as a flag that every wait loop checks.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicI32, Ordering};
+
+use signal_hook::consts::{SIGINT, SIGTERM};
+
+/// Set once SIGINT or SIGTERM arrived; remembers which.
+#[derive(Clone)]
+pub struct StopFlag {
+    stop: Arc<AtomicBool>,
+    signal: Arc<AtomicI32>,
+}
+
+impl StopFlag {
+    /// Installs handlers for SIGINT and SIGTERM.
+    pub fn install() -> Self {
+        let flag = Self {
+            stop: Arc::new(AtomicBool::new(false)),
+            signal: Arc::new(AtomicI32::new(0)),
+        };
+        for sig in [SIGINT, SIGTERM] {
+            let stop = flag.stop.clone();
+            let signal = flag.signal.clone();
+            // SAFETY: the handler only stores into atomics, which is async-signal-safe.
+            let _ = unsafe {
+                signal_hook::low_level::register(sig, move || {
+                    signal.store(sig, Ordering::SeqCst);
+                    stop.store(true, Ordering::SeqCst);
+                })
+            };
+        }
+        flag
+    }
+
+    pub fn is_set(&self) -> bool {
+        self.stop.load(Ordering::SeqCst)
+    }
+
+    /// The signal that stopped us, if any.
+    pub fn signal(&self) -> Option<i32> {
+        match self.signal.load(Ordering::SeqCst) {
+            0 => None,
+            s => Some(s),
+        }
+    }
+}
+
+/// `CLOCK_MONOTONIC` in nanoseconds: one clock for every process on the machine, so a
+/// timestamp taken in the world can be compared with one taken in the monitor.
+pub fn monotonic_ns() -> u64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: valid pointer to a timespec; CLOCK_MONOTONIC always exists on Linux.
+    unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut ts) };
+    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
+}

@@ -1,0 +1,112 @@
+//! Removing what runs leave behind in shared memory.
+//!
+//! A run's segments and files all carry its prefix (`swarm_<run>_`). After a run, and for
+//! runs whose processes were killed, iceoryx2's dead-node detection releases what dead nodes
+//! held; what remains with the prefix once no node of the run is alive (the global
+//! management segment always does) is then removed by name.
+
+use std::path::{Path, PathBuf};
+
+use iceoryx2::prelude::*;
+
+use crate::{Result, run_config, run_prefix};
+
+/// Where iceoryx2 keeps shared memory (`/dev/shm`) and its other files (its root path).
+pub fn storage_dirs() -> Vec<PathBuf> {
+    let root = Config::default().global.root_path().to_string();
+    vec![PathBuf::from("/dev/shm"), PathBuf::from(root)]
+}
+
+/// Counts of nodes of a run as iceoryx2 sees them.
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub struct NodeCount {
+    pub alive: usize,
+    pub dead: usize,
+    pub inaccessible: usize,
+}
+
+/// Releases the resources of every dead node of `run` and reports how many nodes are left.
+pub fn remove_dead_nodes(run: &str) -> Result<NodeCount> {
+    let config = run_config(run)?;
+    let mut count = NodeCount::default();
+    Node::<ipc::Service>::list(&config, |state| {
+        match state {
+            NodeState::Alive(_) => count.alive += 1,
+            NodeState::Dead(dead) => {
+                count.dead += 1;
+                let _ = dead.try_remove_stale_resources();
+            }
+            NodeState::Inaccessible(_) | NodeState::Undefined(_) => count.inaccessible += 1,
+        }
+        CallbackProgression::Continue
+    })
+    .map_err(|e| format!("listing nodes of run {run}: {e:?}"))?;
+    Ok(count)
+}
+
+/// Every file of `run` still present under the storage directories.
+pub fn run_files(run: &str) -> Vec<PathBuf> {
+    let prefix = run_prefix(run);
+    let mut found = Vec::new();
+    for dir in storage_dirs() {
+        collect_with_prefix(&dir, &prefix, &mut found);
+    }
+    found
+}
+
+fn collect_with_prefix(dir: &Path, prefix: &str, found: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let path = entry.path();
+        let name = entry.file_name();
+        if name.to_string_lossy().starts_with(prefix) {
+            found.push(path);
+        } else if entry.file_type().is_ok_and(|t| t.is_dir()) {
+            collect_with_prefix(&path, prefix, found);
+        }
+    }
+}
+
+/// Removes everything `run` left, once none of its nodes is alive. Returns how many files
+/// were removed; refuses (and removes nothing) while a node of the run is alive.
+pub fn remove_run(run: &str) -> Result<usize> {
+    let nodes = remove_dead_nodes(run)?;
+    if nodes.alive > 0 {
+        return Err(format!("run {run} still has {} live nodes", nodes.alive).into());
+    }
+    let mut removed = 0;
+    for path in run_files(run) {
+        let result = if path.is_dir() {
+            std::fs::remove_dir_all(&path)
+        } else {
+            std::fs::remove_file(&path)
+        };
+        if result.is_ok() {
+            removed += 1;
+        }
+    }
+    Ok(removed)
+}
+
+/// Run ids that have files under the storage directories (any prefix `swarm_<run>_`).
+pub fn runs_with_files() -> Vec<String> {
+    let mut runs = std::collections::BTreeSet::new();
+    for dir in storage_dirs() {
+        let mut found = Vec::new();
+        collect_with_prefix(&dir, "swarm_", &mut found);
+        for path in found {
+            if let Some(run) = path
+                .file_name()
+                .and_then(|n| n.to_str())
+                .and_then(|n| n.strip_prefix("swarm_"))
+                .and_then(|rest| rest.split('_').next())
+                .filter(|run| !run.is_empty())
+            {
+                runs.insert(run.to_string());
+            }
+        }
+    }
+    runs.into_iter().collect()
+}

@@ -1,0 +1,165 @@
+//! Contact detection in `O(N)`: robots are bucketed in a uniform grid whose spacing is the
+//! contact distance `2r`, so a robot only needs to be compared with the robots of its own
+//! bucket and the eight around it.
+
+/// A rectangular region searched for contacts; robots in different regions never touch
+/// (in markov mode every cell is a region of its own).
+#[derive(Debug, Clone, Copy)]
+struct Region {
+    first_bucket: usize,
+    columns: usize,
+    rows: usize,
+}
+
+/// Reusable bucket grid over a set of rectangular regions.
+#[derive(Debug, Clone)]
+pub struct ContactGrid {
+    spacing: f64,
+    regions: Vec<Region>,
+    bucket_starts: Vec<u32>,
+    bucket_of: Vec<u32>,
+    sorted: Vec<u32>,
+    fill: Vec<u32>,
+}
+
+impl ContactGrid {
+    /// `sizes[j]` is the `(width, height)` of region `j`; `contact_distance` is `2r`.
+    pub fn new(sizes: &[(f64, f64)], contact_distance: f64) -> Self {
+        let mut regions = Vec::with_capacity(sizes.len());
+        let mut buckets = 0;
+        for &(w, h) in sizes {
+            let columns = ((w / contact_distance).ceil() as usize).max(1);
+            let rows = ((h / contact_distance).ceil() as usize).max(1);
+            regions.push(Region {
+                first_bucket: buckets,
+                columns,
+                rows,
+            });
+            buckets += columns * rows;
+        }
+        Self {
+            spacing: contact_distance,
+            regions,
+            bucket_starts: vec![0; buckets + 1],
+            bucket_of: Vec::new(),
+            sorted: Vec::new(),
+            fill: Vec::new(),
+        }
+    }
+
+    fn bucket(&self, region: &Region, x: f64, y: f64) -> (usize, usize) {
+        let c = ((x / self.spacing) as usize).min(region.columns - 1);
+        let r = ((y / self.spacing) as usize).min(region.rows - 1);
+        (c, r)
+    }
+
+    /// Sets `collided[i]` to whether robot `i`'s disc overlaps any other robot's disc in the
+    /// same region (centre distance below the contact distance). Positions are relative to
+    /// their region's lower-left corner.
+    pub fn detect(&mut self, regions: &[u16], positions: &[[f64; 2]], collided: &mut [bool]) {
+        let n = positions.len();
+        self.bucket_of.clear();
+        self.bucket_starts.iter_mut().for_each(|s| *s = 0);
+        for i in 0..n {
+            let region = self.regions[regions[i] as usize];
+            let (c, r) = self.bucket(&region, positions[i][0], positions[i][1]);
+            let b = region.first_bucket + r * region.columns + c;
+            self.bucket_of.push(b as u32);
+            self.bucket_starts[b + 1] += 1;
+        }
+        for b in 1..self.bucket_starts.len() {
+            self.bucket_starts[b] += self.bucket_starts[b - 1];
+        }
+        self.sorted.resize(n, 0);
+        self.fill.clone_from(&self.bucket_starts);
+        for i in 0..n {
+            let b = self.bucket_of[i] as usize;
+            self.sorted[self.fill[b] as usize] = i as u32;
+            self.fill[b] += 1;
+        }
+
+        let limit = self.spacing * self.spacing;
+        for i in 0..n {
+            let region = self.regions[regions[i] as usize];
+            let [x, y] = positions[i];
+            let (c, r) = self.bucket(&region, x, y);
+            let mut hit = false;
+            'search: for rr in r.saturating_sub(1)..=(r + 1).min(region.rows - 1) {
+                for cc in c.saturating_sub(1)..=(c + 1).min(region.columns - 1) {
+                    let b = region.first_bucket + rr * region.columns + cc;
+                    let range = self.bucket_starts[b] as usize..self.bucket_starts[b + 1] as usize;
+                    for &j in &self.sorted[range] {
+                        let j = j as usize;
+                        if j == i {
+                            continue;
+                        }
+                        let dx = positions[j][0] - x;
+                        let dy = positions[j][1] - y;
+                        if dx * dx + dy * dy < limit {
+                            hit = true;
+                            break 'search;
+                        }
+                    }
+                }
+            }
+            collided[i] = hit;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn brute_force(regions: &[u16], positions: &[[f64; 2]], d: f64) -> Vec<bool> {
+        (0..positions.len())
+            .map(|i| {
+                (0..positions.len()).any(|j| {
+                    j != i
+                        && regions[i] == regions[j]
+                        && (positions[i][0] - positions[j][0])
+                            .hypot(positions[i][1] - positions[j][1])
+                            < d
+                })
+            })
+            .collect()
+    }
+
+    #[test]
+    fn grid_finds_exactly_the_pairs_a_brute_force_search_finds() {
+        let sizes = [(0.2, 0.2), (0.09, 0.2), (0.5, 0.13)];
+        let d = 0.06;
+        let mut grid = ContactGrid::new(&sizes, d);
+        let mut state = 12345u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _round in 0..50 {
+            let n = 60;
+            let regions: Vec<u16> = (0..n).map(|_| (next() * 3.0) as u16).collect();
+            let positions: Vec<[f64; 2]> = regions
+                .iter()
+                .map(|&g| {
+                    let (w, h) = sizes[g as usize];
+                    [next() * w, next() * h]
+                })
+                .collect();
+            let mut got = vec![false; n];
+            grid.detect(&regions, &positions, &mut got);
+            assert_eq!(got, brute_force(&regions, &positions, d));
+        }
+    }
+
+    #[test]
+    fn robots_in_different_regions_never_touch() {
+        let mut grid = ContactGrid::new(&[(1.0, 1.0), (1.0, 1.0)], 0.1);
+        let mut got = vec![true; 2];
+        grid.detect(&[0, 1], &[[0.5, 0.5], [0.5, 0.5]], &mut got);
+        assert_eq!(got, vec![false, false]);
+        grid.detect(&[1, 1], &[[0.5, 0.5], [0.55, 0.5]], &mut got);
+        assert_eq!(got, vec![true, true]);
+    }
+}
