@@ -18,11 +18,7 @@ use crate::signals::monotonic_ns;
 pub fn run(plan: &Plan, args: &RunArgs) -> ExitCode {
     match run_inner(plan) {
         Ok(()) => {
-            if !args.quiet {
-                if let Some(report) = output::read_report(&plan.out) {
-                    print!("{}", output::summary(&report, &plan.out));
-                }
-            }
+            output::print_summary(&plan.out, args.quiet);
             ExitCode::SUCCESS
         }
         Err(e) => {
@@ -76,6 +72,7 @@ fn run_inner(plan: &Plan) -> Result<(), String> {
         }
     }
     let info = RunInfo {
+        run: None,
         scenario: scenario.name.clone(),
         seed: plan.seed,
         mode: "in-process".into(),

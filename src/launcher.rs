@@ -79,11 +79,7 @@ pub fn run(args: RunArgs) -> ExitCode {
             ExitCode::FAILURE
         }
     };
-    if !args.quiet {
-        if let Some(report) = output::read_report(&plan.out) {
-            print!("{}", output::summary(&report, &plan.out));
-        }
-    }
+    output::print_summary(&plan.out, args.quiet);
     code
 }
 
@@ -296,10 +292,10 @@ impl Supervisor {
         if let (Some(tx), Some(stdout)) = (status, child.stdout.take()) {
             self.readers.push(std::thread::spawn(move || {
                 for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-                    if let Some(s) = Status::parse(&line) {
-                        if tx.send((role, s)).is_err() {
-                            break;
-                        }
+                    if let Some(s) = Status::parse(&line)
+                        && tx.send((role, s)).is_err()
+                    {
+                        break;
                     }
                 }
             }));

@@ -78,6 +78,13 @@ pub fn read_report(dir: &Path) -> Option<serde_json::Value> {
     serde_json::from_str(&text).ok()
 }
 
+/// Prints the summary of the run in `dir` unless `quiet`.
+pub fn print_summary(dir: &Path, quiet: bool) {
+    if !quiet && let Some(report) = read_report(dir) {
+        print!("{}", summary(&report, dir));
+    }
+}
+
 /// The short table printed at the end of a run.
 pub fn summary(report: &serde_json::Value, dir: &Path) -> String {
     let get = |path: &str| {

@@ -125,11 +125,11 @@ impl<W: Write> Aggregator<W> {
     /// Records the world's truth for `tick`.
     pub fn add_truth(&mut self, tick: u32, truth: Vec<TruthRecord>) -> std::io::Result<()> {
         let delivered = truth.iter().filter(|t| t.delivered).count() as u64;
-        if let Some(slot) = self.slot(tick) {
-            if slot.truth.is_none() {
-                slot.truth = Some(truth);
-                self.counts.observations_sent += delivered;
-            }
+        if let Some(slot) = self.slot(tick)
+            && slot.truth.is_none()
+        {
+            slot.truth = Some(truth);
+            self.counts.observations_sent += delivered;
         }
         self.finalize_ready()
     }

@@ -12,6 +12,8 @@ use std::io::Write;
 /// Meta data of a run that the aggregator does not know.
 #[derive(Debug, Clone)]
 pub struct RunInfo {
+    /// Run id (`None` in process): the namespace of the run's services and shared memory.
+    pub run: Option<String>,
     pub scenario: String,
     pub seed: u64,
     pub mode: String,
@@ -25,6 +27,7 @@ impl<W: Write> Aggregator<W> {
         let counts = self.counts();
         let latency = self.latency();
         Report {
+            run: info.run.clone(),
             scenario: info.scenario.clone(),
             robots: model.robots,
             ticks,

@@ -87,6 +87,8 @@ pub struct MissingRobot {
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Report {
+    /// Run id: every service name and shared-memory file of the run carries it.
+    pub run: Option<String>,
     pub scenario: String,
     pub robots: usize,
     pub ticks: u32,

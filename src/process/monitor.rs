@@ -40,6 +40,7 @@ pub fn main(args: MonitorArgs) -> ExitCode {
     let result = run(&ports, &mut agg, common.robots, &stop);
     let wall_s = result.as_ref().map(|(_, t)| *t).unwrap_or(0.0);
     let info = RunInfo {
+        run: Some(common.run.clone()),
         scenario: scenario.name.clone(),
         seed: common.seed,
         mode: "multi-process".into(),

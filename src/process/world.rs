@@ -49,10 +49,10 @@ fn run(
 
     for tick in 1..=args.ticks {
         loop {
-            if let Some(p) = ports.latest_progress()? {
-                if p.connected == robots {
-                    completed = Some(completed.unwrap_or(0).max(p.completed_tick));
-                }
+            if let Some(p) = ports.latest_progress()?
+                && p.connected == robots
+            {
+                completed = Some(completed.unwrap_or(0).max(p.completed_tick));
             }
             if completed.is_some_and(|done| tick <= done + window) {
                 break;
@@ -83,15 +83,18 @@ fn run(
                     published_ns,
                 },
             )?;
-            if !reached {
-                tracing::warn!("tick {tick}: observation did not reach robot {robot}");
-            }
             delivered += u32::from(reached);
             truth[i] = RobotTruth {
                 cell: state.cells[i],
                 collided: u8::from(collided),
                 delivered: u8::from(reached),
             };
+        }
+        if delivered < robots {
+            tracing::warn!(
+                "tick {tick}: the observation reached {delivered} of {robots} robots \
+                 (the monitor counts the rest as lost)"
+            );
         }
         unwoken = true;
         ports.publish_truth(

@@ -10,7 +10,7 @@
 
 use std::time::Duration;
 
-use iceoryx2::port::listener::Listener;
+use iceoryx2::port::listener::{Listener, ListenerWaitError};
 use iceoryx2::port::notifier::Notifier;
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
@@ -136,11 +136,15 @@ fn event_service(
         .map_err(|e| err(format!("event service {name}"), e))
 }
 
+/// Blocks on `listener` until notified or `timeout`; `Ok(false)` on timeout. A signal that
+/// interrupts the wait (SIGTERM, or SIGCONT after a stop) is a spurious wake-up, not an
+/// error: callers look at their stop flag after every wait.
 fn wait_on(listener: &Listener<ipc::Service>, timeout: Duration) -> Result<bool> {
-    let woken = listener
-        .timed_wait(|_| {}, timeout)
-        .map_err(|e| err("waiting for an event", e))?;
-    Ok(woken > 0)
+    match listener.timed_wait(|_| {}, timeout) {
+        Ok(woken) => Ok(woken > 0),
+        Err(ListenerWaitError::InterruptSignal) => Ok(false),
+        Err(e) => Err(err("waiting for an event", e)),
+    }
 }
 
 fn publisher<T: std::fmt::Debug + ZeroCopySend>(

@@ -1,0 +1,100 @@
+//! Helpers for tests that run the real `swarm` binary and its processes.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+pub fn swarm() -> Command {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_swarm"));
+    cmd.env_remove("RUST_LOG");
+    cmd
+}
+
+/// Runs `swarm` with `args`, returning its output.
+pub fn run(args: &[&str]) -> Output {
+    swarm().args(args).output().expect("swarm runs")
+}
+
+pub fn report(dir: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(dir.join("report.json")).expect("report.json exists");
+    serde_json::from_str(&text).expect("report.json is JSON")
+}
+
+pub fn out_dir(tmp: &tempfile::TempDir, name: &str) -> PathBuf {
+    tmp.path().join(name)
+}
+
+/// Files of run `run` under iceoryx2's storage (`/dev/shm` and its root path).
+pub fn shm_files_of(run: &str) -> Vec<PathBuf> {
+    let prefix = format!("swarm_{run}_");
+    let mut found = Vec::new();
+    for dir in ["/dev/shm", "/tmp/iceoryx2"] {
+        walk(Path::new(dir), &prefix, &mut found);
+    }
+    found
+}
+
+fn walk(dir: &Path, prefix: &str, found: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in entries.flatten() {
+        if e.file_name().to_string_lossy().starts_with(prefix) {
+            found.push(e.path());
+        } else if e.file_type().is_ok_and(|t| t.is_dir()) {
+            walk(&e.path(), prefix, found);
+        }
+    }
+}
+
+/// Pids of the direct children of `parent`, with their command line.
+pub fn children_of(parent: u32) -> Vec<(u32, Vec<String>)> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir("/proc").unwrap().flatten() {
+        let Ok(pid) = e.file_name().to_string_lossy().parse::<u32>() else {
+            continue;
+        };
+        let Ok(stat) = std::fs::read_to_string(format!("/proc/{pid}/stat")) else {
+            continue;
+        };
+        // Fields after the parenthesised command: state, ppid, ...
+        let Some(rest) = stat.rsplit_once(')').map(|(_, r)| r) else {
+            continue;
+        };
+        let ppid: u32 = rest
+            .split_whitespace()
+            .nth(1)
+            .unwrap_or("0")
+            .parse()
+            .unwrap_or(0);
+        if ppid == parent {
+            let cmdline = std::fs::read(format!("/proc/{pid}/cmdline")).unwrap_or_default();
+            let args = cmdline
+                .split(|b| *b == 0)
+                .filter(|a| !a.is_empty())
+                .map(|a| String::from_utf8_lossy(a).into_owned())
+                .collect();
+            out.push((pid, args));
+        }
+    }
+    out
+}
+
+/// User + system CPU time of a process in clock ticks (`/proc/<pid>/stat` fields 14, 15).
+pub fn cpu_ticks(pid: u32) -> Option<u64> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    let rest = stat.rsplit_once(')')?.1;
+    let fields: Vec<&str> = rest.split_whitespace().collect();
+    // rest starts at field 3 (state): utime is field 14, stime field 15.
+    Some(fields.get(11)?.parse::<u64>().ok()? + fields.get(12)?.parse::<u64>().ok()?)
+}
+
+pub fn alive(pid: u32) -> bool {
+    // A zombie still has a /proc entry; treat it as gone.
+    std::fs::read_to_string(format!("/proc/{pid}/stat"))
+        .map(|s| {
+            !s.rsplit_once(')')
+                .is_some_and(|(_, r)| r.trim_start().starts_with('Z'))
+        })
+        .unwrap_or(false)
+}

@@ -1,0 +1,198 @@
+//! End-to-end tests: the real launcher spawning real world, monitor and robot processes.
+
+mod common;
+
+use std::time::{Duration, Instant};
+
+use common::*;
+
+#[test]
+fn default_scenario_runs_one_process_per_robot_and_loses_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "ring10");
+    let result = run(&["run", "--out", out.to_str().unwrap(), "--quiet"]);
+    assert!(
+        result.status.success(),
+        "{}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+
+    let r = report(&out);
+    assert_eq!(r["scenario"], "ring10");
+    assert_eq!(r["complete"], true);
+    assert_eq!(r["robots"], 45);
+    assert_eq!(
+        r["robot_processes"], 45,
+        "distinct robot pids seen by the monitor"
+    );
+    assert_eq!(r["observations_sent"], 13500);
+    assert_eq!(r["estimates_received"], 13500);
+    assert_eq!(r["lost"], 0);
+    assert_eq!(r["duplicates"], 0);
+    let exact = r["accuracy"]["exact"].as_f64().unwrap();
+    let chance = r["baselines"]["uniform_exact"].as_f64().unwrap();
+    assert!(exact > 2.0 * chance, "exact {exact} vs chance {chance}");
+    assert_eq!(r["model"]["transition"].as_array().unwrap().len(), 10);
+
+    let trace = std::fs::read_to_string(out.join("trace.csv")).unwrap();
+    let mut lines = trace.lines();
+    assert_eq!(
+        lines.next(),
+        Some("tick,robot,true_cell,estimate,collided,entropy")
+    );
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 13500);
+    for row in rows.iter().step_by(997) {
+        let f: Vec<&str> = row.split(',').collect();
+        assert_eq!(f.len(), 6, "{row}");
+        assert!(f[2].parse::<u16>().unwrap() < 10 && f[3].parse::<u16>().unwrap() < 10);
+        assert!(f[4] == "0" || f[4] == "1");
+        let h: f64 = f[5].parse().unwrap();
+        assert!((0.0..=10f64.ln() + 1e-12).contains(&h));
+    }
+
+    let run_id = r["run"].as_str().expect("run id in report");
+    assert_eq!(shm_files_of(run_id), Vec::<std::path::PathBuf>::new());
+}
+
+#[test]
+fn same_seed_gives_identical_traces_in_every_mode_and_another_seed_does_not() {
+    let tmp = tempfile::tempdir().unwrap();
+    let trace = |name: &str, extra: &[&str]| {
+        let out = out_dir(&tmp, name);
+        let mut args = vec![
+            "run",
+            "--ticks",
+            "120",
+            "--quiet",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let result = run(&args);
+        assert!(
+            result.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&result.stderr)
+        );
+        std::fs::read(out.join("trace.csv")).unwrap()
+    };
+    let first = trace("a", &["--seed", "5"]);
+    let second = trace("b", &["--seed", "5"]);
+    let windowed = trace("c", &["--seed", "5", "--window", "16"]);
+    let in_process = trace("d", &["--seed", "5", "--in-process"]);
+    let other = trace("e", &["--seed", "6"]);
+    assert!(first == second, "two multi-process runs differ");
+    assert!(first == windowed, "window 16 changes the trace");
+    assert!(first == in_process, "in-process differs from multi-process");
+    assert!(first != other, "seed 6 gives the same trace as seed 5");
+}
+
+#[test]
+fn robot_processes_use_no_cpu_while_the_world_is_paused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "paused");
+    let mut launcher = swarm()
+        .args([
+            "run",
+            "--scenario",
+            "static10",
+            "--robots",
+            "20",
+            "--ticks",
+            "1000000",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&out)
+        .spawn()
+        .unwrap();
+
+    // Wait until the run is ticking: the trace grows.
+    let start = Instant::now();
+    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < 50_000 {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "run never started"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let children = children_of(launcher.id());
+    let world = children
+        .iter()
+        .find(|(_, args)| args.get(1).map(String::as_str) == Some("world"))
+        .expect("a world process")
+        .0;
+    let robots: Vec<u32> = children
+        .iter()
+        .filter(|(_, args)| args.get(1).map(String::as_str) == Some("robot"))
+        .map(|(pid, _)| *pid)
+        .collect();
+    assert_eq!(robots.len(), 20);
+
+    unsafe { libc::kill(world as i32, libc::SIGSTOP) };
+    std::thread::sleep(Duration::from_millis(300));
+    let before: Vec<u64> = robots.iter().map(|p| cpu_ticks(*p).unwrap()).collect();
+    std::thread::sleep(Duration::from_secs(2));
+    let after: Vec<u64> = robots.iter().map(|p| cpu_ticks(*p).unwrap()).collect();
+    unsafe { libc::kill(world as i32, libc::SIGCONT) };
+
+    // A busy-polling robot would burn ~200 clock ticks in 2 s; a blocked one none
+    // (it wakes every 100 ms to look at its stop flag, a few microseconds each).
+    for ((pid, b), a) in robots.iter().zip(&before).zip(&after) {
+        assert!(
+            a - b <= 2,
+            "robot pid {pid} used {} clock ticks while the world was paused",
+            a - b
+        );
+    }
+
+    unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+    let status = launcher.wait().unwrap();
+    assert_eq!(status.code(), Some(130));
+    let r = report(&out);
+    assert_eq!(
+        r["complete"], false,
+        "an interrupted run's report is partial"
+    );
+    let run_id = r["run"].as_str().unwrap();
+    assert!(shm_files_of(run_id).is_empty());
+    for pid in robots.iter().chain([&world]) {
+        assert!(!alive(*pid), "process {pid} survived the launcher");
+    }
+}
+
+#[test]
+fn unknown_scenario_exits_2_naming_it_and_writes_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "never");
+    let result = run(&[
+        "run",
+        "--scenario",
+        "ring11",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(result.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert!(
+        stderr.contains("ring11") && stderr.contains("scenario"),
+        "{stderr}"
+    );
+    assert!(!out.exists());
+}
+
+#[test]
+fn an_earlier_run_directory_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "done");
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(out.join("report.json"), "{}").unwrap();
+    let result = run(&["run", "--in-process", "--out", out.to_str().unwrap()]);
+    assert_eq!(result.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&result.stderr).contains("earlier run"));
+    assert_eq!(
+        std::fs::read_to_string(out.join("report.json")).unwrap(),
+        "{}"
+    );
+}
