@@ -26,6 +26,8 @@ pub struct Cli {
 pub enum Command {
     /// Run a scenario: a world, a monitor and one process per robot (or all in one process).
     Run(RunArgs),
+    /// Fig. 3: Monte Carlo collision rate against the Poisson model.
+    Collide(CollideArgs),
     /// Remove shared memory left behind by runs whose processes are gone.
     Clean(CleanArgs),
     /// [process] The world of a run (spawned by `swarm run`).
@@ -100,6 +102,27 @@ impl Default for RunArgs {
             quiet: false,
         }
     }
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct CollideArgs {
+    /// Robot radius r in metres.
+    #[arg(long, default_value_t = 0.01)]
+    pub radius: f64,
+    /// Side of the square domain in metres.
+    #[arg(long, default_value_t = 1.0)]
+    pub side: f64,
+    /// Robot counts: `A..B` (step 10), `A..B:STEP` or a list `A,B,C`.
+    #[arg(long, default_value = "10..120")]
+    pub robots: String,
+    /// Independent drops per robot count.
+    #[arg(long, default_value_t = 10_000, value_parser = clap::value_parser!(u64).range(1..))]
+    pub trials: u64,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Output directory (default runs/collide-seed<S>-<time>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }
 
 #[derive(Debug, Args, Clone)]

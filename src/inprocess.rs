@@ -81,8 +81,5 @@ fn run_inner(plan: &Plan) -> Result<(), String> {
     };
     let mut report = agg.report(&info, model, scenario.ticks);
     report.robot_processes = 0;
-    agg.into_trace()
-        .and_then(|w| w.into_inner().map_err(|e| e.into_error()))
-        .map_err(io)?;
-    output::write_report(&plan.out, &report)
+    agg.finish(&plan.out, &report)
 }

@@ -5,6 +5,7 @@
 //! missing robot build).
 
 mod cli;
+mod collide;
 mod inprocess;
 mod launcher;
 mod output;
@@ -34,6 +35,7 @@ fn main() -> ExitCode {
     swarm_transport::quiet_iceoryx_log();
     match command {
         Command::Run(args) => launcher::run(args),
+        Command::Collide(args) => collide::run(args),
         Command::Clean(args) => launcher::clean(args),
         Command::World(args) => process::world::main(args),
         Command::Robot(args) => process::robot::main(args),

@@ -3,10 +3,8 @@
 use std::path::{Path, PathBuf};
 
 use comfy_table::{Table, presets::UTF8_BORDERS_ONLY};
-use swarm_monitor::Report;
 
-pub const TRACE: &str = "trace.csv";
-pub const REPORT: &str = "report.json";
+pub use swarm_monitor::{REPORT_FILE as REPORT, TRACE_FILE as TRACE};
 
 /// The directory a run writes to, when the user named none: `runs/<scenario>-seed<S>-<unix time>`.
 pub fn default_out_dir(scenario: &str, seed: u64) -> PathBuf {
@@ -62,15 +60,6 @@ pub fn check_out_dir(dir: &Path) -> Result<(), String> {
         ));
     }
     Ok(())
-}
-
-/// Writes `report.json` atomically (a temporary file renamed into place), so a reader never
-/// sees half a report.
-pub fn write_report(dir: &Path, report: &Report) -> Result<(), String> {
-    let tmp = dir.join(format!(".{REPORT}.tmp"));
-    std::fs::write(&tmp, report.to_json() + "\n")
-        .and_then(|_| std::fs::rename(&tmp, dir.join(REPORT)))
-        .map_err(|e| format!("writing {}: {e}", dir.join(REPORT).display()))
 }
 
 pub fn read_report(dir: &Path) -> Option<serde_json::Value> {

@@ -8,6 +8,7 @@ use nalgebra::DVector;
 use swarm_config::Model;
 use swarm_robot::argmax_lowest;
 
+use crate::plots::RunSeries;
 use crate::report::{Accuracy, Baselines, Counts, EntropyStats, Latency};
 
 /// One robot's report for one tick, as the monitor receives it.
@@ -74,6 +75,17 @@ pub struct Aggregator<W: Write> {
     entropy_per_tick: Vec<f64>,
     /// Robots with at least one estimate missing, and the first tick it was missing.
     missing_from: BTreeMap<u32, u32>,
+    /// The robot followed in the single-robot figures, and its series.
+    focus: FocusSeries,
+}
+
+#[derive(Debug, Default)]
+struct FocusSeries {
+    robot: u32,
+    ticks: Vec<u32>,
+    true_cell: Vec<Option<u16>>,
+    estimate: Vec<Option<u16>>,
+    entropy: Vec<Option<f64>>,
 }
 
 impl<W: Write> Aggregator<W> {
@@ -107,6 +119,7 @@ impl<W: Write> Aggregator<W> {
             counts: Counts::default(),
             entropy_per_tick: Vec::with_capacity(ticks as usize),
             missing_from: BTreeMap::new(),
+            focus: FocusSeries::default(),
         })
     }
 
@@ -194,6 +207,12 @@ impl<W: Write> Aggregator<W> {
                 e.map(|e| e.1.to_string()).unwrap_or_default(),
             ];
             self.trace.write_record(&fields)?;
+            if robot as u32 == self.focus.robot {
+                self.focus.ticks.push(tick);
+                self.focus.true_cell.push(t.map(|t| t.cell));
+                self.focus.estimate.push(e.map(|e| e.0));
+                self.focus.entropy.push(e.map(|e| e.1));
+            }
             if let Some((cell, entropy)) = e {
                 entropy_sum += entropy;
                 entropy_count += 1;
@@ -292,6 +311,22 @@ impl<W: Write> Aggregator<W> {
             p50: us(0.5),
             p99: us(0.99),
             max: self.latency.max() as f64 / 1000.0,
+        }
+    }
+
+    /// The data of the per-run figures.
+    pub fn series(&self, title: &str) -> RunSeries {
+        RunSeries {
+            title: title.to_string(),
+            cells: self.model.cells(),
+            robot: self.focus.robot,
+            ticks: self.focus.ticks.clone(),
+            true_cell: self.focus.true_cell.clone(),
+            estimate: self.focus.estimate.clone(),
+            entropy: self.focus.entropy.clone(),
+            mean_entropy: self.entropy_per_tick.clone(),
+            max_entropy: (self.model.cells() as f64).ln(),
+            errors: self.errors.iter().map(|(k, c)| (*k, *c)).collect(),
         }
     }
 

@@ -2,6 +2,7 @@
 //! statistics and writes the trace and the report. Knows nothing of processes or IPC.
 
 pub mod aggregate;
+pub mod plots;
 pub mod report;
 
 pub use aggregate::{Aggregator, EstimateRecord, TruthRecord};
@@ -61,5 +62,29 @@ impl<W: Write> Aggregator<W> {
             ),
             model: model.clone(),
         }
+    }
+}
+
+/// Files a finished (or stopped) run leaves in its directory.
+pub const TRACE_FILE: &str = "trace.csv";
+pub const REPORT_FILE: &str = "report.json";
+
+impl Aggregator<std::io::BufWriter<std::fs::File>> {
+    /// Ends a run: flushes and syncs the trace, draws the figures, and writes the report
+    /// atomically (temporary file renamed into place), in that order, so a report on disk
+    /// means everything it names is there.
+    pub fn finish(self, dir: &std::path::Path, report: &Report) -> Result<(), String> {
+        let series = self.series(&report.scenario);
+        self.into_trace()
+            .and_then(|w| w.into_inner().map_err(|e| e.into_error()))
+            .and_then(|f| f.sync_all())
+            .map_err(|e| format!("writing {}: {e}", dir.join(TRACE_FILE).display()))?;
+        if !series.ticks.is_empty() {
+            plots::write_run_plots(dir, &series)?;
+        }
+        let tmp = dir.join(format!(".{REPORT_FILE}.tmp"));
+        std::fs::write(&tmp, report.to_json() + "\n")
+            .and_then(|_| std::fs::rename(&tmp, dir.join(REPORT_FILE)))
+            .map_err(|e| format!("writing {}: {e}", dir.join(REPORT_FILE).display()))
     }
 }

@@ -53,14 +53,7 @@ pub fn main(args: MonitorArgs) -> ExitCode {
     }
     let mut report = agg.report(&info, &scenario.model, common.ticks);
     report.complete &= !interrupted;
-    if let Err(e) = agg
-        .into_trace()
-        .and_then(|w| w.into_inner().map_err(|e| e.into_error()))
-        .and_then(|f| f.sync_all())
-    {
-        return fail("monitor", format!("writing trace: {e}"));
-    }
-    if let Err(e) = output::write_report(&args.out, &report) {
+    if let Err(e) = agg.finish(&args.out, &report) {
         return fail("monitor", e);
     }
     match result {

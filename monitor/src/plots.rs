@@ -1,0 +1,309 @@
+//! Figures as SVG and PNG. The PNG backend draws text with the DejaVu Sans font compiled
+//! into the binary, so no system font (or fontconfig) is needed.
+
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+type PlotResult = Result<(), String>;
+
+const SIZE: (u32, u32) = (960, 540);
+
+fn register_font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            dejavu::sans::regular(),
+        );
+    });
+}
+
+/// A figure that can be drawn on any plotters backend.
+trait Chart {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> PlotResult
+    where
+        DB::ErrorType: 'static;
+}
+
+/// Draws `chart` once as `<stem>.svg` and once as `<stem>.png`; returns both paths.
+fn render(dir: &Path, stem: &str, chart: &impl Chart) -> Result<Vec<PathBuf>, String> {
+    register_font();
+    let svg = dir.join(format!("{stem}.svg"));
+    let png = dir.join(format!("{stem}.png"));
+    {
+        let root = SVGBackend::new(&svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(e)?;
+        chart.draw(&root)?;
+        root.present()
+            .map_err(|err| format!("{}: {err}", svg.display()))?;
+    }
+    {
+        let root = BitMapBackend::new(&png, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(e)?;
+        chart.draw(&root)?;
+        root.present()
+            .map_err(|err| format!("{}: {err}", png.display()))?;
+    }
+    Ok(vec![svg, png])
+}
+
+/// Generic over the backend: one chart function serves SVG and PNG.
+macro_rules! chart_fn {
+    ($name:ident, $data:ty, |$root:ident, $d:ident| $body:block) => {
+        struct $name<'a>(&'a $data);
+        impl Chart for $name<'_> {
+            fn draw<DB: DrawingBackend>(&self, $root: &DrawingArea<DB, Shift>) -> PlotResult
+            where
+                DB::ErrorType: 'static,
+            {
+                let $d = self.0;
+                $body
+            }
+        }
+    };
+}
+
+fn e<E: std::fmt::Display>(err: E) -> String {
+    err.to_string()
+}
+
+/// What the per-run figures show.
+#[derive(Debug, Clone, Default)]
+pub struct RunSeries {
+    pub title: String,
+    pub cells: usize,
+    /// The robot followed in the single-robot figures.
+    pub robot: u32,
+    pub ticks: Vec<u32>,
+    pub true_cell: Vec<Option<u16>>,
+    pub estimate: Vec<Option<u16>>,
+    pub entropy: Vec<Option<f64>>,
+    /// Mean entropy over all robots per tick.
+    pub mean_entropy: Vec<f64>,
+    pub max_entropy: f64,
+    /// `(error, count)` sorted by error.
+    pub errors: Vec<(i64, u64)>,
+}
+
+chart_fn!(CellsChart, RunSeries, |root, d| {
+    let last = d.ticks.last().copied().unwrap_or(1).max(1);
+    let mut chart = ChartBuilder::on(root)
+        .caption(
+            format!("{}: true and estimated cell of robot {}", d.title, d.robot),
+            ("sans-serif", 24),
+        )
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(52)
+        .build_cartesian_2d(0u32..last + 1, -0.5f64..(d.cells as f64 - 0.5))
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc("tick")
+        .y_desc("cell")
+        .y_labels(d.cells.min(20))
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(e)?;
+    let points = |v: &[Option<u16>]| -> Vec<(u32, f64)> {
+        d.ticks
+            .iter()
+            .zip(v)
+            .filter_map(|(t, c)| c.map(|c| (*t, f64::from(c))))
+            .collect()
+    };
+    chart
+        .draw_series(LineSeries::new(points(&d.true_cell), BLUE.stroke_width(2)))
+        .map_err(e)?
+        .label("true cell")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2)));
+    chart
+        .draw_series(
+            points(&d.estimate)
+                .into_iter()
+                .map(|p| Circle::new(p, 2, RED.filled())),
+        )
+        .map_err(e)?
+        .label("estimate (PMAP)")
+        .legend(|(x, y)| Circle::new((x + 10, y), 3, RED.filled()));
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 16))
+        .draw()
+        .map_err(e)
+});
+
+chart_fn!(EntropyChart, RunSeries, |root, d| {
+    let last = d.ticks.last().copied().unwrap_or(1).max(1);
+    let top = d.max_entropy * 1.05 + 1e-9;
+    let mut chart = ChartBuilder::on(root)
+        .caption(
+            format!("{}: posterior entropy", d.title),
+            ("sans-serif", 24),
+        )
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0u32..last + 1, 0f64..top)
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc("tick")
+        .y_desc("entropy (nats)")
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(e)?;
+    let robot: Vec<(u32, f64)> = d
+        .ticks
+        .iter()
+        .zip(&d.entropy)
+        .filter_map(|(t, h)| h.map(|h| (*t, h)))
+        .collect();
+    chart
+        .draw_series(LineSeries::new(robot, RED.stroke_width(1)))
+        .map_err(e)?
+        .label(format!("robot {}", d.robot))
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
+    let mean: Vec<(u32, f64)> = d
+        .ticks
+        .iter()
+        .zip(&d.mean_entropy)
+        .filter(|(_, h)| h.is_finite())
+        .map(|(t, h)| (*t, *h))
+        .collect();
+    chart
+        .draw_series(LineSeries::new(mean, BLUE.stroke_width(2)))
+        .map_err(e)?
+        .label("mean over robots")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2)));
+    chart
+        .draw_series(LineSeries::new(
+            [(0, d.max_entropy), (last + 1, d.max_entropy)],
+            BLACK.mix(0.5),
+        ))
+        .map_err(e)?
+        .label("ln M (knows nothing)")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.5)));
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 16))
+        .draw()
+        .map_err(e)
+});
+
+chart_fn!(ErrorChart, RunSeries, |root, d| {
+    let total: u64 = d.errors.iter().map(|(_, c)| c).sum::<u64>().max(1);
+    let lo = d.errors.first().map_or(-1, |(k, _)| *k).min(-1);
+    let hi = d.errors.last().map_or(1, |(k, _)| *k).max(1);
+    let peak = d
+        .errors
+        .iter()
+        .map(|(_, c)| *c as f64 / total as f64)
+        .fold(0.0, f64::max);
+    let mut chart = ChartBuilder::on(root)
+        .caption(
+            format!("{}: localization error (estimate - truth)", d.title),
+            ("sans-serif", 24),
+        )
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(60)
+        .build_cartesian_2d((lo..hi).into_segmented(), 0f64..(peak * 1.15).max(0.05))
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc("error (cells)")
+        .y_desc("fraction of estimates")
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(e)?;
+    chart
+        .draw_series(
+            Histogram::vertical(&chart)
+                .style(BLUE.mix(0.7).filled())
+                .margin(4)
+                .data(d.errors.iter().map(|(k, c)| (*k, *c as f64 / total as f64))),
+        )
+        .map_err(e)?;
+    Ok(())
+});
+
+/// Writes `cells`, `entropy` and `errors` figures (SVG and PNG) into `dir`.
+pub fn write_run_plots(dir: &Path, series: &RunSeries) -> Result<Vec<PathBuf>, String> {
+    let mut files = render(dir, "cells", &CellsChart(series))?;
+    files.extend(render(dir, "entropy", &EntropyChart(series))?);
+    files.extend(render(dir, "errors", &ErrorChart(series))?);
+    Ok(files)
+}
+
+/// One row of the Fig. 3 comparison.
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct CollideRow {
+    pub robots: usize,
+    pub monte_carlo: f64,
+    pub poisson: f64,
+}
+
+chart_fn!(CollideChart, [CollideRow], |root, d| {
+    let max_n = d.iter().map(|r| r.robots).max().unwrap_or(1) as f64;
+    let top = d
+        .iter()
+        .map(|r| r.monte_carlo.max(r.poisson))
+        .fold(0.0, f64::max)
+        * 1.1;
+    let mut chart = ChartBuilder::on(root)
+        .caption(
+            "Collision probability: Monte Carlo vs Poisson model",
+            ("sans-serif", 24),
+        )
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(64)
+        .build_cartesian_2d(0f64..max_n * 1.05, 0f64..top.max(1e-3))
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc("robots N")
+        .y_desc("collision probability")
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(e)?;
+    let pts = |f: fn(&CollideRow) -> f64| -> Vec<(f64, f64)> {
+        d.iter().map(|r| (r.robots as f64, f(r))).collect()
+    };
+    chart
+        .draw_series(LineSeries::new(pts(|r| r.poisson), BLUE.stroke_width(2)))
+        .map_err(e)?
+        .label("Poisson model")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2)));
+    chart
+        .draw_series(
+            pts(|r| r.monte_carlo)
+                .into_iter()
+                .map(|p| Cross::new(p, 5, RED.stroke_width(2))),
+        )
+        .map_err(e)?
+        .label("Monte Carlo")
+        .legend(|(x, y)| Cross::new((x + 10, y), 5, RED.stroke_width(2)));
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 16))
+        .draw()
+        .map_err(e)
+});
+
+/// Writes the Fig. 3 figure (`collide.svg`, `collide.png`) into `dir`.
+pub fn write_collide_plot(dir: &Path, rows: &[CollideRow]) -> Result<Vec<PathBuf>, String> {
+    render(dir, "collide", &CollideChart(rows))
+}

@@ -1,0 +1,150 @@
+//! `swarm collide`: the paper's Fig. 3, Monte Carlo collision rate against the Poisson model.
+
+use std::process::ExitCode;
+
+use comfy_table::{Table, presets::UTF8_BORDERS_ONLY};
+use swarm_monitor::plots::{CollideRow, write_collide_plot};
+use swarm_world::collide::{monte_carlo_collision_probability, poisson_collision_probability};
+
+use crate::cli::CollideArgs;
+
+pub fn run(args: CollideArgs) -> ExitCode {
+    let robots = match parse_range(&args.robots) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: --robots {}: {e}", args.robots);
+            return ExitCode::from(crate::EXIT_BAD_INPUT);
+        }
+    };
+    for (name, v) in [("--radius", args.radius), ("--side", args.side)] {
+        if !(v.is_finite() && v > 0.0) {
+            eprintln!("error: {name}: must be a positive number of metres, got {v}");
+            return ExitCode::from(crate::EXIT_BAD_INPUT);
+        }
+    }
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| crate::output::default_out_dir("collide", args.seed));
+    if let Err(e) = crate::output::check_out_dir(&out) {
+        eprintln!("error: {e}");
+        return ExitCode::from(crate::EXIT_BAD_INPUT);
+    }
+
+    let rows: Vec<CollideRow> = robots
+        .iter()
+        .map(|&n| CollideRow {
+            robots: n,
+            monte_carlo: monte_carlo_collision_probability(
+                args.radius,
+                args.side,
+                n,
+                args.trials as usize,
+                args.seed ^ n as u64,
+            ),
+            poisson: poisson_collision_probability(args.radius, args.side, n),
+        })
+        .collect();
+    let max_diff = rows
+        .iter()
+        .map(|r| (r.monte_carlo - r.poisson).abs())
+        .fold(0.0, f64::max);
+
+    if let Err(e) = write(&out, &rows, &args, max_diff) {
+        eprintln!("error: {e}");
+        return ExitCode::FAILURE;
+    }
+    let mut table = Table::new();
+    table.load_style(UTF8_BORDERS_ONLY);
+    table.set_header(vec!["N", "Monte Carlo", "Poisson", "difference"]);
+    for r in &rows {
+        table.add_row(vec![
+            r.robots.to_string(),
+            format!("{:.4}", r.monte_carlo),
+            format!("{:.4}", r.poisson),
+            format!("{:+.4}", r.monte_carlo - r.poisson),
+        ]);
+    }
+    println!(
+        "robots of radius {} m dropped in a {} m square, {} drops per N; every robot scored \
+         against its N-1 others; walls bound the square (no wrap-around)",
+        args.radius, args.side, args.trials
+    );
+    println!("{table}");
+    println!("max |Monte Carlo - Poisson| = {max_diff:.4}");
+    println!("files: {}/collide.{{csv,json,svg,png}}", out.display());
+    ExitCode::SUCCESS
+}
+
+fn write(
+    out: &std::path::Path,
+    rows: &[CollideRow],
+    args: &CollideArgs,
+    max_diff: f64,
+) -> Result<(), String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("--out {}: {e}", out.display()))?;
+    let mut csv = String::from("robots,monte_carlo,poisson\n");
+    for r in rows {
+        csv += &format!("{},{},{}\n", r.robots, r.monte_carlo, r.poisson);
+    }
+    let io = |e: std::io::Error| e.to_string();
+    std::fs::write(out.join("collide.csv"), csv).map_err(io)?;
+    let json = serde_json::json!({
+        "radius": args.radius,
+        "side": args.side,
+        "trials": args.trials,
+        "seed": args.seed,
+        "convention": "all N robots dropped, each scored against its N-1 others: 1 - exp(-(N-1) A / |D|), A = pi (2r)^2",
+        "walls": "bounded square, centres uniform, no wrap-around",
+        "max_abs_difference": max_diff,
+        "rows": rows,
+    });
+    std::fs::write(
+        out.join("collide.json"),
+        serde_json::to_string_pretty(&json).expect("json") + "\n",
+    )
+    .map_err(io)?;
+    write_collide_plot(out, rows)?;
+    Ok(())
+}
+
+/// `A..B` (step 10), `A..B:S`, or a comma-separated list.
+pub fn parse_range(text: &str) -> Result<Vec<usize>, String> {
+    let numbers = |s: &str| {
+        s.trim()
+            .parse::<usize>()
+            .map_err(|_| format!("`{s}` is not a whole number"))
+    };
+    let values: Vec<usize> = if let Some((a, rest)) = text.split_once("..") {
+        let (b, step) = match rest.split_once(':') {
+            Some((b, s)) => (numbers(b)?, numbers(s)?),
+            None => (numbers(rest)?, 10),
+        };
+        let a = numbers(a)?;
+        if step == 0 || a > b {
+            return Err("needs A <= B and a step of at least 1".into());
+        }
+        (a..=b).step_by(step).collect()
+    } else {
+        text.split(',').map(numbers).collect::<Result<_, _>>()?
+    };
+    if values.is_empty() || values.contains(&0) {
+        return Err("needs at least one robot count, each at least 1".into());
+    }
+    Ok(values)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_range;
+
+    #[test]
+    fn robot_ranges_parse_with_default_step_ten() {
+        assert_eq!(parse_range("10..40").unwrap(), vec![10, 20, 30, 40]);
+        assert_eq!(parse_range("1..5:2").unwrap(), vec![1, 3, 5]);
+        assert_eq!(parse_range("3,7").unwrap(), vec![3, 7]);
+        assert!(parse_range("0,4").is_err());
+        assert!(parse_range("9..3").is_err());
+        assert!(parse_range("x").is_err());
+    }
+}
