@@ -28,6 +28,8 @@ pub enum Command {
     Run(RunArgs),
     /// Fig. 3: Monte Carlo collision rate against the Poisson model.
     Collide(CollideArgs),
+    /// Measure a walk scenario's Markov chain and collision rates; writes its model file.
+    Calibrate(CalibrateArgs),
     /// Remove shared memory left behind by runs whose processes are gone.
     Clean(CleanArgs),
     /// [process] The world of a run (spawned by `swarm run`).
@@ -70,6 +72,9 @@ pub struct RunArgs {
     /// Seed of the world (defaults to the scenario's).
     #[arg(long)]
     pub seed: Option<u64>,
+    /// Walk scenarios: the robots' emission model (overrides the scenario's).
+    #[arg(long, value_enum)]
+    pub emission: Option<EmissionArg>,
     /// Output directory; must not hold an earlier run. Default: runs/<scenario>-seed<S>-<time>.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -95,6 +100,7 @@ impl Default for RunArgs {
             robots: None,
             ticks: None,
             seed: None,
+            emission: None,
             out: None,
             in_process: false,
             window: 1,
@@ -126,6 +132,21 @@ pub struct CollideArgs {
 }
 
 #[derive(Debug, Args, Clone)]
+pub struct CalibrateArgs {
+    /// Walk scenario: built-in name (track4, track4-uniform) or path.
+    #[arg(long)]
+    pub scenario: String,
+    /// Independent in-process runs to measure.
+    #[arg(long, default_value_t = 400, value_parser = clap::value_parser!(u32).range(1..))]
+    pub runs: u32,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Model file to write (default: the one the scenario names, next to it).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Debug, Args, Clone)]
 pub struct CleanArgs {
     /// Only list what would be removed.
     #[arg(long)]
@@ -148,6 +169,35 @@ pub struct ProcessArgs {
     pub seed: u64,
     #[arg(long)]
     pub window: u32,
+    #[arg(long, value_enum)]
+    pub emission: Option<EmissionArg>,
+}
+
+/// The robots' `Prob(bit = 1 | cell)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum EmissionArg {
+    /// The paper's Poisson model.
+    MeanField,
+    /// The per-cell rate measured by `swarm calibrate`.
+    Calibrated,
+}
+
+impl From<EmissionArg> for swarm_config::EmissionFile {
+    fn from(e: EmissionArg) -> Self {
+        match e {
+            EmissionArg::MeanField => Self::MeanField,
+            EmissionArg::Calibrated => Self::Calibrated,
+        }
+    }
+}
+
+impl EmissionArg {
+    pub fn as_arg(self) -> &'static str {
+        match self {
+            EmissionArg::MeanField => "mean-field",
+            EmissionArg::Calibrated => "calibrated",
+        }
+    }
 }
 
 #[derive(Debug, Args, Clone)]

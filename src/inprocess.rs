@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use swarm_monitor::{Aggregator, EstimateRecord, RunInfo, TruthRecord};
 use swarm_robot::Localizer;
-use swarm_world::MarkovWorld;
+use swarm_world::World;
 
 use crate::cli::RunArgs;
 use crate::launcher::Plan;
@@ -35,7 +35,7 @@ fn run_inner(plan: &Plan) -> Result<(), String> {
         File::create(plan.out.join(output::TRACE)).map_err(|e| format!("creating trace: {e}"))?;
     let io = |e: std::io::Error| format!("writing trace: {e}");
     let mut agg = Aggregator::new(model, scenario.ticks, BufWriter::new(trace)).map_err(io)?;
-    let mut world = MarkovWorld::new(scenario, plan.seed);
+    let mut world = World::new(scenario, plan.seed);
     let mut robots: Vec<Localizer> = (0..model.robots).map(|_| Localizer::new(model)).collect();
 
     let start = Instant::now();

@@ -42,6 +42,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
     let overrides = Overrides {
         robots: args.robots,
         ticks: args.ticks,
+        emission: args.emission.map(Into::into),
     };
     let scenario = Scenario::load(&args.scenario, overrides).map_err(|e| e.to_string())?;
     let seed = args.seed.unwrap_or(scenario.seed);
@@ -187,7 +188,7 @@ impl Supervisor {
         let robots = plan.scenario.model.robots as u32;
         let ticks = plan.scenario.ticks;
         let exe = std::env::current_exe().map_err(|e| format!("locating own binary: {e}"))?;
-        let common: Vec<String> = vec![
+        let mut common: Vec<String> = vec![
             "--run".into(),
             run.clone(),
             "--scenario".into(),
@@ -201,6 +202,9 @@ impl Supervisor {
             "--window".into(),
             plan.window.to_string(),
         ];
+        if let Some(e) = args.emission {
+            common.extend(["--emission".into(), e.as_arg().into()]);
+        }
         let bar = if args.quiet || !std::io::stdout().is_terminal() {
             ProgressBar::with_draw_target(Some(u64::from(ticks)), ProgressDrawTarget::hidden())
         } else {

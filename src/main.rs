@@ -4,6 +4,7 @@
 //! processes the launcher spawns (one binary, so a launcher can never start a stale or
 //! missing robot build).
 
+mod calibrate;
 mod cli;
 mod collide;
 mod inprocess;
@@ -36,6 +37,7 @@ fn main() -> ExitCode {
     match command {
         Command::Run(args) => launcher::run(args),
         Command::Collide(args) => collide::run(args),
+        Command::Calibrate(args) => calibrate::run(args),
         Command::Clean(args) => launcher::clean(args),
         Command::World(args) => process::world::main(args),
         Command::Robot(args) => process::robot::main(args),

@@ -19,6 +19,8 @@ pub struct Model {
     pub radius: f64,
     /// Whether cell `M-1` neighbours cell `0`.
     pub ring: bool,
+    /// What the robots take as `Prob(bit = 1 | cell)`.
+    pub emission: Emission,
     #[serde(skip)]
     matrix: DMatrix<f64>,
 }
@@ -41,8 +43,14 @@ impl Model {
             robots,
             radius,
             ring,
+            emission: Emission::MeanField,
             matrix,
         }
+    }
+
+    pub fn with_emission(mut self, emission: Emission) -> Self {
+        self.emission = emission;
+        self
     }
 
     pub fn cells(&self) -> usize {
@@ -64,10 +72,19 @@ impl Model {
         std::f64::consts::PI * (2.0 * self.radius).powi(2)
     }
 
+    /// `Prob(bit = 1 | cell)` per cell at a tick whose mean-field occupancy is `mu`: the
+    /// Poisson model below, or the calibrated rates (which do not depend on `mu`).
+    pub fn collision_probability(&self, occupancy: &DVector<f64>) -> DVector<f64> {
+        match &self.emission {
+            Emission::MeanField => self.mean_field_collision_probability(occupancy),
+            Emission::Calibrated { collision_rate } => DVector::from_column_slice(collision_rate),
+        }
+    }
+
     /// Mean-field collision probability per cell for a given occupancy `mu` (fractions of the
     /// swarm per cell), from the Poisson point-process model:
     /// `lambda_j = mu_j N / |D_j|`, `phi_j = 1 - exp(-lambda_j A)`.
-    pub fn collision_probability(&self, occupancy: &DVector<f64>) -> DVector<f64> {
+    pub fn mean_field_collision_probability(&self, occupancy: &DVector<f64>) -> DVector<f64> {
         let a = self.contact_area();
         let n = self.robots as f64;
         DVector::from_iterator(
@@ -92,6 +109,16 @@ impl Model {
         }
         e
     }
+}
+
+/// Where a robot's `Prob(bit = 1 | cell)` comes from.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Emission {
+    /// The paper's Poisson model from `mu(k)`, `N`, `r` and the cell areas.
+    MeanField,
+    /// Rates measured by calibration, one per cell.
+    Calibrated { collision_rate: Vec<f64> },
 }
 
 /// The unique stationary distribution `pi = P pi`, `sum pi = 1`, or `None` when `P` has

@@ -4,14 +4,32 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use crate::calibration::Calibration;
 use crate::error::ConfigError;
-use crate::model::{Model, stationary_distribution};
+use crate::model::{Emission, Model, stationary_distribution};
 
 /// Scenarios shipped with the program, compiled in so that a name resolves from any
 /// working directory and every process of a run reads the very same text.
 pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
     ("ring10", include_str!("../scenarios/ring10.toml")),
     ("static10", include_str!("../scenarios/static10.toml")),
+    ("track4", include_str!("../scenarios/track4.toml")),
+    (
+        "track4-uniform",
+        include_str!("../scenarios/track4-uniform.toml"),
+    ),
+];
+
+/// Calibrated models of the built-in walk scenarios, by file name.
+pub const BUILTIN_CALIBRATIONS: &[(&str, &str)] = &[
+    (
+        "track4.model.toml",
+        include_str!("../scenarios/track4.model.toml"),
+    ),
+    (
+        "track4-uniform.model.toml",
+        include_str!("../scenarios/track4-uniform.model.toml"),
+    ),
 ];
 
 /// Tolerance for "sums to one" checks on `P`'s columns and on the initial distribution.
@@ -54,6 +72,11 @@ pub enum GeometryFile {
     /// Independent rectangular cells `widths[j] x length` (metres). In markov mode a robot
     /// only ever meets robots of its own cell, so the cells need no placement in the plane.
     Rectangles { widths: Vec<f64>, length: f64 },
+    /// A rectangular loop track: the arena `[width, height]` (m) minus a central block,
+    /// leaving four corridors whose widths are given anticlockwise from the bottom side:
+    /// `[bottom, right, top, left]`. Each side is a cell; each corner square is split
+    /// between its two sides along its diagonal.
+    LoopTrack { arena: [f64; 2], widths: Vec<f64> },
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -65,6 +88,39 @@ pub enum MotionFile {
         transition: TransitionFile,
         initial: InitialFile,
     },
+    /// The paper's section IV world: continuous motion at `speed` (m/s), a new heading
+    /// every `interval` seconds (which is also one tick: one bit per interval), integrated
+    /// in sub-steps of `substep` seconds; walls reflect, robots in contact back off.
+    Walk {
+        speed: f64,
+        interval: f64,
+        substep: f64,
+        heading: HeadingFile,
+        /// Model file written by `swarm calibrate`, relative to the scenario file.
+        calibration: String,
+        /// What the robots use as `Prob(bit = 1 | cell)`.
+        emission: EmissionFile,
+    },
+}
+
+/// How a walking robot picks a heading.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(rename_all = "kebab-case", deny_unknown_fields)]
+pub enum HeadingFile {
+    /// Any direction, uniformly: a pure random walk.
+    Uniform,
+    /// The anticlockwise direction of the track at the robot's cell, plus a uniform
+    /// deviation in `[-spread_deg, +spread_deg]`: robots traverse the loop.
+    AlongTrack { spread_deg: f64 },
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum EmissionFile {
+    /// The paper's Poisson model from `mu(k)`, `N`, `r` and the cell areas.
+    MeanField,
+    /// The calibrated per-cell collision rate.
+    Calibrated,
 }
 
 /// The transition matrix `P[i][j] = Prob(next = i | now = j)` (columns sum to one).
@@ -95,21 +151,124 @@ pub enum InitialFile {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Geometry {
     Rectangles { widths: Vec<f64>, length: f64 },
+    LoopTrack(LoopTrack),
 }
 
 impl Geometry {
     pub fn cell_areas(&self) -> Vec<f64> {
         match self {
             Geometry::Rectangles { widths, length } => widths.iter().map(|w| w * length).collect(),
+            Geometry::LoopTrack(track) => track.cell_areas().to_vec(),
         }
     }
 
-    /// Size `(width, height)` of cell `j`'s rectangle.
+    /// Size `(width, height)` of cell `j`'s rectangle (rectangle geometry; for a track,
+    /// the bounding box of the side).
     pub fn cell_size(&self, j: usize) -> (f64, f64) {
         match self {
             Geometry::Rectangles { widths, length } => (widths[j], *length),
+            Geometry::LoopTrack(track) => {
+                let r = track.cell_rect(j);
+                (r[2] - r[0], r[3] - r[1])
+            }
         }
     }
+}
+
+/// A rectangular loop track: the arena minus the central block.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoopTrack {
+    pub width: f64,
+    pub height: f64,
+    /// Corridor widths `[bottom, right, top, left]`.
+    pub widths: [f64; 4],
+}
+
+impl LoopTrack {
+    /// The central block `[x0, y0, x1, y1]` robots cannot enter.
+    pub fn block(&self) -> [f64; 4] {
+        let [b, r, t, l] = self.widths;
+        [l, b, self.width - r, self.height - t]
+    }
+
+    /// Bounding box `[x0, y0, x1, y1]` of cell `j` (its straight part and both corners).
+    pub fn cell_rect(&self, j: usize) -> [f64; 4] {
+        let [b, r, t, l] = self.widths;
+        let (w, h) = (self.width, self.height);
+        match j {
+            0 => [0.0, 0.0, w, b],
+            1 => [w - r, 0.0, w, h],
+            2 => [0.0, h - t, w, h],
+            _ => [0.0, 0.0, l, h],
+        }
+    }
+
+    /// Areas of the four sides: each straight part plus half of each adjacent corner.
+    pub fn cell_areas(&self) -> [f64; 4] {
+        let [b, r, t, l] = self.widths;
+        let (w, h) = (self.width, self.height);
+        let (br, tr, tl, bl) = (r * b, r * t, l * t, l * b);
+        [
+            (w - l - r) * b + (bl + br) / 2.0,
+            (h - b - t) * r + (br + tr) / 2.0,
+            (w - l - r) * t + (tr + tl) / 2.0,
+            (h - b - t) * l + (tl + bl) / 2.0,
+        ]
+    }
+
+    /// The cell holding point `(x, y)` of the free space. A corner square is split along
+    /// its diagonal from the block's corner to the arena's corner, so each side owns the
+    /// half of the corner next to it and a robot turns where the track turns.
+    pub fn cell_of(&self, x: f64, y: f64) -> usize {
+        let [b, r, t, l] = self.widths;
+        let (w, h) = (self.width, self.height);
+        // (depth into the corner across the vertical side, depth across the horizontal one)
+        let (right, left) = (x > w - r, x < l);
+        let (bottom, top) = (y < b, y > h - t);
+        let across = |u: f64, v: f64, horizontal: usize, vertical: usize| {
+            if v > u { horizontal } else { vertical }
+        };
+        match (bottom, top, left, right) {
+            (true, _, _, true) => across((x - (w - r)) / r, (b - y) / b, 0, 1),
+            (true, _, true, _) => across((l - x) / l, (b - y) / b, 0, 3),
+            (_, true, _, true) => across((x - (w - r)) / r, (y - (h - t)) / t, 2, 1),
+            (_, true, true, _) => across((l - x) / l, (y - (h - t)) / t, 2, 3),
+            (true, ..) => 0,
+            (_, true, ..) => 2,
+            (_, _, _, true) => 1,
+            _ => 3,
+        }
+    }
+
+    /// Direction of anticlockwise travel in cell `j`, in radians.
+    pub fn tangent(&self, j: usize) -> f64 {
+        std::f64::consts::FRAC_PI_2 * j as f64
+    }
+}
+
+/// How the true world moves (only the world process uses this).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Motion {
+    Markov,
+    Walk(Walk),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Walk {
+    pub speed: f64,
+    pub interval: f64,
+    pub substep: f64,
+    pub heading: Heading,
+    pub emission: EmissionFile,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Heading {
+    Uniform,
+    /// Deviation from the track direction, radians.
+    AlongTrack {
+        spread: f64,
+    },
 }
 
 /// A validated scenario with the model every robot knows and the geometry only the world knows.
@@ -120,9 +279,12 @@ pub struct Scenario {
     pub ticks: u32,
     pub seed: u64,
     pub geometry: Geometry,
+    pub motion: Motion,
     pub model: Model,
     /// Where it came from: a built-in name or a file path, as the user gave it.
     pub source: ScenarioSource,
+    /// The calibration file a walk scenario names.
+    pub calibration_file: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -170,6 +332,50 @@ impl ScenarioSource {
         }
     }
 
+    /// Reads a file that the scenario names, relative to the scenario (or built in).
+    fn read_sibling(&self, name: &str, field: &str) -> Result<String, ConfigError> {
+        match self {
+            Self::Builtin(scenario) => BUILTIN_CALIBRATIONS
+                .iter()
+                .find(|(n, _)| *n == name)
+                .map(|(_, text)| text.to_string())
+                .ok_or_else(|| {
+                    ConfigError::new(
+                        &self.display_path(),
+                        field,
+                        format!(
+                            "no built-in file {name}; run `swarm calibrate --scenario {scenario}`"
+                        ),
+                    )
+                }),
+            Self::File(path) => {
+                let sibling = self.sibling_path(name);
+                std::fs::read_to_string(&sibling).map_err(|e| {
+                    ConfigError::new(
+                        path,
+                        field,
+                        format!(
+                            "cannot read {}: {e}; run `swarm calibrate --scenario {}`",
+                            sibling.display(),
+                            path.display()
+                        ),
+                    )
+                })
+            }
+        }
+    }
+
+    /// Where a file named by the scenario lives (built-ins: `config/scenarios/`).
+    pub fn sibling_path(&self, name: &str) -> PathBuf {
+        match self {
+            Self::Builtin(_) => PathBuf::from("config/scenarios").join(name),
+            Self::File(path) => path
+                .parent()
+                .map(|p| p.join(name))
+                .unwrap_or_else(|| PathBuf::from(name)),
+        }
+    }
+
     fn read(&self) -> Result<String, ConfigError> {
         match self {
             Self::Builtin(name) => Ok(BUILTIN_SCENARIOS
@@ -188,6 +394,8 @@ impl ScenarioSource {
 pub struct Overrides {
     pub robots: Option<u32>,
     pub ticks: Option<u32>,
+    /// Emission of a walk scenario's robots.
+    pub emission: Option<EmissionFile>,
 }
 
 impl Scenario {
@@ -198,6 +406,20 @@ impl Scenario {
         Self::from_toml(&text, source, overrides)
     }
 
+    /// Loads a walk scenario without its calibration (for `swarm calibrate` itself): the
+    /// robots' model is then a placeholder (`P = I`) that must not be used to localize.
+    pub fn load_uncalibrated(
+        name_or_path: &str,
+        overrides: Overrides,
+    ) -> Result<Self, ConfigError> {
+        let source = ScenarioSource::resolve(name_or_path)?;
+        let text = source.read()?;
+        let path = source.display_path();
+        let file: ScenarioFile =
+            toml::from_str(&text).map_err(|e| ConfigError::from_toml(&path, &text, &e))?;
+        build(file, source, &path, overrides, false)
+    }
+
     pub fn from_toml(
         text: &str,
         source: ScenarioSource,
@@ -206,7 +428,14 @@ impl Scenario {
         let path = source.display_path();
         let file: ScenarioFile =
             toml::from_str(text).map_err(|e| ConfigError::from_toml(&path, text, &e))?;
-        build(file, source, &path, overrides)
+        build(file, source, &path, overrides, true)
+    }
+
+    /// Where `swarm calibrate` writes this scenario's model, if it is a walk.
+    pub fn calibration_path(&self) -> Option<PathBuf> {
+        self.calibration_file
+            .as_ref()
+            .map(|name| self.source.sibling_path(name))
     }
 }
 
@@ -215,6 +444,7 @@ fn build(
     source: ScenarioSource,
     path: &Path,
     overrides: Overrides,
+    calibrated: bool,
 ) -> Result<Scenario, ConfigError> {
     let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
 
@@ -270,6 +500,48 @@ fn build(
             }
             Geometry::Rectangles { widths, length }
         }
+        GeometryFile::LoopTrack { arena, widths } => {
+            let [w, h] = arena;
+            if !(w.is_finite() && h.is_finite() && w > 0.0 && h > 0.0) {
+                return Err(err(
+                    "geometry.arena",
+                    format!("must be two positive lengths, got [{w}, {h}]"),
+                ));
+            }
+            let widths: [f64; 4] = widths.try_into().map_err(|v: Vec<f64>| {
+                err(
+                    "geometry.widths",
+                    format!(
+                        "a loop track has 4 sides [bottom, right, top, left], got {}",
+                        v.len()
+                    ),
+                )
+            })?;
+            if let Some((j, c)) = widths
+                .iter()
+                .enumerate()
+                .find(|(_, c)| !(c.is_finite() && **c > 2.0 * file.radius))
+            {
+                return Err(err(
+                    &format!("geometry.widths[{j}]"),
+                    format!(
+                        "corridor of {c} m is not wider than a robot ({} m across)",
+                        2.0 * file.radius
+                    ),
+                ));
+            }
+            if widths[0] + widths[2] >= h || widths[1] + widths[3] >= w {
+                return Err(err(
+                    "geometry.widths",
+                    format!("corridors {widths:?} leave no central block in a {w} x {h} arena"),
+                ));
+            }
+            Geometry::LoopTrack(LoopTrack {
+                width: w,
+                height: h,
+                widths,
+            })
+        }
     };
     let areas = geometry.cell_areas();
     let cells = areas.len();
@@ -288,30 +560,147 @@ fn build(
         ));
     }
 
-    let MotionFile::Markov {
-        transition,
-        initial,
-    } = file.motion;
-    let transition = match transition {
-        TransitionFile::Identity => identity(cells),
-        TransitionFile::RingCongestion { epsilon } => {
-            ring_congestion(&geometry, epsilon).map_err(|p| err("motion.transition", p))?
-        }
-        TransitionFile::Matrix(rows) => rows,
-    };
-    check_transition(&transition, cells).map_err(|(f, p)| err(&f, p))?;
-
-    let initial = match initial {
-        InitialFile::Uniform => vec![1.0 / cells as f64; cells],
-        InitialFile::Stationary => stationary_distribution(&transition).ok_or_else(|| {
-            err(
-                "motion.initial",
-                "\"stationary\" needs a transition matrix with a unique stationary distribution; \
-                 give \"uniform\" or weights instead"
-                    .into(),
+    let (motion, transition, initial, emission, calibration_file) = match file.motion {
+        MotionFile::Markov {
+            transition,
+            initial,
+        } => {
+            if matches!(geometry, Geometry::LoopTrack(_)) {
+                return Err(err(
+                    "motion.mode",
+                    "\"markov\" needs rectangle cells (geometry.kind = \"rectangles\")".into(),
+                ));
+            }
+            let transition = match transition {
+                TransitionFile::Identity => identity(cells),
+                TransitionFile::RingCongestion { epsilon } => {
+                    ring_congestion(&geometry, epsilon).map_err(|p| err("motion.transition", p))?
+                }
+                TransitionFile::Matrix(rows) => rows,
+            };
+            check_transition(&transition, cells).map_err(|(f, p)| err(&f, p))?;
+            let initial = match initial {
+                InitialFile::Uniform => vec![1.0 / cells as f64; cells],
+                InitialFile::Stationary => {
+                    stationary_distribution(&transition).ok_or_else(|| {
+                        err(
+                            "motion.initial",
+                            "\"stationary\" needs a transition matrix with a unique stationary \
+                         distribution; give \"uniform\" or weights instead"
+                                .into(),
+                        )
+                    })?
+                }
+                InitialFile::Weights(w) => w,
+            };
+            (
+                Motion::Markov,
+                transition,
+                initial,
+                Emission::MeanField,
+                None,
             )
-        })?,
-        InitialFile::Weights(w) => w,
+        }
+        MotionFile::Walk {
+            speed,
+            interval,
+            substep,
+            heading,
+            calibration,
+            emission,
+        } => {
+            if !matches!(geometry, Geometry::LoopTrack(_)) {
+                return Err(err(
+                    "motion.mode",
+                    "\"walk\" needs a track (geometry.kind = \"loop-track\")".into(),
+                ));
+            }
+            for (field, v) in [
+                ("motion.speed", speed),
+                ("motion.interval", interval),
+                ("motion.substep", substep),
+            ] {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(err(field, format!("must be positive, got {v}")));
+                }
+            }
+            if substep > interval {
+                return Err(err(
+                    "motion.substep",
+                    format!("{substep} s is longer than the interval of {interval} s"),
+                ));
+            }
+            if speed * substep > file.radius {
+                return Err(err(
+                    "motion.substep",
+                    format!(
+                        "a robot moves {} m per sub-step, more than its radius {} m: contacts \
+                         could be stepped over",
+                        speed * substep,
+                        file.radius
+                    ),
+                ));
+            }
+            let heading = match heading {
+                HeadingFile::Uniform => Heading::Uniform,
+                HeadingFile::AlongTrack { spread_deg } => {
+                    if !(spread_deg.is_finite() && (0.0..=180.0).contains(&spread_deg)) {
+                        return Err(err(
+                            "motion.heading.along-track.spread_deg",
+                            format!("must be between 0 and 180 degrees, got {spread_deg}"),
+                        ));
+                    }
+                    Heading::AlongTrack {
+                        spread: spread_deg.to_radians(),
+                    }
+                }
+            };
+            let walk = Walk {
+                speed,
+                interval,
+                substep,
+                heading,
+                emission,
+            };
+            let (transition, initial, emission) = if calibrated {
+                let text = source.read_sibling(&calibration, "motion.calibration")?;
+                let cal_path = source.sibling_path(&calibration);
+                let cal: Calibration = toml::from_str(&text)
+                    .map_err(|e| ConfigError::from_toml(&cal_path, &text, &e))?;
+                check_transition(&cal.transition, cells)
+                    .map_err(|(f, p)| ConfigError::new(&cal_path, f, p))?;
+                if cal.collision_rate.len() != cells
+                    || cal.collision_rate.iter().any(|r| !(0.0..=1.0).contains(r))
+                {
+                    return Err(ConfigError::new(
+                        &cal_path,
+                        "collision_rate",
+                        format!("needs {cells} probabilities in [0, 1]"),
+                    ));
+                }
+                let emission = match overrides.emission.unwrap_or(emission) {
+                    EmissionFile::MeanField => Emission::MeanField,
+                    EmissionFile::Calibrated => Emission::Calibrated {
+                        collision_rate: cal.collision_rate.clone(),
+                    },
+                };
+                (cal.transition, cal.initial, emission)
+            } else {
+                let total: f64 = areas.iter().sum();
+                (
+                    identity(cells),
+                    areas.iter().map(|a| a / total).collect(),
+                    Emission::MeanField,
+                )
+            };
+            (
+                Motion::Walk(walk),
+                transition,
+                initial,
+                emission,
+                Some(calibration),
+            )
+        }
     };
     check_distribution(&initial, cells).map_err(|(f, p)| err(&f, p))?;
 
@@ -321,6 +710,7 @@ fn build(
         ticks: ticks as u32,
         seed: file.seed,
         geometry,
+        motion,
         model: Model::new(
             transition,
             initial,
@@ -328,8 +718,10 @@ fn build(
             robots as usize,
             file.radius,
             file.ring,
-        ),
+        )
+        .with_emission(emission),
         source,
+        calibration_file,
     })
 }
 
@@ -340,7 +732,9 @@ fn identity(cells: usize) -> Vec<Vec<f64>> {
 }
 
 fn ring_congestion(geometry: &Geometry, epsilon: f64) -> Result<Vec<Vec<f64>>, String> {
-    let Geometry::Rectangles { widths, .. } = geometry;
+    let Geometry::Rectangles { widths, .. } = geometry else {
+        return Err("ring-congestion needs rectangle cells".into());
+    };
     let m = widths.len();
     let mut p = vec![vec![0.0; m]; m];
     for (j, w) in widths.iter().enumerate() {

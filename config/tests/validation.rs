@@ -39,6 +39,7 @@ fn overrides_replace_robots_and_ticks() {
         Overrides {
             robots: Some(7),
             ticks: Some(9),
+            ..Overrides::default()
         },
     )
     .unwrap();
@@ -98,4 +99,30 @@ fn a_toml_syntax_error_reports_its_line() {
 fn unknown_scenario_names_list_the_builtin_ones() {
     let e = Scenario::load("nope", Overrides::default()).unwrap_err();
     assert!(e.problem.contains("ring10"), "{e}");
+}
+
+#[test]
+fn loop_track_cells_split_corners_on_the_diagonal_and_areas_add_up() {
+    let s = Scenario::load_uncalibrated("track4", Overrides::default()).unwrap();
+    let swarm_config::Geometry::LoopTrack(track) = s.geometry else {
+        panic!("track4 is a loop track")
+    };
+    // widths [bottom 0.15, right 0.5, top 0.35, left 0.7] in a 3.2 x 2 arena.
+    assert_eq!(track.cell_of(1.5, 0.05), 0);
+    assert_eq!(track.cell_of(3.0, 1.0), 1);
+    assert_eq!(track.cell_of(1.5, 1.9), 2);
+    assert_eq!(track.cell_of(0.3, 1.0), 3);
+    // Bottom-right corner (x > 2.7, y < 0.15): near the bottom wall it is bottom, near the
+    // right wall it is right.
+    assert_eq!(track.cell_of(2.75, 0.01), 0);
+    assert_eq!(track.cell_of(3.15, 0.14), 1);
+    // Top-left corner (x < 0.7, y > 1.65).
+    assert_eq!(track.cell_of(0.65, 1.95), 2);
+    assert_eq!(track.cell_of(0.05, 1.7), 3);
+    let free = 3.2 * 2.0 - (3.2 - 0.7 - 0.5) * (2.0 - 0.15 - 0.35);
+    let total: f64 = s.model.areas.iter().sum();
+    assert!(
+        (total - free).abs() < 1e-12,
+        "areas sum {total}, free space {free}"
+    );
 }

@@ -5,4 +5,4 @@ pub mod filter;
 pub mod localizer;
 
 pub use filter::{ForwardFilter, argmax_lowest, entropy};
-pub use localizer::{Estimate, Localizer, MeanFieldEmission};
+pub use localizer::{EmissionModel, Estimate, Localizer};

@@ -7,10 +7,12 @@ use swarm_config::Model;
 
 use crate::filter::ForwardFilter;
 
-/// Mean-field emission model. Tracks the swarm's expected occupancy `mu(k) = P^(k-1) mu_bar`
-/// and gives `Prob(gamma(k) = 1 | q(k) = j) = phi_j(k) = 1 - exp(-mu_j(k) N A / |D_j|)`.
+/// The robot's emission model `Prob(gamma(k) = 1 | q(k) = j)`. Tracks the swarm's expected
+/// occupancy `mu(k) = P^(k-1) mu_bar` and gives the mean-field
+/// `phi_j(k) = 1 - exp(-mu_j(k) N A / |D_j|)`, or the calibrated per-cell rate when the
+/// scenario's model is calibrated.
 #[derive(Debug, Clone)]
-pub struct MeanFieldEmission {
+pub struct EmissionModel {
     model: Model,
     occupancy: DVector<f64>,
     scratch: DVector<f64>,
@@ -19,7 +21,7 @@ pub struct MeanFieldEmission {
     collision: DVector<f64>,
 }
 
-impl MeanFieldEmission {
+impl EmissionModel {
     pub fn new(model: &Model) -> Self {
         let occupancy = model.initial_vector();
         Self {
@@ -83,7 +85,7 @@ pub struct Estimate {
 /// One robot's localizer: feed it `(tick, collided)` in increasing tick order.
 #[derive(Debug, Clone)]
 pub struct Localizer {
-    emission: MeanFieldEmission,
+    emission: EmissionModel,
     filter: ForwardFilter,
     likelihood: DVector<f64>,
     /// Last tick processed (0 before the first).
@@ -99,7 +101,7 @@ impl Localizer {
     /// A localizer that joins a run at `tick` (a restarted robot): its prior is the
     /// prediction alone, `P^(tick-1) mu_bar`.
     pub fn joining_at(model: &Model, tick: u32) -> Self {
-        let mut emission = MeanFieldEmission::new(model);
+        let mut emission = EmissionModel::new(model);
         emission.advance_to(tick.max(1));
         Self {
             filter: ForwardFilter::new(
@@ -237,7 +239,7 @@ mod tests {
         assert_eq!(with_gap.observe(4, false), None, "duplicate tick ignored");
 
         // The same as skipping the filter by hand for ticks 2 and 3.
-        let mut emission = MeanFieldEmission::new(&model);
+        let mut emission = EmissionModel::new(&model);
         let mut filter =
             ForwardFilter::new(model.transition_matrix().clone(), model.initial_vector());
         let mut g = DVector::zeros(2);

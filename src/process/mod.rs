@@ -64,6 +64,7 @@ pub fn load(args: &ProcessArgs) -> Result<(Scenario, Limits), ExitCode> {
     let overrides = Overrides {
         robots: Some(args.robots),
         ticks: Some(args.ticks),
+        emission: args.emission.map(Into::into),
     };
     match Scenario::load(&args.scenario, overrides) {
         Ok(s) => Ok((

@@ -5,7 +5,7 @@ use std::process::ExitCode;
 
 use swarm_config::wire::{Observation, RobotTruth, TruthHeader};
 use swarm_transport::WorldPorts;
-use swarm_world::MarkovWorld;
+use swarm_world::World;
 
 use super::{POLL, Status, fail, load};
 use crate::cli::ProcessArgs;
@@ -22,7 +22,7 @@ pub fn main(args: ProcessArgs) -> ExitCode {
         Err(e) => return fail("world", e),
     };
     Status::Ready.emit();
-    let mut world = MarkovWorld::new(&scenario, args.seed);
+    let mut world = World::new(&scenario, args.seed);
     match run(&ports, &mut world, &args, &stop) {
         Ok(true) => {
             Status::Done.emit();
@@ -36,7 +36,7 @@ pub fn main(args: ProcessArgs) -> ExitCode {
 /// Returns `Ok(false)` when stopped by a signal.
 fn run(
     ports: &WorldPorts,
-    world: &mut MarkovWorld,
+    world: &mut World,
     args: &ProcessArgs,
     stop: &StopFlag,
 ) -> Result<bool, swarm_transport::Error> {

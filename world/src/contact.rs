@@ -53,10 +53,8 @@ impl ContactGrid {
         (c, r)
     }
 
-    /// Sets `collided[i]` to whether robot `i`'s disc overlaps any other robot's disc in the
-    /// same region (centre distance below the contact distance). Positions are relative to
-    /// their region's lower-left corner.
-    pub fn detect(&mut self, regions: &[u16], positions: &[[f64; 2]], collided: &mut [bool]) {
+    /// Sorts robots into buckets (a counting sort, `O(N + buckets)`).
+    fn build(&mut self, regions: &[u16], positions: &[[f64; 2]]) {
         let n = positions.len();
         self.bucket_of.clear();
         self.bucket_starts.iter_mut().for_each(|s| *s = 0);
@@ -77,32 +75,65 @@ impl ContactGrid {
             self.sorted[self.fill[b] as usize] = i as u32;
             self.fill[b] += 1;
         }
+    }
 
+    /// Calls `f(j)` for every robot `j != i` of the same region within the contact distance
+    /// of robot `i`, until `f` returns false.
+    fn for_each_contact(
+        &self,
+        i: usize,
+        regions: &[u16],
+        positions: &[[f64; 2]],
+        mut f: impl FnMut(usize) -> bool,
+    ) {
+        let region = self.regions[regions[i] as usize];
+        let [x, y] = positions[i];
+        let (c, r) = self.bucket(&region, x, y);
         let limit = self.spacing * self.spacing;
-        for i in 0..n {
-            let region = self.regions[regions[i] as usize];
-            let [x, y] = positions[i];
-            let (c, r) = self.bucket(&region, x, y);
-            let mut hit = false;
-            'search: for rr in r.saturating_sub(1)..=(r + 1).min(region.rows - 1) {
-                for cc in c.saturating_sub(1)..=(c + 1).min(region.columns - 1) {
-                    let b = region.first_bucket + rr * region.columns + cc;
-                    let range = self.bucket_starts[b] as usize..self.bucket_starts[b + 1] as usize;
-                    for &j in &self.sorted[range] {
-                        let j = j as usize;
-                        if j == i {
-                            continue;
-                        }
-                        let dx = positions[j][0] - x;
-                        let dy = positions[j][1] - y;
-                        if dx * dx + dy * dy < limit {
-                            hit = true;
-                            break 'search;
-                        }
+        for rr in r.saturating_sub(1)..=(r + 1).min(region.rows - 1) {
+            for cc in c.saturating_sub(1)..=(c + 1).min(region.columns - 1) {
+                let b = region.first_bucket + rr * region.columns + cc;
+                let range = self.bucket_starts[b] as usize..self.bucket_starts[b + 1] as usize;
+                for &j in &self.sorted[range] {
+                    let j = j as usize;
+                    if j == i {
+                        continue;
+                    }
+                    let dx = positions[j][0] - x;
+                    let dy = positions[j][1] - y;
+                    if dx * dx + dy * dy < limit && !f(j) {
+                        return;
                     }
                 }
             }
-            collided[i] = hit;
+        }
+    }
+
+    /// Sets `collided[i]` to whether robot `i`'s disc overlaps any other robot's disc in the
+    /// same region (centre distance below the contact distance). Positions are relative to
+    /// their region's lower-left corner.
+    pub fn detect(&mut self, regions: &[u16], positions: &[[f64; 2]], collided: &mut [bool]) {
+        self.build(regions, positions);
+        for (i, hit) in collided.iter_mut().enumerate().take(positions.len()) {
+            *hit = false;
+            self.for_each_contact(i, regions, positions, |_| {
+                *hit = true;
+                false
+            });
+        }
+    }
+
+    /// Every overlapping pair `(i, j)`, `i < j`, of the same region, into `pairs`.
+    pub fn pairs(&mut self, regions: &[u16], positions: &[[f64; 2]], pairs: &mut Vec<(u32, u32)>) {
+        self.build(regions, positions);
+        pairs.clear();
+        for i in 0..positions.len() {
+            self.for_each_contact(i, regions, positions, |j| {
+                if i < j {
+                    pairs.push((i as u32, j as u32));
+                }
+                true
+            });
         }
     }
 }
@@ -150,6 +181,15 @@ mod tests {
             let mut got = vec![false; n];
             grid.detect(&regions, &positions, &mut got);
             assert_eq!(got, brute_force(&regions, &positions, d));
+            let mut pairs = Vec::new();
+            grid.pairs(&regions, &positions, &mut pairs);
+            let mut from_pairs = vec![false; n];
+            for (i, j) in &pairs {
+                assert!(i < j);
+                from_pairs[*i as usize] = true;
+                from_pairs[*j as usize] = true;
+            }
+            assert_eq!(from_pairs, got);
         }
     }
 

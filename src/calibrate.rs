@@ -1,0 +1,82 @@
+//! `swarm calibrate`: measures a walk scenario's model (P, per-cell collision rate) on many
+//! in-process runs and writes the model file the scenario references.
+
+use std::io::IsTerminal;
+use std::process::ExitCode;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use swarm_config::{Motion, Overrides, Scenario};
+use swarm_world::calibrate::calibrate;
+
+use crate::cli::CalibrateArgs;
+
+pub fn run(args: CalibrateArgs) -> ExitCode {
+    let scenario = match Scenario::load_uncalibrated(&args.scenario, Overrides::default()) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(crate::EXIT_BAD_INPUT);
+        }
+    };
+    if !matches!(scenario.motion, Motion::Walk(_)) {
+        eprintln!(
+            "error: {}: field `motion.mode`: calibration measures walk scenarios; markov \
+             scenarios state P themselves",
+            args.scenario
+        );
+        return ExitCode::from(crate::EXIT_BAD_INPUT);
+    }
+    let out = args
+        .out
+        .clone()
+        .or_else(|| scenario.calibration_path())
+        .expect("walk scenarios name a calibration file");
+    if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty())
+        && !parent.is_dir()
+    {
+        eprintln!(
+            "error: --out {}: {} is not a directory",
+            out.display(),
+            parent.display()
+        );
+        return ExitCode::from(crate::EXIT_BAD_INPUT);
+    }
+
+    let bar = if std::io::stderr().is_terminal() {
+        ProgressBar::new(u64::from(args.runs))
+    } else {
+        ProgressBar::with_draw_target(Some(u64::from(args.runs)), ProgressDrawTarget::hidden())
+    };
+    bar.set_style(
+        ProgressStyle::with_template("calibrating [{bar:40}] {pos}/{len} runs  eta {eta}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    let cal = calibrate(&scenario, args.runs, args.seed, |done| {
+        bar.set_position(u64::from(done))
+    });
+    bar.finish_and_clear();
+
+    let tmp = out.with_extension("toml.tmp");
+    if let Err(e) = std::fs::write(&tmp, cal.to_toml()).and_then(|_| std::fs::rename(&tmp, &out)) {
+        eprintln!("error: writing {}: {e}", out.display());
+        return ExitCode::FAILURE;
+    }
+    println!(
+        "{}: {} runs x {} ticks x {} robots",
+        scenario.name, cal.runs, cal.ticks_per_run, cal.robots
+    );
+    println!("cell  visits      Prob(bit=1 | cell)   P(stay)");
+    for j in 0..cal.visits.len() {
+        println!(
+            "{j:<5} {:<11} {:<20.4} {:.4}",
+            cal.visits[j], cal.collision_rate[j], cal.transition[j][j]
+        );
+    }
+    println!(
+        "mutual information bit/cell: {:.2} millibit per interval",
+        1000.0 * cal.mutual_information_bits
+    );
+    println!("wrote {}", out.display());
+    ExitCode::SUCCESS
+}
