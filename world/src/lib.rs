@@ -15,7 +15,7 @@ use swarm_config::{Motion, Scenario};
 /// The world of a scenario, whichever its motion mode.
 #[derive(Debug, Clone)]
 pub enum World {
-    Markov(MarkovWorld),
+    Markov(Box<MarkovWorld>),
     Walk(Box<WalkWorld>),
 }
 
@@ -23,7 +23,7 @@ impl World {
     /// The seeded world of `scenario`: the same seed gives the same cells and bits.
     pub fn new(scenario: &Scenario, seed: u64) -> Self {
         match scenario.motion {
-            Motion::Markov => World::Markov(MarkovWorld::new(scenario, seed)),
+            Motion::Markov => World::Markov(Box::new(MarkovWorld::new(scenario, seed))),
             Motion::Walk(_) => World::Walk(Box::new(WalkWorld::new(scenario, seed))),
         }
     }
