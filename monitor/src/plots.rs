@@ -106,6 +106,7 @@ chart_fn!(CellsChart, RunSeries, |root, d| {
         .x_desc("tick")
         .y_desc("cell")
         .y_labels(d.cells.min(20))
+        .y_label_formatter(&|v| format!("{v:.0}"))
         .label_style(("sans-serif", 16))
         .draw()
         .map_err(e)?;
@@ -272,6 +273,7 @@ chart_fn!(CollideChart, [CollideRow], |root, d| {
     chart
         .configure_mesh()
         .x_desc("robots N")
+        .x_label_formatter(&|v| format!("{v:.0}"))
         .y_desc("collision probability")
         .label_style(("sans-serif", 16))
         .draw()
