@@ -41,6 +41,9 @@ pub enum Command {
     /// [process] The monitor of a run (spawned by `swarm run`).
     #[command(hide = true)]
     Monitor(MonitorArgs),
+    /// [process] A shard relaying for a group of robots (spawned by `swarm run`).
+    #[command(hide = true)]
+    Shard(ShardArgs),
 }
 
 impl Default for Command {
@@ -53,7 +56,7 @@ impl Command {
     pub fn is_process(&self) -> bool {
         matches!(
             self,
-            Command::World(_) | Command::Robot(_) | Command::Monitor(_)
+            Command::World(_) | Command::Robot(_) | Command::Monitor(_) | Command::Shard(_)
         )
     }
 }
@@ -85,6 +88,10 @@ pub struct RunArgs {
     /// once per batch, which is where shared memory pays.
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=1024))]
     pub window: u32,
+    /// Robots per shard process (default: as many as one process's open-file limit allows,
+    /// at most 500).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub shard_size: Option<u32>,
     /// Seconds to wait for every process to connect before giving up.
     #[arg(long, default_value_t = 60.0)]
     pub connect_timeout: f64,
@@ -104,6 +111,7 @@ impl Default for RunArgs {
             out: None,
             in_process: false,
             window: 1,
+            shard_size: None,
             connect_timeout: 60.0,
             quiet: false,
         }
@@ -169,8 +177,20 @@ pub struct ProcessArgs {
     pub seed: u64,
     #[arg(long)]
     pub window: u32,
+    /// Robots per shard process.
+    #[arg(long)]
+    pub shard_size: u32,
     #[arg(long, value_enum)]
     pub emission: Option<EmissionArg>,
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct ShardArgs {
+    #[command(flatten)]
+    pub common: ProcessArgs,
+    /// This shard's index.
+    #[arg(long)]
+    pub shard: u32,
 }
 
 /// The robots' `Prob(bit = 1 | cell)`.

@@ -47,14 +47,11 @@ fn run_inner(plan: &Plan) -> Result<(), String> {
             .cells
             .iter()
             .zip(state.collided)
-            .map(|(&cell, &collided)| TruthRecord {
-                cell,
-                collided,
-                delivered: true,
-            })
+            .map(|(&cell, &collided)| TruthRecord { cell, collided })
             .collect();
         let bits: Vec<bool> = state.collided.to_vec();
         agg.add_truth(tick, truth).map_err(io)?;
+        agg.add_observations_sent(model.robots as u64);
         for (robot, (localizer, collided)) in robots.iter_mut().zip(bits).enumerate() {
             let estimate = localizer
                 .observe(tick, collided)

@@ -35,6 +35,28 @@ pub struct Plan {
     pub seed: u64,
     pub out: PathBuf,
     pub window: u32,
+    pub shard_size: u32,
+}
+
+/// Open files a shard process holds per robot it serves (iceoryx2 keeps each service's
+/// static, port-tag and dynamic files open, plus a connection or socket per port).
+pub const FDS_PER_ROBOT_IN_SHARD: u64 = 16;
+
+/// Largest default shard: beyond this a shard's per-wake scan of its robots gets long.
+pub const MAX_DEFAULT_SHARD: u32 = 500;
+
+/// The open-file limit a process of this run will have (the launcher raises the soft limit
+/// to the hard one before spawning).
+pub fn open_file_limit() -> u64 {
+    let mut limit = libc::rlimit {
+        rlim_cur: 0,
+        rlim_max: 0,
+    };
+    // SAFETY: plain syscall on a valid struct.
+    if unsafe { libc::getrlimit(libc::RLIMIT_NOFILE, &mut limit) } != 0 {
+        return 1024;
+    }
+    limit.rlim_max
 }
 
 /// Validates the arguments; nothing is written.
@@ -51,11 +73,26 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         .clone()
         .unwrap_or_else(|| output::default_out_dir(&scenario.name, seed));
     output::check_out_dir(&out)?;
+    let fit = ((open_file_limit().saturating_sub(256)) / FDS_PER_ROBOT_IN_SHARD).max(1) as u32;
+    let shard_size = match args.shard_size {
+        Some(s) if s > fit => {
+            return Err(format!(
+                "--shard-size {s}: a shard of {s} robots needs about {} open files, more than \
+                 the hard limit RLIMIT_NOFILE = {} allows (at most {fit} robots per shard; raise \
+                 the limit with `ulimit -Hn` as root or in /etc/security/limits.conf)",
+                u64::from(s) * FDS_PER_ROBOT_IN_SHARD,
+                open_file_limit()
+            ));
+        }
+        Some(s) => s,
+        None => fit.min(MAX_DEFAULT_SHARD),
+    };
     Ok(Plan {
         scenario,
         seed,
         out,
         window: args.window,
+        shard_size,
     })
 }
 
@@ -147,6 +184,7 @@ fn new_run_id() -> String {
 enum Role {
     World,
     Monitor,
+    Shard(u32),
     Robot(u32),
 }
 
@@ -155,6 +193,7 @@ impl std::fmt::Display for Role {
         match self {
             Role::World => write!(f, "world"),
             Role::Monitor => write!(f, "monitor"),
+            Role::Shard(k) => write!(f, "shard {k}"),
             Role::Robot(i) => write!(f, "robot {i}"),
         }
     }
@@ -201,6 +240,8 @@ impl Supervisor {
             plan.seed.to_string(),
             "--window".into(),
             plan.window.to_string(),
+            "--shard-size".into(),
+            plan.shard_size.to_string(),
         ];
         if let Some(e) = args.emission {
             common.extend(["--emission".into(), e.as_arg().into()]);
@@ -219,8 +260,9 @@ impl Supervisor {
         );
         bar.set_message("starting");
         tracing::info!(
-            "run {run}: {} with {robots} robot processes, {ticks} ticks, seed {}, window {}, out {}",
+            "run {run}: {} with {robots} robot processes in {} shards, {ticks} ticks, seed {}, window {}, out {}",
             plan.scenario.name,
+            robots.div_ceil(plan.shard_size),
             plan.seed,
             plan.window,
             plan.out.display()
@@ -245,8 +287,15 @@ impl Supervisor {
         s.spawn(&exe, Role::Monitor, &monitor_args, Some(tx.clone()))?;
         let mut world_args = vec!["world".to_string()];
         world_args.extend(common.iter().cloned());
-        s.spawn(&exe, Role::World, &world_args, Some(tx))?;
-        s.await_ready()?;
+        s.spawn(&exe, Role::World, &world_args, Some(tx.clone()))?;
+        let shards = robots.div_ceil(plan.shard_size);
+        for k in 0..shards {
+            let mut shard_args = vec!["shard".to_string(), "--shard".into(), k.to_string()];
+            shard_args.extend(common.iter().cloned());
+            s.spawn(&exe, Role::Shard(k), &shard_args, Some(tx.clone()))?;
+        }
+        drop(tx);
+        s.await_ready(2 + shards as usize)?;
         for i in 0..robots {
             let mut robot_args = vec!["robot".to_string(), "--robot".into(), i.to_string()];
             robot_args.extend(common.iter().cloned());
@@ -327,15 +376,17 @@ impl Supervisor {
         ended
     }
 
-    fn await_ready(&mut self) -> Result<(), String> {
+    fn await_ready(&mut self, processes: usize) -> Result<(), String> {
         let deadline = Instant::now() + self.connect_timeout;
         let mut ready = 0;
-        while ready < 2 {
+        while ready < processes {
             if let Some((role, status)) = self.reap().first() {
                 return Err(format!("{role} {} during start-up", describe(*status)));
             }
             if self.stop.is_set() || Instant::now() > deadline {
-                return Err("world and monitor did not start in time".into());
+                return Err(format!(
+                    "only {ready} of {processes} world, monitor and shard processes started in time"
+                ));
             }
             if let Ok((_, Status::Ready)) = self.status.recv_timeout(Duration::from_millis(20)) {
                 ready += 1;

@@ -42,6 +42,7 @@ fn main() -> ExitCode {
         Command::World(args) => process::world::main(args),
         Command::Robot(args) => process::robot::main(args),
         Command::Monitor(args) => process::monitor::main(args),
+        Command::Shard(args) => process::shard::main(args),
     }
 }
 

@@ -12,7 +12,7 @@ pub const MAX_CELLS: usize = 32;
 /// `tick` of the hello message a robot sends once its ports are up, before any observation.
 pub const HELLO_TICK: u32 = 0;
 
-/// World → robot `i`: robot `i`'s own collision bit for one tick, and nothing else.
+/// Shard → robot `i`: robot `i`'s own collision bit for one tick, and nothing else.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
 #[repr(C)]
 pub struct Observation {
@@ -25,7 +25,7 @@ pub struct Observation {
     pub published_ns: u64,
 }
 
-/// Robot → monitor: the robot's estimate after processing one tick.
+/// Robot → its shard (→ monitor): the robot's estimate after processing one tick.
 #[derive(Debug, Clone, Copy, ZeroCopySend)]
 #[repr(C)]
 pub struct EstimateMsg {
@@ -66,6 +66,28 @@ impl EstimateMsg {
     }
 }
 
+/// Header of the world → shard sample of one tick: the bits of the shard's robots,
+/// `first_robot..first_robot + len`, one byte each (0 or 1).
+#[derive(Debug, Clone, Copy, Default, ZeroCopySend)]
+#[repr(C)]
+pub struct ShardBitsHeader {
+    pub tick: u32,
+    pub first_robot: u32,
+    pub published_ns: u64,
+}
+
+/// Header of the shard → monitor batch of one tick: one [`EstimateMsg`] per robot of the
+/// shard ([`HELLO_TICK`]: the hellos, once every robot of the shard is connected).
+#[derive(Debug, Clone, Copy, Default, ZeroCopySend)]
+#[repr(C)]
+pub struct EstimateBatchHeader {
+    pub tick: u32,
+    pub shard: u32,
+    /// Observations of this tick that reached a robot of the shard.
+    pub delivered: u32,
+    pub _reserved: u32,
+}
+
 /// Header of the world → monitor truth sample for one tick; the payload is one
 /// [`RobotTruth`] per robot.
 #[derive(Debug, Clone, Copy, Default, ZeroCopySend)]
@@ -100,6 +122,18 @@ pub struct Progress {
 
 /// Service names. Every one starts with `swarm/<run>/`, so runs never see each other.
 pub mod services {
+    /// World → shard `k`: the bits of its robots for one tick.
+    pub fn shard_bits(run: &str, shard: u32) -> String {
+        format!("swarm/{run}/shard/{shard}/bits")
+    }
+    /// Event that wakes shard `k`: raised by the world and by the shard's robots.
+    pub fn shard_wake(run: &str, shard: u32) -> String {
+        format!("swarm/{run}/shard/{shard}/wake")
+    }
+    /// Shard `k` → monitor: one batch of estimates per tick.
+    pub fn shard_estimates(run: &str, shard: u32) -> String {
+        format!("swarm/{run}/shard/{shard}/estimates")
+    }
     /// World → robot `i`: [`super::Observation`].
     pub fn collision(run: &str, robot: u32) -> String {
         format!("swarm/{run}/robot/{robot}/collision")
@@ -112,7 +146,7 @@ pub mod services {
     pub fn estimate(run: &str, robot: u32) -> String {
         format!("swarm/{run}/robot/{robot}/estimate")
     }
-    /// Event robots and the world raise when the monitor has new input.
+    /// Event shards and the world raise when the monitor has new input.
     pub fn monitor_wake(run: &str) -> String {
         format!("swarm/{run}/monitor/wake")
     }

@@ -29,7 +29,6 @@ pub struct EstimateRecord {
 pub struct TruthRecord {
     pub cell: u16,
     pub collided: bool,
-    pub delivered: bool,
 }
 
 #[derive(Debug)]
@@ -137,14 +136,17 @@ impl<W: Write> Aggregator<W> {
 
     /// Records the world's truth for `tick`.
     pub fn add_truth(&mut self, tick: u32, truth: Vec<TruthRecord>) -> std::io::Result<()> {
-        let delivered = truth.iter().filter(|t| t.delivered).count() as u64;
         if let Some(slot) = self.slot(tick)
             && slot.truth.is_none()
         {
             slot.truth = Some(truth);
-            self.counts.observations_sent += delivered;
         }
         self.finalize_ready()
+    }
+
+    /// Counts observations that reached a robot.
+    pub fn add_observations_sent(&mut self, count: u64) {
+        self.counts.observations_sent += count;
     }
 
     /// Records one estimate. Estimates for a tick already finalised, or a second one for
@@ -375,7 +377,6 @@ mod tests {
             .map(|&cell| TruthRecord {
                 cell,
                 collided: false,
-                delivered: true,
             })
             .collect()
     }
@@ -413,6 +414,7 @@ mod tests {
         agg.add_estimate(est(0, 1, 0)).unwrap();
         agg.add_truth(2, truth([0, 0])).unwrap();
         agg.add_estimate(est(0, 2, 0)).unwrap();
+        agg.add_observations_sent(4);
         agg.flush(2).unwrap();
         let counts = agg.counts();
         assert_eq!(counts.duplicates, 1);

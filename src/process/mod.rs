@@ -6,6 +6,7 @@
 
 pub mod monitor;
 pub mod robot;
+pub mod shard;
 pub mod world;
 
 use std::io::Write;
@@ -72,6 +73,7 @@ pub fn load(args: &ProcessArgs) -> Result<(Scenario, Limits), ExitCode> {
             Limits {
                 robots: args.robots,
                 window: args.window,
+                shard_size: args.shard_size,
             },
         )),
         Err(e) => {

@@ -1,7 +1,6 @@
 //! The monitor process: gathers every robot's estimates and the world's truth, tells the
 //! world how far the swarm has got, and writes the trace and the report.
 
-use std::collections::BTreeSet;
 use std::fs::File;
 use std::io::BufWriter;
 use std::process::ExitCode;
@@ -73,24 +72,26 @@ fn run(
     robots: u32,
     stop: &StopFlag,
 ) -> Result<(bool, f64), swarm_transport::Error> {
-    let mut hello = BTreeSet::new();
-    let mut early = Vec::new();
-    while (hello.len() as u32) < robots {
+    let mut connected = 0u32;
+    let mut early = 0usize;
+    while connected < robots {
         if stop.is_set() {
             return Ok((false, 0.0));
         }
         ports.wait(POLL)?;
-        ports.drain_estimates(|m| {
-            if m.tick == HELLO_TICK {
-                hello.insert(m.robot);
-                agg.add_robot_process(m.pid);
+        ports.drain_batches(|header, batch| {
+            if header.tick == HELLO_TICK {
+                connected += batch.len() as u32;
+                for m in batch {
+                    agg.add_robot_process(m.pid);
+                }
             } else {
-                early.push(*m);
+                early += batch.len();
             }
         })?;
     }
-    if !early.is_empty() {
-        return Err(format!("{} estimates arrived before the run started", early.len()).into());
+    if early > 0 {
+        return Err(format!("{early} estimates arrived before the run started").into());
     }
     Status::Connected(robots).emit();
     let start = Instant::now();
@@ -112,7 +113,6 @@ fn run(
                 .map(|t| TruthRecord {
                     cell: t.cell,
                     collided: t.collided != 0,
-                    delivered: t.delivered != 0,
                 })
                 .collect();
             if let Err(e) = agg.add_truth(header.tick, records) {
@@ -120,22 +120,21 @@ fn run(
             }
         })?;
         let now = monotonic_ns();
-        ports.drain_estimates(|m| {
-            if m.tick == HELLO_TICK {
-                agg.add_robot_process(m.pid);
-                return;
-            }
-            let record = EstimateRecord {
-                robot: m.robot,
-                tick: m.tick,
-                cell: m.estimate,
-                entropy: m.entropy,
-                pid: m.pid,
-                gap: m.gap,
-                latency_ns: now.saturating_sub(m.observation_published_ns),
-            };
-            if let Err(e) = agg.add_estimate(record) {
-                io_error = Some(e);
+        ports.drain_batches(|header, batch| {
+            agg.add_observations_sent(u64::from(header.delivered));
+            for m in batch {
+                let record = EstimateRecord {
+                    robot: m.robot,
+                    tick: m.tick,
+                    cell: m.estimate,
+                    entropy: m.entropy,
+                    pid: m.pid,
+                    gap: m.gap,
+                    latency_ns: now.saturating_sub(m.observation_published_ns),
+                };
+                if let Err(e) = agg.add_estimate(record) {
+                    io_error = Some(e);
+                }
             }
         })?;
         if let Some(e) = io_error.take() {

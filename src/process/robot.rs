@@ -46,11 +46,11 @@ fn run(
             return Ok(false);
         }
         if started.elapsed() > HELLO_TIMEOUT {
-            return Err("no monitor received the hello".into());
+            return Err("no shard received the hello".into());
         }
         std::thread::sleep(Duration::from_millis(10));
     }
-    ports.wake_monitor()?;
+    ports.wake_shard()?;
 
     let last = args.common.ticks;
     let mut msg = EstimateMsg::hello(args.robot, pid);
@@ -81,12 +81,12 @@ fn run(
                 *slot = *p as f32;
             }
             if !ports.publish(&msg)? {
-                return Err(format!("estimate of tick {} reached no monitor", obs.tick).into());
+                return Err(format!("estimate of tick {} reached no shard", obs.tick).into());
             }
             published = true;
         }
         if published {
-            ports.wake_monitor()?;
+            ports.wake_shard()?;
         }
     }
     Ok(true)

@@ -1,10 +1,11 @@
-//! The world process: steps the true world and sends each robot its own bit, paced by the
-//! monitor's progress so that no robot is ever more than `window` ticks behind.
+//! The world process: steps the true world and sends each shard the bits of its robots
+//! (which the shard hands to each robot alone), paced by the monitor's progress so that no
+//! robot is ever more than `window` ticks behind.
 
 use std::process::ExitCode;
 
-use swarm_config::wire::{Observation, RobotTruth, TruthHeader};
-use swarm_transport::WorldPorts;
+use swarm_config::wire::{RobotTruth, ShardBitsHeader, TruthHeader};
+use swarm_transport::{Limits, WorldPorts};
 use swarm_world::World;
 
 use super::{POLL, Status, fail, load};
@@ -23,7 +24,7 @@ pub fn main(args: ProcessArgs) -> ExitCode {
     };
     Status::Ready.emit();
     let mut world = World::new(&scenario, args.seed);
-    match run(&ports, &mut world, &args, &stop) {
+    match run(&ports, &mut world, &args, limits, &stop) {
         Ok(true) => {
             Status::Done.emit();
             ExitCode::SUCCESS
@@ -38,6 +39,7 @@ fn run(
     ports: &WorldPorts,
     world: &mut World,
     args: &ProcessArgs,
+    limits: Limits,
     stop: &StopFlag,
 ) -> Result<bool, swarm_transport::Error> {
     let robots = args.robots;
@@ -45,6 +47,7 @@ fn run(
     // `None` until the monitor says every robot is connected.
     let mut completed: Option<u32> = None;
     let mut truth = vec![RobotTruth::default(); robots as usize];
+    let mut bits = vec![0u8; robots as usize];
     let mut unwoken = false;
 
     for tick in 1..=args.ticks {
@@ -59,7 +62,7 @@ fn run(
             }
             // About to block: first wake the robots for what they have been sent.
             if unwoken {
-                wake_all(ports, robots)?;
+                wake_all(ports, limits)?;
                 unwoken = false;
             }
             if stop.is_set() {
@@ -70,44 +73,42 @@ fn run(
 
         let state = world.step();
         let published_ns = monotonic_ns();
-        let mut delivered = 0;
-        for robot in 0..robots {
-            let i = robot as usize;
-            let collided = state.collided[i];
-            let reached = ports.send_observation(
-                robot,
-                Observation {
-                    tick,
-                    collided: u8::from(collided),
-                    _reserved: [0; 3],
-                    published_ns,
-                },
-            )?;
-            delivered += u32::from(reached);
-            truth[i] = RobotTruth {
-                cell: state.cells[i],
-                collided: u8::from(collided),
-                delivered: u8::from(reached),
-            };
+        for (b, c) in bits.iter_mut().zip(state.collided) {
+            *b = u8::from(*c);
         }
-        if delivered < robots {
-            tracing::warn!(
-                "tick {tick}: the observation reached {delivered} of {robots} robots \
-                 (the monitor counts the rest as lost)"
-            );
+        for shard in 0..limits.shards() {
+            let range = limits.shard_robots(shard);
+            let header = ShardBitsHeader {
+                tick,
+                first_robot: range.start,
+                published_ns,
+            };
+            let slice = &bits[range.start as usize..range.end as usize];
+            if !ports.send_bits(shard, header, slice)? {
+                return Err(
+                    format!("tick {tick}: the bits reached no process of shard {shard}").into(),
+                );
+            }
+        }
+        for (i, t) in truth.iter_mut().enumerate() {
+            *t = RobotTruth {
+                cell: state.cells[i],
+                collided: bits[i],
+                delivered: 1,
+            };
         }
         unwoken = true;
         ports.publish_truth(
             TruthHeader {
                 tick,
-                delivered,
+                delivered: robots,
                 published_ns,
             },
             &truth,
         )?;
     }
     if unwoken {
-        wake_all(ports, robots)?;
+        wake_all(ports, limits)?;
     }
     // Stay until the monitor has everything, so the services stay up for the last reads.
     while completed.unwrap_or(0) < args.ticks {
@@ -122,9 +123,9 @@ fn run(
     Ok(true)
 }
 
-fn wake_all(ports: &WorldPorts, robots: u32) -> Result<(), swarm_transport::Error> {
-    for robot in 0..robots {
-        ports.wake_robot(robot)?;
+fn wake_all(ports: &WorldPorts, limits: Limits) -> Result<(), swarm_transport::Error> {
+    for shard in 0..limits.shards() {
+        ports.wake_shard(shard)?;
     }
     Ok(())
 }

@@ -15,7 +15,10 @@ use iceoryx2::port::notifier::Notifier;
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
-use swarm_config::wire::{EstimateMsg, Observation, Progress, RobotTruth, TruthHeader, services};
+use swarm_config::wire::{
+    EstimateBatchHeader, EstimateMsg, Observation, Progress, RobotTruth, ShardBitsHeader,
+    TruthHeader, services,
+};
 
 pub mod cleanup;
 
@@ -69,9 +72,26 @@ pub struct Limits {
     pub robots: u32,
     /// Ticks the world may run ahead of the slowest robot (1 = lockstep).
     pub window: u32,
+    /// Robots per shard: the per-robot services of robots `k*S .. (k+1)*S` live in shard
+    /// `k`'s process, so no process holds per-robot resources for the whole swarm.
+    pub shard_size: u32,
 }
 
 impl Limits {
+    pub fn shards(&self) -> u32 {
+        self.robots.div_ceil(self.shard_size.max(1))
+    }
+
+    pub fn shard_of(&self, robot: u32) -> u32 {
+        robot / self.shard_size.max(1)
+    }
+
+    /// The robots of shard `k`.
+    pub fn shard_robots(&self, shard: u32) -> std::ops::Range<u32> {
+        let s = self.shard_size.max(1);
+        shard * s..((shard + 1) * s).min(self.robots)
+    }
+
     /// A subscriber never holds more than `window` unread samples (the world publishes tick
     /// `k` only when every robot's tick `k - window` has reached the monitor); one spare.
     fn buffer(&self) -> usize {
@@ -157,12 +177,12 @@ fn publisher<T: std::fmt::Debug + ZeroCopySend>(
         .map_err(|e| err("creating publisher", e))
 }
 
-/// The world's ports: one collision publisher and one wake-up notifier per robot, the truth
-/// publisher, and the progress subscriber with its wake-up listener.
+/// The world's ports: one bits publisher and one wake-up notifier per shard, the truth
+/// publisher, and the progress subscriber with its wake-up listener. Nothing per robot.
 pub struct WorldPorts {
     _node: Node<ipc::Service>,
-    collision: Vec<Publisher<ipc::Service, Observation, ()>>,
-    robot_wake: Vec<Notifier<ipc::Service>>,
+    bits: Vec<Publisher<ipc::Service, [u8], ShardBitsHeader>>,
+    shard_wake: Vec<Notifier<ipc::Service>>,
     truth: Publisher<ipc::Service, [RobotTruth], TruthHeader>,
     monitor_wake: Notifier<ipc::Service>,
     progress: Subscriber<ipc::Service, Progress, ()>,
@@ -172,15 +192,22 @@ pub struct WorldPorts {
 impl WorldPorts {
     pub fn create(run: &str, limits: Limits) -> Result<Self> {
         let node = node(run, "world")?;
-        let mut collision = Vec::with_capacity(limits.robots as usize);
-        let mut robot_wake = Vec::with_capacity(limits.robots as usize);
-        for robot in 0..limits.robots {
-            collision.push(publisher(&collision_service(&node, run, robot, limits)?)?);
-            robot_wake.push(
-                event_service(&node, &services::robot_wake(run, robot), 1)?
+        let mut bits = Vec::new();
+        let mut shard_wake = Vec::new();
+        for shard in 0..limits.shards() {
+            bits.push(
+                shard_bits_service(&node, run, shard, limits)?
+                    .publisher_builder()
+                    .initial_max_slice_len(limits.shard_size as usize)
+                    .backpressure_strategy(BackpressureStrategy::DiscardData)
+                    .create()
+                    .map_err(|e| err(format!("bits publisher of shard {shard}"), e))?,
+            );
+            shard_wake.push(
+                shard_wake_service(&node, run, shard, limits)?
                     .notifier_builder()
                     .create()
-                    .map_err(|e| err("robot wake notifier", e))?,
+                    .map_err(|e| err("shard wake notifier", e))?,
             );
         }
         let truth = truth_service(&node, run, limits)?
@@ -203,8 +230,8 @@ impl WorldPorts {
             .map_err(|e| err("world wake listener", e))?;
         Ok(Self {
             _node: node,
-            collision,
-            robot_wake,
+            bits,
+            shard_wake,
             truth,
             monitor_wake,
             progress,
@@ -212,19 +239,25 @@ impl WorldPorts {
         })
     }
 
-    /// Sends robot `robot` its observation; `Ok(false)` if it reached no subscriber.
-    pub fn send_observation(&self, robot: u32, observation: Observation) -> Result<bool> {
-        let reached = self.collision[robot as usize]
-            .send_copy(observation)
-            .map_err(|e| err(format!("observation to robot {robot}"), e))?;
+    /// Sends shard `shard` the bits of its robots for one tick; `Ok(false)` if it reached
+    /// no shard process.
+    pub fn send_bits(&self, shard: u32, header: ShardBitsHeader, bits: &[u8]) -> Result<bool> {
+        let mut sample = self.bits[shard as usize]
+            .loan_slice_uninit(bits.len())
+            .map_err(|e| err(format!("loaning bits sample of shard {shard}"), e))?;
+        *sample.user_header_mut() = header;
+        let reached = sample
+            .write_from_slice(bits)
+            .send()
+            .map_err(|e| err(format!("bits to shard {shard}"), e))?;
         Ok(reached > 0)
     }
 
-    /// Wakes robot `robot` to read what it was sent.
-    pub fn wake_robot(&self, robot: u32) -> Result<()> {
-        self.robot_wake[robot as usize]
+    /// Wakes shard `shard` to read what it was sent.
+    pub fn wake_shard(&self, shard: u32) -> Result<()> {
+        self.shard_wake[shard as usize]
             .notify()
-            .map_err(|e| err(format!("waking robot {robot}"), e))?;
+            .map_err(|e| err(format!("waking shard {shard}"), e))?;
         Ok(())
     }
 
@@ -263,6 +296,68 @@ impl WorldPorts {
     pub fn wait(&self, timeout: Duration) -> Result<bool> {
         wait_on(&self.wake, timeout)
     }
+}
+
+fn shard_bits_service(
+    node: &Node<ipc::Service>,
+    run: &str,
+    shard: u32,
+    limits: Limits,
+) -> Result<
+    iceoryx2::service::port_factory::publish_subscribe::PortFactory<
+        ipc::Service,
+        [u8],
+        ShardBitsHeader,
+    >,
+> {
+    node.service_builder(&service_name(&services::shard_bits(run, shard))?)
+        .publish_subscribe::<[u8]>()
+        .user_header::<ShardBitsHeader>()
+        .max_publishers(1)
+        .max_subscribers(1)
+        .max_nodes(2)
+        .history_size(0)
+        .subscriber_max_buffer_size(limits.buffer())
+        .enable_safe_overflow(false)
+        .open_or_create()
+        .map_err(|e| err(format!("bits service of shard {shard}"), e))
+}
+
+fn shard_wake_service(
+    node: &Node<ipc::Service>,
+    run: &str,
+    shard: u32,
+    limits: Limits,
+) -> Result<iceoryx2::service::port_factory::event::PortFactory<ipc::Service>> {
+    // The world and every robot of the shard notify it.
+    let robots = limits.shard_robots(shard).len();
+    event_service(node, &services::shard_wake(run, shard), robots + 1)
+}
+
+fn shard_estimates_service(
+    node: &Node<ipc::Service>,
+    run: &str,
+    shard: u32,
+    limits: Limits,
+) -> Result<
+    iceoryx2::service::port_factory::publish_subscribe::PortFactory<
+        ipc::Service,
+        [EstimateMsg],
+        EstimateBatchHeader,
+    >,
+> {
+    // At most the hello batch and `window` tick batches are outstanding.
+    node.service_builder(&service_name(&services::shard_estimates(run, shard))?)
+        .publish_subscribe::<[EstimateMsg]>()
+        .user_header::<EstimateBatchHeader>()
+        .max_publishers(1)
+        .max_subscribers(1)
+        .max_nodes(2)
+        .history_size(0)
+        .subscriber_max_buffer_size(limits.buffer() + 1)
+        .enable_safe_overflow(false)
+        .open_or_create()
+        .map_err(|e| err(format!("estimates service of shard {shard}"), e))
 }
 
 fn truth_service(
@@ -322,13 +417,13 @@ fn monitor_wake_service(
 }
 
 /// A robot's ports: its own collision subscriber and wake-up listener, its own estimate
-/// publisher, and a notifier to wake the monitor. Nothing that reaches another robot.
+/// publisher, and a notifier to wake its shard. Nothing that reaches another robot.
 pub struct RobotPorts {
     _node: Node<ipc::Service>,
     collision: Subscriber<ipc::Service, Observation, ()>,
     wake: Listener<ipc::Service>,
     estimate: Publisher<ipc::Service, EstimateMsg, ()>,
-    monitor_wake: Notifier<ipc::Service>,
+    shard_wake: Notifier<ipc::Service>,
 }
 
 impl RobotPorts {
@@ -344,16 +439,16 @@ impl RobotPorts {
             .create()
             .map_err(|e| err("robot wake listener", e))?;
         let estimate = publisher(&estimate_service(&node, run, robot, limits)?)?;
-        let monitor_wake = monitor_wake_service(&node, run, limits)?
+        let shard_wake = shard_wake_service(&node, run, limits.shard_of(robot), limits)?
             .notifier_builder()
             .create()
-            .map_err(|e| err("monitor wake notifier", e))?;
+            .map_err(|e| err("shard wake notifier", e))?;
         Ok(Self {
             _node: node,
             collision,
             wake,
             estimate,
-            monitor_wake,
+            shard_wake,
         })
     }
 
@@ -375,24 +470,167 @@ impl RobotPorts {
         Ok(reached > 0)
     }
 
-    pub fn wake_monitor(&self) -> Result<()> {
+    /// Wakes the robot's shard to collect what it published.
+    pub fn wake_shard(&self) -> Result<()> {
+        self.shard_wake
+            .notify()
+            .map_err(|e| err("waking shard", e))?;
+        Ok(())
+    }
+
+    /// Blocks in the OS until its shard wakes this robot or `timeout` passes.
+    pub fn wait(&self, timeout: Duration) -> Result<bool> {
+        wait_on(&self.wake, timeout)
+    }
+}
+
+/// A shard's ports: the bits subscriber from the world and its wake-up listener; per robot
+/// of the shard, the collision publisher, the robot's wake-up notifier and the estimate
+/// subscriber; and the batch publisher to the monitor with the monitor's wake-up notifier.
+pub struct ShardPorts {
+    _node: Node<ipc::Service>,
+    first_robot: u32,
+    bits: Subscriber<ipc::Service, [u8], ShardBitsHeader>,
+    wake: Listener<ipc::Service>,
+    collision: Vec<Publisher<ipc::Service, Observation, ()>>,
+    robot_wake: Vec<Notifier<ipc::Service>>,
+    estimates: Vec<Subscriber<ipc::Service, EstimateMsg, ()>>,
+    batch: Publisher<ipc::Service, [EstimateMsg], EstimateBatchHeader>,
+    monitor_wake: Notifier<ipc::Service>,
+}
+
+impl ShardPorts {
+    pub fn create(run: &str, shard: u32, limits: Limits) -> Result<Self> {
+        let node = node(run, &format!("shard-{shard}"))?;
+        let robots = limits.shard_robots(shard);
+        let mut collision = Vec::with_capacity(robots.len());
+        let mut robot_wake = Vec::with_capacity(robots.len());
+        let mut estimates = Vec::with_capacity(robots.len());
+        for robot in robots.clone() {
+            collision.push(publisher(&collision_service(&node, run, robot, limits)?)?);
+            robot_wake.push(
+                event_service(&node, &services::robot_wake(run, robot), 1)?
+                    .notifier_builder()
+                    .create()
+                    .map_err(|e| err("robot wake notifier", e))?,
+            );
+            estimates.push(
+                estimate_service(&node, run, robot, limits)?
+                    .subscriber_builder()
+                    .buffer_size(limits.buffer() + 1)
+                    .create()
+                    .map_err(|e| err(format!("estimate subscriber of robot {robot}"), e))?,
+            );
+        }
+        let bits = shard_bits_service(&node, run, shard, limits)?
+            .subscriber_builder()
+            .buffer_size(limits.buffer())
+            .create()
+            .map_err(|e| err("bits subscriber", e))?;
+        let wake = shard_wake_service(&node, run, shard, limits)?
+            .listener_builder()
+            .create()
+            .map_err(|e| err("shard wake listener", e))?;
+        let batch = shard_estimates_service(&node, run, shard, limits)?
+            .publisher_builder()
+            .initial_max_slice_len(robots.len())
+            .backpressure_strategy(BackpressureStrategy::DiscardData)
+            .create()
+            .map_err(|e| err("estimate batch publisher", e))?;
+        let monitor_wake = monitor_wake_service(&node, run, limits)?
+            .notifier_builder()
+            .create()
+            .map_err(|e| err("monitor wake notifier", e))?;
+        Ok(Self {
+            _node: node,
+            first_robot: robots.start,
+            bits,
+            wake,
+            collision,
+            robot_wake,
+            estimates,
+            batch,
+            monitor_wake,
+        })
+    }
+
+    /// Calls `f` for every tick of bits waiting from the world.
+    pub fn drain_bits(&self, mut f: impl FnMut(&ShardBitsHeader, &[u8])) -> Result<usize> {
+        let mut count = 0;
+        while let Some(sample) = self.bits.receive().map_err(|e| err("receiving bits", e))? {
+            f(sample.user_header(), sample.payload());
+            count += 1;
+        }
+        Ok(count)
+    }
+
+    /// Sends robot `robot` (a global index) its observation; `Ok(false)` if it reached no
+    /// robot process.
+    pub fn send_observation(&self, robot: u32, observation: Observation) -> Result<bool> {
+        let reached = self.collision[(robot - self.first_robot) as usize]
+            .send_copy(observation)
+            .map_err(|e| err(format!("observation to robot {robot}"), e))?;
+        Ok(reached > 0)
+    }
+
+    pub fn wake_robot(&self, robot: u32) -> Result<()> {
+        self.robot_wake[(robot - self.first_robot) as usize]
+            .notify()
+            .map_err(|e| err(format!("waking robot {robot}"), e))?;
+        Ok(())
+    }
+
+    /// Calls `f` for every estimate waiting from the shard's robots.
+    pub fn drain_estimates(&self, mut f: impl FnMut(&EstimateMsg)) -> Result<usize> {
+        let mut count = 0;
+        for (i, subscriber) in self.estimates.iter().enumerate() {
+            while let Some(sample) = subscriber.receive().map_err(|e| {
+                err(
+                    format!(
+                        "receiving estimate of robot {}",
+                        self.first_robot + i as u32
+                    ),
+                    e,
+                )
+            })? {
+                f(&sample);
+                count += 1;
+            }
+        }
+        Ok(count)
+    }
+
+    /// Publishes one tick's batch of estimates to the monitor and wakes it.
+    pub fn publish_batch(&self, header: EstimateBatchHeader, batch: &[EstimateMsg]) -> Result<()> {
+        let mut sample = self
+            .batch
+            .loan_slice_uninit(batch.len())
+            .map_err(|e| err("loaning estimate batch", e))?;
+        *sample.user_header_mut() = header;
+        let reached = sample
+            .write_from_slice(batch)
+            .send()
+            .map_err(|e| err("sending estimate batch", e))?;
+        if reached == 0 {
+            return Err(format!("batch of tick {} reached no monitor", header.tick).into());
+        }
         self.monitor_wake
             .notify()
             .map_err(|e| err("waking monitor", e))?;
         Ok(())
     }
 
-    /// Blocks in the OS until the world wakes this robot or `timeout` passes.
+    /// Blocks until the world or a robot wakes the shard, or `timeout` passes.
     pub fn wait(&self, timeout: Duration) -> Result<bool> {
         wait_on(&self.wake, timeout)
     }
 }
 
-/// The monitor's ports: one estimate subscriber per robot, the truth subscriber, its wake-up
-/// listener, and the progress publisher with the notifier that wakes the world.
+/// The monitor's ports: one estimate-batch subscriber per shard, the truth subscriber,
+/// its wake-up listener, and the progress publisher with the notifier that wakes the world.
 pub struct MonitorPorts {
     _node: Node<ipc::Service>,
-    estimates: Vec<Subscriber<ipc::Service, EstimateMsg, ()>>,
+    batches: Vec<Subscriber<ipc::Service, [EstimateMsg], EstimateBatchHeader>>,
     truth: Subscriber<ipc::Service, [RobotTruth], TruthHeader>,
     wake: Listener<ipc::Service>,
     progress: Publisher<ipc::Service, Progress, ()>,
@@ -402,14 +640,14 @@ pub struct MonitorPorts {
 impl MonitorPorts {
     pub fn create(run: &str, limits: Limits) -> Result<Self> {
         let node = node(run, "monitor")?;
-        let mut estimates = Vec::with_capacity(limits.robots as usize);
-        for robot in 0..limits.robots {
-            estimates.push(
-                estimate_service(&node, run, robot, limits)?
+        let mut batches = Vec::new();
+        for shard in 0..limits.shards() {
+            batches.push(
+                shard_estimates_service(&node, run, shard, limits)?
                     .subscriber_builder()
                     .buffer_size(limits.buffer() + 1)
                     .create()
-                    .map_err(|e| err(format!("estimate subscriber of robot {robot}"), e))?,
+                    .map_err(|e| err(format!("batch subscriber of shard {shard}"), e))?,
             );
         }
         let truth = truth_service(&node, run, limits)?
@@ -431,7 +669,7 @@ impl MonitorPorts {
             .map_err(|e| err("world wake notifier", e))?;
         Ok(Self {
             _node: node,
-            estimates,
+            batches,
             truth,
             wake,
             progress,
@@ -439,15 +677,18 @@ impl MonitorPorts {
         })
     }
 
-    /// Calls `f` for every estimate waiting from any robot, robot by robot.
-    pub fn drain_estimates(&self, mut f: impl FnMut(&EstimateMsg)) -> Result<usize> {
+    /// Calls `f` for every batch of estimates waiting from any shard.
+    pub fn drain_batches(
+        &self,
+        mut f: impl FnMut(&EstimateBatchHeader, &[EstimateMsg]),
+    ) -> Result<usize> {
         let mut count = 0;
-        for (robot, subscriber) in self.estimates.iter().enumerate() {
+        for (shard, subscriber) in self.batches.iter().enumerate() {
             while let Some(sample) = subscriber
                 .receive()
-                .map_err(|e| err(format!("receiving estimate of robot {robot}"), e))?
+                .map_err(|e| err(format!("receiving batch of shard {shard}"), e))?
             {
-                f(&sample);
+                f(sample.user_header(), sample.payload());
                 count += 1;
             }
         }
@@ -479,7 +720,7 @@ impl MonitorPorts {
         Ok(())
     }
 
-    /// Blocks until a robot or the world signals new input, or `timeout` passes.
+    /// Blocks until a shard or the world signals new input, or `timeout` passes.
     pub fn wait(&self, timeout: Duration) -> Result<bool> {
         wait_on(&self.wake, timeout)
     }

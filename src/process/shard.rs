@@ -1,0 +1,156 @@
+//! A shard process: relays between the world, the monitor and a bounded group of robots.
+//! Downstream it splits the world's per-shard bits into one observation per robot on that
+//! robot's own service; upstream it collects the robots' estimates and hands the monitor
+//! one batch per tick. It holds the per-robot resources of its group only.
+
+use std::collections::VecDeque;
+use std::process::ExitCode;
+
+use swarm_config::wire::{EstimateBatchHeader, EstimateMsg, HELLO_TICK, Observation};
+use swarm_transport::{Limits, ShardPorts};
+
+use super::{POLL, fail, load};
+use crate::cli::ShardArgs;
+use crate::signals::StopFlag;
+
+pub fn main(args: ShardArgs) -> ExitCode {
+    let stop = StopFlag::install();
+    let role = format!("shard {}", args.shard);
+    let (_scenario, limits) = match load(&args.common) {
+        Ok(v) => v,
+        Err(code) => return code,
+    };
+    let ports = match ShardPorts::create(&args.common.run, args.shard, limits) {
+        Ok(p) => p,
+        Err(e) => return fail(&role, e),
+    };
+    super::Status::Ready.emit();
+    match run(&ports, &args, limits, &stop) {
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::from(crate::launcher::EXIT_INTERRUPTED),
+        Err(e) => fail(&role, e),
+    }
+}
+
+/// One tick's estimates of the shard's robots, as they arrive.
+struct PendingTick {
+    tick: u32,
+    estimates: Vec<Option<EstimateMsg>>,
+    received: usize,
+    delivered: u32,
+}
+
+fn run(
+    ports: &ShardPorts,
+    args: &ShardArgs,
+    limits: Limits,
+    stop: &StopFlag,
+) -> Result<bool, swarm_transport::Error> {
+    let robots = limits.shard_robots(args.shard);
+    let first = robots.start;
+    let size = robots.len();
+    let last_tick = args.common.ticks;
+    let mut hello: Vec<Option<EstimateMsg>> = vec![None; size];
+    let mut hellos = 0;
+    let mut hello_sent = false;
+    // Ticks from `next_tick` on, in order; at most `window` of them are ever open.
+    let mut pending: VecDeque<PendingTick> = VecDeque::new();
+    let mut next_tick = 1;
+    let mut batch = Vec::with_capacity(size);
+
+    while next_tick <= last_tick {
+        if stop.is_set() {
+            return Ok(false);
+        }
+        ports.wait(POLL)?;
+
+        let mut sent_any = false;
+        let mut error = None;
+        ports.drain_bits(|header, bits| {
+            let mut delivered = 0;
+            for (i, bit) in bits.iter().enumerate() {
+                let observation = Observation {
+                    tick: header.tick,
+                    collided: *bit,
+                    _reserved: [0; 3],
+                    published_ns: header.published_ns,
+                };
+                match ports.send_observation(first + i as u32, observation) {
+                    Ok(reached) => delivered += u32::from(reached),
+                    Err(e) => error = Some(e),
+                }
+            }
+            if delivered < bits.len() as u32 {
+                tracing::warn!(
+                    "shard {}: tick {}: the observation reached {delivered} of {} robots",
+                    args.shard,
+                    header.tick,
+                    bits.len()
+                );
+            }
+            let index = (header.tick - next_tick) as usize;
+            while pending.len() <= index {
+                pending.push_back(PendingTick {
+                    tick: next_tick + pending.len() as u32,
+                    estimates: vec![None; size],
+                    received: 0,
+                    delivered: 0,
+                });
+            }
+            pending[index].delivered = delivered;
+            sent_any = true;
+        })?;
+        if let Some(e) = error {
+            return Err(e);
+        }
+        if sent_any {
+            for robot in robots.clone() {
+                ports.wake_robot(robot)?;
+            }
+        }
+
+        ports.drain_estimates(|m| {
+            let local = (m.robot - first) as usize;
+            if m.tick == HELLO_TICK {
+                if hello[local].is_none() {
+                    hellos += 1;
+                }
+                hello[local] = Some(*m);
+                return;
+            }
+            if m.tick < next_tick {
+                return;
+            }
+            if let Some(slot) = pending.get_mut((m.tick - next_tick) as usize)
+                && slot.estimates[local].is_none()
+            {
+                slot.estimates[local] = Some(*m);
+                slot.received += 1;
+            }
+        })?;
+
+        if !hello_sent && hellos == size {
+            batch.clear();
+            batch.extend(hello.iter().map(|h| h.expect("every robot said hello")));
+            ports.publish_batch(header(HELLO_TICK, args.shard, 0), &batch)?;
+            hello_sent = true;
+        }
+        while pending.front().is_some_and(|p| p.received == size) {
+            let done = pending.pop_front().expect("a complete tick");
+            batch.clear();
+            batch.extend(done.estimates.iter().map(|e| e.expect("complete")));
+            ports.publish_batch(header(done.tick, args.shard, done.delivered), &batch)?;
+            next_tick = done.tick + 1;
+        }
+    }
+    Ok(true)
+}
+
+fn header(tick: u32, shard: u32, delivered: u32) -> EstimateBatchHeader {
+    EstimateBatchHeader {
+        tick,
+        shard,
+        delivered,
+        _reserved: 0,
+    }
+}
