@@ -95,6 +95,9 @@ pub struct RunArgs {
     /// Seconds to wait for every process to connect before giving up.
     #[arg(long, default_value_t = 60.0)]
     pub connect_timeout: f64,
+    /// Write no trace.csv (for benchmarks: the report and figures are still written).
+    #[arg(long)]
+    pub no_trace: bool,
     /// Print nothing but errors.
     #[arg(long, short)]
     pub quiet: bool,
@@ -113,6 +116,7 @@ impl Default for RunArgs {
             window: 1,
             shard_size: None,
             connect_timeout: 60.0,
+            no_trace: false,
             quiet: false,
         }
     }
@@ -236,4 +240,7 @@ pub struct MonitorArgs {
     /// Directory the trace and report are written to.
     #[arg(long)]
     pub out: PathBuf,
+    /// Write no trace.
+    #[arg(long)]
+    pub no_trace: bool,
 }

@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use swarm_monitor::{Aggregator, EstimateRecord, RunInfo, TruthRecord};
-use swarm_robot::Localizer;
+use swarm_robot::SwarmFilters;
 use swarm_world::World;
 
 use crate::cli::RunArgs;
@@ -16,7 +16,7 @@ use crate::output;
 use crate::signals::monotonic_ns;
 
 pub fn run(plan: &Plan, args: &RunArgs) -> ExitCode {
-    match run_inner(plan) {
+    match run_inner(plan, !args.no_trace) {
         Ok(()) => {
             output::print_summary(&plan.out, args.quiet);
             ExitCode::SUCCESS
@@ -28,15 +28,22 @@ pub fn run(plan: &Plan, args: &RunArgs) -> ExitCode {
     }
 }
 
-fn run_inner(plan: &Plan) -> Result<(), String> {
+fn run_inner(plan: &Plan, keep_trace: bool) -> Result<(), String> {
     let scenario = &plan.scenario;
     let model = &scenario.model;
-    let trace =
-        File::create(plan.out.join(output::TRACE)).map_err(|e| format!("creating trace: {e}"))?;
+    let trace = if keep_trace {
+        let file = File::create(plan.out.join(output::TRACE))
+            .map_err(|e| format!("creating trace: {e}"))?;
+        Some(BufWriter::new(file))
+    } else {
+        None
+    };
     let io = |e: std::io::Error| format!("writing trace: {e}");
-    let mut agg = Aggregator::new(model, scenario.ticks, BufWriter::new(trace)).map_err(io)?;
+    let mut agg = Aggregator::new(model, scenario.ticks, trace).map_err(io)?;
     let mut world = World::new(scenario, plan.seed);
-    let mut robots: Vec<Localizer> = (0..model.robots).map(|_| Localizer::new(model)).collect();
+    let mut filters = SwarmFilters::new(model);
+    let mut bits = Vec::with_capacity(model.robots);
+    let mut estimates = Vec::with_capacity(model.robots);
 
     let start = Instant::now();
     for _ in 0..scenario.ticks {
@@ -49,13 +56,14 @@ fn run_inner(plan: &Plan) -> Result<(), String> {
             .zip(state.collided)
             .map(|(&cell, &collided)| TruthRecord { cell, collided })
             .collect();
-        let bits: Vec<bool> = state.collided.to_vec();
+        bits.clear();
+        bits.extend_from_slice(state.collided);
+        estimates.clear();
+        filters.observe(tick, &bits, |_, estimate| estimates.push(estimate));
+        let latency_ns = monotonic_ns() - published;
         agg.add_truth(tick, truth).map_err(io)?;
         agg.add_observations_sent(model.robots as u64);
-        for (robot, (localizer, collided)) in robots.iter_mut().zip(bits).enumerate() {
-            let estimate = localizer
-                .observe(tick, collided)
-                .expect("ticks increase by one");
+        for (robot, estimate) in estimates.iter().enumerate() {
             agg.add_estimate(EstimateRecord {
                 robot: robot as u32,
                 tick,
@@ -63,7 +71,7 @@ fn run_inner(plan: &Plan) -> Result<(), String> {
                 entropy: estimate.entropy,
                 pid: 0,
                 gap: estimate.gap,
-                latency_ns: monotonic_ns() - published,
+                latency_ns,
             })
             .map_err(io)?;
         }

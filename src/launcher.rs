@@ -283,6 +283,9 @@ impl Supervisor {
         };
         let out = plan.out.display().to_string();
         let mut monitor_args = vec!["monitor".to_string(), "--out".into(), out];
+        if args.no_trace {
+            monitor_args.push("--no-trace".into());
+        }
         monitor_args.extend(common.iter().cloned());
         s.spawn(&exe, Role::Monitor, &monitor_args, Some(tx.clone()))?;
         let mut world_args = vec!["world".to_string()];

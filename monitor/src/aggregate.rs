@@ -60,7 +60,9 @@ pub struct Aggregator<W: Write> {
     ticks: u32,
     pending: VecDeque<PendingTick>,
     next_tick: u32,
-    trace: csv::Writer<W>,
+    /// `None` when the run keeps no trace (benchmarks).
+    trace: Option<csv::Writer<W>>,
+    field: String,
     prediction: DVector<f64>,
     scratch: DVector<f64>,
     latency: Histogram<u64>,
@@ -88,17 +90,20 @@ struct FocusSeries {
 }
 
 impl<W: Write> Aggregator<W> {
-    /// An aggregator for a run of `ticks` ticks; the trace CSV goes to `trace`.
-    pub fn new(model: &Model, ticks: u32, trace: W) -> std::io::Result<Self> {
-        let mut trace = csv::Writer::from_writer(trace);
-        trace.write_record([
-            "tick",
-            "robot",
-            "true_cell",
-            "estimate",
-            "collided",
-            "entropy",
-        ])?;
+    /// An aggregator for a run of `ticks` ticks; the trace CSV goes to `trace` (none if
+    /// `None`).
+    pub fn new(model: &Model, ticks: u32, trace: Option<W>) -> std::io::Result<Self> {
+        let mut trace = trace.map(csv::Writer::from_writer);
+        if let Some(trace) = trace.as_mut() {
+            trace.write_record([
+                "tick",
+                "robot",
+                "true_cell",
+                "estimate",
+                "collided",
+                "entropy",
+            ])?;
+        }
         Ok(Self {
             model: model.clone(),
             robots: model.robots,
@@ -106,6 +111,7 @@ impl<W: Write> Aggregator<W> {
             pending: VecDeque::new(),
             next_tick: 1,
             trace,
+            field: String::new(),
             prediction: model.initial_vector(),
             scratch: model.initial_vector(),
             latency: Histogram::new_with_bounds(1, 3_600_000_000_000, 3).expect("valid bounds"),
@@ -199,16 +205,9 @@ impl<W: Write> Aggregator<W> {
         for robot in 0..self.robots {
             let t = truth.get(robot).copied();
             let e = slot.estimates[robot];
-            let fields = [
-                tick.to_string(),
-                robot.to_string(),
-                t.map(|t| t.cell.to_string()).unwrap_or_default(),
-                e.map(|e| e.0.to_string()).unwrap_or_default(),
-                t.map(|t| u8::from(t.collided).to_string())
-                    .unwrap_or_default(),
-                e.map(|e| e.1.to_string()).unwrap_or_default(),
-            ];
-            self.trace.write_record(&fields)?;
+            if let Some(trace) = self.trace.as_mut() {
+                write_row(trace, &mut self.field, tick, robot, t, e)?;
+            }
             if robot as u32 == self.focus.robot {
                 self.focus.ticks.push(tick);
                 self.focus.true_cell.push(t.map(|t| t.cell));
@@ -260,7 +259,10 @@ impl<W: Write> Aggregator<W> {
             self.slot(self.next_tick);
             self.finalize_front()?;
         }
-        self.trace.flush()
+        match self.trace.as_mut() {
+            Some(trace) => trace.flush(),
+            None => Ok(()),
+        }
     }
 
     pub fn counts(&self) -> Counts {
@@ -332,12 +334,56 @@ impl<W: Write> Aggregator<W> {
         }
     }
 
-    /// Flushes and returns the trace writer.
-    pub fn into_trace(self) -> std::io::Result<W> {
+    /// Flushes and returns the trace writer, if there is one.
+    pub fn into_trace(self) -> std::io::Result<Option<W>> {
         self.trace
-            .into_inner()
-            .map_err(|e| std::io::Error::other(e.to_string()))
+            .map(|t| {
+                t.into_inner()
+                    .map_err(|e| std::io::Error::other(e.to_string()))
+            })
+            .transpose()
     }
+}
+
+/// One trace row `tick,robot,true_cell,estimate,collided,entropy`; a missing truth or
+/// estimate leaves its fields empty. Formats through one reused buffer.
+fn write_row<W: Write>(
+    trace: &mut csv::Writer<W>,
+    buf: &mut String,
+    tick: u32,
+    robot: usize,
+    truth: Option<TruthRecord>,
+    estimate: Option<(u16, f64)>,
+) -> std::io::Result<()> {
+    use std::fmt::Write as _;
+    let mut field = |trace: &mut csv::Writer<W>, value: Option<&dyn std::fmt::Display>| {
+        buf.clear();
+        if let Some(v) = value {
+            let _ = write!(buf, "{v}");
+        }
+        trace.write_field(buf.as_bytes())
+    };
+    field(trace, Some(&tick))?;
+    field(trace, Some(&robot))?;
+    field(
+        trace,
+        truth.as_ref().map(|t| &t.cell as &dyn std::fmt::Display),
+    )?;
+    field(
+        trace,
+        estimate.as_ref().map(|e| &e.0 as &dyn std::fmt::Display),
+    )?;
+    let collided = truth.map(|t| u8::from(t.collided));
+    field(
+        trace,
+        collided.as_ref().map(|c| c as &dyn std::fmt::Display),
+    )?;
+    field(
+        trace,
+        estimate.as_ref().map(|e| &e.1 as &dyn std::fmt::Display),
+    )?;
+    trace.write_record(None::<&[u8]>)?;
+    Ok(())
 }
 
 #[cfg(test)]
@@ -383,7 +429,7 @@ mod tests {
 
     #[test]
     fn ticks_are_finalised_in_order_once_truth_and_every_estimate_arrived() {
-        let mut agg = Aggregator::new(&model(), 3, Vec::new()).unwrap();
+        let mut agg = Aggregator::new(&model(), 3, Some(Vec::new())).unwrap();
         agg.add_estimate(est(0, 2, 1)).unwrap();
         agg.add_truth(2, truth([1, 1])).unwrap();
         agg.add_estimate(est(1, 2, 1)).unwrap();
@@ -398,7 +444,7 @@ mod tests {
         // Robot 1 at tick 1: estimate 0, truth 2 on a 3-ring wraps to +1.
         assert_eq!(acc.error_histogram.get("1"), Some(&1));
         assert_eq!(agg.baselines().prediction_only_exact, 0.25);
-        let csv = String::from_utf8(agg.into_trace().unwrap()).unwrap();
+        let csv = String::from_utf8(agg.into_trace().unwrap().unwrap()).unwrap();
         assert_eq!(
             csv,
             "tick,robot,true_cell,estimate,collided,entropy\n\
@@ -408,7 +454,7 @@ mod tests {
 
     #[test]
     fn duplicates_and_missing_estimates_are_counted_never_silent() {
-        let mut agg = Aggregator::new(&model(), 2, Vec::new()).unwrap();
+        let mut agg = Aggregator::new(&model(), 2, Some(Vec::new())).unwrap();
         agg.add_truth(1, truth([0, 0])).unwrap();
         agg.add_estimate(est(0, 1, 0)).unwrap();
         agg.add_estimate(est(0, 1, 0)).unwrap();

@@ -75,10 +75,15 @@ impl Aggregator<std::io::BufWriter<std::fs::File>> {
     /// means everything it names is there.
     pub fn finish(self, dir: &std::path::Path, report: &Report) -> Result<(), String> {
         let series = self.series(&report.scenario);
-        self.into_trace()
-            .and_then(|w| w.into_inner().map_err(|e| e.into_error()))
-            .and_then(|f| f.sync_all())
-            .map_err(|e| format!("writing {}: {e}", dir.join(TRACE_FILE).display()))?;
+        if let Some(w) = self
+            .into_trace()
+            .map_err(|e| format!("writing {}: {e}", dir.join(TRACE_FILE).display()))?
+        {
+            w.into_inner()
+                .map_err(|e| e.into_error())
+                .and_then(|f| f.sync_all())
+                .map_err(|e| format!("writing {}: {e}", dir.join(TRACE_FILE).display()))?;
+        }
         if !series.ticks.is_empty() {
             plots::write_run_plots(dir, &series)?;
         }

@@ -10,9 +10,45 @@ use nalgebra::{DMatrix, DVector};
 /// scaled forward algorithm, so `alpha` never underflows however long the run.
 #[derive(Debug, Clone)]
 pub struct ForwardFilter {
-    transition: DMatrix<f64>,
+    transition: SparseTransition,
     prediction: DVector<f64>,
     posterior: DVector<f64>,
+}
+
+/// `P` by columns, non-zero entries only: most motion models move a robot to few cells
+/// (two on the congestion ring, one for `P = I`), so the prediction `P delta` costs a few
+/// multiplications per cell instead of `M`. Skipping exact zeros changes no result.
+#[derive(Debug, Clone)]
+pub struct SparseTransition {
+    cells: usize,
+    /// `(row, column, P[row][column])` in column order.
+    entries: Vec<(usize, usize, f64)>,
+}
+
+impl SparseTransition {
+    pub fn new(p: &DMatrix<f64>) -> Self {
+        let mut entries = Vec::new();
+        for j in 0..p.ncols() {
+            for i in 0..p.nrows() {
+                if p[(i, j)] != 0.0 {
+                    entries.push((i, j, p[(i, j)]));
+                }
+            }
+        }
+        Self {
+            cells: p.nrows(),
+            entries,
+        }
+    }
+
+    /// `out = P x`.
+    pub fn apply(&self, x: &DVector<f64>, out: &mut DVector<f64>) {
+        debug_assert_eq!(out.len(), self.cells);
+        out.fill(0.0);
+        for &(i, j, p) in &self.entries {
+            out[i] += p * x[j];
+        }
+    }
 }
 
 impl ForwardFilter {
@@ -20,7 +56,7 @@ impl ForwardFilter {
     /// robot that joins at tick `k`).
     pub fn new(transition: DMatrix<f64>, initial: DVector<f64>) -> Self {
         Self {
-            transition,
+            transition: SparseTransition::new(&transition),
             posterior: initial.clone(),
             prediction: initial,
         }
@@ -51,8 +87,7 @@ impl ForwardFilter {
     }
 
     fn advance(&mut self) {
-        self.transition
-            .mul_to(&self.posterior, &mut self.prediction);
+        self.transition.apply(&self.posterior, &mut self.prediction);
         // P is column-stochastic, so this only corrects rounding drift.
         let total = self.prediction.sum();
         self.prediction /= total;
@@ -107,6 +142,15 @@ mod tests {
     fn entropy_of_uniform_is_log_m_and_of_point_mass_is_zero() {
         assert!((entropy(&[0.25; 4]) - 4f64.ln()).abs() < 1e-15);
         assert_eq!(entropy(&[0.0, 1.0, 0.0]), 0.0);
+    }
+
+    #[test]
+    fn sparse_transition_equals_the_dense_product() {
+        let p = DMatrix::from_row_slice(3, 3, &[0.5, 0.0, 0.2, 0.5, 1.0, 0.0, 0.0, 0.0, 0.8]);
+        let x = DVector::from_vec(vec![0.3, 0.6, 0.1]);
+        let mut out = DVector::zeros(3);
+        SparseTransition::new(&p).apply(&x, &mut out);
+        assert!((out - &p * &x).amax() < 1e-15);
     }
 
     #[test]

@@ -5,4 +5,4 @@ pub mod filter;
 pub mod localizer;
 
 pub use filter::{ForwardFilter, argmax_lowest, entropy};
-pub use localizer::{EmissionModel, Estimate, Localizer};
+pub use localizer::{EmissionModel, Estimate, Localizer, SwarmFilters};

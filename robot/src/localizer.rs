@@ -146,6 +146,61 @@ impl Localizer {
     }
 }
 
+/// The filters of a whole swarm in one process (in-process mode): one emission model per
+/// tick serves every robot, since it depends only on the tick. Each filter still sees only
+/// its own robot's bit, and the numbers are exactly those of [`Localizer`].
+#[derive(Debug, Clone)]
+pub struct SwarmFilters {
+    emission: EmissionModel,
+    filters: Vec<ForwardFilter>,
+    given_collision: DVector<f64>,
+    given_none: DVector<f64>,
+    last_tick: u32,
+}
+
+impl SwarmFilters {
+    pub fn new(model: &Model) -> Self {
+        let emission = EmissionModel::new(model);
+        let filter = ForwardFilter::new(
+            model.transition_matrix().clone(),
+            emission.occupancy().clone(),
+        );
+        Self {
+            filters: vec![filter; model.robots],
+            given_collision: DVector::zeros(model.cells()),
+            given_none: DVector::zeros(model.cells()),
+            emission,
+            last_tick: 0,
+        }
+    }
+
+    /// Processes tick `tick` (the next one) with every robot's own bit; `estimate(robot,
+    /// estimate)` receives the results in robot order.
+    pub fn observe(&mut self, tick: u32, bits: &[bool], mut estimate: impl FnMut(usize, Estimate)) {
+        assert_eq!(tick, self.last_tick + 1, "in-process ticks come in order");
+        self.emission.advance_to(tick);
+        self.emission.likelihood(true, &mut self.given_collision);
+        self.emission.likelihood(false, &mut self.given_none);
+        for (robot, (filter, bit)) in self.filters.iter_mut().zip(bits).enumerate() {
+            filter.observe(if *bit {
+                &self.given_collision
+            } else {
+                &self.given_none
+            });
+            estimate(
+                robot,
+                Estimate {
+                    tick,
+                    cell: filter.estimate(),
+                    entropy: filter.entropy(),
+                    gap: 0,
+                },
+            );
+        }
+        self.last_tick = tick;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -251,6 +306,30 @@ mod tests {
         emission.likelihood(false, &mut g);
         filter.observe(&g);
         assert_eq!(filter.posterior(), with_gap.posterior());
+    }
+
+    #[test]
+    fn swarm_filters_give_exactly_the_estimates_of_separate_localizers() {
+        let model = Model::new(
+            vec![
+                vec![0.9, 0.2, 0.0],
+                vec![0.1, 0.7, 0.3],
+                vec![0.0, 0.1, 0.7],
+            ],
+            vec![0.2, 0.5, 0.3],
+            vec![1.0, 2.0, 0.5],
+            3,
+            0.05,
+            false,
+        );
+        let mut swarm = SwarmFilters::new(&model);
+        let mut alone: Vec<Localizer> = (0..3).map(|_| Localizer::new(&model)).collect();
+        for tick in 1..=200u32 {
+            let bits: Vec<bool> = (0..3).map(|r| (tick * 7 + r * 3) % 5 == 0).collect();
+            swarm.observe(tick, &bits, |robot, est| {
+                assert_eq!(Some(est), alone[robot].observe(tick, bits[robot]));
+            });
+        }
     }
 
     #[test]

@@ -26,9 +26,13 @@ pub fn main(args: MonitorArgs) -> ExitCode {
         Ok(p) => p,
         Err(e) => return fail("monitor", e),
     };
-    let trace = match File::create(args.out.join(output::TRACE)) {
-        Ok(f) => BufWriter::new(f),
-        Err(e) => return fail("monitor", format!("creating trace: {e}")),
+    let trace = if args.no_trace {
+        None
+    } else {
+        match File::create(args.out.join(output::TRACE)) {
+            Ok(f) => Some(BufWriter::new(f)),
+            Err(e) => return fail("monitor", format!("creating trace: {e}")),
+        }
     };
     let mut agg = match Aggregator::new(&scenario.model, common.ticks, trace) {
         Ok(a) => a,

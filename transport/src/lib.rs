@@ -35,15 +35,27 @@ pub fn run_prefix(run: &str) -> String {
     format!("swarm_{run}_")
 }
 
-/// Configuration of a run's iceoryx2 namespace. Dead-node clean-up on node creation and
-/// destruction is off: with thousands of robots it scans every node each time, which makes
-/// start-up and shut-down grow super-linearly. The launcher cleans once instead.
+/// Directory holding a run's iceoryx2 node and service files: on tmpfs, next to its
+/// shared-memory segments. (iceoryx2's default, `/tmp/iceoryx2`, is on disk here, and
+/// creating thousands of small files there dominated start-up.)
+pub fn run_root(run: &str) -> String {
+    format!("/dev/shm/{}root/", run_prefix(run))
+}
+
+/// Configuration of a run's iceoryx2 namespace: its own file prefix and root directory.
+/// Dead-node clean-up on node creation and destruction is off: with thousands of robots it
+/// scans every node each time, which makes start-up and shut-down grow super-linearly. The
+/// launcher cleans once instead.
 pub fn run_config(run: &str) -> Result<Config> {
     let mut config = Config::default();
     config.global.prefix =
         FileName::new(run_prefix(run).as_bytes()).map_err(|e| err("run id", e))?;
+    config
+        .global
+        .set_root_path(&Path::new(run_root(run).as_bytes()).map_err(|e| err("run root", e))?);
     config.global.node.cleanup_dead_nodes_on_creation = false;
     config.global.node.cleanup_dead_nodes_on_destruction = false;
+    config.global.service.cleanup_dead_nodes_on_open = false;
     Ok(config)
 }
 
