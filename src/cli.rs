@@ -28,6 +28,9 @@ pub enum Command {
     Run(RunArgs),
     /// Fig. 3: Monte Carlo collision rate against the Poisson model.
     Collide(CollideArgs),
+    /// Stress test: N robot processes over iceoryx2 against in-process, Unix sockets and
+    /// the machine's futex wake-up limit.
+    Bench(BenchArgs),
     /// Measure a walk scenario's Markov chain and collision rates; writes its model file.
     Calibrate(CalibrateArgs),
     /// Remove shared memory left behind by runs whose processes are gone.
@@ -139,6 +142,25 @@ pub struct CollideArgs {
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Output directory (default runs/collide-seed<S>-<time>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct BenchArgs {
+    /// Swarm sizes: a list `100,1000` or a range `A..B:STEP`.
+    #[arg(long, default_value = "100,1000,2000,5000")]
+    pub robots: String,
+    /// Windows (ticks the world may run ahead) to sweep, for iceoryx2 and for sockets.
+    #[arg(long, default_value = "1,4,16,64")]
+    pub window: String,
+    /// Ticks per run (default: about `--work` robot updates per run, at least 20 ticks).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub ticks: Option<u32>,
+    /// Robot updates per run when `--ticks` is not given.
+    #[arg(long, default_value_t = 200_000)]
+    pub work: u64,
+    /// Output directory (default runs/bench-seed1-<time>).
     #[arg(long)]
     pub out: Option<PathBuf>,
 }

@@ -16,6 +16,7 @@ use swarm_transport::cleanup;
 use crate::cli::{CleanArgs, RunArgs};
 use crate::output;
 use crate::process::Status;
+use crate::resources::{self, GroupUsage, ProcessReport};
 use crate::signals::StopFlag;
 
 /// Exit code of a run stopped by SIGINT (128 + 2); SIGTERM gives 143.
@@ -122,7 +123,7 @@ pub fn run(args: RunArgs) -> ExitCode {
 }
 
 /// Raises the soft open-file limit to the hard one (the launcher's children inherit it).
-fn raise_open_file_limit() {
+pub fn raise_open_file_limit() {
     let mut limit = libc::rlimit {
         rlim_cur: 0,
         rlim_max: 0,
@@ -219,6 +220,8 @@ struct Supervisor {
     status: mpsc::Receiver<(Role, Status)>,
     readers: Vec<std::thread::JoinHandle<()>>,
     bar: ProgressBar,
+    usage: ProcessReport,
+    first_spawn: Option<Instant>,
 }
 
 impl Supervisor {
@@ -269,7 +272,7 @@ impl Supervisor {
         );
         let (tx, rx) = mpsc::channel();
         let mut s = Self {
-            run,
+            run: run.clone(),
             ticks,
             out: plan.out.clone(),
             connect_timeout: Duration::from_secs_f64(args.connect_timeout.max(1.0)),
@@ -280,6 +283,13 @@ impl Supervisor {
             status: rx,
             readers: Vec::new(),
             bar,
+            usage: ProcessReport {
+                run: run.clone(),
+                shards: robots.div_ceil(plan.shard_size),
+                shard_size: plan.shard_size,
+                ..ProcessReport::default()
+            },
+            first_spawn: None,
         };
         let out = plan.out.display().to_string();
         let mut monitor_args = vec!["monitor".to_string(), "--out".into(), out];
@@ -340,6 +350,7 @@ impl Supervisor {
                 Ok(())
             });
         }
+        self.first_spawn.get_or_insert_with(Instant::now);
         let mut child = cmd.spawn().map_err(|e| format!("spawning {role}: {e}"))?;
         let pid = child.id() as i32;
         if self.pgid == 0 {
@@ -360,23 +371,52 @@ impl Supervisor {
         Ok(())
     }
 
-    /// Reaps every child that has exited; returns the ones that ended now.
+    /// Reaps every child that has exited, adding its CPU time to its group; returns the
+    /// ones that ended now.
     fn reap(&mut self) -> Vec<(Role, ExitStatus)> {
         let mut ended = Vec::new();
         loop {
             let mut raw = 0;
-            // SAFETY: plain waitpid on our own children.
-            let pid = unsafe { libc::waitpid(-1, &mut raw, libc::WNOHANG) };
+            // SAFETY: zeroed rusage is a valid value for wait4 to fill.
+            let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+            // SAFETY: plain wait4 on our own children.
+            let pid = unsafe { libc::wait4(-1, &mut raw, libc::WNOHANG, &mut usage) };
             if pid <= 0 {
                 break;
             }
             if let Some((role, _child)) = self.children.remove(&pid) {
+                let cpu = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+                self.group(role).cpu_s_total += cpu(usage.ru_utime) + cpu(usage.ru_stime);
                 let status = ExitStatus::from_raw(raw);
                 self.exited.insert(role, status);
                 ended.push((role, status));
             }
         }
         ended
+    }
+
+    fn group(&mut self, role: Role) -> &mut GroupUsage {
+        match role {
+            Role::World => &mut self.usage.world,
+            Role::Monitor => &mut self.usage.monitor,
+            Role::Shard(_) => &mut self.usage.shard,
+            Role::Robot(_) => &mut self.usage.robot,
+        }
+    }
+
+    /// Samples memory, files and maps of every live child, and the run's shared memory.
+    fn sample_resources(&mut self, tick: u32) {
+        let pids: Vec<(i32, Role)> = self.children.iter().map(|(p, (r, _))| (*p, *r)).collect();
+        for (pid, role) in pids {
+            let group = self.group(role);
+            group.processes += 1;
+            group.add_sample(pid);
+        }
+        self.usage.sample_tick = tick;
+        self.usage.shm_bytes = resources::shm_bytes(
+            Path::new("/dev/shm"),
+            &swarm_transport::run_prefix(&self.run),
+        );
     }
 
     fn await_ready(&mut self, processes: usize) -> Result<(), String> {
@@ -440,6 +480,8 @@ impl Supervisor {
         let mut monitor_done = false;
         let mut failure: Option<String> = None;
         let mut interrupted = None;
+        let mut sampled = false;
+        let sample_at = self.ticks.div_ceil(10).clamp(1, 20);
 
         while !self.children.is_empty() {
             for (role, status) in self.reap() {
@@ -458,12 +500,20 @@ impl Supervisor {
                 Ok((Role::Monitor, Status::Connected(n))) => {
                     connected = true;
                     self.bar.set_message("running");
+                    self.usage.startup_s =
+                        self.first_spawn.map_or(0.0, |t| t.elapsed().as_secs_f64());
                     tracing::info!(
-                        "{n} robots connected after {:.2} s",
-                        started.elapsed().as_secs_f64()
+                        "{n} robots connected {:.2} s after the first process was spawned",
+                        self.usage.startup_s
                     );
                 }
-                Ok((Role::Monitor, Status::Progress(k))) => self.bar.set_position(u64::from(k)),
+                Ok((Role::Monitor, Status::Progress(k))) => {
+                    self.bar.set_position(u64::from(k));
+                    if !sampled && k >= sample_at {
+                        self.sample_resources(k);
+                        sampled = true;
+                    }
+                }
                 Ok((Role::Monitor, Status::Done)) => {
                     monitor_done = true;
                     self.bar.set_position(u64::from(self.ticks));
@@ -492,6 +542,11 @@ impl Supervisor {
         match cleanup::remove_run(&self.run) {
             Ok(_) => {}
             Err(e) => tracing::warn!("cleaning shared memory of run {}: {e}", self.run),
+        }
+        self.usage.robot_pss_kib_mean = self.usage.robot.pss_kib_mean();
+        let usage = serde_json::to_string_pretty(&self.usage).expect("usage serialises");
+        if let Err(e) = std::fs::write(self.out.join("processes.json"), usage + "\n") {
+            tracing::warn!("writing processes.json: {e}");
         }
         let left = cleanup::run_files(&self.run);
         if !left.is_empty() {

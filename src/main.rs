@@ -4,6 +4,7 @@
 //! processes the launcher spawns (one binary, so a launcher can never start a stale or
 //! missing robot build).
 
+mod bench;
 mod calibrate;
 mod cli;
 mod collide;
@@ -11,6 +12,7 @@ mod inprocess;
 mod launcher;
 mod output;
 mod process;
+mod resources;
 mod signals;
 
 use std::process::ExitCode;
@@ -37,6 +39,7 @@ fn main() -> ExitCode {
     match command {
         Command::Run(args) => launcher::run(args),
         Command::Collide(args) => collide::run(args),
+        Command::Bench(args) => bench::run(args),
         Command::Calibrate(args) => calibrate::run(args),
         Command::Clean(args) => launcher::clean(args),
         Command::World(args) => process::world::main(args),

@@ -309,3 +309,90 @@ chart_fn!(CollideChart, [CollideRow], |root, d| {
 pub fn write_collide_plot(dir: &Path, rows: &[CollideRow]) -> Result<Vec<PathBuf>, String> {
     render(dir, "collide", &CollideChart(rows))
 }
+
+/// Several named series of `(x, y)` points on a log-scale y axis.
+struct LineChart<'a> {
+    title: &'a str,
+    x_desc: &'a str,
+    y_desc: &'a str,
+    lines: &'a [(String, Vec<(f64, f64)>)],
+}
+
+impl Chart for LineChart<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> PlotResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let points = self.lines.iter().flat_map(|(_, p)| p.iter());
+        let (mut x_max, mut y_min, mut y_max) = (1.0f64, f64::INFINITY, 1.0f64);
+        for &(x, y) in points {
+            x_max = x_max.max(x);
+            y_min = y_min.min(y);
+            y_max = y_max.max(y);
+        }
+        let y_min = if y_min.is_finite() {
+            (y_min / 2.0).max(1.0)
+        } else {
+            1.0
+        };
+        let mut chart = ChartBuilder::on(root)
+            .caption(self.title, ("sans-serif", 24))
+            .margin(12)
+            .x_label_area_size(44)
+            .y_label_area_size(80)
+            .build_cartesian_2d(0f64..x_max * 1.05, (y_min..y_max * 2.0).log_scale())
+            .map_err(e)?;
+        chart
+            .configure_mesh()
+            .x_desc(self.x_desc)
+            .y_desc(self.y_desc)
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .y_label_formatter(&|v| format!("{v:.0}"))
+            .label_style(("sans-serif", 16))
+            .draw()
+            .map_err(e)?;
+        for (i, (label, pts)) in self.lines.iter().enumerate() {
+            let color = Palette99::pick(i).to_rgba();
+            chart
+                .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
+                .map_err(e)?
+                .label(label.clone())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                });
+            chart
+                .draw_series(pts.iter().map(|p| Circle::new(*p, 3, color.filled())))
+                .map_err(e)?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .draw()
+            .map_err(e)
+    }
+}
+
+/// Writes `<stem>.svg` and `<stem>.png`: one line per named series, log-scale y.
+pub fn write_line_plot(
+    dir: &Path,
+    stem: &str,
+    title: &str,
+    x_desc: &str,
+    y_desc: &str,
+    lines: &[(String, Vec<(f64, f64)>)],
+) -> Result<(), String> {
+    render(
+        dir,
+        stem,
+        &LineChart {
+            title,
+            x_desc,
+            y_desc,
+            lines,
+        },
+    )
+    .map(|_| ())
+}

@@ -7,7 +7,7 @@ use std::collections::VecDeque;
 use std::process::ExitCode;
 
 use swarm_config::wire::{EstimateBatchHeader, EstimateMsg, HELLO_TICK, Observation};
-use swarm_transport::{Limits, ShardPorts};
+use swarm_transport::{Limits, ShardPorts, ShardWake};
 
 use super::{POLL, fail, load};
 use crate::cli::ShardArgs;
@@ -58,48 +58,54 @@ fn run(
     let mut next_tick = 1;
     let mut batch = Vec::with_capacity(size);
 
+    let mut woke = ShardWake::default();
     while next_tick <= last_tick {
         if stop.is_set() {
             return Ok(false);
         }
-        ports.wait(POLL)?;
+        ports.wait(POLL, &mut woke)?;
+        // A timeout names no one: then look at every input (a safety net, never a path
+        // the data depends on).
+        let everything = woke.timed_out;
 
         let mut sent_any = false;
         let mut error = None;
-        ports.drain_bits(|header, bits| {
-            let mut delivered = 0;
-            for (i, bit) in bits.iter().enumerate() {
-                let observation = Observation {
-                    tick: header.tick,
-                    collided: *bit,
-                    _reserved: [0; 3],
-                    published_ns: header.published_ns,
-                };
-                match ports.send_observation(first + i as u32, observation) {
-                    Ok(reached) => delivered += u32::from(reached),
-                    Err(e) => error = Some(e),
+        if woke.world || everything {
+            ports.drain_bits(|header, bits| {
+                let mut delivered = 0;
+                for (i, bit) in bits.iter().enumerate() {
+                    let observation = Observation {
+                        tick: header.tick,
+                        collided: *bit,
+                        _reserved: [0; 3],
+                        published_ns: header.published_ns,
+                    };
+                    match ports.send_observation(first + i as u32, observation) {
+                        Ok(reached) => delivered += u32::from(reached),
+                        Err(e) => error = Some(e),
+                    }
                 }
-            }
-            if delivered < bits.len() as u32 {
-                tracing::warn!(
-                    "shard {}: tick {}: the observation reached {delivered} of {} robots",
-                    args.shard,
-                    header.tick,
-                    bits.len()
-                );
-            }
-            let index = (header.tick - next_tick) as usize;
-            while pending.len() <= index {
-                pending.push_back(PendingTick {
-                    tick: next_tick + pending.len() as u32,
-                    estimates: vec![None; size],
-                    received: 0,
-                    delivered: 0,
-                });
-            }
-            pending[index].delivered = delivered;
-            sent_any = true;
-        })?;
+                if delivered < bits.len() as u32 {
+                    tracing::warn!(
+                        "shard {}: tick {}: the observation reached {delivered} of {} robots",
+                        args.shard,
+                        header.tick,
+                        bits.len()
+                    );
+                }
+                let index = (header.tick - next_tick) as usize;
+                while pending.len() <= index {
+                    pending.push_back(PendingTick {
+                        tick: next_tick + pending.len() as u32,
+                        estimates: vec![None; size],
+                        received: 0,
+                        delivered: 0,
+                    });
+                }
+                pending[index].delivered = delivered;
+                sent_any = true;
+            })?;
+        }
         if let Some(e) = error {
             return Err(e);
         }
@@ -109,7 +115,8 @@ fn run(
             }
         }
 
-        ports.drain_estimates(|m| {
+        let named = (!everything).then_some(woke.robots.as_slice());
+        ports.drain_estimates(named, |m| {
             let local = (m.robot - first) as usize;
             if m.tick == HELLO_TICK {
                 if hello[local].is_none() {

@@ -49,6 +49,7 @@ fn run(
     let mut truth = vec![RobotTruth::default(); robots as usize];
     let mut bits = vec![0u8; robots as usize];
     let mut unwoken = false;
+    let mut refilling = false;
 
     for tick in 1..=args.ticks {
         loop {
@@ -57,9 +58,18 @@ fn run(
             {
                 completed = Some(completed.unwrap_or(0).max(p.completed_tick));
             }
-            if completed.is_some_and(|done| tick <= done + window) {
+            // Refill the window only once it has drained: every robot then gets a whole
+            // batch of `window` ticks per wake-up instead of one tick per progress step.
+            let ready = match completed {
+                Some(done) if refilling => done + 1 >= tick,
+                Some(done) => tick <= done + window,
+                None => false,
+            };
+            if ready {
+                refilling = false;
                 break;
             }
+            refilling = true;
             // About to block: first wake the robots for what they have been sent.
             if unwoken {
                 wake_all(ports, limits)?;

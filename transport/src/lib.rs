@@ -195,6 +195,8 @@ pub struct WorldPorts {
     _node: Node<ipc::Service>,
     bits: Vec<Publisher<ipc::Service, [u8], ShardBitsHeader>>,
     shard_wake: Vec<Notifier<ipc::Service>>,
+    /// Event id the world uses on each shard's wake-up event.
+    shard_world_id: Vec<usize>,
     truth: Publisher<ipc::Service, [RobotTruth], TruthHeader>,
     monitor_wake: Notifier<ipc::Service>,
     progress: Subscriber<ipc::Service, Progress, ()>,
@@ -244,6 +246,9 @@ impl WorldPorts {
             _node: node,
             bits,
             shard_wake,
+            shard_world_id: (0..limits.shards())
+                .map(|k| limits.shard_robots(k).len())
+                .collect(),
             truth,
             monitor_wake,
             progress,
@@ -267,8 +272,9 @@ impl WorldPorts {
 
     /// Wakes shard `shard` to read what it was sent.
     pub fn wake_shard(&self, shard: u32) -> Result<()> {
+        let id = self.shard_world_id[shard as usize];
         self.shard_wake[shard as usize]
-            .notify()
+            .notify_with_custom_event_id(EventId::new(id))
             .map_err(|e| err(format!("waking shard {shard}"), e))?;
         Ok(())
     }
@@ -335,15 +341,37 @@ fn shard_bits_service(
         .map_err(|e| err(format!("bits service of shard {shard}"), e))
 }
 
+/// The shard's wake-up event. Robots notify it with their index in the shard as event id
+/// and the world with the id one past the last robot, so the shard reads only the
+/// subscribers that have something.
 fn shard_wake_service(
     node: &Node<ipc::Service>,
     run: &str,
     shard: u32,
     limits: Limits,
 ) -> Result<iceoryx2::service::port_factory::event::PortFactory<ipc::Service>> {
-    // The world and every robot of the shard notify it.
     let robots = limits.shard_robots(shard).len();
-    event_service(node, &services::shard_wake(run, shard), robots + 1)
+    let name = services::shard_wake(run, shard);
+    node.service_builder(&service_name(&name)?)
+        .event()
+        .max_notifiers(robots + 1)
+        .max_listeners(1)
+        .max_nodes(robots + 2)
+        .event_id_max_value(robots + 1)
+        .disable_notifier_created_event()
+        .disable_notifier_dropped_event()
+        .disable_notifier_dead_event()
+        .open_or_create()
+        .map_err(|e| err(format!("event service {name}"), e))
+}
+
+/// What woke a shard: the world (new bits), or robots (by index in the shard).
+#[derive(Debug, Default, Clone, PartialEq, Eq)]
+pub struct ShardWake {
+    pub world: bool,
+    pub robots: Vec<usize>,
+    /// The wait timed out (or was interrupted): nothing named, look at everything.
+    pub timed_out: bool,
 }
 
 fn shard_estimates_service(
@@ -436,6 +464,8 @@ pub struct RobotPorts {
     wake: Listener<ipc::Service>,
     estimate: Publisher<ipc::Service, EstimateMsg, ()>,
     shard_wake: Notifier<ipc::Service>,
+    /// This robot's index in its shard: the event id it wakes the shard with.
+    index_in_shard: usize,
 }
 
 impl RobotPorts {
@@ -461,6 +491,7 @@ impl RobotPorts {
             wake,
             estimate,
             shard_wake,
+            index_in_shard: (robot - limits.shard_robots(limits.shard_of(robot)).start) as usize,
         })
     }
 
@@ -485,7 +516,7 @@ impl RobotPorts {
     /// Wakes the robot's shard to collect what it published.
     pub fn wake_shard(&self) -> Result<()> {
         self.shard_wake
-            .notify()
+            .notify_with_custom_event_id(EventId::new(self.index_in_shard))
             .map_err(|e| err("waking shard", e))?;
         Ok(())
     }
@@ -592,11 +623,16 @@ impl ShardPorts {
         Ok(())
     }
 
-    /// Calls `f` for every estimate waiting from the shard's robots.
-    pub fn drain_estimates(&self, mut f: impl FnMut(&EstimateMsg)) -> Result<usize> {
+    /// Calls `f` for every estimate waiting from the shard's robots `robots` (indices in
+    /// the shard), or from all of them if `None`.
+    pub fn drain_estimates(
+        &self,
+        robots: Option<&[usize]>,
+        mut f: impl FnMut(&EstimateMsg),
+    ) -> Result<usize> {
         let mut count = 0;
-        for (i, subscriber) in self.estimates.iter().enumerate() {
-            while let Some(sample) = subscriber.receive().map_err(|e| {
+        let mut drain = |i: usize| -> Result<()> {
+            while let Some(sample) = self.estimates[i].receive().map_err(|e| {
                 err(
                     format!(
                         "receiving estimate of robot {}",
@@ -608,6 +644,11 @@ impl ShardPorts {
                 f(&sample);
                 count += 1;
             }
+            Ok(())
+        };
+        match robots {
+            Some(list) => list.iter().try_for_each(|&i| drain(i))?,
+            None => (0..self.estimates.len()).try_for_each(&mut drain)?,
         }
         Ok(count)
     }
@@ -632,9 +673,28 @@ impl ShardPorts {
         Ok(())
     }
 
-    /// Blocks until the world or a robot wakes the shard, or `timeout` passes.
-    pub fn wait(&self, timeout: Duration) -> Result<bool> {
-        wait_on(&self.wake, timeout)
+    /// Blocks until the world or a robot wakes the shard, or `timeout` passes, and says who.
+    pub fn wait(&self, timeout: Duration, woke: &mut ShardWake) -> Result<()> {
+        woke.world = false;
+        woke.robots.clear();
+        let robots = self.estimates.len();
+        let result = self.wake.timed_wait(
+            |activation| {
+                let id = activation.id.as_value();
+                if id >= robots {
+                    woke.world = true;
+                } else {
+                    woke.robots.push(id);
+                }
+            },
+            timeout,
+        );
+        match result {
+            Ok(n) => woke.timed_out = n == 0,
+            Err(ListenerWaitError::InterruptSignal) => woke.timed_out = true,
+            Err(e) => return Err(err("waiting for an event", e)),
+        }
+        Ok(())
     }
 }
 

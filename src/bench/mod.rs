@@ -1,0 +1,406 @@
+//! `swarm bench`: how far two cores carry the runtime. For each swarm size N it runs the
+//! ring10 model (cells deepened in proportion to N, so the density and the science stay
+//! those of ring10) with N robot processes over iceoryx2 at every window W, and the same
+//! work three other ways: in one process (no IPC), over plain Unix sockets (same window),
+//! and a bare futex wake-up loop (the machine's limit for one wake-up per robot per tick).
+
+mod futex;
+mod sockets;
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode, Stdio};
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde::Serialize;
+use swarm_config::{Overrides, Scenario};
+
+use crate::cli::BenchArgs;
+use crate::collide::parse_range;
+
+/// What one transport measured at one N and window.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct TransportResult {
+    pub transport: String,
+    pub robots: usize,
+    pub window: u32,
+    pub ticks: u32,
+    pub startup_s: f64,
+    pub wall_s: f64,
+    pub ticks_per_s: f64,
+    pub robot_updates_per_s: f64,
+    pub latency_us_p50: f64,
+    pub latency_us_p99: f64,
+    pub lost: u64,
+    pub cpu_s_world: Option<f64>,
+    pub cpu_s_monitor: Option<f64>,
+    pub cpu_s_shards: Option<f64>,
+    pub cpu_s_robots: Option<f64>,
+    pub pss_kib_per_robot: Option<f64>,
+    pub pss_kib_total: Option<u64>,
+    pub world_fds: Option<usize>,
+    pub world_maps: Option<usize>,
+    pub shard_fds_max: Option<usize>,
+    pub shm_bytes: Option<u64>,
+    pub error: Option<String>,
+}
+
+/// Ticks for a run of `robots` at `window`: about `work` robot updates, and at least ten
+/// full windows (a shorter run measures filling the pipeline, not running it).
+fn ticks_for(robots: usize, window: u32, work: u64, fixed: Option<u32>) -> u32 {
+    fixed.unwrap_or_else(|| ((work / robots as u64).clamp(20, 5000) as u32).max(10 * window))
+}
+
+/// ring10 with `robots` robots and cells `0.2 * robots / 45` m deep: the same density.
+fn scaled_scenario(dir: &Path, robots: usize) -> Result<PathBuf, String> {
+    let text = swarm_config::scenario::BUILTIN_SCENARIOS
+        .iter()
+        .find(|(n, _)| *n == "ring10")
+        .expect("ring10 is built in")
+        .1;
+    let depth = 0.2 * robots as f64 / 45.0;
+    let scaled = text
+        .replace("length = 0.2\n", &format!("length = {depth}\n"))
+        .replace("robots = 45\n", &format!("robots = {robots}\n"))
+        .replace("name = \"ring10\"", &format!("name = \"ring10-n{robots}\""));
+    let path = dir.join(format!("ring10-n{robots}.toml"));
+    std::fs::write(&path, scaled).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}
+
+fn swarm_run(
+    scenario: &Path,
+    ticks: u32,
+    window: u32,
+    out: &Path,
+    in_process: bool,
+) -> Result<(serde_json::Value, Option<serde_json::Value>), String> {
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let mut cmd = Command::new(exe);
+    cmd.args(["run", "--quiet", "--no-trace", "--seed", "1"])
+        .arg("--scenario")
+        .arg(scenario)
+        .args([
+            "--ticks",
+            &ticks.to_string(),
+            "--window",
+            &window.to_string(),
+        ])
+        .arg("--out")
+        .arg(out)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped());
+    if in_process {
+        cmd.arg("--in-process");
+    }
+    let output = cmd.output().map_err(|e| e.to_string())?;
+    if !output.status.success() {
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        return Err(stderr.lines().last().unwrap_or("failed").to_string());
+    }
+    let read = |name: &str| -> Option<serde_json::Value> {
+        serde_json::from_str(&std::fs::read_to_string(out.join(name)).ok()?).ok()
+    };
+    let report = read("report.json").ok_or("no report.json")?;
+    Ok((report, read("processes.json")))
+}
+
+fn from_report(
+    transport: &str,
+    robots: usize,
+    window: u32,
+    ticks: u32,
+    report: &serde_json::Value,
+    processes: Option<&serde_json::Value>,
+) -> TransportResult {
+    let f = |v: &serde_json::Value, path: &str| {
+        path.split('.')
+            .try_fold(v, |v, k| v.get(k))
+            .and_then(|v| v.as_f64())
+    };
+    let u = |v: &serde_json::Value, path: &str| f(v, path).map(|x| x as u64);
+    let mut r = TransportResult {
+        transport: transport.into(),
+        robots,
+        window,
+        ticks,
+        wall_s: f(report, "timing.wall_s").unwrap_or(f64::NAN),
+        ticks_per_s: f(report, "timing.ticks_per_s").unwrap_or(f64::NAN),
+        robot_updates_per_s: f(report, "timing.robot_updates_per_s").unwrap_or(f64::NAN),
+        latency_us_p50: f(report, "timing.latency_us_p50").unwrap_or(f64::NAN),
+        latency_us_p99: f(report, "timing.latency_us_p99").unwrap_or(f64::NAN),
+        lost: u(report, "lost").unwrap_or(u64::MAX),
+        ..TransportResult::default()
+    };
+    if let Some(p) = processes {
+        r.startup_s = f(p, "startup_s").unwrap_or(f64::NAN);
+        r.cpu_s_world = f(p, "world.cpu_s_total");
+        r.cpu_s_monitor = f(p, "monitor.cpu_s_total");
+        r.cpu_s_shards = f(p, "shard.cpu_s_total");
+        r.cpu_s_robots = f(p, "robot.cpu_s_total");
+        r.pss_kib_per_robot = f(p, "robot_pss_kib_mean");
+        r.pss_kib_total = ["world", "monitor", "shard", "robot"]
+            .iter()
+            .map(|g| u(p, &format!("{g}.pss_kib_total")).unwrap_or(0))
+            .sum::<u64>()
+            .into();
+        r.world_fds = u(p, "world.fds_max").map(|x| x as usize);
+        r.world_maps = u(p, "world.maps_max").map(|x| x as usize);
+        r.shard_fds_max = u(p, "shard.fds_max").map(|x| x as usize);
+        r.shm_bytes = u(p, "shm_bytes");
+    }
+    r
+}
+
+pub fn run(args: BenchArgs) -> ExitCode {
+    let bad = |m: String| {
+        eprintln!("error: {m}");
+        ExitCode::from(crate::EXIT_BAD_INPUT)
+    };
+    let sizes = match parse_range(&args.robots) {
+        Ok(v) => v,
+        Err(e) => return bad(format!("--robots {}: {e}", args.robots)),
+    };
+    let windows: Vec<u32> = match parse_range(&args.window) {
+        Ok(v) if v.iter().all(|w| *w <= 1024) => v.into_iter().map(|w| w as u32).collect(),
+        Ok(_) => return bad(format!("--window {}: at most 1024", args.window)),
+        Err(e) => return bad(format!("--window {}: {e}", args.window)),
+    };
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| crate::output::default_out_dir("bench", 1));
+    if out.join("bench.json").exists() {
+        return bad(format!("--out {}: holds an earlier bench", out.display()));
+    }
+    if let Err(e) = crate::output::check_out_dir(&out)
+        .and_then(|_| std::fs::create_dir_all(out.join("runs")).map_err(|e| e.to_string()))
+    {
+        return bad(e);
+    }
+    crate::launcher::raise_open_file_limit();
+
+    let per_size = 2 + 2 * windows.len() as u64;
+    let bar = if std::io::stderr().is_terminal() {
+        ProgressBar::new(per_size * sizes.len() as u64)
+    } else {
+        ProgressBar::with_draw_target(
+            Some(per_size * sizes.len() as u64),
+            ProgressDrawTarget::hidden(),
+        )
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} bench [{bar:30}] {pos}/{len}  {msg}")
+            .expect("template")
+            .progress_chars("=> "),
+    );
+    let mut results = Vec::new();
+    for &n in &sizes {
+        let ticks = ticks_for(n, 1, args.work, args.ticks);
+        let scenario_path = match scaled_scenario(&out, n) {
+            Ok(p) => p,
+            Err(e) => return bad(e),
+        };
+        let scenario = match Scenario::load(
+            scenario_path.to_str().expect("utf-8 path"),
+            Overrides {
+                ticks: Some(ticks),
+                ..Overrides::default()
+            },
+        ) {
+            Ok(s) => s,
+            Err(e) => return bad(e.to_string()),
+        };
+        bar.set_message(format!("N = {n}: in-process"));
+        let dir = out.join("runs").join(format!("n{n}-in-process"));
+        results.push(match swarm_run(&scenario_path, ticks, 1, &dir, true) {
+            Ok((report, _)) => from_report("in-process", n, 1, ticks, &report, None),
+            Err(e) => failed("in-process", n, 1, ticks, e),
+        });
+        bar.inc(1);
+        for &w in &windows {
+            let ticks = ticks_for(n, w, args.work, args.ticks);
+            let scenario = Scenario {
+                ticks,
+                ..scenario.clone()
+            };
+            bar.set_message(format!("N = {n}: iceoryx2, window {w}"));
+            let dir = out.join("runs").join(format!("n{n}-iceoryx2-w{w}"));
+            results.push(match swarm_run(&scenario_path, ticks, w, &dir, false) {
+                Ok((report, processes)) => {
+                    from_report("iceoryx2", n, w, ticks, &report, processes.as_ref())
+                }
+                Err(e) => failed("iceoryx2", n, w, ticks, e),
+            });
+            bar.inc(1);
+            bar.set_message(format!("N = {n}: unix sockets, window {w}"));
+            results.push(match sockets::run(&scenario, w, 1) {
+                Ok(mut r) => {
+                    r.transport = "unix-sockets".into();
+                    r.robots = n;
+                    r.window = w;
+                    r.ticks = ticks;
+                    r.ticks_per_s = f64::from(ticks) / r.wall_s;
+                    r
+                }
+                Err(e) => failed("unix-sockets", n, w, ticks, e),
+            });
+            bar.inc(1);
+        }
+        bar.set_message(format!("N = {n}: futex wake-up loop"));
+        results.push(match futex::run(n, ticks) {
+            Ok(rate) => TransportResult {
+                transport: "futex-limit".into(),
+                robots: n,
+                window: 1,
+                ticks,
+                robot_updates_per_s: rate,
+                ticks_per_s: rate / n as f64,
+                ..TransportResult::default()
+            },
+            Err(e) => failed("futex-limit", n, 1, ticks, e),
+        });
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+
+    let table = markdown(&results);
+    let json = serde_json::json!({
+        "machine": { "cpus": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(0) },
+        "work_per_run": args.work,
+        "results": results,
+    });
+    let written = std::fs::write(
+        out.join("bench.json"),
+        serde_json::to_string_pretty(&json).expect("json") + "\n",
+    )
+    .and_then(|_| std::fs::write(out.join("bench.md"), &table))
+    .map_err(|e| e.to_string())
+    .and_then(|_| plot(&out, &results));
+    if let Err(e) = written {
+        eprintln!("error: writing results: {e}");
+        return ExitCode::FAILURE;
+    }
+    println!("{table}");
+    println!("files: {}/bench.{{json,md,svg,png}}", out.display());
+    if results
+        .iter()
+        .any(|r| r.error.is_some() || (r.lost != 0 && r.lost != u64::MAX))
+    {
+        eprintln!("error: some runs failed or lost messages (see the table)");
+        return ExitCode::FAILURE;
+    }
+    ExitCode::SUCCESS
+}
+
+fn failed(transport: &str, robots: usize, window: u32, ticks: u32, e: String) -> TransportResult {
+    TransportResult {
+        transport: transport.into(),
+        robots,
+        window,
+        ticks,
+        robot_updates_per_s: f64::NAN,
+        error: Some(e),
+        ..TransportResult::default()
+    }
+}
+
+fn opt<T: std::fmt::Display>(v: Option<T>) -> String {
+    v.map_or("–".into(), |v| v.to_string())
+}
+
+/// The table: one row per (N, transport, window), with ratios measured in the same bench.
+fn markdown(results: &[TransportResult]) -> String {
+    let mut s = String::from(
+        "| N | transport | W | start-up s | robot-updates/s | vs sockets W=1 | of futex limit | latency p50 / p99 µs | CPU s world / monitor / shards / robots | PSS KiB per robot / total MiB | world fds / maps | shard fds | /dev/shm MiB | lost |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for r in results {
+        let same_n = |t: &str, w: u32| {
+            results
+                .iter()
+                .find(|x| x.robots == r.robots && x.transport == t && x.window == w)
+                .map(|x| x.robot_updates_per_s)
+        };
+        let ratio = |base: Option<f64>| match base {
+            Some(b) if b > 0.0 && r.robot_updates_per_s.is_finite() => {
+                format!("{:.2}x", r.robot_updates_per_s / b)
+            }
+            _ => "–".into(),
+        };
+        let f1 = |v: Option<f64>| v.map_or("–".into(), |v| format!("{v:.1}"));
+        let rate = if let Some(e) = &r.error {
+            format!("failed: {e}")
+        } else {
+            format!("{:.0}", r.robot_updates_per_s)
+        };
+        s += &format!(
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            r.robots,
+            r.transport,
+            r.window,
+            if r.startup_s > 0.0 {
+                format!("{:.2}", r.startup_s)
+            } else {
+                "–".into()
+            },
+            rate,
+            ratio(same_n("unix-sockets", 1)),
+            ratio(same_n("futex-limit", 1)),
+            if r.latency_us_p50 > 0.0 {
+                format!("{:.0} / {:.0}", r.latency_us_p50, r.latency_us_p99)
+            } else {
+                "–".into()
+            },
+            match (
+                r.cpu_s_world,
+                r.cpu_s_monitor,
+                r.cpu_s_shards,
+                r.cpu_s_robots
+            ) {
+                (Some(a), Some(b), Some(c), Some(d)) =>
+                    format!("{a:.1} / {b:.1} / {c:.1} / {d:.1}"),
+                _ => "–".into(),
+            },
+            match (r.pss_kib_per_robot, r.pss_kib_total) {
+                (Some(a), Some(t)) => format!("{a:.0} / {:.0}", t as f64 / 1024.0),
+                _ => "–".into(),
+            },
+            match (r.world_fds, r.world_maps) {
+                (Some(a), Some(b)) => format!("{a} / {b}"),
+                _ => "–".into(),
+            },
+            opt(r.shard_fds_max),
+            f1(r.shm_bytes.map(|b| b as f64 / (1024.0 * 1024.0))),
+            if r.lost == u64::MAX {
+                "–".into()
+            } else {
+                r.lost.to_string()
+            },
+        );
+    }
+    s
+}
+
+fn plot(out: &Path, results: &[TransportResult]) -> Result<(), String> {
+    let mut lines: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    for r in results.iter().filter(|r| r.robot_updates_per_s.is_finite()) {
+        let label = if r.transport == "iceoryx2" || r.transport == "unix-sockets" {
+            format!("{} W={}", r.transport, r.window)
+        } else {
+            r.transport.clone()
+        };
+        match lines.iter_mut().find(|(l, _)| *l == label) {
+            Some((_, pts)) => pts.push((r.robots as f64, r.robot_updates_per_s)),
+            None => lines.push((label, vec![(r.robots as f64, r.robot_updates_per_s)])),
+        }
+    }
+    swarm_monitor::plots::write_line_plot(
+        out,
+        "bench",
+        "Robot updates per second on this machine",
+        "robots N",
+        "robot updates / s (log)",
+        &lines,
+    )
+}

@@ -1,0 +1,181 @@
+//! The plain-socket baseline: the same pipeline as the iceoryx2 runtime (the real world,
+//! one process per robot running the real filter, the same window pacing and the same
+//! 16-byte observation), over one Unix `SOCK_SEQPACKET` socket pair per robot instead of
+//! shared memory. World and monitor share the parent process here; robots are forked.
+//! This transport exists for measurement only.
+
+use std::os::fd::{AsRawFd, FromRawFd, OwnedFd};
+use std::time::Instant;
+
+use hdrhistogram::Histogram;
+use swarm_config::Scenario;
+use swarm_robot::Localizer;
+use swarm_world::World;
+
+use super::TransportResult;
+
+fn socket_pair() -> Result<(OwnedFd, OwnedFd), String> {
+    let mut fds = [0; 2];
+    // SAFETY: socketpair fills two fds on success.
+    if unsafe {
+        libc::socketpair(
+            libc::AF_UNIX,
+            libc::SOCK_SEQPACKET | libc::SOCK_CLOEXEC,
+            0,
+            fds.as_mut_ptr(),
+        )
+    } != 0
+    {
+        return Err(format!("socketpair: {}", std::io::Error::last_os_error()));
+    }
+    // SAFETY: fresh fds we own.
+    Ok(unsafe { (OwnedFd::from_raw_fd(fds[0]), OwnedFd::from_raw_fd(fds[1])) })
+}
+
+fn send(fd: i32, bytes: &[u8]) -> bool {
+    // SAFETY: valid buffer and fd.
+    unsafe { libc::send(fd, bytes.as_ptr().cast(), bytes.len(), 0) == bytes.len() as isize }
+}
+
+fn recv(fd: i32, buf: &mut [u8]) -> isize {
+    // SAFETY: valid buffer and fd.
+    unsafe { libc::recv(fd, buf.as_mut_ptr().cast(), buf.len(), 0) }
+}
+
+fn now_ns() -> u64 {
+    crate::signals::monotonic_ns()
+}
+
+/// Observation: tick u32, bit u8, 3 spare, publish time u64 (16 bytes, as on iceoryx2).
+fn encode_observation(tick: u32, bit: bool, ns: u64) -> [u8; 16] {
+    let mut b = [0u8; 16];
+    b[..4].copy_from_slice(&tick.to_le_bytes());
+    b[4] = u8::from(bit);
+    b[8..].copy_from_slice(&ns.to_le_bytes());
+    b
+}
+
+pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResult, String> {
+    let robots = scenario.model.robots;
+    let ticks = scenario.ticks;
+    let spawn_start = Instant::now();
+    let mut parents = Vec::with_capacity(robots);
+    let mut pids = Vec::with_capacity(robots);
+    for i in 0..robots {
+        let (parent, child) = socket_pair()?;
+        // SAFETY: the child runs the filter loop on its socket and exits with _exit.
+        let pid = unsafe { libc::fork() };
+        if pid < 0 {
+            return Err(format!("fork failed after {i} robots"));
+        }
+        if pid == 0 {
+            drop(parents);
+            drop(parent);
+            robot_loop(child.as_raw_fd(), i as u32, scenario);
+            unsafe { libc::_exit(0) };
+        }
+        drop(child);
+        parents.push(parent);
+        pids.push(pid);
+    }
+    let startup_s = spawn_start.elapsed().as_secs_f64();
+
+    // SAFETY: epoll over the parent ends, to wait for any robot's reply.
+    let epoll = unsafe { libc::epoll_create1(libc::EPOLL_CLOEXEC) };
+    for (i, fd) in parents.iter().enumerate() {
+        let mut ev = libc::epoll_event {
+            events: libc::EPOLLIN as u32,
+            u64: i as u64,
+        };
+        unsafe { libc::epoll_ctl(epoll, libc::EPOLL_CTL_ADD, fd.as_raw_fd(), &mut ev) };
+    }
+
+    let mut world = World::new(scenario, seed);
+    let mut latency = Histogram::<u64>::new_with_bounds(1, 3_600_000_000_000, 3).expect("bounds");
+    let mut replies = vec![0u32; ticks as usize + 2];
+    let mut completed = 0u32;
+    let mut published = vec![0u64; ticks as usize + 2];
+    let mut events = vec![libc::epoll_event { events: 0, u64: 0 }; 256];
+    let mut buf = [0u8; 64];
+    let mut received = 0u64;
+    let start = Instant::now();
+    let mut next = 1u32;
+    while completed < ticks {
+        while next <= ticks && next <= completed + window {
+            let state = world.step();
+            let ns = now_ns();
+            published[next as usize] = ns;
+            for (fd, bit) in parents.iter().zip(state.collided) {
+                if !send(fd.as_raw_fd(), &encode_observation(next, *bit, ns)) {
+                    return Err(format!("send: {}", std::io::Error::last_os_error()));
+                }
+            }
+            next += 1;
+        }
+        // SAFETY: valid epoll fd and buffer.
+        let n = unsafe { libc::epoll_wait(epoll, events.as_mut_ptr(), events.len() as i32, 1000) };
+        for ev in &events[..n.max(0) as usize] {
+            let fd = parents[ev.u64 as usize].as_raw_fd();
+            // Drain this robot's replies without blocking.
+            loop {
+                // SAFETY: valid buffer and fd.
+                let got = unsafe {
+                    libc::recv(fd, buf.as_mut_ptr().cast(), buf.len(), libc::MSG_DONTWAIT)
+                };
+                if got < 8 {
+                    break;
+                }
+                let tick = u32::from_le_bytes(buf[..4].try_into().expect("4 bytes"));
+                let _ = latency.record(now_ns().saturating_sub(published[tick as usize]).max(1));
+                replies[tick as usize] += 1;
+                received += 1;
+            }
+        }
+        while completed < ticks && replies[completed as usize + 1] == robots as u32 {
+            completed += 1;
+        }
+    }
+    let wall_s = start.elapsed().as_secs_f64();
+    for fd in &parents {
+        send(fd.as_raw_fd(), &encode_observation(u32::MAX, false, 0));
+    }
+    for pid in pids {
+        unsafe { libc::waitpid(pid, std::ptr::null_mut(), 0) };
+    }
+    unsafe { libc::close(epoll) };
+    let expected = robots as u64 * u64::from(ticks);
+    Ok(TransportResult {
+        startup_s,
+        wall_s,
+        robot_updates_per_s: received as f64 / wall_s,
+        latency_us_p50: latency.value_at_quantile(0.5) as f64 / 1000.0,
+        latency_us_p99: latency.value_at_quantile(0.99) as f64 / 1000.0,
+        lost: expected.saturating_sub(received),
+        ..TransportResult::default()
+    })
+}
+
+fn robot_loop(fd: i32, robot: u32, scenario: &Scenario) {
+    let mut localizer = Localizer::new(&scenario.model);
+    let mut buf = [0u8; 16];
+    loop {
+        if recv(fd, &mut buf) < 16 {
+            return;
+        }
+        let tick = u32::from_le_bytes(buf[..4].try_into().expect("4 bytes"));
+        if tick == u32::MAX {
+            return;
+        }
+        let estimate = localizer.observe(tick, buf[4] != 0);
+        let mut reply = [0u8; 24];
+        reply[..4].copy_from_slice(&tick.to_le_bytes());
+        reply[4..8].copy_from_slice(&robot.to_le_bytes());
+        if let Some(e) = estimate {
+            reply[8..12].copy_from_slice(&(e.cell as u32).to_le_bytes());
+            reply[16..24].copy_from_slice(&e.entropy.to_le_bytes());
+        }
+        if !send(fd, &reply) {
+            return;
+        }
+    }
+}

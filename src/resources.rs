@@ -1,0 +1,100 @@
+//! What the processes of a run cost the machine: memory (PSS), open files, memory maps,
+//! shared memory and CPU time, read from `/proc` and from `wait4`'s resource usage.
+
+use std::path::Path;
+
+use serde::Serialize;
+
+/// Proportional set size of a process in KiB (`/proc/<pid>/smaps_rollup`): its private
+/// memory plus its share of memory it shares with others, so PSS adds up across processes.
+pub fn pss_kib(pid: i32) -> Option<u64> {
+    let text = std::fs::read_to_string(format!("/proc/{pid}/smaps_rollup")).ok()?;
+    text.lines()
+        .find(|l| l.starts_with("Pss:"))?
+        .split_whitespace()
+        .nth(1)?
+        .parse()
+        .ok()
+}
+
+/// Open file descriptors of a process.
+pub fn open_fds(pid: i32) -> Option<usize> {
+    Some(std::fs::read_dir(format!("/proc/{pid}/fd")).ok()?.count())
+}
+
+/// Memory maps of a process (each counts against `vm.max_map_count`).
+pub fn memory_maps(pid: i32) -> Option<usize> {
+    Some(
+        std::fs::read_to_string(format!("/proc/{pid}/maps"))
+            .ok()?
+            .lines()
+            .count(),
+    )
+}
+
+/// Bytes of memory used by files under `dir` whose names start with `prefix` (recursing
+/// into matching directories).
+pub fn shm_bytes(dir: &Path, prefix: &str) -> u64 {
+    use std::os::unix::fs::MetadataExt;
+    fn walk(dir: &Path, inside: bool, prefix: &str) -> u64 {
+        let Ok(entries) = std::fs::read_dir(dir) else {
+            return 0;
+        };
+        let mut total = 0;
+        for e in entries.flatten() {
+            let matches = inside || e.file_name().to_string_lossy().starts_with(prefix);
+            let Ok(meta) = e.metadata() else { continue };
+            if meta.is_dir() && matches {
+                total += walk(&e.path(), true, prefix);
+            } else if matches {
+                total += meta.blocks() * 512;
+            }
+        }
+        total
+    }
+    walk(dir, false, prefix)
+}
+
+/// Resource use of one group of processes (all robots, all shards, ...).
+#[derive(Debug, Clone, Copy, Default, Serialize)]
+pub struct GroupUsage {
+    pub processes: usize,
+    pub pss_kib_total: u64,
+    pub pss_kib_max: u64,
+    pub fds_max: usize,
+    pub maps_max: usize,
+    pub cpu_s_total: f64,
+}
+
+impl GroupUsage {
+    pub fn add_sample(&mut self, pid: i32) {
+        let pss = pss_kib(pid).unwrap_or(0);
+        self.pss_kib_total += pss;
+        self.pss_kib_max = self.pss_kib_max.max(pss);
+        self.fds_max = self.fds_max.max(open_fds(pid).unwrap_or(0));
+        self.maps_max = self.maps_max.max(memory_maps(pid).unwrap_or(0));
+    }
+
+    pub fn pss_kib_mean(&self) -> f64 {
+        self.pss_kib_total as f64 / self.processes.max(1) as f64
+    }
+}
+
+/// `processes.json`: what the launcher measured about a run's processes.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct ProcessReport {
+    pub run: String,
+    /// First spawn until every robot has said hello, in seconds.
+    pub startup_s: f64,
+    pub shards: u32,
+    pub shard_size: u32,
+    /// Tick at which memory, files and maps were sampled (connections are opened lazily,
+    /// so the sample is taken once ticks are flowing).
+    pub sample_tick: u32,
+    pub shm_bytes: u64,
+    pub world: GroupUsage,
+    pub monitor: GroupUsage,
+    pub shard: GroupUsage,
+    pub robot: GroupUsage,
+    pub robot_pss_kib_mean: f64,
+}
