@@ -43,6 +43,86 @@ pub struct Plan {
 /// static, port-tag and dynamic files open, plus a connection or socket per port).
 pub const FDS_PER_ROBOT_IN_SHARD: u64 = 16;
 
+/// Memory maps a shard holds per robot (each shared segment and connection is a map).
+pub const MAPS_PER_ROBOT_IN_SHARD: u64 = 10;
+
+/// Memory a robot costs the machine: its own PSS plus its share of its shard's segments.
+pub const BYTES_PER_ROBOT: u64 = 3 << 20;
+
+fn read_number(path: &str) -> Option<u64> {
+    std::fs::read_to_string(path).ok()?.trim().parse().ok()
+}
+
+/// Checks that `processes` more processes, shards of `shard_size` robots and `robots`
+/// robots fit this machine's limits; the error names the limit and how to raise it.
+pub fn check_machine_limits(robots: u32, shard_size: u32, processes: u64) -> Result<(), String> {
+    let running = std::fs::read_dir("/proc")
+        .map(|d| {
+            d.flatten()
+                .filter(|e| {
+                    e.file_name()
+                        .to_string_lossy()
+                        .bytes()
+                        .all(|b| b.is_ascii_digit())
+                })
+                .count() as u64
+        })
+        .unwrap_or(0);
+    if let Some(pid_max) = read_number("/proc/sys/kernel/pid_max")
+        && running + processes > pid_max
+    {
+        return Err(format!(
+            "--robots {robots}: the run needs {processes} processes and {running} are running, \
+             more than kernel.pid_max = {pid_max} (raise it: sysctl -w kernel.pid_max=4194304)"
+        ));
+    }
+    let mut nproc = libc::rlimit {
+        rlim_cur: 0,
+        rlim_max: 0,
+    };
+    // SAFETY: plain syscall on a valid struct.
+    if unsafe { libc::getrlimit(libc::RLIMIT_NPROC, &mut nproc) } == 0
+        && nproc.rlim_cur != libc::RLIM_INFINITY
+        && running + processes > nproc.rlim_cur
+    {
+        return Err(format!(
+            "--robots {robots}: the run needs {processes} processes, more than the process \
+             limit RLIMIT_NPROC = {} allows (raise it with `ulimit -u`)",
+            nproc.rlim_cur
+        ));
+    }
+    if let Some(max_maps) = read_number("/proc/sys/vm/max_map_count") {
+        let needed = u64::from(shard_size) * MAPS_PER_ROBOT_IN_SHARD + 512;
+        if needed > max_maps {
+            return Err(format!(
+                "--shard-size {shard_size}: a shard maps about {needed} memory regions, more than \
+                 vm.max_map_count = {max_maps} (use a smaller --shard-size or raise it: \
+                 sysctl -w vm.max_map_count={})",
+                needed * 2
+            ));
+        }
+    }
+    let available = std::fs::read_to_string("/proc/meminfo").ok().and_then(|m| {
+        m.lines()
+            .find(|l| l.starts_with("MemAvailable:"))?
+            .split_whitespace()
+            .nth(1)?
+            .parse::<u64>()
+            .ok()
+    });
+    if let Some(kib) = available {
+        let needed = u64::from(robots) * BYTES_PER_ROBOT;
+        if needed > kib * 1024 {
+            return Err(format!(
+                "--robots {robots}: the run needs about {} MiB of memory, {} MiB are available",
+                needed >> 20,
+                kib >> 10
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Largest default shard: beyond this a shard's per-wake scan of its robots gets long.
 pub const MAX_DEFAULT_SHARD: u32 = 500;
 
@@ -88,6 +168,11 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         Some(s) => s,
         None => fit.min(MAX_DEFAULT_SHARD),
     };
+    if !args.in_process {
+        let robots = scenario.model.robots as u32;
+        let shards = u64::from(robots.div_ceil(shard_size));
+        check_machine_limits(robots, shard_size, u64::from(robots) + shards + 2)?;
+    }
     Ok(Plan {
         scenario,
         seed,

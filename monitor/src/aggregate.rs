@@ -67,7 +67,10 @@ pub struct Aggregator<W: Write> {
     scratch: DVector<f64>,
     latency: Histogram<u64>,
     pids: BTreeSet<u32>,
-    errors: BTreeMap<i64, u64>,
+    /// Each robot's last process id, so the set above is touched only when one changes.
+    last_pid: Vec<Option<u32>>,
+    /// Count of each error `e`, at index `e + M - 1` (errors lie in `-(M-1)..=M-1`).
+    errors: Vec<u64>,
     exact: u64,
     within_one: u64,
     prediction_exact: u64,
@@ -116,7 +119,8 @@ impl<W: Write> Aggregator<W> {
             scratch: model.initial_vector(),
             latency: Histogram::new_with_bounds(1, 3_600_000_000_000, 3).expect("valid bounds"),
             pids: BTreeSet::new(),
-            errors: BTreeMap::new(),
+            last_pid: vec![None; model.robots],
+            errors: vec![0; 2 * model.cells() - 1],
             exact: 0,
             within_one: 0,
             prediction_exact: 0,
@@ -158,7 +162,16 @@ impl<W: Write> Aggregator<W> {
     /// Records one estimate. Estimates for a tick already finalised, or a second one for
     /// the same `(tick, robot)`, are counted as duplicates and otherwise ignored.
     pub fn add_estimate(&mut self, estimate: EstimateRecord) -> std::io::Result<()> {
-        self.pids.insert(estimate.pid);
+        match self.last_pid.get_mut(estimate.robot as usize) {
+            Some(last) if *last == Some(estimate.pid) => {}
+            Some(last) => {
+                *last = Some(estimate.pid);
+                self.pids.insert(estimate.pid);
+            }
+            None => {
+                self.pids.insert(estimate.pid);
+            }
+        }
         self.counts.gaps += u64::from(estimate.gap);
         let robot = estimate.robot as usize;
         let accepted = robot < self.robots
@@ -219,7 +232,7 @@ impl<W: Write> Aggregator<W> {
                 entropy_count += 1;
                 if let Some(t) = t {
                     let err = self.model.cell_error(cell as usize, t.cell as usize);
-                    *self.errors.entry(err).or_default() += 1;
+                    self.errors[(err + self.model.cells() as i64 - 1) as usize] += 1;
                     self.exact += u64::from(err == 0);
                     self.within_one += u64::from(err.abs() <= 1);
                     self.prediction_exact += u64::from(prediction_cell == t.cell as usize);
@@ -286,9 +299,8 @@ impl<W: Write> Aggregator<W> {
             within_one: self.within_one as f64 / n,
             scored: self.scored,
             error_histogram: self
-                .errors
-                .iter()
-                .map(|(e, c)| (e.to_string(), *c))
+                .error_counts()
+                .map(|(e, c)| (e.to_string(), c))
                 .collect(),
         }
     }
@@ -318,6 +330,16 @@ impl<W: Write> Aggregator<W> {
         }
     }
 
+    /// `(error, count)` for every error that occurred, in increasing order.
+    fn error_counts(&self) -> impl Iterator<Item = (i64, u64)> + '_ {
+        let offset = self.model.cells() as i64 - 1;
+        self.errors
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| **c > 0)
+            .map(move |(i, c)| (i as i64 - offset, *c))
+    }
+
     /// The data of the per-run figures.
     pub fn series(&self, title: &str) -> RunSeries {
         RunSeries {
@@ -330,7 +352,7 @@ impl<W: Write> Aggregator<W> {
             entropy: self.focus.entropy.clone(),
             mean_entropy: self.entropy_per_tick.clone(),
             max_entropy: (self.model.cells() as f64).ln(),
-            errors: self.errors.iter().map(|(k, c)| (*k, *c)).collect(),
+            errors: self.error_counts().collect(),
         }
     }
 

@@ -68,15 +68,38 @@ impl ForwardFilter {
     /// If no cell can explain the observation (all products zero), the observation is
     /// ignored and the posterior is the prediction: the filter never divides by zero.
     pub fn observe(&mut self, likelihood: &DVector<f64>) {
-        self.posterior.copy_from(&self.prediction);
-        self.posterior.component_mul_assign(likelihood);
-        let total = self.posterior.sum();
+        let mut total = 0.0;
+        for ((post, pred), l) in self
+            .posterior
+            .iter_mut()
+            .zip(self.prediction.iter())
+            .zip(likelihood.iter())
+        {
+            *post = pred * l;
+            total += *post;
+        }
         if total > 0.0 && total.is_finite() {
-            self.posterior /= total;
+            self.posterior.iter_mut().for_each(|p| *p /= total);
         } else {
             self.posterior.copy_from(&self.prediction);
         }
         self.advance();
+    }
+
+    /// [`Self::estimate`] and [`Self::entropy`] in one pass over the posterior.
+    pub fn estimate_and_entropy(&self) -> (usize, f64) {
+        let mut best = 0;
+        let mut h = 0.0;
+        let p = self.posterior.as_slice();
+        for (i, v) in p.iter().enumerate() {
+            if *v > p[best] {
+                best = i;
+            }
+            if *v > 0.0 {
+                h -= v * v.ln();
+            }
+        }
+        (best, h)
     }
 
     /// A tick without observation (a message that never came): the posterior is the
@@ -89,8 +112,8 @@ impl ForwardFilter {
     fn advance(&mut self) {
         self.transition.apply(&self.posterior, &mut self.prediction);
         // P is column-stochastic, so this only corrects rounding drift.
-        let total = self.prediction.sum();
-        self.prediction /= total;
+        let total: f64 = self.prediction.iter().sum();
+        self.prediction.iter_mut().for_each(|p| *p /= total);
     }
 
     /// `delta_k`, the posterior after the last tick.
@@ -142,6 +165,14 @@ mod tests {
     fn entropy_of_uniform_is_log_m_and_of_point_mass_is_zero() {
         assert!((entropy(&[0.25; 4]) - 4f64.ln()).abs() < 1e-15);
         assert_eq!(entropy(&[0.0, 1.0, 0.0]), 0.0);
+    }
+
+    #[test]
+    fn one_pass_estimate_and_entropy_equal_the_separate_ones() {
+        let p = DMatrix::identity(4, 4);
+        let mut f = ForwardFilter::new(p, DVector::from_vec(vec![0.1, 0.4, 0.4, 0.1]));
+        f.observe(&DVector::from_vec(vec![0.9, 0.3, 0.3, 0.0]));
+        assert_eq!(f.estimate_and_entropy(), (f.estimate(), f.entropy()));
     }
 
     #[test]

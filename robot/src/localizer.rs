@@ -129,10 +129,11 @@ impl Localizer {
         self.emission.likelihood(collided, &mut self.likelihood);
         self.filter.observe(&self.likelihood);
         self.last_tick = tick;
+        let (cell, entropy) = self.filter.estimate_and_entropy();
         Some(Estimate {
             tick,
-            cell: self.filter.estimate(),
-            entropy: self.filter.entropy(),
+            cell,
+            entropy,
             gap,
         })
     }
@@ -187,12 +188,13 @@ impl SwarmFilters {
             } else {
                 &self.given_none
             });
+            let (cell, entropy) = filter.estimate_and_entropy();
             estimate(
                 robot,
                 Estimate {
                     tick,
-                    cell: filter.estimate(),
-                    entropy: filter.entropy(),
+                    cell,
+                    entropy,
                     gap: 0,
                 },
             );

@@ -1,0 +1,76 @@
+//! `swarm bench` end to end on a small swarm: every transport runs and nothing is lost.
+
+mod common;
+
+use common::*;
+
+#[test]
+fn bench_runs_every_transport_and_writes_its_table_and_plot() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "bench");
+    let result = run(&[
+        "bench",
+        "--robots",
+        "12,30",
+        "--window",
+        "1,4",
+        "--ticks",
+        "40",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        result.status.success(),
+        "{}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap();
+    let results = json["results"].as_array().unwrap();
+    // Per N: in-process, iceoryx2 and sockets at two windows, futex.
+    assert_eq!(results.len(), 2 * (1 + 2 * 2 + 1));
+    for r in results {
+        assert!(r["error"].is_null(), "{r}");
+        assert!(r["robot_updates_per_s"].as_f64().unwrap() > 0.0, "{r}");
+        if r["transport"] != "futex-limit" {
+            assert_eq!(r["lost"], 0, "{r}");
+        }
+        if r["transport"] == "iceoryx2" {
+            assert!(r["pss_kib_per_robot"].as_f64().unwrap() > 0.0);
+            assert!(r["world_fds"].as_u64().unwrap() > 0);
+            assert!(r["startup_s"].as_f64().unwrap() > 0.0);
+        }
+    }
+    let table = std::fs::read_to_string(out.join("bench.md")).unwrap();
+    assert!(table.contains("| 30 | iceoryx2 | 4 |"), "{table}");
+    assert!(out.join("bench.svg").exists() && out.join("bench.png").exists());
+}
+
+#[test]
+fn a_swarm_beyond_the_process_limit_is_refused_before_anything_starts() {
+    let tmp = tempfile::tempdir().unwrap();
+    let scenario = tmp.path().join("huge.toml");
+    let ring = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/config/scenarios/ring10.toml"
+    ))
+    .unwrap()
+    .replace("robots = 45", "robots = 100000")
+    .replace("length = 0.2", "length = 500.0");
+    std::fs::write(&scenario, ring).unwrap();
+    let out = out_dir(&tmp, "never");
+    let result = run(&[
+        "run",
+        "--scenario",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(result.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert!(
+        stderr.contains("pid_max") || stderr.contains("RLIMIT_NPROC"),
+        "{stderr}"
+    );
+    assert!(!out.exists());
+}
