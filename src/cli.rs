@@ -70,13 +70,13 @@ pub struct RunArgs {
     #[arg(long, default_value = "ring10")]
     pub scenario: String,
     /// Number of robots (overrides the scenario's).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..))]
     pub robots: Option<u32>,
     /// Number of ticks (overrides the scenario's).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..))]
     pub ticks: Option<u32>,
     /// Seed of the world (defaults to the scenario's).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub seed: Option<u64>,
     /// Walk scenarios: the robots' emission model (overrides the scenario's).
     #[arg(long, value_enum)]
@@ -89,11 +89,11 @@ pub struct RunArgs {
     pub in_process: bool,
     /// Ticks the world may run ahead of the slowest robot (1 = lockstep). Robots are woken
     /// once per batch, which is where shared memory pays.
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..=1024))]
     pub window: u32,
     /// Robots per shard process (default: as many as one process's open-file limit allows,
     /// at most 500).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..))]
     pub shard_size: Option<u32>,
     /// Seconds to wait for every process to connect before giving up.
     #[arg(long, default_value_t = 60.0)]
@@ -128,16 +128,16 @@ impl Default for RunArgs {
 #[derive(Debug, Args, Clone)]
 pub struct CollideArgs {
     /// Robot radius r in metres.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
     pub radius: f64,
     /// Side of the square domain in metres.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub side: f64,
     /// Robot counts: `A..B` (step 10), `A..B:STEP` or a list `A,B,C`.
     #[arg(long, default_value = "10..120")]
     pub robots: String,
     /// Independent drops per robot count.
-    #[arg(long, default_value_t = 10_000, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = 10_000, allow_negative_numbers = true, value_parser = clap::value_parser!(u64).range(1..))]
     pub trials: u64,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,

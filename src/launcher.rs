@@ -295,6 +295,9 @@ fn describe(status: ExitStatus) -> String {
 
 struct Supervisor {
     run: String,
+    scenario: String,
+    robots: u32,
+    seed: u64,
     ticks: u32,
     out: PathBuf,
     connect_timeout: Duration,
@@ -358,6 +361,9 @@ impl Supervisor {
         let (tx, rx) = mpsc::channel();
         let mut s = Self {
             run: run.clone(),
+            scenario: plan.scenario.name.clone(),
+            robots,
+            seed: plan.seed,
             ticks,
             out: plan.out.clone(),
             connect_timeout: Duration::from_secs_f64(args.connect_timeout.max(1.0)),
@@ -491,7 +497,9 @@ impl Supervisor {
 
     /// Samples memory, files and maps of every live child, and the run's shared memory.
     fn sample_resources(&mut self, tick: u32) {
-        let pids: Vec<(i32, Role)> = self.children.iter().map(|(p, (r, _))| (*p, *r)).collect();
+        // World, monitor and shards first: reading thousands of robots takes a while.
+        let mut pids: Vec<(i32, Role)> = self.children.iter().map(|(p, (r, _))| (*p, *r)).collect();
+        pids.sort_by_key(|(_, role)| matches!(role, Role::Robot(_)));
         for (pid, role) in pids {
             let group = self.group(role);
             group.processes += 1;
@@ -542,7 +550,12 @@ impl Supervisor {
         }
         self.signal_all(libc::SIGTERM);
         let deadline = Instant::now() + GRACE;
-        while !self.children.is_empty() && Instant::now() < deadline {
+        let signals = self.stop.count();
+        // A further SIGINT/SIGTERM while stopping means: now.
+        while !self.children.is_empty()
+            && Instant::now() < deadline
+            && self.stop.count() <= signals.max(1)
+        {
             self.reap();
             std::thread::sleep(Duration::from_millis(10));
         }
@@ -559,6 +572,38 @@ impl Supervisor {
         }
     }
 
+    /// When the monitor could not write a report (it died), writes what the launcher knows
+    /// as a partial one, so a failed run always leaves `report.json` with `complete: false`.
+    fn ensure_report(&self, failure: &str, last_tick: u32) {
+        let path = self.out.join(output::REPORT);
+        if let Some(mut report) = output::read_report(&self.out) {
+            report["failure"] = failure.into();
+            report["complete"] = false.into();
+            let _ = std::fs::write(
+                &path,
+                serde_json::to_string_pretty(&report).expect("json") + "\n",
+            );
+            return;
+        }
+        let report = serde_json::json!({
+            "run": self.run,
+            "scenario": self.scenario,
+            "robots": self.robots,
+            "ticks": self.ticks,
+            "seed": self.seed,
+            "complete": false,
+            "failure": failure,
+            "written_by": "launcher (the monitor left no report)",
+            "ticks_completed": last_tick,
+        });
+        let tmp = self.out.join(".report.json.tmp");
+        let _ = std::fs::write(
+            &tmp,
+            serde_json::to_string_pretty(&report).expect("json") + "\n",
+        )
+        .and_then(|_| std::fs::rename(&tmp, &path));
+    }
+
     fn supervise(&mut self) -> ExitCode {
         let started = Instant::now();
         let mut connected = false;
@@ -566,6 +611,7 @@ impl Supervisor {
         let mut failure: Option<String> = None;
         let mut interrupted = None;
         let mut sampled = false;
+        let mut last_tick = 0;
         let sample_at = self.ticks.div_ceil(10).clamp(1, 20);
 
         while !self.children.is_empty() {
@@ -593,6 +639,7 @@ impl Supervisor {
                     );
                 }
                 Ok((Role::Monitor, Status::Progress(k))) => {
+                    last_tick = k;
                     self.bar.set_position(u64::from(k));
                     if !sampled && k >= sample_at {
                         self.sample_resources(k);
@@ -644,10 +691,12 @@ impl Supervisor {
 
         if let Some(sig) = interrupted {
             tracing::warn!("interrupted by signal {sig}; the report is partial");
+            self.ensure_report(&format!("interrupted by signal {sig}"), last_tick);
             return ExitCode::from(128 + sig as u8);
         }
         if let Some(f) = failure {
             tracing::error!("run failed: {f}");
+            self.ensure_report(&f, last_tick);
             return ExitCode::FAILURE;
         }
         if !monitor_done {

@@ -10,6 +10,7 @@ use signal_hook::consts::{SIGINT, SIGTERM};
 pub struct StopFlag {
     stop: Arc<AtomicBool>,
     signal: Arc<AtomicI32>,
+    count: Arc<AtomicI32>,
 }
 
 impl StopFlag {
@@ -18,14 +19,19 @@ impl StopFlag {
         let flag = Self {
             stop: Arc::new(AtomicBool::new(false)),
             signal: Arc::new(AtomicI32::new(0)),
+            count: Arc::new(AtomicI32::new(0)),
         };
         for sig in [SIGINT, SIGTERM] {
             let stop = flag.stop.clone();
             let signal = flag.signal.clone();
+            let count = flag.count.clone();
             // SAFETY: the handler only stores into atomics, which is async-signal-safe.
             let _ = unsafe {
                 signal_hook::low_level::register(sig, move || {
-                    signal.store(sig, Ordering::SeqCst);
+                    if signal.load(Ordering::SeqCst) == 0 {
+                        signal.store(sig, Ordering::SeqCst);
+                    }
+                    count.fetch_add(1, Ordering::SeqCst);
                     stop.store(true, Ordering::SeqCst);
                 })
             };
@@ -35,6 +41,11 @@ impl StopFlag {
 
     pub fn is_set(&self) -> bool {
         self.stop.load(Ordering::SeqCst)
+    }
+
+    /// How many termination signals arrived.
+    pub fn count(&self) -> i32 {
+        self.count.load(Ordering::SeqCst)
     }
 
     /// The signal that stopped us, if any.

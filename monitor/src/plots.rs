@@ -340,7 +340,7 @@ impl Chart for LineChart<'_> {
             .margin(12)
             .x_label_area_size(44)
             .y_label_area_size(80)
-            .build_cartesian_2d(0f64..x_max * 1.05, (y_min..y_max * 2.0).log_scale())
+            .build_cartesian_2d(0f64..x_max * 1.05, (y_min..y_max * 30.0).log_scale())
             .map_err(e)?;
         chart
             .configure_mesh()
@@ -366,7 +366,7 @@ impl Chart for LineChart<'_> {
         }
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
+            .position(SeriesLabelPosition::UpperRight)
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .label_font(("sans-serif", 14))

@@ -1,0 +1,190 @@
+//! Faults with real processes and real signals: nothing hangs, nothing is left behind.
+
+mod common;
+
+use std::path::Path;
+use std::process::Child;
+use std::time::{Duration, Instant};
+
+use common::*;
+
+/// Starts a long static10 run and waits until it is ticking; returns the launcher and the
+/// pid of the child whose role is `role` (`world`, `monitor`, ...).
+fn start_long_run(out: &Path, robots: &str) -> Child {
+    let launcher = swarm()
+        .args([
+            "run",
+            "--scenario",
+            "static10",
+            "--robots",
+            robots,
+            "--ticks",
+            "1000000",
+            "--quiet",
+            "--out",
+        ])
+        .arg(out)
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < 20_000 {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "run never started"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    launcher
+}
+
+fn role_pid(launcher: &Child, role: &str) -> u32 {
+    children_of(launcher.id())
+        .into_iter()
+        .find(|(_, args)| args.get(1).map(String::as_str) == Some(role))
+        .unwrap_or_else(|| panic!("no {role} process"))
+        .0
+}
+
+fn run_id(launcher: &Child) -> String {
+    let (_, args) = children_of(launcher.id())
+        .into_iter()
+        .next()
+        .expect("a child");
+    let i = args.iter().position(|a| a == "--run").expect("--run");
+    args[i + 1].clone()
+}
+
+fn wait_exit(mut launcher: Child, limit: Duration) -> (Option<i32>, Duration) {
+    let start = Instant::now();
+    loop {
+        if let Some(status) = launcher.try_wait().unwrap() {
+            return (status.code(), start.elapsed());
+        }
+        if start.elapsed() > limit {
+            let _ = launcher.kill();
+            panic!("launcher still running after {limit:?}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+fn killing_a_core_process_ends_the_run_cleanly(role: &str) {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, role);
+    let launcher = start_long_run(&out, "10");
+    let run = run_id(&launcher);
+    let children: Vec<u32> = children_of(launcher.id())
+        .into_iter()
+        .map(|(p, _)| p)
+        .collect();
+    let victim = role_pid(&launcher, role);
+    unsafe { libc::kill(victim as i32, libc::SIGKILL) };
+    let (code, took) = wait_exit(launcher, Duration::from_secs(10));
+    assert_eq!(
+        code,
+        Some(1),
+        "the launcher exits non-zero when the {role} dies"
+    );
+    assert!(took < Duration::from_secs(4), "took {took:?}");
+    for pid in children {
+        assert!(!alive(pid), "process {pid} outlived the {role}");
+    }
+    let r = report(&out);
+    assert_eq!(r["complete"], false);
+    assert!(
+        r["failure"].as_str().unwrap().contains(role),
+        "{}",
+        r["failure"]
+    );
+    assert!(
+        shm_files_of(&run).is_empty(),
+        "shared memory of run {run} remains"
+    );
+}
+
+#[test]
+fn world_sigkill_stops_every_process_and_leaves_a_partial_report() {
+    killing_a_core_process_ends_the_run_cleanly("world");
+}
+
+#[test]
+fn monitor_sigkill_stops_every_process_and_leaves_a_partial_report() {
+    killing_a_core_process_ends_the_run_cleanly("monitor");
+}
+
+#[test]
+fn launcher_sigkill_leaves_no_orphan_and_clean_removes_its_shared_memory() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "killed");
+    let mut launcher = start_long_run(&out, "10");
+    let run_of_launcher = run_id(&launcher);
+    let children: Vec<u32> = children_of(launcher.id())
+        .into_iter()
+        .map(|(p, _)| p)
+        .collect();
+    assert_eq!(children.len(), 13, "world, monitor, shard and 10 robots");
+    launcher.kill().unwrap();
+    launcher.wait().unwrap();
+    let start = Instant::now();
+    while children.iter().any(|p| alive(*p)) {
+        assert!(
+            start.elapsed() < Duration::from_secs(3),
+            "orphans survived the launcher"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let clean = run(&["clean"]);
+    assert!(clean.status.success());
+    assert!(
+        shm_files_of(&run_of_launcher).is_empty(),
+        "swarm clean left files of run {run_of_launcher}"
+    );
+}
+
+#[test]
+fn two_runs_at_once_with_the_same_seed_match_a_run_alone() {
+    let tmp = tempfile::tempdir().unwrap();
+    let args = |out: &Path| {
+        vec![
+            "run".to_string(),
+            "--ticks".into(),
+            "150".into(),
+            "--seed".into(),
+            "9".into(),
+            "--quiet".into(),
+            "--out".into(),
+            out.display().to_string(),
+        ]
+    };
+    let alone = out_dir(&tmp, "alone");
+    assert!(swarm().args(args(&alone)).status().unwrap().success());
+    let (a, b) = (out_dir(&tmp, "a"), out_dir(&tmp, "b"));
+    let mut first = swarm().args(args(&a)).spawn().unwrap();
+    let mut second = swarm().args(args(&b)).spawn().unwrap();
+    assert!(first.wait().unwrap().success() && second.wait().unwrap().success());
+    let trace = |d: &Path| std::fs::read(d.join("trace.csv")).unwrap();
+    assert!(trace(&a) == trace(&alone) && trace(&b) == trace(&alone));
+    assert_ne!(report(&a)["run"], report(&b)["run"]);
+}
+
+#[test]
+fn a_second_sigint_ends_the_launcher_at_once() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "twice");
+    let launcher = start_long_run(&out, "10");
+    let children: Vec<u32> = children_of(launcher.id())
+        .into_iter()
+        .map(|(p, _)| p)
+        .collect();
+    // Stop the world so the graceful path has to wait for it.
+    unsafe { libc::kill(role_pid(&launcher, "world") as i32, libc::SIGSTOP) };
+    unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+    std::thread::sleep(Duration::from_millis(200));
+    unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+    let (code, took) = wait_exit(launcher, Duration::from_secs(10));
+    assert_eq!(code, Some(130));
+    assert!(took < Duration::from_secs(2), "took {took:?}");
+    for pid in children {
+        assert!(!alive(pid), "process {pid} survived");
+    }
+}
