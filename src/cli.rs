@@ -104,6 +104,9 @@ pub struct RunArgs {
     /// Print nothing but errors.
     #[arg(long, short)]
     pub quiet: bool,
+    /// Filled from the global `--log-level`, to hand it on to the spawned processes.
+    #[arg(skip)]
+    pub log_level: Option<String>,
 }
 
 impl Default for RunArgs {
@@ -121,6 +124,7 @@ impl Default for RunArgs {
             connect_timeout: 60.0,
             no_trace: false,
             quiet: false,
+            log_level: None,
         }
     }
 }

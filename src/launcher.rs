@@ -310,6 +310,9 @@ struct Supervisor {
     bar: ProgressBar,
     usage: ProcessReport,
     first_spawn: Option<Instant>,
+    shard_size: u32,
+    /// Each shard's stdin, on which it learns which of its robots died.
+    shard_control: HashMap<u32, std::process::ChildStdin>,
 }
 
 impl Supervisor {
@@ -381,8 +384,13 @@ impl Supervisor {
                 ..ProcessReport::default()
             },
             first_spawn: None,
+            shard_size: plan.shard_size,
+            shard_control: HashMap::new(),
         };
         let out = plan.out.display().to_string();
+        if let Some(level) = &args.log_level {
+            common.extend(["--log-level".into(), level.clone()]);
+        }
         let mut monitor_args = vec!["monitor".to_string(), "--out".into(), out];
         if args.no_trace {
             monitor_args.push("--no-trace".into());
@@ -418,7 +426,12 @@ impl Supervisor {
     ) -> Result<(), String> {
         let mut cmd = Command::new(exe);
         cmd.args(args)
-            .stdin(Stdio::null())
+            // A shard reads the names of dead robots of its group on its stdin.
+            .stdin(if matches!(role, Role::Shard(_)) {
+                Stdio::piped()
+            } else {
+                Stdio::null()
+            })
             .stdout(if status.is_some() {
                 Stdio::piped()
             } else {
@@ -444,6 +457,9 @@ impl Supervisor {
         self.first_spawn.get_or_insert_with(Instant::now);
         let mut child = cmd.spawn().map_err(|e| format!("spawning {role}: {e}"))?;
         let pid = child.id() as i32;
+        if let (Role::Shard(k), Some(stdin)) = (role, child.stdin.take()) {
+            self.shard_control.insert(k, stdin);
+        }
         if self.pgid == 0 {
             self.pgid = pid;
         }
@@ -572,6 +588,17 @@ impl Supervisor {
         }
     }
 
+    /// Tells robot `robot`'s shard that its process is gone.
+    fn report_dead_robot(&mut self, robot: u32) {
+        use std::io::Write;
+        let shard = robot / self.shard_size;
+        if let Some(stdin) = self.shard_control.get_mut(&shard)
+            && let Err(e) = writeln!(stdin, "dead {robot}").and_then(|_| stdin.flush())
+        {
+            tracing::warn!("telling shard {shard} that robot {robot} is gone: {e}");
+        }
+    }
+
     /// When the monitor could not write a report (it died), writes what the launcher knows
     /// as a partial one, so a failed run always leaves `report.json` with `complete: false`.
     fn ensure_report(&self, failure: &str, last_tick: u32) {
@@ -616,8 +643,20 @@ impl Supervisor {
 
         while !self.children.is_empty() {
             for (role, status) in self.reap() {
-                if !status.success() && failure.is_none() {
-                    failure = Some(format!("{role} {}", describe(status)));
+                match role {
+                    // A robot that dies does not end the run: its shard stands in for it
+                    // and the monitor counts its estimates as lost from then on.
+                    Role::Robot(i) if !status.success() && !monitor_done => {
+                        tracing::warn!(
+                            "robot {i} {}; the run goes on and its estimates count as lost",
+                            describe(status)
+                        );
+                        self.report_dead_robot(i);
+                    }
+                    _ if !status.success() && failure.is_none() => {
+                        failure = Some(format!("{role} {}", describe(status)));
+                    }
+                    _ => {}
                 }
             }
             if failure.is_some() || interrupted.is_some() {

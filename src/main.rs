@@ -32,7 +32,10 @@ fn main() -> ExitCode {
             return ExitCode::from(if e.use_stderr() { EXIT_BAD_INPUT } else { 0 });
         }
     };
-    let command = cli.command.unwrap_or_default();
+    let mut command = cli.command.unwrap_or_default();
+    if let Command::Run(args) = &mut command {
+        args.log_level.clone_from(&cli.log_level);
+    }
     let quiet = matches!(&command, Command::Run(a) if a.quiet);
     init_logging(cli.log_level.as_deref(), command.is_process() || quiet);
     swarm_transport::quiet_iceoryx_log();

@@ -188,3 +188,58 @@ fn a_second_sigint_ends_the_launcher_at_once() {
         assert!(!alive(pid), "process {pid} survived");
     }
 }
+
+#[test]
+fn robot_sigkill_mid_run_completes_the_run_and_counts_exactly_its_missing_estimates() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "robot");
+    let ticks = 4000;
+    let launcher = swarm()
+        .args(["run", "--ticks", &ticks.to_string(), "--quiet", "--out"])
+        .arg(&out)
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < 100_000 {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "run never started"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let run = run_id(&launcher);
+    let victim = children_of(launcher.id())
+        .into_iter()
+        .find(|(_, a)| {
+            a.get(1).map(String::as_str) == Some("robot")
+                && a.get(3).map(String::as_str) == Some("7")
+        })
+        .expect("robot 7")
+        .0;
+    unsafe { libc::kill(victim as i32, libc::SIGKILL) };
+    let (code, _) = wait_exit(launcher, Duration::from_secs(60));
+    assert_eq!(code, Some(0), "the run goes on without the robot");
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    let missing = r["missing_robots"].as_array().unwrap();
+    assert_eq!(missing.len(), 1, "{missing:?}");
+    assert_eq!(missing[0]["robot"], 7);
+    let first = missing[0]["first_missing_tick"].as_u64().unwrap();
+    assert!(first > 1 && first <= ticks, "{first}");
+    let lost = r["lost"].as_u64().unwrap();
+    assert_eq!(
+        lost,
+        ticks - first + 1,
+        "lost counts exactly robot 7's missing ticks"
+    );
+    assert_eq!(r["estimates_received"].as_u64().unwrap(), 45 * ticks - lost);
+    assert_eq!(r["robot_processes"], 45);
+    // The trace keeps a row for every (tick, robot); robot 7's estimate is empty from then on.
+    let trace = std::fs::read_to_string(out.join("trace.csv")).unwrap();
+    let empty = trace
+        .lines()
+        .filter(|l| l.split(',').nth(3) == Some(""))
+        .count() as u64;
+    assert_eq!(empty, lost);
+    assert!(shm_files_of(&run).is_empty());
+}

@@ -50,6 +50,20 @@ pub struct EstimateMsg {
 }
 
 impl EstimateMsg {
+    /// Stand-in a shard sends for a robot that died: process id 0 marks an estimate (or a
+    /// hello) that will never come; the monitor counts it as lost.
+    pub fn missing(robot: u32, tick: u32) -> Self {
+        Self {
+            tick,
+            ..Self::hello(robot, 0)
+        }
+    }
+
+    /// Whether this is a shard's stand-in for a dead robot's estimate.
+    pub fn is_missing(&self) -> bool {
+        self.pid == 0
+    }
+
     pub fn hello(robot: u32, pid: u32) -> Self {
         Self {
             tick: HELLO_TICK,

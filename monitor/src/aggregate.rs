@@ -36,6 +36,8 @@ struct PendingTick {
     tick: u32,
     truth: Option<Vec<TruthRecord>>,
     estimates: Vec<Option<(u16, f64)>>,
+    /// Robots whose estimate arrived or is known never to come.
+    resolved: Vec<bool>,
     received: usize,
 }
 
@@ -45,6 +47,7 @@ impl PendingTick {
             tick,
             truth: None,
             estimates: vec![None; robots],
+            resolved: vec![false; robots],
             received: 0,
         }
     }
@@ -176,8 +179,9 @@ impl<W: Write> Aggregator<W> {
         let robot = estimate.robot as usize;
         let accepted = robot < self.robots
             && match self.slot(estimate.tick) {
-                Some(slot) if slot.estimates[robot].is_none() => {
+                Some(slot) if !slot.resolved[robot] => {
                     slot.estimates[robot] = Some((estimate.cell, estimate.entropy));
+                    slot.resolved[robot] = true;
                     slot.received += 1;
                     true
                 }
@@ -188,6 +192,20 @@ impl<W: Write> Aggregator<W> {
             let _ = self.latency.record(estimate.latency_ns.max(1));
         } else {
             self.counts.duplicates += 1;
+        }
+        self.finalize_ready()
+    }
+
+    /// Records that robot `robot`'s estimate of `tick` will never arrive (its process is
+    /// gone): the tick need not wait for it, and it counts as lost.
+    pub fn add_missing(&mut self, robot: u32, tick: u32) -> std::io::Result<()> {
+        let r = robot as usize;
+        if r < self.robots
+            && let Some(slot) = self.slot(tick)
+            && !slot.resolved[r]
+        {
+            slot.resolved[r] = true;
+            slot.received += 1;
         }
         self.finalize_ready()
     }

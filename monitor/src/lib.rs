@@ -33,7 +33,7 @@ impl<W: Write> Aggregator<W> {
             robots: model.robots,
             ticks,
             seed: info.seed,
-            complete: self.is_complete() && counts.lost == 0,
+            complete: self.is_complete(),
             mode: info.mode.clone(),
             window: info.window,
             robot_processes: self.robot_processes(),

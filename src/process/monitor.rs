@@ -86,7 +86,7 @@ fn run(
         ports.drain_batches(|header, batch| {
             if header.tick == HELLO_TICK {
                 connected += batch.len() as u32;
-                for m in batch {
+                for m in batch.iter().filter(|m| !m.is_missing()) {
                     agg.add_robot_process(m.pid);
                 }
             } else {
@@ -127,6 +127,12 @@ fn run(
         ports.drain_batches(|header, batch| {
             agg.add_observations_sent(u64::from(header.delivered));
             for m in batch {
+                if m.is_missing() {
+                    if let Err(e) = agg.add_missing(m.robot, m.tick) {
+                        io_error = Some(e);
+                    }
+                    continue;
+                }
                 let record = EstimateRecord {
                     robot: m.robot,
                     tick: m.tick,

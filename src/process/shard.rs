@@ -59,7 +59,40 @@ fn run(
     let mut batch = Vec::with_capacity(size);
 
     let mut woke = ShardWake::default();
+    let mut dead = vec![false; size];
+    let control = control_lines();
     while next_tick <= last_tick {
+        // The launcher names robots whose process died: stop sending to them and stand in
+        // for their estimates, so the run goes on and the monitor counts them as lost.
+        while let Ok(line) = control.try_recv() {
+            let Some(robot) = line
+                .strip_prefix("dead ")
+                .and_then(|r| r.trim().parse::<u32>().ok())
+            else {
+                continue;
+            };
+            if !robots.contains(&robot) {
+                continue;
+            }
+            let local = (robot - first) as usize;
+            if !dead[local] {
+                dead[local] = true;
+                tracing::warn!(
+                    "shard {}: robot {robot} is gone from tick {next_tick} on",
+                    args.shard
+                );
+                if hello[local].is_none() {
+                    hello[local] = Some(EstimateMsg::missing(robot, HELLO_TICK));
+                    hellos += 1;
+                }
+                for p in pending.iter_mut() {
+                    if p.estimates[local].is_none() {
+                        p.estimates[local] = Some(EstimateMsg::missing(robot, p.tick));
+                        p.received += 1;
+                    }
+                }
+            }
+        }
         if stop.is_set() {
             return Ok(false);
         }
@@ -74,6 +107,9 @@ fn run(
             ports.drain_bits(|header, bits| {
                 let mut delivered = 0;
                 for (i, bit) in bits.iter().enumerate() {
+                    if dead[i] {
+                        continue;
+                    }
                     let observation = Observation {
                         tick: header.tick,
                         collided: *bit,
@@ -85,7 +121,8 @@ fn run(
                         Err(e) => error = Some(e),
                     }
                 }
-                if delivered < bits.len() as u32 {
+                let alive = dead.iter().filter(|d| !**d).count() as u32;
+                if delivered < alive {
                     tracing::warn!(
                         "shard {}: tick {}: the observation reached {delivered} of {} robots",
                         args.shard,
@@ -95,10 +132,14 @@ fn run(
                 }
                 let index = (header.tick - next_tick) as usize;
                 while pending.len() <= index {
+                    let tick = next_tick + pending.len() as u32;
+                    let estimates: Vec<Option<EstimateMsg>> = (0..size)
+                        .map(|i| dead[i].then(|| EstimateMsg::missing(first + i as u32, tick)))
+                        .collect();
                     pending.push_back(PendingTick {
-                        tick: next_tick + pending.len() as u32,
-                        estimates: vec![None; size],
-                        received: 0,
+                        tick,
+                        received: estimates.iter().filter(|e| e.is_some()).count(),
+                        estimates,
                         delivered: 0,
                     });
                 }
@@ -118,6 +159,9 @@ fn run(
         let named = (!everything).then_some(woke.robots.as_slice());
         ports.drain_estimates(named, |m| {
             let local = (m.robot - first) as usize;
+            if dead[local] {
+                return;
+            }
             if m.tick == HELLO_TICK {
                 if hello[local].is_none() {
                     hellos += 1;
@@ -151,6 +195,20 @@ fn run(
         }
     }
     Ok(true)
+}
+
+/// Lines the launcher writes to the shard's stdin, read on a thread of their own.
+fn control_lines() -> std::sync::mpsc::Receiver<String> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        use std::io::BufRead;
+        for line in std::io::stdin().lock().lines().map_while(Result::ok) {
+            if tx.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    rx
 }
 
 fn header(tick: u32, shard: u32, delivered: u32) -> EstimateBatchHeader {
