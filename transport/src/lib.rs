@@ -15,6 +15,7 @@ use iceoryx2::port::notifier::Notifier;
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
+use iceoryx2::service::builder::publish_subscribe::Builder as PubSubBuilder;
 use swarm_config::wire::{
     EstimateBatchHeader, EstimateMsg, Observation, Progress, RobotTruth, ShardBitsHeader,
     TruthHeader, services,
@@ -111,24 +112,39 @@ impl Limits {
     }
 }
 
+/// A publish-subscribe service of the run with payload `T` and user header `H`.
+type Channel<T, H = ()> =
+    iceoryx2::service::port_factory::publish_subscribe::PortFactory<ipc::Service, T, H>;
+
+/// The settings of every one-to-one channel of a run: one publisher, one subscriber, no
+/// history, and a subscriber buffer of `buffer` samples that never overwrites: a full
+/// buffer shows up as an undelivered send, never as a silently replaced sample.
+fn one_to_one<P: std::fmt::Debug + IceoryxSend + ?Sized, H: std::fmt::Debug + ZeroCopySend>(
+    builder: PubSubBuilder<P, H, ipc::Service>,
+    buffer: usize,
+) -> PubSubBuilder<P, H, ipc::Service> {
+    builder
+        .max_publishers(1)
+        .max_subscribers(1)
+        .max_nodes(2)
+        .history_size(0)
+        .subscriber_max_buffer_size(buffer)
+        .enable_safe_overflow(false)
+}
+
 fn collision_service(
     node: &Node<ipc::Service>,
     run: &str,
     robot: u32,
     limits: Limits,
-) -> Result<
-    iceoryx2::service::port_factory::publish_subscribe::PortFactory<ipc::Service, Observation, ()>,
-> {
-    node.service_builder(&service_name(&services::collision(run, robot))?)
-        .publish_subscribe::<Observation>()
-        .max_publishers(1)
-        .max_subscribers(1)
-        .max_nodes(2)
-        .history_size(0)
-        .subscriber_max_buffer_size(limits.buffer())
-        .enable_safe_overflow(false)
-        .open_or_create()
-        .map_err(|e| err(format!("collision service of robot {robot}"), e))
+) -> Result<Channel<Observation>> {
+    one_to_one(
+        node.service_builder(&service_name(&services::collision(run, robot))?)
+            .publish_subscribe::<Observation>(),
+        limits.buffer(),
+    )
+    .open_or_create()
+    .map_err(|e| err(format!("collision service of robot {robot}"), e))
 }
 
 fn estimate_service(
@@ -136,19 +152,14 @@ fn estimate_service(
     run: &str,
     robot: u32,
     limits: Limits,
-) -> Result<
-    iceoryx2::service::port_factory::publish_subscribe::PortFactory<ipc::Service, EstimateMsg, ()>,
-> {
-    node.service_builder(&service_name(&services::estimate(run, robot))?)
-        .publish_subscribe::<EstimateMsg>()
-        .max_publishers(1)
-        .max_subscribers(1)
-        .max_nodes(2)
-        .history_size(0)
-        .subscriber_max_buffer_size(limits.buffer() + 1)
-        .enable_safe_overflow(false)
-        .open_or_create()
-        .map_err(|e| err(format!("estimate service of robot {robot}"), e))
+) -> Result<Channel<EstimateMsg>> {
+    one_to_one(
+        node.service_builder(&service_name(&services::estimate(run, robot))?)
+            .publish_subscribe::<EstimateMsg>(),
+        limits.buffer() + 1,
+    )
+    .open_or_create()
+    .map_err(|e| err(format!("estimate service of robot {robot}"), e))
 }
 
 fn event_service(
@@ -180,7 +191,7 @@ fn wait_on(listener: &Listener<ipc::Service>, timeout: Duration) -> Result<bool>
 }
 
 fn publisher<T: std::fmt::Debug + ZeroCopySend>(
-    factory: &iceoryx2::service::port_factory::publish_subscribe::PortFactory<ipc::Service, T, ()>,
+    factory: &Channel<T>,
 ) -> Result<Publisher<ipc::Service, T, ()>> {
     factory
         .publisher_builder()
@@ -321,24 +332,15 @@ fn shard_bits_service(
     run: &str,
     shard: u32,
     limits: Limits,
-) -> Result<
-    iceoryx2::service::port_factory::publish_subscribe::PortFactory<
-        ipc::Service,
-        [u8],
-        ShardBitsHeader,
-    >,
-> {
-    node.service_builder(&service_name(&services::shard_bits(run, shard))?)
-        .publish_subscribe::<[u8]>()
-        .user_header::<ShardBitsHeader>()
-        .max_publishers(1)
-        .max_subscribers(1)
-        .max_nodes(2)
-        .history_size(0)
-        .subscriber_max_buffer_size(limits.buffer())
-        .enable_safe_overflow(false)
-        .open_or_create()
-        .map_err(|e| err(format!("bits service of shard {shard}"), e))
+) -> Result<Channel<[u8], ShardBitsHeader>> {
+    one_to_one(
+        node.service_builder(&service_name(&services::shard_bits(run, shard))?)
+            .publish_subscribe::<[u8]>()
+            .user_header::<ShardBitsHeader>(),
+        limits.buffer(),
+    )
+    .open_or_create()
+    .map_err(|e| err(format!("bits service of shard {shard}"), e))
 }
 
 /// The shard's wake-up event. Robots notify it with their index in the shard as event id
@@ -379,57 +381,34 @@ fn shard_estimates_service(
     run: &str,
     shard: u32,
     limits: Limits,
-) -> Result<
-    iceoryx2::service::port_factory::publish_subscribe::PortFactory<
-        ipc::Service,
-        [EstimateMsg],
-        EstimateBatchHeader,
-    >,
-> {
+) -> Result<Channel<[EstimateMsg], EstimateBatchHeader>> {
     // At most the hello batch and `window` tick batches are outstanding.
-    node.service_builder(&service_name(&services::shard_estimates(run, shard))?)
-        .publish_subscribe::<[EstimateMsg]>()
-        .user_header::<EstimateBatchHeader>()
-        .max_publishers(1)
-        .max_subscribers(1)
-        .max_nodes(2)
-        .history_size(0)
-        .subscriber_max_buffer_size(limits.buffer() + 1)
-        .enable_safe_overflow(false)
-        .open_or_create()
-        .map_err(|e| err(format!("estimates service of shard {shard}"), e))
+    one_to_one(
+        node.service_builder(&service_name(&services::shard_estimates(run, shard))?)
+            .publish_subscribe::<[EstimateMsg]>()
+            .user_header::<EstimateBatchHeader>(),
+        limits.buffer() + 1,
+    )
+    .open_or_create()
+    .map_err(|e| err(format!("estimates service of shard {shard}"), e))
 }
 
 fn truth_service(
     node: &Node<ipc::Service>,
     run: &str,
     limits: Limits,
-) -> Result<
-    iceoryx2::service::port_factory::publish_subscribe::PortFactory<
-        ipc::Service,
-        [RobotTruth],
-        TruthHeader,
-    >,
-> {
-    node.service_builder(&service_name(&services::truth(run))?)
-        .publish_subscribe::<[RobotTruth]>()
-        .user_header::<TruthHeader>()
-        .max_publishers(1)
-        .max_subscribers(1)
-        .max_nodes(2)
-        .history_size(0)
-        .subscriber_max_buffer_size(limits.buffer() + 1)
-        .enable_safe_overflow(false)
-        .open_or_create()
-        .map_err(|e| err("truth service", e))
+) -> Result<Channel<[RobotTruth], TruthHeader>> {
+    one_to_one(
+        node.service_builder(&service_name(&services::truth(run))?)
+            .publish_subscribe::<[RobotTruth]>()
+            .user_header::<TruthHeader>(),
+        limits.buffer() + 1,
+    )
+    .open_or_create()
+    .map_err(|e| err("truth service", e))
 }
 
-fn progress_service(
-    node: &Node<ipc::Service>,
-    run: &str,
-) -> Result<
-    iceoryx2::service::port_factory::publish_subscribe::PortFactory<ipc::Service, Progress, ()>,
-> {
+fn progress_service(node: &Node<ipc::Service>, run: &str) -> Result<Channel<Progress>> {
     // Only the newest progress matters, so an overflowing buffer may drop old ones.
     node.service_builder(&service_name(&services::progress(run))?)
         .publish_subscribe::<Progress>()
