@@ -98,6 +98,10 @@ pub struct RunArgs {
     /// Seconds to wait for every process to connect before giving up.
     #[arg(long, default_value_t = 60.0)]
     pub connect_timeout: f64,
+    /// Start a robot process again when it dies; it rejoins at the current tick from the
+    /// prediction-only prior (at most 3 restarts per robot).
+    #[arg(long)]
+    pub restart_robots: bool,
     /// Write no trace.csv (for benchmarks: the report and figures are still written).
     #[arg(long)]
     pub no_trace: bool,
@@ -122,6 +126,7 @@ impl Default for RunArgs {
             window: 1,
             shard_size: None,
             connect_timeout: 60.0,
+            restart_robots: false,
             no_trace: false,
             quiet: false,
             log_level: None,
@@ -257,6 +262,9 @@ pub struct RobotArgs {
     /// This robot's index.
     #[arg(long)]
     pub robot: u32,
+    /// A restarted robot: it joins at the first tick it receives, from `P^(k-1) mu_bar`.
+    #[arg(long)]
+    pub join: bool,
 }
 
 #[derive(Debug, Args, Clone)]

@@ -22,6 +22,10 @@ use crate::signals::StopFlag;
 /// Exit code of a run stopped by SIGINT (128 + 2); SIGTERM gives 143.
 pub const EXIT_INTERRUPTED: u8 = 130;
 
+/// Restarts of one robot before it is left dead (a robot that crashes at once would
+/// otherwise be restarted forever).
+const MAX_RESTARTS: u32 = 3;
+
 /// Grace period between asking a process to stop (SIGTERM) and killing it (SIGKILL).
 const GRACE: Duration = Duration::from_secs(2);
 
@@ -313,6 +317,11 @@ struct Supervisor {
     shard_size: u32,
     /// Each shard's stdin, on which it learns which of its robots died.
     shard_control: HashMap<u32, std::process::ChildStdin>,
+    restart_robots: bool,
+    restarts: HashMap<u32, u32>,
+    exe: PathBuf,
+    /// Arguments every process of the run gets.
+    common: Vec<String>,
 }
 
 impl Supervisor {
@@ -386,6 +395,10 @@ impl Supervisor {
             first_spawn: None,
             shard_size: plan.shard_size,
             shard_control: HashMap::new(),
+            restart_robots: args.restart_robots,
+            restarts: HashMap::new(),
+            exe: exe.clone(),
+            common: common.clone(),
         };
         let out = plan.out.display().to_string();
         if let Some(level) = &args.log_level {
@@ -451,6 +464,9 @@ impl Supervisor {
                 if libc::getppid() != parent {
                     libc::_exit(1);
                 }
+                // Nothing but stdio is inherited (the launcher may hold iceoryx2 files
+                // after cleaning up a dead robot).
+                libc::syscall(libc::SYS_close_range, 3u32, u32::MAX, 0u32);
                 Ok(())
             });
         }
@@ -480,7 +496,7 @@ impl Supervisor {
 
     /// Reaps every child that has exited, adding its CPU time to its group; returns the
     /// ones that ended now.
-    fn reap(&mut self) -> Vec<(Role, ExitStatus)> {
+    fn reap(&mut self) -> Vec<(Role, ExitStatus, i32)> {
         let mut ended = Vec::new();
         loop {
             let mut raw = 0;
@@ -496,7 +512,7 @@ impl Supervisor {
                 self.group(role).cpu_s_total += cpu(usage.ru_utime) + cpu(usage.ru_stime);
                 let status = ExitStatus::from_raw(raw);
                 self.exited.insert(role, status);
-                ended.push((role, status));
+                ended.push((role, status, pid));
             }
         }
         ended
@@ -532,7 +548,7 @@ impl Supervisor {
         let deadline = Instant::now() + self.connect_timeout;
         let mut ready = 0;
         while ready < processes {
-            if let Some((role, status)) = self.reap().first() {
+            if let Some((role, status, _)) = self.reap().first() {
                 return Err(format!("{role} {} during start-up", describe(*status)));
             }
             if self.stop.is_set() || Instant::now() > deadline {
@@ -588,12 +604,28 @@ impl Supervisor {
         }
     }
 
+    /// Starts robot `robot` again. Its dead process still holds its place in its one-to-one
+    /// services, so that place is released first (iceoryx2's dead-node clean-up); the new
+    /// process joins at the first tick it is sent.
+    fn restart_robot(&mut self, robot: u32) -> Result<(), String> {
+        cleanup::remove_dead_nodes(&self.run).map_err(|e| e.to_string())?;
+        let mut args = vec![
+            "robot".to_string(),
+            "--robot".into(),
+            robot.to_string(),
+            "--join".into(),
+        ];
+        args.extend(self.common.iter().cloned());
+        let exe = self.exe.clone();
+        self.spawn(&exe, Role::Robot(robot), &args, None)
+    }
+
     /// Tells robot `robot`'s shard that its process is gone.
-    fn report_dead_robot(&mut self, robot: u32) {
+    fn report_dead_robot(&mut self, robot: u32, pid: i32) {
         use std::io::Write;
         let shard = robot / self.shard_size;
         if let Some(stdin) = self.shard_control.get_mut(&shard)
-            && let Err(e) = writeln!(stdin, "dead {robot}").and_then(|_| stdin.flush())
+            && let Err(e) = writeln!(stdin, "dead {robot} {pid}").and_then(|_| stdin.flush())
         {
             tracing::warn!("telling shard {shard} that robot {robot} is gone: {e}");
         }
@@ -639,19 +671,34 @@ impl Supervisor {
         let mut interrupted = None;
         let mut sampled = false;
         let mut last_tick = 0;
+        // When the monitor finished: processes still running a grace period later (a
+        // restarted robot that joined too late to see a tick) are stopped.
+        let mut done_at: Option<Instant> = None;
         let sample_at = self.ticks.div_ceil(10).clamp(1, 20);
 
         while !self.children.is_empty() {
-            for (role, status) in self.reap() {
+            for (role, status, pid) in self.reap() {
                 match role {
                     // A robot that dies does not end the run: its shard stands in for it
                     // and the monitor counts its estimates as lost from then on.
                     Role::Robot(i) if !status.success() && !monitor_done => {
-                        tracing::warn!(
-                            "robot {i} {}; the run goes on and its estimates count as lost",
-                            describe(status)
-                        );
-                        self.report_dead_robot(i);
+                        self.report_dead_robot(i, pid);
+                        let restarts = self.restarts.entry(i).or_default();
+                        if self.restart_robots && *restarts < MAX_RESTARTS {
+                            *restarts += 1;
+                            tracing::warn!(
+                                "robot {i} {}; starting it again (restart {restarts})",
+                                describe(status)
+                            );
+                            if let Err(e) = self.restart_robot(i) {
+                                tracing::error!("restarting robot {i}: {e}");
+                            }
+                        } else {
+                            tracing::warn!(
+                                "robot {i} {}; the run goes on and its estimates count as lost",
+                                describe(status)
+                            );
+                        }
                     }
                     _ if !status.success() && failure.is_none() => {
                         failure = Some(format!("{role} {}", describe(status)));
@@ -687,9 +734,13 @@ impl Supervisor {
                 }
                 Ok((Role::Monitor, Status::Done)) => {
                     monitor_done = true;
+                    done_at = Some(Instant::now());
                     self.bar.set_position(u64::from(self.ticks));
                 }
                 _ => {}
+            }
+            if done_at.is_some_and(|t| t.elapsed() > GRACE) {
+                break;
             }
             if !connected && started.elapsed() > self.connect_timeout {
                 failure = Some(format!(

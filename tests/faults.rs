@@ -85,7 +85,7 @@ fn killing_a_core_process_ends_the_run_cleanly(role: &str) {
         Some(1),
         "the launcher exits non-zero when the {role} dies"
     );
-    assert!(took < Duration::from_secs(4), "took {took:?}");
+    assert!(took < Duration::from_secs(2), "all processes gone within 2 s; took {took:?}");
     for pid in children {
         assert!(!alive(pid), "process {pid} outlived the {role}");
     }
@@ -241,5 +241,68 @@ fn robot_sigkill_mid_run_completes_the_run_and_counts_exactly_its_missing_estima
         .filter(|l| l.split(',').nth(3) == Some(""))
         .count() as u64;
     assert_eq!(empty, lost);
+    assert!(shm_files_of(&run).is_empty());
+}
+
+#[test]
+fn a_restarted_robot_rejoins_and_its_return_is_reported() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "restart");
+    let ticks = 4000u64;
+    let launcher = swarm()
+        .args([
+            "run",
+            "--ticks",
+            &ticks.to_string(),
+            "--restart-robots",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&out)
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < 100_000 {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "run never started"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let run = run_id(&launcher);
+    let victim = children_of(launcher.id())
+        .into_iter()
+        .find(|(_, a)| {
+            a.get(1).map(String::as_str) == Some("robot")
+                && a.get(3).map(String::as_str) == Some("7")
+        })
+        .expect("robot 7")
+        .0;
+    unsafe { libc::kill(victim as i32, libc::SIGKILL) };
+    let (code, _) = wait_exit(launcher, Duration::from_secs(60));
+    assert_eq!(code, Some(0));
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    let rejoins = r["rejoins"].as_array().unwrap();
+    assert_eq!(rejoins.len(), 1, "{rejoins:?}");
+    assert_eq!(rejoins[0]["robot"], 7);
+    let gone = rejoins[0]["first_missing_tick"].as_u64().unwrap();
+    let back = rejoins[0]["rejoined_at_tick"].as_u64().unwrap();
+    assert!(gone < back && back <= ticks, "{gone} -> {back}");
+    assert!(
+        rejoins[0]["reconverged_after_ticks"].is_u64(),
+        "{}",
+        rejoins[0]
+    );
+    // Lost are exactly the ticks between death and return.
+    assert_eq!(r["lost"].as_u64().unwrap(), back - gone);
+    assert_eq!(
+        r["estimates_received"].as_u64().unwrap(),
+        45 * ticks - (back - gone)
+    );
+    assert_eq!(
+        r["robot_processes"], 46,
+        "the restarted robot is a new process"
+    );
     assert!(shm_files_of(&run).is_empty());
 }

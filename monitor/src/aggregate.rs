@@ -9,7 +9,7 @@ use swarm_config::Model;
 use swarm_robot::argmax_lowest;
 
 use crate::plots::RunSeries;
-use crate::report::{Accuracy, Baselines, Counts, EntropyStats, Latency};
+use crate::report::{Accuracy, Baselines, Counts, EntropyStats, Latency, Rejoin};
 
 /// One robot's report for one tick, as the monitor receives it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -84,6 +84,11 @@ pub struct Aggregator<W: Write> {
     missing_from: BTreeMap<u32, u32>,
     /// The robot followed in the single-robot figures, and its series.
     focus: FocusSeries,
+    /// Per robot: the tick since which its estimates are missing, while they are.
+    gone_since: Vec<Option<u32>>,
+    rejoins: Vec<Rejoin>,
+    /// Per robot: the rejoin whose re-convergence is still being watched.
+    converging: Vec<Option<usize>>,
 }
 
 #[derive(Debug, Default)]
@@ -132,6 +137,9 @@ impl<W: Write> Aggregator<W> {
             entropy_per_tick: Vec::with_capacity(ticks as usize),
             missing_from: BTreeMap::new(),
             focus: FocusSeries::default(),
+            gone_since: vec![None; model.robots],
+            rejoins: Vec::new(),
+            converging: vec![None; model.robots],
         })
     }
 
@@ -261,6 +269,11 @@ impl<W: Write> Aggregator<W> {
                 self.missing_from.entry(robot as u32).or_insert(tick);
             }
         }
+        self.track_rejoins(
+            tick,
+            &slot.estimates,
+            entropy_sum / entropy_count.max(1) as f64,
+        );
         self.entropy_per_tick.push(if entropy_count > 0 {
             entropy_sum / entropy_count as f64
         } else {
@@ -272,6 +285,40 @@ impl<W: Write> Aggregator<W> {
         std::mem::swap(&mut self.prediction, &mut self.scratch);
         self.next_tick = tick + 1;
         Ok(())
+    }
+
+    /// Notes robots whose estimates come back after missing ones, and when a returned
+    /// robot's entropy first falls to the swarm's mean (`mean_entropy`) of this tick.
+    fn track_rejoins(&mut self, tick: u32, estimates: &[Option<(u16, f64)>], mean_entropy: f64) {
+        for (robot, estimate) in estimates.iter().enumerate() {
+            match (estimate, self.gone_since[robot]) {
+                (None, None) => self.gone_since[robot] = Some(tick),
+                (None, Some(_)) => {}
+                (Some(_), Some(since)) => {
+                    self.gone_since[robot] = None;
+                    self.converging[robot] = Some(self.rejoins.len());
+                    self.rejoins.push(Rejoin {
+                        robot: robot as u32,
+                        first_missing_tick: since,
+                        rejoined_at_tick: tick,
+                        reconverged_after_ticks: None,
+                    });
+                }
+                (Some(_), None) => {}
+            }
+            if let (Some((_, h)), Some(i)) = (estimate, self.converging[robot])
+                && *h <= mean_entropy
+            {
+                self.rejoins[i].reconverged_after_ticks =
+                    Some(tick - self.rejoins[i].rejoined_at_tick);
+                self.converging[robot] = None;
+            }
+        }
+    }
+
+    /// Robots that came back after missing estimates.
+    pub fn rejoins(&self) -> &[Rejoin] {
+        &self.rejoins
     }
 
     /// Highest tick `k` such that every tick up to `k` is finalised (0 before the first).

@@ -6,7 +6,7 @@ pub mod plots;
 pub mod report;
 
 pub use aggregate::{Aggregator, EstimateRecord, TruthRecord};
-pub use report::{Counts, MissingRobot, Report, Timing};
+pub use report::{Counts, MissingRobot, Rejoin, Report, Timing};
 
 use std::io::Write;
 
@@ -51,6 +51,7 @@ impl<W: Write> Aggregator<W> {
                     first_missing_tick: *tick,
                 })
                 .collect(),
+            rejoins: self.rejoins().to_vec(),
             accuracy: self.accuracy(),
             baselines: self.baselines(),
             entropy: self.entropy(),

@@ -85,6 +85,18 @@ pub struct MissingRobot {
     pub first_missing_tick: u32,
 }
 
+/// A robot whose estimates stopped and later resumed (a restarted robot process).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Rejoin {
+    pub robot: u32,
+    pub first_missing_tick: u32,
+    /// First tick with an estimate again.
+    pub rejoined_at_tick: u32,
+    /// Ticks from rejoining until the robot's posterior entropy first fell to the swarm's
+    /// mean entropy at that tick; `None` if it never did before the run ended.
+    pub reconverged_after_ticks: Option<u32>,
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Report {
     /// Run id: every service name and shared-memory file of the run carries it.
@@ -108,6 +120,8 @@ pub struct Report {
     pub duplicates: u64,
     pub gaps: u64,
     pub missing_robots: Vec<MissingRobot>,
+    /// Robots that came back (`--restart-robots`), one entry per return.
+    pub rejoins: Vec<Rejoin>,
     pub accuracy: Accuracy,
     pub baselines: Baselines,
     pub entropy: EntropyStats,

@@ -25,8 +25,9 @@ pub fn main(args: RobotArgs) -> ExitCode {
         Ok(p) => p,
         Err(e) => return fail(&format!("robot {}", args.robot), e),
     };
-    let mut localizer = Localizer::new(&scenario.model);
-    match run(&ports, &mut localizer, &args, &stop) {
+    // A restarted robot learns the current tick from its first observation.
+    let mut localizer = (!args.join).then(|| Localizer::new(&scenario.model));
+    match run(&ports, &mut localizer, &scenario.model, &args, &stop) {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::from(crate::launcher::EXIT_INTERRUPTED),
         Err(e) => fail(&format!("robot {}", args.robot), e),
@@ -35,7 +36,8 @@ pub fn main(args: RobotArgs) -> ExitCode {
 
 fn run(
     ports: &RobotPorts,
-    localizer: &mut Localizer,
+    localizer: &mut Option<Localizer>,
+    model: &swarm_config::Model,
     args: &RobotArgs,
     stop: &StopFlag,
 ) -> Result<bool, swarm_transport::Error> {
@@ -54,13 +56,14 @@ fn run(
 
     let last = args.common.ticks;
     let mut msg = EstimateMsg::hello(args.robot, pid);
-    while localizer.last_tick() < last {
+    while localizer.as_ref().map_or(0, Localizer::last_tick) < last {
         if stop.is_set() {
             return Ok(false);
         }
         ports.wait(POLL)?;
         let mut published = false;
         while let Some(obs) = ports.receive()? {
+            let localizer = localizer.get_or_insert_with(|| Localizer::joining_at(model, obs.tick));
             let Some(estimate) = localizer.observe(obs.tick, obs.collided != 0) else {
                 tracing::warn!("robot {}: duplicate tick {}", args.robot, obs.tick);
                 continue;

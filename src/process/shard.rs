@@ -60,23 +60,31 @@ fn run(
 
     let mut woke = ShardWake::default();
     let mut dead = vec![false; size];
+    // Process id of each robot's current process, from its hello.
+    let mut known_pid: Vec<Option<u32>> = vec![None; size];
     let control = control_lines();
     while next_tick <= last_tick {
         // The launcher names robots whose process died: stop sending to them and stand in
         // for their estimates, so the run goes on and the monitor counts them as lost.
         while let Ok(line) = control.try_recv() {
-            let Some(robot) = line
-                .strip_prefix("dead ")
-                .and_then(|r| r.trim().parse::<u32>().ok())
-            else {
+            // "dead <robot> <pid>": the process `pid` of `robot` is gone.
+            let mut words = line.split_whitespace();
+            let (Some("dead"), Some(Ok(robot)), Some(Ok(pid))) = (
+                words.next(),
+                words.next().map(str::parse::<u32>),
+                words.next().map(str::parse::<u32>),
+            ) else {
                 continue;
             };
             if !robots.contains(&robot) {
                 continue;
             }
             let local = (robot - first) as usize;
+            // A restarted process may have said hello before this notice arrived: then the
+            // robot stays alive; only the ticks the dead process left open are stood in for.
+            let replaced = known_pid[local].is_some_and(|known| known != pid);
             if !dead[local] {
-                dead[local] = true;
+                dead[local] = !replaced;
                 tracing::warn!(
                     "shard {}: robot {robot} is gone from tick {next_tick} on",
                     args.shard
@@ -156,11 +164,22 @@ fn run(
             }
         }
 
+        let mut revived = Vec::new();
         let named = (!everything).then_some(woke.robots.as_slice());
         ports.drain_estimates(named, |m| {
             let local = (m.robot - first) as usize;
             if dead[local] {
+                // A restarted robot says hello once its ports are up: from the next tick
+                // on it gets observations again (ticks already open stay stood in for).
+                if m.tick == HELLO_TICK {
+                    dead[local] = false;
+                    known_pid[local] = Some(m.pid);
+                    revived.push(m.robot);
+                }
                 return;
+            }
+            if m.tick == HELLO_TICK {
+                known_pid[local] = Some(m.pid);
             }
             if m.tick == HELLO_TICK {
                 if hello[local].is_none() {
@@ -180,6 +199,13 @@ fn run(
             }
         })?;
 
+        for robot in revived {
+            tracing::warn!(
+                "shard {}: robot {robot} rejoined after tick {}",
+                args.shard,
+                next_tick + pending.len() as u32 - 1
+            );
+        }
         if !hello_sent && hellos == size {
             batch.clear();
             batch.extend(hello.iter().map(|h| h.expect("every robot said hello")));
