@@ -85,7 +85,10 @@ fn killing_a_core_process_ends_the_run_cleanly(role: &str) {
         Some(1),
         "the launcher exits non-zero when the {role} dies"
     );
-    assert!(took < Duration::from_secs(2), "all processes gone within 2 s; took {took:?}");
+    assert!(
+        took < Duration::from_secs(2),
+        "all processes gone within 2 s; took {took:?}"
+    );
     for pid in children {
         assert!(!alive(pid), "process {pid} outlived the {role}");
     }
