@@ -50,7 +50,7 @@ fn filter(c: &mut Criterion) {
                 b.iter(|| {
                     tick += 1;
                     let mut sum = 0usize;
-                    filters.observe(tick, &bits, |_, e| sum += e.cell);
+                    filters.observe(tick, &bits, |_, e, _| sum += e.cell);
                     black_box(sum)
                 })
             },

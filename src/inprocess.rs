@@ -6,6 +6,7 @@ use std::io::BufWriter;
 use std::process::ExitCode;
 use std::time::Instant;
 
+use swarm_config::wire::MAX_CELLS;
 use swarm_monitor::{Aggregator, EstimateRecord, RunInfo, TruthRecord};
 use swarm_robot::SwarmFilters;
 use swarm_world::World;
@@ -59,11 +60,17 @@ fn run_inner(plan: &Plan, keep_trace: bool) -> Result<(), String> {
         bits.clear();
         bits.extend_from_slice(state.collided);
         estimates.clear();
-        filters.observe(tick, &bits, |_, estimate| estimates.push(estimate));
+        filters.observe(tick, &bits, |_, estimate, posterior| {
+            let mut p = [0.0f32; MAX_CELLS];
+            for (slot, v) in p.iter_mut().zip(posterior.iter()) {
+                *slot = *v as f32;
+            }
+            estimates.push((estimate, p));
+        });
         let latency_ns = monotonic_ns() - published;
         agg.add_truth(tick, truth).map_err(io)?;
         agg.add_observations_sent(model.robots as u64);
-        for (robot, estimate) in estimates.iter().enumerate() {
+        for (robot, (estimate, posterior)) in estimates.iter().enumerate() {
             agg.add_estimate(EstimateRecord {
                 robot: robot as u32,
                 tick,
@@ -72,6 +79,7 @@ fn run_inner(plan: &Plan, keep_trace: bool) -> Result<(), String> {
                 pid: 0,
                 gap: estimate.gap,
                 latency_ns,
+                posterior: *posterior,
             })
             .map_err(io)?;
         }

@@ -63,6 +63,14 @@ fn static10_entropy_falls_from_ln10_to_below_half_a_nat() {
         "{}",
         f(&r, "entropy.last_tick")
     );
+    // Confident and wrong: the posterior's calibration error is large (issue 6's starting
+    // point), and it is in the report with its bins.
+    let ece = f(&r, "calibration.expected_calibration_error");
+    assert!(ece > 0.3 && ece <= 1.0, "ECE {ece}");
+    let bins = r["calibration"]["bins"].as_array().unwrap();
+    assert_eq!(bins.len(), 10);
+    let scored: u64 = bins.iter().map(|b| b["count"].as_u64().unwrap()).sum();
+    assert_eq!(scored, r["accuracy"]["scored"].as_u64().unwrap());
     let curve = r["entropy"]["mean_per_tick"].as_array().unwrap();
     let at = |k: usize| curve[k - 1].as_f64().unwrap();
     assert!(
@@ -107,6 +115,13 @@ fn every_run_draws_its_figures_as_svg_and_png() {
             &["tick", "entropy (nats)", "mean over robots"][..],
         ),
         ("errors", &["error (cells)", "fraction of estimates"][..]),
+        (
+            "reliability",
+            &[
+                "probability the robot gave its estimate",
+                "perfectly calibrated",
+            ][..],
+        ),
     ] {
         let svg = std::fs::read_to_string(out.join(format!("{stem}.svg"))).unwrap();
         assert!(

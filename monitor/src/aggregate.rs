@@ -8,8 +8,10 @@ use nalgebra::DVector;
 use swarm_config::Model;
 use swarm_robot::argmax_lowest;
 
+use crate::calibration::{CalibrationStats, Reliability};
 use crate::plots::RunSeries;
 use crate::report::{Accuracy, Baselines, Counts, EntropyStats, Latency, Rejoin};
+use swarm_config::wire::MAX_CELLS;
 
 /// One robot's report for one tick, as the monitor receives it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,6 +24,8 @@ pub struct EstimateRecord {
     pub gap: u32,
     /// Observation publish to estimate receipt, in nanoseconds.
     pub latency_ns: u64,
+    /// The robot's posterior `delta_k` (first `M` entries).
+    pub posterior: [f32; MAX_CELLS],
 }
 
 /// One robot's truth for one tick.
@@ -36,17 +40,20 @@ struct PendingTick {
     tick: u32,
     truth: Option<Vec<TruthRecord>>,
     estimates: Vec<Option<(u16, f64)>>,
+    /// Posteriors, `M` entries per robot.
+    posteriors: Vec<f32>,
     /// Robots whose estimate arrived or is known never to come.
     resolved: Vec<bool>,
     received: usize,
 }
 
 impl PendingTick {
-    fn new(tick: u32, robots: usize) -> Self {
+    fn new(tick: u32, robots: usize, cells: usize) -> Self {
         Self {
             tick,
             truth: None,
             estimates: vec![None; robots],
+            posteriors: vec![0.0; robots * cells],
             resolved: vec![false; robots],
             received: 0,
         }
@@ -86,6 +93,7 @@ pub struct Aggregator<W: Write> {
     focus: FocusSeries,
     /// Per robot: the tick since which its estimates are missing, while they are.
     gone_since: Vec<Option<u32>>,
+    reliability: Reliability,
     rejoins: Vec<Rejoin>,
     /// Per robot: the rejoin whose re-convergence is still being watched.
     converging: Vec<Option<usize>>,
@@ -138,6 +146,7 @@ impl<W: Write> Aggregator<W> {
             missing_from: BTreeMap::new(),
             focus: FocusSeries::default(),
             gone_since: vec![None; model.robots],
+            reliability: Reliability::default(),
             rejoins: Vec::new(),
             converging: vec![None; model.robots],
         })
@@ -150,7 +159,8 @@ impl<W: Write> Aggregator<W> {
         let index = (tick - self.next_tick) as usize;
         while self.pending.len() <= index {
             let t = self.next_tick + self.pending.len() as u32;
-            self.pending.push_back(PendingTick::new(t, self.robots));
+            self.pending
+                .push_back(PendingTick::new(t, self.robots, self.model.cells()));
         }
         Some(&mut self.pending[index])
     }
@@ -189,6 +199,9 @@ impl<W: Write> Aggregator<W> {
             && match self.slot(estimate.tick) {
                 Some(slot) if !slot.resolved[robot] => {
                     slot.estimates[robot] = Some((estimate.cell, estimate.entropy));
+                    let m = slot.posteriors.len() / slot.estimates.len();
+                    slot.posteriors[robot * m..(robot + 1) * m]
+                        .copy_from_slice(&estimate.posterior[..m]);
                     slot.resolved[robot] = true;
                     slot.received += 1;
                     true
@@ -257,6 +270,13 @@ impl<W: Write> Aggregator<W> {
                 entropy_sum += entropy;
                 entropy_count += 1;
                 if let Some(t) = t {
+                    let m = self.model.cells();
+                    let post = &slot.posteriors[robot * m..(robot + 1) * m];
+                    self.reliability.add(
+                        f64::from(post[cell as usize]),
+                        cell == t.cell,
+                        f64::from(post[t.cell as usize]),
+                    );
                     let err = self.model.cell_error(cell as usize, t.cell as usize);
                     self.errors[(err + self.model.cells() as i64 - 1) as usize] += 1;
                     self.exact += u64::from(err == 0);
@@ -314,6 +334,11 @@ impl<W: Write> Aggregator<W> {
                 self.converging[robot] = None;
             }
         }
+    }
+
+    /// Reliability of the posteriors scored so far.
+    pub fn calibration(&self) -> CalibrationStats {
+        self.reliability.stats()
     }
 
     /// Robots that came back after missing estimates.
@@ -501,6 +526,12 @@ mod tests {
             pid: 100 + robot,
             gap: 0,
             latency_ns: 1000,
+            posterior: {
+                let mut p = [0.0; MAX_CELLS];
+                p[cell as usize] = 0.8;
+                p[(cell as usize + 1) % 3] = 0.2;
+                p
+            },
         }
     }
 

@@ -2,6 +2,7 @@
 //! statistics and writes the trace and the report. Knows nothing of processes or IPC.
 
 pub mod aggregate;
+pub mod calibration;
 pub mod plots;
 pub mod report;
 
@@ -53,6 +54,7 @@ impl<W: Write> Aggregator<W> {
                 .collect(),
             rejoins: self.rejoins().to_vec(),
             accuracy: self.accuracy(),
+            calibration: self.calibration(),
             baselines: self.baselines(),
             entropy: self.entropy(),
             timing: Timing::new(
@@ -87,6 +89,7 @@ impl Aggregator<std::io::BufWriter<std::fs::File>> {
         }
         if !series.ticks.is_empty() {
             plots::write_run_plots(dir, &series)?;
+            plots::write_reliability_plot(dir, &report.scenario, &report.calibration)?;
         }
         let tmp = dir.join(format!(".{REPORT_FILE}.tmp"));
         std::fs::write(&tmp, report.to_json() + "\n")

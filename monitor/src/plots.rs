@@ -396,3 +396,77 @@ pub fn write_line_plot(
     )
     .map(|_| ())
 }
+
+struct ReliabilityChart<'a> {
+    title: &'a str,
+    stats: &'a crate::calibration::CalibrationStats,
+}
+
+impl Chart for ReliabilityChart<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> PlotResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let mut chart = ChartBuilder::on(root)
+            .caption(
+                format!(
+                    "{}: reliability of the posterior (ECE {:.3})",
+                    self.title, self.stats.expected_calibration_error
+                ),
+                ("sans-serif", 24),
+            )
+            .margin(12)
+            .x_label_area_size(44)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0f64..1f64, 0f64..1f64)
+            .map_err(e)?;
+        chart
+            .configure_mesh()
+            .x_desc("probability the robot gave its estimate")
+            .y_desc("fraction of estimates that were right")
+            .label_style(("sans-serif", 16))
+            .draw()
+            .map_err(e)?;
+        chart
+            .draw_series(LineSeries::new([(0.0, 0.0), (1.0, 1.0)], BLACK.mix(0.5)))
+            .map_err(e)?
+            .label("perfectly calibrated")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.5)));
+        let used: Vec<_> = self.stats.bins.iter().filter(|b| b.count > 0).collect();
+        chart
+            .draw_series(used.iter().map(|b| {
+                Rectangle::new(
+                    [(b.lower + 0.01, 0.0), (b.upper - 0.01, b.accuracy)],
+                    BLUE.mix(0.5).filled(),
+                )
+            }))
+            .map_err(e)?
+            .label("accuracy per confidence bin")
+            .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 15, y + 5)], BLUE.mix(0.5).filled()));
+        chart
+            .draw_series(
+                used.iter()
+                    .map(|b| Circle::new((b.mean_confidence, b.accuracy), 4, RED.filled())),
+            )
+            .map_err(e)?
+            .label("(mean confidence, accuracy)")
+            .legend(|(x, y)| Circle::new((x + 10, y), 4, RED.filled()));
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 16))
+            .draw()
+            .map_err(e)
+    }
+}
+
+/// Writes the reliability diagram (`reliability.svg`, `reliability.png`) into `dir`.
+pub fn write_reliability_plot(
+    dir: &Path,
+    title: &str,
+    stats: &crate::calibration::CalibrationStats,
+) -> Result<(), String> {
+    render(dir, "reliability", &ReliabilityChart { title, stats }).map(|_| ())
+}

@@ -123,6 +123,8 @@ pub struct Report {
     /// Robots that came back (`--restart-robots`), one entry per return.
     pub rejoins: Vec<Rejoin>,
     pub accuracy: Accuracy,
+    /// Reliability of the posteriors: does "probability p" mean "right a fraction p"?
+    pub calibration: crate::calibration::CalibrationStats,
     pub baselines: Baselines,
     pub entropy: EntropyStats,
     pub timing: Timing,

@@ -176,8 +176,13 @@ impl SwarmFilters {
     }
 
     /// Processes tick `tick` (the next one) with every robot's own bit; `estimate(robot,
-    /// estimate)` receives the results in robot order.
-    pub fn observe(&mut self, tick: u32, bits: &[bool], mut estimate: impl FnMut(usize, Estimate)) {
+    /// estimate, posterior)` receives the results in robot order.
+    pub fn observe(
+        &mut self,
+        tick: u32,
+        bits: &[bool],
+        mut estimate: impl FnMut(usize, Estimate, &DVector<f64>),
+    ) {
         assert_eq!(tick, self.last_tick + 1, "in-process ticks come in order");
         self.emission.advance_to(tick);
         self.emission.likelihood(true, &mut self.given_collision);
@@ -197,6 +202,7 @@ impl SwarmFilters {
                     entropy,
                     gap: 0,
                 },
+                filter.posterior(),
             );
         }
         self.last_tick = tick;
@@ -328,8 +334,9 @@ mod tests {
         let mut alone: Vec<Localizer> = (0..3).map(|_| Localizer::new(&model)).collect();
         for tick in 1..=200u32 {
             let bits: Vec<bool> = (0..3).map(|r| (tick * 7 + r * 3) % 5 == 0).collect();
-            swarm.observe(tick, &bits, |robot, est| {
+            swarm.observe(tick, &bits, |robot, est, posterior| {
                 assert_eq!(Some(est), alone[robot].observe(tick, bits[robot]));
+                assert_eq!(posterior, alone[robot].posterior());
             });
         }
     }

@@ -141,6 +141,7 @@ fn run(
                     pid: m.pid,
                     gap: m.gap,
                     latency_ns: now.saturating_sub(m.observation_published_ns),
+                    posterior: m.posterior,
                 };
                 if let Err(e) = agg.add_estimate(record) {
                     io_error = Some(e);
