@@ -54,6 +54,27 @@ fn run_id(launcher: &Child) -> String {
     args[i + 1].clone()
 }
 
+/// Waits until the run behind `launcher` is ticking (its trace grows), then SIGKILLs the
+/// process of robot `robot`; returns the run id.
+fn kill_robot_once_ticking(launcher: &Child, out: &Path, robot: u32) -> String {
+    let start = Instant::now();
+    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < 100_000 {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "run never started"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let index = robot.to_string();
+    let victim = children_of(launcher.id())
+        .into_iter()
+        .find(|(_, a)| a.get(1).map(String::as_str) == Some("robot") && a.get(3) == Some(&index))
+        .unwrap_or_else(|| panic!("no process of robot {robot}"))
+        .0;
+    unsafe { libc::kill(victim as i32, libc::SIGKILL) };
+    run_id(launcher)
+}
+
 fn wait_exit(mut launcher: Child, limit: Duration) -> (Option<i32>, Duration) {
     let start = Instant::now();
     loop {
@@ -202,24 +223,7 @@ fn robot_sigkill_mid_run_completes_the_run_and_counts_exactly_its_missing_estima
         .arg(&out)
         .spawn()
         .unwrap();
-    let start = Instant::now();
-    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < 100_000 {
-        assert!(
-            start.elapsed() < Duration::from_secs(60),
-            "run never started"
-        );
-        std::thread::sleep(Duration::from_millis(10));
-    }
-    let run = run_id(&launcher);
-    let victim = children_of(launcher.id())
-        .into_iter()
-        .find(|(_, a)| {
-            a.get(1).map(String::as_str) == Some("robot")
-                && a.get(3).map(String::as_str) == Some("7")
-        })
-        .expect("robot 7")
-        .0;
-    unsafe { libc::kill(victim as i32, libc::SIGKILL) };
+    let run = kill_robot_once_ticking(&launcher, &out, 7);
     let (code, _) = wait_exit(launcher, Duration::from_secs(60));
     assert_eq!(code, Some(0), "the run goes on without the robot");
     let r = report(&out);
@@ -264,24 +268,7 @@ fn a_restarted_robot_rejoins_and_its_return_is_reported() {
         .arg(&out)
         .spawn()
         .unwrap();
-    let start = Instant::now();
-    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < 100_000 {
-        assert!(
-            start.elapsed() < Duration::from_secs(60),
-            "run never started"
-        );
-        std::thread::sleep(Duration::from_millis(10));
-    }
-    let run = run_id(&launcher);
-    let victim = children_of(launcher.id())
-        .into_iter()
-        .find(|(_, a)| {
-            a.get(1).map(String::as_str) == Some("robot")
-                && a.get(3).map(String::as_str) == Some("7")
-        })
-        .expect("robot 7")
-        .0;
-    unsafe { libc::kill(victim as i32, libc::SIGKILL) };
+    let run = kill_robot_once_ticking(&launcher, &out, 7);
     let (code, _) = wait_exit(launcher, Duration::from_secs(60));
     assert_eq!(code, Some(0));
     let r = report(&out);
