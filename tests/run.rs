@@ -33,6 +33,22 @@ fn default_scenario_runs_one_process_per_robot_and_loses_nothing() {
     let chance = r["baselines"]["uniform_exact"].as_f64().unwrap();
     assert!(exact > 2.0 * chance, "exact {exact} vs chance {chance}");
     assert_eq!(r["model"]["transition"].as_array().unwrap().len(), 10);
+    // The paper's mean-field model counts the robot itself among its cell's robots and
+    // ignores the walls, so it predicts more collisions than the world produces in every
+    // cell (seed 1, deterministic).
+    let fidelity = r["model_fidelity"].as_array().unwrap();
+    assert_eq!(fidelity.len(), 10);
+    let visits: u64 = fidelity.iter().map(|c| c["visits"].as_u64().unwrap()).sum();
+    assert_eq!(visits, 13500);
+    for c in fidelity {
+        let observed = c["observed_collision_rate"].as_f64().unwrap();
+        let predicted = c["predicted_collision_rate"].as_f64().unwrap();
+        assert!(
+            observed < predicted,
+            "cell {}: {observed} vs {predicted}",
+            c["cell"]
+        );
+    }
 
     let trace = std::fs::read_to_string(out.join("trace.csv")).unwrap();
     let mut lines = trace.lines();

@@ -6,11 +6,11 @@ use std::io::Write;
 use hdrhistogram::Histogram;
 use nalgebra::DVector;
 use swarm_config::Model;
-use swarm_robot::argmax_lowest;
+use swarm_robot::{EmissionModel, argmax_lowest};
 
 use crate::calibration::{CalibrationStats, Reliability};
 use crate::plots::RunSeries;
-use crate::report::{Accuracy, Baselines, Counts, EntropyStats, Latency, Rejoin};
+use crate::report::{Accuracy, Baselines, CellFidelity, Counts, EntropyStats, Latency, Rejoin};
 use swarm_config::wire::MAX_CELLS;
 
 /// One robot's report for one tick, as the monitor receives it.
@@ -94,6 +94,10 @@ pub struct Aggregator<W: Write> {
     /// Per robot: the tick since which its estimates are missing, while they are.
     gone_since: Vec<Option<u32>>,
     reliability: Reliability,
+    /// The robots' own emission model, advanced tick by tick, for the fidelity check.
+    emission: EmissionModel,
+    /// Per cell: robot-ticks, collisions, and the sum of predicted collision probabilities.
+    fidelity: Vec<(u64, u64, f64)>,
     rejoins: Vec<Rejoin>,
     /// Per robot: the rejoin whose re-convergence is still being watched.
     converging: Vec<Option<usize>>,
@@ -147,6 +151,8 @@ impl<W: Write> Aggregator<W> {
             focus: FocusSeries::default(),
             gone_since: vec![None; model.robots],
             reliability: Reliability::default(),
+            emission: EmissionModel::new(model),
+            fidelity: vec![(0, 0, 0.0); model.cells()],
             rejoins: Vec::new(),
             converging: vec![None; model.robots],
         })
@@ -254,6 +260,14 @@ impl<W: Write> Aggregator<W> {
         let mut entropy_sum = 0.0;
         let mut entropy_count = 0usize;
         let truth = slot.truth.unwrap_or_default();
+        self.emission.advance_to(tick);
+        let predicted = self.emission.collision_probability();
+        for t in &truth {
+            let f = &mut self.fidelity[t.cell as usize];
+            f.0 += 1;
+            f.1 += u64::from(t.collided);
+            f.2 += predicted[t.cell as usize];
+        }
         for robot in 0..self.robots {
             let t = truth.get(robot).copied();
             let e = slot.estimates[robot];
@@ -334,6 +348,23 @@ impl<W: Write> Aggregator<W> {
                 self.converging[robot] = None;
             }
         }
+    }
+
+    /// Per cell, the collision rate the robots' model predicts against the world's.
+    pub fn model_fidelity(&self) -> Vec<CellFidelity> {
+        self.fidelity
+            .iter()
+            .enumerate()
+            .map(|(cell, &(visits, hits, predicted))| {
+                let n = visits.max(1) as f64;
+                CellFidelity {
+                    cell,
+                    visits,
+                    observed_collision_rate: hits as f64 / n,
+                    predicted_collision_rate: predicted / n,
+                }
+            })
+            .collect()
     }
 
     /// Reliability of the posteriors scored so far.

@@ -7,7 +7,7 @@ pub mod plots;
 pub mod report;
 
 pub use aggregate::{Aggregator, EstimateRecord, TruthRecord};
-pub use report::{Counts, MissingRobot, Rejoin, Report, Timing};
+pub use report::{CellFidelity, Counts, MissingRobot, Rejoin, Report, Timing};
 
 use std::io::Write;
 
@@ -55,6 +55,7 @@ impl<W: Write> Aggregator<W> {
             rejoins: self.rejoins().to_vec(),
             accuracy: self.accuracy(),
             calibration: self.calibration(),
+            model_fidelity: self.model_fidelity(),
             baselines: self.baselines(),
             entropy: self.entropy(),
             timing: Timing::new(

@@ -97,6 +97,19 @@ pub struct Rejoin {
     pub reconverged_after_ticks: Option<u32>,
 }
 
+/// Per cell: how often robots in it collided, against what their model predicted.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CellFidelity {
+    pub cell: usize,
+    /// Robot-ticks spent in the cell.
+    pub visits: u64,
+    /// Fraction of those with a collision, as the world produced them.
+    pub observed_collision_rate: f64,
+    /// Mean over those robot-ticks of the robots' `Prob(bit = 1 | cell)` (mean-field
+    /// `phi_j(k)`, or the calibrated rate).
+    pub predicted_collision_rate: f64,
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Report {
     /// Run id: every service name and shared-memory file of the run carries it.
@@ -125,6 +138,8 @@ pub struct Report {
     pub accuracy: Accuracy,
     /// Reliability of the posteriors: does "probability p" mean "right a fraction p"?
     pub calibration: crate::calibration::CalibrationStats,
+    /// The robots' collision model against the world, cell by cell.
+    pub model_fidelity: Vec<CellFidelity>,
     pub baselines: Baselines,
     pub entropy: EntropyStats,
     pub timing: Timing,
