@@ -98,6 +98,9 @@ pub struct Aggregator<W: Write> {
     emission: EmissionModel,
     /// Per cell: robot-ticks, collisions, and the sum of predicted collision probabilities.
     fidelity: Vec<(u64, u64, f64)>,
+    /// Per robot, every finalised tick's true bit and cell: the offline smoother's input
+    /// and answer key.
+    history: Vec<(Vec<bool>, Vec<u16>)>,
     rejoins: Vec<Rejoin>,
     /// Per robot: the rejoin whose re-convergence is still being watched.
     converging: Vec<Option<usize>>,
@@ -153,6 +156,7 @@ impl<W: Write> Aggregator<W> {
             reliability: Reliability::default(),
             emission: EmissionModel::new(model),
             fidelity: vec![(0, 0, 0.0); model.cells()],
+            history: vec![(Vec::new(), Vec::new()); model.robots],
             rejoins: Vec::new(),
             converging: vec![None; model.robots],
         })
@@ -262,6 +266,10 @@ impl<W: Write> Aggregator<W> {
         let truth = slot.truth.unwrap_or_default();
         self.emission.advance_to(tick);
         let predicted = self.emission.collision_probability();
+        for (t, (bits, cells)) in truth.iter().zip(self.history.iter_mut()) {
+            bits.push(t.collided);
+            cells.push(t.cell);
+        }
         for t in &truth {
             let f = &mut self.fidelity[t.cell as usize];
             f.0 += 1;
@@ -427,10 +435,31 @@ impl<W: Write> Aggregator<W> {
     }
 
     pub fn baselines(&self) -> Baselines {
+        let (exact, within_one) = self.smoother_accuracy();
         Baselines {
             prediction_only_exact: self.prediction_exact as f64 / self.scored.max(1) as f64,
             uniform_exact: 1.0 / self.model.cells() as f64,
+            smoother_exact: exact,
+            smoother_within_one: within_one,
         }
+    }
+
+    /// Accuracy of the offline forward-backward smoother run on every robot's whole bit
+    /// sequence: the bound for any estimator that sees only a robot's own bits.
+    fn smoother_accuracy(&self) -> (f64, f64) {
+        let (mut exact, mut within, mut n) = (0u64, 0u64, 0u64);
+        for (bits, cells) in &self.history {
+            for (gamma, truth) in swarm_robot::smooth(&self.model, bits).iter().zip(cells) {
+                let err = self
+                    .model
+                    .cell_error(argmax_lowest(gamma.as_slice()), *truth as usize);
+                exact += u64::from(err == 0);
+                within += u64::from(err.abs() <= 1);
+                n += 1;
+            }
+        }
+        let n = n.max(1) as f64;
+        (exact as f64 / n, within as f64 / n)
     }
 
     pub fn entropy(&self) -> EntropyStats {

@@ -34,6 +34,10 @@ pub struct Baselines {
     pub prediction_only_exact: f64,
     /// Accuracy of a uniform guess, `1/M`.
     pub uniform_exact: f64,
+    /// Accuracy of the offline forward-backward smoother over each robot's whole bit
+    /// sequence: the best a robot's own bits allow with this model, an upper bound.
+    pub smoother_exact: f64,
+    pub smoother_within_one: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]

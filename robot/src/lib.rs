@@ -3,6 +3,8 @@
 
 pub mod filter;
 pub mod localizer;
+pub mod smoother;
 
 pub use filter::{ForwardFilter, argmax_lowest, entropy};
 pub use localizer::{EmissionModel, Estimate, Localizer, SwarmFilters};
+pub use smoother::smooth;

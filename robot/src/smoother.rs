@@ -1,0 +1,114 @@
+//! The offline bound: the forward-backward smoother over a robot's whole bit sequence,
+//! `Prob(q(k) = j | all bits)`. No causal or lagged estimator can beat its PMAP accuracy
+//! on average, which makes it the yardstick for every estimator.
+
+use nalgebra::DVector;
+use swarm_config::Model;
+
+use crate::filter::ForwardFilter;
+use crate::localizer::EmissionModel;
+
+/// Smoothed posteriors of ticks `1..=bits.len()` given every bit:
+/// `gamma_k ∝ alpha_k .* beta_k`, with the scaled forward pass `alpha_k` (the filter) and
+/// the backward pass `beta_K = 1`, `beta_k = P^T (G_gamma(k+1) .* beta_{k+1})`, both
+/// normalised every step.
+pub fn smooth(model: &Model, bits: &[bool]) -> Vec<DVector<f64>> {
+    let m = model.cells();
+    let mut emission = EmissionModel::new(model);
+    let mut filter = ForwardFilter::new(model.transition_matrix().clone(), model.initial_vector());
+    let mut likelihoods = Vec::with_capacity(bits.len());
+    let mut forward = Vec::with_capacity(bits.len());
+    for (k, bit) in bits.iter().enumerate() {
+        emission.advance_to(k as u32 + 1);
+        let mut g = DVector::zeros(m);
+        emission.likelihood(*bit, &mut g);
+        filter.observe(&g);
+        forward.push(filter.posterior().clone());
+        likelihoods.push(g);
+    }
+    let transposed = model.transition_matrix().transpose();
+    let mut beta = DVector::from_element(m, 1.0);
+    let mut smoothed = vec![DVector::zeros(m); bits.len()];
+    for k in (0..bits.len()).rev() {
+        let mut gamma = forward[k].component_mul(&beta);
+        let total = gamma.sum();
+        if total > 0.0 && total.is_finite() {
+            gamma /= total;
+        } else {
+            gamma.copy_from(&forward[k]);
+        }
+        smoothed[k] = gamma;
+        if k > 0 {
+            beta = &transposed * likelihoods[k].component_mul(&beta);
+            let total = beta.sum();
+            if total > 0.0 && total.is_finite() {
+                beta /= total;
+            } else {
+                beta.fill(1.0);
+            }
+        }
+    }
+    smoothed
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn smoother_matches_a_hand_computed_two_cell_case_over_three_ticks() {
+        // The model and bits (1, 0, 1) of the filter's hand-computed case. Unnormalised
+        // forward alpha_k and backward beta_k (beta_3 = 1, beta_k = P^T (G_{k+1} .* beta_{k+1}))
+        // give gamma_k ∝ alpha_k .* beta_k:
+        // gamma_1 = (0.732764, 0.267236), gamma_2 = (0.766974, 0.233026), and gamma_3 is the
+        // filtered posterior (0.829299, 0.170701).
+        let model = Model::new(
+            vec![vec![0.9, 0.2], vec![0.1, 0.8]],
+            vec![0.5, 0.5],
+            vec![1.0, 2.0],
+            10,
+            0.05,
+            false,
+        );
+        let g = smooth(&model, &[true, false, true]);
+        let expected = [
+            [0.732764, 0.267236],
+            [0.766974, 0.233026],
+            [0.829299, 0.170701],
+        ];
+        for (k, e) in expected.iter().enumerate() {
+            for j in 0..2 {
+                assert!(
+                    (g[k][j] - e[j]).abs() < 1e-6,
+                    "tick {}: {} vs {}",
+                    k + 1,
+                    g[k][j],
+                    e[j]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_last_smoothed_posterior_is_the_filtered_one() {
+        let model = Model::new(
+            vec![
+                vec![0.7, 0.1, 0.2],
+                vec![0.2, 0.8, 0.3],
+                vec![0.1, 0.1, 0.5],
+            ],
+            vec![0.3, 0.3, 0.4],
+            vec![0.5, 1.0, 2.0],
+            20,
+            0.04,
+            true,
+        );
+        let bits: Vec<bool> = (0..50).map(|k| k % 3 == 1 || k % 7 == 0).collect();
+        let smoothed = smooth(&model, &bits);
+        let mut loc = crate::Localizer::new(&model);
+        for (k, b) in bits.iter().enumerate() {
+            loc.observe(k as u32 + 1, *b);
+        }
+        assert!((smoothed.last().unwrap() - loc.posterior()).amax() < 1e-12);
+    }
+}
