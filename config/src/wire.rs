@@ -108,8 +108,7 @@ pub struct EstimateBatchHeader {
 #[repr(C)]
 pub struct TruthHeader {
     pub tick: u32,
-    /// How many robots the world's observation reached this tick.
-    pub delivered: u32,
+    pub _reserved: u32,
     pub published_ns: u64,
 }
 
@@ -119,8 +118,7 @@ pub struct TruthHeader {
 pub struct RobotTruth {
     pub cell: u16,
     pub collided: u8,
-    /// 1 iff the observation reached the robot's subscriber.
-    pub delivered: u8,
+    pub _reserved: u8,
 }
 
 /// Monitor → world: how far the swarm has got, which paces the world.

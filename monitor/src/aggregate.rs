@@ -4,7 +4,6 @@ use std::collections::{BTreeMap, BTreeSet, VecDeque};
 use std::io::Write;
 
 use hdrhistogram::Histogram;
-use nalgebra::DVector;
 use swarm_config::Model;
 use swarm_robot::{EmissionModel, argmax_lowest};
 
@@ -73,8 +72,6 @@ pub struct Aggregator<W: Write> {
     /// `None` when the run keeps no trace (benchmarks).
     trace: Option<csv::Writer<W>>,
     field: String,
-    prediction: DVector<f64>,
-    scratch: DVector<f64>,
     latency: Histogram<u64>,
     pids: BTreeSet<u32>,
     /// Each robot's last process id, so the set above is touched only when one changes.
@@ -138,8 +135,6 @@ impl<W: Write> Aggregator<W> {
             next_tick: 1,
             trace,
             field: String::new(),
-            prediction: model.initial_vector(),
-            scratch: model.initial_vector(),
             latency: Histogram::new_with_bounds(1, 3_600_000_000_000, 3).expect("valid bounds"),
             pids: BTreeSet::new(),
             last_pid: vec![None; model.robots],
@@ -260,11 +255,13 @@ impl<W: Write> Aggregator<W> {
     fn finalize_front(&mut self) -> std::io::Result<()> {
         let slot = self.pending.pop_front().expect("a pending tick");
         let tick = slot.tick;
-        let prediction_cell = argmax_lowest(self.prediction.as_slice());
         let mut entropy_sum = 0.0;
         let mut entropy_count = 0usize;
         let truth = slot.truth.unwrap_or_default();
+        // The mean-field occupancy mu(k) = P^(k-1) mu_bar gives both the prediction-only
+        // guess and, through the robots' emission model, the predicted collision rates.
         self.emission.advance_to(tick);
+        let prediction_cell = argmax_lowest(self.emission.occupancy().as_slice());
         let predicted = self.emission.collision_probability();
         for (t, (bits, cells)) in truth.iter().zip(self.history.iter_mut()) {
             bits.push(t.collided);
@@ -321,10 +318,6 @@ impl<W: Write> Aggregator<W> {
         } else {
             f64::NAN
         });
-        self.model
-            .transition_matrix()
-            .mul_to(&self.prediction, &mut self.scratch);
-        std::mem::swap(&mut self.prediction, &mut self.scratch);
         self.next_tick = tick + 1;
         Ok(())
     }

@@ -159,8 +159,10 @@ fn run(
             return Err(e);
         }
         if sent_any {
-            for robot in robots.clone() {
-                ports.wake_robot(robot)?;
+            for (i, robot) in robots.clone().enumerate() {
+                if !dead[i] {
+                    ports.wake_robot(robot)?;
+                }
             }
         }
 

@@ -104,14 +104,14 @@ fn run(
             *t = RobotTruth {
                 cell: state.cells[i],
                 collided: bits[i],
-                delivered: 1,
+                _reserved: 0,
             };
         }
         unwoken = true;
         ports.publish_truth(
             TruthHeader {
                 tick,
-                delivered: robots,
+                _reserved: 0,
                 published_ns,
             },
             &truth,

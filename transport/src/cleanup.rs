@@ -11,10 +11,10 @@ use iceoryx2::prelude::*;
 
 use crate::{Result, run_config, run_prefix};
 
-/// Where iceoryx2 keeps shared memory (`/dev/shm`) and its other files (its root path).
+/// Where a run keeps its files: shared memory and its iceoryx2 root directory
+/// (`swarm_<run>_root/`, see [`crate::run_root`]) both live in `/dev/shm`.
 pub fn storage_dirs() -> Vec<PathBuf> {
-    let root = Config::default().global.root_path().to_string();
-    vec![PathBuf::from("/dev/shm"), PathBuf::from(root)]
+    vec![PathBuf::from("/dev/shm")]
 }
 
 /// Counts of nodes of a run as iceoryx2 sees them.
