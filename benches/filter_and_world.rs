@@ -30,7 +30,7 @@ fn filter(c: &mut Criterion) {
     let mut group = c.benchmark_group("filter");
     group.throughput(Throughput::Elements(1));
     group.bench_function("one robot, one tick (own emission model)", |b| {
-        let mut loc = Localizer::new(&scenario.model);
+        let mut loc = Localizer::new(&scenario.model, swarm_config::Estimator::Forward);
         let mut tick = 0u32;
         b.iter(|| {
             tick += 1;
@@ -45,7 +45,8 @@ fn filter(c: &mut Criterion) {
             BenchmarkId::new("swarm in one process, per tick", n),
             &n,
             |b, _| {
-                let mut filters = SwarmFilters::new(&scenario.model);
+                let mut filters =
+                    SwarmFilters::new(&scenario.model, swarm_config::Estimator::Forward);
                 let mut tick = 0u32;
                 b.iter(|| {
                     tick += 1;

@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
+use swarm_config::Estimator;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -31,6 +32,9 @@ pub enum Command {
     /// Stress test: N robot processes over iceoryx2 against in-process, Unix sockets and
     /// the machine's futex wake-up limit.
     Bench(BenchArgs),
+    /// The estimators side by side over many seeds, and the cost of sensor noise, with
+    /// one multi-process run per estimator showing the same trace as in-process.
+    Compare(CompareArgs),
     /// Measure a walk scenario's Markov chain and collision rates; writes its model file.
     Calibrate(CalibrateArgs),
     /// Remove shared memory left behind by runs whose processes are gone.
@@ -78,9 +82,8 @@ pub struct RunArgs {
     /// Seed of the world (defaults to the scenario's).
     #[arg(long, allow_negative_numbers = true)]
     pub seed: Option<u64>,
-    /// Walk scenarios: the robots' emission model (overrides the scenario's).
-    #[arg(long, value_enum)]
-    pub emission: Option<EmissionArg>,
+    #[command(flatten)]
+    pub model: ModelArgs,
     /// Output directory; must not hold an earlier run. Default: runs/<scenario>-seed<S>-<time>.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -120,7 +123,7 @@ impl Default for RunArgs {
             robots: None,
             ticks: None,
             seed: None,
-            emission: None,
+            model: ModelArgs::default(),
             out: None,
             in_process: false,
             window: 1,
@@ -175,6 +178,41 @@ pub struct BenchArgs {
 }
 
 #[derive(Debug, Args, Clone)]
+pub struct CompareArgs {
+    /// Built-in scenario name or path to a scenario TOML file.
+    #[arg(long, default_value = "ring10")]
+    pub scenario: String,
+    /// Seeds: an inclusive range `A..B` or a list `A,B,C`.
+    #[arg(long, default_value = "1..10")]
+    pub seeds: String,
+    /// Estimators to compare (count-aware is skipped where it does not apply).
+    #[arg(
+        long,
+        default_value = "forward,fixed-lag:1,fixed-lag:2,fixed-lag:5,fixed-lag:10,fixed-lag:20,count-aware"
+    )]
+    pub estimators: String,
+    /// Sensor noise levels; every (miss, false_alarm) pair of them is run, with the robots
+    /// told the true noise and told none. An empty list (`--noise ''`) skips the sweep.
+    #[arg(long, default_value = "0,0.05,0.1,0.2")]
+    pub noise: String,
+    /// Number of robots (overrides the scenario's).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub robots: Option<u32>,
+    /// Number of ticks (overrides the scenario's).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub ticks: Option<u32>,
+    /// Skip the multi-process runs (one per estimator, first seed).
+    #[arg(long)]
+    pub no_multi_process: bool,
+    /// Output directory (default runs/compare-<scenario>-seed<S>-<time>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print nothing but errors.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Args, Clone)]
 pub struct CalibrateArgs {
     /// Walk scenario: built-in name (track4, track4-uniform) or path.
     #[arg(long)]
@@ -215,8 +253,70 @@ pub struct ProcessArgs {
     /// Robots per shard process.
     #[arg(long)]
     pub shard_size: u32,
+    #[command(flatten)]
+    pub model: ModelArgs,
+}
+
+/// What the robots run and what their sensor does, as the command line may change it.
+#[derive(Debug, Args, Clone, Default, PartialEq)]
+pub struct ModelArgs {
+    /// The robots' emission model (overrides the scenario's): mean-field, or for markov
+    /// scenarios mean-field-corrected, for walk scenarios calibrated.
     #[arg(long, value_enum)]
     pub emission: Option<EmissionArg>,
+    /// The robots' estimator: forward (the paper's filter), fixed-lag:L (the posterior of
+    /// L ticks back, published L ticks late) or count-aware (markov scenarios).
+    #[arg(long, value_parser = parse_estimator)]
+    pub estimator: Option<Estimator>,
+    /// Probability that the sensor misses a real contact (overrides `sensor.miss`).
+    #[arg(long, allow_negative_numbers = true)]
+    pub miss: Option<f64>,
+    /// Probability per tick that the sensor reads a contact that is not there (overrides
+    /// `sensor.false_alarm`).
+    #[arg(long, allow_negative_numbers = true)]
+    pub false_alarm: Option<f64>,
+    /// Tell the robots nothing of the sensor noise: their model assumes a perfect sensor.
+    #[arg(long)]
+    pub noise_unaware: bool,
+}
+
+fn parse_estimator(s: &str) -> Result<Estimator, String> {
+    s.parse()
+}
+
+impl ModelArgs {
+    pub fn overrides(&self, robots: Option<u32>, ticks: Option<u32>) -> swarm_config::Overrides {
+        swarm_config::Overrides {
+            robots,
+            ticks,
+            emission: self.emission.map(Into::into),
+            estimator: self.estimator,
+            miss: self.miss,
+            false_alarm: self.false_alarm,
+            noise_unaware: self.noise_unaware,
+        }
+    }
+
+    /// The same settings as arguments for a spawned process.
+    pub fn to_args(&self) -> Vec<String> {
+        let mut args = Vec::new();
+        if let Some(e) = self.emission {
+            args.extend(["--emission".into(), e.as_arg().into()]);
+        }
+        if let Some(e) = self.estimator {
+            args.extend(["--estimator".into(), e.to_string()]);
+        }
+        if let Some(m) = self.miss {
+            args.extend(["--miss".into(), m.to_string()]);
+        }
+        if let Some(f) = self.false_alarm {
+            args.extend(["--false-alarm".into(), f.to_string()]);
+        }
+        if self.noise_unaware {
+            args.push("--noise-unaware".into());
+        }
+        args
+    }
 }
 
 #[derive(Debug, Args, Clone)]
@@ -233,6 +333,8 @@ pub struct ShardArgs {
 pub enum EmissionArg {
     /// The paper's Poisson model.
     MeanField,
+    /// The Poisson model with N-1 others and the contact disc clipped by the walls.
+    MeanFieldCorrected,
     /// The per-cell rate measured by `swarm calibrate`.
     Calibrated,
 }
@@ -241,6 +343,7 @@ impl From<EmissionArg> for swarm_config::EmissionFile {
     fn from(e: EmissionArg) -> Self {
         match e {
             EmissionArg::MeanField => Self::MeanField,
+            EmissionArg::MeanFieldCorrected => Self::MeanFieldCorrected,
             EmissionArg::Calibrated => Self::Calibrated,
         }
     }
@@ -250,6 +353,7 @@ impl EmissionArg {
     pub fn as_arg(self) -> &'static str {
         match self {
             EmissionArg::MeanField => "mean-field",
+            EmissionArg::MeanFieldCorrected => "mean-field-corrected",
             EmissionArg::Calibrated => "calibrated",
         }
     }

@@ -2,12 +2,13 @@
 //! in one process and one loop, without IPC. Produces the same trace for the same seed.
 
 use std::fs::File;
-use std::io::BufWriter;
+use std::io::{BufWriter, Write};
 use std::process::ExitCode;
 use std::time::Instant;
 
+use swarm_config::Scenario;
 use swarm_config::wire::MAX_CELLS;
-use swarm_monitor::{Aggregator, EstimateRecord, RunInfo, TruthRecord};
+use swarm_monitor::{Aggregator, EstimateRecord, Report, RunInfo, TruthRecord};
 use swarm_robot::SwarmFilters;
 use swarm_world::World;
 
@@ -30,8 +31,6 @@ pub fn run(plan: &Plan, args: &RunArgs) -> ExitCode {
 }
 
 fn run_inner(plan: &Plan, keep_trace: bool) -> Result<(), String> {
-    let scenario = &plan.scenario;
-    let model = &scenario.model;
     let trace = if keep_trace {
         let file = File::create(plan.out.join(output::TRACE))
             .map_err(|e| format!("creating trace: {e}"))?;
@@ -39,10 +38,23 @@ fn run_inner(plan: &Plan, keep_trace: bool) -> Result<(), String> {
     } else {
         None
     };
+    let (report, agg) = simulate(&plan.scenario, plan.seed, trace)?;
+    agg.finish(&plan.out, &report)
+}
+
+/// Runs `scenario` with `seed` to the end in this process and returns its report and the
+/// aggregator (whose trace, if any, went to `trace`).
+pub fn simulate<W: Write>(
+    scenario: &Scenario,
+    seed: u64,
+    trace: Option<W>,
+) -> Result<(Report, Aggregator<W>), String> {
+    let model = &scenario.model;
     let io = |e: std::io::Error| format!("writing trace: {e}");
-    let mut agg = Aggregator::new(model, scenario.ticks, trace).map_err(io)?;
-    let mut world = World::new(scenario, plan.seed);
-    let mut filters = SwarmFilters::new(model);
+    let mut agg =
+        Aggregator::new(model, scenario.ticks, scenario.estimator.lag(), trace).map_err(io)?;
+    let mut world = World::new(scenario, seed);
+    let mut filters = SwarmFilters::new(model, scenario.estimator);
     let mut bits = Vec::with_capacity(model.robots);
     let mut estimates = Vec::with_capacity(model.robots);
 
@@ -74,6 +86,7 @@ fn run_inner(plan: &Plan, keep_trace: bool) -> Result<(), String> {
             agg.add_estimate(EstimateRecord {
                 robot: robot as u32,
                 tick,
+                about: estimate.about,
                 cell: estimate.cell as u16,
                 entropy: estimate.entropy,
                 pid: 0,
@@ -87,12 +100,14 @@ fn run_inner(plan: &Plan, keep_trace: bool) -> Result<(), String> {
     let info = RunInfo {
         run: None,
         scenario: scenario.name.clone(),
-        seed: plan.seed,
+        seed,
         mode: "in-process".into(),
         window: 1,
         wall_s: start.elapsed().as_secs_f64(),
+        estimator: scenario.estimator,
+        sensor: scenario.sensor,
     };
     let mut report = agg.report(&info, model, scenario.ticks);
     report.robot_processes = 0;
-    agg.finish(&plan.out, &report)
+    Ok((report, agg))
 }

@@ -10,7 +10,7 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use swarm_config::{Overrides, Scenario};
+use swarm_config::Scenario;
 use swarm_transport::cleanup;
 
 use crate::cli::{CleanArgs, RunArgs};
@@ -146,11 +146,7 @@ pub fn open_file_limit() -> u64 {
 
 /// Validates the arguments; nothing is written.
 pub fn plan(args: &RunArgs) -> Result<Plan, String> {
-    let overrides = Overrides {
-        robots: args.robots,
-        ticks: args.ticks,
-        emission: args.emission.map(Into::into),
-    };
+    let overrides = args.model.overrides(args.robots, args.ticks);
     let scenario = Scenario::load(&args.scenario, overrides).map_err(|e| e.to_string())?;
     let seed = args.seed.unwrap_or(scenario.seed);
     let out = args
@@ -346,9 +342,7 @@ impl Supervisor {
             "--shard-size".into(),
             plan.shard_size.to_string(),
         ];
-        if let Some(e) = args.emission {
-            common.extend(["--emission".into(), e.as_arg().into()]);
-        }
+        common.extend(args.model.to_args());
         let bar = if args.quiet || !std::io::stdout().is_terminal() {
             ProgressBar::with_draw_target(Some(u64::from(ticks)), ProgressDrawTarget::hidden())
         } else {

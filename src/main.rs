@@ -8,6 +8,7 @@ mod bench;
 mod calibrate;
 mod cli;
 mod collide;
+mod compare;
 mod inprocess;
 mod launcher;
 mod output;
@@ -43,6 +44,7 @@ fn main() -> ExitCode {
         Command::Run(args) => launcher::run(args),
         Command::Collide(args) => collide::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Compare(args) => compare::run(args),
         Command::Calibrate(args) => calibrate::run(args),
         Command::Clean(args) => launcher::clean(args),
         Command::World(args) => process::world::main(args),

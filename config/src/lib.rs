@@ -3,13 +3,18 @@
 
 pub mod calibration;
 pub mod error;
+pub mod estimator;
 pub mod model;
+pub mod overlap;
 pub mod scenario;
+pub mod sensor;
 pub mod wire;
 
 pub use calibration::Calibration;
 pub use error::ConfigError;
+pub use estimator::Estimator;
 pub use model::{Emission, Model};
 pub use scenario::{
     EmissionFile, Geometry, Heading, LoopTrack, Motion, Overrides, Scenario, ScenarioSource, Walk,
 };
+pub use sensor::SensorNoise;

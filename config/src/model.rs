@@ -3,6 +3,9 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
+use crate::overlap;
+use crate::sensor::SensorNoise;
+
 /// What a robot may know about the swarm: motion, initial distribution, cell areas, swarm
 /// size and robot radius. Never positions, never another robot's data.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -19,8 +22,13 @@ pub struct Model {
     pub radius: f64,
     /// Whether cell `M-1` neighbours cell `0`.
     pub ring: bool,
-    /// What the robots take as `Prob(bit = 1 | cell)`.
+    /// What the robots take as `Prob(contact | cell)`.
     pub emission: Emission,
+    /// What the robots assume about their sensor's errors (a perfect sensor unless told).
+    pub sensor: SensorNoise,
+    /// `(width, height)` of each cell when the cells are rectangles: the map a robot needs
+    /// to know how walls clip its contact disc.
+    pub cell_sizes: Option<Vec<[f64; 2]>>,
     #[serde(skip)]
     matrix: DMatrix<f64>,
 }
@@ -44,6 +52,8 @@ impl Model {
             radius,
             ring,
             emission: Emission::MeanField,
+            sensor: SensorNoise::NONE,
+            cell_sizes: None,
             matrix,
         }
     }
@@ -51,6 +61,29 @@ impl Model {
     pub fn with_emission(mut self, emission: Emission) -> Self {
         self.emission = emission;
         self
+    }
+
+    pub fn with_sensor(mut self, sensor: SensorNoise) -> Self {
+        self.sensor = sensor;
+        self
+    }
+
+    pub fn with_cell_sizes(mut self, sizes: Vec<[f64; 2]>) -> Self {
+        self.cell_sizes = Some(sizes);
+        self
+    }
+
+    /// The corrected mean-field emission for rectangle cells (see
+    /// [`Emission::MeanFieldCorrected`]); `None` without cell sizes.
+    pub fn corrected_emission(&self) -> Option<Emission> {
+        let sizes = self.cell_sizes.as_ref()?;
+        let contact = 2.0 * self.radius;
+        Some(Emission::MeanFieldCorrected {
+            contact_area: sizes
+                .iter()
+                .map(|[w, h]| overlap::mean_contact_area(*w, *h, contact))
+                .collect(),
+        })
     }
 
     pub fn cells(&self) -> usize {
@@ -73,12 +106,29 @@ impl Model {
     }
 
     /// `Prob(bit = 1 | cell)` per cell at a tick whose mean-field occupancy is `mu`: the
-    /// Poisson model below, or the calibrated rates (which do not depend on `mu`).
+    /// contact probability of the emission model (Poisson, corrected Poisson, or the
+    /// calibrated rates, which do not depend on `mu`), read through the assumed sensor,
+    /// `(1 - miss) phi_j + false_alarm (1 - phi_j)`.
     pub fn collision_probability(&self, occupancy: &DVector<f64>) -> DVector<f64> {
-        match &self.emission {
+        let mut phi = match &self.emission {
             Emission::MeanField => self.mean_field_collision_probability(occupancy),
+            Emission::MeanFieldCorrected { contact_area } => {
+                let others = self.robots.saturating_sub(1) as f64;
+                DVector::from_iterator(
+                    self.cells(),
+                    occupancy
+                        .iter()
+                        .zip(&self.areas)
+                        .zip(contact_area)
+                        .map(|((mu, area), a)| 1.0 - (-(mu * others / area) * a).exp()),
+                )
+            }
             Emission::Calibrated { collision_rate } => DVector::from_column_slice(collision_rate),
+        };
+        if !self.sensor.is_perfect() {
+            phi.apply(|p| *p = self.sensor.reading_probability(*p));
         }
+        phi
     }
 
     /// Mean-field collision probability per cell for a given occupancy `mu` (fractions of the
@@ -117,6 +167,13 @@ impl Model {
 pub enum Emission {
     /// The paper's Poisson model from `mu(k)`, `N`, `r` and the cell areas.
     MeanField,
+    /// The Poisson model with its two known biases removed: a robot meets the `N - 1`
+    /// others, not `N`, and its contact disc is clipped by the walls of its cell,
+    /// `phi_j = 1 - exp(-mu_j (N - 1) a_j / |D_j|)` with `a_j = E_x |B(x, 2r) ∩ D_j|`.
+    MeanFieldCorrected {
+        /// `a_j` per cell, m².
+        contact_area: Vec<f64>,
+    },
     /// Rates measured by calibration, one per cell.
     Calibrated { collision_rate: Vec<f64> },
 }
@@ -164,6 +221,62 @@ mod tests {
         let a = std::f64::consts::PI * 0.01;
         assert!((phi[0] - (1.0 - (-5.0 * a).exp())).abs() < 1e-15);
         assert!((phi[1] - (1.0 - (-2.5 * a).exp())).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_perfect_sensor_gives_the_papers_emission_exactly() {
+        let paper = two_cell();
+        let told_perfect = two_cell().with_sensor(SensorNoise::NONE);
+        let mu = DVector::from_vec(vec![0.3, 0.7]);
+        let a = paper.collision_probability(&mu);
+        let b = told_perfect.collision_probability(&mu);
+        assert_eq!(a, b);
+        let a_pi = std::f64::consts::PI * 0.01;
+        assert_eq!(a[0], 1.0 - (-(0.3 * 10.0 / 1.0) * a_pi).exp());
+    }
+
+    #[test]
+    fn sensor_noise_mixes_the_contact_probability() {
+        let noisy = two_cell().with_sensor(SensorNoise {
+            miss: 0.1,
+            false_alarm: 0.1,
+        });
+        let mu = DVector::from_vec(vec![0.5, 0.5]);
+        let phi = two_cell().collision_probability(&mu);
+        let read = noisy.collision_probability(&mu);
+        for j in 0..2 {
+            assert!((read[j] - (0.9 * phi[j] + 0.1 * (1.0 - phi[j]))).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn the_corrected_mean_field_counts_n_minus_one_others_and_clips_at_walls() {
+        let model = two_cell().with_cell_sizes(vec![[1.0, 1.0], [2.0, 1.0]]);
+        let corrected = model
+            .clone()
+            .with_emission(model.corrected_emission().unwrap());
+        let mu = DVector::from_vec(vec![0.5, 0.5]);
+        let paper = model.collision_probability(&mu);
+        let fixed = corrected.collision_probability(&mu);
+        for j in 0..2 {
+            assert!(
+                fixed[j] < paper[j],
+                "cell {j}: {} vs {}",
+                fixed[j],
+                paper[j]
+            );
+        }
+        let Emission::MeanFieldCorrected { contact_area } = &corrected.emission else {
+            unreachable!()
+        };
+        // Disc of radius 0.1 in a 1 x 1 cell: pi 0.01 - (4/3) 0.001 * 2 = 0.028749.
+        assert!(
+            (contact_area[0] - 0.028749).abs() < 2e-4,
+            "{}",
+            contact_area[0]
+        );
+        let expected = 1.0 - (-(0.5 * 9.0 / 1.0) * contact_area[0]).exp();
+        assert!((fixed[0] - expected).abs() < 1e-15);
     }
 
     #[test]

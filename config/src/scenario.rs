@@ -6,7 +6,9 @@ use serde::Deserialize;
 
 use crate::calibration::Calibration;
 use crate::error::ConfigError;
+use crate::estimator::Estimator;
 use crate::model::{Emission, Model, stationary_distribution};
+use crate::sensor::SensorNoise;
 
 /// Scenarios shipped with the program, compiled in so that a name resolves from any
 /// working directory and every process of a run reads the very same text.
@@ -59,6 +61,31 @@ pub struct ScenarioFile {
     pub ring: bool,
     pub geometry: GeometryFile,
     pub motion: MotionFile,
+    /// The robots' estimator: `forward` (default), `fixed-lag:L` or `count-aware`.
+    #[serde(default)]
+    pub estimator: Option<String>,
+    /// The contact sensor's errors; a perfect sensor when absent.
+    #[serde(default)]
+    pub sensor: Option<SensorFile>,
+}
+
+/// `[sensor]`: how the one-bit contact sensor errs, and what the robots are told of it.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensorFile {
+    /// Probability that a real contact reads as none.
+    #[serde(default)]
+    pub miss: f64,
+    /// Probability, per tick without contact, that the bit reads as a contact.
+    #[serde(default)]
+    pub false_alarm: f64,
+    /// Whether the robots' emission model includes the noise (default true).
+    #[serde(default = "default_true")]
+    pub robots_know: bool,
+}
+
+fn default_true() -> bool {
+    true
 }
 
 fn default_seed() -> u64 {
@@ -87,6 +114,10 @@ pub enum MotionFile {
     Markov {
         transition: TransitionFile,
         initial: InitialFile,
+        /// What the robots use as `Prob(contact | cell)`: `mean-field` (default) or
+        /// `mean-field-corrected`.
+        #[serde(default)]
+        emission: Option<EmissionFile>,
     },
     /// The paper's section IV world: continuous motion at `speed` (m/s), a new heading
     /// every `interval` seconds (which is also one tick: one bit per interval), integrated
@@ -119,7 +150,10 @@ pub enum HeadingFile {
 pub enum EmissionFile {
     /// The paper's Poisson model from `mu(k)`, `N`, `r` and the cell areas.
     MeanField,
-    /// The calibrated per-cell collision rate.
+    /// The Poisson model with `N - 1` others and the contact disc clipped by the walls
+    /// (rectangle cells only).
+    MeanFieldCorrected,
+    /// The calibrated per-cell collision rate (walk scenarios).
     Calibrated,
 }
 
@@ -281,6 +315,11 @@ pub struct Scenario {
     pub geometry: Geometry,
     pub motion: Motion,
     pub model: Model,
+    /// The estimator every robot runs.
+    pub estimator: Estimator,
+    /// The true sensor noise, which the world applies (the robots' belief about it is
+    /// `model.sensor`).
+    pub sensor: SensorNoise,
     /// Where it came from: a built-in name or a file path, as the user gave it.
     pub source: ScenarioSource,
     /// The calibration file a walk scenario names.
@@ -394,8 +433,15 @@ impl ScenarioSource {
 pub struct Overrides {
     pub robots: Option<u32>,
     pub ticks: Option<u32>,
-    /// Emission of a walk scenario's robots.
+    /// The robots' emission model.
     pub emission: Option<EmissionFile>,
+    pub estimator: Option<Estimator>,
+    /// `sensor.miss`.
+    pub miss: Option<f64>,
+    /// `sensor.false_alarm`.
+    pub false_alarm: Option<f64>,
+    /// Robots are told nothing of the sensor noise (overrides `sensor.robots_know`).
+    pub noise_unaware: bool,
 }
 
 impl Scenario {
@@ -564,6 +610,7 @@ fn build(
         MotionFile::Markov {
             transition,
             initial,
+            emission,
         } => {
             if matches!(geometry, Geometry::LoopTrack(_)) {
                 return Err(err(
@@ -593,13 +640,32 @@ fn build(
                 }
                 InitialFile::Weights(w) => w,
             };
-            (
-                Motion::Markov,
-                transition,
-                initial,
-                Emission::MeanField,
-                None,
-            )
+            let emission = match overrides.emission.or(emission) {
+                None | Some(EmissionFile::MeanField) => Emission::MeanField,
+                Some(EmissionFile::MeanFieldCorrected) => {
+                    let sizes = rectangle_sizes(&geometry).expect("markov has rectangle cells");
+                    Model::new(
+                        identity(cells),
+                        initial.clone(),
+                        areas.clone(),
+                        1,
+                        file.radius,
+                        false,
+                    )
+                    .with_cell_sizes(sizes)
+                    .corrected_emission()
+                    .expect("cell sizes given")
+                }
+                Some(EmissionFile::Calibrated) => {
+                    return Err(err(
+                        "motion.emission",
+                        "\"calibrated\" needs a walk scenario and its calibration file; a markov \
+                         scenario has \"mean-field\" or \"mean-field-corrected\""
+                            .into(),
+                    ));
+                }
+            };
+            (Motion::Markov, transition, initial, emission, None)
         }
         MotionFile::Walk {
             speed,
@@ -680,6 +746,14 @@ fn build(
                 }
                 let emission = match overrides.emission.unwrap_or(emission) {
                     EmissionFile::MeanField => Emission::MeanField,
+                    EmissionFile::MeanFieldCorrected => {
+                        return Err(err(
+                            "motion.emission",
+                            "\"mean-field-corrected\" needs rectangle cells (a markov \
+                             scenario); a walk scenario has \"mean-field\" or \"calibrated\""
+                                .into(),
+                        ));
+                    }
                     EmissionFile::Calibrated => Emission::Calibrated {
                         collision_rate: cal.collision_rate.clone(),
                     },
@@ -704,6 +778,97 @@ fn build(
     };
     check_distribution(&initial, cells).map_err(|(f, p)| err(&f, p))?;
 
+    let estimator = match overrides.estimator {
+        Some(e) => e,
+        None => match &file.estimator {
+            Some(text) => text.parse().map_err(|p| err("estimator", p))?,
+            None => Estimator::Forward,
+        },
+    };
+    let estimator_field = if overrides.estimator.is_some() {
+        "--estimator"
+    } else {
+        "estimator"
+    };
+    if estimator.lag() >= ticks as u32 {
+        return Err(err(
+            estimator_field,
+            format!(
+                "{estimator} looks back {} ticks, the run has only {ticks}",
+                estimator.lag()
+            ),
+        ));
+    }
+    if estimator == Estimator::CountAware && !matches!(motion, Motion::Markov) {
+        return Err(err(
+            estimator_field,
+            "count-aware needs rectangle cells with markov motion (it models how walls clip \
+             the contact disc of each cell)"
+                .into(),
+        ));
+    }
+    let sensor_file = file.sensor.unwrap_or(SensorFile {
+        miss: 0.0,
+        false_alarm: 0.0,
+        robots_know: true,
+    });
+    let sensor = SensorNoise {
+        miss: overrides.miss.unwrap_or(sensor_file.miss),
+        false_alarm: overrides.false_alarm.unwrap_or(sensor_file.false_alarm),
+    };
+    for (field, v) in [
+        (
+            if overrides.miss.is_some() {
+                "--miss"
+            } else {
+                "sensor.miss"
+            },
+            sensor.miss,
+        ),
+        (
+            if overrides.false_alarm.is_some() {
+                "--false-alarm"
+            } else {
+                "sensor.false_alarm"
+            },
+            sensor.false_alarm,
+        ),
+    ] {
+        if !(v.is_finite() && (0.0..1.0).contains(&v)) {
+            return Err(err(
+                field,
+                format!("must be a probability in [0, 1), got {v}"),
+            ));
+        }
+    }
+    if sensor.miss + sensor.false_alarm >= 1.0 {
+        return Err(err(
+            "sensor",
+            format!(
+                "miss + false_alarm = {} leaves the bit no information about contact (needs < 1)",
+                sensor.miss + sensor.false_alarm
+            ),
+        ));
+    }
+    let robots_know = sensor_file.robots_know && !overrides.noise_unaware;
+    let mut model = Model::new(
+        transition,
+        initial,
+        areas,
+        robots as usize,
+        file.radius,
+        file.ring,
+    )
+    .with_emission(emission)
+    .with_sensor(if robots_know {
+        sensor
+    } else {
+        SensorNoise::NONE
+    });
+    if let Some(sizes) = rectangle_sizes(&geometry) {
+        model = model.with_cell_sizes(sizes);
+    }
+
     Ok(Scenario {
         name: file.name,
         description: file.description,
@@ -711,18 +876,22 @@ fn build(
         seed: file.seed,
         geometry,
         motion,
-        model: Model::new(
-            transition,
-            initial,
-            areas,
-            robots as usize,
-            file.radius,
-            file.ring,
-        )
-        .with_emission(emission),
+        model,
+        estimator,
+        sensor,
         source,
         calibration_file,
     })
+}
+
+/// `(width, height)` of every cell of a rectangles geometry.
+fn rectangle_sizes(geometry: &Geometry) -> Option<Vec<[f64; 2]>> {
+    match geometry {
+        Geometry::Rectangles { widths, length } => {
+            Some(widths.iter().map(|w| [*w, *length]).collect())
+        }
+        Geometry::LoopTrack(_) => None,
+    }
 }
 
 fn identity(cells: usize) -> Vec<Vec<f64>> {

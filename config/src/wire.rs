@@ -40,7 +40,9 @@ pub struct EstimateMsg {
     pub cells: u16,
     /// Ticks the robot never received just before this one (it predicted through them).
     pub gap: u32,
-    pub _reserved: u32,
+    /// Tick the estimate is about: `tick` itself, or `tick - L` for a `fixed-lag:L`
+    /// estimator; 0 while a lagged estimator warms up (no estimate yet).
+    pub about: u32,
     /// Entropy of the posterior in nats.
     pub entropy: f64,
     /// The observation's `published_ns`, echoed so the monitor can measure latency.
@@ -72,7 +74,7 @@ impl EstimateMsg {
             estimate: 0,
             cells: 0,
             gap: 0,
-            _reserved: 0,
+            about: 0,
             entropy: 0.0,
             observation_published_ns: 0,
             posterior: [0.0; MAX_CELLS],

@@ -126,3 +126,59 @@ fn loop_track_cells_split_corners_on_the_diagonal_and_areas_add_up() {
         "areas sum {total}, free space {free}"
     );
 }
+
+#[test]
+fn sensor_noise_and_estimator_fields_load_and_robots_can_be_told_nothing() {
+    let text = RING.replace("seed = 1\n", "seed = 1\nestimator = \"fixed-lag:3\"\n")
+        + "\n[sensor]\nmiss = 0.1\nfalse_alarm = 0.05\n";
+    let s = load_text(&text).unwrap();
+    assert_eq!(s.estimator, swarm_config::Estimator::FixedLag(3));
+    assert_eq!((s.sensor.miss, s.sensor.false_alarm), (0.1, 0.05));
+    assert_eq!(
+        s.model.sensor, s.sensor,
+        "robots are told the noise by default"
+    );
+
+    let untold = load_text(&text.replace(
+        "false_alarm = 0.05\n",
+        "false_alarm = 0.05\nrobots_know = false\n",
+    ))
+    .unwrap();
+    assert_eq!(untold.sensor, s.sensor);
+    assert!(untold.model.sensor.is_perfect());
+
+    let overridden = Scenario::from_toml(
+        &text,
+        ScenarioSource::File("bad.toml".into()),
+        Overrides {
+            estimator: Some(swarm_config::Estimator::CountAware),
+            miss: Some(0.0),
+            noise_unaware: true,
+            ..Overrides::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(overridden.estimator, swarm_config::Estimator::CountAware);
+    assert_eq!(overridden.sensor.miss, 0.0);
+    assert!(overridden.model.sensor.is_perfect());
+}
+
+#[test]
+fn the_corrected_mean_field_is_an_emission_of_markov_scenarios_only() {
+    let text = RING.replace(
+        "initial = \"stationary\"",
+        "initial = \"stationary\"\nemission = \"mean-field-corrected\"",
+    );
+    let s = load_text(&text).unwrap();
+    assert!(matches!(
+        s.model.emission,
+        swarm_config::Emission::MeanFieldCorrected { .. }
+    ));
+    assert_eq!(
+        field_of(&RING.replace(
+            "initial = \"stationary\"",
+            "initial = \"stationary\"\nemission = \"calibrated\""
+        )),
+        "motion.emission"
+    );
+}

@@ -16,7 +16,10 @@ use swarm_config::wire::MAX_CELLS;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EstimateRecord {
     pub robot: u32,
+    /// Tick whose bit produced the estimate.
     pub tick: u32,
+    /// Tick the estimate is about (`tick - L` for `fixed-lag:L`; 0: none yet).
+    pub about: u32,
     pub cell: u16,
     pub entropy: f64,
     pub pid: u32,
@@ -38,7 +41,8 @@ pub struct TruthRecord {
 struct PendingTick {
     tick: u32,
     truth: Option<Vec<TruthRecord>>,
-    estimates: Vec<Option<(u16, f64)>>,
+    /// `(cell, entropy, about)` per robot.
+    estimates: Vec<Option<(u16, f64, u32)>>,
     /// Posteriors, `M` entries per robot.
     posteriors: Vec<f32>,
     /// Robots whose estimate arrived or is known never to come.
@@ -67,6 +71,10 @@ pub struct Aggregator<W: Write> {
     model: Model,
     robots: usize,
     ticks: u32,
+    /// Ticks between an estimate's tick and the tick it is about (the estimator's lag).
+    lag: u32,
+    /// `argmax P^(k-1) mu_bar` of every finalised tick: the prediction-only guess.
+    prediction_cells: Vec<usize>,
     pending: VecDeque<PendingTick>,
     next_tick: u32,
     /// `None` when the run keeps no trace (benchmarks).
@@ -113,9 +121,14 @@ struct FocusSeries {
 }
 
 impl<W: Write> Aggregator<W> {
-    /// An aggregator for a run of `ticks` ticks; the trace CSV goes to `trace` (none if
-    /// `None`).
-    pub fn new(model: &Model, ticks: u32, trace: Option<W>) -> std::io::Result<Self> {
+    /// An aggregator for a run of `ticks` ticks whose estimates are `lag` ticks late
+    /// (`fixed-lag:L`; 0 otherwise); the trace CSV goes to `trace` (none if `None`).
+    ///
+    /// A tick `k` is complete when every robot has answered its bit; the estimates that
+    /// answer it are about tick `k - lag` and are scored against that tick's truth. The
+    /// first `lag` ticks are answered by no estimate, and the last `lag` ticks are never
+    /// estimated: they are neither scored nor counted as lost.
+    pub fn new(model: &Model, ticks: u32, lag: u32, trace: Option<W>) -> std::io::Result<Self> {
         let mut trace = trace.map(csv::Writer::from_writer);
         if let Some(trace) = trace.as_mut() {
             trace.write_record([
@@ -131,6 +144,8 @@ impl<W: Write> Aggregator<W> {
             model: model.clone(),
             robots: model.robots,
             ticks,
+            lag,
+            prediction_cells: Vec::with_capacity(ticks as usize),
             pending: VecDeque::new(),
             next_tick: 1,
             trace,
@@ -203,7 +218,7 @@ impl<W: Write> Aggregator<W> {
         let accepted = robot < self.robots
             && match self.slot(estimate.tick) {
                 Some(slot) if !slot.resolved[robot] => {
-                    slot.estimates[robot] = Some((estimate.cell, estimate.entropy));
+                    slot.estimates[robot] = Some((estimate.cell, estimate.entropy, estimate.about));
                     let m = slot.posteriors.len() / slot.estimates.len();
                     slot.posteriors[robot * m..(robot + 1) * m]
                         .copy_from_slice(&estimate.posterior[..m]);
@@ -255,13 +270,12 @@ impl<W: Write> Aggregator<W> {
     fn finalize_front(&mut self) -> std::io::Result<()> {
         let slot = self.pending.pop_front().expect("a pending tick");
         let tick = slot.tick;
-        let mut entropy_sum = 0.0;
-        let mut entropy_count = 0usize;
         let truth = slot.truth.unwrap_or_default();
         // The mean-field occupancy mu(k) = P^(k-1) mu_bar gives both the prediction-only
         // guess and, through the robots' emission model, the predicted collision rates.
         self.emission.advance_to(tick);
-        let prediction_cell = argmax_lowest(self.emission.occupancy().as_slice());
+        self.prediction_cells
+            .push(argmax_lowest(self.emission.occupancy().as_slice()));
         let predicted = self.emission.collision_probability();
         for (t, (bits, cells)) in truth.iter().zip(self.history.iter_mut()) {
             bits.push(t.collided);
@@ -273,14 +287,31 @@ impl<W: Write> Aggregator<W> {
             f.1 += u64::from(t.collided);
             f.2 += predicted[t.cell as usize];
         }
+        self.next_tick = tick + 1;
+        // The tick this tick's estimates are about; none during a lagged warm-up.
+        let Some(about) = tick.checked_sub(self.lag).filter(|a| *a >= 1) else {
+            return Ok(());
+        };
+        let prediction_cell = self.prediction_cells[about as usize - 1];
+        let mut entropy_sum = 0.0;
+        let mut entropy_count = 0usize;
         for robot in 0..self.robots {
-            let t = truth.get(robot).copied();
-            let e = slot.estimates[robot];
+            let t = self.history.get(robot).and_then(|(bits, cells)| {
+                Some(TruthRecord {
+                    cell: *cells.get(about as usize - 1)?,
+                    collided: *bits.get(about as usize - 1)?,
+                })
+            });
+            // An estimate about another tick (a restarted lagged robot still warming up)
+            // is no estimate of this one.
+            let e = slot.estimates[robot]
+                .filter(|e| e.2 == about)
+                .map(|(cell, entropy, _)| (cell, entropy));
             if let Some(trace) = self.trace.as_mut() {
-                write_row(trace, &mut self.field, tick, robot, t, e)?;
+                write_row(trace, &mut self.field, about, robot, t, e)?;
             }
             if robot as u32 == self.focus.robot {
-                self.focus.ticks.push(tick);
+                self.focus.ticks.push(about);
                 self.focus.true_cell.push(t.map(|t| t.cell));
                 self.focus.estimate.push(e.map(|e| e.0));
                 self.focus.entropy.push(e.map(|e| e.1));
@@ -305,20 +336,20 @@ impl<W: Write> Aggregator<W> {
                 }
             } else {
                 self.counts.lost += 1;
-                self.missing_from.entry(robot as u32).or_insert(tick);
+                self.missing_from.entry(robot as u32).or_insert(about);
             }
         }
-        self.track_rejoins(
-            tick,
-            &slot.estimates,
-            entropy_sum / entropy_count.max(1) as f64,
-        );
+        let estimates: Vec<Option<(u16, f64)>> = slot
+            .estimates
+            .iter()
+            .map(|e| e.filter(|e| e.2 == about).map(|(c, h, _)| (c, h)))
+            .collect();
+        self.track_rejoins(about, &estimates, entropy_sum / entropy_count.max(1) as f64);
         self.entropy_per_tick.push(if entropy_count > 0 {
             entropy_sum / entropy_count as f64
         } else {
             f64::NAN
         });
-        self.next_tick = tick + 1;
         Ok(())
     }
 
@@ -438,11 +469,15 @@ impl<W: Write> Aggregator<W> {
     }
 
     /// Accuracy of the offline forward-backward smoother run on every robot's whole bit
-    /// sequence: the bound for any estimator that sees only a robot's own bits.
+    /// sequence: the bound for any estimator that sees only a robot's own bits. Scored on
+    /// the ticks the run's estimator is scored on (a lag of `L` leaves out the last `L`,
+    /// where the smoother, too, has fewer bits after the tick), so the two compare.
     fn smoother_accuracy(&self) -> (f64, f64) {
         let (mut exact, mut within, mut n) = (0u64, 0u64, 0u64);
         for (bits, cells) in &self.history {
-            for (gamma, truth) in swarm_robot::smooth(&self.model, bits).iter().zip(cells) {
+            let scored = bits.len().saturating_sub(self.lag as usize);
+            let smoothed = swarm_robot::smooth(&self.model, bits);
+            for (gamma, truth) in smoothed.iter().zip(cells).take(scored) {
                 let err = self
                     .model
                     .cell_error(argmax_lowest(gamma.as_slice()), *truth as usize);
@@ -574,6 +609,7 @@ mod tests {
         EstimateRecord {
             robot,
             tick,
+            about: tick,
             cell,
             entropy: 0.5,
             pid: 100 + robot,
@@ -600,7 +636,7 @@ mod tests {
 
     #[test]
     fn ticks_are_finalised_in_order_once_truth_and_every_estimate_arrived() {
-        let mut agg = Aggregator::new(&model(), 3, Some(Vec::new())).unwrap();
+        let mut agg = Aggregator::new(&model(), 3, 0, Some(Vec::new())).unwrap();
         agg.add_estimate(est(0, 2, 1)).unwrap();
         agg.add_truth(2, truth([1, 1])).unwrap();
         agg.add_estimate(est(1, 2, 1)).unwrap();
@@ -624,8 +660,40 @@ mod tests {
     }
 
     #[test]
+    fn lagged_estimates_are_scored_against_the_truth_of_the_tick_they_are_about() {
+        // fixed-lag:1 over 3 ticks: tick 1 is answered by warm-up estimates, ticks 2 and 3
+        // by estimates of ticks 1 and 2; tick 3 itself is never estimated.
+        let mut agg = Aggregator::new(&model(), 3, 1, Some(Vec::new())).unwrap();
+        let lagged = |robot, tick, about, cell| EstimateRecord {
+            about,
+            ..est(robot, tick, cell)
+        };
+        agg.add_truth(1, truth([0, 2])).unwrap();
+        agg.add_truth(2, truth([1, 1])).unwrap();
+        agg.add_truth(3, truth([2, 2])).unwrap();
+        agg.add_estimate(lagged(0, 1, 0, 0)).unwrap();
+        agg.add_estimate(lagged(1, 1, 0, 0)).unwrap();
+        assert_eq!(agg.completed_tick(), 1);
+        agg.add_estimate(lagged(0, 2, 1, 0)).unwrap();
+        agg.add_estimate(lagged(1, 2, 1, 1)).unwrap();
+        agg.add_estimate(lagged(0, 3, 2, 1)).unwrap();
+        agg.add_estimate(lagged(1, 3, 2, 2)).unwrap();
+        assert!(agg.is_complete());
+        let acc = agg.accuracy();
+        assert_eq!(acc.scored, 4);
+        assert_eq!(acc.exact, 0.5);
+        assert_eq!(agg.counts().lost, 0);
+        let csv = String::from_utf8(agg.into_trace().unwrap().unwrap()).unwrap();
+        assert_eq!(
+            csv,
+            "tick,robot,true_cell,estimate,collided,entropy\n\
+             1,0,0,0,0,0.5\n1,1,2,1,0,0.5\n2,0,1,1,0,0.5\n2,1,1,2,0,0.5\n"
+        );
+    }
+
+    #[test]
     fn duplicates_and_missing_estimates_are_counted_never_silent() {
-        let mut agg = Aggregator::new(&model(), 2, Some(Vec::new())).unwrap();
+        let mut agg = Aggregator::new(&model(), 2, 0, Some(Vec::new())).unwrap();
         agg.add_truth(1, truth([0, 0])).unwrap();
         agg.add_estimate(est(0, 1, 0)).unwrap();
         agg.add_estimate(est(0, 1, 0)).unwrap();

@@ -21,6 +21,10 @@ pub struct RunInfo {
     pub mode: String,
     pub window: u32,
     pub wall_s: f64,
+    /// The robots' estimator.
+    pub estimator: swarm_config::Estimator,
+    /// The sensor noise the world applied (what the robots assumed is `model.sensor`).
+    pub sensor: swarm_config::SensorNoise,
 }
 
 impl<W: Write> Aggregator<W> {
@@ -37,6 +41,8 @@ impl<W: Write> Aggregator<W> {
             complete: self.is_complete(),
             mode: info.mode.clone(),
             window: info.window,
+            estimator: info.estimator,
+            sensor: info.sensor,
             robot_processes: self.robot_processes(),
             ticks_completed: self.completed_tick(),
             observations_sent: counts.observations_sent,

@@ -470,3 +470,105 @@ pub fn write_reliability_plot(
 ) -> Result<(), String> {
     render(dir, "reliability", &ReliabilityChart { title, stats }).map(|_| ())
 }
+
+struct LagChart<'a> {
+    title: &'a str,
+    lagged: &'a [(f64, f64, f64)],
+    levels: &'a [(String, f64)],
+}
+
+impl Chart for LagChart<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> PlotResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let max_lag = self.lagged.iter().map(|p| p.0).fold(1.0f64, f64::max);
+        let top = self
+            .lagged
+            .iter()
+            .map(|p| p.1 + p.2)
+            .chain(self.levels.iter().map(|l| l.1))
+            .fold(0.1f64, f64::max);
+        let y_max = (top * 1.15).min(1.0);
+        let mut chart = ChartBuilder::on(root)
+            .caption(self.title, ("sans-serif", 22))
+            .margin(12)
+            .x_label_area_size(44)
+            .y_label_area_size(60)
+            .build_cartesian_2d(-0.5f64..max_lag + 0.5, 0f64..y_max)
+            .map_err(e)?;
+        chart
+            .configure_mesh()
+            .x_desc("lag L in ticks (0 = forward filter)")
+            .y_desc("fraction of estimates exactly right")
+            .label_style(("sans-serif", 16))
+            .draw()
+            .map_err(e)?;
+        let palette = [RED, RGBColor(0, 140, 0), RGBColor(100, 100, 100), MAGENTA];
+        for (i, (name, level)) in self.levels.iter().enumerate() {
+            let color = palette[i % palette.len()];
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(-0.5, *level), (max_lag + 0.5, *level)],
+                    8,
+                    5,
+                    color.stroke_width(2),
+                ))
+                .map_err(e)?
+                .label(format!("{name}: {level:.3}"))
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+        }
+        chart
+            .draw_series(LineSeries::new(
+                self.lagged.iter().map(|p| (p.0, p.1)),
+                BLUE.stroke_width(2),
+            ))
+            .map_err(e)?
+            .label("forward / fixed-lag:L, mean ± sd over seeds")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
+        chart
+            .draw_series(self.lagged.iter().map(|p| {
+                PathElement::new(
+                    vec![(p.0, p.1 - p.2), (p.0, p.1 + p.2)],
+                    BLUE.stroke_width(2),
+                )
+            }))
+            .map_err(e)?;
+        chart
+            .draw_series(
+                self.lagged
+                    .iter()
+                    .map(|p| Circle::new((p.0, p.1), 4, BLUE.filled())),
+            )
+            .map_err(e)?;
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .draw()
+            .map_err(e)
+    }
+}
+
+/// Writes `accuracy-vs-lag.svg` and `.png` into `dir`: exact accuracy `(lag, mean, sd)` of
+/// the forward (lag 0) and fixed-lag estimators, with each named level (the smoother
+/// bound, baselines, other estimators) as a dashed line.
+pub fn write_lag_plot(
+    dir: &Path,
+    title: &str,
+    lagged: &[(f64, f64, f64)],
+    levels: &[(String, f64)],
+) -> Result<(), String> {
+    render(
+        dir,
+        "accuracy-vs-lag",
+        &LagChart {
+            title,
+            lagged,
+            levels,
+        },
+    )
+    .map(|_| ())
+}

@@ -36,6 +36,7 @@ pub struct Baselines {
     pub uniform_exact: f64,
     /// Accuracy of the offline forward-backward smoother over each robot's whole bit
     /// sequence: the best a robot's own bits allow with this model, an upper bound.
+    /// Scored on the same ticks as the estimator (all but the last `L` for `fixed-lag:L`).
     pub smoother_exact: f64,
     pub smoother_within_one: f64,
 }
@@ -128,6 +129,10 @@ pub struct Report {
     pub mode: String,
     /// Ticks the world could run ahead of the slowest robot.
     pub window: u32,
+    /// The robots' estimator (`forward`, `fixed-lag:L`, `count-aware`).
+    pub estimator: swarm_config::Estimator,
+    /// The sensor noise the world applied; what the robots assumed is `model.sensor`.
+    pub sensor: swarm_config::SensorNoise,
     /// Distinct robot process ids the monitor saw.
     pub robot_processes: usize,
     pub ticks_completed: u32,

@@ -41,6 +41,22 @@ impl SparseTransition {
         }
     }
 
+    /// The transpose `P^T`, for backward passes.
+    pub fn transpose(&self) -> Self {
+        let mut entries: Vec<(usize, usize, f64)> =
+            self.entries.iter().map(|&(i, j, p)| (j, i, p)).collect();
+        entries.sort_by_key(|&(i, j, _)| (j, i));
+        Self {
+            cells: self.cells,
+            entries,
+        }
+    }
+
+    /// `(row, column, P[row][column])` of every non-zero entry, in column order.
+    pub fn entries(&self) -> &[(usize, usize, f64)] {
+        &self.entries
+    }
+
     /// `out = P x`.
     pub fn apply(&self, x: &DVector<f64>, out: &mut DVector<f64>) {
         debug_assert_eq!(out.len(), self.cells);

@@ -3,9 +3,11 @@
 //! pairs, nothing else.
 
 use nalgebra::DVector;
-use swarm_config::Model;
+use swarm_config::{Estimator, Model};
 
-use crate::filter::ForwardFilter;
+use crate::count_aware::{CountAwareFilter, CountModel};
+use crate::filter::{ForwardFilter, SparseTransition, argmax_lowest, entropy};
+use crate::fixed_lag::FixedLag;
 
 /// The robot's emission model `Prob(gamma(k) = 1 | q(k) = j)`. Tracks the swarm's expected
 /// occupancy `mu(k) = P^(k-1) mu_bar` and gives the mean-field
@@ -73,7 +75,11 @@ impl EmissionModel {
 /// What a robot reports after a tick.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Estimate {
+    /// Tick whose bit produced this estimate (when it is published).
     pub tick: u32,
+    /// Tick the estimate is about: `tick` for the forward and count-aware estimators,
+    /// `tick - L` for `fixed-lag:L`; 0 while a lagged estimator has not seen `L + 1` ticks.
+    pub about: u32,
     /// PMAP cell.
     pub cell: usize,
     /// Entropy of the posterior in nats.
@@ -82,35 +88,79 @@ pub struct Estimate {
     pub gap: u32,
 }
 
+/// The estimator behind a [`Localizer`].
+#[derive(Debug, Clone)]
+enum Core {
+    Forward(ForwardFilter),
+    FixedLag(ForwardFilter, Box<FixedLag>),
+    CountAware(Box<CountAwareFilter>),
+}
+
 /// One robot's localizer: feed it `(tick, collided)` in increasing tick order.
 #[derive(Debug, Clone)]
 pub struct Localizer {
     emission: EmissionModel,
-    filter: ForwardFilter,
+    core: Core,
     likelihood: DVector<f64>,
+    /// All ones: the likelihood of a tick that never arrived.
+    no_observation: DVector<f64>,
     /// Last tick processed (0 before the first).
     last_tick: u32,
+    /// Tick the current posterior is about (0: none yet).
+    about: u32,
 }
 
 impl Localizer {
     /// A localizer starting before tick 1, from `mu_bar`.
-    pub fn new(model: &Model) -> Self {
-        Self::joining_at(model, 1)
+    pub fn new(model: &Model, estimator: Estimator) -> Self {
+        Self::joining_at(model, estimator, 1)
     }
 
     /// A localizer that joins a run at `tick` (a restarted robot): its prior is the
     /// prediction alone, `P^(tick-1) mu_bar`.
-    pub fn joining_at(model: &Model, tick: u32) -> Self {
+    ///
+    /// # Panics
+    /// For `count-aware` on a model without cell sizes, which scenario validation rejects.
+    pub fn joining_at(model: &Model, estimator: Estimator, tick: u32) -> Self {
+        let counts = (estimator == Estimator::CountAware).then(|| {
+            CountModel::exact(model).expect("count-aware is validated to have rectangle cells")
+        });
+        Self::with_counts(model, estimator, tick, counts)
+    }
+
+    /// [`Self::joining_at`] with the count model of a `count-aware` estimator already
+    /// built (it depends only on the model, so a swarm in one process shares one).
+    fn with_counts(
+        model: &Model,
+        estimator: Estimator,
+        tick: u32,
+        counts: Option<CountModel>,
+    ) -> Self {
         let mut emission = EmissionModel::new(model);
         emission.advance_to(tick.max(1));
+        let prior = emission.occupancy().clone();
+        let forward = || ForwardFilter::new(model.transition_matrix().clone(), prior.clone());
+        let core = match estimator {
+            Estimator::Forward => Core::Forward(forward()),
+            Estimator::FixedLag(lag) => {
+                let sparse = SparseTransition::new(model.transition_matrix());
+                Core::FixedLag(
+                    forward(),
+                    Box::new(FixedLag::new(lag, &sparse, model.cells())),
+                )
+            }
+            Estimator::CountAware => {
+                let counts = counts.expect("a count model for count-aware");
+                Core::CountAware(Box::new(CountAwareFilter::new(counts, model, &prior)))
+            }
+        };
         Self {
-            filter: ForwardFilter::new(
-                model.transition_matrix().clone(),
-                emission.occupancy().clone(),
-            ),
             emission,
+            core,
             likelihood: DVector::zeros(model.cells()),
+            no_observation: DVector::from_element(model.cells(), 1.0),
             last_tick: tick.max(1) - 1,
+            about: 0,
         }
     }
 
@@ -122,24 +172,69 @@ impl Localizer {
             return None;
         }
         let gap = tick - self.last_tick - 1;
-        for _ in 0..gap {
-            self.filter.skip();
+        for skipped in self.last_tick + 1..tick {
+            match &mut self.core {
+                Core::Forward(f) => f.skip(),
+                Core::FixedLag(f, lag) => {
+                    f.skip();
+                    let l = lag.lag();
+                    self.about = lag
+                        .push(f.posterior(), &self.no_observation)
+                        .map_or(0, |_| skipped - l);
+                }
+                Core::CountAware(f) => f.skip(),
+            }
         }
         self.emission.advance_to(tick);
-        self.emission.likelihood(collided, &mut self.likelihood);
-        self.filter.observe(&self.likelihood);
+        let (cell, entropy) = match &mut self.core {
+            Core::Forward(f) => {
+                self.emission.likelihood(collided, &mut self.likelihood);
+                f.observe(&self.likelihood);
+                self.about = tick;
+                f.estimate_and_entropy()
+            }
+            Core::FixedLag(f, lag) => {
+                self.emission.likelihood(collided, &mut self.likelihood);
+                f.observe(&self.likelihood);
+                let l = lag.lag();
+                match lag.push(f.posterior(), &self.likelihood) {
+                    Some(smoothed) => {
+                        self.about = tick - l;
+                        (
+                            argmax_lowest(smoothed.as_slice()),
+                            entropy(smoothed.as_slice()),
+                        )
+                    }
+                    None => {
+                        self.about = 0;
+                        f.estimate_and_entropy()
+                    }
+                }
+            }
+            Core::CountAware(f) => {
+                f.observe(collided);
+                self.about = tick;
+                f.estimate_and_entropy()
+            }
+        };
         self.last_tick = tick;
-        let (cell, entropy) = self.filter.estimate_and_entropy();
         Some(Estimate {
             tick,
+            about: self.about,
             cell,
             entropy,
             gap,
         })
     }
 
+    /// The posterior the last estimate is about (while a lagged estimator warms up, the
+    /// filtered one of the last tick).
     pub fn posterior(&self) -> &DVector<f64> {
-        self.filter.posterior()
+        match &self.core {
+            Core::Forward(f) => f.posterior(),
+            Core::FixedLag(f, lag) => lag.smoothed().unwrap_or(f.posterior()),
+            Core::CountAware(f) => f.posterior(),
+        }
     }
 
     pub fn last_tick(&self) -> u32 {
@@ -147,11 +242,19 @@ impl Localizer {
     }
 }
 
-/// The filters of a whole swarm in one process (in-process mode): one emission model per
-/// tick serves every robot, since it depends only on the tick. Each filter still sees only
-/// its own robot's bit, and the numbers are exactly those of [`Localizer`].
+/// The filters of a whole swarm in one process (in-process mode). Each filter still sees
+/// only its own robot's bit, and the numbers are exactly those of [`Localizer`]. For the
+/// forward filter one emission model per tick serves every robot, since it depends only
+/// on the tick.
 #[derive(Debug, Clone)]
-pub struct SwarmFilters {
+pub enum SwarmFilters {
+    Shared(Box<SharedForward>),
+    Separate(Vec<Localizer>),
+}
+
+/// Forward filters sharing one emission model.
+#[derive(Debug, Clone)]
+pub struct SharedForward {
     emission: EmissionModel,
     filters: Vec<ForwardFilter>,
     given_collision: DVector<f64>,
@@ -160,19 +263,23 @@ pub struct SwarmFilters {
 }
 
 impl SwarmFilters {
-    pub fn new(model: &Model) -> Self {
+    pub fn new(model: &Model, estimator: Estimator) -> Self {
+        if estimator != Estimator::Forward {
+            let one = Localizer::new(model, estimator);
+            return Self::Separate(vec![one; model.robots]);
+        }
         let emission = EmissionModel::new(model);
         let filter = ForwardFilter::new(
             model.transition_matrix().clone(),
             emission.occupancy().clone(),
         );
-        Self {
+        Self::Shared(Box::new(SharedForward {
             filters: vec![filter; model.robots],
             given_collision: DVector::zeros(model.cells()),
             given_none: DVector::zeros(model.cells()),
             emission,
             last_tick: 0,
-        }
+        }))
     }
 
     /// Processes tick `tick` (the next one) with every robot's own bit; `estimate(robot,
@@ -183,21 +290,36 @@ impl SwarmFilters {
         bits: &[bool],
         mut estimate: impl FnMut(usize, Estimate, &DVector<f64>),
     ) {
-        assert_eq!(tick, self.last_tick + 1, "in-process ticks come in order");
-        self.emission.advance_to(tick);
-        self.emission.likelihood(true, &mut self.given_collision);
-        self.emission.likelihood(false, &mut self.given_none);
-        for (robot, (filter, bit)) in self.filters.iter_mut().zip(bits).enumerate() {
+        let shared = match self {
+            Self::Shared(shared) => shared,
+            Self::Separate(localizers) => {
+                for (robot, (loc, bit)) in localizers.iter_mut().zip(bits).enumerate() {
+                    let e = loc
+                        .observe(tick, *bit)
+                        .expect("in-process ticks come in order");
+                    estimate(robot, e, loc.posterior());
+                }
+                return;
+            }
+        };
+        assert_eq!(tick, shared.last_tick + 1, "in-process ticks come in order");
+        shared.emission.advance_to(tick);
+        shared
+            .emission
+            .likelihood(true, &mut shared.given_collision);
+        shared.emission.likelihood(false, &mut shared.given_none);
+        for (robot, (filter, bit)) in shared.filters.iter_mut().zip(bits).enumerate() {
             filter.observe(if *bit {
-                &self.given_collision
+                &shared.given_collision
             } else {
-                &self.given_none
+                &shared.given_none
             });
             let (cell, entropy) = filter.estimate_and_entropy();
             estimate(
                 robot,
                 Estimate {
                     tick,
+                    about: tick,
                     cell,
                     entropy,
                     gap: 0,
@@ -205,7 +327,7 @@ impl SwarmFilters {
                 filter.posterior(),
             );
         }
-        self.last_tick = tick;
+        shared.last_tick = tick;
     }
 }
 
@@ -238,7 +360,7 @@ mod tests {
         // k=3: mu = (0.585, 0.415)                        phi = (0.167884, 0.063109)
         //      pred = P delta_2 = (0.646172, 0.353828)
         //      delta_3 ∝ pred .* phi = (0.108482, 0.022330) = (0.829299, 0.170701)
-        let mut loc = Localizer::new(&two_cell());
+        let mut loc = Localizer::new(&two_cell(), Estimator::Forward);
         let expected = [
             (true, [0.658057, 0.341943]),
             (false, [0.637388, 0.362612]),
@@ -276,7 +398,7 @@ mod tests {
             0.02,
             false,
         );
-        let mut loc = Localizer::new(&model);
+        let mut loc = Localizer::new(&model, Estimator::Forward);
         let max_entropy = (model.cells() as f64).ln();
         let mut state = 99u64;
         for k in 1..=100_000u32 {
@@ -295,7 +417,7 @@ mod tests {
     #[test]
     fn missing_ticks_are_predicted_through_and_counted() {
         let model = two_cell();
-        let mut with_gap = Localizer::new(&model);
+        let mut with_gap = Localizer::new(&model, Estimator::Forward);
         with_gap.observe(1, true);
         let est = with_gap.observe(4, false).unwrap();
         assert_eq!(est.gap, 2);
@@ -330,11 +452,14 @@ mod tests {
             0.05,
             false,
         );
-        let mut swarm = SwarmFilters::new(&model);
-        let mut alone: Vec<Localizer> = (0..3).map(|_| Localizer::new(&model)).collect();
+        let mut swarm = SwarmFilters::new(&model, Estimator::Forward);
+        let mut alone: Vec<Localizer> = (0..3)
+            .map(|_| Localizer::new(&model, Estimator::Forward))
+            .collect();
         for tick in 1..=200u32 {
             let bits: Vec<bool> = (0..3).map(|r| (tick * 7 + r * 3) % 5 == 0).collect();
             swarm.observe(tick, &bits, |robot, est, posterior| {
+                assert_eq!(est.about, tick);
                 assert_eq!(Some(est), alone[robot].observe(tick, bits[robot]));
                 assert_eq!(posterior, alone[robot].posterior());
             });
@@ -342,9 +467,75 @@ mod tests {
     }
 
     #[test]
+    fn fixed_lag_zero_equals_the_forward_filter_bit_for_bit() {
+        let model = two_cell();
+        let mut forward = Localizer::new(&model, Estimator::Forward);
+        let mut lag0 = Localizer::new(&model, Estimator::FixedLag(0));
+        for tick in 1..=500u32 {
+            if tick % 41 == 0 {
+                continue;
+            }
+            let bit = (tick * 7) % 3 == 0;
+            assert_eq!(forward.observe(tick, bit), lag0.observe(tick, bit));
+            let (a, b) = (forward.posterior(), lag0.posterior());
+            assert!(
+                a.iter()
+                    .zip(b.iter())
+                    .all(|(x, y)| x.to_bits() == y.to_bits())
+            );
+        }
+    }
+
+    #[test]
+    fn fixed_lag_equals_the_smoother_over_the_bits_seen_so_far() {
+        let model = Model::new(
+            vec![
+                vec![0.7, 0.1, 0.2],
+                vec![0.2, 0.8, 0.3],
+                vec![0.1, 0.1, 0.5],
+            ],
+            vec![0.3, 0.3, 0.4],
+            vec![0.5, 1.0, 2.0],
+            20,
+            0.04,
+            true,
+        );
+        let bits: Vec<bool> = (0..60).map(|k| k % 3 == 1 || k % 7 == 0).collect();
+        let mut lagged = Localizer::new(&model, Estimator::FixedLag(4));
+        for (k, bit) in bits.iter().enumerate() {
+            let tick = k as u32 + 1;
+            let est = lagged.observe(tick, *bit).unwrap();
+            if tick <= 4 {
+                assert_eq!(est.about, 0, "warming up at tick {tick}");
+                continue;
+            }
+            assert_eq!(est.about, tick - 4);
+            let smoothed = crate::smooth(&model, &bits[..=k]);
+            let expected = &smoothed[est.about as usize - 1];
+            assert!(
+                (lagged.posterior() - expected).amax() < 1e-12,
+                "tick {tick}: {} vs {expected}",
+                lagged.posterior()
+            );
+            assert_eq!(est.cell, argmax_lowest(expected.as_slice()));
+        }
+    }
+
+    #[test]
+    fn count_aware_runs_in_a_localizer_and_stays_normalised() {
+        let model = two_cell().with_cell_sizes(vec![[1.0, 1.0], [2.0, 1.0]]);
+        let mut loc = Localizer::new(&model, Estimator::CountAware);
+        for tick in 1..=1_000u32 {
+            let est = loc.observe(tick, tick % 9 == 0).unwrap();
+            assert_eq!(est.about, tick);
+            assert!((loc.posterior().sum() - 1.0).abs() < 1e-9);
+        }
+    }
+
+    #[test]
     fn a_robot_joining_late_starts_from_the_prediction_alone() {
         let model = two_cell();
-        let loc = Localizer::joining_at(&model, 3);
+        let loc = Localizer::joining_at(&model, Estimator::Forward, 3);
         assert_eq!(loc.last_tick(), 2);
         let p = model.transition_matrix();
         let expected = p * p * model.initial_vector();

@@ -105,7 +105,7 @@ mod tests {
         );
         let bits: Vec<bool> = (0..50).map(|k| k % 3 == 1 || k % 7 == 0).collect();
         let smoothed = smooth(&model, &bits);
-        let mut loc = crate::Localizer::new(&model);
+        let mut loc = crate::Localizer::new(&model, swarm_config::Estimator::Forward);
         for (k, b) in bits.iter().enumerate() {
             loc.observe(k as u32 + 1, *b);
         }

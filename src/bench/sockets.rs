@@ -156,7 +156,7 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
 }
 
 fn robot_loop(fd: i32, robot: u32, scenario: &Scenario) {
-    let mut localizer = Localizer::new(&scenario.model);
+    let mut localizer = Localizer::new(&scenario.model, scenario.estimator);
     let mut buf = [0u8; 16];
     loop {
         if recv(fd, &mut buf) < 16 {

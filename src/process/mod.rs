@@ -13,7 +13,7 @@ use std::io::Write;
 use std::process::ExitCode;
 use std::time::Duration;
 
-use swarm_config::{Overrides, Scenario};
+use swarm_config::Scenario;
 use swarm_transport::Limits;
 
 use crate::cli::ProcessArgs;
@@ -62,11 +62,7 @@ impl Status {
 
 /// Loads the scenario a process was started with.
 pub fn load(args: &ProcessArgs) -> Result<(Scenario, Limits), ExitCode> {
-    let overrides = Overrides {
-        robots: Some(args.robots),
-        ticks: Some(args.ticks),
-        emission: args.emission.map(Into::into),
-    };
+    let overrides = args.model.overrides(Some(args.robots), Some(args.ticks));
     match Scenario::load(&args.scenario, overrides) {
         Ok(s) => Ok((
             s,

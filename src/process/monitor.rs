@@ -34,7 +34,12 @@ pub fn main(args: MonitorArgs) -> ExitCode {
             Err(e) => return fail("monitor", format!("creating trace: {e}")),
         }
     };
-    let mut agg = match Aggregator::new(&scenario.model, common.ticks, trace) {
+    let mut agg = match Aggregator::new(
+        &scenario.model,
+        common.ticks,
+        scenario.estimator.lag(),
+        trace,
+    ) {
         Ok(a) => a,
         Err(e) => return fail("monitor", e),
     };
@@ -49,6 +54,8 @@ pub fn main(args: MonitorArgs) -> ExitCode {
         mode: "multi-process".into(),
         window: common.window,
         wall_s,
+        estimator: scenario.estimator,
+        sensor: scenario.sensor,
     };
     let interrupted = !matches!(result, Ok((true, _)));
     if interrupted {
@@ -136,6 +143,7 @@ fn run(
                 let record = EstimateRecord {
                     robot: m.robot,
                     tick: m.tick,
+                    about: m.about,
                     cell: m.estimate,
                     entropy: m.entropy,
                     pid: m.pid,

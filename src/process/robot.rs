@@ -26,8 +26,8 @@ pub fn main(args: RobotArgs) -> ExitCode {
         Err(e) => return fail(&format!("robot {}", args.robot), e),
     };
     // A restarted robot learns the current tick from its first observation.
-    let mut localizer = (!args.join).then(|| Localizer::new(&scenario.model));
-    match run(&ports, &mut localizer, &scenario.model, &args, &stop) {
+    let mut localizer = (!args.join).then(|| Localizer::new(&scenario.model, scenario.estimator));
+    match run(&ports, &mut localizer, &scenario, &args, &stop) {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::from(crate::launcher::EXIT_INTERRUPTED),
         Err(e) => fail(&format!("robot {}", args.robot), e),
@@ -37,10 +37,11 @@ pub fn main(args: RobotArgs) -> ExitCode {
 fn run(
     ports: &RobotPorts,
     localizer: &mut Option<Localizer>,
-    model: &swarm_config::Model,
+    scenario: &swarm_config::Scenario,
     args: &RobotArgs,
     stop: &StopFlag,
 ) -> Result<bool, swarm_transport::Error> {
+    let (model, estimator) = (&scenario.model, scenario.estimator);
     let pid = std::process::id();
     let started = Instant::now();
     while !ports.publish(&EstimateMsg::hello(args.robot, pid))? {
@@ -63,12 +64,14 @@ fn run(
         ports.wait(POLL)?;
         let mut published = false;
         while let Some(obs) = ports.receive()? {
-            let localizer = localizer.get_or_insert_with(|| Localizer::joining_at(model, obs.tick));
+            let localizer =
+                localizer.get_or_insert_with(|| Localizer::joining_at(model, estimator, obs.tick));
             let Some(estimate) = localizer.observe(obs.tick, obs.collided != 0) else {
                 tracing::warn!("robot {}: duplicate tick {}", args.robot, obs.tick);
                 continue;
             };
             msg.tick = estimate.tick;
+            msg.about = estimate.about;
             msg.estimate = estimate.cell as u16;
             msg.entropy = estimate.entropy;
             msg.gap = estimate.gap;

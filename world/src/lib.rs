@@ -5,16 +5,25 @@ pub mod calibrate;
 pub mod collide;
 pub mod contact;
 pub mod markov;
+pub mod sensor;
 pub mod walk;
 
 pub use markov::{MarkovWorld, TickTruth};
+pub use sensor::NoisySensor;
 pub use walk::WalkWorld;
 
 use swarm_config::{Motion, Scenario};
 
-/// The world of a scenario, whichever its motion mode.
+/// The world of a scenario, whichever its motion mode, with its sensor.
 #[derive(Debug, Clone)]
-pub enum World {
+pub struct World {
+    motion: Mover,
+    /// `None` for a perfect sensor: the bits are the contacts.
+    sensor: Option<NoisySensor>,
+}
+
+#[derive(Debug, Clone)]
+enum Mover {
     Markov(Box<MarkovWorld>),
     Walk(Box<WalkWorld>),
 }
@@ -22,17 +31,28 @@ pub enum World {
 impl World {
     /// The seeded world of `scenario`: the same seed gives the same cells and bits.
     pub fn new(scenario: &Scenario, seed: u64) -> Self {
-        match scenario.motion {
-            Motion::Markov => World::Markov(Box::new(MarkovWorld::new(scenario, seed))),
-            Motion::Walk(_) => World::Walk(Box::new(WalkWorld::new(scenario, seed))),
-        }
+        let motion = match scenario.motion {
+            Motion::Markov => Mover::Markov(Box::new(MarkovWorld::new(scenario, seed))),
+            Motion::Walk(_) => Mover::Walk(Box::new(WalkWorld::new(scenario, seed))),
+        };
+        let sensor = (!scenario.sensor.is_perfect())
+            .then(|| NoisySensor::new(scenario.sensor, seed, scenario.model.robots));
+        Self { motion, sensor }
     }
 
-    /// Advances one tick and returns its truth.
+    /// Advances one tick and returns its truth; `collided` holds the bits the robots
+    /// receive (the contacts read through the sensor).
     pub fn step(&mut self) -> TickTruth<'_> {
-        match self {
-            World::Markov(w) => w.step(),
-            World::Walk(w) => w.step(),
+        let truth = match &mut self.motion {
+            Mover::Markov(w) => w.step(),
+            Mover::Walk(w) => w.step(),
+        };
+        match &mut self.sensor {
+            None => truth,
+            Some(sensor) => TickTruth {
+                collided: sensor.read(truth.collided),
+                ..truth
+            },
         }
     }
 }

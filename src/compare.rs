@@ -1,0 +1,604 @@
+//! `swarm compare`: the estimators side by side on the same worlds. Every seed's world is
+//! run once per estimator in this process (the same code as `swarm run --in-process`), then
+//! once more with robot processes per estimator to show the traces are identical. A second
+//! sweep does the same for sensor noise, with the robots told the true noise and told none.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode, Stdio};
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde::Serialize;
+use swarm_config::{Estimator, Motion, Overrides, Scenario};
+use swarm_monitor::Report;
+
+use crate::cli::CompareArgs;
+use crate::inprocess::simulate;
+
+/// Mean and spread of one metric over the seeds.
+#[derive(Debug, Clone, Serialize)]
+pub struct Spread {
+    pub mean: f64,
+    /// Sample standard deviation over seeds (0 for a single seed).
+    pub sd: f64,
+    pub min: f64,
+    pub max: f64,
+    pub per_seed: Vec<f64>,
+}
+
+impl Spread {
+    fn of(values: Vec<f64>) -> Self {
+        let n = values.len() as f64;
+        let mean = values.iter().sum::<f64>() / n;
+        let var = if values.len() > 1 {
+            values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)
+        } else {
+            0.0
+        };
+        Self {
+            mean,
+            sd: var.sqrt(),
+            min: values.iter().copied().fold(f64::INFINITY, f64::min),
+            max: values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            per_seed: values,
+        }
+    }
+
+    fn cell(&self) -> String {
+        format!("{:.3} ± {:.3}", self.mean, self.sd)
+    }
+}
+
+/// The four numbers the tables show, over the seeds.
+#[derive(Debug, Clone, Serialize)]
+pub struct Metrics {
+    pub exact: Spread,
+    pub within_one: Spread,
+    /// Mean posterior entropy over robots and ticks, nats.
+    pub mean_entropy: Spread,
+    pub calibration_error: Spread,
+    /// The offline smoother's exact accuracy on the same ticks as this estimator.
+    pub smoother_exact: Spread,
+    /// Estimates scored per seed (a lag of L leaves the last L ticks unscored).
+    pub scored: u64,
+}
+
+impl Metrics {
+    fn of(reports: &[Report]) -> Self {
+        let pick = |f: &dyn Fn(&Report) -> f64| Spread::of(reports.iter().map(f).collect());
+        Self {
+            exact: pick(&|r| r.accuracy.exact),
+            within_one: pick(&|r| r.accuracy.within_one),
+            mean_entropy: pick(&|r| mean_entropy(r)),
+            calibration_error: pick(&|r| r.calibration.expected_calibration_error),
+            smoother_exact: pick(&|r| r.baselines.smoother_exact),
+            scored: reports.first().map_or(0, |r| r.accuracy.scored),
+        }
+    }
+}
+
+fn mean_entropy(r: &Report) -> f64 {
+    let finite: Vec<f64> = r
+        .entropy
+        .mean_per_tick
+        .iter()
+        .copied()
+        .filter(|h| h.is_finite())
+        .collect();
+    finite.iter().sum::<f64>() / finite.len().max(1) as f64
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct EstimatorRow {
+    pub estimator: String,
+    pub lag: u32,
+    #[serde(flatten)]
+    pub metrics: Metrics,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Bounds {
+    /// Offline forward-backward smoother over each robot's whole bit sequence.
+    pub smoother_exact: Spread,
+    pub smoother_within_one: Spread,
+    /// `argmax P^(k-1) mu_bar`, no bits at all.
+    pub prediction_only_exact: Spread,
+    pub uniform_exact: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct NoiseRow {
+    pub miss: f64,
+    pub false_alarm: f64,
+    /// Whether the robots' emission model included the noise.
+    pub robots_told: bool,
+    #[serde(flatten)]
+    pub metrics: Metrics,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ProcessCheck {
+    pub estimator: String,
+    pub seed: u64,
+    /// The multi-process trace equals the in-process one byte for byte.
+    pub identical: bool,
+    pub trace_bytes: usize,
+    pub robot_processes: u64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Comparison {
+    pub scenario: String,
+    pub robots: usize,
+    pub ticks: u32,
+    pub seeds: Vec<u64>,
+    pub estimators: Vec<EstimatorRow>,
+    pub bounds: Bounds,
+    /// Estimator of the noise sweep.
+    pub noise_estimator: String,
+    pub noise: Vec<NoiseRow>,
+    pub multi_process: Vec<ProcessCheck>,
+    /// Estimators left out, and why.
+    pub skipped: Vec<String>,
+}
+
+const EXIT_BAD_INPUT: u8 = crate::EXIT_BAD_INPUT;
+
+fn bad_input(message: String) -> ExitCode {
+    eprintln!("error: {message}");
+    ExitCode::from(EXIT_BAD_INPUT)
+}
+
+/// What the command line asked for, checked before anything runs or is written.
+struct Plan {
+    base: Overrides,
+    scenario: String,
+    seeds: Vec<u64>,
+    estimators: Vec<Estimator>,
+    noise: Vec<f64>,
+    skipped: Vec<String>,
+    out: PathBuf,
+}
+
+fn plan(args: &CompareArgs) -> Result<Plan, String> {
+    let seeds = parse_seeds(&args.seeds).map_err(|e| format!("--seeds {}: {e}", args.seeds))?;
+    let mut estimators = Vec::new();
+    for word in args.estimators.split(',') {
+        let e: Estimator = word
+            .trim()
+            .parse()
+            .map_err(|e| format!("--estimators {}: {e}", args.estimators))?;
+        if !estimators.contains(&e) {
+            estimators.push(e);
+        }
+    }
+    let mut noise = Vec::new();
+    for word in args.noise.split(',').filter(|w| !w.trim().is_empty()) {
+        let v: f64 = word
+            .trim()
+            .parse()
+            .map_err(|_| format!("--noise {}: `{word}` is not a number", args.noise))?;
+        if !(0.0..0.5).contains(&v) {
+            return Err(format!(
+                "--noise {}: {v} is not a probability in [0, 0.5)",
+                args.noise
+            ));
+        }
+        noise.push(v);
+    }
+    let base = Overrides {
+        robots: args.robots,
+        ticks: args.ticks,
+        ..Overrides::default()
+    };
+    let scenario = Scenario::load(&args.scenario, base).map_err(|e| e.to_string())?;
+    let mut skipped = Vec::new();
+    estimators.retain(|e| {
+        let fits = match e {
+            Estimator::CountAware => matches!(scenario.motion, Motion::Markov),
+            _ => e.lag() < scenario.ticks,
+        };
+        if !fits {
+            skipped.push(format!("{e}: not applicable to {}", scenario.name));
+        }
+        fits
+    });
+    if estimators.is_empty() {
+        return Err(format!(
+            "--estimators {}: none applies to {}",
+            args.estimators, scenario.name
+        ));
+    }
+    let out = args.out.clone().unwrap_or_else(|| {
+        crate::output::default_out_dir(&format!("compare-{}", scenario.name), seeds[0])
+    });
+    if out.join(COMPARE_JSON).exists() {
+        return Err(format!(
+            "--out {}: holds an earlier comparison ({COMPARE_JSON}); choose another directory",
+            out.display()
+        ));
+    }
+    crate::output::check_out_dir(&out)?;
+    Ok(Plan {
+        base,
+        scenario: args.scenario.clone(),
+        seeds,
+        estimators,
+        noise,
+        skipped,
+        out,
+    })
+}
+
+const COMPARE_JSON: &str = "compare.json";
+
+pub fn run(args: CompareArgs) -> ExitCode {
+    let plan = match plan(&args) {
+        Ok(p) => p,
+        Err(e) => return bad_input(e),
+    };
+    match compare(&plan, &args) {
+        Ok(comparison) => {
+            if !args.quiet {
+                print!("{}", markdown(&comparison));
+                println!("wrote {}", plan.out.display());
+            }
+            if comparison.multi_process.iter().all(|c| c.identical) {
+                ExitCode::SUCCESS
+            } else {
+                eprintln!("error: a multi-process trace differs from the in-process one");
+                ExitCode::FAILURE
+            }
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn load(plan: &Plan, overrides: Overrides) -> Result<Scenario, String> {
+    Scenario::load(&plan.scenario, overrides).map_err(|e| e.to_string())
+}
+
+fn compare(plan: &Plan, args: &CompareArgs) -> Result<Comparison, String> {
+    let seeds = &plan.seeds;
+    let noise_cases = plan.noise.len() * plan.noise.len() * 2;
+    let processes = if args.no_multi_process {
+        0
+    } else {
+        plan.estimators.len()
+    };
+    let total = (plan.estimators.len() + noise_cases) * seeds.len() + processes;
+    let bar = if args.quiet || !std::io::stderr().is_terminal() {
+        ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::hidden())
+    } else {
+        ProgressBar::new(total as u64)
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{msg:<28} [{bar:40}] {pos}/{len} runs  eta {eta}")
+            .expect("valid template"),
+    );
+
+    let sweep = |overrides: Overrides, label: String| -> Result<Vec<Report>, String> {
+        bar.set_message(label);
+        let scenario = load(plan, overrides)?;
+        seeds
+            .iter()
+            .map(|&seed| {
+                let (report, _) = simulate::<std::io::Sink>(&scenario, seed, None)?;
+                bar.inc(1);
+                Ok(report)
+            })
+            .collect()
+    };
+
+    let mut estimators = Vec::new();
+    let mut forward_reports = None;
+    for &estimator in &plan.estimators {
+        let reports = sweep(
+            Overrides {
+                estimator: Some(estimator),
+                ..plan.base
+            },
+            estimator.to_string(),
+        )?;
+        estimators.push(EstimatorRow {
+            estimator: estimator.to_string(),
+            lag: estimator.lag(),
+            metrics: Metrics::of(&reports),
+        });
+        if forward_reports.is_none() || estimator == Estimator::Forward {
+            forward_reports = Some(reports);
+        }
+    }
+    let reference = forward_reports.expect("at least one estimator");
+    let spread = |f: &dyn Fn(&Report) -> f64| Spread::of(reference.iter().map(f).collect());
+    let bounds = Bounds {
+        smoother_exact: spread(&|r| r.baselines.smoother_exact),
+        smoother_within_one: spread(&|r| r.baselines.smoother_within_one),
+        prediction_only_exact: spread(&|r| r.baselines.prediction_only_exact),
+        uniform_exact: reference[0].baselines.uniform_exact,
+    };
+
+    let mut noise = Vec::new();
+    for &miss in &plan.noise {
+        for &false_alarm in &plan.noise {
+            for robots_told in [true, false] {
+                let reports = sweep(
+                    Overrides {
+                        miss: Some(miss),
+                        false_alarm: Some(false_alarm),
+                        noise_unaware: !robots_told,
+                        ..plan.base
+                    },
+                    format!(
+                        "noise {miss}/{false_alarm} {}",
+                        if robots_told { "told" } else { "untold" }
+                    ),
+                )?;
+                noise.push(NoiseRow {
+                    miss,
+                    false_alarm,
+                    robots_told,
+                    metrics: Metrics::of(&reports),
+                });
+            }
+        }
+    }
+
+    std::fs::create_dir_all(&plan.out).map_err(|e| format!("{}: {e}", plan.out.display()))?;
+    let mut multi_process = Vec::new();
+    if !args.no_multi_process {
+        for &estimator in &plan.estimators {
+            bar.set_message(format!("{estimator} multi-process"));
+            multi_process.push(check_processes(plan, estimator, seeds[0])?);
+            bar.inc(1);
+        }
+    }
+    bar.finish_and_clear();
+
+    let scenario = load(plan, plan.base)?;
+    let comparison = Comparison {
+        scenario: scenario.name.clone(),
+        robots: scenario.model.robots,
+        ticks: scenario.ticks,
+        seeds: seeds.clone(),
+        estimators,
+        bounds,
+        noise_estimator: Estimator::Forward.to_string(),
+        noise,
+        multi_process,
+        skipped: plan.skipped.clone(),
+    };
+    write_outputs(&plan.out, &comparison)?;
+    Ok(comparison)
+}
+
+/// Runs `estimator` at `seed` with robot processes and compares its trace with the
+/// in-process one.
+fn check_processes(plan: &Plan, estimator: Estimator, seed: u64) -> Result<ProcessCheck, String> {
+    let dir = plan
+        .out
+        .join("multi-process")
+        .join(estimator.to_string().replace(':', "-"));
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let mut cmd = Command::new(exe);
+    cmd.args(["run", "--quiet", "--scenario", &plan.scenario])
+        .args(["--seed", &seed.to_string()])
+        .args(["--estimator", &estimator.to_string()])
+        .arg("--out")
+        .arg(&dir)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped());
+    if let Some(n) = plan.base.robots {
+        cmd.args(["--robots", &n.to_string()]);
+    }
+    if let Some(k) = plan.base.ticks {
+        cmd.args(["--ticks", &k.to_string()]);
+    }
+    let output = cmd.output().map_err(|e| e.to_string())?;
+    if !output.status.success() {
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        return Err(format!(
+            "multi-process run of {estimator}: {}",
+            stderr.lines().last().unwrap_or("failed")
+        ));
+    }
+    let scenario = load(
+        plan,
+        Overrides {
+            estimator: Some(estimator),
+            ..plan.base
+        },
+    )?;
+    let (_, agg) = simulate(&scenario, seed, Some(Vec::new()))?;
+    let expected = agg
+        .into_trace()
+        .map_err(|e| e.to_string())?
+        .unwrap_or_default();
+    let actual = std::fs::read(dir.join(crate::output::TRACE))
+        .map_err(|e| format!("{}: {e}", dir.display()))?;
+    let report: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join(crate::output::REPORT)).map_err(|e| e.to_string())?,
+    )
+    .map_err(|e| e.to_string())?;
+    Ok(ProcessCheck {
+        estimator: estimator.to_string(),
+        seed,
+        identical: actual == expected,
+        trace_bytes: actual.len(),
+        robot_processes: report["robot_processes"].as_u64().unwrap_or(0),
+    })
+}
+
+/// `A..B` (inclusive) or a comma-separated list of seeds.
+fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
+    let number = |s: &str| {
+        s.trim()
+            .parse::<u64>()
+            .map_err(|_| format!("`{s}` is not a seed (a whole number)"))
+    };
+    let seeds: Vec<u64> = match text.split_once("..") {
+        Some((a, b)) => {
+            let (a, b) = (number(a)?, number(b)?);
+            if a > b {
+                return Err("needs A <= B".into());
+            }
+            (a..=b).collect()
+        }
+        None => text.split(',').map(number).collect::<Result<_, _>>()?,
+    };
+    if seeds.len() > 10_000 {
+        return Err(format!("{} seeds; at most 10,000", seeds.len()));
+    }
+    Ok(seeds)
+}
+
+fn write_outputs(dir: &Path, c: &Comparison) -> Result<(), String> {
+    let io = |e: std::io::Error| format!("{}: {e}", dir.display());
+    std::fs::write(
+        dir.join("compare.md"),
+        format!(
+            "# {} over seeds {:?}\n\n{}",
+            c.scenario,
+            c.seeds,
+            markdown(c)
+        ),
+    )
+    .map_err(io)?;
+    let lagged: Vec<(f64, f64, f64)> = c
+        .estimators
+        .iter()
+        .filter(|r| r.estimator == "forward" || r.estimator.starts_with("fixed-lag"))
+        .map(|r| (f64::from(r.lag), r.metrics.exact.mean, r.metrics.exact.sd))
+        .collect();
+    let mut levels = vec![
+        (
+            "offline smoother (bound)".to_string(),
+            c.bounds.smoother_exact.mean,
+        ),
+        (
+            "prediction only".to_string(),
+            c.bounds.prediction_only_exact.mean,
+        ),
+        ("uniform guess".to_string(), c.bounds.uniform_exact),
+    ];
+    if let Some(r) = c.estimators.iter().find(|r| r.estimator == "count-aware") {
+        levels.push(("count-aware".to_string(), r.metrics.exact.mean));
+    }
+    swarm_monitor::plots::write_lag_plot(
+        dir,
+        &format!(
+            "{}: exact localization against lag ({} seeds)",
+            c.scenario,
+            c.seeds.len()
+        ),
+        &lagged,
+        &levels,
+    )?;
+    // Written last and atomically: its presence means the rest is there.
+    let tmp = dir.join(format!(".{COMPARE_JSON}.tmp"));
+    std::fs::write(
+        &tmp,
+        serde_json::to_string_pretty(c).expect("comparison serialises") + "\n",
+    )
+    .and_then(|_| std::fs::rename(&tmp, dir.join(COMPARE_JSON)))
+    .map_err(io)
+}
+
+/// The two tables, as markdown.
+pub fn markdown(c: &Comparison) -> String {
+    let mut s = format!(
+        "Estimators, {} robots, {} ticks, mean ± sd over {} seeds:\n\n\
+         | estimator | exact | within one | mean entropy (nats) | calibration error | smoother on the same ticks |\n\
+         |---|---|---|---|---|---|\n",
+        c.robots,
+        c.ticks,
+        c.seeds.len()
+    );
+    for r in &c.estimators {
+        let m = &r.metrics;
+        s += &format!(
+            "| {} | {} | {} | {} | {} | {} |\n",
+            r.estimator,
+            m.exact.cell(),
+            m.within_one.cell(),
+            m.mean_entropy.cell(),
+            m.calibration_error.cell(),
+            m.smoother_exact.cell()
+        );
+    }
+    let b = &c.bounds;
+    s += &format!(
+        "| offline smoother (bound), all ticks | {} | {} | | | |\n\
+         | prediction only | {} | | | | |\n\
+         | uniform guess | {:.3} | | | | |\n\n",
+        b.smoother_exact.cell(),
+        b.smoother_within_one.cell(),
+        b.prediction_only_exact.cell(),
+        b.uniform_exact
+    );
+    if !c.noise.is_empty() {
+        s += &format!(
+            "Sensor noise, {} estimator, robots told the true noise or none:\n\n\
+             | miss | false alarm | robots told | exact | within one | mean entropy (nats) | calibration error |\n\
+             |---|---|---|---|---|---|---|\n",
+            c.noise_estimator
+        );
+        for r in &c.noise {
+            let m = &r.metrics;
+            s += &format!(
+                "| {} | {} | {} | {} | {} | {} | {} |\n",
+                r.miss,
+                r.false_alarm,
+                if r.robots_told { "yes" } else { "no" },
+                m.exact.cell(),
+                m.within_one.cell(),
+                m.mean_entropy.cell(),
+                m.calibration_error.cell()
+            );
+        }
+        s += "\n";
+    }
+    if !c.multi_process.is_empty() {
+        s += "Multi-process check (one robot process each, seed ";
+        s += &format!(
+            "{}):\n\n| estimator | robot processes | trace identical to in-process |\n|---|---|---|\n",
+            c.multi_process[0].seed
+        );
+        for p in &c.multi_process {
+            s += &format!(
+                "| {} | {} | {} |\n",
+                p.estimator,
+                p.robot_processes,
+                if p.identical { "yes" } else { "NO" }
+            );
+        }
+        s += "\n";
+    }
+    for note in &c.skipped {
+        s += &format!("Skipped: {note}\n");
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn seeds_parse_as_inclusive_ranges_or_lists() {
+        assert_eq!(parse_seeds("1..3").unwrap(), vec![1, 2, 3]);
+        assert_eq!(parse_seeds("4,9").unwrap(), vec![4, 9]);
+        assert!(parse_seeds("3..1").is_err());
+        assert!(parse_seeds("a").is_err());
+    }
+
+    #[test]
+    fn spread_reports_the_sample_standard_deviation() {
+        let s = Spread::of(vec![1.0, 2.0, 3.0]);
+        assert_eq!((s.mean, s.sd, s.min, s.max), (2.0, 1.0, 1.0, 3.0));
+    }
+}
