@@ -51,6 +51,15 @@ struct PendingTick {
 }
 
 impl PendingTick {
+    /// Makes a finalised tick's buffers ready for `tick` again, without allocating.
+    fn reuse(&mut self, tick: u32) {
+        self.tick = tick;
+        self.truth = None;
+        self.estimates.fill(None);
+        self.resolved.fill(false);
+        self.received = 0;
+    }
+
     fn new(tick: u32, robots: usize, cells: usize) -> Self {
         Self {
             tick,
@@ -76,6 +85,10 @@ pub struct Aggregator<W: Write> {
     /// `argmax P^(k-1) mu_bar` of every finalised tick: the prediction-only guess.
     prediction_cells: Vec<usize>,
     pending: VecDeque<PendingTick>,
+    /// Finalised ticks whose buffers the next ticks reuse.
+    spare: Vec<PendingTick>,
+    /// Per robot, the estimate scored at the tick being finalised (reused buffer).
+    scored_estimates: Vec<Option<(u16, f64)>>,
     next_tick: u32,
     /// `None` when the run keeps no trace (benchmarks).
     trace: Option<csv::Writer<W>>,
@@ -147,6 +160,8 @@ impl<W: Write> Aggregator<W> {
             lag,
             prediction_cells: Vec::with_capacity(ticks as usize),
             pending: VecDeque::new(),
+            spare: Vec::new(),
+            scored_estimates: Vec::with_capacity(model.robots),
             next_tick: 1,
             trace,
             field: String::new(),
@@ -179,8 +194,14 @@ impl<W: Write> Aggregator<W> {
         let index = (tick - self.next_tick) as usize;
         while self.pending.len() <= index {
             let t = self.next_tick + self.pending.len() as u32;
-            self.pending
-                .push_back(PendingTick::new(t, self.robots, self.model.cells()));
+            let slot = match self.spare.pop() {
+                Some(mut slot) => {
+                    slot.reuse(t);
+                    slot
+                }
+                None => PendingTick::new(t, self.robots, self.model.cells()),
+            };
+            self.pending.push_back(slot);
         }
         Some(&mut self.pending[index])
     }
@@ -268,9 +289,15 @@ impl<W: Write> Aggregator<W> {
     }
 
     fn finalize_front(&mut self) -> std::io::Result<()> {
-        let slot = self.pending.pop_front().expect("a pending tick");
+        let mut slot = self.pending.pop_front().expect("a pending tick");
+        let result = self.finalize(&mut slot);
+        self.spare.push(slot);
+        result
+    }
+
+    fn finalize(&mut self, slot: &mut PendingTick) -> std::io::Result<()> {
         let tick = slot.tick;
-        let truth = slot.truth.unwrap_or_default();
+        let truth = slot.truth.take().unwrap_or_default();
         // The mean-field occupancy mu(k) = P^(k-1) mu_bar gives both the prediction-only
         // guess and, through the robots' emission model, the predicted collision rates.
         self.emission.advance_to(tick);
@@ -339,12 +366,15 @@ impl<W: Write> Aggregator<W> {
                 self.missing_from.entry(robot as u32).or_insert(about);
             }
         }
-        let estimates: Vec<Option<(u16, f64)>> = slot
-            .estimates
-            .iter()
-            .map(|e| e.filter(|e| e.2 == about).map(|(c, h, _)| (c, h)))
-            .collect();
+        let mut estimates = std::mem::take(&mut self.scored_estimates);
+        estimates.clear();
+        estimates.extend(
+            slot.estimates
+                .iter()
+                .map(|e| e.filter(|e| e.2 == about).map(|(c, h, _)| (c, h))),
+        );
         self.track_rejoins(about, &estimates, entropy_sum / entropy_count.max(1) as f64);
+        self.scored_estimates = estimates;
         self.entropy_per_tick.push(if entropy_count > 0 {
             entropy_sum / entropy_count as f64
         } else {
@@ -474,17 +504,19 @@ impl<W: Write> Aggregator<W> {
     /// where the smoother, too, has fewer bits after the tick), so the two compare.
     fn smoother_accuracy(&self) -> (f64, f64) {
         let (mut exact, mut within, mut n) = (0u64, 0u64, 0u64);
+        let mut smoother = swarm_robot::Smoother::new(&self.model);
         for (bits, cells) in &self.history {
             let scored = bits.len().saturating_sub(self.lag as usize);
-            let smoothed = swarm_robot::smooth(&self.model, bits);
-            for (gamma, truth) in smoothed.iter().zip(cells).take(scored) {
-                let err = self
-                    .model
-                    .cell_error(argmax_lowest(gamma.as_slice()), *truth as usize);
-                exact += u64::from(err == 0);
-                within += u64::from(err.abs() <= 1);
-                n += 1;
-            }
+            smoother.smooth_with(bits, |k, gamma| {
+                if k < scored {
+                    let err = self
+                        .model
+                        .cell_error(argmax_lowest(gamma), cells[k] as usize);
+                    exact += u64::from(err == 0);
+                    within += u64::from(err.abs() <= 1);
+                    n += 1;
+                }
+            });
         }
         let n = n.max(1) as f64;
         (exact as f64 / n, within as f64 / n)

@@ -60,6 +60,7 @@ impl SparseTransition {
     /// `out = P x`.
     pub fn apply(&self, x: &DVector<f64>, out: &mut DVector<f64>) {
         debug_assert_eq!(out.len(), self.cells);
+        let (x, out) = (x.as_slice(), out.as_mut_slice());
         out.fill(0.0);
         for &(i, j, p) in &self.entries {
             out[i] += p * x[j];
@@ -95,7 +96,8 @@ impl ForwardFilter {
             total += *post;
         }
         if total > 0.0 && total.is_finite() {
-            self.posterior.iter_mut().for_each(|p| *p /= total);
+            let scale = 1.0 / total;
+            self.posterior.iter_mut().for_each(|p| *p *= scale);
         } else {
             self.posterior.copy_from(&self.prediction);
         }
@@ -125,11 +127,10 @@ impl ForwardFilter {
         self.advance();
     }
 
+    /// `prediction = P posterior`. P is column-stochastic, so the prediction sums to one
+    /// up to rounding, and every observation normalises again.
     fn advance(&mut self) {
         self.transition.apply(&self.posterior, &mut self.prediction);
-        // P is column-stochastic, so this only corrects rounding drift.
-        let total: f64 = self.prediction.iter().sum();
-        self.prediction.iter_mut().for_each(|p| *p /= total);
     }
 
     /// `delta_k`, the posterior after the last tick.

@@ -11,4 +11,4 @@ pub use count_aware::{CountAwareFilter, CountModel};
 pub use filter::{ForwardFilter, argmax_lowest, entropy};
 pub use fixed_lag::FixedLag;
 pub use localizer::{EmissionModel, Estimate, Localizer, SwarmFilters};
-pub use smoother::smooth;
+pub use smoother::{Smoother, smooth};

@@ -13,42 +13,92 @@ use crate::localizer::EmissionModel;
 /// the backward pass `beta_K = 1`, `beta_k = P^T (G_gamma(k+1) .* beta_{k+1})`, both
 /// normalised every step.
 pub fn smooth(model: &Model, bits: &[bool]) -> Vec<DVector<f64>> {
-    let m = model.cells();
-    let mut emission = EmissionModel::new(model);
-    let mut filter = ForwardFilter::new(model.transition_matrix().clone(), model.initial_vector());
-    let mut likelihoods = Vec::with_capacity(bits.len());
-    let mut forward = Vec::with_capacity(bits.len());
-    for (k, bit) in bits.iter().enumerate() {
-        emission.advance_to(k as u32 + 1);
-        let mut g = DVector::zeros(m);
-        emission.likelihood(*bit, &mut g);
-        filter.observe(&g);
-        forward.push(filter.posterior().clone());
-        likelihoods.push(g);
-    }
-    let transposed = model.transition_matrix().transpose();
-    let mut beta = DVector::from_element(m, 1.0);
-    let mut smoothed = vec![DVector::zeros(m); bits.len()];
-    for k in (0..bits.len()).rev() {
-        let mut gamma = forward[k].component_mul(&beta);
-        let total = gamma.sum();
-        if total > 0.0 && total.is_finite() {
-            gamma /= total;
-        } else {
-            gamma.copy_from(&forward[k]);
+    let mut out = vec![DVector::zeros(model.cells()); bits.len()];
+    Smoother::new(model).smooth_with(bits, |k, gamma| out[k].copy_from_slice(gamma));
+    out
+}
+
+/// The smoother for many robots of one model: the likelihoods of both bits at every tick
+/// are computed once and shared, and the passes reuse their buffers.
+#[derive(Debug, Clone)]
+pub struct Smoother {
+    model: Model,
+    emission: EmissionModel,
+    /// `(G_1(k), G_0(k))` for ticks `1..=likelihoods.len()`.
+    likelihoods: Vec<(DVector<f64>, DVector<f64>)>,
+    /// Filtered posteriors of the sequence being smoothed, `M` per tick.
+    forward: Vec<f64>,
+}
+
+impl Smoother {
+    pub fn new(model: &Model) -> Self {
+        Self {
+            model: model.clone(),
+            emission: EmissionModel::new(model),
+            likelihoods: Vec::new(),
+            forward: Vec::new(),
         }
-        smoothed[k] = gamma;
-        if k > 0 {
-            beta = &transposed * likelihoods[k].component_mul(&beta);
-            let total = beta.sum();
+    }
+
+    fn likelihood(&mut self, tick: usize, bit: bool) -> &DVector<f64> {
+        let m = self.model.cells();
+        while self.likelihoods.len() < tick {
+            self.emission.advance_to(self.likelihoods.len() as u32 + 1);
+            let (mut hit, mut miss) = (DVector::zeros(m), DVector::zeros(m));
+            self.emission.likelihood(true, &mut hit);
+            self.emission.likelihood(false, &mut miss);
+            self.likelihoods.push((hit, miss));
+        }
+        let (hit, miss) = &self.likelihoods[tick - 1];
+        if bit { hit } else { miss }
+    }
+
+    /// Calls `each(k - 1, gamma_k)` for ticks `k = K..=1` (backwards) with the smoothed
+    /// posterior of one robot's bit sequence.
+    pub fn smooth_with(&mut self, bits: &[bool], mut each: impl FnMut(usize, &[f64])) {
+        let m = self.model.cells();
+        let mut filter = ForwardFilter::new(
+            self.model.transition_matrix().clone(),
+            self.model.initial_vector(),
+        );
+        let mut forward = std::mem::take(&mut self.forward);
+        forward.clear();
+        for (k, bit) in bits.iter().enumerate() {
+            filter.observe(self.likelihood(k + 1, *bit));
+            forward.extend_from_slice(filter.posterior().as_slice());
+        }
+        let transposed =
+            crate::filter::SparseTransition::new(self.model.transition_matrix()).transpose();
+        let mut beta = DVector::from_element(m, 1.0);
+        let mut scratch = DVector::zeros(m);
+        let mut gamma = vec![0.0; m];
+        for k in (0..bits.len()).rev() {
+            let alpha = &forward[k * m..(k + 1) * m];
+            let mut total = 0.0;
+            for ((g, a), b) in gamma.iter_mut().zip(alpha).zip(beta.iter()) {
+                *g = a * b;
+                total += *g;
+            }
             if total > 0.0 && total.is_finite() {
-                beta /= total;
+                gamma.iter_mut().for_each(|g| *g /= total);
             } else {
-                beta.fill(1.0);
+                gamma.copy_from_slice(alpha);
+            }
+            each(k, &gamma);
+            if k > 0 {
+                scratch.copy_from(self.likelihood(k + 1, bits[k]));
+                scratch.component_mul_assign(&beta);
+                transposed.apply(&scratch, &mut beta);
+                let total = beta.sum();
+                if total > 0.0 && total.is_finite() {
+                    beta /= total;
+                } else {
+                    beta.fill(1.0);
+                }
             }
         }
+        self.forward = forward;
     }
-    smoothed
 }
 
 #[cfg(test)]
