@@ -39,6 +39,13 @@ pub enum Command {
     Calibrate(CalibrateArgs),
     /// Remove shared memory left behind by runs whose processes are gone.
     Clean(CleanArgs),
+    /// Attach robots on this machine to a run started elsewhere with `swarm run --listen`
+    /// (needs the `zenoh` feature).
+    Host(HostArgs),
+    /// [process] The bridge between this host's shared memory and the zenoh link (spawned
+    /// by `swarm run --listen` and `swarm host`; needs the `zenoh` feature).
+    #[command(hide = true)]
+    Gateway(GatewayArgs),
     /// [process] The world of a run (spawned by `swarm run`).
     #[command(hide = true)]
     World(ProcessArgs),
@@ -63,7 +70,11 @@ impl Command {
     pub fn is_process(&self) -> bool {
         matches!(
             self,
-            Command::World(_) | Command::Robot(_) | Command::Monitor(_) | Command::Shard(_)
+            Command::World(_)
+                | Command::Robot(_)
+                | Command::Monitor(_)
+                | Command::Shard(_)
+                | Command::Gateway(_)
         )
     }
 }
@@ -108,6 +119,17 @@ pub struct RunArgs {
     /// Write no trace.csv (for benchmarks: the report and figures are still written).
     #[arg(long)]
     pub no_trace: bool,
+    /// Serve robots of other hosts over zenoh on this endpoint (e.g. tcp/0.0.0.0:7447);
+    /// with --remote-robots.
+    #[arg(long)]
+    pub listen: Option<String>,
+    /// Robots `A..B` (inclusive) that run on another host, attached with `swarm host`.
+    #[arg(long, value_parser = parse_robot_range)]
+    pub remote_robots: Option<RobotRange>,
+    /// End the run (exit 1) when a robots' host is lost, instead of counting its robots as
+    /// lost and going on.
+    #[arg(long)]
+    pub stop_on_host_loss: bool,
     /// Print nothing but errors.
     #[arg(long, short)]
     pub quiet: bool,
@@ -131,6 +153,9 @@ impl Default for RunArgs {
             connect_timeout: 60.0,
             restart_robots: false,
             no_trace: false,
+            listen: None,
+            remote_robots: None,
+            stop_on_host_loss: false,
             quiet: false,
             log_level: None,
         }
@@ -317,6 +342,89 @@ impl ModelArgs {
         }
         args
     }
+}
+
+/// Robots `first..=last`, written `A..B` (both included).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RobotRange {
+    pub first: u32,
+    pub last: u32,
+}
+
+impl std::fmt::Display for RobotRange {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}..{}", self.first, self.last)
+    }
+}
+
+pub fn parse_robot_range(s: &str) -> Result<RobotRange, String> {
+    let (a, b) = s
+        .split_once("..")
+        .ok_or_else(|| format!("expected A..B (robot indices, both included), got {s:?}"))?;
+    let number = |t: &str| {
+        t.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("{t:?} is not a robot index"))
+    };
+    let (first, last) = (number(a)?, number(b)?);
+    if first > last {
+        return Err(format!("{s}: the first robot comes after the last"));
+    }
+    Ok(RobotRange { first, last })
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct HostArgs {
+    /// The zenoh endpoint the run listens on (`swarm run --listen`), e.g. tcp/10.0.0.5:7447.
+    #[arg(long)]
+    pub connect: String,
+    /// The robots to run here, `A..B` as given to `swarm run --remote-robots`.
+    #[arg(long, value_parser = parse_robot_range)]
+    pub robots: RobotRange,
+    /// This host's name in the run's report (letters, digits and '-').
+    #[arg(long, default_value = "host")]
+    pub name: String,
+    /// Seconds to wait for the run to answer on the link.
+    #[arg(long, default_value_t = 30.0)]
+    pub connect_timeout: f64,
+    /// Print nothing but errors.
+    #[arg(long, short)]
+    pub quiet: bool,
+    /// Filled from the global `--log-level`.
+    #[arg(skip)]
+    #[cfg_attr(not(feature = "zenoh"), allow(dead_code))]
+    pub log_level: Option<String>,
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct GatewayArgs {
+    #[command(flatten)]
+    pub common: ProcessArgs,
+    /// On the run's host: the endpoint to listen on.
+    #[arg(long)]
+    pub listen: Option<String>,
+    /// On a robots' host: the run's endpoint.
+    #[arg(long)]
+    pub connect: Option<String>,
+    /// The shards this gateway bridges, `a..b` (b excluded).
+    #[arg(long, value_parser = parse_shards)]
+    pub shards: std::ops::Range<u32>,
+    /// On a robots' host: the run id on the link (`--run` is this host's own namespace).
+    #[arg(long)]
+    pub link_run: Option<String>,
+    /// On a robots' host: its name.
+    #[arg(long)]
+    pub host_name: Option<String>,
+    /// On the run's host: the plan (JSON) served to `swarm host`.
+    #[arg(long)]
+    pub plan: Option<String>,
+}
+
+fn parse_shards(s: &str) -> Result<std::ops::Range<u32>, String> {
+    let (a, b) = s.split_once("..").ok_or("expected a..b")?;
+    let a: u32 = a.parse().map_err(|_| "not a shard index")?;
+    let b: u32 = b.parse().map_err(|_| "not a shard index")?;
+    Ok(a..b)
 }
 
 #[derive(Debug, Args, Clone)]

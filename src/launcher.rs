@@ -13,7 +13,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use swarm_config::Scenario;
 use swarm_transport::cleanup;
 
-use crate::cli::{CleanArgs, RunArgs};
+use crate::cli::{CleanArgs, RobotRange, RunArgs};
 use crate::output;
 use crate::process::Status;
 use crate::resources::{self, GroupUsage, ProcessReport};
@@ -21,6 +21,11 @@ use crate::signals::StopFlag;
 
 /// Exit code of a run stopped by SIGINT (128 + 2); SIGTERM gives 143.
 pub const EXIT_INTERRUPTED: u8 = 130;
+
+/// What `--listen` and `swarm host` say when the binary has no gateway.
+pub const NO_ZENOH: &str = "{flag}: this swarm was built without the zenoh gateway; build it \
+    with `cargo build --release --features zenoh` (or run `cargo run --release --features \
+    zenoh -- ...`)";
 
 /// Restarts of one robot before it is left dead (a robot that crashes at once would
 /// otherwise be restarted forever).
@@ -41,6 +46,43 @@ pub struct Plan {
     pub out: PathBuf,
     pub window: u32,
     pub shard_size: u32,
+    /// Robots on another host, behind a zenoh gateway (`--listen`, `--remote-robots`).
+    pub remote: Option<Remote>,
+}
+
+/// The part of a run that lives on another host.
+#[derive(Debug, Clone)]
+pub struct Remote {
+    pub listen: String,
+    pub robots: RobotRange,
+    /// The shards holding exactly those robots.
+    pub shards: std::ops::Range<u32>,
+}
+
+/// What this host starts of a run.
+#[derive(Debug, Clone)]
+pub struct Site {
+    /// The run id (the namespace of this host's services and shared memory).
+    pub run: String,
+    /// World and monitor run here (the run's host), or not (a robots' host).
+    pub main: bool,
+    pub shards: Vec<u32>,
+    pub robots: Vec<u32>,
+    /// The gateway's own arguments (the common ones are added), if there is one.
+    pub gateway: Option<Vec<String>>,
+    /// Name of the robots' host behind the gateway, as far as it is known.
+    pub host_label: String,
+    pub stop_on_host_loss: bool,
+}
+
+/// The largest shard size `s <= upto` whose shards tile `range` exactly: its first robot
+/// starts a shard and its last ends one (or is the swarm's last robot).
+pub fn aligned_shard_size(range: RobotRange, robots: u32, upto: u32) -> Option<u32> {
+    (1..=upto).rev().find(|s| aligns(range, robots, *s))
+}
+
+fn aligns(range: RobotRange, robots: u32, s: u32) -> bool {
+    range.first % s == 0 && ((range.last + 1) % s == 0 || range.last + 1 == robots)
 }
 
 /// Open files a shard process holds per robot it serves (iceoryx2 keeps each service's
@@ -155,7 +197,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         .unwrap_or_else(|| output::default_out_dir(&scenario.name, seed));
     output::check_out_dir(&out)?;
     let fit = ((open_file_limit().saturating_sub(256)) / FDS_PER_ROBOT_IN_SHARD).max(1) as u32;
-    let shard_size = match args.shard_size {
+    let mut shard_size = match args.shard_size {
         Some(s) if s > fit => {
             return Err(format!(
                 "--shard-size {s}: a shard of {s} robots needs about {} open files, more than \
@@ -168,8 +210,44 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         Some(s) => s,
         None => fit.min(MAX_DEFAULT_SHARD),
     };
+    let robots = scenario.model.robots as u32;
+    let remote = match (&args.listen, args.remote_robots) {
+        (None, None) => None,
+        (Some(_), None) => return Err("--listen needs --remote-robots A..B".into()),
+        (None, Some(_)) => return Err("--remote-robots needs --listen <zenoh endpoint>".into()),
+        (Some(_), _) if !cfg!(feature = "zenoh") => return Err(NO_ZENOH.replace("{flag}", "--listen")),
+        (Some(_), Some(_)) if args.in_process => {
+            return Err("--remote-robots: an --in-process run has no robot processes to place".into());
+        }
+        (Some(listen), Some(range)) => {
+            if range.last >= robots {
+                return Err(format!(
+                    "--remote-robots {range}: robot {} does not exist (the run has {robots}, 0..{})",
+                    range.last,
+                    robots - 1
+                ));
+            }
+            if !aligns(range, robots, shard_size) {
+                shard_size = match (args.shard_size, aligned_shard_size(range, robots, shard_size)) {
+                    (None, Some(s)) => s,
+                    _ => {
+                        return Err(format!(
+                            "--remote-robots {range}: the remote robots must fill whole shards of \
+                             --shard-size {shard_size} (start at a multiple of it and end at one \
+                             or at the last robot)"
+                        ));
+                    }
+                };
+            }
+            let shards = range.first / shard_size..(range.last + 1).div_ceil(shard_size);
+            Some(Remote {
+                listen: listen.clone(),
+                robots: range,
+                shards,
+            })
+        }
+    };
     if !args.in_process {
-        let robots = scenario.model.robots as u32;
         let shards = u64::from(robots.div_ceil(shard_size));
         check_machine_limits(robots, shard_size, u64::from(robots) + shards + 2)?;
     }
@@ -179,6 +257,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         out,
         window: args.window,
         shard_size,
+        remote,
     })
 }
 
@@ -193,18 +272,78 @@ pub fn run(args: RunArgs) -> ExitCode {
     if args.in_process {
         return crate::inprocess::run(&plan, &args);
     }
+    let site = main_site(&plan, &args);
+    let code = run_site(&plan, &args, site);
+    output::print_summary(&plan.out, args.quiet);
+    code
+}
+
+/// Starts and supervises what `site` runs on this host, until it ends.
+pub fn run_site(plan: &Plan, args: &RunArgs, site: Site) -> ExitCode {
     raise_open_file_limit();
     remove_stale_runs();
     let stop = StopFlag::install();
-    let code = match Supervisor::start(&plan, &args, &stop) {
+    match Supervisor::start(plan, args, site, &stop) {
         Ok(mut s) => s.supervise(),
         Err(e) => {
             tracing::error!("{e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+/// The run's own host: world, monitor, every local shard and robot, and the gateway to
+/// the robots' host if some robots are remote.
+fn main_site(plan: &Plan, args: &RunArgs) -> Site {
+    let run = new_run_id();
+    let robots = plan.scenario.model.robots as u32;
+    let shards = robots.div_ceil(plan.shard_size);
+    let (remote_shards, remote_robots) = match &plan.remote {
+        Some(r) => (r.shards.clone(), r.robots.first..r.robots.last + 1),
+        None => (0..0, 0..0),
     };
-    output::print_summary(&plan.out, args.quiet);
-    code
+    let gateway = plan.remote.as_ref().map(|r| {
+        let scenario = match &plan.scenario.source {
+            swarm_config::ScenarioSource::Builtin(name) => serde_json::json!({ "builtin": name }),
+            swarm_config::ScenarioSource::File(path) => serde_json::json!({
+                "file": path.file_name().map(|n| n.to_string_lossy().to_string()),
+                "toml": std::fs::read_to_string(path).unwrap_or_default(),
+            }),
+        };
+        let served = serde_json::json!({
+            "run": run,
+            "scenario": scenario,
+            "robots": robots,
+            "ticks": plan.scenario.ticks,
+            "seed": plan.seed,
+            "window": plan.window,
+            "shard_size": plan.shard_size,
+            "model_args": args.model.to_args(),
+            "remote_robots": [r.robots.first, r.robots.last],
+            "shards": [r.shards.start, r.shards.end],
+        });
+        vec![
+            "gateway".to_string(),
+            "--listen".into(),
+            r.listen.clone(),
+            "--shards".into(),
+            format!("{}..{}", r.shards.start, r.shards.end),
+            "--plan".into(),
+            served.to_string(),
+        ]
+    });
+    Site {
+        run,
+        main: true,
+        shards: (0..shards).filter(|k| !remote_shards.contains(k)).collect(),
+        robots: (0..robots).filter(|i| !remote_robots.contains(i)).collect(),
+        gateway,
+        host_label: plan
+            .remote
+            .as_ref()
+            .map_or(String::new(), |r| r.robots.to_string()),
+        stop_on_host_loss: args.stop_on_host_loss,
+    }
 }
 
 /// Raises the soft open-file limit to the hard one (the launcher's children inherit it).
@@ -272,6 +411,7 @@ enum Role {
     Monitor,
     Shard(u32),
     Robot(u32),
+    Gateway,
 }
 
 impl std::fmt::Display for Role {
@@ -281,6 +421,7 @@ impl std::fmt::Display for Role {
             Role::Monitor => write!(f, "monitor"),
             Role::Shard(k) => write!(f, "shard {k}"),
             Role::Robot(i) => write!(f, "robot {i}"),
+            Role::Gateway => write!(f, "gateway"),
         }
     }
 }
@@ -318,11 +459,15 @@ struct Supervisor {
     exe: PathBuf,
     /// Arguments every process of the run gets.
     common: Vec<String>,
+    site: Site,
+    /// The robots' host behind the gateway: its name once it joined, the tick it was lost.
+    host: Option<String>,
+    host_lost: Option<u32>,
 }
 
 impl Supervisor {
-    fn start(plan: &Plan, args: &RunArgs, stop: &StopFlag) -> Result<Self, String> {
-        let run = new_run_id();
+    fn start(plan: &Plan, args: &RunArgs, site: Site, stop: &StopFlag) -> Result<Self, String> {
+        let run = site.run.clone();
         let robots = plan.scenario.model.robots as u32;
         let ticks = plan.scenario.ticks;
         let exe = std::env::current_exe().map_err(|e| format!("locating own binary: {e}"))?;
@@ -393,29 +538,42 @@ impl Supervisor {
             restarts: HashMap::new(),
             exe: exe.clone(),
             common: common.clone(),
+            site: site.clone(),
+            host: None,
+            host_lost: None,
         };
         let out = plan.out.display().to_string();
         if let Some(level) = &args.log_level {
             common.extend(["--log-level".into(), level.clone()]);
         }
-        let mut monitor_args = vec!["monitor".to_string(), "--out".into(), out];
-        if args.no_trace {
-            monitor_args.push("--no-trace".into());
+        let mut ready = 0;
+        if site.main {
+            let mut monitor_args = vec!["monitor".to_string(), "--out".into(), out];
+            if args.no_trace {
+                monitor_args.push("--no-trace".into());
+            }
+            monitor_args.extend(common.iter().cloned());
+            s.spawn(&exe, Role::Monitor, &monitor_args, Some(tx.clone()))?;
+            let mut world_args = vec!["world".to_string()];
+            world_args.extend(common.iter().cloned());
+            s.spawn(&exe, Role::World, &world_args, Some(tx.clone()))?;
+            ready += 2;
         }
-        monitor_args.extend(common.iter().cloned());
-        s.spawn(&exe, Role::Monitor, &monitor_args, Some(tx.clone()))?;
-        let mut world_args = vec!["world".to_string()];
-        world_args.extend(common.iter().cloned());
-        s.spawn(&exe, Role::World, &world_args, Some(tx.clone()))?;
-        let shards = robots.div_ceil(plan.shard_size);
-        for k in 0..shards {
+        for &k in &site.shards {
             let mut shard_args = vec!["shard".to_string(), "--shard".into(), k.to_string()];
             shard_args.extend(common.iter().cloned());
             s.spawn(&exe, Role::Shard(k), &shard_args, Some(tx.clone()))?;
+            ready += 1;
+        }
+        if let Some(gateway) = &site.gateway {
+            let mut gateway_args = gateway.clone();
+            gateway_args.extend(common.iter().cloned());
+            s.spawn(&exe, Role::Gateway, &gateway_args, Some(tx.clone()))?;
+            ready += 1;
         }
         drop(tx);
-        s.await_ready(2 + shards as usize)?;
-        for i in 0..robots {
+        s.await_ready(ready)?;
+        for &i in &site.robots {
             let mut robot_args = vec!["robot".to_string(), "--robot".into(), i.to_string()];
             robot_args.extend(common.iter().cloned());
             s.spawn(&exe, Role::Robot(i), &robot_args, None)?;
@@ -518,6 +676,7 @@ impl Supervisor {
             Role::Monitor => &mut self.usage.monitor,
             Role::Shard(_) => &mut self.usage.shard,
             Role::Robot(_) => &mut self.usage.robot,
+            Role::Gateway => &mut self.usage.gateway,
         }
     }
 
@@ -657,9 +816,35 @@ impl Supervisor {
         .and_then(|_| std::fs::rename(&tmp, &path));
     }
 
+    /// Adds `remote_hosts` to the report: the robots' host, whether it joined, and the tick
+    /// from which it was lost. Written to a temporary file and renamed into place.
+    fn note_remote_host(&self) {
+        let Some(mut report) = output::read_report(&self.out) else {
+            return;
+        };
+        report["remote_hosts"] = serde_json::json!([{
+            "host": self.host,
+            "robots": self.site.host_label,
+            "joined": self.host.is_some(),
+            "lost_from_tick": self.host_lost,
+        }]);
+        let tmp = self.out.join(".report.json.tmp");
+        let _ = std::fs::write(
+            &tmp,
+            serde_json::to_string_pretty(&report).expect("json") + "\n",
+        )
+        .and_then(|_| std::fs::rename(&tmp, self.out.join(output::REPORT)));
+    }
+
     fn supervise(&mut self) -> ExitCode {
         let started = Instant::now();
-        let mut connected = false;
+        // A robots' host has no monitor: its gateway reports progress and the end.
+        let lead = if self.site.main {
+            Role::Monitor
+        } else {
+            Role::Gateway
+        };
+        let mut connected = !self.site.main;
         let mut monitor_done = false;
         let mut failure: Option<String> = None;
         let mut interrupted = None;
@@ -718,7 +903,27 @@ impl Supervisor {
                         self.usage.startup_s
                     );
                 }
-                Ok((Role::Monitor, Status::Progress(k))) => {
+                Ok((Role::Gateway, Status::Host(name))) => {
+                    tracing::info!("robots' host {name} (robots {}) joined", self.site.host_label);
+                    self.host = Some(name);
+                }
+                Ok((Role::Gateway, Status::HostLost(k))) => {
+                    let name = self.host.clone().unwrap_or_else(|| "?".into());
+                    self.host_lost = Some(k);
+                    if self.site.stop_on_host_loss {
+                        failure = Some(format!(
+                            "robots' host {name} (robots {}) was lost at tick {k}",
+                            self.site.host_label
+                        ));
+                    } else {
+                        tracing::warn!(
+                            "robots' host {name} (robots {}) was lost at tick {k}; the run goes on and \
+                             their estimates count as lost",
+                            self.site.host_label
+                        );
+                    }
+                }
+                Ok((role, Status::Progress(k))) if role == lead => {
                     last_tick = k;
                     self.bar.set_position(u64::from(k));
                     if !sampled && k >= sample_at {
@@ -726,7 +931,7 @@ impl Supervisor {
                         sampled = true;
                     }
                 }
-                Ok((Role::Monitor, Status::Done)) => {
+                Ok((role, Status::Done)) if role == lead => {
                     monitor_done = true;
                     done_at = Some(Instant::now());
                     self.bar.set_position(u64::from(self.ticks));
@@ -751,8 +956,11 @@ impl Supervisor {
             let _ = reader.join();
         }
         while let Ok((role, s)) = self.status.try_recv() {
-            if role == Role::Monitor && s == Status::Done {
-                monitor_done = true;
+            match s {
+                Status::Done if role == lead => monitor_done = true,
+                Status::HostLost(k) => self.host_lost = Some(k),
+                Status::Host(name) => self.host = Some(name),
+                _ => {}
             }
         }
         match cleanup::remove_run(&self.run) {
@@ -773,6 +981,9 @@ impl Supervisor {
             );
         }
 
+        if self.site.gateway.is_some() && self.site.main {
+            self.note_remote_host();
+        }
         if let Some(sig) = interrupted {
             tracing::warn!("interrupted by signal {sig}; the report is partial");
             self.ensure_report(&format!("interrupted by signal {sig}"), last_tick);

@@ -9,6 +9,10 @@ mod calibrate;
 mod cli;
 mod collide;
 mod compare;
+#[cfg(feature = "zenoh")]
+mod gateway;
+#[cfg(feature = "zenoh")]
+mod host;
 mod inprocess;
 mod launcher;
 mod output;
@@ -51,16 +55,30 @@ fn main() -> ExitCode {
         Command::Robot(args) => process::robot::main(args),
         Command::Monitor(args) => process::monitor::main(args),
         Command::Shard(args) => process::shard::main(args),
+        #[cfg(feature = "zenoh")]
+        Command::Host(mut args) => {
+            args.log_level.clone_from(&cli.log_level);
+            host::run(args)
+        }
+        #[cfg(feature = "zenoh")]
+        Command::Gateway(args) => gateway::main(args),
+        #[cfg(not(feature = "zenoh"))]
+        Command::Host(_) | Command::Gateway(_) => {
+            eprintln!("error: {}", launcher::NO_ZENOH.replace("{flag}", "swarm host"));
+            ExitCode::from(EXIT_BAD_INPUT)
+        }
     }
 }
 
 fn init_logging(level: Option<&str>, is_process: bool) {
     use tracing_subscriber::EnvFilter;
     let default = if is_process { "warn" } else { "info" };
+    // zenoh's own start-up and shut-down chatter only when asked for.
+    let quiet_link = "zenoh=warn,zenoh_transport=warn,zenoh_link_tcp=warn,zenoh_config=warn";
     let filter = level
         .map(EnvFilter::new)
         .or_else(|| EnvFilter::try_from_default_env().ok())
-        .unwrap_or_else(|| EnvFilter::new(default));
+        .unwrap_or_else(|| EnvFilter::new(format!("{default},{quiet_link}")));
     tracing_subscriber::fmt()
         .with_env_filter(filter)
         .with_writer(std::io::stderr)

@@ -165,6 +165,19 @@ pub fn summary(report: &serde_json::Value, dir: &Path) -> String {
     for (k, v) in rows {
         table.add_row(vec![k.to_string(), v]);
     }
+    for host in get("remote_hosts").as_array().into_iter().flatten() {
+        let name = host["host"].as_str().unwrap_or("(never joined)");
+        let robots = host["robots"].as_str().unwrap_or("?");
+        let state = match host["lost_from_tick"].as_u64() {
+            Some(k) => format!("LOST from tick {k}"),
+            None if host["joined"] == true => "stayed to the end".to_string(),
+            None => "never joined".to_string(),
+        };
+        table.add_row(vec![
+            "robots' host".to_string(),
+            format!("{name} (robots {robots}): {state}"),
+        ]);
+    }
     format!(
         "{table}\nreport: {}\ntrace:  {}\n",
         dir.join(REPORT).display(),

@@ -96,5 +96,7 @@ pub struct ProcessReport {
     pub monitor: GroupUsage,
     pub shard: GroupUsage,
     pub robot: GroupUsage,
+    /// The zenoh gateway, in a run with robots on another host.
+    pub gateway: GroupUsage,
     pub robot_pss_kib_mean: f64,
 }

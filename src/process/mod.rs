@@ -22,7 +22,7 @@ use crate::cli::ProcessArgs;
 pub const POLL: Duration = Duration::from_millis(100);
 
 /// A line a process writes to the launcher.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Status {
     /// Ports are up.
     Ready,
@@ -32,19 +32,29 @@ pub enum Status {
     Progress(u32),
     /// Finished its work and wrote its output.
     Done,
+    /// (gateway) the robots' host of this name joined over the link.
+    Host(String),
+    /// (gateway) the robots' host is gone; its robots' estimates are missing from this tick.
+    HostLost(u32),
 }
 
 impl Status {
     pub fn emit(self) {
-        let line = match self {
+        let line = self.line();
+        let mut out = std::io::stdout().lock();
+        let _ = writeln!(out, "{line}");
+        let _ = out.flush();
+    }
+
+    fn line(&self) -> String {
+        match self {
             Status::Ready => "ready".to_string(),
             Status::Connected(n) => format!("connected {n}"),
             Status::Progress(k) => format!("progress {k}"),
             Status::Done => "done".to_string(),
-        };
-        let mut out = std::io::stdout().lock();
-        let _ = writeln!(out, "{line}");
-        let _ = out.flush();
+            Status::Host(name) => format!("host {name}"),
+            Status::HostLost(k) => format!("host-lost {k}"),
+        }
     }
 
     pub fn parse(line: &str) -> Option<Self> {
@@ -54,6 +64,8 @@ impl Status {
             ("done", None) => Status::Done,
             ("connected", Some(n)) => Status::Connected(n.parse().ok()?),
             ("progress", Some(k)) => Status::Progress(k.parse().ok()?),
+            ("host", Some(name)) => Status::Host(name.to_string()),
+            ("host-lost", Some(k)) => Status::HostLost(k.parse().ok()?),
             _ => return None,
         };
         Some(status)
@@ -96,13 +108,10 @@ mod tests {
             Status::Connected(45),
             Status::Progress(300),
             Status::Done,
+            Status::Host("lab-2".into()),
+            Status::HostLost(17),
         ] {
-            let line = match s {
-                Status::Ready => "ready".to_string(),
-                Status::Connected(n) => format!("connected {n}"),
-                Status::Progress(k) => format!("progress {k}"),
-                Status::Done => "done".to_string(),
-            };
+            let line = s.line();
             assert_eq!(Status::parse(&line), Some(s));
         }
         assert_eq!(Status::parse("progress x"), None);

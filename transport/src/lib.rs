@@ -776,3 +776,234 @@ impl MonitorPorts {
         wait_on(&self.wake, timeout)
     }
 }
+
+/// What a gateway on the run's own host holds for shard `k` whose robots live on another
+/// host, facing the world: shard `k`'s bits subscriber and wake-up listener. With
+/// [`StandInBatches`] the gateway takes shard `k`'s place, so world and monitor need not
+/// know the shard is remote.
+pub struct StandInBits {
+    _node: Node<ipc::Service>,
+    shard: u32,
+    bits: Subscriber<ipc::Service, [u8], ShardBitsHeader>,
+    wake: Listener<ipc::Service>,
+}
+
+impl StandInBits {
+    pub fn create(run: &str, shard: u32, limits: Limits) -> Result<Self> {
+        let node = node(run, &format!("gateway-bits-{shard}"))?;
+        let bits = shard_bits_service(&node, run, shard, limits)?
+            .subscriber_builder()
+            .buffer_size(limits.buffer())
+            .create()
+            .map_err(|e| err("bits subscriber", e))?;
+        let wake = shard_wake_service(&node, run, shard, limits)?
+            .listener_builder()
+            .create()
+            .map_err(|e| err("shard wake listener", e))?;
+        Ok(Self {
+            _node: node,
+            shard,
+            bits,
+            wake,
+        })
+    }
+
+    pub fn shard(&self) -> u32 {
+        self.shard
+    }
+
+    /// Blocks until the world sends, or `timeout` passes.
+    pub fn wait(&self, timeout: Duration) -> Result<bool> {
+        wait_on(&self.wake, timeout)
+    }
+
+    /// Calls `f` for every tick of bits waiting from the world.
+    pub fn drain_bits(&self, mut f: impl FnMut(&ShardBitsHeader, &[u8])) -> Result<usize> {
+        let mut count = 0;
+        while let Some(sample) = self.bits.receive().map_err(|e| err("receiving bits", e))? {
+            f(sample.user_header(), sample.payload());
+            count += 1;
+        }
+        Ok(count)
+    }
+}
+
+/// The estimate side of the stand-in for remote shards: their batch publishers toward the
+/// monitor, and the monitor's wake-up notifier.
+pub struct StandInBatches {
+    _node: Node<ipc::Service>,
+    first_shard: u32,
+    batches: Vec<Publisher<ipc::Service, [EstimateMsg], EstimateBatchHeader>>,
+    monitor_wake: Notifier<ipc::Service>,
+}
+
+impl StandInBatches {
+    pub fn create(run: &str, shards: std::ops::Range<u32>, limits: Limits) -> Result<Self> {
+        let node = node(run, "gateway-batches")?;
+        let mut batches = Vec::new();
+        for shard in shards.clone() {
+            batches.push(
+                shard_estimates_service(&node, run, shard, limits)?
+                    .publisher_builder()
+                    .initial_max_slice_len(limits.shard_robots(shard).len())
+                    .backpressure_strategy(BackpressureStrategy::DiscardData)
+                    .create()
+                    .map_err(|e| err(format!("batch publisher of shard {shard}"), e))?,
+            );
+        }
+        let monitor_wake = monitor_wake_service(&node, run, limits)?
+            .notifier_builder()
+            .create()
+            .map_err(|e| err("monitor wake notifier", e))?;
+        Ok(Self {
+            _node: node,
+            first_shard: shards.start,
+            batches,
+            monitor_wake,
+        })
+    }
+
+    /// Publishes shard `header.shard`'s batch to the monitor and wakes it.
+    pub fn publish(&self, header: EstimateBatchHeader, batch: &[EstimateMsg]) -> Result<()> {
+        let publisher = header
+            .shard
+            .checked_sub(self.first_shard)
+            .and_then(|i| self.batches.get(i as usize))
+            .ok_or_else(|| format!("a batch of shard {}, which is not remote", header.shard))?;
+        let mut sample = publisher
+            .loan_slice_uninit(batch.len())
+            .map_err(|e| err("loaning estimate batch", e))?;
+        *sample.user_header_mut() = header;
+        let reached = sample
+            .write_from_slice(batch)
+            .send()
+            .map_err(|e| err("sending estimate batch", e))?;
+        if reached == 0 {
+            return Err(format!("batch of tick {} reached no monitor", header.tick).into());
+        }
+        self.monitor_wake
+            .notify()
+            .map_err(|e| err("waking monitor", e))?;
+        Ok(())
+    }
+}
+
+/// What a gateway on a robots' host holds facing its local shards, in the host's own
+/// namespace: it stands in for the world, with each shard's bits publisher and wake-up
+/// notifier.
+pub struct HostBits {
+    _node: Node<ipc::Service>,
+    first_shard: u32,
+    bits: Vec<Publisher<ipc::Service, [u8], ShardBitsHeader>>,
+    wake: Vec<(Notifier<ipc::Service>, usize)>,
+}
+
+impl HostBits {
+    pub fn create(run: &str, shards: std::ops::Range<u32>, limits: Limits) -> Result<Self> {
+        let node = node(run, "gateway-world")?;
+        let mut bits = Vec::new();
+        let mut wake = Vec::new();
+        for shard in shards.clone() {
+            bits.push(
+                shard_bits_service(&node, run, shard, limits)?
+                    .publisher_builder()
+                    .initial_max_slice_len(limits.shard_robots(shard).len())
+                    .backpressure_strategy(BackpressureStrategy::DiscardData)
+                    .create()
+                    .map_err(|e| err(format!("bits publisher of shard {shard}"), e))?,
+            );
+            wake.push((
+                shard_wake_service(&node, run, shard, limits)?
+                    .notifier_builder()
+                    .create()
+                    .map_err(|e| err("shard wake notifier", e))?,
+                limits.shard_robots(shard).len(),
+            ));
+        }
+        Ok(Self {
+            _node: node,
+            first_shard: shards.start,
+            bits,
+            wake,
+        })
+    }
+
+    /// Hands local shard `header`'s shard the bits of one tick and wakes it; `Ok(false)`
+    /// if no shard process received them.
+    pub fn send(&self, shard: u32, header: ShardBitsHeader, bits: &[u8]) -> Result<bool> {
+        let i = shard
+            .checked_sub(self.first_shard)
+            .map(|i| i as usize)
+            .filter(|i| *i < self.bits.len())
+            .ok_or_else(|| format!("bits of shard {shard}, which is not on this host"))?;
+        let mut sample = self.bits[i]
+            .loan_slice_uninit(bits.len())
+            .map_err(|e| err(format!("loaning bits sample of shard {shard}"), e))?;
+        *sample.user_header_mut() = header;
+        let reached = sample
+            .write_from_slice(bits)
+            .send()
+            .map_err(|e| err(format!("bits to shard {shard}"), e))?;
+        let (notifier, world_id) = &self.wake[i];
+        notifier
+            .notify_with_custom_event_id(EventId::new(*world_id))
+            .map_err(|e| err(format!("waking shard {shard}"), e))?;
+        Ok(reached > 0)
+    }
+}
+
+/// The estimate side on a robots' host: the local shards' batch subscribers and the
+/// wake-up listener they notify (the gateway stands in for the monitor).
+pub struct HostBatches {
+    _node: Node<ipc::Service>,
+    first_shard: u32,
+    batches: Vec<Subscriber<ipc::Service, [EstimateMsg], EstimateBatchHeader>>,
+    wake: Listener<ipc::Service>,
+}
+
+impl HostBatches {
+    pub fn create(run: &str, shards: std::ops::Range<u32>, limits: Limits) -> Result<Self> {
+        let node = node(run, "gateway-monitor")?;
+        let mut batches = Vec::new();
+        for shard in shards.clone() {
+            batches.push(
+                shard_estimates_service(&node, run, shard, limits)?
+                    .subscriber_builder()
+                    .buffer_size(limits.buffer() + 1)
+                    .create()
+                    .map_err(|e| err(format!("batch subscriber of shard {shard}"), e))?,
+            );
+        }
+        let wake = monitor_wake_service(&node, run, limits)?
+            .listener_builder()
+            .create()
+            .map_err(|e| err("monitor wake listener", e))?;
+        Ok(Self {
+            _node: node,
+            first_shard: shards.start,
+            batches,
+            wake,
+        })
+    }
+
+    pub fn wait(&self, timeout: Duration) -> Result<bool> {
+        wait_on(&self.wake, timeout)
+    }
+
+    /// Calls `f` for every batch waiting from any local shard, shard by shard in order.
+    pub fn drain(&self, mut f: impl FnMut(&EstimateBatchHeader, &[EstimateMsg])) -> Result<usize> {
+        let mut count = 0;
+        for (i, subscriber) in self.batches.iter().enumerate() {
+            while let Some(sample) = subscriber.receive().map_err(|e| {
+                err(
+                    format!("receiving batch of shard {}", self.first_shard + i as u32),
+                    e,
+                )
+            })? {
+                f(sample.user_header(), sample.payload());
+                count += 1;
+            }
+        }
+        Ok(count)
+    }
+}

@@ -1,0 +1,449 @@
+//! `swarm gateway`: the bridge between one host's iceoryx2 services and the zenoh link
+//! between hosts. Robots never see it: they keep talking to their local shard.
+//!
+//! On the run's host (`--listen`) the gateway takes the place of the remote shards: it
+//! reads their bits from the world and publishes them on `swarm/<run>/shard/<k>/bits`, and
+//! hands the monitor the estimate batches that come back on
+//! `swarm/<run>/shard/<k>/estimates`. On a robots' host (`--connect`) it takes the place of
+//! the world and the monitor for the local shards, in that host's own iceoryx2 namespace.
+//! One message per shard and tick each way; zenoh's reliable, blocking publication keeps
+//! them in order and never drops one, so a stalled link holds the world back through the
+//! window like a slow robot would.
+//!
+//! Liveliness tokens tell each side whether the other is there: `swarm/<run>/run` for the
+//! run's host and `swarm/<run>/host/<name>` for a robots' host. When a robots' host goes
+//! away, the gateway on the run's host stands in for its robots (missing estimates, which
+//! the monitor counts as lost) and says so on its status line, and the run goes on.
+
+use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+use std::time::{Duration, Instant};
+
+use swarm_config::wire::{EstimateBatchHeader, EstimateMsg, HELLO_TICK, bytes};
+use swarm_transport::{HostBatches, HostBits, Limits, StandInBatches, StandInBits};
+use zenoh::Wait;
+use zenoh::qos::CongestionControl;
+use zenoh::sample::SampleKind;
+
+use crate::cli::GatewayArgs;
+use crate::process::{POLL, Status, fail, load};
+use crate::signals::StopFlag;
+
+/// Key expressions of a run on the link. Every one carries the run id.
+pub mod keys {
+    pub fn bits(run: &str, shard: u32) -> String {
+        format!("swarm/{run}/shard/{shard}/bits")
+    }
+    pub fn estimates(run: &str, shard: u32) -> String {
+        format!("swarm/{run}/shard/{shard}/estimates")
+    }
+    pub fn all_estimates(run: &str) -> String {
+        format!("swarm/{run}/shard/*/estimates")
+    }
+    /// Liveliness of the run's own host.
+    pub fn run_alive(run: &str) -> String {
+        format!("swarm/{run}/run")
+    }
+    /// Liveliness of robots' host `name`.
+    pub fn host(run: &str, name: &str) -> String {
+        format!("swarm/{run}/host/{name}")
+    }
+    pub fn all_hosts(run: &str) -> String {
+        format!("swarm/{run}/host/*")
+    }
+    /// The run's plan, for `swarm host` to attach with the same settings.
+    pub fn plan(run: &str) -> String {
+        format!("swarm/{run}/plan")
+    }
+    pub const ANY_PLAN: &str = "swarm/*/plan";
+}
+
+type Error = Box<dyn std::error::Error + Send + Sync>;
+
+fn zerr(context: &str) -> impl Fn(zenoh::Error) -> Error + '_ {
+    move |e| format!("{context}: {e}").into()
+}
+
+/// A zenoh session in peer mode that listens on or connects to `endpoint` only (no
+/// multicast discovery, so two runs on one network never find each other by accident).
+pub fn open_session(endpoint: &str, listen: bool) -> Result<zenoh::Session, Error> {
+    let mut config = zenoh::Config::default();
+    let set = |config: &mut zenoh::Config, key: &str, value: &str| {
+        config
+            .insert_json5(key, value)
+            .map_err(|e| -> Error { format!("zenoh setting {key}: {e}").into() })
+    };
+    set(&mut config, "mode", "\"peer\"")?;
+    set(&mut config, "scouting/multicast/enabled", "false")?;
+    let endpoints = format!("[{}]", serde_json::Value::from(endpoint));
+    if listen {
+        set(&mut config, "listen/endpoints", &endpoints)?;
+    } else {
+        set(&mut config, "connect/endpoints", &endpoints)?;
+        set(&mut config, "listen/endpoints", "[]")?;
+    }
+    zenoh::open(config)
+        .wait()
+        .map_err(|e| format!("zenoh on {endpoint}: {e}").into())
+}
+
+pub fn main(args: GatewayArgs) -> ExitCode {
+    let stop = StopFlag::install();
+    let (_scenario, limits) = match load(&args.common) {
+        Ok(v) => v,
+        Err(code) => return code,
+    };
+    let result = match (&args.listen, &args.connect) {
+        (Some(endpoint), None) => run_side(&args, endpoint, limits, &stop),
+        (None, Some(endpoint)) => host_side(&args, endpoint, limits, &stop),
+        _ => Err("the gateway needs exactly one of --listen and --connect".into()),
+    };
+    match result {
+        Ok(true) => {
+            Status::Done.emit();
+            ExitCode::SUCCESS
+        }
+        Ok(false) => ExitCode::from(crate::launcher::EXIT_INTERRUPTED),
+        Err(e) => fail("gateway", e),
+    }
+}
+
+/// Ticks forwarded and answered per remote shard, shared by the gateway's threads.
+struct Ledger {
+    /// Highest tick whose bits went onto the link, per shard.
+    sent: Vec<AtomicU32>,
+}
+
+/// The gateway on the run's host.
+fn run_side(
+    args: &GatewayArgs,
+    endpoint: &str,
+    limits: Limits,
+    stop: &StopFlag,
+) -> Result<bool, Error> {
+    let run = args.common.run.clone();
+    let shards = args.shards.clone();
+    let session = open_session(endpoint, true)?;
+    let _alive = session
+        .liveliness()
+        .declare_token(keys::run_alive(&run))
+        .wait()
+        .map_err(zerr("liveliness token"))?;
+    let plan = args.plan.clone().unwrap_or_default();
+    let _plan = session
+        .declare_queryable(keys::plan(&run))
+        .callback(move |query| {
+            let _ = query.reply(query.key_expr().clone(), plan.clone()).wait();
+        })
+        .wait()
+        .map_err(zerr("plan queryable"))?;
+    let hosts = session
+        .liveliness()
+        .declare_subscriber(keys::all_hosts(&run))
+        .history(true)
+        .wait()
+        .map_err(zerr("host liveliness"))?;
+    let estimates = session
+        .declare_subscriber(keys::all_estimates(&run))
+        .wait()
+        .map_err(zerr("estimates subscriber"))?;
+    let batches = StandInBatches::create(&run, shards.clone(), limits)?;
+    let ledger = Arc::new(Ledger {
+        sent: shards.clone().map(|_| AtomicU32::new(0)).collect(),
+    });
+    let done = Arc::new(AtomicBool::new(false));
+
+    let mut down = Vec::new();
+    for shard in shards.clone() {
+        let (session, run, ledger, done, stop) = (
+            session.clone(),
+            run.clone(),
+            ledger.clone(),
+            done.clone(),
+            stop.clone(),
+        );
+        let first = shards.start;
+        let ticks = args.common.ticks;
+        down.push(std::thread::spawn(move || -> Result<(), Error> {
+            let ports = StandInBits::create(&run, shard, limits)?;
+            let publisher = session
+                .declare_publisher(keys::bits(&run, shard))
+                .congestion_control(CongestionControl::Block)
+                .wait()
+                .map_err(zerr("bits publisher"))?;
+            let mut buf = Vec::new();
+            let slot = &ledger.sent[(shard - first) as usize];
+            while slot.load(Ordering::Acquire) < ticks && !done.load(Ordering::Acquire) {
+                if stop.is_set() {
+                    return Ok(());
+                }
+                ports.wait(POLL)?;
+                let mut error = None;
+                ports.drain_bits(|header, bits| {
+                    bytes::encode_bits(header, bits, &mut buf);
+                    if let Err(e) = publisher.put(buf.clone()).wait() {
+                        error = Some(e);
+                    }
+                    slot.store(header.tick, Ordering::Release);
+                })?;
+                if let Some(e) = error {
+                    return Err(format!("bits of shard {shard} onto the link: {e}").into());
+                }
+            }
+            Ok(())
+        }));
+    }
+    Status::Ready.emit();
+
+    let ticks = args.common.ticks;
+    let count = shards.len();
+    // Per shard: the last tick whose batch reached the monitor, and whether its hello did.
+    let mut answered = vec![0u32; count];
+    let mut helloed = vec![false; count];
+    let mut host: Option<String> = None;
+    let mut lost = false;
+    let mut batch = Vec::new();
+    let result = loop {
+        if stop.is_set() {
+            break Ok(false);
+        }
+        if answered.iter().all(|t| *t >= ticks) {
+            break Ok(true);
+        }
+        if let Some(t) = down.iter().position(|d| d.is_finished()) {
+            let handle = down.swap_remove(t);
+            match handle.join() {
+                Ok(Ok(())) => {}
+                Ok(Err(e)) => break Err(e),
+                Err(_) => break Err("a bits thread panicked".into()),
+            }
+        }
+        while let Ok(Some(sample)) = hosts.try_recv() {
+            let name = sample
+                .key_expr()
+                .as_str()
+                .rsplit('/')
+                .next()
+                .unwrap_or("?")
+                .to_string();
+            match sample.kind() {
+                SampleKind::Put => {
+                    tracing::info!("robots' host {name} joined");
+                    host = Some(name.clone());
+                    Status::Host(name).emit();
+                }
+                SampleKind::Delete if !lost => {
+                    lost = true;
+                    let from = answered.iter().min().copied().unwrap_or(0) + 1;
+                    tracing::warn!("robots' host {name} is gone from tick {from} on");
+                    Status::HostLost(from).emit();
+                }
+                SampleKind::Delete => {}
+            }
+        }
+        if lost {
+            // Stand in for every tick the world has sent and no one will answer.
+            for (i, shard) in shards.clone().enumerate() {
+                let robots = limits.shard_robots(shard);
+                if !helloed[i] {
+                    batch.clear();
+                    batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, HELLO_TICK)));
+                    batches.publish(header(HELLO_TICK, shard), &batch)?;
+                    helloed[i] = true;
+                }
+                let sent = ledger.sent[i].load(Ordering::Acquire);
+                while answered[i] < sent {
+                    let tick = answered[i] + 1;
+                    batch.clear();
+                    batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, tick)));
+                    batches.publish(header(tick, shard), &batch)?;
+                    answered[i] = tick;
+                }
+            }
+            std::thread::sleep(Duration::from_millis(1));
+            continue;
+        }
+        match estimates.recv_timeout(Duration::from_millis(50)) {
+            Ok(Some(sample)) => {
+                let payload = sample.payload().to_bytes();
+                let h = bytes::decode_batch(&payload, &mut batch)?;
+                let Some(i) = h.shard.checked_sub(shards.start).map(|i| i as usize) else {
+                    break Err(format!("a batch of shard {}, not a remote one", h.shard).into());
+                };
+                if i >= count {
+                    break Err(format!("a batch of shard {}, not a remote one", h.shard).into());
+                }
+                batches.publish(h, &batch)?;
+                if h.tick == HELLO_TICK {
+                    helloed[i] = true;
+                } else {
+                    answered[i] = h.tick;
+                }
+            }
+            Ok(None) => {}
+            Err(e) => break Err(format!("estimates from the link: {e}").into()),
+        }
+    };
+    done.store(true, Ordering::Release);
+    for handle in down {
+        let _ = handle.join();
+    }
+    if let Some(name) = host {
+        tracing::debug!("host {name}: gateway finished");
+    }
+    result
+}
+
+fn header(tick: u32, shard: u32) -> EstimateBatchHeader {
+    EstimateBatchHeader {
+        tick,
+        shard,
+        delivered: 0,
+        _reserved: 0,
+    }
+}
+
+/// The gateway on a robots' host.
+fn host_side(
+    args: &GatewayArgs,
+    endpoint: &str,
+    limits: Limits,
+    stop: &StopFlag,
+) -> Result<bool, Error> {
+    let local = args.common.run.clone();
+    let run = args
+        .link_run
+        .clone()
+        .ok_or("a robots' host gateway needs --link-run")?;
+    let name = args.host_name.clone().unwrap_or_else(|| "host".into());
+    let shards = args.shards.clone();
+    let session = open_session(endpoint, false)?;
+    let runs = session
+        .liveliness()
+        .declare_subscriber(keys::run_alive(&run))
+        .history(true)
+        .wait()
+        .map_err(zerr("run liveliness"))?;
+    let bits_in = session
+        .declare_subscriber(format!("swarm/{run}/shard/*/bits"))
+        .wait()
+        .map_err(zerr("bits subscriber"))?;
+    let mut publishers = Vec::new();
+    for shard in shards.clone() {
+        publishers.push(
+            session
+                .declare_publisher(keys::estimates(&run, shard))
+                .congestion_control(CongestionControl::Block)
+                .wait()
+                .map_err(zerr("estimates publisher"))?,
+        );
+    }
+    let batches = HostBatches::create(&local, shards.clone(), limits)?;
+    let done = Arc::new(AtomicBool::new(false));
+    let down = {
+        let (done, stop, local, shards) = (done.clone(), stop.clone(), local.clone(), shards.clone());
+        std::thread::spawn(move || -> Result<(), Error> {
+            let ports = HostBits::create(&local, shards.clone(), limits)?;
+            while !done.load(Ordering::Acquire) && !stop.is_set() {
+                let Some(sample) = bits_in
+                    .recv_timeout(POLL)
+                    .map_err(|e| format!("bits from the link: {e}"))?
+                else {
+                    continue;
+                };
+                let payload = sample.payload().to_bytes();
+                let (h, bits) = bytes::decode_bits(&payload)?;
+                let shard = shard_of(sample.key_expr().as_str())
+                    .ok_or_else(|| format!("bits on {}", sample.key_expr()))?;
+                if !shards.contains(&shard) {
+                    continue;
+                }
+                if !ports.send(shard, h, bits)? {
+                    return Err(format!("tick {}: no local shard {shard} took its bits", h.tick).into());
+                }
+            }
+            Ok(())
+        })
+    };
+    // Announce this host only once its ports are up, so the run's host never sends into
+    // the void.
+    let _token = session
+        .liveliness()
+        .declare_token(keys::host(&run, &name))
+        .wait()
+        .map_err(zerr("liveliness token"))?;
+    Status::Ready.emit();
+
+    let ticks = args.common.ticks;
+    let mut forwarded = vec![0u32; shards.len()];
+    let mut reported = 0;
+    let mut buf = Vec::new();
+    let mut run_seen = false;
+    let started = Instant::now();
+    let result = loop {
+        if stop.is_set() {
+            break Ok(false);
+        }
+        if forwarded.iter().all(|t| *t >= ticks) {
+            break Ok(true);
+        }
+        if down.is_finished() {
+            break Err("the bits thread ended early".into());
+        }
+        while let Ok(Some(sample)) = runs.try_recv() {
+            match sample.kind() {
+                SampleKind::Put => run_seen = true,
+                SampleKind::Delete => return Err("the run's host is gone".into()),
+            }
+        }
+        if !run_seen && started.elapsed() > Duration::from_secs(30) {
+            break Err(format!("no run {run} on the link").into());
+        }
+        batches.wait(POLL)?;
+        let mut error = None;
+        batches.drain(|h, batch| {
+            bytes::encode_batch(h, batch, &mut buf);
+            let i = (h.shard - shards.start) as usize;
+            if let Err(e) = publishers[i].put(buf.clone()).wait() {
+                error = Some(e);
+            }
+            if h.tick != HELLO_TICK {
+                forwarded[i] = h.tick;
+            }
+        })?;
+        if let Some(e) = error {
+            break Err(format!("estimates onto the link: {e}").into());
+        }
+        let progress = forwarded.iter().min().copied().unwrap_or(0);
+        if progress > reported {
+            Status::Progress(progress).emit();
+            reported = progress;
+        }
+    };
+    done.store(true, Ordering::Release);
+    match down.join() {
+        Ok(Err(e)) if result.is_ok() => return Err(e),
+        Err(_) => return Err("the bits thread panicked".into()),
+        _ => {}
+    }
+    result
+}
+
+/// `k` of `swarm/<run>/shard/<k>/bits`.
+fn shard_of(key: &str) -> Option<u32> {
+    let mut parts = key.rsplit('/');
+    parts.next()?;
+    parts.next()?.parse().ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shard_numbers_come_from_the_key() {
+        assert_eq!(shard_of(&keys::bits("abc", 12)), Some(12));
+        assert_eq!(shard_of("swarm/abc/run"), None);
+    }
+}

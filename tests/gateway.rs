@@ -1,0 +1,171 @@
+//! Robots on another "host" over the zenoh gateway: a second launcher (`swarm host`) with
+//! its own iceoryx2 namespace on this machine, linked to the run over TCP on 127.0.0.1.
+#![cfg(feature = "zenoh")]
+
+mod common;
+
+use std::process::{Child, Stdio};
+use std::time::{Duration, Instant};
+
+use common::*;
+
+/// A TCP endpoint on 127.0.0.1 that nothing listens on right now.
+fn free_endpoint() -> String {
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    format!("tcp/127.0.0.1:{}", listener.local_addr().unwrap().port())
+}
+
+fn spawn(args: &[&str]) -> Child {
+    swarm()
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+/// Waits for `child` at most `limit`; kills it and fails if it is still running then.
+fn finish(mut child: Child, limit: Duration, what: &str) -> (Option<i32>, String) {
+    let deadline = Instant::now() + limit;
+    while Instant::now() < deadline {
+        if child.try_wait().unwrap().is_some() {
+            let out = child.wait_with_output().unwrap();
+            return (out.status.code(), String::from_utf8_lossy(&out.stderr).into_owned());
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let _ = child.kill();
+    panic!("{what} still running after {limit:?}");
+}
+
+fn run_id(r: &serde_json::Value) -> String {
+    r["run"].as_str().unwrap().to_string()
+}
+
+#[test]
+fn half_the_robots_on_another_host_give_the_all_local_trace_and_lose_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (local, linked) = (out_dir(&tmp, "local"), out_dir(&tmp, "linked"));
+    let endpoint = free_endpoint();
+    let alone = run(&["run", "--quiet", "--out", local.to_str().unwrap()]);
+    assert!(alone.status.success());
+
+    let main = spawn(&[
+        "run",
+        "--quiet",
+        "--listen",
+        &endpoint,
+        "--remote-robots",
+        "23..44",
+        "--out",
+        linked.to_str().unwrap(),
+    ]);
+    let host = spawn(&[
+        "host", "--quiet", "--connect", &endpoint, "--robots", "23..44", "--name", "lab2",
+    ]);
+    let (host_code, host_err) = finish(host, Duration::from_secs(60), "swarm host");
+    let (main_code, main_err) = finish(main, Duration::from_secs(60), "swarm run");
+    assert_eq!(main_code, Some(0), "{main_err}");
+    assert_eq!(host_code, Some(0), "{host_err}");
+
+    let r = report(&linked);
+    assert_eq!(r["lost"], 0);
+    assert_eq!(r["robot_processes"], 45);
+    assert_eq!(r["remote_hosts"][0]["host"], "lab2");
+    assert_eq!(r["remote_hosts"][0]["robots"], "23..44");
+    assert_eq!(r["remote_hosts"][0]["lost_from_tick"], serde_json::Value::Null);
+    let a = std::fs::read(local.join("trace.csv")).unwrap();
+    let b = std::fs::read(linked.join("trace.csv")).unwrap();
+    assert!(a == b, "the linked run's trace differs from the all-local one");
+    let run = run_id(&r);
+    assert!(shm_files_of(&run).is_empty(), "run's shared memory left");
+    assert!(shm_files_of(&format!("{run}-lab2")).is_empty(), "host's shared memory left");
+}
+
+#[test]
+fn killing_the_remote_gateway_ends_neither_world_nor_monitor_and_names_the_host() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "lost");
+    let endpoint = free_endpoint();
+    let main = spawn(&[
+        "run",
+        "--quiet",
+        "--ticks",
+        "3000",
+        "--listen",
+        &endpoint,
+        "--remote-robots",
+        "23..44",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let host = spawn(&[
+        "host", "--quiet", "--connect", &endpoint, "--robots", "23..44", "--name", "lab3",
+    ]);
+    // Once ticks flow, kill the robots' host's gateway.
+    let deadline = Instant::now() + Duration::from_secs(30);
+    let gateway = loop {
+        let gateways: Vec<u32> = children_of(host.id())
+            .into_iter()
+            .filter(|(_, cmd)| cmd.iter().any(|a| a == "gateway"))
+            .map(|(pid, _)| pid)
+            .collect();
+        if let Some(pid) = gateways.first()
+            && Instant::now() + Duration::from_secs(28) > deadline
+        {
+            break *pid;
+        }
+        assert!(Instant::now() < deadline, "no gateway under swarm host");
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    // SAFETY: signalling a child process of the test.
+    unsafe { libc::kill(gateway as i32, libc::SIGKILL) };
+    let (host_code, _) = finish(host, Duration::from_secs(10), "swarm host");
+    assert_ne!(host_code, Some(0), "the host notices its gateway died");
+    let (main_code, main_err) = finish(main, Duration::from_secs(60), "swarm run");
+    assert_eq!(main_code, Some(0), "{main_err}");
+
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    assert_eq!(r["ticks_completed"], 3000);
+    let from = r["remote_hosts"][0]["lost_from_tick"].as_u64().expect("host lost");
+    assert_eq!(r["remote_hosts"][0]["host"], "lab3");
+    assert!(from > 1 && from < 3000, "lost from tick {from}");
+    assert_eq!(r["lost"].as_u64().unwrap(), 22 * (3000 - from + 1));
+    let missing: Vec<u64> = r["missing_robots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["robot"].as_u64().unwrap())
+        .collect();
+    assert_eq!(missing, (23..=44).collect::<Vec<u64>>());
+    let run = run_id(&r);
+    assert!(shm_files_of(&run).is_empty());
+    assert!(shm_files_of(&format!("{run}-lab3")).is_empty());
+}
+
+#[test]
+fn a_host_asking_for_robots_the_run_did_not_place_there_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "refused");
+    let endpoint = free_endpoint();
+    let main = spawn(&[
+        "run",
+        "--quiet",
+        "--connect-timeout",
+        "5",
+        "--listen",
+        &endpoint,
+        "--remote-robots",
+        "23..44",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let host = run(&["host", "--connect", &endpoint, "--robots", "20..44"]);
+    assert_eq!(host.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&host.stderr).contains("--robots 20..44"));
+    // No host ever joins: the run gives up after its connect timeout, it does not hang.
+    let (code, _) = finish(main, Duration::from_secs(30), "swarm run");
+    assert_eq!(code, Some(1));
+}
