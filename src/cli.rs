@@ -197,6 +197,11 @@ pub struct BenchArgs {
     /// Robot updates per run when `--ticks` is not given.
     #[arg(long, default_value_t = 200_000)]
     pub work: u64,
+    /// Swarm sizes to run with every robot behind a zenoh gateway on 127.0.0.1 (a second
+    /// "host" on this machine), at window 1 and the largest window; '' skips them. Needs
+    /// the `zenoh` feature.
+    #[arg(long, default_value = "1000")]
+    pub zenoh_robots: String,
     /// Output directory (default runs/bench-seed1-<time>).
     #[arg(long)]
     pub out: Option<PathBuf>,

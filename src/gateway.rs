@@ -342,7 +342,8 @@ fn host_side(
     let batches = HostBatches::create(&local, shards.clone(), limits)?;
     let done = Arc::new(AtomicBool::new(false));
     let down = {
-        let (done, stop, local, shards) = (done.clone(), stop.clone(), local.clone(), shards.clone());
+        let (done, stop, local, shards) =
+            (done.clone(), stop.clone(), local.clone(), shards.clone());
         std::thread::spawn(move || -> Result<(), Error> {
             let ports = HostBits::create(&local, shards.clone(), limits)?;
             while !done.load(Ordering::Acquire) && !stop.is_set() {
@@ -360,7 +361,9 @@ fn host_side(
                     continue;
                 }
                 if !ports.send(shard, h, bits)? {
-                    return Err(format!("tick {}: no local shard {shard} took its bits", h.tick).into());
+                    return Err(
+                        format!("tick {}: no local shard {shard} took its bits", h.tick).into(),
+                    );
                 }
             }
             Ok(())

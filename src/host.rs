@@ -136,8 +136,8 @@ fn attach(args: &HostArgs, served: &serde_json::Value) -> Result<ExitCode, Strin
         ..RunArgs::default()
     };
     let overrides = run_args.model.overrides(run_args.robots, run_args.ticks);
-    let scenario = swarm_config::Scenario::load(&run_args.scenario, overrides)
-        .map_err(|e| e.to_string())?;
+    let scenario =
+        swarm_config::Scenario::load(&run_args.scenario, overrides).map_err(|e| e.to_string())?;
     let plan = Plan {
         scenario,
         seed: number("seed")?,

@@ -82,7 +82,8 @@ pub fn aligned_shard_size(range: RobotRange, robots: u32, upto: u32) -> Option<u
 }
 
 fn aligns(range: RobotRange, robots: u32, s: u32) -> bool {
-    range.first % s == 0 && ((range.last + 1) % s == 0 || range.last + 1 == robots)
+    range.first.is_multiple_of(s)
+        && ((range.last + 1).is_multiple_of(s) || range.last + 1 == robots)
 }
 
 /// Open files a shard process holds per robot it serves (iceoryx2 keeps each service's
@@ -215,9 +216,13 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         (None, None) => None,
         (Some(_), None) => return Err("--listen needs --remote-robots A..B".into()),
         (None, Some(_)) => return Err("--remote-robots needs --listen <zenoh endpoint>".into()),
-        (Some(_), _) if !cfg!(feature = "zenoh") => return Err(NO_ZENOH.replace("{flag}", "--listen")),
+        (Some(_), _) if !cfg!(feature = "zenoh") => {
+            return Err(NO_ZENOH.replace("{flag}", "--listen"));
+        }
         (Some(_), Some(_)) if args.in_process => {
-            return Err("--remote-robots: an --in-process run has no robot processes to place".into());
+            return Err(
+                "--remote-robots: an --in-process run has no robot processes to place".into(),
+            );
         }
         (Some(listen), Some(range)) => {
             if range.last >= robots {
@@ -228,7 +233,10 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
                 ));
             }
             if !aligns(range, robots, shard_size) {
-                shard_size = match (args.shard_size, aligned_shard_size(range, robots, shard_size)) {
+                shard_size = match (
+                    args.shard_size,
+                    aligned_shard_size(range, robots, shard_size),
+                ) {
                     (None, Some(s)) => s,
                     _ => {
                         return Err(format!(
@@ -904,7 +912,10 @@ impl Supervisor {
                     );
                 }
                 Ok((Role::Gateway, Status::Host(name))) => {
-                    tracing::info!("robots' host {name} (robots {}) joined", self.site.host_label);
+                    tracing::info!(
+                        "robots' host {name} (robots {}) joined",
+                        self.site.host_label
+                    );
                     self.host = Some(name);
                 }
                 Ok((Role::Gateway, Status::HostLost(k))) => {
@@ -1000,5 +1011,22 @@ impl Supervisor {
         }
         tracing::info!("output in {}", self.out.display());
         ExitCode::SUCCESS
+    }
+}
+
+#[cfg(test)]
+mod remote_tests {
+    use super::*;
+
+    #[test]
+    fn remote_robots_get_the_largest_shard_size_that_tiles_them() {
+        let range = |first, last| RobotRange { first, last };
+        // Half of ring10 remote: 23..44 tiles with shards of 23.
+        assert_eq!(aligned_shard_size(range(23, 44), 45, 500), Some(23));
+        // All of a thousand robots with shards of 500.
+        assert_eq!(aligned_shard_size(range(0, 999), 1000, 500), Some(500));
+        // A middle block 100..199 of 1000: shards of 100.
+        assert_eq!(aligned_shard_size(range(100, 199), 1000, 500), Some(100));
+        assert!(!aligns(range(23, 44), 45, 10));
     }
 }

@@ -41,7 +41,8 @@ fn main() -> ExitCode {
     if let Command::Run(args) = &mut command {
         args.log_level.clone_from(&cli.log_level);
     }
-    let quiet = matches!(&command, Command::Run(a) if a.quiet);
+    let quiet = matches!(&command, Command::Run(a) if a.quiet)
+        || matches!(&command, Command::Host(a) if a.quiet);
     init_logging(cli.log_level.as_deref(), command.is_process() || quiet);
     swarm_transport::quiet_iceoryx_log();
     match command {
@@ -64,7 +65,10 @@ fn main() -> ExitCode {
         Command::Gateway(args) => gateway::main(args),
         #[cfg(not(feature = "zenoh"))]
         Command::Host(_) | Command::Gateway(_) => {
-            eprintln!("error: {}", launcher::NO_ZENOH.replace("{flag}", "swarm host"));
+            eprintln!(
+                "error: {}",
+                launcher::NO_ZENOH.replace("{flag}", "swarm host")
+            );
             ExitCode::from(EXIT_BAD_INPUT)
         }
     }

@@ -16,6 +16,8 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
         "1,4",
         "--ticks",
         "40",
+        "--zenoh-robots",
+        "20",
         "--out",
         out.to_str().unwrap(),
     ]);
@@ -27,8 +29,25 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap();
     let results = json["results"].as_array().unwrap();
-    // Per N: in-process, iceoryx2 and sockets at two windows, futex.
-    assert_eq!(results.len(), 2 * (1 + 2 * 2 + 1));
+    // Per N: in-process, iceoryx2 and sockets at two windows, futex; with the gateway
+    // built in, 20 robots behind it at windows 1 and 4.
+    let zenoh = if cfg!(feature = "zenoh") { 2 } else { 0 };
+    assert_eq!(results.len(), 2 * (1 + 2 * 2 + 1) + zenoh);
+    if cfg!(feature = "zenoh") {
+        let hop: Vec<_> = results
+            .iter()
+            .filter(|r| r["transport"] == "iceoryx2+zenoh")
+            .collect();
+        assert_eq!(hop.len(), 2);
+        assert!(hop.iter().all(|r| r["robots"] == 20 && r["lost"] == 0));
+    } else {
+        assert!(
+            json["notes"][0]
+                .as_str()
+                .unwrap()
+                .contains("--features zenoh")
+        );
+    }
     for r in results {
         assert!(r["error"].is_null(), "{r}");
         assert!(r["robot_updates_per_s"].as_f64().unwrap() > 0.0, "{r}");

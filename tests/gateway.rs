@@ -31,7 +31,10 @@ fn finish(mut child: Child, limit: Duration, what: &str) -> (Option<i32>, String
     while Instant::now() < deadline {
         if child.try_wait().unwrap().is_some() {
             let out = child.wait_with_output().unwrap();
-            return (out.status.code(), String::from_utf8_lossy(&out.stderr).into_owned());
+            return (
+                out.status.code(),
+                String::from_utf8_lossy(&out.stderr).into_owned(),
+            );
         }
         std::thread::sleep(Duration::from_millis(50));
     }
@@ -62,7 +65,14 @@ fn half_the_robots_on_another_host_give_the_all_local_trace_and_lose_nothing() {
         linked.to_str().unwrap(),
     ]);
     let host = spawn(&[
-        "host", "--quiet", "--connect", &endpoint, "--robots", "23..44", "--name", "lab2",
+        "host",
+        "--quiet",
+        "--connect",
+        &endpoint,
+        "--robots",
+        "23..44",
+        "--name",
+        "lab2",
     ]);
     let (host_code, host_err) = finish(host, Duration::from_secs(60), "swarm host");
     let (main_code, main_err) = finish(main, Duration::from_secs(60), "swarm run");
@@ -74,13 +84,22 @@ fn half_the_robots_on_another_host_give_the_all_local_trace_and_lose_nothing() {
     assert_eq!(r["robot_processes"], 45);
     assert_eq!(r["remote_hosts"][0]["host"], "lab2");
     assert_eq!(r["remote_hosts"][0]["robots"], "23..44");
-    assert_eq!(r["remote_hosts"][0]["lost_from_tick"], serde_json::Value::Null);
+    assert_eq!(
+        r["remote_hosts"][0]["lost_from_tick"],
+        serde_json::Value::Null
+    );
     let a = std::fs::read(local.join("trace.csv")).unwrap();
     let b = std::fs::read(linked.join("trace.csv")).unwrap();
-    assert!(a == b, "the linked run's trace differs from the all-local one");
+    assert!(
+        a == b,
+        "the linked run's trace differs from the all-local one"
+    );
     let run = run_id(&r);
     assert!(shm_files_of(&run).is_empty(), "run's shared memory left");
-    assert!(shm_files_of(&format!("{run}-lab2")).is_empty(), "host's shared memory left");
+    assert!(
+        shm_files_of(&format!("{run}-lab2")).is_empty(),
+        "host's shared memory left"
+    );
 }
 
 #[test]
@@ -101,7 +120,14 @@ fn killing_the_remote_gateway_ends_neither_world_nor_monitor_and_names_the_host(
         out.to_str().unwrap(),
     ]);
     let host = spawn(&[
-        "host", "--quiet", "--connect", &endpoint, "--robots", "23..44", "--name", "lab3",
+        "host",
+        "--quiet",
+        "--connect",
+        &endpoint,
+        "--robots",
+        "23..44",
+        "--name",
+        "lab3",
     ]);
     // Once ticks flow, kill the robots' host's gateway.
     let deadline = Instant::now() + Duration::from_secs(30);
@@ -129,7 +155,9 @@ fn killing_the_remote_gateway_ends_neither_world_nor_monitor_and_names_the_host(
     let r = report(&out);
     assert_eq!(r["complete"], true);
     assert_eq!(r["ticks_completed"], 3000);
-    let from = r["remote_hosts"][0]["lost_from_tick"].as_u64().expect("host lost");
+    let from = r["remote_hosts"][0]["lost_from_tick"]
+        .as_u64()
+        .expect("host lost");
     assert_eq!(r["remote_hosts"][0]["host"], "lab3");
     assert!(from > 1 && from < 3000, "lost from tick {from}");
     assert_eq!(r["lost"].as_u64().unwrap(), 22 * (3000 - from + 1));
@@ -168,4 +196,38 @@ fn a_host_asking_for_robots_the_run_did_not_place_there_is_refused() {
     // No host ever joins: the run gives up after its connect timeout, it does not hang.
     let (code, _) = finish(main, Duration::from_secs(30), "swarm run");
     assert_eq!(code, Some(1));
+}
+
+#[test]
+fn remote_ranges_that_do_not_fit_the_run_are_refused_before_anything_starts() {
+    let tmp = tempfile::tempdir().unwrap();
+    for (args, expected) in [
+        (
+            vec!["--remote-robots", "40..50"],
+            "--remote-robots 40..50: robot 50 does not exist",
+        ),
+        (
+            vec!["--remote-robots", "23..44", "--shard-size", "10"],
+            "must fill whole shards",
+        ),
+        (
+            vec!["--remote-robots", "0..44", "--in-process"],
+            "--in-process",
+        ),
+    ] {
+        let out = out_dir(&tmp, "refused");
+        let mut all = vec![
+            "run",
+            "--listen",
+            "tcp/127.0.0.1:1",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        all.extend(args.iter().copied());
+        let result = run(&all);
+        assert_eq!(result.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&result.stderr);
+        assert!(stderr.contains(expected), "{args:?}: {stderr}");
+        assert!(!out.exists(), "{args:?} wrote {}", out.display());
+    }
 }

@@ -259,7 +259,12 @@ pub mod bytes {
     pub fn encode_batch(header: &EstimateBatchHeader, batch: &[EstimateMsg], out: &mut Vec<u8>) {
         out.clear();
         out.reserve(BATCH_HEADER_LEN + batch.len() * ESTIMATE_LEN);
-        for v in [header.tick, header.shard, header.delivered, header._reserved] {
+        for v in [
+            header.tick,
+            header.shard,
+            header.delivered,
+            header._reserved,
+        ] {
             out.extend_from_slice(&v.to_le_bytes());
         }
         for m in batch {
@@ -330,7 +335,10 @@ pub mod bytes {
             let mut buf = Vec::new();
             encode_bits(&header, &[1, 0, 1], &mut buf);
             let (h, bits) = decode_bits(&buf).unwrap();
-            assert_eq!((h.tick, h.first_robot, h.published_ns), (7, 23, 123_456_789_012));
+            assert_eq!(
+                (h.tick, h.first_robot, h.published_ns),
+                (7, 23, 123_456_789_012)
+            );
             assert_eq!(bits, &[1, 0, 1]);
 
             let mut m = EstimateMsg::hello(24, 999);
@@ -355,10 +363,20 @@ pub mod bytes {
             assert_eq!(batch.len(), 2);
             let back = batch[0];
             assert_eq!(
-                (back.tick, back.robot, back.pid, back.about, back.estimate, back.cells),
+                (
+                    back.tick,
+                    back.robot,
+                    back.pid,
+                    back.about,
+                    back.estimate,
+                    back.cells
+                ),
                 (7, 24, 999, 2, 3, 10)
             );
-            assert_eq!((back.gap, back.entropy, back.observation_published_ns), (1, 1.25, 42));
+            assert_eq!(
+                (back.gap, back.entropy, back.observation_published_ns),
+                (1, 1.25, 42)
+            );
             assert_eq!(back.posterior, m.posterior);
             assert!(batch[1].is_missing());
             assert!(decode_batch(&buf[..buf.len() - 1], &mut batch).is_err());

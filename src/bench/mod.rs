@@ -106,6 +106,72 @@ fn swarm_run(
     Ok((report, read("processes.json")))
 }
 
+/// The same run with every robot on a second "host" on this machine: `swarm run --listen`
+/// plus `swarm host`, linked by zenoh over TCP on 127.0.0.1 (each side in its own iceoryx2
+/// namespace), so each tick crosses the link twice.
+fn zenoh_run(
+    scenario: &Path,
+    robots: usize,
+    ticks: u32,
+    window: u32,
+    out: &Path,
+) -> Result<(serde_json::Value, Option<serde_json::Value>), String> {
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .map_err(|e| e.to_string())?
+        .port();
+    let endpoint = format!("tcp/127.0.0.1:{port}");
+    let range = format!("0..{}", robots - 1);
+    let mut main = Command::new(&exe);
+    main.args(["run", "--quiet", "--no-trace", "--seed", "1"])
+        .arg("--scenario")
+        .arg(scenario)
+        .args([
+            "--ticks",
+            &ticks.to_string(),
+            "--window",
+            &window.to_string(),
+        ])
+        .args(["--listen", &endpoint, "--remote-robots", &range])
+        .arg("--out")
+        .arg(out)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped());
+    let main = main.spawn().map_err(|e| e.to_string())?;
+    let host = Command::new(&exe)
+        .args([
+            "host",
+            "--quiet",
+            "--connect",
+            &endpoint,
+            "--robots",
+            &range,
+        ])
+        .args(["--name", "bench"])
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .output()
+        .map_err(|e| e.to_string())?;
+    let main = main.wait_with_output().map_err(|e| e.to_string())?;
+    for (what, o) in [("run", &main), ("host", &host)] {
+        if !o.status.success() {
+            let stderr = String::from_utf8_lossy(&o.stderr);
+            return Err(format!(
+                "{what}: {}",
+                stderr.lines().last().unwrap_or("failed")
+            ));
+        }
+    }
+    let read = |name: &str| -> Option<serde_json::Value> {
+        serde_json::from_str(&std::fs::read_to_string(out.join(name)).ok()?).ok()
+    };
+    let report = read("report.json").ok_or("no report.json")?;
+    Ok((report, read("processes.json")))
+}
+
 fn from_report(
     transport: &str,
     robots: usize,
@@ -181,12 +247,28 @@ pub fn run(args: BenchArgs) -> ExitCode {
     }
     crate::launcher::raise_open_file_limit();
 
+    let zenoh_sizes: Vec<usize> = if args.zenoh_robots.trim().is_empty() {
+        Vec::new()
+    } else {
+        match parse_range(&args.zenoh_robots) {
+            Ok(v) => v,
+            Err(e) => return bad(format!("--zenoh-robots {}: {e}", args.zenoh_robots)),
+        }
+    };
+    // W = 1 and the largest window, where batching shows.
+    let mut zenoh_windows = vec![1];
+    zenoh_windows.extend(windows.iter().copied().filter(|w| *w > 1).max());
+    let zenoh_runs = if cfg!(feature = "zenoh") {
+        (zenoh_sizes.len() * zenoh_windows.len()) as u64
+    } else {
+        0
+    };
     let per_size = 2 + 2 * windows.len() as u64;
     let bar = if std::io::stderr().is_terminal() {
-        ProgressBar::new(per_size * sizes.len() as u64)
+        ProgressBar::new(per_size * sizes.len() as u64 + zenoh_runs)
     } else {
         ProgressBar::with_draw_target(
-            Some(per_size * sizes.len() as u64),
+            Some(per_size * sizes.len() as u64 + zenoh_runs),
             ProgressDrawTarget::hidden(),
         )
     };
@@ -263,6 +345,41 @@ pub fn run(args: BenchArgs) -> ExitCode {
         });
         bar.inc(1);
     }
+    let mut notes = Vec::new();
+    if !cfg!(feature = "zenoh") && !zenoh_sizes.is_empty() {
+        notes.push(
+            "no zenoh hop: this swarm was built without the `zenoh` feature \
+             (cargo build --release --features zenoh)"
+                .to_string(),
+        );
+    }
+    for &n in zenoh_sizes.iter().filter(|_| cfg!(feature = "zenoh")) {
+        let scenario_path = match scaled_scenario(&out, n) {
+            Ok(p) => p,
+            Err(e) => return bad(e),
+        };
+        for &w in &zenoh_windows {
+            let ticks = ticks_for(n, w, args.work, args.ticks);
+            bar.set_message(format!("N = {n}: iceoryx2 + zenoh hop, window {w}"));
+            let dir = out.join("runs").join(format!("n{n}-zenoh-w{w}"));
+            results.push(match zenoh_run(&scenario_path, n, ticks, w, &dir) {
+                Ok((report, processes)) => {
+                    let mut r =
+                        from_report("iceoryx2+zenoh", n, w, ticks, &report, processes.as_ref());
+                    // The robots and shards run under `swarm host`, which this run's
+                    // process accounting does not see.
+                    r.cpu_s_robots = None;
+                    r.cpu_s_shards = None;
+                    r.pss_kib_per_robot = None;
+                    r.pss_kib_total = None;
+                    r.shard_fds_max = None;
+                    r
+                }
+                Err(e) => failed("iceoryx2+zenoh", n, w, ticks, e),
+            });
+            bar.inc(1);
+        }
+    }
     bar.finish_and_clear();
 
     let table = markdown(&results);
@@ -270,6 +387,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
         "machine": { "cpus": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(0) },
         "work_per_run": args.work,
         "results": results,
+        "notes": notes,
     });
     let written = std::fs::write(
         out.join("bench.json"),
@@ -385,7 +503,7 @@ fn markdown(results: &[TransportResult]) -> String {
 fn plot(out: &Path, results: &[TransportResult]) -> Result<(), String> {
     let mut lines: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
     for r in results.iter().filter(|r| r.robot_updates_per_s.is_finite()) {
-        let label = if r.transport == "iceoryx2" || r.transport == "unix-sockets" {
+        let label = if r.transport.starts_with("iceoryx2") || r.transport == "unix-sockets" {
             format!("{} W={}", r.transport, r.window)
         } else {
             r.transport.clone()
