@@ -102,12 +102,16 @@ fn half_the_robots_on_another_host_give_the_all_local_trace_and_lose_nothing() {
     );
 }
 
-#[test]
-fn killing_the_remote_gateway_ends_neither_world_nor_monitor_and_names_the_host() {
-    let tmp = tempfile::tempdir().unwrap();
-    let out = out_dir(&tmp, "lost");
+/// Starts a 3000-tick ring10 with robots 23..44 on host `name`, kills that host's gateway
+/// once ticks flow, and returns the run's exit code, stderr and output directory.
+fn run_and_lose_the_host(
+    tmp: &tempfile::TempDir,
+    name: &str,
+    extra: &[&str],
+) -> (Option<i32>, String, std::path::PathBuf) {
+    let out = out_dir(tmp, name);
     let endpoint = free_endpoint();
-    let main = spawn(&[
+    let mut args = vec![
         "run",
         "--quiet",
         "--ticks",
@@ -118,7 +122,9 @@ fn killing_the_remote_gateway_ends_neither_world_nor_monitor_and_names_the_host(
         "23..44",
         "--out",
         out.to_str().unwrap(),
-    ]);
+    ];
+    args.extend_from_slice(extra);
+    let main = spawn(&args);
     let host = spawn(&[
         "host",
         "--quiet",
@@ -127,31 +133,40 @@ fn killing_the_remote_gateway_ends_neither_world_nor_monitor_and_names_the_host(
         "--robots",
         "23..44",
         "--name",
-        "lab3",
+        name,
     ]);
-    // Once ticks flow, kill the robots' host's gateway.
-    let deadline = Instant::now() + Duration::from_secs(30);
+    let started = Instant::now();
     let gateway = loop {
         let gateways: Vec<u32> = children_of(host.id())
             .into_iter()
             .filter(|(_, cmd)| cmd.iter().any(|a| a == "gateway"))
             .map(|(pid, _)| pid)
             .collect();
+        // Two seconds in, ticks are flowing.
         if let Some(pid) = gateways.first()
-            && Instant::now() + Duration::from_secs(28) > deadline
+            && started.elapsed() > Duration::from_secs(2)
         {
             break *pid;
         }
-        assert!(Instant::now() < deadline, "no gateway under swarm host");
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "no gateway under swarm host"
+        );
         std::thread::sleep(Duration::from_millis(100));
     };
     // SAFETY: signalling a child process of the test.
     unsafe { libc::kill(gateway as i32, libc::SIGKILL) };
     let (host_code, _) = finish(host, Duration::from_secs(10), "swarm host");
     assert_ne!(host_code, Some(0), "the host notices its gateway died");
-    let (main_code, main_err) = finish(main, Duration::from_secs(60), "swarm run");
-    assert_eq!(main_code, Some(0), "{main_err}");
+    let (code, stderr) = finish(main, Duration::from_secs(60), "swarm run");
+    (code, stderr, out)
+}
 
+#[test]
+fn killing_the_remote_gateway_ends_neither_world_nor_monitor_and_names_the_host() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (code, stderr, out) = run_and_lose_the_host(&tmp, "lab3", &[]);
+    assert_eq!(code, Some(0), "{stderr}");
     let r = report(&out);
     assert_eq!(r["complete"], true);
     assert_eq!(r["ticks_completed"], 3000);
@@ -171,6 +186,21 @@ fn killing_the_remote_gateway_ends_neither_world_nor_monitor_and_names_the_host(
     let run = run_id(&r);
     assert!(shm_files_of(&run).is_empty());
     assert!(shm_files_of(&format!("{run}-lab3")).is_empty());
+}
+
+#[test]
+fn with_stop_on_host_loss_losing_the_host_ends_the_run_with_a_partial_report() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (code, _, out) = run_and_lose_the_host(&tmp, "lab4", &["--stop-on-host-loss"]);
+    assert_eq!(code, Some(1));
+    let r = report(&out);
+    assert_eq!(r["complete"], false);
+    let failure = r["failure"].as_str().unwrap();
+    assert!(
+        failure.contains("lab4") && failure.contains("23..44"),
+        "{failure}"
+    );
+    assert!(shm_files_of(&run_id(&r)).is_empty());
 }
 
 #[test]
