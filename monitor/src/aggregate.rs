@@ -37,6 +37,9 @@ pub struct TruthRecord {
     pub collided: bool,
 }
 
+/// Cell of a tick whose truth never arrived, in the history.
+const NO_TRUTH: u16 = u16::MAX;
+
 #[derive(Debug)]
 struct PendingTick {
     tick: u32,
@@ -118,7 +121,10 @@ pub struct Aggregator<W: Write> {
     fidelity: Vec<(u64, u64, f64)>,
     /// Per robot, every finalised tick's true bit and cell: the offline smoother's input
     /// and answer key.
-    history: Vec<(Vec<bool>, Vec<u16>)>,
+    /// Tick-major: entry `(k - 1) * N + robot` is tick `k`'s; cell [`NO_TRUTH`] where
+    /// the truth never arrived.
+    history_bits: Vec<bool>,
+    history_cells: Vec<u16>,
     rejoins: Vec<Rejoin>,
     /// Per robot: the rejoin whose re-convergence is still being watched.
     converging: Vec<Option<usize>>,
@@ -181,7 +187,8 @@ impl<W: Write> Aggregator<W> {
             reliability: Reliability::default(),
             emission: EmissionModel::new(model),
             fidelity: vec![(0, 0, 0.0); model.cells()],
-            history: vec![(Vec::new(), Vec::new()); model.robots],
+            history_bits: Vec::with_capacity(ticks as usize * model.robots),
+            history_cells: Vec::with_capacity(ticks as usize * model.robots),
             rejoins: Vec::new(),
             converging: vec![None; model.robots],
         })
@@ -304,9 +311,13 @@ impl<W: Write> Aggregator<W> {
         self.prediction_cells
             .push(argmax_lowest(self.emission.occupancy().as_slice()));
         let predicted = self.emission.collision_probability();
-        for (t, (bits, cells)) in truth.iter().zip(self.history.iter_mut()) {
-            bits.push(t.collided);
-            cells.push(t.cell);
+        if truth.len() == self.robots {
+            self.history_bits.extend(truth.iter().map(|t| t.collided));
+            self.history_cells.extend(truth.iter().map(|t| t.cell));
+        } else {
+            let n = self.history_cells.len() + self.robots;
+            self.history_bits.resize(n, false);
+            self.history_cells.resize(n, NO_TRUTH);
         }
         for t in &truth {
             let f = &mut self.fidelity[t.cell as usize];
@@ -323,12 +334,13 @@ impl<W: Write> Aggregator<W> {
         let mut entropy_sum = 0.0;
         let mut entropy_count = 0usize;
         for robot in 0..self.robots {
-            let t = self.history.get(robot).and_then(|(bits, cells)| {
-                Some(TruthRecord {
-                    cell: *cells.get(about as usize - 1)?,
-                    collided: *bits.get(about as usize - 1)?,
-                })
-            });
+            let at = (about as usize - 1) * self.robots + robot;
+            let t = Some(self.history_cells[at])
+                .filter(|c| *c != NO_TRUTH)
+                .map(|cell| TruthRecord {
+                    cell,
+                    collided: self.history_bits[at],
+                });
             // An estimate about another tick (a restarted lagged robot still warming up)
             // is no estimate of this one.
             let e = slot.estimates[robot]
@@ -505,10 +517,18 @@ impl<W: Write> Aggregator<W> {
     fn smoother_accuracy(&self) -> (f64, f64) {
         let (mut exact, mut within, mut n) = (0u64, 0u64, 0u64);
         let mut smoother = swarm_robot::Smoother::new(&self.model);
-        for (bits, cells) in &self.history {
-            let scored = bits.len().saturating_sub(self.lag as usize);
-            smoother.smooth_with(bits, |k, gamma| {
-                if k < scored {
+        let ticks = self.history_cells.len() / self.robots.max(1);
+        let scored = ticks.saturating_sub(self.lag as usize);
+        let (mut bits, mut cells) = (Vec::with_capacity(ticks), Vec::with_capacity(ticks));
+        for robot in 0..self.robots {
+            bits.clear();
+            cells.clear();
+            for k in 0..ticks {
+                bits.push(self.history_bits[k * self.robots + robot]);
+                cells.push(self.history_cells[k * self.robots + robot]);
+            }
+            smoother.smooth_with(&bits, |k, gamma| {
+                if k < scored && cells[k] != NO_TRUTH {
                     let err = self
                         .model
                         .cell_error(argmax_lowest(gamma), cells[k] as usize);

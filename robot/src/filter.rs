@@ -85,19 +85,17 @@ impl ForwardFilter {
     /// If no cell can explain the observation (all products zero), the observation is
     /// ignored and the posterior is the prediction: the filter never divides by zero.
     pub fn observe(&mut self, likelihood: &DVector<f64>) {
+        let posterior = self.posterior.as_mut_slice();
+        let prediction = self.prediction.as_slice();
+        let likelihood = likelihood.as_slice();
         let mut total = 0.0;
-        for ((post, pred), l) in self
-            .posterior
-            .iter_mut()
-            .zip(self.prediction.iter())
-            .zip(likelihood.iter())
-        {
+        for ((post, pred), l) in posterior.iter_mut().zip(prediction).zip(likelihood) {
             *post = pred * l;
             total += *post;
         }
         if total > 0.0 && total.is_finite() {
             let scale = 1.0 / total;
-            self.posterior.iter_mut().for_each(|p| *p *= scale);
+            posterior.iter_mut().for_each(|p| *p *= scale);
         } else {
             self.posterior.copy_from(&self.prediction);
         }

@@ -296,10 +296,15 @@ pub fn run(args: BenchArgs) -> ExitCode {
         };
         bar.set_message(format!("N = {n}: in-process"));
         let dir = out.join("runs").join(format!("n{n}-in-process"));
-        results.push(match swarm_run(&scenario_path, ticks, 1, &dir, true) {
-            Ok((report, _)) => from_report("in-process", n, 1, ticks, &report, None),
-            Err(e) => failed("in-process", n, 1, ticks, e),
-        });
+        // Ten times the work: at millions of updates per second the others' amount is
+        // over in tens of milliseconds, too short to time on a shared machine.
+        let in_process_ticks = ticks_for(n, 1, args.work * 10, args.ticks);
+        results.push(
+            match swarm_run(&scenario_path, in_process_ticks, 1, &dir, true) {
+                Ok((report, _)) => from_report("in-process", n, 1, in_process_ticks, &report, None),
+                Err(e) => failed("in-process", n, 1, in_process_ticks, e),
+            },
+        );
         bar.inc(1);
         for &w in &windows {
             let ticks = ticks_for(n, w, args.work, args.ticks);

@@ -19,6 +19,9 @@ pub struct ContactGrid {
     bucket_starts: Vec<u32>,
     bucket_of: Vec<u32>,
     sorted: Vec<u32>,
+    /// Positions in bucket order (`sorted_positions[k]` is robot `sorted[k]`'s), so a
+    /// bucket's robots are compared from contiguous memory.
+    sorted_positions: Vec<[f64; 2]>,
     fill: Vec<u32>,
 }
 
@@ -43,6 +46,7 @@ impl ContactGrid {
             bucket_starts: vec![0; buckets + 1],
             bucket_of: Vec::new(),
             sorted: Vec::new(),
+            sorted_positions: Vec::new(),
             fill: Vec::new(),
         }
     }
@@ -69,11 +73,13 @@ impl ContactGrid {
             self.bucket_starts[b] += self.bucket_starts[b - 1];
         }
         self.sorted.resize(n, 0);
+        self.sorted_positions.resize(n, [0.0; 2]);
         self.fill.clone_from(&self.bucket_starts);
-        for i in 0..n {
-            let b = self.bucket_of[i] as usize;
-            self.sorted[self.fill[b] as usize] = i as u32;
-            self.fill[b] += 1;
+        for (i, (&b, position)) in self.bucket_of.iter().zip(positions).enumerate() {
+            let k = self.fill[b as usize] as usize;
+            self.sorted[k] = i as u32;
+            self.sorted_positions[k] = *position;
+            self.fill[b as usize] += 1;
         }
     }
 
@@ -114,12 +120,28 @@ impl ContactGrid {
     /// their region's lower-left corner.
     pub fn detect(&mut self, regions: &[u16], positions: &[[f64; 2]], collided: &mut [bool]) {
         self.build(regions, positions);
-        for (i, hit) in collided.iter_mut().enumerate().take(positions.len()) {
-            *hit = false;
-            self.for_each_contact(i, regions, positions, |_| {
-                *hit = true;
-                false
-            });
+        let limit = self.spacing * self.spacing;
+        for (k, &i) in self.sorted.iter().enumerate() {
+            let i = i as usize;
+            let region = self.regions[regions[i] as usize];
+            let [x, y] = self.sorted_positions[k];
+            let (c, r) = self.bucket(&region, x, y);
+            let mut hit = false;
+            'search: for rr in r.saturating_sub(1)..=(r + 1).min(region.rows - 1) {
+                let row = region.first_bucket + rr * region.columns;
+                let lo = row + c.saturating_sub(1);
+                let hi = row + (c + 1).min(region.columns - 1);
+                // Neighbouring buckets of one row are contiguous in bucket order.
+                let range = self.bucket_starts[lo] as usize..self.bucket_starts[hi + 1] as usize;
+                for (m, [px, py]) in self.sorted_positions[range.clone()].iter().enumerate() {
+                    let (dx, dy) = (px - x, py - y);
+                    if dx * dx + dy * dy < limit && range.start + m != k {
+                        hit = true;
+                        break 'search;
+                    }
+                }
+            }
+            collided[i] = hit;
         }
     }
 
