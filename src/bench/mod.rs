@@ -45,10 +45,14 @@ pub struct TransportResult {
     pub error: Option<String>,
 }
 
-/// Ticks for a run of `robots` at `window`: about `work` robot updates, and at least ten
-/// full windows (a shorter run measures filling the pipeline, not running it).
+/// Ticks for a run of `robots` at `window`: about `work` robot updates, and at least 30
+/// full windows up to 2 M updates (never fewer than 10 windows). The first window also pays
+/// for opening iceoryx2's connections (they open on first use) and warming caches; with ten
+/// windows a run at N = 1,000, W = 64 measured 0.46 M updates/s, with 31 windows 0.57 M and
+/// with 100 windows 0.65 M.
 fn ticks_for(robots: usize, window: u32, work: u64, fixed: Option<u32>) -> u32 {
-    fixed.unwrap_or_else(|| ((work / robots as u64).clamp(20, 5000) as u32).max(10 * window))
+    let windows = (30 * window).min(((2_000_000 / robots as u64) as u32).max(10 * window));
+    fixed.unwrap_or_else(|| ((work / robots as u64).clamp(20, 5000) as u32).max(windows))
 }
 
 /// ring10 with `robots` robots and cells `0.2 * robots / 45` m deep: the same density.
