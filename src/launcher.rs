@@ -289,7 +289,7 @@ pub fn run(args: RunArgs) -> ExitCode {
 /// Starts and supervises what `site` runs on this host, until it ends.
 pub fn run_site(plan: &Plan, args: &RunArgs, site: Site) -> ExitCode {
     raise_open_file_limit();
-    remove_stale_runs();
+    remove_stale_runs(true);
     let stop = StopFlag::install();
     match Supervisor::start(plan, args, site, &stop) {
         Ok(mut s) => s.supervise(),
@@ -370,10 +370,23 @@ pub fn raise_open_file_limit() {
     }
 }
 
-/// Removes the shared memory of earlier runs none of whose processes is alive.
-fn remove_stale_runs() -> usize {
+/// How long a run's files must have been left alone before a launcher starting another run
+/// may take it for stale: a run that is starting has files whose nodes are not yet alive.
+const STALE_AFTER: Duration = Duration::from_secs(30);
+
+/// Removes the shared memory of earlier runs none of whose processes is alive; with
+/// `settled`, only of runs none of whose files changed in the last [`STALE_AFTER`] (so a
+/// launcher never removes another launcher's run while it starts).
+fn remove_stale_runs(settled: bool) -> usize {
     let mut removed = 0;
     for run in cleanup::runs_with_files() {
+        if settled
+            && cleanup::last_change(&run)
+                .and_then(|t| t.elapsed().ok())
+                .is_some_and(|age| age < STALE_AFTER)
+        {
+            continue;
+        }
         if let Ok(n) = cleanup::remove_run(&run) {
             if n > 0 {
                 tracing::info!("removed {n} stale shared-memory files of run {run}");
@@ -397,7 +410,7 @@ pub fn clean(args: CleanArgs) -> ExitCode {
         }
         return ExitCode::SUCCESS;
     }
-    let removed = remove_stale_runs();
+    let removed = remove_stale_runs(false);
     println!("removed {removed} files of {} runs", runs.len());
     ExitCode::SUCCESS
 }

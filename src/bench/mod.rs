@@ -72,13 +72,8 @@ fn scaled_scenario(dir: &Path, robots: usize) -> Result<PathBuf, String> {
     Ok(path)
 }
 
-fn swarm_run(
-    scenario: &Path,
-    ticks: u32,
-    window: u32,
-    out: &Path,
-    in_process: bool,
-) -> Result<(serde_json::Value, Option<serde_json::Value>), String> {
+/// `swarm run` of the bench: quiet, no trace, seed 1, stderr kept for the error message.
+fn run_command(scenario: &Path, ticks: u32, window: u32, out: &Path) -> Result<Command, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let mut cmd = Command::new(exe);
     cmd.args(["run", "--quiet", "--no-trace", "--seed", "1"])
@@ -95,6 +90,17 @@ fn swarm_run(
         .stdin(Stdio::null())
         .stdout(Stdio::null())
         .stderr(Stdio::piped());
+    Ok(cmd)
+}
+
+fn swarm_run(
+    scenario: &Path,
+    ticks: u32,
+    window: u32,
+    out: &Path,
+    in_process: bool,
+) -> Result<(serde_json::Value, Option<serde_json::Value>), String> {
+    let mut cmd = run_command(scenario, ticks, window, out)?;
     if in_process {
         cmd.arg("--in-process");
     }
@@ -120,30 +126,17 @@ fn zenoh_run(
     window: u32,
     out: &Path,
 ) -> Result<(serde_json::Value, Option<serde_json::Value>), String> {
-    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let port = std::net::TcpListener::bind("127.0.0.1:0")
         .and_then(|l| l.local_addr())
         .map_err(|e| e.to_string())?
         .port();
     let endpoint = format!("tcp/127.0.0.1:{port}");
     let range = format!("0..{}", robots - 1);
-    let mut main = Command::new(&exe);
-    main.args(["run", "--quiet", "--no-trace", "--seed", "1"])
-        .arg("--scenario")
-        .arg(scenario)
-        .args([
-            "--ticks",
-            &ticks.to_string(),
-            "--window",
-            &window.to_string(),
-        ])
+    let main = run_command(scenario, ticks, window, out)?
         .args(["--listen", &endpoint, "--remote-robots", &range])
-        .arg("--out")
-        .arg(out)
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped());
-    let main = main.spawn().map_err(|e| e.to_string())?;
+        .spawn()
+        .map_err(|e| e.to_string())?;
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let host = Command::new(&exe)
         .args([
             "host",

@@ -90,6 +90,14 @@ pub fn remove_run(run: &str) -> Result<usize> {
     Ok(removed)
 }
 
+/// The last time any file of `run` (or its root directory's list of files) changed.
+pub fn last_change(run: &str) -> Option<std::time::SystemTime> {
+    run_files(run)
+        .iter()
+        .filter_map(|p| std::fs::metadata(p).and_then(|m| m.modified()).ok())
+        .max()
+}
+
 /// Run ids that have files under the storage directories (any prefix `swarm_<run>_`).
 pub fn runs_with_files() -> Vec<String> {
     let mut runs = std::collections::BTreeSet::new();

@@ -200,6 +200,125 @@ fn publisher<T: std::fmt::Debug + ZeroCopySend>(
         .map_err(|e| err("creating publisher", e))
 }
 
+/// Sends one tick of `bits` with `header` on `publisher`; the number of receivers reached.
+fn send_bits_on(
+    publisher: &Publisher<ipc::Service, [u8], ShardBitsHeader>,
+    shard: u32,
+    header: ShardBitsHeader,
+    bits: &[u8],
+) -> Result<usize> {
+    let mut sample = publisher
+        .loan_slice_uninit(bits.len())
+        .map_err(|e| err(format!("loaning bits sample of shard {shard}"), e))?;
+    *sample.user_header_mut() = header;
+    sample
+        .write_from_slice(bits)
+        .send()
+        .map_err(|e| err(format!("bits to shard {shard}"), e))
+}
+
+/// Calls `f` for every tick of bits waiting on `subscriber`.
+fn drain_bits_on(
+    subscriber: &Subscriber<ipc::Service, [u8], ShardBitsHeader>,
+    mut f: impl FnMut(&ShardBitsHeader, &[u8]),
+) -> Result<usize> {
+    let mut count = 0;
+    while let Some(sample) = subscriber.receive().map_err(|e| err("receiving bits", e))? {
+        f(sample.user_header(), sample.payload());
+        count += 1;
+    }
+    Ok(count)
+}
+
+/// Publishes one tick's batch of a shard to the monitor and wakes it.
+fn publish_batch_on(
+    publisher: &Publisher<ipc::Service, [EstimateMsg], EstimateBatchHeader>,
+    monitor_wake: &Notifier<ipc::Service>,
+    header: EstimateBatchHeader,
+    batch: &[EstimateMsg],
+) -> Result<()> {
+    let mut sample = publisher
+        .loan_slice_uninit(batch.len())
+        .map_err(|e| err("loaning estimate batch", e))?;
+    *sample.user_header_mut() = header;
+    let reached = sample
+        .write_from_slice(batch)
+        .send()
+        .map_err(|e| err("sending estimate batch", e))?;
+    if reached == 0 {
+        return Err(format!("batch of tick {} reached no monitor", header.tick).into());
+    }
+    monitor_wake
+        .notify()
+        .map_err(|e| err("waking monitor", e))?;
+    Ok(())
+}
+
+/// Calls `f` for every batch waiting on `subscribers` (shards `first_shard..`), in order.
+fn drain_batches_on(
+    subscribers: &[Subscriber<ipc::Service, [EstimateMsg], EstimateBatchHeader>],
+    first_shard: u32,
+    mut f: impl FnMut(&EstimateBatchHeader, &[EstimateMsg]),
+) -> Result<usize> {
+    let mut count = 0;
+    for (i, subscriber) in subscribers.iter().enumerate() {
+        while let Some(sample) = subscriber.receive().map_err(|e| {
+            err(
+                format!("receiving batch of shard {}", first_shard + i as u32),
+                e,
+            )
+        })? {
+            f(sample.user_header(), sample.payload());
+            count += 1;
+        }
+    }
+    Ok(count)
+}
+
+/// Creates the bits publisher of `shard` (the world's side, or a gateway standing in).
+fn bits_publisher(
+    node: &Node<ipc::Service>,
+    run: &str,
+    shard: u32,
+    limits: Limits,
+) -> Result<Publisher<ipc::Service, [u8], ShardBitsHeader>> {
+    shard_bits_service(node, run, shard, limits)?
+        .publisher_builder()
+        .initial_max_slice_len(limits.shard_robots(shard).len())
+        .backpressure_strategy(BackpressureStrategy::DiscardData)
+        .create()
+        .map_err(|e| err(format!("bits publisher of shard {shard}"), e))
+}
+
+/// Creates the estimate-batch publisher of `shard` (the shard's side, or a stand-in).
+fn batch_publisher(
+    node: &Node<ipc::Service>,
+    run: &str,
+    shard: u32,
+    limits: Limits,
+) -> Result<Publisher<ipc::Service, [EstimateMsg], EstimateBatchHeader>> {
+    shard_estimates_service(node, run, shard, limits)?
+        .publisher_builder()
+        .initial_max_slice_len(limits.shard_robots(shard).len())
+        .backpressure_strategy(BackpressureStrategy::DiscardData)
+        .create()
+        .map_err(|e| err(format!("batch publisher of shard {shard}"), e))
+}
+
+/// Creates the estimate-batch subscriber of `shard` (the monitor's side, or a stand-in).
+fn batch_subscriber(
+    node: &Node<ipc::Service>,
+    run: &str,
+    shard: u32,
+    limits: Limits,
+) -> Result<Subscriber<ipc::Service, [EstimateMsg], EstimateBatchHeader>> {
+    shard_estimates_service(node, run, shard, limits)?
+        .subscriber_builder()
+        .buffer_size(limits.buffer() + 1)
+        .create()
+        .map_err(|e| err(format!("batch subscriber of shard {shard}"), e))
+}
+
 /// The world's ports: one bits publisher and one wake-up notifier per shard, the truth
 /// publisher, and the progress subscriber with its wake-up listener. Nothing per robot.
 pub struct WorldPorts {
@@ -220,14 +339,7 @@ impl WorldPorts {
         let mut bits = Vec::new();
         let mut shard_wake = Vec::new();
         for shard in 0..limits.shards() {
-            bits.push(
-                shard_bits_service(&node, run, shard, limits)?
-                    .publisher_builder()
-                    .initial_max_slice_len(limits.shard_size as usize)
-                    .backpressure_strategy(BackpressureStrategy::DiscardData)
-                    .create()
-                    .map_err(|e| err(format!("bits publisher of shard {shard}"), e))?,
-            );
+            bits.push(bits_publisher(&node, run, shard, limits)?);
             shard_wake.push(
                 shard_wake_service(&node, run, shard, limits)?
                     .notifier_builder()
@@ -270,15 +382,7 @@ impl WorldPorts {
     /// Sends shard `shard` the bits of its robots for one tick; `Ok(false)` if it reached
     /// no shard process.
     pub fn send_bits(&self, shard: u32, header: ShardBitsHeader, bits: &[u8]) -> Result<bool> {
-        let mut sample = self.bits[shard as usize]
-            .loan_slice_uninit(bits.len())
-            .map_err(|e| err(format!("loaning bits sample of shard {shard}"), e))?;
-        *sample.user_header_mut() = header;
-        let reached = sample
-            .write_from_slice(bits)
-            .send()
-            .map_err(|e| err(format!("bits to shard {shard}"), e))?;
-        Ok(reached > 0)
+        Ok(send_bits_on(&self.bits[shard as usize], shard, header, bits)? > 0)
     }
 
     /// Wakes shard `shard` to read what it was sent.
@@ -553,12 +657,7 @@ impl ShardPorts {
             .listener_builder()
             .create()
             .map_err(|e| err("shard wake listener", e))?;
-        let batch = shard_estimates_service(&node, run, shard, limits)?
-            .publisher_builder()
-            .initial_max_slice_len(robots.len())
-            .backpressure_strategy(BackpressureStrategy::DiscardData)
-            .create()
-            .map_err(|e| err("estimate batch publisher", e))?;
+        let batch = batch_publisher(&node, run, shard, limits)?;
         let monitor_wake = monitor_wake_service(&node, run, limits)?
             .notifier_builder()
             .create()
@@ -577,13 +676,8 @@ impl ShardPorts {
     }
 
     /// Calls `f` for every tick of bits waiting from the world.
-    pub fn drain_bits(&self, mut f: impl FnMut(&ShardBitsHeader, &[u8])) -> Result<usize> {
-        let mut count = 0;
-        while let Some(sample) = self.bits.receive().map_err(|e| err("receiving bits", e))? {
-            f(sample.user_header(), sample.payload());
-            count += 1;
-        }
-        Ok(count)
+    pub fn drain_bits(&self, f: impl FnMut(&ShardBitsHeader, &[u8])) -> Result<usize> {
+        drain_bits_on(&self.bits, f)
     }
 
     /// Sends robot `robot` (a global index) its observation; `Ok(false)` if it reached no
@@ -634,22 +728,7 @@ impl ShardPorts {
 
     /// Publishes one tick's batch of estimates to the monitor and wakes it.
     pub fn publish_batch(&self, header: EstimateBatchHeader, batch: &[EstimateMsg]) -> Result<()> {
-        let mut sample = self
-            .batch
-            .loan_slice_uninit(batch.len())
-            .map_err(|e| err("loaning estimate batch", e))?;
-        *sample.user_header_mut() = header;
-        let reached = sample
-            .write_from_slice(batch)
-            .send()
-            .map_err(|e| err("sending estimate batch", e))?;
-        if reached == 0 {
-            return Err(format!("batch of tick {} reached no monitor", header.tick).into());
-        }
-        self.monitor_wake
-            .notify()
-            .map_err(|e| err("waking monitor", e))?;
-        Ok(())
+        publish_batch_on(&self.batch, &self.monitor_wake, header, batch)
     }
 
     /// Blocks until the world or a robot wakes the shard, or `timeout` passes, and says who.
@@ -693,13 +772,7 @@ impl MonitorPorts {
         let node = node(run, "monitor")?;
         let mut batches = Vec::new();
         for shard in 0..limits.shards() {
-            batches.push(
-                shard_estimates_service(&node, run, shard, limits)?
-                    .subscriber_builder()
-                    .buffer_size(limits.buffer() + 1)
-                    .create()
-                    .map_err(|e| err(format!("batch subscriber of shard {shard}"), e))?,
-            );
+            batches.push(batch_subscriber(&node, run, shard, limits)?);
         }
         let truth = truth_service(&node, run, limits)?
             .subscriber_builder()
@@ -731,19 +804,9 @@ impl MonitorPorts {
     /// Calls `f` for every batch of estimates waiting from any shard.
     pub fn drain_batches(
         &self,
-        mut f: impl FnMut(&EstimateBatchHeader, &[EstimateMsg]),
+        f: impl FnMut(&EstimateBatchHeader, &[EstimateMsg]),
     ) -> Result<usize> {
-        let mut count = 0;
-        for (shard, subscriber) in self.batches.iter().enumerate() {
-            while let Some(sample) = subscriber
-                .receive()
-                .map_err(|e| err(format!("receiving batch of shard {shard}"), e))?
-            {
-                f(sample.user_header(), sample.payload());
-                count += 1;
-            }
-        }
-        Ok(count)
+        drain_batches_on(&self.batches, 0, f)
     }
 
     /// Calls `f` for every truth sample waiting.
@@ -818,13 +881,8 @@ impl StandInBits {
     }
 
     /// Calls `f` for every tick of bits waiting from the world.
-    pub fn drain_bits(&self, mut f: impl FnMut(&ShardBitsHeader, &[u8])) -> Result<usize> {
-        let mut count = 0;
-        while let Some(sample) = self.bits.receive().map_err(|e| err("receiving bits", e))? {
-            f(sample.user_header(), sample.payload());
-            count += 1;
-        }
-        Ok(count)
+    pub fn drain_bits(&self, f: impl FnMut(&ShardBitsHeader, &[u8])) -> Result<usize> {
+        drain_bits_on(&self.bits, f)
     }
 }
 
@@ -842,14 +900,7 @@ impl StandInBatches {
         let node = node(run, "gateway-batches")?;
         let mut batches = Vec::new();
         for shard in shards.clone() {
-            batches.push(
-                shard_estimates_service(&node, run, shard, limits)?
-                    .publisher_builder()
-                    .initial_max_slice_len(limits.shard_robots(shard).len())
-                    .backpressure_strategy(BackpressureStrategy::DiscardData)
-                    .create()
-                    .map_err(|e| err(format!("batch publisher of shard {shard}"), e))?,
-            );
+            batches.push(batch_publisher(&node, run, shard, limits)?);
         }
         let monitor_wake = monitor_wake_service(&node, run, limits)?
             .notifier_builder()
@@ -870,21 +921,7 @@ impl StandInBatches {
             .checked_sub(self.first_shard)
             .and_then(|i| self.batches.get(i as usize))
             .ok_or_else(|| format!("a batch of shard {}, which is not remote", header.shard))?;
-        let mut sample = publisher
-            .loan_slice_uninit(batch.len())
-            .map_err(|e| err("loaning estimate batch", e))?;
-        *sample.user_header_mut() = header;
-        let reached = sample
-            .write_from_slice(batch)
-            .send()
-            .map_err(|e| err("sending estimate batch", e))?;
-        if reached == 0 {
-            return Err(format!("batch of tick {} reached no monitor", header.tick).into());
-        }
-        self.monitor_wake
-            .notify()
-            .map_err(|e| err("waking monitor", e))?;
-        Ok(())
+        publish_batch_on(publisher, &self.monitor_wake, header, batch)
     }
 }
 
@@ -904,14 +941,7 @@ impl HostBits {
         let mut bits = Vec::new();
         let mut wake = Vec::new();
         for shard in shards.clone() {
-            bits.push(
-                shard_bits_service(&node, run, shard, limits)?
-                    .publisher_builder()
-                    .initial_max_slice_len(limits.shard_robots(shard).len())
-                    .backpressure_strategy(BackpressureStrategy::DiscardData)
-                    .create()
-                    .map_err(|e| err(format!("bits publisher of shard {shard}"), e))?,
-            );
+            bits.push(bits_publisher(&node, run, shard, limits)?);
             wake.push((
                 shard_wake_service(&node, run, shard, limits)?
                     .notifier_builder()
@@ -936,14 +966,7 @@ impl HostBits {
             .map(|i| i as usize)
             .filter(|i| *i < self.bits.len())
             .ok_or_else(|| format!("bits of shard {shard}, which is not on this host"))?;
-        let mut sample = self.bits[i]
-            .loan_slice_uninit(bits.len())
-            .map_err(|e| err(format!("loaning bits sample of shard {shard}"), e))?;
-        *sample.user_header_mut() = header;
-        let reached = sample
-            .write_from_slice(bits)
-            .send()
-            .map_err(|e| err(format!("bits to shard {shard}"), e))?;
+        let reached = send_bits_on(&self.bits[i], shard, header, bits)?;
         let (notifier, world_id) = &self.wake[i];
         notifier
             .notify_with_custom_event_id(EventId::new(*world_id))
@@ -966,13 +989,7 @@ impl HostBatches {
         let node = node(run, "gateway-monitor")?;
         let mut batches = Vec::new();
         for shard in shards.clone() {
-            batches.push(
-                shard_estimates_service(&node, run, shard, limits)?
-                    .subscriber_builder()
-                    .buffer_size(limits.buffer() + 1)
-                    .create()
-                    .map_err(|e| err(format!("batch subscriber of shard {shard}"), e))?,
-            );
+            batches.push(batch_subscriber(&node, run, shard, limits)?);
         }
         let wake = monitor_wake_service(&node, run, limits)?
             .listener_builder()
@@ -991,19 +1008,7 @@ impl HostBatches {
     }
 
     /// Calls `f` for every batch waiting from any local shard, shard by shard in order.
-    pub fn drain(&self, mut f: impl FnMut(&EstimateBatchHeader, &[EstimateMsg])) -> Result<usize> {
-        let mut count = 0;
-        for (i, subscriber) in self.batches.iter().enumerate() {
-            while let Some(sample) = subscriber.receive().map_err(|e| {
-                err(
-                    format!("receiving batch of shard {}", self.first_shard + i as u32),
-                    e,
-                )
-            })? {
-                f(sample.user_header(), sample.payload());
-                count += 1;
-            }
-        }
-        Ok(count)
+    pub fn drain(&self, f: impl FnMut(&EstimateBatchHeader, &[EstimateMsg])) -> Result<usize> {
+        drain_batches_on(&self.batches, self.first_shard, f)
     }
 }
