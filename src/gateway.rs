@@ -109,12 +109,6 @@ pub fn main(args: GatewayArgs) -> ExitCode {
     }
 }
 
-/// Ticks forwarded and answered per remote shard, shared by the gateway's threads.
-struct Ledger {
-    /// Highest tick whose bits went onto the link, per shard.
-    sent: Vec<AtomicU32>,
-}
-
 /// The gateway on the run's host.
 fn run_side(
     args: &GatewayArgs,
@@ -149,17 +143,16 @@ fn run_side(
         .wait()
         .map_err(zerr("estimates subscriber"))?;
     let batches = StandInBatches::create(&run, shards.clone(), limits)?;
-    let ledger = Arc::new(Ledger {
-        sent: shards.clone().map(|_| AtomicU32::new(0)).collect(),
-    });
+    // Per remote shard, the highest tick whose bits went onto the link.
+    let sent: Arc<Vec<AtomicU32>> = Arc::new(shards.clone().map(|_| AtomicU32::new(0)).collect());
     let done = Arc::new(AtomicBool::new(false));
 
     let mut down = Vec::new();
     for shard in shards.clone() {
-        let (session, run, ledger, done, stop) = (
+        let (session, run, sent, done, stop) = (
             session.clone(),
             run.clone(),
-            ledger.clone(),
+            sent.clone(),
             done.clone(),
             stop.clone(),
         );
@@ -173,7 +166,7 @@ fn run_side(
                 .wait()
                 .map_err(zerr("bits publisher"))?;
             let mut buf = Vec::new();
-            let slot = &ledger.sent[(shard - first) as usize];
+            let slot = &sent[(shard - first) as usize];
             while slot.load(Ordering::Acquire) < ticks && !done.load(Ordering::Acquire) {
                 if stop.is_set() {
                     return Ok(());
@@ -201,7 +194,6 @@ fn run_side(
     // Per shard: the last tick whose batch reached the monitor, and whether its hello did.
     let mut answered = vec![0u32; count];
     let mut helloed = vec![false; count];
-    let mut host: Option<String> = None;
     let mut lost = false;
     let mut batch = Vec::new();
     let result = loop {
@@ -230,7 +222,6 @@ fn run_side(
             match sample.kind() {
                 SampleKind::Put => {
                     tracing::info!("robots' host {name} joined");
-                    host = Some(name.clone());
                     Status::Host(name).emit();
                 }
                 SampleKind::Delete if !lost => {
@@ -252,8 +243,8 @@ fn run_side(
                     batches.publish(header(HELLO_TICK, shard), &batch)?;
                     helloed[i] = true;
                 }
-                let sent = ledger.sent[i].load(Ordering::Acquire);
-                while answered[i] < sent {
+                let through = sent[i].load(Ordering::Acquire);
+                while answered[i] < through {
                     let tick = answered[i] + 1;
                     batch.clear();
                     batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, tick)));
@@ -268,13 +259,9 @@ fn run_side(
             Ok(Some(sample)) => {
                 let payload = sample.payload().to_bytes();
                 let h = bytes::decode_batch(&payload, &mut batch)?;
-                let Some(i) = h.shard.checked_sub(shards.start).map(|i| i as usize) else {
-                    break Err(format!("a batch of shard {}, not a remote one", h.shard).into());
-                };
-                if i >= count {
-                    break Err(format!("a batch of shard {}, not a remote one", h.shard).into());
-                }
+                // Refuses a shard that is not remote, so the index below is in range.
                 batches.publish(h, &batch)?;
+                let i = (h.shard - shards.start) as usize;
                 if h.tick == HELLO_TICK {
                     helloed[i] = true;
                 } else {
@@ -288,9 +275,6 @@ fn run_side(
     done.store(true, Ordering::Release);
     for handle in down {
         let _ = handle.join();
-    }
-    if let Some(name) = host {
-        tracing::debug!("host {name}: gateway finished");
     }
     result
 }

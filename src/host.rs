@@ -95,6 +95,7 @@ fn attach(args: &HostArgs, served: &serde_json::Value) -> Result<ExitCode, Strin
             args.robots, args.connect
         ));
     }
+    let (seed, shard_size) = (number("seed")?, number("shard_size")? as u32);
     let shards = field("shards")?;
     let shards = shards[0].as_u64().unwrap_or(0) as u32..shards[1].as_u64().unwrap_or(0) as u32;
     let dir = std::env::temp_dir().join(format!("swarm-host-{run}-{}", args.name));
@@ -126,11 +127,11 @@ fn attach(args: &HostArgs, served: &serde_json::Value) -> Result<ExitCode, Strin
         scenario: scenario_arg,
         robots: Some(number("robots")? as u32),
         ticks: Some(number("ticks")? as u32),
-        seed: Some(number("seed")?),
+        seed: Some(seed),
         model,
         out: Some(dir.clone()),
         window: number("window")? as u32,
-        shard_size: Some(number("shard_size")? as u32),
+        shard_size: Some(shard_size),
         quiet: args.quiet,
         log_level: args.log_level.clone(),
         ..RunArgs::default()
@@ -140,10 +141,10 @@ fn attach(args: &HostArgs, served: &serde_json::Value) -> Result<ExitCode, Strin
         swarm_config::Scenario::load(&run_args.scenario, overrides).map_err(|e| e.to_string())?;
     let plan = Plan {
         scenario,
-        seed: number("seed")?,
+        seed,
         out: dir.clone(),
         window: run_args.window,
-        shard_size: number("shard_size")? as u32,
+        shard_size,
         remote: None,
     };
     let site = Site {

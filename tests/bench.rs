@@ -8,7 +8,7 @@ use common::*;
 fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "bench");
-    let result = run(&[
+    run_ok(&[
         "bench",
         "--robots",
         "12,30",
@@ -21,11 +21,6 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(
-        result.status.success(),
-        "{}",
-        String::from_utf8_lossy(&result.stderr)
-    );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap();
     let results = json["results"].as_array().unwrap();

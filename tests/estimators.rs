@@ -9,12 +9,7 @@ fn compare(tmp: &tempfile::TempDir, name: &str, args: &[&str]) -> serde_json::Va
     let out = out_dir(tmp, name);
     let mut all = vec!["compare", "--quiet", "--out", out.to_str().unwrap()];
     all.extend_from_slice(args);
-    let result = run(&all);
-    assert!(
-        result.status.success(),
-        "{name}: {}",
-        String::from_utf8_lossy(&result.stderr)
-    );
+    run_ok(&all);
     for file in ["compare.md", "accuracy-vs-lag.svg", "accuracy-vs-lag.png"] {
         assert!(out.join(file).is_file(), "{name}: no {file}");
     }
@@ -195,7 +190,7 @@ fn the_noise_aware_filter_beats_the_noise_unaware_one_on_the_same_bits() {
 fn a_lagged_run_scores_every_tick_but_the_last_lag_and_loses_nothing() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "lag");
-    let result = run(&[
+    run_ok(&[
         "run",
         "--quiet",
         "--estimator",
@@ -205,11 +200,6 @@ fn a_lagged_run_scores_every_tick_but_the_last_lag_and_loses_nothing() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(
-        result.status.success(),
-        "{}",
-        String::from_utf8_lossy(&result.stderr)
-    );
     let r = report(&out);
     assert_eq!(r["estimator"], "fixed-lag:5");
     assert_eq!(r["lost"], 0);

@@ -8,12 +8,7 @@ fn multi_process_report(tmp: &tempfile::TempDir, name: &str, args: &[&str]) -> s
     let out = out_dir(tmp, name);
     let mut all = vec!["run", "--quiet", "--out", out.to_str().unwrap()];
     all.extend_from_slice(args);
-    let result = run(&all);
-    assert!(
-        result.status.success(),
-        "{name}: {}",
-        String::from_utf8_lossy(&result.stderr)
-    );
+    run_ok(&all);
     let r = report(&out);
     assert_eq!(r["lost"], 0, "{name}");
     r
@@ -152,7 +147,7 @@ fn every_run_draws_its_figures_as_svg_and_png() {
 fn collide_writes_its_table_and_figure_and_stays_close_to_the_model() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "collide");
-    let result = run(&[
+    run_ok(&[
         "collide",
         "--trials",
         "2000",
@@ -161,11 +156,6 @@ fn collide_writes_its_table_and_figure_and_stays_close_to_the_model() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(
-        result.status.success(),
-        "{}",
-        String::from_utf8_lossy(&result.stderr)
-    );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("collide.json")).unwrap()).unwrap();
     assert_eq!(json["rows"].as_array().unwrap().len(), 3);

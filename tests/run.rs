@@ -10,12 +10,7 @@ use common::*;
 fn default_scenario_runs_one_process_per_robot_and_loses_nothing() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "ring10");
-    let result = run(&["run", "--out", out.to_str().unwrap(), "--quiet"]);
-    assert!(
-        result.status.success(),
-        "{}",
-        String::from_utf8_lossy(&result.stderr)
-    );
+    run_ok(&["run", "--out", out.to_str().unwrap(), "--quiet"]);
 
     let r = report(&out);
     assert_eq!(r["scenario"], "ring10");

@@ -76,14 +76,7 @@ impl Model {
     /// The corrected mean-field emission for rectangle cells (see
     /// [`Emission::MeanFieldCorrected`]); `None` without cell sizes.
     pub fn corrected_emission(&self) -> Option<Emission> {
-        let sizes = self.cell_sizes.as_ref()?;
-        let contact = 2.0 * self.radius;
-        Some(Emission::MeanFieldCorrected {
-            contact_area: sizes
-                .iter()
-                .map(|[w, h]| overlap::mean_contact_area(*w, *h, contact))
-                .collect(),
-        })
+        Some(Emission::corrected(self.cell_sizes.as_ref()?, self.radius))
     }
 
     pub fn cells(&self) -> usize {
@@ -158,6 +151,19 @@ impl Model {
             e -= m;
         }
         e
+    }
+}
+
+impl Emission {
+    /// [`Emission::MeanFieldCorrected`] for rectangle cells of `sizes` (`[width, height]`)
+    /// and robots of radius `radius`.
+    pub fn corrected(sizes: &[[f64; 2]], radius: f64) -> Self {
+        Emission::MeanFieldCorrected {
+            contact_area: sizes
+                .iter()
+                .map(|[w, h]| overlap::mean_contact_area(*w, *h, 2.0 * radius))
+                .collect(),
+        }
     }
 }
 

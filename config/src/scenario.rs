@@ -642,20 +642,10 @@ fn build(
             };
             let emission = match overrides.emission.or(emission) {
                 None | Some(EmissionFile::MeanField) => Emission::MeanField,
-                Some(EmissionFile::MeanFieldCorrected) => {
-                    let sizes = rectangle_sizes(&geometry).expect("markov has rectangle cells");
-                    Model::new(
-                        identity(cells),
-                        initial.clone(),
-                        areas.clone(),
-                        1,
-                        file.radius,
-                        false,
-                    )
-                    .with_cell_sizes(sizes)
-                    .corrected_emission()
-                    .expect("cell sizes given")
-                }
+                Some(EmissionFile::MeanFieldCorrected) => Emission::corrected(
+                    &rectangle_sizes(&geometry).expect("markov has rectangle cells"),
+                    file.radius,
+                ),
                 Some(EmissionFile::Calibrated) => {
                     return Err(err(
                         "motion.emission",

@@ -331,6 +331,8 @@ impl<W: Write> Aggregator<W> {
             return Ok(());
         };
         let prediction_cell = self.prediction_cells[about as usize - 1];
+        let mut scored = std::mem::take(&mut self.scored_estimates);
+        scored.clear();
         let mut entropy_sum = 0.0;
         let mut entropy_count = 0usize;
         for robot in 0..self.robots {
@@ -346,6 +348,7 @@ impl<W: Write> Aggregator<W> {
             let e = slot.estimates[robot]
                 .filter(|e| e.2 == about)
                 .map(|(cell, entropy, _)| (cell, entropy));
+            scored.push(e);
             if let Some(trace) = self.trace.as_mut() {
                 write_row(trace, &mut self.field, about, robot, t, e)?;
             }
@@ -378,15 +381,8 @@ impl<W: Write> Aggregator<W> {
                 self.missing_from.entry(robot as u32).or_insert(about);
             }
         }
-        let mut estimates = std::mem::take(&mut self.scored_estimates);
-        estimates.clear();
-        estimates.extend(
-            slot.estimates
-                .iter()
-                .map(|e| e.filter(|e| e.2 == about).map(|(c, h, _)| (c, h))),
-        );
-        self.track_rejoins(about, &estimates, entropy_sum / entropy_count.max(1) as f64);
-        self.scored_estimates = estimates;
+        self.track_rejoins(about, &scored, entropy_sum / entropy_count.max(1) as f64);
+        self.scored_estimates = scored;
         self.entropy_per_tick.push(if entropy_count > 0 {
             entropy_sum / entropy_count as f64
         } else {

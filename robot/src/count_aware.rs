@@ -124,16 +124,19 @@ fn binomial(trials: u64, p: f64) -> Vec<(u64, f64)> {
 #[derive(Debug, Clone)]
 pub struct CountAwareFilter {
     counts: CountModel,
-    transition: SparseTransition,
+    /// `P(i, i)` per cell: staying keeps the count.
+    stay: Vec<f64>,
+    /// The off-diagonal entries `(i, j, P(i, j))`: moving draws a fresh count.
+    moves: Vec<(usize, usize, f64)>,
     /// Start of each cell's hypotheses in `prediction` / `belief`.
     offsets: Vec<usize>,
     /// The belief predicted for the next tick.
     prediction: Vec<f64>,
     /// The belief after the last tick.
     belief: Vec<f64>,
+    /// The belief summed over counts (each cell's mass).
     posterior: DVector<f64>,
-    /// Scratch: mass per cell, and the mass flowing into each cell from the others.
-    mass: Vec<f64>,
+    /// Scratch: the mass flowing into each cell from the others.
     inflow: Vec<f64>,
 }
 
@@ -148,13 +151,21 @@ impl CountAwareFilter {
         }
         offsets.push(prediction.len());
         let m = counts.cells.len();
+        let (mut stay, mut moves) = (vec![0.0; m], Vec::new());
+        for &(i, j, p) in SparseTransition::new(model.transition_matrix()).entries() {
+            if i == j {
+                stay[i] = p;
+            } else {
+                moves.push((i, j, p));
+            }
+        }
         Self {
-            transition: SparseTransition::new(model.transition_matrix()),
+            stay,
+            moves,
             belief: prediction.clone(),
             prediction,
             offsets,
             posterior: cells.clone(),
-            mass: vec![0.0; m],
             inflow: vec![0.0; m],
             counts,
         }
@@ -192,20 +203,13 @@ impl CountAwareFilter {
     fn advance(&mut self) {
         let m = self.counts.cells.len();
         for j in 0..m {
-            let mass: f64 = self.belief[self.offsets[j]..self.offsets[j + 1]]
+            self.posterior[j] = self.belief[self.offsets[j]..self.offsets[j + 1]]
                 .iter()
                 .sum();
-            self.mass[j] = mass;
-            self.posterior[j] = mass;
         }
         self.inflow.fill(0.0);
-        let mut stay = vec![0.0; m];
-        for &(i, j, p) in self.transition.entries() {
-            if i == j {
-                stay[i] = p;
-            } else {
-                self.inflow[i] += p * self.mass[j];
-            }
+        for &(i, j, p) in &self.moves {
+            self.inflow[i] += p * self.posterior[j];
         }
         let mut total = 0.0;
         for (i, hyps) in self.counts.cells.iter().enumerate() {
@@ -215,7 +219,7 @@ impl CountAwareFilter {
                 .zip(&self.belief[range])
                 .zip(hyps)
             {
-                *pred = stay[i] * b + self.inflow[i] * w;
+                *pred = self.stay[i] * b + self.inflow[i] * w;
                 total += *pred;
             }
         }

@@ -122,20 +122,6 @@ impl Localizer {
     /// # Panics
     /// For `count-aware` on a model without cell sizes, which scenario validation rejects.
     pub fn joining_at(model: &Model, estimator: Estimator, tick: u32) -> Self {
-        let counts = (estimator == Estimator::CountAware).then(|| {
-            CountModel::exact(model).expect("count-aware is validated to have rectangle cells")
-        });
-        Self::with_counts(model, estimator, tick, counts)
-    }
-
-    /// [`Self::joining_at`] with the count model of a `count-aware` estimator already
-    /// built (it depends only on the model, so a swarm in one process shares one).
-    fn with_counts(
-        model: &Model,
-        estimator: Estimator,
-        tick: u32,
-        counts: Option<CountModel>,
-    ) -> Self {
         let mut emission = EmissionModel::new(model);
         emission.advance_to(tick.max(1));
         let prior = emission.occupancy().clone();
@@ -150,7 +136,8 @@ impl Localizer {
                 )
             }
             Estimator::CountAware => {
-                let counts = counts.expect("a count model for count-aware");
+                let counts = CountModel::exact(model)
+                    .expect("count-aware is validated to have rectangle cells");
                 Core::CountAware(Box::new(CountAwareFilter::new(counts, model, &prior)))
             }
         };
@@ -334,19 +321,7 @@ impl SwarmFilters {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Two cells, `P = [[0.9, 0.2], [0.1, 0.8]]`, `mu_bar = (0.5, 0.5)`, areas 1 and 2 m²,
-    /// N = 10, r = 0.05 m, so `A = pi (0.1)^2` and `N A = 0.1 pi`.
-    fn two_cell() -> Model {
-        Model::new(
-            vec![vec![0.9, 0.2], vec![0.1, 0.8]],
-            vec![0.5, 0.5],
-            vec![1.0, 2.0],
-            10,
-            0.05,
-            false,
-        )
-    }
+    use crate::test_models::{three_cell_ring, two_cell};
 
     #[test]
     fn filter_matches_a_hand_computed_two_cell_case_over_three_ticks() {
@@ -488,18 +463,7 @@ mod tests {
 
     #[test]
     fn fixed_lag_equals_the_smoother_over_the_bits_seen_so_far() {
-        let model = Model::new(
-            vec![
-                vec![0.7, 0.1, 0.2],
-                vec![0.2, 0.8, 0.3],
-                vec![0.1, 0.1, 0.5],
-            ],
-            vec![0.3, 0.3, 0.4],
-            vec![0.5, 1.0, 2.0],
-            20,
-            0.04,
-            true,
-        );
+        let model = three_cell_ring();
         let bits: Vec<bool> = (0..60).map(|k| k % 3 == 1 || k % 7 == 0).collect();
         let mut lagged = Localizer::new(&model, Estimator::FixedLag(4));
         for (k, bit) in bits.iter().enumerate() {

@@ -112,14 +112,7 @@ mod tests {
         // give gamma_k ∝ alpha_k .* beta_k:
         // gamma_1 = (0.732764, 0.267236), gamma_2 = (0.766974, 0.233026), and gamma_3 is the
         // filtered posterior (0.829299, 0.170701).
-        let model = Model::new(
-            vec![vec![0.9, 0.2], vec![0.1, 0.8]],
-            vec![0.5, 0.5],
-            vec![1.0, 2.0],
-            10,
-            0.05,
-            false,
-        );
+        let model = crate::test_models::two_cell();
         let g = smooth(&model, &[true, false, true]);
         let expected = [
             [0.732764, 0.267236],
@@ -141,18 +134,7 @@ mod tests {
 
     #[test]
     fn the_last_smoothed_posterior_is_the_filtered_one() {
-        let model = Model::new(
-            vec![
-                vec![0.7, 0.1, 0.2],
-                vec![0.2, 0.8, 0.3],
-                vec![0.1, 0.1, 0.5],
-            ],
-            vec![0.3, 0.3, 0.4],
-            vec![0.5, 1.0, 2.0],
-            20,
-            0.04,
-            true,
-        );
+        let model = crate::test_models::three_cell_ring();
         let bits: Vec<bool> = (0..50).map(|k| k % 3 == 1 || k % 7 == 0).collect();
         let smoothed = smooth(&model, &bits);
         let mut loc = crate::Localizer::new(&model, swarm_config::Estimator::Forward);

@@ -15,6 +15,18 @@ pub fn run(args: &[&str]) -> Output {
     swarm().args(args).output().expect("swarm runs")
 }
 
+/// Runs `swarm` with `args` and fails the test, with its stderr, unless it succeeds.
+pub fn run_ok(args: &[&str]) -> Output {
+    let result = run(args);
+    assert!(
+        result.status.success(),
+        "swarm {}: {}",
+        args.join(" "),
+        String::from_utf8_lossy(&result.stderr)
+    );
+    result
+}
+
 pub fn report(dir: &Path) -> serde_json::Value {
     let text = std::fs::read_to_string(dir.join("report.json")).expect("report.json exists");
     serde_json::from_str(&text).expect("report.json is JSON")

@@ -275,19 +275,49 @@ fn drain_batches_on(
     Ok(count)
 }
 
-/// Creates the bits publisher of `shard` (the world's side, or a gateway standing in).
-fn bits_publisher(
+/// The two ends of a shard's bits service.
+type BitsPublisher = Publisher<ipc::Service, [u8], ShardBitsHeader>;
+type BitsSubscriber = Subscriber<ipc::Service, [u8], ShardBitsHeader>;
+
+/// What sends `shard` its bits and wakes it: the bits publisher and the shard's wake-up
+/// notifier (the world's side, or a gateway standing in for the world).
+fn shard_outbox(
     node: &Node<ipc::Service>,
     run: &str,
     shard: u32,
     limits: Limits,
-) -> Result<Publisher<ipc::Service, [u8], ShardBitsHeader>> {
-    shard_bits_service(node, run, shard, limits)?
+) -> Result<(BitsPublisher, Notifier<ipc::Service>)> {
+    let bits = shard_bits_service(node, run, shard, limits)?
         .publisher_builder()
         .initial_max_slice_len(limits.shard_robots(shard).len())
         .backpressure_strategy(BackpressureStrategy::DiscardData)
         .create()
-        .map_err(|e| err(format!("bits publisher of shard {shard}"), e))
+        .map_err(|e| err(format!("bits publisher of shard {shard}"), e))?;
+    let wake = shard_wake_service(node, run, shard, limits)?
+        .notifier_builder()
+        .create()
+        .map_err(|e| err("shard wake notifier", e))?;
+    Ok((bits, wake))
+}
+
+/// What receives `shard`'s bits and wake-ups: the bits subscriber and the shard's wake-up
+/// listener (the shard's side, or a gateway standing in for the shard).
+fn shard_inbox(
+    node: &Node<ipc::Service>,
+    run: &str,
+    shard: u32,
+    limits: Limits,
+) -> Result<(BitsSubscriber, Listener<ipc::Service>)> {
+    let bits = shard_bits_service(node, run, shard, limits)?
+        .subscriber_builder()
+        .buffer_size(limits.buffer())
+        .create()
+        .map_err(|e| err("bits subscriber", e))?;
+    let wake = shard_wake_service(node, run, shard, limits)?
+        .listener_builder()
+        .create()
+        .map_err(|e| err("shard wake listener", e))?;
+    Ok((bits, wake))
 }
 
 /// Creates the estimate-batch publisher of `shard` (the shard's side, or a stand-in).
@@ -339,13 +369,9 @@ impl WorldPorts {
         let mut bits = Vec::new();
         let mut shard_wake = Vec::new();
         for shard in 0..limits.shards() {
-            bits.push(bits_publisher(&node, run, shard, limits)?);
-            shard_wake.push(
-                shard_wake_service(&node, run, shard, limits)?
-                    .notifier_builder()
-                    .create()
-                    .map_err(|e| err("shard wake notifier", e))?,
-            );
+            let (publisher, notifier) = shard_outbox(&node, run, shard, limits)?;
+            bits.push(publisher);
+            shard_wake.push(notifier);
         }
         let truth = truth_service(&node, run, limits)?
             .publisher_builder()
@@ -648,15 +674,7 @@ impl ShardPorts {
                     .map_err(|e| err(format!("estimate subscriber of robot {robot}"), e))?,
             );
         }
-        let bits = shard_bits_service(&node, run, shard, limits)?
-            .subscriber_builder()
-            .buffer_size(limits.buffer())
-            .create()
-            .map_err(|e| err("bits subscriber", e))?;
-        let wake = shard_wake_service(&node, run, shard, limits)?
-            .listener_builder()
-            .create()
-            .map_err(|e| err("shard wake listener", e))?;
+        let (bits, wake) = shard_inbox(&node, run, shard, limits)?;
         let batch = batch_publisher(&node, run, shard, limits)?;
         let monitor_wake = monitor_wake_service(&node, run, limits)?
             .notifier_builder()
@@ -854,15 +872,7 @@ pub struct StandInBits {
 impl StandInBits {
     pub fn create(run: &str, shard: u32, limits: Limits) -> Result<Self> {
         let node = node(run, &format!("gateway-bits-{shard}"))?;
-        let bits = shard_bits_service(&node, run, shard, limits)?
-            .subscriber_builder()
-            .buffer_size(limits.buffer())
-            .create()
-            .map_err(|e| err("bits subscriber", e))?;
-        let wake = shard_wake_service(&node, run, shard, limits)?
-            .listener_builder()
-            .create()
-            .map_err(|e| err("shard wake listener", e))?;
+        let (bits, wake) = shard_inbox(&node, run, shard, limits)?;
         Ok(Self {
             _node: node,
             shard,
@@ -941,14 +951,9 @@ impl HostBits {
         let mut bits = Vec::new();
         let mut wake = Vec::new();
         for shard in shards.clone() {
-            bits.push(bits_publisher(&node, run, shard, limits)?);
-            wake.push((
-                shard_wake_service(&node, run, shard, limits)?
-                    .notifier_builder()
-                    .create()
-                    .map_err(|e| err("shard wake notifier", e))?,
-                limits.shard_robots(shard).len(),
-            ));
+            let (publisher, notifier) = shard_outbox(&node, run, shard, limits)?;
+            bits.push(publisher);
+            wake.push((notifier, limits.shard_robots(shard).len()));
         }
         Ok(Self {
             _node: node,

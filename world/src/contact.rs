@@ -22,6 +22,8 @@ pub struct ContactGrid {
     /// Positions in bucket order (`sorted_positions[k]` is robot `sorted[k]`'s), so a
     /// bucket's robots are compared from contiguous memory.
     sorted_positions: Vec<[f64; 2]>,
+    /// `rank[i]`: where robot `i` stands in the bucket order (`sorted[rank[i]] == i`).
+    rank: Vec<u32>,
     fill: Vec<u32>,
 }
 
@@ -47,6 +49,7 @@ impl ContactGrid {
             bucket_of: Vec::new(),
             sorted: Vec::new(),
             sorted_positions: Vec::new(),
+            rank: Vec::new(),
             fill: Vec::new(),
         }
     }
@@ -74,42 +77,33 @@ impl ContactGrid {
         }
         self.sorted.resize(n, 0);
         self.sorted_positions.resize(n, [0.0; 2]);
+        self.rank.resize(n, 0);
         self.fill.clone_from(&self.bucket_starts);
         for (i, (&b, position)) in self.bucket_of.iter().zip(positions).enumerate() {
             let k = self.fill[b as usize] as usize;
             self.sorted[k] = i as u32;
+            self.rank[i] = k as u32;
             self.sorted_positions[k] = *position;
             self.fill[b as usize] += 1;
         }
     }
 
-    /// Calls `f(j)` for every robot `j != i` of the same region within the contact distance
-    /// of robot `i`, until `f` returns false.
-    fn for_each_contact(
-        &self,
-        i: usize,
-        regions: &[u16],
-        positions: &[[f64; 2]],
-        mut f: impl FnMut(usize) -> bool,
-    ) {
-        let region = self.regions[regions[i] as usize];
-        let [x, y] = positions[i];
+    /// Calls `f(m)` for every robot at place `m != k` of the bucket order that lies within
+    /// the contact distance of the robot at place `k` (in `region`), until `f` returns
+    /// false. The three buckets of a row of the 3 x 3 neighbourhood are contiguous in bucket
+    /// order, so each row is one run of positions.
+    fn for_each_contact(&self, k: usize, region: Region, mut f: impl FnMut(usize) -> bool) {
+        let [x, y] = self.sorted_positions[k];
         let (c, r) = self.bucket(&region, x, y);
         let limit = self.spacing * self.spacing;
         for rr in r.saturating_sub(1)..=(r + 1).min(region.rows - 1) {
-            for cc in c.saturating_sub(1)..=(c + 1).min(region.columns - 1) {
-                let b = region.first_bucket + rr * region.columns + cc;
-                let range = self.bucket_starts[b] as usize..self.bucket_starts[b + 1] as usize;
-                for &j in &self.sorted[range] {
-                    let j = j as usize;
-                    if j == i {
-                        continue;
-                    }
-                    let dx = positions[j][0] - x;
-                    let dy = positions[j][1] - y;
-                    if dx * dx + dy * dy < limit && !f(j) {
-                        return;
-                    }
+            let row = region.first_bucket + rr * region.columns;
+            let lo = self.bucket_starts[row + c.saturating_sub(1)] as usize;
+            let hi = self.bucket_starts[row + (c + 1).min(region.columns - 1) + 1] as usize;
+            for (m, [px, py]) in self.sorted_positions[lo..hi].iter().enumerate() {
+                let (dx, dy) = (px - x, py - y);
+                if dx * dx + dy * dy < limit && lo + m != k && !f(lo + m) {
+                    return;
                 }
             }
         }
@@ -120,27 +114,13 @@ impl ContactGrid {
     /// their region's lower-left corner.
     pub fn detect(&mut self, regions: &[u16], positions: &[[f64; 2]], collided: &mut [bool]) {
         self.build(regions, positions);
-        let limit = self.spacing * self.spacing;
         for (k, &i) in self.sorted.iter().enumerate() {
             let i = i as usize;
-            let region = self.regions[regions[i] as usize];
-            let [x, y] = self.sorted_positions[k];
-            let (c, r) = self.bucket(&region, x, y);
             let mut hit = false;
-            'search: for rr in r.saturating_sub(1)..=(r + 1).min(region.rows - 1) {
-                let row = region.first_bucket + rr * region.columns;
-                let lo = row + c.saturating_sub(1);
-                let hi = row + (c + 1).min(region.columns - 1);
-                // Neighbouring buckets of one row are contiguous in bucket order.
-                let range = self.bucket_starts[lo] as usize..self.bucket_starts[hi + 1] as usize;
-                for (m, [px, py]) in self.sorted_positions[range.clone()].iter().enumerate() {
-                    let (dx, dy) = (px - x, py - y);
-                    if dx * dx + dy * dy < limit && range.start + m != k {
-                        hit = true;
-                        break 'search;
-                    }
-                }
-            }
+            self.for_each_contact(k, self.regions[regions[i] as usize], |_| {
+                hit = true;
+                false
+            });
             collided[i] = hit;
         }
     }
@@ -149,8 +129,10 @@ impl ContactGrid {
     pub fn pairs(&mut self, regions: &[u16], positions: &[[f64; 2]], pairs: &mut Vec<(u32, u32)>) {
         self.build(regions, positions);
         pairs.clear();
-        for i in 0..positions.len() {
-            self.for_each_contact(i, regions, positions, |j| {
+        for (i, &region) in regions.iter().enumerate().take(positions.len()) {
+            let k = self.rank[i] as usize;
+            self.for_each_contact(k, self.regions[region as usize], |m| {
+                let j = self.sorted[m] as usize;
                 if i < j {
                     pairs.push((i as u32, j as u32));
                 }
