@@ -706,6 +706,10 @@ impl Supervisor {
         // World, monitor and shards first: reading thousands of robots takes a while.
         let mut pids: Vec<(i32, Role)> = self.children.iter().map(|(p, (r, _))| (*p, *r)).collect();
         pids.sort_by_key(|(_, role)| matches!(role, Role::Robot(_)));
+        // CPU first, in one quick pass, so that it is read close to tick `tick`.
+        for &(pid, role) in &pids {
+            self.group(role).cpu_s_at_sample += resources::cpu_s(pid).unwrap_or(0.0);
+        }
         for (pid, role) in pids {
             let group = self.group(role);
             group.processes += 1;

@@ -17,6 +17,15 @@ pub fn pss_kib(pid: i32) -> Option<u64> {
         .ok()
 }
 
+/// CPU time a live process has used so far, in seconds, to the nanosecond
+/// (`/proc/<pid>/schedstat`, first field; `/proc/<pid>/stat` counts in 10 ms clock ticks,
+/// coarser than a robot's whole start-up).
+pub fn cpu_s(pid: i32) -> Option<f64> {
+    let text = std::fs::read_to_string(format!("/proc/{pid}/schedstat")).ok()?;
+    let ns: u64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns as f64 * 1e-9)
+}
+
 /// Open file descriptors of a process.
 pub fn open_fds(pid: i32) -> Option<usize> {
     Some(std::fs::read_dir(format!("/proc/{pid}/fd")).ok()?.count())
@@ -64,6 +73,9 @@ pub struct GroupUsage {
     pub fds_max: usize,
     pub maps_max: usize,
     pub cpu_s_total: f64,
+    /// CPU seconds the group had used when it was sampled: `cpu_s_total` minus this is
+    /// what the ticks after the sample cost, without start-up.
+    pub cpu_s_at_sample: f64,
 }
 
 impl GroupUsage {

@@ -59,8 +59,12 @@ impl SparseTransition {
 
     /// `out = P x`.
     pub fn apply(&self, x: &DVector<f64>, out: &mut DVector<f64>) {
+        self.apply_to_slice(x.as_slice(), out.as_mut_slice());
+    }
+
+    /// `out = P x` on plain slices.
+    pub fn apply_to_slice(&self, x: &[f64], out: &mut [f64]) {
         debug_assert_eq!(out.len(), self.cells);
-        let (x, out) = (x.as_slice(), out.as_mut_slice());
         out.fill(0.0);
         for &(i, j, p) in &self.entries {
             out[i] += p * x[j];
@@ -85,37 +89,17 @@ impl ForwardFilter {
     /// If no cell can explain the observation (all products zero), the observation is
     /// ignored and the posterior is the prediction: the filter never divides by zero.
     pub fn observe(&mut self, likelihood: &DVector<f64>) {
-        let posterior = self.posterior.as_mut_slice();
-        let prediction = self.prediction.as_slice();
-        let likelihood = likelihood.as_slice();
-        let mut total = 0.0;
-        for ((post, pred), l) in posterior.iter_mut().zip(prediction).zip(likelihood) {
-            *post = pred * l;
-            total += *post;
-        }
-        if total > 0.0 && total.is_finite() {
-            let scale = 1.0 / total;
-            posterior.iter_mut().for_each(|p| *p *= scale);
-        } else {
-            self.posterior.copy_from(&self.prediction);
-        }
-        self.advance();
+        forward_step(
+            &self.transition,
+            self.prediction.as_mut_slice(),
+            self.posterior.as_mut_slice(),
+            likelihood.as_slice(),
+        );
     }
 
     /// [`Self::estimate`] and [`Self::entropy`] in one pass over the posterior.
     pub fn estimate_and_entropy(&self) -> (usize, f64) {
-        let mut best = 0;
-        let mut h = 0.0;
-        let p = self.posterior.as_slice();
-        for (i, v) in p.iter().enumerate() {
-            if *v > p[best] {
-                best = i;
-            }
-            if *v > 0.0 {
-                h -= v * v.ln();
-            }
-        }
-        (best, h)
+        estimate_and_entropy(self.posterior.as_slice())
     }
 
     /// A tick without observation (a message that never came): the posterior is the
@@ -145,6 +129,45 @@ impl ForwardFilter {
     pub fn entropy(&self) -> f64 {
         entropy(self.posterior.as_slice())
     }
+}
+
+/// One step of the forward filter on plain slices, the arithmetic of
+/// [`ForwardFilter::observe`] (which calls it): `posterior = prediction .* likelihood`,
+/// normalised (or the prediction itself if nothing explains the observation), then
+/// `prediction = P posterior`. Filters stored side by side share one `transition`.
+pub fn forward_step(
+    transition: &SparseTransition,
+    prediction: &mut [f64],
+    posterior: &mut [f64],
+    likelihood: &[f64],
+) {
+    let mut total = 0.0;
+    for ((post, pred), l) in posterior.iter_mut().zip(prediction.iter()).zip(likelihood) {
+        *post = pred * l;
+        total += *post;
+    }
+    if total > 0.0 && total.is_finite() {
+        let scale = 1.0 / total;
+        posterior.iter_mut().for_each(|p| *p *= scale);
+    } else {
+        posterior.copy_from_slice(prediction);
+    }
+    transition.apply_to_slice(posterior, prediction);
+}
+
+/// PMAP estimate (ties to the lowest cell) and entropy in nats of a posterior, in one pass.
+pub fn estimate_and_entropy(p: &[f64]) -> (usize, f64) {
+    let mut best = 0;
+    let mut h = 0.0;
+    for (i, v) in p.iter().enumerate() {
+        if *v > p[best] {
+            best = i;
+        }
+        if *v > 0.0 {
+            h -= v * v.ln();
+        }
+    }
+    (best, h)
 }
 
 /// Index of the largest value; ties go to the lowest index.

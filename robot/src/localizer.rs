@@ -6,7 +6,9 @@ use nalgebra::DVector;
 use swarm_config::{Estimator, Model};
 
 use crate::count_aware::{CountAwareFilter, CountModel};
-use crate::filter::{ForwardFilter, SparseTransition, argmax_lowest, entropy};
+use crate::filter::{
+    ForwardFilter, SparseTransition, argmax_lowest, entropy, estimate_and_entropy, forward_step,
+};
 use crate::fixed_lag::FixedLag;
 
 /// The robot's emission model `Prob(gamma(k) = 1 | q(k) = j)`. Tracks the swarm's expected
@@ -239,11 +241,17 @@ pub enum SwarmFilters {
     Separate(Vec<Localizer>),
 }
 
-/// Forward filters sharing one emission model.
+/// Forward filters sharing one emission model and one transition matrix, their states
+/// side by side: robot `r`'s posterior is `posteriors[r * cells..(r + 1) * cells]`, and
+/// likewise its prediction. Same arithmetic as one [`ForwardFilter`] per robot
+/// ([`forward_step`]), with the swarm's state in two contiguous arrays.
 #[derive(Debug, Clone)]
 pub struct SharedForward {
     emission: EmissionModel,
-    filters: Vec<ForwardFilter>,
+    transition: SparseTransition,
+    cells: usize,
+    posteriors: Vec<f64>,
+    predictions: Vec<f64>,
     given_collision: DVector<f64>,
     given_none: DVector<f64>,
     last_tick: u32,
@@ -256,12 +264,13 @@ impl SwarmFilters {
             return Self::Separate(vec![one; model.robots]);
         }
         let emission = EmissionModel::new(model);
-        let filter = ForwardFilter::new(
-            model.transition_matrix().clone(),
-            emission.occupancy().clone(),
-        );
+        let cells = model.cells();
+        let initial = emission.occupancy().as_slice().repeat(model.robots);
         Self::Shared(Box::new(SharedForward {
-            filters: vec![filter; model.robots],
+            transition: SparseTransition::new(model.transition_matrix()),
+            cells,
+            posteriors: initial.clone(),
+            predictions: initial,
             given_collision: DVector::zeros(model.cells()),
             given_none: DVector::zeros(model.cells()),
             emission,
@@ -275,7 +284,7 @@ impl SwarmFilters {
         &mut self,
         tick: u32,
         bits: &[bool],
-        mut estimate: impl FnMut(usize, Estimate, &DVector<f64>),
+        mut estimate: impl FnMut(usize, Estimate, &[f64]),
     ) {
         let shared = match self {
             Self::Shared(shared) => shared,
@@ -284,7 +293,7 @@ impl SwarmFilters {
                     let e = loc
                         .observe(tick, *bit)
                         .expect("in-process ticks come in order");
-                    estimate(robot, e, loc.posterior());
+                    estimate(robot, e, loc.posterior().as_slice());
                 }
                 return;
             }
@@ -295,13 +304,23 @@ impl SwarmFilters {
             .emission
             .likelihood(true, &mut shared.given_collision);
         shared.emission.likelihood(false, &mut shared.given_none);
-        for (robot, (filter, bit)) in shared.filters.iter_mut().zip(bits).enumerate() {
-            filter.observe(if *bit {
+        let states = shared
+            .posteriors
+            .chunks_exact_mut(shared.cells)
+            .zip(shared.predictions.chunks_exact_mut(shared.cells));
+        for (robot, ((posterior, prediction), bit)) in states.zip(bits).enumerate() {
+            let likelihood = if *bit {
                 &shared.given_collision
             } else {
                 &shared.given_none
-            });
-            let (cell, entropy) = filter.estimate_and_entropy();
+            };
+            forward_step(
+                &shared.transition,
+                prediction,
+                posterior,
+                likelihood.as_slice(),
+            );
+            let (cell, entropy) = estimate_and_entropy(posterior);
             estimate(
                 robot,
                 Estimate {
@@ -311,7 +330,7 @@ impl SwarmFilters {
                     entropy,
                     gap: 0,
                 },
-                filter.posterior(),
+                posterior,
             );
         }
         shared.last_tick = tick;
@@ -436,7 +455,7 @@ mod tests {
             swarm.observe(tick, &bits, |robot, est, posterior| {
                 assert_eq!(est.about, tick);
                 assert_eq!(Some(est), alone[robot].observe(tick, bits[robot]));
-                assert_eq!(posterior, alone[robot].posterior());
+                assert_eq!(posterior, alone[robot].posterior().as_slice());
             });
         }
     }

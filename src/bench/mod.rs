@@ -36,6 +36,11 @@ pub struct TransportResult {
     pub cpu_s_monitor: Option<f64>,
     pub cpu_s_shards: Option<f64>,
     pub cpu_s_robots: Option<f64>,
+    /// CPU microseconds per robot update, start-up left out: of the processes that fan the
+    /// ticks out and collect the estimates (iceoryx2: world, monitor and shards; sockets:
+    /// the one parent process), and of the robot processes.
+    pub cpu_us_per_update_fanout: Option<f64>,
+    pub cpu_us_per_update_robots: Option<f64>,
     pub pss_kib_per_robot: Option<f64>,
     pub pss_kib_total: Option<u64>,
     pub world_fds: Option<usize>,
@@ -202,6 +207,18 @@ fn from_report(
         r.cpu_s_monitor = f(p, "monitor.cpu_s_total");
         r.cpu_s_shards = f(p, "shard.cpu_s_total");
         r.cpu_s_robots = f(p, "robot.cpu_s_total");
+        // The ticks after the launcher's resource sample, without start-up.
+        let sampled = f(p, "sample_tick").unwrap_or(0.0);
+        let updates = robots as f64 * (f64::from(ticks) - sampled);
+        let steady = |groups: &[&str]| -> Option<f64> {
+            let mut cpu = 0.0;
+            for g in groups {
+                cpu += f(p, &format!("{g}.cpu_s_total"))? - f(p, &format!("{g}.cpu_s_at_sample"))?;
+            }
+            (updates > 0.0).then(|| cpu * 1e6 / updates)
+        };
+        r.cpu_us_per_update_fanout = steady(&["world", "monitor", "shard"]);
+        r.cpu_us_per_update_robots = steady(&["robot"]);
         r.pss_kib_per_robot = f(p, "robot_pss_kib_mean");
         r.pss_kib_total = ["world", "monitor", "shard", "robot"]
             .iter()
@@ -433,7 +450,7 @@ fn opt<T: std::fmt::Display>(v: Option<T>) -> String {
 /// The table: one row per (N, transport, window), with ratios measured in the same bench.
 fn markdown(results: &[TransportResult]) -> String {
     let mut s = String::from(
-        "| N | transport | W | start-up s | robot-updates/s | vs sockets W=1 | of futex limit | latency p50 / p99 µs | CPU s world / monitor / shards / robots | PSS KiB per robot / total MiB | world fds / maps | shard fds | /dev/shm MiB | lost |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| N | transport | W | start-up s | robot-updates/s | vs sockets W=1 | of futex limit | latency p50 / p99 µs | CPU s world / monitor / shards / robots | CPU µs per update: fan-out / robots | PSS KiB per robot / total MiB | world fds / maps | shard fds | /dev/shm MiB | lost |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in results {
         let same_n = |t: &str, w: u32| {
@@ -455,7 +472,7 @@ fn markdown(results: &[TransportResult]) -> String {
             format!("{:.0}", r.robot_updates_per_s)
         };
         s += &format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             r.robots,
             r.transport,
             r.window,
@@ -480,6 +497,10 @@ fn markdown(results: &[TransportResult]) -> String {
             ) {
                 (Some(a), Some(b), Some(c), Some(d)) =>
                     format!("{a:.1} / {b:.1} / {c:.1} / {d:.1}"),
+                _ => "–".into(),
+            },
+            match (r.cpu_us_per_update_fanout, r.cpu_us_per_update_robots) {
+                (Some(a), Some(b)) => format!("{a:.2} / {b:.2}"),
                 _ => "–".into(),
             },
             match (r.pss_kib_per_robot, r.pss_kib_total) {

@@ -42,6 +42,16 @@ fn recv(fd: i32, buf: &mut [u8]) -> isize {
     unsafe { libc::recv(fd, buf.as_mut_ptr().cast(), buf.len(), 0) }
 }
 
+/// CPU seconds (user + system) of this process (`RUSAGE_SELF`) or of its reaped children.
+fn cpu_s(who: libc::c_int) -> f64 {
+    // SAFETY: zeroed rusage is valid for getrusage to fill.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    // SAFETY: valid pointer.
+    unsafe { libc::getrusage(who, &mut usage) };
+    let t = |v: libc::timeval| v.tv_sec as f64 + v.tv_usec as f64 * 1e-6;
+    t(usage.ru_utime) + t(usage.ru_stime)
+}
+
 fn now_ns() -> u64 {
     crate::signals::monotonic_ns()
 }
@@ -58,6 +68,7 @@ fn encode_observation(tick: u32, bit: bool, ns: u64) -> [u8; 16] {
 pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResult, String> {
     let robots = scenario.model.robots;
     let ticks = scenario.ticks;
+    let children_cpu_before = cpu_s(libc::RUSAGE_CHILDREN);
     let spawn_start = Instant::now();
     let mut parents = Vec::with_capacity(robots);
     let mut pids = Vec::with_capacity(robots);
@@ -99,6 +110,7 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
     let mut buf = [0u8; 64];
     let mut received = 0u64;
     let start = Instant::now();
+    let parent_cpu_before = cpu_s(libc::RUSAGE_SELF);
     let mut next = 1u32;
     while completed < ticks {
         while next <= ticks && next <= completed + window {
@@ -136,6 +148,7 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
         }
     }
     let wall_s = start.elapsed().as_secs_f64();
+    let parent_cpu = cpu_s(libc::RUSAGE_SELF) - parent_cpu_before;
     for fd in &parents {
         send(fd.as_raw_fd(), &encode_observation(u32::MAX, false, 0));
     }
@@ -143,7 +156,9 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
         unsafe { libc::waitpid(pid, std::ptr::null_mut(), 0) };
     }
     unsafe { libc::close(epoll) };
+    let robots_cpu = cpu_s(libc::RUSAGE_CHILDREN) - children_cpu_before;
     let expected = robots as u64 * u64::from(ticks);
+    let per_update = |cpu: f64| Some(cpu * 1e6 / expected.max(1) as f64);
     Ok(TransportResult {
         startup_s,
         wall_s,
@@ -151,6 +166,10 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
         latency_us_p50: latency.value_at_quantile(0.5) as f64 / 1000.0,
         latency_us_p99: latency.value_at_quantile(0.99) as f64 / 1000.0,
         lost: expected.saturating_sub(received),
+        cpu_s_world: Some(parent_cpu),
+        cpu_s_robots: Some(robots_cpu),
+        cpu_us_per_update_fanout: per_update(parent_cpu),
+        cpu_us_per_update_robots: per_update(robots_cpu),
         ..TransportResult::default()
     })
 }

@@ -44,7 +44,7 @@ fn run(
     let (model, estimator) = (&scenario.model, scenario.estimator);
     let pid = std::process::id();
     let started = Instant::now();
-    while !ports.publish(&EstimateMsg::hello(args.robot, pid))? {
+    while !ports.publish(&[EstimateMsg::hello(args.robot, pid)])? {
         if stop.is_set() {
             return Ok(false);
         }
@@ -57,13 +57,18 @@ fn run(
 
     let last = args.common.ticks;
     let mut msg = EstimateMsg::hello(args.robot, pid);
+    // A wake-up may bring several ticks (up to the window): all are answered at once.
+    let mut observations = Vec::new();
+    let mut estimates = Vec::new();
     while localizer.as_ref().map_or(0, Localizer::last_tick) < last {
         if stop.is_set() {
             return Ok(false);
         }
         ports.wait(POLL)?;
-        let mut published = false;
-        while let Some(obs) = ports.receive()? {
+        observations.clear();
+        estimates.clear();
+        ports.receive(&mut observations)?;
+        for obs in &observations {
             let localizer =
                 localizer.get_or_insert_with(|| Localizer::joining_at(model, estimator, obs.tick));
             let Some(estimate) = localizer.observe(obs.tick, obs.collided != 0) else {
@@ -86,12 +91,16 @@ fn run(
             {
                 *slot = *p as f32;
             }
-            if !ports.publish(&msg)? {
-                return Err(format!("estimate of tick {} reached no shard", obs.tick).into());
-            }
-            published = true;
+            estimates.push(msg);
         }
-        if published {
+        if let (Some(first), Some(last)) = (estimates.first(), estimates.last()) {
+            if !ports.publish(&estimates)? {
+                return Err(format!(
+                    "estimates of ticks {}..={} reached no shard",
+                    first.tick, last.tick
+                )
+                .into());
+            }
             ports.wake_shard()?;
         }
     }

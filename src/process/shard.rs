@@ -6,7 +6,9 @@
 use std::collections::VecDeque;
 use std::process::ExitCode;
 
-use swarm_config::wire::{EstimateBatchHeader, EstimateMsg, HELLO_TICK, Observation};
+use swarm_config::wire::{
+    EstimateBatchHeader, EstimateMsg, HELLO_TICK, Observation, ShardBitsHeader,
+};
 use swarm_transport::{Limits, ShardPorts, ShardWake};
 
 use super::{POLL, fail, load};
@@ -59,6 +61,9 @@ fn run(
     let mut batch = Vec::with_capacity(size);
 
     let mut woke = ShardWake::default();
+    let mut ticks: Vec<ShardBitsHeader> = Vec::new();
+    let mut bits_by_tick: Vec<u8> = Vec::new();
+    let mut observations: Vec<Observation> = Vec::new();
     let mut dead = vec![false; size];
     // Process id of each robot's current process, from its hello.
     let mut known_pid: Vec<Option<u32>> = vec![None; size];
@@ -109,35 +114,51 @@ fn run(
         // the data depends on).
         let everything = woke.timed_out;
 
-        let mut sent_any = false;
-        let mut error = None;
+        // Every tick the world sent since the last look, tick-major: all of them go to
+        // each robot in one sample (up to the sample size), so a robot is woken once per
+        // batch however far ahead the world runs.
+        ticks.clear();
+        bits_by_tick.clear();
         if woke.world || everything {
+            let mut malformed = None;
             ports.drain_bits(|header, bits| {
-                let mut delivered = 0;
-                for (i, bit) in bits.iter().enumerate() {
-                    if dead[i] {
-                        continue;
-                    }
-                    let observation = Observation {
-                        tick: header.tick,
-                        collided: *bit,
-                        _reserved: [0; 3],
-                        published_ns: header.published_ns,
-                    };
-                    match ports.send_observation(first + i as u32, observation) {
-                        Ok(reached) => delivered += u32::from(reached),
-                        Err(e) => error = Some(e),
-                    }
+                if bits.len() != size {
+                    malformed.get_or_insert((header.tick, bits.len()));
                 }
-                let alive = dead.iter().filter(|d| !**d).count() as u32;
-                if delivered < alive {
-                    tracing::warn!(
-                        "shard {}: tick {}: the observation reached {delivered} of {} robots",
-                        args.shard,
-                        header.tick,
-                        bits.len()
-                    );
+                ticks.push(*header);
+                bits_by_tick.extend_from_slice(bits);
+            })?;
+            if let Some((tick, len)) = malformed {
+                return Err(
+                    format!("tick {tick}: bits for {len} robots, the shard has {size}").into(),
+                );
+            }
+        }
+        if let (Some(first_tick), Some(last_sent)) = (ticks.first(), ticks.last()) {
+            let mut delivered = 0;
+            for (i, robot) in robots.clone().enumerate() {
+                if dead[i] {
+                    continue;
                 }
+                observations.clear();
+                observations.extend(ticks.iter().enumerate().map(|(t, header)| Observation {
+                    tick: header.tick,
+                    collided: bits_by_tick[t * size + i],
+                    _reserved: [0; 3],
+                    published_ns: header.published_ns,
+                }));
+                delivered += u32::from(ports.send_observations(robot, &observations)?);
+            }
+            let alive = dead.iter().filter(|d| !**d).count() as u32;
+            if delivered < alive {
+                tracing::warn!(
+                    "shard {}: ticks {}..={}: the observations reached {delivered} of {alive} robots",
+                    args.shard,
+                    first_tick.tick,
+                    last_sent.tick
+                );
+            }
+            for header in &ticks {
                 let index = (header.tick - next_tick) as usize;
                 while pending.len() <= index {
                     let tick = next_tick + pending.len() as u32;
@@ -152,13 +173,7 @@ fn run(
                     });
                 }
                 pending[index].delivered = delivered;
-                sent_any = true;
-            })?;
-        }
-        if let Some(e) = error {
-            return Err(e);
-        }
-        if sent_any {
+            }
             for (i, robot) in robots.clone().enumerate() {
                 if !dead[i] {
                     ports.wake_robot(robot)?;
@@ -209,6 +224,7 @@ fn run(
             );
         }
         if !hello_sent && hellos == size {
+            ports.connect_robots()?;
             batch.clear();
             batch.extend(hello.iter().map(|h| h.expect("every robot said hello")));
             ports.publish_batch(header(HELLO_TICK, args.shard, 0), &batch)?;

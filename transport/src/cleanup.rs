@@ -29,7 +29,7 @@ pub struct NodeCount {
 pub fn remove_dead_nodes(run: &str) -> Result<NodeCount> {
     let config = run_config(run)?;
     let mut count = NodeCount::default();
-    Node::<ipc::Service>::list(&config, |state| {
+    Node::<crate::Ipc>::list(&config, |state| {
         match state {
             NodeState::Alive(_) => count.alive += 1,
             NodeState::Dead(dead) => {

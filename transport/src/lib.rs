@@ -22,6 +22,10 @@ use swarm_config::wire::{
 };
 
 pub mod cleanup;
+pub mod futex_event;
+
+/// The iceoryx2 service type of every port of a run (see [`futex_event`]).
+pub type Ipc = futex_event::Service;
 
 pub type Error = Box<dyn std::error::Error + Send + Sync>;
 type Result<T> = std::result::Result<T, Error>;
@@ -65,19 +69,27 @@ pub fn quiet_iceoryx_log() {
     set_log_level(LogLevel::Warn);
 }
 
-fn node(run: &str, name: &str) -> Result<Node<ipc::Service>> {
+fn node(run: &str, name: &str) -> Result<Node<Ipc>> {
     let config = run_config(run)?;
     NodeBuilder::new()
         .name(&NodeName::new(name).map_err(|e| err("node name", e))?)
         .config(&config)
         .signal_handling_mode(SignalHandlingMode::Disabled)
-        .create::<ipc::Service>()
+        .create::<Ipc>()
         .map_err(|e| err(format!("creating node {name}"), e))
 }
 
 fn service_name(name: &str) -> Result<ServiceName> {
     ServiceName::new(name).map_err(|e| err(format!("service name {name}"), e))
 }
+
+/// Upper bound of [`Limits::observations_per_sample`] (16 bytes each).
+pub const MAX_OBSERVATIONS_PER_SAMPLE: usize = 64;
+/// Upper bound of [`Limits::estimates_per_sample`]. An estimate is 168 bytes, and every
+/// robot's estimate service has room for `window + 2` samples of this many (10.5 KiB each);
+/// that is address space, not memory: iceoryx2 reuses the most recently freed sample
+/// first, so a robot touches only the few samples in flight.
+pub const MAX_ESTIMATES_PER_SAMPLE: usize = 64;
 
 /// Sizes that every side of a run must agree on.
 #[derive(Debug, Clone, Copy)]
@@ -105,6 +117,17 @@ impl Limits {
         shard * s..((shard + 1) * s).min(self.robots)
     }
 
+    /// Most ticks of observations one sample to a robot carries: a robot woken for a batch
+    /// of ticks reads them from one sample.
+    pub fn observations_per_sample(&self) -> usize {
+        (self.window as usize).min(MAX_OBSERVATIONS_PER_SAMPLE)
+    }
+
+    /// Most estimates one sample from a robot carries.
+    pub fn estimates_per_sample(&self) -> usize {
+        (self.window as usize).min(MAX_ESTIMATES_PER_SAMPLE)
+    }
+
     /// A subscriber never holds more than `window` unread samples (the world publishes tick
     /// `k` only when every robot's tick `k - window` has reached the monitor); one spare.
     fn buffer(&self) -> usize {
@@ -114,15 +137,15 @@ impl Limits {
 
 /// A publish-subscribe service of the run with payload `T` and user header `H`.
 type Channel<T, H = ()> =
-    iceoryx2::service::port_factory::publish_subscribe::PortFactory<ipc::Service, T, H>;
+    iceoryx2::service::port_factory::publish_subscribe::PortFactory<Ipc, T, H>;
 
 /// The settings of every one-to-one channel of a run: one publisher, one subscriber, no
 /// history, and a subscriber buffer of `buffer` samples that never overwrites: a full
 /// buffer shows up as an undelivered send, never as a silently replaced sample.
 fn one_to_one<P: std::fmt::Debug + IceoryxSend + ?Sized, H: std::fmt::Debug + ZeroCopySend>(
-    builder: PubSubBuilder<P, H, ipc::Service>,
+    builder: PubSubBuilder<P, H, Ipc>,
     buffer: usize,
-) -> PubSubBuilder<P, H, ipc::Service> {
+) -> PubSubBuilder<P, H, Ipc> {
     builder
         .max_publishers(1)
         .max_subscribers(1)
@@ -133,14 +156,14 @@ fn one_to_one<P: std::fmt::Debug + IceoryxSend + ?Sized, H: std::fmt::Debug + Ze
 }
 
 fn collision_service(
-    node: &Node<ipc::Service>,
+    node: &Node<Ipc>,
     run: &str,
     robot: u32,
     limits: Limits,
-) -> Result<Channel<Observation>> {
+) -> Result<Channel<[Observation]>> {
     one_to_one(
         node.service_builder(&service_name(&services::collision(run, robot))?)
-            .publish_subscribe::<Observation>(),
+            .publish_subscribe::<[Observation]>(),
         limits.buffer(),
     )
     .open_or_create()
@@ -148,14 +171,14 @@ fn collision_service(
 }
 
 fn estimate_service(
-    node: &Node<ipc::Service>,
+    node: &Node<Ipc>,
     run: &str,
     robot: u32,
     limits: Limits,
-) -> Result<Channel<EstimateMsg>> {
+) -> Result<Channel<[EstimateMsg]>> {
     one_to_one(
         node.service_builder(&service_name(&services::estimate(run, robot))?)
-            .publish_subscribe::<EstimateMsg>(),
+            .publish_subscribe::<[EstimateMsg]>(),
         limits.buffer() + 1,
     )
     .open_or_create()
@@ -163,10 +186,10 @@ fn estimate_service(
 }
 
 fn event_service(
-    node: &Node<ipc::Service>,
+    node: &Node<Ipc>,
     name: &str,
     notifiers: usize,
-) -> Result<iceoryx2::service::port_factory::event::PortFactory<ipc::Service>> {
+) -> Result<iceoryx2::service::port_factory::event::PortFactory<Ipc>> {
     node.service_builder(&service_name(name)?)
         .event()
         .max_notifiers(notifiers)
@@ -182,7 +205,7 @@ fn event_service(
 /// Blocks on `listener` until notified or `timeout`; `Ok(false)` on timeout. A signal that
 /// interrupts the wait (SIGTERM, or SIGCONT after a stop) is a spurious wake-up, not an
 /// error: callers look at their stop flag after every wait.
-fn wait_on(listener: &Listener<ipc::Service>, timeout: Duration) -> Result<bool> {
+fn wait_on(listener: &Listener<Ipc>, timeout: Duration) -> Result<bool> {
     match listener.timed_wait(|_| {}, timeout) {
         Ok(woken) => Ok(woken > 0),
         Err(ListenerWaitError::InterruptSignal) => Ok(false),
@@ -190,19 +213,44 @@ fn wait_on(listener: &Listener<ipc::Service>, timeout: Duration) -> Result<bool>
     }
 }
 
-fn publisher<T: std::fmt::Debug + ZeroCopySend>(
-    factory: &Channel<T>,
-) -> Result<Publisher<ipc::Service, T, ()>> {
+/// A publisher of slices of up to `max_len` items.
+fn slice_publisher<T: std::fmt::Debug + ZeroCopySend>(
+    factory: &Channel<[T]>,
+    max_len: usize,
+) -> Result<Publisher<Ipc, [T], ()>> {
     factory
         .publisher_builder()
+        .initial_max_slice_len(max_len)
         .backpressure_strategy(BackpressureStrategy::DiscardData)
         .create()
         .map_err(|e| err("creating publisher", e))
 }
 
+/// Sends `items` on `publisher` in samples of at most `per_sample` items; `Ok(false)` if a
+/// sample reached no subscriber.
+fn send_in_slices<T: std::fmt::Debug + ZeroCopySend + Copy>(
+    publisher: &Publisher<Ipc, [T], ()>,
+    items: &[T],
+    per_sample: usize,
+    what: impl Fn() -> String,
+) -> Result<bool> {
+    let mut reached_all = true;
+    for chunk in items.chunks(per_sample.max(1)) {
+        let sample = publisher
+            .loan_slice_uninit(chunk.len())
+            .map_err(|e| err(format!("loaning {}", what()), e))?;
+        let reached = sample
+            .write_from_slice(chunk)
+            .send()
+            .map_err(|e| err(what(), e))?;
+        reached_all &= reached > 0;
+    }
+    Ok(reached_all)
+}
+
 /// Sends one tick of `bits` with `header` on `publisher`; the number of receivers reached.
 fn send_bits_on(
-    publisher: &Publisher<ipc::Service, [u8], ShardBitsHeader>,
+    publisher: &Publisher<Ipc, [u8], ShardBitsHeader>,
     shard: u32,
     header: ShardBitsHeader,
     bits: &[u8],
@@ -219,7 +267,7 @@ fn send_bits_on(
 
 /// Calls `f` for every tick of bits waiting on `subscriber`.
 fn drain_bits_on(
-    subscriber: &Subscriber<ipc::Service, [u8], ShardBitsHeader>,
+    subscriber: &Subscriber<Ipc, [u8], ShardBitsHeader>,
     mut f: impl FnMut(&ShardBitsHeader, &[u8]),
 ) -> Result<usize> {
     let mut count = 0;
@@ -232,8 +280,8 @@ fn drain_bits_on(
 
 /// Publishes one tick's batch of a shard to the monitor and wakes it.
 fn publish_batch_on(
-    publisher: &Publisher<ipc::Service, [EstimateMsg], EstimateBatchHeader>,
-    monitor_wake: &Notifier<ipc::Service>,
+    publisher: &Publisher<Ipc, [EstimateMsg], EstimateBatchHeader>,
+    monitor_wake: &Notifier<Ipc>,
     header: EstimateBatchHeader,
     batch: &[EstimateMsg],
 ) -> Result<()> {
@@ -256,7 +304,7 @@ fn publish_batch_on(
 
 /// Calls `f` for every batch waiting on `subscribers` (shards `first_shard..`), in order.
 fn drain_batches_on(
-    subscribers: &[Subscriber<ipc::Service, [EstimateMsg], EstimateBatchHeader>],
+    subscribers: &[Subscriber<Ipc, [EstimateMsg], EstimateBatchHeader>],
     first_shard: u32,
     mut f: impl FnMut(&EstimateBatchHeader, &[EstimateMsg]),
 ) -> Result<usize> {
@@ -276,17 +324,17 @@ fn drain_batches_on(
 }
 
 /// The two ends of a shard's bits service.
-type BitsPublisher = Publisher<ipc::Service, [u8], ShardBitsHeader>;
-type BitsSubscriber = Subscriber<ipc::Service, [u8], ShardBitsHeader>;
+type BitsPublisher = Publisher<Ipc, [u8], ShardBitsHeader>;
+type BitsSubscriber = Subscriber<Ipc, [u8], ShardBitsHeader>;
 
 /// What sends `shard` its bits and wakes it: the bits publisher and the shard's wake-up
 /// notifier (the world's side, or a gateway standing in for the world).
 fn shard_outbox(
-    node: &Node<ipc::Service>,
+    node: &Node<Ipc>,
     run: &str,
     shard: u32,
     limits: Limits,
-) -> Result<(BitsPublisher, Notifier<ipc::Service>)> {
+) -> Result<(BitsPublisher, Notifier<Ipc>)> {
     let bits = shard_bits_service(node, run, shard, limits)?
         .publisher_builder()
         .initial_max_slice_len(limits.shard_robots(shard).len())
@@ -303,11 +351,11 @@ fn shard_outbox(
 /// What receives `shard`'s bits and wake-ups: the bits subscriber and the shard's wake-up
 /// listener (the shard's side, or a gateway standing in for the shard).
 fn shard_inbox(
-    node: &Node<ipc::Service>,
+    node: &Node<Ipc>,
     run: &str,
     shard: u32,
     limits: Limits,
-) -> Result<(BitsSubscriber, Listener<ipc::Service>)> {
+) -> Result<(BitsSubscriber, Listener<Ipc>)> {
     let bits = shard_bits_service(node, run, shard, limits)?
         .subscriber_builder()
         .buffer_size(limits.buffer())
@@ -322,11 +370,11 @@ fn shard_inbox(
 
 /// Creates the estimate-batch publisher of `shard` (the shard's side, or a stand-in).
 fn batch_publisher(
-    node: &Node<ipc::Service>,
+    node: &Node<Ipc>,
     run: &str,
     shard: u32,
     limits: Limits,
-) -> Result<Publisher<ipc::Service, [EstimateMsg], EstimateBatchHeader>> {
+) -> Result<Publisher<Ipc, [EstimateMsg], EstimateBatchHeader>> {
     shard_estimates_service(node, run, shard, limits)?
         .publisher_builder()
         .initial_max_slice_len(limits.shard_robots(shard).len())
@@ -337,11 +385,11 @@ fn batch_publisher(
 
 /// Creates the estimate-batch subscriber of `shard` (the monitor's side, or a stand-in).
 fn batch_subscriber(
-    node: &Node<ipc::Service>,
+    node: &Node<Ipc>,
     run: &str,
     shard: u32,
     limits: Limits,
-) -> Result<Subscriber<ipc::Service, [EstimateMsg], EstimateBatchHeader>> {
+) -> Result<Subscriber<Ipc, [EstimateMsg], EstimateBatchHeader>> {
     shard_estimates_service(node, run, shard, limits)?
         .subscriber_builder()
         .buffer_size(limits.buffer() + 1)
@@ -352,15 +400,15 @@ fn batch_subscriber(
 /// The world's ports: one bits publisher and one wake-up notifier per shard, the truth
 /// publisher, and the progress subscriber with its wake-up listener. Nothing per robot.
 pub struct WorldPorts {
-    _node: Node<ipc::Service>,
-    bits: Vec<Publisher<ipc::Service, [u8], ShardBitsHeader>>,
-    shard_wake: Vec<Notifier<ipc::Service>>,
+    _node: Node<Ipc>,
+    bits: Vec<Publisher<Ipc, [u8], ShardBitsHeader>>,
+    shard_wake: Vec<Notifier<Ipc>>,
     /// Event id the world uses on each shard's wake-up event.
     shard_world_id: Vec<usize>,
-    truth: Publisher<ipc::Service, [RobotTruth], TruthHeader>,
-    monitor_wake: Notifier<ipc::Service>,
-    progress: Subscriber<ipc::Service, Progress, ()>,
-    wake: Listener<ipc::Service>,
+    truth: Publisher<Ipc, [RobotTruth], TruthHeader>,
+    monitor_wake: Notifier<Ipc>,
+    progress: Subscriber<Ipc, Progress, ()>,
+    wake: Listener<Ipc>,
 }
 
 impl WorldPorts {
@@ -458,7 +506,7 @@ impl WorldPorts {
 }
 
 fn shard_bits_service(
-    node: &Node<ipc::Service>,
+    node: &Node<Ipc>,
     run: &str,
     shard: u32,
     limits: Limits,
@@ -477,11 +525,11 @@ fn shard_bits_service(
 /// and the world with the id one past the last robot, so the shard reads only the
 /// subscribers that have something.
 fn shard_wake_service(
-    node: &Node<ipc::Service>,
+    node: &Node<Ipc>,
     run: &str,
     shard: u32,
     limits: Limits,
-) -> Result<iceoryx2::service::port_factory::event::PortFactory<ipc::Service>> {
+) -> Result<iceoryx2::service::port_factory::event::PortFactory<Ipc>> {
     let robots = limits.shard_robots(shard).len();
     let name = services::shard_wake(run, shard);
     node.service_builder(&service_name(&name)?)
@@ -507,7 +555,7 @@ pub struct ShardWake {
 }
 
 fn shard_estimates_service(
-    node: &Node<ipc::Service>,
+    node: &Node<Ipc>,
     run: &str,
     shard: u32,
     limits: Limits,
@@ -524,7 +572,7 @@ fn shard_estimates_service(
 }
 
 fn truth_service(
-    node: &Node<ipc::Service>,
+    node: &Node<Ipc>,
     run: &str,
     limits: Limits,
 ) -> Result<Channel<[RobotTruth], TruthHeader>> {
@@ -538,7 +586,7 @@ fn truth_service(
     .map_err(|e| err("truth service", e))
 }
 
-fn progress_service(node: &Node<ipc::Service>, run: &str) -> Result<Channel<Progress>> {
+fn progress_service(node: &Node<Ipc>, run: &str) -> Result<Channel<Progress>> {
     // Only the newest progress matters, so an overflowing buffer may drop old ones.
     node.service_builder(&service_name(&services::progress(run))?)
         .publish_subscribe::<Progress>()
@@ -553,10 +601,10 @@ fn progress_service(node: &Node<ipc::Service>, run: &str) -> Result<Channel<Prog
 }
 
 fn monitor_wake_service(
-    node: &Node<ipc::Service>,
+    node: &Node<Ipc>,
     run: &str,
     limits: Limits,
-) -> Result<iceoryx2::service::port_factory::event::PortFactory<ipc::Service>> {
+) -> Result<iceoryx2::service::port_factory::event::PortFactory<Ipc>> {
     // Every robot and the world notify it.
     event_service(
         node,
@@ -568,11 +616,12 @@ fn monitor_wake_service(
 /// A robot's ports: its own collision subscriber and wake-up listener, its own estimate
 /// publisher, and a notifier to wake its shard. Nothing that reaches another robot.
 pub struct RobotPorts {
-    _node: Node<ipc::Service>,
-    collision: Subscriber<ipc::Service, Observation, ()>,
-    wake: Listener<ipc::Service>,
-    estimate: Publisher<ipc::Service, EstimateMsg, ()>,
-    shard_wake: Notifier<ipc::Service>,
+    _node: Node<Ipc>,
+    collision: Subscriber<Ipc, [Observation], ()>,
+    wake: Listener<Ipc>,
+    estimate: Publisher<Ipc, [EstimateMsg], ()>,
+    estimates_per_sample: usize,
+    shard_wake: Notifier<Ipc>,
     /// This robot's index in its shard: the event id it wakes the shard with.
     index_in_shard: usize,
 }
@@ -589,7 +638,10 @@ impl RobotPorts {
             .listener_builder()
             .create()
             .map_err(|e| err("robot wake listener", e))?;
-        let estimate = publisher(&estimate_service(&node, run, robot, limits)?)?;
+        let estimate = slice_publisher(
+            &estimate_service(&node, run, robot, limits)?,
+            limits.estimates_per_sample(),
+        )?;
         let shard_wake = shard_wake_service(&node, run, limits.shard_of(robot), limits)?
             .notifier_builder()
             .create()
@@ -599,27 +651,30 @@ impl RobotPorts {
             collision,
             wake,
             estimate,
+            estimates_per_sample: limits.estimates_per_sample(),
             shard_wake,
             index_in_shard: (robot - limits.shard_robots(limits.shard_of(robot)).start) as usize,
         })
     }
 
-    /// The next unread observation, if any.
-    pub fn receive(&self) -> Result<Option<Observation>> {
-        Ok(self
+    /// Appends every unread observation to `into`, in tick order; how many there were.
+    pub fn receive(&self, into: &mut Vec<Observation>) -> Result<usize> {
+        let before = into.len();
+        while let Some(sample) = self
             .collision
             .receive()
-            .map_err(|e| err("receiving observation", e))?
-            .map(|s| *s))
+            .map_err(|e| err("receiving observations", e))?
+        {
+            into.extend_from_slice(sample.payload());
+        }
+        Ok(into.len() - before)
     }
 
-    /// Publishes an estimate; `Ok(false)` if it reached no monitor.
-    pub fn publish(&self, estimate: &EstimateMsg) -> Result<bool> {
-        let reached = self
-            .estimate
-            .send_copy(*estimate)
-            .map_err(|e| err("sending estimate", e))?;
-        Ok(reached > 0)
+    /// Publishes estimates, a few per sample; `Ok(false)` if one reached no shard.
+    pub fn publish(&self, estimates: &[EstimateMsg]) -> Result<bool> {
+        send_in_slices(&self.estimate, estimates, self.estimates_per_sample, || {
+            "estimates".to_string()
+        })
     }
 
     /// Wakes the robot's shard to collect what it published.
@@ -640,15 +695,16 @@ impl RobotPorts {
 /// of the shard, the collision publisher, the robot's wake-up notifier and the estimate
 /// subscriber; and the batch publisher to the monitor with the monitor's wake-up notifier.
 pub struct ShardPorts {
-    _node: Node<ipc::Service>,
+    _node: Node<Ipc>,
     first_robot: u32,
-    bits: Subscriber<ipc::Service, [u8], ShardBitsHeader>,
-    wake: Listener<ipc::Service>,
-    collision: Vec<Publisher<ipc::Service, Observation, ()>>,
-    robot_wake: Vec<Notifier<ipc::Service>>,
-    estimates: Vec<Subscriber<ipc::Service, EstimateMsg, ()>>,
-    batch: Publisher<ipc::Service, [EstimateMsg], EstimateBatchHeader>,
-    monitor_wake: Notifier<ipc::Service>,
+    bits: Subscriber<Ipc, [u8], ShardBitsHeader>,
+    wake: Listener<Ipc>,
+    collision: Vec<Publisher<Ipc, [Observation], ()>>,
+    observations_per_sample: usize,
+    robot_wake: Vec<Notifier<Ipc>>,
+    estimates: Vec<Subscriber<Ipc, [EstimateMsg], ()>>,
+    batch: Publisher<Ipc, [EstimateMsg], EstimateBatchHeader>,
+    monitor_wake: Notifier<Ipc>,
 }
 
 impl ShardPorts {
@@ -659,7 +715,10 @@ impl ShardPorts {
         let mut robot_wake = Vec::with_capacity(robots.len());
         let mut estimates = Vec::with_capacity(robots.len());
         for robot in robots.clone() {
-            collision.push(publisher(&collision_service(&node, run, robot, limits)?)?);
+            collision.push(slice_publisher(
+                &collision_service(&node, run, robot, limits)?,
+                limits.observations_per_sample(),
+            )?);
             robot_wake.push(
                 event_service(&node, &services::robot_wake(run, robot), 1)?
                     .notifier_builder()
@@ -686,6 +745,7 @@ impl ShardPorts {
             bits,
             wake,
             collision,
+            observations_per_sample: limits.observations_per_sample(),
             robot_wake,
             estimates,
             batch,
@@ -698,13 +758,32 @@ impl ShardPorts {
         drain_bits_on(&self.bits, f)
     }
 
-    /// Sends robot `robot` (a global index) its observation; `Ok(false)` if it reached no
-    /// robot process.
-    pub fn send_observation(&self, robot: u32, observation: Observation) -> Result<bool> {
-        let reached = self.collision[(robot - self.first_robot) as usize]
-            .send_copy(observation)
-            .map_err(|e| err(format!("observation to robot {robot}"), e))?;
-        Ok(reached > 0)
+    /// Sends robot `robot` (a global index) its observations of one or more ticks, as few
+    /// samples as the sample size allows; `Ok(false)` if they reached no robot process.
+    pub fn send_observations(&self, robot: u32, observations: &[Observation]) -> Result<bool> {
+        send_in_slices(
+            &self.collision[(robot - self.first_robot) as usize],
+            observations,
+            self.observations_per_sample,
+            || format!("observations to robot {robot}"),
+        )
+    }
+
+    /// Opens the connections to every robot's collision subscriber and wake-up listener now
+    /// (iceoryx2 opens them on first use otherwise), so their cost is paid at start-up and
+    /// not by the first ticks.
+    pub fn connect_robots(&self) -> Result<()> {
+        use iceoryx2::port::update_connections::UpdateConnections;
+        for (i, (publisher, notifier)) in self.collision.iter().zip(&self.robot_wake).enumerate() {
+            let robot = self.first_robot + i as u32;
+            publisher
+                .update_connections()
+                .map_err(|e| err(format!("connecting to robot {robot}"), e))?;
+            notifier
+                .update_connections()
+                .map_err(|e| err(format!("connecting to robot {robot}'s wake-up"), e))?;
+        }
+        Ok(())
     }
 
     pub fn wake_robot(&self, robot: u32) -> Result<()> {
@@ -732,8 +811,10 @@ impl ShardPorts {
                     e,
                 )
             })? {
-                f(&sample);
-                count += 1;
+                for estimate in sample.payload() {
+                    f(estimate);
+                    count += 1;
+                }
             }
             Ok(())
         };
@@ -777,12 +858,12 @@ impl ShardPorts {
 /// The monitor's ports: one estimate-batch subscriber per shard, the truth subscriber,
 /// its wake-up listener, and the progress publisher with the notifier that wakes the world.
 pub struct MonitorPorts {
-    _node: Node<ipc::Service>,
-    batches: Vec<Subscriber<ipc::Service, [EstimateMsg], EstimateBatchHeader>>,
-    truth: Subscriber<ipc::Service, [RobotTruth], TruthHeader>,
-    wake: Listener<ipc::Service>,
-    progress: Publisher<ipc::Service, Progress, ()>,
-    world_wake: Notifier<ipc::Service>,
+    _node: Node<Ipc>,
+    batches: Vec<Subscriber<Ipc, [EstimateMsg], EstimateBatchHeader>>,
+    truth: Subscriber<Ipc, [RobotTruth], TruthHeader>,
+    wake: Listener<Ipc>,
+    progress: Publisher<Ipc, Progress, ()>,
+    world_wake: Notifier<Ipc>,
 }
 
 impl MonitorPorts {
@@ -863,10 +944,10 @@ impl MonitorPorts {
 /// [`StandInBatches`] the gateway takes shard `k`'s place, so world and monitor need not
 /// know the shard is remote.
 pub struct StandInBits {
-    _node: Node<ipc::Service>,
+    _node: Node<Ipc>,
     shard: u32,
-    bits: Subscriber<ipc::Service, [u8], ShardBitsHeader>,
-    wake: Listener<ipc::Service>,
+    bits: Subscriber<Ipc, [u8], ShardBitsHeader>,
+    wake: Listener<Ipc>,
 }
 
 impl StandInBits {
@@ -899,10 +980,10 @@ impl StandInBits {
 /// The estimate side of the stand-in for remote shards: their batch publishers toward the
 /// monitor, and the monitor's wake-up notifier.
 pub struct StandInBatches {
-    _node: Node<ipc::Service>,
+    _node: Node<Ipc>,
     first_shard: u32,
-    batches: Vec<Publisher<ipc::Service, [EstimateMsg], EstimateBatchHeader>>,
-    monitor_wake: Notifier<ipc::Service>,
+    batches: Vec<Publisher<Ipc, [EstimateMsg], EstimateBatchHeader>>,
+    monitor_wake: Notifier<Ipc>,
 }
 
 impl StandInBatches {
@@ -939,10 +1020,10 @@ impl StandInBatches {
 /// namespace: it stands in for the world, with each shard's bits publisher and wake-up
 /// notifier.
 pub struct HostBits {
-    _node: Node<ipc::Service>,
+    _node: Node<Ipc>,
     first_shard: u32,
-    bits: Vec<Publisher<ipc::Service, [u8], ShardBitsHeader>>,
-    wake: Vec<(Notifier<ipc::Service>, usize)>,
+    bits: Vec<Publisher<Ipc, [u8], ShardBitsHeader>>,
+    wake: Vec<(Notifier<Ipc>, usize)>,
 }
 
 impl HostBits {
@@ -983,10 +1064,10 @@ impl HostBits {
 /// The estimate side on a robots' host: the local shards' batch subscribers and the
 /// wake-up listener they notify (the gateway stands in for the monitor).
 pub struct HostBatches {
-    _node: Node<ipc::Service>,
+    _node: Node<Ipc>,
     first_shard: u32,
-    batches: Vec<Subscriber<ipc::Service, [EstimateMsg], EstimateBatchHeader>>,
-    wake: Listener<ipc::Service>,
+    batches: Vec<Subscriber<Ipc, [EstimateMsg], EstimateBatchHeader>>,
+    wake: Listener<Ipc>,
 }
 
 impl HostBatches {
