@@ -12,7 +12,8 @@ pub const MAX_CELLS: usize = 32;
 /// `tick` of the hello message a robot sends once its ports are up, before any observation.
 pub const HELLO_TICK: u32 = 0;
 
-/// Shard → robot `i`: robot `i`'s own collision bit for one tick, and nothing else.
+/// Shard → robot `i`: robot `i`'s own collision bit for one tick, and nothing else. A
+/// sample carries a slice of them: every tick that arrived since the robot's last batch.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
 #[repr(C)]
 pub struct Observation {
@@ -148,7 +149,7 @@ pub mod services {
     pub fn shard_estimates(run: &str, shard: u32) -> String {
         format!("swarm/{run}/shard/{shard}/estimates")
     }
-    /// World → robot `i`: [`super::Observation`].
+    /// Shard → robot `i`: slices of [`super::Observation`], one per batch of ticks.
     pub fn collision(run: &str, robot: u32) -> String {
         format!("swarm/{run}/robot/{robot}/collision")
     }
@@ -156,7 +157,7 @@ pub mod services {
     pub fn robot_wake(run: &str, robot: u32) -> String {
         format!("swarm/{run}/robot/{robot}/wake")
     }
-    /// Robot `i` → monitor: [`super::EstimateMsg`].
+    /// Robot `i` → its shard: slices of [`super::EstimateMsg`], one per batch of ticks.
     pub fn estimate(run: &str, robot: u32) -> String {
         format!("swarm/{run}/robot/{robot}/estimate")
     }

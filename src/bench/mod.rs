@@ -389,6 +389,8 @@ pub fn run(args: BenchArgs) -> ExitCode {
                     // process accounting does not see.
                     r.cpu_s_robots = None;
                     r.cpu_s_shards = None;
+                    r.cpu_us_per_update_fanout = None;
+                    r.cpu_us_per_update_robots = None;
                     r.pss_kib_per_robot = None;
                     r.pss_kib_total = None;
                     r.shard_fds_max = None;

@@ -22,10 +22,9 @@ use swarm_config::wire::{
 };
 
 pub mod cleanup;
-pub mod futex_event;
 
-/// The iceoryx2 service type of every port of a run (see [`futex_event`]).
-pub type Ipc = futex_event::Service;
+/// The iceoryx2 service type of every port of a run.
+pub type Ipc = ipc::Service;
 
 pub type Error = Box<dyn std::error::Error + Send + Sync>;
 type Result<T> = std::result::Result<T, Error>;
