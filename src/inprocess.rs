@@ -72,17 +72,15 @@ pub fn simulate<W: Write>(
         bits.clear();
         bits.extend_from_slice(state.collided);
         estimates.clear();
-        filters.observe(tick, &bits, |_, estimate, posterior| {
-            let mut p = [0.0f32; MAX_CELLS];
-            for (slot, v) in p.iter_mut().zip(posterior.iter()) {
-                *slot = *v as f32;
-            }
-            estimates.push((estimate, p));
-        });
+        filters.observe(tick, &bits, |_, estimate, _| estimates.push(estimate));
         let latency_ns = monotonic_ns() - published;
         agg.add_truth(tick, truth).map_err(io)?;
         agg.add_observations_sent(model.robots as u64);
-        for (robot, (estimate, posterior)) in estimates.iter().enumerate() {
+        for (robot, estimate) in estimates.iter().enumerate() {
+            let mut posterior = [0.0f32; MAX_CELLS];
+            for (slot, v) in posterior.iter_mut().zip(filters.posterior(robot)) {
+                *slot = *v as f32;
+            }
             agg.add_estimate(EstimateRecord {
                 robot: robot as u32,
                 tick,
@@ -92,7 +90,7 @@ pub fn simulate<W: Write>(
                 pid: 0,
                 gap: estimate.gap,
                 latency_ns,
-                posterior: *posterior,
+                posterior,
             })
             .map_err(io)?;
         }

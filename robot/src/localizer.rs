@@ -23,6 +23,10 @@ pub struct EmissionModel {
     /// Tick whose occupancy `occupancy` holds.
     tick: u32,
     collision: DVector<f64>,
+    /// `P mu == mu` exactly, in floating point: every later tick has the same occupancy
+    /// and collision probability, so neither is computed again (results stay bit for bit
+    /// those of computing them).
+    fixed_point: bool,
 }
 
 impl EmissionModel {
@@ -34,19 +38,27 @@ impl EmissionModel {
             occupancy,
             model: model.clone(),
             tick: 1,
+            fixed_point: false,
         }
     }
 
     /// Moves the occupancy forward to `tick` (never backward).
     pub fn advance_to(&mut self, tick: u32) {
-        let changed = self.tick < tick;
-        while self.tick < tick {
+        let mut changed = false;
+        while self.tick < tick && !self.fixed_point {
             self.model
                 .transition_matrix()
                 .mul_to(&self.occupancy, &mut self.scratch);
+            self.fixed_point = self
+                .scratch
+                .iter()
+                .zip(self.occupancy.iter())
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+            changed |= !self.fixed_point;
             std::mem::swap(&mut self.occupancy, &mut self.scratch);
             self.tick += 1;
         }
+        self.tick = self.tick.max(tick);
         if changed {
             self.collision = self.model.collision_probability(&self.occupancy);
         }
@@ -278,6 +290,16 @@ impl SwarmFilters {
         }))
     }
 
+    /// Robot `robot`'s posterior after the last tick.
+    pub fn posterior(&self, robot: usize) -> &[f64] {
+        match self {
+            Self::Shared(shared) => {
+                &shared.posteriors[robot * shared.cells..(robot + 1) * shared.cells]
+            }
+            Self::Separate(localizers) => localizers[robot].posterior().as_slice(),
+        }
+    }
+
     /// Processes tick `tick` (the next one) with every robot's own bit; `estimate(robot,
     /// estimate, posterior)` receives the results in robot order.
     pub fn observe(
@@ -458,6 +480,40 @@ mod tests {
                 assert_eq!(posterior, alone[robot].posterior().as_slice());
             });
         }
+    }
+
+    #[test]
+    fn the_emission_model_stops_computing_at_the_fixed_point_and_gives_the_same_bits() {
+        let scenario = swarm_config::Scenario::load("ring10", Default::default()).expect("ring10");
+        let model = &scenario.model;
+        let mut emission = EmissionModel::new(model);
+        let mut occupancy = model.initial_vector();
+        let mut reached = None;
+        for tick in 2..=20_000u32 {
+            occupancy = model.transition_matrix() * &occupancy;
+            emission.advance_to(tick);
+            let expected = model.collision_probability(&occupancy);
+            let same = |a: &DVector<f64>, b: &DVector<f64>| {
+                a.iter()
+                    .zip(b.iter())
+                    .all(|(x, y)| x.to_bits() == y.to_bits())
+            };
+            assert!(
+                same(emission.occupancy(), &occupancy),
+                "occupancy at tick {tick}"
+            );
+            assert!(
+                same(emission.collision_probability(), &expected),
+                "phi at tick {tick}"
+            );
+            if emission.fixed_point && reached.is_none() {
+                reached = Some(tick);
+            }
+        }
+        assert!(
+            reached.is_some(),
+            "ring10's occupancy never became a fixed point"
+        );
     }
 
     #[test]
