@@ -93,11 +93,11 @@ fn run(
             }
             estimates.push(msg);
         }
-        if let (Some(first), Some(last)) = (estimates.first(), estimates.last()) {
+        if let (Some(oldest), Some(newest)) = (estimates.first(), estimates.last()) {
             if !ports.publish(&estimates)? {
                 return Err(format!(
                     "estimates of ticks {}..={} reached no shard",
-                    first.tick, last.tick
+                    oldest.tick, newest.tick
                 )
                 .into());
             }
