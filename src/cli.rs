@@ -350,10 +350,17 @@ impl ModelArgs {
 }
 
 /// Robots `first..=last`, written `A..B` (both included).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct RobotRange {
     pub first: u32,
     pub last: u32,
+}
+
+impl RobotRange {
+    /// The robot indices, in order.
+    pub fn indices(&self) -> std::ops::RangeInclusive<u32> {
+        self.first..=self.last
+    }
 }
 
 impl std::fmt::Display for RobotRange {

@@ -38,6 +38,9 @@ pub mod keys {
     pub fn estimates(run: &str, shard: u32) -> String {
         format!("swarm/{run}/shard/{shard}/estimates")
     }
+    pub fn all_bits(run: &str) -> String {
+        format!("swarm/{run}/shard/*/bits")
+    }
     pub fn all_estimates(run: &str) -> String {
         format!("swarm/{run}/shard/*/estimates")
     }
@@ -86,6 +89,19 @@ pub fn open_session(endpoint: &str, listen: bool) -> Result<zenoh::Session, Erro
     zenoh::open(config)
         .wait()
         .map_err(|e| format!("zenoh on {endpoint}: {e}").into())
+}
+
+/// A publisher on `key` that blocks instead of dropping when the link is congested: the
+/// messages of a run are never lost, and a stalled link holds the world back.
+fn reliable_publisher(
+    session: &zenoh::Session,
+    key: String,
+) -> Result<zenoh::pubsub::Publisher<'static>, Error> {
+    session
+        .declare_publisher(key.clone())
+        .congestion_control(CongestionControl::Block)
+        .wait()
+        .map_err(|e| format!("publisher on {key}: {e}").into())
 }
 
 pub fn main(args: GatewayArgs) -> ExitCode {
@@ -160,11 +176,7 @@ fn run_side(
         let ticks = args.common.ticks;
         down.push(std::thread::spawn(move || -> Result<(), Error> {
             let ports = StandInBits::create(&run, shard, limits)?;
-            let publisher = session
-                .declare_publisher(keys::bits(&run, shard))
-                .congestion_control(CongestionControl::Block)
-                .wait()
-                .map_err(zerr("bits publisher"))?;
+            let publisher = reliable_publisher(&session, keys::bits(&run, shard))?;
             let mut buf = Vec::new();
             let slot = &sent[(shard - first) as usize];
             while slot.load(Ordering::Acquire) < ticks && !done.load(Ordering::Acquire) {
@@ -175,7 +187,7 @@ fn run_side(
                 let mut error = None;
                 ports.drain_bits(|header, bits| {
                     bytes::encode_bits(header, bits, &mut buf);
-                    if let Err(e) = publisher.put(buf.clone()).wait() {
+                    if let Err(e) = publisher.put(std::mem::take(&mut buf)).wait() {
                         error = Some(e);
                     }
                     slot.store(header.tick, Ordering::Release);
@@ -240,7 +252,7 @@ fn run_side(
                 if !helloed[i] {
                     batch.clear();
                     batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, HELLO_TICK)));
-                    batches.publish(header(HELLO_TICK, shard), &batch)?;
+                    batches.publish(EstimateBatchHeader::new(HELLO_TICK, shard, 0), &batch)?;
                     helloed[i] = true;
                 }
                 let through = sent[i].load(Ordering::Acquire);
@@ -248,7 +260,7 @@ fn run_side(
                     let tick = answered[i] + 1;
                     batch.clear();
                     batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, tick)));
-                    batches.publish(header(tick, shard), &batch)?;
+                    batches.publish(EstimateBatchHeader::new(tick, shard, 0), &batch)?;
                     answered[i] = tick;
                 }
             }
@@ -279,15 +291,6 @@ fn run_side(
     result
 }
 
-fn header(tick: u32, shard: u32) -> EstimateBatchHeader {
-    EstimateBatchHeader {
-        tick,
-        shard,
-        delivered: 0,
-        _reserved: 0,
-    }
-}
-
 /// The gateway on a robots' host.
 fn host_side(
     args: &GatewayArgs,
@@ -310,18 +313,12 @@ fn host_side(
         .wait()
         .map_err(zerr("run liveliness"))?;
     let bits_in = session
-        .declare_subscriber(format!("swarm/{run}/shard/*/bits"))
+        .declare_subscriber(keys::all_bits(&run))
         .wait()
         .map_err(zerr("bits subscriber"))?;
     let mut publishers = Vec::new();
     for shard in shards.clone() {
-        publishers.push(
-            session
-                .declare_publisher(keys::estimates(&run, shard))
-                .congestion_control(CongestionControl::Block)
-                .wait()
-                .map_err(zerr("estimates publisher"))?,
-        );
+        publishers.push(reliable_publisher(&session, keys::estimates(&run, shard))?);
     }
     let batches = HostBatches::create(&local, shards.clone(), limits)?;
     let done = Arc::new(AtomicBool::new(false));
@@ -392,7 +389,7 @@ fn host_side(
         batches.drain(|h, batch| {
             bytes::encode_batch(h, batch, &mut buf);
             let i = (h.shard - shards.start) as usize;
-            if let Err(e) = publishers[i].put(buf.clone()).wait() {
+            if let Err(e) = publishers[i].put(std::mem::take(&mut buf)).wait() {
                 error = Some(e);
             }
             if h.tick != HELLO_TICK {

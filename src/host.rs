@@ -9,9 +9,9 @@ use std::time::{Duration, Instant};
 use clap::Parser;
 use zenoh::Wait;
 
-use crate::cli::{HostArgs, ModelArgs, RunArgs, parse_robot_range};
+use crate::cli::{HostArgs, ModelArgs, RunArgs};
 use crate::gateway::{keys, open_session};
-use crate::launcher::{Plan, Site};
+use crate::launcher::{Plan, ServedPlan, ServedScenario, Site};
 
 fn bad_input(message: impl std::fmt::Display) -> ExitCode {
     eprintln!("error: {message}");
@@ -26,7 +26,7 @@ struct ModelFlags {
 }
 
 /// Asks `endpoint` for a run's plan until one answers or `timeout` passes.
-fn fetch_plan(endpoint: &str, timeout: Duration) -> Result<serde_json::Value, String> {
+fn fetch_plan(endpoint: &str, timeout: Duration) -> Result<ServedPlan, String> {
     let session = open_session(endpoint, false).map_err(|e| e.to_string())?;
     let deadline = Instant::now() + timeout;
     while Instant::now() < deadline {
@@ -75,62 +75,37 @@ pub fn run(args: HostArgs) -> ExitCode {
     }
 }
 
-fn attach(args: &HostArgs, served: &serde_json::Value) -> Result<ExitCode, String> {
-    let field = |k: &str| {
-        served
-            .get(k)
-            .ok_or_else(|| format!("the run's plan has no {k}"))
-    };
-    let number = |k: &str| -> Result<u64, String> {
-        field(k)?
-            .as_u64()
-            .ok_or_else(|| format!("the run's plan: {k} is not a number"))
-    };
-    let run = field("run")?.as_str().unwrap_or_default().to_string();
-    let remote = field("remote_robots")?;
-    let expected = parse_robot_range(&format!("{}..{}", remote[0], remote[1]))?;
-    if expected != args.robots {
+fn attach(args: &HostArgs, served: &ServedPlan) -> Result<ExitCode, String> {
+    let run = served.run.clone();
+    if served.remote_robots != args.robots {
         return Err(format!(
-            "--robots {}: the run on {} places robots {expected} on this host",
-            args.robots, args.connect
+            "--robots {}: the run on {} places robots {} on this host",
+            args.robots, args.connect, served.remote_robots
         ));
     }
-    let (seed, shard_size) = (number("seed")?, number("shard_size")? as u32);
-    let shards = field("shards")?;
-    let shards = shards[0].as_u64().unwrap_or(0) as u32..shards[1].as_u64().unwrap_or(0) as u32;
+    let (seed, shard_size, shards) = (served.seed, served.shard_size, served.shards.clone());
     let dir = std::env::temp_dir().join(format!("swarm-host-{run}-{}", args.name));
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let scenario = field("scenario")?;
-    let scenario_arg = match (scenario.get("builtin"), scenario.get("toml")) {
-        (Some(name), _) => name.as_str().unwrap_or_default().to_string(),
-        (None, Some(text)) => {
-            let name = scenario["file"].as_str().unwrap_or("scenario.toml");
-            let path = dir.join(name);
-            std::fs::write(&path, text.as_str().unwrap_or_default())
-                .map_err(|e| format!("{}: {e}", path.display()))?;
+    let scenario_arg = match &served.scenario {
+        ServedScenario::Builtin(name) => name.clone(),
+        ServedScenario::File { name, toml } => {
+            let path = dir.join(name.as_deref().unwrap_or("scenario.toml"));
+            std::fs::write(&path, toml).map_err(|e| format!("{}: {e}", path.display()))?;
             path.display().to_string()
         }
-        _ => return Err("the run's plan names no scenario".into()),
     };
-    let mut model_args = vec!["swarm".to_string()];
-    model_args.extend(
-        field("model_args")?
-            .as_array()
-            .into_iter()
-            .flatten()
-            .filter_map(|a| a.as_str().map(String::from)),
-    );
-    let model = ModelFlags::try_parse_from(&model_args)
+    let model_args = std::iter::once("swarm".to_string()).chain(served.model_args.clone());
+    let model = ModelFlags::try_parse_from(model_args)
         .map_err(|e| format!("the run's model flags: {e}"))?
         .model;
     let run_args = RunArgs {
         scenario: scenario_arg,
-        robots: Some(number("robots")? as u32),
-        ticks: Some(number("ticks")? as u32),
+        robots: Some(served.robots),
+        ticks: Some(served.ticks),
         seed: Some(seed),
         model,
         out: Some(dir.clone()),
-        window: number("window")? as u32,
+        window: served.window,
         shard_size: Some(shard_size),
         quiet: args.quiet,
         log_level: args.log_level.clone(),
@@ -151,7 +126,7 @@ fn attach(args: &HostArgs, served: &serde_json::Value) -> Result<ExitCode, Strin
         run: format!("{run}-{}", args.name),
         main: false,
         shards: shards.clone().collect(),
-        robots: (args.robots.first..=args.robots.last).collect(),
+        robots: args.robots.indices().collect(),
         gateway: Some(vec![
             "gateway".into(),
             "--connect".into(),

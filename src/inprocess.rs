@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use swarm_config::Scenario;
-use swarm_config::wire::MAX_CELLS;
+use swarm_config::wire::wire_posterior;
 use swarm_monitor::{Aggregator, EstimateRecord, Report, RunInfo, TruthRecord};
 use swarm_robot::SwarmFilters;
 use swarm_world::World;
@@ -77,10 +77,7 @@ pub fn simulate<W: Write>(
         agg.add_truth(tick, truth).map_err(io)?;
         agg.add_observations_sent(model.robots as u64);
         for (robot, estimate) in estimates.iter().enumerate() {
-            let mut posterior = [0.0f32; MAX_CELLS];
-            for (slot, v) in posterior.iter_mut().zip(filters.posterior(robot)) {
-                *slot = *v as f32;
-            }
+            let posterior = wire_posterior(filters.posterior(robot));
             agg.add_estimate(EstimateRecord {
                 robot: robot as u32,
                 tick,

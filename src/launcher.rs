@@ -59,6 +59,32 @@ pub struct Remote {
     pub shards: std::ops::Range<u32>,
 }
 
+/// What the run's gateway serves to `swarm host` (as JSON): everything a robots' host
+/// needs to start its part of the run with the run's own settings.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct ServedPlan {
+    pub run: String,
+    pub scenario: ServedScenario,
+    pub robots: u32,
+    pub ticks: u32,
+    pub seed: u64,
+    pub window: u32,
+    pub shard_size: u32,
+    /// The run's model flags (`ModelArgs::to_args`).
+    pub model_args: Vec<String>,
+    pub remote_robots: RobotRange,
+    /// The shards holding `remote_robots`.
+    pub shards: std::ops::Range<u32>,
+}
+
+/// A built-in scenario travels by name, a scenario file as its text.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ServedScenario {
+    Builtin(String),
+    File { name: Option<String>, toml: String },
+}
+
 /// What this host starts of a run.
 #[derive(Debug, Clone)]
 pub struct Site {
@@ -307,29 +333,29 @@ fn main_site(plan: &Plan, args: &RunArgs) -> Site {
     let robots = plan.scenario.model.robots as u32;
     let shards = robots.div_ceil(plan.shard_size);
     let (remote_shards, remote_robots) = match &plan.remote {
-        Some(r) => (r.shards.clone(), r.robots.first..r.robots.last + 1),
-        None => (0..0, 0..0),
+        Some(r) => (r.shards.clone(), Some(r.robots)),
+        None => (0..0, None),
     };
     let gateway = plan.remote.as_ref().map(|r| {
         let scenario = match &plan.scenario.source {
-            swarm_config::ScenarioSource::Builtin(name) => serde_json::json!({ "builtin": name }),
-            swarm_config::ScenarioSource::File(path) => serde_json::json!({
-                "file": path.file_name().map(|n| n.to_string_lossy().to_string()),
-                "toml": std::fs::read_to_string(path).unwrap_or_default(),
-            }),
+            swarm_config::ScenarioSource::Builtin(name) => ServedScenario::Builtin(name.clone()),
+            swarm_config::ScenarioSource::File(path) => ServedScenario::File {
+                name: path.file_name().map(|n| n.to_string_lossy().to_string()),
+                toml: std::fs::read_to_string(path).unwrap_or_default(),
+            },
         };
-        let served = serde_json::json!({
-            "run": run,
-            "scenario": scenario,
-            "robots": robots,
-            "ticks": plan.scenario.ticks,
-            "seed": plan.seed,
-            "window": plan.window,
-            "shard_size": plan.shard_size,
-            "model_args": args.model.to_args(),
-            "remote_robots": [r.robots.first, r.robots.last],
-            "shards": [r.shards.start, r.shards.end],
-        });
+        let served = ServedPlan {
+            run: run.clone(),
+            scenario,
+            robots,
+            ticks: plan.scenario.ticks,
+            seed: plan.seed,
+            window: plan.window,
+            shard_size: plan.shard_size,
+            model_args: args.model.to_args(),
+            remote_robots: r.robots,
+            shards: r.shards.clone(),
+        };
         vec![
             "gateway".to_string(),
             "--listen".into(),
@@ -337,14 +363,16 @@ fn main_site(plan: &Plan, args: &RunArgs) -> Site {
             "--shards".into(),
             format!("{}..{}", r.shards.start, r.shards.end),
             "--plan".into(),
-            served.to_string(),
+            serde_json::to_string(&served).expect("a plan is plain data"),
         ]
     });
     Site {
         run,
         main: true,
         shards: (0..shards).filter(|k| !remote_shards.contains(k)).collect(),
-        robots: (0..robots).filter(|i| !remote_robots.contains(i)).collect(),
+        robots: (0..robots)
+            .filter(|i| !remote_robots.is_some_and(|r| r.indices().contains(i)))
+            .collect(),
         gateway,
         host_label: plan
             .remote
@@ -812,14 +840,10 @@ impl Supervisor {
     /// When the monitor could not write a report (it died), writes what the launcher knows
     /// as a partial one, so a failed run always leaves `report.json` with `complete: false`.
     fn ensure_report(&self, failure: &str, last_tick: u32) {
-        let path = self.out.join(output::REPORT);
         if let Some(mut report) = output::read_report(&self.out) {
             report["failure"] = failure.into();
             report["complete"] = false.into();
-            let _ = std::fs::write(
-                &path,
-                serde_json::to_string_pretty(&report).expect("json") + "\n",
-            );
+            let _ = output::write_report(&self.out, &report);
             return;
         }
         let report = serde_json::json!({
@@ -833,16 +857,11 @@ impl Supervisor {
             "written_by": "launcher (the monitor left no report)",
             "ticks_completed": last_tick,
         });
-        let tmp = self.out.join(".report.json.tmp");
-        let _ = std::fs::write(
-            &tmp,
-            serde_json::to_string_pretty(&report).expect("json") + "\n",
-        )
-        .and_then(|_| std::fs::rename(&tmp, &path));
+        let _ = output::write_report(&self.out, &report);
     }
 
     /// Adds `remote_hosts` to the report: the robots' host, whether it joined, and the tick
-    /// from which it was lost. Written to a temporary file and renamed into place.
+    /// from which it was lost.
     fn note_remote_host(&self) {
         let Some(mut report) = output::read_report(&self.out) else {
             return;
@@ -853,12 +872,7 @@ impl Supervisor {
             "joined": self.host.is_some(),
             "lost_from_tick": self.host_lost,
         }]);
-        let tmp = self.out.join(".report.json.tmp");
-        let _ = std::fs::write(
-            &tmp,
-            serde_json::to_string_pretty(&report).expect("json") + "\n",
-        )
-        .and_then(|_| std::fs::rename(&tmp, self.out.join(output::REPORT)));
+        let _ = output::write_report(&self.out, &report);
     }
 
     fn supervise(&mut self) -> ExitCode {

@@ -62,6 +62,17 @@ pub fn check_out_dir(dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
+/// Writes `report` as the run's `report.json` in `dir`, through a temporary file renamed
+/// into place, so a reader never sees half of one.
+pub fn write_report(dir: &Path, report: &serde_json::Value) -> std::io::Result<()> {
+    let tmp = dir.join(".report.json.tmp");
+    std::fs::write(
+        &tmp,
+        serde_json::to_string_pretty(report).expect("json") + "\n",
+    )?;
+    std::fs::rename(&tmp, dir.join(REPORT))
+}
+
 pub fn read_report(dir: &Path) -> Option<serde_json::Value> {
     let text = std::fs::read_to_string(dir.join(REPORT)).ok()?;
     serde_json::from_str(&text).ok()

@@ -25,6 +25,20 @@ fn spawn(args: &[&str]) -> Child {
         .unwrap()
 }
 
+/// `swarm host` for robots 23..44 of the run listening on `endpoint`, as host `name`.
+fn spawn_host(endpoint: &str, name: &str) -> Child {
+    spawn(&[
+        "host",
+        "--quiet",
+        "--connect",
+        endpoint,
+        "--robots",
+        "23..44",
+        "--name",
+        name,
+    ])
+}
+
 /// Waits for `child` at most `limit`; kills it and fails if it is still running then.
 fn finish(mut child: Child, limit: Duration, what: &str) -> (Option<i32>, String) {
     let deadline = Instant::now() + limit;
@@ -64,16 +78,7 @@ fn half_the_robots_on_another_host_give_the_all_local_trace_and_lose_nothing() {
         "--out",
         linked.to_str().unwrap(),
     ]);
-    let host = spawn(&[
-        "host",
-        "--quiet",
-        "--connect",
-        &endpoint,
-        "--robots",
-        "23..44",
-        "--name",
-        "lab2",
-    ]);
+    let host = spawn_host(&endpoint, "lab2");
     let (host_code, host_err) = finish(host, Duration::from_secs(60), "swarm host");
     let (main_code, main_err) = finish(main, Duration::from_secs(60), "swarm run");
     assert_eq!(main_code, Some(0), "{main_err}");
@@ -125,16 +130,7 @@ fn run_and_lose_the_host(
     ];
     args.extend_from_slice(extra);
     let main = spawn(&args);
-    let host = spawn(&[
-        "host",
-        "--quiet",
-        "--connect",
-        &endpoint,
-        "--robots",
-        "23..44",
-        "--name",
-        name,
-    ]);
+    let host = spawn_host(&endpoint, name);
     let started = Instant::now();
     let gateway = loop {
         let gateways: Vec<u32> = children_of(host.id())

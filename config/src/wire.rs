@@ -9,6 +9,16 @@ use iceoryx2::prelude::ZeroCopySend;
 /// Largest number of cells; the posterior is a fixed-size array of this length.
 pub const MAX_CELLS: usize = 32;
 
+/// A posterior as the wire carries it: `f32`, the first `p.len()` (at most [`MAX_CELLS`])
+/// entries valid, the rest zero.
+pub fn wire_posterior(p: &[f64]) -> [f32; MAX_CELLS] {
+    let mut out = [0.0f32; MAX_CELLS];
+    for (slot, v) in out.iter_mut().zip(p) {
+        *slot = *v as f32;
+    }
+    out
+}
+
 /// `tick` of the hello message a robot sends once its ports are up, before any observation.
 pub const HELLO_TICK: u32 = 0;
 
@@ -103,6 +113,17 @@ pub struct EstimateBatchHeader {
     /// Observations of this tick that reached a robot of the shard.
     pub delivered: u32,
     pub _reserved: u32,
+}
+
+impl EstimateBatchHeader {
+    pub fn new(tick: u32, shard: u32, delivered: u32) -> Self {
+        Self {
+            tick,
+            shard,
+            delivered,
+            _reserved: 0,
+        }
+    }
 }
 
 /// Header of the world → monitor truth sample for one tick; the payload is one
@@ -351,12 +372,7 @@ pub mod bytes {
             m.entropy = 1.25;
             m.observation_published_ns = 42;
             m.posterior[3] = 0.75;
-            let bh = EstimateBatchHeader {
-                tick: 7,
-                shard: 1,
-                delivered: 22,
-                _reserved: 0,
-            };
+            let bh = EstimateBatchHeader::new(7, 1, 22);
             encode_batch(&bh, &[m, EstimateMsg::missing(25, 7)], &mut buf);
             let mut batch = Vec::new();
             let got = decode_batch(&buf, &mut batch).unwrap();

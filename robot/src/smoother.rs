@@ -24,6 +24,8 @@ pub fn smooth(model: &Model, bits: &[bool]) -> Vec<DVector<f64>> {
 pub struct Smoother {
     model: Model,
     emission: EmissionModel,
+    /// `P^T`, for the backward pass.
+    transposed: crate::filter::SparseTransition,
     /// `(G_1(k), G_0(k))` for ticks `1..=likelihoods.len()`.
     likelihoods: Vec<(DVector<f64>, DVector<f64>)>,
     /// Filtered posteriors of the sequence being smoothed, `M` per tick.
@@ -35,6 +37,7 @@ impl Smoother {
         Self {
             model: model.clone(),
             emission: EmissionModel::new(model),
+            transposed: crate::filter::SparseTransition::new(model.transition_matrix()).transpose(),
             likelihoods: Vec::new(),
             forward: Vec::new(),
         }
@@ -67,8 +70,6 @@ impl Smoother {
             filter.observe(self.likelihood(k + 1, *bit));
             forward.extend_from_slice(filter.posterior().as_slice());
         }
-        let transposed =
-            crate::filter::SparseTransition::new(self.model.transition_matrix()).transpose();
         let mut beta = DVector::from_element(m, 1.0);
         let mut scratch = DVector::zeros(m);
         let mut gamma = vec![0.0; m];
@@ -88,7 +89,7 @@ impl Smoother {
             if k > 0 {
                 scratch.copy_from(self.likelihood(k + 1, bits[k]));
                 scratch.component_mul_assign(&beta);
-                transposed.apply(&scratch, &mut beta);
+                self.transposed.apply(&scratch, &mut beta);
                 let total = beta.sum();
                 if total > 0.0 && total.is_finite() {
                     beta /= total;

@@ -51,10 +51,9 @@ pub struct TransportResult {
 }
 
 /// Ticks for a run of `robots` at `window`: about `work` robot updates, and at least 30
-/// full windows up to 2 M updates (never fewer than 10 windows). The first window also pays
-/// for opening iceoryx2's connections (they open on first use) and warming caches; with ten
-/// windows a run at N = 1,000, W = 64 measured 0.46 M updates/s, with 31 windows 0.57 M and
-/// with 100 windows 0.65 M.
+/// full windows up to 2 M updates (never fewer than 10 windows). The first windows run
+/// slower than the steady state (cold caches, first touches of fresh buffers): at N = 1,000,
+/// W = 64, 30 windows measured 0.96–1.10 M updates/s and 200 windows 1.45 M.
 fn ticks_for(robots: usize, window: u32, work: u64, fixed: Option<u32>) -> u32 {
     let windows = (30 * window).min(((2_000_000 / robots as u64) as u32).max(10 * window));
     fixed.unwrap_or_else(|| ((work / robots as u64).clamp(20, 5000) as u32).max(windows))
@@ -111,9 +110,19 @@ fn swarm_run(
     }
     let output = cmd.output().map_err(|e| e.to_string())?;
     if !output.status.success() {
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        return Err(stderr.lines().last().unwrap_or("failed").to_string());
+        return Err(last_error_line(&output));
     }
+    run_outputs(out)
+}
+
+/// The last line a failed process wrote on stderr: its error message.
+fn last_error_line(output: &std::process::Output) -> String {
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    stderr.lines().last().unwrap_or("failed").to_string()
+}
+
+/// A finished run's `report.json` and, if there is one, its `processes.json`.
+fn run_outputs(out: &Path) -> Result<(serde_json::Value, Option<serde_json::Value>), String> {
     let read = |name: &str| -> Option<serde_json::Value> {
         serde_json::from_str(&std::fs::read_to_string(out.join(name)).ok()?).ok()
     };
@@ -160,18 +169,10 @@ fn zenoh_run(
     let main = main.wait_with_output().map_err(|e| e.to_string())?;
     for (what, o) in [("run", &main), ("host", &host)] {
         if !o.status.success() {
-            let stderr = String::from_utf8_lossy(&o.stderr);
-            return Err(format!(
-                "{what}: {}",
-                stderr.lines().last().unwrap_or("failed")
-            ));
+            return Err(format!("{what}: {}", last_error_line(o)));
         }
     }
-    let read = |name: &str| -> Option<serde_json::Value> {
-        serde_json::from_str(&std::fs::read_to_string(out.join(name)).ok()?).ok()
-    };
-    let report = read("report.json").ok_or("no report.json")?;
-    Ok((report, read("processes.json")))
+    run_outputs(out)
 }
 
 fn from_report(

@@ -4,7 +4,7 @@
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
-use swarm_config::wire::{EstimateMsg, MAX_CELLS};
+use swarm_config::wire::{EstimateMsg, wire_posterior};
 use swarm_robot::Localizer;
 use swarm_transport::RobotPorts;
 
@@ -83,14 +83,7 @@ fn run(
             msg.observation_published_ns = obs.published_ns;
             let posterior = localizer.posterior();
             msg.cells = posterior.len() as u16;
-            for (slot, p) in msg
-                .posterior
-                .iter_mut()
-                .zip(posterior.iter())
-                .take(MAX_CELLS)
-            {
-                *slot = *p as f32;
-            }
+            msg.posterior = wire_posterior(posterior.as_slice());
             estimates.push(msg);
         }
         if let (Some(oldest), Some(newest)) = (estimates.first(), estimates.last()) {

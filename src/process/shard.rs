@@ -227,14 +227,17 @@ fn run(
             ports.connect_robots()?;
             batch.clear();
             batch.extend(hello.iter().map(|h| h.expect("every robot said hello")));
-            ports.publish_batch(header(HELLO_TICK, args.shard, 0), &batch)?;
+            ports.publish_batch(EstimateBatchHeader::new(HELLO_TICK, args.shard, 0), &batch)?;
             hello_sent = true;
         }
         while pending.front().is_some_and(|p| p.received == size) {
             let done = pending.pop_front().expect("a complete tick");
             batch.clear();
             batch.extend(done.estimates.iter().map(|e| e.expect("complete")));
-            ports.publish_batch(header(done.tick, args.shard, done.delivered), &batch)?;
+            ports.publish_batch(
+                EstimateBatchHeader::new(done.tick, args.shard, done.delivered),
+                &batch,
+            )?;
             next_tick = done.tick + 1;
         }
     }
@@ -253,13 +256,4 @@ fn control_lines() -> std::sync::mpsc::Receiver<String> {
         }
     });
     rx
-}
-
-fn header(tick: u32, shard: u32, delivered: u32) -> EstimateBatchHeader {
-    EstimateBatchHeader {
-        tick,
-        shard,
-        delivered,
-        _reserved: 0,
-    }
 }

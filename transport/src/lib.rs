@@ -247,23 +247,6 @@ fn send_in_slices<T: std::fmt::Debug + ZeroCopySend + Copy>(
     Ok(reached_all)
 }
 
-/// Sends one tick of `bits` with `header` on `publisher`; the number of receivers reached.
-fn send_bits_on(
-    publisher: &Publisher<Ipc, [u8], ShardBitsHeader>,
-    shard: u32,
-    header: ShardBitsHeader,
-    bits: &[u8],
-) -> Result<usize> {
-    let mut sample = publisher
-        .loan_slice_uninit(bits.len())
-        .map_err(|e| err(format!("loaning bits sample of shard {shard}"), e))?;
-    *sample.user_header_mut() = header;
-    sample
-        .write_from_slice(bits)
-        .send()
-        .map_err(|e| err(format!("bits to shard {shard}"), e))
-}
-
 /// Calls `f` for every tick of bits waiting on `subscriber`.
 fn drain_bits_on(
     subscriber: &Subscriber<Ipc, [u8], ShardBitsHeader>,
@@ -326,25 +309,80 @@ fn drain_batches_on(
 type BitsPublisher = Publisher<Ipc, [u8], ShardBitsHeader>;
 type BitsSubscriber = Subscriber<Ipc, [u8], ShardBitsHeader>;
 
-/// What sends `shard` its bits and wakes it: the bits publisher and the shard's wake-up
+/// What sends a shard its bits and wakes it: the bits publisher and the shard's wake-up
 /// notifier (the world's side, or a gateway standing in for the world).
-fn shard_outbox(
-    node: &Node<Ipc>,
-    run: &str,
+struct ShardOutbox {
     shard: u32,
-    limits: Limits,
-) -> Result<(BitsPublisher, Notifier<Ipc>)> {
-    let bits = shard_bits_service(node, run, shard, limits)?
-        .publisher_builder()
-        .initial_max_slice_len(limits.shard_robots(shard).len())
-        .backpressure_strategy(BackpressureStrategy::DiscardData)
-        .create()
-        .map_err(|e| err(format!("bits publisher of shard {shard}"), e))?;
-    let wake = shard_wake_service(node, run, shard, limits)?
+    bits: BitsPublisher,
+    wake: Notifier<Ipc>,
+    /// The event id of the world on the shard's wake-up event (one past its last robot).
+    world_id: usize,
+}
+
+impl ShardOutbox {
+    fn create(node: &Node<Ipc>, run: &str, shard: u32, limits: Limits) -> Result<Self> {
+        let robots = limits.shard_robots(shard).len();
+        let bits = shard_bits_service(node, run, shard, limits)?
+            .publisher_builder()
+            .initial_max_slice_len(robots)
+            .backpressure_strategy(BackpressureStrategy::DiscardData)
+            .create()
+            .map_err(|e| err(format!("bits publisher of shard {shard}"), e))?;
+        let wake = shard_wake_service(node, run, shard, limits)?
+            .notifier_builder()
+            .create()
+            .map_err(|e| err("shard wake notifier", e))?;
+        Ok(Self {
+            shard,
+            bits,
+            wake,
+            world_id: robots,
+        })
+    }
+
+    /// Sends one tick of `bits` with `header`; `Ok(false)` if it reached no shard process.
+    fn send(&self, header: ShardBitsHeader, bits: &[u8]) -> Result<bool> {
+        let shard = self.shard;
+        let mut sample = self
+            .bits
+            .loan_slice_uninit(bits.len())
+            .map_err(|e| err(format!("loaning bits sample of shard {shard}"), e))?;
+        *sample.user_header_mut() = header;
+        let reached = sample
+            .write_from_slice(bits)
+            .send()
+            .map_err(|e| err(format!("bits to shard {shard}"), e))?;
+        Ok(reached > 0)
+    }
+
+    /// Wakes the shard to read what it was sent.
+    fn wake(&self) -> Result<()> {
+        self.wake
+            .notify_with_custom_event_id(EventId::new(self.world_id))
+            .map_err(|e| err(format!("waking shard {}", self.shard), e))?;
+        Ok(())
+    }
+}
+
+/// The item of shard `shard` in `items`, which hold shards `first..` in order.
+fn of_shard<T>(items: &[T], first: u32, shard: u32) -> Option<&T> {
+    shard.checked_sub(first).and_then(|i| items.get(i as usize))
+}
+
+/// The notifier every shard (or stand-in) and the world wake the monitor with.
+fn monitor_notifier(node: &Node<Ipc>, run: &str, limits: Limits) -> Result<Notifier<Ipc>> {
+    monitor_wake_service(node, run, limits)?
         .notifier_builder()
         .create()
-        .map_err(|e| err("shard wake notifier", e))?;
-    Ok((bits, wake))
+        .map_err(|e| err("monitor wake notifier", e))
+}
+
+/// The monitor's wake-up listener (the monitor's, or a gateway standing in for it).
+fn monitor_listener(node: &Node<Ipc>, run: &str, limits: Limits) -> Result<Listener<Ipc>> {
+    monitor_wake_service(node, run, limits)?
+        .listener_builder()
+        .create()
+        .map_err(|e| err("monitor wake listener", e))
 }
 
 /// What receives `shard`'s bits and wake-ups: the bits subscriber and the shard's wake-up
@@ -400,10 +438,7 @@ fn batch_subscriber(
 /// publisher, and the progress subscriber with its wake-up listener. Nothing per robot.
 pub struct WorldPorts {
     _node: Node<Ipc>,
-    bits: Vec<Publisher<Ipc, [u8], ShardBitsHeader>>,
-    shard_wake: Vec<Notifier<Ipc>>,
-    /// Event id the world uses on each shard's wake-up event.
-    shard_world_id: Vec<usize>,
+    shards: Vec<ShardOutbox>,
     truth: Publisher<Ipc, [RobotTruth], TruthHeader>,
     monitor_wake: Notifier<Ipc>,
     progress: Subscriber<Ipc, Progress, ()>,
@@ -413,23 +448,16 @@ pub struct WorldPorts {
 impl WorldPorts {
     pub fn create(run: &str, limits: Limits) -> Result<Self> {
         let node = node(run, "world")?;
-        let mut bits = Vec::new();
-        let mut shard_wake = Vec::new();
-        for shard in 0..limits.shards() {
-            let (publisher, notifier) = shard_outbox(&node, run, shard, limits)?;
-            bits.push(publisher);
-            shard_wake.push(notifier);
-        }
+        let shards = (0..limits.shards())
+            .map(|shard| ShardOutbox::create(&node, run, shard, limits))
+            .collect::<Result<_>>()?;
         let truth = truth_service(&node, run, limits)?
             .publisher_builder()
             .initial_max_slice_len(limits.robots as usize)
             .backpressure_strategy(BackpressureStrategy::DiscardData)
             .create()
             .map_err(|e| err("truth publisher", e))?;
-        let monitor_wake = monitor_wake_service(&node, run, limits)?
-            .notifier_builder()
-            .create()
-            .map_err(|e| err("monitor wake notifier", e))?;
+        let monitor_wake = monitor_notifier(&node, run, limits)?;
         let progress = progress_service(&node, run)?
             .subscriber_builder()
             .create()
@@ -440,11 +468,7 @@ impl WorldPorts {
             .map_err(|e| err("world wake listener", e))?;
         Ok(Self {
             _node: node,
-            bits,
-            shard_wake,
-            shard_world_id: (0..limits.shards())
-                .map(|k| limits.shard_robots(k).len())
-                .collect(),
+            shards,
             truth,
             monitor_wake,
             progress,
@@ -455,16 +479,12 @@ impl WorldPorts {
     /// Sends shard `shard` the bits of its robots for one tick; `Ok(false)` if it reached
     /// no shard process.
     pub fn send_bits(&self, shard: u32, header: ShardBitsHeader, bits: &[u8]) -> Result<bool> {
-        Ok(send_bits_on(&self.bits[shard as usize], shard, header, bits)? > 0)
+        self.shards[shard as usize].send(header, bits)
     }
 
     /// Wakes shard `shard` to read what it was sent.
     pub fn wake_shard(&self, shard: u32) -> Result<()> {
-        let id = self.shard_world_id[shard as usize];
-        self.shard_wake[shard as usize]
-            .notify_with_custom_event_id(EventId::new(id))
-            .map_err(|e| err(format!("waking shard {shard}"), e))?;
-        Ok(())
+        self.shards[shard as usize].wake()
     }
 
     /// Publishes the truth of a tick to the monitor and wakes it.
@@ -656,9 +676,8 @@ impl RobotPorts {
         })
     }
 
-    /// Appends every unread observation to `into`, in tick order; how many there were.
-    pub fn receive(&self, into: &mut Vec<Observation>) -> Result<usize> {
-        let before = into.len();
+    /// Appends every unread observation to `into`, in tick order.
+    pub fn receive(&self, into: &mut Vec<Observation>) -> Result<()> {
         while let Some(sample) = self
             .collision
             .receive()
@@ -666,7 +685,7 @@ impl RobotPorts {
         {
             into.extend_from_slice(sample.payload());
         }
-        Ok(into.len() - before)
+        Ok(())
     }
 
     /// Publishes estimates, a few per sample; `Ok(false)` if one reached no shard.
@@ -734,10 +753,7 @@ impl ShardPorts {
         }
         let (bits, wake) = shard_inbox(&node, run, shard, limits)?;
         let batch = batch_publisher(&node, run, shard, limits)?;
-        let monitor_wake = monitor_wake_service(&node, run, limits)?
-            .notifier_builder()
-            .create()
-            .map_err(|e| err("monitor wake notifier", e))?;
+        let monitor_wake = monitor_notifier(&node, run, limits)?;
         Ok(Self {
             _node: node,
             first_robot: robots.start,
@@ -877,10 +893,7 @@ impl MonitorPorts {
             .buffer_size(limits.buffer() + 1)
             .create()
             .map_err(|e| err("truth subscriber", e))?;
-        let wake = monitor_wake_service(&node, run, limits)?
-            .listener_builder()
-            .create()
-            .map_err(|e| err("monitor wake listener", e))?;
+        let wake = monitor_listener(&node, run, limits)?;
         let progress = progress_service(&node, run)?
             .publisher_builder()
             .create()
@@ -992,10 +1005,7 @@ impl StandInBatches {
         for shard in shards.clone() {
             batches.push(batch_publisher(&node, run, shard, limits)?);
         }
-        let monitor_wake = monitor_wake_service(&node, run, limits)?
-            .notifier_builder()
-            .create()
-            .map_err(|e| err("monitor wake notifier", e))?;
+        let monitor_wake = monitor_notifier(&node, run, limits)?;
         Ok(Self {
             _node: node,
             first_shard: shards.start,
@@ -1006,10 +1016,7 @@ impl StandInBatches {
 
     /// Publishes shard `header.shard`'s batch to the monitor and wakes it.
     pub fn publish(&self, header: EstimateBatchHeader, batch: &[EstimateMsg]) -> Result<()> {
-        let publisher = header
-            .shard
-            .checked_sub(self.first_shard)
-            .and_then(|i| self.batches.get(i as usize))
+        let publisher = of_shard(&self.batches, self.first_shard, header.shard)
             .ok_or_else(|| format!("a batch of shard {}, which is not remote", header.shard))?;
         publish_batch_on(publisher, &self.monitor_wake, header, batch)
     }
@@ -1021,42 +1028,31 @@ impl StandInBatches {
 pub struct HostBits {
     _node: Node<Ipc>,
     first_shard: u32,
-    bits: Vec<Publisher<Ipc, [u8], ShardBitsHeader>>,
-    wake: Vec<(Notifier<Ipc>, usize)>,
+    shards: Vec<ShardOutbox>,
 }
 
 impl HostBits {
     pub fn create(run: &str, shards: std::ops::Range<u32>, limits: Limits) -> Result<Self> {
         let node = node(run, "gateway-world")?;
-        let mut bits = Vec::new();
-        let mut wake = Vec::new();
-        for shard in shards.clone() {
-            let (publisher, notifier) = shard_outbox(&node, run, shard, limits)?;
-            bits.push(publisher);
-            wake.push((notifier, limits.shard_robots(shard).len()));
-        }
+        let outboxes = shards
+            .clone()
+            .map(|shard| ShardOutbox::create(&node, run, shard, limits))
+            .collect::<Result<_>>()?;
         Ok(Self {
             _node: node,
             first_shard: shards.start,
-            bits,
-            wake,
+            shards: outboxes,
         })
     }
 
     /// Hands local shard `header`'s shard the bits of one tick and wakes it; `Ok(false)`
     /// if no shard process received them.
     pub fn send(&self, shard: u32, header: ShardBitsHeader, bits: &[u8]) -> Result<bool> {
-        let i = shard
-            .checked_sub(self.first_shard)
-            .map(|i| i as usize)
-            .filter(|i| *i < self.bits.len())
+        let outbox = of_shard(&self.shards, self.first_shard, shard)
             .ok_or_else(|| format!("bits of shard {shard}, which is not on this host"))?;
-        let reached = send_bits_on(&self.bits[i], shard, header, bits)?;
-        let (notifier, world_id) = &self.wake[i];
-        notifier
-            .notify_with_custom_event_id(EventId::new(*world_id))
-            .map_err(|e| err(format!("waking shard {shard}"), e))?;
-        Ok(reached > 0)
+        let reached = outbox.send(header, bits)?;
+        outbox.wake()?;
+        Ok(reached)
     }
 }
 
@@ -1076,10 +1072,7 @@ impl HostBatches {
         for shard in shards.clone() {
             batches.push(batch_subscriber(&node, run, shard, limits)?);
         }
-        let wake = monitor_wake_service(&node, run, limits)?
-            .listener_builder()
-            .create()
-            .map_err(|e| err("monitor wake listener", e))?;
+        let wake = monitor_listener(&node, run, limits)?;
         Ok(Self {
             _node: node,
             first_shard: shards.start,
