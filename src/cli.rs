@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
 use swarm_config::Estimator;
+use swarm_wire::spec::IndexRange;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -45,7 +46,7 @@ pub enum Command {
     /// [process] The bridge between this host's shared memory and the zenoh link (spawned
     /// by `swarm run --listen` and `swarm host`; needs the `zenoh` feature).
     #[command(hide = true)]
-    Gateway(GatewayArgs),
+    Gateway(ProcessArgs),
     /// [process] The world of a run (spawned by `swarm run`).
     #[command(hide = true)]
     World(ProcessArgs),
@@ -54,7 +55,7 @@ pub enum Command {
     Robot(RobotArgs),
     /// [process] The monitor of a run (spawned by `swarm run`).
     #[command(hide = true)]
-    Monitor(MonitorArgs),
+    Monitor(ProcessArgs),
     /// [process] A shard relaying for a group of robots (spawned by `swarm run`).
     #[command(hide = true)]
     Shard(ShardArgs),
@@ -124,8 +125,8 @@ pub struct RunArgs {
     #[arg(long)]
     pub listen: Option<String>,
     /// Robots `A..B` (inclusive) that run on another host, attached with `swarm host`.
-    #[arg(long, value_parser = parse_robot_range)]
-    pub remote_robots: Option<RobotRange>,
+    #[arg(long, value_parser = parse_range)]
+    pub remote_robots: Option<IndexRange>,
     /// End the run (exit 1) when a robots' host is lost, instead of counting its robots as
     /// lost and going on.
     #[arg(long)]
@@ -264,27 +265,13 @@ pub struct CleanArgs {
     pub dry_run: bool,
 }
 
-/// What every process of a run is told.
+/// What every process of a run is told: where the run spec is. Everything else it knows
+/// comes from there.
 #[derive(Debug, Args, Clone)]
 pub struct ProcessArgs {
-    /// Run id: namespaces every service and shared-memory file of the run.
+    /// The run spec (`spec.json`) the launcher wrote.
     #[arg(long)]
-    pub run: String,
-    #[arg(long)]
-    pub scenario: String,
-    #[arg(long)]
-    pub robots: u32,
-    #[arg(long)]
-    pub ticks: u32,
-    #[arg(long)]
-    pub seed: u64,
-    #[arg(long)]
-    pub window: u32,
-    /// Robots per shard process.
-    #[arg(long)]
-    pub shard_size: u32,
-    #[command(flatten)]
-    pub model: ModelArgs,
+    pub spec: PathBuf,
 }
 
 /// What the robots run and what their sensor does, as the command line may change it.
@@ -326,63 +313,11 @@ impl ModelArgs {
             noise_unaware: self.noise_unaware,
         }
     }
-
-    /// The same settings as arguments for a spawned process.
-    pub fn to_args(&self) -> Vec<String> {
-        let mut args = Vec::new();
-        if let Some(e) = self.emission {
-            args.extend(["--emission".into(), e.as_arg().into()]);
-        }
-        if let Some(e) = self.estimator {
-            args.extend(["--estimator".into(), e.to_string()]);
-        }
-        if let Some(m) = self.miss {
-            args.extend(["--miss".into(), m.to_string()]);
-        }
-        if let Some(f) = self.false_alarm {
-            args.extend(["--false-alarm".into(), f.to_string()]);
-        }
-        if self.noise_unaware {
-            args.push("--noise-unaware".into());
-        }
-        args
-    }
 }
 
-/// Robots `first..=last`, written `A..B` (both included).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-pub struct RobotRange {
-    pub first: u32,
-    pub last: u32,
-}
-
-impl RobotRange {
-    /// The robot indices, in order.
-    pub fn indices(&self) -> std::ops::RangeInclusive<u32> {
-        self.first..=self.last
-    }
-}
-
-impl std::fmt::Display for RobotRange {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}..{}", self.first, self.last)
-    }
-}
-
-pub fn parse_robot_range(s: &str) -> Result<RobotRange, String> {
-    let (a, b) = s
-        .split_once("..")
-        .ok_or_else(|| format!("expected A..B (robot indices, both included), got {s:?}"))?;
-    let number = |t: &str| {
-        t.trim()
-            .parse::<u32>()
-            .map_err(|_| format!("{t:?} is not a robot index"))
-    };
-    let (first, last) = (number(a)?, number(b)?);
-    if first > last {
-        return Err(format!("{s}: the first robot comes after the last"));
-    }
-    Ok(RobotRange { first, last })
+/// Parses `A..B` (both included) for clap.
+pub fn parse_range(s: &str) -> Result<IndexRange, String> {
+    s.parse()
 }
 
 #[derive(Debug, Args, Clone)]
@@ -391,8 +326,8 @@ pub struct HostArgs {
     #[arg(long)]
     pub connect: String,
     /// The robots to run here, `A..B` as given to `swarm run --remote-robots`.
-    #[arg(long, value_parser = parse_robot_range)]
-    pub robots: RobotRange,
+    #[arg(long, value_parser = parse_range)]
+    pub robots: IndexRange,
     /// This host's name in the run's report (letters, digits and '-').
     #[arg(long, default_value = "host")]
     pub name: String,
@@ -409,40 +344,9 @@ pub struct HostArgs {
 }
 
 #[derive(Debug, Args, Clone)]
-pub struct GatewayArgs {
-    #[command(flatten)]
-    pub common: ProcessArgs,
-    /// On the run's host: the endpoint to listen on.
-    #[arg(long)]
-    pub listen: Option<String>,
-    /// On a robots' host: the run's endpoint.
-    #[arg(long)]
-    pub connect: Option<String>,
-    /// The shards this gateway bridges, `a..b` (b excluded).
-    #[arg(long, value_parser = parse_shards)]
-    pub shards: std::ops::Range<u32>,
-    /// On a robots' host: the run id on the link (`--run` is this host's own namespace).
-    #[arg(long)]
-    pub link_run: Option<String>,
-    /// On a robots' host: its name.
-    #[arg(long)]
-    pub host_name: Option<String>,
-    /// On the run's host: the plan (JSON) served to `swarm host`.
-    #[arg(long)]
-    pub plan: Option<String>,
-}
-
-fn parse_shards(s: &str) -> Result<std::ops::Range<u32>, String> {
-    let (a, b) = s.split_once("..").ok_or("expected a..b")?;
-    let a: u32 = a.parse().map_err(|_| "not a shard index")?;
-    let b: u32 = b.parse().map_err(|_| "not a shard index")?;
-    Ok(a..b)
-}
-
-#[derive(Debug, Args, Clone)]
 pub struct ShardArgs {
     #[command(flatten)]
-    pub common: ProcessArgs,
+    pub process: ProcessArgs,
     /// This shard's index.
     #[arg(long)]
     pub shard: u32,
@@ -469,20 +373,10 @@ impl From<EmissionArg> for swarm_config::EmissionFile {
     }
 }
 
-impl EmissionArg {
-    pub fn as_arg(self) -> &'static str {
-        match self {
-            EmissionArg::MeanField => "mean-field",
-            EmissionArg::MeanFieldCorrected => "mean-field-corrected",
-            EmissionArg::Calibrated => "calibrated",
-        }
-    }
-}
-
 #[derive(Debug, Args, Clone)]
 pub struct RobotArgs {
     #[command(flatten)]
-    pub common: ProcessArgs,
+    pub process: ProcessArgs,
     /// This robot's index.
     #[arg(long)]
     pub robot: u32,
@@ -491,14 +385,30 @@ pub struct RobotArgs {
     pub join: bool,
 }
 
-#[derive(Debug, Args, Clone)]
-pub struct MonitorArgs {
-    #[command(flatten)]
-    pub common: ProcessArgs,
-    /// Directory the trace and report are written to.
-    #[arg(long)]
-    pub out: PathBuf,
-    /// Write no trace.
-    #[arg(long)]
-    pub no_trace: bool,
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_include_both_ends_and_refuse_reversed_or_malformed_ones() {
+        let r = parse_range("23..44").unwrap();
+        assert_eq!((r.first, r.last, r.len()), (23, 44, 22));
+        assert!(r.contains(44) && !r.contains(45));
+        assert_eq!(parse_range("7").unwrap().len(), 1);
+        assert_eq!(parse_range("1..=3").unwrap().last, 3);
+        assert!(parse_range("44..23").unwrap_err().contains("after"));
+        assert!(parse_range("a..3").is_err());
+        assert!(parse_range("-1..3").is_err());
+        assert_eq!(r.to_string().parse::<IndexRange>(), Ok(r));
+    }
+
+    #[test]
+    fn a_bare_swarm_runs_the_default_scenario() {
+        let cli = Cli::try_parse_from(["swarm"]).unwrap();
+        assert!(cli.command.is_none());
+        match Command::default() {
+            Command::Run(args) => assert_eq!(args.scenario, "ring10"),
+            _ => panic!("the default command is run"),
+        }
+    }
 }

@@ -1,23 +1,20 @@
 //! `swarm`: the launcher and every process of a swarm run in one binary.
 //!
-//! `swarm run` is what users call; `swarm world`, `swarm robot` and `swarm monitor` are the
-//! processes the launcher spawns (one binary, so a launcher can never start a stale or
-//! missing robot build).
+//! `swarm run` is what users call; `swarm world`, `swarm shard`, `swarm robot`,
+//! `swarm monitor` and `swarm gateway` are the processes the launcher spawns, each given
+//! only the path of the run spec and its index (one binary, so a launcher can never start a
+//! stale or missing robot build).
+//!
+//! Layout: [`cli`] (the flags), [`run`] (planning, machine limits, the supervisor, clean-up,
+//! the in-process mode), [`commands`] (every other subcommand), [`process`] (the thin shells
+//! of the spawned processes), [`exit`] (exit codes), [`output`] (the run directory).
 
-mod bench;
-mod calibrate;
 mod cli;
-mod collide;
-mod compare;
-#[cfg(feature = "zenoh")]
-mod gateway;
-#[cfg(feature = "zenoh")]
-mod host;
-mod inprocess;
-mod launcher;
+mod commands;
+mod exit;
 mod output;
 mod process;
-mod resources;
+mod run;
 mod signals;
 
 use std::process::ExitCode;
@@ -26,67 +23,59 @@ use clap::Parser;
 
 use cli::{Cli, Command};
 
-/// Exit code for input the program cannot use: a bad flag, scenario or path.
-pub const EXIT_BAD_INPUT: u8 = 2;
-
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
             let _ = e.print();
-            return ExitCode::from(if e.use_stderr() { EXIT_BAD_INPUT } else { 0 });
+            return ExitCode::from(if e.use_stderr() { exit::BAD_INPUT } else { 0 });
         }
     };
     let mut command = cli.command.unwrap_or_default();
     if let Command::Run(args) = &mut command {
         args.log_level.clone_from(&cli.log_level);
     }
+    if let Command::Host(args) = &mut command {
+        args.log_level.clone_from(&cli.log_level);
+    }
     let quiet = matches!(&command, Command::Run(a) if a.quiet)
         || matches!(&command, Command::Host(a) if a.quiet);
-    init_logging(cli.log_level.as_deref(), command.is_process() || quiet);
+    // A spawned process sets up its logging from the run spec.
+    if !command.is_process() {
+        init_logging(cli.log_level.as_deref(), quiet);
+    }
     swarm_transport::quiet_iceoryx_log();
     match command {
-        Command::Run(args) => launcher::run(args),
-        Command::Collide(args) => collide::run(args),
-        Command::Bench(args) => bench::run(args),
-        Command::Compare(args) => compare::run(args),
-        Command::Calibrate(args) => calibrate::run(args),
-        Command::Clean(args) => launcher::clean(args),
+        Command::Run(args) => run::run(args),
+        Command::Collide(args) => commands::collide::run(args),
+        Command::Bench(args) => commands::bench::run(args),
+        Command::Compare(args) => commands::compare::run(args),
+        Command::Calibrate(args) => commands::calibrate::run(args),
+        Command::Clean(args) => run::clean::clean(args),
+        Command::Host(args) => commands::host::run(args),
         Command::World(args) => process::world::main(args),
         Command::Robot(args) => process::robot::main(args),
         Command::Monitor(args) => process::monitor::main(args),
         Command::Shard(args) => process::shard::main(args),
-        #[cfg(feature = "zenoh")]
-        Command::Host(mut args) => {
-            args.log_level.clone_from(&cli.log_level);
-            host::run(args)
-        }
-        #[cfg(feature = "zenoh")]
-        Command::Gateway(args) => gateway::main(args),
-        #[cfg(not(feature = "zenoh"))]
-        Command::Host(_) | Command::Gateway(_) => {
-            eprintln!(
-                "error: {}",
-                launcher::NO_ZENOH.replace("{flag}", "swarm host")
-            );
-            ExitCode::from(EXIT_BAD_INPUT)
-        }
+        Command::Gateway(args) => process::gateway::main(args),
     }
 }
 
-fn init_logging(level: Option<&str>, is_process: bool) {
+/// Logs to stderr with `level` (else `RUST_LOG`, else `info`, or `warn` for spawned
+/// processes and quiet commands).
+pub fn init_logging(level: Option<&str>, quiet: bool) {
     use tracing_subscriber::EnvFilter;
-    let default = if is_process { "warn" } else { "info" };
+    let default = if quiet { "warn" } else { "info" };
     // zenoh's own start-up and shut-down chatter only when asked for.
     let quiet_link = "zenoh=warn,zenoh_transport=warn,zenoh_link_tcp=warn,zenoh_config=warn";
     let filter = level
         .map(EnvFilter::new)
         .or_else(|| EnvFilter::try_from_default_env().ok())
         .unwrap_or_else(|| EnvFilter::new(format!("{default},{quiet_link}")));
-    tracing_subscriber::fmt()
+    let _ = tracing_subscriber::fmt()
         .with_env_filter(filter)
         .with_writer(std::io::stderr)
         .with_target(false)
         .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
-        .init();
+        .try_init();
 }

@@ -62,15 +62,16 @@ pub fn check_out_dir(dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// Writes `report` as the run's `report.json` in `dir`, through a temporary file renamed
-/// into place, so a reader never sees half of one.
+/// Writes `bytes` to `path` through a temporary file in the same directory, synced and
+/// renamed into place: a reader sees the old file or the whole new one, never half of one.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    swarm_monitor::write_atomic(path, bytes)
+}
+
+/// Writes `report` as the run's `report.json` in `dir`, atomically.
 pub fn write_report(dir: &Path, report: &serde_json::Value) -> std::io::Result<()> {
-    let tmp = dir.join(".report.json.tmp");
-    std::fs::write(
-        &tmp,
-        serde_json::to_string_pretty(report).expect("json") + "\n",
-    )?;
-    std::fs::rename(&tmp, dir.join(REPORT))
+    let text = serde_json::to_string_pretty(report).expect("json") + "\n";
+    write_atomic(&dir.join(REPORT), text.as_bytes())
 }
 
 pub fn read_report(dir: &Path) -> Option<serde_json::Value> {

@@ -50,8 +50,7 @@ fn run_id(launcher: &Child) -> String {
         .into_iter()
         .next()
         .expect("a child");
-    let i = args.iter().position(|a| a == "--run").expect("--run");
-    args[i + 1].clone()
+    spec_run_id(&args)
 }
 
 /// Waits until the run behind `launcher` is ticking (its trace grows), then SIGKILLs the
@@ -68,7 +67,9 @@ fn kill_robot_once_ticking(launcher: &Child, out: &Path, robot: u32) -> String {
     let index = robot.to_string();
     let victim = children_of(launcher.id())
         .into_iter()
-        .find(|(_, a)| a.get(1).map(String::as_str) == Some("robot") && a.get(3) == Some(&index))
+        .find(|(_, a)| {
+            a.get(1).map(String::as_str) == Some("robot") && flag(a, "--robot") == Some(&index)
+        })
         .unwrap_or_else(|| panic!("no process of robot {robot}"))
         .0;
     unsafe { libc::kill(victim as i32, libc::SIGKILL) };

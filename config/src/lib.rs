@@ -1,5 +1,5 @@
-//! The shared contract of a swarm run: the scenario schema and its validation, the model a
-//! robot knows, and the wire messages every process compiles against.
+//! The scenario schema and its validation, and the model a robot knows. Knows nothing of
+//! processes or IPC (the wire contract is `swarm-wire`).
 
 pub mod calibration;
 pub mod error;
@@ -8,13 +8,13 @@ pub mod model;
 pub mod overlap;
 pub mod scenario;
 pub mod sensor;
-pub mod wire;
 
 pub use calibration::Calibration;
 pub use error::ConfigError;
 pub use estimator::Estimator;
 pub use model::{Emission, Model};
 pub use scenario::{
-    EmissionFile, Geometry, Heading, LoopTrack, Motion, Overrides, Scenario, ScenarioSource, Walk,
+    EmissionFile, Geometry, Heading, LoopTrack, MAX_CELLS, Motion, Overrides, Scenario,
+    ScenarioSource, Walk,
 };
 pub use sensor::SensorNoise;

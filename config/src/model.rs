@@ -1,14 +1,17 @@
 //! The model every robot knows: the hidden Markov model `(P, G, mu_bar)` of the paper.
 
 use nalgebra::{DMatrix, DVector};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::overlap;
 use crate::sensor::SensorNoise;
 
 /// What a robot may know about the swarm: motion, initial distribution, cell areas, swarm
 /// size and robot radius. Never positions, never another robot's data.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+///
+/// Serialised as its fields; `P` as a matrix is rebuilt from `transition` when read back.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(from = "ModelFields")]
 pub struct Model {
     /// Column-stochastic `P[i][j] = Prob(q(k+1) = i | q(k) = j)`, stored as rows.
     pub transition: Vec<Vec<f64>>,
@@ -31,6 +34,32 @@ pub struct Model {
     pub cell_sizes: Option<Vec<[f64; 2]>>,
     #[serde(skip)]
     matrix: DMatrix<f64>,
+}
+
+/// [`Model`] as it is written: every field but the matrix derived from `transition`.
+#[derive(Deserialize)]
+struct ModelFields {
+    transition: Vec<Vec<f64>>,
+    initial: Vec<f64>,
+    areas: Vec<f64>,
+    robots: usize,
+    radius: f64,
+    ring: bool,
+    emission: Emission,
+    sensor: SensorNoise,
+    cell_sizes: Option<Vec<[f64; 2]>>,
+}
+
+impl From<ModelFields> for Model {
+    fn from(f: ModelFields) -> Self {
+        let model = Model::new(f.transition, f.initial, f.areas, f.robots, f.radius, f.ring)
+            .with_emission(f.emission)
+            .with_sensor(f.sensor);
+        match f.cell_sizes {
+            Some(sizes) => model.with_cell_sizes(sizes),
+            None => model,
+        }
+    }
 }
 
 impl Model {
@@ -168,7 +197,7 @@ impl Emission {
 }
 
 /// Where a robot's `Prob(bit = 1 | cell)` comes from.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Emission {
     /// The paper's Poisson model from `mu(k)`, `N`, `r` and the cell areas.

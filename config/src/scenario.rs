@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use crate::calibration::Calibration;
 use crate::error::ConfigError;
@@ -38,7 +38,7 @@ pub const BUILTIN_CALIBRATIONS: &[(&str, &str)] = &[
 pub const SUM_TOLERANCE: f64 = 1e-6;
 
 /// Largest number of cells a scenario may have: the posterior travels in a fixed-size array.
-pub const MAX_CELLS: usize = crate::wire::MAX_CELLS;
+pub const MAX_CELLS: usize = 32;
 
 /// The file as written. Every table rejects unknown keys, so a typo is an error, not a default.
 #[derive(Debug, Clone, Deserialize)]
@@ -145,7 +145,7 @@ pub enum HeadingFile {
     AlongTrack { spread_deg: f64 },
 }
 
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
 pub enum EmissionFile {
     /// The paper's Poisson model from `mu(k)`, `N`, `r` and the cell areas.
@@ -182,7 +182,7 @@ pub enum InitialFile {
 }
 
 /// Geometry of the true world, which only the world process uses.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Serialize, Deserialize, Clone, PartialEq)]
 pub enum Geometry {
     Rectangles { widths: Vec<f64>, length: f64 },
     LoopTrack(LoopTrack),
@@ -210,7 +210,7 @@ impl Geometry {
 }
 
 /// A rectangular loop track: the arena minus the central block.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Serialize, Deserialize, Clone, Copy, PartialEq)]
 pub struct LoopTrack {
     pub width: f64,
     pub height: f64,
@@ -281,13 +281,13 @@ impl LoopTrack {
 }
 
 /// How the true world moves (only the world process uses this).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Serialize, Deserialize, Clone, PartialEq)]
 pub enum Motion {
     Markov,
     Walk(Walk),
 }
 
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Serialize, Deserialize, Clone, PartialEq)]
 pub struct Walk {
     pub speed: f64,
     pub interval: f64,
@@ -296,7 +296,7 @@ pub struct Walk {
     pub emission: EmissionFile,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Serialize, Deserialize, Clone, Copy, PartialEq)]
 pub enum Heading {
     Uniform,
     /// Deviation from the track direction, radians.
@@ -306,7 +306,7 @@ pub enum Heading {
 }
 
 /// A validated scenario with the model every robot knows and the geometry only the world knows.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Scenario {
     pub name: String,
     pub description: String,
@@ -326,7 +326,7 @@ pub struct Scenario {
     pub calibration_file: Option<String>,
 }
 
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Serialize, Deserialize, Clone, PartialEq)]
 pub enum ScenarioSource {
     Builtin(String),
     File(PathBuf),

@@ -1,10 +1,10 @@
 //! The collision sensor's errors.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// An imperfect one-bit contact sensor: a real contact is missed with probability `miss`,
 /// and a tick without contact reads as one with probability `false_alarm`.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct SensorNoise {
     pub miss: f64,
     pub false_alarm: f64,

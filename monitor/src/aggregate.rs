@@ -10,7 +10,7 @@ use swarm_robot::{EmissionModel, argmax_lowest};
 use crate::calibration::{CalibrationStats, Reliability};
 use crate::plots::RunSeries;
 use crate::report::{Accuracy, Baselines, CellFidelity, Counts, EntropyStats, Latency, Rejoin};
-use swarm_config::wire::MAX_CELLS;
+use swarm_config::MAX_CELLS;
 
 /// One robot's report for one tick, as the monitor receives it.
 #[derive(Debug, Clone, Copy, PartialEq)]

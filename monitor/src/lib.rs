@@ -98,9 +98,26 @@ impl Aggregator<std::io::BufWriter<std::fs::File>> {
             plots::write_run_plots(dir, &series)?;
             plots::write_reliability_plot(dir, &report.scenario, &report.calibration)?;
         }
-        let tmp = dir.join(format!(".{REPORT_FILE}.tmp"));
-        std::fs::write(&tmp, report.to_json() + "\n")
-            .and_then(|_| std::fs::rename(&tmp, dir.join(REPORT_FILE)))
-            .map_err(|e| format!("writing {}: {e}", dir.join(REPORT_FILE).display()))
+        let path = dir.join(REPORT_FILE);
+        write_atomic(&path, (report.to_json() + "\n").as_bytes())
+            .map_err(|e| format!("writing {}: {e}", path.display()))
     }
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same directory, synced and
+/// renamed into place: a reader sees the old file or the whole new one, never half of one,
+/// and a failed write leaves no temporary file behind.
+pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
+    use std::io::Write;
+    let name = path
+        .file_name()
+        .map_or("file".into(), |n| n.to_string_lossy());
+    let tmp = path.with_file_name(format!(".{name}.tmp"));
+    let result = std::fs::File::create(&tmp)
+        .and_then(|mut f| f.write_all(bytes).and_then(|_| f.sync_all()))
+        .and_then(|_| std::fs::rename(&tmp, path));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
 }

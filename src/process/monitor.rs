@@ -6,53 +6,55 @@ use std::io::BufWriter;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use swarm_config::wire::{HELLO_TICK, Progress};
 use swarm_monitor::{Aggregator, EstimateRecord, RunInfo, TruthRecord};
 use swarm_transport::MonitorPorts;
+use swarm_wire::control::Status;
+use swarm_wire::{HELLO_TICK, Progress};
 
-use super::{POLL, Status, fail, load};
-use crate::cli::MonitorArgs;
+use super::{POLL, emit, load};
+use crate::cli::ProcessArgs;
+use crate::exit::{self, fail};
 use crate::output;
 use crate::signals::{StopFlag, monotonic_ns};
 
-pub fn main(args: MonitorArgs) -> ExitCode {
+/// `swarm monitor --spec FILE`.
+pub fn main(args: ProcessArgs) -> ExitCode {
     let stop = StopFlag::install();
-    let common = &args.common;
-    let (scenario, limits) = match load(common) {
-        Ok(v) => v,
+    let spec = match load(&args) {
+        Ok(s) => s,
         Err(code) => return code,
     };
-    let ports = match MonitorPorts::create(&common.run, limits) {
+    let Some(out) = spec.out.clone() else {
+        return exit::bad_input("the run spec names no output directory for the monitor");
+    };
+    let scenario = &spec.scenario;
+    let ticks = spec.ticks();
+    let ports = match MonitorPorts::create(&spec.run, spec.limits()) {
         Ok(p) => p,
         Err(e) => return fail("monitor", e),
     };
-    let trace = if args.no_trace {
+    let trace = if !spec.trace {
         None
     } else {
-        match File::create(args.out.join(output::TRACE)) {
+        match File::create(out.join(output::TRACE)) {
             Ok(f) => Some(BufWriter::new(f)),
             Err(e) => return fail("monitor", format!("creating trace: {e}")),
         }
     };
-    let mut agg = match Aggregator::new(
-        &scenario.model,
-        common.ticks,
-        scenario.estimator.lag(),
-        trace,
-    ) {
+    let mut agg = match Aggregator::new(&scenario.model, ticks, scenario.estimator.lag(), trace) {
         Ok(a) => a,
         Err(e) => return fail("monitor", e),
     };
-    Status::Ready.emit();
+    emit(&Status::Ready);
 
-    let result = run(&ports, &mut agg, common.robots, &stop);
+    let result = run(&ports, &mut agg, spec.robots(), &stop);
     let wall_s = result.as_ref().map(|(_, t)| *t).unwrap_or(0.0);
     let info = RunInfo {
-        run: Some(common.run.clone()),
+        run: Some(spec.run.clone()),
         scenario: scenario.name.clone(),
-        seed: common.seed,
+        seed: spec.seed,
         mode: "multi-process".into(),
-        window: common.window,
+        window: spec.window,
         wall_s,
         estimator: scenario.estimator,
         sensor: scenario.sensor,
@@ -61,17 +63,17 @@ pub fn main(args: MonitorArgs) -> ExitCode {
     if interrupted {
         let _ = agg.flush(agg.completed_tick());
     }
-    let mut report = agg.report(&info, &scenario.model, common.ticks);
+    let mut report = agg.report(&info, &scenario.model, ticks);
     report.complete &= !interrupted;
-    if let Err(e) = agg.finish(&args.out, &report) {
+    if let Err(e) = agg.finish(&out, &report) {
         return fail("monitor", e);
     }
     match result {
         Ok((true, _)) => {
-            Status::Done.emit();
+            emit(&Status::Done);
             ExitCode::SUCCESS
         }
-        Ok((false, _)) => ExitCode::from(crate::launcher::EXIT_INTERRUPTED),
+        Ok((false, _)) => ExitCode::from(exit::INTERRUPTED),
         Err(e) => fail("monitor", e),
     }
 }
@@ -104,7 +106,7 @@ fn run(
     if early > 0 {
         return Err(format!("{early} estimates arrived before the run started").into());
     }
-    Status::Connected(robots).emit();
+    emit(&Status::Connected { robots });
     let start = Instant::now();
     ports.publish_progress(Progress {
         completed_tick: 0,
@@ -165,7 +167,7 @@ fn run(
                 completed_tick: completed,
                 connected: robots,
             })?;
-            Status::Progress(completed).emit();
+            emit(&Status::Progress { tick: completed });
             reported = completed;
         }
     }

@@ -4,32 +4,42 @@
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
-use swarm_config::wire::{EstimateMsg, wire_posterior};
 use swarm_robot::Localizer;
 use swarm_transport::RobotPorts;
+use swarm_wire::{EstimateMsg, RunSpec, wire_posterior};
 
-use super::{POLL, fail, load};
+use super::{POLL, load};
 use crate::cli::RobotArgs;
+use crate::exit::{self, fail};
 use crate::signals::StopFlag;
 
 /// How long a robot keeps trying to say hello before it gives up.
 const HELLO_TIMEOUT: Duration = Duration::from_secs(30);
 
+/// `swarm robot --spec FILE --robot I [--join]`.
 pub fn main(args: RobotArgs) -> ExitCode {
     let stop = StopFlag::install();
-    let (scenario, limits) = match load(&args.common) {
-        Ok(v) => v,
+    let spec = match load(&args.process) {
+        Ok(s) => s,
         Err(code) => return code,
     };
-    let ports = match RobotPorts::open(&args.common.run, args.robot, limits) {
+    if args.robot >= spec.robots() {
+        return exit::bad_input(format!(
+            "--robot {}: the run has robots 0..{}",
+            args.robot,
+            spec.robots() - 1
+        ));
+    }
+    let scenario = &spec.scenario;
+    let ports = match RobotPorts::open(&spec.run, args.robot, spec.limits()) {
         Ok(p) => p,
         Err(e) => return fail(&format!("robot {}", args.robot), e),
     };
     // A restarted robot learns the current tick from its first observation.
     let mut localizer = (!args.join).then(|| Localizer::new(&scenario.model, scenario.estimator));
-    match run(&ports, &mut localizer, &scenario, &args, &stop) {
+    match run(&ports, &mut localizer, &spec, &args, &stop) {
         Ok(true) => ExitCode::SUCCESS,
-        Ok(false) => ExitCode::from(crate::launcher::EXIT_INTERRUPTED),
+        Ok(false) => ExitCode::from(exit::INTERRUPTED),
         Err(e) => fail(&format!("robot {}", args.robot), e),
     }
 }
@@ -37,11 +47,11 @@ pub fn main(args: RobotArgs) -> ExitCode {
 fn run(
     ports: &RobotPorts,
     localizer: &mut Option<Localizer>,
-    scenario: &swarm_config::Scenario,
+    spec: &RunSpec,
     args: &RobotArgs,
     stop: &StopFlag,
 ) -> Result<bool, swarm_transport::Error> {
-    let (model, estimator) = (&scenario.model, scenario.estimator);
+    let (model, estimator) = (&spec.scenario.model, spec.scenario.estimator);
     let pid = std::process::id();
     let started = Instant::now();
     while !ports.publish(&[EstimateMsg::hello(args.robot, pid)])? {
@@ -55,7 +65,7 @@ fn run(
     }
     ports.wake_shard()?;
 
-    let last = args.common.ticks;
+    let last = spec.ticks();
     let mut msg = EstimateMsg::hello(args.robot, pid);
     // A wake-up may bring several ticks (up to the window): all are answered at once.
     let mut observations = Vec::new();

@@ -6,30 +6,40 @@
 use std::collections::VecDeque;
 use std::process::ExitCode;
 
-use swarm_config::wire::{
-    EstimateBatchHeader, EstimateMsg, HELLO_TICK, Observation, ShardBitsHeader,
+use swarm_transport::{ShardPorts, ShardWake};
+use swarm_wire::control::{self, Control, Status};
+use swarm_wire::{
+    EstimateBatchHeader, EstimateMsg, HELLO_TICK, Observation, RunSpec, ShardBitsHeader,
 };
-use swarm_transport::{Limits, ShardPorts, ShardWake};
 
-use super::{POLL, fail, load};
+use super::{POLL, emit, load};
 use crate::cli::ShardArgs;
+use crate::exit::{self, fail};
 use crate::signals::StopFlag;
 
+/// `swarm shard --spec FILE --shard K`.
 pub fn main(args: ShardArgs) -> ExitCode {
     let stop = StopFlag::install();
     let role = format!("shard {}", args.shard);
-    let (_scenario, limits) = match load(&args.common) {
-        Ok(v) => v,
+    let spec = match load(&args.process) {
+        Ok(s) => s,
         Err(code) => return code,
     };
-    let ports = match ShardPorts::create(&args.common.run, args.shard, limits) {
+    if args.shard >= spec.limits().shards() {
+        return exit::bad_input(format!(
+            "--shard {}: the run has {} shards",
+            args.shard,
+            spec.limits().shards()
+        ));
+    }
+    let ports = match ShardPorts::create(&spec.run, args.shard, spec.limits()) {
         Ok(p) => p,
         Err(e) => return fail(&role, e),
     };
-    super::Status::Ready.emit();
-    match run(&ports, &args, limits, &stop) {
+    emit(&Status::Ready);
+    match run(&ports, &args, &spec, &stop) {
         Ok(true) => ExitCode::SUCCESS,
-        Ok(false) => ExitCode::from(crate::launcher::EXIT_INTERRUPTED),
+        Ok(false) => ExitCode::from(exit::INTERRUPTED),
         Err(e) => fail(&role, e),
     }
 }
@@ -45,13 +55,13 @@ struct PendingTick {
 fn run(
     ports: &ShardPorts,
     args: &ShardArgs,
-    limits: Limits,
+    spec: &RunSpec,
     stop: &StopFlag,
 ) -> Result<bool, swarm_transport::Error> {
-    let robots = limits.shard_robots(args.shard);
+    let robots = spec.limits().shard_robots(args.shard);
     let first = robots.start;
     let size = robots.len();
-    let last_tick = args.common.ticks;
+    let last_tick = spec.ticks();
     let mut hello: Vec<Option<EstimateMsg>> = vec![None; size];
     let mut hellos = 0;
     let mut hello_sent = false;
@@ -71,16 +81,8 @@ fn run(
     while next_tick <= last_tick {
         // The launcher names robots whose process died: stop sending to them and stand in
         // for their estimates, so the run goes on and the monitor counts them as lost.
-        while let Ok(line) = control.try_recv() {
-            // "dead <robot> <pid>": the process `pid` of `robot` is gone.
-            let mut words = line.split_whitespace();
-            let (Some("dead"), Some(Ok(robot)), Some(Ok(pid))) = (
-                words.next(),
-                words.next().map(str::parse::<u32>),
-                words.next().map(str::parse::<u32>),
-            ) else {
-                continue;
-            };
+        while let Ok(message) = control.try_recv() {
+            let Control::RobotDead { robot, pid } = message;
             if !robots.contains(&robot) {
                 continue;
             }
@@ -244,13 +246,16 @@ fn run(
     Ok(true)
 }
 
-/// Lines the launcher writes to the shard's stdin, read on a thread of their own.
-fn control_lines() -> std::sync::mpsc::Receiver<String> {
+/// What the launcher writes to the shard's stdin, read on a thread of their own; lines that
+/// are no [`Control`] are ignored.
+fn control_lines() -> std::sync::mpsc::Receiver<Control> {
     let (tx, rx) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
         use std::io::BufRead;
         for line in std::io::stdin().lock().lines().map_while(Result::ok) {
-            if tx.send(line).is_err() {
+            if let Some(message) = control::parse::<Control>(&line)
+                && tx.send(message).is_err()
+            {
                 break;
             }
         }

@@ -4,32 +4,35 @@
 
 use std::process::ExitCode;
 
-use swarm_config::wire::{RobotTruth, ShardBitsHeader, TruthHeader};
 use swarm_transport::{Limits, WorldPorts};
+use swarm_wire::control::Status;
+use swarm_wire::{RobotTruth, RunSpec, ShardBitsHeader, TruthHeader};
 use swarm_world::World;
 
-use super::{POLL, Status, fail, load};
+use super::{POLL, emit, load};
 use crate::cli::ProcessArgs;
+use crate::exit::{self, fail};
 use crate::signals::{StopFlag, monotonic_ns};
 
+/// `swarm world --spec FILE`.
 pub fn main(args: ProcessArgs) -> ExitCode {
     let stop = StopFlag::install();
-    let (scenario, limits) = match load(&args) {
-        Ok(v) => v,
+    let spec = match load(&args) {
+        Ok(s) => s,
         Err(code) => return code,
     };
-    let ports = match WorldPorts::create(&args.run, limits) {
+    let ports = match WorldPorts::create(&spec.run, spec.limits()) {
         Ok(p) => p,
         Err(e) => return fail("world", e),
     };
-    Status::Ready.emit();
-    let mut world = World::new(&scenario, args.seed);
-    match run(&ports, &mut world, &args, limits, &stop) {
+    emit(&Status::Ready);
+    let mut world = World::new(&spec.scenario, spec.seed);
+    match run(&ports, &mut world, &spec, &stop) {
         Ok(true) => {
-            Status::Done.emit();
+            emit(&Status::Done);
             ExitCode::SUCCESS
         }
-        Ok(false) => ExitCode::from(crate::launcher::EXIT_INTERRUPTED),
+        Ok(false) => ExitCode::from(exit::INTERRUPTED),
         Err(e) => fail("world", e),
     }
 }
@@ -38,12 +41,13 @@ pub fn main(args: ProcessArgs) -> ExitCode {
 fn run(
     ports: &WorldPorts,
     world: &mut World,
-    args: &ProcessArgs,
-    limits: Limits,
+    spec: &RunSpec,
     stop: &StopFlag,
 ) -> Result<bool, swarm_transport::Error> {
-    let robots = args.robots;
-    let window = args.window;
+    let limits = spec.limits();
+    let robots = limits.robots;
+    let window = limits.window;
+    let ticks = spec.ticks();
     // `None` until the monitor says every robot is connected.
     let mut completed: Option<u32> = None;
     let mut truth = vec![RobotTruth::default(); robots as usize];
@@ -51,7 +55,7 @@ fn run(
     let mut unwoken = false;
     let mut refilling = false;
 
-    for tick in 1..=args.ticks {
+    for tick in 1..=ticks {
         loop {
             if let Some(p) = ports.latest_progress()?
                 && p.connected == robots
@@ -121,7 +125,7 @@ fn run(
         wake_all(ports, limits)?;
     }
     // Stay until the monitor has everything, so the services stay up for the last reads.
-    while completed.unwrap_or(0) < args.ticks {
+    while completed.unwrap_or(0) < ticks {
         if stop.is_set() {
             return Ok(false);
         }

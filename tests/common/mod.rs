@@ -110,3 +110,22 @@ pub fn alive(pid: u32) -> bool {
         })
         .unwrap_or(false)
 }
+
+/// The value after `name` in a command line.
+pub fn flag<'a>(args: &'a [String], name: &str) -> Option<&'a String> {
+    args.iter()
+        .position(|a| a == name)
+        .and_then(|i| args.get(i + 1))
+}
+
+/// The run id of a spawned process, from the run spec its command line names.
+pub fn spec_run_id(args: &[String]) -> String {
+    let path = flag(args, "--spec").expect("a process is started with --spec");
+    let spec: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).expect("the spec is readable"))
+            .expect("the spec is JSON");
+    spec["run"]
+        .as_str()
+        .expect("the spec names its run")
+        .to_string()
+}

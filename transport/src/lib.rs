@@ -1,8 +1,9 @@
 //! The iceoryx2 transport of a swarm run: one typed set of ports per process kind (world,
-//! robot, monitor), built from the wire contract of `swarm_config::wire`.
+//! robot, monitor), built from the contract of `swarm_wire`: its message types, service
+//! names and settings.
 //!
 //! Everything that knows about iceoryx2 lives here; the process shells only call these
-//! ports, and a second transport (zenoh, for several hosts) is a sibling of this module.
+//! ports. The second transport, zenoh between hosts, is [`gateway`] (feature `zenoh`).
 //!
 //! Services are opened with `open_or_create` and identical settings on every side, so the
 //! processes of a run may start in any order. All service limits are derived from the swarm
@@ -16,12 +17,16 @@ use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
 use iceoryx2::service::builder::publish_subscribe::Builder as PubSubBuilder;
-use swarm_config::wire::{
+pub use swarm_wire::Limits;
+use swarm_wire::settings::{ChannelSettings, EventSettings};
+use swarm_wire::{
     EstimateBatchHeader, EstimateMsg, Observation, Progress, RobotTruth, ShardBitsHeader,
     TruthHeader, services,
 };
 
 pub mod cleanup;
+#[cfg(feature = "zenoh")]
+pub mod gateway;
 
 /// The iceoryx2 service type of every port of a run.
 pub type Ipc = ipc::Service;
@@ -82,76 +87,24 @@ fn service_name(name: &str) -> Result<ServiceName> {
     ServiceName::new(name).map_err(|e| err(format!("service name {name}"), e))
 }
 
-/// Upper bound of [`Limits::observations_per_sample`] (16 bytes each).
-pub const MAX_OBSERVATIONS_PER_SAMPLE: usize = 64;
-/// Upper bound of [`Limits::estimates_per_sample`]. An estimate is 168 bytes, and every
-/// robot's estimate service has room for `window + 2` samples of this many (10.5 KiB each);
-/// that is address space, not memory: iceoryx2 reuses the most recently freed sample
-/// first, so a robot touches only the few samples in flight.
-pub const MAX_ESTIMATES_PER_SAMPLE: usize = 64;
-
-/// Sizes that every side of a run must agree on.
-#[derive(Debug, Clone, Copy)]
-pub struct Limits {
-    pub robots: u32,
-    /// Ticks the world may run ahead of the slowest robot (1 = lockstep).
-    pub window: u32,
-    /// Robots per shard: the per-robot services of robots `k*S .. (k+1)*S` live in shard
-    /// `k`'s process, so no process holds per-robot resources for the whole swarm.
-    pub shard_size: u32,
-}
-
-impl Limits {
-    pub fn shards(&self) -> u32 {
-        self.robots.div_ceil(self.shard_size.max(1))
-    }
-
-    pub fn shard_of(&self, robot: u32) -> u32 {
-        robot / self.shard_size.max(1)
-    }
-
-    /// The robots of shard `k`.
-    pub fn shard_robots(&self, shard: u32) -> std::ops::Range<u32> {
-        let s = self.shard_size.max(1);
-        shard * s..((shard + 1) * s).min(self.robots)
-    }
-
-    /// Most ticks of observations one sample to a robot carries: a robot woken for a batch
-    /// of ticks reads them from one sample.
-    pub fn observations_per_sample(&self) -> usize {
-        (self.window as usize).min(MAX_OBSERVATIONS_PER_SAMPLE)
-    }
-
-    /// Most estimates one sample from a robot carries.
-    pub fn estimates_per_sample(&self) -> usize {
-        (self.window as usize).min(MAX_ESTIMATES_PER_SAMPLE)
-    }
-
-    /// A subscriber never holds more than `window` unread samples (the world publishes tick
-    /// `k` only when every robot's tick `k - window` has reached the monitor); one spare.
-    fn buffer(&self) -> usize {
-        self.window as usize + 1
-    }
-}
+pub use swarm_wire::settings::{MAX_ESTIMATES_PER_SAMPLE, MAX_OBSERVATIONS_PER_SAMPLE};
 
 /// A publish-subscribe service of the run with payload `T` and user header `H`.
 type Channel<T, H = ()> =
     iceoryx2::service::port_factory::publish_subscribe::PortFactory<Ipc, T, H>;
 
-/// The settings of every one-to-one channel of a run: one publisher, one subscriber, no
-/// history, and a subscriber buffer of `buffer` samples that never overwrites: a full
-/// buffer shows up as an undelivered send, never as a silently replaced sample.
-fn one_to_one<P: std::fmt::Debug + IceoryxSend + ?Sized, H: std::fmt::Debug + ZeroCopySend>(
+/// A publish-subscribe builder with `settings` (from the wire contract).
+fn with_settings<P: std::fmt::Debug + IceoryxSend + ?Sized, H: std::fmt::Debug + ZeroCopySend>(
     builder: PubSubBuilder<P, H, Ipc>,
-    buffer: usize,
+    settings: ChannelSettings,
 ) -> PubSubBuilder<P, H, Ipc> {
     builder
-        .max_publishers(1)
-        .max_subscribers(1)
-        .max_nodes(2)
-        .history_size(0)
-        .subscriber_max_buffer_size(buffer)
-        .enable_safe_overflow(false)
+        .max_publishers(settings.max_publishers)
+        .max_subscribers(settings.max_subscribers)
+        .max_nodes(settings.max_nodes)
+        .history_size(settings.history)
+        .subscriber_max_buffer_size(settings.buffer)
+        .enable_safe_overflow(settings.overwrite_oldest)
 }
 
 fn collision_service(
@@ -160,10 +113,10 @@ fn collision_service(
     robot: u32,
     limits: Limits,
 ) -> Result<Channel<[Observation]>> {
-    one_to_one(
+    with_settings(
         node.service_builder(&service_name(&services::collision(run, robot))?)
             .publish_subscribe::<[Observation]>(),
-        limits.buffer(),
+        limits.downstream_channel(),
     )
     .open_or_create()
     .map_err(|e| err(format!("collision service of robot {robot}"), e))
@@ -175,10 +128,10 @@ fn estimate_service(
     robot: u32,
     limits: Limits,
 ) -> Result<Channel<[EstimateMsg]>> {
-    one_to_one(
+    with_settings(
         node.service_builder(&service_name(&services::estimate(run, robot))?)
             .publish_subscribe::<[EstimateMsg]>(),
-        limits.buffer() + 1,
+        limits.upstream_channel(),
     )
     .open_or_create()
     .map_err(|e| err(format!("estimate service of robot {robot}"), e))
@@ -187,13 +140,14 @@ fn estimate_service(
 fn event_service(
     node: &Node<Ipc>,
     name: &str,
-    notifiers: usize,
+    settings: EventSettings,
 ) -> Result<iceoryx2::service::port_factory::event::PortFactory<Ipc>> {
     node.service_builder(&service_name(name)?)
         .event()
-        .max_notifiers(notifiers)
-        .max_listeners(1)
-        .max_nodes(notifiers + 1)
+        .max_notifiers(settings.max_notifiers)
+        .max_listeners(settings.max_listeners)
+        .max_nodes(settings.max_nodes)
+        .event_id_max_value(settings.max_event_id)
         .disable_notifier_created_event()
         .disable_notifier_dropped_event()
         .disable_notifier_dead_event()
@@ -336,7 +290,7 @@ impl ShardOutbox {
             shard,
             bits,
             wake,
-            world_id: robots,
+            world_id: limits.world_event_id(shard),
         })
     }
 
@@ -395,7 +349,7 @@ fn shard_inbox(
 ) -> Result<(BitsSubscriber, Listener<Ipc>)> {
     let bits = shard_bits_service(node, run, shard, limits)?
         .subscriber_builder()
-        .buffer_size(limits.buffer())
+        .buffer_size(limits.downstream_channel().buffer)
         .create()
         .map_err(|e| err("bits subscriber", e))?;
     let wake = shard_wake_service(node, run, shard, limits)?
@@ -429,7 +383,7 @@ fn batch_subscriber(
 ) -> Result<Subscriber<Ipc, [EstimateMsg], EstimateBatchHeader>> {
     shard_estimates_service(node, run, shard, limits)?
         .subscriber_builder()
-        .buffer_size(limits.buffer() + 1)
+        .buffer_size(limits.upstream_channel().buffer)
         .create()
         .map_err(|e| err(format!("batch subscriber of shard {shard}"), e))
 }
@@ -458,11 +412,11 @@ impl WorldPorts {
             .create()
             .map_err(|e| err("truth publisher", e))?;
         let monitor_wake = monitor_notifier(&node, run, limits)?;
-        let progress = progress_service(&node, run)?
+        let progress = progress_service(&node, run, limits)?
             .subscriber_builder()
             .create()
             .map_err(|e| err("progress subscriber", e))?;
-        let wake = event_service(&node, &services::world_wake(run), 1)?
+        let wake = event_service(&node, &services::world_wake(run), limits.single_wake())?
             .listener_builder()
             .create()
             .map_err(|e| err("world wake listener", e))?;
@@ -530,11 +484,11 @@ fn shard_bits_service(
     shard: u32,
     limits: Limits,
 ) -> Result<Channel<[u8], ShardBitsHeader>> {
-    one_to_one(
+    with_settings(
         node.service_builder(&service_name(&services::shard_bits(run, shard))?)
             .publish_subscribe::<[u8]>()
             .user_header::<ShardBitsHeader>(),
-        limits.buffer(),
+        limits.downstream_channel(),
     )
     .open_or_create()
     .map_err(|e| err(format!("bits service of shard {shard}"), e))
@@ -549,19 +503,11 @@ fn shard_wake_service(
     shard: u32,
     limits: Limits,
 ) -> Result<iceoryx2::service::port_factory::event::PortFactory<Ipc>> {
-    let robots = limits.shard_robots(shard).len();
-    let name = services::shard_wake(run, shard);
-    node.service_builder(&service_name(&name)?)
-        .event()
-        .max_notifiers(robots + 1)
-        .max_listeners(1)
-        .max_nodes(robots + 2)
-        .event_id_max_value(robots + 1)
-        .disable_notifier_created_event()
-        .disable_notifier_dropped_event()
-        .disable_notifier_dead_event()
-        .open_or_create()
-        .map_err(|e| err(format!("event service {name}"), e))
+    event_service(
+        node,
+        &services::shard_wake(run, shard),
+        limits.shard_wake(shard),
+    )
 }
 
 /// What woke a shard: the world (new bits), or robots (by index in the shard).
@@ -580,11 +526,11 @@ fn shard_estimates_service(
     limits: Limits,
 ) -> Result<Channel<[EstimateMsg], EstimateBatchHeader>> {
     // At most the hello batch and `window` tick batches are outstanding.
-    one_to_one(
+    with_settings(
         node.service_builder(&service_name(&services::shard_estimates(run, shard))?)
             .publish_subscribe::<[EstimateMsg]>()
             .user_header::<EstimateBatchHeader>(),
-        limits.buffer() + 1,
+        limits.upstream_channel(),
     )
     .open_or_create()
     .map_err(|e| err(format!("estimates service of shard {shard}"), e))
@@ -595,28 +541,24 @@ fn truth_service(
     run: &str,
     limits: Limits,
 ) -> Result<Channel<[RobotTruth], TruthHeader>> {
-    one_to_one(
+    with_settings(
         node.service_builder(&service_name(&services::truth(run))?)
             .publish_subscribe::<[RobotTruth]>()
             .user_header::<TruthHeader>(),
-        limits.buffer() + 1,
+        limits.upstream_channel(),
     )
     .open_or_create()
     .map_err(|e| err("truth service", e))
 }
 
-fn progress_service(node: &Node<Ipc>, run: &str) -> Result<Channel<Progress>> {
-    // Only the newest progress matters, so an overflowing buffer may drop old ones.
-    node.service_builder(&service_name(&services::progress(run))?)
-        .publish_subscribe::<Progress>()
-        .max_publishers(1)
-        .max_subscribers(1)
-        .max_nodes(2)
-        .history_size(1)
-        .subscriber_max_buffer_size(4)
-        .enable_safe_overflow(true)
-        .open_or_create()
-        .map_err(|e| err("progress service", e))
+fn progress_service(node: &Node<Ipc>, run: &str, limits: Limits) -> Result<Channel<Progress>> {
+    with_settings(
+        node.service_builder(&service_name(&services::progress(run))?)
+            .publish_subscribe::<Progress>(),
+        limits.progress_channel(),
+    )
+    .open_or_create()
+    .map_err(|e| err("progress service", e))
 }
 
 fn monitor_wake_service(
@@ -624,12 +566,7 @@ fn monitor_wake_service(
     run: &str,
     limits: Limits,
 ) -> Result<iceoryx2::service::port_factory::event::PortFactory<Ipc>> {
-    // Every robot and the world notify it.
-    event_service(
-        node,
-        &services::monitor_wake(run),
-        limits.robots as usize + 1,
-    )
+    event_service(node, &services::monitor_wake(run), limits.monitor_wake())
 }
 
 /// A robot's ports: its own collision subscriber and wake-up listener, its own estimate
@@ -650,13 +587,17 @@ impl RobotPorts {
         let node = node(run, &format!("robot-{robot}"))?;
         let collision = collision_service(&node, run, robot, limits)?
             .subscriber_builder()
-            .buffer_size(limits.buffer())
+            .buffer_size(limits.downstream_channel().buffer)
             .create()
             .map_err(|e| err("collision subscriber", e))?;
-        let wake = event_service(&node, &services::robot_wake(run, robot), 1)?
-            .listener_builder()
-            .create()
-            .map_err(|e| err("robot wake listener", e))?;
+        let wake = event_service(
+            &node,
+            &services::robot_wake(run, robot),
+            limits.single_wake(),
+        )?
+        .listener_builder()
+        .create()
+        .map_err(|e| err("robot wake listener", e))?;
         let estimate = slice_publisher(
             &estimate_service(&node, run, robot, limits)?,
             limits.estimates_per_sample(),
@@ -672,7 +613,7 @@ impl RobotPorts {
             estimate,
             estimates_per_sample: limits.estimates_per_sample(),
             shard_wake,
-            index_in_shard: (robot - limits.shard_robots(limits.shard_of(robot)).start) as usize,
+            index_in_shard: limits.robot_event_id(robot),
         })
     }
 
@@ -738,15 +679,19 @@ impl ShardPorts {
                 limits.observations_per_sample(),
             )?);
             robot_wake.push(
-                event_service(&node, &services::robot_wake(run, robot), 1)?
-                    .notifier_builder()
-                    .create()
-                    .map_err(|e| err("robot wake notifier", e))?,
+                event_service(
+                    &node,
+                    &services::robot_wake(run, robot),
+                    limits.single_wake(),
+                )?
+                .notifier_builder()
+                .create()
+                .map_err(|e| err("robot wake notifier", e))?,
             );
             estimates.push(
                 estimate_service(&node, run, robot, limits)?
                     .subscriber_builder()
-                    .buffer_size(limits.buffer() + 1)
+                    .buffer_size(limits.upstream_channel().buffer)
                     .create()
                     .map_err(|e| err(format!("estimate subscriber of robot {robot}"), e))?,
             );
@@ -890,15 +835,15 @@ impl MonitorPorts {
         }
         let truth = truth_service(&node, run, limits)?
             .subscriber_builder()
-            .buffer_size(limits.buffer() + 1)
+            .buffer_size(limits.upstream_channel().buffer)
             .create()
             .map_err(|e| err("truth subscriber", e))?;
         let wake = monitor_listener(&node, run, limits)?;
-        let progress = progress_service(&node, run)?
+        let progress = progress_service(&node, run, limits)?
             .publisher_builder()
             .create()
             .map_err(|e| err("progress publisher", e))?;
-        let world_wake = event_service(&node, &services::world_wake(run), 1)?
+        let world_wake = event_service(&node, &services::world_wake(run), limits.single_wake())?
             .notifier_builder()
             .create()
             .map_err(|e| err("world wake notifier", e))?;

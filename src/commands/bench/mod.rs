@@ -16,7 +16,7 @@ use serde::Serialize;
 use swarm_config::{Overrides, Scenario};
 
 use crate::cli::BenchArgs;
-use crate::collide::parse_range;
+use crate::commands::collide::parse_range;
 
 /// What one transport measured at one N and window.
 #[derive(Debug, Clone, Default, Serialize)]
@@ -235,10 +235,7 @@ fn from_report(
 }
 
 pub fn run(args: BenchArgs) -> ExitCode {
-    let bad = |m: String| {
-        eprintln!("error: {m}");
-        ExitCode::from(crate::EXIT_BAD_INPUT)
-    };
+    let bad = |m: String| crate::exit::bad_input(m);
     let sizes = match parse_range(&args.robots) {
         Ok(v) => v,
         Err(e) => return bad(format!("--robots {}: {e}", args.robots)),
@@ -260,7 +257,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
     {
         return bad(e);
     }
-    crate::launcher::raise_open_file_limit();
+    crate::run::machine::raise_open_file_limit();
 
     let zenoh_sizes: Vec<usize> = if args.zenoh_robots.trim().is_empty() {
         Vec::new()

@@ -7,20 +7,21 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use swarm_config::Scenario;
-use swarm_config::wire::wire_posterior;
 use swarm_monitor::{Aggregator, EstimateRecord, Report, RunInfo, TruthRecord};
 use swarm_robot::SwarmFilters;
+use swarm_wire::wire_posterior;
 use swarm_world::World;
 
-use crate::cli::RunArgs;
-use crate::launcher::Plan;
 use crate::output;
+use crate::run::plan::Plan;
 use crate::signals::monotonic_ns;
 
-pub fn run(plan: &Plan, args: &RunArgs) -> ExitCode {
-    match run_inner(plan, !args.no_trace) {
+/// `swarm run --in-process`: the planned run in this process; prints the summary unless
+/// `quiet`.
+pub fn run(plan: &Plan, quiet: bool) -> ExitCode {
+    match run_inner(plan, plan.spec.trace) {
         Ok(()) => {
-            output::print_summary(&plan.out, args.quiet);
+            output::print_summary(&plan.out, quiet);
             ExitCode::SUCCESS
         }
         Err(e) => {
@@ -38,7 +39,7 @@ fn run_inner(plan: &Plan, keep_trace: bool) -> Result<(), String> {
     } else {
         None
     };
-    let (report, agg) = simulate(&plan.scenario, plan.seed, trace)?;
+    let (report, agg) = simulate(&plan.spec.scenario, plan.spec.seed, trace)?;
     agg.finish(&plan.out, &report)
 }
 

@@ -12,14 +12,14 @@ pub fn run(args: CollideArgs) -> ExitCode {
     let robots = match parse_range(&args.robots) {
         Ok(r) => r,
         Err(e) => {
-            eprintln!("error: --robots {}: {e}", args.robots);
-            return ExitCode::from(crate::EXIT_BAD_INPUT);
+            return crate::exit::bad_input(format!("--robots {}: {e}", args.robots));
         }
     };
     for (name, v) in [("--radius", args.radius), ("--side", args.side)] {
         if !(v.is_finite() && v > 0.0) {
-            eprintln!("error: {name}: must be a positive number of metres, got {v}");
-            return ExitCode::from(crate::EXIT_BAD_INPUT);
+            return crate::exit::bad_input(format!(
+                "{name}: must be a positive number of metres, got {v}"
+            ));
         }
     }
     let out = args
@@ -27,8 +27,7 @@ pub fn run(args: CollideArgs) -> ExitCode {
         .clone()
         .unwrap_or_else(|| crate::output::default_out_dir("collide", args.seed));
     if let Err(e) = crate::output::check_out_dir(&out) {
-        eprintln!("error: {e}");
-        return ExitCode::from(crate::EXIT_BAD_INPUT);
+        return crate::exit::bad_input(e);
     }
 
     let rows: Vec<CollideRow> = robots

@@ -13,7 +13,8 @@ use swarm_config::{Estimator, Motion, Overrides, Scenario};
 use swarm_monitor::Report;
 
 use crate::cli::CompareArgs;
-use crate::inprocess::simulate;
+use crate::exit::bad_input;
+use crate::run::inprocess::simulate;
 
 /// Mean and spread of one metric over the seeds.
 #[derive(Debug, Clone, Serialize)]
@@ -140,13 +141,6 @@ pub struct Comparison {
     pub multi_process: Vec<ProcessCheck>,
     /// Estimators left out, and why.
     pub skipped: Vec<String>,
-}
-
-const EXIT_BAD_INPUT: u8 = crate::EXIT_BAD_INPUT;
-
-fn bad_input(message: String) -> ExitCode {
-    eprintln!("error: {message}");
-    ExitCode::from(EXIT_BAD_INPUT)
 }
 
 /// What the command line asked for, checked before anything runs or is written.

@@ -14,17 +14,15 @@ pub fn run(args: CalibrateArgs) -> ExitCode {
     let scenario = match Scenario::load_uncalibrated(&args.scenario, Overrides::default()) {
         Ok(s) => s,
         Err(e) => {
-            eprintln!("error: {e}");
-            return ExitCode::from(crate::EXIT_BAD_INPUT);
+            return crate::exit::bad_input(e);
         }
     };
     if !matches!(scenario.motion, Motion::Walk(_)) {
-        eprintln!(
-            "error: {}: field `motion.mode`: calibration measures walk scenarios; markov \
+        return crate::exit::bad_input(format!(
+            "{}: field `motion.mode`: calibration measures walk scenarios; markov \
              scenarios state P themselves",
             args.scenario
-        );
-        return ExitCode::from(crate::EXIT_BAD_INPUT);
+        ));
     }
     let out = args
         .out
@@ -34,12 +32,11 @@ pub fn run(args: CalibrateArgs) -> ExitCode {
     if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty())
         && !parent.is_dir()
     {
-        eprintln!(
-            "error: --out {}: {} is not a directory",
+        return crate::exit::bad_input(format!(
+            "--out {}: {} is not a directory",
             out.display(),
             parent.display()
-        );
-        return ExitCode::from(crate::EXIT_BAD_INPUT);
+        ));
     }
 
     let bar = if std::io::stderr().is_terminal() {
@@ -57,8 +54,7 @@ pub fn run(args: CalibrateArgs) -> ExitCode {
     });
     bar.finish_and_clear();
 
-    let tmp = out.with_extension("toml.tmp");
-    if let Err(e) = std::fs::write(&tmp, cal.to_toml()).and_then(|_| std::fs::rename(&tmp, &out)) {
+    if let Err(e) = crate::output::write_atomic(&out, cal.to_toml().as_bytes()) {
         eprintln!("error: writing {}: {e}", out.display());
         return ExitCode::FAILURE;
     }

@@ -1,4 +1,4 @@
-//! `swarm gateway`: the bridge between one host's iceoryx2 services and the zenoh link
+//! The zenoh gateway (feature `zenoh`): the bridge between one host's iceoryx2 services and the zenoh link
 //! between hosts. Robots never see it: they keep talking to their local shard.
 //!
 //! On the run's host (`--listen`) the gateway takes the place of the remote shards: it
@@ -15,54 +15,24 @@
 //! away, the gateway on the run's host stands in for its robots (missing estimates, which
 //! the monitor counts as lost) and says so on its status line, and the run goes on.
 
-use std::process::ExitCode;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::time::{Duration, Instant};
 
-use swarm_config::wire::{EstimateBatchHeader, EstimateMsg, HELLO_TICK, bytes};
-use swarm_transport::{HostBatches, HostBits, Limits, StandInBatches, StandInBits};
+use swarm_wire::control::Status;
+use swarm_wire::spec::GatewaySide;
+use swarm_wire::{EstimateBatchHeader, EstimateMsg, HELLO_TICK, RunSpec, bytes, keys};
 use zenoh::Wait;
 use zenoh::qos::CongestionControl;
 use zenoh::sample::SampleKind;
 
-use crate::cli::GatewayArgs;
-use crate::process::{POLL, Status, fail, load};
-use crate::signals::StopFlag;
+use crate::{Error, HostBatches, HostBits, Limits, StandInBatches, StandInBits};
 
-/// Key expressions of a run on the link. Every one carries the run id.
-pub mod keys {
-    pub fn bits(run: &str, shard: u32) -> String {
-        format!("swarm/{run}/shard/{shard}/bits")
-    }
-    pub fn estimates(run: &str, shard: u32) -> String {
-        format!("swarm/{run}/shard/{shard}/estimates")
-    }
-    pub fn all_bits(run: &str) -> String {
-        format!("swarm/{run}/shard/*/bits")
-    }
-    pub fn all_estimates(run: &str) -> String {
-        format!("swarm/{run}/shard/*/estimates")
-    }
-    /// Liveliness of the run's own host.
-    pub fn run_alive(run: &str) -> String {
-        format!("swarm/{run}/run")
-    }
-    /// Liveliness of robots' host `name`.
-    pub fn host(run: &str, name: &str) -> String {
-        format!("swarm/{run}/host/{name}")
-    }
-    pub fn all_hosts(run: &str) -> String {
-        format!("swarm/{run}/host/*")
-    }
-    /// The run's plan, for `swarm host` to attach with the same settings.
-    pub fn plan(run: &str) -> String {
-        format!("swarm/{run}/plan")
-    }
-    pub const ANY_PLAN: &str = "swarm/*/plan";
-}
+/// How long the gateway blocks in one wait before it looks at its stop flag again.
+const POLL: Duration = Duration::from_millis(100);
 
-type Error = Box<dyn std::error::Error + Send + Sync>;
+/// Tells the gateway to stop (a signal arrived); polled between waits.
+pub type StopRequested = Arc<dyn Fn() -> bool + Send + Sync>;
 
 fn zerr(context: &str) -> impl Fn(zenoh::Error) -> Error + '_ {
     move |e| format!("{context}: {e}").into()
@@ -104,43 +74,44 @@ fn reliable_publisher(
         .map_err(|e| format!("publisher on {key}: {e}").into())
 }
 
-pub fn main(args: GatewayArgs) -> ExitCode {
-    let stop = StopFlag::install();
-    let (_scenario, limits) = match load(&args.common) {
-        Ok(v) => v,
-        Err(code) => return code,
-    };
-    let result = match (&args.listen, &args.connect) {
-        (Some(endpoint), None) => run_side(&args, endpoint, limits, &stop),
-        (None, Some(endpoint)) => host_side(&args, endpoint, limits, &stop),
-        _ => Err("the gateway needs exactly one of --listen and --connect".into()),
-    };
-    match result {
-        Ok(true) => {
-            Status::Done.emit();
-            ExitCode::SUCCESS
-        }
-        Ok(false) => ExitCode::from(crate::launcher::EXIT_INTERRUPTED),
-        Err(e) => fail("gateway", e),
+/// Runs the gateway of `spec` (which must have one) until the run ends: `Ok(true)` when
+/// every tick crossed, `Ok(false)` when `stop` asked it to end. `status` hears what the
+/// launcher must know (ready, the robots' host joined or was lost, progress).
+pub fn run(
+    spec: &RunSpec,
+    stop: StopRequested,
+    status: &mut dyn FnMut(Status),
+) -> Result<bool, Error> {
+    let gateway = spec.gateway.as_ref().ok_or("the run spec has no gateway")?;
+    let shards = gateway.shards.first..gateway.shards.last + 1;
+    match &gateway.side {
+        GatewaySide::Listen { endpoint } => run_side(spec, endpoint, shards, stop, status),
+        GatewaySide::Connect {
+            endpoint,
+            link_run,
+            host,
+        } => host_side(spec, endpoint, link_run, host, shards, stop, status),
     }
 }
 
 /// The gateway on the run's host.
 fn run_side(
-    args: &GatewayArgs,
+    spec: &RunSpec,
     endpoint: &str,
-    limits: Limits,
-    stop: &StopFlag,
+    shards: std::ops::Range<u32>,
+    stop: StopRequested,
+    status: &mut dyn FnMut(Status),
 ) -> Result<bool, Error> {
-    let run = args.common.run.clone();
-    let shards = args.shards.clone();
+    let run = spec.run.clone();
+    let limits: Limits = spec.limits();
+    let ticks = spec.ticks();
     let session = open_session(endpoint, true)?;
     let _alive = session
         .liveliness()
         .declare_token(keys::run_alive(&run))
         .wait()
         .map_err(zerr("liveliness token"))?;
-    let plan = args.plan.clone().unwrap_or_default();
+    let plan = spec.to_json();
     let _plan = session
         .declare_queryable(keys::plan(&run))
         .callback(move |query| {
@@ -173,14 +144,13 @@ fn run_side(
             stop.clone(),
         );
         let first = shards.start;
-        let ticks = args.common.ticks;
         down.push(std::thread::spawn(move || -> Result<(), Error> {
             let ports = StandInBits::create(&run, shard, limits)?;
             let publisher = reliable_publisher(&session, keys::bits(&run, shard))?;
             let mut buf = Vec::new();
             let slot = &sent[(shard - first) as usize];
             while slot.load(Ordering::Acquire) < ticks && !done.load(Ordering::Acquire) {
-                if stop.is_set() {
+                if stop() {
                     return Ok(());
                 }
                 ports.wait(POLL)?;
@@ -199,9 +169,8 @@ fn run_side(
             Ok(())
         }));
     }
-    Status::Ready.emit();
+    status(Status::Ready);
 
-    let ticks = args.common.ticks;
     let count = shards.len();
     // Per shard: the last tick whose batch reached the monitor, and whether its hello did.
     let mut answered = vec![0u32; count];
@@ -209,7 +178,7 @@ fn run_side(
     let mut lost = false;
     let mut batch = Vec::new();
     let result = loop {
-        if stop.is_set() {
+        if stop() {
             break Ok(false);
         }
         if answered.iter().all(|t| *t >= ticks) {
@@ -234,13 +203,13 @@ fn run_side(
             match sample.kind() {
                 SampleKind::Put => {
                     tracing::info!("robots' host {name} joined");
-                    Status::Host(name).emit();
+                    status(Status::HostJoined { name });
                 }
                 SampleKind::Delete if !lost => {
                     lost = true;
                     let from = answered.iter().min().copied().unwrap_or(0) + 1;
                     tracing::warn!("robots' host {name} is gone from tick {from} on");
-                    Status::HostLost(from).emit();
+                    status(Status::HostLost { tick: from });
                 }
                 SampleKind::Delete => {}
             }
@@ -293,18 +262,18 @@ fn run_side(
 
 /// The gateway on a robots' host.
 fn host_side(
-    args: &GatewayArgs,
+    spec: &RunSpec,
     endpoint: &str,
-    limits: Limits,
-    stop: &StopFlag,
+    link_run: &str,
+    name: &str,
+    shards: std::ops::Range<u32>,
+    stop: StopRequested,
+    status: &mut dyn FnMut(Status),
 ) -> Result<bool, Error> {
-    let local = args.common.run.clone();
-    let run = args
-        .link_run
-        .clone()
-        .ok_or("a robots' host gateway needs --link-run")?;
-    let name = args.host_name.clone().unwrap_or_else(|| "host".into());
-    let shards = args.shards.clone();
+    let local = spec.run.clone();
+    let run = link_run.to_string();
+    let limits = spec.limits();
+    let ticks = spec.ticks();
     let session = open_session(endpoint, false)?;
     let runs = session
         .liveliness()
@@ -327,7 +296,7 @@ fn host_side(
             (done.clone(), stop.clone(), local.clone(), shards.clone());
         std::thread::spawn(move || -> Result<(), Error> {
             let ports = HostBits::create(&local, shards.clone(), limits)?;
-            while !done.load(Ordering::Acquire) && !stop.is_set() {
+            while !done.load(Ordering::Acquire) && !stop() {
                 let Some(sample) = bits_in
                     .recv_timeout(POLL)
                     .map_err(|e| format!("bits from the link: {e}"))?
@@ -354,19 +323,18 @@ fn host_side(
     // the void.
     let _token = session
         .liveliness()
-        .declare_token(keys::host(&run, &name))
+        .declare_token(keys::host(&run, name))
         .wait()
         .map_err(zerr("liveliness token"))?;
-    Status::Ready.emit();
+    status(Status::Ready);
 
-    let ticks = args.common.ticks;
     let mut forwarded = vec![0u32; shards.len()];
     let mut reported = 0;
     let mut buf = Vec::new();
     let mut run_seen = false;
     let started = Instant::now();
     let result = loop {
-        if stop.is_set() {
+        if stop() {
             break Ok(false);
         }
         if forwarded.iter().all(|t| *t >= ticks) {
@@ -401,7 +369,7 @@ fn host_side(
         }
         let progress = forwarded.iter().min().copied().unwrap_or(0);
         if progress > reported {
-            Status::Progress(progress).emit();
+            status(Status::Progress { tick: progress });
             reported = progress;
         }
     };
@@ -430,4 +398,31 @@ mod tests {
         assert_eq!(shard_of(&keys::bits("abc", 12)), Some(12));
         assert_eq!(shard_of("swarm/abc/run"), None);
     }
+}
+
+/// Asks `endpoint` for the spec of the run listening there until one answers or `timeout`
+/// passes (what `swarm host` does first).
+pub fn fetch_spec(endpoint: &str, timeout: Duration) -> Result<RunSpec, String> {
+    let session = open_session(endpoint, false).map_err(|e| e.to_string())?;
+    let deadline = Instant::now() + timeout;
+    while Instant::now() < deadline {
+        let replies = session
+            .get(keys::ANY_PLAN)
+            .timeout(Duration::from_secs(1))
+            .wait()
+            .map_err(|e| format!("asking {endpoint} for its run: {e}"))?;
+        while let Ok(reply) = replies.recv() {
+            if let Ok(sample) = reply.result() {
+                let text = String::from_utf8_lossy(&sample.payload().to_bytes()).into_owned();
+                return RunSpec::from_json(&text).map_err(|e| {
+                    format!("the run on {endpoint} sent a spec this swarm cannot use: {e}")
+                });
+            }
+        }
+        std::thread::sleep(Duration::from_millis(200));
+    }
+    Err(format!(
+        "no run answered on {endpoint} within {:.0} s (start it with `swarm run --listen {endpoint} --remote-robots ...`)",
+        timeout.as_secs_f64()
+    ))
 }

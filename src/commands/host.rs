@@ -1,0 +1,109 @@
+//! `swarm host`: robots on this machine for a run started elsewhere. Asks the run's
+//! gateway for the run's spec over zenoh, then starts, in this host's own iceoryx2
+//! namespace, the shards and robot processes of its range and a gateway that links them
+//! to the run. The robots are the same processes as in a local run.
+
+use std::process::ExitCode;
+
+use crate::cli::HostArgs;
+use crate::exit::bad_input;
+
+/// `swarm host --connect EP --robots A..B [--name NAME]`.
+#[cfg(feature = "zenoh")]
+pub fn run(args: HostArgs) -> ExitCode {
+    use std::time::Duration;
+    if args.name.is_empty()
+        || !args
+            .name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '-')
+    {
+        return bad_input(format!(
+            "--name {:?}: use letters, digits and '-' only",
+            args.name
+        ));
+    }
+    let timeout = Duration::from_secs_f64(args.connect_timeout);
+    let served = match swarm_transport::gateway::fetch_spec(&args.connect, timeout) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    match attach(&args, served) {
+        Ok(code) => code,
+        Err(e) => bad_input(e),
+    }
+}
+
+/// Without the feature there is no link to attach over.
+#[cfg(not(feature = "zenoh"))]
+pub fn run(_args: HostArgs) -> ExitCode {
+    bad_input(crate::exit::NO_ZENOH.replace("{flag}", "swarm host"))
+}
+
+/// Starts this host's part of the run `served` describes and supervises it to the end.
+#[cfg(feature = "zenoh")]
+fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, String> {
+    use std::time::Duration;
+
+    use swarm_wire::spec::{GatewaySide, GatewaySpec, SPEC_FILE};
+
+    use crate::run::plan::Site;
+    use crate::run::supervisor::{Options, run_site};
+
+    let run = served.run.clone();
+    let remote = served
+        .gateway
+        .clone()
+        .ok_or_else(|| format!("the run on {} has no remote robots", args.connect))?;
+    if remote.robots != args.robots {
+        return Err(format!(
+            "--robots {}: the run on {} places robots {} on this host",
+            args.robots, args.connect, remote.robots
+        ));
+    }
+    let dir = tempfile::Builder::new()
+        .prefix(&format!("swarm-host-{run}-{}-", args.name))
+        .tempdir()
+        .map_err(|e| format!("a directory for this host's spec: {e}"))?;
+    // This host's own namespace, no output of its own, and the link's far side.
+    let spec = swarm_wire::RunSpec {
+        run: format!("{run}-{}", args.name),
+        out: None,
+        trace: false,
+        log_level: args.log_level.clone().or(served.log_level.clone()),
+        gateway: Some(GatewaySpec {
+            side: GatewaySide::Connect {
+                endpoint: args.connect.clone(),
+                link_run: run.clone(),
+                host: args.name.clone(),
+            },
+            ..remote.clone()
+        }),
+        ..served
+    };
+    let spec_path = dir.path().join(SPEC_FILE);
+    crate::output::write_atomic(&spec_path, spec.to_json().as_bytes())
+        .map_err(|e| format!("{}: {e}", spec_path.display()))?;
+    let site = Site {
+        main: false,
+        shards: remote.shards.indices().collect(),
+        robots: args.robots.indices().collect(),
+        host_label: args.name.clone(),
+        stop_on_host_loss: false,
+    };
+    if !args.quiet {
+        println!(
+            "host {}: robots {} of run {run} (shards {})",
+            args.name, args.robots, remote.shards
+        );
+    }
+    let options = Options {
+        connect_timeout: Duration::from_secs(60),
+        restart_robots: false,
+        quiet: args.quiet,
+    };
+    Ok(run_site(&spec, &spec_path, &options, site))
+}

@@ -1,0 +1,7 @@
+//! The subcommands besides `swarm run`: each a module with a `run(args) -> ExitCode`.
+
+pub mod bench;
+pub mod calibrate;
+pub mod collide;
+pub mod compare;
+pub mod host;

@@ -1,0 +1,55 @@
+//! `swarm clean`, and the clean-up a starting launcher does: the shared memory of runs none
+//! of whose processes is alive.
+
+use std::process::ExitCode;
+use std::time::Duration;
+
+use swarm_transport::cleanup;
+
+use crate::cli::CleanArgs;
+
+/// How long a run's files must have been left alone before a launcher starting another run
+/// may take it for stale: a run that is starting has files whose nodes are not yet alive.
+const STALE_AFTER: Duration = Duration::from_secs(30);
+
+/// Removes the shared memory of earlier runs none of whose processes is alive; with
+/// `settled`, only of runs none of whose files changed in the last [`STALE_AFTER`] (so a
+/// launcher never removes another launcher's run while it starts).
+pub fn remove_stale_runs(settled: bool) -> usize {
+    let mut removed = 0;
+    for run in cleanup::runs_with_files() {
+        if settled
+            && cleanup::last_change(&run)
+                .and_then(|t| t.elapsed().ok())
+                .is_some_and(|age| age < STALE_AFTER)
+        {
+            continue;
+        }
+        if let Ok(n) = cleanup::remove_run(&run) {
+            if n > 0 {
+                tracing::info!("removed {n} stale shared-memory files of run {run}");
+            }
+            removed += n;
+        }
+    }
+    removed
+}
+
+/// `swarm clean [--dry-run]`.
+pub fn clean(args: CleanArgs) -> ExitCode {
+    let runs = cleanup::runs_with_files();
+    if args.dry_run {
+        for run in &runs {
+            let nodes = cleanup::remove_dead_nodes(run).unwrap_or_default();
+            println!(
+                "run {run}: {} files, {} live nodes",
+                cleanup::run_files(run).len(),
+                nodes.alive
+            );
+        }
+        return ExitCode::SUCCESS;
+    }
+    let removed = remove_stale_runs(false);
+    println!("removed {removed} files of {} runs", runs.len());
+    ExitCode::SUCCESS
+}

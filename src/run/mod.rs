@@ -1,0 +1,43 @@
+//! `swarm run`: plan the run, write its spec, start and supervise its processes (or run it
+//! in this process), print the summary.
+
+pub mod clean;
+pub mod inprocess;
+pub mod machine;
+pub mod plan;
+pub mod resources;
+pub mod supervisor;
+
+use std::process::ExitCode;
+use std::time::Duration;
+
+use crate::cli::RunArgs;
+use crate::exit::bad_input;
+use crate::output;
+
+/// `swarm run`.
+pub fn run(args: RunArgs) -> ExitCode {
+    let plan = match plan::plan(&args) {
+        Ok(p) => p,
+        Err(e) => return bad_input(e),
+    };
+    if let Err(e) = std::fs::create_dir_all(&plan.out) {
+        return bad_input(format!("--out {}: {e}", plan.out.display()));
+    }
+    if args.in_process {
+        return inprocess::run(&plan, args.quiet);
+    }
+    let spec_path = plan.out.join(swarm_wire::spec::SPEC_FILE);
+    if let Err(e) = output::write_atomic(&spec_path, plan.spec.to_json().as_bytes()) {
+        return bad_input(format!("writing {}: {e}", spec_path.display()));
+    }
+    let options = supervisor::Options {
+        connect_timeout: Duration::from_secs_f64(args.connect_timeout.max(1.0)),
+        restart_robots: args.restart_robots,
+        quiet: args.quiet,
+    };
+    let site = plan::main_site(&plan.spec, args.stop_on_host_loss);
+    let code = supervisor::run_site(&plan.spec, &spec_path, &options, site);
+    output::print_summary(&plan.out, args.quiet);
+    code
+}

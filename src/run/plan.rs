@@ -1,0 +1,192 @@
+//! Planning a run: from the command line to the run spec and what this host starts, with
+//! every check done before anything is spawned or written.
+
+use std::path::PathBuf;
+
+use swarm_config::Scenario;
+use swarm_wire::spec::{GatewaySide, GatewaySpec, IndexRange};
+use swarm_wire::{PROTOCOL_VERSION, RunSpec};
+
+use crate::cli::RunArgs;
+use crate::exit::NO_ZENOH;
+use crate::output;
+use crate::run::machine;
+
+/// Everything `swarm run` resolved from its arguments before anything is started: the spec
+/// every process reads, and what only the launcher needs.
+pub struct Plan {
+    /// The run as every process sees it.
+    pub spec: RunSpec,
+    /// The run's directory (also `spec.out` on the run's host).
+    pub out: PathBuf,
+}
+
+/// What this host starts of a run.
+#[derive(Debug, Clone)]
+pub struct Site {
+    /// World and monitor run here (the run's host), or not (a robots' host).
+    pub main: bool,
+    /// The shards started here.
+    pub shards: Vec<u32>,
+    /// The robots started here.
+    pub robots: Vec<u32>,
+    /// Name of the robots' host behind the gateway, as far as it is known.
+    pub host_label: String,
+    /// End the run when the robots' host is lost.
+    pub stop_on_host_loss: bool,
+}
+
+/// The largest shard size `s <= upto` whose shards tile `range` exactly: its first robot
+/// starts a shard and its last ends one (or is the swarm's last robot).
+pub fn aligned_shard_size(range: IndexRange, robots: u32, upto: u32) -> Option<u32> {
+    (1..=upto).rev().find(|s| aligns(range, robots, *s))
+}
+
+fn aligns(range: IndexRange, robots: u32, s: u32) -> bool {
+    range.first.is_multiple_of(s)
+        && ((range.last + 1).is_multiple_of(s) || range.last + 1 == robots)
+}
+
+/// A fresh run id: namespaces the run's services and shared memory.
+pub fn new_run_id() -> String {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_nanos() as u64)
+        .unwrap_or(0);
+    let mixed =
+        (nanos ^ u64::from(std::process::id()).rotate_left(32)).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    format!("{:010x}", mixed >> 24)
+}
+
+/// Validates the arguments and resolves the run spec; nothing is written.
+pub fn plan(args: &RunArgs) -> Result<Plan, String> {
+    let overrides = args.model.overrides(args.robots, args.ticks);
+    let scenario = Scenario::load(&args.scenario, overrides).map_err(|e| e.to_string())?;
+    let seed = args.seed.unwrap_or(scenario.seed);
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| output::default_out_dir(&scenario.name, seed));
+    output::check_out_dir(&out)?;
+    let open_files = machine::open_file_limit();
+    let fit = machine::robots_per_shard_that_fit(open_files);
+    let mut shard_size = match args.shard_size {
+        Some(s) if s > fit => {
+            return Err(format!(
+                "--shard-size {s}: a shard of {s} robots needs about {} open files, more than \
+                 the hard limit RLIMIT_NOFILE = {open_files} allows (at most {fit} robots per \
+                 shard; raise the limit with `ulimit -Hn` as root or in \
+                 /etc/security/limits.conf)",
+                u64::from(s) * machine::FDS_PER_ROBOT_IN_SHARD,
+            ));
+        }
+        Some(s) => s,
+        None => machine::default_shard_size(open_files),
+    };
+    let robots = scenario.model.robots as u32;
+    let gateway = match (&args.listen, args.remote_robots) {
+        (None, None) => None,
+        (Some(_), None) => return Err("--listen needs --remote-robots A..B".into()),
+        (None, Some(_)) => return Err("--remote-robots needs --listen <zenoh endpoint>".into()),
+        (Some(_), _) if !cfg!(feature = "zenoh") => {
+            return Err(NO_ZENOH.replace("{flag}", "--listen"));
+        }
+        (Some(_), Some(_)) if args.in_process => {
+            return Err(
+                "--remote-robots: an --in-process run has no robot processes to place".into(),
+            );
+        }
+        (Some(listen), Some(range)) => {
+            if range.last >= robots {
+                return Err(format!(
+                    "--remote-robots {range}: robot {} does not exist (the run has {robots}, 0..{})",
+                    range.last,
+                    robots - 1
+                ));
+            }
+            if !aligns(range, robots, shard_size) {
+                shard_size = match (
+                    args.shard_size,
+                    aligned_shard_size(range, robots, shard_size),
+                ) {
+                    (None, Some(s)) => s,
+                    _ => {
+                        return Err(format!(
+                            "--remote-robots {range}: the remote robots must fill whole shards of \
+                             --shard-size {shard_size} (start at a multiple of it and end at one \
+                             or at the last robot)"
+                        ));
+                    }
+                };
+            }
+            Some(GatewaySpec {
+                shards: IndexRange {
+                    first: range.first / shard_size,
+                    last: range.last / shard_size,
+                },
+                robots: range,
+                side: GatewaySide::Listen {
+                    endpoint: listen.clone(),
+                },
+            })
+        }
+    };
+    if !args.in_process {
+        let shards = u64::from(robots.div_ceil(shard_size));
+        machine::check_machine_limits(robots, shard_size, u64::from(robots) + shards + 2)?;
+    }
+    let spec = RunSpec {
+        protocol: PROTOCOL_VERSION,
+        run: new_run_id(),
+        scenario,
+        seed,
+        window: args.window,
+        shard_size,
+        out: Some(out.clone()),
+        trace: !args.no_trace,
+        log_level: args.log_level.clone(),
+        gateway,
+    };
+    Ok(Plan { spec, out })
+}
+
+/// The run's own host: world, monitor, every local shard and robot, and the gateway to
+/// the robots' host if some robots are remote.
+pub fn main_site(spec: &RunSpec, stop_on_host_loss: bool) -> Site {
+    let limits = spec.limits();
+    let remote = spec.gateway.as_ref();
+    Site {
+        main: true,
+        shards: (0..limits.shards())
+            .filter(|k| !remote.is_some_and(|g| g.shards.contains(*k)))
+            .collect(),
+        robots: (0..limits.robots)
+            .filter(|i| !remote.is_some_and(|g| g.robots.contains(*i)))
+            .collect(),
+        host_label: remote.map_or(String::new(), |g| g.robots.to_string()),
+        stop_on_host_loss,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn remote_robots_get_the_largest_shard_size_that_tiles_them() {
+        let range = |first, last| IndexRange { first, last };
+        // Half of ring10 remote: 23..44 tiles with shards of 23.
+        assert_eq!(aligned_shard_size(range(23, 44), 45, 500), Some(23));
+        // All of a thousand robots with shards of 500.
+        assert_eq!(aligned_shard_size(range(0, 999), 1000, 500), Some(500));
+        // A middle block 100..199 of 1000: shards of 100.
+        assert_eq!(aligned_shard_size(range(100, 199), 1000, 500), Some(100));
+        assert!(!aligns(range(23, 44), 45, 10));
+    }
+
+    #[test]
+    fn run_ids_differ_between_calls() {
+        let ids: std::collections::HashSet<String> = (0..100).map(|_| new_run_id()).collect();
+        assert!(ids.len() > 90, "only {} distinct ids of 100", ids.len());
+    }
+}

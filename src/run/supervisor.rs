@@ -1,0 +1,645 @@
+//! The supervisor of a run on one host: spawns the monitor, the world, the shards, the
+//! gateway and the robots, watches them, acts when one dies, shows progress, stops them all
+//! and cleans up.
+
+use std::collections::HashMap;
+use std::io::{BufRead, BufReader, IsTerminal};
+use std::os::unix::process::{CommandExt, ExitStatusExt};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, ExitCode, ExitStatus, Stdio};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use swarm_transport::cleanup;
+use swarm_wire::RunSpec;
+use swarm_wire::control::{self, Control, Status};
+
+use crate::output;
+use crate::run::plan::Site;
+use crate::run::resources::{self, GroupUsage, ProcessReport};
+use crate::signals::StopFlag;
+
+/// Restarts of one robot before it is left dead (a robot that crashes at once would
+/// otherwise be restarted forever).
+const MAX_RESTARTS: u32 = 3;
+
+/// Grace period between asking a process to stop (SIGTERM) and killing it (SIGKILL).
+const GRACE: Duration = Duration::from_secs(2);
+
+/// What the launcher decides for a run beyond the spec.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Seconds to wait for every process to connect.
+    pub connect_timeout: Duration,
+    /// Start a dead robot again.
+    pub restart_robots: bool,
+    /// No progress bar.
+    pub quiet: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+enum Role {
+    World,
+    Monitor,
+    Shard(u32),
+    Robot(u32),
+    Gateway,
+}
+
+impl std::fmt::Display for Role {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Role::World => write!(f, "world"),
+            Role::Monitor => write!(f, "monitor"),
+            Role::Shard(k) => write!(f, "shard {k}"),
+            Role::Robot(i) => write!(f, "robot {i}"),
+            Role::Gateway => write!(f, "gateway"),
+        }
+    }
+}
+
+fn describe(status: ExitStatus) -> String {
+    match (status.code(), status.signal()) {
+        (Some(c), _) => format!("exited with code {c}"),
+        (_, Some(s)) => format!("was killed by signal {s}"),
+        _ => "ended".into(),
+    }
+}
+
+/// Starts and supervises what `site` runs on this host, until it ends.
+pub fn run_site(spec: &RunSpec, spec_path: &Path, options: &Options, site: Site) -> ExitCode {
+    crate::run::machine::raise_open_file_limit();
+    crate::run::clean::remove_stale_runs(true);
+    let stop = StopFlag::install();
+    match Supervisor::start(spec, spec_path, options, site, &stop) {
+        Ok(mut s) => s.supervise(),
+        Err(e) => {
+            tracing::error!("{e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+struct Supervisor {
+    run: String,
+    scenario: String,
+    robots: u32,
+    seed: u64,
+    ticks: u32,
+    /// Where the report is (the run's host), or the robots' host's scratch directory.
+    out: PathBuf,
+    connect_timeout: Duration,
+    stop: StopFlag,
+    pgid: i32,
+    children: HashMap<i32, (Role, Child)>,
+    exited: HashMap<Role, ExitStatus>,
+    status: mpsc::Receiver<(Role, Status)>,
+    readers: Vec<std::thread::JoinHandle<()>>,
+    bar: ProgressBar,
+    usage: ProcessReport,
+    first_spawn: Option<Instant>,
+    shard_size: u32,
+    /// Each shard's stdin, on which it learns which of its robots died.
+    shard_control: HashMap<u32, std::process::ChildStdin>,
+    restart_robots: bool,
+    restarts: HashMap<u32, u32>,
+    exe: PathBuf,
+    /// The run spec every child reads.
+    spec_path: PathBuf,
+    /// Whether this host has a gateway.
+    gateway: bool,
+    site: Site,
+    /// The robots' host behind the gateway: its name once it joined, the tick it was lost.
+    host: Option<String>,
+    host_lost: Option<u32>,
+}
+
+/// The command line of a child: its role, the spec, and its index if it has one.
+fn child_args(role: Role, spec: &Path) -> Vec<String> {
+    let spec = spec.display().to_string();
+    match role {
+        Role::World => vec!["world".into(), "--spec".into(), spec],
+        Role::Monitor => vec!["monitor".into(), "--spec".into(), spec],
+        Role::Gateway => vec!["gateway".into(), "--spec".into(), spec],
+        Role::Shard(k) => vec![
+            "shard".into(),
+            "--spec".into(),
+            spec,
+            "--shard".into(),
+            k.to_string(),
+        ],
+        Role::Robot(i) => vec![
+            "robot".into(),
+            "--spec".into(),
+            spec,
+            "--robot".into(),
+            i.to_string(),
+        ],
+    }
+}
+
+impl Supervisor {
+    fn start(
+        spec: &RunSpec,
+        spec_path: &Path,
+        options: &Options,
+        site: Site,
+        stop: &StopFlag,
+    ) -> Result<Self, String> {
+        let run = spec.run.clone();
+        let robots = spec.robots();
+        let ticks = spec.ticks();
+        let shards = spec.limits().shards();
+        let exe = std::env::current_exe().map_err(|e| format!("locating own binary: {e}"))?;
+        let bar = if options.quiet || !std::io::stdout().is_terminal() {
+            ProgressBar::with_draw_target(Some(u64::from(ticks)), ProgressDrawTarget::hidden())
+        } else {
+            ProgressBar::new(u64::from(ticks))
+        };
+        bar.set_style(
+            ProgressStyle::with_template(
+                "{spinner} {msg:<12} [{bar:40}] {pos}/{len} ticks  {per_sec}  eta {eta}",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
+        );
+        bar.set_message("starting");
+        let out = spec_path.parent().unwrap_or(Path::new(".")).to_path_buf();
+        tracing::info!(
+            "run {run}: {} with {robots} robot processes in {shards} shards, {ticks} ticks, seed {}, window {}, out {}",
+            spec.scenario.name,
+            spec.seed,
+            spec.window,
+            out.display()
+        );
+        let (tx, rx) = mpsc::channel();
+        let mut s = Self {
+            run: run.clone(),
+            scenario: spec.scenario.name.clone(),
+            robots,
+            seed: spec.seed,
+            ticks,
+            out,
+            connect_timeout: options.connect_timeout.max(Duration::from_secs(1)),
+            stop: stop.clone(),
+            pgid: 0,
+            children: HashMap::new(),
+            exited: HashMap::new(),
+            status: rx,
+            readers: Vec::new(),
+            bar,
+            usage: ProcessReport {
+                run: run.clone(),
+                shards,
+                shard_size: spec.shard_size,
+                ..ProcessReport::default()
+            },
+            first_spawn: None,
+            shard_size: spec.shard_size,
+            shard_control: HashMap::new(),
+            restart_robots: options.restart_robots,
+            restarts: HashMap::new(),
+            exe: exe.clone(),
+            spec_path: spec_path.to_path_buf(),
+            gateway: spec.gateway.is_some(),
+            site: site.clone(),
+            host: None,
+            host_lost: None,
+        };
+        let mut ready = 0;
+        let mut first = Vec::new();
+        if site.main {
+            first.extend([Role::Monitor, Role::World]);
+        }
+        first.extend(site.shards.iter().map(|&k| Role::Shard(k)));
+        if s.gateway {
+            first.push(Role::Gateway);
+        }
+        for role in first {
+            s.spawn(role, Some(tx.clone()))?;
+            ready += 1;
+        }
+        drop(tx);
+        s.await_ready(ready)?;
+        for &i in &site.robots {
+            s.spawn(Role::Robot(i), None)?;
+        }
+        s.bar.set_message("connecting");
+        Ok(s)
+    }
+
+    fn spawn(
+        &mut self,
+        role: Role,
+        status: Option<mpsc::Sender<(Role, Status)>>,
+    ) -> Result<(), String> {
+        let mut args = child_args(role, &self.spec_path);
+        // A restarted robot joins at the first tick it is sent.
+        if let Role::Robot(i) = role
+            && self.restarts.get(&i).is_some_and(|n| *n > 0)
+        {
+            args.push("--join".into());
+        }
+        let mut cmd = Command::new(&self.exe);
+        cmd.args(args)
+            // A shard reads the names of dead robots of its group on its stdin.
+            .stdin(if matches!(role, Role::Shard(_)) {
+                Stdio::piped()
+            } else {
+                Stdio::null()
+            })
+            .stdout(if status.is_some() {
+                Stdio::piped()
+            } else {
+                Stdio::null()
+            })
+            .stderr(Stdio::inherit());
+        let pgid = self.pgid;
+        let parent = std::process::id() as i32;
+        // SAFETY: only async-signal-safe calls between fork and exec.
+        unsafe {
+            cmd.pre_exec(move || {
+                // One process group for the whole run, so one signal reaches every child,
+                // and none of them gets the terminal's Ctrl-C directly.
+                libc::setpgid(0, pgid);
+                // Die with the launcher, even if it is SIGKILLed.
+                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGTERM);
+                if libc::getppid() != parent {
+                    libc::_exit(1);
+                }
+                // Nothing but stdio is inherited (the launcher may hold iceoryx2 files
+                // after cleaning up a dead robot).
+                libc::syscall(libc::SYS_close_range, 3u32, u32::MAX, 0u32);
+                Ok(())
+            });
+        }
+        self.first_spawn.get_or_insert_with(Instant::now);
+        let mut child = cmd.spawn().map_err(|e| format!("spawning {role}: {e}"))?;
+        let pid = child.id() as i32;
+        if let (Role::Shard(k), Some(stdin)) = (role, child.stdin.take()) {
+            self.shard_control.insert(k, stdin);
+        }
+        if self.pgid == 0 {
+            self.pgid = pid;
+        }
+        if let (Some(tx), Some(stdout)) = (status, child.stdout.take()) {
+            self.readers.push(std::thread::spawn(move || {
+                for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                    if let Some(s) = control::parse::<Status>(&line)
+                        && tx.send((role, s)).is_err()
+                    {
+                        break;
+                    }
+                }
+            }));
+        }
+        self.children.insert(pid, (role, child));
+        Ok(())
+    }
+
+    /// Reaps every child that has exited, adding its CPU time to its group; returns the
+    /// ones that ended now.
+    fn reap(&mut self) -> Vec<(Role, ExitStatus, i32)> {
+        let mut ended = Vec::new();
+        loop {
+            let mut raw = 0;
+            // SAFETY: zeroed rusage is a valid value for wait4 to fill.
+            let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+            // SAFETY: plain wait4 on our own children.
+            let pid = unsafe { libc::wait4(-1, &mut raw, libc::WNOHANG, &mut usage) };
+            if pid <= 0 {
+                break;
+            }
+            if let Some((role, _child)) = self.children.remove(&pid) {
+                let cpu = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+                self.group(role).cpu_s_total += cpu(usage.ru_utime) + cpu(usage.ru_stime);
+                let status = ExitStatus::from_raw(raw);
+                self.exited.insert(role, status);
+                ended.push((role, status, pid));
+            }
+        }
+        ended
+    }
+
+    fn group(&mut self, role: Role) -> &mut GroupUsage {
+        match role {
+            Role::World => &mut self.usage.world,
+            Role::Monitor => &mut self.usage.monitor,
+            Role::Shard(_) => &mut self.usage.shard,
+            Role::Robot(_) => &mut self.usage.robot,
+            Role::Gateway => &mut self.usage.gateway,
+        }
+    }
+
+    /// Samples memory, files and maps of every live child, and the run's shared memory.
+    fn sample_resources(&mut self, tick: u32) {
+        // World, monitor and shards first: reading thousands of robots takes a while.
+        let mut pids: Vec<(i32, Role)> = self.children.iter().map(|(p, (r, _))| (*p, *r)).collect();
+        pids.sort_by_key(|(_, role)| matches!(role, Role::Robot(_)));
+        // CPU first, in one quick pass, so that it is read close to tick `tick`.
+        for &(pid, role) in &pids {
+            self.group(role).cpu_s_at_sample += resources::cpu_s(pid).unwrap_or(0.0);
+        }
+        for (pid, role) in pids {
+            let group = self.group(role);
+            group.processes += 1;
+            group.add_sample(pid);
+        }
+        self.usage.sample_tick = tick;
+        self.usage.shm_bytes = resources::shm_bytes(
+            Path::new("/dev/shm"),
+            &swarm_transport::run_prefix(&self.run),
+        );
+    }
+
+    fn await_ready(&mut self, processes: usize) -> Result<(), String> {
+        let deadline = Instant::now() + self.connect_timeout;
+        let mut ready = 0;
+        while ready < processes {
+            if let Some((role, status, _)) = self.reap().first() {
+                return Err(format!("{role} {} during start-up", describe(*status)));
+            }
+            if self.stop.is_set() || Instant::now() > deadline {
+                return Err(format!(
+                    "only {ready} of {processes} world, monitor and shard processes started in time"
+                ));
+            }
+            if let Ok((_, Status::Ready)) = self.status.recv_timeout(Duration::from_millis(20)) {
+                ready += 1;
+            }
+        }
+        Ok(())
+    }
+
+    fn signal_all(&self, signal: i32) {
+        // SAFETY: signalling our own process group and children.
+        unsafe {
+            if self.pgid > 0 {
+                libc::kill(-self.pgid, signal);
+            }
+            for pid in self.children.keys() {
+                libc::kill(*pid, signal);
+            }
+        }
+    }
+
+    /// Asks every child to stop, kills what is left after the grace period, reaps all.
+    fn shut_down(&mut self) {
+        if self.children.is_empty() {
+            return;
+        }
+        self.signal_all(libc::SIGTERM);
+        let deadline = Instant::now() + GRACE;
+        let signals = self.stop.count();
+        // A further SIGINT/SIGTERM while stopping means: now.
+        while !self.children.is_empty()
+            && Instant::now() < deadline
+            && self.stop.count() <= signals.max(1)
+        {
+            self.reap();
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        if !self.children.is_empty() {
+            tracing::warn!(
+                "{} processes ignored SIGTERM; killing them",
+                self.children.len()
+            );
+            self.signal_all(libc::SIGKILL);
+            while !self.children.is_empty() {
+                self.reap();
+                std::thread::sleep(Duration::from_millis(5));
+            }
+        }
+    }
+
+    /// Starts robot `robot` again. Its dead process still holds its place in its one-to-one
+    /// services, so that place is released first (iceoryx2's dead-node clean-up); the new
+    /// process joins at the first tick it is sent.
+    fn restart_robot(&mut self, robot: u32) -> Result<(), String> {
+        cleanup::remove_dead_nodes(&self.run).map_err(|e| e.to_string())?;
+        self.spawn(Role::Robot(robot), None)
+    }
+
+    /// Tells robot `robot`'s shard that its process is gone.
+    fn report_dead_robot(&mut self, robot: u32, pid: i32) {
+        use std::io::Write;
+        let shard = robot / self.shard_size;
+        let line = control::line(&Control::RobotDead {
+            robot,
+            pid: pid as u32,
+        });
+        if let Some(stdin) = self.shard_control.get_mut(&shard)
+            && let Err(e) = writeln!(stdin, "{line}").and_then(|_| stdin.flush())
+        {
+            tracing::warn!("telling shard {shard} that robot {robot} is gone: {e}");
+        }
+    }
+
+    /// When the monitor could not write a report (it died), writes what the launcher knows
+    /// as a partial one, so a failed run always leaves `report.json` with `complete: false`.
+    fn ensure_report(&self, failure: &str, last_tick: u32) {
+        if let Some(mut report) = output::read_report(&self.out) {
+            report["failure"] = failure.into();
+            report["complete"] = false.into();
+            let _ = output::write_report(&self.out, &report);
+            return;
+        }
+        let report = serde_json::json!({
+            "run": self.run,
+            "scenario": self.scenario,
+            "robots": self.robots,
+            "ticks": self.ticks,
+            "seed": self.seed,
+            "complete": false,
+            "failure": failure,
+            "written_by": "launcher (the monitor left no report)",
+            "ticks_completed": last_tick,
+        });
+        let _ = output::write_report(&self.out, &report);
+    }
+
+    /// Adds `remote_hosts` to the report: the robots' host, whether it joined, and the tick
+    /// from which it was lost.
+    fn note_remote_host(&self) {
+        let Some(mut report) = output::read_report(&self.out) else {
+            return;
+        };
+        report["remote_hosts"] = serde_json::json!([{
+            "host": self.host,
+            "robots": self.site.host_label,
+            "joined": self.host.is_some(),
+            "lost_from_tick": self.host_lost,
+        }]);
+        let _ = output::write_report(&self.out, &report);
+    }
+
+    fn supervise(&mut self) -> ExitCode {
+        let started = Instant::now();
+        // A robots' host has no monitor: its gateway reports progress and the end.
+        let lead = if self.site.main {
+            Role::Monitor
+        } else {
+            Role::Gateway
+        };
+        let mut connected = !self.site.main;
+        let mut monitor_done = false;
+        let mut failure: Option<String> = None;
+        let mut interrupted = None;
+        let mut sampled = false;
+        let mut last_tick = 0;
+        // When the monitor finished: processes still running a grace period later (a
+        // restarted robot that joined too late to see a tick) are stopped.
+        let mut done_at: Option<Instant> = None;
+        let sample_at = self.ticks.div_ceil(10).clamp(1, 20);
+
+        while !self.children.is_empty() {
+            for (role, status, pid) in self.reap() {
+                match role {
+                    // A robot that dies does not end the run: its shard stands in for it
+                    // and the monitor counts its estimates as lost from then on.
+                    Role::Robot(i) if !status.success() && !monitor_done => {
+                        self.report_dead_robot(i, pid);
+                        let restarts = self.restarts.entry(i).or_default();
+                        if self.restart_robots && *restarts < MAX_RESTARTS {
+                            *restarts += 1;
+                            tracing::warn!(
+                                "robot {i} {}; starting it again (restart {restarts})",
+                                describe(status)
+                            );
+                            if let Err(e) = self.restart_robot(i) {
+                                tracing::error!("restarting robot {i}: {e}");
+                            }
+                        } else {
+                            tracing::warn!(
+                                "robot {i} {}; the run goes on and its estimates count as lost",
+                                describe(status)
+                            );
+                        }
+                    }
+                    _ if !status.success() && failure.is_none() => {
+                        failure = Some(format!("{role} {}", describe(status)));
+                    }
+                    _ => {}
+                }
+            }
+            if failure.is_some() || interrupted.is_some() {
+                break;
+            }
+            if let Some(sig) = self.stop.signal() {
+                interrupted = Some(sig);
+                break;
+            }
+            match self.status.recv_timeout(Duration::from_millis(50)) {
+                Ok((Role::Monitor, Status::Connected { robots: n })) => {
+                    connected = true;
+                    self.bar.set_message("running");
+                    self.usage.startup_s =
+                        self.first_spawn.map_or(0.0, |t| t.elapsed().as_secs_f64());
+                    tracing::info!(
+                        "{n} robots connected {:.2} s after the first process was spawned",
+                        self.usage.startup_s
+                    );
+                }
+                Ok((Role::Gateway, Status::HostJoined { name })) => {
+                    tracing::info!(
+                        "robots' host {name} (robots {}) joined",
+                        self.site.host_label
+                    );
+                    self.host = Some(name);
+                }
+                Ok((Role::Gateway, Status::HostLost { tick: k })) => {
+                    let name = self.host.clone().unwrap_or_else(|| "?".into());
+                    self.host_lost = Some(k);
+                    if self.site.stop_on_host_loss {
+                        failure = Some(format!(
+                            "robots' host {name} (robots {}) was lost at tick {k}",
+                            self.site.host_label
+                        ));
+                    } else {
+                        tracing::warn!(
+                            "robots' host {name} (robots {}) was lost at tick {k}; the run goes on and \
+                             their estimates count as lost",
+                            self.site.host_label
+                        );
+                    }
+                }
+                Ok((role, Status::Progress { tick: k })) if role == lead => {
+                    last_tick = k;
+                    self.bar.set_position(u64::from(k));
+                    if !sampled && k >= sample_at {
+                        self.sample_resources(k);
+                        sampled = true;
+                    }
+                }
+                Ok((role, Status::Done)) if role == lead => {
+                    monitor_done = true;
+                    done_at = Some(Instant::now());
+                    self.bar.set_position(u64::from(self.ticks));
+                }
+                _ => {}
+            }
+            if done_at.is_some_and(|t| t.elapsed() > GRACE) {
+                break;
+            }
+            if !connected && started.elapsed() > self.connect_timeout {
+                failure = Some(format!(
+                    "not every robot connected within {:.0} s",
+                    self.connect_timeout.as_secs_f64()
+                ));
+                break;
+            }
+        }
+        self.bar.finish_and_clear();
+        self.shut_down();
+        // The readers end at the children's EOF; then every status line is in the channel.
+        for reader in self.readers.drain(..) {
+            let _ = reader.join();
+        }
+        while let Ok((role, s)) = self.status.try_recv() {
+            match s {
+                Status::Done if role == lead => monitor_done = true,
+                Status::HostLost { tick } => self.host_lost = Some(tick),
+                Status::HostJoined { name } => self.host = Some(name),
+                _ => {}
+            }
+        }
+        match cleanup::remove_run(&self.run) {
+            Ok(_) => {}
+            Err(e) => tracing::warn!("cleaning shared memory of run {}: {e}", self.run),
+        }
+        self.usage.robot_pss_kib_mean = self.usage.robot.pss_kib_mean();
+        let usage = serde_json::to_string_pretty(&self.usage).expect("usage serialises");
+        if let Err(e) = std::fs::write(self.out.join("processes.json"), usage + "\n") {
+            tracing::warn!("writing processes.json: {e}");
+        }
+        let left = cleanup::run_files(&self.run);
+        if !left.is_empty() {
+            tracing::warn!(
+                "{} shared-memory files of run {} remain",
+                left.len(),
+                self.run
+            );
+        }
+
+        if self.gateway && self.site.main {
+            self.note_remote_host();
+        }
+        if let Some(sig) = interrupted {
+            tracing::warn!("interrupted by signal {sig}; the report is partial");
+            self.ensure_report(&format!("interrupted by signal {sig}"), last_tick);
+            return crate::exit::interrupted_by(sig);
+        }
+        if let Some(f) = failure {
+            tracing::error!("run failed: {f}");
+            self.ensure_report(&f, last_tick);
+            return ExitCode::FAILURE;
+        }
+        if !monitor_done {
+            tracing::error!("the monitor ended without finishing its report");
+            return ExitCode::FAILURE;
+        }
+        tracing::info!("output in {}", self.out.display());
+        ExitCode::SUCCESS
+    }
+}

@@ -1,0 +1,86 @@
+//! The control plane between a launcher and the processes it started: one JSON object per
+//! line, [`Status`] on a process's stdout, [`Control`] on a shard's stdin. Data never
+//! travels here; only what the supervisor needs to know and to say.
+
+use serde::{Deserialize, Serialize, de::DeserializeOwned};
+
+/// What a process tells its launcher.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case", tag = "status")]
+pub enum Status {
+    /// Ports are up.
+    Ready,
+    /// (monitor) every robot said hello.
+    Connected {
+        /// Robots connected.
+        robots: u32,
+    },
+    /// (monitor, or a robots' host's gateway) every tick up to this one is complete.
+    Progress {
+        /// The last complete tick.
+        tick: u32,
+    },
+    /// Finished its work and wrote its output.
+    Done,
+    /// (gateway) the robots' host of this name joined over the link.
+    HostJoined {
+        /// The host's name.
+        name: String,
+    },
+    /// (gateway) the robots' host is gone; its robots' estimates are missing from this tick.
+    HostLost {
+        /// First tick without their estimates.
+        tick: u32,
+    },
+}
+
+/// What a launcher tells a shard.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case", tag = "control")]
+pub enum Control {
+    /// The process `pid` of robot `robot` is gone: stand in for it from now on (unless a
+    /// newer process of the robot has already said hello).
+    RobotDead {
+        /// The robot's index in the swarm.
+        robot: u32,
+        /// The process that died.
+        pid: u32,
+    },
+}
+
+/// The line that carries `message` (no newline).
+pub fn line<T: Serialize>(message: &T) -> String {
+    serde_json::to_string(message).expect("control messages are plain data")
+}
+
+/// The message a line carries, or `None` for anything else (a stray line is ignored, never
+/// mistaken for a message).
+pub fn parse<T: DeserializeOwned>(line: &str) -> Option<T> {
+    serde_json::from_str(line.trim()).ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn status_and_control_lines_round_trip_and_strays_are_ignored() {
+        for s in [
+            Status::Ready,
+            Status::Connected { robots: 45 },
+            Status::Progress { tick: 300 },
+            Status::Done,
+            Status::HostJoined {
+                name: "lab-2".into(),
+            },
+            Status::HostLost { tick: 17 },
+        ] {
+            assert_eq!(parse::<Status>(&line(&s)), Some(s));
+        }
+        let c = Control::RobotDead { robot: 3, pid: 99 };
+        assert_eq!(parse::<Control>(&line(&c)), Some(c));
+        assert_eq!(parse::<Status>("progress 7"), None);
+        assert_eq!(parse::<Status>(r#"{"status":"progress","tick":"x"}"#), None);
+        assert_eq!(parse::<Control>(&line(&Status::Done)), None);
+    }
+}

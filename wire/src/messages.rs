@@ -1,0 +1,216 @@
+//! The payloads of a run's iceoryx2 services.
+//!
+//! Plain `#[repr(C)]` data (no pointers, no heap): iceoryx2 hands them over in shared memory
+//! without copying or serialising. Each has a stable iceoryx2 type name,
+//! `swarm::v<PROTOCOL_VERSION>::<Name>`; a client in another language declares a struct of
+//! the same layout and that name.
+
+use iceoryx2::prelude::ZeroCopySend;
+
+/// Largest number of cells; the posterior is a fixed-size array of this length.
+pub const MAX_CELLS: usize = swarm_config::MAX_CELLS;
+
+/// A posterior as the wire carries it: `f32`, the first `p.len()` (at most [`MAX_CELLS`])
+/// entries valid, the rest zero.
+pub fn wire_posterior(p: &[f64]) -> [f32; MAX_CELLS] {
+    let mut out = [0.0f32; MAX_CELLS];
+    for (slot, v) in out.iter_mut().zip(p) {
+        *slot = *v as f32;
+    }
+    out
+}
+
+/// `tick` of the hello message a robot sends once its ports are up, before any observation.
+pub const HELLO_TICK: u32 = 0;
+
+/// Shard → robot `i`: robot `i`'s own collision bit for one tick, and nothing else. A
+/// sample carries a slice of them: every tick that arrived since the robot's last batch.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
+#[type_name("swarm::v1::Observation")]
+#[repr(C)]
+pub struct Observation {
+    /// Tick number, starting at 1.
+    pub tick: u32,
+    /// 1 iff the robot's sensor read a contact during this tick.
+    pub collided: u8,
+    /// Zero.
+    pub _reserved: [u8; 3],
+    /// `CLOCK_MONOTONIC` nanoseconds when the world published this tick.
+    pub published_ns: u64,
+}
+
+/// Robot → its shard (→ monitor): the robot's estimate after processing one tick.
+#[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend)]
+#[type_name("swarm::v1::Estimate")]
+#[repr(C)]
+pub struct EstimateMsg {
+    /// Tick the estimate is for; [`HELLO_TICK`] for the hello.
+    pub tick: u32,
+    /// The robot's index in the swarm.
+    pub robot: u32,
+    /// OS process id of the robot process that computed it (never 0).
+    pub pid: u32,
+    /// PMAP estimate `q*(k) = argmax delta_k` (0-based cell).
+    pub estimate: u16,
+    /// Number of valid entries in `posterior`.
+    pub cells: u16,
+    /// Ticks the robot never received just before this one (it predicted through them).
+    pub gap: u32,
+    /// Tick the estimate is about: `tick` itself, or `tick - L` for a `fixed-lag:L`
+    /// estimator; 0 while a lagged estimator warms up (no estimate yet).
+    pub about: u32,
+    /// Entropy of the posterior in nats.
+    pub entropy: f64,
+    /// The observation's `published_ns`, echoed so the monitor can measure latency.
+    pub observation_published_ns: u64,
+    /// Posterior `delta_k`, first `cells` entries valid.
+    pub posterior: [f32; MAX_CELLS],
+}
+
+impl EstimateMsg {
+    /// Stand-in a shard sends for a robot that died: process id 0 marks an estimate (or a
+    /// hello) that will never come; the monitor counts it as lost.
+    pub fn missing(robot: u32, tick: u32) -> Self {
+        Self {
+            tick,
+            ..Self::hello(robot, 0)
+        }
+    }
+
+    /// Whether this is a shard's stand-in for a dead robot's estimate.
+    pub fn is_missing(&self) -> bool {
+        self.pid == 0
+    }
+
+    /// The hello a robot sends once its ports are up: tick [`HELLO_TICK`], its index and
+    /// its process id, everything else zero.
+    pub fn hello(robot: u32, pid: u32) -> Self {
+        Self {
+            tick: HELLO_TICK,
+            robot,
+            pid,
+            estimate: 0,
+            cells: 0,
+            gap: 0,
+            about: 0,
+            entropy: 0.0,
+            observation_published_ns: 0,
+            posterior: [0.0; MAX_CELLS],
+        }
+    }
+}
+
+/// Header of the world → shard sample of one tick: the bits of the shard's robots,
+/// `first_robot..first_robot + len`, one byte each (0 or 1).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
+#[type_name("swarm::v1::ShardBitsHeader")]
+#[repr(C)]
+pub struct ShardBitsHeader {
+    /// Tick number, starting at 1.
+    pub tick: u32,
+    /// Index of the shard's first robot.
+    pub first_robot: u32,
+    /// `CLOCK_MONOTONIC` nanoseconds when the world published this tick.
+    pub published_ns: u64,
+}
+
+/// Header of the shard → monitor batch of one tick: one [`EstimateMsg`] per robot of the
+/// shard ([`HELLO_TICK`]: the hellos, once every robot of the shard is connected).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
+#[type_name("swarm::v1::EstimateBatchHeader")]
+#[repr(C)]
+pub struct EstimateBatchHeader {
+    /// Tick of every estimate of the batch.
+    pub tick: u32,
+    /// The shard's index.
+    pub shard: u32,
+    /// Observations of this tick that reached a robot of the shard.
+    pub delivered: u32,
+    /// Zero.
+    pub _reserved: u32,
+}
+
+impl EstimateBatchHeader {
+    /// The header of shard `shard`'s batch of `tick`, of which `delivered` observations
+    /// reached a robot.
+    pub fn new(tick: u32, shard: u32, delivered: u32) -> Self {
+        Self {
+            tick,
+            shard,
+            delivered,
+            _reserved: 0,
+        }
+    }
+}
+
+/// Header of the world → monitor truth sample for one tick; the payload is one
+/// [`RobotTruth`] per robot.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
+#[type_name("swarm::v1::TruthHeader")]
+#[repr(C)]
+pub struct TruthHeader {
+    /// Tick number, starting at 1.
+    pub tick: u32,
+    /// Zero.
+    pub _reserved: u32,
+    /// `CLOCK_MONOTONIC` nanoseconds when the world published this tick.
+    pub published_ns: u64,
+}
+
+/// One robot's truth for one tick: its cell and its bit. Only the monitor receives it.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
+#[type_name("swarm::v1::RobotTruth")]
+#[repr(C)]
+pub struct RobotTruth {
+    /// The cell holding the robot (0-based).
+    pub cell: u16,
+    /// The bit the robot was sent (1 = contact).
+    pub collided: u8,
+    /// Zero.
+    pub _reserved: u8,
+}
+
+/// Monitor → world: how far the swarm has got, which paces the world.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
+#[type_name("swarm::v1::Progress")]
+#[repr(C)]
+pub struct Progress {
+    /// Every live robot's estimate up to and including this tick has reached the monitor;
+    /// 0 once every robot has said hello ("go").
+    pub completed_tick: u32,
+    /// Robots that have said hello.
+    pub connected: u32,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use iceoryx2::prelude::ZeroCopySend;
+
+    #[test]
+    fn every_message_has_a_versioned_type_name_and_a_fixed_size() {
+        // SAFETY: `type_name` only returns the derive's literal.
+        let names = unsafe {
+            [
+                Observation::type_name(),
+                EstimateMsg::type_name(),
+                ShardBitsHeader::type_name(),
+                EstimateBatchHeader::type_name(),
+                TruthHeader::type_name(),
+                RobotTruth::type_name(),
+                Progress::type_name(),
+            ]
+        };
+        let prefix = format!("swarm::v{}::", crate::PROTOCOL_VERSION);
+        for name in names {
+            assert!(name.starts_with(&prefix), "{name} lacks {prefix}");
+        }
+        assert_eq!(std::mem::size_of::<Observation>(), 16);
+        assert_eq!(std::mem::size_of::<EstimateMsg>(), 40 + 4 * MAX_CELLS);
+        assert_eq!(std::mem::size_of::<ShardBitsHeader>(), 16);
+        assert_eq!(std::mem::size_of::<EstimateBatchHeader>(), 16);
+        assert_eq!(std::mem::size_of::<TruthHeader>(), 16);
+        assert_eq!(std::mem::size_of::<RobotTruth>(), 4);
+        assert_eq!(std::mem::size_of::<Progress>(), 8);
+    }
+}

@@ -1,0 +1,230 @@
+//! Sizes every side of a run must agree on, and the settings of each service derived from
+//! them. Every service is created with `open_or_create` and these settings on every side,
+//! so the processes of a run may start in any order.
+//!
+//! Why no buffer can overflow: the world publishes tick `k` only once every robot's
+//! estimate of tick `k - window` has reached the monitor, so no subscriber ever holds more
+//! than `window` unread samples of a tick stream; each buffer has one spare on top, and the
+//! estimate streams one more for the hello.
+
+use serde::{Deserialize, Serialize};
+
+/// Upper bound of [`Limits::observations_per_sample`] (16 bytes each).
+pub const MAX_OBSERVATIONS_PER_SAMPLE: usize = 64;
+
+/// Upper bound of [`Limits::estimates_per_sample`]. An estimate is 168 bytes, and every
+/// robot's estimate service has room for `window + 2` samples of this many (10.5 KiB each);
+/// that is address space, not memory: iceoryx2 reuses the most recently freed sample
+/// first, so a robot touches only the few samples in flight.
+pub const MAX_ESTIMATES_PER_SAMPLE: usize = 64;
+
+/// Largest window a run accepts.
+pub const MAX_WINDOW: u32 = 1024;
+
+/// The sizes of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Limits {
+    /// Robots in the swarm.
+    pub robots: u32,
+    /// Ticks the world may run ahead of the slowest robot (1 = lockstep).
+    pub window: u32,
+    /// Robots per shard: the per-robot services of robots `k*S .. (k+1)*S` live in shard
+    /// `k`'s process, so no process holds per-robot resources for the whole swarm.
+    pub shard_size: u32,
+}
+
+/// Settings of a publish-subscribe service.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ChannelSettings {
+    /// Most publishers.
+    pub max_publishers: usize,
+    /// Most subscribers.
+    pub max_subscribers: usize,
+    /// Most nodes that may open the service.
+    pub max_nodes: usize,
+    /// Samples a late subscriber gets on connecting (0: none).
+    pub history: usize,
+    /// Samples a subscriber buffers.
+    pub buffer: usize,
+    /// Whether a full buffer drops its oldest sample; otherwise it refuses the new one (the
+    /// send reports fewer receivers), so nothing is ever replaced silently.
+    pub overwrite_oldest: bool,
+}
+
+/// Settings of an event service.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct EventSettings {
+    /// Most notifiers.
+    pub max_notifiers: usize,
+    /// Most listeners.
+    pub max_listeners: usize,
+    /// Most nodes that may open the service.
+    pub max_nodes: usize,
+    /// Largest event id a notifier may raise.
+    pub max_event_id: usize,
+}
+
+impl ChannelSettings {
+    /// One publisher, one subscriber, no history: every data service of a run.
+    pub const fn one_to_one(buffer: usize) -> Self {
+        Self {
+            max_publishers: 1,
+            max_subscribers: 1,
+            max_nodes: 2,
+            history: 0,
+            buffer,
+            overwrite_oldest: false,
+        }
+    }
+}
+
+impl EventSettings {
+    /// `notifiers` notifiers and one listener, event ids up to `max_event_id`.
+    pub const fn to_one_listener(notifiers: usize, max_event_id: usize) -> Self {
+        Self {
+            max_notifiers: notifiers,
+            max_listeners: 1,
+            max_nodes: notifiers + 1,
+            max_event_id,
+        }
+    }
+}
+
+/// Largest event id of the wake-ups whose notifiers name no id (iceoryx2's default, which
+/// every such service keeps; a notifier that names none raises id 0).
+pub const UNNAMED_EVENT_ID_MAX: usize = 255;
+
+impl Limits {
+    /// Number of shards.
+    pub fn shards(&self) -> u32 {
+        self.robots.div_ceil(self.shard_size.max(1))
+    }
+
+    /// The shard holding robot `robot`.
+    pub fn shard_of(&self, robot: u32) -> u32 {
+        robot / self.shard_size.max(1)
+    }
+
+    /// The robots of shard `shard` (the last shard may be smaller).
+    pub fn shard_robots(&self, shard: u32) -> std::ops::Range<u32> {
+        let s = self.shard_size.max(1);
+        (shard * s).min(self.robots)..((shard + 1) * s).min(self.robots)
+    }
+
+    /// Most ticks of observations one sample to a robot carries: a robot woken for a batch
+    /// of ticks reads them from one sample.
+    pub fn observations_per_sample(&self) -> usize {
+        (self.window as usize).min(MAX_OBSERVATIONS_PER_SAMPLE)
+    }
+
+    /// Most estimates one sample from a robot carries.
+    pub fn estimates_per_sample(&self) -> usize {
+        (self.window as usize).min(MAX_ESTIMATES_PER_SAMPLE)
+    }
+
+    /// Buffer of a stream of one sample per tick (or per batch): `window` outstanding, one
+    /// spare.
+    fn tick_buffer(&self) -> usize {
+        self.window as usize + 1
+    }
+
+    /// `robot/<i>/collision` and `shard/<k>/bits`.
+    pub fn downstream_channel(&self) -> ChannelSettings {
+        ChannelSettings::one_to_one(self.tick_buffer())
+    }
+
+    /// `robot/<i>/estimate`, `shard/<k>/estimates` and `truth`: one more for the hello.
+    pub fn upstream_channel(&self) -> ChannelSettings {
+        ChannelSettings::one_to_one(self.tick_buffer() + 1)
+    }
+
+    /// `progress`: the world reads only the newest, so old ones may be dropped.
+    pub fn progress_channel(&self) -> ChannelSettings {
+        ChannelSettings {
+            history: 1,
+            overwrite_oldest: true,
+            ..ChannelSettings::one_to_one(4)
+        }
+    }
+
+    /// `robot/<i>/wake` and `world/wake`: one notifier (the shard; the monitor).
+    pub fn single_wake(&self) -> EventSettings {
+        EventSettings::to_one_listener(1, UNNAMED_EVENT_ID_MAX)
+    }
+
+    /// `monitor/wake`: every shard (or a gateway standing in for remote ones) and the world
+    /// notify it.
+    pub fn monitor_wake(&self) -> EventSettings {
+        let shards = self.shards() as usize;
+        EventSettings::to_one_listener(shards + 2, UNNAMED_EVENT_ID_MAX)
+    }
+
+    /// `shard/<k>/wake`: each robot of the shard notifies with its index in the shard
+    /// ([`Limits::robot_event_id`]), the world with [`Limits::world_event_id`].
+    pub fn shard_wake(&self, shard: u32) -> EventSettings {
+        let robots = self.shard_robots(shard).len();
+        EventSettings::to_one_listener(robots + 1, robots + 1)
+    }
+
+    /// The event id robot `robot` raises on its shard's wake-up: its index in the shard.
+    pub fn robot_event_id(&self, robot: u32) -> usize {
+        (robot - self.shard_robots(self.shard_of(robot)).start) as usize
+    }
+
+    /// The event id the world raises on shard `shard`'s wake-up: one past its last robot.
+    pub fn world_event_id(&self, shard: u32) -> usize {
+        self.shard_robots(shard).len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn limits(robots: u32, window: u32, shard_size: u32) -> Limits {
+        Limits {
+            robots,
+            window,
+            shard_size,
+        }
+    }
+
+    #[test]
+    fn shards_tile_the_swarm_and_the_last_one_takes_the_rest() {
+        let l = limits(45, 1, 20);
+        assert_eq!(l.shards(), 3);
+        assert_eq!(l.shard_robots(0), 0..20);
+        assert_eq!(l.shard_robots(2), 40..45);
+        assert_eq!(l.shard_of(39), 1);
+        assert_eq!(l.shard_of(44), 2);
+        let all: u32 = (0..l.shards())
+            .map(|k| l.shard_robots(k).len() as u32)
+            .sum();
+        assert_eq!(all, 45);
+        assert_eq!(limits(45, 1, 45).shards(), 1);
+        assert_eq!(limits(46, 1, 45).shard_robots(1), 45..46);
+    }
+
+    #[test]
+    fn event_ids_name_the_robot_in_its_shard_and_the_world_one_past_the_last() {
+        let l = limits(45, 1, 20);
+        assert_eq!(l.robot_event_id(0), 0);
+        assert_eq!(l.robot_event_id(27), 7);
+        assert_eq!(l.world_event_id(0), 20);
+        assert_eq!(l.world_event_id(2), 5);
+        assert_eq!(l.shard_wake(2).max_event_id, 6);
+        assert_eq!(l.shard_wake(0).max_notifiers, 21);
+    }
+
+    #[test]
+    fn buffers_hold_the_window_and_samples_are_capped() {
+        let l = limits(10, 8, 10);
+        assert_eq!(l.downstream_channel().buffer, 9);
+        assert_eq!(l.upstream_channel().buffer, 10);
+        assert_eq!(l.observations_per_sample(), 8);
+        let wide = limits(10, 1000, 10);
+        assert_eq!(wide.observations_per_sample(), MAX_OBSERVATIONS_PER_SAMPLE);
+        assert_eq!(wide.estimates_per_sample(), MAX_ESTIMATES_PER_SAMPLE);
+        assert_eq!(limits(10, 1, 10).downstream_channel().buffer, 2);
+    }
+}

@@ -1,0 +1,259 @@
+//! The run spec: the one typed description of a run, resolved once by the launcher and
+//! read by every process of the run (and by `swarm host` over the link). No process reads
+//! the scenario file, and no setting travels as a command-line flag: a child gets the path
+//! of the spec and its role and index, nothing else.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+use swarm_config::Scenario;
+
+use crate::settings::Limits;
+
+/// Name of the spec file in a run's directory.
+pub const SPEC_FILE: &str = "spec.json";
+
+/// Everything a process of a run needs to know, as the launcher resolved it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunSpec {
+    /// [`crate::PROTOCOL_VERSION`] of the launcher that wrote it.
+    pub protocol: u32,
+    /// Run id: namespaces every service and shared-memory file of the run on this host.
+    pub run: String,
+    /// The scenario, validated, with the command line's overrides applied.
+    pub scenario: Scenario,
+    /// Seed of the world's random streams.
+    pub seed: u64,
+    /// Ticks the world may run ahead of the slowest robot (1 = lockstep).
+    pub window: u32,
+    /// Robots per shard process.
+    pub shard_size: u32,
+    /// Directory the monitor writes the trace and report to (`None` on a robots' host).
+    pub out: Option<PathBuf>,
+    /// Whether the monitor writes `trace.csv`.
+    pub trace: bool,
+    /// Log filter of every process (`info`, `swarm=debug`, ...), if the user gave one.
+    pub log_level: Option<String>,
+    /// The zenoh gateway of this host, if some robots live on another one.
+    pub gateway: Option<GatewaySpec>,
+}
+
+/// What a host's gateway bridges.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct GatewaySpec {
+    /// The shards whose robots are on the other side of the link.
+    pub shards: IndexRange,
+    /// The robots of those shards.
+    pub robots: IndexRange,
+    /// Which side of the link this host is.
+    pub side: GatewaySide,
+}
+
+/// The two ends of a zenoh link.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum GatewaySide {
+    /// The run's host: world and monitor here, listening on `endpoint`.
+    Listen {
+        /// zenoh endpoint, e.g. `tcp/0.0.0.0:7447`.
+        endpoint: String,
+    },
+    /// A robots' host, connected to the run's `endpoint`.
+    Connect {
+        /// The run's zenoh endpoint.
+        endpoint: String,
+        /// The run id on the link (this host's own namespace is [`RunSpec::run`]).
+        link_run: String,
+        /// This host's name in the run's report.
+        host: String,
+    },
+}
+
+/// Indices `first..=last`, written `A..B` with both ends included: robots, shards, seeds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct IndexRange {
+    /// The first index.
+    pub first: u32,
+    /// The last index (included).
+    pub last: u32,
+}
+
+impl IndexRange {
+    /// The indices, in order.
+    pub fn indices(&self) -> std::ops::RangeInclusive<u32> {
+        self.first..=self.last
+    }
+
+    /// Whether `i` is in the range.
+    pub fn contains(&self, i: u32) -> bool {
+        (self.first..=self.last).contains(&i)
+    }
+
+    /// How many indices it holds.
+    pub fn len(&self) -> u32 {
+        self.last - self.first + 1
+    }
+
+    /// Never: a range holds at least its first index.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+}
+
+impl std::fmt::Display for IndexRange {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}..{}", self.first, self.last)
+    }
+}
+
+impl std::str::FromStr for IndexRange {
+    type Err = String;
+
+    /// `A..B` (both included), or a single index `A`.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let number = |t: &str| {
+            t.trim()
+                .parse::<u32>()
+                .map_err(|_| format!("{:?} is not a whole number", t.trim()))
+        };
+        let (first, last) = match s.split_once("..") {
+            Some((a, b)) => (number(a)?, number(b.strip_prefix('=').unwrap_or(b))?),
+            None => {
+                let i =
+                    number(s).map_err(|_| format!("expected A..B (both included), got {s:?}"))?;
+                (i, i)
+            }
+        };
+        if first > last {
+            return Err(format!("{s}: the first index comes after the last"));
+        }
+        Ok(Self { first, last })
+    }
+}
+
+/// Why a spec could not be read or written.
+#[derive(Debug, thiserror::Error)]
+pub enum SpecError {
+    /// The file could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The spec file.
+        path: PathBuf,
+        /// What the system said.
+        source: std::io::Error,
+    },
+    /// The file is not a spec of this version.
+    #[error("{path}: not a run spec of this swarm: {problem}")]
+    Invalid {
+        /// The spec file.
+        path: PathBuf,
+        /// What is wrong.
+        problem: String,
+    },
+}
+
+impl RunSpec {
+    /// The sizes every side of the run agrees on.
+    pub fn limits(&self) -> Limits {
+        Limits {
+            robots: self.robots(),
+            window: self.window,
+            shard_size: self.shard_size,
+        }
+    }
+
+    /// Robots in the swarm.
+    pub fn robots(&self) -> u32 {
+        self.scenario.model.robots as u32
+    }
+
+    /// Ticks of the run.
+    pub fn ticks(&self) -> u32 {
+        self.scenario.ticks
+    }
+
+    /// The spec as JSON text.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a run spec is plain data") + "\n"
+    }
+
+    /// A spec from JSON text; refuses another protocol version.
+    pub fn from_json(text: &str) -> Result<Self, String> {
+        let spec: RunSpec = serde_json::from_str(text).map_err(|e| e.to_string())?;
+        if spec.protocol != crate::PROTOCOL_VERSION {
+            return Err(format!(
+                "protocol version {}, this swarm speaks {}",
+                spec.protocol,
+                crate::PROTOCOL_VERSION
+            ));
+        }
+        Ok(spec)
+    }
+
+    /// Reads the spec at `path`.
+    pub fn read(path: &Path) -> Result<Self, SpecError> {
+        let text = std::fs::read_to_string(path).map_err(|source| SpecError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::from_json(&text).map_err(|problem| SpecError::Invalid {
+            path: path.to_path_buf(),
+            problem,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use swarm_config::{Overrides, Scenario};
+
+    fn spec_of(scenario: &str) -> RunSpec {
+        RunSpec {
+            protocol: crate::PROTOCOL_VERSION,
+            run: "abc".into(),
+            scenario: Scenario::load(scenario, Overrides::default()).unwrap(),
+            seed: 7,
+            window: 4,
+            shard_size: 20,
+            out: Some("/tmp/x".into()),
+            trace: true,
+            log_level: None,
+            gateway: None,
+        }
+    }
+
+    #[test]
+    fn a_spec_comes_back_from_json_bit_for_bit() {
+        for name in ["ring10", "static10", "track4", "track4-uniform"] {
+            let spec = spec_of(name);
+            let back = RunSpec::from_json(&spec.to_json()).unwrap();
+            assert_eq!(back, spec, "{name}");
+            // PartialEq on f64 equates 0.0 and -0.0: compare the bits of the model too.
+            let bits = |s: &RunSpec| -> Vec<u64> {
+                let m = &s.scenario.model;
+                m.transition
+                    .iter()
+                    .flatten()
+                    .chain(&m.initial)
+                    .chain(&m.areas)
+                    .map(|v| v.to_bits())
+                    .collect()
+            };
+            assert_eq!(bits(&back), bits(&spec), "{name}");
+            assert_eq!(
+                back.scenario.model.transition_matrix(),
+                spec.scenario.model.transition_matrix()
+            );
+        }
+    }
+
+    #[test]
+    fn a_spec_of_another_protocol_version_is_refused() {
+        let mut spec = spec_of("ring10");
+        spec.protocol += 1;
+        let err = RunSpec::from_json(&spec.to_json()).unwrap_err();
+        assert!(err.contains("protocol version"), "{err}");
+        assert!(RunSpec::from_json("{}").is_err());
+    }
+}
