@@ -3,6 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use comfy_table::{Table, presets::UTF8_BORDERS_ONLY};
+use swarm_monitor::{RemoteHost, ReportFile};
 
 pub use swarm_monitor::{REPORT_FILE as REPORT, TRACE_FILE as TRACE};
 
@@ -68,126 +69,103 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     swarm_monitor::write_atomic(path, bytes)
 }
 
-/// Writes `report` as the run's `report.json` in `dir`, atomically.
-pub fn write_report(dir: &Path, report: &serde_json::Value) -> std::io::Result<()> {
-    let text = serde_json::to_string_pretty(report).expect("json") + "\n";
-    write_atomic(&dir.join(REPORT), text.as_bytes())
-}
-
-pub fn read_report(dir: &Path) -> Option<serde_json::Value> {
-    let text = std::fs::read_to_string(dir.join(REPORT)).ok()?;
-    serde_json::from_str(&text).ok()
-}
-
 /// Prints the summary of the run in `dir` unless `quiet`.
 pub fn print_summary(dir: &Path, quiet: bool) {
-    if !quiet && let Some(report) = read_report(dir) {
+    if !quiet && let Some(report) = ReportFile::read(dir) {
         print!("{}", summary(&report, dir));
     }
 }
 
-/// The short table printed at the end of a run.
-pub fn summary(report: &serde_json::Value, dir: &Path) -> String {
-    let get = |path: &str| {
-        path.split('.')
-            .try_fold(report, |v, k| v.get(k))
-            .cloned()
-            .unwrap_or(serde_json::Value::Null)
-    };
-    let num = |path: &str| get(path).as_f64().unwrap_or(f64::NAN);
-    let int = |path: &str| {
-        get(path)
-            .as_u64()
-            .map_or("?".to_string(), |v| v.to_string())
-    };
-    let pct = |path: &str| format!("{:.1} %", 100.0 * num(path));
+fn pct(v: f64) -> String {
+    format!("{:.1} %", 100.0 * v)
+}
 
+fn yes_no(complete: bool) -> String {
+    if complete { "yes" } else { "NO" }.to_string()
+}
+
+/// The short table printed at the end of a run.
+pub fn summary(report: &ReportFile, dir: &Path) -> String {
     let mut table = Table::new();
     table.load_style(UTF8_BORDERS_ONLY);
-    let rows: Vec<(&str, String)> = vec![
-        (
-            "scenario",
-            format!(
-                "{} (seed {}, {})",
-                get("scenario").as_str().unwrap_or("?"),
-                int("seed"),
-                get("mode").as_str().unwrap_or("?")
-            ),
+    let (rows, hosts): (Vec<(&str, String)>, &[RemoteHost]) = match report {
+        ReportFile::Monitor(r) => (
+            vec![
+                (
+                    "scenario",
+                    format!("{} (seed {}, {})", r.scenario, r.seed, r.mode),
+                ),
+                (
+                    "robots / robot processes",
+                    format!("{} / {}", r.robots, r.robot_processes),
+                ),
+                ("ticks", format!("{} of {}", r.ticks_completed, r.ticks)),
+                ("complete", yes_no(r.complete)),
+                (
+                    "observations sent / estimates received / lost",
+                    format!(
+                        "{} / {} / {}",
+                        r.observations_sent, r.estimates_received, r.lost
+                    ),
+                ),
+                ("exact", pct(r.accuracy.exact)),
+                ("within one cell", pct(r.accuracy.within_one)),
+                (
+                    "prediction only / chance",
+                    format!(
+                        "{} / {}",
+                        pct(r.baselines.prediction_only_exact),
+                        pct(r.baselines.uniform_exact)
+                    ),
+                ),
+                (
+                    "entropy first / last tick (max)",
+                    format!(
+                        "{:.3} / {:.3} nats ({:.3})",
+                        r.entropy.first_tick, r.entropy.last_tick, r.entropy.maximum
+                    ),
+                ),
+                (
+                    "wall time / robot updates per s",
+                    format!(
+                        "{:.2} s / {:.0}",
+                        r.timing.wall_s, r.timing.robot_updates_per_s
+                    ),
+                ),
+                (
+                    "latency p50 / p99",
+                    format!(
+                        "{:.0} / {:.0} µs",
+                        r.timing.latency_us_p50, r.timing.latency_us_p99
+                    ),
+                ),
+            ],
+            &r.remote_hosts,
         ),
-        (
-            "robots / robot processes",
-            format!("{} / {}", int("robots"), int("robot_processes")),
+        ReportFile::Launcher(r) => (
+            vec![
+                ("scenario", format!("{} (seed {})", r.scenario, r.seed)),
+                ("robots", r.robots.to_string()),
+                ("ticks", format!("{} of {}", r.ticks_completed, r.ticks)),
+                ("complete", yes_no(r.complete)),
+                ("failure", r.failure.clone()),
+            ],
+            &r.remote_hosts,
         ),
-        (
-            "ticks",
-            format!("{} of {}", int("ticks_completed"), int("ticks")),
-        ),
-        (
-            "complete",
-            get("complete")
-                .as_bool()
-                .map_or("?", |c| if c { "yes" } else { "NO" })
-                .to_string(),
-        ),
-        (
-            "observations sent / estimates received / lost",
-            format!(
-                "{} / {} / {}",
-                int("observations_sent"),
-                int("estimates_received"),
-                int("lost")
-            ),
-        ),
-        ("exact", pct("accuracy.exact")),
-        ("within one cell", pct("accuracy.within_one")),
-        (
-            "prediction only / chance",
-            format!(
-                "{} / {}",
-                pct("baselines.prediction_only_exact"),
-                pct("baselines.uniform_exact")
-            ),
-        ),
-        (
-            "entropy first / last tick (max)",
-            format!(
-                "{:.3} / {:.3} nats ({:.3})",
-                num("entropy.first_tick"),
-                num("entropy.last_tick"),
-                num("entropy.maximum")
-            ),
-        ),
-        (
-            "wall time / robot updates per s",
-            format!(
-                "{:.2} s / {:.0}",
-                num("timing.wall_s"),
-                num("timing.robot_updates_per_s")
-            ),
-        ),
-        (
-            "latency p50 / p99",
-            format!(
-                "{:.0} / {:.0} µs",
-                num("timing.latency_us_p50"),
-                num("timing.latency_us_p99")
-            ),
-        ),
-    ];
+    };
     for (k, v) in rows {
         table.add_row(vec![k.to_string(), v]);
     }
-    for host in get("remote_hosts").as_array().into_iter().flatten() {
-        let name = host["host"].as_str().unwrap_or("(never joined)");
-        let robots = host["robots"].as_str().unwrap_or("?");
-        let state = match host["lost_from_tick"].as_u64() {
+    for host in hosts {
+        let name = host.host.as_deref().unwrap_or("(never joined)");
+        let state = match host.lost_from_tick {
             Some(k) => format!("LOST from tick {k}"),
-            None if host["joined"] == true => "stayed to the end".to_string(),
+            None if host.joined => "stayed to the end".to_string(),
             None => "never joined".to_string(),
         };
         table.add_row(vec![
             "robots' host".to_string(),
-            format!("{name} (robots {robots}): {state}"),
+            format!("{name} (robots {}): {state}", host.robots),
         ]);
     }
     format!(

@@ -757,4 +757,42 @@ mod tests {
         assert_eq!(agg.missing_from().get(&1), Some(&1));
         assert!(agg.is_complete());
     }
+
+    fn info() -> crate::RunInfo {
+        crate::RunInfo {
+            run: Some("r".into()),
+            scenario: "three".into(),
+            seed: 1,
+            mode: "in-process".into(),
+            window: 1,
+            wall_s: 0.5,
+            estimator: swarm_config::Estimator::Forward,
+            sensor: swarm_config::SensorNoise::NONE,
+        }
+    }
+
+    #[test]
+    fn a_report_reads_back_as_itself_even_with_nothing_scored() {
+        use crate::ReportFile;
+        // Nothing aggregated: every rate is NaN, written as null.
+        let empty = Aggregator::new(&model(), 3, 0, None::<Vec<u8>>).unwrap();
+        let mut report = empty.report(&info(), &model(), 3);
+        assert!(report.entropy.first_tick.is_nan());
+        report.failure = Some("stopped".into());
+        let text = report.to_json();
+        let Some(ReportFile::Monitor(back)) = serde_json::from_str::<ReportFile>(&text).ok() else {
+            panic!("the monitor's report does not read back as one: {text}");
+        };
+        assert_eq!(back.to_json(), text);
+        assert!(back.entropy.first_tick.is_nan());
+        assert_eq!(back.failure.as_deref(), Some("stopped"));
+
+        let mut full = Aggregator::new(&model(), 1, 0, Some(Vec::new())).unwrap();
+        full.add_truth(1, truth([0, 1])).unwrap();
+        full.add_estimate(est(0, 1, 0)).unwrap();
+        full.add_estimate(est(1, 1, 2)).unwrap();
+        let report = full.report(&info(), &model(), 1);
+        let back: ReportFile = serde_json::from_str(&report.to_json()).unwrap();
+        assert_eq!(back, ReportFile::Monitor(Box::new(report)));
+    }
 }

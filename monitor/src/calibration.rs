@@ -1,7 +1,7 @@
 //! How far a posterior can be trusted: when the filter says "cell j with probability p",
 //! is it right a fraction p of the time?
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Confidence bins `[0, 0.1), [0.1, 0.2), ..., [0.9, 1.0]`.
 pub const BINS: usize = 10;
@@ -26,24 +26,30 @@ pub struct Reliability {
 }
 
 /// One bin of the reliability diagram.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ReliabilityBin {
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub lower: f64,
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub upper: f64,
     pub count: u64,
     /// Mean probability the robots gave to their own estimate in this bin.
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub mean_confidence: f64,
     /// Fraction of those estimates that were right.
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub accuracy: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CalibrationStats {
     pub bins: Vec<ReliabilityBin>,
     /// `ECE = sum_b (n_b / n) |accuracy_b - confidence_b|`: 0 for a perfectly calibrated
     /// posterior, large for one that is confident and wrong.
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub expected_calibration_error: f64,
     /// Mean of `ln delta_k(true cell)` (nats; higher is better, `-ln M` for a uniform guess).
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub mean_log_likelihood_true_cell: f64,
 }
 

@@ -7,7 +7,10 @@ pub mod plots;
 pub mod report;
 
 pub use aggregate::{Aggregator, EstimateRecord, TruthRecord};
-pub use report::{CellFidelity, Counts, MissingRobot, Rejoin, Report, Timing};
+pub use report::{
+    CellFidelity, Counts, LauncherReport, MissingRobot, Rejoin, RemoteHost, Report, ReportFile,
+    Timing,
+};
 
 use std::io::Write;
 
@@ -71,6 +74,8 @@ impl<W: Write> Aggregator<W> {
                 latency,
             ),
             model: model.clone(),
+            failure: None,
+            remote_hosts: Vec::new(),
         }
     }
 }

@@ -2,11 +2,36 @@
 
 use std::collections::BTreeMap;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use swarm_config::Model;
 
+/// Reads a number the report wrote as `null` (JSON has no NaN; an empty run's rates are
+/// NaN) back as NaN.
+pub fn nan_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
+/// [`nan_if_null`] for every number of a list.
+pub fn nan_if_null_each<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+    let values = Vec::<Option<f64>>::deserialize(d)?;
+    Ok(values.into_iter().map(|v| v.unwrap_or(f64::NAN)).collect())
+}
+
+/// A robots' host of the run (behind the zenoh gateway), as the launcher saw it.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RemoteHost {
+    /// The host's name (`swarm host --name`), once it joined.
+    pub host: Option<String>,
+    /// The robots it runs, `A..B`.
+    pub robots: String,
+    /// Whether it joined the run.
+    pub joined: bool,
+    /// First tick its robots' estimates were missing, if it was lost.
+    pub lost_from_tick: Option<u32>,
+}
+
 /// Message counts. `lost` counts `(tick, robot)` pairs whose estimate never arrived.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counts {
     pub observations_sent: u64,
     pub estimates_received: u64,
@@ -16,11 +41,13 @@ pub struct Counts {
     pub gaps: u64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Accuracy {
     /// Fraction of `(tick, robot)` estimates equal to the true cell.
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub exact: f64,
     /// Fraction at most one cell off (wrapped on a ring).
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub within_one: f64,
     /// Number of estimates scored.
     pub scored: u64,
@@ -28,44 +55,61 @@ pub struct Accuracy {
     pub error_histogram: BTreeMap<String, u64>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Baselines {
     /// Accuracy of guessing `argmax P^(k-1) mu_bar`, i.e. ignoring every bit.
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub prediction_only_exact: f64,
     /// Accuracy of a uniform guess, `1/M`.
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub uniform_exact: f64,
     /// Accuracy of the offline forward-backward smoother over each robot's whole bit
     /// sequence: the best a robot's own bits allow with this model, an upper bound.
     /// Scored on the same ticks as the estimator (all but the last `L` for `fixed-lag:L`).
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub smoother_exact: f64,
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub smoother_within_one: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EntropyStats {
     /// Mean posterior entropy (nats) over robots at the first and last tick.
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub first_tick: f64,
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub last_tick: f64,
     /// `ln M`, the entropy of knowing nothing.
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub maximum: f64,
+    #[serde(deserialize_with = "crate::report::nan_if_null_each")]
     pub mean_per_tick: Vec<f64>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Latency {
     /// Microseconds from the world publishing a tick to the monitor receiving an estimate.
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub p50: f64,
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub p99: f64,
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub max: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Timing {
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub wall_s: f64,
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub ticks_per_s: f64,
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub robot_updates_per_s: f64,
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub latency_us_p50: f64,
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub latency_us_p99: f64,
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub latency_us_max: f64,
 }
 
@@ -84,14 +128,14 @@ impl Timing {
 }
 
 /// A robot whose estimates stopped arriving.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MissingRobot {
     pub robot: u32,
     pub first_missing_tick: u32,
 }
 
 /// A robot whose estimates stopped and later resumed (a restarted robot process).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Rejoin {
     pub robot: u32,
     pub first_missing_tick: u32,
@@ -103,19 +147,21 @@ pub struct Rejoin {
 }
 
 /// Per cell: how often robots in it collided, against what their model predicted.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CellFidelity {
     pub cell: usize,
     /// Robot-ticks spent in the cell.
     pub visits: u64,
     /// Fraction of those with a collision, as the world produced them.
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub observed_collision_rate: f64,
     /// Mean over those robot-ticks of the robots' `Prob(bit = 1 | cell)` (mean-field
     /// `phi_j(k)`, or the calibrated rate).
+    #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub predicted_collision_rate: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Report {
     /// Run id: every service name and shared-memory file of the run carries it.
     pub run: Option<String>,
@@ -153,6 +199,78 @@ pub struct Report {
     pub entropy: EntropyStats,
     pub timing: Timing,
     pub model: Model,
+    /// Why the run ended early, when it did (added by the launcher).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub failure: Option<String>,
+    /// The robots' hosts, when some robots ran on another host (added by the launcher).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub remote_hosts: Vec<RemoteHost>,
+}
+
+/// What the launcher writes when the monitor left no report (it died before writing one):
+/// what the run was and why it ended.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LauncherReport {
+    /// Run id.
+    pub run: String,
+    pub scenario: String,
+    pub robots: u32,
+    pub ticks: u32,
+    pub seed: u64,
+    /// Always false.
+    pub complete: bool,
+    /// Why the run ended.
+    pub failure: String,
+    /// Who wrote it and why.
+    pub written_by: String,
+    /// The last tick the launcher saw completed.
+    pub ticks_completed: u32,
+    /// The robots' hosts, when some robots ran on another host.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub remote_hosts: Vec<RemoteHost>,
+}
+
+/// `report.json` as it may be found: the monitor's report, or the launcher's stand-in.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum ReportFile {
+    /// The monitor's report (possibly partial, `complete: false`).
+    Monitor(Box<Report>),
+    /// The launcher's, when the monitor wrote none.
+    Launcher(LauncherReport),
+}
+
+impl ReportFile {
+    /// Reads `report.json` from `dir`.
+    pub fn read(dir: &std::path::Path) -> Option<Self> {
+        let text = std::fs::read_to_string(dir.join(crate::REPORT_FILE)).ok()?;
+        serde_json::from_str(&text).ok()
+    }
+
+    /// Writes it atomically as `report.json` in `dir`.
+    pub fn write(&self, dir: &std::path::Path) -> std::io::Result<()> {
+        let text = serde_json::to_string_pretty(self).expect("a report serialises") + "\n";
+        crate::write_atomic(&dir.join(crate::REPORT_FILE), text.as_bytes())
+    }
+
+    /// Marks the run as failed with `failure`.
+    pub fn set_failure(&mut self, failure: &str) {
+        match self {
+            ReportFile::Monitor(r) => {
+                r.complete = false;
+                r.failure = Some(failure.to_string());
+            }
+            ReportFile::Launcher(r) => r.failure = failure.to_string(),
+        }
+    }
+
+    /// Records the run's robots' hosts.
+    pub fn set_remote_hosts(&mut self, hosts: Vec<RemoteHost>) {
+        match self {
+            ReportFile::Monitor(r) => r.remote_hosts = hosts,
+            ReportFile::Launcher(r) => r.remote_hosts = hosts,
+        }
+    }
 }
 
 impl Report {

@@ -414,16 +414,16 @@ fn check_processes(plan: &Plan, estimator: Estimator, seed: u64) -> Result<Proce
         .unwrap_or_default();
     let actual = std::fs::read(dir.join(crate::output::TRACE))
         .map_err(|e| format!("{}: {e}", dir.display()))?;
-    let report: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(dir.join(crate::output::REPORT)).map_err(|e| e.to_string())?,
-    )
-    .map_err(|e| e.to_string())?;
+    let Some(swarm_monitor::ReportFile::Monitor(report)) = swarm_monitor::ReportFile::read(&dir)
+    else {
+        return Err(format!("{}: no report of the monitor", dir.display()));
+    };
     Ok(ProcessCheck {
         estimator: estimator.to_string(),
         seed,
         identical: actual == expected,
         trace_bytes: actual.len(),
-        robot_processes: report["robot_processes"].as_u64().unwrap_or(0),
+        robot_processes: report.robot_processes as u64,
     })
 }
 

@@ -3,6 +3,7 @@
 
 pub mod clean;
 pub mod inprocess;
+pub mod lifecycle;
 pub mod machine;
 pub mod plan;
 pub mod resources;

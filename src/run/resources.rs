@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Proportional set size of a process in KiB (`/proc/<pid>/smaps_rollup`): its private
 /// memory plus its share of memory it shares with others, so PSS adds up across processes.
@@ -65,7 +65,7 @@ pub fn shm_bytes(dir: &Path, prefix: &str) -> u64 {
 }
 
 /// Resource use of one group of processes (all robots, all shards, ...).
-#[derive(Debug, Clone, Copy, Default, Serialize)]
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct GroupUsage {
     pub processes: usize,
     pub pss_kib_total: u64,
@@ -93,7 +93,7 @@ impl GroupUsage {
 }
 
 /// `processes.json`: what the launcher measured about a run's processes.
-#[derive(Debug, Clone, Default, Serialize)]
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct ProcessReport {
     pub run: String,
     /// First spawn until every robot has said hello, in seconds.

@@ -11,18 +11,16 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use swarm_monitor::{LauncherReport, RemoteHost, ReportFile};
 use swarm_transport::cleanup;
 use swarm_wire::RunSpec;
 use swarm_wire::control::{self, Control, Status};
 
 use crate::output;
+use crate::run::lifecycle::{Action, Event, Lifecycle, Outcome, Role};
 use crate::run::plan::Site;
 use crate::run::resources::{self, GroupUsage, ProcessReport};
 use crate::signals::StopFlag;
-
-/// Restarts of one robot before it is left dead (a robot that crashes at once would
-/// otherwise be restarted forever).
-const MAX_RESTARTS: u32 = 3;
 
 /// Grace period between asking a process to stop (SIGTERM) and killing it (SIGKILL).
 const GRACE: Duration = Duration::from_secs(2);
@@ -36,27 +34,6 @@ pub struct Options {
     pub restart_robots: bool,
     /// No progress bar.
     pub quiet: bool,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-enum Role {
-    World,
-    Monitor,
-    Shard(u32),
-    Robot(u32),
-    Gateway,
-}
-
-impl std::fmt::Display for Role {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Role::World => write!(f, "world"),
-            Role::Monitor => write!(f, "monitor"),
-            Role::Shard(k) => write!(f, "shard {k}"),
-            Role::Robot(i) => write!(f, "robot {i}"),
-            Role::Gateway => write!(f, "gateway"),
-        }
-    }
 }
 
 fn describe(status: ExitStatus) -> String {
@@ -436,169 +413,143 @@ impl Supervisor {
         }
     }
 
-    /// When the monitor could not write a report (it died), writes what the launcher knows
-    /// as a partial one, so a failed run always leaves `report.json` with `complete: false`.
+    /// Marks the report failed; when the monitor could not write one (it died), writes what
+    /// the launcher knows instead, so a failed run always leaves `report.json` with
+    /// `complete: false` and the reason.
     fn ensure_report(&self, failure: &str, last_tick: u32) {
-        if let Some(mut report) = output::read_report(&self.out) {
-            report["failure"] = failure.into();
-            report["complete"] = false.into();
-            let _ = output::write_report(&self.out, &report);
-            return;
+        let mut report = match ReportFile::read(&self.out) {
+            Some(report) => report,
+            None if self.out.join(output::REPORT).exists() => {
+                tracing::warn!(
+                    "{} is not a report this swarm can read; leaving it as it is",
+                    self.out.join(output::REPORT).display()
+                );
+                return;
+            }
+            None => ReportFile::Launcher(LauncherReport {
+                run: self.run.clone(),
+                scenario: self.scenario.clone(),
+                robots: self.robots,
+                ticks: self.ticks,
+                seed: self.seed,
+                complete: false,
+                failure: String::new(),
+                written_by: "launcher (the monitor left no report)".into(),
+                ticks_completed: last_tick,
+                remote_hosts: Vec::new(),
+            }),
+        };
+        report.set_failure(failure);
+        if let Err(e) = report.write(&self.out) {
+            tracing::error!("writing {}: {e}", self.out.join(output::REPORT).display());
         }
-        let report = serde_json::json!({
-            "run": self.run,
-            "scenario": self.scenario,
-            "robots": self.robots,
-            "ticks": self.ticks,
-            "seed": self.seed,
-            "complete": false,
-            "failure": failure,
-            "written_by": "launcher (the monitor left no report)",
-            "ticks_completed": last_tick,
-        });
-        let _ = output::write_report(&self.out, &report);
     }
 
     /// Adds `remote_hosts` to the report: the robots' host, whether it joined, and the tick
     /// from which it was lost.
     fn note_remote_host(&self) {
-        let Some(mut report) = output::read_report(&self.out) else {
+        let Some(mut report) = ReportFile::read(&self.out) else {
             return;
         };
-        report["remote_hosts"] = serde_json::json!([{
-            "host": self.host,
-            "robots": self.site.host_label,
-            "joined": self.host.is_some(),
-            "lost_from_tick": self.host_lost,
+        report.set_remote_hosts(vec![RemoteHost {
+            host: self.host.clone(),
+            robots: self.site.host_label.clone(),
+            joined: self.host.is_some(),
+            lost_from_tick: self.host_lost,
         }]);
-        let _ = output::write_report(&self.out, &report);
+        if let Err(e) = report.write(&self.out) {
+            tracing::error!("writing {}: {e}", self.out.join(output::REPORT).display());
+        }
+    }
+
+    /// Does what the lifecycle decided.
+    fn apply(&mut self, action: Action) {
+        match action {
+            Action::ReportDeadRobot { robot, pid } => self.report_dead_robot(robot, pid),
+            Action::RestartRobot { robot, restart } => {
+                self.restarts.insert(robot, restart);
+                if let Err(e) = self.restart_robot(robot) {
+                    tracing::error!("restarting robot {robot}: {e}");
+                }
+            }
+            Action::Connected { robots } => {
+                self.bar.set_message("running");
+                self.usage.startup_s = self.first_spawn.map_or(0.0, |t| t.elapsed().as_secs_f64());
+                tracing::info!(
+                    "{robots} robots connected {:.2} s after the first process was spawned",
+                    self.usage.startup_s
+                );
+            }
+            Action::Progress { tick } => self.bar.set_position(u64::from(tick)),
+            Action::SampleResources { tick } => self.sample_resources(tick),
+            Action::HostJoined { name } => {
+                tracing::info!(
+                    "robots' host {name} (robots {}) joined",
+                    self.site.host_label
+                );
+                self.host = Some(name);
+            }
+            Action::HostLost { tick } => self.host_lost = Some(tick),
+            Action::Warn(message) => tracing::warn!("{message}"),
+        }
     }
 
     fn supervise(&mut self) -> ExitCode {
         let started = Instant::now();
-        // A robots' host has no monitor: its gateway reports progress and the end.
-        let lead = if self.site.main {
-            Role::Monitor
-        } else {
-            Role::Gateway
-        };
-        let mut connected = !self.site.main;
-        let mut monitor_done = false;
-        let mut failure: Option<String> = None;
-        let mut interrupted = None;
-        let mut sampled = false;
-        let mut last_tick = 0;
-        // When the monitor finished: processes still running a grace period later (a
-        // restarted robot that joined too late to see a tick) are stopped.
-        let mut done_at: Option<Instant> = None;
-        let sample_at = self.ticks.div_ceil(10).clamp(1, 20);
-
-        while !self.children.is_empty() {
-            for (role, status, pid) in self.reap() {
-                match role {
-                    // A robot that dies does not end the run: its shard stands in for it
-                    // and the monitor counts its estimates as lost from then on.
-                    Role::Robot(i) if !status.success() && !monitor_done => {
-                        self.report_dead_robot(i, pid);
-                        let restarts = self.restarts.entry(i).or_default();
-                        if self.restart_robots && *restarts < MAX_RESTARTS {
-                            *restarts += 1;
-                            tracing::warn!(
-                                "robot {i} {}; starting it again (restart {restarts})",
-                                describe(status)
-                            );
-                            if let Err(e) = self.restart_robot(i) {
-                                tracing::error!("restarting robot {i}: {e}");
-                            }
-                        } else {
-                            tracing::warn!(
-                                "robot {i} {}; the run goes on and its estimates count as lost",
-                                describe(status)
-                            );
-                        }
-                    }
-                    _ if !status.success() && failure.is_none() => {
-                        failure = Some(format!("{role} {}", describe(status)));
-                    }
-                    _ => {}
-                }
-            }
-            if failure.is_some() || interrupted.is_some() {
+        let mut life = Lifecycle::new(
+            self.site.main,
+            self.ticks,
+            self.connect_timeout,
+            self.restart_robots,
+            self.site.stop_on_host_loss,
+            &self.site.host_label,
+        );
+        while life.outcome().is_none() {
+            if self.children.is_empty() {
+                life.all_exited();
                 break;
             }
-            if let Some(sig) = self.stop.signal() {
-                interrupted = Some(sig);
-                break;
+            let mut events: Vec<Event> = self
+                .reap()
+                .into_iter()
+                .map(|(role, status, pid)| Event::Exited {
+                    role,
+                    pid,
+                    success: status.success(),
+                    how: describe(status),
+                })
+                .collect();
+            if let Some(signal) = self.stop.signal() {
+                events.push(Event::Signal(signal));
+            } else if events.is_empty() {
+                events.push(match self.status.recv_timeout(Duration::from_millis(50)) {
+                    Ok((role, status)) => Event::Status(role, status),
+                    Err(_) => Event::Idle,
+                });
             }
-            match self.status.recv_timeout(Duration::from_millis(50)) {
-                Ok((Role::Monitor, Status::Connected { robots: n })) => {
-                    connected = true;
-                    self.bar.set_message("running");
-                    self.usage.startup_s =
-                        self.first_spawn.map_or(0.0, |t| t.elapsed().as_secs_f64());
-                    tracing::info!(
-                        "{n} robots connected {:.2} s after the first process was spawned",
-                        self.usage.startup_s
-                    );
+            for event in events {
+                for action in life.on(event, started.elapsed()) {
+                    self.apply(action);
                 }
-                Ok((Role::Gateway, Status::HostJoined { name })) => {
-                    tracing::info!(
-                        "robots' host {name} (robots {}) joined",
-                        self.site.host_label
-                    );
-                    self.host = Some(name);
-                }
-                Ok((Role::Gateway, Status::HostLost { tick: k })) => {
-                    let name = self.host.clone().unwrap_or_else(|| "?".into());
-                    self.host_lost = Some(k);
-                    if self.site.stop_on_host_loss {
-                        failure = Some(format!(
-                            "robots' host {name} (robots {}) was lost at tick {k}",
-                            self.site.host_label
-                        ));
-                    } else {
-                        tracing::warn!(
-                            "robots' host {name} (robots {}) was lost at tick {k}; the run goes on and \
-                             their estimates count as lost",
-                            self.site.host_label
-                        );
-                    }
-                }
-                Ok((role, Status::Progress { tick: k })) if role == lead => {
-                    last_tick = k;
-                    self.bar.set_position(u64::from(k));
-                    if !sampled && k >= sample_at {
-                        self.sample_resources(k);
-                        sampled = true;
-                    }
-                }
-                Ok((role, Status::Done)) if role == lead => {
-                    monitor_done = true;
-                    done_at = Some(Instant::now());
-                    self.bar.set_position(u64::from(self.ticks));
-                }
-                _ => {}
-            }
-            if done_at.is_some_and(|t| t.elapsed() > GRACE) {
-                break;
-            }
-            if !connected && started.elapsed() > self.connect_timeout {
-                failure = Some(format!(
-                    "not every robot connected within {:.0} s",
-                    self.connect_timeout.as_secs_f64()
-                ));
-                break;
             }
         }
+        let outcome = life.outcome().cloned().unwrap_or(Outcome::Completed);
+        let last_tick = life.last_tick();
+        let mut lead_done = life.lead_done();
         self.bar.finish_and_clear();
         self.shut_down();
         // The readers end at the children's EOF; then every status line is in the channel.
         for reader in self.readers.drain(..) {
             let _ = reader.join();
         }
+        let lead = if self.site.main {
+            Role::Monitor
+        } else {
+            Role::Gateway
+        };
         while let Ok((role, s)) = self.status.try_recv() {
             match s {
-                Status::Done if role == lead => monitor_done = true,
+                Status::Done if role == lead => lead_done = true,
                 Status::HostLost { tick } => self.host_lost = Some(tick),
                 Status::HostJoined { name } => self.host = Some(name),
                 _ => {}
@@ -625,19 +576,22 @@ impl Supervisor {
         if self.gateway && self.site.main {
             self.note_remote_host();
         }
-        if let Some(sig) = interrupted {
-            tracing::warn!("interrupted by signal {sig}; the report is partial");
-            self.ensure_report(&format!("interrupted by signal {sig}"), last_tick);
-            return crate::exit::interrupted_by(sig);
-        }
-        if let Some(f) = failure {
-            tracing::error!("run failed: {f}");
-            self.ensure_report(&f, last_tick);
-            return ExitCode::FAILURE;
-        }
-        if !monitor_done {
-            tracing::error!("the monitor ended without finishing its report");
-            return ExitCode::FAILURE;
+        match outcome {
+            Outcome::Interrupted(sig) => {
+                tracing::warn!("interrupted by signal {sig}; the report is partial");
+                self.ensure_report(&format!("interrupted by signal {sig}"), last_tick);
+                return crate::exit::interrupted_by(sig);
+            }
+            Outcome::Failed(f) => {
+                tracing::error!("run failed: {f}");
+                self.ensure_report(&f, last_tick);
+                return ExitCode::FAILURE;
+            }
+            Outcome::Completed if !lead_done => {
+                tracing::error!("the monitor ended without finishing its report");
+                return ExitCode::FAILURE;
+            }
+            Outcome::Completed => {}
         }
         tracing::info!("output in {}", self.out.display());
         ExitCode::SUCCESS

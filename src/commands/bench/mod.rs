@@ -14,9 +14,11 @@ use std::process::{Command, ExitCode, Stdio};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 use swarm_config::{Overrides, Scenario};
+use swarm_monitor::{Report, ReportFile};
 
 use crate::cli::BenchArgs;
 use crate::commands::collide::parse_range;
+use crate::run::resources::{GroupUsage, ProcessReport};
 
 /// What one transport measured at one N and window.
 #[derive(Debug, Clone, Default, Serialize)]
@@ -103,7 +105,7 @@ fn swarm_run(
     window: u32,
     out: &Path,
     in_process: bool,
-) -> Result<(serde_json::Value, Option<serde_json::Value>), String> {
+) -> Result<(Report, Option<ProcessReport>), String> {
     let mut cmd = run_command(scenario, ticks, window, out)?;
     if in_process {
         cmd.arg("--in-process");
@@ -122,12 +124,16 @@ fn last_error_line(output: &std::process::Output) -> String {
 }
 
 /// A finished run's `report.json` and, if there is one, its `processes.json`.
-fn run_outputs(out: &Path) -> Result<(serde_json::Value, Option<serde_json::Value>), String> {
-    let read = |name: &str| -> Option<serde_json::Value> {
-        serde_json::from_str(&std::fs::read_to_string(out.join(name)).ok()?).ok()
+fn run_outputs(out: &Path) -> Result<(Report, Option<ProcessReport>), String> {
+    let report = match ReportFile::read(out) {
+        Some(ReportFile::Monitor(r)) => *r,
+        Some(ReportFile::Launcher(r)) => return Err(r.failure),
+        None => return Err("no report.json".into()),
     };
-    let report = read("report.json").ok_or("no report.json")?;
-    Ok((report, read("processes.json")))
+    let processes = std::fs::read_to_string(out.join("processes.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok());
+    Ok((report, processes))
 }
 
 /// The same run with every robot on a second "host" on this machine: `swarm run --listen`
@@ -139,7 +145,7 @@ fn zenoh_run(
     ticks: u32,
     window: u32,
     out: &Path,
-) -> Result<(serde_json::Value, Option<serde_json::Value>), String> {
+) -> Result<(Report, Option<ProcessReport>), String> {
     let port = std::net::TcpListener::bind("127.0.0.1:0")
         .and_then(|l| l.local_addr())
         .map_err(|e| e.to_string())?
@@ -180,56 +186,51 @@ fn from_report(
     robots: usize,
     window: u32,
     ticks: u32,
-    report: &serde_json::Value,
-    processes: Option<&serde_json::Value>,
+    report: &Report,
+    processes: Option<&ProcessReport>,
 ) -> TransportResult {
-    let f = |v: &serde_json::Value, path: &str| {
-        path.split('.')
-            .try_fold(v, |v, k| v.get(k))
-            .and_then(|v| v.as_f64())
-    };
-    let u = |v: &serde_json::Value, path: &str| f(v, path).map(|x| x as u64);
+    let t = &report.timing;
     let mut r = TransportResult {
         transport: transport.into(),
         robots,
         window,
         ticks,
-        wall_s: f(report, "timing.wall_s").unwrap_or(f64::NAN),
-        ticks_per_s: f(report, "timing.ticks_per_s").unwrap_or(f64::NAN),
-        robot_updates_per_s: f(report, "timing.robot_updates_per_s").unwrap_or(f64::NAN),
-        latency_us_p50: f(report, "timing.latency_us_p50").unwrap_or(f64::NAN),
-        latency_us_p99: f(report, "timing.latency_us_p99").unwrap_or(f64::NAN),
-        lost: u(report, "lost").unwrap_or(u64::MAX),
+        wall_s: t.wall_s,
+        ticks_per_s: t.ticks_per_s,
+        robot_updates_per_s: t.robot_updates_per_s,
+        latency_us_p50: t.latency_us_p50,
+        latency_us_p99: t.latency_us_p99,
+        lost: report.lost,
         ..TransportResult::default()
     };
     if let Some(p) = processes {
-        r.startup_s = f(p, "startup_s").unwrap_or(f64::NAN);
-        r.cpu_s_world = f(p, "world.cpu_s_total");
-        r.cpu_s_monitor = f(p, "monitor.cpu_s_total");
-        r.cpu_s_shards = f(p, "shard.cpu_s_total");
-        r.cpu_s_robots = f(p, "robot.cpu_s_total");
+        r.startup_s = p.startup_s;
+        r.cpu_s_world = Some(p.world.cpu_s_total);
+        r.cpu_s_monitor = Some(p.monitor.cpu_s_total);
+        r.cpu_s_shards = Some(p.shard.cpu_s_total);
+        r.cpu_s_robots = Some(p.robot.cpu_s_total);
         // The ticks after the launcher's resource sample, without start-up.
-        let sampled = f(p, "sample_tick").unwrap_or(0.0);
-        let updates = robots as f64 * (f64::from(ticks) - sampled);
-        let steady = |groups: &[&str]| -> Option<f64> {
-            let mut cpu = 0.0;
-            for g in groups {
-                cpu += f(p, &format!("{g}.cpu_s_total"))? - f(p, &format!("{g}.cpu_s_at_sample"))?;
-            }
+        let updates = robots as f64 * (f64::from(ticks) - f64::from(p.sample_tick));
+        let steady = |groups: &[&GroupUsage]| -> Option<f64> {
+            let cpu: f64 = groups
+                .iter()
+                .map(|g| g.cpu_s_total - g.cpu_s_at_sample)
+                .sum();
             (updates > 0.0).then(|| cpu * 1e6 / updates)
         };
-        r.cpu_us_per_update_fanout = steady(&["world", "monitor", "shard"]);
-        r.cpu_us_per_update_robots = steady(&["robot"]);
-        r.pss_kib_per_robot = f(p, "robot_pss_kib_mean");
-        r.pss_kib_total = ["world", "monitor", "shard", "robot"]
-            .iter()
-            .map(|g| u(p, &format!("{g}.pss_kib_total")).unwrap_or(0))
-            .sum::<u64>()
-            .into();
-        r.world_fds = u(p, "world.fds_max").map(|x| x as usize);
-        r.world_maps = u(p, "world.maps_max").map(|x| x as usize);
-        r.shard_fds_max = u(p, "shard.fds_max").map(|x| x as usize);
-        r.shm_bytes = u(p, "shm_bytes");
+        r.cpu_us_per_update_fanout = steady(&[&p.world, &p.monitor, &p.shard]);
+        r.cpu_us_per_update_robots = steady(&[&p.robot]);
+        r.pss_kib_per_robot = Some(p.robot_pss_kib_mean);
+        r.pss_kib_total = Some(
+            [&p.world, &p.monitor, &p.shard, &p.robot]
+                .iter()
+                .map(|g| g.pss_kib_total)
+                .sum(),
+        );
+        r.world_fds = Some(p.world.fds_max);
+        r.world_maps = Some(p.world.maps_max);
+        r.shard_fds_max = Some(p.shard.fds_max);
+        r.shm_bytes = Some(p.shm_bytes);
     }
     r
 }

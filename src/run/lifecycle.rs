@@ -1,0 +1,480 @@
+//! What the supervisor of a run decides, as a state machine without processes: it hears
+//! what happened ([`Event`]: a child ended, a status line, a signal, time passing) and says
+//! what to do ([`Action`]), until the run has an [`Outcome`]. The supervisor does the I/O.
+
+use std::collections::HashMap;
+use std::time::Duration;
+
+use swarm_wire::control::Status;
+
+/// Restarts of one robot before it is left dead (a robot that crashes at once would
+/// otherwise be restarted forever).
+pub const MAX_RESTARTS: u32 = 3;
+
+/// How long processes may run on once the monitor is done (a restarted robot that joined
+/// too late to see a tick) before they are stopped.
+pub const LINGER: Duration = Duration::from_secs(2);
+
+/// A process of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Role {
+    /// The world.
+    World,
+    /// The monitor.
+    Monitor,
+    /// Shard `k`.
+    Shard(u32),
+    /// Robot `i`.
+    Robot(u32),
+    /// The zenoh gateway.
+    Gateway,
+}
+
+impl std::fmt::Display for Role {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Role::World => write!(f, "world"),
+            Role::Monitor => write!(f, "monitor"),
+            Role::Shard(k) => write!(f, "shard {k}"),
+            Role::Robot(i) => write!(f, "robot {i}"),
+            Role::Gateway => write!(f, "gateway"),
+        }
+    }
+}
+
+/// What the supervisor saw.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Event {
+    /// A child ended; `how` says how ("exited with code 1", "was killed by signal 9").
+    Exited {
+        role: Role,
+        pid: i32,
+        success: bool,
+        how: String,
+    },
+    /// A child's status line.
+    Status(Role, Status),
+    /// SIGINT, SIGTERM or SIGHUP reached the launcher.
+    Signal(i32),
+    /// Nothing happened for a while.
+    Idle,
+}
+
+/// What the supervisor must do.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Action {
+    /// Tell robot `robot`'s shard that its process `pid` is gone.
+    ReportDeadRobot { robot: u32, pid: i32 },
+    /// Start robot `robot` again (restart number `restart`).
+    RestartRobot { robot: u32, restart: u32 },
+    /// Every robot said hello.
+    Connected { robots: u32 },
+    /// Every tick up to `tick` is complete.
+    Progress { tick: u32 },
+    /// Ticks flow: sample the processes' memory, files and CPU now.
+    SampleResources { tick: u32 },
+    /// The robots' host joined under this name.
+    HostJoined { name: String },
+    /// The robots' host was lost from tick `tick` on.
+    HostLost { tick: u32 },
+    /// Log a warning.
+    Warn(String),
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Outcome {
+    /// The monitor (or a robots' host's gateway) finished.
+    Completed,
+    /// A process the run cannot do without failed, or the run could not start.
+    Failed(String),
+    /// A signal asked the launcher to stop.
+    Interrupted(i32),
+}
+
+/// Where a run is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Phase {
+    /// Waiting for every robot's hello.
+    Connecting,
+    /// Ticking.
+    Running,
+    /// The monitor is done since this time; waiting for the others to exit.
+    Finishing { since: Duration },
+}
+
+/// The supervisor's state.
+#[derive(Debug, Clone)]
+pub struct Lifecycle {
+    phase: Phase,
+    /// The process whose `Progress` and `Done` count: the monitor, or on a robots' host the
+    /// gateway.
+    lead: Role,
+    connect_timeout: Duration,
+    restart_robots: bool,
+    stop_on_host_loss: bool,
+    /// Tick at which resources are sampled (once).
+    sample_at: u32,
+    sampled: bool,
+    restarts: HashMap<u32, u32>,
+    host: Option<String>,
+    host_label: String,
+    last_tick: u32,
+    outcome: Option<Outcome>,
+}
+
+impl Lifecycle {
+    /// A run of `ticks` ticks on the run's host (`main`) or a robots' host.
+    pub fn new(
+        main: bool,
+        ticks: u32,
+        connect_timeout: Duration,
+        restart_robots: bool,
+        stop_on_host_loss: bool,
+        host_label: &str,
+    ) -> Self {
+        Self {
+            // A robots' host has no monitor: its gateway reports progress and the end.
+            phase: if main {
+                Phase::Connecting
+            } else {
+                Phase::Running
+            },
+            lead: if main { Role::Monitor } else { Role::Gateway },
+            connect_timeout,
+            restart_robots,
+            stop_on_host_loss,
+            sample_at: ticks.div_ceil(10).clamp(1, 20),
+            sampled: false,
+            restarts: HashMap::new(),
+            host: None,
+            host_label: host_label.to_string(),
+            last_tick: 0,
+            outcome: None,
+        }
+    }
+
+    /// How the run ended, once it has.
+    pub fn outcome(&self) -> Option<&Outcome> {
+        self.outcome.as_ref()
+    }
+
+    /// Whether the lead process finished its work.
+    pub fn lead_done(&self) -> bool {
+        matches!(self.phase, Phase::Finishing { .. })
+    }
+
+    /// The last tick the lead reported complete.
+    pub fn last_tick(&self) -> u32 {
+        self.last_tick
+    }
+
+    /// Restarts of robot `robot` so far.
+    #[cfg(test)]
+    fn restarts(&self, robot: u32) -> u32 {
+        self.restarts.get(&robot).copied().unwrap_or(0)
+    }
+
+    /// Every child has exited: the run is over, completed if the lead finished.
+    pub fn all_exited(&mut self) {
+        if self.outcome.is_none() {
+            self.outcome = Some(if self.lead_done() {
+                Outcome::Completed
+            } else {
+                Outcome::Failed(format!("the {} ended without finishing", self.lead))
+            });
+        }
+    }
+
+    /// Takes in `event`, which happened `now` after supervision started, and returns what
+    /// to do about it.
+    pub fn on(&mut self, event: Event, now: Duration) -> Vec<Action> {
+        let mut actions = Vec::new();
+        if self.outcome.is_some() {
+            return actions;
+        }
+        match event {
+            Event::Exited { success: true, .. } => {}
+            // After the monitor is done a robot's end no longer matters.
+            Event::Exited {
+                role: Role::Robot(_),
+                ..
+            } if self.lead_done() => {}
+            // A robot that dies does not end the run: its shard stands in for it and the
+            // monitor counts its estimates as lost from then on.
+            Event::Exited {
+                role: Role::Robot(robot),
+                pid,
+                how,
+                ..
+            } => {
+                actions.push(Action::ReportDeadRobot { robot, pid });
+                let restarts = self.restarts.entry(robot).or_default();
+                if self.restart_robots && *restarts < MAX_RESTARTS {
+                    *restarts += 1;
+                    actions.push(Action::Warn(format!(
+                        "robot {robot} {how}; starting it again (restart {restarts})"
+                    )));
+                    actions.push(Action::RestartRobot {
+                        robot,
+                        restart: *restarts,
+                    });
+                } else {
+                    actions.push(Action::Warn(format!(
+                        "robot {robot} {how}; the run goes on and its estimates count as lost"
+                    )));
+                }
+            }
+            Event::Exited { role, how, .. } => {
+                self.outcome = Some(Outcome::Failed(format!("{role} {how}")));
+            }
+            Event::Signal(signal) => self.outcome = Some(Outcome::Interrupted(signal)),
+            Event::Status(role, status) => self.on_status(role, status, now, &mut actions),
+            Event::Idle => {}
+        }
+        match self.phase {
+            Phase::Connecting if now > self.connect_timeout => {
+                self.outcome.get_or_insert(Outcome::Failed(format!(
+                    "not every robot connected within {:.0} s",
+                    self.connect_timeout.as_secs_f64()
+                )));
+            }
+            Phase::Finishing { since } if now.saturating_sub(since) > LINGER => {
+                self.outcome.get_or_insert(Outcome::Completed);
+            }
+            _ => {}
+        }
+        actions
+    }
+
+    fn on_status(&mut self, role: Role, status: Status, now: Duration, actions: &mut Vec<Action>) {
+        match status {
+            Status::Connected { robots } if role == Role::Monitor => {
+                if self.phase == Phase::Connecting {
+                    self.phase = Phase::Running;
+                }
+                actions.push(Action::Connected { robots });
+            }
+            Status::HostJoined { name } if role == Role::Gateway => {
+                self.host = Some(name.clone());
+                actions.push(Action::HostJoined { name });
+            }
+            Status::HostLost { tick } if role == Role::Gateway => {
+                actions.push(Action::HostLost { tick });
+                let name = self.host.clone().unwrap_or_else(|| "?".into());
+                let what = format!(
+                    "robots' host {name} (robots {}) was lost at tick {tick}",
+                    self.host_label
+                );
+                if self.stop_on_host_loss {
+                    self.outcome = Some(Outcome::Failed(what));
+                } else {
+                    actions.push(Action::Warn(format!(
+                        "{what}; the run goes on and their estimates count as lost"
+                    )));
+                }
+            }
+            Status::Progress { tick } if role == self.lead => {
+                self.last_tick = tick;
+                actions.push(Action::Progress { tick });
+                if !self.sampled && tick >= self.sample_at {
+                    self.sampled = true;
+                    actions.push(Action::SampleResources { tick });
+                }
+            }
+            Status::Done if role == self.lead && !self.lead_done() => {
+                self.phase = Phase::Finishing { since: now };
+            }
+            _ => {}
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn secs(s: u64) -> Duration {
+        Duration::from_secs(s)
+    }
+
+    fn life(restart: bool) -> Lifecycle {
+        Lifecycle::new(true, 300, Duration::from_secs(60), restart, false, "")
+    }
+
+    fn died(role: Role) -> Event {
+        Event::Exited {
+            role,
+            pid: 42,
+            success: false,
+            how: "was killed by signal 9".into(),
+        }
+    }
+
+    #[test]
+    fn a_dead_robot_is_reported_to_its_shard_and_the_run_goes_on() {
+        let mut l = life(false);
+        let actions = l.on(died(Role::Robot(7)), secs(0));
+        assert_eq!(actions[0], Action::ReportDeadRobot { robot: 7, pid: 42 });
+        assert!(
+            !actions
+                .iter()
+                .any(|a| matches!(a, Action::RestartRobot { .. }))
+        );
+        assert_eq!(l.outcome(), None);
+    }
+
+    #[test]
+    fn a_dead_robot_is_restarted_at_most_three_times() {
+        let mut l = life(true);
+        for n in 1..=MAX_RESTARTS {
+            let actions = l.on(died(Role::Robot(3)), secs(0));
+            assert!(actions.contains(&Action::RestartRobot {
+                robot: 3,
+                restart: n
+            }));
+        }
+        let actions = l.on(died(Role::Robot(3)), secs(0));
+        assert!(
+            !actions
+                .iter()
+                .any(|a| matches!(a, Action::RestartRobot { .. }))
+        );
+        assert_eq!(l.restarts(3), MAX_RESTARTS);
+        assert_eq!(l.outcome(), None);
+    }
+
+    #[test]
+    fn a_dead_world_monitor_shard_or_gateway_fails_the_run_naming_it() {
+        for role in [Role::World, Role::Monitor, Role::Shard(2), Role::Gateway] {
+            let mut l = life(true);
+            l.on(died(role), secs(0));
+            match l.outcome() {
+                Some(Outcome::Failed(why)) => assert!(why.starts_with(&role.to_string()), "{why}"),
+                other => panic!("{role}: {other:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn a_signal_interrupts_and_nothing_after_it_changes_the_outcome() {
+        let mut l = life(false);
+        l.on(Event::Signal(15), secs(0));
+        assert!(l.on(died(Role::World), secs(0)).is_empty());
+        assert_eq!(l.outcome(), Some(&Outcome::Interrupted(15)));
+    }
+
+    #[test]
+    fn a_run_that_never_connects_fails_after_the_timeout_and_not_before() {
+        let mut l = life(false);
+        l.on(Event::Idle, secs(59));
+        assert_eq!(l.outcome(), None);
+        l.on(Event::Idle, secs(61));
+        assert!(matches!(l.outcome(), Some(Outcome::Failed(w)) if w.contains("connected")));
+
+        let mut l = life(false);
+        l.on(
+            Event::Status(Role::Monitor, Status::Connected { robots: 45 }),
+            secs(0),
+        );
+        l.on(Event::Idle, secs(600));
+        assert_eq!(l.outcome(), None);
+    }
+
+    #[test]
+    fn progress_samples_resources_once_and_done_completes_after_the_linger() {
+        let mut l = life(false);
+        l.on(
+            Event::Status(Role::Monitor, Status::Connected { robots: 45 }),
+            secs(0),
+        );
+        let a = l.on(
+            Event::Status(Role::Monitor, Status::Progress { tick: 5 }),
+            secs(0),
+        );
+        assert_eq!(a, vec![Action::Progress { tick: 5 }]);
+        let a = l.on(
+            Event::Status(Role::Monitor, Status::Progress { tick: 20 }),
+            secs(0),
+        );
+        assert!(a.contains(&Action::SampleResources { tick: 20 }));
+        let a = l.on(
+            Event::Status(Role::Monitor, Status::Progress { tick: 25 }),
+            secs(0),
+        );
+        assert!(
+            !a.iter()
+                .any(|a| matches!(a, Action::SampleResources { .. }))
+        );
+        // Progress from anyone but the lead does not count.
+        l.on(
+            Event::Status(Role::World, Status::Progress { tick: 299 }),
+            secs(0),
+        );
+        assert_eq!(l.last_tick(), 25);
+
+        l.on(Event::Status(Role::Monitor, Status::Done), secs(10));
+        // A robot that dies now changes nothing.
+        assert!(l.on(died(Role::Robot(1)), secs(10)).is_empty());
+        l.on(Event::Idle, secs(11));
+        assert_eq!(l.outcome(), None);
+        l.on(Event::Idle, secs(13));
+        assert_eq!(l.outcome(), Some(&Outcome::Completed));
+    }
+
+    #[test]
+    fn everyone_exiting_before_the_lead_is_done_is_a_failure() {
+        let mut l = life(false);
+        l.all_exited();
+        assert!(matches!(l.outcome(), Some(Outcome::Failed(w)) if w.contains("monitor")));
+        let mut l = life(false);
+        l.on(Event::Status(Role::Monitor, Status::Done), secs(0));
+        l.all_exited();
+        assert_eq!(l.outcome(), Some(&Outcome::Completed));
+    }
+
+    #[test]
+    fn a_lost_host_warns_or_fails_the_run_as_asked() {
+        let mut l = Lifecycle::new(true, 300, Duration::from_secs(60), false, false, "23..44");
+        l.on(
+            Event::Status(
+                Role::Gateway,
+                Status::HostJoined {
+                    name: "lab3".into(),
+                },
+            ),
+            secs(0),
+        );
+        let a = l.on(
+            Event::Status(Role::Gateway, Status::HostLost { tick: 17 }),
+            secs(0),
+        );
+        assert!(a.contains(&Action::HostLost { tick: 17 }));
+        assert!(
+            a.iter()
+                .any(|a| matches!(a, Action::Warn(w) if w.contains("lab3")))
+        );
+        assert_eq!(l.outcome(), None);
+
+        let mut l = Lifecycle::new(true, 300, Duration::from_secs(60), false, true, "23..44");
+        l.on(
+            Event::Status(Role::Gateway, Status::HostLost { tick: 17 }),
+            secs(0),
+        );
+        assert!(matches!(l.outcome(), Some(Outcome::Failed(w)) if w.contains("23..44")));
+    }
+
+    #[test]
+    fn a_robots_host_is_led_by_its_gateway_and_needs_no_connection() {
+        let mut l = Lifecycle::new(false, 300, Duration::from_secs(1), false, false, "lab2");
+        l.on(Event::Idle, secs(100));
+        assert_eq!(l.outcome(), None);
+        l.on(
+            Event::Status(Role::Gateway, Status::Progress { tick: 9 }),
+            secs(0),
+        );
+        assert_eq!(l.last_tick(), 9);
+        l.on(Event::Status(Role::Gateway, Status::Done), secs(0));
+        assert!(l.lead_done());
+    }
+}
