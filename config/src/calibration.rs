@@ -10,8 +10,11 @@ pub struct Calibration {
     pub scenario: String,
     /// Independent runs and their base seed (disjoint from run seeds: see `calibrate`).
     pub runs: u32,
+    /// Seed of the first calibration run.
     pub seed: u64,
+    /// Ticks (intervals) per run.
     pub ticks_per_run: u32,
+    /// Robots per run.
     pub robots: u32,
     /// Estimated `P[i][j] = Prob(cell at t_{k+1} = i | cell at t_k = j)`; columns sum to 1.
     pub transition: Vec<Vec<f64>>,
@@ -26,6 +29,7 @@ pub struct Calibration {
 }
 
 impl Calibration {
+    /// The calibration as the TOML model file a walk scenario names.
     pub fn to_toml(&self) -> String {
         format!(
             "# Written by `swarm calibrate --scenario {}`; do not edit by hand.\n{}",

@@ -5,13 +5,18 @@ use std::path::{Path, PathBuf};
 /// the file, the line when the parser knows it, the field and what is wrong with it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ConfigError {
+    /// The file the error is in.
     pub file: PathBuf,
+    /// Its line, when the parser knows it.
     pub line: Option<usize>,
+    /// The field, as a dotted TOML path.
     pub field: String,
+    /// What is wrong with it.
     pub problem: String,
 }
 
 impl ConfigError {
+    /// An error in `file` at `field`.
     pub fn new(file: &Path, field: impl Into<String>, problem: impl Into<String>) -> Self {
         Self {
             file: file.to_path_buf(),

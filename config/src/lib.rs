@@ -1,7 +1,9 @@
 //! The scenario schema and its validation, and the model a robot knows. Knows nothing of
 //! processes or IPC (the wire contract is `swarm-wire`).
+#![warn(missing_docs)]
 
 pub mod calibration;
+/// Errors that name the file, the line, the field and the problem.
 pub mod error;
 pub mod estimator;
 pub mod model;

@@ -63,6 +63,7 @@ impl From<ModelFields> for Model {
 }
 
 impl Model {
+    /// A model with the paper's emission and a perfect sensor.
     pub fn new(
         transition: Vec<Vec<f64>>,
         initial: Vec<f64>,
@@ -87,16 +88,19 @@ impl Model {
         }
     }
 
+    /// The same model with another emission.
     pub fn with_emission(mut self, emission: Emission) -> Self {
         self.emission = emission;
         self
     }
 
+    /// The same model with the sensor noise the robots assume.
     pub fn with_sensor(mut self, sensor: SensorNoise) -> Self {
         self.sensor = sensor;
         self
     }
 
+    /// The same model with each rectangle cell's `(width, height)`.
     pub fn with_cell_sizes(mut self, sizes: Vec<[f64; 2]>) -> Self {
         self.cell_sizes = Some(sizes);
         self
@@ -108,6 +112,7 @@ impl Model {
         Some(Emission::corrected(self.cell_sizes.as_ref()?, self.radius))
     }
 
+    /// `M`, the number of cells.
     pub fn cells(&self) -> usize {
         self.areas.len()
     }
@@ -117,6 +122,7 @@ impl Model {
         &self.matrix
     }
 
+    /// `mu_bar` as a vector.
     pub fn initial_vector(&self) -> DVector<f64> {
         DVector::from_column_slice(&self.initial)
     }
@@ -210,7 +216,10 @@ pub enum Emission {
         contact_area: Vec<f64>,
     },
     /// Rates measured by calibration, one per cell.
-    Calibrated { collision_rate: Vec<f64> },
+    Calibrated {
+        /// `Prob(bit = 1 | cell)` per cell.
+        collision_rate: Vec<f64>,
+    },
 }
 
 /// The unique stationary distribution `pi = P pi`, `sum pi = 1`, or `None` when `P` has

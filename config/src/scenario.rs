@@ -44,8 +44,10 @@ pub const MAX_CELLS: usize = 32;
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioFile {
+    /// Name of the scenario (in reports and default output directories).
     pub name: String,
     #[serde(default)]
+    /// One line on what it is.
     pub description: String,
     /// Number of robots `N` in the swarm.
     pub robots: i64,
@@ -59,7 +61,9 @@ pub struct ScenarioFile {
     /// Whether the cells form a ring (cell `M-1` neighbours cell `0`); localization errors
     /// are then wrapped into `(-M/2, M/2]`.
     pub ring: bool,
+    /// The cells.
     pub geometry: GeometryFile,
+    /// How the true world moves.
     pub motion: MotionFile,
     /// The robots' estimator: `forward` (default), `fixed-lag:L` or `count-aware`.
     #[serde(default)]
@@ -98,21 +102,34 @@ fn default_seed() -> u64 {
 pub enum GeometryFile {
     /// Independent rectangular cells `widths[j] x length` (metres). In markov mode a robot
     /// only ever meets robots of its own cell, so the cells need no placement in the plane.
-    Rectangles { widths: Vec<f64>, length: f64 },
+    Rectangles {
+        /// Cell widths, m.
+        widths: Vec<f64>,
+        /// Depth of every cell, m.
+        length: f64,
+    },
     /// A rectangular loop track: the arena `[width, height]` (m) minus a central block,
     /// leaving four corridors whose widths are given anticlockwise from the bottom side:
     /// `[bottom, right, top, left]`. Each side is a cell; each corner square is split
     /// between its two sides along its diagonal.
-    LoopTrack { arena: [f64; 2], widths: Vec<f64> },
+    LoopTrack {
+        /// Arena `[width, height]`, m.
+        arena: [f64; 2],
+        /// Corridor widths `[bottom, right, top, left]`, m.
+        widths: Vec<f64>,
+    },
 }
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(tag = "mode", rename_all = "kebab-case", deny_unknown_fields)]
+/// `[motion]`: how the true world moves.
 pub enum MotionFile {
     /// The paper's section III world: every tick each robot jumps by `P`, then is dropped
     /// uniformly inside its new cell.
     Markov {
+        /// The transition matrix.
         transition: TransitionFile,
+        /// The initial distribution.
         initial: InitialFile,
         /// What the robots use as `Prob(contact | cell)`: `mean-field` (default) or
         /// `mean-field-corrected`.
@@ -123,9 +140,13 @@ pub enum MotionFile {
     /// every `interval` seconds (which is also one tick: one bit per interval), integrated
     /// in sub-steps of `substep` seconds; walls reflect, robots in contact back off.
     Walk {
+        /// Speed, m/s.
         speed: f64,
+        /// Seconds between heading changes.
         interval: f64,
+        /// Integration sub-step, s.
         substep: f64,
+        /// How headings are drawn.
         heading: HeadingFile,
         /// Model file written by `swarm calibrate`, relative to the scenario file.
         calibration: String,
@@ -142,11 +163,15 @@ pub enum HeadingFile {
     Uniform,
     /// The anticlockwise direction of the track at the robot's cell, plus a uniform
     /// deviation in `[-spread_deg, +spread_deg]`: robots traverse the loop.
-    AlongTrack { spread_deg: f64 },
+    AlongTrack {
+        /// Largest deviation from the track's direction, degrees.
+        spread_deg: f64,
+    },
 }
 
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
+/// The robots' emission model, as a scenario or the command line names it.
 pub enum EmissionFile {
     /// The paper's Poisson model from `mu(k)`, `N`, `r` and the cell areas.
     MeanField,
@@ -167,28 +192,41 @@ pub enum TransitionFile {
     Identity,
     /// The paper's congestion ring: `P(i,i) = epsilon / w_i`, `P(i+1,i) = 1 - P(i,i)`,
     /// cyclic; narrow cells hold robots longer.
-    RingCongestion { epsilon: f64 },
+    RingCongestion {
+        /// `epsilon`: `P(i,i) = epsilon / w_i`.
+        epsilon: f64,
+    },
 }
 
 /// The initial cell distribution `mu_bar`.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(rename_all = "kebab-case", deny_unknown_fields)]
 pub enum InitialFile {
+    /// Every cell alike.
     Uniform,
     /// The stationary distribution of `P` (needs a unique one), so the mean-field
     /// occupancy stays constant over the run.
     Stationary,
+    /// Weights per cell, summing to one.
     Weights(Vec<f64>),
 }
 
 /// Geometry of the true world, which only the world process uses.
 #[derive(Debug, Serialize, Deserialize, Clone, PartialEq)]
 pub enum Geometry {
-    Rectangles { widths: Vec<f64>, length: f64 },
+    /// Rectangular cells side by side.
+    Rectangles {
+        /// Cell widths, m.
+        widths: Vec<f64>,
+        /// Depth of every cell, m.
+        length: f64,
+    },
+    /// A rectangular loop track.
     LoopTrack(LoopTrack),
 }
 
 impl Geometry {
+    /// `|D_j|` per cell, m².
     pub fn cell_areas(&self) -> Vec<f64> {
         match self {
             Geometry::Rectangles { widths, length } => widths.iter().map(|w| w * length).collect(),
@@ -212,7 +250,9 @@ impl Geometry {
 /// A rectangular loop track: the arena minus the central block.
 #[derive(Debug, Serialize, Deserialize, Clone, Copy, PartialEq)]
 pub struct LoopTrack {
+    /// Arena width, m.
     pub width: f64,
+    /// Arena height, m.
     pub height: f64,
     /// Corridor widths `[bottom, right, top, left]`.
     pub widths: [f64; 4],
@@ -283,24 +323,35 @@ impl LoopTrack {
 /// How the true world moves (only the world process uses this).
 #[derive(Debug, Serialize, Deserialize, Clone, PartialEq)]
 pub enum Motion {
+    /// Robots jump between cells by `P` (paper III).
     Markov,
+    /// Continuous random walk (paper IV).
     Walk(Walk),
 }
 
 #[derive(Debug, Serialize, Deserialize, Clone, PartialEq)]
+/// Walk-mode settings.
 pub struct Walk {
+    /// Speed `v`, m/s.
     pub speed: f64,
+    /// Seconds between heading changes (`T`), also the tick.
     pub interval: f64,
+    /// Integration sub-step `dt`, s.
     pub substep: f64,
+    /// How headings are drawn.
     pub heading: Heading,
+    /// The robots' emission model.
     pub emission: EmissionFile,
 }
 
 #[derive(Debug, Serialize, Deserialize, Clone, Copy, PartialEq)]
+/// How a walking robot draws its heading.
 pub enum Heading {
+    /// Any direction, uniformly.
     Uniform,
     /// Deviation from the track direction, radians.
     AlongTrack {
+        /// Largest deviation, radians.
         spread: f64,
     },
 }
@@ -308,12 +359,19 @@ pub enum Heading {
 /// A validated scenario with the model every robot knows and the geometry only the world knows.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Scenario {
+    /// Name (in reports and default output directories).
     pub name: String,
+    /// One line on what it is.
     pub description: String,
+    /// Ticks of a run.
     pub ticks: u32,
+    /// Default seed of the world.
     pub seed: u64,
+    /// The cells, which only the world uses.
     pub geometry: Geometry,
+    /// How the true world moves.
     pub motion: Motion,
+    /// The model every robot knows.
     pub model: Model,
     /// The estimator every robot runs.
     pub estimator: Estimator,
@@ -327,8 +385,11 @@ pub struct Scenario {
 }
 
 #[derive(Debug, Serialize, Deserialize, Clone, PartialEq)]
+/// Where a scenario came from.
 pub enum ScenarioSource {
+    /// A built-in scenario, by name.
     Builtin(String),
+    /// A scenario file, by path.
     File(PathBuf),
 }
 
@@ -431,10 +492,13 @@ impl ScenarioSource {
 /// What the command line may change in a scenario.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Overrides {
+    /// `--robots`.
     pub robots: Option<u32>,
+    /// `--ticks`.
     pub ticks: Option<u32>,
     /// The robots' emission model.
     pub emission: Option<EmissionFile>,
+    /// `--estimator`.
     pub estimator: Option<Estimator>,
     /// `sensor.miss`.
     pub miss: Option<f64>,
@@ -466,6 +530,7 @@ impl Scenario {
         build(file, source, &path, overrides, false)
     }
 
+    /// Parses and validates scenario text that came from `source`.
     pub fn from_toml(
         text: &str,
         source: ScenarioSource,

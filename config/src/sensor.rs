@@ -6,7 +6,9 @@ use serde::{Deserialize, Serialize};
 /// and a tick without contact reads as one with probability `false_alarm`.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct SensorNoise {
+    /// Probability that a real contact reads as none.
     pub miss: f64,
+    /// Probability per tick that a tick without contact reads as one.
     pub false_alarm: f64,
 }
 
@@ -17,6 +19,7 @@ impl SensorNoise {
         false_alarm: 0.0,
     };
 
+    /// Whether it never errs.
     pub fn is_perfect(&self) -> bool {
         self.miss == 0.0 && self.false_alarm == 0.0
     }

@@ -15,14 +15,19 @@ use swarm_config::MAX_CELLS;
 /// One robot's report for one tick, as the monitor receives it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EstimateRecord {
+    /// The robot's index.
     pub robot: u32,
     /// Tick whose bit produced the estimate.
     pub tick: u32,
     /// Tick the estimate is about (`tick - L` for `fixed-lag:L`; 0: none yet).
     pub about: u32,
+    /// Its estimated cell.
     pub cell: u16,
+    /// Posterior entropy, nats.
     pub entropy: f64,
+    /// The robot process's id (0 in-process).
     pub pid: u32,
+    /// Ticks it predicted through without a bit.
     pub gap: u32,
     /// Observation publish to estimate receipt, in nanoseconds.
     pub latency_ns: u64,
@@ -33,7 +38,9 @@ pub struct EstimateRecord {
 /// One robot's truth for one tick.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct TruthRecord {
+    /// The robot's true cell.
     pub cell: u16,
+    /// The bit it was sent.
     pub collided: bool,
 }
 
@@ -452,6 +459,7 @@ impl<W: Write> Aggregator<W> {
         self.next_tick - 1
     }
 
+    /// Whether every tick is complete.
     pub fn is_complete(&self) -> bool {
         self.next_tick > self.ticks
     }
@@ -469,6 +477,7 @@ impl<W: Write> Aggregator<W> {
         }
     }
 
+    /// Message counts so far.
     pub fn counts(&self) -> Counts {
         self.counts
     }
@@ -483,6 +492,7 @@ impl<W: Write> Aggregator<W> {
         &self.missing_from
     }
 
+    /// Accuracy over the completed ticks.
     pub fn accuracy(&self) -> Accuracy {
         let n = self.scored.max(1) as f64;
         Accuracy {
@@ -496,6 +506,7 @@ impl<W: Write> Aggregator<W> {
         }
     }
 
+    /// The references the estimates are measured against.
     pub fn baselines(&self) -> Baselines {
         let (exact, within_one) = self.smoother_accuracy();
         Baselines {
@@ -538,6 +549,7 @@ impl<W: Write> Aggregator<W> {
         (exact as f64 / n, within as f64 / n)
     }
 
+    /// Mean posterior entropy per tick.
     pub fn entropy(&self) -> EntropyStats {
         EntropyStats {
             first_tick: self.entropy_per_tick.first().copied().unwrap_or(f64::NAN),
@@ -547,6 +559,7 @@ impl<W: Write> Aggregator<W> {
         }
     }
 
+    /// Latency percentiles, µs.
     pub fn latency(&self) -> Latency {
         let us = |q: f64| self.latency.value_at_quantile(q) as f64 / 1000.0;
         Latency {

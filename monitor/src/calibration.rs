@@ -29,9 +29,12 @@ pub struct Reliability {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ReliabilityBin {
     #[serde(deserialize_with = "crate::report::nan_if_null")]
+    /// Lower edge of the confidence bin.
     pub lower: f64,
     #[serde(deserialize_with = "crate::report::nan_if_null")]
+    /// Upper edge of the confidence bin.
     pub upper: f64,
+    /// Estimates in the bin.
     pub count: u64,
     /// Mean probability the robots gave to their own estimate in this bin.
     #[serde(deserialize_with = "crate::report::nan_if_null")]
@@ -42,7 +45,9 @@ pub struct ReliabilityBin {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// The reliability diagram and the scores drawn from it.
 pub struct CalibrationStats {
+    /// Ten equal confidence bins.
     pub bins: Vec<ReliabilityBin>,
     /// `ECE = sum_b (n_b / n) |accuracy_b - confidence_b|`: 0 for a perfectly calibrated
     /// posterior, large for one that is confident and wrong.
@@ -66,6 +71,7 @@ impl Reliability {
         self.count += 1;
     }
 
+    /// The diagram and its scores.
     pub fn stats(&self) -> CalibrationStats {
         let n = self.count.max(1) as f64;
         let bins: Vec<ReliabilityBin> = self

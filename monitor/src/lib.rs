@@ -1,5 +1,6 @@
 //! The monitor: joins the world's truth with the robots' estimates, keeps the error
 //! statistics and writes the trace and the report. Knows nothing of processes or IPC.
+#![warn(missing_docs)]
 
 pub mod aggregate;
 pub mod calibration;
@@ -19,15 +20,36 @@ use std::io::Write;
 pub struct RunInfo {
     /// Run id (`None` in process): the namespace of the run's services and shared memory.
     pub run: Option<String>,
+    /// Scenario name.
     pub scenario: String,
+    /// Seed of the world.
     pub seed: u64,
+    /// `multi-process` or `in-process`.
     pub mode: String,
+    /// Ticks the world could run ahead.
     pub window: u32,
+    /// Wall time of the ticks, s.
     pub wall_s: f64,
     /// The robots' estimator.
     pub estimator: swarm_config::Estimator,
     /// The sensor noise the world applied (what the robots assumed is `model.sensor`).
     pub sensor: swarm_config::SensorNoise,
+}
+
+impl RunInfo {
+    /// A run of `scenario` with `seed` in one process, whose ticks took `wall_s` seconds.
+    pub fn in_process(scenario: &swarm_config::Scenario, seed: u64, wall_s: f64) -> Self {
+        Self {
+            run: None,
+            scenario: scenario.name.clone(),
+            seed,
+            mode: "in-process".into(),
+            window: 1,
+            wall_s,
+            estimator: scenario.estimator,
+            sensor: scenario.sensor,
+        }
+    }
 }
 
 impl<W: Write> Aggregator<W> {
@@ -82,6 +104,7 @@ impl<W: Write> Aggregator<W> {
 
 /// Files a finished (or stopped) run leaves in its directory.
 pub const TRACE_FILE: &str = "trace.csv";
+/// Name of the report file in a run's directory.
 pub const REPORT_FILE: &str = "report.json";
 
 impl Aggregator<std::io::BufWriter<std::fs::File>> {

@@ -74,16 +74,23 @@ fn e<E: std::fmt::Display>(err: E) -> String {
 /// What the per-run figures show.
 #[derive(Debug, Clone, Default)]
 pub struct RunSeries {
+    /// Title over every figure.
     pub title: String,
+    /// Number of cells.
     pub cells: usize,
     /// The robot followed in the single-robot figures.
     pub robot: u32,
+    /// Tick numbers.
     pub ticks: Vec<u32>,
+    /// The plotted robot's true cell per tick.
     pub true_cell: Vec<Option<u16>>,
+    /// Its estimate per tick.
     pub estimate: Vec<Option<u16>>,
+    /// Its posterior entropy per tick.
     pub entropy: Vec<Option<f64>>,
     /// Mean entropy over all robots per tick.
     pub mean_entropy: Vec<f64>,
+    /// `ln M`.
     pub max_entropy: f64,
     /// `(error, count)` sorted by error.
     pub errors: Vec<(i64, u64)>,
@@ -248,8 +255,11 @@ pub fn write_run_plots(dir: &Path, series: &RunSeries) -> Result<Vec<PathBuf>, S
 /// One row of the Fig. 3 comparison.
 #[derive(Debug, Clone, Copy, serde::Serialize)]
 pub struct CollideRow {
+    /// Robots dropped.
     pub robots: usize,
+    /// Monte Carlo collision rate.
     pub monte_carlo: f64,
+    /// The Poisson model's rate.
     pub poisson: f64,
 }
 

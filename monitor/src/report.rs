@@ -33,15 +33,20 @@ pub struct RemoteHost {
 /// Message counts. `lost` counts `(tick, robot)` pairs whose estimate never arrived.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counts {
+    /// Observations that reached a robot.
     pub observations_sent: u64,
+    /// Estimates that reached the monitor.
     pub estimates_received: u64,
+    /// `(tick, robot)` pairs without an estimate.
     pub lost: u64,
+    /// Estimates received twice.
     pub duplicates: u64,
     /// Ticks robots reported they never received (they predicted through them).
     pub gaps: u64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// How often the estimates were right.
 pub struct Accuracy {
     /// Fraction of `(tick, robot)` estimates equal to the true cell.
     #[serde(deserialize_with = "crate::report::nan_if_null")]
@@ -56,6 +61,7 @@ pub struct Accuracy {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// What the estimates are measured against.
 pub struct Baselines {
     /// Accuracy of guessing `argmax P^(k-1) mu_bar`, i.e. ignoring every bit.
     #[serde(deserialize_with = "crate::report::nan_if_null")]
@@ -69,51 +75,66 @@ pub struct Baselines {
     #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub smoother_exact: f64,
     #[serde(deserialize_with = "crate::report::nan_if_null")]
+    /// The smoother's fraction at most one cell off.
     pub smoother_within_one: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// Posterior entropy over the run.
 pub struct EntropyStats {
     /// Mean posterior entropy (nats) over robots at the first and last tick.
     #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub first_tick: f64,
     #[serde(deserialize_with = "crate::report::nan_if_null")]
+    /// Mean entropy at the last tick.
     pub last_tick: f64,
     /// `ln M`, the entropy of knowing nothing.
     #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub maximum: f64,
     #[serde(deserialize_with = "crate::report::nan_if_null_each")]
+    /// Mean entropy per tick.
     pub mean_per_tick: Vec<f64>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// Latency percentiles.
 pub struct Latency {
     /// Microseconds from the world publishing a tick to the monitor receiving an estimate.
     #[serde(deserialize_with = "crate::report::nan_if_null")]
     pub p50: f64,
     #[serde(deserialize_with = "crate::report::nan_if_null")]
+    /// 99th percentile, µs.
     pub p99: f64,
     #[serde(deserialize_with = "crate::report::nan_if_null")]
+    /// Largest, µs.
     pub max: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// How fast the run went.
 pub struct Timing {
     #[serde(deserialize_with = "crate::report::nan_if_null")]
+    /// Seconds from "all connected" to the last tick.
     pub wall_s: f64,
     #[serde(deserialize_with = "crate::report::nan_if_null")]
+    /// Ticks per second.
     pub ticks_per_s: f64,
     #[serde(deserialize_with = "crate::report::nan_if_null")]
+    /// Robot estimates per second.
     pub robot_updates_per_s: f64,
     #[serde(deserialize_with = "crate::report::nan_if_null")]
+    /// Median latency, µs.
     pub latency_us_p50: f64,
     #[serde(deserialize_with = "crate::report::nan_if_null")]
+    /// 99th-percentile latency, µs.
     pub latency_us_p99: f64,
     #[serde(deserialize_with = "crate::report::nan_if_null")]
+    /// Largest latency, µs.
     pub latency_us_max: f64,
 }
 
 impl Timing {
+    /// Rates of `ticks` ticks and `updates` estimates in `wall_s` seconds.
     pub fn new(wall_s: f64, ticks: u32, updates: u64, latency: Latency) -> Self {
         let wall = wall_s.max(1e-9);
         Self {
@@ -130,14 +151,18 @@ impl Timing {
 /// A robot whose estimates stopped arriving.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MissingRobot {
+    /// The robot.
     pub robot: u32,
+    /// Its first tick without an estimate.
     pub first_missing_tick: u32,
 }
 
 /// A robot whose estimates stopped and later resumed (a restarted robot process).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Rejoin {
+    /// The robot.
     pub robot: u32,
+    /// Its first tick without an estimate.
     pub first_missing_tick: u32,
     /// First tick with an estimate again.
     pub rejoined_at_tick: u32,
@@ -149,6 +174,7 @@ pub struct Rejoin {
 /// Per cell: how often robots in it collided, against what their model predicted.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CellFidelity {
+    /// The cell.
     pub cell: usize,
     /// Robot-ticks spent in the cell.
     pub visits: u64,
@@ -162,12 +188,17 @@ pub struct CellFidelity {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// What a run measured.
 pub struct Report {
     /// Run id: every service name and shared-memory file of the run carries it.
     pub run: Option<String>,
+    /// Scenario name.
     pub scenario: String,
+    /// Robots in the swarm.
     pub robots: usize,
+    /// Ticks the run was to have.
     pub ticks: u32,
+    /// Seed of the world.
     pub seed: u64,
     /// False when the run ended before its last tick (a fault or an interrupt).
     pub complete: bool,
@@ -181,23 +212,35 @@ pub struct Report {
     pub sensor: swarm_config::SensorNoise,
     /// Distinct robot process ids the monitor saw.
     pub robot_processes: usize,
+    /// The last tick every estimate of which arrived.
     pub ticks_completed: u32,
+    /// Observations that reached a robot.
     pub observations_sent: u64,
+    /// Estimates that reached the monitor.
     pub estimates_received: u64,
+    /// `(tick, robot)` pairs without an estimate.
     pub lost: u64,
+    /// Estimates received twice.
     pub duplicates: u64,
+    /// Ticks robots never received (they predicted through them).
     pub gaps: u64,
+    /// Robots whose estimates stopped, and from when.
     pub missing_robots: Vec<MissingRobot>,
     /// Robots that came back (`--restart-robots`), one entry per return.
     pub rejoins: Vec<Rejoin>,
+    /// How often the estimates were right.
     pub accuracy: Accuracy,
     /// Reliability of the posteriors: does "probability p" mean "right a fraction p"?
     pub calibration: crate::calibration::CalibrationStats,
     /// The robots' collision model against the world, cell by cell.
     pub model_fidelity: Vec<CellFidelity>,
+    /// What the estimates are measured against.
     pub baselines: Baselines,
+    /// Posterior entropy over the run.
     pub entropy: EntropyStats,
+    /// How fast it went.
     pub timing: Timing,
+    /// Everything the robots knew.
     pub model: Model,
     /// Why the run ended early, when it did (added by the launcher).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -213,9 +256,13 @@ pub struct Report {
 pub struct LauncherReport {
     /// Run id.
     pub run: String,
+    /// Scenario name.
     pub scenario: String,
+    /// Robots in the swarm.
     pub robots: u32,
+    /// Ticks the run was to have.
     pub ticks: u32,
+    /// Seed of the world.
     pub seed: u64,
     /// Always false.
     pub complete: bool,
@@ -274,6 +321,7 @@ impl ReportFile {
 }
 
 impl Report {
+    /// The report as pretty JSON.
     pub fn to_json(&self) -> String {
         // NaN (an empty run) is not JSON; serde_json writes it as null.
         serde_json::to_string_pretty(self).expect("report serialises")

@@ -26,6 +26,7 @@ pub struct SparseTransition {
 }
 
 impl SparseTransition {
+    /// The non-zero entries of `p`.
     pub fn new(p: &DMatrix<f64>) -> Self {
         let mut entries = Vec::new();
         for j in 0..p.ncols() {

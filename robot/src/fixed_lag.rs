@@ -34,6 +34,7 @@ impl FixedLag {
         }
     }
 
+    /// `L`, the ticks between the tick published and the tick estimated.
     pub fn lag(&self) -> u32 {
         self.lag as u32
     }

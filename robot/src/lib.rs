@@ -1,5 +1,6 @@
 //! A robot's own localization from its collision bits: the mean-field emission model and
 //! the HMM forward filter. Knows nothing of processes or IPC.
+#![warn(missing_docs)]
 
 pub mod count_aware;
 pub mod filter;

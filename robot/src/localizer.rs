@@ -30,6 +30,7 @@ pub struct EmissionModel {
 }
 
 impl EmissionModel {
+    /// The emission of `model` at tick 1.
     pub fn new(model: &Model) -> Self {
         let occupancy = model.initial_vector();
         Self {
@@ -238,6 +239,7 @@ impl Localizer {
         }
     }
 
+    /// The last tick it has processed.
     pub fn last_tick(&self) -> u32 {
         self.last_tick
     }
@@ -249,7 +251,9 @@ impl Localizer {
 /// on the tick.
 #[derive(Debug, Clone)]
 pub enum SwarmFilters {
+    /// Forward filters sharing one transition and emission.
     Shared(Box<SharedForward>),
+    /// One estimator per robot.
     Separate(Vec<Localizer>),
 }
 
@@ -270,6 +274,7 @@ pub struct SharedForward {
 }
 
 impl SwarmFilters {
+    /// Forward filters for every robot of `model`.
     pub fn new(model: &Model, estimator: Estimator) -> Self {
         if estimator != Estimator::Forward {
             let one = Localizer::new(model, estimator);

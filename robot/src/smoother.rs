@@ -33,6 +33,7 @@ pub struct Smoother {
 }
 
 impl Smoother {
+    /// A smoother for robots of `model`.
     pub fn new(model: &Model) -> Self {
         Self {
             model: model.clone(),

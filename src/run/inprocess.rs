@@ -93,16 +93,7 @@ pub fn simulate<W: Write>(
             .map_err(io)?;
         }
     }
-    let info = RunInfo {
-        run: None,
-        scenario: scenario.name.clone(),
-        seed,
-        mode: "in-process".into(),
-        window: 1,
-        wall_s: start.elapsed().as_secs_f64(),
-        estimator: scenario.estimator,
-        sensor: scenario.sensor,
-    };
+    let info = RunInfo::in_process(scenario, seed, start.elapsed().as_secs_f64());
     let mut report = agg.report(&info, model, scenario.ticks);
     report.robot_processes = 0;
     Ok((report, agg))

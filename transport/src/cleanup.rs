@@ -20,8 +20,11 @@ pub fn storage_dirs() -> Vec<PathBuf> {
 /// Counts of nodes of a run as iceoryx2 sees them.
 #[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
 pub struct NodeCount {
+    /// Nodes whose process is alive.
     pub alive: usize,
+    /// Nodes whose process is gone (their resources were released).
     pub dead: usize,
+    /// Nodes whose state could not be read.
     pub inaccessible: usize,
 }
 

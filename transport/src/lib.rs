@@ -8,6 +8,7 @@
 //! Services are opened with `open_or_create` and identical settings on every side, so the
 //! processes of a run may start in any order. All service limits are derived from the swarm
 //! size and the pacing window, which is what guarantees that no buffer ever overflows.
+#![warn(missing_docs)]
 
 use std::time::Duration;
 
@@ -31,6 +32,7 @@ pub mod gateway;
 /// The iceoryx2 service type of every port of a run.
 pub type Ipc = ipc::Service;
 
+/// What can go wrong in the transport, with what it was doing.
 pub type Error = Box<dyn std::error::Error + Send + Sync>;
 type Result<T> = std::result::Result<T, Error>;
 
@@ -400,6 +402,7 @@ pub struct WorldPorts {
 }
 
 impl WorldPorts {
+    /// Creates the world's ports in run `run`.
     pub fn create(run: &str, limits: Limits) -> Result<Self> {
         let node = node(run, "world")?;
         let shards = (0..limits.shards())
@@ -513,7 +516,9 @@ fn shard_wake_service(
 /// What woke a shard: the world (new bits), or robots (by index in the shard).
 #[derive(Debug, Default, Clone, PartialEq, Eq)]
 pub struct ShardWake {
+    /// The world sent bits.
     pub world: bool,
+    /// Robots (by index in the shard) that sent estimates.
     pub robots: Vec<usize>,
     /// The wait timed out (or was interrupted): nothing named, look at everything.
     pub timed_out: bool,
@@ -583,6 +588,7 @@ pub struct RobotPorts {
 }
 
 impl RobotPorts {
+    /// Opens robot `robot`'s ports in run `run`.
     pub fn open(run: &str, robot: u32, limits: Limits) -> Result<Self> {
         let node = node(run, &format!("robot-{robot}"))?;
         let collision = collision_service(&node, run, robot, limits)?
@@ -667,6 +673,7 @@ pub struct ShardPorts {
 }
 
 impl ShardPorts {
+    /// Creates shard `shard`'s ports in run `run`.
     pub fn create(run: &str, shard: u32, limits: Limits) -> Result<Self> {
         let node = node(run, &format!("shard-{shard}"))?;
         let robots = limits.shard_robots(shard);
@@ -746,6 +753,7 @@ impl ShardPorts {
         Ok(())
     }
 
+    /// Wakes robot `robot` (a global index) to read its observations.
     pub fn wake_robot(&self, robot: u32) -> Result<()> {
         self.robot_wake[(robot - self.first_robot) as usize]
             .notify()
@@ -827,6 +835,7 @@ pub struct MonitorPorts {
 }
 
 impl MonitorPorts {
+    /// Creates the monitor's ports in run `run`.
     pub fn create(run: &str, limits: Limits) -> Result<Self> {
         let node = node(run, "monitor")?;
         let mut batches = Vec::new();
@@ -908,6 +917,7 @@ pub struct StandInBits {
 }
 
 impl StandInBits {
+    /// Stands in for shard `shard` toward the world of run `run`.
     pub fn create(run: &str, shard: u32, limits: Limits) -> Result<Self> {
         let node = node(run, &format!("gateway-bits-{shard}"))?;
         let (bits, wake) = shard_inbox(&node, run, shard, limits)?;
@@ -919,6 +929,7 @@ impl StandInBits {
         })
     }
 
+    /// The shard it stands in for.
     pub fn shard(&self) -> u32 {
         self.shard
     }
@@ -944,6 +955,7 @@ pub struct StandInBatches {
 }
 
 impl StandInBatches {
+    /// Stands in for `shards` toward the monitor of run `run`.
     pub fn create(run: &str, shards: std::ops::Range<u32>, limits: Limits) -> Result<Self> {
         let node = node(run, "gateway-batches")?;
         let mut batches = Vec::new();
@@ -977,6 +989,7 @@ pub struct HostBits {
 }
 
 impl HostBits {
+    /// Stands in for the world toward the local `shards` of this host's namespace `run`.
     pub fn create(run: &str, shards: std::ops::Range<u32>, limits: Limits) -> Result<Self> {
         let node = node(run, "gateway-world")?;
         let outboxes = shards
@@ -1011,6 +1024,7 @@ pub struct HostBatches {
 }
 
 impl HostBatches {
+    /// Stands in for the monitor toward the local `shards` of this host's namespace `run`.
     pub fn create(run: &str, shards: std::ops::Range<u32>, limits: Limits) -> Result<Self> {
         let node = node(run, "gateway-monitor")?;
         let mut batches = Vec::new();
@@ -1026,6 +1040,7 @@ impl HostBatches {
         })
     }
 
+    /// Blocks until a local shard publishes, or `timeout` passes.
     pub fn wait(&self, timeout: Duration) -> Result<bool> {
         wait_on(&self.wake, timeout)
     }

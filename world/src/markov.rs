@@ -13,8 +13,11 @@ use crate::contact::ContactGrid;
 /// The truth of one tick: every robot's cell and collision bit.
 #[derive(Debug, Clone, Copy)]
 pub struct TickTruth<'a> {
+    /// The tick, from 1.
     pub tick: u32,
+    /// Every robot's true cell.
     pub cells: &'a [u16],
+    /// Every robot's bit (after sensor noise).
     pub collided: &'a [bool],
 }
 
@@ -63,6 +66,7 @@ impl MarkovWorld {
         }
     }
 
+    /// `N`.
     pub fn robots(&self) -> usize {
         self.cells.len()
     }

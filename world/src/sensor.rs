@@ -19,6 +19,7 @@ pub struct NoisySensor {
 }
 
 impl NoisySensor {
+    /// A sensor with `noise` for `robots` robots, on its own random stream from `seed`.
     pub fn new(noise: SensorNoise, seed: u64, robots: usize) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         rng.set_stream(NOISE_STREAM);

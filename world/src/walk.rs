@@ -168,10 +168,12 @@ impl WalkWorld {
         self.positions[j] = [xj + ux * push, yj + uy * push];
     }
 
+    /// `N`.
     pub fn robots(&self) -> usize {
         self.positions.len()
     }
 
+    /// Every robot's centre, m.
     pub fn positions(&self) -> &[[f64; 2]] {
         &self.positions
     }
