@@ -113,6 +113,10 @@ pub struct RunArgs {
     /// Seconds to wait for every process to connect before giving up.
     #[arg(long, default_value_t = 60.0)]
     pub connect_timeout: f64,
+    /// Seconds the launcher gives its processes to stop after SIGTERM before it kills them
+    /// (a second Ctrl-C kills them at once).
+    #[arg(long, default_value_t = 2.0, value_parser = parse_seconds)]
+    pub stop_grace: f64,
     /// Start a robot process again when it dies; it rejoins at the current tick from the
     /// prediction-only prior (at most 3 restarts per robot).
     #[arg(long)]
@@ -152,6 +156,7 @@ impl Default for RunArgs {
             window: 1,
             shard_size: None,
             connect_timeout: 60.0,
+            stop_grace: 2.0,
             restart_robots: false,
             no_trace: false,
             listen: None,
@@ -312,6 +317,14 @@ impl ModelArgs {
             false_alarm: self.false_alarm,
             noise_unaware: self.noise_unaware,
         }
+    }
+}
+
+/// A non-negative, finite number of seconds.
+fn parse_seconds(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err(format!("{s:?} is not a number of seconds (0 or more)")),
     }
 }
 

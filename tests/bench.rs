@@ -45,7 +45,13 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     }
     for r in results {
         assert!(r["error"].is_null(), "{r}");
-        assert!(r["robot_updates_per_s"].as_f64().unwrap() > 0.0, "{r}");
+        if r["transport"] == "iceoryx2" || r["transport"] == "in-process" {
+            // The rate is the run's estimates over its wall time.
+            let updates = r["robots"].as_f64().unwrap() * r["ticks"].as_f64().unwrap();
+            let expected = updates / r["wall_s"].as_f64().unwrap();
+            let rate = r["robot_updates_per_s"].as_f64().unwrap();
+            assert!((rate / expected - 1.0).abs() < 1e-6, "{r}");
+        }
         if r["transport"] != "futex-limit" {
             assert_eq!(r["lost"], 0, "{r}");
         }

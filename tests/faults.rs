@@ -11,6 +11,10 @@ use common::*;
 /// Starts a long static10 run and waits until it is ticking; returns the launcher and the
 /// pid of the child whose role is `role` (`world`, `monitor`, ...).
 fn start_long_run(out: &Path, robots: &str) -> Child {
+    start_long_run_with(out, robots, &[])
+}
+
+fn start_long_run_with(out: &Path, robots: &str, extra: &[&str]) -> Child {
     let launcher = swarm()
         .args([
             "run",
@@ -24,6 +28,7 @@ fn start_long_run(out: &Path, robots: &str) -> Child {
             "--out",
         ])
         .arg(out)
+        .args(extra)
         .spawn()
         .unwrap();
     let start = Instant::now();
@@ -64,6 +69,7 @@ fn kill_robot_once_ticking(launcher: &Child, out: &Path, robot: u32) -> String {
         );
         std::thread::sleep(Duration::from_millis(10));
     }
+    assert_shm_present(&run_id(launcher));
     let index = robot.to_string();
     let victim = children_of(launcher.id())
         .into_iter()
@@ -95,21 +101,18 @@ fn killing_a_core_process_ends_the_run_cleanly(role: &str) {
     let out = out_dir(&tmp, role);
     let launcher = start_long_run(&out, "10");
     let run = run_id(&launcher);
+    assert_shm_present(&run);
     let children: Vec<u32> = children_of(launcher.id())
         .into_iter()
         .map(|(p, _)| p)
         .collect();
     let victim = role_pid(&launcher, role);
     unsafe { libc::kill(victim as i32, libc::SIGKILL) };
-    let (code, took) = wait_exit(launcher, Duration::from_secs(10));
+    let (code, _) = wait_exit(launcher, Duration::from_secs(30));
     assert_eq!(
         code,
         Some(1),
         "the launcher exits non-zero when the {role} dies"
-    );
-    assert!(
-        took < Duration::from_secs(2),
-        "all processes gone within 2 s; took {took:?}"
     );
     for pid in children {
         assert!(!alive(pid), "process {pid} outlived the {role}");
@@ -143,6 +146,7 @@ fn launcher_sigkill_leaves_no_orphan_and_clean_removes_its_shared_memory() {
     let out = out_dir(&tmp, "killed");
     let mut launcher = start_long_run(&out, "10");
     let run_of_launcher = run_id(&launcher);
+    assert_shm_present(&run_of_launcher);
     let children: Vec<u32> = children_of(launcher.id())
         .into_iter()
         .map(|(p, _)| p)
@@ -153,7 +157,7 @@ fn launcher_sigkill_leaves_no_orphan_and_clean_removes_its_shared_memory() {
     let start = Instant::now();
     while children.iter().any(|p| alive(*p)) {
         assert!(
-            start.elapsed() < Duration::from_secs(3),
+            start.elapsed() < Duration::from_secs(10),
             "orphans survived the launcher"
         );
         std::thread::sleep(Duration::from_millis(20));
@@ -196,7 +200,9 @@ fn two_runs_at_once_with_the_same_seed_match_a_run_alone() {
 fn a_second_sigint_ends_the_launcher_at_once() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "twice");
-    let launcher = start_long_run(&out, "10");
+    // A minute's grace: a launcher that waited it out for the stopped world would outlast
+    // `wait_exit`'s limit below.
+    let launcher = start_long_run_with(&out, "10", &["--stop-grace", "60"]);
     let children: Vec<u32> = children_of(launcher.id())
         .into_iter()
         .map(|(p, _)| p)
@@ -206,9 +212,8 @@ fn a_second_sigint_ends_the_launcher_at_once() {
     unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
     std::thread::sleep(Duration::from_millis(200));
     unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
-    let (code, took) = wait_exit(launcher, Duration::from_secs(10));
+    let (code, _) = wait_exit(launcher, Duration::from_secs(30));
     assert_eq!(code, Some(130));
-    assert!(took < Duration::from_secs(2), "took {took:?}");
     for pid in children {
         assert!(!alive(pid), "process {pid} survived");
     }

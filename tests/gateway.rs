@@ -150,6 +150,10 @@ fn run_and_lose_the_host(
         );
         std::thread::sleep(Duration::from_millis(100));
     };
+    // Positive control of the leak checks: both namespaces are there while the run is.
+    let run = spec_run_id(&children_of(main.id())[0].1);
+    assert_shm_present(&run);
+    assert_shm_present(&format!("{run}-{name}"));
     // SAFETY: signalling a child process of the test.
     unsafe { libc::kill(gateway as i32, libc::SIGKILL) };
     let (host_code, _) = finish(host, Duration::from_secs(10), "swarm host");

@@ -129,6 +129,7 @@ fn robot_processes_use_no_cpu_while_the_world_is_paused() {
         std::thread::sleep(Duration::from_millis(20));
     }
     let children = children_of(launcher.id());
+    assert_shm_present(&spec_run_id(&children[0].1));
     let world = children
         .iter()
         .find(|(_, args)| args.get(1).map(String::as_str) == Some("world"))

@@ -103,6 +103,7 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
     let options = Options {
         connect_timeout: Duration::from_secs(60),
         restart_robots: false,
+        stop_grace: Duration::from_secs(2),
         quiet: args.quiet,
     };
     Ok(run_site(&spec, &spec_path, &options, site))

@@ -35,6 +35,7 @@ pub fn run(args: RunArgs) -> ExitCode {
     let options = supervisor::Options {
         connect_timeout: Duration::from_secs_f64(args.connect_timeout.max(1.0)),
         restart_robots: args.restart_robots,
+        stop_grace: Duration::from_secs_f64(args.stop_grace),
         quiet: args.quiet,
     };
     let site = plan::main_site(&plan.spec, args.stop_on_host_loss);

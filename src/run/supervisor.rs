@@ -22,9 +22,6 @@ use crate::run::plan::Site;
 use crate::run::resources::{self, GroupUsage, ProcessReport};
 use crate::signals::StopFlag;
 
-/// Grace period between asking a process to stop (SIGTERM) and killing it (SIGKILL).
-const GRACE: Duration = Duration::from_secs(2);
-
 /// What the launcher decides for a run beyond the spec.
 #[derive(Debug, Clone)]
 pub struct Options {
@@ -32,6 +29,8 @@ pub struct Options {
     pub connect_timeout: Duration,
     /// Start a dead robot again.
     pub restart_robots: bool,
+    /// Time between asking a process to stop (SIGTERM) and killing it (SIGKILL).
+    pub stop_grace: Duration,
     /// No progress bar.
     pub quiet: bool,
 }
@@ -67,6 +66,7 @@ struct Supervisor {
     /// Where the report is (the run's host), or the robots' host's scratch directory.
     out: PathBuf,
     connect_timeout: Duration,
+    stop_grace: Duration,
     stop: StopFlag,
     pgid: i32,
     children: HashMap<i32, (Role, Child)>,
@@ -159,6 +159,7 @@ impl Supervisor {
             ticks,
             out,
             connect_timeout: options.connect_timeout.max(Duration::from_secs(1)),
+            stop_grace: options.stop_grace,
             stop: stop.clone(),
             pgid: 0,
             children: HashMap::new(),
@@ -367,7 +368,7 @@ impl Supervisor {
             return;
         }
         self.signal_all(libc::SIGTERM);
-        let deadline = Instant::now() + GRACE;
+        let deadline = Instant::now() + self.stop_grace;
         let signals = self.stop.count();
         // A further SIGINT/SIGTERM while stopping means: now.
         while !self.children.is_empty()

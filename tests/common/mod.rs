@@ -32,13 +32,25 @@ pub fn report(dir: &Path) -> serde_json::Value {
     serde_json::from_str(&text).expect("report.json is JSON")
 }
 
+/// The positive control of every leak check: while run `run` is alive its shared memory
+/// is there to be found (so an empty list afterwards means it was removed, not missed).
+pub fn assert_shm_present(run: &str) {
+    let files = shm_files_of(run);
+    assert!(
+        files.len() >= 3,
+        "a live run {run} shows only {} shared-memory files: {files:?}",
+        files.len()
+    );
+}
+
 pub fn out_dir(tmp: &tempfile::TempDir, name: &str) -> PathBuf {
     tmp.path().join(name)
 }
 
-/// Files of run `run` under iceoryx2's storage (`/dev/shm` and its root path).
+/// Files of run `run` under iceoryx2's storage (`/dev/shm` and its root path), found by
+/// the prefix the transport gives every file of the run.
 pub fn shm_files_of(run: &str) -> Vec<PathBuf> {
-    let prefix = format!("swarm_{run}_");
+    let prefix = swarm_transport::run_prefix(run);
     let mut found = Vec::new();
     for dir in ["/dev/shm", "/tmp/iceoryx2"] {
         walk(Path::new(dir), &prefix, &mut found);
