@@ -50,10 +50,8 @@ pub fn check_out_dir(dir: &Path) -> Result<(), String> {
             probe.display()
         ));
     }
-    let c_path = std::ffi::CString::new(probe.as_os_str().as_encoded_bytes())
-        .map_err(|_| format!("--out {}: invalid path", dir.display()))?;
-    // SAFETY: a valid NUL-terminated path.
-    if unsafe { libc::access(c_path.as_ptr(), libc::W_OK | libc::X_OK) } != 0 {
+    use rustix::fs::{Access, access};
+    if access(probe, Access::WRITE_OK | Access::EXEC_OK).is_err() {
         return Err(format!(
             "--out {}: {} is not writable",
             dir.display(),
@@ -173,4 +171,17 @@ pub fn summary(report: &ReportFile, dir: &Path) -> String {
         dir.join(REPORT).display(),
         dir.join(TRACE).display()
     )
+}
+
+/// A markdown table (comfy-table's markdown preset) with `header` and `rows`.
+pub fn markdown_table(header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> String {
+    let mut table = Table::new();
+    table
+        .load_style(comfy_table::presets::ASCII_MARKDOWN)
+        .set_content_arrangement(comfy_table::ContentArrangement::Disabled)
+        .set_header(header.to_vec());
+    for row in rows {
+        table.add_row(row);
+    }
+    format!("{table}\n")
 }

@@ -62,7 +62,15 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
         }
     }
     let table = std::fs::read_to_string(out.join("bench.md")).unwrap();
-    assert!(table.contains("| 30 | iceoryx2 | 4 |"), "{table}");
+    let row_of =
+        |line: &str| -> Vec<String> { line.split('|').map(|c| c.trim().to_string()).collect() };
+    assert!(
+        table
+            .lines()
+            .map(row_of)
+            .any(|r| r.len() > 4 && r[1] == "30" && r[2] == "iceoryx2" && r[3] == "4"),
+        "{table}"
+    );
     assert!(out.join("bench.svg").exists() && out.join("bench.png").exists());
 }
 

@@ -1,9 +1,9 @@
-use std::fmt;
 use std::path::{Path, PathBuf};
 
 /// A scenario that cannot be used, with enough context for the user to fix it:
 /// the file, the line when the parser knows it, the field and what is wrong with it.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{}{}: field `{field}`: {problem}", file.display(), at_line(line))]
 pub struct ConfigError {
     /// The file the error is in.
     pub file: PathBuf,
@@ -58,14 +58,7 @@ fn key_on_line(text: &str, line: usize) -> Option<String> {
     (!key.is_empty() && !key.starts_with('[') && content.contains('=')).then(|| key.to_string())
 }
 
-impl fmt::Display for ConfigError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}", self.file.display())?;
-        if let Some(line) = self.line {
-            write!(f, ":{line}")?;
-        }
-        write!(f, ": field `{}`: {}", self.field, self.problem)
-    }
+/// `:<line>` when the line is known.
+fn at_line(line: &Option<usize>) -> String {
+    line.map_or(String::new(), |l| format!(":{l}"))
 }
-
-impl std::error::Error for ConfigError {}

@@ -6,10 +6,12 @@ pub mod calibration;
 /// Errors that name the file, the line, the field and the problem.
 pub mod error;
 pub mod estimator;
+pub mod file;
 pub mod model;
 pub mod overlap;
 pub mod scenario;
 pub mod sensor;
+mod validate;
 
 pub use calibration::Calibration;
 pub use error::ConfigError;

@@ -82,12 +82,13 @@ fn write(
     max_diff: f64,
 ) -> Result<(), String> {
     std::fs::create_dir_all(out).map_err(|e| format!("--out {}: {e}", out.display()))?;
-    let mut csv = String::from("robots,monte_carlo,poisson\n");
-    for r in rows {
-        csv += &format!("{},{},{}\n", r.robots, r.monte_carlo, r.poisson);
-    }
     let io = |e: std::io::Error| e.to_string();
-    std::fs::write(out.join("collide.csv"), csv).map_err(io)?;
+    let mut csv = csv::Writer::from_writer(Vec::new());
+    for r in rows {
+        csv.serialize(r).map_err(|e| e.to_string())?;
+    }
+    let csv = csv.into_inner().map_err(|e| e.to_string())?;
+    crate::output::write_atomic(&out.join("collide.csv"), &csv).map_err(io)?;
     let json = serde_json::json!({
         "radius": args.radius,
         "side": args.side,

@@ -493,87 +493,122 @@ fn write_outputs(dir: &Path, c: &Comparison) -> Result<(), String> {
         &levels,
     )?;
     // Written last and atomically: its presence means the rest is there.
-    let tmp = dir.join(format!(".{COMPARE_JSON}.tmp"));
-    std::fs::write(
-        &tmp,
-        serde_json::to_string_pretty(c).expect("comparison serialises") + "\n",
-    )
-    .and_then(|_| std::fs::rename(&tmp, dir.join(COMPARE_JSON)))
-    .map_err(io)
+    let json = serde_json::to_string_pretty(c).expect("comparison serialises") + "\n";
+    crate::output::write_atomic(&dir.join(COMPARE_JSON), json.as_bytes()).map_err(io)
 }
 
-/// The two tables, as markdown.
+/// The tables, as markdown.
 pub fn markdown(c: &Comparison) -> String {
+    use crate::output::markdown_table;
     let mut s = format!(
-        "Estimators, {} robots, {} ticks, mean ± sd over {} seeds:\n\n\
-         | estimator | exact | within one | mean entropy (nats) | calibration error | smoother on the same ticks |\n\
-         |---|---|---|---|---|---|\n",
+        "Estimators, {} robots, {} ticks, mean ± sd over {} seeds:\n\n",
         c.robots,
         c.ticks,
         c.seeds.len()
     );
-    for r in &c.estimators {
-        let m = &r.metrics;
-        s += &format!(
-            "| {} | {} | {} | {} | {} | {} |\n",
-            r.estimator,
-            m.exact.cell(),
-            m.within_one.cell(),
-            m.mean_entropy.cell(),
-            m.calibration_error.cell(),
-            m.smoother_exact.cell()
-        );
-    }
     let b = &c.bounds;
-    s += &format!(
-        "| offline smoother (bound), all ticks | {} | {} | | | |\n\
-         | prediction only | {} | | | | |\n\
-         | uniform guess | {:.3} | | | | |\n\n",
-        b.smoother_exact.cell(),
-        b.smoother_within_one.cell(),
-        b.prediction_only_exact.cell(),
-        b.uniform_exact
-    );
-    if !c.noise.is_empty() {
-        s += &format!(
-            "Sensor noise, {} estimator, robots told the true noise or none:\n\n\
-             | miss | false alarm | robots told | exact | within one | mean entropy (nats) | calibration error |\n\
-             |---|---|---|---|---|---|---|\n",
-            c.noise_estimator
-        );
-        for r in &c.noise {
+    let blank = String::new;
+    let mut rows: Vec<Vec<String>> = c
+        .estimators
+        .iter()
+        .map(|r| {
             let m = &r.metrics;
-            s += &format!(
-                "| {} | {} | {} | {} | {} | {} | {} |\n",
-                r.miss,
-                r.false_alarm,
-                if r.robots_told { "yes" } else { "no" },
+            vec![
+                r.estimator.clone(),
                 m.exact.cell(),
                 m.within_one.cell(),
                 m.mean_entropy.cell(),
-                m.calibration_error.cell()
-            );
-        }
-        s += "\n";
-    }
-    if !c.multi_process.is_empty() {
-        s += "Multi-process check (one robot process each, seed ";
+                m.calibration_error.cell(),
+                m.smoother_exact.cell(),
+            ]
+        })
+        .collect();
+    rows.push(vec![
+        "offline smoother (bound), all ticks".into(),
+        b.smoother_exact.cell(),
+        b.smoother_within_one.cell(),
+        blank(),
+        blank(),
+        blank(),
+    ]);
+    rows.push(vec![
+        "prediction only".into(),
+        b.prediction_only_exact.cell(),
+        blank(),
+        blank(),
+        blank(),
+        blank(),
+    ]);
+    rows.push(vec![
+        "uniform guess".into(),
+        format!("{:.3}", b.uniform_exact),
+        blank(),
+        blank(),
+        blank(),
+        blank(),
+    ]);
+    s += &markdown_table(
+        &[
+            "estimator",
+            "exact",
+            "within one",
+            "mean entropy (nats)",
+            "calibration error",
+            "smoother on the same ticks",
+        ],
+        rows,
+    );
+    if !c.noise.is_empty() {
         s += &format!(
-            "{}):\n\n| estimator | robot processes | trace identical to in-process |\n|---|---|---|\n",
-            c.multi_process[0].seed
+            "\nSensor noise, {} estimator, robots told the true noise or none:\n\n",
+            c.noise_estimator
         );
-        for p in &c.multi_process {
-            s += &format!(
-                "| {} | {} | {} |\n",
-                p.estimator,
-                p.robot_processes,
-                if p.identical { "yes" } else { "NO" }
-            );
-        }
-        s += "\n";
+        s += &markdown_table(
+            &[
+                "miss",
+                "false alarm",
+                "robots told",
+                "exact",
+                "within one",
+                "mean entropy (nats)",
+                "calibration error",
+            ],
+            c.noise.iter().map(|r| {
+                let m = &r.metrics;
+                vec![
+                    r.miss.to_string(),
+                    r.false_alarm.to_string(),
+                    if r.robots_told { "yes" } else { "no" }.into(),
+                    m.exact.cell(),
+                    m.within_one.cell(),
+                    m.mean_entropy.cell(),
+                    m.calibration_error.cell(),
+                ]
+            }),
+        );
+    }
+    if let Some(first) = c.multi_process.first() {
+        s += &format!(
+            "\nMulti-process check (one robot process each, seed {}):\n\n",
+            first.seed
+        );
+        s += &markdown_table(
+            &[
+                "estimator",
+                "robot processes",
+                "trace identical to in-process",
+            ],
+            c.multi_process.iter().map(|p| {
+                vec![
+                    p.estimator.clone(),
+                    p.robot_processes.to_string(),
+                    if p.identical { "yes" } else { "NO" }.into(),
+                ]
+            }),
+        );
     }
     for note in &c.skipped {
-        s += &format!("Skipped: {note}\n");
+        s += &format!("\nSkipped: {note}\n");
     }
     s
 }

@@ -15,36 +15,28 @@ pub const BYTES_PER_ROBOT: u64 = 3 << 20;
 /// Largest default shard: beyond this a shard's per-wake scan of its robots gets long.
 pub const MAX_DEFAULT_SHARD: u32 = 500;
 
+use rustix::process::{Resource, Rlimit, getrlimit, setrlimit};
+
 /// Open files a shard keeps for itself besides its robots'.
 const FDS_OF_A_SHARD: u64 = 256;
-
-fn read_number(path: &str) -> Option<u64> {
-    std::fs::read_to_string(path).ok()?.trim().parse().ok()
-}
-
-fn rlimit(resource: libc::__rlimit_resource_t) -> Option<libc::rlimit> {
-    let mut limit = libc::rlimit {
-        rlim_cur: 0,
-        rlim_max: 0,
-    };
-    // SAFETY: plain syscall on a valid struct.
-    (unsafe { libc::getrlimit(resource, &mut limit) } == 0).then_some(limit)
-}
 
 /// The open-file limit a process of this run will have (the launcher raises the soft limit
 /// to the hard one before spawning).
 pub fn open_file_limit() -> u64 {
-    rlimit(libc::RLIMIT_NOFILE).map_or(1024, |l| l.rlim_max)
+    getrlimit(Resource::Nofile).maximum.unwrap_or(u64::MAX)
 }
 
 /// Raises the soft open-file limit to the hard one (the launcher's children inherit it).
 pub fn raise_open_file_limit() {
-    if let Some(mut limit) = rlimit(libc::RLIMIT_NOFILE)
-        && limit.rlim_cur < limit.rlim_max
-    {
-        limit.rlim_cur = limit.rlim_max;
-        // SAFETY: plain syscall on a valid struct.
-        unsafe { libc::setrlimit(libc::RLIMIT_NOFILE, &limit) };
+    let limit = getrlimit(Resource::Nofile);
+    if limit.current < limit.maximum {
+        let _ = setrlimit(
+            Resource::Nofile,
+            Rlimit {
+                current: limit.maximum,
+                maximum: limit.maximum,
+            },
+        );
     }
 }
 
@@ -61,19 +53,8 @@ pub fn default_shard_size(open_files: u64) -> u32 {
 /// Checks that `processes` more processes, shards of `shard_size` robots and `robots`
 /// robots fit this machine's limits; the error names the limit and how to raise it.
 pub fn check_machine_limits(robots: u32, shard_size: u32, processes: u64) -> Result<(), String> {
-    let running = std::fs::read_dir("/proc")
-        .map(|d| {
-            d.flatten()
-                .filter(|e| {
-                    e.file_name()
-                        .to_string_lossy()
-                        .bytes()
-                        .all(|b| b.is_ascii_digit())
-                })
-                .count() as u64
-        })
-        .unwrap_or(0);
-    if let Some(pid_max) = read_number("/proc/sys/kernel/pid_max")
+    let running = procfs::process::all_processes().map_or(0, |all| all.count() as u64);
+    if let Ok(pid_max) = procfs::sys::kernel::pid_max().map(|p| p as u64)
         && running + processes > pid_max
     {
         return Err(format!(
@@ -81,17 +62,15 @@ pub fn check_machine_limits(robots: u32, shard_size: u32, processes: u64) -> Res
              more than kernel.pid_max = {pid_max} (raise it: sysctl -w kernel.pid_max=4194304)"
         ));
     }
-    if let Some(nproc) = rlimit(libc::RLIMIT_NPROC)
-        && nproc.rlim_cur != libc::RLIM_INFINITY
-        && running + processes > nproc.rlim_cur
+    if let Some(nproc) = getrlimit(Resource::Nproc).current
+        && running + processes > nproc
     {
         return Err(format!(
             "--robots {robots}: the run needs {processes} processes, more than the process \
-             limit RLIMIT_NPROC = {} allows (raise it with `ulimit -u`)",
-            nproc.rlim_cur
+             limit RLIMIT_NPROC = {nproc} allows (raise it with `ulimit -u`)"
         ));
     }
-    if let Some(max_maps) = read_number("/proc/sys/vm/max_map_count") {
+    if let Ok(max_maps) = procfs::sys::vm::max_map_count() {
         let needed = u64::from(shard_size) * MAPS_PER_ROBOT_IN_SHARD + 512;
         if needed > max_maps {
             return Err(format!(
@@ -102,21 +81,17 @@ pub fn check_machine_limits(robots: u32, shard_size: u32, processes: u64) -> Res
             ));
         }
     }
-    let available = std::fs::read_to_string("/proc/meminfo").ok().and_then(|m| {
-        m.lines()
-            .find(|l| l.starts_with("MemAvailable:"))?
-            .split_whitespace()
-            .nth(1)?
-            .parse::<u64>()
-            .ok()
-    });
-    if let Some(kib) = available {
+    use procfs::Current;
+    let available = procfs::Meminfo::current()
+        .ok()
+        .and_then(|m| m.mem_available);
+    if let Some(bytes) = available {
         let needed = u64::from(robots) * BYTES_PER_ROBOT;
-        if needed > kib * 1024 {
+        if needed > bytes {
             return Err(format!(
                 "--robots {robots}: the run needs about {} MiB of memory, {} MiB are available",
                 needed >> 20,
-                kib >> 10
+                bytes >> 20
             ));
         }
     }

@@ -5,40 +5,34 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+fn process(pid: i32) -> Option<procfs::process::Process> {
+    procfs::process::Process::new(pid).ok()
+}
+
 /// Proportional set size of a process in KiB (`/proc/<pid>/smaps_rollup`): its private
 /// memory plus its share of memory it shares with others, so PSS adds up across processes.
 pub fn pss_kib(pid: i32) -> Option<u64> {
-    let text = std::fs::read_to_string(format!("/proc/{pid}/smaps_rollup")).ok()?;
-    text.lines()
-        .find(|l| l.starts_with("Pss:"))?
-        .split_whitespace()
-        .nth(1)?
-        .parse()
-        .ok()
+    let rollup = process(pid)?.smaps_rollup().ok()?;
+    let whole = rollup.memory_map_rollup.iter().next()?;
+    Some(whole.extension.map.get("Pss")? / 1024)
 }
 
 /// CPU time a live process has used so far, in seconds, to the nanosecond
-/// (`/proc/<pid>/schedstat`, first field; `/proc/<pid>/stat` counts in 10 ms clock ticks,
-/// coarser than a robot's whole start-up).
+/// (`/proc/<pid>/schedstat`; `/proc/<pid>/stat` counts in 10 ms clock ticks, coarser than a
+/// robot's whole start-up).
 pub fn cpu_s(pid: i32) -> Option<f64> {
-    let text = std::fs::read_to_string(format!("/proc/{pid}/schedstat")).ok()?;
-    let ns: u64 = text.split_whitespace().next()?.parse().ok()?;
+    let ns = process(pid)?.schedstat().ok()?.sum_exec_runtime;
     Some(ns as f64 * 1e-9)
 }
 
 /// Open file descriptors of a process.
 pub fn open_fds(pid: i32) -> Option<usize> {
-    Some(std::fs::read_dir(format!("/proc/{pid}/fd")).ok()?.count())
+    process(pid)?.fd_count().ok()
 }
 
 /// Memory maps of a process (each counts against `vm.max_map_count`).
 pub fn memory_maps(pid: i32) -> Option<usize> {
-    Some(
-        std::fs::read_to_string(format!("/proc/{pid}/maps"))
-            .ok()?
-            .lines()
-            .count(),
-    )
+    Some(process(pid)?.maps().ok()?.len())
 }
 
 /// Bytes of memory used by files under `dir` whose names start with `prefix` (recursing

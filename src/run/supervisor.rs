@@ -11,6 +11,7 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rustix::process::{self, Pid, Signal};
 use swarm_monitor::{LauncherReport, RemoteHost, ReportFile};
 use swarm_transport::cleanup;
 use swarm_wire::RunSpec;
@@ -233,17 +234,18 @@ impl Supervisor {
                 Stdio::null()
             })
             .stderr(Stdio::inherit());
-        let pgid = self.pgid;
-        let parent = std::process::id() as i32;
-        // SAFETY: only async-signal-safe calls between fork and exec.
+        let pgid = Pid::from_raw(self.pgid);
+        let parent = Pid::from_raw(std::process::id() as i32);
+        // SAFETY: only async-signal-safe calls between fork and exec (rustix's are plain
+        // system calls; `_exit` and `close_range` are libc's, both async-signal-safe).
         unsafe {
             cmd.pre_exec(move || {
                 // One process group for the whole run, so one signal reaches every child,
                 // and none of them gets the terminal's Ctrl-C directly.
-                libc::setpgid(0, pgid);
+                let _ = process::setpgid(None, pgid);
                 // Die with the launcher, even if it is SIGKILLed.
-                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGTERM);
-                if libc::getppid() != parent {
+                let _ = process::set_parent_process_death_signal(Some(Signal::TERM));
+                if process::getppid() != parent {
                     libc::_exit(1);
                 }
                 // Nothing but stdio is inherited (the launcher may hold iceoryx2 files
@@ -350,15 +352,12 @@ impl Supervisor {
         Ok(())
     }
 
-    fn signal_all(&self, signal: i32) {
-        // SAFETY: signalling our own process group and children.
-        unsafe {
-            if self.pgid > 0 {
-                libc::kill(-self.pgid, signal);
-            }
-            for pid in self.children.keys() {
-                libc::kill(*pid, signal);
-            }
+    fn signal_all(&self, signal: Signal) {
+        if let Some(group) = Pid::from_raw(self.pgid) {
+            let _ = process::kill_process_group(group, signal);
+        }
+        for pid in self.children.keys().filter_map(|p| Pid::from_raw(*p)) {
+            let _ = process::kill_process(pid, signal);
         }
     }
 
@@ -367,7 +366,7 @@ impl Supervisor {
         if self.children.is_empty() {
             return;
         }
-        self.signal_all(libc::SIGTERM);
+        self.signal_all(Signal::TERM);
         let deadline = Instant::now() + self.stop_grace;
         let signals = self.stop.count();
         // A further SIGINT/SIGTERM while stopping means: now.
@@ -383,7 +382,7 @@ impl Supervisor {
                 "{} processes ignored SIGTERM; killing them",
                 self.children.len()
             );
-            self.signal_all(libc::SIGKILL);
+            self.signal_all(Signal::KILL);
             while !self.children.is_empty() {
                 self.reap();
                 std::thread::sleep(Duration::from_millis(5));

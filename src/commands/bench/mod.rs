@@ -450,10 +450,24 @@ fn opt<T: std::fmt::Display>(v: Option<T>) -> String {
 
 /// The table: one row per (N, transport, window), with ratios measured in the same bench.
 fn markdown(results: &[TransportResult]) -> String {
-    let mut s = String::from(
-        "| N | transport | W | start-up s | robot-updates/s | vs sockets W=1 | of futex limit | latency p50 / p99 µs | CPU s world / monitor / shards / robots | CPU µs per update: fan-out / robots | PSS KiB per robot / total MiB | world fds / maps | shard fds | /dev/shm MiB | lost |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
-    );
-    for r in results {
+    let header = [
+        "N",
+        "transport",
+        "W",
+        "start-up s",
+        "robot-updates/s",
+        "vs sockets W=1",
+        "of futex limit",
+        "latency p50 / p99 µs",
+        "CPU s world / monitor / shards / robots",
+        "CPU µs per update: fan-out / robots",
+        "PSS KiB per robot / total MiB",
+        "world fds / maps",
+        "shard fds",
+        "/dev/shm MiB",
+        "lost",
+    ];
+    let rows = results.iter().map(|r| {
         let same_n = |t: &str, w: u32| {
             results
                 .iter()
@@ -472,11 +486,10 @@ fn markdown(results: &[TransportResult]) -> String {
         } else {
             format!("{:.0}", r.robot_updates_per_s)
         };
-        s += &format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-            r.robots,
-            r.transport,
-            r.window,
+        vec![
+            r.robots.to_string(),
+            r.transport.clone(),
+            r.window.to_string(),
             if r.startup_s > 0.0 {
                 format!("{:.2}", r.startup_s)
             } else {
@@ -494,10 +507,11 @@ fn markdown(results: &[TransportResult]) -> String {
                 r.cpu_s_world,
                 r.cpu_s_monitor,
                 r.cpu_s_shards,
-                r.cpu_s_robots
+                r.cpu_s_robots,
             ) {
-                (Some(a), Some(b), Some(c), Some(d)) =>
-                    format!("{a:.1} / {b:.1} / {c:.1} / {d:.1}"),
+                (Some(a), Some(b), Some(c), Some(d)) => {
+                    format!("{a:.1} / {b:.1} / {c:.1} / {d:.1}")
+                }
                 _ => "–".into(),
             },
             match (r.cpu_us_per_update_fanout, r.cpu_us_per_update_robots) {
@@ -519,9 +533,9 @@ fn markdown(results: &[TransportResult]) -> String {
             } else {
                 r.lost.to_string()
             },
-        );
-    }
-    s
+        ]
+    });
+    crate::output::markdown_table(&header, rows)
 }
 
 fn plot(out: &Path, results: &[TransportResult]) -> Result<(), String> {

@@ -1,0 +1,637 @@
+//! Validation of a scenario file, one function per section (sizes, geometry, motion,
+//! estimator, sensor), each naming the field and the problem of the first thing wrong.
+//! [`build`] puts the sections together into a [`Scenario`].
+
+use std::path::Path;
+
+use crate::calibration::Calibration;
+use crate::error::ConfigError;
+use crate::estimator::Estimator;
+use crate::file::{
+    EmissionFile, GeometryFile, HeadingFile, InitialFile, MotionFile, ScenarioFile, SensorFile,
+    TransitionFile,
+};
+use crate::model::{Emission, Model, stationary_distribution};
+use crate::scenario::{
+    Geometry, Heading, LoopTrack, MAX_CELLS, Motion, Overrides, SUM_TOLERANCE, Scenario,
+    ScenarioSource, Walk,
+};
+use crate::sensor::SensorNoise;
+
+/// What the motion section resolves to: the true world's motion and the robots' model of it.
+struct MotionModel {
+    motion: Motion,
+    transition: Vec<Vec<f64>>,
+    initial: Vec<f64>,
+    emission: Emission,
+    /// The calibration file a walk scenario names.
+    calibration_file: Option<String>,
+}
+
+/// Validates `file` (from `source`, shown as `path`) with the command line's `overrides`;
+/// `calibrated`: a walk scenario's calibration file is read (not for `swarm calibrate`).
+pub(crate) fn build(
+    file: ScenarioFile,
+    source: ScenarioSource,
+    path: &Path,
+    overrides: Overrides,
+    calibrated: bool,
+) -> Result<Scenario, ConfigError> {
+    let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
+    let (robots, ticks) = sizes(&file, &overrides, path)?;
+    let geometry = geometry(file.geometry, file.radius, path)?;
+    let areas = geometry.cell_areas();
+    let disc = std::f64::consts::PI * file.radius * file.radius;
+    let total_area: f64 = areas.iter().sum();
+    if f64::from(robots) * disc > total_area {
+        return Err(err(
+            "robots",
+            format!(
+                "{robots} robots of radius {} m cover {:.3} m², more than the {:.3} m² of all cells",
+                file.radius,
+                f64::from(robots) * disc,
+                total_area
+            ),
+        ));
+    }
+    let motion = match file.motion {
+        MotionFile::Markov {
+            transition,
+            initial,
+            emission,
+        } => markov(
+            transition,
+            initial,
+            overrides.emission.or(emission),
+            &geometry,
+            file.radius,
+            path,
+        )?,
+        MotionFile::Walk {
+            speed,
+            interval,
+            substep,
+            heading,
+            calibration,
+            emission,
+        } => {
+            let walk = walk(
+                speed,
+                interval,
+                substep,
+                heading,
+                emission,
+                &geometry,
+                file.radius,
+                path,
+            )?;
+            walk_model(
+                walk,
+                calibration,
+                &areas,
+                &source,
+                overrides.emission,
+                calibrated,
+                path,
+            )?
+        }
+    };
+    check_distribution(&motion.initial, areas.len()).map_err(|(f, p)| err(&f, p))?;
+    let estimator = estimator(
+        file.estimator.as_deref(),
+        &overrides,
+        ticks,
+        &motion.motion,
+        path,
+    )?;
+    let (sensor, robots_know) = sensor(file.sensor, &overrides, path)?;
+    let mut model = Model::new(
+        motion.transition,
+        motion.initial,
+        areas,
+        robots as usize,
+        file.radius,
+        file.ring,
+    )
+    .with_emission(motion.emission)
+    .with_sensor(if robots_know {
+        sensor
+    } else {
+        SensorNoise::NONE
+    });
+    if let Some(sizes) = rectangle_sizes(&geometry) {
+        model = model.with_cell_sizes(sizes);
+    }
+    Ok(Scenario {
+        name: file.name,
+        description: file.description,
+        ticks,
+        seed: file.seed,
+        geometry,
+        motion: motion.motion,
+        model,
+        estimator,
+        sensor,
+        source,
+        calibration_file: motion.calibration_file,
+    })
+}
+
+/// `robots`, `ticks` (as overridden) and `radius`.
+fn sizes(
+    file: &ScenarioFile,
+    overrides: &Overrides,
+    path: &Path,
+) -> Result<(u32, u32), ConfigError> {
+    let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
+    let robots = match overrides.robots {
+        Some(n) => i64::from(n),
+        None => file.robots,
+    };
+    let ticks = match overrides.ticks {
+        Some(k) => i64::from(k),
+        None => file.ticks,
+    };
+    if robots < 1 || robots > i64::from(u32::MAX) {
+        return Err(err("robots", format!("must be at least 1, got {robots}")));
+    }
+    if ticks < 1 || ticks > i64::from(u32::MAX - 1) {
+        return Err(err("ticks", format!("must be at least 1, got {ticks}")));
+    }
+    if !(file.radius.is_finite() && file.radius > 0.0) {
+        return Err(err(
+            "radius",
+            format!("must be a positive number of metres, got {}", file.radius),
+        ));
+    }
+    Ok((robots as u32, ticks as u32))
+}
+
+/// `[geometry]`: the cells, which must be usable by robots of radius `radius`.
+fn geometry(geometry: GeometryFile, radius: f64, path: &Path) -> Result<Geometry, ConfigError> {
+    let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
+    Ok(match geometry {
+        GeometryFile::Rectangles { widths, length } => {
+            if widths.is_empty() {
+                return Err(err("geometry.widths", "needs at least one cell".into()));
+            }
+            if widths.len() > MAX_CELLS {
+                return Err(err(
+                    "geometry.widths",
+                    format!("{} cells, at most {MAX_CELLS} are supported", widths.len()),
+                ));
+            }
+            if let Some((j, w)) = widths
+                .iter()
+                .enumerate()
+                .find(|(_, w)| !(w.is_finite() && **w > 0.0))
+            {
+                return Err(err(
+                    &format!("geometry.widths[{j}]"),
+                    format!(
+                        "cell width must be positive (a cell of zero area is unusable), got {w}"
+                    ),
+                ));
+            }
+            if !(length.is_finite() && length > 0.0) {
+                return Err(err(
+                    "geometry.length",
+                    format!("must be positive, got {length}"),
+                ));
+            }
+            Geometry::Rectangles { widths, length }
+        }
+        GeometryFile::LoopTrack { arena, widths } => {
+            let [w, h] = arena;
+            if !(w.is_finite() && h.is_finite() && w > 0.0 && h > 0.0) {
+                return Err(err(
+                    "geometry.arena",
+                    format!("must be two positive lengths, got [{w}, {h}]"),
+                ));
+            }
+            let widths: [f64; 4] = widths.try_into().map_err(|v: Vec<f64>| {
+                err(
+                    "geometry.widths",
+                    format!(
+                        "a loop track has 4 sides [bottom, right, top, left], got {}",
+                        v.len()
+                    ),
+                )
+            })?;
+            if let Some((j, c)) = widths
+                .iter()
+                .enumerate()
+                .find(|(_, c)| !(c.is_finite() && **c > 2.0 * radius))
+            {
+                return Err(err(
+                    &format!("geometry.widths[{j}]"),
+                    format!(
+                        "corridor of {c} m is not wider than a robot ({} m across)",
+                        2.0 * radius
+                    ),
+                ));
+            }
+            if widths[0] + widths[2] >= h || widths[1] + widths[3] >= w {
+                return Err(err(
+                    "geometry.widths",
+                    format!("corridors {widths:?} leave no central block in a {w} x {h} arena"),
+                ));
+            }
+            Geometry::LoopTrack(LoopTrack {
+                width: w,
+                height: h,
+                widths,
+            })
+        }
+    })
+}
+
+/// `[motion]` of a markov scenario: the robots' `P`, `mu_bar` and emission.
+fn markov(
+    transition: TransitionFile,
+    initial: InitialFile,
+    emission: Option<EmissionFile>,
+    geometry: &Geometry,
+    radius: f64,
+    path: &Path,
+) -> Result<MotionModel, ConfigError> {
+    let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
+    let cells = geometry.cell_areas().len();
+    if matches!(geometry, Geometry::LoopTrack(_)) {
+        return Err(err(
+            "motion.mode",
+            "\"markov\" needs rectangle cells (geometry.kind = \"rectangles\")".into(),
+        ));
+    }
+    let transition = match transition {
+        TransitionFile::Identity => identity(cells),
+        TransitionFile::RingCongestion { epsilon } => {
+            ring_congestion(geometry, epsilon).map_err(|p| err("motion.transition", p))?
+        }
+        TransitionFile::Matrix(rows) => rows,
+    };
+    check_transition(&transition, cells).map_err(|(f, p)| err(&f, p))?;
+    let initial = match initial {
+        InitialFile::Uniform => vec![1.0 / cells as f64; cells],
+        InitialFile::Stationary => stationary_distribution(&transition).ok_or_else(|| {
+            err(
+                "motion.initial",
+                "\"stationary\" needs a transition matrix with a unique stationary \
+                 distribution; give \"uniform\" or weights instead"
+                    .into(),
+            )
+        })?,
+        InitialFile::Weights(w) => w,
+    };
+    let emission = match emission {
+        None | Some(EmissionFile::MeanField) => Emission::MeanField,
+        Some(EmissionFile::MeanFieldCorrected) => Emission::corrected(
+            &rectangle_sizes(geometry).expect("markov has rectangle cells"),
+            radius,
+        ),
+        Some(EmissionFile::Calibrated) => {
+            return Err(err(
+                "motion.emission",
+                "\"calibrated\" needs a walk scenario and its calibration file; a markov \
+                 scenario has \"mean-field\" or \"mean-field-corrected\""
+                    .into(),
+            ));
+        }
+    };
+    Ok(MotionModel {
+        motion: Motion::Markov,
+        transition,
+        initial,
+        emission,
+        calibration_file: None,
+    })
+}
+
+/// `[motion]` of a walk scenario: speed, interval, sub-step and headings.
+#[allow(clippy::too_many_arguments)]
+fn walk(
+    speed: f64,
+    interval: f64,
+    substep: f64,
+    heading: HeadingFile,
+    emission: EmissionFile,
+    geometry: &Geometry,
+    radius: f64,
+    path: &Path,
+) -> Result<Walk, ConfigError> {
+    let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
+    if !matches!(geometry, Geometry::LoopTrack(_)) {
+        return Err(err(
+            "motion.mode",
+            "\"walk\" needs a track (geometry.kind = \"loop-track\")".into(),
+        ));
+    }
+    for (field, v) in [
+        ("motion.speed", speed),
+        ("motion.interval", interval),
+        ("motion.substep", substep),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(err(field, format!("must be positive, got {v}")));
+        }
+    }
+    if substep > interval {
+        return Err(err(
+            "motion.substep",
+            format!("{substep} s is longer than the interval of {interval} s"),
+        ));
+    }
+    if speed * substep > radius {
+        return Err(err(
+            "motion.substep",
+            format!(
+                "a robot moves {} m per sub-step, more than its radius {} m: contacts \
+                 could be stepped over",
+                speed * substep,
+                radius
+            ),
+        ));
+    }
+    let heading = match heading {
+        HeadingFile::Uniform => Heading::Uniform,
+        HeadingFile::AlongTrack { spread_deg } => {
+            if !(spread_deg.is_finite() && (0.0..=180.0).contains(&spread_deg)) {
+                return Err(err(
+                    "motion.heading.along-track.spread_deg",
+                    format!("must be between 0 and 180 degrees, got {spread_deg}"),
+                ));
+            }
+            Heading::AlongTrack {
+                spread: spread_deg.to_radians(),
+            }
+        }
+    };
+    Ok(Walk {
+        speed,
+        interval,
+        substep,
+        heading,
+        emission,
+    })
+}
+
+/// The robots' model of a walk: its calibration file's `P`, `mu_bar` and rates (or, for
+/// `swarm calibrate` itself, a placeholder `P = I` that must not be used to localize).
+fn walk_model(
+    walk: Walk,
+    calibration: String,
+    areas: &[f64],
+    source: &ScenarioSource,
+    emission_override: Option<EmissionFile>,
+    calibrated: bool,
+    path: &Path,
+) -> Result<MotionModel, ConfigError> {
+    let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
+    let cells = areas.len();
+    let (transition, initial, emission) = if calibrated {
+        let text = source.read_sibling(&calibration, "motion.calibration")?;
+        let cal_path = source.sibling_path(&calibration);
+        let cal: Calibration =
+            toml::from_str(&text).map_err(|e| ConfigError::from_toml(&cal_path, &text, &e))?;
+        check_transition(&cal.transition, cells)
+            .map_err(|(f, p)| ConfigError::new(&cal_path, f, p))?;
+        if cal.collision_rate.len() != cells
+            || cal.collision_rate.iter().any(|r| !(0.0..=1.0).contains(r))
+        {
+            return Err(ConfigError::new(
+                &cal_path,
+                "collision_rate",
+                format!("needs {cells} probabilities in [0, 1]"),
+            ));
+        }
+        let emission = match emission_override.unwrap_or(walk.emission) {
+            EmissionFile::MeanField => Emission::MeanField,
+            EmissionFile::MeanFieldCorrected => {
+                return Err(err(
+                    "motion.emission",
+                    "\"mean-field-corrected\" needs rectangle cells (a markov \
+                     scenario); a walk scenario has \"mean-field\" or \"calibrated\""
+                        .into(),
+                ));
+            }
+            EmissionFile::Calibrated => Emission::Calibrated {
+                collision_rate: cal.collision_rate.clone(),
+            },
+        };
+        (cal.transition, cal.initial, emission)
+    } else {
+        let total: f64 = areas.iter().sum();
+        (
+            identity(cells),
+            areas.iter().map(|a| a / total).collect(),
+            Emission::MeanField,
+        )
+    };
+    Ok(MotionModel {
+        motion: Motion::Walk(walk),
+        transition,
+        initial,
+        emission,
+        calibration_file: Some(calibration),
+    })
+}
+
+/// `estimator` (or `--estimator`), which must fit the run's length and motion.
+fn estimator(
+    text: Option<&str>,
+    overrides: &Overrides,
+    ticks: u32,
+    motion: &Motion,
+    path: &Path,
+) -> Result<Estimator, ConfigError> {
+    let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
+    let estimator = match overrides.estimator {
+        Some(e) => e,
+        None => match text {
+            Some(text) => text.parse().map_err(|p| err("estimator", p))?,
+            None => Estimator::Forward,
+        },
+    };
+    let estimator_field = if overrides.estimator.is_some() {
+        "--estimator"
+    } else {
+        "estimator"
+    };
+    if estimator.lag() >= ticks {
+        return Err(err(
+            estimator_field,
+            format!(
+                "{estimator} looks back {} ticks, the run has only {ticks}",
+                estimator.lag()
+            ),
+        ));
+    }
+    if estimator == Estimator::CountAware && !matches!(motion, Motion::Markov) {
+        return Err(err(
+            estimator_field,
+            "count-aware needs rectangle cells with markov motion (it models how walls clip \
+             the contact disc of each cell)"
+                .into(),
+        ));
+    }
+    Ok(estimator)
+}
+
+/// `[sensor]` (or `--miss`, `--false-alarm`, `--noise-unaware`): the noise the world applies
+/// and whether the robots are told it.
+fn sensor(
+    file: Option<SensorFile>,
+    overrides: &Overrides,
+    path: &Path,
+) -> Result<(SensorNoise, bool), ConfigError> {
+    let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
+    let sensor_file = file.unwrap_or(SensorFile {
+        miss: 0.0,
+        false_alarm: 0.0,
+        robots_know: true,
+    });
+    let sensor = SensorNoise {
+        miss: overrides.miss.unwrap_or(sensor_file.miss),
+        false_alarm: overrides.false_alarm.unwrap_or(sensor_file.false_alarm),
+    };
+    for (field, v) in [
+        (
+            if overrides.miss.is_some() {
+                "--miss"
+            } else {
+                "sensor.miss"
+            },
+            sensor.miss,
+        ),
+        (
+            if overrides.false_alarm.is_some() {
+                "--false-alarm"
+            } else {
+                "sensor.false_alarm"
+            },
+            sensor.false_alarm,
+        ),
+    ] {
+        if !(v.is_finite() && (0.0..1.0).contains(&v)) {
+            return Err(err(
+                field,
+                format!("must be a probability in [0, 1), got {v}"),
+            ));
+        }
+    }
+    if sensor.miss + sensor.false_alarm >= 1.0 {
+        return Err(err(
+            "sensor",
+            format!(
+                "miss + false_alarm = {} leaves the bit no information about contact (needs < 1)",
+                sensor.miss + sensor.false_alarm
+            ),
+        ));
+    }
+    let robots_know = sensor_file.robots_know && !overrides.noise_unaware;
+    Ok((sensor, robots_know))
+}
+
+/// `(width, height)` of every cell of a rectangles geometry.
+fn rectangle_sizes(geometry: &Geometry) -> Option<Vec<[f64; 2]>> {
+    match geometry {
+        Geometry::Rectangles { widths, length } => {
+            Some(widths.iter().map(|w| [*w, *length]).collect())
+        }
+        Geometry::LoopTrack(_) => None,
+    }
+}
+
+fn identity(cells: usize) -> Vec<Vec<f64>> {
+    (0..cells)
+        .map(|i| (0..cells).map(|j| f64::from(u8::from(i == j))).collect())
+        .collect()
+}
+
+fn ring_congestion(geometry: &Geometry, epsilon: f64) -> Result<Vec<Vec<f64>>, String> {
+    let Geometry::Rectangles { widths, .. } = geometry else {
+        return Err("ring-congestion needs rectangle cells".into());
+    };
+    let m = widths.len();
+    let mut p = vec![vec![0.0; m]; m];
+    for (j, w) in widths.iter().enumerate() {
+        let stay = epsilon / w;
+        if !(stay.is_finite() && (0.0..=1.0).contains(&stay)) {
+            return Err(format!(
+                "ring-congestion gives P({j},{j}) = epsilon / w_{j} = {stay}, outside [0, 1]; lower epsilon"
+            ));
+        }
+        p[j][j] += stay;
+        p[(j + 1) % m][j] += 1.0 - stay;
+    }
+    Ok(p)
+}
+
+fn check_transition(p: &[Vec<f64>], cells: usize) -> Result<(), (String, String)> {
+    let field = "motion.transition";
+    if p.len() != cells {
+        return Err((
+            field.into(),
+            format!("has {} rows, the geometry has {cells} cells", p.len()),
+        ));
+    }
+    for (i, row) in p.iter().enumerate() {
+        if row.len() != cells {
+            return Err((
+                format!("{field}[{i}]"),
+                format!("row has {} entries, expected {cells}", row.len()),
+            ));
+        }
+        if let Some((j, v)) = row
+            .iter()
+            .enumerate()
+            .find(|(_, v)| !(v.is_finite() && **v >= 0.0 && **v <= 1.0))
+        {
+            return Err((
+                format!("{field}[{i}][{j}]"),
+                format!("must be a probability in [0, 1], got {v}"),
+            ));
+        }
+    }
+    for j in 0..cells {
+        let sum: f64 = p.iter().map(|row| row[j]).sum();
+        if (sum - 1.0).abs() > SUM_TOLERANCE {
+            return Err((
+                field.into(),
+                format!(
+                    "column {j} sums to {sum}, not 1 (P[i][j] = Prob(next = i | now = j) must be \
+                     column-stochastic within {SUM_TOLERANCE})"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn check_distribution(mu: &[f64], cells: usize) -> Result<(), (String, String)> {
+    let field = "motion.initial";
+    if mu.len() != cells {
+        return Err((
+            field.into(),
+            format!("has {} entries, the geometry has {cells} cells", mu.len()),
+        ));
+    }
+    if let Some((j, v)) = mu
+        .iter()
+        .enumerate()
+        .find(|(_, v)| !(v.is_finite() && **v >= 0.0))
+    {
+        return Err((
+            format!("{field}[{j}]"),
+            format!("must be a non-negative probability, got {v}"),
+        ));
+    }
+    let sum: f64 = mu.iter().sum();
+    if (sum - 1.0).abs() > SUM_TOLERANCE {
+        return Err((
+            field.into(),
+            format!("sums to {sum}, not 1 (tolerance {SUM_TOLERANCE})"),
+        ));
+    }
+    Ok(())
+}
