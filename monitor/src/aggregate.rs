@@ -10,6 +10,7 @@ use swarm_robot::{EmissionModel, argmax_lowest};
 use crate::calibration::{CalibrationStats, Reliability};
 use crate::plots::RunSeries;
 use crate::report::{Accuracy, Baselines, CellFidelity, Counts, EntropyStats, Latency, Rejoin};
+use crate::stats::{Fidelity, History, Liveness, Rejoins, Scores, Trace};
 use swarm_config::MAX_CELLS;
 
 /// One robot's report for one tick, as the monitor receives it.
@@ -43,9 +44,6 @@ pub struct TruthRecord {
     /// The bit it was sent.
     pub collided: bool,
 }
-
-/// Cell of a tick whose truth never arrived, in the history.
-const NO_TRUTH: u16 = u16::MAX;
 
 #[derive(Debug)]
 struct PendingTick {
@@ -82,7 +80,8 @@ impl PendingTick {
     }
 }
 
-/// The monitor's state: pending ticks, running statistics and the trace being written.
+/// The monitor's state: the join of truth and estimates by `(tick, robot)` (pending ticks),
+/// and the accumulators every finalised `(tick, robot)` feeds ([`crate::stats`]).
 ///
 /// A tick is finalised (its rows written, its statistics counted) once its truth and an
 /// estimate from every robot have arrived, or when [`Aggregator::flush`] gives up on it.
@@ -101,40 +100,23 @@ pub struct Aggregator<W: Write> {
     scored_estimates: Vec<Option<(u16, f64)>>,
     next_tick: u32,
     /// `None` when the run keeps no trace (benchmarks).
-    trace: Option<csv::Writer<W>>,
-    field: String,
+    trace: Option<Trace<W>>,
     latency: Histogram<u64>,
     pids: BTreeSet<u32>,
     /// Each robot's last process id, so the set above is touched only when one changes.
     last_pid: Vec<Option<u32>>,
-    /// Count of each error `e`, at index `e + M - 1` (errors lie in `-(M-1)..=M-1`).
-    errors: Vec<u64>,
-    exact: u64,
-    within_one: u64,
-    prediction_exact: u64,
-    scored: u64,
+    scores: Scores,
     counts: Counts,
+    liveness: Liveness,
     entropy_per_tick: Vec<f64>,
-    /// Robots with at least one estimate missing, and the first tick it was missing.
-    missing_from: BTreeMap<u32, u32>,
     /// The robot followed in the single-robot figures, and its series.
     focus: FocusSeries,
-    /// Per robot: the tick since which its estimates are missing, while they are.
-    gone_since: Vec<Option<u32>>,
     reliability: Reliability,
     /// The robots' own emission model, advanced tick by tick, for the fidelity check.
     emission: EmissionModel,
-    /// Per cell: robot-ticks, collisions, and the sum of predicted collision probabilities.
-    fidelity: Vec<(u64, u64, f64)>,
-    /// Per robot, every finalised tick's true bit and cell: the offline smoother's input
-    /// and answer key.
-    /// Tick-major: entry `(k - 1) * N + robot` is tick `k`'s; cell [`NO_TRUTH`] where
-    /// the truth never arrived.
-    history_bits: Vec<bool>,
-    history_cells: Vec<u16>,
-    rejoins: Vec<Rejoin>,
-    /// Per robot: the rejoin whose re-convergence is still being watched.
-    converging: Vec<Option<usize>>,
+    fidelity: Fidelity,
+    history: History,
+    rejoins: Rejoins,
 }
 
 #[derive(Debug, Default)]
@@ -155,17 +137,7 @@ impl<W: Write> Aggregator<W> {
     /// first `lag` ticks are answered by no estimate, and the last `lag` ticks are never
     /// estimated: they are neither scored nor counted as lost.
     pub fn new(model: &Model, ticks: u32, lag: u32, trace: Option<W>) -> std::io::Result<Self> {
-        let mut trace = trace.map(csv::Writer::from_writer);
-        if let Some(trace) = trace.as_mut() {
-            trace.write_record([
-                "tick",
-                "robot",
-                "true_cell",
-                "estimate",
-                "collided",
-                "entropy",
-            ])?;
-        }
+        let trace = trace.map(Trace::new).transpose()?;
         Ok(Self {
             model: model.clone(),
             robots: model.robots,
@@ -177,27 +149,19 @@ impl<W: Write> Aggregator<W> {
             scored_estimates: Vec::with_capacity(model.robots),
             next_tick: 1,
             trace,
-            field: String::new(),
             latency: Histogram::new_with_bounds(1, 3_600_000_000_000, 3).expect("valid bounds"),
             pids: BTreeSet::new(),
             last_pid: vec![None; model.robots],
-            errors: vec![0; 2 * model.cells() - 1],
-            exact: 0,
-            within_one: 0,
-            prediction_exact: 0,
-            scored: 0,
+            scores: Scores::new(model.cells()),
             counts: Counts::default(),
+            liveness: Liveness::default(),
             entropy_per_tick: Vec::with_capacity(ticks as usize),
-            missing_from: BTreeMap::new(),
             focus: FocusSeries::default(),
-            gone_since: vec![None; model.robots],
             reliability: Reliability::default(),
             emission: EmissionModel::new(model),
-            fidelity: vec![(0, 0, 0.0); model.cells()],
-            history_bits: Vec::with_capacity(ticks as usize * model.robots),
-            history_cells: Vec::with_capacity(ticks as usize * model.robots),
-            rejoins: Vec::new(),
-            converging: vec![None; model.robots],
+            fidelity: Fidelity::new(model.cells()),
+            history: History::new(model.robots, ticks),
+            rejoins: Rejoins::new(model.robots),
         })
     }
 
@@ -318,19 +282,10 @@ impl<W: Write> Aggregator<W> {
         self.prediction_cells
             .push(argmax_lowest(self.emission.occupancy().as_slice()));
         let predicted = self.emission.collision_probability();
-        if truth.len() == self.robots {
-            self.history_bits.extend(truth.iter().map(|t| t.collided));
-            self.history_cells.extend(truth.iter().map(|t| t.cell));
-        } else {
-            let n = self.history_cells.len() + self.robots;
-            self.history_bits.resize(n, false);
-            self.history_cells.resize(n, NO_TRUTH);
-        }
+        self.history.push(&truth);
         for t in &truth {
-            let f = &mut self.fidelity[t.cell as usize];
-            f.0 += 1;
-            f.1 += u64::from(t.collided);
-            f.2 += predicted[t.cell as usize];
+            let cell = t.cell as usize;
+            self.fidelity.add(cell, t.collided, predicted[cell]);
         }
         self.next_tick = tick + 1;
         // The tick this tick's estimates are about; none during a lagged warm-up.
@@ -343,13 +298,7 @@ impl<W: Write> Aggregator<W> {
         let mut entropy_sum = 0.0;
         let mut entropy_count = 0usize;
         for robot in 0..self.robots {
-            let at = (about as usize - 1) * self.robots + robot;
-            let t = Some(self.history_cells[at])
-                .filter(|c| *c != NO_TRUTH)
-                .map(|cell| TruthRecord {
-                    cell,
-                    collided: self.history_bits[at],
-                });
+            let t = self.history.truth(about, robot);
             // An estimate about another tick (a restarted lagged robot still warming up)
             // is no estimate of this one.
             let e = slot.estimates[robot]
@@ -357,7 +306,7 @@ impl<W: Write> Aggregator<W> {
                 .map(|(cell, entropy, _)| (cell, entropy));
             scored.push(e);
             if let Some(trace) = self.trace.as_mut() {
-                write_row(trace, &mut self.field, about, robot, t, e)?;
+                trace.row(about, robot, t, e)?;
             }
             if robot as u32 == self.focus.robot {
                 self.focus.ticks.push(about);
@@ -377,18 +326,14 @@ impl<W: Write> Aggregator<W> {
                         f64::from(post[t.cell as usize]),
                     );
                     let err = self.model.cell_error(cell as usize, t.cell as usize);
-                    self.errors[(err + self.model.cells() as i64 - 1) as usize] += 1;
-                    self.exact += u64::from(err == 0);
-                    self.within_one += u64::from(err.abs() <= 1);
-                    self.prediction_exact += u64::from(prediction_cell == t.cell as usize);
-                    self.scored += 1;
+                    self.scores.add(err, prediction_cell == t.cell as usize);
                 }
             } else {
-                self.counts.lost += 1;
-                self.missing_from.entry(robot as u32).or_insert(about);
+                self.liveness.add_missing(robot as u32, about);
             }
         }
-        self.track_rejoins(about, &scored, entropy_sum / entropy_count.max(1) as f64);
+        let mean_entropy = entropy_sum / entropy_count.max(1) as f64;
+        self.rejoins.add_tick(about, &scored, mean_entropy);
         self.scored_estimates = scored;
         self.entropy_per_tick.push(if entropy_count > 0 {
             entropy_sum / entropy_count as f64
@@ -398,50 +343,9 @@ impl<W: Write> Aggregator<W> {
         Ok(())
     }
 
-    /// Notes robots whose estimates come back after missing ones, and when a returned
-    /// robot's entropy first falls to the swarm's mean (`mean_entropy`) of this tick.
-    fn track_rejoins(&mut self, tick: u32, estimates: &[Option<(u16, f64)>], mean_entropy: f64) {
-        for (robot, estimate) in estimates.iter().enumerate() {
-            match (estimate, self.gone_since[robot]) {
-                (None, None) => self.gone_since[robot] = Some(tick),
-                (None, Some(_)) => {}
-                (Some(_), Some(since)) => {
-                    self.gone_since[robot] = None;
-                    self.converging[robot] = Some(self.rejoins.len());
-                    self.rejoins.push(Rejoin {
-                        robot: robot as u32,
-                        first_missing_tick: since,
-                        rejoined_at_tick: tick,
-                        reconverged_after_ticks: None,
-                    });
-                }
-                (Some(_), None) => {}
-            }
-            if let (Some((_, h)), Some(i)) = (estimate, self.converging[robot])
-                && *h <= mean_entropy
-            {
-                self.rejoins[i].reconverged_after_ticks =
-                    Some(tick - self.rejoins[i].rejoined_at_tick);
-                self.converging[robot] = None;
-            }
-        }
-    }
-
     /// Per cell, the collision rate the robots' model predicts against the world's.
     pub fn model_fidelity(&self) -> Vec<CellFidelity> {
-        self.fidelity
-            .iter()
-            .enumerate()
-            .map(|(cell, &(visits, hits, predicted))| {
-                let n = visits.max(1) as f64;
-                CellFidelity {
-                    cell,
-                    visits,
-                    observed_collision_rate: hits as f64 / n,
-                    predicted_collision_rate: predicted / n,
-                }
-            })
-            .collect()
+        self.fidelity.report()
     }
 
     /// Reliability of the posteriors scored so far.
@@ -451,7 +355,7 @@ impl<W: Write> Aggregator<W> {
 
     /// Robots that came back after missing estimates.
     pub fn rejoins(&self) -> &[Rejoin] {
-        &self.rejoins
+        self.rejoins.rejoins()
     }
 
     /// Highest tick `k` such that every tick up to `k` is finalised (0 before the first).
@@ -479,7 +383,10 @@ impl<W: Write> Aggregator<W> {
 
     /// Message counts so far.
     pub fn counts(&self) -> Counts {
-        self.counts
+        Counts {
+            lost: self.liveness.lost,
+            ..self.counts
+        }
     }
 
     /// Distinct robot process ids seen.
@@ -489,64 +396,23 @@ impl<W: Write> Aggregator<W> {
 
     /// Robots with missing estimates and the first tick each went missing.
     pub fn missing_from(&self) -> &BTreeMap<u32, u32> {
-        &self.missing_from
+        self.liveness.missing_from()
     }
 
     /// Accuracy over the completed ticks.
     pub fn accuracy(&self) -> Accuracy {
-        let n = self.scored.max(1) as f64;
-        Accuracy {
-            exact: self.exact as f64 / n,
-            within_one: self.within_one as f64 / n,
-            scored: self.scored,
-            error_histogram: self
-                .error_counts()
-                .map(|(e, c)| (e.to_string(), c))
-                .collect(),
-        }
+        self.scores.accuracy()
     }
 
     /// The references the estimates are measured against.
     pub fn baselines(&self) -> Baselines {
-        let (exact, within_one) = self.smoother_accuracy();
+        let (exact, within_one) = self.history.smoother_accuracy(&self.model, self.lag);
         Baselines {
-            prediction_only_exact: self.prediction_exact as f64 / self.scored.max(1) as f64,
+            prediction_only_exact: self.scores.prediction_exact(),
             uniform_exact: 1.0 / self.model.cells() as f64,
             smoother_exact: exact,
             smoother_within_one: within_one,
         }
-    }
-
-    /// Accuracy of the offline forward-backward smoother run on every robot's whole bit
-    /// sequence: the bound for any estimator that sees only a robot's own bits. Scored on
-    /// the ticks the run's estimator is scored on (a lag of `L` leaves out the last `L`,
-    /// where the smoother, too, has fewer bits after the tick), so the two compare.
-    fn smoother_accuracy(&self) -> (f64, f64) {
-        let (mut exact, mut within, mut n) = (0u64, 0u64, 0u64);
-        let mut smoother = swarm_robot::Smoother::new(&self.model);
-        let ticks = self.history_cells.len() / self.robots.max(1);
-        let scored = ticks.saturating_sub(self.lag as usize);
-        let (mut bits, mut cells) = (Vec::with_capacity(ticks), Vec::with_capacity(ticks));
-        for robot in 0..self.robots {
-            bits.clear();
-            cells.clear();
-            for k in 0..ticks {
-                bits.push(self.history_bits[k * self.robots + robot]);
-                cells.push(self.history_cells[k * self.robots + robot]);
-            }
-            smoother.smooth_with(&bits, |k, gamma| {
-                if k < scored && cells[k] != NO_TRUTH {
-                    let err = self
-                        .model
-                        .cell_error(argmax_lowest(gamma), cells[k] as usize);
-                    exact += u64::from(err == 0);
-                    within += u64::from(err.abs() <= 1);
-                    n += 1;
-                }
-            });
-        }
-        let n = n.max(1) as f64;
-        (exact as f64 / n, within as f64 / n)
     }
 
     /// Mean posterior entropy per tick.
@@ -569,16 +435,6 @@ impl<W: Write> Aggregator<W> {
         }
     }
 
-    /// `(error, count)` for every error that occurred, in increasing order.
-    fn error_counts(&self) -> impl Iterator<Item = (i64, u64)> + '_ {
-        let offset = self.model.cells() as i64 - 1;
-        self.errors
-            .iter()
-            .enumerate()
-            .filter(|(_, c)| **c > 0)
-            .map(move |(i, c)| (i as i64 - offset, *c))
-    }
-
     /// The data of the per-run figures.
     pub fn series(&self, title: &str) -> RunSeries {
         RunSeries {
@@ -591,60 +447,14 @@ impl<W: Write> Aggregator<W> {
             entropy: self.focus.entropy.clone(),
             mean_entropy: self.entropy_per_tick.clone(),
             max_entropy: (self.model.cells() as f64).ln(),
-            errors: self.error_counts().collect(),
+            errors: self.scores.error_counts().collect(),
         }
     }
 
     /// Flushes and returns the trace writer, if there is one.
     pub fn into_trace(self) -> std::io::Result<Option<W>> {
-        self.trace
-            .map(|t| {
-                t.into_inner()
-                    .map_err(|e| std::io::Error::other(e.to_string()))
-            })
-            .transpose()
+        self.trace.map(Trace::into_inner).transpose()
     }
-}
-
-/// One trace row `tick,robot,true_cell,estimate,collided,entropy`; a missing truth or
-/// estimate leaves its fields empty. Formats through one reused buffer.
-fn write_row<W: Write>(
-    trace: &mut csv::Writer<W>,
-    buf: &mut String,
-    tick: u32,
-    robot: usize,
-    truth: Option<TruthRecord>,
-    estimate: Option<(u16, f64)>,
-) -> std::io::Result<()> {
-    use std::fmt::Write as _;
-    let mut field = |trace: &mut csv::Writer<W>, value: Option<&dyn std::fmt::Display>| {
-        buf.clear();
-        if let Some(v) = value {
-            let _ = write!(buf, "{v}");
-        }
-        trace.write_field(buf.as_bytes())
-    };
-    field(trace, Some(&tick))?;
-    field(trace, Some(&robot))?;
-    field(
-        trace,
-        truth.as_ref().map(|t| &t.cell as &dyn std::fmt::Display),
-    )?;
-    field(
-        trace,
-        estimate.as_ref().map(|e| &e.0 as &dyn std::fmt::Display),
-    )?;
-    let collided = truth.map(|t| u8::from(t.collided));
-    field(
-        trace,
-        collided.as_ref().map(|c| c as &dyn std::fmt::Display),
-    )?;
-    field(
-        trace,
-        estimate.as_ref().map(|e| &e.1 as &dyn std::fmt::Display),
-    )?;
-    trace.write_record(None::<&[u8]>)?;
-    Ok(())
 }
 
 #[cfg(test)]

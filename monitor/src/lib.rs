@@ -6,6 +6,7 @@ pub mod aggregate;
 pub mod calibration;
 pub mod plots;
 pub mod report;
+pub mod stats;
 
 pub use aggregate::{Aggregator, EstimateRecord, TruthRecord};
 pub use report::{
