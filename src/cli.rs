@@ -176,8 +176,8 @@ pub struct CollideArgs {
     /// Side of the square domain in metres.
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub side: f64,
-    /// Robot counts: `A..B` (step 10), `A..B:STEP` or a list `A,B,C`.
-    #[arg(long, default_value = "10..120")]
+    /// Robot counts: `A..B:STEP`, `A..B` (every count) or a list `A,B,C`.
+    #[arg(long, default_value = "10..120:10")]
     pub robots: String,
     /// Independent drops per robot count.
     #[arg(long, default_value_t = 10_000, allow_negative_numbers = true, value_parser = clap::value_parser!(u64).range(1..))]
@@ -328,6 +328,49 @@ fn parse_seconds(s: &str) -> Result<f64, String> {
     }
 }
 
+/// Most values a list flag may expand to.
+pub const MAX_VALUES: usize = 10_000;
+
+/// Positive whole numbers, written `A..B` (both included, as every range of this program),
+/// `A..B:STEP` or a list `A,B,C`: robot counts, windows, seeds.
+pub fn parse_values(text: &str) -> Result<Vec<u64>, String> {
+    let number = |s: &str| {
+        s.trim()
+            .parse::<u64>()
+            .map_err(|_| format!("`{}` is not a whole number", s.trim()))
+    };
+    let values: Vec<u64> = match text.split_once("..") {
+        Some((a, rest)) => {
+            let (b, step) = match rest.split_once(':') {
+                Some((b, step)) => (number(b)?, number(step)?),
+                None => (number(rest)?, 1),
+            };
+            let a = number(a)?;
+            if step == 0 || a > b {
+                return Err("needs A <= B and a step of at least 1".into());
+            }
+            if (b - a) / step >= MAX_VALUES as u64 {
+                return Err(format!("more than {MAX_VALUES} values"));
+            }
+            (a..=b).step_by(step as usize).collect()
+        }
+        None => text.split(',').map(number).collect::<Result<_, _>>()?,
+    };
+    if values.is_empty() || values.len() > MAX_VALUES {
+        return Err(format!("needs 1 to {MAX_VALUES} values"));
+    }
+    Ok(values)
+}
+
+/// [`parse_values`] where every value must be at least 1.
+pub fn parse_counts(text: &str) -> Result<Vec<usize>, String> {
+    let values = parse_values(text)?;
+    if values.contains(&0) {
+        return Err("every count must be at least 1".into());
+    }
+    Ok(values.into_iter().map(|v| v as usize).collect())
+}
+
 /// Parses `A..B` (both included) for clap.
 pub fn parse_range(s: &str) -> Result<IndexRange, String> {
     s.parse()
@@ -413,6 +456,21 @@ mod tests {
         assert!(parse_range("a..3").is_err());
         assert!(parse_range("-1..3").is_err());
         assert_eq!(r.to_string().parse::<IndexRange>(), Ok(r));
+    }
+
+    #[test]
+    fn lists_and_ranges_of_values_have_one_meaning_of_a_range() {
+        assert_eq!(parse_values("1..3").unwrap(), vec![1, 2, 3]);
+        assert_eq!(parse_values("10..40:10").unwrap(), vec![10, 20, 30, 40]);
+        assert_eq!(parse_values("1..5:2").unwrap(), vec![1, 3, 5]);
+        assert_eq!(parse_values("4, 9").unwrap(), vec![4, 9]);
+        assert!(parse_values("3..1").is_err());
+        assert!(parse_values("1..3:0").is_err());
+        assert!(parse_values("a").is_err());
+        assert!(parse_values("").is_err());
+        assert!(parse_values("0..100000000").unwrap_err().contains("10000"));
+        assert!(parse_counts("0,4").is_err());
+        assert_eq!(parse_counts("3,7").unwrap(), vec![3, 7]);
     }
 
     #[test]

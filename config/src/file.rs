@@ -1,6 +1,6 @@
 //! The scenario file as a user writes it in TOML, every table closed to unknown keys so a
-//! typo is an error, not a default. What the values must satisfy is checked in
-//! [`crate::validate`].
+//! typo is an error, not a default. What the values must satisfy is checked when a
+//! scenario is loaded ([`crate::Scenario::load`]).
 
 use serde::{Deserialize, Serialize};
 

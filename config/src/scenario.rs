@@ -8,10 +8,8 @@ use serde::{Deserialize, Serialize};
 use crate::error::ConfigError;
 use crate::estimator::Estimator;
 pub use crate::file::EmissionFile;
-use crate::file::ScenarioFile;
 use crate::model::Model;
 use crate::sensor::SensorNoise;
-use crate::validate::build;
 
 /// Scenarios shipped with the program, compiled in so that a name resolves from any
 /// working directory and every process of a run reads the very same text.
@@ -257,7 +255,7 @@ impl ScenarioSource {
         }
     }
 
-    fn display_path(&self) -> PathBuf {
+    pub(crate) fn display_path(&self) -> PathBuf {
         match self {
             Self::Builtin(name) => PathBuf::from(format!("config/scenarios/{name}.toml")),
             Self::File(path) => path.clone(),
@@ -308,7 +306,7 @@ impl ScenarioSource {
         }
     }
 
-    fn read(&self) -> Result<String, ConfigError> {
+    pub(crate) fn read(&self) -> Result<String, ConfigError> {
         match self {
             Self::Builtin(name) => Ok(BUILTIN_SCENARIOS
                 .iter()
@@ -318,6 +316,15 @@ impl ScenarioSource {
             Self::File(path) => std::fs::read_to_string(path)
                 .map_err(|e| ConfigError::new(path, "scenario", format!("cannot read: {e}"))),
         }
+    }
+}
+
+impl Scenario {
+    /// Where `swarm calibrate` writes this scenario's model, if it is a walk.
+    pub fn calibration_path(&self) -> Option<PathBuf> {
+        self.calibration_file
+            .as_ref()
+            .map(|name| self.source.sibling_path(name))
     }
 }
 
@@ -338,46 +345,4 @@ pub struct Overrides {
     pub false_alarm: Option<f64>,
     /// Robots are told nothing of the sensor noise (overrides `sensor.robots_know`).
     pub noise_unaware: bool,
-}
-
-impl Scenario {
-    /// Loads `NAME|PATH`, applies the overrides and validates everything.
-    pub fn load(name_or_path: &str, overrides: Overrides) -> Result<Self, ConfigError> {
-        let source = ScenarioSource::resolve(name_or_path)?;
-        let text = source.read()?;
-        Self::from_toml(&text, source, overrides)
-    }
-
-    /// Loads a walk scenario without its calibration (for `swarm calibrate` itself): the
-    /// robots' model is then a placeholder (`P = I`) that must not be used to localize.
-    pub fn load_uncalibrated(
-        name_or_path: &str,
-        overrides: Overrides,
-    ) -> Result<Self, ConfigError> {
-        let source = ScenarioSource::resolve(name_or_path)?;
-        let text = source.read()?;
-        let path = source.display_path();
-        let file: ScenarioFile =
-            toml::from_str(&text).map_err(|e| ConfigError::from_toml(&path, &text, &e))?;
-        build(file, source, &path, overrides, false)
-    }
-
-    /// Parses and validates scenario text that came from `source`.
-    pub fn from_toml(
-        text: &str,
-        source: ScenarioSource,
-        overrides: Overrides,
-    ) -> Result<Self, ConfigError> {
-        let path = source.display_path();
-        let file: ScenarioFile =
-            toml::from_str(text).map_err(|e| ConfigError::from_toml(&path, text, &e))?;
-        build(file, source, &path, overrides, true)
-    }
-
-    /// Where `swarm calibrate` writes this scenario's model, if it is a walk.
-    pub fn calibration_path(&self) -> Option<PathBuf> {
-        self.calibration_file
-            .as_ref()
-            .map(|name| self.source.sibling_path(name))
-    }
 }

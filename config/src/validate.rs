@@ -18,6 +18,42 @@ use crate::scenario::{
 };
 use crate::sensor::SensorNoise;
 
+/// Loading a scenario is reading its text and validating it section by section.
+impl Scenario {
+    /// Loads `NAME|PATH`, applies the overrides and validates everything.
+    pub fn load(name_or_path: &str, overrides: Overrides) -> Result<Self, ConfigError> {
+        let source = ScenarioSource::resolve(name_or_path)?;
+        let text = source.read()?;
+        Self::from_toml(&text, source, overrides)
+    }
+
+    /// Loads a walk scenario without its calibration (for `swarm calibrate` itself): the
+    /// robots' model is then a placeholder (`P = I`) that must not be used to localize.
+    pub fn load_uncalibrated(
+        name_or_path: &str,
+        overrides: Overrides,
+    ) -> Result<Self, ConfigError> {
+        let source = ScenarioSource::resolve(name_or_path)?;
+        let text = source.read()?;
+        let path = source.display_path();
+        let file: ScenarioFile =
+            toml::from_str(&text).map_err(|e| ConfigError::from_toml(&path, &text, &e))?;
+        build(file, source, &path, overrides, false)
+    }
+
+    /// Parses and validates scenario text that came from `source`.
+    pub fn from_toml(
+        text: &str,
+        source: ScenarioSource,
+        overrides: Overrides,
+    ) -> Result<Self, ConfigError> {
+        let path = source.display_path();
+        let file: ScenarioFile =
+            toml::from_str(text).map_err(|e| ConfigError::from_toml(&path, text, &e))?;
+        build(file, source, &path, overrides, true)
+    }
+}
+
 /// What the motion section resolves to: the true world's motion and the robots' model of it.
 struct MotionModel {
     motion: Motion,

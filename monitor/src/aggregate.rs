@@ -9,41 +9,9 @@ use swarm_robot::{EmissionModel, argmax_lowest};
 
 use crate::calibration::{CalibrationStats, Reliability};
 use crate::plots::RunSeries;
+use crate::records::{EstimateRecord, TruthRecord};
 use crate::report::{Accuracy, Baselines, CellFidelity, Counts, EntropyStats, Latency, Rejoin};
 use crate::stats::{Fidelity, History, Liveness, Rejoins, Scores, Trace};
-use swarm_config::MAX_CELLS;
-
-/// One robot's report for one tick, as the monitor receives it.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EstimateRecord {
-    /// The robot's index.
-    pub robot: u32,
-    /// Tick whose bit produced the estimate.
-    pub tick: u32,
-    /// Tick the estimate is about (`tick - L` for `fixed-lag:L`; 0: none yet).
-    pub about: u32,
-    /// Its estimated cell.
-    pub cell: u16,
-    /// Posterior entropy, nats.
-    pub entropy: f64,
-    /// The robot process's id (0 in-process).
-    pub pid: u32,
-    /// Ticks it predicted through without a bit.
-    pub gap: u32,
-    /// Observation publish to estimate receipt, in nanoseconds.
-    pub latency_ns: u64,
-    /// The robot's posterior `delta_k` (first `M` entries).
-    pub posterior: [f32; MAX_CELLS],
-}
-
-/// One robot's truth for one tick.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct TruthRecord {
-    /// The robot's true cell.
-    pub cell: u16,
-    /// The bit it was sent.
-    pub collided: bool,
-}
 
 #[derive(Debug)]
 struct PendingTick {
@@ -460,6 +428,7 @@ impl<W: Write> Aggregator<W> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use swarm_config::MAX_CELLS;
 
     fn model() -> Model {
         Model::new(

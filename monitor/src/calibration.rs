@@ -28,19 +28,19 @@ pub struct Reliability {
 /// One bin of the reliability diagram.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ReliabilityBin {
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     /// Lower edge of the confidence bin.
     pub lower: f64,
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     /// Upper edge of the confidence bin.
     pub upper: f64,
     /// Estimates in the bin.
     pub count: u64,
     /// Mean probability the robots gave to their own estimate in this bin.
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub mean_confidence: f64,
     /// Fraction of those estimates that were right.
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub accuracy: f64,
 }
 
@@ -51,10 +51,10 @@ pub struct CalibrationStats {
     pub bins: Vec<ReliabilityBin>,
     /// `ECE = sum_b (n_b / n) |accuracy_b - confidence_b|`: 0 for a perfectly calibrated
     /// posterior, large for one that is confident and wrong.
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub expected_calibration_error: f64,
     /// Mean of `ln delta_k(true cell)` (nats; higher is better, `-ln M` for a uniform guess).
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub mean_log_likelihood_true_cell: f64,
 }
 

@@ -4,11 +4,14 @@
 
 pub mod aggregate;
 pub mod calibration;
+mod nan;
 pub mod plots;
+pub mod records;
 pub mod report;
 pub mod stats;
 
-pub use aggregate::{Aggregator, EstimateRecord, TruthRecord};
+pub use aggregate::Aggregator;
+pub use records::{EstimateRecord, TruthRecord};
 pub use report::{
     CellFidelity, Counts, LauncherReport, MissingRobot, Rejoin, RemoteHost, Report, ReportFile,
     Timing,

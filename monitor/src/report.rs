@@ -5,18 +5,6 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 use swarm_config::Model;
 
-/// Reads a number the report wrote as `null` (JSON has no NaN; an empty run's rates are
-/// NaN) back as NaN.
-pub fn nan_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
-}
-
-/// [`nan_if_null`] for every number of a list.
-pub fn nan_if_null_each<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
-    let values = Vec::<Option<f64>>::deserialize(d)?;
-    Ok(values.into_iter().map(|v| v.unwrap_or(f64::NAN)).collect())
-}
-
 /// A robots' host of the run (behind the zenoh gateway), as the launcher saw it.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct RemoteHost {
@@ -49,10 +37,10 @@ pub struct Counts {
 /// How often the estimates were right.
 pub struct Accuracy {
     /// Fraction of `(tick, robot)` estimates equal to the true cell.
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub exact: f64,
     /// Fraction at most one cell off (wrapped on a ring).
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub within_one: f64,
     /// Number of estimates scored.
     pub scored: u64,
@@ -64,17 +52,17 @@ pub struct Accuracy {
 /// What the estimates are measured against.
 pub struct Baselines {
     /// Accuracy of guessing `argmax P^(k-1) mu_bar`, i.e. ignoring every bit.
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub prediction_only_exact: f64,
     /// Accuracy of a uniform guess, `1/M`.
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub uniform_exact: f64,
     /// Accuracy of the offline forward-backward smoother over each robot's whole bit
     /// sequence: the best a robot's own bits allow with this model, an upper bound.
     /// Scored on the same ticks as the estimator (all but the last `L` for `fixed-lag:L`).
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub smoother_exact: f64,
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     /// The smoother's fraction at most one cell off.
     pub smoother_within_one: f64,
 }
@@ -83,15 +71,15 @@ pub struct Baselines {
 /// Posterior entropy over the run.
 pub struct EntropyStats {
     /// Mean posterior entropy (nats) over robots at the first and last tick.
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub first_tick: f64,
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     /// Mean entropy at the last tick.
     pub last_tick: f64,
     /// `ln M`, the entropy of knowing nothing.
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub maximum: f64,
-    #[serde(deserialize_with = "crate::report::nan_if_null_each")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null_each")]
     /// Mean entropy per tick.
     pub mean_per_tick: Vec<f64>,
 }
@@ -100,12 +88,12 @@ pub struct EntropyStats {
 /// Latency percentiles.
 pub struct Latency {
     /// Microseconds from the world publishing a tick to the monitor receiving an estimate.
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub p50: f64,
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     /// 99th percentile, µs.
     pub p99: f64,
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     /// Largest, µs.
     pub max: f64,
 }
@@ -113,22 +101,22 @@ pub struct Latency {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 /// How fast the run went.
 pub struct Timing {
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     /// Seconds from "all connected" to the last tick.
     pub wall_s: f64,
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     /// Ticks per second.
     pub ticks_per_s: f64,
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     /// Robot estimates per second.
     pub robot_updates_per_s: f64,
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     /// Median latency, µs.
     pub latency_us_p50: f64,
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     /// 99th-percentile latency, µs.
     pub latency_us_p99: f64,
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     /// Largest latency, µs.
     pub latency_us_max: f64,
 }
@@ -179,11 +167,11 @@ pub struct CellFidelity {
     /// Robot-ticks spent in the cell.
     pub visits: u64,
     /// Fraction of those with a collision, as the world produced them.
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub observed_collision_rate: f64,
     /// Mean over those robot-ticks of the robots' `Prob(bit = 1 | cell)` (mean-field
     /// `phi_j(k)`, or the calibrated rate).
-    #[serde(deserialize_with = "crate::report::nan_if_null")]
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
     pub predicted_collision_rate: f64,
 }
 

@@ -7,7 +7,7 @@ use std::io::Write;
 use swarm_config::Model;
 use swarm_robot::argmax_lowest;
 
-use crate::aggregate::TruthRecord;
+use crate::records::TruthRecord;
 use crate::report::{Accuracy, CellFidelity, Rejoin};
 
 /// Exact and within-one accuracy, the error histogram, and the prediction-only guess scored

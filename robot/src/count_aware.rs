@@ -258,8 +258,8 @@ impl CountAwareFilter {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::emission::EmissionModel;
     use crate::filter::ForwardFilter;
-    use crate::localizer::EmissionModel;
 
     #[test]
     fn the_binomial_prior_sums_to_one_with_the_right_mean() {

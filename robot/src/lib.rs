@@ -3,15 +3,17 @@
 #![warn(missing_docs)]
 
 pub mod count_aware;
+pub mod emission;
 pub mod filter;
 pub mod fixed_lag;
 pub mod localizer;
 pub mod smoother;
 
 pub use count_aware::{CountAwareFilter, CountModel};
+pub use emission::EmissionModel;
 pub use filter::{ForwardFilter, argmax_lowest, entropy};
 pub use fixed_lag::FixedLag;
-pub use localizer::{EmissionModel, Estimate, Localizer, SwarmFilters};
+pub use localizer::{Estimate, Localizer, SwarmFilters};
 pub use smoother::{Smoother, smooth};
 
 /// Models the unit tests of several modules share.

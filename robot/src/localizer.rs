@@ -6,86 +6,11 @@ use nalgebra::DVector;
 use swarm_config::{Estimator, Model};
 
 use crate::count_aware::{CountAwareFilter, CountModel};
+use crate::emission::EmissionModel;
 use crate::filter::{
     ForwardFilter, SparseTransition, argmax_lowest, entropy, estimate_and_entropy, forward_step,
 };
 use crate::fixed_lag::FixedLag;
-
-/// The robot's emission model `Prob(gamma(k) = 1 | q(k) = j)`. Tracks the swarm's expected
-/// occupancy `mu(k) = P^(k-1) mu_bar` and gives the mean-field
-/// `phi_j(k) = 1 - exp(-mu_j(k) N A / |D_j|)`, or the calibrated per-cell rate when the
-/// scenario's model is calibrated.
-#[derive(Debug, Clone)]
-pub struct EmissionModel {
-    model: Model,
-    occupancy: DVector<f64>,
-    scratch: DVector<f64>,
-    /// Tick whose occupancy `occupancy` holds.
-    tick: u32,
-    collision: DVector<f64>,
-    /// `P mu == mu` exactly, in floating point: every later tick has the same occupancy
-    /// and collision probability, so neither is computed again (results stay bit for bit
-    /// those of computing them).
-    fixed_point: bool,
-}
-
-impl EmissionModel {
-    /// The emission of `model` at tick 1.
-    pub fn new(model: &Model) -> Self {
-        let occupancy = model.initial_vector();
-        Self {
-            collision: model.collision_probability(&occupancy),
-            scratch: occupancy.clone(),
-            occupancy,
-            model: model.clone(),
-            tick: 1,
-            fixed_point: false,
-        }
-    }
-
-    /// Moves the occupancy forward to `tick` (never backward).
-    pub fn advance_to(&mut self, tick: u32) {
-        let mut changed = false;
-        while self.tick < tick && !self.fixed_point {
-            self.model
-                .transition_matrix()
-                .mul_to(&self.occupancy, &mut self.scratch);
-            self.fixed_point = self
-                .scratch
-                .iter()
-                .zip(self.occupancy.iter())
-                .all(|(a, b)| a.to_bits() == b.to_bits());
-            changed |= !self.fixed_point;
-            std::mem::swap(&mut self.occupancy, &mut self.scratch);
-            self.tick += 1;
-        }
-        self.tick = self.tick.max(tick);
-        if changed {
-            self.collision = self.model.collision_probability(&self.occupancy);
-        }
-    }
-
-    /// `mu(k)` at the current tick.
-    pub fn occupancy(&self) -> &DVector<f64> {
-        &self.occupancy
-    }
-
-    /// `phi(k)` at the current tick.
-    pub fn collision_probability(&self) -> &DVector<f64> {
-        &self.collision
-    }
-
-    /// `G_gamma(k)`: `phi(k)` for a collision, `1 - phi(k)` otherwise.
-    pub fn likelihood(&self, collided: bool, out: &mut DVector<f64>) {
-        if collided {
-            out.copy_from(&self.collision);
-        } else {
-            out.iter_mut()
-                .zip(self.collision.iter())
-                .for_each(|(o, phi)| *o = 1.0 - phi);
-        }
-    }
-}
 
 /// What a robot reports after a tick.
 #[derive(Debug, Clone, PartialEq)]
@@ -485,40 +410,6 @@ mod tests {
                 assert_eq!(posterior, alone[robot].posterior().as_slice());
             });
         }
-    }
-
-    #[test]
-    fn the_emission_model_stops_computing_at_the_fixed_point_and_gives_the_same_bits() {
-        let scenario = swarm_config::Scenario::load("ring10", Default::default()).expect("ring10");
-        let model = &scenario.model;
-        let mut emission = EmissionModel::new(model);
-        let mut occupancy = model.initial_vector();
-        let mut reached = None;
-        for tick in 2..=20_000u32 {
-            occupancy = model.transition_matrix() * &occupancy;
-            emission.advance_to(tick);
-            let expected = model.collision_probability(&occupancy);
-            let same = |a: &DVector<f64>, b: &DVector<f64>| {
-                a.iter()
-                    .zip(b.iter())
-                    .all(|(x, y)| x.to_bits() == y.to_bits())
-            };
-            assert!(
-                same(emission.occupancy(), &occupancy),
-                "occupancy at tick {tick}"
-            );
-            assert!(
-                same(emission.collision_probability(), &expected),
-                "phi at tick {tick}"
-            );
-            if emission.fixed_point && reached.is_none() {
-                reached = Some(tick);
-            }
-        }
-        assert!(
-            reached.is_some(),
-            "ring10's occupancy never became a fixed point"
-        );
     }
 
     #[test]

@@ -5,8 +5,8 @@
 use nalgebra::DVector;
 use swarm_config::Model;
 
+use crate::emission::EmissionModel;
 use crate::filter::ForwardFilter;
-use crate::localizer::EmissionModel;
 
 /// Smoothed posteriors of ticks `1..=bits.len()` given every bit:
 /// `gamma_k ∝ alpha_k .* beta_k`, with the scaled forward pass `alpha_k` (the filter) and

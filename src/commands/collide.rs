@@ -9,7 +9,7 @@ use swarm_world::collide::{monte_carlo_collision_probability, poisson_collision_
 use crate::cli::CollideArgs;
 
 pub fn run(args: CollideArgs) -> ExitCode {
-    let robots = match parse_range(&args.robots) {
+    let robots = match crate::cli::parse_counts(&args.robots) {
         Ok(r) => r,
         Err(e) => {
             return crate::exit::bad_input(format!("--robots {}: {e}", args.robots));
@@ -106,45 +106,4 @@ fn write(
     .map_err(io)?;
     write_collide_plot(out, rows)?;
     Ok(())
-}
-
-/// `A..B` (step 10), `A..B:S`, or a comma-separated list.
-pub fn parse_range(text: &str) -> Result<Vec<usize>, String> {
-    let numbers = |s: &str| {
-        s.trim()
-            .parse::<usize>()
-            .map_err(|_| format!("`{s}` is not a whole number"))
-    };
-    let values: Vec<usize> = if let Some((a, rest)) = text.split_once("..") {
-        let (b, step) = match rest.split_once(':') {
-            Some((b, s)) => (numbers(b)?, numbers(s)?),
-            None => (numbers(rest)?, 10),
-        };
-        let a = numbers(a)?;
-        if step == 0 || a > b {
-            return Err("needs A <= B and a step of at least 1".into());
-        }
-        (a..=b).step_by(step).collect()
-    } else {
-        text.split(',').map(numbers).collect::<Result<_, _>>()?
-    };
-    if values.is_empty() || values.contains(&0) {
-        return Err("needs at least one robot count, each at least 1".into());
-    }
-    Ok(values)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::parse_range;
-
-    #[test]
-    fn robot_ranges_parse_with_default_step_ten() {
-        assert_eq!(parse_range("10..40").unwrap(), vec![10, 20, 30, 40]);
-        assert_eq!(parse_range("1..5:2").unwrap(), vec![1, 3, 5]);
-        assert_eq!(parse_range("3,7").unwrap(), vec![3, 7]);
-        assert!(parse_range("0,4").is_err());
-        assert!(parse_range("9..3").is_err());
-        assert!(parse_range("x").is_err());
-    }
 }

@@ -155,7 +155,8 @@ struct Plan {
 }
 
 fn plan(args: &CompareArgs) -> Result<Plan, String> {
-    let seeds = parse_seeds(&args.seeds).map_err(|e| format!("--seeds {}: {e}", args.seeds))?;
+    let seeds = crate::cli::parse_values(&args.seeds)
+        .map_err(|e| format!("--seeds {}: {e}", args.seeds))?;
     let mut estimators = Vec::new();
     for word in args.estimators.split(',') {
         let e: Estimator = word
@@ -427,29 +428,6 @@ fn check_processes(plan: &Plan, estimator: Estimator, seed: u64) -> Result<Proce
     })
 }
 
-/// `A..B` (inclusive) or a comma-separated list of seeds.
-fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
-    let number = |s: &str| {
-        s.trim()
-            .parse::<u64>()
-            .map_err(|_| format!("`{s}` is not a seed (a whole number)"))
-    };
-    let seeds: Vec<u64> = match text.split_once("..") {
-        Some((a, b)) => {
-            let (a, b) = (number(a)?, number(b)?);
-            if a > b {
-                return Err("needs A <= B".into());
-            }
-            (a..=b).collect()
-        }
-        None => text.split(',').map(number).collect::<Result<_, _>>()?,
-    };
-    if seeds.len() > 10_000 {
-        return Err(format!("{} seeds; at most 10,000", seeds.len()));
-    }
-    Ok(seeds)
-}
-
 fn write_outputs(dir: &Path, c: &Comparison) -> Result<(), String> {
     let io = |e: std::io::Error| format!("{}: {e}", dir.display());
     std::fs::write(
@@ -616,14 +594,6 @@ pub fn markdown(c: &Comparison) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn seeds_parse_as_inclusive_ranges_or_lists() {
-        assert_eq!(parse_seeds("1..3").unwrap(), vec![1, 2, 3]);
-        assert_eq!(parse_seeds("4,9").unwrap(), vec![4, 9]);
-        assert!(parse_seeds("3..1").is_err());
-        assert!(parse_seeds("a").is_err());
-    }
 
     #[test]
     fn spread_reports_the_sample_standard_deviation() {

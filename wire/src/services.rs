@@ -1,5 +1,5 @@
 //! Service names of a run. Every one starts with `swarm/<run>/`, so runs never see each
-//! other; [`crate::keys`] builds the zenoh keys from the same names.
+//! other. The zenoh keys between hosts are built from the same names.
 
 /// The part every name of run `run` starts with.
 pub fn run_root(run: &str) -> String {

@@ -17,7 +17,7 @@ use swarm_config::{Overrides, Scenario};
 use swarm_monitor::{Report, ReportFile};
 
 use crate::cli::BenchArgs;
-use crate::commands::collide::parse_range;
+use crate::cli::parse_counts;
 use crate::run::resources::{GroupUsage, ProcessReport};
 
 /// What one transport measured at one N and window.
@@ -237,11 +237,11 @@ fn from_report(
 
 pub fn run(args: BenchArgs) -> ExitCode {
     let bad = |m: String| crate::exit::bad_input(m);
-    let sizes = match parse_range(&args.robots) {
+    let sizes = match parse_counts(&args.robots) {
         Ok(v) => v,
         Err(e) => return bad(format!("--robots {}: {e}", args.robots)),
     };
-    let windows: Vec<u32> = match parse_range(&args.window) {
+    let windows: Vec<u32> = match parse_counts(&args.window) {
         Ok(v) if v.iter().all(|w| *w <= 1024) => v.into_iter().map(|w| w as u32).collect(),
         Ok(_) => return bad(format!("--window {}: at most 1024", args.window)),
         Err(e) => return bad(format!("--window {}: {e}", args.window)),
@@ -263,7 +263,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
     let zenoh_sizes: Vec<usize> = if args.zenoh_robots.trim().is_empty() {
         Vec::new()
     } else {
-        match parse_range(&args.zenoh_robots) {
+        match parse_counts(&args.zenoh_robots) {
             Ok(v) => v,
             Err(e) => return bad(format!("--zenoh-robots {}: {e}", args.zenoh_robots)),
         }

@@ -1,0 +1,35 @@
+//! What the monitor takes in: one robot's estimate or truth for one tick.
+
+use swarm_config::MAX_CELLS;
+
+/// One robot's report for one tick, as the monitor receives it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EstimateRecord {
+    /// The robot's index.
+    pub robot: u32,
+    /// Tick whose bit produced the estimate.
+    pub tick: u32,
+    /// Tick the estimate is about (`tick - L` for `fixed-lag:L`; 0: none yet).
+    pub about: u32,
+    /// Its estimated cell.
+    pub cell: u16,
+    /// Posterior entropy, nats.
+    pub entropy: f64,
+    /// The robot process's id (0 in-process).
+    pub pid: u32,
+    /// Ticks it predicted through without a bit.
+    pub gap: u32,
+    /// Observation publish to estimate receipt, in nanoseconds.
+    pub latency_ns: u64,
+    /// The robot's posterior `delta_k` (first `M` entries).
+    pub posterior: [f32; MAX_CELLS],
+}
+
+/// One robot's truth for one tick.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TruthRecord {
+    /// The robot's true cell.
+    pub cell: u16,
+    /// The bit it was sent.
+    pub collided: bool,
+}
