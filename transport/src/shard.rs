@@ -1,0 +1,191 @@
+//! A shard's ports.
+
+use std::time::Duration;
+
+use iceoryx2::port::listener::{Listener, ListenerWaitError};
+use iceoryx2::port::notifier::Notifier;
+use iceoryx2::port::publisher::Publisher;
+use iceoryx2::port::subscriber::Subscriber;
+use iceoryx2::prelude::*;
+use swarm_wire::{EstimateBatchHeader, EstimateMsg, Observation, ShardBitsHeader, services};
+
+use crate::channels::*;
+use crate::{Ipc, Limits, Result, err, node};
+
+/// What woke a shard: the world (new bits), or robots (by index in the shard).
+#[derive(Debug, Default, Clone, PartialEq, Eq)]
+pub struct ShardWake {
+    /// The world sent bits.
+    pub world: bool,
+    /// Robots (by index in the shard) that sent estimates.
+    pub robots: Vec<usize>,
+    /// The wait timed out (or was interrupted): nothing named, look at everything.
+    pub timed_out: bool,
+}
+
+/// A shard's ports: the bits subscriber from the world and its wake-up listener; per robot
+/// of the shard, the collision publisher, the robot's wake-up notifier and the estimate
+/// subscriber; and the batch publisher to the monitor with the monitor's wake-up notifier.
+pub struct ShardPorts {
+    _node: Node<Ipc>,
+    first_robot: u32,
+    bits: Subscriber<Ipc, [u8], ShardBitsHeader>,
+    wake: Listener<Ipc>,
+    collision: Vec<Publisher<Ipc, [Observation], ()>>,
+    observations_per_sample: usize,
+    robot_wake: Vec<Notifier<Ipc>>,
+    estimates: Vec<Subscriber<Ipc, [EstimateMsg], ()>>,
+    batch: Publisher<Ipc, [EstimateMsg], EstimateBatchHeader>,
+    monitor_wake: Notifier<Ipc>,
+}
+
+impl ShardPorts {
+    /// Creates shard `shard`'s ports in run `run`.
+    pub fn create(run: &str, shard: u32, limits: Limits) -> Result<Self> {
+        let node = node(run, &format!("shard-{shard}"))?;
+        let robots = limits.shard_robots(shard);
+        let mut collision = Vec::with_capacity(robots.len());
+        let mut robot_wake = Vec::with_capacity(robots.len());
+        let mut estimates = Vec::with_capacity(robots.len());
+        for robot in robots.clone() {
+            collision.push(slice_publisher(
+                &collision_service(&node, run, robot, limits)?,
+                limits.observations_per_sample(),
+            )?);
+            robot_wake.push(
+                event_service(
+                    &node,
+                    &services::robot_wake(run, robot),
+                    limits.single_wake(),
+                )?
+                .notifier_builder()
+                .create()
+                .map_err(|e| err("robot wake notifier", e))?,
+            );
+            estimates.push(
+                estimate_service(&node, run, robot, limits)?
+                    .subscriber_builder()
+                    .buffer_size(limits.upstream_channel().buffer)
+                    .create()
+                    .map_err(|e| err(format!("estimate subscriber of robot {robot}"), e))?,
+            );
+        }
+        let (bits, wake) = shard_inbox(&node, run, shard, limits)?;
+        let batch = batch_publisher(&node, run, shard, limits)?;
+        let monitor_wake = monitor_notifier(&node, run, limits)?;
+        Ok(Self {
+            _node: node,
+            first_robot: robots.start,
+            bits,
+            wake,
+            collision,
+            observations_per_sample: limits.observations_per_sample(),
+            robot_wake,
+            estimates,
+            batch,
+            monitor_wake,
+        })
+    }
+
+    /// Calls `f` for every tick of bits waiting from the world.
+    pub fn drain_bits(&self, f: impl FnMut(&ShardBitsHeader, &[u8])) -> Result<usize> {
+        drain_bits_on(&self.bits, f)
+    }
+
+    /// Sends robot `robot` (a global index) its observations of one or more ticks, as few
+    /// samples as the sample size allows; `Ok(false)` if they reached no robot process.
+    pub fn send_observations(&self, robot: u32, observations: &[Observation]) -> Result<bool> {
+        send_in_slices(
+            &self.collision[(robot - self.first_robot) as usize],
+            observations,
+            self.observations_per_sample,
+            || format!("observations to robot {robot}"),
+        )
+    }
+
+    /// Opens the connections to every robot's collision subscriber and wake-up listener now
+    /// (iceoryx2 opens them on first use otherwise), so their cost is paid at start-up and
+    /// not by the first ticks.
+    pub fn connect_robots(&self) -> Result<()> {
+        use iceoryx2::port::update_connections::UpdateConnections;
+        for (i, (publisher, notifier)) in self.collision.iter().zip(&self.robot_wake).enumerate() {
+            let robot = self.first_robot + i as u32;
+            publisher
+                .update_connections()
+                .map_err(|e| err(format!("connecting to robot {robot}"), e))?;
+            notifier
+                .update_connections()
+                .map_err(|e| err(format!("connecting to robot {robot}'s wake-up"), e))?;
+        }
+        Ok(())
+    }
+
+    /// Wakes robot `robot` (a global index) to read its observations.
+    pub fn wake_robot(&self, robot: u32) -> Result<()> {
+        self.robot_wake[(robot - self.first_robot) as usize]
+            .notify()
+            .map_err(|e| err(format!("waking robot {robot}"), e))?;
+        Ok(())
+    }
+
+    /// Calls `f` for every estimate waiting from the shard's robots `robots` (indices in
+    /// the shard), or from all of them if `None`.
+    pub fn drain_estimates(
+        &self,
+        robots: Option<&[usize]>,
+        mut f: impl FnMut(&EstimateMsg),
+    ) -> Result<usize> {
+        let mut count = 0;
+        let mut drain = |i: usize| -> Result<()> {
+            while let Some(sample) = self.estimates[i].receive().map_err(|e| {
+                err(
+                    format!(
+                        "receiving estimate of robot {}",
+                        self.first_robot + i as u32
+                    ),
+                    e,
+                )
+            })? {
+                for estimate in sample.payload() {
+                    f(estimate);
+                    count += 1;
+                }
+            }
+            Ok(())
+        };
+        match robots {
+            Some(list) => list.iter().try_for_each(|&i| drain(i))?,
+            None => (0..self.estimates.len()).try_for_each(&mut drain)?,
+        }
+        Ok(count)
+    }
+
+    /// Publishes one tick's batch of estimates to the monitor and wakes it.
+    pub fn publish_batch(&self, header: EstimateBatchHeader, batch: &[EstimateMsg]) -> Result<()> {
+        publish_batch_on(&self.batch, &self.monitor_wake, header, batch)
+    }
+
+    /// Blocks until the world or a robot wakes the shard, or `timeout` passes, and says who.
+    pub fn wait(&self, timeout: Duration, woke: &mut ShardWake) -> Result<()> {
+        woke.world = false;
+        woke.robots.clear();
+        let robots = self.estimates.len();
+        let result = self.wake.timed_wait(
+            |activation| {
+                let id = activation.id.as_value();
+                if id >= robots {
+                    woke.world = true;
+                } else {
+                    woke.robots.push(id);
+                }
+            },
+            timeout,
+        );
+        match result {
+            Ok(n) => woke.timed_out = n == 0,
+            Err(ListenerWaitError::InterruptSignal) => woke.timed_out = true,
+            Err(e) => return Err(err("waiting for an event", e)),
+        }
+        Ok(())
+    }
+}
