@@ -26,17 +26,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         monitor.add_truth(tick, truth.collect())?;
         monitor.add_observations_sent(bits.len() as u64);
         robots.observe(tick, &bits, |robot, estimate, posterior| {
-            estimates.push(EstimateRecord {
-                robot: robot as u32,
-                tick,
-                about: estimate.about,
-                cell: estimate.cell as u16,
-                entropy: estimate.entropy,
-                pid: 0,
-                gap: estimate.gap,
-                latency_ns: 0,
-                posterior: swarm_wire::wire_posterior(posterior),
-            })
+            estimates.push(EstimateRecord::in_process(robot, &estimate, posterior, 0));
         });
         for estimate in estimates.drain(..) {
             monitor.add_estimate(estimate)?;

@@ -4,26 +4,10 @@
 
 mod common;
 
-use std::process::{Child, Stdio};
+use std::process::Child;
 use std::time::{Duration, Instant};
 
 use common::*;
-
-/// A TCP endpoint on 127.0.0.1 that nothing listens on right now.
-fn free_endpoint() -> String {
-    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
-    format!("tcp/127.0.0.1:{}", listener.local_addr().unwrap().port())
-}
-
-fn spawn(args: &[&str]) -> Child {
-    swarm()
-        .args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap()
-}
 
 /// `swarm host` for robots 23..44 of the run listening on `endpoint`, as host `name`.
 fn spawn_host(endpoint: &str, name: &str) -> Child {
@@ -37,23 +21,6 @@ fn spawn_host(endpoint: &str, name: &str) -> Child {
         "--name",
         name,
     ])
-}
-
-/// Waits for `child` at most `limit`; kills it and fails if it is still running then.
-fn finish(mut child: Child, limit: Duration, what: &str) -> (Option<i32>, String) {
-    let deadline = Instant::now() + limit;
-    while Instant::now() < deadline {
-        if child.try_wait().unwrap().is_some() {
-            let out = child.wait_with_output().unwrap();
-            return (
-                out.status.code(),
-                String::from_utf8_lossy(&out.stderr).into_owned(),
-            );
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    let _ = child.kill();
-    panic!("{what} still running after {limit:?}");
 }
 
 fn run_id(r: &serde_json::Value) -> String {

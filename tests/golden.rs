@@ -6,8 +6,7 @@
 mod common;
 
 use std::collections::BTreeMap;
-use std::process::{Child, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use common::*;
 
@@ -43,18 +42,6 @@ fn sha256_of(path: &std::path::Path) -> String {
         .to_string()
 }
 
-fn wait(mut child: Child, limit: Duration, what: &str) -> std::process::ExitStatus {
-    let deadline = Instant::now() + limit;
-    while Instant::now() < deadline {
-        if let Some(status) = child.try_wait().unwrap() {
-            return status;
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    let _ = child.kill();
-    panic!("{what} still running after {limit:?}");
-}
-
 /// Runs one case into `dir`; a case with `--remote-robots` gets its robots' host.
 fn run_case(args: &[String], dir: &std::path::Path) -> bool {
     let mut full: Vec<String> = vec!["run".into(), "--quiet".into(), "--out".into()];
@@ -68,19 +55,8 @@ fn run_case(args: &[String], dir: &std::path::Path) -> bool {
     if !cfg!(feature = "zenoh") {
         return false;
     }
-    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
-    let endpoint = format!("tcp/127.0.0.1:{}", listener.local_addr().unwrap().port());
-    drop(listener);
+    let endpoint = free_endpoint();
     full.extend(["--listen".into(), endpoint.clone()]);
-    let spawn = |a: &[&str]| {
-        swarm()
-            .args(a)
-            .stdin(Stdio::null())
-            .stdout(Stdio::null())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .unwrap()
-    };
     let main = spawn(&full.iter().map(String::as_str).collect::<Vec<_>>());
     let host = spawn(&[
         "host",
@@ -93,8 +69,10 @@ fn run_case(args: &[String], dir: &std::path::Path) -> bool {
         "golden",
     ]);
     let limit = Duration::from_secs(120);
-    let host_ok = wait(host, limit, "swarm host").success();
-    wait(main, limit, "swarm run").success() && host_ok
+    let (host_code, _) = finish(host, limit, "swarm host");
+    let (main_code, stderr) = finish(main, limit, "swarm run");
+    assert_eq!(main_code, Some(0), "{stderr}");
+    host_code == Some(0)
 }
 
 #[test]

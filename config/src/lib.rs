@@ -16,7 +16,7 @@ mod validate;
 pub use calibration::Calibration;
 pub use error::ConfigError;
 pub use estimator::Estimator;
-pub use model::{Emission, Model};
+pub use model::{Emission, Model, fixed_size_posterior};
 pub use scenario::{
     EmissionFile, Geometry, Heading, LoopTrack, MAX_CELLS, Motion, Overrides, Scenario,
     ScenarioSource, Walk,

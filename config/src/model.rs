@@ -222,6 +222,16 @@ pub enum Emission {
     },
 }
 
+/// A posterior as messages carry it: `f32`, the first `p.len()` (at most
+/// [`crate::MAX_CELLS`]) entries valid, the rest zero.
+pub fn fixed_size_posterior(p: &[f64]) -> [f32; crate::MAX_CELLS] {
+    let mut out = [0.0f32; crate::MAX_CELLS];
+    for (slot, v) in out.iter_mut().zip(p) {
+        *slot = *v as f32;
+    }
+    out
+}
+
 /// The unique stationary distribution `pi = P pi`, `sum pi = 1`, or `None` when `P` has
 /// none or several (for example `P = I`).
 pub fn stationary_distribution(transition: &[Vec<f64>]) -> Option<Vec<f64>> {

@@ -1,6 +1,7 @@
 //! What the monitor takes in: one robot's estimate or truth for one tick.
 
-use swarm_config::MAX_CELLS;
+use swarm_config::{MAX_CELLS, fixed_size_posterior};
+use swarm_robot::Estimate;
 
 /// One robot's report for one tick, as the monitor receives it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -32,4 +33,27 @@ pub struct TruthRecord {
     pub cell: u16,
     /// The bit it was sent.
     pub collided: bool,
+}
+
+impl EstimateRecord {
+    /// Robot `robot`'s `estimate` with its `posterior`, computed in this process (no
+    /// process id), `latency_ns` after the world published the tick.
+    pub fn in_process(
+        robot: usize,
+        estimate: &Estimate,
+        posterior: &[f64],
+        latency_ns: u64,
+    ) -> Self {
+        Self {
+            robot: robot as u32,
+            tick: estimate.tick,
+            about: estimate.about,
+            cell: estimate.cell as u16,
+            entropy: estimate.entropy,
+            pid: 0,
+            gap: estimate.gap,
+            latency_ns,
+            posterior: fixed_size_posterior(posterior),
+        }
+    }
 }

@@ -9,7 +9,6 @@ use std::time::Instant;
 use swarm_config::Scenario;
 use swarm_monitor::{Aggregator, EstimateRecord, Report, RunInfo, TruthRecord};
 use swarm_robot::SwarmFilters;
-use swarm_wire::wire_posterior;
 use swarm_world::World;
 
 use crate::output;
@@ -78,18 +77,10 @@ pub fn simulate<W: Write>(
         agg.add_truth(tick, truth).map_err(io)?;
         agg.add_observations_sent(model.robots as u64);
         for (robot, estimate) in estimates.iter().enumerate() {
-            let posterior = wire_posterior(filters.posterior(robot));
-            agg.add_estimate(EstimateRecord {
-                robot: robot as u32,
-                tick,
-                about: estimate.about,
-                cell: estimate.cell as u16,
-                entropy: estimate.entropy,
-                pid: 0,
-                gap: estimate.gap,
-                latency_ns,
-                posterior,
-            })
+            let posterior = filters.posterior(robot);
+            agg.add_estimate(EstimateRecord::in_process(
+                robot, estimate, posterior, latency_ns,
+            ))
             .map_err(io)?;
         }
     }

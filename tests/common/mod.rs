@@ -2,7 +2,8 @@
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::{Child, Command, Output, Stdio};
+use std::time::{Duration, Instant};
 
 pub fn swarm() -> Command {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_swarm"));
@@ -140,4 +141,37 @@ pub fn spec_run_id(args: &[String]) -> String {
         .as_str()
         .expect("the spec names its run")
         .to_string()
+}
+
+/// A TCP endpoint on 127.0.0.1 that nothing listens on right now.
+pub fn free_endpoint() -> String {
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    format!("tcp/127.0.0.1:{}", listener.local_addr().unwrap().port())
+}
+
+pub fn spawn(args: &[&str]) -> Child {
+    swarm()
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+/// Waits for `child` at most `limit`; kills it and fails if it is still running then.
+pub fn finish(mut child: Child, limit: Duration, what: &str) -> (Option<i32>, String) {
+    let deadline = Instant::now() + limit;
+    while Instant::now() < deadline {
+        if child.try_wait().unwrap().is_some() {
+            let out = child.wait_with_output().unwrap();
+            return (
+                out.status.code(),
+                String::from_utf8_lossy(&out.stderr).into_owned(),
+            );
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let _ = child.kill();
+    panic!("{what} still running after {limit:?}");
 }

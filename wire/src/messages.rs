@@ -12,13 +12,7 @@ pub const MAX_CELLS: usize = swarm_config::MAX_CELLS;
 
 /// A posterior as the wire carries it: `f32`, the first `p.len()` (at most [`MAX_CELLS`])
 /// entries valid, the rest zero.
-pub fn wire_posterior(p: &[f64]) -> [f32; MAX_CELLS] {
-    let mut out = [0.0f32; MAX_CELLS];
-    for (slot, v) in out.iter_mut().zip(p) {
-        *slot = *v as f32;
-    }
-    out
-}
+pub use swarm_config::fixed_size_posterior as wire_posterior;
 
 /// `tick` of the hello message a robot sends once its ports are up, before any observation.
 pub const HELLO_TICK: u32 = 0;
