@@ -74,73 +74,26 @@ fn walk(dir: &Path, prefix: &str, found: &mut Vec<PathBuf>) {
 
 /// Pids of the direct children of `parent`, with their command line.
 pub fn children_of(parent: u32) -> Vec<(u32, Vec<String>)> {
-    let mut out = Vec::new();
-    for e in std::fs::read_dir("/proc").unwrap().flatten() {
-        let Ok(pid) = e.file_name().to_string_lossy().parse::<u32>() else {
-            continue;
-        };
-        let Ok(stat) = std::fs::read_to_string(format!("/proc/{pid}/stat")) else {
-            continue;
-        };
-        // Fields after the parenthesised command: state, ppid, ...
-        let Some(rest) = stat.rsplit_once(')').map(|(_, r)| r) else {
-            continue;
-        };
-        let ppid: u32 = rest
-            .split_whitespace()
-            .nth(1)
-            .unwrap_or("0")
-            .parse()
-            .unwrap_or(0);
-        if ppid == parent {
-            let cmdline = std::fs::read(format!("/proc/{pid}/cmdline")).unwrap_or_default();
-            let args = cmdline
-                .split(|b| *b == 0)
-                .filter(|a| !a.is_empty())
-                .map(|a| String::from_utf8_lossy(a).into_owned())
-                .collect();
-            out.push((pid, args));
-        }
-    }
-    out
+    let Ok(all) = procfs::process::all_processes() else {
+        return Vec::new();
+    };
+    all.flatten()
+        .filter(|p| p.stat().is_ok_and(|s| s.ppid == parent as i32))
+        .map(|p| (p.pid as u32, p.cmdline().unwrap_or_default()))
+        .collect()
 }
 
-/// User + system CPU time of a process in clock ticks (`/proc/<pid>/stat` fields 14, 15).
+/// User + system CPU time of a process in clock ticks.
 pub fn cpu_ticks(pid: u32) -> Option<u64> {
-    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
-    let rest = stat.rsplit_once(')')?.1;
-    let fields: Vec<&str> = rest.split_whitespace().collect();
-    // rest starts at field 3 (state): utime is field 14, stime field 15.
-    Some(fields.get(11)?.parse::<u64>().ok()? + fields.get(12)?.parse::<u64>().ok()?)
+    let stat = procfs::process::Process::new(pid as i32).ok()?.stat().ok()?;
+    Some(stat.utime + stat.stime)
 }
 
+/// Whether process `pid` exists and is not a zombie.
 pub fn alive(pid: u32) -> bool {
-    // A zombie still has a /proc entry; treat it as gone.
-    std::fs::read_to_string(format!("/proc/{pid}/stat"))
-        .map(|s| {
-            !s.rsplit_once(')')
-                .is_some_and(|(_, r)| r.trim_start().starts_with('Z'))
-        })
-        .unwrap_or(false)
-}
-
-/// The value after `name` in a command line.
-pub fn flag<'a>(args: &'a [String], name: &str) -> Option<&'a String> {
-    args.iter()
-        .position(|a| a == name)
-        .and_then(|i| args.get(i + 1))
-}
-
-/// The run id of a spawned process, from the run spec its command line names.
-pub fn spec_run_id(args: &[String]) -> String {
-    let path = flag(args, "--spec").expect("a process is started with --spec");
-    let spec: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(path).expect("the spec is readable"))
-            .expect("the spec is JSON");
-    spec["run"]
-        .as_str()
-        .expect("the spec names its run")
-        .to_string()
+    procfs::process::Process::new(pid as i32)
+        .and_then(|p| p.stat())
+        .is_ok_and(|s| s.state != 'Z')
 }
 
 /// A TCP endpoint on 127.0.0.1 that nothing listens on right now.
@@ -174,4 +127,18 @@ pub fn finish(mut child: Child, limit: Duration, what: &str) -> (Option<i32>, St
     }
     let _ = child.kill();
     panic!("{what} still running after {limit:?}");
+}
+
+/// The value after `name` in a command line.
+pub fn flag<'a>(args: &'a [String], name: &str) -> Option<&'a String> {
+    args.iter().position(|a| a == name).and_then(|i| args.get(i + 1))
+}
+
+/// The run id of a spawned process, from the run spec its command line names.
+pub fn spec_run_id(args: &[String]) -> String {
+    let path = flag(args, "--spec").expect("a process is started with --spec");
+    let spec: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).expect("the spec is readable"))
+            .expect("the spec is JSON");
+    spec["run"].as_str().expect("the spec names its run").to_string()
 }
