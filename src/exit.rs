@@ -20,7 +20,7 @@ pub const NO_ZENOH: &str = "{flag}: this swarm was built without the zenoh gatew
 
 /// Prints `error: <message>` and returns [`BAD_INPUT`].
 pub fn bad_input(message: impl std::fmt::Display) -> ExitCode {
-    eprintln!("error: {message}");
+    say_err!("error: {message}");
     ExitCode::from(BAD_INPUT)
 }
 

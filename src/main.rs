@@ -9,6 +9,23 @@
 //! the in-process mode), [`commands`] (every other subcommand), [`process`] (the thin shells
 //! of the spawned processes), [`exit`] (exit codes), [`output`] (the run directory).
 
+/// `println!` that ignores a closed or full stdout (a pipe to `head`, a full disk): output
+/// is for the user, and failing to show it must not abort a run or change its exit code.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
+/// `eprintln!` that ignores a closed or full stderr (see [`say!`]).
+macro_rules! say_err {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+
 mod cli;
 mod commands;
 mod exit;
@@ -72,7 +89,10 @@ pub fn init_logging(level: Option<&str>, quiet: bool) {
         .map(EnvFilter::new)
         .or_else(|| EnvFilter::try_from_default_env().ok())
         .unwrap_or_else(|| EnvFilter::new(format!("{default},{quiet_link}")));
+    // A log line that cannot be written (stderr closed, full) is dropped, not reported on
+    // that same stderr (which would panic).
     let _ = tracing_subscriber::fmt()
+        .log_internal_errors(false)
         .with_env_filter(filter)
         .with_writer(std::io::stderr)
         .with_target(false)

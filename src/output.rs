@@ -7,13 +7,66 @@ use swarm_monitor::{RemoteHost, ReportFile};
 
 pub use swarm_monitor::{REPORT_FILE as REPORT, TRACE_FILE as TRACE};
 
-/// The directory a run writes to, when the user named none: `runs/<scenario>-seed<S>-<unix time>`.
-pub fn default_out_dir(scenario: &str, seed: u64) -> PathBuf {
-    let secs = std::time::SystemTime::now()
+/// The directory a run writes to, when the user named none:
+/// `runs/<name>-seed<S>-<unix time>-<pid><nanoseconds>`, unique even for runs started in the
+/// same second. `name` is reduced to letters, digits, `-`, `_` and `.` (never a leading dot),
+/// so a scenario's name cannot lead outside `runs/`.
+pub fn default_out_dir(name: &str, seed: u64) -> PathBuf {
+    let now = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
-        .map(|d| d.as_secs())
-        .unwrap_or(0);
-    PathBuf::from("runs").join(format!("{scenario}-seed{seed}-{secs}"))
+        .unwrap_or_default();
+    let safe: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "-_.".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let safe = safe.trim_start_matches('.');
+    let safe = if safe.is_empty() { "run" } else { safe };
+    PathBuf::from("runs").join(format!(
+        "{safe}-seed{seed}-{}-{}{:09}",
+        now.as_secs(),
+        std::process::id(),
+        now.subsec_nanos()
+    ))
+}
+
+/// A run's claim on its output directory: an exclusive lock on `DIR/.swarm.lock`, held for
+/// as long as this value lives (the kernel releases it when the process ends, however it
+/// ends), so two runs never write into one directory.
+#[derive(Debug)]
+pub struct OutDirClaim {
+    _lock: std::fs::File,
+}
+
+/// Name of the lock file in a run's directory.
+pub const LOCK_FILE: &str = ".swarm.lock";
+
+/// Creates `dir` if needed and claims it for this run: refused if another live run holds
+/// it, or if it already holds a finished run (checked under the lock, so two runs started
+/// together cannot both pass).
+pub fn claim_out_dir(dir: &Path) -> Result<OutDirClaim, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("--out {}: {e}", dir.display()))?;
+    let path = dir.join(LOCK_FILE);
+    let lock = std::fs::OpenOptions::new()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .open(&path)
+        .map_err(|e| format!("--out {}: {e}", dir.display()))?;
+    use rustix::fs::{FlockOperation, flock};
+    if flock(&lock, FlockOperation::NonBlockingLockExclusive).is_err() {
+        return Err(format!(
+            "--out {}: another run is writing into this directory; choose another one",
+            dir.display()
+        ));
+    }
+    check_out_dir(dir)?;
+    Ok(OutDirClaim { _lock: lock })
 }
 
 /// Checks that `dir` can receive a run without touching the filesystem: it must not hold an
@@ -70,7 +123,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
 /// Prints the summary of the run in `dir` unless `quiet`.
 pub fn print_summary(dir: &Path, quiet: bool) {
     if !quiet && let Some(report) = ReportFile::read(dir) {
-        print!("{}", summary(&report, dir));
+        say!("{}", summary(&report, dir).trim_end());
     }
 }
 
@@ -184,4 +237,33 @@ pub fn markdown_table(header: &[&str], rows: impl IntoIterator<Item = Vec<String
         table.add_row(row);
     }
     format!("{table}\n")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_directories_are_unique_within_a_second_and_stay_under_runs() {
+        let a = default_out_dir("ring10", 1);
+        let b = default_out_dir("ring10", 1);
+        assert_ne!(a, b);
+        for name in ["../../etc", "/abs/path", "..", "a/b", ""] {
+            let dir = default_out_dir(name, 1);
+            assert_eq!(dir.components().count(), 2, "{name:?} gave {dir:?}");
+            assert!(dir.starts_with("runs"), "{dir:?}");
+            let last = dir.file_name().unwrap().to_string_lossy().into_owned();
+            assert!(!last.starts_with('.') && !last.contains('/'), "{last}");
+        }
+    }
+
+    #[test]
+    fn a_claimed_directory_is_refused_to_a_second_claim_until_released() {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path().join("out");
+        let first = claim_out_dir(&dir).unwrap();
+        assert!(claim_out_dir(&dir).unwrap_err().contains("another run"));
+        drop(first);
+        assert!(claim_out_dir(&dir).is_ok());
+    }
 }

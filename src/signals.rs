@@ -1,11 +1,12 @@
-//! Termination requests (SIGINT, SIGTERM) as a flag that every wait loop checks.
+//! Termination requests (SIGINT, SIGTERM, and SIGHUP from a closed terminal) as a flag that
+//! every wait loop checks.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicI32, Ordering};
 
-use signal_hook::consts::{SIGINT, SIGTERM};
+use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
 
-/// Set once SIGINT or SIGTERM arrived; remembers which.
+/// Set once SIGINT, SIGTERM or SIGHUP arrived; remembers which.
 #[derive(Clone)]
 pub struct StopFlag {
     stop: Arc<AtomicBool>,
@@ -14,14 +15,14 @@ pub struct StopFlag {
 }
 
 impl StopFlag {
-    /// Installs handlers for SIGINT and SIGTERM.
+    /// Installs handlers for SIGINT, SIGTERM and SIGHUP.
     pub fn install() -> Self {
         let flag = Self {
             stop: Arc::new(AtomicBool::new(false)),
             signal: Arc::new(AtomicI32::new(0)),
             count: Arc::new(AtomicI32::new(0)),
         };
-        for sig in [SIGINT, SIGTERM] {
+        for sig in [SIGINT, SIGTERM, SIGHUP] {
             let stop = flag.stop.clone();
             let signal = flag.signal.clone();
             let count = flag.count.clone();

@@ -55,24 +55,29 @@ pub fn run(args: CalibrateArgs) -> ExitCode {
     bar.finish_and_clear();
 
     if let Err(e) = crate::output::write_atomic(&out, cal.to_toml().as_bytes()) {
-        eprintln!("error: writing {}: {e}", out.display());
+        say_err!("error: writing {}: {e}", out.display());
         return ExitCode::FAILURE;
     }
-    println!(
+    say!(
         "{}: {} runs x {} ticks x {} robots",
-        scenario.name, cal.runs, cal.ticks_per_run, cal.robots
+        scenario.name,
+        cal.runs,
+        cal.ticks_per_run,
+        cal.robots
     );
-    println!("cell  visits      Prob(bit=1 | cell)   P(stay)");
+    say!("cell  visits      Prob(bit=1 | cell)   P(stay)");
     for j in 0..cal.visits.len() {
-        println!(
+        say!(
             "{j:<5} {:<11} {:<20.4} {:.4}",
-            cal.visits[j], cal.collision_rate[j], cal.transition[j][j]
+            cal.visits[j],
+            cal.collision_rate[j],
+            cal.transition[j][j]
         );
     }
-    println!(
+    say!(
         "mutual information bit/cell: {:.2} millibit per interval",
         1000.0 * cal.mutual_information_bits
     );
-    println!("wrote {}", out.display());
+    say!("wrote {}", out.display());
     ExitCode::SUCCESS
 }

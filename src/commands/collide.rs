@@ -50,7 +50,7 @@ pub fn run(args: CollideArgs) -> ExitCode {
         .fold(0.0, f64::max);
 
     if let Err(e) = write(&out, &rows, &args, max_diff) {
-        eprintln!("error: {e}");
+        say_err!("error: {e}");
         return ExitCode::FAILURE;
     }
     let mut table = Table::new();
@@ -64,14 +64,16 @@ pub fn run(args: CollideArgs) -> ExitCode {
             format!("{:+.4}", r.monte_carlo - r.poisson),
         ]);
     }
-    println!(
+    say!(
         "robots of radius {} m dropped in a {} m square, {} drops per N; every robot scored \
          against its N-1 others; walls bound the square (no wrap-around)",
-        args.radius, args.side, args.trials
+        args.radius,
+        args.side,
+        args.trials
     );
-    println!("{table}");
-    println!("max |Monte Carlo - Poisson| = {max_diff:.4}");
-    println!("files: {}/collide.{{csv,json,svg,png}}", out.display());
+    say!("{table}");
+    say!("max |Monte Carlo - Poisson| = {max_diff:.4}");
+    say!("files: {}/collide.{{csv,json,svg,png}}", out.display());
     ExitCode::SUCCESS
 }
 

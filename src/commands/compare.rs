@@ -235,18 +235,18 @@ pub fn run(args: CompareArgs) -> ExitCode {
     match compare(&plan, &args) {
         Ok(comparison) => {
             if !args.quiet {
-                print!("{}", markdown(&comparison));
-                println!("wrote {}", plan.out.display());
+                say!("{}", markdown(&comparison).trim_end());
+                say!("wrote {}", plan.out.display());
             }
             if comparison.multi_process.iter().all(|c| c.identical) {
                 ExitCode::SUCCESS
             } else {
-                eprintln!("error: a multi-process trace differs from the in-process one");
+                say_err!("error: a multi-process trace differs from the in-process one");
                 ExitCode::FAILURE
             }
         }
         Err(e) => {
-            eprintln!("error: {e}");
+            say_err!("error: {e}");
             ExitCode::FAILURE
         }
     }

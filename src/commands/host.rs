@@ -27,7 +27,7 @@ pub fn run(args: HostArgs) -> ExitCode {
     let served = match swarm_transport::gateway::fetch_spec(&args.connect, timeout) {
         Ok(s) => s,
         Err(e) => {
-            eprintln!("error: {e}");
+            say_err!("error: {e}");
             return ExitCode::FAILURE;
         }
     };
@@ -95,9 +95,11 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
         stop_on_host_loss: false,
     };
     if !args.quiet {
-        println!(
+        say!(
             "host {}: robots {} of run {run} (shards {})",
-            args.name, args.robots, remote.shards
+            args.name,
+            args.robots,
+            remote.shards
         );
     }
     let options = Options {

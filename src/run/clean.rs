@@ -40,16 +40,22 @@ pub fn clean(args: CleanArgs) -> ExitCode {
     let runs = cleanup::runs_with_files();
     if args.dry_run {
         for run in &runs {
-            let nodes = cleanup::remove_dead_nodes(run).unwrap_or_default();
-            println!(
-                "run {run}: {} files, {} live nodes",
+            let nodes = cleanup::count_nodes(run).unwrap_or_default();
+            let verdict = if nodes.alive > 0 {
+                "alive, would be kept"
+            } else {
+                "would be removed"
+            };
+            say!(
+                "run {run}: {} files, {} live and {} dead nodes: {verdict}",
                 cleanup::run_files(run).len(),
-                nodes.alive
+                nodes.alive,
+                nodes.dead
             );
         }
         return ExitCode::SUCCESS;
     }
     let removed = remove_stale_runs(false);
-    println!("removed {removed} files of {} runs", runs.len());
+    say!("removed {removed} files of {} runs", runs.len());
     ExitCode::SUCCESS
 }

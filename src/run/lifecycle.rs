@@ -175,6 +175,11 @@ impl Lifecycle {
         self.restarts.get(&robot).copied().unwrap_or(0)
     }
 
+    /// The run failed before it could be supervised (start-up).
+    pub fn fail(&mut self, why: String) {
+        self.outcome.get_or_insert(Outcome::Failed(why));
+    }
+
     /// Every child has exited: the run is over, completed if the lead finished.
     pub fn all_exited(&mut self) {
         if self.outcome.is_none() {

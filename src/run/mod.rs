@@ -22,9 +22,10 @@ pub fn run(args: RunArgs) -> ExitCode {
         Ok(p) => p,
         Err(e) => return bad_input(e),
     };
-    if let Err(e) = std::fs::create_dir_all(&plan.out) {
-        return bad_input(format!("--out {}: {e}", plan.out.display()));
-    }
+    let _claim = match output::claim_out_dir(&plan.out) {
+        Ok(claim) => claim,
+        Err(e) => return bad_input(e),
+    };
     if args.in_process {
         return inprocess::run(&plan, args.quiet);
     }

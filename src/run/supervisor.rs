@@ -49,13 +49,17 @@ pub fn run_site(spec: &RunSpec, spec_path: &Path, options: &Options, site: Site)
     crate::run::machine::raise_open_file_limit();
     crate::run::clean::remove_stale_runs(true);
     let stop = StopFlag::install();
-    match Supervisor::start(spec, spec_path, options, site, &stop) {
-        Ok(mut s) => s.supervise(),
+    let mut s = match Supervisor::new(spec, spec_path, options, site, &stop) {
+        Ok(s) => s,
         Err(e) => {
             tracing::error!("{e}");
-            ExitCode::FAILURE
+            return ExitCode::FAILURE;
         }
-    }
+    };
+    // A start-up that fails half-way still goes through the end of a run: what was started
+    // is stopped, the shared memory removed and the report says why.
+    let started = s.launch();
+    s.supervise(started.err())
 }
 
 struct Supervisor {
@@ -91,6 +95,9 @@ struct Supervisor {
     /// The robots' host behind the gateway: its name once it joined, the tick it was lost.
     host: Option<String>,
     host_lost: Option<u32>,
+    /// Hands the status lines of the processes spawned first to `status`; dropped once they
+    /// are all started, so the channel ends when their readers do.
+    status_tx: Option<mpsc::Sender<(Role, Status)>>,
 }
 
 /// The command line of a child: its role, the spec, and its index if it has one.
@@ -118,7 +125,8 @@ fn child_args(role: Role, spec: &Path) -> Vec<String> {
 }
 
 impl Supervisor {
-    fn start(
+    /// The supervisor of a run that has not started yet.
+    fn new(
         spec: &RunSpec,
         spec_path: &Path,
         options: &Options,
@@ -152,7 +160,7 @@ impl Supervisor {
             out.display()
         );
         let (tx, rx) = mpsc::channel();
-        let mut s = Self {
+        Ok(Self {
             run: run.clone(),
             scenario: spec.scenario.name.clone(),
             robots,
@@ -185,27 +193,41 @@ impl Supervisor {
             site: site.clone(),
             host: None,
             host_lost: None,
-        };
-        let mut ready = 0;
+            status_tx: Some(tx),
+        })
+    }
+
+    /// Starts the world, monitor, shards and gateway of this host, waits until each is
+    /// ready, then starts the robots. Returns early, without error, once a stop signal
+    /// arrived: supervision then ends the run as interrupted.
+    fn launch(&mut self) -> Result<(), String> {
+        let site = self.site.clone();
+        let tx = self.status_tx.take().expect("launched once");
         let mut first = Vec::new();
         if site.main {
             first.extend([Role::Monitor, Role::World]);
         }
         first.extend(site.shards.iter().map(|&k| Role::Shard(k)));
-        if s.gateway {
+        if self.gateway {
             first.push(Role::Gateway);
         }
+        let ready = first.len();
         for role in first {
-            s.spawn(role, Some(tx.clone()))?;
-            ready += 1;
+            if self.stop.is_set() {
+                return Ok(());
+            }
+            self.spawn(role, Some(tx.clone()))?;
         }
         drop(tx);
-        s.await_ready(ready)?;
+        self.await_ready(ready)?;
         for &i in &site.robots {
-            s.spawn(Role::Robot(i), None)?;
+            if self.stop.is_set() {
+                return Ok(());
+            }
+            self.spawn(Role::Robot(i), None)?;
         }
-        s.bar.set_message("connecting");
-        Ok(s)
+        self.bar.set_message("connecting");
+        Ok(())
     }
 
     fn spawn(
@@ -240,6 +262,11 @@ impl Supervisor {
         // system calls; `_exit` and `close_range` are libc's, both async-signal-safe).
         unsafe {
             cmd.pre_exec(move || {
+                // The launcher's handlers are inherited until exec: a parent-death signal
+                // arriving now must kill the child, not set a flag in its copy of them.
+                for signal in [libc::SIGINT, libc::SIGTERM, libc::SIGHUP] {
+                    libc::signal(signal, libc::SIG_DFL);
+                }
                 // One process group for the whole run, so one signal reaches every child,
                 // and none of them gets the terminal's Ctrl-C directly.
                 let _ = process::setpgid(None, pgid);
@@ -340,7 +367,10 @@ impl Supervisor {
             if let Some((role, status, _)) = self.reap().first() {
                 return Err(format!("{role} {} during start-up", describe(*status)));
             }
-            if self.stop.is_set() || Instant::now() > deadline {
+            if self.stop.is_set() {
+                return Ok(());
+            }
+            if Instant::now() > deadline {
                 return Err(format!(
                     "only {ready} of {processes} world, monitor and shard processes started in time"
                 ));
@@ -494,7 +524,9 @@ impl Supervisor {
         }
     }
 
-    fn supervise(&mut self) -> ExitCode {
+    /// Watches the run until it ends (`startup_failure`: it could not even start), then
+    /// stops every process, cleans up and says how it went.
+    fn supervise(&mut self, startup_failure: Option<String>) -> ExitCode {
         let started = Instant::now();
         let mut life = Lifecycle::new(
             self.site.main,
@@ -504,8 +536,11 @@ impl Supervisor {
             self.site.stop_on_host_loss,
             &self.site.host_label,
         );
+        if let Some(why) = startup_failure {
+            life.fail(why);
+        }
         while life.outcome().is_none() {
-            if self.children.is_empty() {
+            if self.children.is_empty() && self.stop.signal().is_none() {
                 life.all_exited();
                 break;
             }
@@ -522,9 +557,15 @@ impl Supervisor {
             if let Some(signal) = self.stop.signal() {
                 events.push(Event::Signal(signal));
             } else if events.is_empty() {
-                events.push(match self.status.recv_timeout(Duration::from_millis(50)) {
+                let wait = Duration::from_millis(50);
+                events.push(match self.status.recv_timeout(wait) {
                     Ok((role, status)) => Event::Status(role, status),
-                    Err(_) => Event::Idle,
+                    Err(mpsc::RecvTimeoutError::Timeout) => Event::Idle,
+                    // No process with a status line is left: nothing to wait on but time.
+                    Err(mpsc::RecvTimeoutError::Disconnected) => {
+                        std::thread::sleep(wait);
+                        Event::Idle
+                    }
                 });
             }
             for event in events {

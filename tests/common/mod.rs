@@ -85,7 +85,10 @@ pub fn children_of(parent: u32) -> Vec<(u32, Vec<String>)> {
 
 /// User + system CPU time of a process in clock ticks.
 pub fn cpu_ticks(pid: u32) -> Option<u64> {
-    let stat = procfs::process::Process::new(pid as i32).ok()?.stat().ok()?;
+    let stat = procfs::process::Process::new(pid as i32)
+        .ok()?
+        .stat()
+        .ok()?;
     Some(stat.utime + stat.stime)
 }
 
@@ -131,7 +134,9 @@ pub fn finish(mut child: Child, limit: Duration, what: &str) -> (Option<i32>, St
 
 /// The value after `name` in a command line.
 pub fn flag<'a>(args: &'a [String], name: &str) -> Option<&'a String> {
-    args.iter().position(|a| a == name).and_then(|i| args.get(i + 1))
+    args.iter()
+        .position(|a| a == name)
+        .and_then(|i| args.get(i + 1))
 }
 
 /// The run id of a spawned process, from the run spec its command line names.
@@ -140,5 +145,8 @@ pub fn spec_run_id(args: &[String]) -> String {
     let spec: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(path).expect("the spec is readable"))
             .expect("the spec is JSON");
-    spec["run"].as_str().expect("the spec names its run").to_string()
+    spec["run"]
+        .as_str()
+        .expect("the spec names its run")
+        .to_string()
 }

@@ -30,6 +30,15 @@ pub struct NodeCount {
 
 /// Releases the resources of every dead node of `run` and reports how many nodes are left.
 pub fn remove_dead_nodes(run: &str) -> Result<NodeCount> {
+    nodes(run, true)
+}
+
+/// Counts the nodes of `run` and changes nothing (`swarm clean --dry-run`).
+pub fn count_nodes(run: &str) -> Result<NodeCount> {
+    nodes(run, false)
+}
+
+fn nodes(run: &str, release_dead: bool) -> Result<NodeCount> {
     let config = run_config(run)?;
     let mut count = NodeCount::default();
     Node::<crate::Ipc>::list(&config, |state| {
@@ -37,7 +46,9 @@ pub fn remove_dead_nodes(run: &str) -> Result<NodeCount> {
             NodeState::Alive(_) => count.alive += 1,
             NodeState::Dead(dead) => {
                 count.dead += 1;
-                let _ = dead.try_remove_stale_resources();
+                if release_dead {
+                    let _ = dead.try_remove_stale_resources();
+                }
             }
             NodeState::Inaccessible(_) | NodeState::Undefined(_) => count.inaccessible += 1,
         }

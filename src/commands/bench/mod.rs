@@ -417,16 +417,16 @@ pub fn run(args: BenchArgs) -> ExitCode {
     .map_err(|e| e.to_string())
     .and_then(|_| plot(&out, &results));
     if let Err(e) = written {
-        eprintln!("error: writing results: {e}");
+        say_err!("error: writing results: {e}");
         return ExitCode::FAILURE;
     }
-    println!("{table}");
-    println!("files: {}/bench.{{json,md,svg,png}}", out.display());
+    say!("{table}");
+    say!("files: {}/bench.{{json,md,svg,png}}", out.display());
     if results
         .iter()
         .any(|r| r.error.is_some() || (r.lost != 0 && r.lost != u64::MAX))
     {
-        eprintln!("error: some runs failed or lost messages (see the table)");
+        say_err!("error: some runs failed or lost messages (see the table)");
         return ExitCode::FAILURE;
     }
     ExitCode::SUCCESS

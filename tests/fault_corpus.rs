@@ -1,0 +1,288 @@
+//! Faults found by trying to break a run as a user, a terminal, a shared machine and a
+//! second user would: real processes, real signals, concurrent runs. Assertions are on
+//! state (exit codes, processes gone, files complete, report fields), never on wall time.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Stdio};
+use std::time::{Duration, Instant};
+
+use common::*;
+
+/// These tests run one at a time: `swarm clean` (which two of them call) takes any run
+/// without a live process for dead, including another test's run that is just starting.
+static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn one_at_a_time() -> std::sync::MutexGuard<'static, ()> {
+    SERIAL.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// ring10's text with `robots` robots and cells deepened so they fit.
+fn ring10_with(robots: u32) -> String {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/config/scenarios/ring10.toml"
+    ))
+    .unwrap();
+    let depth = 0.2 * f64::from(robots) / 45.0;
+    text.replace("robots = 45\n", &format!("robots = {robots}\n"))
+        .replace("length = 0.2\n", &format!("length = {depth}\n"))
+}
+
+/// Waits until `path` exists (a run's spec or trace), failing after a minute.
+fn wait_for(path: &Path) {
+    let start = Instant::now();
+    while !path.exists() {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "{path:?} never appeared"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+}
+
+/// Waits until the run in `out` is ticking (its trace grows past its first rows).
+fn wait_until_ticking(out: &Path) {
+    let start = Instant::now();
+    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < 20_000 {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "the run never started ticking"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+}
+
+/// Every process whose command line names the spec of the run in `out`.
+fn processes_of_run(out: &Path) -> Vec<u32> {
+    let spec = out.join("spec.json").display().to_string();
+    procfs::process::all_processes()
+        .map(|all| {
+            all.flatten()
+                .filter(|p| p.cmdline().is_ok_and(|c| c.contains(&spec)))
+                .filter(|p| p.stat().is_ok_and(|s| s.state != 'Z'))
+                .map(|p| p.pid as u32)
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+fn run_id_of(out: &Path) -> String {
+    let spec: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("spec.json")).unwrap()).unwrap();
+    spec["run"].as_str().unwrap().to_string()
+}
+
+fn launch(args: &[&str], out: &Path) -> Child {
+    swarm()
+        .args(args)
+        .arg("--quiet")
+        .arg("--out")
+        .arg(out)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+#[test]
+fn changing_the_scenario_file_while_a_run_starts_changes_nothing_in_it() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let scenario = tmp.path().join("mine.toml");
+    std::fs::write(&scenario, ring10_with(45)).unwrap();
+    let out = out_dir(&tmp, "run");
+    let launcher = launch(
+        &[
+            "run",
+            "--scenario",
+            scenario.to_str().unwrap(),
+            "--ticks",
+            "2000",
+        ],
+        &out,
+    );
+    // The launcher has read the scenario once it wrote the spec; from then on the file is
+    // anyone's. Every process (and a robot restarted later) reads the spec instead.
+    wait_for(&out.join("spec.json"));
+    std::fs::write(&scenario, "this is not a scenario").unwrap();
+    let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
+    assert_eq!(code, Some(0), "{stderr}");
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    assert_eq!(r["robot_processes"], 45);
+    assert_eq!(r["lost"], 0);
+}
+
+#[test]
+fn two_runs_on_one_output_directory_one_runs_and_the_other_exits_2() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "shared");
+    let a = launch(&["run", "--seed", "1"], &out);
+    let b = launch(&["run", "--seed", "2"], &out);
+    let (code_a, err_a) = finish(a, Duration::from_secs(120), "run a");
+    let (code_b, err_b) = finish(b, Duration::from_secs(120), "run b");
+    let mut codes = [code_a, code_b];
+    codes.sort();
+    assert_eq!(codes, [Some(0), Some(2)], "{err_a}\n{err_b}");
+    let loser = if code_a == Some(2) { &err_a } else { &err_b };
+    assert!(loser.contains(out.to_str().unwrap()), "{loser}");
+    // The trace is the winner's alone: byte-identical to its seed's recorded trace.
+    let seed = report(&out)["seed"].as_u64().unwrap();
+    let recorded = include_str!("golden/traces.sha256");
+    let want = recorded
+        .lines()
+        .find(|l| l.ends_with(&format!("  ring10-seed{seed}")))
+        .and_then(|l| l.split_whitespace().next())
+        .unwrap();
+    let got = std::process::Command::new("sha256sum")
+        .arg(out.join("trace.csv"))
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&got.stdout).starts_with(want));
+}
+
+#[test]
+fn clean_dry_run_lists_a_dead_runs_files_and_removes_none() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "dead");
+    let mut launcher = launch(&["run", "--ticks", "1000000"], &out);
+    wait_until_ticking(&out);
+    let run = run_id_of(&out);
+    assert_shm_present(&run);
+    launcher.kill().unwrap();
+    launcher.wait().unwrap();
+    let start = Instant::now();
+    while !processes_of_run(&out).is_empty() {
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "orphans survived"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let before = shm_files_of(&run);
+    let dry = run_ok(&["clean", "--dry-run"]);
+    let listed = String::from_utf8_lossy(&dry.stdout);
+    assert!(
+        listed.contains(&format!("run {run}")) && listed.contains("would be removed"),
+        "{listed}"
+    );
+    assert_eq!(shm_files_of(&run), before, "--dry-run removed files");
+    run_ok(&["clean"]);
+    assert!(shm_files_of(&run).is_empty());
+}
+
+#[test]
+fn sighup_from_a_closed_terminal_ends_a_run_like_sigterm() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "hup");
+    let launcher = launch(&["run", "--ticks", "1000000"], &out);
+    wait_until_ticking(&out);
+    let run = run_id_of(&out);
+    let children = processes_of_run(&out);
+    assert!(children.len() >= 45);
+    unsafe { libc::kill(launcher.id() as i32, libc::SIGHUP) };
+    let (code, stderr) = finish(launcher, Duration::from_secs(60), "swarm run");
+    assert_eq!(code, Some(129), "{stderr}");
+    let r = report(&out);
+    assert_eq!(r["complete"], false);
+    assert!(r["failure"].as_str().unwrap().contains("signal 1"), "{r}");
+    assert!(out.join("processes.json").exists());
+    assert!(
+        children.iter().all(|p| !alive(*p)),
+        "a process outlived the run"
+    );
+    assert!(shm_files_of(&run).is_empty());
+}
+
+#[test]
+fn a_closed_stdout_and_stderr_change_neither_the_run_nor_its_exit_code() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "pipes");
+    // Not quiet: the launcher logs and prints its summary into pipes nobody reads.
+    let mut child = swarm()
+        .args(["run", "--out"])
+        .arg(&out)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    drop(child.stderr.take());
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        assert!(start.elapsed() < Duration::from_secs(120), "run hangs");
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert_eq!(status.code(), Some(0));
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
+}
+
+/// A scenario file of `robots` robots in `dir`.
+fn big_scenario(dir: &Path, robots: u32) -> PathBuf {
+    let path = dir.join(format!("ring10-{robots}.toml"));
+    std::fs::write(&path, ring10_with(robots)).unwrap();
+    path
+}
+
+#[test]
+fn ctrl_c_while_robots_are_being_started_ends_the_run_as_interrupted() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let scenario = big_scenario(tmp.path(), 400);
+    let out = out_dir(&tmp, "early");
+    let launcher = launch(&["run", "--scenario", scenario.to_str().unwrap()], &out);
+    // Once the spec is written the launcher starts spawning; interrupt it among the robots.
+    wait_for(&out.join("spec.json"));
+    let run = run_id_of(&out);
+    std::thread::sleep(Duration::from_millis(150));
+    unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+    let (code, stderr) = finish(launcher, Duration::from_secs(60), "swarm run");
+    assert_eq!(code, Some(130), "{stderr}");
+    assert!(
+        processes_of_run(&out).is_empty(),
+        "processes outlived the run"
+    );
+    assert!(shm_files_of(&run).is_empty());
+}
+
+#[test]
+fn killing_the_launcher_at_any_moment_of_the_spawn_leaves_no_robot_behind() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let scenario = big_scenario(tmp.path(), 300);
+    for (i, after_ms) in [0u64, 40, 80, 120, 160, 200, 300].into_iter().enumerate() {
+        let out = out_dir(&tmp, &format!("kill{i}"));
+        let mut launcher = launch(&["run", "--scenario", scenario.to_str().unwrap()], &out);
+        wait_for(&out.join("spec.json"));
+        std::thread::sleep(Duration::from_millis(after_ms));
+        launcher.kill().unwrap();
+        launcher.wait().unwrap();
+        let start = Instant::now();
+        loop {
+            let left = processes_of_run(&out);
+            if left.is_empty() {
+                break;
+            }
+            assert!(
+                start.elapsed() < Duration::from_secs(10),
+                "{} processes outlived a launcher killed {after_ms} ms into the spawn",
+                left.len()
+            );
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+    run_ok(&["clean"]);
+}
