@@ -74,6 +74,18 @@ fn run_id_of(out: &Path) -> String {
     spec["run"].as_str().unwrap().to_string()
 }
 
+/// Kills a launcher (and so, by their parent-death signal, its run) when a test ends
+/// early: a failed assertion must not leave a million-tick run behind.
+struct KillOnDrop(u32);
+
+impl Drop for KillOnDrop {
+    fn drop(&mut self) {
+        if alive(self.0) {
+            unsafe { libc::kill(self.0 as i32, libc::SIGKILL) };
+        }
+    }
+}
+
 fn launch(args: &[&str], out: &Path) -> Child {
     swarm()
         .args(args)
@@ -104,6 +116,7 @@ fn changing_the_scenario_file_while_a_run_starts_changes_nothing_in_it() {
         ],
         &out,
     );
+    let _reap_launcher = KillOnDrop(launcher.id());
     // The launcher has read the scenario once it wrote the spec; from then on the file is
     // anyone's. Every process (and a robot restarted later) reads the spec instead.
     wait_for(&out.join("spec.json"));
@@ -122,7 +135,9 @@ fn two_runs_on_one_output_directory_one_runs_and_the_other_exits_2() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "shared");
     let a = launch(&["run", "--seed", "1"], &out);
+    let _reap_a = KillOnDrop(a.id());
     let b = launch(&["run", "--seed", "2"], &out);
+    let _reap_b = KillOnDrop(b.id());
     let (code_a, err_a) = finish(a, Duration::from_secs(120), "run a");
     let (code_b, err_b) = finish(b, Duration::from_secs(120), "run b");
     let mut codes = [code_a, code_b];
@@ -151,6 +166,7 @@ fn clean_dry_run_lists_a_dead_runs_files_and_removes_none() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "dead");
     let mut launcher = launch(&["run", "--ticks", "1000000"], &out);
+    let _reap_launcher = KillOnDrop(launcher.id());
     wait_until_ticking(&out);
     let run = run_id_of(&out);
     assert_shm_present(&run);
@@ -182,6 +198,7 @@ fn sighup_from_a_closed_terminal_ends_a_run_like_sigterm() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "hup");
     let launcher = launch(&["run", "--ticks", "1000000"], &out);
+    let _reap_launcher = KillOnDrop(launcher.id());
     wait_until_ticking(&out);
     let run = run_id_of(&out);
     let children = processes_of_run(&out);
@@ -244,6 +261,7 @@ fn ctrl_c_while_robots_are_being_started_ends_the_run_as_interrupted() {
     let scenario = big_scenario(tmp.path(), 400);
     let out = out_dir(&tmp, "early");
     let launcher = launch(&["run", "--scenario", scenario.to_str().unwrap()], &out);
+    let _reap_launcher = KillOnDrop(launcher.id());
     // Once the spec is written the launcher starts spawning; interrupt it among the robots.
     wait_for(&out.join("spec.json"));
     let run = run_id_of(&out);
@@ -266,6 +284,7 @@ fn killing_the_launcher_at_any_moment_of_the_spawn_leaves_no_robot_behind() {
     for (i, after_ms) in [0u64, 40, 80, 120, 160, 200, 300].into_iter().enumerate() {
         let out = out_dir(&tmp, &format!("kill{i}"));
         let mut launcher = launch(&["run", "--scenario", scenario.to_str().unwrap()], &out);
+        let _reap_launcher = KillOnDrop(launcher.id());
         wait_for(&out.join("spec.json"));
         std::thread::sleep(Duration::from_millis(after_ms));
         launcher.kill().unwrap();
