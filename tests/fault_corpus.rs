@@ -305,3 +305,76 @@ fn killing_the_launcher_at_any_moment_of_the_spawn_leaves_no_robot_behind() {
     }
     run_ok(&["clean"]);
 }
+
+/// A tmpfs of `size` at a fresh directory under `tmp`, or why there cannot be one here.
+fn small_disk(tmp: &Path, size: &str) -> Result<PathBuf, String> {
+    let dir = tmp.join("disk");
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = std::process::Command::new("mount")
+        .args(["-t", "tmpfs", "-o", &format!("size={size}"), "tmpfs"])
+        .arg(&dir)
+        .output()
+        .map_err(|e| format!("mount: {e}"))?;
+    if !out.status.success() {
+        return Err(String::from_utf8_lossy(&out.stderr).trim().to_string());
+    }
+    Ok(dir)
+}
+
+fn unmount(dir: &Path) {
+    let _ = std::process::Command::new("umount").arg(dir).status();
+}
+
+#[test]
+fn a_full_disk_costs_the_figures_first_and_leaves_no_torn_file() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let disk = match small_disk(tmp.path(), "200k") {
+        Ok(d) => d,
+        Err(why) => {
+            eprintln!("SKIPPED: this machine gives no tmpfs to the tests ({why})");
+            return;
+        }
+    };
+    let result = std::panic::catch_unwind(|| {
+        for (name, extra) in [("no-trace", &["--no-trace"][..]), ("trace", &[][..])] {
+            let out = disk.join(name);
+            let mut args = vec!["run"];
+            args.extend_from_slice(extra);
+            let launcher = launch(&args, &out);
+            let _reap = KillOnDrop(launcher.id());
+            let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
+            // The report is there, whole, whatever else did not fit.
+            let r = report(&out);
+            let names: Vec<String> = std::fs::read_dir(&out)
+                .unwrap()
+                .flatten()
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect();
+            assert!(
+                !names.iter().any(|n| n.ends_with(".tmp")),
+                "{name}: a temporary file was left: {names:?}"
+            );
+            if name == "trace" {
+                let trace = std::fs::read(out.join("trace.csv")).unwrap();
+                assert_eq!(trace.last(), Some(&b'\n'), "the trace ends mid-row");
+                assert_eq!(code, Some(1), "{stderr}");
+                assert!(
+                    r["failure"].as_str().unwrap_or("").contains("trace.csv"),
+                    "{r}"
+                );
+            } else if code != Some(0) {
+                // What did not fit is named: a figure.
+                assert!(
+                    stderr.contains(".svg") || stderr.contains(".png"),
+                    "{stderr}"
+                );
+            }
+            let _ = std::fs::remove_dir_all(&out);
+        }
+    });
+    unmount(&disk);
+    if let Err(panic) = result {
+        std::panic::resume_unwind(panic);
+    }
+}

@@ -119,6 +119,9 @@ fn killing_a_core_process_ends_the_run_cleanly(role: &str) {
     }
     let r = report(&out);
     assert_eq!(r["complete"], false);
+    // However the monitor died, the trace ends at a row boundary.
+    let trace = std::fs::read(out.join("trace.csv")).unwrap();
+    assert_eq!(trace.last(), Some(&b'\n'), "a torn last trace row");
     assert!(
         r["failure"].as_str().unwrap().contains(role),
         "{}",

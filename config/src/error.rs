@@ -3,7 +3,7 @@ use std::path::{Path, PathBuf};
 /// A scenario that cannot be used, with enough context for the user to fix it:
 /// the file, the line when the parser knows it, the field and what is wrong with it.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{}{}: field `{field}`: {problem}", file.display(), at_line(line))]
+#[error("{}", describe(file, line, field, problem))]
 pub struct ConfigError {
     /// The file the error is in.
     pub file: PathBuf,
@@ -58,7 +58,12 @@ fn key_on_line(text: &str, line: usize) -> Option<String> {
     (!key.is_empty() && !key.starts_with('[') && content.contains('=')).then(|| key.to_string())
 }
 
-/// `:<line>` when the line is known.
-fn at_line(line: &Option<usize>) -> String {
-    line.map_or(String::new(), |l| format!(":{l}"))
+/// `FILE[:LINE]: field `F`: PROBLEM`, or `--flag: PROBLEM` for a command-line override,
+/// which is the command line's value, not the file's.
+fn describe(file: &Path, line: &Option<usize>, field: &str, problem: &str) -> String {
+    if field.starts_with("--") {
+        return format!("{field}: {problem}");
+    }
+    let at = line.map_or(String::new(), |l| format!(":{l}"));
+    format!("{}{at}: field `{field}`: {problem}", file.display())
 }

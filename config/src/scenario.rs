@@ -233,6 +233,18 @@ impl ScenarioSource {
         if path.is_file() {
             return Ok(Self::File(path));
         }
+        if let Ok(meta) = std::fs::metadata(&path) {
+            let what = if meta.is_dir() {
+                "is a directory"
+            } else {
+                "is not a regular file (a FIFO, socket or device)"
+            };
+            return Err(ConfigError::new(
+                &path,
+                "scenario",
+                format!("{what}; give a scenario TOML file or a built-in name"),
+            ));
+        }
         let names: Vec<&str> = BUILTIN_SCENARIOS.iter().map(|(n, _)| *n).collect();
         Err(ConfigError::new(
             &path,

@@ -431,6 +431,8 @@ fn walk_model(
             toml::from_str(&text).map_err(|e| ConfigError::from_toml(&cal_path, &text, &e))?;
         check_transition(&cal.transition, cells)
             .map_err(|(f, p)| ConfigError::new(&cal_path, f, p))?;
+        check_distribution(&cal.initial, cells)
+            .map_err(|(f, p)| ConfigError::new(&cal_path, f.replace("motion.", ""), p))?;
         if cal.collision_rate.len() != cells
             || cal.collision_rate.iter().any(|r| !(0.0..=1.0).contains(r))
         {

@@ -112,28 +112,81 @@ pub const TRACE_FILE: &str = "trace.csv";
 pub const REPORT_FILE: &str = "report.json";
 
 impl Aggregator<std::io::BufWriter<std::fs::File>> {
-    /// Ends a run: flushes and syncs the trace, draws the figures, and writes the report
-    /// atomically (temporary file renamed into place), in that order, so a report on disk
-    /// means everything it names is there.
+    /// Ends a run: flushes and syncs the trace, writes the report atomically, then draws the
+    /// figures, in that order: what a run measured comes first, so a full disk costs figures
+    /// before the report. A trace that could not be written whole is named in the report's
+    /// `failure`; the first error (naming its file) is returned once everything that could
+    /// be written is.
     pub fn finish(self, dir: &std::path::Path, report: &Report) -> Result<(), String> {
         let series = self.series(&report.scenario);
-        if let Some(w) = self
+        let trace_path = dir.join(TRACE_FILE);
+        let trace = self
             .into_trace()
-            .map_err(|e| format!("writing {}: {e}", dir.join(TRACE_FILE).display()))?
-        {
-            w.into_inner()
-                .map_err(|e| e.into_error())
-                .and_then(|f| f.sync_all())
-                .map_err(|e| format!("writing {}: {e}", dir.join(TRACE_FILE).display()))?;
+            .and_then(|w| match w {
+                Some(w) => w
+                    .into_inner()
+                    .map_err(|e| e.into_error())
+                    .and_then(|f| f.sync_all()),
+                None => Ok(()),
+            })
+            .map_err(|e| format!("writing {}: {e}", trace_path.display()));
+        let mut report = report.clone();
+        if let Err(e) = &trace {
+            let _ = truncate_to_last_row(&trace_path);
+            report.complete = false;
+            report.failure = Some(format!("{e}; the trace is incomplete"));
         }
+        let path = dir.join(REPORT_FILE);
+        let text = report.to_json() + "\n";
+        let mut written = write_atomic(&path, text.as_bytes());
+        if written.is_err() && trace.is_err() {
+            // The disk the trace filled: the report matters more than the trace's last rows.
+            let room = text.len() as u64 + 4096;
+            if shorten_by_rows(&trace_path, room).is_ok() {
+                written = write_atomic(&path, text.as_bytes());
+            }
+        }
+        let written = written.map_err(|e| format!("writing {}: {e}", path.display()));
+        trace?;
+        written?;
         if !series.ticks.is_empty() {
             plots::write_run_plots(dir, &series)?;
             plots::write_reliability_plot(dir, &report.scenario, &report.calibration)?;
         }
-        let path = dir.join(REPORT_FILE);
-        write_atomic(&path, (report.to_json() + "\n").as_bytes())
-            .map_err(|e| format!("writing {}: {e}", path.display()))
+        Ok(())
     }
+}
+
+/// Cuts a CSV file after its last complete row (a writer that stopped mid-row, killed or out
+/// of disk, leaves a torn one that would still parse). Returns the bytes cut.
+pub fn truncate_to_last_row(path: &std::path::Path) -> std::io::Result<u64> {
+    use std::io::{Read, Seek, SeekFrom};
+    let mut file = std::fs::OpenOptions::new()
+        .read(true)
+        .write(true)
+        .open(path)?;
+    let len = file.metadata()?.len();
+    let tail = len.min(1 << 16);
+    file.seek(SeekFrom::Start(len - tail))?;
+    let mut buf = Vec::with_capacity(tail as usize);
+    file.read_to_end(&mut buf)?;
+    let keep = match buf.iter().rposition(|b| *b == b'\n') {
+        Some(i) => len - tail + i as u64 + 1,
+        None if len > tail => return Ok(0),
+        None => 0,
+    };
+    file.set_len(keep)?;
+    Ok(len - keep)
+}
+
+/// Cuts at least `bytes` off the end of a CSV file, at a row boundary.
+fn shorten_by_rows(path: &std::path::Path, bytes: u64) -> std::io::Result<()> {
+    let len = std::fs::metadata(path)?.len();
+    std::fs::OpenOptions::new()
+        .write(true)
+        .open(path)?
+        .set_len(len.saturating_sub(bytes))?;
+    truncate_to_last_row(path).map(|_| ())
 }
 
 /// Writes `bytes` to `path` through a temporary file in the same directory, synced and

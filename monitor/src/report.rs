@@ -293,7 +293,11 @@ impl ReportFile {
         match self {
             ReportFile::Monitor(r) => {
                 r.complete = false;
-                r.failure = Some(failure.to_string());
+                // The monitor's own reason (a file it could not write) stays, after ours.
+                r.failure = Some(match r.failure.take() {
+                    Some(own) => format!("{failure} ({own})"),
+                    None => failure.to_string(),
+                });
             }
             ReportFile::Launcher(r) => r.failure = failure.to_string(),
         }

@@ -81,11 +81,7 @@ pub fn check_machine_limits(robots: u32, shard_size: u32, processes: u64) -> Res
             ));
         }
     }
-    use procfs::Current;
-    let available = procfs::Meminfo::current()
-        .ok()
-        .and_then(|m| m.mem_available);
-    if let Some(bytes) = available {
+    if let Some(bytes) = available_memory() {
         let needed = u64::from(robots) * BYTES_PER_ROBOT;
         if needed > bytes {
             return Err(format!(
@@ -96,6 +92,35 @@ pub fn check_machine_limits(robots: u32, shard_size: u32, processes: u64) -> Res
         }
     }
     Ok(())
+}
+
+/// `MemAvailable` in bytes.
+fn available_memory() -> Option<u64> {
+    use procfs::Current;
+    procfs::Meminfo::current().ok()?.mem_available
+}
+
+/// Memory the monitor (or an in-process run) keeps for a run of `robots` robots and
+/// `ticks` ticks: every robot's bit and true cell of every tick (3 bytes, the offline
+/// smoother's input) and a few numbers per tick (the curves of the figures).
+pub fn run_history_bytes(robots: u32, ticks: u32) -> u64 {
+    u64::from(robots) * u64::from(ticks) * 3 + u64::from(ticks) * 64
+}
+
+/// Checks that the history a run of `robots` x `ticks` keeps fits in the machine's
+/// available memory; the error names the flags to change.
+pub fn check_run_size(robots: u32, ticks: u32) -> Result<(), String> {
+    let needed = run_history_bytes(robots, ticks);
+    match available_memory() {
+        Some(bytes) if needed > bytes => Err(format!(
+            "--ticks {ticks} with --robots {robots}: the monitor keeps every robot's bit and \
+             cell of every tick for the offline smoother, about {} MiB, more than the {} MiB of \
+             memory available; run fewer ticks or robots",
+            needed >> 20,
+            bytes >> 20
+        )),
+        _ => Ok(()),
+    }
 }
 
 #[cfg(test)]

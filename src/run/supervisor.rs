@@ -447,6 +447,14 @@ impl Supervisor {
     /// the launcher knows instead, so a failed run always leaves `report.json` with
     /// `complete: false` and the reason.
     fn ensure_report(&self, failure: &str, last_tick: u32) {
+        // A monitor that died mid-row leaves a torn last row; the trace ends at a row.
+        let trace = self.out.join(output::TRACE);
+        if trace.exists()
+            && let Ok(cut) = swarm_monitor::truncate_to_last_row(&trace)
+            && cut > 0
+        {
+            tracing::warn!("{}: cut a torn last row ({cut} bytes)", trace.display());
+        }
         let mut report = match ReportFile::read(&self.out) {
             Some(report) => report,
             None if self.out.join(output::REPORT).exists() => {
@@ -602,7 +610,9 @@ impl Supervisor {
         }
         self.usage.robot_pss_kib_mean = self.usage.robot.pss_kib_mean();
         let usage = serde_json::to_string_pretty(&self.usage).expect("usage serialises");
-        if let Err(e) = std::fs::write(self.out.join("processes.json"), usage + "\n") {
+        if let Err(e) =
+            output::write_atomic(&self.out.join("processes.json"), (usage + "\n").as_bytes())
+        {
             tracing::warn!("writing processes.json: {e}");
         }
         let left = cleanup::run_files(&self.run);
