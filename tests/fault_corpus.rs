@@ -378,3 +378,78 @@ fn a_full_disk_costs_the_figures_first_and_leaves_no_torn_file() {
         std::panic::resume_unwind(panic);
     }
 }
+
+/// `swarm` with a resource limit set in the child only (as `ulimit` would in a shell).
+fn swarm_with_limit(resource: rustix::process::Resource, value: u64) -> std::process::Command {
+    use std::os::unix::process::CommandExt;
+    let mut cmd = swarm();
+    // SAFETY: setrlimit is a plain system call, safe between fork and exec.
+    unsafe {
+        cmd.pre_exec(move || {
+            let limit = rustix::process::Rlimit {
+                current: Some(value),
+                maximum: Some(value),
+            };
+            rustix::process::setrlimit(resource, limit).map_err(std::io::Error::from)
+        });
+    }
+    cmd
+}
+
+#[test]
+fn a_too_low_open_file_limit_is_refused_before_anything_starts() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "fd");
+    let before = cleanup_runs();
+    let result = swarm_with_limit(rustix::process::Resource::Nofile, 64)
+        .args(["run", "--quiet", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert_eq!(result.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("RLIMIT_NOFILE") && stderr.contains("ulimit -n"),
+        "{stderr}"
+    );
+    assert!(!out.exists());
+    assert_eq!(cleanup_runs(), before, "shared memory was created");
+}
+
+#[test]
+fn the_process_limit_counts_this_users_tasks_and_not_for_root() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "nproc");
+    // 48 processes under a limit of 60: the machine's other processes do not count, and
+    // for root (which the kernel does not limit) nothing does.
+    let result = swarm_with_limit(rustix::process::Resource::Nproc, 60)
+        .args(["run", "--quiet", "--ticks", "50", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    if rustix::process::getuid().is_root() {
+        assert_eq!(result.status.code(), Some(0), "{stderr}");
+        assert_eq!(report(&out)["complete"], true);
+    } else {
+        // An unprivileged user with other tasks running may really not fit; then the
+        // message says how many this user runs.
+        assert!(
+            result.status.code() == Some(0) || stderr.contains("this user already runs"),
+            "{stderr}"
+        );
+    }
+}
+
+/// Runs with files in /dev/shm.
+fn cleanup_runs() -> usize {
+    std::fs::read_dir("/dev/shm")
+        .map(|d| {
+            d.flatten()
+                .filter(|e| e.file_name().to_string_lossy().starts_with("swarm_"))
+                .count()
+        })
+        .unwrap_or(0)
+}

@@ -62,13 +62,20 @@ pub fn check_machine_limits(robots: u32, shard_size: u32, processes: u64) -> Res
              more than kernel.pid_max = {pid_max} (raise it: sysctl -w kernel.pid_max=4194304)"
         ));
     }
+    // RLIMIT_NPROC counts the tasks (threads included) of this user, and the kernel does not
+    // enforce it for root.
+    let uid = rustix::process::getuid();
     if let Some(nproc) = getrlimit(Resource::Nproc).current
-        && running + processes > nproc
+        && !uid.is_root()
     {
-        return Err(format!(
-            "--robots {robots}: the run needs {processes} processes, more than the process \
-             limit RLIMIT_NPROC = {nproc} allows (raise it with `ulimit -u`)"
-        ));
+        let mine = tasks_of_user(uid.as_raw());
+        if mine + processes > nproc {
+            return Err(format!(
+                "--robots {robots}: the run needs {processes} processes and this user already runs \
+                 {mine} tasks, more than the process limit RLIMIT_NPROC = {nproc} allows (raise \
+                 it with `ulimit -u`)"
+            ));
+        }
     }
     if let Ok(max_maps) = procfs::sys::vm::max_map_count() {
         let needed = u64::from(shard_size) * MAPS_PER_ROBOT_IN_SHARD + 512;
@@ -90,6 +97,33 @@ pub fn check_machine_limits(robots: u32, shard_size: u32, processes: u64) -> Res
                 bytes >> 20
             ));
         }
+    }
+    Ok(())
+}
+
+/// Tasks (threads) of the processes of user `uid`, as RLIMIT_NPROC counts them.
+fn tasks_of_user(uid: u32) -> u64 {
+    let Ok(all) = procfs::process::all_processes() else {
+        return 0;
+    };
+    all.flatten()
+        .filter(|p| p.uid().is_ok_and(|u| u == uid))
+        .filter_map(|p| p.stat().ok())
+        .map(|s| s.num_threads.max(1) as u64)
+        .sum()
+}
+
+/// Checks that a shard of `shard_size` robots fits the open-file limit; the error says
+/// what to raise.
+pub fn check_open_files(shard_size: u32) -> Result<(), String> {
+    let limit = open_file_limit();
+    let needed = FDS_OF_A_SHARD + u64::from(shard_size) * FDS_PER_ROBOT_IN_SHARD;
+    if needed > limit {
+        return Err(format!(
+            "the open-file limit RLIMIT_NOFILE = {limit} is too low: a shard process of \
+             {shard_size} robots needs about {needed} (raise it with `ulimit -n`, e.g. \
+             `ulimit -n 4096`)"
+        ));
     }
     Ok(())
 }
