@@ -44,14 +44,7 @@ fn wait_for(path: &Path) {
 
 /// Waits until the run in `out` is ticking (its trace grows past its first rows).
 fn wait_until_ticking(out: &Path) {
-    let start = Instant::now();
-    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < 20_000 {
-        assert!(
-            start.elapsed() < Duration::from_secs(60),
-            "the run never started ticking"
-        );
-        std::thread::sleep(Duration::from_millis(10));
-    }
+    wait_for_trace(out, 20_000);
 }
 
 /// Every process whose command line names the spec of the run in `out`.

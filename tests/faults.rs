@@ -31,14 +31,7 @@ fn start_long_run_with(out: &Path, robots: &str, extra: &[&str]) -> Child {
         .args(extra)
         .spawn()
         .unwrap();
-    let start = Instant::now();
-    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < 20_000 {
-        assert!(
-            start.elapsed() < Duration::from_secs(60),
-            "run never started"
-        );
-        std::thread::sleep(Duration::from_millis(20));
-    }
+    wait_for_trace(out, 20_000);
     launcher
 }
 
@@ -61,14 +54,7 @@ fn run_id(launcher: &Child) -> String {
 /// Waits until the run behind `launcher` is ticking (its trace grows), then SIGKILLs the
 /// process of robot `robot`; returns the run id.
 fn kill_robot_once_ticking(launcher: &Child, out: &Path, robot: u32) -> String {
-    let start = Instant::now();
-    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < 100_000 {
-        assert!(
-            start.elapsed() < Duration::from_secs(60),
-            "run never started"
-        );
-        std::thread::sleep(Duration::from_millis(10));
-    }
+    wait_for_trace(out, 100_000);
     assert_shm_present(&run_id(launcher));
     let index = robot.to_string();
     let victim = children_of(launcher.id())

@@ -2,7 +2,7 @@
 
 mod common;
 
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use common::*;
 
@@ -119,15 +119,7 @@ fn robot_processes_use_no_cpu_while_the_world_is_paused() {
         .spawn()
         .unwrap();
 
-    // Wait until the run is ticking: the trace grows.
-    let start = Instant::now();
-    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < 50_000 {
-        assert!(
-            start.elapsed() < Duration::from_secs(60),
-            "run never started"
-        );
-        std::thread::sleep(Duration::from_millis(20));
-    }
+    wait_for_trace(&out, 50_000);
     let children = children_of(launcher.id());
     assert_shm_present(&spec_run_id(&children[0].1));
     let world = children

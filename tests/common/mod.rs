@@ -150,3 +150,16 @@ pub fn spec_run_id(args: &[String]) -> String {
         .expect("the spec names its run")
         .to_string()
 }
+
+/// Waits until the run writing to `out` has written `bytes` of trace (it is ticking);
+/// fails after a minute.
+pub fn wait_for_trace(out: &Path, bytes: u64) {
+    let start = Instant::now();
+    while std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len()) < bytes {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "the run never started ticking"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+}
