@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
 use swarm_config::Estimator;
+use swarm_wire::settings::MAX_WINDOW;
 use swarm_wire::spec::IndexRange;
 
 #[derive(Debug, Parser)]
@@ -104,7 +105,7 @@ pub struct RunArgs {
     pub in_process: bool,
     /// Ticks the world may run ahead of the slowest robot (1 = lockstep). Robots are woken
     /// once per batch, which is where shared memory pays.
-    #[arg(long, default_value_t = 1, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_WINDOW)))]
     pub window: u32,
     /// Robots per shard process (default: as many as one process's open-file limit allows,
     /// at most 500).

@@ -394,7 +394,7 @@ fn a_too_low_open_file_limit_is_refused_before_anything_starts() {
     let _serial = one_at_a_time();
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "fd");
-    let before = cleanup_runs();
+    let before = swarm_files_in_shm();
     let result = swarm_with_limit(rustix::process::Resource::Nofile, 64)
         .args(["run", "--quiet", "--out"])
         .arg(&out)
@@ -407,7 +407,7 @@ fn a_too_low_open_file_limit_is_refused_before_anything_starts() {
         "{stderr}"
     );
     assert!(!out.exists());
-    assert_eq!(cleanup_runs(), before, "shared memory was created");
+    assert_eq!(swarm_files_in_shm(), before, "shared memory was created");
 }
 
 #[test]
@@ -436,8 +436,8 @@ fn the_process_limit_counts_this_users_tasks_and_not_for_root() {
     }
 }
 
-/// Runs with files in /dev/shm.
-fn cleanup_runs() -> usize {
+/// Entries of any run in /dev/shm.
+fn swarm_files_in_shm() -> usize {
     std::fs::read_dir("/dev/shm")
         .map(|d| {
             d.flatten()

@@ -74,6 +74,7 @@ pub struct Aggregator<W: Write> {
     /// Each robot's last process id, so the set above is touched only when one changes.
     last_pid: Vec<Option<u32>>,
     scores: Scores,
+    /// Message counts but `lost`, which `liveness` keeps.
     counts: Counts,
     liveness: Liveness,
     entropy_per_tick: Vec<f64>,

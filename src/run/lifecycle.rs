@@ -191,6 +191,25 @@ impl Lifecycle {
         }
     }
 
+    /// A status line read after the run ended (while it was being stopped): the lead's
+    /// `done` and the robots' host joining or leaving still count; nothing else changes.
+    pub fn on_late_status(&mut self, role: Role, status: Status) -> Vec<Action> {
+        match status {
+            Status::Done if role == self.lead && !self.lead_done() => {
+                self.phase = Phase::Finishing {
+                    since: Duration::ZERO,
+                };
+                Vec::new()
+            }
+            Status::HostJoined { name } if role == Role::Gateway => {
+                self.host = Some(name.clone());
+                vec![Action::HostJoined { name }]
+            }
+            Status::HostLost { tick } if role == Role::Gateway => vec![Action::HostLost { tick }],
+            _ => Vec::new(),
+        }
+    }
+
     /// Takes in `event`, which happened `now` after supervision started, and returns what
     /// to do about it.
     pub fn on(&mut self, event: Event, now: Duration) -> Vec<Action> {
@@ -314,6 +333,22 @@ mod tests {
             success: false,
             how: "was killed by signal 9".into(),
         }
+    }
+
+    #[test]
+    fn status_read_while_stopping_still_counts_the_leads_done_and_the_host() {
+        let mut l = life(false);
+        l.on(Event::Signal(2), secs(1));
+        assert!(!l.lead_done());
+        assert!(l.on_late_status(Role::World, Status::Done).is_empty());
+        assert!(!l.lead_done());
+        l.on_late_status(Role::Monitor, Status::Done);
+        assert!(l.lead_done());
+        assert_eq!(
+            l.on_late_status(Role::Gateway, Status::HostLost { tick: 4 }),
+            vec![Action::HostLost { tick: 4 }]
+        );
+        assert_eq!(l.outcome(), Some(&Outcome::Interrupted(2)));
     }
 
     #[test]

@@ -63,34 +63,23 @@ pub fn run_site(spec: &RunSpec, spec_path: &Path, options: &Options, site: Site)
 }
 
 struct Supervisor {
-    run: String,
-    scenario: String,
-    robots: u32,
-    seed: u64,
-    ticks: u32,
+    spec: RunSpec,
+    options: Options,
     /// Where the report is (the run's host), or the robots' host's scratch directory.
     out: PathBuf,
-    connect_timeout: Duration,
-    stop_grace: Duration,
     stop: StopFlag,
     pgid: i32,
     children: HashMap<i32, (Role, Child)>,
-    exited: HashMap<Role, ExitStatus>,
     status: mpsc::Receiver<(Role, Status)>,
     readers: Vec<std::thread::JoinHandle<()>>,
     bar: ProgressBar,
     usage: ProcessReport,
     first_spawn: Option<Instant>,
-    shard_size: u32,
     /// Each shard's stdin, on which it learns which of its robots died.
     shard_control: HashMap<u32, std::process::ChildStdin>,
-    restart_robots: bool,
-    restarts: HashMap<u32, u32>,
     exe: PathBuf,
     /// The run spec every child reads.
     spec_path: PathBuf,
-    /// Whether this host has a gateway.
-    gateway: bool,
     site: Site,
     /// The robots' host behind the gateway: its name once it joined, the tick it was lost.
     host: Option<String>,
@@ -100,10 +89,11 @@ struct Supervisor {
     status_tx: Option<mpsc::Sender<(Role, Status)>>,
 }
 
-/// The command line of a child: its role, the spec, and its index if it has one.
-fn child_args(role: Role, spec: &Path) -> Vec<String> {
+/// The command line of a child: its role, the spec, and its index if it has one; `join`: a
+/// restarted robot, which joins at the first tick it is sent.
+fn child_args(role: Role, spec: &Path, join: bool) -> Vec<String> {
     let spec = spec.display().to_string();
-    match role {
+    let mut args: Vec<String> = match role {
         Role::World => vec!["world".into(), "--spec".into(), spec],
         Role::Monitor => vec!["monitor".into(), "--spec".into(), spec],
         Role::Gateway => vec!["gateway".into(), "--spec".into(), spec],
@@ -121,7 +111,11 @@ fn child_args(role: Role, spec: &Path) -> Vec<String> {
             "--robot".into(),
             i.to_string(),
         ],
+    };
+    if join {
+        args.push("--join".into());
     }
+    args
 }
 
 impl Supervisor {
@@ -161,18 +155,15 @@ impl Supervisor {
         );
         let (tx, rx) = mpsc::channel();
         Ok(Self {
-            run: run.clone(),
-            scenario: spec.scenario.name.clone(),
-            robots,
-            seed: spec.seed,
-            ticks,
+            spec: spec.clone(),
+            options: Options {
+                connect_timeout: options.connect_timeout.max(Duration::from_secs(1)),
+                ..options.clone()
+            },
             out,
-            connect_timeout: options.connect_timeout.max(Duration::from_secs(1)),
-            stop_grace: options.stop_grace,
             stop: stop.clone(),
             pgid: 0,
             children: HashMap::new(),
-            exited: HashMap::new(),
             status: rx,
             readers: Vec::new(),
             bar,
@@ -183,14 +174,10 @@ impl Supervisor {
                 ..ProcessReport::default()
             },
             first_spawn: None,
-            shard_size: spec.shard_size,
             shard_control: HashMap::new(),
-            restart_robots: options.restart_robots,
-            restarts: HashMap::new(),
-            exe: exe.clone(),
+            exe,
             spec_path: spec_path.to_path_buf(),
-            gateway: spec.gateway.is_some(),
-            site: site.clone(),
+            site,
             host: None,
             host_lost: None,
             status_tx: Some(tx),
@@ -208,7 +195,7 @@ impl Supervisor {
             first.extend([Role::Monitor, Role::World]);
         }
         first.extend(site.shards.iter().map(|&k| Role::Shard(k)));
-        if self.gateway {
+        if self.spec.gateway.is_some() {
             first.push(Role::Gateway);
         }
         let ready = first.len();
@@ -216,7 +203,7 @@ impl Supervisor {
             if self.stop.is_set() {
                 return Ok(());
             }
-            self.spawn(role, Some(tx.clone()))?;
+            self.spawn(role, Some(tx.clone()), false)?;
         }
         drop(tx);
         self.await_ready(ready)?;
@@ -224,26 +211,22 @@ impl Supervisor {
             if self.stop.is_set() {
                 return Ok(());
             }
-            self.spawn(Role::Robot(i), None)?;
+            self.spawn(Role::Robot(i), None, false)?;
         }
         self.bar.set_message("connecting");
         Ok(())
     }
 
+    /// Starts the process of `role` (`join`: a restarted robot); its status lines go to
+    /// `status`, if given.
     fn spawn(
         &mut self,
         role: Role,
         status: Option<mpsc::Sender<(Role, Status)>>,
+        join: bool,
     ) -> Result<(), String> {
-        let mut args = child_args(role, &self.spec_path);
-        // A restarted robot joins at the first tick it is sent.
-        if let Role::Robot(i) = role
-            && self.restarts.get(&i).is_some_and(|n| *n > 0)
-        {
-            args.push("--join".into());
-        }
         let mut cmd = Command::new(&self.exe);
-        cmd.args(args)
+        cmd.args(child_args(role, &self.spec_path, join))
             // A shard reads the names of dead robots of its group on its stdin.
             .stdin(if matches!(role, Role::Shard(_)) {
                 Stdio::piped()
@@ -321,9 +304,7 @@ impl Supervisor {
             if let Some((role, _child)) = self.children.remove(&pid) {
                 let cpu = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
                 self.group(role).cpu_s_total += cpu(usage.ru_utime) + cpu(usage.ru_stime);
-                let status = ExitStatus::from_raw(raw);
-                self.exited.insert(role, status);
-                ended.push((role, status, pid));
+                ended.push((role, ExitStatus::from_raw(raw), pid));
             }
         }
         ended
@@ -356,12 +337,12 @@ impl Supervisor {
         self.usage.sample_tick = tick;
         self.usage.shm_bytes = resources::shm_bytes(
             Path::new("/dev/shm"),
-            &swarm_transport::run_prefix(&self.run),
+            &swarm_transport::run_prefix(&self.spec.run),
         );
     }
 
     fn await_ready(&mut self, processes: usize) -> Result<(), String> {
-        let deadline = Instant::now() + self.connect_timeout;
+        let deadline = Instant::now() + self.options.connect_timeout;
         let mut ready = 0;
         while ready < processes {
             if let Some((role, status, _)) = self.reap().first() {
@@ -397,7 +378,7 @@ impl Supervisor {
             return;
         }
         self.signal_all(Signal::TERM);
-        let deadline = Instant::now() + self.stop_grace;
+        let deadline = Instant::now() + self.options.stop_grace;
         let signals = self.stop.count();
         // A further SIGINT/SIGTERM while stopping means: now.
         while !self.children.is_empty()
@@ -424,14 +405,14 @@ impl Supervisor {
     /// services, so that place is released first (iceoryx2's dead-node clean-up); the new
     /// process joins at the first tick it is sent.
     fn restart_robot(&mut self, robot: u32) -> Result<(), String> {
-        cleanup::remove_dead_nodes(&self.run).map_err(|e| e.to_string())?;
-        self.spawn(Role::Robot(robot), None)
+        cleanup::remove_dead_nodes(&self.spec.run).map_err(|e| e.to_string())?;
+        self.spawn(Role::Robot(robot), None, true)
     }
 
     /// Tells robot `robot`'s shard that its process is gone.
     fn report_dead_robot(&mut self, robot: u32, pid: i32) {
         use std::io::Write;
-        let shard = robot / self.shard_size;
+        let shard = self.spec.limits().shard_of(robot);
         let line = control::line(&Control::RobotDead {
             robot,
             pid: pid as u32,
@@ -465,11 +446,11 @@ impl Supervisor {
                 return;
             }
             None => ReportFile::Launcher(LauncherReport {
-                run: self.run.clone(),
-                scenario: self.scenario.clone(),
-                robots: self.robots,
-                ticks: self.ticks,
-                seed: self.seed,
+                run: self.spec.run.clone(),
+                scenario: self.spec.scenario.name.clone(),
+                robots: self.spec.robots(),
+                ticks: self.spec.ticks(),
+                seed: self.spec.seed,
                 complete: false,
                 failure: String::new(),
                 written_by: "launcher (the monitor left no report)".into(),
@@ -504,8 +485,7 @@ impl Supervisor {
     fn apply(&mut self, action: Action) {
         match action {
             Action::ReportDeadRobot { robot, pid } => self.report_dead_robot(robot, pid),
-            Action::RestartRobot { robot, restart } => {
-                self.restarts.insert(robot, restart);
+            Action::RestartRobot { robot, .. } => {
                 if let Err(e) = self.restart_robot(robot) {
                     tracing::error!("restarting robot {robot}: {e}");
                 }
@@ -538,9 +518,9 @@ impl Supervisor {
         let started = Instant::now();
         let mut life = Lifecycle::new(
             self.site.main,
-            self.ticks,
-            self.connect_timeout,
-            self.restart_robots,
+            self.spec.ticks(),
+            self.options.connect_timeout,
+            self.options.restart_robots,
             self.site.stop_on_host_loss,
             &self.site.host_label,
         );
@@ -584,29 +564,23 @@ impl Supervisor {
         }
         let outcome = life.outcome().cloned().unwrap_or(Outcome::Completed);
         let last_tick = life.last_tick();
-        let mut lead_done = life.lead_done();
         self.bar.finish_and_clear();
         self.shut_down();
-        // The readers end at the children's EOF; then every status line is in the channel.
+        // The readers end at the children's EOF; then every status line is in the channel,
+        // and those written while the run was stopping still count (the monitor's `done`,
+        // the robots' host coming or going).
         for reader in self.readers.drain(..) {
             let _ = reader.join();
         }
-        let lead = if self.site.main {
-            Role::Monitor
-        } else {
-            Role::Gateway
-        };
-        while let Ok((role, s)) = self.status.try_recv() {
-            match s {
-                Status::Done if role == lead => lead_done = true,
-                Status::HostLost { tick } => self.host_lost = Some(tick),
-                Status::HostJoined { name } => self.host = Some(name),
-                _ => {}
+        while let Ok((role, status)) = self.status.try_recv() {
+            for action in life.on_late_status(role, status) {
+                self.apply(action);
             }
         }
-        match cleanup::remove_run(&self.run) {
-            Ok(_) => {}
-            Err(e) => tracing::warn!("cleaning shared memory of run {}: {e}", self.run),
+        let lead_done = life.lead_done();
+        let run = &self.spec.run;
+        if let Err(e) = cleanup::remove_run(run) {
+            tracing::warn!("cleaning shared memory of run {run}: {e}");
         }
         self.usage.robot_pss_kib_mean = self.usage.robot.pss_kib_mean();
         let usage = serde_json::to_string_pretty(&self.usage).expect("usage serialises");
@@ -615,16 +589,16 @@ impl Supervisor {
         {
             tracing::warn!("writing processes.json: {e}");
         }
-        let left = cleanup::run_files(&self.run);
+        let left = cleanup::run_files(&self.spec.run);
         if !left.is_empty() {
             tracing::warn!(
                 "{} shared-memory files of run {} remain",
                 left.len(),
-                self.run
+                self.spec.run
             );
         }
 
-        if self.gateway && self.site.main {
+        if self.spec.gateway.is_some() && self.site.main {
             self.note_remote_host();
         }
         match outcome {

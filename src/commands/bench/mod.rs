@@ -19,6 +19,7 @@ use swarm_monitor::{Report, ReportFile};
 use crate::cli::BenchArgs;
 use crate::cli::parse_counts;
 use crate::run::resources::{GroupUsage, ProcessReport};
+use swarm_wire::settings::MAX_WINDOW;
 
 /// What one transport measured at one N and window.
 #[derive(Debug, Clone, Default, Serialize)]
@@ -242,8 +243,10 @@ pub fn run(args: BenchArgs) -> ExitCode {
         Err(e) => return bad(format!("--robots {}: {e}", args.robots)),
     };
     let windows: Vec<u32> = match parse_counts(&args.window) {
-        Ok(v) if v.iter().all(|w| *w <= 1024) => v.into_iter().map(|w| w as u32).collect(),
-        Ok(_) => return bad(format!("--window {}: at most 1024", args.window)),
+        Ok(v) if v.iter().all(|w| *w <= MAX_WINDOW as usize) => {
+            v.into_iter().map(|w| w as u32).collect()
+        }
+        Ok(_) => return bad(format!("--window {}: at most {MAX_WINDOW}", args.window)),
         Err(e) => return bad(format!("--window {}: {e}", args.window)),
     };
     let out = args
