@@ -112,8 +112,13 @@ pub struct RunArgs {
     #[arg(long, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..))]
     pub shard_size: Option<u32>,
     /// Seconds to wait for every process to connect before giving up.
-    #[arg(long, default_value_t = 60.0)]
+    #[arg(long, default_value_t = 60.0, value_parser = parse_timeout)]
     pub connect_timeout: f64,
+    /// Seconds a robot may take to answer a tick before its shard stands in for it (counted
+    /// `late`); the world, the shards and the monitor get three times as long, after which
+    /// the run ends naming the one that stalled. Stretched by the machine's load.
+    #[arg(long, default_value_t = swarm_wire::deadline::DEFAULT_DEADLINE_S, value_parser = parse_deadline)]
+    pub deadline: f64,
     /// Seconds the launcher gives its processes to stop after SIGTERM before it kills them
     /// (a second Ctrl-C kills them at once).
     #[arg(long, default_value_t = 2.0, value_parser = parse_seconds)]
@@ -157,6 +162,7 @@ impl Default for RunArgs {
             window: 1,
             shard_size: None,
             connect_timeout: 60.0,
+            deadline: swarm_wire::deadline::DEFAULT_DEADLINE_S,
             stop_grace: 2.0,
             restart_robots: false,
             no_trace: false,
@@ -322,11 +328,28 @@ impl ModelArgs {
 }
 
 /// A non-negative, finite number of seconds.
-fn parse_seconds(s: &str) -> Result<f64, String> {
+/// Longest time any time flag accepts, seconds (a day).
+pub const MAX_SECONDS: f64 = 86_400.0;
+
+fn seconds_in(s: &str, min: f64, max: f64) -> Result<f64, String> {
     match s.parse::<f64>() {
-        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
-        _ => Err(format!("{s:?} is not a number of seconds (0 or more)")),
+        Ok(v) if v.is_finite() && v >= min && v <= max => Ok(v),
+        _ => Err(format!(
+            "{s:?} is not a number of seconds from {min} to {max}"
+        )),
     }
+}
+
+fn parse_seconds(s: &str) -> Result<f64, String> {
+    seconds_in(s, 0.0, MAX_SECONDS)
+}
+
+fn parse_timeout(s: &str) -> Result<f64, String> {
+    seconds_in(s, 1.0, MAX_SECONDS)
+}
+
+fn parse_deadline(s: &str) -> Result<f64, String> {
+    seconds_in(s, 0.05, swarm_wire::deadline::MAX_DEADLINE_S)
 }
 
 /// Most values a list flag may expand to.
@@ -389,7 +412,7 @@ pub struct HostArgs {
     #[arg(long, default_value = "host")]
     pub name: String,
     /// Seconds to wait for the run to answer on the link.
-    #[arg(long, default_value_t = 30.0)]
+    #[arg(long, default_value_t = 30.0, value_parser = parse_timeout)]
     pub connect_timeout: f64,
     /// Print nothing but errors.
     #[arg(long, short)]

@@ -153,10 +153,10 @@ pub fn summary(report: &ReportFile, dir: &Path) -> String {
                 ("ticks", format!("{} of {}", r.ticks_completed, r.ticks)),
                 ("complete", yes_no(r.complete)),
                 (
-                    "observations sent / estimates received / lost",
+                    "observations sent / estimates received / lost / late",
                     format!(
-                        "{} / {} / {}",
-                        r.observations_sent, r.estimates_received, r.lost
+                        "{} / {} / {} / {}",
+                        r.observations_sent, r.estimates_received, r.lost, r.late
                     ),
                 ),
                 ("exact", pct(r.accuracy.exact)),

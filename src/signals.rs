@@ -58,6 +58,24 @@ impl StopFlag {
     }
 }
 
+/// Set when SIGTSTP (Ctrl-Z) arrives, which then no longer stops the process by itself: the
+/// launcher stops its children first.
+pub struct SuspendFlag(Arc<AtomicBool>);
+
+impl SuspendFlag {
+    /// Installs the SIGTSTP handler.
+    pub fn install() -> Self {
+        let flag = Arc::new(AtomicBool::new(false));
+        let _ = signal_hook::flag::register(signal_hook::consts::SIGTSTP, flag.clone());
+        Self(flag)
+    }
+
+    /// Whether SIGTSTP arrived since the last call.
+    pub fn take(&self) -> bool {
+        self.0.swap(false, Ordering::SeqCst)
+    }
+}
+
 /// `CLOCK_MONOTONIC` in nanoseconds: one clock for every process on the machine, so a
 /// timestamp taken in the world can be compared with one taken in the monitor.
 pub fn monotonic_ns() -> u64 {

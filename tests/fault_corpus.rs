@@ -446,3 +446,138 @@ fn swarm_files_in_shm() -> usize {
         })
         .unwrap_or(0)
 }
+
+/// The process of the run in `out` whose command line ends with `tail` (`["world"]` is
+/// matched as the subcommand; `["--robot", "3"]` as the last arguments).
+fn process_of_run(out: &Path, role: &[&str]) -> u32 {
+    let spec = out.join("spec.json").display().to_string();
+    let all = procfs::process::all_processes().unwrap();
+    all.flatten()
+        .find(|p| {
+            p.cmdline().is_ok_and(|c| {
+                c.contains(&spec)
+                    && if role.len() == 1 {
+                        c.get(1).map(String::as_str) == Some(role[0])
+                    } else {
+                        c.ends_with(&role.iter().map(|s| s.to_string()).collect::<Vec<_>>())
+                    }
+            })
+        })
+        .map(|p| p.pid as u32)
+        .unwrap_or_else(|| panic!("no process {role:?} in the run"))
+}
+
+fn trace_len(out: &Path) -> u64 {
+    std::fs::metadata(out.join("trace.csv")).map_or(0, |m| m.len())
+}
+
+#[test]
+fn a_stopped_robot_is_stood_in_for_counted_late_and_the_run_completes() {
+    let _serial = one_at_a_time();
+    for (window, ticks) in [("1", "20000"), ("16", "80000")] {
+        let tmp = tempfile::tempdir().unwrap();
+        let out = out_dir(&tmp, "stopped-robot");
+        let launcher = launch(
+            &[
+                "run",
+                "--ticks",
+                ticks,
+                "--window",
+                window,
+                "--deadline",
+                "0.2",
+            ],
+            &out,
+        );
+        let _reap_launcher = KillOnDrop(launcher.id());
+        wait_until_ticking(&out);
+        let run = run_id_of(&out);
+        let robot = process_of_run(&out, &["--robot", "3"]);
+        unsafe { libc::kill(robot as i32, libc::SIGSTOP) };
+        // The run goes on without it: the trace grows by hundreds of ticks while the robot
+        // is stopped (before this fix it stopped growing until SIGCONT).
+        let stopped_at = trace_len(&out);
+        let start = Instant::now();
+        while trace_len(&out) < stopped_at + 300_000 {
+            assert!(
+                start.elapsed() < Duration::from_secs(60),
+                "window {window}: the run stalled behind a stopped robot"
+            );
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        unsafe { libc::kill(robot as i32, libc::SIGCONT) };
+        let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
+        assert_eq!(code, Some(0), "window {window}: {stderr}");
+        assert!(
+            stderr.contains("robot 3 has not answered tick"),
+            "window {window}: no warning names the robot: {stderr}"
+        );
+        let r = report(&out);
+        assert_eq!(r["complete"], true);
+        assert_eq!(r["lost"], 0, "a late robot is not a lost one: {r}");
+        let late = r["late"].as_u64().unwrap();
+        assert!(late > 0, "{r}");
+        let late_robots = r["late_robots"].as_array().unwrap();
+        assert_eq!(late_robots.len(), 1, "{r}");
+        assert_eq!(late_robots[0]["robot"], 3);
+        assert_eq!(late_robots[0]["late_ticks"].as_u64(), Some(late));
+        // Every other (tick, robot) has the robot's own estimate.
+        let robots = r["robots"].as_u64().unwrap();
+        assert_eq!(
+            r["estimates_received"].as_u64().unwrap() + late,
+            robots * r["ticks"].as_u64().unwrap()
+        );
+        assert!(
+            processes_of_run(&out).is_empty(),
+            "a process outlived the run"
+        );
+        assert!(shm_files_of(&run).is_empty());
+    }
+}
+
+#[test]
+fn a_stopped_world_monitor_or_shard_ends_the_run_with_exit_1_naming_it() {
+    let _serial = one_at_a_time();
+    for (role, name) in [
+        (&["world"][..], "world"),
+        (&["monitor"][..], "monitor"),
+        (&["--shard", "0"][..], "shard 0"),
+    ] {
+        let tmp = tempfile::tempdir().unwrap();
+        let out = out_dir(&tmp, "stopped-role");
+        let launcher = launch(
+            &[
+                "run",
+                "--ticks",
+                "1000000",
+                "--deadline",
+                "0.2",
+                "--window",
+                "4",
+            ],
+            &out,
+        );
+        let _reap_launcher = KillOnDrop(launcher.id());
+        wait_until_ticking(&out);
+        let run = run_id_of(&out);
+        let children = processes_of_run(&out);
+        let stalled = process_of_run(&out, role);
+        unsafe { libc::kill(stalled as i32, libc::SIGSTOP) };
+        // Never continued: the run must end by itself.
+        let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
+        assert_eq!(code, Some(1), "{name}: {stderr}");
+        let r = report(&out);
+        assert_eq!(r["complete"], false, "{name}");
+        let failure = r["failure"].as_str().unwrap();
+        assert!(
+            failure.starts_with(&format!("{name} stalled")),
+            "{name}: {failure}"
+        );
+        assert!(r["ticks_completed"].as_u64().unwrap() > 0);
+        assert!(
+            children.iter().all(|p| !alive(*p)),
+            "{name}: a process outlived the run"
+        );
+        assert!(shm_files_of(&run).is_empty(), "{name}");
+    }
+}

@@ -23,6 +23,8 @@ struct PendingTick {
     posteriors: Vec<f32>,
     /// Robots whose estimate arrived or is known never to come.
     resolved: Vec<bool>,
+    /// Robots whose shard stood in for them because they were late (alive, not answering).
+    late: Vec<bool>,
     received: usize,
 }
 
@@ -33,6 +35,7 @@ impl PendingTick {
         self.truth = None;
         self.estimates.fill(None);
         self.resolved.fill(false);
+        self.late.fill(false);
         self.received = 0;
     }
 
@@ -43,6 +46,7 @@ impl PendingTick {
             estimates: vec![None; robots],
             posteriors: vec![0.0; robots * cells],
             resolved: vec![false; robots],
+            late: vec![false; robots],
             received: 0,
         }
     }
@@ -208,12 +212,24 @@ impl<W: Write> Aggregator<W> {
     /// Records that robot `robot`'s estimate of `tick` will never arrive (its process is
     /// gone): the tick need not wait for it, and it counts as lost.
     pub fn add_missing(&mut self, robot: u32, tick: u32) -> std::io::Result<()> {
+        self.add_stand_in(robot, tick, false)
+    }
+
+    /// Records that robot `robot` did not answer tick `tick` in time though its process is
+    /// alive (its shard stood in for it): the tick need not wait for it, and it counts as
+    /// late, not lost.
+    pub fn add_late(&mut self, robot: u32, tick: u32) -> std::io::Result<()> {
+        self.add_stand_in(robot, tick, true)
+    }
+
+    fn add_stand_in(&mut self, robot: u32, tick: u32, late: bool) -> std::io::Result<()> {
         let r = robot as usize;
         if r < self.robots
             && let Some(slot) = self.slot(tick)
             && !slot.resolved[r]
         {
             slot.resolved[r] = true;
+            slot.late[r] = late;
             slot.received += 1;
         }
         self.finalize_ready()
@@ -297,6 +313,8 @@ impl<W: Write> Aggregator<W> {
                     let err = self.model.cell_error(cell as usize, t.cell as usize);
                     self.scores.add(err, prediction_cell == t.cell as usize);
                 }
+            } else if slot.late[robot] {
+                self.liveness.add_late(robot as u32, about);
             } else {
                 self.liveness.add_missing(robot as u32, about);
             }
@@ -354,6 +372,7 @@ impl<W: Write> Aggregator<W> {
     pub fn counts(&self) -> Counts {
         Counts {
             lost: self.liveness.lost,
+            late: self.liveness.late,
             ..self.counts
         }
     }
@@ -366,6 +385,11 @@ impl<W: Write> Aggregator<W> {
     /// Robots with missing estimates and the first tick each went missing.
     pub fn missing_from(&self) -> &BTreeMap<u32, u32> {
         self.liveness.missing_from()
+    }
+
+    /// Robots that were late, with their first late tick and how many ticks they were late.
+    pub fn late_robots(&self) -> &BTreeMap<u32, (u32, u64)> {
+        self.liveness.late_robots()
     }
 
     /// Accuracy over the completed ticks.

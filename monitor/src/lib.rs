@@ -13,8 +13,8 @@ pub mod stats;
 pub use aggregate::Aggregator;
 pub use records::{EstimateRecord, TruthRecord};
 pub use report::{
-    CellFidelity, Counts, LauncherReport, MissingRobot, Rejoin, RemoteHost, Report, ReportFile,
-    Timing,
+    CellFidelity, Counts, LateRobot, LauncherReport, MissingRobot, Rejoin, RemoteHost, Report,
+    ReportFile, Timing,
 };
 
 use std::io::Write;
@@ -77,8 +77,18 @@ impl<W: Write> Aggregator<W> {
             observations_sent: counts.observations_sent,
             estimates_received: counts.estimates_received,
             lost: counts.lost,
+            late: counts.late,
             duplicates: counts.duplicates,
             gaps: counts.gaps,
+            late_robots: self
+                .late_robots()
+                .iter()
+                .map(|(robot, (tick, ticks))| LateRobot {
+                    robot: *robot,
+                    first_late_tick: *tick,
+                    late_ticks: *ticks,
+                })
+                .collect(),
             missing_robots: self
                 .missing_from()
                 .iter()

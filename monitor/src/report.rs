@@ -25,8 +25,11 @@ pub struct Counts {
     pub observations_sent: u64,
     /// Estimates that reached the monitor.
     pub estimates_received: u64,
-    /// `(tick, robot)` pairs without an estimate.
+    /// `(tick, robot)` pairs without an estimate because the robot's process was gone.
     pub lost: u64,
+    /// `(tick, robot)` pairs without an estimate because the robot, alive, did not answer
+    /// within its deadline.
+    pub late: u64,
     /// Estimates received twice.
     pub duplicates: u64,
     /// Ticks robots reported they never received (they predicted through them).
@@ -145,6 +148,18 @@ pub struct MissingRobot {
     pub first_missing_tick: u32,
 }
 
+/// A robot that was alive but did not answer some ticks within its deadline (stopped,
+/// starved or stuck); its shard stood in for it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LateRobot {
+    /// The robot.
+    pub robot: u32,
+    /// Its first tick without an answer in time.
+    pub first_late_tick: u32,
+    /// Ticks it was late for.
+    pub late_ticks: u64,
+}
+
 /// A robot whose estimates stopped and later resumed (a restarted robot process).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Rejoin {
@@ -206,14 +221,21 @@ pub struct Report {
     pub observations_sent: u64,
     /// Estimates that reached the monitor.
     pub estimates_received: u64,
-    /// `(tick, robot)` pairs without an estimate.
+    /// `(tick, robot)` pairs without an estimate because the robot's process was gone.
     pub lost: u64,
+    /// `(tick, robot)` pairs without an estimate because the robot was late: alive, but
+    /// not answering within its deadline.
+    #[serde(default)]
+    pub late: u64,
     /// Estimates received twice.
     pub duplicates: u64,
     /// Ticks robots never received (they predicted through them).
     pub gaps: u64,
     /// Robots whose estimates stopped, and from when.
     pub missing_robots: Vec<MissingRobot>,
+    /// Robots that were late, from when and for how many ticks.
+    #[serde(default)]
+    pub late_robots: Vec<LateRobot>,
     /// Robots that came back (`--restart-robots`), one entry per return.
     pub rejoins: Vec<Rejoin>,
     /// How often the estimates were right.

@@ -116,12 +116,16 @@ impl Fidelity {
     }
 }
 
-/// Estimates that never arrived: how many, and per robot the first tick one was missing.
+/// Estimates that never arrived: how many, and per robot the first tick one was missing;
+/// apart from them, the ticks robots were late for (alive, but not answering in time).
 #[derive(Debug, Clone, Default)]
 pub struct Liveness {
-    /// `(tick, robot)` pairs without an estimate.
+    /// `(tick, robot)` pairs without an estimate because the robot's process was gone.
     pub lost: u64,
     missing_from: BTreeMap<u32, u32>,
+    /// `(tick, robot)` pairs without an estimate because the robot was late.
+    pub late: u64,
+    late_robots: BTreeMap<u32, (u32, u64)>,
 }
 
 impl Liveness {
@@ -129,6 +133,17 @@ impl Liveness {
     pub fn add_missing(&mut self, robot: u32, tick: u32) {
         self.lost += 1;
         self.missing_from.entry(robot).or_insert(tick);
+    }
+
+    /// Robot `robot` did not answer tick `tick` in time.
+    pub fn add_late(&mut self, robot: u32, tick: u32) {
+        self.late += 1;
+        self.late_robots.entry(robot).or_insert((tick, 0)).1 += 1;
+    }
+
+    /// Per late robot: its first late tick and its number of late ticks.
+    pub fn late_robots(&self) -> &BTreeMap<u32, (u32, u64)> {
+        &self.late_robots
     }
 
     /// Robots with missing estimates and the first tick each went missing.
@@ -388,6 +403,11 @@ mod tests {
         l.add_missing(3, 8);
         assert_eq!(l.lost, 2);
         assert_eq!(l.missing_from().get(&3), Some(&7));
+        l.add_late(5, 9);
+        l.add_late(5, 10);
+        assert_eq!((l.lost, l.late), (2, 2));
+        assert_eq!(l.late_robots().get(&5), Some(&(9, 2)));
+        assert_eq!(l.missing_from().get(&5), None);
     }
 
     #[test]

@@ -10,23 +10,59 @@ pub mod robot;
 pub mod shard;
 pub mod world;
 
-use std::io::Write;
 use std::process::ExitCode;
 use std::time::Duration;
 
 use swarm_wire::RunSpec;
 use swarm_wire::control::{self, Status};
+use swarm_wire::deadline::{ActiveClock, Deadlines, load_factor};
 
 use crate::cli::ProcessArgs;
 
 /// How long a process blocks in one wait before it looks at its stop flag again.
 pub const POLL: Duration = Duration::from_millis(100);
 
-/// Tells the launcher `status`, one line on stdout.
+/// How long a process keeps trying to hand the launcher a status line other than progress
+/// while the pipe to it is full (a stopped launcher) before it drops the line.
+const STATUS_PATIENCE: Duration = Duration::from_secs(30);
+
+/// Tells the launcher `status`, one line on stdout. When stdout is a pipe it is written
+/// without blocking: a progress line that does not fit is dropped (the next one says
+/// more), any other line is retried for [`STATUS_PATIENCE`]; so a launcher that is stopped
+/// never stalls its run. A closed pipe is ignored.
 pub fn emit(status: &Status) {
-    let mut out = std::io::stdout().lock();
-    let _ = writeln!(out, "{}", control::line(status));
-    let _ = out.flush();
+    use std::sync::Once;
+    static NONBLOCKING: Once = Once::new();
+    NONBLOCKING.call_once(|| {
+        let stdout = std::io::stdout();
+        let is_pipe = rustix::fs::fstat(&stdout)
+            .is_ok_and(|st| rustix::fs::FileType::from_raw_mode(st.st_mode).is_fifo());
+        if is_pipe && let Ok(flags) = rustix::fs::fcntl_getfl(&stdout) {
+            let _ = rustix::fs::fcntl_setfl(&stdout, flags | rustix::fs::OFlags::NONBLOCK);
+        }
+    });
+    let line = control::line(status) + "\n";
+    let droppable = matches!(status, Status::Progress { .. });
+    // Straight to the file descriptor, past std's line buffer, so that "would block" is
+    // seen here and not hidden in a buffer.
+    let out = std::io::stdout().lock();
+    let mut rest = line.as_bytes();
+    let started = std::time::Instant::now();
+    while !rest.is_empty() {
+        match rustix::io::write(&out, rest) {
+            Ok(n) => rest = &rest[n..],
+            Err(rustix::io::Errno::INTR) => {}
+            Err(rustix::io::Errno::AGAIN) => {
+                // A line is written whole or not at all: a part already out must be finished.
+                let partial = rest.len() < line.len();
+                if (droppable && !partial) || started.elapsed() > STATUS_PATIENCE {
+                    return;
+                }
+                std::thread::sleep(Duration::from_millis(5));
+            }
+            Err(_) => return,
+        }
+    }
 }
 
 /// Reads the run spec a process was started with and sets up its logging.
@@ -40,5 +76,50 @@ pub fn load(args: &ProcessArgs) -> Result<RunSpec, ExitCode> {
             crate::init_logging(None, true);
             Err(crate::exit::bad_input(e))
         }
+    }
+}
+
+/// The machine's load factor now (see [`swarm_wire::deadline::load_factor`]).
+pub fn machine_load_factor() -> f64 {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    std::fs::read_to_string("/proc/loadavg").map_or(1.0, |text| load_factor(&text, cores))
+}
+
+/// A process's view of the run's deadlines: its active clock, and the deadlines at the
+/// machine's current load (read again every second of active time).
+pub struct Watch {
+    spec_deadline_s: f64,
+    clock: ActiveClock,
+    deadlines: Deadlines,
+    refreshed: Duration,
+}
+
+impl Watch {
+    /// The deadlines of `spec`'s run at the load of now.
+    pub fn new(spec: &RunSpec) -> Self {
+        Self {
+            spec_deadline_s: spec.deadline_s,
+            clock: ActiveClock::new(),
+            deadlines: spec.deadlines(machine_load_factor()),
+            refreshed: Duration::ZERO,
+        }
+    }
+
+    /// Active time since the watch started.
+    pub fn now(&mut self) -> Duration {
+        self.clock.read()
+    }
+
+    /// The deadlines at the current load.
+    pub fn deadlines(&mut self) -> Deadlines {
+        let now = self.now();
+        if now.saturating_sub(self.refreshed) >= Duration::from_secs(1) {
+            self.refreshed = now;
+            self.deadlines = Deadlines::new(
+                Duration::from_secs_f64(self.spec_deadline_s),
+                machine_load_factor(),
+            );
+        }
+        self.deadlines
     }
 }

@@ -4,14 +4,14 @@
 use std::fs::File;
 use std::io::BufWriter;
 use std::process::ExitCode;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use swarm_monitor::{Aggregator, EstimateRecord, RunInfo, TruthRecord};
 use swarm_transport::MonitorPorts;
 use swarm_wire::control::Status;
-use swarm_wire::{HELLO_TICK, Progress};
+use swarm_wire::{HELLO_TICK, Progress, RunSpec};
 
-use super::{POLL, emit, load};
+use super::{POLL, Watch, emit, load};
 use crate::cli::ProcessArgs;
 use crate::exit::{self, fail};
 use crate::output;
@@ -47,7 +47,7 @@ pub fn main(args: ProcessArgs) -> ExitCode {
     };
     emit(&Status::Ready);
 
-    let result = run(&ports, &mut agg, spec.robots(), &stop);
+    let result = run(&ports, &mut agg, &spec, &stop);
     let wall_s = result.as_ref().map(|(_, t)| *t).unwrap_or(0.0);
     let info = RunInfo {
         run: Some(spec.run.clone()),
@@ -82,15 +82,24 @@ pub fn main(args: ProcessArgs) -> ExitCode {
 fn run(
     ports: &MonitorPorts,
     agg: &mut Aggregator<BufWriter<File>>,
-    robots: u32,
+    spec: &RunSpec,
     stop: &StopFlag,
 ) -> Result<(bool, f64), swarm_transport::Error> {
+    let robots = spec.robots();
     let mut connected = 0u32;
     let mut early = 0usize;
+    let mut heartbeat = Heartbeat::default();
     while connected < robots {
         if stop.is_set() {
             return Ok((false, 0.0));
         }
+        heartbeat.beat(
+            ports,
+            Progress {
+                completed_tick: 0,
+                connected,
+            },
+        )?;
         ports.wait(POLL)?;
         ports.drain_batches(|header, batch| {
             if header.tick == HELLO_TICK {
@@ -115,12 +124,22 @@ fn run(
 
     let mut reported = 0;
     let mut io_error = None;
+    let mut watch = Watch::new(spec);
+    let mut stall = StallWatch::new(spec, watch.now());
     while !agg.is_complete() {
         if stop.is_set() {
             return Ok((false, start.elapsed().as_secs_f64()));
         }
+        heartbeat.beat(
+            ports,
+            Progress {
+                completed_tick: reported,
+                connected: robots,
+            },
+        )?;
         ports.wait(POLL)?;
         ports.drain_truth(|header, truth| {
+            stall.truth_tick = stall.truth_tick.max(header.tick);
             let records = truth
                 .iter()
                 .map(|t| TruthRecord {
@@ -134,8 +153,15 @@ fn run(
         })?;
         let now = monotonic_ns();
         ports.drain_batches(|header, batch| {
+            stall.batch_arrived(header.shard, header.tick);
             agg.add_observations_sent(u64::from(header.delivered));
             for m in batch {
+                if m.is_late() {
+                    if let Err(e) = agg.add_late(m.robot, m.tick) {
+                        io_error = Some(e);
+                    }
+                    continue;
+                }
                 if m.is_missing() {
                     if let Err(e) = agg.add_missing(m.robot, m.tick) {
                         io_error = Some(e);
@@ -163,13 +189,126 @@ fn run(
         }
         let completed = agg.completed_tick();
         if completed > reported {
-            ports.publish_progress(Progress {
-                completed_tick: completed,
-                connected: robots,
-            })?;
+            heartbeat.publish(
+                ports,
+                Progress {
+                    completed_tick: completed,
+                    connected: robots,
+                },
+            )?;
             emit(&Status::Progress { tick: completed });
             reported = completed;
         }
+        let now = watch.now();
+        let deadline = watch.deadlines().role();
+        if let Some(status) = stall.check(completed, now, deadline) {
+            tracing::error!(
+                "monitor: {} has not answered tick {} for {:.1} s; the run stops",
+                match &status {
+                    Status::Stalled { role, .. } => role.as_str(),
+                    _ => "?",
+                },
+                completed + 1,
+                deadline.as_secs_f64()
+            );
+            emit(&status);
+        }
     }
     Ok((true, start.elapsed().as_secs_f64()))
+}
+
+/// Progress for the world, at least every [`POLL`] even when nothing changed: the world
+/// knows the monitor is alive from it.
+#[derive(Default)]
+struct Heartbeat {
+    last: Option<Instant>,
+}
+
+impl Heartbeat {
+    fn publish(
+        &mut self,
+        ports: &MonitorPorts,
+        progress: Progress,
+    ) -> Result<(), swarm_transport::Error> {
+        self.last = Some(Instant::now());
+        ports.publish_progress(progress)
+    }
+
+    fn beat(
+        &mut self,
+        ports: &MonitorPorts,
+        progress: Progress,
+    ) -> Result<(), swarm_transport::Error> {
+        if self.last.is_none_or(|t| t.elapsed() >= POLL) {
+            self.publish(ports, progress)?;
+        }
+        Ok(())
+    }
+}
+
+/// What the monitor waits for and since when: the world's truth of the next tick once it
+/// has every tick the world sent, otherwise the batches of the shards that have not sent
+/// that tick. Whichever it waits for longer than the role deadline is named, once.
+struct StallWatch {
+    truth_tick: u32,
+    shard_tick: Vec<u32>,
+    remote: Option<swarm_wire::spec::IndexRange>,
+    waiting_since: Duration,
+    last_seen: (u32, u32),
+    named: bool,
+}
+
+impl StallWatch {
+    fn new(spec: &RunSpec, now: Duration) -> Self {
+        Self {
+            truth_tick: 0,
+            shard_tick: vec![0; spec.limits().shards() as usize],
+            remote: spec.gateway.as_ref().map(|g| g.shards),
+            waiting_since: now,
+            last_seen: (0, 0),
+            named: false,
+        }
+    }
+
+    fn batch_arrived(&mut self, shard: u32, tick: u32) {
+        if let Some(t) = self.shard_tick.get_mut(shard as usize) {
+            *t = (*t).max(tick);
+        }
+    }
+
+    fn check(&mut self, completed: u32, now: Duration, deadline: Duration) -> Option<Status> {
+        if (completed, self.truth_tick) != self.last_seen {
+            self.last_seen = (completed, self.truth_tick);
+            self.waiting_since = now;
+        }
+        let waited = now.saturating_sub(self.waiting_since);
+        if self.named || waited <= deadline {
+            return None;
+        }
+        let next = completed + 1;
+        let role = if self.truth_tick < next {
+            "world".to_string()
+        } else {
+            let late: Vec<String> = (0..self.shard_tick.len() as u32)
+                .filter(|k| self.shard_tick[*k as usize] < next)
+                .map(|k| {
+                    if self.remote.is_some_and(|r| r.contains(k)) {
+                        format!("shard {k} (on the robots' host)")
+                    } else {
+                        format!("shard {k}")
+                    }
+                })
+                .collect();
+            late.join(", ")
+        };
+        if role.is_empty() {
+            return None;
+        }
+        self.named = true;
+        Some(Status::Stalled {
+            role,
+            tick: next,
+            waited_ms: waited.as_millis() as u64,
+        })
+    }
 }

@@ -8,7 +8,7 @@ use swarm_robot::Localizer;
 use swarm_transport::RobotPorts;
 use swarm_wire::{EstimateMsg, RunSpec, wire_posterior};
 
-use super::{POLL, load};
+use super::{POLL, Watch, load};
 use crate::cli::RobotArgs;
 use crate::exit::{self, fail};
 use crate::signals::StopFlag;
@@ -70,6 +70,10 @@ fn run(
     // A wake-up may bring several ticks (up to the window): all are answered at once.
     let mut observations = Vec::new();
     let mut estimates = Vec::new();
+    let mut watch = Watch::new(spec);
+    // The first observation may take as long as the whole swarm takes to connect.
+    let mut heard = watch.now() + spec.connect_timeout();
+    let mut checked = heard;
     while localizer.as_ref().map_or(0, Localizer::last_tick) < last {
         if stop.is_set() {
             return Ok(false);
@@ -78,6 +82,13 @@ fn run(
         observations.clear();
         estimates.clear();
         ports.receive(&mut observations)?;
+        let now = watch.now();
+        if !observations.is_empty() {
+            heard = now;
+            checked = now;
+        } else if let Some(why) = given_up(ports, &mut watch, now, heard, &mut checked) {
+            return Err(why.into());
+        }
         for obs in &observations {
             let localizer =
                 localizer.get_or_insert_with(|| Localizer::joining_at(model, estimator, obs.tick));
@@ -108,4 +119,42 @@ fn run(
         }
     }
     Ok(true)
+}
+
+/// Why a robot that has heard nothing since active time `heard` stops waiting, if it
+/// should: its shard's process is gone (looked at once per robot deadline of silence), or
+/// nothing came for the robot's silence deadline.
+fn given_up(
+    ports: &RobotPorts,
+    watch: &mut Watch,
+    now: Duration,
+    heard: Duration,
+    checked: &mut Duration,
+) -> Option<String> {
+    let deadlines = watch.deadlines();
+    let silent = now.saturating_sub(heard);
+    if now.saturating_sub(*checked) >= deadlines.robot() {
+        *checked = now;
+        let sources = ports.observation_sources();
+        if !sources.iter().any(|pid| process_alive(*pid)) {
+            return Some(format!(
+                "its shard is gone (no live process publishes its observations; last heard {:.1} s ago)",
+                silent.as_secs_f64()
+            ));
+        }
+    }
+    (silent > deadlines.robot_silence()).then(|| {
+        format!(
+            "no observation for {:.1} s (the deadline is {:.1} s); its shard does not answer",
+            silent.as_secs_f64(),
+            deadlines.robot_silence().as_secs_f64()
+        )
+    })
+}
+
+/// Whether process `pid` exists and is not a zombie.
+fn process_alive(pid: u32) -> bool {
+    procfs::process::Process::new(pid as i32)
+        .and_then(|p| p.stat())
+        .is_ok_and(|stat| !matches!(stat.state, 'Z' | 'X'))
 }

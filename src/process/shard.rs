@@ -12,7 +12,7 @@ use swarm_wire::{
     EstimateBatchHeader, EstimateMsg, HELLO_TICK, Observation, RunSpec, ShardBitsHeader,
 };
 
-use super::{POLL, emit, load};
+use super::{POLL, Watch, emit, load};
 use crate::cli::ShardArgs;
 use crate::exit::{self, fail};
 use crate::signals::StopFlag;
@@ -50,6 +50,15 @@ struct PendingTick {
     estimates: Vec<Option<EstimateMsg>>,
     received: usize,
     delivered: u32,
+    /// Active time at which its observations went out: the robots' deadline counts from it.
+    opened: std::time::Duration,
+}
+
+/// A robot that missed a deadline and has not answered a tick in time since.
+#[derive(Debug, Clone, Copy)]
+struct LateSpell {
+    from_tick: u32,
+    ticks: u32,
 }
 
 fn run(
@@ -77,6 +86,10 @@ fn run(
     let mut dead = vec![false; size];
     // Process id of each robot's current process, from its hello.
     let mut known_pid: Vec<Option<u32>> = vec![None; size];
+    // Robots that are alive but missed a deadline: stood in for, tick by tick, until they
+    // answer an open tick before the others have.
+    let mut late: Vec<Option<LateSpell>> = vec![None; size];
+    let mut watch = Watch::new(spec);
     let control = control_lines();
     while next_tick <= last_tick {
         // The launcher names robots whose process died: stop sending to them and stand in
@@ -92,6 +105,9 @@ fn run(
             let replaced = known_pid[local].is_some_and(|known| known != pid);
             if !dead[local] {
                 dead[local] = !replaced;
+                if dead[local] {
+                    late[local] = None;
+                }
                 tracing::warn!(
                     "shard {}: robot {robot} is gone from tick {next_tick} on",
                     args.shard
@@ -151,15 +167,16 @@ fn run(
                 }));
                 delivered += u32::from(ports.send_observations(robot, &observations)?);
             }
-            let alive = dead.iter().filter(|d| !**d).count() as u32;
-            if delivered < alive {
+            let answering = (0..size).filter(|&i| !dead[i] && late[i].is_none()).count() as u32;
+            if delivered < answering {
                 tracing::warn!(
-                    "shard {}: ticks {}..={}: the observations reached {delivered} of {alive} robots",
+                    "shard {}: ticks {}..={}: the observations reached {delivered} of {answering} robots",
                     args.shard,
                     first_tick.tick,
                     last_sent.tick
                 );
             }
+            let opened = watch.now();
             for header in &ticks {
                 let index = (header.tick - next_tick) as usize;
                 while pending.len() <= index {
@@ -172,6 +189,7 @@ fn run(
                         received: estimates.iter().filter(|e| e.is_some()).count(),
                         estimates,
                         delivered: 0,
+                        opened,
                     });
                 }
                 pending[index].delivered = delivered;
@@ -184,6 +202,7 @@ fn run(
         }
 
         let mut revived = Vec::new();
+        let newest_sent = next_tick + pending.len() as u32 - 1;
         let named = (!everything).then_some(woke.robots.as_slice());
         ports.drain_estimates(named, |m| {
             let local = (m.robot - first) as usize;
@@ -207,6 +226,20 @@ fn run(
                 hello[local] = Some(*m);
                 return;
             }
+            // A late robot that answers the newest tick sent has caught up, even if that
+            // tick was already stood in for: from the next tick on it is waited for again.
+            if m.tick == newest_sent
+                && let Some(spell) = late[local].take()
+            {
+                tracing::warn!(
+                    "shard {}: robot {} has caught up at tick {} after {} late ticks from tick {}",
+                    args.shard,
+                    m.robot,
+                    m.tick,
+                    spell.ticks,
+                    spell.from_tick
+                );
+            }
             if m.tick < next_tick {
                 return;
             }
@@ -215,6 +248,16 @@ fn run(
             {
                 slot.estimates[local] = Some(*m);
                 slot.received += 1;
+                if let Some(spell) = late[local].take() {
+                    tracing::warn!(
+                        "shard {}: robot {} answers in time again at tick {} after {} late ticks from tick {}",
+                        args.shard,
+                        m.robot,
+                        m.tick,
+                        spell.ticks,
+                        spell.from_tick
+                    );
+                }
             }
         })?;
 
@@ -232,7 +275,13 @@ fn run(
             ports.publish_batch(EstimateBatchHeader::new(HELLO_TICK, args.shard, 0), &batch)?;
             hello_sent = true;
         }
-        while pending.front().is_some_and(|p| p.received == size) {
+        let deadline = watch.deadlines().robot();
+        let now = watch.now();
+        while let Some(front) = pending.front_mut() {
+            stand_in_for_late(front, &mut late, deadline, now, first, args.shard);
+            if front.received < size {
+                break;
+            }
             let done = pending.pop_front().expect("a complete tick");
             batch.clear();
             batch.extend(done.estimates.iter().map(|e| e.expect("complete")));
@@ -244,6 +293,50 @@ fn run(
         }
     }
     Ok(true)
+}
+
+/// Closes what tick `front` waits for from robots that cannot answer it in time: every
+/// robot already late once the others have answered, and every robot that has not answered
+/// within `deadline` of the tick going out (which then becomes late, with a warning naming
+/// it).
+fn stand_in_for_late(
+    front: &mut PendingTick,
+    late: &mut [Option<LateSpell>],
+    deadline: std::time::Duration,
+    now: std::time::Duration,
+    first: u32,
+    shard: u32,
+) {
+    let size = front.estimates.len();
+    if front.received == size {
+        return;
+    }
+    let expired = now.saturating_sub(front.opened) > deadline;
+    let only_late_left = (0..size).all(|i| front.estimates[i].is_some() || late[i].is_some());
+    if !expired && !only_late_left {
+        return;
+    }
+    for (i, slot) in front.estimates.iter_mut().enumerate() {
+        if slot.is_some() {
+            continue;
+        }
+        let robot = first + i as u32;
+        let spell = late[i].get_or_insert_with(|| {
+            tracing::warn!(
+                "shard {shard}: robot {robot} has not answered tick {} within {:.1} s; \
+                 standing in for it (counted late) until it answers in time",
+                front.tick,
+                deadline.as_secs_f64()
+            );
+            LateSpell {
+                from_tick: front.tick,
+                ticks: 0,
+            }
+        });
+        spell.ticks += 1;
+        *slot = Some(EstimateMsg::late(robot, front.tick));
+        front.received += 1;
+    }
 }
 
 /// What the launcher writes to the shard's stdin, read on a thread of their own; lines that

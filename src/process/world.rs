@@ -9,7 +9,7 @@ use swarm_wire::control::Status;
 use swarm_wire::{RobotTruth, RunSpec, ShardBitsHeader, TruthHeader};
 use swarm_world::World;
 
-use super::{POLL, emit, load};
+use super::{POLL, Watch, emit, load};
 use crate::cli::ProcessArgs;
 use crate::exit::{self, fail};
 use crate::signals::{StopFlag, monotonic_ns};
@@ -54,10 +54,13 @@ fn run(
     let mut bits = vec![0u8; robots as usize];
     let mut unwoken = false;
     let mut refilling = false;
+    let mut monitor = MonitorWatch::new(spec);
 
     for tick in 1..=ticks {
         loop {
-            if let Some(p) = ports.latest_progress()?
+            let progress = ports.latest_progress()?;
+            monitor.heard(progress.is_some(), completed.unwrap_or(0));
+            if let Some(p) = progress
                 && p.connected == robots
             {
                 completed = Some(completed.unwrap_or(0).max(p.completed_tick));
@@ -129,12 +132,58 @@ fn run(
         if stop.is_set() {
             return Ok(false);
         }
-        if let Some(p) = ports.latest_progress()? {
+        let progress = ports.latest_progress()?;
+        monitor.heard(progress.is_some(), completed.unwrap_or(0));
+        if let Some(p) = progress {
             completed = Some(completed.unwrap_or(0).max(p.completed_tick));
         }
         ports.wait(POLL)?;
     }
     Ok(true)
+}
+
+/// The monitor's heartbeat as the world hears it: progress at least every poll while the
+/// monitor runs. Silence for the role deadline names the monitor, once.
+struct MonitorWatch {
+    watch: Watch,
+    last_heard: std::time::Duration,
+    named: bool,
+}
+
+impl MonitorWatch {
+    fn new(spec: &RunSpec) -> Self {
+        let mut watch = Watch::new(spec);
+        let last_heard = watch.now();
+        Self {
+            watch,
+            last_heard,
+            named: false,
+        }
+    }
+
+    /// Takes in whether progress arrived since the last look (`completed`: the last
+    /// complete tick known).
+    fn heard(&mut self, arrived: bool, completed: u32) {
+        let now = self.watch.now();
+        if arrived {
+            self.last_heard = now;
+            return;
+        }
+        let deadline = self.watch.deadlines().role();
+        let silent = now.saturating_sub(self.last_heard);
+        if !self.named && silent > deadline {
+            self.named = true;
+            tracing::error!(
+                "world: the monitor has not answered for {:.1} s; the run stops",
+                silent.as_secs_f64()
+            );
+            emit(&Status::Stalled {
+                role: "monitor".into(),
+                tick: completed + 1,
+                waited_ms: silent.as_millis() as u64,
+            });
+        }
+    }
 }
 
 fn wake_all(ports: &WorldPorts, limits: Limits) -> Result<(), swarm_transport::Error> {

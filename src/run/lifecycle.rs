@@ -309,6 +309,18 @@ impl Lifecycle {
             Status::Done if role == self.lead && !self.lead_done() => {
                 self.phase = Phase::Finishing { since: now };
             }
+            // A process that stalls is alive but holds up the run: the run ends with exit 1
+            // and a partial report naming it.
+            Status::Stalled {
+                role: stalled,
+                tick,
+                waited_ms,
+            } if !self.lead_done() => {
+                self.outcome = Some(Outcome::Failed(format!(
+                    "{stalled} stalled: no answer for tick {tick} in {:.1} s (seen by the {role})",
+                    waited_ms as f64 / 1000.0
+                )));
+            }
             _ => {}
         }
     }
@@ -349,6 +361,32 @@ mod tests {
             vec![Action::HostLost { tick: 4 }]
         );
         assert_eq!(l.outcome(), Some(&Outcome::Interrupted(2)));
+    }
+
+    #[test]
+    fn a_stalled_process_ends_the_run_naming_it_and_who_saw_it() {
+        let mut l = life(false);
+        l.on(
+            Event::Status(Role::Monitor, Status::Connected { robots: 3 }),
+            secs(1),
+        );
+        l.on(
+            Event::Status(
+                Role::Monitor,
+                Status::Stalled {
+                    role: "shard 2".into(),
+                    tick: 17,
+                    waited_ms: 15_000,
+                },
+            ),
+            secs(20),
+        );
+        assert_eq!(
+            l.outcome(),
+            Some(&Outcome::Failed(
+                "shard 2 stalled: no answer for tick 17 in 15.0 s (seen by the monitor)".into()
+            ))
+        );
     }
 
     #[test]

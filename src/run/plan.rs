@@ -148,6 +148,8 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         trace: !args.no_trace,
         log_level: args.log_level.clone(),
         gateway,
+        deadline_s: args.deadline,
+        connect_timeout_s: args.connect_timeout,
     };
     Ok(Plan { spec, out })
 }

@@ -372,12 +372,25 @@ impl Supervisor {
         }
     }
 
+    /// Ctrl-Z (SIGTSTP) reached the launcher, whose children are in a process group of
+    /// their own: stops them, stops itself, and when continued (`fg`, SIGCONT) continues
+    /// them. Their deadlines count only time they ran, so none expires for the pause.
+    fn suspend_with_children(&self) {
+        tracing::info!("suspended with every process of the run; `fg` continues it");
+        self.signal_all(Signal::STOP);
+        let _ = process::kill_process(process::getpid(), Signal::STOP);
+        self.signal_all(Signal::CONT);
+        tracing::info!("continued");
+    }
+
     /// Asks every child to stop, kills what is left after the grace period, reaps all.
     fn shut_down(&mut self) {
         if self.children.is_empty() {
             return;
         }
         self.signal_all(Signal::TERM);
+        // A stopped process acts on SIGTERM only once it runs again.
+        self.signal_all(Signal::CONT);
         let deadline = Instant::now() + self.options.stop_grace;
         let signals = self.stop.count();
         // A further SIGINT/SIGTERM while stopping means: now.
@@ -527,7 +540,11 @@ impl Supervisor {
         if let Some(why) = startup_failure {
             life.fail(why);
         }
+        let suspend = crate::signals::SuspendFlag::install();
         while life.outcome().is_none() {
+            if suspend.take() {
+                self.suspend_with_children();
+            }
             if self.children.is_empty() && self.stop.signal().is_none() {
                 life.all_exited();
                 break;

@@ -16,6 +16,7 @@ use crate::{Ipc, Limits, Result, err, node};
 /// publisher, and a notifier to wake its shard. Nothing that reaches another robot.
 pub struct RobotPorts {
     _node: Node<Ipc>,
+    collision_service: Channel<[Observation]>,
     collision: Subscriber<Ipc, [Observation], ()>,
     wake: Listener<Ipc>,
     estimate: Publisher<Ipc, [EstimateMsg], ()>,
@@ -29,7 +30,8 @@ impl RobotPorts {
     /// Opens robot `robot`'s ports in run `run`.
     pub fn open(run: &str, robot: u32, limits: Limits) -> Result<Self> {
         let node = node(run, &format!("robot-{robot}"))?;
-        let collision = collision_service(&node, run, robot, limits)?
+        let service = collision_service(&node, run, robot, limits)?;
+        let collision = service
             .subscriber_builder()
             .buffer_size(limits.downstream_channel().buffer)
             .create()
@@ -52,6 +54,7 @@ impl RobotPorts {
             .map_err(|e| err("shard wake notifier", e))?;
         Ok(Self {
             _node: node,
+            collision_service: service,
             collision,
             wake,
             estimate,
@@ -86,6 +89,24 @@ impl RobotPorts {
             .notify_with_custom_event_id(EventId::new(self.index_in_shard))
             .map_err(|e| err("waking shard", e))?;
         Ok(())
+    }
+
+    /// Process ids of what publishes this robot's observations: its shard's process (or, on
+    /// a robots' host, whatever stands in for it). Empty once that process has removed its
+    /// publisher; a process that died keeps its entry until its resources are cleaned up,
+    /// so the caller checks whether the process is alive.
+    pub fn observation_sources(&self) -> Vec<u32> {
+        use iceoryx2::service::port_factory::PortFactory;
+        let mut pids = Vec::new();
+        self.collision_service
+            .dynamic_config()
+            .list_publishers(|details| {
+                if let Ok(pid) = details.node_id.pid::<Ipc>() {
+                    pids.push(pid.value() as u32);
+                }
+                CallbackProgression::Continue
+            });
+        pids
     }
 
     /// Blocks in the OS until its shard wakes this robot or `timeout` passes.

@@ -5,7 +5,7 @@
 use crate::messages::{EstimateBatchHeader, EstimateMsg, MAX_CELLS, ShardBitsHeader};
 
 /// Bytes of one encoded [`EstimateMsg`].
-pub const ESTIMATE_LEN: usize = 4 * 3 + 2 * 2 + 4 * 2 + 8 * 2 + 4 * MAX_CELLS;
+pub const ESTIMATE_LEN: usize = 4 * 3 + 2 * 2 + 4 * 3 + 8 * 2 + 4 * MAX_CELLS;
 const BITS_HEADER_LEN: usize = 16;
 const BATCH_HEADER_LEN: usize = 16;
 
@@ -89,6 +89,7 @@ pub fn encode_batch(header: &EstimateBatchHeader, batch: &[EstimateMsg], out: &m
         out.extend_from_slice(&m.cells.to_le_bytes());
         out.extend_from_slice(&m.gap.to_le_bytes());
         out.extend_from_slice(&m.about.to_le_bytes());
+        out.extend_from_slice(&m.stand_in.to_le_bytes());
         out.extend_from_slice(&m.entropy.to_le_bytes());
         out.extend_from_slice(&m.observation_published_ns.to_le_bytes());
         for p in &m.posterior {
@@ -126,6 +127,7 @@ pub fn decode_batch(
         m.cells = r.u16();
         m.gap = r.u32();
         m.about = r.u32();
+        m.stand_in = r.u32();
         m.entropy = r.f64();
         m.observation_published_ns = r.u64();
         for p in m.posterior.iter_mut() {
@@ -166,11 +168,15 @@ mod tests {
         m.observation_published_ns = 42;
         m.posterior[3] = 0.75;
         let bh = EstimateBatchHeader::new(7, 1, 22);
-        encode_batch(&bh, &[m, EstimateMsg::missing(25, 7)], &mut buf);
+        encode_batch(
+            &bh,
+            &[m, EstimateMsg::missing(25, 7), EstimateMsg::late(26, 7)],
+            &mut buf,
+        );
         let mut batch = Vec::new();
         let got = decode_batch(&buf, &mut batch).unwrap();
         assert_eq!((got.tick, got.shard, got.delivered), (7, 1, 22));
-        assert_eq!(batch.len(), 2);
+        assert_eq!(batch.len(), 3);
         let back = batch[0];
         assert_eq!(
             (
@@ -188,7 +194,9 @@ mod tests {
             (1, 1.25, 42)
         );
         assert_eq!(back.posterior, m.posterior);
-        assert!(batch[1].is_missing());
+        assert!(batch[1].is_missing() && !batch[1].is_late());
+        assert!(batch[2].is_missing() && batch[2].is_late());
+        assert_eq!(batch[2].robot, 26);
         assert!(decode_batch(&buf[..buf.len() - 1], &mut batch).is_err());
         assert!(decode_bits(&buf[..3]).is_err());
     }

@@ -32,6 +32,16 @@ pub enum Status {
         /// First tick without their estimates.
         tick: u32,
     },
+    /// Another process of the run stopped answering within its deadline (see
+    /// [`crate::deadline`]): `world`, `monitor` or `shard K`.
+    Stalled {
+        /// The process that stalled.
+        role: String,
+        /// The tick it was to answer.
+        tick: u32,
+        /// Milliseconds waited for it (active time).
+        waited_ms: u64,
+    },
 }
 
 /// What a launcher tells a shard.
@@ -74,6 +84,11 @@ mod tests {
                 name: "lab-2".into(),
             },
             Status::HostLost { tick: 17 },
+            Status::Stalled {
+                role: "shard 3".into(),
+                tick: 9,
+                waited_ms: 15_000,
+            },
         ] {
             assert_eq!(parse::<Status>(&line(&s)), Some(s));
         }

@@ -20,7 +20,7 @@ pub const HELLO_TICK: u32 = 0;
 /// Shard → robot `i`: robot `i`'s own collision bit for one tick, and nothing else. A
 /// sample carries a slice of them: every tick that arrived since the robot's last batch.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v1::Observation")]
+#[type_name("swarm::v2::Observation")]
 #[repr(C)]
 pub struct Observation {
     /// Tick number, starting at 1.
@@ -35,7 +35,7 @@ pub struct Observation {
 
 /// Robot → its shard (→ monitor): the robot's estimate after processing one tick.
 #[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend)]
-#[type_name("swarm::v1::Estimate")]
+#[type_name("swarm::v2::Estimate")]
 #[repr(C)]
 pub struct EstimateMsg {
     /// Tick the estimate is for; [`HELLO_TICK`] for the hello.
@@ -53,6 +53,11 @@ pub struct EstimateMsg {
     /// Tick the estimate is about: `tick` itself, or `tick - L` for a `fixed-lag:L`
     /// estimator; 0 while a lagged estimator warms up (no estimate yet).
     pub about: u32,
+    /// [`StandIn::None`] for an estimate a robot computed; otherwise why its shard sent
+    /// this in the robot's place ([`StandIn`] as `u32`).
+    pub stand_in: u32,
+    /// Zero.
+    pub _reserved: u32,
     /// Entropy of the posterior in nats.
     pub entropy: f64,
     /// The observation's `published_ns`, echoed so the monitor can measure latency.
@@ -61,19 +66,47 @@ pub struct EstimateMsg {
     pub posterior: [f32; MAX_CELLS],
 }
 
+/// Why a shard sent an estimate in a robot's place.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u32)]
+pub enum StandIn {
+    /// Not a stand-in: the robot computed it.
+    None = 0,
+    /// The robot's process is gone (or never said hello): the monitor counts it as lost.
+    Lost = 1,
+    /// The robot's process is alive but did not answer the tick within its deadline
+    /// (stopped, starved or stuck): the monitor counts it as late.
+    Late = 2,
+}
+
 impl EstimateMsg {
     /// Stand-in a shard sends for a robot that died: process id 0 marks an estimate (or a
     /// hello) that will never come; the monitor counts it as lost.
     pub fn missing(robot: u32, tick: u32) -> Self {
         Self {
             tick,
+            stand_in: StandIn::Lost as u32,
             ..Self::hello(robot, 0)
         }
     }
 
-    /// Whether this is a shard's stand-in for a dead robot's estimate.
+    /// Stand-in a shard sends for a robot that is alive but missed the deadline of `tick`;
+    /// the monitor counts it as late.
+    pub fn late(robot: u32, tick: u32) -> Self {
+        Self {
+            stand_in: StandIn::Late as u32,
+            ..Self::missing(robot, tick)
+        }
+    }
+
+    /// Whether this is a shard's stand-in rather than the robot's own estimate.
     pub fn is_missing(&self) -> bool {
-        self.pid == 0
+        self.pid == 0 || self.stand_in != StandIn::None as u32
+    }
+
+    /// Whether this is a stand-in for a robot that was late (alive, not answering).
+    pub fn is_late(&self) -> bool {
+        self.stand_in == StandIn::Late as u32
     }
 
     /// The hello a robot sends once its ports are up: tick [`HELLO_TICK`], its index and
@@ -87,6 +120,8 @@ impl EstimateMsg {
             cells: 0,
             gap: 0,
             about: 0,
+            stand_in: StandIn::None as u32,
+            _reserved: 0,
             entropy: 0.0,
             observation_published_ns: 0,
             posterior: [0.0; MAX_CELLS],
@@ -97,7 +132,7 @@ impl EstimateMsg {
 /// Header of the world → shard sample of one tick: the bits of the shard's robots,
 /// `first_robot..first_robot + len`, one byte each (0 or 1).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v1::ShardBitsHeader")]
+#[type_name("swarm::v2::ShardBitsHeader")]
 #[repr(C)]
 pub struct ShardBitsHeader {
     /// Tick number, starting at 1.
@@ -111,7 +146,7 @@ pub struct ShardBitsHeader {
 /// Header of the shard → monitor batch of one tick: one [`EstimateMsg`] per robot of the
 /// shard ([`HELLO_TICK`]: the hellos, once every robot of the shard is connected).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v1::EstimateBatchHeader")]
+#[type_name("swarm::v2::EstimateBatchHeader")]
 #[repr(C)]
 pub struct EstimateBatchHeader {
     /// Tick of every estimate of the batch.
@@ -140,7 +175,7 @@ impl EstimateBatchHeader {
 /// Header of the world → monitor truth sample for one tick; the payload is one
 /// [`RobotTruth`] per robot.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v1::TruthHeader")]
+#[type_name("swarm::v2::TruthHeader")]
 #[repr(C)]
 pub struct TruthHeader {
     /// Tick number, starting at 1.
@@ -153,7 +188,7 @@ pub struct TruthHeader {
 
 /// One robot's truth for one tick: its cell and its bit. Only the monitor receives it.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v1::RobotTruth")]
+#[type_name("swarm::v2::RobotTruth")]
 #[repr(C)]
 pub struct RobotTruth {
     /// The cell holding the robot (0-based).
@@ -166,7 +201,7 @@ pub struct RobotTruth {
 
 /// Monitor → world: how far the swarm has got, which paces the world.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v1::Progress")]
+#[type_name("swarm::v2::Progress")]
 #[repr(C)]
 pub struct Progress {
     /// Every live robot's estimate up to and including this tick has reached the monitor;
@@ -200,7 +235,7 @@ mod tests {
             assert!(name.starts_with(&prefix), "{name} lacks {prefix}");
         }
         assert_eq!(std::mem::size_of::<Observation>(), 16);
-        assert_eq!(std::mem::size_of::<EstimateMsg>(), 40 + 4 * MAX_CELLS);
+        assert_eq!(std::mem::size_of::<EstimateMsg>(), 48 + 4 * MAX_CELLS);
         assert_eq!(std::mem::size_of::<ShardBitsHeader>(), 16);
         assert_eq!(std::mem::size_of::<EstimateBatchHeader>(), 16);
         assert_eq!(std::mem::size_of::<TruthHeader>(), 16);

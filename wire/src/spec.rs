@@ -36,6 +36,11 @@ pub struct RunSpec {
     pub log_level: Option<String>,
     /// The zenoh gateway of this host, if some robots live on another one.
     pub gateway: Option<GatewaySpec>,
+    /// The robot deadline `D` in seconds, from which every role's deadline follows
+    /// ([`crate::deadline`]).
+    pub deadline_s: f64,
+    /// Seconds the launcher waits for every robot to say hello.
+    pub connect_timeout_s: f64,
 }
 
 /// What a host's gateway bridges.
@@ -172,6 +177,19 @@ impl RunSpec {
         self.scenario.ticks
     }
 
+    /// The run's deadlines on a machine whose load factor is `load_factor`.
+    pub fn deadlines(&self, load_factor: f64) -> crate::deadline::Deadlines {
+        crate::deadline::Deadlines::new(
+            std::time::Duration::from_secs_f64(self.deadline_s),
+            load_factor,
+        )
+    }
+
+    /// How long the launcher waits for every robot to connect.
+    pub fn connect_timeout(&self) -> std::time::Duration {
+        std::time::Duration::from_secs_f64(self.connect_timeout_s)
+    }
+
     /// The spec as JSON text.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a run spec is plain data") + "\n"
@@ -220,6 +238,8 @@ mod tests {
             trace: true,
             log_level: None,
             gateway: None,
+            deadline_s: 5.0,
+            connect_timeout_s: 60.0,
         }
     }
 
