@@ -261,7 +261,7 @@ pub struct CalibrateArgs {
     #[arg(long)]
     pub scenario: String,
     /// Independent in-process runs to measure.
-    #[arg(long, default_value_t = 400, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, default_value_t = 400, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
     pub runs: u32,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,

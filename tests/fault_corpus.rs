@@ -581,3 +581,75 @@ fn a_stopped_world_monitor_or_shard_ends_the_run_with_exit_1_naming_it() {
         assert!(shm_files_of(&run).is_empty(), "{name}");
     }
 }
+
+fn state_of(pid: u32) -> Option<char> {
+    procfs::process::Process::new(pid as i32)
+        .and_then(|p| p.stat())
+        .ok()
+        .map(|s| s.state)
+}
+
+#[test]
+fn ctrl_z_suspends_the_whole_run_and_fg_continues_it_without_a_missed_deadline() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "suspend");
+    let launcher = launch(&["run", "--ticks", "20000", "--deadline", "0.1"], &out);
+    let _reap_launcher = KillOnDrop(launcher.id());
+    wait_until_ticking(&out);
+    let children = processes_of_run(&out);
+    unsafe { libc::kill(launcher.id() as i32, libc::SIGTSTP) };
+    let start = Instant::now();
+    while !children.iter().all(|p| state_of(*p) == Some('T')) {
+        assert!(
+            start.elapsed() < Duration::from_secs(30),
+            "Ctrl-Z did not stop every process of the run"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    assert_eq!(state_of(launcher.id()), Some('T'));
+    let paused_at = trace_len(&out);
+    // Far longer than every deadline of the run (0.1 s for robots, 0.3 s for the others).
+    std::thread::sleep(Duration::from_secs(2));
+    assert_eq!(
+        trace_len(&out),
+        paused_at,
+        "the run went on while suspended"
+    );
+    unsafe { libc::kill(launcher.id() as i32, libc::SIGCONT) };
+    let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
+    assert_eq!(code, Some(0), "{stderr}");
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    assert_eq!(
+        (r["late"].as_u64(), r["lost"].as_u64()),
+        (Some(0), Some(0)),
+        "{r}"
+    );
+}
+
+#[test]
+fn a_stopped_launcher_does_not_stall_its_run() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "stopped-launcher");
+    // Progress lines to the launcher outgrow a pipe's 64 KiB within these ticks.
+    let launcher = launch(&["run", "--ticks", "8000"], &out);
+    let _reap_launcher = KillOnDrop(launcher.id());
+    wait_until_ticking(&out);
+    let run = run_id_of(&out);
+    unsafe { libc::kill(launcher.id() as i32, libc::SIGSTOP) };
+    let start = Instant::now();
+    while trace_len(&out) < 8000 * 45 * 10 {
+        assert!(
+            start.elapsed() < Duration::from_secs(90),
+            "the run stalled behind its stopped launcher"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    unsafe { libc::kill(launcher.id() as i32, libc::SIGCONT) };
+    let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
+    assert_eq!(code, Some(0), "{stderr}");
+    assert_eq!(report(&out)["complete"], true);
+    assert!(shm_files_of(&run).is_empty());
+}

@@ -189,18 +189,42 @@ fn sizes(
         None => file.ticks,
     };
     if robots < 1 || robots > i64::from(u32::MAX) {
-        return Err(err("robots", format!("must be at least 1, got {robots}")));
+        return Err(err(
+            "robots",
+            format!("must be from 1 to {}, got {robots}", u32::MAX),
+        ));
     }
     if ticks < 1 || ticks > i64::from(u32::MAX - 1) {
-        return Err(err("ticks", format!("must be at least 1, got {ticks}")));
+        return Err(err(
+            "ticks",
+            format!("must be from 1 to {}, got {ticks}", u32::MAX - 1),
+        ));
     }
-    if !(file.radius.is_finite() && file.radius > 0.0) {
+    if !(file.radius.is_finite() && (MIN_RADIUS..=MAX_METRES).contains(&file.radius)) {
         return Err(err(
             "radius",
-            format!("must be a positive number of metres, got {}", file.radius),
+            format!(
+                "must be a number of metres from {MIN_RADIUS} to {MAX_METRES}, got {}",
+                file.radius
+            ),
         ));
     }
     Ok((robots as u32, ticks as u32))
+}
+
+/// Largest length (m) of a cell, an arena or a radius: beyond it areas lose their meaning
+/// in `f64` products long before they overflow.
+pub const MAX_METRES: f64 = 1e6;
+
+/// Most integration steps per observation interval of a walk (each moves every robot).
+pub const MAX_SUBSTEPS: f64 = 100_000.0;
+
+/// Smallest robot radius (m).
+pub const MIN_RADIUS: f64 = 1e-9;
+
+/// Whether `v` is a usable length: finite, positive, at most [`MAX_METRES`].
+fn is_length(v: f64) -> bool {
+    v.is_finite() && v > 0.0 && v <= MAX_METRES
 }
 
 /// `[geometry]`: the cells, which must be usable by robots of radius `radius`.
@@ -217,32 +241,31 @@ fn geometry(geometry: GeometryFile, radius: f64, path: &Path) -> Result<Geometry
                     format!("{} cells, at most {MAX_CELLS} are supported", widths.len()),
                 ));
             }
-            if let Some((j, w)) = widths
-                .iter()
-                .enumerate()
-                .find(|(_, w)| !(w.is_finite() && **w > 0.0))
-            {
+            if let Some((j, w)) = widths.iter().enumerate().find(|(_, w)| !is_length(**w)) {
                 return Err(err(
                     &format!("geometry.widths[{j}]"),
                     format!(
-                        "cell width must be positive (a cell of zero area is unusable), got {w}"
+                        "cell width must be positive (a cell of zero area is unusable) and at \
+                         most {MAX_METRES} m, got {w}"
                     ),
                 ));
             }
-            if !(length.is_finite() && length > 0.0) {
+            if !is_length(length) {
                 return Err(err(
                     "geometry.length",
-                    format!("must be positive, got {length}"),
+                    format!("must be positive and at most {MAX_METRES} m, got {length}"),
                 ));
             }
             Geometry::Rectangles { widths, length }
         }
         GeometryFile::LoopTrack { arena, widths } => {
             let [w, h] = arena;
-            if !(w.is_finite() && h.is_finite() && w > 0.0 && h > 0.0) {
+            if !(is_length(w) && is_length(h)) {
                 return Err(err(
                     "geometry.arena",
-                    format!("must be two positive lengths, got [{w}, {h}]"),
+                    format!(
+                        "must be two positive lengths of at most {MAX_METRES} m, got [{w}, {h}]"
+                    ),
                 ));
             }
             let widths: [f64; 4] = widths.try_into().map_err(|v: Vec<f64>| {
@@ -375,6 +398,15 @@ fn walk(
         return Err(err(
             "motion.substep",
             format!("{substep} s is longer than the interval of {interval} s"),
+        ));
+    }
+    if interval / substep > MAX_SUBSTEPS {
+        return Err(err(
+            "motion.substep",
+            format!(
+                "{substep} s makes {:.0} steps per interval of {interval} s, at most {MAX_SUBSTEPS} are allowed",
+                interval / substep
+            ),
         ));
     }
     if speed * substep > radius {

@@ -8,6 +8,12 @@ use swarm_world::collide::{monte_carlo_collision_probability, poisson_collision_
 
 use crate::cli::CollideArgs;
 
+/// Most robots one drop may hold (positions and a grid of them are kept in memory).
+const MAX_ROBOTS: usize = 1_000_000;
+
+/// Most drops per robot count.
+const MAX_TRIALS: u64 = 100_000_000;
+
 pub fn run(args: CollideArgs) -> ExitCode {
     let robots = match crate::cli::parse_counts(&args.robots) {
         Ok(r) => r,
@@ -21,6 +27,26 @@ pub fn run(args: CollideArgs) -> ExitCode {
                 "{name}: must be a positive number of metres, got {v}"
             ));
         }
+    }
+    if args.radius * 2.0 >= args.side {
+        return crate::exit::bad_input(format!(
+            "--radius {}: a robot must fit in the {} m square (radius below {})",
+            args.radius,
+            args.side,
+            args.side / 2.0
+        ));
+    }
+    if let Some(n) = robots.iter().find(|n| **n > MAX_ROBOTS) {
+        return crate::exit::bad_input(format!(
+            "--robots {}: {n} robots, at most {MAX_ROBOTS} per drop",
+            args.robots
+        ));
+    }
+    if args.trials > MAX_TRIALS {
+        return crate::exit::bad_input(format!(
+            "--trials {}: at most {MAX_TRIALS} drops per robot count",
+            args.trials
+        ));
     }
     let out = args
         .out

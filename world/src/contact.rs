@@ -2,6 +2,9 @@
 //! contact distance `2r`, so a robot only needs to be compared with the robots of its own
 //! bucket and the eight around it.
 
+/// Most buckets a grid holds (4 bytes each, plus what `build` clears per step).
+pub const MAX_BUCKETS: usize = 1 << 20;
+
 /// A rectangular region searched for contacts; robots in different regions never touch
 /// (in markov mode every cell is a region of its own).
 #[derive(Debug, Clone, Copy)]
@@ -14,7 +17,9 @@ struct Region {
 /// Reusable bucket grid over a set of rectangular regions.
 #[derive(Debug, Clone)]
 pub struct ContactGrid {
+    /// Bucket side: the contact distance, or more where that would make too many buckets.
     spacing: f64,
+    contact_distance: f64,
     regions: Vec<Region>,
     bucket_starts: Vec<u32>,
     bucket_of: Vec<u32>,
@@ -29,12 +34,26 @@ pub struct ContactGrid {
 
 impl ContactGrid {
     /// `sizes[j]` is the `(width, height)` of region `j`; `contact_distance` is `2r`.
+    ///
+    /// Buckets are `2r` wide unless that makes more than [`MAX_BUCKETS`] of them (robots
+    /// tiny against their cells); then they are wider, which costs comparisons, not
+    /// correctness: a contact still lies within the 3 x 3 buckets around a robot.
     pub fn new(sizes: &[(f64, f64)], contact_distance: f64) -> Self {
+        let count = |s: f64| -> f64 {
+            sizes
+                .iter()
+                .map(|&(w, h)| (w / s).ceil().max(1.0) * (h / s).ceil().max(1.0))
+                .sum()
+        };
+        let mut spacing = contact_distance;
+        while count(spacing) > MAX_BUCKETS as f64 {
+            spacing *= (count(spacing) / MAX_BUCKETS as f64).sqrt().max(1.01);
+        }
         let mut regions = Vec::with_capacity(sizes.len());
         let mut buckets = 0;
         for &(w, h) in sizes {
-            let columns = ((w / contact_distance).ceil() as usize).max(1);
-            let rows = ((h / contact_distance).ceil() as usize).max(1);
+            let columns = ((w / spacing).ceil() as usize).max(1);
+            let rows = ((h / spacing).ceil() as usize).max(1);
             regions.push(Region {
                 first_bucket: buckets,
                 columns,
@@ -43,7 +62,8 @@ impl ContactGrid {
             buckets += columns * rows;
         }
         Self {
-            spacing: contact_distance,
+            spacing,
+            contact_distance,
             regions,
             bucket_starts: vec![0; buckets + 1],
             bucket_of: Vec::new(),
@@ -95,7 +115,7 @@ impl ContactGrid {
     fn for_each_contact(&self, k: usize, region: Region, mut f: impl FnMut(usize) -> bool) {
         let [x, y] = self.sorted_positions[k];
         let (c, r) = self.bucket(&region, x, y);
-        let limit = self.spacing * self.spacing;
+        let limit = self.contact_distance * self.contact_distance;
         for rr in r.saturating_sub(1)..=(r + 1).min(region.rows - 1) {
             let row = region.first_bucket + rr * region.columns;
             let lo = self.bucket_starts[row + c.saturating_sub(1)] as usize;
@@ -195,6 +215,30 @@ mod tests {
             }
             assert_eq!(from_pairs, got);
         }
+    }
+
+    #[test]
+    fn robots_tiny_against_their_cells_get_a_coarser_grid_that_finds_the_same_contacts() {
+        // 2e6 x 2e6 buckets at the contact distance: far beyond MAX_BUCKETS.
+        let sizes = [(1000.0, 1000.0)];
+        let d = 0.0005;
+        let mut grid = ContactGrid::new(&sizes, d);
+        assert!(grid.bucket_starts.len() <= MAX_BUCKETS + 1);
+        let positions = vec![
+            [10.0, 10.0],
+            [10.0004, 10.0],
+            [10.0006, 10.0],
+            [999.9999, 999.9999],
+            [500.0, 500.0],
+        ];
+        let regions = vec![0u16; positions.len()];
+        let mut got = vec![false; positions.len()];
+        grid.detect(&regions, &positions, &mut got);
+        assert_eq!(got, brute_force(&regions, &positions, d));
+        assert_eq!(got, vec![true, true, true, false, false]);
+        // Not even infinite sizes make it allocate without bound.
+        let huge = ContactGrid::new(&[(f64::INFINITY, 1e300)], 1e-300);
+        assert!(huge.bucket_starts.len() <= MAX_BUCKETS + 1);
     }
 
     #[test]

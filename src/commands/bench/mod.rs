@@ -249,6 +249,26 @@ pub fn run(args: BenchArgs) -> ExitCode {
         Ok(_) => return bad(format!("--window {}: at most {MAX_WINDOW}", args.window)),
         Err(e) => return bad(format!("--window {}: {e}", args.window)),
     };
+    // Every size must fit the machine before anything runs (as `swarm run` checks).
+    for &n in &sizes {
+        let fits = u32::try_from(n)
+            .map_err(|_| format!("at most {} robots", u32::MAX))
+            .and_then(|n| {
+                let ticks = ticks_for(n as usize, 1, args.work * 10, args.ticks);
+                let shard_size =
+                    crate::run::machine::default_shard_size(crate::run::machine::open_file_limit())
+                        .min(n);
+                crate::run::machine::check_run_size(n, ticks)?;
+                crate::run::machine::check_machine_limits(
+                    n,
+                    shard_size,
+                    u64::from(n) + u64::from(n.div_ceil(shard_size)) + 2,
+                )
+            });
+        if let Err(e) = fits {
+            return bad(format!("--robots {}: N = {n}: {e}", args.robots));
+        }
+    }
     let out = args
         .out
         .clone()
