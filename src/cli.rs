@@ -123,6 +123,12 @@ pub struct RunArgs {
     /// (a second Ctrl-C kills them at once).
     #[arg(long, default_value_t = 2.0, value_parser = parse_seconds)]
     pub stop_grace: f64,
+    /// Run robots as a program of your own instead of `swarm robot`: `'PROGRAM ARGS'` for
+    /// every robot, or `A..B='PROGRAM ARGS'` for robots A to B (repeatable; a later flag
+    /// wins where ranges overlap). No shell: quotes group words, nothing is expanded. The
+    /// program speaks the robot protocol (docs/robot-protocol.md).
+    #[arg(long, value_name = "[A..B=]COMMAND")]
+    pub robot_cmd: Vec<String>,
     /// Start a robot process again when it dies; it rejoins at the current tick from the
     /// prediction-only prior (at most 3 restarts per robot).
     #[arg(long)]
@@ -164,6 +170,7 @@ impl Default for RunArgs {
             connect_timeout: 60.0,
             deadline: swarm_wire::deadline::DEFAULT_DEADLINE_S,
             stop_grace: 2.0,
+            robot_cmd: Vec::new(),
             restart_robots: false,
             no_trace: false,
             listen: None,

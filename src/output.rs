@@ -219,8 +219,33 @@ pub fn summary(report: &ReportFile, dir: &Path) -> String {
             format!("{name} (robots {}): {state}", host.robots),
         ]);
     }
+    let programs = match report {
+        ReportFile::Monitor(r) if r.programs.len() > 1 => {
+            let mut t = Table::new();
+            t.load_style(UTF8_BORDERS_ONLY).set_header(vec![
+                "program",
+                "robots",
+                "exact",
+                "within one",
+                "lost",
+                "late",
+            ]);
+            for p in &r.programs {
+                t.add_row(vec![
+                    p.program.clone(),
+                    p.robots.clone(),
+                    pct(p.accuracy.exact),
+                    pct(p.accuracy.within_one),
+                    p.lost.to_string(),
+                    p.late.to_string(),
+                ]);
+            }
+            format!("{t}\n")
+        }
+        _ => String::new(),
+    };
     format!(
-        "{table}\nreport: {}\ntrace:  {}\n",
+        "{table}\n{programs}report: {}\ntrace:  {}\n",
         dir.join(REPORT).display(),
         dir.join(TRACE).display()
     )

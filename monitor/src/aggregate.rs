@@ -90,6 +90,19 @@ pub struct Aggregator<W: Write> {
     fidelity: Fidelity,
     history: History,
     rejoins: Rejoins,
+    /// What each robot runs (an index into `programs`), when the run says.
+    program_of: Vec<u16>,
+    programs: Vec<ProgramTally>,
+}
+
+/// One program's share of the scores and of the missing estimates.
+#[derive(Debug, Clone)]
+struct ProgramTally {
+    label: String,
+    robots: Vec<u32>,
+    scores: Scores,
+    lost: u64,
+    late: u64,
 }
 
 #[derive(Debug, Default)]
@@ -135,6 +148,8 @@ impl<W: Write> Aggregator<W> {
             fidelity: Fidelity::new(model.cells()),
             history: History::new(model.robots, ticks),
             rejoins: Rejoins::new(model.robots),
+            program_of: Vec::new(),
+            programs: Vec::new(),
         })
     }
 
@@ -155,6 +170,44 @@ impl<W: Write> Aggregator<W> {
             self.pending.push_back(slot);
         }
         Some(&mut self.pending[index])
+    }
+
+    /// Scores the robots by program too: robot `i` runs `programs[i]` (a label such as the
+    /// program's command line).
+    pub fn set_programs(&mut self, programs: &[String]) {
+        self.program_of.clear();
+        self.programs.clear();
+        for (robot, label) in programs.iter().enumerate() {
+            let index = match self.programs.iter().position(|p| &p.label == label) {
+                Some(i) => i,
+                None => {
+                    self.programs.push(ProgramTally {
+                        label: label.clone(),
+                        robots: Vec::new(),
+                        scores: Scores::new(self.model.cells()),
+                        lost: 0,
+                        late: 0,
+                    });
+                    self.programs.len() - 1
+                }
+            };
+            self.programs[index].robots.push(robot as u32);
+            self.program_of.push(index as u16);
+        }
+    }
+
+    /// Accuracy and missing estimates per program (empty unless [`Self::set_programs`]).
+    pub fn programs(&self) -> Vec<crate::report::ProgramStats> {
+        self.programs
+            .iter()
+            .map(|p| crate::report::ProgramStats {
+                program: p.label.clone(),
+                robots: crate::report::index_ranges(&p.robots),
+                accuracy: p.scores.accuracy(),
+                lost: p.lost,
+                late: p.late,
+            })
+            .collect()
     }
 
     /// Records the world's truth for `tick`.
@@ -311,12 +364,25 @@ impl<W: Write> Aggregator<W> {
                         f64::from(post[t.cell as usize]),
                     );
                     let err = self.model.cell_error(cell as usize, t.cell as usize);
-                    self.scores.add(err, prediction_cell == t.cell as usize);
+                    let prediction_right = prediction_cell == t.cell as usize;
+                    self.scores.add(err, prediction_right);
+                    if let Some(&g) = self.program_of.get(robot) {
+                        self.programs[g as usize].scores.add(err, prediction_right);
+                    }
                 }
-            } else if slot.late[robot] {
-                self.liveness.add_late(robot as u32, about);
             } else {
-                self.liveness.add_missing(robot as u32, about);
+                let program = self.program_of.get(robot).map(|g| *g as usize);
+                if slot.late[robot] {
+                    self.liveness.add_late(robot as u32, about);
+                    if let Some(g) = program {
+                        self.programs[g].late += 1;
+                    }
+                } else {
+                    self.liveness.add_missing(robot as u32, about);
+                    if let Some(g) = program {
+                        self.programs[g].lost += 1;
+                    }
+                }
             }
         }
         let mean_entropy = entropy_sum / entropy_count.max(1) as f64;

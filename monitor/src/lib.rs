@@ -13,8 +13,8 @@ pub mod stats;
 pub use aggregate::Aggregator;
 pub use records::{EstimateRecord, TruthRecord};
 pub use report::{
-    CellFidelity, Counts, LateRobot, LauncherReport, MissingRobot, Rejoin, RemoteHost, Report,
-    ReportFile, Timing,
+    CellFidelity, Counts, LateRobot, LauncherReport, MissingRobot, ProgramStats, Rejoin,
+    RemoteHost, Report, ReportFile, Timing,
 };
 
 use std::io::Write;
@@ -98,6 +98,7 @@ impl<W: Write> Aggregator<W> {
                 })
                 .collect(),
             rejoins: self.rejoins().to_vec(),
+            programs: self.programs(),
             accuracy: self.accuracy(),
             calibration: self.calibration(),
             model_fidelity: self.model_fidelity(),

@@ -148,6 +148,40 @@ pub struct MissingRobot {
     pub first_missing_tick: u32,
 }
 
+/// How the robots that ran one program did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ProgramStats {
+    /// The program: its command line, or `swarm robot (<estimator>)` for the built-in one.
+    pub program: String,
+    /// The robots that ran it, as inclusive ranges (`"0..9, 23..44"`).
+    pub robots: String,
+    /// Their accuracy.
+    pub accuracy: Accuracy,
+    /// Their `(tick, robot)` pairs lost (process gone).
+    pub lost: u64,
+    /// Their `(tick, robot)` pairs late (alive, not answering in time).
+    pub late: u64,
+}
+
+/// Indices as inclusive ranges: `[0, 1, 2, 5, 7, 8]` → `"0..2, 5, 7..8"`.
+pub fn index_ranges(indices: &[u32]) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < indices.len() {
+        let mut j = i;
+        while j + 1 < indices.len() && indices[j + 1] == indices[j] + 1 {
+            j += 1;
+        }
+        parts.push(if i == j {
+            indices[i].to_string()
+        } else {
+            format!("{}..{}", indices[i], indices[j])
+        });
+        i = j + 1;
+    }
+    parts.join(", ")
+}
+
 /// A robot that was alive but did not answer some ticks within its deadline (stopped,
 /// starved or stuck); its shard stood in for it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -238,6 +272,10 @@ pub struct Report {
     pub late_robots: Vec<LateRobot>,
     /// Robots that came back (`--restart-robots`), one entry per return.
     pub rejoins: Vec<Rejoin>,
+    /// Accuracy per robot program, when robots ran different ones (`--robot-cmd`); every
+    /// robot is in exactly one entry.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub programs: Vec<ProgramStats>,
     /// How often the estimates were right.
     pub accuracy: Accuracy,
     /// Reliability of the posteriors: does "probability p" mean "right a fraction p"?
@@ -339,5 +377,17 @@ impl Report {
     pub fn to_json(&self) -> String {
         // NaN (an empty run) is not JSON; serde_json writes it as null.
         serde_json::to_string_pretty(self).expect("report serialises")
+    }
+}
+
+#[cfg(test)]
+mod index_range_tests {
+    use super::index_ranges;
+
+    #[test]
+    fn indices_are_written_as_inclusive_ranges() {
+        assert_eq!(index_ranges(&[0, 1, 2, 5, 7, 8]), "0..2, 5, 7..8");
+        assert_eq!(index_ranges(&[3]), "3");
+        assert_eq!(index_ranges(&[]), "");
     }
 }

@@ -1,16 +1,22 @@
 //! A robot's own localization from its collision bits: the mean-field emission model and
-//! the HMM forward filter. Knows nothing of processes or IPC.
+//! the HMM forward filter, behind the [`Estimator`] trait every robot implements. The
+//! filters know nothing of processes or IPC; [`process`] (feature `process`) runs a robot
+//! process around any estimator.
 #![warn(missing_docs)]
 
 pub mod count_aware;
 pub mod emission;
+pub mod estimator;
 pub mod filter;
 pub mod fixed_lag;
 pub mod localizer;
+#[cfg(feature = "process")]
+pub mod process;
 pub mod smoother;
 
 pub use count_aware::{CountAwareFilter, CountModel};
 pub use emission::EmissionModel;
+pub use estimator::Estimator;
 pub use filter::{ForwardFilter, argmax_lowest, entropy};
 pub use fixed_lag::FixedLag;
 pub use localizer::{Estimate, Localizer, SwarmFilters};

@@ -86,6 +86,7 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
     };
     let spec_path = dir.path().join(SPEC_FILE);
     crate::output::write_atomic(&spec_path, spec.to_json().as_bytes())
+        .and_then(|_| crate::run::write_model_file(&spec, dir.path()))
         .map_err(|e| format!("{}: {e}", spec_path.display()))?;
     let site = Site {
         main: false,

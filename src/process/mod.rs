@@ -15,7 +15,7 @@ use std::time::Duration;
 
 use swarm_wire::RunSpec;
 use swarm_wire::control::{self, Status};
-use swarm_wire::deadline::{ActiveClock, Deadlines, load_factor};
+pub use swarm_wire::deadline::Watch;
 
 use crate::cli::ProcessArgs;
 
@@ -76,50 +76,5 @@ pub fn load(args: &ProcessArgs) -> Result<RunSpec, ExitCode> {
             crate::init_logging(None, true);
             Err(crate::exit::bad_input(e))
         }
-    }
-}
-
-/// The machine's load factor now (see [`swarm_wire::deadline::load_factor`]).
-pub fn machine_load_factor() -> f64 {
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    std::fs::read_to_string("/proc/loadavg").map_or(1.0, |text| load_factor(&text, cores))
-}
-
-/// A process's view of the run's deadlines: its active clock, and the deadlines at the
-/// machine's current load (read again every second of active time).
-pub struct Watch {
-    spec_deadline_s: f64,
-    clock: ActiveClock,
-    deadlines: Deadlines,
-    refreshed: Duration,
-}
-
-impl Watch {
-    /// The deadlines of `spec`'s run at the load of now.
-    pub fn new(spec: &RunSpec) -> Self {
-        Self {
-            spec_deadline_s: spec.deadline_s,
-            clock: ActiveClock::new(),
-            deadlines: spec.deadlines(machine_load_factor()),
-            refreshed: Duration::ZERO,
-        }
-    }
-
-    /// Active time since the watch started.
-    pub fn now(&mut self) -> Duration {
-        self.clock.read()
-    }
-
-    /// The deadlines at the current load.
-    pub fn deadlines(&mut self) -> Deadlines {
-        let now = self.now();
-        if now.saturating_sub(self.refreshed) >= Duration::from_secs(1) {
-            self.refreshed = now;
-            self.deadlines = Deadlines::new(
-                Duration::from_secs_f64(self.spec_deadline_s),
-                machine_load_factor(),
-            );
-        }
-        self.deadlines
     }
 }

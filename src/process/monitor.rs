@@ -45,6 +45,11 @@ pub fn main(args: ProcessArgs) -> ExitCode {
         Ok(a) => a,
         Err(e) => return fail("monitor", e),
     };
+    agg.set_programs(
+        &(0..spec.robots())
+            .map(|i| spec.program_label(i))
+            .collect::<Vec<_>>(),
+    );
     emit(&Status::Ready);
 
     let result = run(&ports, &mut agg, &spec, &stop);

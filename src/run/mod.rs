@@ -27,10 +27,17 @@ pub fn run(args: RunArgs) -> ExitCode {
         Err(e) => return bad_input(e),
     };
     if args.in_process {
+        if !args.robot_cmd.is_empty() {
+            return bad_input(
+                "--robot-cmd: robot programs need robot processes; drop --in-process",
+            );
+        }
         return inprocess::run(&plan, args.quiet);
     }
     let spec_path = plan.out.join(swarm_wire::spec::SPEC_FILE);
-    if let Err(e) = output::write_atomic(&spec_path, plan.spec.to_json().as_bytes()) {
+    if let Err(e) = output::write_atomic(&spec_path, plan.spec.to_json().as_bytes())
+        .and_then(|_| write_model_file(&plan.spec, &plan.out))
+    {
         return bad_input(format!("writing {}: {e}", spec_path.display()));
     }
     let options = supervisor::Options {
@@ -43,4 +50,11 @@ pub fn run(args: RunArgs) -> ExitCode {
     let code = supervisor::run_site(&plan.spec, &spec_path, &options, site);
     output::print_summary(&plan.out, args.quiet);
     code
+}
+
+/// Writes `model.json` (what a robot program may know) into `dir`.
+pub fn write_model_file(spec: &swarm_wire::RunSpec, dir: &std::path::Path) -> std::io::Result<()> {
+    let model = swarm_wire::spec::RobotModel::of(spec);
+    let text = serde_json::to_string_pretty(&model).expect("a model is plain data") + "\n";
+    output::write_atomic(&dir.join(swarm_wire::spec::MODEL_FILE), text.as_bytes())
 }

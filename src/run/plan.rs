@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use swarm_config::Scenario;
-use swarm_wire::spec::{GatewaySide, GatewaySpec, IndexRange};
+use swarm_wire::spec::{GatewaySide, GatewaySpec, IndexRange, RobotProgram};
 use swarm_wire::{PROTOCOL_VERSION, RunSpec};
 
 use crate::cli::RunArgs;
@@ -150,8 +150,52 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         gateway,
         deadline_s: args.deadline,
         connect_timeout_s: args.connect_timeout,
+        robot_programs: robot_programs(&args.robot_cmd, robots)?,
     };
     Ok(Plan { spec, out })
+}
+
+/// `--robot-cmd [A..B=]'PROGRAM ARGS'`, each split as a shell would split it (quotes,
+/// backslashes; no variables, no globs), ranges checked against the swarm.
+fn robot_programs(flags: &[String], robots: u32) -> Result<Vec<RobotProgram>, String> {
+    flags
+        .iter()
+        .map(|flag| {
+            let (range, command) = match flag.split_once('=') {
+                Some((range, command))
+                    if !range.is_empty()
+                        && range.chars().all(|c| c.is_ascii_digit() || c == '.') =>
+                {
+                    let range: IndexRange = range
+                        .parse()
+                        .map_err(|e| format!("--robot-cmd {flag:?}: {e}"))?;
+                    (range, command)
+                }
+                _ => (
+                    IndexRange {
+                        first: 0,
+                        last: robots - 1,
+                    },
+                    flag.as_str(),
+                ),
+            };
+            if range.last >= robots {
+                return Err(format!(
+                    "--robot-cmd {flag:?}: robots {range}, but the run has robots 0..{}",
+                    robots - 1
+                ));
+            }
+            let command =
+                shell_words::split(command).map_err(|e| format!("--robot-cmd {flag:?}: {e}"))?;
+            if command.is_empty() {
+                return Err(format!("--robot-cmd {flag:?}: names no program"));
+            }
+            Ok(RobotProgram {
+                robots: range,
+                command,
+            })
+        })
+        .collect()
 }
 
 /// The run's own host: world, monitor, every local shard and robot, and the gateway to

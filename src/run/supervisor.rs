@@ -225,8 +225,25 @@ impl Supervisor {
         status: Option<mpsc::Sender<(Role, Status)>>,
         join: bool,
     ) -> Result<(), String> {
-        let mut cmd = Command::new(&self.exe);
-        cmd.args(child_args(role, &self.spec_path, join))
+        let program = match role {
+            Role::Robot(i) => self.spec.program_of(i).cloned(),
+            _ => None,
+        };
+        let mut cmd = match (&program, role) {
+            (Some(program), Role::Robot(i)) => self.external_robot(&program.command, i, join),
+            _ => {
+                let mut cmd = Command::new(&self.exe);
+                cmd.args(child_args(role, &self.spec_path, join));
+                cmd
+            }
+        };
+        // A program of the user's may ignore SIGTERM: it dies with the launcher by SIGKILL.
+        let death_signal = if program.is_some() {
+            Signal::KILL
+        } else {
+            Signal::TERM
+        };
+        cmd
             // A shard reads the names of dead robots of its group on its stdin.
             .stdin(if matches!(role, Role::Shard(_)) {
                 Stdio::piped()
@@ -254,7 +271,7 @@ impl Supervisor {
                 // and none of them gets the terminal's Ctrl-C directly.
                 let _ = process::setpgid(None, pgid);
                 // Die with the launcher, even if it is SIGKILLed.
-                let _ = process::set_parent_process_death_signal(Some(Signal::TERM));
+                let _ = process::set_parent_process_death_signal(Some(death_signal));
                 if process::getppid() != parent {
                     libc::_exit(1);
                 }
@@ -265,7 +282,10 @@ impl Supervisor {
             });
         }
         self.first_spawn.get_or_insert_with(Instant::now);
-        let mut child = cmd.spawn().map_err(|e| format!("spawning {role}: {e}"))?;
+        let mut child = cmd.spawn().map_err(|e| match &program {
+            Some(p) => format!("starting {role} as `{}`: {e}", p.label()),
+            None => format!("spawning {role}: {e}"),
+        })?;
         let pid = child.id() as i32;
         if let (Role::Shard(k), Some(stdin)) = (role, child.stdin.take()) {
             self.shard_control.insert(k, stdin);
@@ -370,6 +390,23 @@ impl Supervisor {
         for pid in self.children.keys().filter_map(|p| Pid::from_raw(*p)) {
             let _ = process::kill_process(pid, signal);
         }
+    }
+
+    /// The command of a robot that runs a program of the user's: the program, its
+    /// arguments, and the robot protocol's environment (`docs/robot-protocol.md`).
+    fn external_robot(&self, command: &[String], robot: u32, join: bool) -> Command {
+        use swarm_wire::spec::env;
+        let dir = self.spec_path.parent().unwrap_or(Path::new("."));
+        let mut cmd = Command::new(&command[0]);
+        cmd.args(&command[1..])
+            .env(env::RUN, &self.spec.run)
+            .env(env::ROBOT, robot.to_string())
+            .env(env::SPEC, &self.spec_path)
+            .env(env::MODEL, dir.join(swarm_wire::spec::MODEL_FILE))
+            .env(env::IOX_ROOT, swarm_transport::run_root(&self.spec.run))
+            .env(env::IOX_PREFIX, swarm_transport::run_prefix(&self.spec.run))
+            .env(env::JOIN, if join { "1" } else { "0" });
+        cmd
     }
 
     /// Ctrl-Z (SIGTSTP) reached the launcher, whose children are in a process group of

@@ -5,8 +5,15 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
+/// The `swarm` binary under test: this build's, or the one `SWARM_BIN` names (to show a
+/// test failing on an older build: `SWARM_BIN=/old/swarm cargo test --test fault_corpus`).
+pub fn swarm_bin() -> PathBuf {
+    std::env::var_os("SWARM_BIN")
+        .map_or_else(|| PathBuf::from(env!("CARGO_BIN_EXE_swarm")), PathBuf::from)
+}
+
 pub fn swarm() -> Command {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_swarm"));
+    let mut cmd = Command::new(swarm_bin());
     cmd.env_remove("RUST_LOG");
     cmd
 }

@@ -242,4 +242,231 @@ mod tests {
         assert_eq!(std::mem::size_of::<RobotTruth>(), 4);
         assert_eq!(std::mem::size_of::<Progress>(), 8);
     }
+
+    #[test]
+    fn every_layout_covers_its_message_without_gaps_or_overlaps() {
+        for m in layouts() {
+            let mut at = 0;
+            for f in &m.fields {
+                assert_eq!(
+                    f.offset, at,
+                    "{}.{} is not where the last field ended",
+                    m.name, f.name
+                );
+                at += f.size;
+            }
+            assert_eq!(at, m.size, "{}: the fields do not fill the message", m.name);
+        }
+    }
+}
+
+/// One field of a message as the robot protocol document lists it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FieldLayout {
+    /// Field name.
+    pub name: &'static str,
+    /// Rust type (`u32`, `[f32; 32]`).
+    pub ty: &'static str,
+    /// Byte offset in the `#[repr(C)]` struct.
+    pub offset: usize,
+    /// Size in bytes.
+    pub size: usize,
+    /// What it means.
+    pub meaning: &'static str,
+}
+
+/// A message as the robot protocol document lists it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct MessageLayout {
+    /// Rust type name.
+    pub name: &'static str,
+    /// iceoryx2 type name.
+    pub type_name: &'static str,
+    /// Size in bytes.
+    pub size: usize,
+    /// Alignment in bytes.
+    pub align: usize,
+    /// Every field, in order.
+    pub fields: Vec<FieldLayout>,
+}
+
+macro_rules! layout {
+    ($t:ty, $name:literal, [$(($field:ident, $ty:literal, $fty:ty, $meaning:literal)),* $(,)?]) => {
+        MessageLayout {
+            name: stringify!($t),
+            // SAFETY: `type_name` only returns the derive's literal.
+            type_name: unsafe { <$t as ZeroCopySend>::type_name() },
+            size: std::mem::size_of::<$t>(),
+            align: std::mem::align_of::<$t>(),
+            fields: vec![$(FieldLayout {
+                name: stringify!($field),
+                ty: $ty,
+                offset: std::mem::offset_of!($t, $field),
+                size: std::mem::size_of::<$fty>(),
+                meaning: $meaning,
+            }),*],
+        }
+    };
+}
+
+/// The layout of every message of a run, from the types themselves: the source of the
+/// tables in `docs/robot-protocol.md` (a test checks the document against it).
+pub fn layouts() -> Vec<MessageLayout> {
+    vec![
+        layout!(
+            Observation,
+            "Observation",
+            [
+                (tick, "u32", u32, "tick number, from 1"),
+                (
+                    collided,
+                    "u8",
+                    u8,
+                    "1 if the robot's sensor read a contact during the tick, else 0"
+                ),
+                (_reserved, "[u8; 3]", [u8; 3], "zero"),
+                (
+                    published_ns,
+                    "u64",
+                    u64,
+                    "CLOCK_MONOTONIC ns when the world published the tick; echo it"
+                ),
+            ]
+        ),
+        layout!(
+            EstimateMsg,
+            "Estimate",
+            [
+                (tick, "u32", u32, "the tick answered; 0 for the hello"),
+                (robot, "u32", u32, "the robot's index"),
+                (pid, "u32", u32, "the robot's process id (never 0)"),
+                (
+                    estimate,
+                    "u16",
+                    u16,
+                    "the cell the robot believes it is in, 0..M-1"
+                ),
+                (cells, "u16", u16, "M: valid entries of posterior"),
+                (
+                    gap,
+                    "u32",
+                    u32,
+                    "ticks just before this one that never arrived (predicted through)"
+                ),
+                (
+                    about,
+                    "u32",
+                    u32,
+                    "the tick the estimate is about: tick, or tick - L for a lag L; 0 while warming up"
+                ),
+                (
+                    stand_in,
+                    "u32",
+                    u32,
+                    "0 from a robot; 1 lost, 2 late: set by a shard standing in"
+                ),
+                (_reserved, "u32", u32, "zero"),
+                (entropy, "f64", f64, "entropy of the posterior, nats"),
+                (
+                    observation_published_ns,
+                    "u64",
+                    u64,
+                    "the observation's published_ns"
+                ),
+                (
+                    posterior,
+                    "[f32; 32]",
+                    [f32; MAX_CELLS],
+                    "the posterior, first M entries valid, summing to 1; the rest 0"
+                ),
+            ]
+        ),
+        layout!(
+            ShardBitsHeader,
+            "ShardBitsHeader",
+            [
+                (tick, "u32", u32, "tick number"),
+                (first_robot, "u32", u32, "index of the shard's first robot"),
+                (
+                    published_ns,
+                    "u64",
+                    u64,
+                    "CLOCK_MONOTONIC ns when the world published the tick"
+                ),
+            ]
+        ),
+        layout!(
+            EstimateBatchHeader,
+            "EstimateBatchHeader",
+            [
+                (
+                    tick,
+                    "u32",
+                    u32,
+                    "tick of every estimate of the batch (0: the hellos)"
+                ),
+                (shard, "u32", u32, "the shard"),
+                (
+                    delivered,
+                    "u32",
+                    u32,
+                    "observations of the tick that reached a robot"
+                ),
+                (_reserved, "u32", u32, "zero"),
+            ]
+        ),
+        layout!(
+            TruthHeader,
+            "TruthHeader",
+            [
+                (tick, "u32", u32, "tick number"),
+                (_reserved, "u32", u32, "zero"),
+                (
+                    published_ns,
+                    "u64",
+                    u64,
+                    "CLOCK_MONOTONIC ns when the world published the tick"
+                ),
+            ]
+        ),
+        layout!(
+            RobotTruth,
+            "RobotTruth",
+            [
+                (cell, "u16", u16, "the robot's true cell"),
+                (collided, "u8", u8, "the bit it was sent"),
+                (_reserved, "u8", u8, "zero"),
+            ]
+        ),
+        layout!(
+            Progress,
+            "Progress",
+            [
+                (
+                    completed_tick,
+                    "u32",
+                    u32,
+                    "every estimate up to this tick has reached the monitor"
+                ),
+                (connected, "u32", u32, "robots that said hello"),
+            ]
+        ),
+    ]
+}
+
+impl MessageLayout {
+    /// The message as a markdown table, as `docs/robot-protocol.md` has it.
+    pub fn markdown(&self) -> String {
+        let mut out = format!(
+            "`{}`: {} bytes, aligned to {}\n\n| field | type | offset | meaning |\n| --- | --- | --- | --- |\n",
+            self.type_name, self.size, self.align
+        );
+        for f in &self.fields {
+            out += &format!(
+                "| `{}` | `{}` | {} | {} |\n",
+                f.name, f.ty, f.offset, f.meaning
+            );
+        }
+        out
+    }
 }

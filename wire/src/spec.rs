@@ -41,6 +41,87 @@ pub struct RunSpec {
     pub deadline_s: f64,
     /// Seconds the launcher waits for every robot to say hello.
     pub connect_timeout_s: f64,
+    /// Robots that run a program of the user's instead of `swarm robot`; where ranges
+    /// overlap, the later entry wins.
+    #[serde(default)]
+    pub robot_programs: Vec<RobotProgram>,
+}
+
+/// A program of the user's that runs as robots `robots` (see `docs/robot-protocol.md`).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RobotProgram {
+    /// The robots it runs as, one process each.
+    pub robots: IndexRange,
+    /// Program and arguments, as `execvp` gets them (no shell).
+    pub command: Vec<String>,
+}
+
+impl RobotProgram {
+    /// The command as one line, as the report names the program.
+    pub fn label(&self) -> String {
+        self.command.join(" ")
+    }
+}
+
+/// File name of the model file next to the spec: what a robot may know.
+pub const MODEL_FILE: &str = "model.json";
+
+/// `model.json`: everything a robot program may know about its run, and nothing else (no
+/// true cell, no other robot's data). The launcher writes it once before any robot starts.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RobotModel {
+    /// [`crate::PROTOCOL_VERSION`].
+    pub protocol: u32,
+    /// Run id.
+    pub run: String,
+    /// Robots in the swarm.
+    pub robots: u32,
+    /// Ticks of the run: a robot is done once it has answered the last one.
+    pub ticks: u32,
+    /// Ticks the world may run ahead of the slowest robot: a wake-up brings up to this many.
+    pub window: u32,
+    /// Robots per shard: robot `i` belongs to shard `i / shard_size` and wakes it with event
+    /// id `i % shard_size`.
+    pub shard_size: u32,
+    /// The robot deadline `D`, seconds.
+    pub deadline_s: f64,
+    /// The swarm's model: `P`, `mu_bar`, cell areas, `N`, `r`, emission, sensor noise.
+    pub model: swarm_config::Model,
+}
+
+impl RobotModel {
+    /// The model file of `spec`'s run.
+    pub fn of(spec: &RunSpec) -> Self {
+        Self {
+            protocol: spec.protocol,
+            run: spec.run.clone(),
+            robots: spec.robots(),
+            ticks: spec.ticks(),
+            window: spec.window,
+            shard_size: spec.shard_size,
+            deadline_s: spec.deadline_s,
+            model: spec.scenario.model.clone(),
+        }
+    }
+}
+
+/// The environment a robot program is started with (besides the launcher's own).
+pub mod env {
+    /// Run id.
+    pub const RUN: &str = "SWARM_RUN";
+    /// The robot's index in the swarm.
+    pub const ROBOT: &str = "SWARM_ROBOT";
+    /// Path of the run spec (`spec.json`).
+    pub const SPEC: &str = "SWARM_SPEC";
+    /// Path of the model file (`model.json`).
+    pub const MODEL: &str = "SWARM_MODEL";
+    /// iceoryx2 root path of the run (`config.global.root_path`).
+    pub const IOX_ROOT: &str = "SWARM_IOX_ROOT";
+    /// iceoryx2 file-name prefix of the run (`config.global.prefix`).
+    pub const IOX_PREFIX: &str = "SWARM_IOX_PREFIX";
+    /// `1` when the robot was started again after a crash: it joins at the first tick it
+    /// is sent, from the prediction `P^(k-1) mu_bar`.
+    pub const JOIN: &str = "SWARM_JOIN";
 }
 
 /// What a host's gateway bridges.
@@ -190,6 +271,23 @@ impl RunSpec {
         std::time::Duration::from_secs_f64(self.connect_timeout_s)
     }
 
+    /// The program robot `robot` runs, if it is not the built-in one.
+    pub fn program_of(&self, robot: u32) -> Option<&RobotProgram> {
+        self.robot_programs
+            .iter()
+            .rev()
+            .find(|p| p.robots.contains(robot))
+    }
+
+    /// What robot `robot` runs, as the report names it: the program's command line, or
+    /// `swarm robot (<estimator>)`.
+    pub fn program_label(&self, robot: u32) -> String {
+        self.program_of(robot).map_or_else(
+            || format!("swarm robot ({})", self.scenario.estimator),
+            RobotProgram::label,
+        )
+    }
+
     /// The spec as JSON text.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a run spec is plain data") + "\n"
@@ -240,6 +338,7 @@ mod tests {
             gateway: None,
             deadline_s: 5.0,
             connect_timeout_s: 60.0,
+            robot_programs: Vec::new(),
         }
     }
 

@@ -1,0 +1,248 @@
+//! A robot process around any [`Estimator`]: the robot's side of the robot protocol
+//! (`docs/robot-protocol.md`). It opens the robot's own ports, says hello, answers every
+//! batch of ticks its shard hands over with one estimate per tick, gives up if its shard
+//! goes away, and ends cleanly after the last tick or on SIGINT, SIGTERM or SIGHUP.
+//!
+//! `swarm robot` is this loop around the built-in estimators; a robot of your own is this
+//! loop around yours:
+//!
+//! ```no_run
+//! # use swarm_robot::{Localizer, process};
+//! fn main() -> std::process::ExitCode {
+//!     process::main(|model, first_tick| {
+//!         Localizer::joining_at(model, swarm_config::Estimator::Forward, first_tick)
+//!     })
+//! }
+//! ```
+
+use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use swarm_config::Model;
+use swarm_transport::RobotPorts;
+use swarm_wire::deadline::Watch;
+use swarm_wire::spec::env;
+use swarm_wire::{EstimateMsg, RunSpec, wire_posterior};
+
+use crate::estimator::Estimator;
+
+/// How long a robot blocks in one wait before it looks at its stop flag and deadlines.
+const POLL: Duration = Duration::from_millis(100);
+
+/// How long a robot keeps trying to say hello before it gives up.
+const HELLO_TIMEOUT: Duration = Duration::from_secs(30);
+
+/// Exit code of a robot stopped by a signal.
+pub const INTERRUPTED: u8 = 130;
+
+/// Exit code of a robot started wrongly (environment, spec, index).
+pub const BAD_INPUT: u8 = 2;
+
+/// What a robot process is: the run it belongs to, its index, and whether it was started
+/// again after a crash (then it joins at the first tick it is sent).
+#[derive(Debug, Clone)]
+pub struct RobotContext {
+    /// The run spec.
+    pub spec: RunSpec,
+    /// The robot's index in the swarm.
+    pub robot: u32,
+    /// Started again after its process died.
+    pub join: bool,
+}
+
+impl RobotContext {
+    /// The context of a robot whose spec is at `spec`.
+    pub fn new(spec: &std::path::Path, robot: u32, join: bool) -> Result<Self, String> {
+        let spec = RunSpec::read(spec).map_err(|e| e.to_string())?;
+        if robot >= spec.robots() {
+            return Err(format!(
+                "robot {robot}: the run has robots 0..{}",
+                spec.robots() - 1
+            ));
+        }
+        Ok(Self { spec, robot, join })
+    }
+
+    /// The context the launcher gives a robot program, from its environment
+    /// (`SWARM_SPEC`, `SWARM_ROBOT`, `SWARM_JOIN`).
+    pub fn from_env() -> Result<Self, String> {
+        let var = |name: &str| std::env::var(name).map_err(|_| format!("{name} is not set"));
+        let robot = var(env::ROBOT)?
+            .parse()
+            .map_err(|_| format!("{} is not a robot index", env::ROBOT))?;
+        let join = std::env::var(env::JOIN).is_ok_and(|v| v == "1");
+        Self::new(var(env::SPEC)?.as_ref(), robot, join)
+    }
+}
+
+/// How a robot's run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ending {
+    /// It answered the last tick.
+    Completed,
+    /// SIGINT, SIGTERM or SIGHUP.
+    Interrupted,
+}
+
+/// What can stop a robot early.
+pub type Error = Box<dyn std::error::Error + Send + Sync>;
+
+/// Runs robot `ctx` with the estimator `make(model, first_tick)` builds: at once with
+/// `first_tick` 1, or for a robot that joins late, at its first observation with that
+/// observation's tick.
+pub fn run<E: Estimator>(
+    ctx: &RobotContext,
+    mut make: impl FnMut(&Model, u32) -> E,
+) -> Result<Ending, Error> {
+    let stop = stop_flag();
+    let spec = &ctx.spec;
+    let model = &spec.scenario.model;
+    let ports = RobotPorts::open(&spec.run, ctx.robot, spec.limits())?;
+    let mut estimator = (!ctx.join).then(|| make(model, 1));
+    let pid = std::process::id();
+    let started = Instant::now();
+    while !ports.publish(&[EstimateMsg::hello(ctx.robot, pid)])? {
+        if stop.load(Ordering::SeqCst) {
+            return Ok(Ending::Interrupted);
+        }
+        if started.elapsed() > HELLO_TIMEOUT {
+            return Err("no shard received the hello".into());
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    ports.wake_shard()?;
+
+    let last = spec.ticks();
+    let mut answered = 0;
+    let mut msg = EstimateMsg::hello(ctx.robot, pid);
+    // A wake-up may bring several ticks (up to the window): all are answered at once.
+    let mut observations = Vec::new();
+    let mut estimates = Vec::new();
+    let mut watch = Watch::new(spec);
+    // The first observation may take as long as the whole swarm takes to connect.
+    let mut heard = watch.now() + spec.connect_timeout();
+    let mut checked = heard;
+    while answered < last {
+        if stop.load(Ordering::SeqCst) {
+            return Ok(Ending::Interrupted);
+        }
+        ports.wait(POLL)?;
+        observations.clear();
+        estimates.clear();
+        ports.receive(&mut observations)?;
+        let now = watch.now();
+        if !observations.is_empty() {
+            heard = now;
+            checked = now;
+        } else if let Some(why) = given_up(&ports, &mut watch, now, heard, &mut checked) {
+            return Err(why.into());
+        }
+        for obs in &observations {
+            let estimator = estimator.get_or_insert_with(|| make(model, obs.tick));
+            let Some(estimate) = estimator.observe(obs.tick, obs.collided != 0) else {
+                tracing::warn!("robot {}: duplicate tick {}", ctx.robot, obs.tick);
+                continue;
+            };
+            answered = answered.max(estimate.tick);
+            msg.tick = estimate.tick;
+            msg.about = estimate.about;
+            msg.estimate = estimate.cell as u16;
+            msg.entropy = estimate.entropy;
+            msg.gap = estimate.gap;
+            msg.observation_published_ns = obs.published_ns;
+            let posterior = estimator.posterior();
+            msg.cells = posterior.len() as u16;
+            msg.posterior = wire_posterior(posterior);
+            estimates.push(msg);
+        }
+        if let (Some(oldest), Some(newest)) = (estimates.first(), estimates.last()) {
+            if !ports.publish(&estimates)? {
+                return Err(format!(
+                    "estimates of ticks {}..={} reached no shard",
+                    oldest.tick, newest.tick
+                )
+                .into());
+            }
+            ports.wake_shard()?;
+        }
+    }
+    Ok(Ending::Completed)
+}
+
+/// The whole `main` of a robot program: its context from the environment the launcher
+/// set, [`run`], and the exit code (0 done, 130 stopped by a signal, 2 started wrongly,
+/// 1 anything else, with the reason on stderr).
+pub fn main<E: Estimator>(make: impl FnMut(&Model, u32) -> E) -> ExitCode {
+    swarm_transport::quiet_iceoryx_log();
+    let ctx = match RobotContext::from_env() {
+        Ok(ctx) => ctx,
+        Err(e) => {
+            eprintln!("robot: {e}");
+            return ExitCode::from(BAD_INPUT);
+        }
+    };
+    match run(&ctx, make) {
+        Ok(Ending::Completed) => ExitCode::SUCCESS,
+        Ok(Ending::Interrupted) => ExitCode::from(INTERRUPTED),
+        Err(e) => {
+            eprintln!("robot {}: {e}", ctx.robot);
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Set once SIGINT, SIGTERM or SIGHUP arrived.
+fn stop_flag() -> Arc<AtomicBool> {
+    let flag = Arc::new(AtomicBool::new(false));
+    for signal in [
+        signal_hook::consts::SIGINT,
+        signal_hook::consts::SIGTERM,
+        signal_hook::consts::SIGHUP,
+    ] {
+        let _ = signal_hook::flag::register(signal, flag.clone());
+    }
+    flag
+}
+
+/// Why a robot that has heard nothing since active time `heard` stops waiting, if it
+/// should: its shard's process is gone (looked at once per robot deadline of silence), or
+/// nothing came for the robot's silence deadline.
+fn given_up(
+    ports: &RobotPorts,
+    watch: &mut Watch,
+    now: Duration,
+    heard: Duration,
+    checked: &mut Duration,
+) -> Option<String> {
+    let deadlines = watch.deadlines();
+    let silent = now.saturating_sub(heard);
+    if now.saturating_sub(*checked) >= deadlines.robot() {
+        *checked = now;
+        let sources = ports.observation_sources();
+        if !sources.iter().any(|pid| process_alive(*pid)) {
+            return Some(format!(
+                "its shard is gone (no live process publishes its observations; last heard {:.1} s ago)",
+                silent.as_secs_f64()
+            ));
+        }
+    }
+    (silent > deadlines.robot_silence()).then(|| {
+        format!(
+            "no observation for {:.1} s (the deadline is {:.1} s); its shard does not answer",
+            silent.as_secs_f64(),
+            deadlines.robot_silence().as_secs_f64()
+        )
+    })
+}
+
+/// Whether process `pid` exists and is not a zombie (state `Z` or `X` in
+/// `/proc/<pid>/stat`, the field after the command name in parentheses).
+fn process_alive(pid: u32) -> bool {
+    std::fs::read_to_string(format!("/proc/{pid}/stat")).is_ok_and(|stat| {
+        stat.rsplit_once(") ")
+            .and_then(|(_, rest)| rest.chars().next())
+            .is_some_and(|state| !matches!(state, 'Z' | 'X'))
+    })
+}

@@ -1,0 +1,98 @@
+//! Robots that are programs of the user's (`--robot-cmd`): the Rust SDK example next to
+//! built-in robots, supervised like them.
+
+mod common;
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use common::*;
+
+/// `examples/own_robot`, built by `cargo test` next to the test binaries.
+fn own_robot() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let dir = exe.parent().unwrap().parent().unwrap();
+    let path = dir.join("examples").join("own_robot");
+    assert!(path.exists(), "{path:?} was not built");
+    path
+}
+
+#[test]
+fn the_rust_example_robot_runs_under_robot_cmd_and_the_report_has_its_accuracy() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "own");
+    let cmd = format!("0..9={}", own_robot().display());
+    run_ok(&[
+        "run",
+        "--robot-cmd",
+        &cmd,
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    assert_eq!(r["lost"], 0);
+    let programs = r["programs"].as_array().unwrap();
+    assert_eq!(programs.len(), 2, "{programs:?}");
+    let own = &programs[0];
+    assert!(own["program"].as_str().unwrap().ends_with("own_robot"));
+    assert_eq!(own["robots"], "0..9");
+    assert_eq!(own["accuracy"]["scored"], 10 * 300);
+    let built_in = &programs[1];
+    assert_eq!(built_in["program"], "swarm robot (forward)");
+    assert_eq!(built_in["robots"], "10..44");
+    assert_eq!(built_in["accuracy"]["scored"], 35 * 300);
+    // Its own estimator is not the forward filter: the two programs score differently,
+    // and the swarm's accuracy is their robot-weighted mean.
+    let exact = |p: &serde_json::Value| p["accuracy"]["exact"].as_f64().unwrap();
+    assert_ne!(exact(own), exact(built_in));
+    let mean = (10.0 * exact(own) + 35.0 * exact(built_in)) / 45.0;
+    assert!((r["accuracy"]["exact"].as_f64().unwrap() - mean).abs() < 1e-12);
+}
+
+#[test]
+fn a_killed_external_robot_is_lost_like_a_built_in_one_and_rejoins_when_restarted() {
+    for restart in [false, true] {
+        let tmp = tempfile::tempdir().unwrap();
+        let out = out_dir(&tmp, "killed");
+        let cmd = own_robot().display().to_string();
+        let mut args = vec![
+            "run",
+            "--robot-cmd",
+            &cmd,
+            "--ticks",
+            "4000",
+            "--quiet",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        if restart {
+            args.push("--restart-robots");
+        }
+        let launcher = spawn(&args);
+        wait_for_trace(&out, 20_000);
+        let victim = children_of(launcher.id())
+            .into_iter()
+            .find(|(_, cmd)| cmd[0].ends_with("own_robot"))
+            .expect("an external robot process");
+        unsafe { libc::kill(victim.0 as i32, libc::SIGKILL) };
+        let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
+        assert_eq!(code, Some(0), "{stderr}");
+        let r = report(&out);
+        let lost = r["lost"].as_u64().unwrap();
+        assert!(lost > 0, "{r}");
+        let missing = r["missing_robots"].as_array().unwrap();
+        assert_eq!(missing.len(), 1, "{r}");
+        assert_eq!(r["programs"][0]["lost"].as_u64(), Some(lost));
+        let rejoins = r["rejoins"].as_array().unwrap();
+        if restart {
+            assert_eq!(rejoins.len(), 1, "{r}");
+            assert_eq!(rejoins[0]["robot"], missing[0]["robot"]);
+            assert_eq!(r["robot_processes"], 46);
+        } else {
+            assert!(rejoins.is_empty(), "{r}");
+        }
+        assert!(shm_files_of(&r["run"].as_str().unwrap()).is_empty());
+    }
+}
