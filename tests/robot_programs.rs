@@ -93,6 +93,6 @@ fn a_killed_external_robot_is_lost_like_a_built_in_one_and_rejoins_when_restarte
         } else {
             assert!(rejoins.is_empty(), "{r}");
         }
-        assert!(shm_files_of(&r["run"].as_str().unwrap()).is_empty());
+        assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
     }
 }
