@@ -1,0 +1,133 @@
+//! The Python robot (`examples/python/robot.py`, iceoryx2's own Python binding) in real
+//! runs: alone it must estimate what the built-in forward filter estimates; mixed with
+//! built-in robots it must share a run with them. Its virtual environment comes from
+//! `scripts/python-venv.sh` (run by `.ci/run`; made here on first use otherwise).
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+use common::*;
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+/// The venv's python, made once per test binary (and under a file lock across binaries).
+fn python() -> &'static Path {
+    static PYTHON: OnceLock<PathBuf> = OnceLock::new();
+    PYTHON.get_or_init(|| {
+        let lock = std::fs::File::create(Path::new(ROOT).join("target/python.lock")).unwrap();
+        rustix::fs::flock(&lock, rustix::fs::FlockOperation::LockExclusive).unwrap();
+        let out = Command::new(Path::new(ROOT).join("scripts/python-venv.sh"))
+            .output()
+            .expect("scripts/python-venv.sh runs");
+        assert!(
+            out.status.success(),
+            "making the Python robot's venv (python3 -m venv, pip install) failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        PathBuf::from(String::from_utf8(out.stdout).unwrap().trim())
+    })
+}
+
+fn robot_cmd(range: &str) -> String {
+    format!(
+        "{range}{} {ROOT}/examples/python/robot.py",
+        python().display()
+    )
+}
+
+fn trace(dir: &Path) -> Vec<csv::StringRecord> {
+    csv::Reader::from_path(dir.join("trace.csv"))
+        .unwrap()
+        .records()
+        .map(Result::unwrap)
+        .collect()
+}
+
+fn exact(dir: &Path) -> f64 {
+    report(dir)["accuracy"]["exact"].as_f64().unwrap()
+}
+
+#[test]
+fn a_swarm_of_python_robots_estimates_what_the_built_in_forward_filter_estimates() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cmd = robot_cmd("");
+    for seed in ["1", "2", "3"] {
+        for window in ["1", "16"] {
+            let built_in = out_dir(&tmp, &format!("rust-{seed}-{window}"));
+            let python = out_dir(&tmp, &format!("python-{seed}-{window}"));
+            let common = [
+                "run", "--seed", seed, "--window", window, "--quiet", "--out",
+            ];
+            let mut args = common.to_vec();
+            args.push(built_in.to_str().unwrap());
+            run_ok(&args);
+            let mut args = common.to_vec();
+            args.extend([python.to_str().unwrap(), "--robot-cmd", &cmd]);
+            run_ok(&args);
+
+            let r = report(&python);
+            assert_eq!((r["lost"].as_u64(), r["late"].as_u64()), (Some(0), Some(0)));
+            assert_eq!(r["robot_processes"], 45);
+            let (a, b) = (trace(&built_in), trace(&python));
+            assert_eq!(a.len(), b.len());
+            // Same world: the truth and the bits agree on every row.
+            for (x, y) in a.iter().zip(&b) {
+                assert_eq!((&x[0], &x[1], &x[2], &x[4]), (&y[0], &y[1], &y[2], &y[4]));
+            }
+            let agree = a.iter().zip(&b).filter(|(x, y)| x[3] == y[3]).count();
+            let fraction = agree as f64 / a.len() as f64;
+            println!(
+                "seed {seed}, window {window}: Python and built-in estimates agree on {agree} of {} trace rows ({:.4} %); exact {:.4} against {:.4}",
+                a.len(),
+                100.0 * fraction,
+                exact(&python),
+                exact(&built_in)
+            );
+            assert!(
+                fraction >= 0.999,
+                "seed {seed}, window {window}: {fraction}"
+            );
+            assert_eq!(
+                format!("{:.3}", exact(&python)),
+                format!("{:.3}", exact(&built_in))
+            );
+        }
+    }
+}
+
+#[test]
+fn built_in_and_python_robots_share_a_run_with_nothing_lost() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "mixed");
+    run_ok(&[
+        "run",
+        "--robot-cmd",
+        &robot_cmd("23..44="),
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    assert_eq!((r["lost"].as_u64(), r["late"].as_u64()), (Some(0), Some(0)));
+    let programs = r["programs"].as_array().unwrap();
+    assert_eq!(programs.len(), 2, "{programs:?}");
+    assert_eq!(programs[0]["program"], "swarm robot (forward)");
+    assert_eq!(programs[0]["robots"], "0..22");
+    assert_eq!(programs[0]["accuracy"]["scored"], 23 * 300);
+    assert!(
+        programs[1]["program"]
+            .as_str()
+            .unwrap()
+            .ends_with("robot.py")
+    );
+    assert_eq!(programs[1]["robots"], "23..44");
+    assert_eq!(programs[1]["accuracy"]["scored"], 22 * 300);
+    for p in programs {
+        let exact = p["accuracy"]["exact"].as_f64().unwrap();
+        assert!(exact > 0.2, "{p}: no better than prediction alone");
+    }
+}
