@@ -25,6 +25,8 @@ struct PendingTick {
     resolved: Vec<bool>,
     /// Robots whose shard stood in for them because they were late (alive, not answering).
     late: Vec<bool>,
+    /// Robots whose answer their shard rejected.
+    rejected: Vec<bool>,
     received: usize,
 }
 
@@ -36,6 +38,7 @@ impl PendingTick {
         self.estimates.fill(None);
         self.resolved.fill(false);
         self.late.fill(false);
+        self.rejected.fill(false);
         self.received = 0;
     }
 
@@ -47,6 +50,7 @@ impl PendingTick {
             posteriors: vec![0.0; robots * cells],
             resolved: vec![false; robots],
             late: vec![false; robots],
+            rejected: vec![false; robots],
             received: 0,
         }
     }
@@ -265,17 +269,29 @@ impl<W: Write> Aggregator<W> {
     /// Records that robot `robot`'s estimate of `tick` will never arrive (its process is
     /// gone): the tick need not wait for it, and it counts as lost.
     pub fn add_missing(&mut self, robot: u32, tick: u32) -> std::io::Result<()> {
-        self.add_stand_in(robot, tick, false)
+        self.add_stand_in(robot, tick, false, false)
     }
 
     /// Records that robot `robot` did not answer tick `tick` in time though its process is
     /// alive (its shard stood in for it): the tick need not wait for it, and it counts as
     /// late, not lost.
     pub fn add_late(&mut self, robot: u32, tick: u32) -> std::io::Result<()> {
-        self.add_stand_in(robot, tick, true)
+        self.add_stand_in(robot, tick, true, false)
     }
 
-    fn add_stand_in(&mut self, robot: u32, tick: u32, late: bool) -> std::io::Result<()> {
+    /// Records that robot `robot`'s answer to tick `tick` was rejected by its shard (see
+    /// `swarm_wire::checks`): the tick is not scored for it, and counts as rejected.
+    pub fn add_rejected(&mut self, robot: u32, tick: u32) -> std::io::Result<()> {
+        self.add_stand_in(robot, tick, false, true)
+    }
+
+    fn add_stand_in(
+        &mut self,
+        robot: u32,
+        tick: u32,
+        late: bool,
+        rejected: bool,
+    ) -> std::io::Result<()> {
         let r = robot as usize;
         if r < self.robots
             && let Some(slot) = self.slot(tick)
@@ -283,6 +299,7 @@ impl<W: Write> Aggregator<W> {
         {
             slot.resolved[r] = true;
             slot.late[r] = late;
+            slot.rejected[r] = rejected;
             slot.received += 1;
         }
         self.finalize_ready()
@@ -372,7 +389,9 @@ impl<W: Write> Aggregator<W> {
                 }
             } else {
                 let program = self.program_of.get(robot).map(|g| *g as usize);
-                if slot.late[robot] {
+                if slot.rejected[robot] {
+                    self.liveness.rejected_ticks += 1;
+                } else if slot.late[robot] {
                     self.liveness.add_late(robot as u32, about);
                     if let Some(g) = program {
                         self.programs[g].late += 1;
@@ -439,6 +458,7 @@ impl<W: Write> Aggregator<W> {
         Counts {
             lost: self.liveness.lost,
             late: self.liveness.late,
+            rejected_ticks: self.liveness.rejected_ticks,
             ..self.counts
         }
     }

@@ -13,8 +13,8 @@ pub mod stats;
 pub use aggregate::Aggregator;
 pub use records::{EstimateRecord, TruthRecord};
 pub use report::{
-    CellFidelity, Counts, LateRobot, LauncherReport, MissingRobot, ProgramStats, Rejoin,
-    RemoteHost, Report, ReportFile, Timing,
+    CellFidelity, Counts, LateRobot, LauncherReport, MissingRobot, ProgramStats, RejectedEstimates,
+    Rejoin, RemoteHost, Report, ReportFile, Timing,
 };
 
 use std::io::Write;
@@ -78,6 +78,8 @@ impl<W: Write> Aggregator<W> {
             estimates_received: counts.estimates_received,
             lost: counts.lost,
             late: counts.late,
+            rejected_ticks: counts.rejected_ticks,
+            rejected: Vec::new(),
             duplicates: counts.duplicates,
             gaps: counts.gaps,
             late_robots: self

@@ -30,6 +30,8 @@ pub struct Counts {
     /// `(tick, robot)` pairs without an estimate because the robot, alive, did not answer
     /// within its deadline.
     pub late: u64,
+    /// `(tick, robot)` pairs whose answer the robot's shard rejected.
+    pub rejected_ticks: u64,
     /// Estimates received twice.
     pub duplicates: u64,
     /// Ticks robots reported they never received (they predicted through them).
@@ -148,6 +150,17 @@ pub struct MissingRobot {
     pub first_missing_tick: u32,
 }
 
+/// Estimates of one robot a shard rejected for one reason.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RejectedEstimates {
+    /// The robot.
+    pub robot: u32,
+    /// Why (`swarm_wire::checks::Rejection`, kebab-case).
+    pub reason: String,
+    /// How many.
+    pub count: u64,
+}
+
 /// How the robots that ran one program did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ProgramStats {
@@ -261,6 +274,14 @@ pub struct Report {
     /// not answering within its deadline.
     #[serde(default)]
     pub late: u64,
+    /// `(tick, robot)` pairs whose answer the robot's shard rejected: not scored, and not
+    /// counted as lost or late.
+    #[serde(default)]
+    pub rejected_ticks: u64,
+    /// Every estimate the shards rejected, per robot and reason (added by the launcher;
+    /// includes answers to no open tick, such as duplicates and floods).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub rejected: Vec<RejectedEstimates>,
     /// Estimates received twice.
     pub duplicates: u64,
     /// Ticks robots never received (they predicted through them).
@@ -323,6 +344,9 @@ pub struct LauncherReport {
     /// The robots' hosts, when some robots ran on another host.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub remote_hosts: Vec<RemoteHost>,
+    /// Estimates the shards rejected, per robot and reason.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub rejected: Vec<RejectedEstimates>,
 }
 
 /// `report.json` as it may be found: the monitor's report, or the launcher's stand-in.
@@ -360,6 +384,14 @@ impl ReportFile {
                 });
             }
             ReportFile::Launcher(r) => r.failure = failure.to_string(),
+        }
+    }
+
+    /// Sets the estimates the shards rejected.
+    pub fn set_rejected(&mut self, rejected: Vec<RejectedEstimates>) {
+        match self {
+            ReportFile::Monitor(r) => r.rejected = rejected,
+            ReportFile::Launcher(r) => r.rejected = rejected,
         }
     }
 

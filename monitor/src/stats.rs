@@ -125,6 +125,8 @@ pub struct Liveness {
     missing_from: BTreeMap<u32, u32>,
     /// `(tick, robot)` pairs without an estimate because the robot was late.
     pub late: u64,
+    /// `(tick, robot)` pairs whose answer the shard rejected.
+    pub rejected_ticks: u64,
     late_robots: BTreeMap<u32, (u32, u64)>,
 }
 

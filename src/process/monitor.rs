@@ -161,6 +161,12 @@ fn run(
             stall.batch_arrived(header.shard, header.tick);
             agg.add_observations_sent(u64::from(header.delivered));
             for m in batch {
+                if m.is_rejected() {
+                    if let Err(e) = agg.add_rejected(m.robot, m.tick) {
+                        io_error = Some(e);
+                    }
+                    continue;
+                }
                 if m.is_late() {
                     if let Err(e) = agg.add_late(m.robot, m.tick) {
                         io_error = Some(e);

@@ -7,6 +7,7 @@ use std::collections::VecDeque;
 use std::process::ExitCode;
 
 use swarm_transport::{ShardPorts, ShardWake};
+use swarm_wire::checks::{Rejection, check_fields};
 use swarm_wire::control::{self, Control, Status};
 use swarm_wire::{
     EstimateBatchHeader, EstimateMsg, HELLO_TICK, Observation, RunSpec, ShardBitsHeader,
@@ -37,7 +38,11 @@ pub fn main(args: ShardArgs) -> ExitCode {
         Err(e) => return fail(&role, e),
     };
     emit(&Status::Ready);
-    match run(&ports, &args, &spec, &stop) {
+    let mut tally = Tally::default();
+    let result = run(&ports, &args, &spec, &stop, &mut tally);
+    // Whatever ended the run, the launcher learns what was rejected.
+    tally.emit();
+    match result {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::from(exit::INTERRUPTED),
         Err(e) => fail(&role, e),
@@ -66,6 +71,7 @@ fn run(
     args: &ShardArgs,
     spec: &RunSpec,
     stop: &StopFlag,
+    tally: &mut Tally,
 ) -> Result<bool, swarm_transport::Error> {
     let robots = spec.limits().shard_robots(args.shard);
     let first = robots.start;
@@ -89,6 +95,10 @@ fn run(
     // Robots that are alive but missed a deadline: stood in for, tick by tick, until they
     // answer an open tick before the others have.
     let mut late: Vec<Option<LateSpell>> = vec![None; size];
+    // Per robot, the last tick it answered (well or badly): answers must come in order.
+    let mut answered: Vec<u32> = vec![0; size];
+    let cells = spec.scenario.model.cells();
+    let per_sample = spec.limits().estimates_per_sample();
     let mut watch = Watch::new(spec);
     let control = control_lines();
     while next_tick <= last_tick {
@@ -204,59 +214,94 @@ fn run(
         let mut revived = Vec::new();
         let newest_sent = next_tick + pending.len() as u32 - 1;
         let named = (!everything).then_some(woke.robots.as_slice());
-        ports.drain_estimates(named, |m| {
-            let local = (m.robot - first) as usize;
-            if dead[local] {
-                // A restarted robot says hello once its ports are up: from the next tick
-                // on it gets observations again (ticks already open stay stood in for).
+        ports.drain_estimates(named, |local, sample| {
+            let robot = first + local as u32;
+            // A robot never has more than a window of ticks to answer: the rest of a
+            // bigger sample is not even read.
+            let (read, flood) = sample.split_at(sample.len().min(per_sample));
+            if !flood.is_empty() {
+                tally.add(robot, Rejection::Flood, flood.len() as u64, 0, args.shard);
+            }
+            for m in read {
                 if m.tick == HELLO_TICK {
-                    dead[local] = false;
-                    known_pid[local] = Some(m.pid);
-                    revived.push(m.robot);
+                    match hello_check(m, robot) {
+                        Err(reason) => tally.add(robot, reason, 1, 0, args.shard),
+                        // A restarted robot says hello once its ports are up: from the next
+                        // tick on it gets observations again (open ticks stay stood in for).
+                        Ok(()) if dead[local] => {
+                            dead[local] = false;
+                            known_pid[local] = Some(m.pid);
+                            answered[local] = newest_sent;
+                            revived.push(robot);
+                        }
+                        Ok(()) if hello[local].is_none() => {
+                            known_pid[local] = Some(m.pid);
+                            hellos += 1;
+                            hello[local] = Some(*m);
+                        }
+                        Ok(()) => tally.add(robot, Rejection::Duplicate, 1, 0, args.shard),
+                    }
+                    continue;
                 }
-                return;
-            }
-            if m.tick == HELLO_TICK {
-                known_pid[local] = Some(m.pid);
-            }
-            if m.tick == HELLO_TICK {
-                if hello[local].is_none() {
-                    hellos += 1;
+                if dead[local] {
+                    continue;
                 }
-                hello[local] = Some(*m);
-                return;
-            }
-            // A late robot that answers the newest tick sent has caught up, even if that
-            // tick was already stood in for: from the next tick on it is waited for again.
-            if m.tick == newest_sent
-                && let Some(spell) = late[local].take()
-            {
-                tracing::warn!(
-                    "shard {}: robot {} has caught up at tick {} after {} late ticks from tick {}",
-                    args.shard,
-                    m.robot,
-                    m.tick,
-                    spell.ticks,
-                    spell.from_tick
-                );
-            }
-            if m.tick < next_tick {
-                return;
-            }
-            if let Some(slot) = pending.get_mut((m.tick - next_tick) as usize)
-                && slot.estimates[local].is_none()
-            {
-                slot.estimates[local] = Some(*m);
-                slot.received += 1;
-                if let Some(spell) = late[local].take() {
+                let verdict = if m.robot != robot {
+                    Err(Rejection::WrongRobot)
+                } else if m.tick > newest_sent {
+                    Err(Rejection::NeverSentTick)
+                } else if m.tick <= answered[local] {
+                    Err(Rejection::Duplicate)
+                } else {
+                    check_fields(m, robot, cells)
+                };
+                let slot = m
+                    .tick
+                    .checked_sub(next_tick)
+                    .and_then(|i| pending.get_mut(i as usize))
+                    .filter(|slot| slot.tick == m.tick && slot.estimates[local].is_none());
+                match verdict {
+                    // A tick it was sent and not yet answered, answered badly: answered, but
+                    // by a stand-in the monitor does not score.
+                    Err(reason) => {
+                        tally.add(robot, reason, 1, m.tick, args.shard);
+                        if !matches!(reason, Rejection::WrongRobot | Rejection::NeverSentTick | Rejection::Duplicate) {
+                            answered[local] = m.tick;
+                            if let Some(slot) = slot {
+                                slot.estimates[local] = Some(EstimateMsg::rejected(robot, m.tick));
+                                slot.received += 1;
+                            }
+                        }
+                        continue;
+                    }
+                    Ok(()) => answered[local] = m.tick,
+                }
+                // A late robot that answers the newest tick sent has caught up, even if
+                // that tick was already stood in for: from the next tick on it is waited
+                // for again.
+                if m.tick == newest_sent
+                    && let Some(spell) = late[local].take()
+                {
                     tracing::warn!(
-                        "shard {}: robot {} answers in time again at tick {} after {} late ticks from tick {}",
+                        "shard {}: robot {robot} has caught up at tick {} after {} late ticks from tick {}",
                         args.shard,
-                        m.robot,
                         m.tick,
                         spell.ticks,
                         spell.from_tick
                     );
+                }
+                if let Some(slot) = slot {
+                    slot.estimates[local] = Some(*m);
+                    slot.received += 1;
+                    if let Some(spell) = late[local].take() {
+                        tracing::warn!(
+                            "shard {}: robot {robot} answers in time again at tick {} after {} late ticks from tick {}",
+                            args.shard,
+                            m.tick,
+                            spell.ticks,
+                            spell.from_tick
+                        );
+                    }
                 }
             }
         })?;
@@ -293,6 +338,45 @@ fn run(
         }
     }
     Ok(true)
+}
+
+/// What a shard rejected, per robot and reason; each kind is warned about once per robot.
+#[derive(Default)]
+pub struct Tally(std::collections::BTreeMap<(u32, Rejection), u64>);
+
+impl Tally {
+    fn add(&mut self, robot: u32, reason: Rejection, count: u64, tick: u32, shard: u32) {
+        let n = self.0.entry((robot, reason)).or_default();
+        if *n == 0 {
+            tracing::warn!(
+                "shard {shard}: robot {robot} sent an estimate rejected as {reason} (tick {tick}); \
+                 rejected estimates are counted in the report and never scored"
+            );
+        }
+        *n += count;
+    }
+
+    /// Tells the launcher, one status line per robot and reason.
+    pub fn emit(&self) {
+        for (&(robot, reason), &count) in &self.0 {
+            emit(&Status::Rejected {
+                robot,
+                reason,
+                count,
+            });
+        }
+    }
+}
+
+/// What a hello must be: from the robot of the service, not posing as a stand-in.
+fn hello_check(m: &EstimateMsg, robot: u32) -> Result<(), Rejection> {
+    if m.robot != robot {
+        Err(Rejection::WrongRobot)
+    } else if m.pid == 0 || m.stand_in != 0 {
+        Err(Rejection::ForgedStandIn)
+    } else {
+        Ok(())
+    }
 }
 
 /// Closes what tick `front` waits for from robots that cannot answer it in time: every

@@ -79,6 +79,12 @@ pub enum Action {
     HostLost { tick: u32 },
     /// Log a warning.
     Warn(String),
+    /// A shard rejected `count` estimates of robot `robot` for `reason`.
+    Rejected {
+        robot: u32,
+        reason: swarm_wire::checks::Rejection,
+        count: u64,
+    },
 }
 
 /// How a run ended.
@@ -206,6 +212,15 @@ impl Lifecycle {
                 vec![Action::HostJoined { name }]
             }
             Status::HostLost { tick } if role == Role::Gateway => vec![Action::HostLost { tick }],
+            Status::Rejected {
+                robot,
+                reason,
+                count,
+            } if matches!(role, Role::Shard(_)) => vec![Action::Rejected {
+                robot,
+                reason,
+                count,
+            }],
             _ => Vec::new(),
         }
     }
@@ -309,6 +324,15 @@ impl Lifecycle {
             Status::Done if role == self.lead && !self.lead_done() => {
                 self.phase = Phase::Finishing { since: now };
             }
+            Status::Rejected {
+                robot,
+                reason,
+                count,
+            } if matches!(role, Role::Shard(_)) => actions.push(Action::Rejected {
+                robot,
+                reason,
+                count,
+            }),
             // A process that stalls is alive but holds up the run: the run ends with exit 1
             // and a partial report naming it.
             Status::Stalled {

@@ -83,6 +83,8 @@ struct Supervisor {
     site: Site,
     /// The robots' host behind the gateway: its name once it joined, the tick it was lost.
     host: Option<String>,
+    /// What the shards rejected, as they told it when they ended.
+    rejected: Vec<swarm_monitor::RejectedEstimates>,
     host_lost: Option<u32>,
     /// Hands the status lines of the processes spawned first to `status`; dropped once they
     /// are all started, so the channel ends when their readers do.
@@ -179,6 +181,7 @@ impl Supervisor {
             spec_path: spec_path.to_path_buf(),
             site,
             host: None,
+            rejected: Vec::new(),
             host_lost: None,
             status_tx: Some(tx),
         })
@@ -506,9 +509,24 @@ impl Supervisor {
                 written_by: "launcher (the monitor left no report)".into(),
                 ticks_completed: last_tick,
                 remote_hosts: Vec::new(),
+                rejected: Vec::new(),
             }),
         };
         report.set_failure(failure);
+        if let Err(e) = report.write(&self.out) {
+            tracing::error!("writing {}: {e}", self.out.join(output::REPORT).display());
+        }
+    }
+
+    /// Adds `rejected` to the report: every estimate the shards rejected, per robot and
+    /// reason.
+    fn note_rejected(&mut self) {
+        let Some(mut report) = ReportFile::read(&self.out) else {
+            return;
+        };
+        self.rejected
+            .sort_by(|a, b| (a.robot, &a.reason).cmp(&(b.robot, &b.reason)));
+        report.set_rejected(std::mem::take(&mut self.rejected));
         if let Err(e) = report.write(&self.out) {
             tracing::error!("writing {}: {e}", self.out.join(output::REPORT).display());
         }
@@ -559,6 +577,15 @@ impl Supervisor {
             }
             Action::HostLost { tick } => self.host_lost = Some(tick),
             Action::Warn(message) => tracing::warn!("{message}"),
+            Action::Rejected {
+                robot,
+                reason,
+                count,
+            } => self.rejected.push(swarm_monitor::RejectedEstimates {
+                robot,
+                reason: reason.to_string(),
+                count,
+            }),
         }
     }
 
@@ -654,6 +681,9 @@ impl Supervisor {
 
         if self.spec.gateway.is_some() && self.site.main {
             self.note_remote_host();
+        }
+        if !self.rejected.is_empty() && self.site.main {
+            self.note_rejected();
         }
         match outcome {
             Outcome::Interrupted(sig) => {

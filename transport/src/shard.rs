@@ -128,12 +128,13 @@ impl ShardPorts {
         Ok(())
     }
 
-    /// Calls `f` for every estimate waiting from the shard's robots `robots` (indices in
-    /// the shard), or from all of them if `None`.
+    /// Calls `f(i, sample)` for every sample waiting from the shard's robots `robots`
+    /// (indices `i` in the shard), or from all of them if `None`. A sample is whatever the
+    /// robot sent: the caller checks it.
     pub fn drain_estimates(
         &self,
         robots: Option<&[usize]>,
-        mut f: impl FnMut(&EstimateMsg),
+        mut f: impl FnMut(usize, &[EstimateMsg]),
     ) -> Result<usize> {
         let mut count = 0;
         let mut drain = |i: usize| -> Result<()> {
@@ -146,10 +147,8 @@ impl ShardPorts {
                     e,
                 )
             })? {
-                for estimate in sample.payload() {
-                    f(estimate);
-                    count += 1;
-                }
+                f(i, sample.payload());
+                count += 1;
             }
             Ok(())
         };

@@ -32,6 +32,15 @@ pub enum Status {
         /// First tick without their estimates.
         tick: u32,
     },
+    /// (shard, as it ends) estimates of robot `robot` it rejected for `reason`.
+    Rejected {
+        /// The robot.
+        robot: u32,
+        /// Why.
+        reason: crate::checks::Rejection,
+        /// How many.
+        count: u64,
+    },
     /// Another process of the run stopped answering within its deadline (see
     /// [`crate::deadline`]): `world`, `monitor` or `shard K`.
     Stalled {

@@ -11,12 +11,14 @@
 //! * [`bytes`]: the little-endian byte form of the messages that cross hosts;
 //! * [`spec`]: the run spec, the one typed description of a run that every process reads;
 //! * [`control`]: the lines a process and its launcher exchange on stdin/stdout;
-//! * [`deadline`]: how long each role may take to answer before the others stop waiting.
+//! * [`deadline`]: how long each role may take to answer before the others stop waiting;
+//! * [`checks`]: what a shard checks in every estimate before it is believed.
 //!
 //! A robot written outside this repository implements exactly this contract.
 #![warn(missing_docs)]
 
 pub mod bytes;
+pub mod checks;
 pub mod control;
 pub mod deadline;
 pub mod keys;

@@ -77,6 +77,9 @@ pub enum StandIn {
     /// The robot's process is alive but did not answer the tick within its deadline
     /// (stopped, starved or stuck): the monitor counts it as late.
     Late = 2,
+    /// The robot answered, but the shard rejected the answer (see [`crate::checks`]): the
+    /// tick is not scored for it.
+    Rejected = 3,
 }
 
 impl EstimateMsg {
@@ -107,6 +110,19 @@ impl EstimateMsg {
     /// Whether this is a stand-in for a robot that was late (alive, not answering).
     pub fn is_late(&self) -> bool {
         self.stand_in == StandIn::Late as u32
+    }
+
+    /// Stand-in a shard sends for a tick whose answer it rejected.
+    pub fn rejected(robot: u32, tick: u32) -> Self {
+        Self {
+            stand_in: StandIn::Rejected as u32,
+            ..Self::missing(robot, tick)
+        }
+    }
+
+    /// Whether this is a stand-in for an answer the shard rejected.
+    pub fn is_rejected(&self) -> bool {
+        self.stand_in == StandIn::Rejected as u32
     }
 
     /// The hello a robot sends once its ports are up: tick [`HELLO_TICK`], its index and
@@ -363,7 +379,7 @@ pub fn layouts() -> Vec<MessageLayout> {
                     stand_in,
                     "u32",
                     u32,
-                    "0 from a robot; 1 lost, 2 late: set by a shard standing in"
+                    "0 from a robot; 1 lost, 2 late, 3 rejected: set by a shard standing in"
                 ),
                 (_reserved, "u32", u32, "zero"),
                 (entropy, "f64", f64, "entropy of the posterior, nats"),

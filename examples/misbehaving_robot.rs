@@ -1,0 +1,83 @@
+//! A robot that breaks the robot protocol on purpose, for the tests of untrusted robots:
+//! it runs the forward filter, and on every third tick misbehaves in the way `MISBEHAVE`
+//! names. Kinds that replace the tick's answer: `estimate-out-of-range`, `nan-posterior`,
+//! `negative-posterior`, `unnormalised-posterior`, `wrong-cell-count`, `bad-entropy`,
+//! `forged-stand-in`. Kinds that come on top of a correct answer: `wrong-robot`,
+//! `never-sent-tick`, `duplicate`, `flood` (the answer sent 1,000 times: the service's
+//! buffer takes a few). `silent` says hello and never answers.
+
+use std::time::Duration;
+
+use swarm_robot::Localizer;
+use swarm_robot::process::RobotContext;
+use swarm_transport::RobotPorts;
+use swarm_wire::{EstimateMsg, wire_posterior};
+
+fn main() -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+    let kind = std::env::var("MISBEHAVE").unwrap_or_default();
+    let ctx = RobotContext::from_env()?;
+    let (spec, robot) = (&ctx.spec, ctx.robot);
+    swarm_transport::quiet_iceoryx_log();
+    let ports = RobotPorts::open(&spec.run, robot, spec.limits())?;
+    let mut filter = Localizer::new(&spec.scenario.model, spec.scenario.estimator);
+    let hello = EstimateMsg::hello(robot, std::process::id());
+    while !ports.publish(&[hello])? {
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    ports.wake_shard()?;
+    let (mut observations, mut out) = (Vec::new(), Vec::new());
+    while filter.last_tick() < spec.ticks() {
+        ports.wait(Duration::from_millis(100))?;
+        observations.clear();
+        ports.receive(&mut observations)?;
+        for seen in &observations {
+            let Some(e) = filter.observe(seen.tick, seen.collided != 0) else {
+                continue;
+            };
+            let posterior = filter.posterior().as_slice();
+            let good = EstimateMsg {
+                tick: e.tick,
+                about: e.about,
+                estimate: e.cell as u16,
+                entropy: e.entropy,
+                gap: e.gap,
+                observation_published_ns: seen.published_ns,
+                cells: posterior.len() as u16,
+                posterior: wire_posterior(posterior),
+                ..hello
+            };
+            out.clear();
+            let mut bad = good;
+            if kind == "silent" {
+                continue;
+            }
+            if e.tick % 3 != 0 {
+                out.push(good);
+            } else {
+                match kind.as_str() {
+                    "estimate-out-of-range" => bad.estimate = good.cells + 3,
+                    "nan-posterior" => bad.posterior[1] = f32::NAN,
+                    "negative-posterior" => bad.posterior[0] = -bad.posterior[0] - 0.1,
+                    "unnormalised-posterior" => bad.posterior.iter_mut().for_each(|p| *p = 0.5),
+                    "wrong-cell-count" => bad.cells += 1,
+                    "bad-entropy" => bad.entropy = f64::NAN,
+                    "forged-stand-in" => bad.stand_in = 1,
+                    "wrong-robot" => bad.robot = (robot + 1) % spec.robots(),
+                    "never-sent-tick" => bad.tick += 1_000_000,
+                    "duplicate" | "flood" => {}
+                    other => return Err(format!("MISBEHAVE={other:?}: no such kind").into()),
+                }
+                let on_top = ["wrong-robot", "never-sent-tick", "duplicate", "flood"];
+                if on_top.contains(&kind.as_str()) {
+                    out.push(good);
+                }
+                let copies = if kind == "flood" { 1_000 } else { 1 };
+                out.extend(std::iter::repeat_n(bad, copies));
+            }
+            // What does not fit the estimate service's buffer is dropped at this end.
+            ports.publish(&out)?;
+        }
+        ports.wake_shard()?;
+    }
+    Ok(())
+}

@@ -1,0 +1,136 @@
+//! Robots are untrusted input: a robot program that breaks the protocol in each way the
+//! shard checks (`examples/misbehaving_robot.rs`, robot 7 of ring10, every third tick) is
+//! rejected and counted per reason, never scored, and changes nothing for the others.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use common::*;
+
+fn misbehaving_robot() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let path = exe
+        .parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .join("examples/misbehaving_robot");
+    assert!(path.exists(), "{path:?} was not built");
+    path
+}
+
+fn rows(dir: &Path) -> Vec<csv::StringRecord> {
+    csv::Reader::from_path(dir.join("trace.csv"))
+        .unwrap()
+        .records()
+        .map(Result::unwrap)
+        .collect()
+}
+
+fn run_with(kind: &str, out: &Path) -> serde_json::Value {
+    let cmd = format!("7={}", misbehaving_robot().display());
+    let result = swarm()
+        .env("MISBEHAVE", kind)
+        .args(["run", "--robot-cmd", &cmd, "--quiet", "--out"])
+        .arg(out)
+        .output()
+        .unwrap();
+    assert!(
+        result.status.success(),
+        "{kind}: {}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+    report(out)
+}
+
+#[test]
+fn each_kind_of_bad_estimate_is_rejected_counted_and_leaves_the_other_robots_alone() {
+    let tmp = tempfile::tempdir().unwrap();
+    let clean = out_dir(&tmp, "clean");
+    run_ok(&["run", "--quiet", "--out", clean.to_str().unwrap()]);
+    let clean_rows = rows(&clean);
+    // (kind, reason counted, whether the bad estimate replaced the tick's answer)
+    let kinds = [
+        ("estimate-out-of-range", "estimate-out-of-range", true),
+        ("nan-posterior", "bad-posterior", true),
+        ("negative-posterior", "bad-posterior", true),
+        ("unnormalised-posterior", "bad-posterior", true),
+        ("wrong-cell-count", "wrong-cell-count", true),
+        ("bad-entropy", "bad-entropy", true),
+        ("forged-stand-in", "forged-stand-in", true),
+        ("wrong-robot", "wrong-robot", false),
+        ("never-sent-tick", "never-sent-tick", false),
+        ("duplicate", "duplicate", false),
+    ];
+    for (kind, reason, replaced) in kinds {
+        let out = out_dir(&tmp, kind);
+        let r = run_with(kind, &out);
+        assert_eq!(r["complete"], true, "{kind}");
+        assert_eq!(
+            (r["lost"].as_u64(), r["late"].as_u64()),
+            (Some(0), Some(0)),
+            "{kind}: {r}"
+        );
+        // Ticks 3, 6, ..., 300: exactly 100 bad estimates, all counted under their reason.
+        let rejected = r["rejected"].as_array().unwrap();
+        assert_eq!(rejected.len(), 1, "{kind}: {rejected:?}");
+        assert_eq!(rejected[0]["robot"], 7);
+        assert_eq!(rejected[0]["reason"], reason, "{kind}");
+        assert_eq!(rejected[0]["count"], 100, "{kind}");
+        let program = &r["programs"][1];
+        assert!(
+            program["program"]
+                .as_str()
+                .unwrap()
+                .ends_with("misbehaving_robot")
+        );
+        let (rejected_ticks, scored) = if replaced { (100, 200) } else { (0, 300) };
+        assert_eq!(r["rejected_ticks"], rejected_ticks, "{kind}");
+        assert_eq!(program["accuracy"]["scored"], scored, "{kind}");
+        // Nothing changes for the 44 others: their rows are those of the clean run.
+        let got = rows(&out);
+        assert_eq!(got.len(), clean_rows.len());
+        for (a, b) in got.iter().zip(&clean_rows) {
+            if &b[1] != "7" {
+                assert_eq!(a, b, "{kind}: another robot's row changed");
+            } else if replaced && b[0].parse::<u32>().unwrap() % 3 == 0 {
+                assert_eq!(&a[3], "", "{kind}: a rejected estimate reached the trace");
+            } else {
+                assert_eq!(a, b, "{kind}: one of robot 7's good estimates changed");
+            }
+        }
+        assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
+    }
+}
+
+#[test]
+fn a_flooding_or_silent_robot_holds_up_no_one_beyond_its_deadline() {
+    let tmp = tempfile::tempdir().unwrap();
+    let clean = out_dir(&tmp, "clean");
+    run_ok(&["run", "--quiet", "--out", clean.to_str().unwrap()]);
+    let clean_rows = rows(&clean);
+    for kind in ["flood", "silent"] {
+        let out = out_dir(&tmp, kind);
+        let r = run_with(kind, &out);
+        assert_eq!(r["complete"], true, "{kind}");
+        assert_eq!(r["lost"], 0, "{kind}");
+        if kind == "flood" {
+            // Its copies beyond the service's buffer never reach the shard; those that do
+            // are duplicates, and none is scored.
+            let rejected = r["rejected"].as_array().unwrap();
+            assert_eq!(rejected.len(), 1, "{rejected:?}");
+            assert_eq!(rejected[0]["reason"], "duplicate");
+            let count = rejected[0]["count"].as_u64().unwrap();
+            assert!((100..=100 * 1000).contains(&count), "{count}");
+        } else {
+            assert_eq!(r["late"], 300, "{r}");
+            assert_eq!(r["late_robots"][0]["robot"], 7);
+        }
+        for (a, b) in rows(&out).iter().zip(&clean_rows) {
+            if &b[1] != "7" {
+                assert_eq!(a, b, "{kind}: another robot's row changed");
+            }
+        }
+    }
+}

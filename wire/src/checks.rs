@@ -1,0 +1,126 @@
+//! What a shard checks in every estimate a robot sends: robots are programs of anyone's,
+//! so nothing a robot says enters the run's statistics unchecked.
+
+use serde::{Deserialize, Serialize};
+
+use crate::messages::{EstimateMsg, MAX_CELLS, StandIn};
+
+/// How far a posterior's sum may be from 1 (it travels as `f32`).
+pub const SUM_TOLERANCE: f32 = 1e-3;
+
+/// Why a shard rejected an estimate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Rejection {
+    /// `robot` is not the robot whose service it came on.
+    WrongRobot,
+    /// A tick the robot was never sent.
+    NeverSentTick,
+    /// A tick the robot had already answered.
+    Duplicate,
+    /// `estimate` is not a cell, `0..M`.
+    EstimateOutOfRange,
+    /// `cells` is not the run's `M`.
+    WrongCellCount,
+    /// The posterior has a NaN, an infinite or negative entry, an entry beyond `M`, or does
+    /// not sum to 1 within [`SUM_TOLERANCE`].
+    BadPosterior,
+    /// `entropy` is NaN, negative or above `ln M`.
+    BadEntropy,
+    /// It claims to be a shard's stand-in (`stand_in` set, or process id 0).
+    ForgedStandIn,
+    /// More estimates in one sample than ticks a robot can have to answer (the window):
+    /// the rest of the sample is not read.
+    Flood,
+}
+
+impl Rejection {
+    /// Every reason, in the order reports list them.
+    pub const ALL: [Rejection; 9] = [
+        Rejection::WrongRobot,
+        Rejection::NeverSentTick,
+        Rejection::Duplicate,
+        Rejection::EstimateOutOfRange,
+        Rejection::WrongCellCount,
+        Rejection::BadPosterior,
+        Rejection::BadEntropy,
+        Rejection::ForgedStandIn,
+        Rejection::Flood,
+    ];
+}
+
+impl std::fmt::Display for Rejection {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let name = serde_json::to_value(self).expect("a unit variant serialises");
+        write!(f, "{}", name.as_str().expect("a unit variant is a string"))
+    }
+}
+
+/// Checks what an estimate says about itself, for robot `robot` of a run of `cells` cells:
+/// everything but whether its tick was sent or already answered, which only the shard
+/// knows.
+pub fn check_fields(m: &EstimateMsg, robot: u32, cells: usize) -> Result<(), Rejection> {
+    if m.robot != robot {
+        return Err(Rejection::WrongRobot);
+    }
+    if m.stand_in != StandIn::None as u32 || m.pid == 0 {
+        return Err(Rejection::ForgedStandIn);
+    }
+    if usize::from(m.cells) != cells {
+        return Err(Rejection::WrongCellCount);
+    }
+    if usize::from(m.estimate) >= cells {
+        return Err(Rejection::EstimateOutOfRange);
+    }
+    let (valid, rest) = m.posterior.split_at(cells.min(MAX_CELLS));
+    if valid.iter().any(|p| !p.is_finite() || *p < 0.0)
+        || rest.iter().any(|p| *p != 0.0)
+        || (valid.iter().sum::<f32>() - 1.0).abs() > SUM_TOLERANCE
+    {
+        return Err(Rejection::BadPosterior);
+    }
+    let most = (cells as f64).ln() + 1e-6;
+    if !(m.entropy.is_finite() && (0.0..=most).contains(&m.entropy)) {
+        return Err(Rejection::BadEntropy);
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn good() -> EstimateMsg {
+        let mut m = EstimateMsg::hello(7, 4242);
+        m.tick = 3;
+        m.cells = 4;
+        m.estimate = 1;
+        m.posterior[..4].copy_from_slice(&[0.1, 0.6, 0.2, 0.1]);
+        m.entropy = 1.0;
+        m
+    }
+
+    #[test]
+    fn a_well_formed_estimate_passes_and_each_kind_of_bad_field_is_named() {
+        assert_eq!(check_fields(&good(), 7, 4), Ok(()));
+        let cases: [(fn(&mut EstimateMsg), Rejection); 11] = [
+            (|m| m.robot = 8, Rejection::WrongRobot),
+            (|m| m.stand_in = 2, Rejection::ForgedStandIn),
+            (|m| m.pid = 0, Rejection::ForgedStandIn),
+            (|m| m.cells = 5, Rejection::WrongCellCount),
+            (|m| m.estimate = 4, Rejection::EstimateOutOfRange),
+            (|m| m.posterior[2] = f32::NAN, Rejection::BadPosterior),
+            (|m| m.posterior[0] = -0.1, Rejection::BadPosterior),
+            (|m| m.posterior[1] = 0.7, Rejection::BadPosterior),
+            (|m| m.posterior[9] = 0.01, Rejection::BadPosterior),
+            (|m| m.entropy = f64::NAN, Rejection::BadEntropy),
+            (|m| m.entropy = 1.5, Rejection::BadEntropy),
+        ];
+        for (spoil, reason) in cases {
+            let mut m = good();
+            spoil(&mut m);
+            assert_eq!(check_fields(&m, 7, 4), Err(reason), "{m:?}");
+        }
+        assert_eq!(Rejection::BadPosterior.to_string(), "bad-posterior");
+    }
+}
