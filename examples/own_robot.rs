@@ -7,7 +7,6 @@ use std::collections::VecDeque;
 use swarm_robot::{EmissionModel, Estimate, Estimator, argmax_lowest, entropy};
 
 const WINDOW: usize = 30;
-
 struct RecentCollisions {
     phi: Vec<f64>,
     prior: Vec<f64>,

@@ -239,6 +239,12 @@ fn run(
                             hellos += 1;
                             hello[local] = Some(*m);
                         }
+                        // A restarted robot whose hello came before the notice of its old
+                        // process's death: the new process answers from now on.
+                        Ok(()) if known_pid[local] != Some(m.pid) => {
+                            known_pid[local] = Some(m.pid);
+                            answered[local] = newest_sent;
+                        }
                         Ok(()) => tally.add(robot, Rejection::Duplicate, 1, 0, args.shard),
                     }
                     continue;
