@@ -356,7 +356,11 @@ fn parse_timeout(s: &str) -> Result<f64, String> {
 }
 
 fn parse_deadline(s: &str) -> Result<f64, String> {
-    seconds_in(s, 0.05, swarm_wire::deadline::MAX_DEADLINE_S)
+    seconds_in(
+        s,
+        swarm_wire::deadline::MIN_DEADLINE_S,
+        swarm_wire::deadline::MAX_DEADLINE_S,
+    )
 }
 
 /// Most values a list flag may expand to.

@@ -485,7 +485,7 @@ fn a_stopped_robot_is_stood_in_for_counted_late_and_the_run_completes() {
                 "--window",
                 window,
                 "--deadline",
-                "0.2",
+                "0.5",
             ],
             &out,
         );
@@ -551,7 +551,7 @@ fn a_stopped_world_monitor_or_shard_ends_the_run_with_exit_1_naming_it() {
                 "--ticks",
                 "1000000",
                 "--deadline",
-                "0.2",
+                "0.5",
                 "--window",
                 "4",
             ],
@@ -594,7 +594,7 @@ fn ctrl_z_suspends_the_whole_run_and_fg_continues_it_without_a_missed_deadline()
     let _serial = one_at_a_time();
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "suspend");
-    let launcher = launch(&["run", "--ticks", "20000", "--deadline", "0.1"], &out);
+    let launcher = launch(&["run", "--ticks", "20000", "--deadline", "0.5"], &out);
     let _reap_launcher = KillOnDrop(launcher.id());
     wait_until_ticking(&out);
     let children = processes_of_run(&out);
@@ -609,7 +609,7 @@ fn ctrl_z_suspends_the_whole_run_and_fg_continues_it_without_a_missed_deadline()
     }
     assert_eq!(state_of(launcher.id()), Some('T'));
     let paused_at = trace_len(&out);
-    // Far longer than every deadline of the run (0.1 s for robots, 0.3 s for the others).
+    // Far longer than every deadline of the run (0.5 s for robots, 1.5 s for the others).
     std::thread::sleep(Duration::from_secs(2));
     assert_eq!(
         trace_len(&out),

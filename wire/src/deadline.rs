@@ -26,6 +26,10 @@ use std::time::{Duration, Instant};
 /// Default robot deadline, seconds.
 pub const DEFAULT_DEADLINE_S: f64 = 5.0;
 
+/// Smallest robot deadline a run accepts, seconds: five [`MAX_STEP`]s, so that a
+/// suspension (one step) never adds up to a deadline.
+pub const MIN_DEADLINE_S: f64 = 0.5;
+
 /// Largest robot deadline a run accepts, seconds.
 pub const MAX_DEADLINE_S: f64 = 3600.0;
 
@@ -79,7 +83,7 @@ pub fn load_factor(loadavg: &str, cores: usize) -> f64 {
 }
 
 /// Longest step an [`ActiveClock`] counts between two looks.
-pub const MAX_STEP: Duration = Duration::from_millis(250);
+pub const MAX_STEP: Duration = Duration::from_millis(100);
 
 /// A clock that advances only while its owner looks at it: each reading adds the time since
 /// the last one, but at most [`MAX_STEP`]. A process that polls at least every
@@ -181,12 +185,12 @@ mod tests {
     fn an_active_clock_counts_polled_time_and_caps_a_suspension() {
         let t0 = Instant::now();
         let mut c = ActiveClock::starting_at(t0);
-        assert_eq!(c.read_at(t0 + ms(100)), ms(100));
-        assert_eq!(c.read_at(t0 + ms(200)), ms(200));
+        assert_eq!(c.read_at(t0 + ms(60)), ms(60));
+        assert_eq!(c.read_at(t0 + ms(200)), ms(160));
         // Suspended for a minute: one step of at most MAX_STEP.
-        assert_eq!(c.read_at(t0 + ms(60_200)), ms(200) + MAX_STEP);
+        assert_eq!(c.read_at(t0 + ms(60_200)), ms(160) + MAX_STEP);
         // Time does not run backwards.
-        assert_eq!(c.read_at(t0 + ms(100)), ms(200) + MAX_STEP);
+        assert_eq!(c.read_at(t0 + ms(100)), ms(160) + MAX_STEP);
     }
 
     #[test]
