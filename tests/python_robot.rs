@@ -38,14 +38,6 @@ fn robot_cmd(range: &str) -> String {
     )
 }
 
-fn trace(dir: &Path) -> Vec<csv::StringRecord> {
-    csv::Reader::from_path(dir.join("trace.csv"))
-        .unwrap()
-        .records()
-        .map(Result::unwrap)
-        .collect()
-}
-
 fn exact(dir: &Path) -> f64 {
     report(dir)["accuracy"]["exact"].as_f64().unwrap()
 }
@@ -71,7 +63,7 @@ fn a_swarm_of_python_robots_estimates_what_the_built_in_forward_filter_estimates
             let r = report(&python);
             assert_eq!((r["lost"].as_u64(), r["late"].as_u64()), (Some(0), Some(0)));
             assert_eq!(r["robot_processes"], 45);
-            let (a, b) = (trace(&built_in), trace(&python));
+            let (a, b) = (trace_rows(&built_in), trace_rows(&python));
             assert_eq!(a.len(), b.len());
             // Same world: the truth and the bits agree on every row.
             for (x, y) in a.iter().zip(&b) {

@@ -8,13 +8,8 @@ use std::time::Duration;
 
 use common::*;
 
-/// `examples/own_robot`, built by `cargo test` next to the test binaries.
 fn own_robot() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().unwrap().parent().unwrap();
-    let path = dir.join("examples").join("own_robot");
-    assert!(path.exists(), "{path:?} was not built");
-    path
+    example("own_robot")
 }
 
 #[test]

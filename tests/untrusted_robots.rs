@@ -4,32 +4,12 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use common::*;
 
-fn misbehaving_robot() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let path = exe
-        .parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("examples/misbehaving_robot");
-    assert!(path.exists(), "{path:?} was not built");
-    path
-}
-
-fn rows(dir: &Path) -> Vec<csv::StringRecord> {
-    csv::Reader::from_path(dir.join("trace.csv"))
-        .unwrap()
-        .records()
-        .map(Result::unwrap)
-        .collect()
-}
-
 fn run_with(kind: &str, out: &Path) -> serde_json::Value {
-    let cmd = format!("7={}", misbehaving_robot().display());
+    let cmd = format!("7={}", example("misbehaving_robot").display());
     let result = swarm()
         .env("MISBEHAVE", kind)
         .args(["run", "--robot-cmd", &cmd, "--quiet", "--out"])
@@ -49,7 +29,7 @@ fn each_kind_of_bad_estimate_is_rejected_counted_and_leaves_the_other_robots_alo
     let tmp = tempfile::tempdir().unwrap();
     let clean = out_dir(&tmp, "clean");
     run_ok(&["run", "--quiet", "--out", clean.to_str().unwrap()]);
-    let clean_rows = rows(&clean);
+    let clean_rows = trace_rows(&clean);
     // (kind, reason counted, whether the bad estimate replaced the tick's answer)
     let kinds = [
         ("estimate-out-of-range", "estimate-out-of-range", true),
@@ -89,7 +69,7 @@ fn each_kind_of_bad_estimate_is_rejected_counted_and_leaves_the_other_robots_alo
         assert_eq!(r["rejected_ticks"], rejected_ticks, "{kind}");
         assert_eq!(program["accuracy"]["scored"], scored, "{kind}");
         // Nothing changes for the 44 others: their rows are those of the clean run.
-        let got = rows(&out);
+        let got = trace_rows(&out);
         assert_eq!(got.len(), clean_rows.len());
         for (a, b) in got.iter().zip(&clean_rows) {
             if &b[1] != "7" {
@@ -109,7 +89,7 @@ fn a_flooding_or_silent_robot_holds_up_no_one_beyond_its_deadline() {
     let tmp = tempfile::tempdir().unwrap();
     let clean = out_dir(&tmp, "clean");
     run_ok(&["run", "--quiet", "--out", clean.to_str().unwrap()]);
-    let clean_rows = rows(&clean);
+    let clean_rows = trace_rows(&clean);
     for kind in ["flood", "silent"] {
         let out = out_dir(&tmp, kind);
         let r = run_with(kind, &out);
@@ -127,7 +107,7 @@ fn a_flooding_or_silent_robot_holds_up_no_one_beyond_its_deadline() {
             assert_eq!(r["late"], 300, "{r}");
             assert_eq!(r["late_robots"][0]["robot"], 7);
         }
-        for (a, b) in rows(&out).iter().zip(&clean_rows) {
+        for (a, b) in trace_rows(&out).iter().zip(&clean_rows) {
             if &b[1] != "7" {
                 assert_eq!(a, b, "{kind}: another robot's row changed");
             }

@@ -170,3 +170,24 @@ pub fn wait_for_trace(out: &Path, bytes: u64) {
         std::thread::sleep(Duration::from_millis(10));
     }
 }
+
+/// The rows of a run's `trace.csv`, without the header.
+pub fn trace_rows(dir: &Path) -> Vec<csv::StringRecord> {
+    csv::Reader::from_path(dir.join("trace.csv"))
+        .expect("the run wrote a trace")
+        .records()
+        .map(|r| r.expect("a trace row"))
+        .collect()
+}
+
+/// An example binary (`examples/<name>.rs`), which `cargo test` builds next to the tests.
+pub fn example(name: &str) -> PathBuf {
+    let exe = std::env::current_exe().expect("the test binary's path");
+    let dir = exe
+        .parent()
+        .and_then(Path::parent)
+        .expect("target/<profile>");
+    let path = dir.join("examples").join(name);
+    assert!(path.exists(), "{path:?} was not built");
+    path
+}
