@@ -233,6 +233,19 @@ impl Lifecycle {
             return actions;
         }
         match event {
+            // A robot that ends before it said hello never will: it counts as dead. (After
+            // that, a robot exits 0 once it has answered the last tick.)
+            Event::Exited {
+                success: true,
+                role: Role::Robot(robot),
+                pid,
+                ..
+            } if self.phase == Phase::Connecting => {
+                actions.push(Action::ReportDeadRobot { robot, pid });
+                actions.push(Action::Warn(format!(
+                    "robot {robot} ended before it said hello; the run goes on and its estimates count as lost"
+                )));
+            }
             Event::Exited { success: true, .. } => {}
             // After the monitor is done a robot's end no longer matters.
             Event::Exited {
@@ -385,6 +398,25 @@ mod tests {
             vec![Action::HostLost { tick: 4 }]
         );
         assert_eq!(l.outcome(), Some(&Outcome::Interrupted(2)));
+    }
+
+    #[test]
+    fn a_robot_that_ends_before_its_hello_is_dead_but_one_that_ends_after_the_start_is_done() {
+        let mut l = life(false);
+        let exited = |robot| Event::Exited {
+            role: Role::Robot(robot),
+            pid: 9,
+            success: true,
+            how: "exited with code 0".into(),
+        };
+        let actions = l.on(exited(3), secs(1));
+        assert_eq!(actions[0], Action::ReportDeadRobot { robot: 3, pid: 9 });
+        l.on(
+            Event::Status(Role::Monitor, Status::Connected { robots: 3 }),
+            secs(2),
+        );
+        assert!(l.on(exited(4), secs(3)).is_empty());
+        assert_eq!(l.outcome(), None);
     }
 
     #[test]

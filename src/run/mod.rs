@@ -18,6 +18,9 @@ use crate::output;
 
 /// `swarm run`.
 pub fn run(args: RunArgs) -> ExitCode {
+    if args.in_process && !args.robot_cmd.is_empty() {
+        return bad_input("--robot-cmd: robot programs need robot processes; drop --in-process");
+    }
     let plan = match plan::plan(&args) {
         Ok(p) => p,
         Err(e) => return bad_input(e),
@@ -27,11 +30,6 @@ pub fn run(args: RunArgs) -> ExitCode {
         Err(e) => return bad_input(e),
     };
     if args.in_process {
-        if !args.robot_cmd.is_empty() {
-            return bad_input(
-                "--robot-cmd: robot programs need robot processes; drop --in-process",
-            );
-        }
         return inprocess::run(&plan, args.quiet);
     }
     let spec_path = plan.out.join(swarm_wire::spec::SPEC_FILE);

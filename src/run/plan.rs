@@ -187,8 +187,18 @@ fn robot_programs(flags: &[String], robots: u32) -> Result<Vec<RobotProgram>, St
             }
             let command =
                 shell_words::split(command).map_err(|e| format!("--robot-cmd {flag:?}: {e}"))?;
-            if command.is_empty() {
+            let Some(program) = command.first() else {
                 return Err(format!("--robot-cmd {flag:?}: names no program"));
+            };
+            if !is_executable(program) {
+                return Err(format!(
+                    "--robot-cmd {flag:?}: {program} is no executable file{}",
+                    if program.contains('/') {
+                        ""
+                    } else {
+                        " on PATH"
+                    }
+                ));
             }
             Ok(RobotProgram {
                 robots: range,
@@ -196,6 +206,19 @@ fn robot_programs(flags: &[String], robots: u32) -> Result<Vec<RobotProgram>, St
             })
         })
         .collect()
+}
+
+/// Whether `program` names an executable file: a path as it is, a bare name on `PATH`.
+fn is_executable(program: &str) -> bool {
+    use std::os::unix::fs::PermissionsExt;
+    let runs = |path: &std::path::Path| {
+        std::fs::metadata(path).is_ok_and(|m| m.is_file() && m.permissions().mode() & 0o111 != 0)
+    };
+    if program.contains('/') {
+        return runs(std::path::Path::new(program));
+    }
+    std::env::var_os("PATH")
+        .is_some_and(|paths| std::env::split_paths(&paths).any(|dir| runs(&dir.join(program))))
 }
 
 /// The run's own host: world, monitor, every local shard and robot, and the gateway to

@@ -279,8 +279,11 @@ impl Supervisor {
                     libc::_exit(1);
                 }
                 // Nothing but stdio is inherited (the launcher may hold iceoryx2 files
-                // after cleaning up a dead robot).
-                libc::syscall(libc::SYS_close_range, 3u32, u32::MAX, 0u32);
+                // after cleaning up a dead robot): every other descriptor closes at exec.
+                // Marked, not closed now, so that std's own pipe still reports a failed
+                // exec (a robot program that does not exist) to the launcher.
+                const CLOSE_RANGE_CLOEXEC: u32 = 4;
+                libc::syscall(libc::SYS_close_range, 3u32, u32::MAX, CLOSE_RANGE_CLOEXEC);
                 Ok(())
             });
         }
