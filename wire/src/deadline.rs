@@ -129,8 +129,13 @@ impl Default for ActiveClock {
 }
 
 /// The machine's load factor now (see [`swarm_wire::deadline::load_factor`]).
+///
+/// The core count is looked up once per process: `available_parallelism` reads cgroup
+/// files and `/proc/self/mountinfo`, which five thousand robots doing it every second
+/// turned into a measurable share of the machine.
 pub fn machine_load_factor() -> f64 {
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    let cores = *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     std::fs::read_to_string("/proc/loadavg").map_or(1.0, |text| load_factor(&text, cores))
 }
 
