@@ -23,11 +23,20 @@ struct PendingTick {
     posteriors: Vec<f32>,
     /// Robots whose estimate arrived or is known never to come.
     resolved: Vec<bool>,
-    /// Robots whose shard stood in for them because they were late (alive, not answering).
-    late: Vec<bool>,
-    /// Robots whose answer their shard rejected.
-    rejected: Vec<bool>,
+    /// Why each robot's estimate is missing, where a stand-in said so.
+    missing: Vec<Missing>,
     received: usize,
+}
+
+/// Why an estimate is missing from a finalised tick (lost unless a stand-in said else).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Missing {
+    /// The robot's process was gone, or nothing came (a flush).
+    Lost,
+    /// The robot was alive but did not answer in time.
+    Late,
+    /// The robot answered, but its shard rejected the answer.
+    Rejected,
 }
 
 impl PendingTick {
@@ -37,8 +46,7 @@ impl PendingTick {
         self.truth = None;
         self.estimates.fill(None);
         self.resolved.fill(false);
-        self.late.fill(false);
-        self.rejected.fill(false);
+        self.missing.fill(Missing::Lost);
         self.received = 0;
     }
 
@@ -49,8 +57,7 @@ impl PendingTick {
             estimates: vec![None; robots],
             posteriors: vec![0.0; robots * cells],
             resolved: vec![false; robots],
-            late: vec![false; robots],
-            rejected: vec![false; robots],
+            missing: vec![Missing::Lost; robots],
             received: 0,
         }
     }
@@ -269,37 +276,30 @@ impl<W: Write> Aggregator<W> {
     /// Records that robot `robot`'s estimate of `tick` will never arrive (its process is
     /// gone): the tick need not wait for it, and it counts as lost.
     pub fn add_missing(&mut self, robot: u32, tick: u32) -> std::io::Result<()> {
-        self.add_stand_in(robot, tick, false, false)
+        self.add_stand_in(robot, tick, Missing::Lost)
     }
 
     /// Records that robot `robot` did not answer tick `tick` in time though its process is
     /// alive (its shard stood in for it): the tick need not wait for it, and it counts as
     /// late, not lost.
     pub fn add_late(&mut self, robot: u32, tick: u32) -> std::io::Result<()> {
-        self.add_stand_in(robot, tick, true, false)
+        self.add_stand_in(robot, tick, Missing::Late)
     }
 
     /// Records that robot `robot`'s answer to tick `tick` was rejected by its shard (see
     /// `swarm_wire::checks`): the tick is not scored for it, and counts as rejected.
     pub fn add_rejected(&mut self, robot: u32, tick: u32) -> std::io::Result<()> {
-        self.add_stand_in(robot, tick, false, true)
+        self.add_stand_in(robot, tick, Missing::Rejected)
     }
 
-    fn add_stand_in(
-        &mut self,
-        robot: u32,
-        tick: u32,
-        late: bool,
-        rejected: bool,
-    ) -> std::io::Result<()> {
+    fn add_stand_in(&mut self, robot: u32, tick: u32, why: Missing) -> std::io::Result<()> {
         let r = robot as usize;
         if r < self.robots
             && let Some(slot) = self.slot(tick)
             && !slot.resolved[r]
         {
             slot.resolved[r] = true;
-            slot.late[r] = late;
-            slot.rejected[r] = rejected;
+            slot.missing[r] = why;
             slot.received += 1;
         }
         self.finalize_ready()
@@ -389,17 +389,19 @@ impl<W: Write> Aggregator<W> {
                 }
             } else {
                 let program = self.program_of.get(robot).map(|g| *g as usize);
-                if slot.rejected[robot] {
-                    self.liveness.rejected_ticks += 1;
-                } else if slot.late[robot] {
-                    self.liveness.add_late(robot as u32, about);
-                    if let Some(g) = program {
-                        self.programs[g].late += 1;
+                match slot.missing[robot] {
+                    Missing::Rejected => self.liveness.rejected_ticks += 1,
+                    Missing::Late => {
+                        self.liveness.add_late(robot as u32, about);
+                        if let Some(g) = program {
+                            self.programs[g].late += 1;
+                        }
                     }
-                } else {
-                    self.liveness.add_missing(robot as u32, about);
-                    if let Some(g) = program {
-                        self.programs[g].lost += 1;
+                    Missing::Lost => {
+                        self.liveness.add_missing(robot as u32, about);
+                        if let Some(g) = program {
+                            self.programs[g].lost += 1;
+                        }
                     }
                 }
             }

@@ -7,7 +7,7 @@ use std::collections::VecDeque;
 use std::process::ExitCode;
 
 use swarm_transport::{ShardPorts, ShardWake};
-use swarm_wire::checks::{Rejection, check_fields};
+use swarm_wire::checks::{Rejection, check_content, check_hello, check_sender};
 use swarm_wire::control::{self, Control, Status};
 use swarm_wire::{
     EstimateBatchHeader, EstimateMsg, HELLO_TICK, Observation, RunSpec, ShardBitsHeader,
@@ -224,7 +224,7 @@ fn run(
             }
             for m in read {
                 if m.tick == HELLO_TICK {
-                    match hello_check(m, robot) {
+                    match check_hello(m, robot) {
                         Err(reason) => tally.add(robot, reason, 1, 0, args.shard),
                         // A restarted robot says hello once its ports are up: from the next
                         // tick on it gets observations again (open ticks stay stood in for).
@@ -252,44 +252,41 @@ fn run(
                 if dead[local] {
                     continue;
                 }
-                let verdict = if m.robot != robot {
-                    Err(Rejection::WrongRobot)
-                } else if m.tick > newest_sent {
-                    Err(Rejection::NeverSentTick)
-                } else if m.tick <= answered[local] {
-                    Err(Rejection::Duplicate)
-                } else {
-                    check_fields(m, robot, cells)
-                };
+                // Who it is from and which tick: what fails here answers no tick.
+                let sent = check_sender(m, robot).and_then(|()| {
+                    if m.tick > newest_sent {
+                        Err(Rejection::NeverSentTick)
+                    } else if m.tick <= answered[local] {
+                        Err(Rejection::Duplicate)
+                    } else {
+                        Ok(())
+                    }
+                });
+                if let Err(reason) = sent {
+                    tally.add(robot, reason, 1, m.tick, args.shard);
+                    continue;
+                }
+                answered[local] = m.tick;
                 let slot = m
                     .tick
                     .checked_sub(next_tick)
                     .and_then(|i| pending.get_mut(i as usize))
-                    .filter(|slot| slot.tick == m.tick && slot.estimates[local].is_none());
-                match verdict {
-                    // A tick it was sent and not yet answered, answered badly: answered, but
-                    // by a stand-in the monitor does not score.
+                    .filter(|slot| slot.estimates[local].is_none());
+                // A tick answered badly is answered, by a stand-in the monitor does not score.
+                let answer = match check_content(m, cells) {
+                    Ok(()) => *m,
                     Err(reason) => {
                         tally.add(robot, reason, 1, m.tick, args.shard);
-                        if !matches!(reason, Rejection::WrongRobot | Rejection::NeverSentTick | Rejection::Duplicate) {
-                            answered[local] = m.tick;
-                            if let Some(slot) = slot {
-                                slot.estimates[local] = Some(EstimateMsg::rejected(robot, m.tick));
-                                slot.received += 1;
-                            }
-                        }
-                        continue;
+                        EstimateMsg::rejected(robot, m.tick)
                     }
-                    Ok(()) => answered[local] = m.tick,
-                }
-                // A late robot that answers the newest tick sent has caught up, even if
-                // that tick was already stood in for: from the next tick on it is waited
-                // for again.
-                if m.tick == newest_sent
+                };
+                // A late robot is waited for again once it answers an open tick, or the
+                // newest tick sent even if that was already stood in for (it has caught up).
+                if (slot.is_some() || m.tick == newest_sent)
                     && let Some(spell) = late[local].take()
                 {
                     tracing::warn!(
-                        "shard {}: robot {robot} has caught up at tick {} after {} late ticks from tick {}",
+                        "shard {}: robot {robot} answers in time again at tick {} after {} late ticks from tick {}",
                         args.shard,
                         m.tick,
                         spell.ticks,
@@ -297,17 +294,8 @@ fn run(
                     );
                 }
                 if let Some(slot) = slot {
-                    slot.estimates[local] = Some(*m);
+                    slot.estimates[local] = Some(answer);
                     slot.received += 1;
-                    if let Some(spell) = late[local].take() {
-                        tracing::warn!(
-                            "shard {}: robot {robot} answers in time again at tick {} after {} late ticks from tick {}",
-                            args.shard,
-                            m.tick,
-                            spell.ticks,
-                            spell.from_tick
-                        );
-                    }
                 }
             }
         })?;
@@ -371,17 +359,6 @@ impl Tally {
                 count,
             });
         }
-    }
-}
-
-/// What a hello must be: from the robot of the service, not posing as a stand-in.
-fn hello_check(m: &EstimateMsg, robot: u32) -> Result<(), Rejection> {
-    if m.robot != robot {
-        Err(Rejection::WrongRobot)
-    } else if m.pid == 0 || m.stand_in != 0 {
-        Err(Rejection::ForgedStandIn)
-    } else {
-        Ok(())
     }
 }
 

@@ -212,16 +212,7 @@ impl Lifecycle {
                 vec![Action::HostJoined { name }]
             }
             Status::HostLost { tick } if role == Role::Gateway => vec![Action::HostLost { tick }],
-            Status::Rejected {
-                robot,
-                reason,
-                count,
-            } if matches!(role, Role::Shard(_)) => vec![Action::Rejected {
-                robot,
-                reason,
-                count,
-            }],
-            _ => Vec::new(),
+            status => rejected(role, status).into_iter().collect(),
         }
     }
 
@@ -337,15 +328,7 @@ impl Lifecycle {
             Status::Done if role == self.lead && !self.lead_done() => {
                 self.phase = Phase::Finishing { since: now };
             }
-            Status::Rejected {
-                robot,
-                reason,
-                count,
-            } if matches!(role, Role::Shard(_)) => actions.push(Action::Rejected {
-                robot,
-                reason,
-                count,
-            }),
+            status @ Status::Rejected { .. } => actions.extend(rejected(role, status)),
             // A process that stalls is alive but holds up the run: the run ends with exit 1
             // and a partial report naming it.
             Status::Stalled {
@@ -360,6 +343,25 @@ impl Lifecycle {
             }
             _ => {}
         }
+    }
+}
+
+/// What a shard's `rejected` line (sent as it ends, so possibly while the run stops) asks.
+fn rejected(role: Role, status: Status) -> Option<Action> {
+    match (role, status) {
+        (
+            Role::Shard(_),
+            Status::Rejected {
+                robot,
+                reason,
+                count,
+            },
+        ) => Some(Action::Rejected {
+            robot,
+            reason,
+            count,
+        }),
+        _ => None,
     }
 }
 

@@ -58,14 +58,36 @@ impl std::fmt::Display for Rejection {
 
 /// Checks what an estimate says about itself, for robot `robot` of a run of `cells` cells:
 /// everything but whether its tick was sent or already answered, which only the shard
-/// knows.
+/// knows: [`check_sender`], then [`check_content`].
 pub fn check_fields(m: &EstimateMsg, robot: u32, cells: usize) -> Result<(), Rejection> {
+    check_sender(m, robot).and_then(|()| check_content(m, cells))
+}
+
+/// Whether a message names robot `robot`, whose service it came on. One that does not
+/// answers nothing.
+pub fn check_sender(m: &EstimateMsg, robot: u32) -> Result<(), Rejection> {
     if m.robot != robot {
         return Err(Rejection::WrongRobot);
     }
+    Ok(())
+}
+
+/// What a hello must be: from robot `robot`, and no stand-in.
+pub fn check_hello(m: &EstimateMsg, robot: u32) -> Result<(), Rejection> {
+    check_sender(m, robot).and_then(|()| not_a_stand_in(m))
+}
+
+fn not_a_stand_in(m: &EstimateMsg) -> Result<(), Rejection> {
     if m.stand_in != StandIn::None as u32 || m.pid == 0 {
         return Err(Rejection::ForgedStandIn);
     }
+    Ok(())
+}
+
+/// What an estimate from its own robot says, in a run of `cells` cells: no stand-in, a
+/// cell, a distribution, an entropy. One that fails still answers its tick (badly).
+pub fn check_content(m: &EstimateMsg, cells: usize) -> Result<(), Rejection> {
+    not_a_stand_in(m)?;
     if usize::from(m.cells) != cells {
         return Err(Rejection::WrongCellCount);
     }

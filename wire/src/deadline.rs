@@ -142,7 +142,7 @@ pub fn machine_load_factor() -> f64 {
 /// A process's view of the run's deadlines: its active clock, and the deadlines at the
 /// machine's current load (read again every second of active time).
 pub struct Watch {
-    spec_deadline_s: f64,
+    base: Duration,
     clock: ActiveClock,
     deadlines: Deadlines,
     refreshed: Duration,
@@ -151,10 +151,11 @@ pub struct Watch {
 impl Watch {
     /// The deadlines of `spec`'s run at the load of now.
     pub fn new(spec: &crate::RunSpec) -> Self {
+        let base = Duration::from_secs_f64(spec.deadline_s);
         Self {
-            spec_deadline_s: spec.deadline_s,
+            base,
             clock: ActiveClock::new(),
-            deadlines: spec.deadlines(machine_load_factor()),
+            deadlines: Deadlines::new(base, machine_load_factor()),
             refreshed: Duration::ZERO,
         }
     }
@@ -169,10 +170,7 @@ impl Watch {
         let now = self.now();
         if now.saturating_sub(self.refreshed) >= Duration::from_secs(1) {
             self.refreshed = now;
-            self.deadlines = Deadlines::new(
-                Duration::from_secs_f64(self.spec_deadline_s),
-                machine_load_factor(),
-            );
+            self.deadlines = Deadlines::new(self.base, machine_load_factor());
         }
         self.deadlines
     }

@@ -307,7 +307,7 @@ pub struct MessageLayout {
 }
 
 macro_rules! layout {
-    ($t:ty, $name:literal, [$(($field:ident, $ty:literal, $fty:ty, $meaning:literal)),* $(,)?]) => {
+    ($t:ty, [$(($field:ident, $ty:literal, $fty:ty, $meaning:literal)),* $(,)?]) => {
         MessageLayout {
             name: stringify!($t),
             // SAFETY: `type_name` only returns the derive's literal.
@@ -331,7 +331,6 @@ pub fn layouts() -> Vec<MessageLayout> {
     vec![
         layout!(
             Observation,
-            "Observation",
             [
                 (tick, "u32", u32, "tick number, from 1"),
                 (
@@ -351,7 +350,6 @@ pub fn layouts() -> Vec<MessageLayout> {
         ),
         layout!(
             EstimateMsg,
-            "Estimate",
             [
                 (tick, "u32", u32, "the tick answered; 0 for the hello"),
                 (robot, "u32", u32, "the robot's index"),
@@ -399,7 +397,6 @@ pub fn layouts() -> Vec<MessageLayout> {
         ),
         layout!(
             ShardBitsHeader,
-            "ShardBitsHeader",
             [
                 (tick, "u32", u32, "tick number"),
                 (first_robot, "u32", u32, "index of the shard's first robot"),
@@ -413,7 +410,6 @@ pub fn layouts() -> Vec<MessageLayout> {
         ),
         layout!(
             EstimateBatchHeader,
-            "EstimateBatchHeader",
             [
                 (
                     tick,
@@ -433,7 +429,6 @@ pub fn layouts() -> Vec<MessageLayout> {
         ),
         layout!(
             TruthHeader,
-            "TruthHeader",
             [
                 (tick, "u32", u32, "tick number"),
                 (_reserved, "u32", u32, "zero"),
@@ -447,7 +442,6 @@ pub fn layouts() -> Vec<MessageLayout> {
         ),
         layout!(
             RobotTruth,
-            "RobotTruth",
             [
                 (cell, "u16", u16, "the robot's true cell"),
                 (collided, "u8", u8, "the bit it was sent"),
@@ -456,7 +450,6 @@ pub fn layouts() -> Vec<MessageLayout> {
         ),
         layout!(
             Progress,
-            "Progress",
             [
                 (
                     completed_tick,
