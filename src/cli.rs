@@ -314,6 +314,29 @@ pub struct ModelArgs {
     /// Tell the robots nothing of the sensor noise: their model assumes a perfect sensor.
     #[arg(long)]
     pub noise_unaware: bool,
+    /// Who decides whether a robot stays or moves: none (the world's own law), home (each
+    /// robot, from its belief: stay while it believes it is at its target), or the
+    /// references the world decides from the truth, oracle (stay iff truly at the target)
+    /// and blind (always move). Overrides the scenario's `[control] controller`; without a
+    /// `[control]` table robot i's target is cell i mod M.
+    #[arg(long, value_parser = parse_controller)]
+    pub controller: Option<swarm_config::Controller>,
+    /// Ticks from the estimate an action is computed from to the move it applies to
+    /// (default 1): the action of tick k moves the robot after tick k + d.
+    #[arg(long, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(0..=i64::from(swarm_config::control::MAX_ACTUATION_DELAY)))]
+    pub actuation_delay: Option<u32>,
+    /// The occupancy the acting robots' emission assumes: controlled (the mean field of a
+    /// swarm running the same controller) or open-loop (the paper's P^k mu_bar).
+    #[arg(long, value_parser = parse_occupancy)]
+    pub occupancy: Option<swarm_config::Occupancy>,
+}
+
+fn parse_controller(s: &str) -> Result<swarm_config::Controller, String> {
+    s.parse()
+}
+
+fn parse_occupancy(s: &str) -> Result<swarm_config::Occupancy, String> {
+    s.parse()
 }
 
 fn parse_estimator(s: &str) -> Result<Estimator, String> {
@@ -330,6 +353,9 @@ impl ModelArgs {
             miss: self.miss,
             false_alarm: self.false_alarm,
             noise_unaware: self.noise_unaware,
+            controller: self.controller,
+            actuation_delay: self.actuation_delay,
+            occupancy: self.occupancy,
         }
     }
 }

@@ -35,6 +35,50 @@ pub struct ScenarioFile {
     /// The contact sensor's errors; a perfect sensor when absent.
     #[serde(default)]
     pub sensor: Option<SensorFile>,
+    /// Robots that act: targets and controller; an open-loop run when absent.
+    #[serde(default)]
+    pub control: Option<ControlFile>,
+}
+
+/// `[control]`: what robots that act aim for and how they decide.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlFile {
+    /// `none`, `home` (default), `oracle` or `blind`.
+    #[serde(default)]
+    pub controller: Option<String>,
+    /// Every robot's target cell: `"index mod M"` or one cell per robot.
+    pub targets: TargetsFile,
+    /// When a `home` robot stays: `"argmax"` (default) or `{ posterior-at-least = p }`.
+    #[serde(default)]
+    pub stay_when: Option<StayFile>,
+    /// Ticks between the estimate an action is computed from and the move it applies to
+    /// (default 1).
+    #[serde(default)]
+    pub actuation_delay: Option<i64>,
+    /// What the robots' emission assumes: `"controlled"` (default) or `"open-loop"`.
+    #[serde(default)]
+    pub occupancy: Option<String>,
+}
+
+/// `targets`: a rule or a list.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum TargetsFile {
+    /// `"index mod M"`.
+    Rule(String),
+    /// Robot `i`'s target is entry `i`.
+    List(Vec<i64>),
+}
+
+/// `stay_when`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(rename_all = "kebab-case", deny_unknown_fields)]
+pub enum StayFile {
+    /// The PMAP estimate is the target.
+    Argmax,
+    /// The target's posterior is at least this.
+    PosteriorAtLeast(f64),
 }
 
 /// `[sensor]`: how the one-bit contact sensor errs, and what the robots are told of it.

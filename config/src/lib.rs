@@ -3,6 +3,7 @@
 #![warn(missing_docs)]
 
 pub mod calibration;
+pub mod control;
 /// Errors that name the file, the line, the field and the problem.
 pub mod error;
 pub mod estimator;
@@ -14,6 +15,7 @@ pub mod sensor;
 mod validate;
 
 pub use calibration::Calibration;
+pub use control::{Action, Control, ControlledOccupancy, Controller, Occupancy, StayRule};
 pub use error::ConfigError;
 pub use estimator::Estimator;
 pub use model::{Emission, Model, fixed_size_posterior};

@@ -3,6 +3,7 @@
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
+use crate::control::Control;
 use crate::overlap;
 use crate::sensor::SensorNoise;
 
@@ -32,6 +33,9 @@ pub struct Model {
     /// `(width, height)` of each cell when the cells are rectangles: the map a robot needs
     /// to know how walls clip its contact disc.
     pub cell_sizes: Option<Vec<[f64; 2]>>,
+    /// Robots that act: every robot's target, the stay rule, the actuation delay and the
+    /// occupancy the emission assumes (`None`: an open-loop run).
+    pub control: Option<Control>,
     #[serde(skip)]
     matrix: DMatrix<f64>,
 }
@@ -48,13 +52,16 @@ struct ModelFields {
     emission: Emission,
     sensor: SensorNoise,
     cell_sizes: Option<Vec<[f64; 2]>>,
+    #[serde(default)]
+    control: Option<Control>,
 }
 
 impl From<ModelFields> for Model {
     fn from(f: ModelFields) -> Self {
         let model = Model::new(f.transition, f.initial, f.areas, f.robots, f.radius, f.ring)
             .with_emission(f.emission)
-            .with_sensor(f.sensor);
+            .with_sensor(f.sensor)
+            .with_control(f.control);
         match f.cell_sizes {
             Some(sizes) => model.with_cell_sizes(sizes),
             None => model,
@@ -84,8 +91,22 @@ impl Model {
             emission: Emission::MeanField,
             sensor: SensorNoise::NONE,
             cell_sizes: None,
+            control: None,
             matrix,
         }
+    }
+
+    /// The same model with `control` (robots that act), or open-loop with `None`.
+    pub fn with_control(mut self, control: Option<Control>) -> Self {
+        self.control = control;
+        self
+    }
+
+    /// Whether the robots' own actions steer the world.
+    pub fn robots_act(&self) -> bool {
+        self.control
+            .as_ref()
+            .is_some_and(|c| c.controller.robots_act())
     }
 
     /// The same model with another emission.

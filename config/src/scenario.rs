@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
+use crate::control::{Controller, Occupancy};
 use crate::error::ConfigError;
 use crate::estimator::Estimator;
 pub use crate::file::EmissionFile;
@@ -15,6 +16,7 @@ use crate::sensor::SensorNoise;
 /// working directory and every process of a run reads the very same text.
 pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
     ("ring10", include_str!("../scenarios/ring10.toml")),
+    ("ring10-home", include_str!("../scenarios/ring10-home.toml")),
     ("static10", include_str!("../scenarios/static10.toml")),
     ("track4", include_str!("../scenarios/track4.toml")),
     (
@@ -357,4 +359,10 @@ pub struct Overrides {
     pub false_alarm: Option<f64>,
     /// Robots are told nothing of the sensor noise (overrides `sensor.robots_know`).
     pub noise_unaware: bool,
+    /// `--controller`.
+    pub controller: Option<Controller>,
+    /// `--actuation-delay`.
+    pub actuation_delay: Option<u32>,
+    /// `--occupancy`.
+    pub occupancy: Option<Occupancy>,
 }

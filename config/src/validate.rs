@@ -5,11 +5,12 @@
 use std::path::Path;
 
 use crate::calibration::Calibration;
+use crate::control::{self, Control, Controller, MAX_ACTUATION_DELAY, Occupancy, StayRule};
 use crate::error::ConfigError;
 use crate::estimator::Estimator;
 use crate::file::{
-    EmissionFile, GeometryFile, HeadingFile, InitialFile, MotionFile, ScenarioFile, SensorFile,
-    TransitionFile,
+    ControlFile, EmissionFile, GeometryFile, HeadingFile, InitialFile, MotionFile, ScenarioFile,
+    SensorFile, StayFile, TargetsFile, TransitionFile,
 };
 use crate::model::{Emission, Model, stationary_distribution};
 use crate::scenario::{
@@ -158,6 +159,15 @@ pub(crate) fn build(
     if let Some(sizes) = rectangle_sizes(&geometry) {
         model = model.with_cell_sizes(sizes);
     }
+    let control = control(
+        file.control,
+        &overrides,
+        robots as usize,
+        model.cells(),
+        estimator,
+        path,
+    )?;
+    model = model.with_control(control);
     Ok(Scenario {
         name: file.name,
         description: file.description,
@@ -545,6 +555,129 @@ fn estimator(
         ));
     }
     Ok(estimator)
+}
+
+/// `[control]` (or `--controller`, `--actuation-delay`, `--occupancy`): every robot's
+/// target and how robots decide. `None` for a run without either.
+fn control(
+    file: Option<ControlFile>,
+    overrides: &Overrides,
+    robots: usize,
+    cells: usize,
+    estimator: Estimator,
+    path: &Path,
+) -> Result<Option<Control>, ConfigError> {
+    let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
+    let file = match (file, overrides.controller) {
+        (Some(file), _) => file,
+        (None, None) => return Ok(None),
+        // A controller from the command line alone aims robot i at cell i mod M.
+        (None, Some(_)) => ControlFile {
+            controller: None,
+            targets: TargetsFile::Rule(format!("index mod {cells}")),
+            stay_when: None,
+            actuation_delay: None,
+            occupancy: None,
+        },
+    };
+    let controller = match (overrides.controller, file.controller.as_deref()) {
+        (Some(c), _) => c,
+        (None, Some(text)) => text.parse().map_err(|p| err("control.controller", p))?,
+        (None, None) => Controller::Home,
+    };
+    let (targets, targets_rule) = match file.targets {
+        TargetsFile::Rule(rule) => {
+            let m = control::parse_index_mod(&rule).ok_or_else(|| {
+                err(
+                    "control.targets",
+                    format!(
+                        "{rule:?} is no target rule; write \"index mod M\" or a list of cells"
+                    ),
+                )
+            })?;
+            if m == 0 || m as usize > cells {
+                return Err(err(
+                    "control.targets",
+                    format!("\"index mod {m}\": M must be from 1 to the {cells} cells"),
+                ));
+            }
+            let targets = (0..robots).map(|i| (i % m as usize) as u16).collect();
+            (targets, format!("index mod {m}"))
+        }
+        TargetsFile::List(list) => {
+            if list.len() != robots {
+                return Err(err(
+                    "control.targets",
+                    format!(
+                        "{} targets for {robots} robots; give one cell per robot or \"index mod M\"",
+                        list.len()
+                    ),
+                ));
+            }
+            let targets = list
+                .iter()
+                .enumerate()
+                .map(|(i, &t)| {
+                    u16::try_from(t)
+                        .ok()
+                        .filter(|t| usize::from(*t) < cells)
+                        .ok_or_else(|| {
+                            err(
+                                &format!("control.targets[{i}]"),
+                                format!("{t} is no cell (cells are 0..{})", cells - 1),
+                            )
+                        })
+                })
+                .collect::<Result<Vec<u16>, _>>()?;
+            (targets, "list".to_string())
+        }
+    };
+    let stay = match file.stay_when {
+        None | Some(StayFile::Argmax) => StayRule::Argmax,
+        Some(StayFile::PosteriorAtLeast(p)) if p > 0.0 && p <= 1.0 => {
+            StayRule::PosteriorAtLeast(p)
+        }
+        Some(StayFile::PosteriorAtLeast(p)) => {
+            return Err(err(
+                "control.stay_when.posterior-at-least",
+                format!("{p} is no probability in (0, 1]"),
+            ));
+        }
+    };
+    let (delay, delay_field) = match (overrides.actuation_delay, file.actuation_delay) {
+        (Some(d), _) => (i64::from(d), "--actuation-delay"),
+        (None, Some(d)) => (d, "control.actuation_delay"),
+        (None, None) => (1, "control.actuation_delay"),
+    };
+    if !(0..=i64::from(MAX_ACTUATION_DELAY)).contains(&delay) {
+        return Err(err(
+            delay_field,
+            format!("{delay} ticks; the delay must be from 0 to {MAX_ACTUATION_DELAY}"),
+        ));
+    }
+    let occupancy = match (overrides.occupancy, file.occupancy.as_deref()) {
+        (Some(o), _) => o,
+        (None, Some(text)) => text.parse().map_err(|p| err("control.occupancy", p))?,
+        (None, None) => Occupancy::default(),
+    };
+    if controller.robots_act() && estimator != Estimator::Forward {
+        return Err(err(
+            "estimator",
+            format!(
+                "{estimator}: robots that act (controller {controller}) decide on the forward \
+                 filter's posterior of the current tick; use the forward estimator"
+            ),
+        ));
+    }
+    Ok(Some(Control {
+        controller,
+        targets,
+        targets_rule,
+        stay,
+        actuation_delay: delay as u32,
+        occupancy,
+        controlled: None,
+    }))
 }
 
 /// `[sensor]` (or `--miss`, `--false-alarm`, `--noise-unaware`): the noise the world applies

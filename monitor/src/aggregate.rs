@@ -4,10 +4,11 @@ use std::collections::{BTreeMap, BTreeSet, VecDeque};
 use std::io::Write;
 
 use hdrhistogram::Histogram;
-use swarm_config::Model;
+use swarm_config::{Action, Model};
 use swarm_robot::{EmissionModel, argmax_lowest};
 
 use crate::calibration::{CalibrationStats, Reliability};
+use crate::control::ControlTally;
 use crate::plots::RunSeries;
 use crate::records::{EstimateRecord, TruthRecord};
 use crate::report::{Accuracy, Baselines, CellFidelity, Counts, EntropyStats, Latency, Rejoin};
@@ -25,6 +26,8 @@ struct PendingTick {
     resolved: Vec<bool>,
     /// Why each robot's estimate is missing, where a stand-in said so.
     missing: Vec<Missing>,
+    /// Each robot's action.
+    actions: Vec<Action>,
     received: usize,
 }
 
@@ -47,6 +50,7 @@ impl PendingTick {
         self.estimates.fill(None);
         self.resolved.fill(false);
         self.missing.fill(Missing::Lost);
+        self.actions.fill(Action::Default);
         self.received = 0;
     }
 
@@ -58,6 +62,7 @@ impl PendingTick {
             posteriors: vec![0.0; robots * cells],
             resolved: vec![false; robots],
             missing: vec![Missing::Lost; robots],
+            actions: vec![Action::Default; robots],
             received: 0,
         }
     }
@@ -104,6 +109,8 @@ pub struct Aggregator<W: Write> {
     /// What each robot runs (an index into `programs`), when the run says.
     program_of: Vec<u16>,
     programs: Vec<ProgramTally>,
+    /// Robots at target and the actions they sent, in a run with control.
+    control: Option<ControlTally>,
 }
 
 /// One program's share of the scores and of the missing estimates.
@@ -161,6 +168,7 @@ impl<W: Write> Aggregator<W> {
             rejoins: Rejoins::new(model.robots),
             program_of: Vec::new(),
             programs: Vec::new(),
+            control: model.control.as_ref().map(|c| ControlTally::new(c, ticks)),
         })
     }
 
@@ -255,6 +263,7 @@ impl<W: Write> Aggregator<W> {
             && match self.slot(estimate.tick) {
                 Some(slot) if !slot.resolved[robot] => {
                     slot.estimates[robot] = Some((estimate.cell, estimate.entropy, estimate.about));
+                    slot.actions[robot] = estimate.action;
                     let m = slot.posteriors.len() / slot.estimates.len();
                     slot.posteriors[robot * m..(robot + 1) * m]
                         .copy_from_slice(&estimate.posterior[..m]);
@@ -338,6 +347,12 @@ impl<W: Write> Aggregator<W> {
             .push(argmax_lowest(self.emission.occupancy().as_slice()));
         let predicted = self.emission.collision_probability();
         self.history.push(&truth);
+        if let Some(control) = self.control.as_mut() {
+            control.add_truth(tick, truth.iter().map(|t| t.cell));
+            for (e, a) in slot.estimates.iter().zip(&slot.actions) {
+                control.add_action(tick, e.map(|_| *a));
+            }
+        }
         for t in &truth {
             let cell = t.cell as usize;
             self.fidelity.add(cell, t.collided, predicted[cell]);
@@ -415,6 +430,11 @@ impl<W: Write> Aggregator<W> {
             f64::NAN
         });
         Ok(())
+    }
+
+    /// The report's `control` section, in a run with control (references not yet added).
+    pub fn control(&self) -> Option<crate::control::ControlReport> {
+        self.control.as_ref().map(ControlTally::report)
     }
 
     /// Per cell, the collision rate the robots' model predicts against the world's.
@@ -574,6 +594,7 @@ mod tests {
                 p[(cell as usize + 1) % 3] = 0.2;
                 p
             },
+            action: Action::Default,
         }
     }
 

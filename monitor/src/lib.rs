@@ -4,6 +4,7 @@
 
 pub mod aggregate;
 pub mod calibration;
+pub mod control;
 mod nan;
 pub mod plots;
 pub mod records;
@@ -112,6 +113,7 @@ impl<W: Write> Aggregator<W> {
                 counts.estimates_received,
                 latency,
             ),
+            control: self.control(),
             model: model.clone(),
             failure: None,
             remote_hosts: Vec::new(),

@@ -1,6 +1,6 @@
 //! What the monitor takes in: one robot's estimate or truth for one tick.
 
-use swarm_config::{MAX_CELLS, fixed_size_posterior};
+use swarm_config::{Action, MAX_CELLS, fixed_size_posterior};
 use swarm_robot::Estimate;
 
 /// One robot's report for one tick, as the monitor receives it.
@@ -24,6 +24,8 @@ pub struct EstimateRecord {
     pub latency_ns: u64,
     /// The robot's posterior `delta_k` (first `M` entries).
     pub posterior: [f32; MAX_CELLS],
+    /// What it asked the world to do with it.
+    pub action: Action,
 }
 
 /// One robot's truth for one tick.
@@ -54,6 +56,7 @@ impl EstimateRecord {
             gap: estimate.gap,
             latency_ns,
             posterior: fixed_size_posterior(posterior),
+            action: estimate.action,
         }
     }
 }

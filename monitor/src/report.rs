@@ -309,6 +309,10 @@ pub struct Report {
     pub entropy: EntropyStats,
     /// How fast it went.
     pub timing: Timing,
+    /// Robots that act: at target per tick, first arrivals, default actions, and the
+    /// blind and oracle references on the same seed. Absent in an open-loop run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control: Option<crate::control::ControlReport>,
     /// Everything the robots knew.
     pub model: Model,
     /// Why the run ended early, when it did (added by the launcher).

@@ -6,7 +6,8 @@ use swarm_config::Model;
 /// The robot's emission model `Prob(gamma(k) = 1 | q(k) = j)`. Tracks the swarm's expected
 /// occupancy `mu(k) = P^(k-1) mu_bar` and gives the mean-field
 /// `phi_j(k) = 1 - exp(-mu_j(k) N A / |D_j|)`, or the calibrated per-cell rate when the
-/// scenario's model is calibrated.
+/// scenario's model is calibrated. When robots act and the model carries a controlled
+/// occupancy, `mu(k)` and `phi(k)` are read from it instead (see [`crate::mean_field`]).
 #[derive(Debug, Clone)]
 pub struct EmissionModel {
     model: Model,
@@ -19,24 +20,50 @@ pub struct EmissionModel {
     /// and collision probability, so neither is computed again (results stay bit for bit
     /// those of computing them).
     fixed_point: bool,
+    /// The controlled occupancy the robots assume, if any.
+    controlled: Option<std::sync::Arc<swarm_config::ControlledOccupancy>>,
 }
 
 impl EmissionModel {
     /// The emission of `model` at tick 1.
     pub fn new(model: &Model) -> Self {
+        let controlled = model
+            .control
+            .as_ref()
+            .and_then(|c| c.assumed_occupancy().is_some().then(|| c.controlled.clone()))
+            .flatten();
         let occupancy = model.initial_vector();
-        Self {
+        let mut emission = Self {
             collision: model.collision_probability(&occupancy),
             scratch: occupancy.clone(),
             occupancy,
-            model: model.clone(),
+            model: model.clone().with_control(None),
             tick: 1,
             fixed_point: false,
+            controlled,
+        };
+        emission.read_controlled();
+        emission
+    }
+
+    /// `mu(k)` and `phi(k)` of the current tick from the controlled occupancy.
+    fn read_controlled(&mut self) {
+        if let Some(c) = &self.controlled {
+            let (occupancy, collision) = c.at(self.tick);
+            self.occupancy.copy_from_slice(occupancy);
+            self.collision.copy_from_slice(collision);
         }
     }
 
     /// Moves the occupancy forward to `tick` (never backward).
     pub fn advance_to(&mut self, tick: u32) {
+        if self.controlled.is_some() {
+            if tick > self.tick {
+                self.tick = tick;
+                self.read_controlled();
+            }
+            return;
+        }
         let mut changed = false;
         while self.tick < tick && !self.fixed_point {
             self.model

@@ -110,6 +110,32 @@ impl ForwardFilter {
         self.advance();
     }
 
+    /// [`Self::observe`] without the move: the posterior of this tick only. The
+    /// prediction is then made by [`Self::predict`], once the robot knows how it moves.
+    pub fn update(&mut self, likelihood: &DVector<f64>) {
+        forward_update(
+            self.prediction.as_slice(),
+            self.posterior.as_mut_slice(),
+            likelihood.as_slice(),
+        );
+    }
+
+    /// [`Self::skip`] without the move.
+    pub fn update_without_observation(&mut self) {
+        self.posterior.copy_from(&self.prediction);
+    }
+
+    /// The prediction for the next tick: `P posterior`, or the posterior itself when the
+    /// robot stays.
+    pub fn predict(&mut self, stays: bool) {
+        predict(
+            &self.transition,
+            self.posterior.as_slice(),
+            self.prediction.as_mut_slice(),
+            stays,
+        );
+    }
+
     /// `prediction = P posterior`. P is column-stochastic, so the prediction sums to one
     /// up to rounding, and every observation normalises again.
     fn advance(&mut self) {
@@ -142,6 +168,13 @@ pub fn forward_step(
     posterior: &mut [f64],
     likelihood: &[f64],
 ) {
+    forward_update(prediction, posterior, likelihood);
+    predict(transition, posterior, prediction, false);
+}
+
+/// The observation half of [`forward_step`]: `posterior = prediction .* likelihood`,
+/// normalised, or the prediction itself if nothing explains the observation.
+pub fn forward_update(prediction: &[f64], posterior: &mut [f64], likelihood: &[f64]) {
     let mut total = 0.0;
     for ((post, pred), l) in posterior.iter_mut().zip(prediction.iter()).zip(likelihood) {
         *post = pred * l;
@@ -153,7 +186,21 @@ pub fn forward_step(
     } else {
         posterior.copy_from_slice(prediction);
     }
-    transition.apply_to_slice(posterior, prediction);
+}
+
+/// The motion half of [`forward_step`]: `prediction = P posterior`, or, for a robot that
+/// stays (`stays`: its column of `P` is the identity for this move), the posterior itself.
+pub fn predict(
+    transition: &SparseTransition,
+    posterior: &[f64],
+    prediction: &mut [f64],
+    stays: bool,
+) {
+    if stays {
+        prediction.copy_from_slice(posterior);
+    } else {
+        transition.apply_to_slice(posterior, prediction);
+    }
 }
 
 /// PMAP estimate (ties to the lowest cell) and entropy in nats of a posterior, in one pass.
@@ -221,6 +268,35 @@ mod tests {
         let mut out = DVector::zeros(3);
         SparseTransition::new(&p).apply(&x, &mut out);
         assert!((out - &p * &x).amax() < 1e-15);
+    }
+
+    #[test]
+    fn a_robot_that_stays_predicts_its_posterior_and_one_that_moves_predicts_p_times_it() {
+        // P = [[0.9, 0.2], [0.1, 0.8]], prior (0.5, 0.5), likelihood (0.6, 0.2):
+        // posterior = (0.3, 0.1) / 0.4 = (0.75, 0.25);
+        // move: P posterior = (0.9 * 0.75 + 0.2 * 0.25, 0.1 * 0.75 + 0.8 * 0.25) = (0.725, 0.275);
+        // stay: (0.75, 0.25).
+        let p = DMatrix::from_row_slice(2, 2, &[0.9, 0.2, 0.1, 0.8]);
+        let likelihood = DVector::from_vec(vec![0.6, 0.2]);
+        let mut moving = ForwardFilter::new(p.clone(), DVector::from_vec(vec![0.5, 0.5]));
+        let mut staying = moving.clone();
+        for (f, stays) in [(&mut moving, false), (&mut staying, true)] {
+            f.update(&likelihood);
+            f.predict(stays);
+            f.update_without_observation();
+        }
+        let close = |a: &DVector<f64>, b: [f64; 2]| (a[0] - b[0]).abs() < 1e-15 && (a[1] - b[1]).abs() < 1e-15;
+        assert!(close(moving.posterior(), [0.725, 0.275]), "{}", moving.posterior());
+        assert!(close(staying.posterior(), [0.75, 0.25]), "{}", staying.posterior());
+        // update + predict(move) is observe, bit for bit.
+        let mut whole = ForwardFilter::new(p, DVector::from_vec(vec![0.5, 0.5]));
+        let mut halves = whole.clone();
+        whole.observe(&likelihood);
+        halves.update(&likelihood);
+        halves.predict(false);
+        whole.skip();
+        halves.update_without_observation();
+        assert_eq!(whole.posterior(), halves.posterior());
     }
 
     #[test]

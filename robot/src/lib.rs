@@ -4,16 +4,19 @@
 //! process around any estimator.
 #![warn(missing_docs)]
 
+pub mod control;
 pub mod count_aware;
 pub mod emission;
 pub mod estimator;
 pub mod filter;
 pub mod fixed_lag;
 pub mod localizer;
+pub mod mean_field;
 #[cfg(feature = "process")]
 pub mod process;
 pub mod smoother;
 
+pub use control::{HomeController, PendingActions};
 pub use count_aware::{CountAwareFilter, CountModel};
 pub use emission::EmissionModel;
 pub use estimator::Estimator;

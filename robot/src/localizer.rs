@@ -3,8 +3,9 @@
 //! pairs, nothing else.
 
 use nalgebra::DVector;
-use swarm_config::{Estimator, Model};
+use swarm_config::{Action, Estimator, Model};
 
+use crate::control::{HomeController, PendingActions};
 use crate::count_aware::{CountAwareFilter, CountModel};
 use crate::emission::EmissionModel;
 use crate::filter::{
@@ -26,6 +27,9 @@ pub struct Estimate {
     pub entropy: f64,
     /// Ticks before this one that never arrived and were predicted through.
     pub gap: u32,
+    /// What the robot asks the world to do with it ([`Action::Default`] for a robot that
+    /// does not act).
+    pub action: Action,
 }
 
 /// The estimator behind a [`Localizer`].
@@ -48,6 +52,8 @@ pub struct Localizer {
     last_tick: u32,
     /// Tick the current posterior is about (0: none yet).
     about: u32,
+    /// A robot that acts: its controller and the actions on their way to the wheels.
+    acting: Option<(HomeController, PendingActions)>,
 }
 
 impl Localizer {
@@ -88,7 +94,29 @@ impl Localizer {
             no_observation: DVector::from_element(model.cells(), 1.0),
             last_tick: tick.max(1) - 1,
             about: 0,
+            acting: None,
         }
+    }
+
+    /// Robot `robot` of a run whose robots act (`model.control` with controller `home`):
+    /// the localizer decides an action after every tick, and its prediction follows the
+    /// action it chose (stay: the posterior itself; move: `P` times it). Without such
+    /// control, the localizer unchanged.
+    ///
+    /// # Panics
+    /// For an estimator other than `forward`, which scenario validation rejects.
+    pub fn acting_as(mut self, model: &Model, robot: usize) -> Self {
+        if let Some(control) = model.control.as_ref().filter(|c| c.controller.robots_act()) {
+            assert!(
+                matches!(self.core, Core::Forward(_)),
+                "robots act on the forward filter"
+            );
+            self.acting = Some((
+                HomeController::of(control, robot),
+                PendingActions::new(control.actuation_delay),
+            ));
+        }
+        self
     }
 
     /// Processes the bit of `tick`. Ticks between the last one and this one are predicted
@@ -101,7 +129,15 @@ impl Localizer {
         let gap = tick - self.last_tick - 1;
         for skipped in self.last_tick + 1..tick {
             match &mut self.core {
-                Core::Forward(f) => f.skip(),
+                Core::Forward(f) => match &mut self.acting {
+                    None => f.skip(),
+                    // A tick never answered carries no action: the world applies the default.
+                    Some((_, pending)) => {
+                        f.update_without_observation();
+                        pending.record(skipped, Action::Default);
+                        f.predict(pending.applying_after(skipped).stays());
+                    }
+                },
                 Core::FixedLag(f, lag) => {
                     f.skip();
                     let l = lag.lag();
@@ -113,10 +149,19 @@ impl Localizer {
             }
         }
         self.emission.advance_to(tick);
+        let mut action = Action::Default;
         let (cell, entropy) = match &mut self.core {
             Core::Forward(f) => {
                 self.emission.likelihood(collided, &mut self.likelihood);
-                f.observe(&self.likelihood);
+                match &mut self.acting {
+                    None => f.observe(&self.likelihood),
+                    Some((controller, pending)) => {
+                        f.update(&self.likelihood);
+                        action = controller.decide(f.posterior().as_slice());
+                        pending.record(tick, action);
+                        f.predict(pending.applying_after(tick).stays());
+                    }
+                }
                 self.about = tick;
                 f.estimate_and_entropy()
             }
@@ -151,6 +196,7 @@ impl Localizer {
             cell,
             entropy,
             gap,
+            action,
         })
     }
 
@@ -201,6 +247,12 @@ pub struct SharedForward {
 impl SwarmFilters {
     /// Forward filters for every robot of `model`.
     pub fn new(model: &Model, estimator: Estimator) -> Self {
+        if model.robots_act() {
+            let acting = (0..model.robots)
+                .map(|r| Localizer::new(model, estimator).acting_as(model, r))
+                .collect();
+            return Self::Separate(acting);
+        }
         if estimator != Estimator::Forward {
             let one = Localizer::new(model, estimator);
             return Self::Separate(vec![one; model.robots]);
@@ -281,6 +333,7 @@ impl SwarmFilters {
                     cell,
                     entropy,
                     gap: 0,
+                    action: Action::Default,
                 },
                 posterior,
             );

@@ -151,6 +151,8 @@ pub fn run<E: Estimator>(
             msg.estimate = estimate.cell as u16;
             msg.entropy = estimate.entropy;
             msg.gap = estimate.gap;
+            msg.action = estimate.action.code();
+            msg.heading = estimate.action.heading();
             msg.observation_published_ns = obs.published_ns;
             let posterior = estimator.posterior();
             msg.cells = posterior.len() as u16;

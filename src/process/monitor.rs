@@ -70,6 +70,9 @@ pub fn main(args: ProcessArgs) -> ExitCode {
     }
     let mut report = agg.report(&info, &scenario.model, ticks);
     report.complete &= !interrupted;
+    if let Some(control) = report.control.as_mut() {
+        control.references = crate::run::references::of(scenario, spec.seed);
+    }
     if let Err(e) = agg.finish(&out, &report) {
         return fail("monitor", e);
     }
@@ -189,6 +192,7 @@ fn run(
                     gap: m.gap,
                     latency_ns: now.saturating_sub(m.observation_published_ns),
                     posterior: m.posterior,
+                    action: m.action().unwrap_or_default(),
                 };
                 if let Err(e) = agg.add_estimate(record) {
                     io_error = Some(e);

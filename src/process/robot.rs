@@ -25,13 +25,14 @@ pub fn main(args: RobotArgs) -> ExitCode {
         ));
     }
     let estimator = spec.scenario.estimator;
+    let robot = args.robot as usize;
     let ctx = RobotContext {
         spec,
         robot: args.robot,
         join: args.join,
     };
     match process::run(&ctx, |model, first_tick| {
-        Localizer::joining_at(model, estimator, first_tick)
+        Localizer::joining_at(model, estimator, first_tick).acting_as(model, robot)
     }) {
         Ok(Ending::Completed) => ExitCode::SUCCESS,
         Ok(Ending::Interrupted) => ExitCode::from(exit::INTERRUPTED),

@@ -6,8 +6,10 @@ use std::process::ExitCode;
 
 use swarm_transport::{Limits, WorldPorts};
 use swarm_wire::control::Status;
-use swarm_wire::{RobotTruth, RunSpec, ShardBitsHeader, TruthHeader};
+use swarm_config::Action;
+use swarm_wire::{HELLO_TICK, RobotTruth, RunSpec, ShardBitsHeader, TruthHeader};
 use swarm_world::World;
+use swarm_world::control::Actuation;
 
 use super::{POLL, Watch, emit, load};
 use crate::cli::ProcessArgs;
@@ -55,9 +57,27 @@ fn run(
     let mut unwoken = false;
     let mut refilling = false;
     let mut monitor = MonitorWatch::new(spec);
+    let mut actuation = Actuation::new(&spec.scenario);
+    let mut cells = vec![0u16; robots as usize];
 
     for tick in 1..=ticks {
         loop {
+            if actuation.robots_act() {
+                ports.drain_actions(|header, batch| {
+                    if header.tick == HELLO_TICK {
+                        return;
+                    }
+                    for m in batch {
+                        // A stand-in (lost, late, rejected) carries no action: the default.
+                        let action = if m.is_missing() {
+                            Action::Default
+                        } else {
+                            m.action().unwrap_or_default()
+                        };
+                        actuation.take_in(header.tick, m.robot as usize, action);
+                    }
+                })?;
+            }
             let progress = ports.latest_progress()?;
             monitor.heard(progress.is_some(), completed.unwrap_or(0));
             if let Some(p) = progress
@@ -71,7 +91,7 @@ fn run(
                 Some(done) if refilling => done + 1 >= tick,
                 Some(done) => tick <= done + window,
                 None => false,
-            };
+            } && actuation.ready_for(tick);
             if ready {
                 refilling = false;
                 break;
@@ -88,7 +108,8 @@ fn run(
             ports.wait(super::POLL)?;
         }
 
-        let state = world.step();
+        let state = world.step_acting(actuation.actions_for(tick, &cells));
+        cells.copy_from_slice(state.cells);
         let published_ns = monotonic_ns();
         for (b, c) in bits.iter_mut().zip(state.collided) {
             *b = u8::from(*c);

@@ -10,6 +10,7 @@ use swarm_config::Scenario;
 use swarm_monitor::{Aggregator, EstimateRecord, Report, RunInfo, TruthRecord};
 use swarm_robot::SwarmFilters;
 use swarm_world::World;
+use swarm_world::control::Actuation;
 
 use crate::output;
 use crate::run::plan::Plan;
@@ -56,11 +57,14 @@ pub fn simulate<W: Write>(
     let mut world = World::new(scenario, seed);
     let mut filters = SwarmFilters::new(model, scenario.estimator);
     let mut bits = Vec::with_capacity(model.robots);
-    let mut estimates = Vec::with_capacity(model.robots);
+    let mut estimates: Vec<swarm_robot::Estimate> = Vec::with_capacity(model.robots);
+    let mut actuation = Actuation::new(scenario);
+    let mut cells = vec![0u16; model.robots];
 
     let start = Instant::now();
-    for _ in 0..scenario.ticks {
-        let state = world.step();
+    for tick in 1..=scenario.ticks {
+        let state = world.step_acting(actuation.actions_for(tick, &cells));
+        cells.copy_from_slice(state.cells);
         let tick = state.tick;
         let published = monotonic_ns();
         let truth = state
@@ -77,6 +81,9 @@ pub fn simulate<W: Write>(
         agg.add_truth(tick, truth).map_err(io)?;
         agg.add_observations_sent(model.robots as u64);
         for (robot, estimate) in estimates.iter().enumerate() {
+            if actuation.robots_act() {
+                actuation.take_in(tick, robot, estimate.action);
+            }
             let posterior = filters.posterior(robot);
             agg.add_estimate(EstimateRecord::in_process(
                 robot, estimate, posterior, latency_ns,
@@ -87,5 +94,8 @@ pub fn simulate<W: Write>(
     let info = RunInfo::in_process(scenario, seed, start.elapsed().as_secs_f64());
     let mut report = agg.report(&info, model, scenario.ticks);
     report.robot_processes = 0;
+    if let Some(control) = report.control.as_mut() {
+        control.references = crate::run::references::of(scenario, seed);
+    }
     Ok((report, agg))
 }

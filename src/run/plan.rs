@@ -61,7 +61,10 @@ pub fn new_run_id() -> String {
 /// Validates the arguments and resolves the run spec; nothing is written.
 pub fn plan(args: &RunArgs) -> Result<Plan, String> {
     let overrides = args.model.overrides(args.robots, args.ticks);
-    let scenario = Scenario::load(&args.scenario, overrides).map_err(|e| e.to_string())?;
+    let mut scenario = Scenario::load(&args.scenario, overrides).map_err(|e| e.to_string())?;
+    check_window_under_control(&scenario, args.window)?;
+    scenario.model =
+        swarm_robot::mean_field::with_controlled_occupancy(scenario.model, scenario.ticks);
     let seed = args.seed.unwrap_or(scenario.seed);
     let out = args
         .out
@@ -153,6 +156,25 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         robot_programs: robot_programs(&args.robot_cmd, robots)?,
     };
     Ok(Plan { spec, out })
+}
+
+/// With robots that act after delay `d`, the move after tick `t` needs the actions of tick
+/// `t - d`: the world may run at most `d` ticks ahead of the slowest robot, so the window
+/// (ticks in flight, 1 = lockstep) is at most `d + 1`.
+pub fn check_window_under_control(scenario: &Scenario, window: u32) -> Result<(), String> {
+    let Some(control) = scenario.model.control.as_ref() else {
+        return Ok(());
+    };
+    let most = control.actuation_delay + 1;
+    if control.controller.robots_act() && window > most {
+        return Err(format!(
+            "--window {window}: robots act on their estimates with an actuation delay of {d} \
+             tick(s), so the world may run at most {d} tick(s) ahead of them (--window at most \
+             {most}; raise --actuation-delay for a larger window)",
+            d = control.actuation_delay
+        ));
+    }
+    Ok(())
 }
 
 /// `--robot-cmd [A..B=]'PROGRAM ARGS'`, each split as a shell would split it (quotes,

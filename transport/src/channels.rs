@@ -370,7 +370,7 @@ pub(crate) fn shard_estimates_service(
         node.service_builder(&service_name(&services::shard_estimates(run, shard))?)
             .publish_subscribe::<[EstimateMsg]>()
             .user_header::<EstimateBatchHeader>(),
-        limits.upstream_channel(),
+        limits.shard_estimates_channel(),
     )
     .open_or_create()
     .map_err(|e| err(format!("estimates service of shard {shard}"), e))

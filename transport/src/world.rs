@@ -7,7 +7,9 @@ use iceoryx2::port::notifier::Notifier;
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
-use swarm_wire::{Progress, RobotTruth, ShardBitsHeader, TruthHeader, services};
+use swarm_wire::{
+    EstimateBatchHeader, EstimateMsg, Progress, RobotTruth, ShardBitsHeader, TruthHeader, services,
+};
 
 use crate::channels::*;
 use crate::{Ipc, Limits, Result, err, node};
@@ -21,6 +23,8 @@ pub struct WorldPorts {
     monitor_wake: Notifier<Ipc>,
     progress: Subscriber<Ipc, Progress, ()>,
     wake: Listener<Ipc>,
+    /// Every shard's estimate batches, for the robots' actions (only when robots act).
+    actions: Vec<Subscriber<Ipc, [EstimateMsg], EstimateBatchHeader>>,
 }
 
 impl WorldPorts {
@@ -45,6 +49,13 @@ impl WorldPorts {
             .listener_builder()
             .create()
             .map_err(|e| err("world wake listener", e))?;
+        let actions = if limits.robots_act {
+            (0..limits.shards())
+                .map(|shard| batch_subscriber(&node, run, shard, limits))
+                .collect::<Result<_>>()?
+        } else {
+            Vec::new()
+        };
         Ok(Self {
             _node: node,
             shards,
@@ -52,6 +63,7 @@ impl WorldPorts {
             monitor_wake,
             progress,
             wake,
+            actions,
         })
     }
 
@@ -95,6 +107,15 @@ impl WorldPorts {
             latest = Some(*sample);
         }
         Ok(latest)
+    }
+
+    /// Calls `f` for every estimate batch waiting (robots that act: the world reads their
+    /// actions from the batches their shards send the monitor).
+    pub fn drain_actions(
+        &self,
+        f: impl FnMut(&EstimateBatchHeader, &[EstimateMsg]),
+    ) -> Result<usize> {
+        drain_batches_on(&self.actions, 0, f)
     }
 
     /// Blocks until the monitor signals progress or `timeout` passes.

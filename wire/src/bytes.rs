@@ -90,6 +90,8 @@ pub fn encode_batch(header: &EstimateBatchHeader, batch: &[EstimateMsg], out: &m
         out.extend_from_slice(&m.gap.to_le_bytes());
         out.extend_from_slice(&m.about.to_le_bytes());
         out.extend_from_slice(&m.stand_in.to_le_bytes());
+        out.extend_from_slice(&m.action.to_le_bytes());
+        out.extend_from_slice(&m.heading.to_le_bytes());
         out.extend_from_slice(&m.entropy.to_le_bytes());
         out.extend_from_slice(&m.observation_published_ns.to_le_bytes());
         for p in &m.posterior {
@@ -127,7 +129,9 @@ pub fn decode_batch(
         m.cells = r.u16();
         m.gap = r.u32();
         m.about = r.u32();
-        m.stand_in = r.u32();
+        m.stand_in = r.u16();
+        m.action = r.u16();
+        m.heading = r.f32();
         m.entropy = r.f64();
         m.observation_published_ns = r.u64();
         for p in m.posterior.iter_mut() {

@@ -29,6 +29,8 @@ pub enum Rejection {
     BadEntropy,
     /// It claims to be a shard's stand-in (`stand_in` set, or process id 0).
     ForgedStandIn,
+    /// `action` is no known code, or its heading is not a finite number.
+    BadAction,
     /// More estimates in one sample than ticks a robot can have to answer (the window):
     /// the rest of the sample is not read.
     Flood,
@@ -36,7 +38,7 @@ pub enum Rejection {
 
 impl Rejection {
     /// Every reason, in the order reports list them.
-    pub const ALL: [Rejection; 9] = [
+    pub const ALL: [Rejection; 10] = [
         Rejection::WrongRobot,
         Rejection::NeverSentTick,
         Rejection::Duplicate,
@@ -45,6 +47,7 @@ impl Rejection {
         Rejection::BadPosterior,
         Rejection::BadEntropy,
         Rejection::ForgedStandIn,
+        Rejection::BadAction,
         Rejection::Flood,
     ];
 }
@@ -78,7 +81,7 @@ pub fn check_hello(m: &EstimateMsg, robot: u32) -> Result<(), Rejection> {
 }
 
 fn not_a_stand_in(m: &EstimateMsg) -> Result<(), Rejection> {
-    if m.stand_in != StandIn::None as u32 || m.pid == 0 {
+    if m.stand_in != StandIn::None as u16 || m.pid == 0 {
         return Err(Rejection::ForgedStandIn);
     }
     Ok(())
@@ -105,6 +108,9 @@ pub fn check_content(m: &EstimateMsg, cells: usize) -> Result<(), Rejection> {
     if !(m.entropy.is_finite() && (0.0..=most).contains(&m.entropy)) {
         return Err(Rejection::BadEntropy);
     }
+    if m.action().is_none() {
+        return Err(Rejection::BadAction);
+    }
     Ok(())
 }
 
@@ -125,7 +131,7 @@ mod tests {
     #[test]
     fn a_well_formed_estimate_passes_and_each_kind_of_bad_field_is_named() {
         assert_eq!(check_fields(&good(), 7, 4), Ok(()));
-        let cases: [(fn(&mut EstimateMsg), Rejection); 11] = [
+        let cases: [(fn(&mut EstimateMsg), Rejection); 13] = [
             (|m| m.robot = 8, Rejection::WrongRobot),
             (|m| m.stand_in = 2, Rejection::ForgedStandIn),
             (|m| m.pid = 0, Rejection::ForgedStandIn),
@@ -137,6 +143,8 @@ mod tests {
             (|m| m.posterior[9] = 0.01, Rejection::BadPosterior),
             (|m| m.entropy = f64::NAN, Rejection::BadEntropy),
             (|m| m.entropy = 1.5, Rejection::BadEntropy),
+            (|m| m.action = 9, Rejection::BadAction),
+            (|m| (m.action, m.heading) = (3, f32::INFINITY), Rejection::BadAction),
         ];
         for (spoil, reason) in cases {
             let mut m = good();

@@ -20,7 +20,7 @@ pub const HELLO_TICK: u32 = 0;
 /// Shard → robot `i`: robot `i`'s own collision bit for one tick, and nothing else. A
 /// sample carries a slice of them: every tick that arrived since the robot's last batch.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v2::Observation")]
+#[type_name("swarm::v3::Observation")]
 #[repr(C)]
 pub struct Observation {
     /// Tick number, starting at 1.
@@ -35,7 +35,7 @@ pub struct Observation {
 
 /// Robot → its shard (→ monitor): the robot's estimate after processing one tick.
 #[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend)]
-#[type_name("swarm::v2::Estimate")]
+#[type_name("swarm::v3::Estimate")]
 #[repr(C)]
 pub struct EstimateMsg {
     /// Tick the estimate is for; [`HELLO_TICK`] for the hello.
@@ -54,10 +54,15 @@ pub struct EstimateMsg {
     /// estimator; 0 while a lagged estimator warms up (no estimate yet).
     pub about: u32,
     /// [`StandIn::None`] for an estimate a robot computed; otherwise why its shard sent
-    /// this in the robot's place ([`StandIn`] as `u32`).
-    pub stand_in: u32,
-    /// Zero.
-    pub _reserved: u32,
+    /// this in the robot's place ([`StandIn`] as `u16`).
+    pub stand_in: u16,
+    /// What the robot asks the world to do with it (`swarm_config::Action::code`): 0 no
+    /// action (the default), 1 move, 2 stay (walk worlds: stop), 3 drive at `heading`.
+    /// Read only in runs whose robots act; the move it applies to is the one after tick
+    /// `tick + d` (the actuation delay).
+    pub action: u16,
+    /// With action 3, the heading in radians (anticlockwise from +x); otherwise zero.
+    pub heading: f32,
     /// Entropy of the posterior in nats.
     pub entropy: f64,
     /// The observation's `published_ns`, echoed so the monitor can measure latency.
@@ -68,7 +73,7 @@ pub struct EstimateMsg {
 
 /// Why a shard sent an estimate in a robot's place.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[repr(u32)]
+#[repr(u16)]
 pub enum StandIn {
     /// Not a stand-in: the robot computed it.
     None = 0,
@@ -88,7 +93,7 @@ impl EstimateMsg {
     pub fn missing(robot: u32, tick: u32) -> Self {
         Self {
             tick,
-            stand_in: StandIn::Lost as u32,
+            stand_in: StandIn::Lost as u16,
             ..Self::hello(robot, 0)
         }
     }
@@ -97,32 +102,37 @@ impl EstimateMsg {
     /// the monitor counts it as late.
     pub fn late(robot: u32, tick: u32) -> Self {
         Self {
-            stand_in: StandIn::Late as u32,
+            stand_in: StandIn::Late as u16,
             ..Self::missing(robot, tick)
         }
     }
 
+    /// The action it carries; `None` for an unknown code or a heading that is no number.
+    pub fn action(&self) -> Option<swarm_config::Action> {
+        swarm_config::Action::from_wire(self.action, self.heading)
+    }
+
     /// Whether this is a shard's stand-in rather than the robot's own estimate.
     pub fn is_missing(&self) -> bool {
-        self.pid == 0 || self.stand_in != StandIn::None as u32
+        self.pid == 0 || self.stand_in != StandIn::None as u16
     }
 
     /// Whether this is a stand-in for a robot that was late (alive, not answering).
     pub fn is_late(&self) -> bool {
-        self.stand_in == StandIn::Late as u32
+        self.stand_in == StandIn::Late as u16
     }
 
     /// Stand-in a shard sends for a tick whose answer it rejected.
     pub fn rejected(robot: u32, tick: u32) -> Self {
         Self {
-            stand_in: StandIn::Rejected as u32,
+            stand_in: StandIn::Rejected as u16,
             ..Self::missing(robot, tick)
         }
     }
 
     /// Whether this is a stand-in for an answer the shard rejected.
     pub fn is_rejected(&self) -> bool {
-        self.stand_in == StandIn::Rejected as u32
+        self.stand_in == StandIn::Rejected as u16
     }
 
     /// The hello a robot sends once its ports are up: tick [`HELLO_TICK`], its index and
@@ -136,8 +146,9 @@ impl EstimateMsg {
             cells: 0,
             gap: 0,
             about: 0,
-            stand_in: StandIn::None as u32,
-            _reserved: 0,
+            stand_in: StandIn::None as u16,
+            action: 0,
+            heading: 0.0,
             entropy: 0.0,
             observation_published_ns: 0,
             posterior: [0.0; MAX_CELLS],
@@ -148,7 +159,7 @@ impl EstimateMsg {
 /// Header of the world → shard sample of one tick: the bits of the shard's robots,
 /// `first_robot..first_robot + len`, one byte each (0 or 1).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v2::ShardBitsHeader")]
+#[type_name("swarm::v3::ShardBitsHeader")]
 #[repr(C)]
 pub struct ShardBitsHeader {
     /// Tick number, starting at 1.
@@ -162,7 +173,7 @@ pub struct ShardBitsHeader {
 /// Header of the shard → monitor batch of one tick: one [`EstimateMsg`] per robot of the
 /// shard ([`HELLO_TICK`]: the hellos, once every robot of the shard is connected).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v2::EstimateBatchHeader")]
+#[type_name("swarm::v3::EstimateBatchHeader")]
 #[repr(C)]
 pub struct EstimateBatchHeader {
     /// Tick of every estimate of the batch.
@@ -191,7 +202,7 @@ impl EstimateBatchHeader {
 /// Header of the world → monitor truth sample for one tick; the payload is one
 /// [`RobotTruth`] per robot.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v2::TruthHeader")]
+#[type_name("swarm::v3::TruthHeader")]
 #[repr(C)]
 pub struct TruthHeader {
     /// Tick number, starting at 1.
@@ -204,7 +215,7 @@ pub struct TruthHeader {
 
 /// One robot's truth for one tick: its cell and its bit. Only the monitor receives it.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v2::RobotTruth")]
+#[type_name("swarm::v3::RobotTruth")]
 #[repr(C)]
 pub struct RobotTruth {
     /// The cell holding the robot (0-based).
@@ -217,7 +228,7 @@ pub struct RobotTruth {
 
 /// Monitor → world: how far the swarm has got, which paces the world.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v2::Progress")]
+#[type_name("swarm::v3::Progress")]
 #[repr(C)]
 pub struct Progress {
     /// Every live robot's estimate up to and including this tick has reached the monitor;
@@ -375,11 +386,22 @@ pub fn layouts() -> Vec<MessageLayout> {
                 ),
                 (
                     stand_in,
-                    "u32",
-                    u32,
+                    "u16",
+                    u16,
                     "0 from a robot; 1 lost, 2 late, 3 rejected: set by a shard standing in"
                 ),
-                (_reserved, "u32", u32, "zero"),
+                (
+                    action,
+                    "u16",
+                    u16,
+                    "0 none (the default), 1 move, 2 stay (walk: stop), 3 drive at heading; read when robots act"
+                ),
+                (
+                    heading,
+                    "f32",
+                    f32,
+                    "with action 3, the heading in radians anticlockwise from +x; else 0"
+                ),
                 (entropy, "f64", f64, "entropy of the posterior, nats"),
                 (
                     observation_published_ns,

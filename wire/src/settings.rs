@@ -31,6 +31,10 @@ pub struct Limits {
     /// Robots per shard: the per-robot services of robots `k*S .. (k+1)*S` live in shard
     /// `k`'s process, so no process holds per-robot resources for the whole swarm.
     pub shard_size: u32,
+    /// Whether the robots act: the world then reads every shard's estimate batches too
+    /// (for their actions), as a second subscriber next to the monitor.
+    #[serde(default)]
+    pub robots_act: bool,
 }
 
 /// Settings of a publish-subscribe service.
@@ -138,6 +142,17 @@ impl Limits {
         ChannelSettings::one_to_one(self.tick_buffer() + 1)
     }
 
+    /// `shard/<k>/estimates`: the shard (or a gateway) publishes, the monitor subscribes,
+    /// and in a run whose robots act the world subscribes too, for the actions.
+    pub fn shard_estimates_channel(&self) -> ChannelSettings {
+        let readers = 1 + usize::from(self.robots_act);
+        ChannelSettings {
+            max_subscribers: readers,
+            max_nodes: 1 + readers,
+            ..self.upstream_channel()
+        }
+    }
+
     /// `progress`: the world reads only the newest, so old ones may be dropped.
     pub fn progress_channel(&self) -> ChannelSettings {
         ChannelSettings {
@@ -183,6 +198,7 @@ mod tests {
 
     fn limits(robots: u32, window: u32, shard_size: u32) -> Limits {
         Limits {
+            robots_act: false,
             robots,
             window,
             shard_size,

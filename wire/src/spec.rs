@@ -245,6 +245,7 @@ impl RunSpec {
             robots: self.robots(),
             window: self.window,
             shard_size: self.shard_size,
+            robots_act: self.scenario.model.robots_act(),
         }
     }
 

@@ -5,6 +5,7 @@
 pub mod calibrate;
 pub mod collide;
 pub mod contact;
+pub mod control;
 pub mod markov;
 pub mod sensor;
 pub mod walk;
@@ -13,7 +14,7 @@ pub use markov::{MarkovWorld, TickTruth};
 pub use sensor::NoisySensor;
 pub use walk::WalkWorld;
 
-use swarm_config::{Motion, Scenario};
+use swarm_config::{Action, Motion, Scenario};
 
 /// The world of a scenario, whichever its motion mode, with its sensor.
 #[derive(Debug, Clone)]
@@ -44,9 +45,16 @@ impl World {
     /// Advances one tick and returns its truth; `collided` holds the bits the robots
     /// receive (the contacts read through the sensor).
     pub fn step(&mut self) -> TickTruth<'_> {
+        self.step_acting(&[])
+    }
+
+    /// [`Self::step`] with the robots' actions for this tick's move (one per robot, or
+    /// none at all for the scenario's own law; see [`MarkovWorld::step_acting`] and
+    /// [`WalkWorld::step_acting`]).
+    pub fn step_acting(&mut self, actions: &[Action]) -> TickTruth<'_> {
         let truth = match &mut self.motion {
-            Mover::Markov(w) => w.step(),
-            Mover::Walk(w) => w.step(),
+            Mover::Markov(w) => w.step_acting(actions),
+            Mover::Walk(w) => w.step_acting(actions),
         };
         match &mut self.sensor {
             None => truth,

@@ -6,7 +6,7 @@ use rand::SeedableRng;
 use rand::distr::Distribution;
 use rand::distr::weighted::WeightedIndex;
 use rand_chacha::ChaCha8Rng;
-use swarm_config::Scenario;
+use swarm_config::{Action, Scenario};
 
 use crate::contact::ContactGrid;
 
@@ -74,12 +74,24 @@ impl MarkovWorld {
     /// Advances one tick: jump (draw the first cell from `mu_bar` on tick 1), drop every
     /// robot uniformly in its cell, then record who overlaps someone in the same cell.
     pub fn step(&mut self) -> TickTruth<'_> {
+        self.step_acting(&[])
+    }
+
+    /// [`Self::step`] with robot `i`'s move replaced by `actions[i]` where there is one:
+    /// [`Action::Stay`] keeps it in its cell (its column of `P` is the identity for this
+    /// move). The jump is drawn in any case, so a robot's random numbers do not depend on
+    /// what any robot did: runs with different controllers share them.
+    pub fn step_acting(&mut self, actions: &[Action]) -> TickTruth<'_> {
         self.tick += 1;
         for i in 0..self.cells.len() {
             let cell = if self.tick == 1 {
                 self.first_cell.sample(&mut self.rng)
             } else {
-                self.next_cell[self.cells[i] as usize].sample(&mut self.rng)
+                let jump = self.next_cell[self.cells[i] as usize].sample(&mut self.rng);
+                match actions.get(i) {
+                    Some(Action::Stay) => self.cells[i] as usize,
+                    _ => jump,
+                }
             };
             self.cells[i] = cell as u16;
             let (w, h) = self.sizes[cell];

@@ -6,7 +6,7 @@ use std::f64::consts::{PI, TAU};
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use swarm_config::{Geometry, Heading, LoopTrack, Motion, Scenario, Walk};
+use swarm_config::{Action, Geometry, Heading, LoopTrack, Motion, Scenario, Walk};
 
 use crate::contact::ContactGrid;
 use crate::markov::TickTruth;
@@ -26,6 +26,8 @@ pub struct WalkWorld {
     collided: Vec<bool>,
     pairs: Vec<(u32, u32)>,
     regions: Vec<u16>,
+    /// Robots that stay put during the current interval.
+    stopped: Vec<bool>,
     tick: u32,
 }
 
@@ -55,6 +57,7 @@ impl WalkWorld {
             collided: vec![false; n],
             pairs: Vec::new(),
             regions: vec![0; n],
+            stopped: vec![false; n],
             tick: 0,
         };
         world.place_robots(n);
@@ -182,16 +185,33 @@ impl WalkWorld {
     /// centre at `t_k`; the bit is whether its disc overlapped another's at any sub-step of
     /// the interval.
     pub fn step(&mut self) -> TickTruth<'_> {
+        self.step_acting(&[])
+    }
+
+    /// [`Self::step`] with robot `i`'s heading change replaced by `actions[i]` where there
+    /// is one: [`Action::Stay`] stops it for the interval (others may still push it),
+    /// [`Action::Heading`] sets its heading. The random heading is drawn in any case, so a
+    /// robot's random numbers do not depend on what any robot did.
+    pub fn step_acting(&mut self, actions: &[Action]) -> TickTruth<'_> {
         self.tick += 1;
         for i in 0..self.positions.len() {
             let [x, y] = self.positions[i];
             self.cells[i] = self.track.cell_of(x, y) as u16;
             self.headings[i] = self.draw_heading(i);
+            self.stopped[i] = false;
+            match actions.get(i) {
+                Some(Action::Stay) => self.stopped[i] = true,
+                Some(Action::Heading(h)) => self.headings[i] = f64::from(*h),
+                _ => {}
+            }
             self.collided[i] = false;
         }
         let step = self.walk.speed * self.walk.substep;
         for _ in 0..self.substeps {
             for i in 0..self.positions.len() {
+                if self.stopped[i] {
+                    continue;
+                }
                 let h = self.headings[i];
                 self.positions[i][0] += step * h.cos();
                 self.positions[i][1] += step * h.sin();

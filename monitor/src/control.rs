@@ -1,0 +1,198 @@
+//! How a controlled run did: the robots at their target tick by tick, when each first got
+//! there, and which actions the world had to fill in.
+
+use serde::{Deserialize, Serialize};
+use swarm_config::{Action, Control, Controller};
+
+/// Robots at their target, tick by tick, and each robot's first arrival.
+#[derive(Debug, Clone)]
+pub struct HomeTally {
+    targets: Vec<u16>,
+    at_target: Vec<u32>,
+    first_arrival: Vec<Option<u32>>,
+}
+
+impl HomeTally {
+    /// A tally for robots aiming at `targets`.
+    pub fn new(targets: &[u16]) -> Self {
+        Self {
+            targets: targets.to_vec(),
+            at_target: Vec::new(),
+            first_arrival: vec![None; targets.len()],
+        }
+    }
+
+    /// Takes in the true cells of `tick` (ticks in order from 1).
+    pub fn add_tick(&mut self, tick: u32, cells: impl IntoIterator<Item = u16>) {
+        let mut at = 0;
+        for ((cell, target), first) in cells
+            .into_iter()
+            .zip(&self.targets)
+            .zip(&mut self.first_arrival)
+        {
+            if cell == *target {
+                at += 1;
+                first.get_or_insert(tick);
+            }
+        }
+        self.at_target.push(at);
+    }
+
+    /// The statistics of what was taken in, labelled `controller`.
+    pub fn stats(&self, controller: Controller) -> HomeStats {
+        let robots = self.targets.len().max(1) as f64;
+        let at_target: Vec<f64> = self.at_target.iter().map(|&n| f64::from(n) / robots).collect();
+        let half = at_target.len() / 2;
+        let second_half = &at_target[half..];
+        let mut arrivals: Vec<u32> = self.first_arrival.iter().flatten().copied().collect();
+        arrivals.sort_unstable();
+        let median = match arrivals.len() {
+            0 => None,
+            n if n % 2 == 1 => Some(f64::from(arrivals[n / 2])),
+            n => Some((f64::from(arrivals[n / 2 - 1]) + f64::from(arrivals[n / 2])) / 2.0),
+        };
+        HomeStats {
+            controller,
+            mean_at_target_second_half: if second_half.is_empty() {
+                f64::NAN
+            } else {
+                second_half.iter().sum::<f64>() / second_half.len() as f64
+            },
+            second_half_from_tick: half as u32 + 1,
+            arrived: arrivals.len() as u32,
+            first_arrival_mean: (!arrivals.is_empty()).then(|| {
+                arrivals.iter().map(|&t| f64::from(t)).sum::<f64>() / arrivals.len() as f64
+            }),
+            first_arrival_median: median,
+            at_target,
+        }
+    }
+}
+
+/// What one controller achieved on a run's seed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HomeStats {
+    /// `home`, `oracle`, `blind` (or `none`: the open-loop run).
+    pub controller: Controller,
+    /// Mean over ticks `second_half_from_tick..=ticks` of the fraction at target.
+    #[serde(deserialize_with = "crate::nan::nan_if_null")]
+    pub mean_at_target_second_half: f64,
+    /// First tick of the second half (`ticks / 2 + 1`).
+    pub second_half_from_tick: u32,
+    /// Robots that were at their target at least once.
+    pub arrived: u32,
+    /// Mean first tick at the target, over the robots that arrived.
+    pub first_arrival_mean: Option<f64>,
+    /// Median first tick at the target, over the robots that arrived.
+    pub first_arrival_median: Option<f64>,
+    /// Fraction of the robots at their target, per tick from tick 1.
+    pub at_target: Vec<f64>,
+}
+
+/// The report's `control` section.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ControlReport {
+    /// How the targets were given (`"index mod 10"`, `"list"`).
+    pub targets: String,
+    /// When a `home` robot stays.
+    pub stay_when: String,
+    /// Ticks between an estimate and the move its action applies to.
+    pub actuation_delay: u32,
+    /// The occupancy the robots' emission assumed (`open-loop` or `controlled`).
+    pub occupancy: String,
+    /// This run.
+    pub run: HomeStats,
+    /// Robot actions the world filled in with the default (move): ticks whose action
+    /// counted but whose estimate was missing (lost, late, rejected) or carried none.
+    pub default_actions: u64,
+    /// Stay actions the robots sent, over the ticks whose action counted.
+    pub stay_actions: u64,
+    /// The world-decided references on the same seed (`blind`, `oracle`), added by the
+    /// process that has the world (the monitor process, or the in-process run).
+    pub references: Vec<HomeStats>,
+}
+
+/// The monitor's view of control: the tally of this run and the actions it saw.
+#[derive(Debug, Clone)]
+pub struct ControlTally {
+    control: Control,
+    ticks: u32,
+    home: HomeTally,
+    default_actions: u64,
+    stay_actions: u64,
+}
+
+impl ControlTally {
+    /// The tally of a run of `ticks` ticks with `control`.
+    pub fn new(control: &Control, ticks: u32) -> Self {
+        Self {
+            home: HomeTally::new(&control.targets),
+            control: Control {
+                controlled: None,
+                ..control.clone()
+            },
+            ticks,
+            default_actions: 0,
+            stay_actions: 0,
+        }
+    }
+
+    /// Takes in the truth of `tick`.
+    pub fn add_truth(&mut self, tick: u32, cells: impl IntoIterator<Item = u16>) {
+        self.home.add_tick(tick, cells);
+    }
+
+    /// Takes in robot actions of `tick`: `None` for a robot whose estimate is missing.
+    pub fn add_action(&mut self, tick: u32, action: Option<Action>) {
+        if !self.control.controller.robots_act() || !self.control.action_counts(tick, self.ticks)
+        {
+            return;
+        }
+        match action {
+            None | Some(Action::Default) => self.default_actions += 1,
+            Some(Action::Stay) => self.stay_actions += 1,
+            Some(_) => {}
+        }
+    }
+
+    /// The report section (references empty).
+    pub fn report(&self) -> ControlReport {
+        let occupancy = if self.control.controller.robots_act() {
+            self.control.occupancy.to_string()
+        } else {
+            swarm_config::Occupancy::OpenLoop.to_string()
+        };
+        ControlReport {
+            targets: self.control.targets_rule.clone(),
+            stay_when: self.control.stay.to_string(),
+            actuation_delay: self.control.actuation_delay,
+            occupancy,
+            run: self.home.stats(self.control.controller),
+            default_actions: self.default_actions,
+            stay_actions: self.stay_actions,
+            references: Vec::new(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_tally_counts_robots_at_target_and_first_arrivals() {
+        let mut tally = HomeTally::new(&[0, 1, 2]);
+        tally.add_tick(1, [0, 0, 0]);
+        tally.add_tick(2, [1, 1, 0]);
+        tally.add_tick(3, [0, 1, 1]);
+        tally.add_tick(4, [0, 1, 2]);
+        let s = tally.stats(Controller::Home);
+        assert_eq!(s.at_target, vec![1.0 / 3.0, 1.0 / 3.0, 2.0 / 3.0, 1.0]);
+        assert_eq!(s.second_half_from_tick, 3);
+        assert!((s.mean_at_target_second_half - 5.0 / 6.0).abs() < 1e-12);
+        assert_eq!(s.arrived, 3);
+        // First arrivals 1, 2, 4: mean 7/3, median 2.
+        assert!((s.first_arrival_mean.unwrap() - 7.0 / 3.0).abs() < 1e-12);
+        assert_eq!(s.first_arrival_median, Some(2.0));
+    }
+}

@@ -1,0 +1,106 @@
+//! A robot that acts: the `home` controller, which turns the robot's own posterior into
+//! stay or move, and the robot's memory of the actions still on their way to the wheels.
+
+use std::collections::VecDeque;
+
+use swarm_config::{Action, Control, StayRule};
+
+/// `home`: stay while the posterior says the robot is at its target cell, move otherwise.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HomeController {
+    /// The target cell.
+    pub target: usize,
+    /// When the robot believes it is there.
+    pub stay: StayRule,
+}
+
+impl HomeController {
+    /// Robot `robot`'s controller in a run with `control`.
+    pub fn of(control: &Control, robot: usize) -> Self {
+        Self {
+            target: control.target(robot),
+            stay: control.stay,
+        }
+    }
+
+    /// The action for a robot whose posterior is `posterior`.
+    pub fn decide(&self, posterior: &[f64]) -> Action {
+        if self.stay.stays(posterior, self.target) {
+            Action::Stay
+        } else {
+            Action::Move
+        }
+    }
+}
+
+/// The actions a robot has chosen that have not moved it yet. With actuation delay `d`,
+/// the action chosen at tick `k` applies to the move after tick `k + d`; the moves after
+/// ticks `1..=d` come before any action and are the default.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PendingActions {
+    delay: u32,
+    /// `(tick, action)` in tick order, at most `d + 1` of them.
+    chosen: VecDeque<(u32, Action)>,
+}
+
+impl PendingActions {
+    /// Nothing chosen yet, delay `delay`.
+    pub fn new(delay: u32) -> Self {
+        Self {
+            delay,
+            chosen: VecDeque::with_capacity(delay as usize + 1),
+        }
+    }
+
+    /// Records the action chosen at `tick` (ticks in increasing order; a tick the robot
+    /// never answered is recorded as [`Action::Default`], which is what the world applies).
+    pub fn record(&mut self, tick: u32, action: Action) {
+        self.chosen.push_back((tick, action));
+        while self.chosen.len() > self.delay as usize + 1 {
+            self.chosen.pop_front();
+        }
+    }
+
+    /// The action the world applies to this robot's move after `tick`: the one chosen at
+    /// `tick - d`, or the default if there is none.
+    pub fn applying_after(&self, tick: u32) -> Action {
+        let Some(chosen_at) = tick.checked_sub(self.delay) else {
+            return Action::Default;
+        };
+        self.chosen
+            .iter()
+            .find(|(t, _)| *t == chosen_at)
+            .map_or(Action::Default, |(_, a)| *a)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_action_applies_d_ticks_after_it_was_chosen() {
+        let mut pending = PendingActions::new(2);
+        pending.record(1, Action::Stay);
+        pending.record(2, Action::Move);
+        assert_eq!(pending.applying_after(1), Action::Default);
+        assert_eq!(pending.applying_after(2), Action::Default);
+        pending.record(3, Action::Move);
+        assert_eq!(pending.applying_after(3), Action::Stay);
+        pending.record(4, Action::Stay);
+        assert_eq!(pending.applying_after(4), Action::Move);
+        let mut now = PendingActions::new(0);
+        now.record(1, Action::Stay);
+        assert_eq!(now.applying_after(1), Action::Stay);
+    }
+
+    #[test]
+    fn home_stays_where_it_believes_its_target_is() {
+        let home = HomeController {
+            target: 2,
+            stay: StayRule::Argmax,
+        };
+        assert_eq!(home.decide(&[0.1, 0.2, 0.7]), Action::Stay);
+        assert_eq!(home.decide(&[0.5, 0.2, 0.3]), Action::Move);
+    }
+}
