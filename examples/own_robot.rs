@@ -4,7 +4,7 @@
 //! `swarm run --robot-cmd '0..9=target/release/examples/own_robot'` runs it as robots 0-9.
 
 use std::collections::VecDeque;
-use swarm_robot::{EmissionModel, Estimate, Estimator, argmax_lowest, entropy};
+use swarm_robot::{Action, EmissionModel, Estimate, Estimator, argmax_lowest, entropy};
 
 const WINDOW: usize = 30;
 struct RecentCollisions {
@@ -37,6 +37,7 @@ impl Estimator for RecentCollisions {
             cell,
             entropy,
             gap,
+            action: Action::Default,
         })
     }
 

@@ -244,11 +244,59 @@ pub fn summary(report: &ReportFile, dir: &Path) -> String {
         }
         _ => String::new(),
     };
+    let control = match report {
+        ReportFile::Monitor(r) => r.control.as_ref().map_or(String::new(), control_table),
+        ReportFile::Launcher(_) => String::new(),
+    };
     format!(
-        "{table}\n{programs}report: {}\ntrace:  {}\n",
+        "{table}\n{programs}{control}report: {}\ntrace:  {}\n",
         dir.join(REPORT).display(),
         dir.join(TRACE).display()
     )
+}
+
+/// The robots at their target under this run's controller and under the references on
+/// the same seed.
+fn control_table(control: &swarm_monitor::control::ControlReport) -> String {
+    let mut t = Table::new();
+    t.load_style(UTF8_BORDERS_ONLY).set_header(vec![
+        "controller".to_string(),
+        format!("at target, ticks {}..", control.run.second_half_from_tick),
+        "at target at the end".to_string(),
+        "arrived / first arrival (median)".to_string(),
+    ]);
+    let mut label = |s: &swarm_monitor::control::HomeStats, what: String| {
+        t.add_row(vec![
+            what,
+            pct(s.mean_at_target_second_half),
+            s.at_target.last().map_or("-".into(), |v| pct(*v)),
+            format!(
+                "{} / {}",
+                s.arrived,
+                s.first_arrival_median
+                    .map_or("-".into(), |m| format!("tick {m}"))
+            ),
+        ]);
+    };
+    label(
+        &control.run,
+        format!(
+            "{} (this run; {} occupancy, delay {})",
+            control.run.controller, control.occupancy, control.actuation_delay
+        ),
+    );
+    for r in &control.references {
+        label(r, format!("{} (reference, same seed)", r.controller));
+    }
+    let defaults = if control.run.controller.robots_act() {
+        format!(
+            "actions: {} stay, {} filled in by the default (missing or none)\n",
+            control.stay_actions, control.default_actions
+        )
+    } else {
+        String::new()
+    };
+    format!("{t}\n{defaults}")
 }
 
 /// A markdown table (comfy-table's markdown preset) with `header` and `rows`.

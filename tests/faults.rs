@@ -43,31 +43,6 @@ fn role_pid(launcher: &Child, role: &str) -> u32 {
         .0
 }
 
-fn run_id(launcher: &Child) -> String {
-    let (_, args) = children_of(launcher.id())
-        .into_iter()
-        .next()
-        .expect("a child");
-    spec_run_id(&args)
-}
-
-/// Waits until the run behind `launcher` is ticking (its trace grows), then SIGKILLs the
-/// process of robot `robot`; returns the run id.
-fn kill_robot_once_ticking(launcher: &Child, out: &Path, robot: u32) -> String {
-    wait_for_trace(out, 100_000);
-    assert_shm_present(&run_id(launcher));
-    let index = robot.to_string();
-    let victim = children_of(launcher.id())
-        .into_iter()
-        .find(|(_, a)| {
-            a.get(1).map(String::as_str) == Some("robot") && flag(a, "--robot") == Some(&index)
-        })
-        .unwrap_or_else(|| panic!("no process of robot {robot}"))
-        .0;
-    unsafe { libc::kill(victim as i32, libc::SIGKILL) };
-    run_id(launcher)
-}
-
 fn wait_exit(mut launcher: Child, limit: Duration) -> (Option<i32>, Duration) {
     let start = Instant::now();
     loop {

@@ -123,3 +123,39 @@ fn built_in_and_python_robots_share_a_run_with_nothing_lost() {
         assert!(exact > 0.2, "{p}: no better than prediction alone");
     }
 }
+
+#[test]
+fn python_home_robots_give_the_built_in_controllers_trace_on_ring10_home() {
+    let tmp = tempfile::tempdir().unwrap();
+    let built_in = out_dir(&tmp, "rust-home");
+    let python = out_dir(&tmp, "python-home");
+    let common = ["run", "--scenario", "ring10-home", "--seed", "1", "--quiet"];
+    let mut args = common.to_vec();
+    args.extend(["--out", built_in.to_str().unwrap()]);
+    run_ok(&args);
+    let cmd = robot_cmd("");
+    let mut args = common.to_vec();
+    args.extend(["--out", python.to_str().unwrap(), "--robot-cmd", &cmd]);
+    run_ok(&args);
+    let (r, c) = (report(&python), report(&built_in));
+    assert_eq!((r["lost"].as_u64(), r["late"].as_u64()), (Some(0), Some(0)));
+    assert_eq!(
+        r["control"]["default_actions"], 0,
+        "every Python robot acted"
+    );
+    assert_eq!(r["control"]["stay_actions"], c["control"]["stay_actions"]);
+    // The same actions move the world the same way: the traces are the same bytes.
+    let (a, b) = (
+        std::fs::read(built_in.join("trace.csv")).unwrap(),
+        std::fs::read(python.join("trace.csv")).unwrap(),
+    );
+    assert!(
+        a == b,
+        "the Python robots' trace differs from the built-in one"
+    );
+    println!(
+        "ring10-home seed 1: Python and built-in home robots give the same trace ({} bytes), {} stay actions",
+        a.len(),
+        r["control"]["stay_actions"]
+    );
+}

@@ -317,7 +317,10 @@ mod tests {
         let p = [0.2, 0.5, 0.3];
         assert!(StayRule::Argmax.stays(&p, 1));
         assert!(!StayRule::Argmax.stays(&p, 2));
-        assert!(StayRule::Argmax.stays(&[0.5, 0.5], 0), "ties go to the lowest");
+        assert!(
+            StayRule::Argmax.stays(&[0.5, 0.5], 0),
+            "ties go to the lowest"
+        );
         assert!(StayRule::PosteriorAtLeast(0.3).stays(&p, 2));
         assert!(!StayRule::PosteriorAtLeast(0.31).stays(&p, 2));
     }

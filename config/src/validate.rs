@@ -590,9 +590,7 @@ fn control(
             let m = control::parse_index_mod(&rule).ok_or_else(|| {
                 err(
                     "control.targets",
-                    format!(
-                        "{rule:?} is no target rule; write \"index mod M\" or a list of cells"
-                    ),
+                    format!("{rule:?} is no target rule; write \"index mod M\" or a list of cells"),
                 )
             })?;
             if m == 0 || m as usize > cells {
@@ -634,9 +632,7 @@ fn control(
     };
     let stay = match file.stay_when {
         None | Some(StayFile::Argmax) => StayRule::Argmax,
-        Some(StayFile::PosteriorAtLeast(p)) if p > 0.0 && p <= 1.0 => {
-            StayRule::PosteriorAtLeast(p)
-        }
+        Some(StayFile::PosteriorAtLeast(p)) if p > 0.0 && p <= 1.0 => StayRule::PosteriorAtLeast(p),
         Some(StayFile::PosteriorAtLeast(p)) => {
             return Err(err(
                 "control.stay_when.posterior-at-least",

@@ -3,6 +3,12 @@
 Speaks the robot protocol (docs/robot-protocol.md) with nothing but the environment the
 launcher sets and the model file: `swarm run --robot-cmd 'PYTHON examples/python/robot.py'`
 with PYTHON a Python that has `iceoryx2==0.10.0` and numpy (see README, "Your own robot").
+
+In a run whose robots act (`control.controller` = "home" in the model file) it also
+decides, after every tick, whether to stay or move: it stays while it believes it is at its
+target cell, and its filter predicts with what it chose (stay: its posterior; move: P times
+it). The filter's arithmetic follows the built-in one operation by operation, so that the
+same bits give the same numbers and the same actions.
 """
 
 import ctypes
@@ -21,7 +27,7 @@ MAX_PER_SAMPLE = 64
 
 
 class Observation(ctypes.Structure):
-    """swarm::v2::Observation: the robot's own bit of one tick."""
+    """swarm::v3::Observation: the robot's own bit of one tick."""
 
     _fields_ = [
         ("tick", ctypes.c_uint32),
@@ -32,11 +38,11 @@ class Observation(ctypes.Structure):
 
     @staticmethod
     def type_name() -> str:
-        return "swarm::v2::Observation"
+        return "swarm::v3::Observation"
 
 
 class Estimate(ctypes.Structure):
-    """swarm::v2::Estimate: the robot's answer to one tick (tick 0: the hello)."""
+    """swarm::v3::Estimate: the robot's answer to one tick (tick 0: the hello)."""
 
     _fields_ = [
         ("tick", ctypes.c_uint32),
@@ -46,8 +52,9 @@ class Estimate(ctypes.Structure):
         ("cells", ctypes.c_uint16),
         ("gap", ctypes.c_uint32),
         ("about", ctypes.c_uint32),
-        ("stand_in", ctypes.c_uint32),
-        ("_reserved", ctypes.c_uint32),
+        ("stand_in", ctypes.c_uint16),
+        ("action", ctypes.c_uint16),
+        ("heading", ctypes.c_float),
         ("entropy", ctypes.c_double),
         ("observation_published_ns", ctypes.c_uint64),
         ("posterior", ctypes.c_float * MAX_CELLS),
@@ -55,11 +62,15 @@ class Estimate(ctypes.Structure):
 
     @staticmethod
     def type_name() -> str:
-        return "swarm::v2::Estimate"
+        return "swarm::v3::Estimate"
+
+# Action codes of the Estimate's `action` field.
+ACTION_DEFAULT, ACTION_MOVE, ACTION_STAY = 0, 1, 2
 
 
 class Emission:
-    """Prob(bit = 1 | cell) at tick k from mu(k) = P^(k-1) mu_bar, as the protocol gives it."""
+    """Prob(bit = 1 | cell) at tick k from mu(k) = P^(k-1) mu_bar, as the protocol gives it;
+    for robots that act on a controlled occupancy, read from the model file instead."""
 
     def __init__(self, model: dict):
         self.p = np.array(model["transition"], dtype=np.float64)
@@ -70,11 +81,18 @@ class Emission:
         self.emission = model["emission"]
         self.miss = model["sensor"]["miss"]
         self.false_alarm = model["sensor"]["false_alarm"]
+        control = model.get("control") or {}
+        acting = control.get("controller") == "home" and control.get("occupancy") == "controlled"
+        self.controlled = control.get("controlled") if acting else None
         self.tick = 1
         self.fixed = False
         self.phi = self._phi()
 
-    def _phi(self) -> np.ndarray:
+    def _phi(self) -> list:
+        if self.controlled is not None:
+            table = self.controlled["collision"]
+            k = self.tick - 1
+            return list(table[k] if k < len(table) else self.controlled["tail_collision"])
         if self.emission == "mean-field":
             phi = 1.0 - np.exp(-(self.mu * self.n / self.areas) * self.contact)
         elif "mean-field-corrected" in self.emission:
@@ -84,9 +102,14 @@ class Emission:
             phi = np.array(self.emission["calibrated"]["collision_rate"], dtype=np.float64)
         if self.miss != 0.0 or self.false_alarm != 0.0:
             phi = (1.0 - self.miss) * phi + self.false_alarm * (1.0 - phi)
-        return phi
+        return [float(x) for x in phi]
 
     def advance_to(self, tick: int) -> None:
+        if self.controlled is not None:
+            if tick > self.tick:
+                self.tick = tick
+                self.phi = self._phi()
+            return
         while self.tick < tick and not self.fixed:
             nxt = self.p @ self.mu
             self.fixed = bool(np.array_equal(nxt, self.mu))
@@ -97,33 +120,95 @@ class Emission:
         self.tick = max(self.tick, tick)
 
 
-class ForwardFilter:
-    """delta_k = (P delta_(k-1)) .* L_k / sum, the estimate argmax delta_k (lowest on ties)."""
+class Home:
+    """The `home` controller: stay while the belief says the robot is at its target."""
 
-    def __init__(self, model: dict, first_tick: int):
+    def __init__(self, control: dict, robot: int):
+        self.target = control["targets"][robot]
+        rule = control["stay"]
+        self.at_least = rule["posterior-at-least"] if isinstance(rule, dict) else None
+        self.delay = control["actuation_delay"]
+        self.chosen = {}  # tick -> action code, the last delay + 1 of them
+
+    def decide(self, tick: int, posterior: list) -> int:
+        if self.at_least is None:
+            best = 0
+            for j in range(1, len(posterior)):
+                if posterior[j] > posterior[best]:
+                    best = j
+            stays = best == self.target
+        else:
+            stays = posterior[self.target] >= self.at_least
+        self.record(tick, ACTION_STAY if stays else ACTION_MOVE)
+        return self.chosen[tick]
+
+    def record(self, tick: int, action: int) -> None:
+        self.chosen[tick] = action
+        self.chosen.pop(tick - self.delay - 1, None)
+
+    def stays_after(self, tick: int) -> bool:
+        """Whether the move after `tick` keeps the robot in place: the action of tick - d."""
+        return self.chosen.get(tick - self.delay, ACTION_DEFAULT) == ACTION_STAY
+
+
+class ForwardFilter:
+    """delta_k = (P delta_(k-1)) .* L_k / sum, the estimate argmax delta_k (lowest on ties).
+
+    Plain floats in the built-in filter's order of operations: P's non-zero entries column
+    by column, a running sum, a multiplication by its reciprocal."""
+
+    def __init__(self, model: dict, first_tick: int, home):
         self.emission = Emission(model)
         self.emission.advance_to(first_tick)
-        self.p = self.emission.p
-        self.prediction = self.emission.mu.copy()
-        self.posterior = self.prediction.copy()
+        p = model["transition"]
+        cells = len(p)
+        self.entries = [(i, j, p[i][j]) for j in range(cells) for i in range(cells) if p[i][j] != 0.0]
+        self.prediction = [float(x) for x in self.emission.mu]
+        self.posterior = list(self.prediction)
         self.last_tick = first_tick - 1
+        self.home = home
+
+    def _predict(self, tick: int) -> None:
+        if self.home is not None and self.home.stays_after(tick):
+            self.prediction = list(self.posterior)
+            return
+        out = [0.0] * len(self.posterior)
+        for i, j, p in self.entries:
+            out[i] += p * self.posterior[j]
+        self.prediction = out
 
     def observe(self, tick: int, collided: bool):
+        """(estimate, entropy, gap, action code) after the bit of `tick`, None for a repeat."""
         if tick <= self.last_tick:
             return None
         gap = tick - self.last_tick - 1
-        for _ in range(gap):
-            self.posterior = self.prediction.copy()
-            self.prediction = self.p @ self.posterior
+        for skipped in range(self.last_tick + 1, tick):
+            self.posterior = list(self.prediction)
+            if self.home is not None:
+                self.home.record(skipped, ACTION_DEFAULT)
+            self._predict(skipped)
         self.last_tick = tick
         self.emission.advance_to(tick)
         phi = self.emission.phi
-        post = self.prediction * (phi if collided else 1.0 - phi)
-        total = post.sum()
-        self.posterior = post / total if total > 0.0 and math.isfinite(total) else self.prediction.copy()
-        self.prediction = self.p @ self.posterior
-        nonzero = self.posterior[self.posterior > 0.0]
-        return int(np.argmax(self.posterior)), float(-(nonzero * np.log(nonzero)).sum()), gap
+        post = [0.0] * len(phi)
+        total = 0.0
+        for j, (pred, f) in enumerate(zip(self.prediction, phi)):
+            post[j] = pred * (f if collided else 1.0 - f)
+            total += post[j]
+        if total > 0.0 and math.isfinite(total):
+            scale = 1.0 / total
+            self.posterior = [x * scale for x in post]
+        else:
+            self.posterior = list(self.prediction)
+        action = ACTION_DEFAULT if self.home is None else self.home.decide(tick, self.posterior)
+        self._predict(tick)
+        best, entropy = 0, 0.0
+        for j, x in enumerate(self.posterior):
+            if x > self.posterior[best]:
+                best = j
+            if x > 0.0:
+                entropy -= x * math.log(x)
+        return best, entropy, gap, action
 
 
 def main() -> int:
@@ -193,7 +278,9 @@ def main() -> int:
             return 130 if stop else 1
         time.sleep(0.01)
 
-    filt = None if joining else ForwardFilter(model, 1)
+    control = model.get("control") or {}
+    home = (lambda: Home(control, robot)) if control.get("controller") == "home" else (lambda: None)
+    filt = None if joining else ForwardFilter(model, 1, home())
     answered, cells = 0, len(model["initial"])
     heard = time.monotonic() + 60.0
     silence = 10.0 * known["deadline_s"]
@@ -210,11 +297,12 @@ def main() -> int:
             sample.delete()  # hand the sample back to the shard now, not when collected
         for tick, collided, published_ns in seen:
             if filt is None:
-                filt = ForwardFilter(model, tick)
+                filt = ForwardFilter(model, tick, home())
             result = filt.observe(tick, collided != 0)
             if result is not None:
-                cell, entropy, gap = result
+                cell, entropy, gap, action = result
                 e = Estimate(tick=tick, robot=robot, pid=pid, estimate=cell, cells=cells, gap=gap)
+                e.action = action
                 e.about, e.entropy, e.observation_published_ns = tick, entropy, published_ns
                 for j in range(cells):
                     e.posterior[j] = filt.posterior[j]

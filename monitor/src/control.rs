@@ -41,7 +41,11 @@ impl HomeTally {
     /// The statistics of what was taken in, labelled `controller`.
     pub fn stats(&self, controller: Controller) -> HomeStats {
         let robots = self.targets.len().max(1) as f64;
-        let at_target: Vec<f64> = self.at_target.iter().map(|&n| f64::from(n) / robots).collect();
+        let at_target: Vec<f64> = self
+            .at_target
+            .iter()
+            .map(|&n| f64::from(n) / robots)
+            .collect();
         let half = at_target.len() / 2;
         let second_half = &at_target[half..];
         let mut arrivals: Vec<u32> = self.first_arrival.iter().flatten().copied().collect();
@@ -144,8 +148,7 @@ impl ControlTally {
 
     /// Takes in robot actions of `tick`: `None` for a robot whose estimate is missing.
     pub fn add_action(&mut self, tick: u32, action: Option<Action>) {
-        if !self.control.controller.robots_act() || !self.control.action_counts(tick, self.ticks)
-        {
+        if !self.control.controller.robots_act() || !self.control.action_counts(tick, self.ticks) {
             return;
         }
         match action {

@@ -167,6 +167,9 @@ impl Aggregator<std::io::BufWriter<std::fs::File>> {
         if !series.ticks.is_empty() {
             plots::write_run_plots(dir, &series)?;
             plots::write_reliability_plot(dir, &report.scenario, &report.calibration)?;
+            if let Some(control) = &report.control {
+                plots::write_at_target_plot(dir, &report.scenario, control)?;
+            }
         }
         Ok(())
     }

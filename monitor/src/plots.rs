@@ -582,3 +582,106 @@ pub fn write_lag_plot(
     )
     .map(|_| ())
 }
+
+/// Fractions (0 to 1) against the tick, one named line each.
+struct FractionChart<'a> {
+    title: &'a str,
+    y_desc: &'a str,
+    lines: &'a [(String, Vec<f64>)],
+}
+
+impl Chart for FractionChart<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> PlotResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let ticks = self
+            .lines
+            .iter()
+            .map(|(_, v)| v.len())
+            .max()
+            .unwrap_or(1)
+            .max(1);
+        let mut chart = ChartBuilder::on(root)
+            .caption(self.title, ("sans-serif", 24))
+            .margin(12)
+            .x_label_area_size(44)
+            .y_label_area_size(60)
+            .build_cartesian_2d(1f64..ticks as f64, 0f64..1.05f64)
+            .map_err(e)?;
+        chart
+            .configure_mesh()
+            .x_desc("tick")
+            .y_desc(self.y_desc)
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .y_label_formatter(&|v| format!("{v:.1}"))
+            .label_style(("sans-serif", 16))
+            .draw()
+            .map_err(e)?;
+        for (i, (label, values)) in self.lines.iter().enumerate() {
+            let color = Palette99::pick(i).to_rgba();
+            let points = values
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.is_finite())
+                .map(|(k, v)| (k as f64 + 1.0, *v));
+            chart
+                .draw_series(LineSeries::new(points, color.stroke_width(2)))
+                .map_err(e)?
+                .label(label.clone())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                });
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::MiddleRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 16))
+            .draw()
+            .map_err(e)
+    }
+}
+
+/// Writes `<stem>.svg` and `<stem>.png`: fractions per tick, one line per named series
+/// (robots at their target under each controller).
+pub fn write_fraction_plot(
+    dir: &Path,
+    stem: &str,
+    title: &str,
+    y_desc: &str,
+    lines: &[(String, Vec<f64>)],
+) -> Result<Vec<PathBuf>, String> {
+    render(
+        dir,
+        stem,
+        &FractionChart {
+            title,
+            y_desc,
+            lines,
+        },
+    )
+}
+
+/// The file stem of a controlled run's figure of robots at their target.
+pub const AT_TARGET_PLOT: &str = "at_target";
+
+/// Writes `at_target.svg` and `.png` of a controlled run: this run and its references.
+pub fn write_at_target_plot(
+    dir: &Path,
+    title: &str,
+    control: &crate::control::ControlReport,
+) -> Result<Vec<PathBuf>, String> {
+    let lines: Vec<(String, Vec<f64>)> = std::iter::once(&control.run)
+        .chain(&control.references)
+        .map(|s| (s.controller.to_string(), s.at_target.clone()))
+        .collect();
+    write_fraction_plot(
+        dir,
+        AT_TARGET_PLOT,
+        &format!("{title}: robots at their target"),
+        "fraction of robots at their target",
+        &lines,
+    )
+}

@@ -30,7 +30,11 @@ impl EmissionModel {
         let controlled = model
             .control
             .as_ref()
-            .and_then(|c| c.assumed_occupancy().is_some().then(|| c.controlled.clone()))
+            .and_then(|c| {
+                c.assumed_occupancy()
+                    .is_some()
+                    .then(|| c.controlled.clone())
+            })
             .flatten();
         let occupancy = model.initial_vector();
         let mut emission = Self {

@@ -285,9 +285,19 @@ mod tests {
             f.predict(stays);
             f.update_without_observation();
         }
-        let close = |a: &DVector<f64>, b: [f64; 2]| (a[0] - b[0]).abs() < 1e-15 && (a[1] - b[1]).abs() < 1e-15;
-        assert!(close(moving.posterior(), [0.725, 0.275]), "{}", moving.posterior());
-        assert!(close(staying.posterior(), [0.75, 0.25]), "{}", staying.posterior());
+        let close = |a: &DVector<f64>, b: [f64; 2]| {
+            (a[0] - b[0]).abs() < 1e-15 && (a[1] - b[1]).abs() < 1e-15
+        };
+        assert!(
+            close(moving.posterior(), [0.725, 0.275]),
+            "{}",
+            moving.posterior()
+        );
+        assert!(
+            close(staying.posterior(), [0.75, 0.25]),
+            "{}",
+            staying.posterior()
+        );
         // update + predict(move) is observe, bit for bit.
         let mut whole = ForwardFilter::new(p, DVector::from_vec(vec![0.5, 0.5]));
         let mut halves = whole.clone();

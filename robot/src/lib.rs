@@ -24,6 +24,7 @@ pub use filter::{ForwardFilter, argmax_lowest, entropy};
 pub use fixed_lag::FixedLag;
 pub use localizer::{Estimate, Localizer, SwarmFilters};
 pub use smoother::{Smoother, smooth};
+pub use swarm_config::Action;
 
 /// Models the unit tests of several modules share.
 #[cfg(test)]

@@ -521,6 +521,49 @@ mod tests {
     }
 
     #[test]
+    fn an_acting_robot_predicts_with_the_action_it_chose() {
+        // Two cells, robot 0 aims at cell 0, stays while argmax = 0, delay 0: after tick 1
+        // (bit 1) its posterior is (0.658057, 0.341943), argmax 0, so it stays and its
+        // prediction for tick 2 is that posterior itself, not P times it (0.660640, ...).
+        let mut model = two_cell();
+        model.control = Some(swarm_config::Control {
+            controller: swarm_config::Controller::Home,
+            targets: vec![0; 10],
+            targets_rule: "list".into(),
+            stay: swarm_config::StayRule::Argmax,
+            actuation_delay: 0,
+            occupancy: swarm_config::Occupancy::OpenLoop,
+            controlled: None,
+        });
+        let mut acting = Localizer::new(&model, Estimator::Forward).acting_as(&model, 0);
+        let first = acting.observe(1, true).unwrap();
+        assert_eq!(first.action, Action::Stay);
+        let delta_1 = acting.posterior().clone();
+        // Tick 2, bit 0: delta_2 ∝ delta_1 .* (1 - phi(2)), phi(2) from mu(2) = P mu_bar.
+        let mut emission = EmissionModel::new(&model);
+        emission.advance_to(2);
+        let mut g = DVector::zeros(2);
+        emission.likelihood(false, &mut g);
+        let expected = delta_1.component_mul(&g);
+        let expected = &expected / expected.sum();
+        let second = acting.observe(2, false).unwrap();
+        assert!((acting.posterior() - &expected).amax() < 1e-15);
+        // A robot that does not act moves by P and ends elsewhere.
+        let mut passive = Localizer::new(&model, Estimator::Forward);
+        passive.observe(1, true);
+        let passive_second = passive.observe(2, false).unwrap();
+        assert_eq!(passive_second.action, Action::Default);
+        assert!((passive.posterior() - &expected).amax() > 1e-3);
+        assert_eq!(second.cell, 0);
+        // With delay 1 the first move is the default whatever the robot chose.
+        model.control.as_mut().unwrap().actuation_delay = 1;
+        let mut delayed = Localizer::new(&model, Estimator::Forward).acting_as(&model, 0);
+        delayed.observe(1, true);
+        delayed.observe(2, false);
+        assert!((delayed.posterior() - passive.posterior()).amax() < 1e-15);
+    }
+
+    #[test]
     fn a_robot_joining_late_starts_from_the_prediction_alone() {
         let model = two_cell();
         let loc = Localizer::joining_at(&model, Estimator::Forward, 3);

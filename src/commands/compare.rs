@@ -28,7 +28,7 @@ pub struct Spread {
 }
 
 impl Spread {
-    fn of(values: Vec<f64>) -> Self {
+    pub(crate) fn of(values: Vec<f64>) -> Self {
         let n = values.len() as f64;
         let mean = values.iter().sum::<f64>() / n;
         let var = if values.len() > 1 {
@@ -45,7 +45,7 @@ impl Spread {
         }
     }
 
-    fn cell(&self) -> String {
+    pub(crate) fn cell(&self) -> String {
         format!("{:.3} ± {:.3}", self.mean, self.sd)
     }
 }
@@ -228,6 +228,20 @@ fn plan(args: &CompareArgs) -> Result<Plan, String> {
 const COMPARE_JSON: &str = "compare.json";
 
 pub fn run(args: CompareArgs) -> ExitCode {
+    // Robots that act are compared by controller, not by estimator (they act on the
+    // forward filter).
+    let acting = Scenario::load(
+        &args.scenario,
+        Overrides {
+            robots: args.robots,
+            ticks: args.ticks,
+            ..Overrides::default()
+        },
+    )
+    .is_ok_and(|s| s.model.robots_act());
+    if acting {
+        return super::compare_control::run(&args);
+    }
     let plan = match plan(&args) {
         Ok(p) => p,
         Err(e) => return bad_input(e),
@@ -253,7 +267,7 @@ pub fn run(args: CompareArgs) -> ExitCode {
 }
 
 fn load(plan: &Plan, overrides: Overrides) -> Result<Scenario, String> {
-    Scenario::load(&plan.scenario, overrides).map_err(|e| e.to_string())
+    crate::run::plan::load_scenario(&plan.scenario, overrides)
 }
 
 fn compare(plan: &Plan, args: &CompareArgs) -> Result<Comparison, String> {

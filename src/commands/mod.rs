@@ -4,4 +4,5 @@ pub mod bench;
 pub mod calibrate;
 pub mod collide;
 pub mod compare;
+pub mod compare_control;
 pub mod host;

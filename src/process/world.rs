@@ -4,9 +4,9 @@
 
 use std::process::ExitCode;
 
+use swarm_config::Action;
 use swarm_transport::{Limits, WorldPorts};
 use swarm_wire::control::Status;
-use swarm_config::Action;
 use swarm_wire::{HELLO_TICK, RobotTruth, RunSpec, ShardBitsHeader, TruthHeader};
 use swarm_world::World;
 use swarm_world::control::Actuation;

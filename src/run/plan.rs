@@ -61,10 +61,8 @@ pub fn new_run_id() -> String {
 /// Validates the arguments and resolves the run spec; nothing is written.
 pub fn plan(args: &RunArgs) -> Result<Plan, String> {
     let overrides = args.model.overrides(args.robots, args.ticks);
-    let mut scenario = Scenario::load(&args.scenario, overrides).map_err(|e| e.to_string())?;
+    let scenario = load_scenario(&args.scenario, overrides)?;
     check_window_under_control(&scenario, args.window)?;
-    scenario.model =
-        swarm_robot::mean_field::with_controlled_occupancy(scenario.model, scenario.ticks);
     let seed = args.seed.unwrap_or(scenario.seed);
     let out = args
         .out
@@ -156,6 +154,19 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         robot_programs: robot_programs(&args.robot_cmd, robots)?,
     };
     Ok(Plan { spec, out })
+}
+
+/// Loads and validates a scenario and completes the model its robots get: with robots that
+/// act and assume a controlled occupancy, that occupancy is computed here, once, from the
+/// model alone (`swarm_robot::mean_field`), so every process of a run reads the same one.
+pub fn load_scenario(
+    name_or_path: &str,
+    overrides: swarm_config::Overrides,
+) -> Result<Scenario, String> {
+    let mut scenario = Scenario::load(name_or_path, overrides).map_err(|e| e.to_string())?;
+    scenario.model =
+        swarm_robot::mean_field::with_controlled_occupancy(scenario.model, scenario.ticks);
+    Ok(scenario)
 }
 
 /// With robots that act after delay `d`, the move after tick `t` needs the actions of tick

@@ -144,7 +144,10 @@ mod tests {
             (|m| m.entropy = f64::NAN, Rejection::BadEntropy),
             (|m| m.entropy = 1.5, Rejection::BadEntropy),
             (|m| m.action = 9, Rejection::BadAction),
-            (|m| (m.action, m.heading) = (3, f32::INFINITY), Rejection::BadAction),
+            (
+                |m| (m.action, m.heading) = (3, f32::INFINITY),
+                Rejection::BadAction,
+            ),
         ];
         for (spoil, reason) in cases {
             let mut m = good();

@@ -21,6 +21,9 @@ use crate::cli::parse_counts;
 use crate::run::resources::{GroupUsage, ProcessReport};
 use swarm_wire::settings::MAX_WINDOW;
 
+/// The transport label of the closed-loop rows.
+const CLOSED_LOOP_ROW: &str = "iceoryx2 closed loop (home)";
+
 /// What one transport measured at one N and window.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct TransportResult {
@@ -60,6 +63,18 @@ pub struct TransportResult {
 fn ticks_for(robots: usize, window: u32, work: u64, fixed: Option<u32>) -> u32 {
     let windows = (30 * window).min(((2_000_000 / robots as u64) as u32).max(10 * window));
     fixed.unwrap_or_else(|| ((work / robots as u64).clamp(20, 5000) as u32).max(windows))
+}
+
+/// The control table of the closed-loop rows: ring10-home's controller and targets.
+const CLOSED_LOOP: &str = "\n[control]\ncontroller = \"home\"\ntargets = \"index mod 10\"\n";
+
+/// [`scaled_scenario`] with robots that act (`home`, targets `i mod 10`, delay 1).
+fn closed_loop_scenario(dir: &Path, robots: usize) -> Result<PathBuf, String> {
+    let open = scaled_scenario(dir, robots)?;
+    let path = dir.join(format!("ring10-home-n{robots}.toml"));
+    let text = std::fs::read_to_string(&open).map_err(|e| format!("{}: {e}", open.display()))?;
+    std::fs::write(&path, text + CLOSED_LOOP).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
 }
 
 /// ring10 with `robots` robots and cells `0.2 * robots / 45` m deep: the same density.
@@ -299,7 +314,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
     } else {
         0
     };
-    let per_size = 2 + 2 * windows.len() as u64;
+    let per_size = 3 + 2 * windows.len() as u64;
     let bar = if std::io::stderr().is_terminal() {
         ProgressBar::new(per_size * sizes.len() as u64 + zenoh_runs)
     } else {
@@ -371,6 +386,21 @@ pub fn run(args: BenchArgs) -> ExitCode {
             });
             bar.inc(1);
         }
+        // Robots that act: the world waits for every robot's action (delay 1), lockstep.
+        let ticks = ticks_for(n, 1, args.work, args.ticks);
+        bar.set_message(format!("N = {n}: iceoryx2 closed loop, lockstep"));
+        let dir = out.join("runs").join(format!("n{n}-closed-loop-w1"));
+        results.push(
+            match closed_loop_scenario(&out, n)
+                .and_then(|path| swarm_run(&path, ticks, 1, &dir, false))
+            {
+                Ok((report, processes)) => {
+                    from_report(CLOSED_LOOP_ROW, n, 1, ticks, &report, processes.as_ref())
+                }
+                Err(e) => failed(CLOSED_LOOP_ROW, n, 1, ticks, e),
+            },
+        );
+        bar.inc(1);
         bar.set_message(format!("N = {n}: futex wake-up loop"));
         results.push(match futex::run(n, ticks) {
             Ok(rate) => TransportResult {
