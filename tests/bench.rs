@@ -24,10 +24,16 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap();
     let results = json["results"].as_array().unwrap();
-    // Per N: in-process, iceoryx2 and sockets at two windows, futex; with the gateway
-    // built in, 20 robots behind it at windows 1 and 4.
+    // Per N: in-process, iceoryx2 and sockets at two windows, the closed loop (lockstep),
+    // futex; with the gateway built in, 20 robots behind it at windows 1 and 4.
     let zenoh = if cfg!(feature = "zenoh") { 2 } else { 0 };
-    assert_eq!(results.len(), 2 * (1 + 2 * 2 + 1) + zenoh);
+    assert_eq!(results.len(), 2 * (1 + 2 * 2 + 1 + 1) + zenoh);
+    let closed: Vec<_> = results
+        .iter()
+        .filter(|r| r["transport"] == "iceoryx2 closed loop (home)")
+        .collect();
+    assert_eq!(closed.len(), 2);
+    assert!(closed.iter().all(|r| r["window"] == 1 && r["lost"] == 0));
     if cfg!(feature = "zenoh") {
         let hop: Vec<_> = results
             .iter()

@@ -5,7 +5,7 @@
 use crate::messages::{EstimateBatchHeader, EstimateMsg, MAX_CELLS, ShardBitsHeader};
 
 /// Bytes of one encoded [`EstimateMsg`].
-pub const ESTIMATE_LEN: usize = 4 * 3 + 2 * 2 + 4 * 3 + 8 * 2 + 4 * MAX_CELLS;
+pub const ESTIMATE_LEN: usize = 4 * 3 + 2 * 2 + 4 * 2 + 2 * 2 + 4 + 8 * 2 + 4 * MAX_CELLS;
 const BITS_HEADER_LEN: usize = 16;
 const BATCH_HEADER_LEN: usize = 16;
 
@@ -171,6 +171,7 @@ mod tests {
         m.entropy = 1.25;
         m.observation_published_ns = 42;
         m.posterior[3] = 0.75;
+        (m.action, m.heading) = (3, -1.5);
         let bh = EstimateBatchHeader::new(7, 1, 22);
         encode_batch(
             &bh,
@@ -198,6 +199,8 @@ mod tests {
             (1, 1.25, 42)
         );
         assert_eq!(back.posterior, m.posterior);
+        assert_eq!((back.action, back.heading), (3, -1.5));
+        assert_eq!(buf.len(), 16 + 3 * std::mem::size_of::<EstimateMsg>());
         assert!(batch[1].is_missing() && !batch[1].is_late());
         assert!(batch[2].is_missing() && batch[2].is_late());
         assert_eq!(batch[2].robot, 26);

@@ -133,6 +133,27 @@ mod tests {
     }
 
     #[test]
+    fn robots_that_stay_keep_their_cell_and_the_others_draw_the_same_numbers() {
+        let scenario = ring10();
+        let mut acting = MarkovWorld::new(&scenario, 5);
+        let mut free = MarkovWorld::new(&scenario, 5);
+        acting.step();
+        free.step();
+        for _ in 0..50 {
+            let before = acting.step().cells.to_vec();
+            let mut stay = vec![Action::Default; 45];
+            stay[..10].fill(Action::Stay);
+            let after = acting.step_acting(&stay).cells.to_vec();
+            assert_eq!(after[..10], before[..10], "staying robots keep their cell");
+            free.step();
+            let free_cells = free.step().cells.to_vec();
+            // Robot 10 and up never stayed: with the same draws they are where the
+            // open-loop world puts them.
+            assert_eq!(after[10..], free_cells[10..]);
+        }
+    }
+
+    #[test]
     fn robots_only_move_forward_on_the_congestion_ring() {
         let trace = run(3, 100);
         for pair in trace.windows(2) {

@@ -250,6 +250,32 @@ mod tests {
     }
 
     #[test]
+    fn a_robot_told_to_stop_stays_put_unless_another_pushes_it_and_a_heading_is_followed() {
+        let s = scenario("track4");
+        let mut w = WalkWorld::new(&s, 3);
+        w.step();
+        let before = w.positions().to_vec();
+        let stay = vec![Action::Stay; w.robots()];
+        let collided = w.step_acting(&stay).collided.to_vec();
+        for (i, (a, b)) in before.iter().zip(w.positions()).enumerate() {
+            if !collided[i] {
+                assert_eq!(a, b, "robot {i} moved while stopped");
+            }
+        }
+        // Heading 0 (+x) for robot 0, everyone else stopped: it drives along x (walls
+        // reflect x only), so unless another robot pushes it its y stays and its x moves.
+        let mut actions = stay.clone();
+        actions[0] = Action::Heading(0.0);
+        let [x0, y0] = w.positions()[0];
+        let truth = w.step_acting(&actions);
+        if !truth.collided[0] {
+            let [x1, y1] = w.positions()[0];
+            assert_eq!(y1, y0, "heading 0 keeps y");
+            assert_ne!(x1, x0, "heading 0 moves x");
+        }
+    }
+
+    #[test]
     fn same_seed_gives_the_same_walk() {
         let s = scenario("track4");
         let run = |seed| {

@@ -24,6 +24,9 @@ use swarm_wire::settings::MAX_WINDOW;
 /// The transport label of the closed-loop rows.
 const CLOSED_LOOP_ROW: &str = "iceoryx2 closed loop (home)";
 
+/// Largest swarm with a closed-loop row.
+const CLOSED_LOOP_MAX_ROBOTS: usize = 1000;
+
 /// What one transport measured at one N and window.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct TransportResult {
@@ -314,12 +317,16 @@ pub fn run(args: BenchArgs) -> ExitCode {
     } else {
         0
     };
-    let per_size = 3 + 2 * windows.len() as u64;
+    let per_size = 2 + 2 * windows.len() as u64;
+    let closed_loop_runs = sizes
+        .iter()
+        .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS)
+        .count() as u64;
     let bar = if std::io::stderr().is_terminal() {
-        ProgressBar::new(per_size * sizes.len() as u64 + zenoh_runs)
+        ProgressBar::new(per_size * sizes.len() as u64 + closed_loop_runs + zenoh_runs)
     } else {
         ProgressBar::with_draw_target(
-            Some(per_size * sizes.len() as u64 + zenoh_runs),
+            Some(per_size * sizes.len() as u64 + closed_loop_runs + zenoh_runs),
             ProgressDrawTarget::hidden(),
         )
     };
@@ -387,20 +394,23 @@ pub fn run(args: BenchArgs) -> ExitCode {
             bar.inc(1);
         }
         // Robots that act: the world waits for every robot's action (delay 1), lockstep.
-        let ticks = ticks_for(n, 1, args.work, args.ticks);
-        bar.set_message(format!("N = {n}: iceoryx2 closed loop, lockstep"));
-        let dir = out.join("runs").join(format!("n{n}-closed-loop-w1"));
-        results.push(
-            match closed_loop_scenario(&out, n)
-                .and_then(|path| swarm_run(&path, ticks, 1, &dir, false))
-            {
-                Ok((report, processes)) => {
-                    from_report(CLOSED_LOOP_ROW, n, 1, ticks, &report, processes.as_ref())
-                }
-                Err(e) => failed(CLOSED_LOOP_ROW, n, 1, ticks, e),
-            },
-        );
-        bar.inc(1);
+        // Up to N = 1,000, so that the default bench stays within its time.
+        if n <= CLOSED_LOOP_MAX_ROBOTS {
+            let ticks = ticks_for(n, 1, args.work, args.ticks);
+            bar.set_message(format!("N = {n}: iceoryx2 closed loop, lockstep"));
+            let dir = out.join("runs").join(format!("n{n}-closed-loop-w1"));
+            results.push(
+                match closed_loop_scenario(&out, n)
+                    .and_then(|path| swarm_run(&path, ticks, 1, &dir, false))
+                {
+                    Ok((report, processes)) => {
+                        from_report(CLOSED_LOOP_ROW, n, 1, ticks, &report, processes.as_ref())
+                    }
+                    Err(e) => failed(CLOSED_LOOP_ROW, n, 1, ticks, e),
+                },
+            );
+            bar.inc(1);
+        }
         bar.set_message(format!("N = {n}: futex wake-up loop"));
         results.push(match futex::run(n, ticks) {
             Ok(rate) => TransportResult {
