@@ -41,6 +41,8 @@ pub enum Command {
     Calibrate(CalibrateArgs),
     /// Remove shared memory left behind by runs whose processes are gone.
     Clean(CleanArgs),
+    /// Replay a finished run in the browser: the live view's page over the run's files.
+    View(ViewArgs),
     /// Attach robots on this machine to a run started elsewhere with `swarm run --listen`
     /// (needs the `zenoh` feature).
     Host(HostArgs),
@@ -147,6 +149,10 @@ pub struct RunArgs {
     /// lost and going on.
     #[arg(long)]
     pub stop_on_host_loss: bool,
+    /// Serve a live view of the run in the browser on this address (default
+    /// 127.0.0.1 and a free port; the URL is printed when the run starts).
+    #[arg(long, value_name = "ADDR", num_args = 0..=1, default_missing_value = "127.0.0.1:0")]
+    pub live: Option<String>,
     /// Print nothing but errors.
     #[arg(long, short)]
     pub quiet: bool,
@@ -176,6 +182,7 @@ impl Default for RunArgs {
             listen: None,
             remote_robots: None,
             stop_on_host_loss: false,
+            live: None,
             quiet: false,
             log_level: None,
         }
@@ -275,6 +282,18 @@ pub struct CalibrateArgs {
     /// Model file to write (default: the one the scenario names, next to it).
     #[arg(long)]
     pub out: Option<PathBuf>,
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct ViewArgs {
+    /// A finished run's directory (with trace.csv and report.json).
+    pub run_dir: PathBuf,
+    /// Address to serve on (default 127.0.0.1 and a free port).
+    #[arg(long, default_value = "127.0.0.1:0")]
+    pub addr: String,
+    /// Serve this many seconds, then exit (default: until interrupted).
+    #[arg(long, value_parser = parse_seconds)]
+    pub for_seconds: Option<f64>,
 }
 
 #[derive(Debug, Args, Clone)]

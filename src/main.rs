@@ -69,6 +69,7 @@ fn main() -> ExitCode {
         Command::Compare(args) => commands::compare::run(args),
         Command::Calibrate(args) => commands::calibrate::run(args),
         Command::Clean(args) => run::clean::clean(args),
+        Command::View(args) => commands::view::run(args),
         Command::Host(args) => commands::host::run(args),
         Command::World(args) => process::world::main(args),
         Command::Robot(args) => process::robot::main(args),

@@ -159,3 +159,62 @@ fn python_home_robots_give_the_built_in_controllers_trace_on_ring10_home() {
         r["control"]["stay_actions"]
     );
 }
+
+#[test]
+fn the_python_observer_prints_the_traces_accuracy_while_a_run_goes() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "watched");
+    let run = swarm()
+        .args(["run", "--ticks", "3000", "--quiet", "--out"])
+        .arg(&out)
+        .spawn()
+        .unwrap();
+    let observer = Command::new(python())
+        .arg(Path::new(ROOT).join("examples/python/observer.py"))
+        .arg(&out)
+        .output()
+        .expect("the observer runs");
+    let (code, _) = finish(run, std::time::Duration::from_secs(120), "the watched run");
+    assert_eq!(code, Some(0));
+    let printed = String::from_utf8_lossy(&observer.stdout);
+    assert!(
+        observer.status.success(),
+        "observer: {}",
+        String::from_utf8_lossy(&observer.stderr)
+    );
+    // Per tick of the trace: (right, scored).
+    let mut trace = std::collections::BTreeMap::<u32, (u32, u32)>::new();
+    for row in trace_rows(&out) {
+        if !row[3].is_empty() {
+            let e = trace.entry(row[0].parse().unwrap()).or_default();
+            e.0 += u32::from(row[2] == row[3]);
+            e.1 += 1;
+        }
+    }
+    let mut lines = 0;
+    for line in printed.lines() {
+        // "tick K/T: exact E/S = ..., within one W, lost L"
+        let (tick, rest) = line
+            .strip_prefix("tick ")
+            .and_then(|l| l.split_once('/'))
+            .unwrap();
+        let tick: u32 = tick.parse().unwrap();
+        let exact = rest.split("exact ").nth(1).unwrap();
+        let (e, s) = exact.split_once(" =").unwrap().0.split_once('/').unwrap();
+        assert_eq!(
+            (e.parse::<u32>().unwrap(), s.parse::<u32>().unwrap()),
+            trace[&tick],
+            "tick {tick}: {line}"
+        );
+        lines += 1;
+    }
+    assert!(
+        printed
+            .lines()
+            .last()
+            .unwrap()
+            .starts_with("tick 3000/3000"),
+        "{printed}"
+    );
+    println!("the observer printed {lines} ticks, each equal to the trace's");
+}

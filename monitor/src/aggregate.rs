@@ -111,6 +111,33 @@ pub struct Aggregator<W: Write> {
     programs: Vec<ProgramTally>,
     /// Robots at target and the actions they sent, in a run with control.
     control: Option<ControlTally>,
+    /// Who is told of every finished tick (the live view).
+    on_tick: Option<TickWatcher>,
+}
+
+/// What [`Aggregator::on_tick`] keeps.
+type TickWatcher = Box<dyn FnMut(&FinishedTick)>;
+
+/// A tick as it is finalised, for whoever watches the run (the live view): borrowed, so a
+/// watcher that copies nothing costs nothing.
+#[derive(Debug)]
+pub struct FinishedTick<'a> {
+    /// The tick the estimates are about.
+    pub tick: u32,
+    /// Every robot's true cell (`None` where the truth never came).
+    pub truth: &'a [Option<u16>],
+    /// Every robot's scored `(estimate, entropy)`, `None` where it is missing.
+    pub estimates: &'a [Option<(u16, f64)>],
+    /// Every robot's posterior, `M` entries each (zeros where missing).
+    pub posteriors: &'a [f32],
+    /// Robots whose estimate is missing because their process is gone.
+    pub dead: &'a [u32],
+    /// The prediction-only guess of the tick.
+    pub prediction_cell: usize,
+    /// Mean entropy of the tick's estimates (NaN without any).
+    pub mean_entropy: f64,
+    /// Counts so far.
+    pub counts: Counts,
 }
 
 /// One program's share of the scores and of the missing estimates.
@@ -169,6 +196,7 @@ impl<W: Write> Aggregator<W> {
             program_of: Vec::new(),
             programs: Vec::new(),
             control: model.control.as_ref().map(|c| ControlTally::new(c, ticks)),
+            on_tick: None,
         })
     }
 
@@ -189,6 +217,11 @@ impl<W: Write> Aggregator<W> {
             self.pending.push_back(slot);
         }
         Some(&mut self.pending[index])
+    }
+
+    /// Calls `f` with every tick as it is finalised, in tick order.
+    pub fn on_tick(&mut self, f: impl FnMut(&FinishedTick) + 'static) {
+        self.on_tick = Some(Box::new(f));
     }
 
     /// Scores the robots by program too: robot `i` runs `programs[i]` (a label such as the
@@ -423,6 +456,33 @@ impl<W: Write> Aggregator<W> {
         }
         let mean_entropy = entropy_sum / entropy_count.max(1) as f64;
         self.rejoins.add_tick(about, &scored, mean_entropy);
+        if self.on_tick.is_some() {
+            let truth: Vec<Option<u16>> = (0..self.robots)
+                .map(|r| self.history.truth(about, r).map(|t| t.cell))
+                .collect();
+            let dead: Vec<u32> = (0..self.robots)
+                .filter(|&r| scored[r].is_none() && slot.missing[r] == Missing::Lost)
+                .map(|r| r as u32)
+                .collect();
+            let counts = self.counts();
+            let finished = FinishedTick {
+                tick: about,
+                truth: &truth,
+                estimates: &scored,
+                posteriors: &slot.posteriors,
+                dead: &dead,
+                prediction_cell,
+                mean_entropy: if entropy_count > 0 {
+                    mean_entropy
+                } else {
+                    f64::NAN
+                },
+                counts,
+            };
+            if let Some(f) = self.on_tick.as_mut() {
+                f(&finished);
+            }
+        }
         self.scored_estimates = scored;
         self.entropy_per_tick.push(if entropy_count > 0 {
             entropy_sum / entropy_count as f64

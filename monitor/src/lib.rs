@@ -11,7 +11,7 @@ pub mod records;
 pub mod report;
 pub mod stats;
 
-pub use aggregate::Aggregator;
+pub use aggregate::{Aggregator, FinishedTick};
 pub use records::{EstimateRecord, TruthRecord};
 pub use report::{
     CellFidelity, Counts, LateRobot, LauncherReport, MissingRobot, ProgramStats, RejectedEstimates,

@@ -6,3 +6,4 @@ pub mod collide;
 pub mod compare;
 pub mod compare_control;
 pub mod host;
+pub mod view;

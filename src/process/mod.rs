@@ -5,6 +5,7 @@
 //! everything else goes to stderr.
 
 pub mod gateway;
+pub mod live;
 pub mod monitor;
 pub mod robot;
 pub mod shard;

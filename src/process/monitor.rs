@@ -50,9 +50,13 @@ pub fn main(args: ProcessArgs) -> ExitCode {
             .map(|i| spec.program_label(i))
             .collect::<Vec<_>>(),
     );
+    let mut live = match super::live::Live::start(&spec, &ports, &mut agg) {
+        Ok(l) => l,
+        Err(e) => return fail("monitor", e),
+    };
     emit(&Status::Ready);
 
-    let result = run(&ports, &mut agg, &spec, &stop);
+    let result = run(&ports, &mut agg, &mut live, &spec, &stop);
     let wall_s = result.as_ref().map(|(_, t)| *t).unwrap_or(0.0);
     let info = RunInfo {
         run: Some(spec.run.clone()),
@@ -73,7 +77,8 @@ pub fn main(args: ProcessArgs) -> ExitCode {
     if let Some(control) = report.control.as_mut() {
         control.references = crate::run::references::of(scenario, spec.seed);
     }
-    if let Err(e) = agg.finish(&out, &report) {
+    let recorded = live.finish();
+    if let Err(e) = agg.finish(&out, &report).and(recorded) {
         return fail("monitor", e);
     }
     match result {
@@ -90,6 +95,7 @@ pub fn main(args: ProcessArgs) -> ExitCode {
 fn run(
     ports: &MonitorPorts,
     agg: &mut Aggregator<BufWriter<File>>,
+    live: &mut super::live::Live,
     spec: &RunSpec,
     stop: &StopFlag,
 ) -> Result<(bool, f64), swarm_transport::Error> {
@@ -146,6 +152,7 @@ fn run(
             },
         )?;
         ports.wait(POLL)?;
+        live.poll()?;
         ports.drain_truth(|header, truth| {
             stall.truth_tick = stall.truth_tick.max(header.tick);
             let records = truth

@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use swarm_config::Action;
 use swarm_transport::{Limits, WorldPorts};
 use swarm_wire::control::Status;
-use swarm_wire::{HELLO_TICK, RobotTruth, RunSpec, ShardBitsHeader, TruthHeader};
+use swarm_wire::{HELLO_TICK, RobotPosition, RobotTruth, RunSpec, ShardBitsHeader, TruthHeader};
 use swarm_world::World;
 use swarm_world::control::Actuation;
 
@@ -59,6 +59,11 @@ fn run(
     let mut monitor = MonitorWatch::new(spec);
     let mut actuation = Actuation::new(&spec.scenario);
     let mut cells = vec![0u16; robots as usize];
+    let positions_out = match spec.positions_every {
+        0 => None,
+        _ => Some(ports.positions_out(&spec.run, robots as usize)?),
+    };
+    let mut positions = Vec::new();
 
     for tick in 1..=ticks {
         loop {
@@ -136,6 +141,17 @@ fn run(
             };
         }
         unwoken = true;
+        if let Some(out) = &positions_out
+            && tick % spec.positions_every == 0
+            && let Some(p) = world.positions()
+        {
+            positions.clear();
+            positions.extend(p.iter().map(|[x, y]| RobotPosition {
+                x: *x as f32,
+                y: *y as f32,
+            }));
+            out.send(tick, &positions)?;
+        }
         ports.publish_truth(
             TruthHeader {
                 tick,

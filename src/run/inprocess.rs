@@ -32,6 +32,10 @@ pub fn run(plan: &Plan, quiet: bool) -> ExitCode {
 }
 
 fn run_inner(plan: &Plan, keep_trace: bool) -> Result<(), String> {
+    // What ran, as for a multi-process run: `swarm view` reads the scenario from it.
+    let spec_path = plan.out.join(swarm_wire::spec::SPEC_FILE);
+    output::write_atomic(&spec_path, plan.spec.to_json().as_bytes())
+        .map_err(|e| format!("writing {}: {e}", spec_path.display()))?;
     let trace = if keep_trace {
         let file = File::create(plan.out.join(output::TRACE))
             .map_err(|e| format!("creating trace: {e}"))?;

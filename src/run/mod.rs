@@ -22,6 +22,11 @@ pub fn run(args: RunArgs) -> ExitCode {
     if args.in_process && !args.robot_cmd.is_empty() {
         return bad_input("--robot-cmd: robot programs need robot processes; drop --in-process");
     }
+    if args.in_process && args.live.is_some() {
+        return bad_input(
+            "--live: an --in-process run is over before a browser connects; use `swarm view` on its directory",
+        );
+    }
     let plan = match plan::plan(&args) {
         Ok(p) => p,
         Err(e) => return bad_input(e),
@@ -45,6 +50,11 @@ pub fn run(args: RunArgs) -> ExitCode {
         stop_grace: Duration::from_secs_f64(args.stop_grace),
         quiet: args.quiet,
     };
+    if let Some(addr) = &plan.spec.live
+        && !args.quiet
+    {
+        say!("live view: http://{addr}/");
+    }
     let site = plan::main_site(&plan.spec, args.stop_on_host_loss);
     let code = supervisor::run_site(&plan.spec, &spec_path, &options, site);
     output::print_summary(&plan.out, args.quiet);

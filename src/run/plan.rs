@@ -138,6 +138,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         let shards = u64::from(robots.div_ceil(shard_size));
         machine::check_machine_limits(robots, shard_size, u64::from(robots) + shards + 2)?;
     }
+    let (scenario_motion, ticks) = (scenario.motion.clone(), scenario.ticks);
     let spec = RunSpec {
         protocol: PROTOCOL_VERSION,
         run: new_run_id(),
@@ -152,6 +153,8 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         deadline_s: args.deadline,
         connect_timeout_s: args.connect_timeout,
         robot_programs: robot_programs(&args.robot_cmd, robots)?,
+        live: args.live.as_deref().map(live_address).transpose()?,
+        positions_every: positions_every(&scenario_motion, ticks),
     };
     Ok(Plan { spec, out })
 }
@@ -167,6 +170,30 @@ pub fn load_scenario(
     scenario.model =
         swarm_robot::mean_field::with_controlled_occupancy(scenario.model, scenario.ticks);
     Ok(scenario)
+}
+
+/// Most position records a walk run keeps in `positions.bin`.
+pub const MAX_POSITION_RECORDS: u32 = 2000;
+
+/// Walk worlds record every robot's position every `ceil(ticks / 2000)` ticks (every tick
+/// of the shipped walks); Markov worlds none (their robots are redrawn inside their cell
+/// every tick: the view places them itself).
+fn positions_every(motion: &swarm_config::Motion, ticks: u32) -> u32 {
+    match motion {
+        swarm_config::Motion::Walk(_) => ticks.div_ceil(MAX_POSITION_RECORDS).max(1),
+        swarm_config::Motion::Markov => 0,
+    }
+}
+
+/// `--live ADDR`: a socket address; port 0 is replaced by a free port now, so the URL can
+/// be printed before the monitor starts serving.
+fn live_address(addr: &str) -> Result<String, String> {
+    let listener = std::net::TcpListener::bind(addr)
+        .map_err(|e| format!("--live {addr}: cannot serve there: {e}"))?;
+    let bound = listener
+        .local_addr()
+        .map_err(|e| format!("--live {addr}: {e}"))?;
+    Ok(bound.to_string())
 }
 
 /// With robots that act after delay `d`, the move after tick `t` needs the actions of tick

@@ -21,12 +21,14 @@ mod monitor;
 mod robot;
 mod shard;
 mod standin;
+mod view;
 mod world;
 
 pub use monitor::MonitorPorts;
 pub use robot::RobotPorts;
 pub use shard::{ShardPorts, ShardWake};
 pub use standin::{HostBatches, HostBits, StandInBatches, StandInBits};
+pub use view::{LiveOut, PositionsIn, PositionsOut};
 pub use world::WorldPorts;
 
 /// The iceoryx2 service type of every port of a run.

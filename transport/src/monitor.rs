@@ -88,6 +88,16 @@ impl MonitorPorts {
         Ok(())
     }
 
+    /// The positions subscriber of the view.
+    pub fn positions_in(&self, run: &str) -> Result<crate::PositionsIn> {
+        crate::PositionsIn::create(&self._node, run)
+    }
+
+    /// The live-frame publisher, for up to `observers` observers.
+    pub fn live_out(&self, run: &str, observers: usize) -> Result<crate::LiveOut> {
+        crate::LiveOut::create(&self._node, run, observers)
+    }
+
     /// Blocks until a shard or the world signals new input, or `timeout` passes.
     pub fn wait(&self, timeout: Duration) -> Result<bool> {
         wait_on(&self.wake, timeout)

@@ -109,6 +109,11 @@ impl WorldPorts {
         Ok(latest)
     }
 
+    /// The positions publisher of the view (walk worlds with positions recorded).
+    pub fn positions_out(&self, run: &str, robots: usize) -> Result<crate::PositionsOut> {
+        crate::PositionsOut::create(&self._node, run, robots)
+    }
+
     /// Calls `f` for every estimate batch waiting (robots that act: the world reads their
     /// actions from the batches their shards send the monitor).
     pub fn drain_actions(

@@ -238,6 +238,57 @@ pub struct Progress {
     pub connected: u32,
 }
 
+/// Header of the world → monitor positions sample (walk worlds); the payload is one
+/// [`RobotPosition`] per robot. Only the monitor (and the view) receives it.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
+#[type_name("swarm::v3::PositionsHeader")]
+#[repr(C)]
+pub struct PositionsHeader {
+    /// The tick at the end of whose interval the positions were taken.
+    pub tick: u32,
+    /// Zero.
+    pub _reserved: u32,
+}
+
+/// One robot's position, metres.
+#[derive(Debug, Clone, Copy, Default, PartialEq, ZeroCopySend)]
+#[type_name("swarm::v3::RobotPosition")]
+#[repr(C)]
+pub struct RobotPosition {
+    /// x, m.
+    pub x: f32,
+    /// y, m.
+    pub y: f32,
+}
+
+/// Monitor → observers: how the run stands at one finished tick. Published at most ten
+/// times a second, and for the last tick.
+#[derive(Debug, Clone, Copy, Default, PartialEq, ZeroCopySend)]
+#[type_name("swarm::v3::LiveFrame")]
+#[repr(C)]
+pub struct LiveFrame {
+    /// The tick.
+    pub tick: u32,
+    /// Ticks of the run.
+    pub ticks: u32,
+    /// Estimates of this tick scored against the truth.
+    pub scored: u32,
+    /// Of them, equal to the true cell.
+    pub exact: u32,
+    /// Of them, at most one cell off (wrapped on a ring).
+    pub within_one: u32,
+    /// Robots at their target this tick (0 without control).
+    pub at_target: u32,
+    /// `(tick, robot)` pairs lost up to this tick.
+    pub lost: u64,
+    /// Late pairs up to this tick.
+    pub late: u64,
+    /// Rejected pairs up to this tick.
+    pub rejected: u64,
+    /// Mean posterior entropy of this tick's estimates, nats.
+    pub mean_entropy: f64,
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -255,6 +306,9 @@ mod tests {
                 TruthHeader::type_name(),
                 RobotTruth::type_name(),
                 Progress::type_name(),
+                PositionsHeader::type_name(),
+                RobotPosition::type_name(),
+                LiveFrame::type_name(),
             ]
         };
         let prefix = format!("swarm::v{}::", crate::PROTOCOL_VERSION);
@@ -480,6 +534,52 @@ pub fn layouts() -> Vec<MessageLayout> {
                     "every estimate up to this tick has reached the monitor"
                 ),
                 (connected, "u32", u32, "robots that said hello"),
+            ]
+        ),
+        layout!(
+            PositionsHeader,
+            [
+                (
+                    tick,
+                    "u32",
+                    u32,
+                    "the tick at the end of whose interval they were taken"
+                ),
+                (_reserved, "u32", u32, "zero"),
+            ]
+        ),
+        layout!(
+            RobotPosition,
+            [(x, "f32", f32, "x, m"), (y, "f32", f32, "y, m"),]
+        ),
+        layout!(
+            LiveFrame,
+            [
+                (tick, "u32", u32, "the finished tick"),
+                (ticks, "u32", u32, "ticks of the run"),
+                (scored, "u32", u32, "estimates of this tick scored"),
+                (exact, "u32", u32, "of them, equal to the true cell"),
+                (
+                    within_one,
+                    "u32",
+                    u32,
+                    "of them, at most one cell off (wrapped on a ring)"
+                ),
+                (
+                    at_target,
+                    "u32",
+                    u32,
+                    "robots at their target (0 without control)"
+                ),
+                (lost, "u64", u64, "(tick, robot) pairs lost up to this tick"),
+                (late, "u64", u64, "late pairs up to this tick"),
+                (rejected, "u64", u64, "rejected pairs up to this tick"),
+                (
+                    mean_entropy,
+                    "f64",
+                    f64,
+                    "mean posterior entropy of this tick's estimates, nats"
+                ),
             ]
         ),
     ]

@@ -55,3 +55,14 @@ pub fn progress(run: &str) -> String {
 pub fn world_wake(run: &str) -> String {
     format!("swarm/{run}/world/wake")
 }
+
+/// World → monitor (walk worlds): every robot's position at every
+/// [`crate::spec::RunSpec::positions_every`]-th tick, for the view. No robot opens it.
+pub fn positions(run: &str) -> String {
+    format!("swarm/{run}/positions")
+}
+
+/// Monitor → observers: [`crate::LiveFrame`], at most ten a second while the run goes.
+pub fn live(run: &str) -> String {
+    format!("swarm/{run}/live")
+}

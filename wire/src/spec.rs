@@ -45,6 +45,13 @@ pub struct RunSpec {
     /// overlap, the later entry wins.
     #[serde(default)]
     pub robot_programs: Vec<RobotProgram>,
+    /// Address the monitor serves the live view on (`--live`), if any.
+    #[serde(default)]
+    pub live: Option<String>,
+    /// Walk worlds: the world publishes every robot's position every this many ticks
+    /// (0: never), and the monitor records them in `positions.bin`.
+    #[serde(default)]
+    pub positions_every: u32,
 }
 
 /// A program of the user's that runs as robots `robots` (see `docs/robot-protocol.md`).
@@ -340,6 +347,8 @@ mod tests {
             deadline_s: 5.0,
             connect_timeout_s: 60.0,
             robot_programs: Vec::new(),
+            live: None,
+            positions_every: 0,
         }
     }
 

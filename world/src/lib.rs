@@ -42,6 +42,15 @@ impl World {
         Self { motion, sensor }
     }
 
+    /// Every robot's position (walk worlds; Markov robots are redrawn inside their cell
+    /// every tick and have none worth showing).
+    pub fn positions(&self) -> Option<&[[f64; 2]]> {
+        match &self.motion {
+            Mover::Markov(_) => None,
+            Mover::Walk(w) => Some(w.positions()),
+        }
+    }
+
     /// Advances one tick and returns its truth; `collided` holds the bits the robots
     /// receive (the contacts read through the sensor).
     pub fn step(&mut self) -> TickTruth<'_> {

@@ -1,0 +1,60 @@
+//! `swarm view RUN_DIR`: the live view's page over a finished run's files, with a tick
+//! slider and play/pause.
+
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+use swarm_monitor::ReportFile;
+use swarm_view::replay::Replay;
+use swarm_view::{Layout, server::Server};
+use swarm_wire::RunSpec;
+
+use crate::cli::ViewArgs;
+use crate::exit::bad_input;
+use crate::signals::StopFlag;
+
+pub fn run(args: ViewArgs) -> ExitCode {
+    let dir = &args.run_dir;
+    let spec = match RunSpec::read(&dir.join(swarm_wire::spec::SPEC_FILE)) {
+        Ok(s) => s,
+        Err(e) => return bad_input(format!("{}: not a run directory: {e}", dir.display())),
+    };
+    let Some(ReportFile::Monitor(report)) = ReportFile::read(dir) else {
+        return bad_input(format!(
+            "{}: no report.json of a monitor (the run never finished a tick)",
+            dir.display()
+        ));
+    };
+    if !dir.join(crate::output::TRACE).is_file() {
+        return bad_input(format!(
+            "{}: no trace.csv (a run with --no-trace cannot be replayed)",
+            dir.display()
+        ));
+    }
+    let first_missing: Vec<(u32, u32)> = report
+        .missing_robots
+        .iter()
+        .map(|m| (m.robot, m.first_missing_tick))
+        .collect();
+    let replay = match Replay::read(dir, &spec.scenario, report.estimator, &first_missing) {
+        Ok(r) => r,
+        Err(e) => return bad_input(e),
+    };
+    let layout = Layout::of(&spec.scenario, spec.seed, "replay");
+    let server = match Server::start(&args.addr, layout, replay.board, Some(replay.posterior_of)) {
+        Ok(s) => s,
+        Err(e) => return bad_input(format!("--addr {e}")),
+    };
+    say!("view of {}: {}", dir.display(), server.url());
+    let stop = StopFlag::install();
+    let started = Instant::now();
+    while !stop.is_set()
+        && args
+            .for_seconds
+            .is_none_or(|s| started.elapsed() < Duration::from_secs_f64(s))
+    {
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    drop(server);
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,220 @@
+//! The monitor's side of the view: every finished tick goes to the live board (whole only
+//! while a browser looks) and, at most ten times a second, to the `live` service for any
+//! iceoryx2 observer; walk positions are taken from the world and recorded in
+//! `positions.bin`. Nothing here can hold the monitor up: the board is a short lock, the
+//! services drop what nobody reads.
+
+use std::cell::RefCell;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::rc::Rc;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use swarm_monitor::{Aggregator, FinishedTick};
+use swarm_transport::{LiveOut, MonitorPorts, PositionsIn};
+use swarm_view::board::cell_distance;
+use swarm_view::replay::{POSITIONS_FILE, encode_positions};
+use swarm_view::server::Server;
+use swarm_view::{Board, FRAMES_PER_S, Layout, TickFrame};
+use swarm_wire::{LiveFrame, RunSpec};
+
+/// iceoryx2 observers the `live` service takes at once.
+pub const MAX_OBSERVERS: usize = 8;
+
+/// What the monitor runs for the view.
+pub struct Live {
+    positions_in: Option<PositionsIn>,
+    recording: Option<BufWriter<File>>,
+    latest_positions: Rc<RefCell<Option<Vec<[f32; 2]>>>>,
+    board: Option<Arc<Board>>,
+    server: Option<Server>,
+    record_buf: Vec<u8>,
+}
+
+impl Live {
+    /// Sets up the view of `spec`'s run around `agg`: the live service always, the
+    /// positions when the world records them, the HTTP server with `--live`.
+    pub fn start(
+        spec: &RunSpec,
+        ports: &MonitorPorts,
+        agg: &mut Aggregator<BufWriter<File>>,
+    ) -> Result<Self, String> {
+        let scenario = &spec.scenario;
+        let model = &scenario.model;
+        let live_out = ports
+            .live_out(&spec.run, MAX_OBSERVERS)
+            .map_err(|e| e.to_string())?;
+        let (positions_in, recording) = match (spec.positions_every, &spec.out) {
+            (0, _) | (_, None) => (None, None),
+            (_, Some(out)) => {
+                let path = out.join(POSITIONS_FILE);
+                let file =
+                    File::create(&path).map_err(|e| format!("creating {}: {e}", path.display()))?;
+                (
+                    Some(ports.positions_in(&spec.run).map_err(|e| e.to_string())?),
+                    Some(BufWriter::new(file)),
+                )
+            }
+        };
+        let (board, server) = match &spec.live {
+            None => (None, None),
+            Some(addr) => {
+                let board = Board::live(
+                    model.cells(),
+                    model.ring,
+                    model.control.as_ref().map(|c| c.targets.clone()),
+                );
+                let layout = Layout::of(scenario, spec.seed, "live");
+                let server = Server::start(addr, layout, board.clone(), None)?;
+                (Some(board), Some(server))
+            }
+        };
+        let latest_positions = Rc::new(RefCell::new(None));
+        let sink = Sink {
+            live_out,
+            board: board.clone(),
+            positions: latest_positions.clone(),
+            cells: model.cells(),
+            ring: model.ring,
+            ticks: spec.ticks(),
+            targets: model.control.as_ref().map(|c| c.targets.clone()),
+            last_sent: None,
+        };
+        let mut sink = sink;
+        agg.on_tick(move |t| sink.take(t));
+        Ok(Self {
+            positions_in,
+            recording,
+            latest_positions,
+            board,
+            server,
+            record_buf: Vec::new(),
+        })
+    }
+
+    /// Takes in the positions the world sent since the last call.
+    pub fn poll(&mut self) -> Result<(), String> {
+        let Some(input) = &self.positions_in else {
+            return Ok(());
+        };
+        let mut newest = None;
+        let buf = &mut self.record_buf;
+        buf.clear();
+        input
+            .drain(|tick, positions| {
+                let p: Vec<[f32; 2]> = positions.iter().map(|p| [p.x, p.y]).collect();
+                encode_positions(tick, &p, buf);
+                newest = Some(p);
+            })
+            .map_err(|e| e.to_string())?;
+        if let Some(file) = self.recording.as_mut()
+            && !buf.is_empty()
+        {
+            file.write_all(buf)
+                .map_err(|e| format!("writing {POSITIONS_FILE}: {e}"))?;
+        }
+        if newest.is_some() {
+            *self.latest_positions.borrow_mut() = newest;
+        }
+        Ok(())
+    }
+
+    /// The run is over: the page is told, the recording flushed. A browser gets a last
+    /// round of frames before the server goes.
+    pub fn finish(mut self) -> Result<(), String> {
+        let _ = self.poll();
+        if let Some(board) = &self.board {
+            board.finish();
+        }
+        if let Some(mut file) = self.recording.take() {
+            file.flush()
+                .map_err(|e| format!("writing {POSITIONS_FILE}: {e}"))?;
+        }
+        if self.server.is_some() {
+            std::thread::sleep(Duration::from_millis(3 * 1000 / u64::from(FRAMES_PER_S)));
+        }
+        Ok(())
+    }
+}
+
+/// What every finished tick is handed to.
+struct Sink {
+    live_out: LiveOut,
+    board: Option<Arc<Board>>,
+    positions: Rc<RefCell<Option<Vec<[f32; 2]>>>>,
+    cells: usize,
+    ring: bool,
+    ticks: u32,
+    targets: Option<Vec<u16>>,
+    last_sent: Option<Instant>,
+}
+
+impl Sink {
+    fn take(&mut self, t: &FinishedTick) {
+        let due = self
+            .last_sent
+            .is_none_or(|at| at.elapsed() >= Duration::from_millis(1000 / u64::from(FRAMES_PER_S)));
+        if due || t.tick == self.ticks {
+            self.last_sent = Some(Instant::now());
+            let _ = self.live_out.send(self.live_frame(t));
+        }
+        let Some(board) = &self.board else {
+            return;
+        };
+        let whole = board.wants_frames();
+        board.push(TickFrame {
+            tick: t.tick,
+            truth: t.truth.iter().map(|c| c.unwrap_or(0)).collect(),
+            estimate: t.estimates.iter().map(|e| e.map(|(c, _)| c)).collect(),
+            mean_entropy: t.mean_entropy,
+            prediction_cell: t.prediction_cell as u16,
+            posteriors: if whole {
+                t.posteriors.to_vec()
+            } else {
+                Vec::new()
+            },
+            positions: if whole {
+                self.positions.borrow().clone()
+            } else {
+                None
+            },
+            dead: t.dead.to_vec(),
+            lost: t.counts.lost,
+            late: t.counts.late,
+            rejected: t.counts.rejected_ticks,
+            gaps: t.counts.gaps,
+        });
+    }
+
+    fn live_frame(&self, t: &FinishedTick) -> LiveFrame {
+        let (mut scored, mut exact, mut within_one) = (0, 0, 0);
+        for (truth, e) in t.truth.iter().zip(t.estimates) {
+            if let (Some(truth), Some((cell, _))) = (truth, e) {
+                scored += 1;
+                let off = cell_distance(*cell, *truth, self.cells, self.ring);
+                exact += u32::from(off == 0);
+                within_one += u32::from(off <= 1);
+            }
+        }
+        let at_target = self.targets.as_ref().map_or(0, |targets| {
+            t.truth
+                .iter()
+                .zip(targets)
+                .filter(|(c, target)| **c == Some(**target))
+                .count() as u32
+        });
+        LiveFrame {
+            tick: t.tick,
+            ticks: self.ticks,
+            scored,
+            exact,
+            within_one,
+            at_target,
+            lost: t.counts.lost,
+            late: t.counts.late,
+            rejected: t.counts.rejected_ticks,
+            mean_entropy: t.mean_entropy,
+        }
+    }
+}

@@ -1,0 +1,120 @@
+// The live view and the replay in a real browser: Debian's chromium driven by
+// playwright-core (no browser download). Usage:
+//   node tests/browser/view.mjs SWARM_BINARY WORK_DIR SCREENSHOT_DIR
+// Live: a ring10 run with --live; waits until the page's tick counter passes 100, checks
+// the accuracy shown against trace.csv at that tick, clicks a robot and checks its
+// posterior panel, saves a screenshot. Replay: `swarm view` of a finished track4 run, the
+// same checks at a tick chosen with the slider, then play.
+import { chromium } from "playwright-core";
+import { spawn } from "node:child_process";
+import fs from "node:fs";
+import net from "node:net";
+import path from "node:path";
+
+const [swarm, work, shots] = process.argv.slice(2);
+fs.mkdirSync(work, { recursive: true });
+fs.mkdirSync(shots, { recursive: true });
+
+const freePort = () =>
+  new Promise((resolve) => {
+    const s = net.createServer();
+    s.listen(0, "127.0.0.1", () => {
+      const { port } = s.address();
+      s.close(() => resolve(port));
+    });
+  });
+
+const exited = (child) => new Promise((resolve) => child.on("exit", (code, signal) => resolve({ code, signal })));
+
+function traceExact(dir, tick) {
+  const lines = fs.readFileSync(path.join(dir, "trace.csv"), "utf8").trim().split("\n").slice(1);
+  let right = 0, scored = 0;
+  for (const line of lines) {
+    const [t, , truth, estimate] = line.split(",");
+    if (Number(t) !== tick || estimate === "") continue;
+    scored += 1;
+    if (truth === estimate) right += 1;
+  }
+  return right / scored;
+}
+
+async function clickRobot(page, robot) {
+  const [x, y] = await page.evaluate((r) => {
+    const dot = window.swarmView.dots.find((d) => d[2] === r);
+    const c = document.getElementById("world"), rect = c.getBoundingClientRect();
+    return [rect.left + dot[0] * rect.width / c.width, rect.top + dot[1] * rect.height / c.height];
+  }, robot);
+  await page.mouse.click(x, y);
+  await page.waitForFunction((r) => document.getElementById("robot-id").textContent === String(r), robot);
+  await page.waitForFunction(() => Number(document.getElementById("posterior").dataset.cells || 0) > 0);
+  return page.evaluate(() => ({
+    cells: Number(document.getElementById("posterior").dataset.cells),
+    info: document.getElementById("robot-info").textContent,
+  }));
+}
+
+function check(what, ok, detail) {
+  console.log(`${ok ? "ok  " : "FAIL"} ${what}: ${detail}`);
+  if (!ok) process.exitCode = 1;
+}
+
+const browser = await chromium.launch({
+  executablePath: "/usr/bin/chromium",
+  headless: true,
+  args: ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run"],
+});
+try {
+  // Live.
+  const liveDir = path.join(work, "live-ring10");
+  const port = await freePort();
+  const run = spawn(swarm, ["run", "--ticks", "100000", "--live", `127.0.0.1:${port}`, "--quiet", "--out", liveDir], { stdio: "inherit" });
+  const runExit = exited(run);
+  const page = await browser.newPage({ viewport: { width: 1000, height: 1100 } });
+  for (let i = 0; ; i++) {
+    try { await page.goto(`http://127.0.0.1:${port}/`); break; } catch (e) { if (i > 100) throw e; await new Promise((r) => setTimeout(r, 100)); }
+  }
+  await page.waitForFunction(() => Number(document.getElementById("tick").textContent) > 100, null, { timeout: 60000 });
+  const shown = await page.evaluate(() => ({
+    tick: Number(document.getElementById("tick").textContent),
+    exact: Number(document.getElementById("exact").dataset.value),
+  }));
+  const robot = await clickRobot(page, 7);
+  check("live: posterior panel", robot.cells === 10 && robot.info.includes("true cell"), JSON.stringify(robot));
+  await page.waitForTimeout(500);
+  await page.screenshot({ path: path.join(shots, "live-ring10.png"), fullPage: true });
+  run.kill("SIGINT");
+  await runExit;
+  const expected = traceExact(liveDir, shown.tick);
+  check("live: accuracy shown", Math.abs(shown.exact - expected) < 1e-9, `tick ${shown.tick}: page ${shown.exact}, trace ${expected}`);
+
+  // Replay of a finished walk run.
+  const viewDir = path.join(work, "replay-track4");
+  const done = spawn(swarm, ["run", "--scenario", "track4", "--ticks", "300", "--quiet", "--out", viewDir], { stdio: "inherit" });
+  check("track4 run", (await exited(done)).code === 0, "exit 0");
+  const viewPort = await freePort();
+  const view = spawn(swarm, ["view", viewDir, "--addr", `127.0.0.1:${viewPort}`, "--for-seconds", "120"], { stdio: ["ignore", "ignore", "inherit"] });
+  const replay = await browser.newPage({ viewport: { width: 1000, height: 1100 } });
+  for (let i = 0; ; i++) {
+    try { await replay.goto(`http://127.0.0.1:${viewPort}/`); break; } catch (e) { if (i > 100) throw e; await new Promise((r) => setTimeout(r, 100)); }
+  }
+  await replay.waitForFunction(() => !document.getElementById("replay").hidden && Number(document.getElementById("slider").max) === 300);
+  await replay.evaluate(() => {
+    const s = document.getElementById("slider");
+    s.value = 150;
+    s.dispatchEvent(new Event("input"));
+  });
+  await replay.waitForFunction(() => document.getElementById("tick").textContent === "150");
+  const replayed = await replay.evaluate(() => Number(document.getElementById("exact").dataset.value));
+  const replayExpected = traceExact(viewDir, 150);
+  check("replay: accuracy shown", Math.abs(replayed - replayExpected) < 1e-9, `tick 150: page ${replayed}, trace ${replayExpected}`);
+  const walker = await clickRobot(replay, 3);
+  check("replay: posterior panel", walker.cells === 4 && walker.info.includes("true cell"), JSON.stringify(walker));
+  await replay.click("#play");
+  await replay.waitForFunction(() => Number(document.getElementById("tick").textContent) >= 170, null, { timeout: 30000 });
+  await replay.click("#play");
+  await replay.screenshot({ path: path.join(shots, "view-track4.png"), fullPage: true });
+  view.kill("SIGINT");
+  await exited(view);
+} finally {
+  await browser.close();
+}

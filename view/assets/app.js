@@ -1,0 +1,246 @@
+// The swarm view: one page for a live run (an event stream of frames) and for a replay
+// (any tick on request). No library: canvas drawing only.
+"use strict";
+
+const COLORS = ["#2a9d3a", "#f0a020", "#d03030", "#aaaaaa", "#000000"];
+const LINES = { exact: "#d03030", within: "#2060c0", prediction: "#999999", entropy: "#8a2be2", target: "#2a9d3a" };
+const state = { layout: null, points: [], frame: null, selected: null, playing: false, live: true, dots: [] };
+window.swarmView = state; // for the browser tests
+
+const $ = (id) => document.getElementById(id);
+const pct = (v) => (v === null || v === undefined ? "–" : (100 * v).toFixed(1) + " %");
+
+async function start() {
+  state.layout = await (await fetch("layout.json")).json();
+  const L = state.layout;
+  state.live = L.mode === "live";
+  $("title").textContent = `${L.scenario} · seed ${L.seed} · ${L.robots} robots · ${L.mode}`;
+  $("ticks").textContent = L.ticks;
+  $("target-box").hidden = !L.targets;
+  fitWorld();
+  $("world").addEventListener("click", pick);
+  if (state.live) {
+    const events = new EventSource("events");
+    events.onmessage = (e) => {
+      const msg = JSON.parse(e.data);
+      state.points.push(...msg.points);
+      if (msg.frame) show(msg.frame);
+      $("state").textContent = msg.finished ? "run finished" : "live";
+      if (msg.finished && !msg.frame && msg.points.length === 0) events.close();
+    };
+    events.onerror = () => { $("state").textContent = "run ended"; events.close(); };
+  } else {
+    const all = await (await fetch("points")).json();
+    state.points = all.points;
+    $("replay").hidden = false;
+    $("state").textContent = "replay";
+    const slider = $("slider");
+    slider.max = Math.max(1, state.points.length);
+    slider.oninput = () => load(Number(slider.value));
+    $("play").onclick = () => {
+      state.playing = !state.playing;
+      $("play").textContent = state.playing ? "pause" : "play";
+      if (state.playing) step();
+    };
+    await load(1);
+  }
+}
+
+async function load(tick) {
+  const r = await fetch(`frame?tick=${tick}`);
+  if (r.ok) show(await r.json());
+}
+
+function step() {
+  if (!state.playing) return;
+  const slider = $("slider");
+  const next = Number(slider.value) + 1;
+  if (next > Number(slider.max)) {
+    state.playing = false;
+    $("play").textContent = "play";
+    return;
+  }
+  slider.value = next;
+  load(next).then(() => setTimeout(step, 100));
+}
+
+function show(frame) {
+  state.frame = frame;
+  const p = state.points.find((q) => q.tick === frame.tick);
+  $("tick").textContent = frame.tick;
+  $("exact").textContent = pct(p && p.exact);
+  $("exact").dataset.value = p && p.exact !== null ? String(p.exact) : "";
+  $("within").textContent = pct(p && p.within_one);
+  $("prediction").textContent = pct(p && p.prediction_only);
+  $("entropy").textContent = p && p.mean_entropy !== null ? p.mean_entropy.toFixed(3) : "–";
+  $("target").textContent = pct(p && p.at_target);
+  for (const k of ["lost", "late", "rejected", "gaps"]) $(k).textContent = frame[k];
+  $("dead").textContent = frame.dead.length;
+  drawWorld();
+  drawOccupancy();
+  drawCurves();
+  if (state.selected !== null) showRobot(state.selected);
+}
+
+// The world canvas takes the cells' aspect: 900 px wide, at most 520 high.
+function fitWorld() {
+  const [x0, y0, x1, y1] = state.layout.bounds, c = $("world");
+  const aspect = (y1 - y0) / Math.max(1e-9, x1 - x0);
+  c.height = Math.max(140, Math.min(520, Math.round(868 * aspect) + 32));
+  c.width = aspect * 868 + 32 > 520 ? Math.round((520 - 32) / aspect) + 32 : 900;
+}
+
+function transform(canvas) {
+  const [x0, y0, x1, y1] = state.layout.bounds;
+  const pad = 16;
+  const s = Math.min((canvas.width - 2 * pad) / (x1 - x0), (canvas.height - 2 * pad) / (y1 - y0));
+  return {
+    s,
+    x: (x) => pad + (x - x0) * s,
+    y: (y) => canvas.height - pad - (y - y0) * s,
+  };
+}
+
+// A robot's spot inside its cell for jump worlds: fixed per robot, spread over the cell.
+function spot(robot, cell) {
+  const poly = state.layout.cells[cell];
+  const xs = poly.map((p) => p[0]), ys = poly.map((p) => p[1]);
+  const h1 = ((robot * 2654435761) >>> 0) / 4294967296, h2 = ((robot * 40503 + 12345) % 997) / 997;
+  const [minx, maxx, miny, maxy] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
+  return [minx + (0.1 + 0.8 * h1) * (maxx - minx), miny + (0.1 + 0.8 * h2) * (maxy - miny)];
+}
+
+function drawWorld() {
+  const c = $("world"), g = c.getContext("2d"), t = transform(c), L = state.layout;
+  g.clearRect(0, 0, c.width, c.height);
+  const f = state.frame;
+  const most = Math.max(1, ...f.true_counts);
+  L.cells.forEach((poly, j) => {
+    g.beginPath();
+    poly.forEach(([x, y], i) => (i ? g.lineTo(t.x(x), t.y(y)) : g.moveTo(t.x(x), t.y(y))));
+    g.closePath();
+    g.fillStyle = `rgba(40, 90, 200, ${0.05 + 0.35 * f.true_counts[j] / most})`;
+    g.fill();
+    g.strokeStyle = "#555";
+    g.stroke();
+    const xs = poly.map((p) => p[0]), ys = poly.map((p) => p[1]);
+    g.fillStyle = "#333";
+    g.fillText(String(j), t.x(xs.reduce((a, b) => a + b) / xs.length) - 3, t.y(Math.max(...ys)) - 3);
+  });
+  state.dots = [];
+  const radius = L.walk ? Math.max(3, L.radius * t.s) : 4;
+  f.robots.forEach(([truth, estimate, status], i) => {
+    const [x, y] = L.walk && f.positions ? f.positions[i] : spot(i, truth);
+    const px = t.x(x), py = t.y(y);
+    state.dots.push([px, py, i]);
+    g.beginPath();
+    g.arc(px, py, radius, 0, 2 * Math.PI);
+    g.fillStyle = COLORS[status];
+    g.fill();
+    if (i === state.selected) {
+      g.lineWidth = 2;
+      g.strokeStyle = "#000";
+      g.stroke();
+      g.lineWidth = 1;
+    }
+  });
+}
+
+function bars(canvas, groups, colors, labels) {
+  const g = canvas.getContext("2d");
+  g.clearRect(0, 0, canvas.width, canvas.height);
+  const m = groups[0].length, pad = 24, w = (canvas.width - 2 * pad) / m;
+  const most = Math.max(1e-9, ...groups.flat());
+  groups.forEach((values, k) => {
+    values.forEach((v, j) => {
+      const h = (canvas.height - 2 * pad) * v / most;
+      g.fillStyle = colors[k](j);
+      g.fillRect(pad + j * w + k * w / groups.length + 1, canvas.height - pad - h, w / groups.length - 2, h);
+    });
+  });
+  g.fillStyle = "#333";
+  for (let j = 0; j < m; j++) g.fillText(labels(j), pad + j * w + w / 2 - 3, canvas.height - 8);
+}
+
+function drawOccupancy() {
+  const f = state.frame;
+  bars($("occupancy"), [f.true_counts, f.estimated_counts], [() => "#2860c8", () => "#e08a20"], (j) => String(j));
+}
+
+function pick(event) {
+  const c = $("world"), r = c.getBoundingClientRect();
+  const x = (event.clientX - r.left) * (c.width / r.width), y = (event.clientY - r.top) * (c.height / r.height);
+  let best = null, dist = 12 * 12;
+  for (const [px, py, i] of state.dots) {
+    const d = (px - x) ** 2 + (py - y) ** 2;
+    if (d < dist) [best, dist] = [i, d];
+  }
+  if (best !== null) {
+    state.selected = best;
+    drawWorld();
+    showRobot(best);
+  }
+}
+
+async function showRobot(robot) {
+  const tick = state.frame.tick;
+  const r = await fetch(`robot/${robot}?tick=${tick}`);
+  if (!r.ok) return;
+  const info = await r.json();
+  $("robot-id").textContent = robot;
+  const est = info.estimate === null ? "none" : info.estimate;
+  const target = info.target === null ? "" : `, target ${info.target}`;
+  $("robot-info").textContent = `tick ${info.tick}: true cell ${info.truth}, estimate ${est}${target}`;
+  $("robot-info").dataset.truth = info.truth;
+  const post = info.posterior || [];
+  $("posterior").dataset.cells = post.length;
+  if (post.length) bars($("posterior"), [post], [(j) => (j === info.truth ? "#2a9d3a" : "#7a7a7a")], (j) => String(j));
+}
+
+function drawCurves() {
+  const c = $("curves"), g = c.getContext("2d"), L = state.layout;
+  g.clearRect(0, 0, c.width, c.height);
+  const pad = 28, upto = state.frame.tick;
+  // Live: the run so far fills the width; a replay shows the whole run.
+  const span = state.live ? Math.max(100, upto) : L.ticks;
+  const x = (k) => pad + (c.width - 2 * pad) * (k - 1) / Math.max(1, span - 1);
+  const y = (v) => c.height - pad - (c.height - 2 * pad) * v;
+  g.strokeStyle = "#ccc";
+  g.strokeRect(pad, pad, c.width - 2 * pad, c.height - 2 * pad);
+  const lnM = Math.log(L.cells.length);
+  const series = [
+    ["exact", (p) => p.exact],
+    ["within", (p) => p.within_one],
+    ["prediction", (p) => p.prediction_only],
+    ["entropy", (p) => (p.mean_entropy === null ? null : p.mean_entropy / lnM)],
+    ["target", (p) => p.at_target],
+  ];
+  for (const [name, get] of series) {
+    g.beginPath();
+    let on = false;
+    for (const p of state.points) {
+      if (p.tick > upto) break;
+      const v = get(p);
+      if (v === null || v === undefined) { on = false; continue; }
+      on ? g.lineTo(x(p.tick), y(v)) : g.moveTo(x(p.tick), y(v));
+      on = true;
+    }
+    g.strokeStyle = LINES[name];
+    g.stroke();
+  }
+  g.fillStyle = "#333";
+  g.fillText("1", pad - 12, y(1) + 4);
+  g.fillText("0", pad - 12, y(0) + 4);
+  g.fillText(`tick ${span}`, c.width - pad - 50, c.height - 8);
+  let at = pad;
+  for (const [name, label] of [["exact", "exact"], ["within", "within one"], ["prediction", "prediction only"], ["entropy", "entropy / ln M"], ["target", "at target"]]) {
+    if (name === "target" && !L.targets) continue;
+    g.fillStyle = LINES[name];
+    g.fillRect(at, 8, 14, 4);
+    g.fillStyle = "#333";
+    g.fillText(label, at + 18, 14);
+    at += 30 + g.measureText(label).width;
+  }
+}
+
+start();

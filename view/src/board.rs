@@ -1,0 +1,299 @@
+//! The board between the producer of ticks and the browsers: one summary point per tick
+//! (kept for the whole run, a few numbers each), and the newest tick in full while a browser
+//! is looking (or every tick, for a replay).
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+
+use serde::Serialize;
+
+/// One tick in full, as the producer hands it over.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct TickFrame {
+    /// The tick, from 1.
+    pub tick: u32,
+    /// Robot `i`'s true cell.
+    pub truth: Vec<u16>,
+    /// Robot `i`'s estimate, `None` where it is missing (lost, late, rejected).
+    pub estimate: Vec<Option<u16>>,
+    /// Mean posterior entropy over the robots with an estimate, nats.
+    pub mean_entropy: f64,
+    /// The prediction-only guess of this tick (`argmax` of the expected occupancy).
+    pub prediction_cell: u16,
+    /// Every robot's posterior, `M` entries each (empty when not kept).
+    pub posteriors: Vec<f32>,
+    /// Walk worlds: every robot's position at the newest recorded tick, m.
+    pub positions: Option<Vec<[f32; 2]>>,
+    /// Robots whose process is gone at this tick.
+    pub dead: Vec<u32>,
+    /// Counts up to this tick.
+    pub lost: u64,
+    /// Late `(tick, robot)` pairs up to this tick.
+    pub late: u64,
+    /// Rejected `(tick, robot)` pairs up to this tick.
+    pub rejected: u64,
+    /// Ticks robots predicted through up to this tick.
+    pub gaps: u64,
+}
+
+/// A tick's numbers for the curves.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Point {
+    /// The tick.
+    pub tick: u32,
+    /// Fraction of this tick's estimates equal to the true cell (`None`: no estimate).
+    pub exact: Option<f64>,
+    /// Fraction at most one cell off (wrapped on a ring).
+    pub within_one: Option<f64>,
+    /// Fraction of the robots in the prediction-only guess's cell.
+    pub prediction_only: f64,
+    /// Mean posterior entropy, nats.
+    pub mean_entropy: Option<f64>,
+    /// Fraction of the robots at their target, in a run with control.
+    pub at_target: Option<f64>,
+}
+
+impl Point {
+    /// The numbers of `frame` (cells `cells`, on a ring or not, robots aiming at `targets`).
+    pub fn of(frame: &TickFrame, cells: usize, ring: bool, targets: Option<&[u16]>) -> Self {
+        let (mut scored, mut right, mut near) = (0usize, 0usize, 0usize);
+        for (truth, estimate) in frame.truth.iter().zip(&frame.estimate) {
+            let Some(e) = estimate else { continue };
+            scored += 1;
+            let off = cell_distance(*e, *truth, cells, ring);
+            right += usize::from(off == 0);
+            near += usize::from(off <= 1);
+        }
+        let robots = frame.truth.len().max(1) as f64;
+        let fraction = |n: usize| (scored > 0).then(|| n as f64 / scored as f64);
+        Self {
+            tick: frame.tick,
+            exact: fraction(right),
+            within_one: fraction(near),
+            prediction_only: frame
+                .truth
+                .iter()
+                .filter(|t| **t == frame.prediction_cell)
+                .count() as f64
+                / robots,
+            mean_entropy: (scored > 0).then_some(frame.mean_entropy),
+            at_target: targets.map(|targets| {
+                frame
+                    .truth
+                    .iter()
+                    .zip(targets)
+                    .filter(|(c, t)| c == t)
+                    .count() as f64
+                    / robots
+            }),
+        }
+    }
+}
+
+/// `|estimate - truth|` in cells, wrapped on a ring.
+pub fn cell_distance(estimate: u16, truth: u16, cells: usize, ring: bool) -> usize {
+    let d = usize::from(estimate.abs_diff(truth));
+    if ring { d.min(cells - d) } else { d }
+}
+
+#[derive(Debug, Default)]
+struct Inner {
+    points: Vec<Point>,
+    latest: Option<Arc<TickFrame>>,
+    /// A replay's every tick.
+    all: Vec<Arc<TickFrame>>,
+}
+
+/// Shared between the producer and the server.
+#[derive(Debug)]
+pub struct Board {
+    cells: usize,
+    ring: bool,
+    targets: Option<Vec<u16>>,
+    replay: bool,
+    inner: Mutex<Inner>,
+    watchers: AtomicUsize,
+    finished: AtomicBool,
+}
+
+impl Board {
+    /// A live board for a run of `cells` cells.
+    pub fn live(cells: usize, ring: bool, targets: Option<Vec<u16>>) -> Arc<Self> {
+        Arc::new(Self::new(cells, ring, targets, false))
+    }
+
+    /// A replay board: every tick is kept.
+    pub fn replay(cells: usize, ring: bool, targets: Option<Vec<u16>>) -> Arc<Self> {
+        Arc::new(Self::new(cells, ring, targets, true))
+    }
+
+    fn new(cells: usize, ring: bool, targets: Option<Vec<u16>>, replay: bool) -> Self {
+        Self {
+            cells,
+            ring,
+            targets,
+            replay,
+            inner: Mutex::new(Inner::default()),
+            watchers: AtomicUsize::new(0),
+            finished: AtomicBool::new(false),
+        }
+    }
+
+    /// Whether the producer should hand over whole ticks (a browser is looking, or this
+    /// is a replay); otherwise [`Board::push`] is given summaries only and the run pays
+    /// nothing for the view but one point per tick.
+    pub fn wants_frames(&self) -> bool {
+        self.replay || self.watchers.load(Ordering::Relaxed) > 0
+    }
+
+    /// Takes in a finished tick; `frame.posteriors` and `frame.positions` may be empty when
+    /// [`Board::wants_frames`] said no.
+    pub fn push(&self, frame: TickFrame) {
+        let point = Point::of(&frame, self.cells, self.ring, self.targets.as_deref());
+        let keep = self.wants_frames();
+        let mut inner = self.inner.lock().unwrap_or_else(|e| e.into_inner());
+        inner.points.push(point);
+        if keep {
+            let frame = Arc::new(frame);
+            if self.replay {
+                inner.all.push(frame.clone());
+            }
+            inner.latest = Some(frame);
+        }
+    }
+
+    /// The run is over (the page stops waiting for ticks).
+    pub fn finish(&self) {
+        self.finished.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether [`Board::finish`] was called.
+    pub fn is_finished(&self) -> bool {
+        self.finished.load(Ordering::Relaxed)
+    }
+
+    /// A browser starts or stops looking.
+    pub(crate) fn watching(&self, on: bool) {
+        if on {
+            self.watchers.fetch_add(1, Ordering::Relaxed);
+        } else {
+            self.watchers.fetch_sub(1, Ordering::Relaxed);
+        }
+    }
+
+    /// The points from index `from` on, and the newest frame.
+    pub(crate) fn since(&self, from: usize) -> (Vec<Point>, Option<Arc<TickFrame>>) {
+        let inner = self.inner.lock().unwrap_or_else(|e| e.into_inner());
+        let points = inner.points.get(from..).unwrap_or(&[]).to_vec();
+        (points, inner.latest.clone())
+    }
+
+    /// A replay's frame of `tick`, or the newest frame live.
+    pub(crate) fn frame(&self, tick: Option<u32>) -> Option<Arc<TickFrame>> {
+        let inner = self.inner.lock().unwrap_or_else(|e| e.into_inner());
+        match tick {
+            Some(t) if self.replay => t
+                .checked_sub(1)
+                .and_then(|i| inner.all.get(i as usize))
+                .cloned(),
+            _ => inner.latest.clone(),
+        }
+    }
+
+    /// Cells of the run.
+    pub fn cells(&self) -> usize {
+        self.cells
+    }
+
+    /// Whether errors wrap.
+    pub fn ring(&self) -> bool {
+        self.ring
+    }
+}
+
+/// A frame as the page reads it: per cell the true and estimated occupancy, per robot
+/// `[true cell, estimate or -1, status]` (status 0 right, 1 one cell off, 2 wrong,
+/// 3 missing, 4 dead), and the counters.
+pub fn frame_json(frame: &TickFrame, cells: usize, ring: bool) -> serde_json::Value {
+    let mut true_counts = vec![0u32; cells];
+    let mut estimated_counts = vec![0u32; cells];
+    let dead: std::collections::BTreeSet<u32> = frame.dead.iter().copied().collect();
+    let robots: Vec<[i32; 3]> = frame
+        .truth
+        .iter()
+        .zip(&frame.estimate)
+        .enumerate()
+        .map(|(i, (truth, estimate))| {
+            if let Some(c) = true_counts.get_mut(usize::from(*truth)) {
+                *c += 1;
+            }
+            let status = match estimate {
+                _ if dead.contains(&(i as u32)) => 4,
+                None => 3,
+                Some(e) => {
+                    if let Some(c) = estimated_counts.get_mut(usize::from(*e)) {
+                        *c += 1;
+                    }
+                    cell_distance(*e, *truth, cells, ring).min(2) as i32
+                }
+            };
+            [i32::from(*truth), estimate.map_or(-1, i32::from), status]
+        })
+        .collect();
+    serde_json::json!({
+        "tick": frame.tick,
+        "true_counts": true_counts,
+        "estimated_counts": estimated_counts,
+        "robots": robots,
+        "positions": frame.positions,
+        "dead": frame.dead,
+        "lost": frame.lost,
+        "late": frame.late,
+        "rejected": frame.rejected,
+        "gaps": frame.gaps,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frame() -> TickFrame {
+        TickFrame {
+            tick: 3,
+            truth: vec![0, 1, 2, 9],
+            estimate: vec![Some(0), Some(2), None, Some(0)],
+            mean_entropy: 1.5,
+            prediction_cell: 1,
+            ..TickFrame::default()
+        }
+    }
+
+    #[test]
+    fn a_point_scores_the_estimates_of_its_tick_with_wrapped_errors() {
+        let p = Point::of(&frame(), 10, true, Some(&[0, 0, 2, 9]));
+        // Three estimates: right (0/0), one off (2/1), one off across the wrap (0/9).
+        assert_eq!(p.exact, Some(1.0 / 3.0));
+        assert_eq!(p.within_one, Some(1.0));
+        assert_eq!(p.prediction_only, 0.25);
+        assert_eq!(p.at_target, Some(0.75));
+        let flat = Point::of(&frame(), 10, false, None);
+        assert_eq!(flat.within_one, Some(2.0 / 3.0));
+    }
+
+    #[test]
+    fn the_board_keeps_whole_frames_only_while_someone_looks() {
+        let board = Board::live(10, true, None);
+        board.push(frame());
+        assert!(board.since(0).1.is_none(), "no browser, no frame kept");
+        board.watching(true);
+        board.push(TickFrame { tick: 4, ..frame() });
+        let (points, latest) = board.since(1);
+        assert_eq!(points.len(), 1);
+        assert_eq!(latest.unwrap().tick, 4);
+        let json = frame_json(&frame(), 10, true);
+        assert_eq!(json["true_counts"][9], 1);
+        assert_eq!(json["estimated_counts"][0], 2);
+        assert_eq!(json["robots"][2], serde_json::json!([2, -1, 3]));
+    }
+}

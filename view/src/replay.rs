@@ -1,0 +1,230 @@
+//! A finished run from its files: every tick rebuilt from `trace.csv` (and `positions.bin`
+//! for a walk), posteriors recomputed on request from the robot's own bits with the
+//! built-in estimator (deterministic: the same numbers the robot had, for built-in robots).
+
+use std::path::Path;
+use std::sync::Arc;
+
+use swarm_config::{Estimator, Model, Scenario};
+use swarm_robot::{EmissionModel, Localizer, argmax_lowest};
+
+use crate::board::{Board, TickFrame};
+use crate::server::PosteriorOf;
+
+/// File name of the recorded positions in a run directory.
+pub const POSITIONS_FILE: &str = "positions.bin";
+
+/// One row of `trace.csv`.
+#[derive(Debug, Clone, Copy)]
+struct Row {
+    tick: u32,
+    robot: usize,
+    truth: u16,
+    estimate: Option<u16>,
+    collided: bool,
+    entropy: Option<f64>,
+}
+
+/// A run directory read back: the board of every tick and the posterior recomputation.
+pub struct Replay {
+    /// Every tick.
+    pub board: Arc<Board>,
+    /// Robot `i`'s posterior at tick `k`.
+    pub posterior_of: PosteriorOf,
+}
+
+/// One record of the positions file: a tick and every robot's `[x, y]`, metres.
+pub type PositionsRecord = (u32, Vec<[f32; 2]>);
+
+/// Reads the positions file: `(tick, positions)` records, little-endian, each
+/// `tick: u32, robots: u32`, then `robots` times `x: f32, y: f32` (metres).
+pub fn read_positions(path: &Path) -> Result<Vec<PositionsRecord>, String> {
+    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut out = Vec::new();
+    let mut at = 0;
+    let word = |at: usize| -> Option<[u8; 4]> { bytes.get(at..at + 4)?.try_into().ok() };
+    while at < bytes.len() {
+        let (Some(t), Some(n)) = (word(at), word(at + 4)) else {
+            return Err(format!(
+                "{}: a record cut short at byte {at}",
+                path.display()
+            ));
+        };
+        let (tick, robots) = (u32::from_le_bytes(t), u32::from_le_bytes(n) as usize);
+        at += 8;
+        let mut positions = Vec::with_capacity(robots);
+        for _ in 0..robots {
+            let (Some(x), Some(y)) = (word(at), word(at + 4)) else {
+                return Err(format!(
+                    "{}: a record cut short at byte {at}",
+                    path.display()
+                ));
+            };
+            positions.push([f32::from_le_bytes(x), f32::from_le_bytes(y)]);
+            at += 8;
+        }
+        out.push((tick, positions));
+    }
+    Ok(out)
+}
+
+/// Appends one record to `out` in the layout [`read_positions`] reads.
+pub fn encode_positions(tick: u32, positions: &[[f32; 2]], out: &mut Vec<u8>) {
+    out.extend_from_slice(&tick.to_le_bytes());
+    out.extend_from_slice(&(positions.len() as u32).to_le_bytes());
+    for [x, y] in positions {
+        out.extend_from_slice(&x.to_le_bytes());
+        out.extend_from_slice(&y.to_le_bytes());
+    }
+}
+
+fn non_empty(s: &str) -> Option<&str> {
+    (!s.is_empty()).then_some(s)
+}
+
+fn parse_trace(path: &Path) -> Result<Vec<Row>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut rows = Vec::new();
+    for (n, line) in text.lines().enumerate().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let bad = || {
+            format!(
+                "{}: line {}: not a trace row: {line:?}",
+                path.display(),
+                n + 1
+            )
+        };
+        if f.len() != 6 {
+            return Err(bad());
+        }
+        rows.push(Row {
+            tick: f[0].parse().map_err(|_| bad())?,
+            robot: f[1].parse().map_err(|_| bad())?,
+            truth: f[2].parse().map_err(|_| bad())?,
+            estimate: non_empty(f[3])
+                .map(str::parse)
+                .transpose()
+                .map_err(|_| bad())?,
+            collided: f[4] == "1",
+            entropy: non_empty(f[5])
+                .map(str::parse)
+                .transpose()
+                .map_err(|_| bad())?,
+        });
+    }
+    Ok(rows)
+}
+
+impl Replay {
+    /// Reads `dir` (a run of `scenario` with `estimator`): its trace, its positions if
+    /// recorded, and which robots died when (`first_missing`: robot, tick).
+    pub fn read(
+        dir: &Path,
+        scenario: &Scenario,
+        estimator: Estimator,
+        first_missing: &[(u32, u32)],
+    ) -> Result<Self, String> {
+        let model = scenario.model.clone();
+        let (n, m) = (model.robots, model.cells());
+        let rows = parse_trace(&dir.join("trace.csv"))?;
+        let positions = match dir.join(POSITIONS_FILE) {
+            p if p.exists() => read_positions(&p)?,
+            _ => Vec::new(),
+        };
+        let ticks = rows.iter().map(|r| r.tick).max().unwrap_or(0);
+        let board = Board::replay(
+            m,
+            model.ring,
+            model.control.as_ref().map(|c| c.targets.clone()),
+        );
+        let mut bits = vec![vec![false; ticks as usize]; n];
+        let mut frame = TickFrame::default();
+        let mut emission = EmissionModel::new(&model);
+        let mut next_positions = positions.iter().peekable();
+        let mut shown: Option<Vec<[f32; 2]>> = None;
+        let mut missing_so_far = 0u64;
+        let mut by_tick = rows.chunk_by(|a, b| a.tick == b.tick);
+        for tick in 1..=ticks {
+            let Some(chunk) = by_tick.next() else { break };
+            frame.tick = tick;
+            frame.truth = vec![0; n];
+            frame.estimate = vec![None; n];
+            let mut entropy = (0.0, 0usize);
+            for r in chunk.iter().filter(|r| r.robot < n) {
+                frame.truth[r.robot] = r.truth;
+                frame.estimate[r.robot] = r.estimate;
+                if let Some(b) = bits[r.robot].get_mut(tick as usize - 1) {
+                    *b = r.collided;
+                }
+                if let Some(h) = r.entropy.filter(|_| r.estimate.is_some()) {
+                    entropy = (entropy.0 + h, entropy.1 + 1);
+                }
+                missing_so_far += u64::from(r.estimate.is_none());
+            }
+            frame.mean_entropy = entropy.0 / entropy.1.max(1) as f64;
+            emission.advance_to(tick);
+            frame.prediction_cell = argmax_lowest(emission.occupancy().as_slice()) as u16;
+            while let Some((t, p)) = next_positions.peek() {
+                if *t > tick {
+                    break;
+                }
+                shown = Some(p.clone());
+                next_positions.next();
+            }
+            frame.positions = shown.clone();
+            frame.dead = first_missing
+                .iter()
+                .filter(|(_, from)| *from <= tick)
+                .map(|(r, _)| *r)
+                .collect();
+            frame.lost = missing_so_far;
+            board.push(frame.clone());
+        }
+        board.finish();
+        let bits = Arc::new(bits);
+        let posterior_of: PosteriorOf = Arc::new(move |robot, tick| {
+            posterior_at(&model, estimator, bits.get(robot)?, robot, tick)
+        });
+        Ok(Self {
+            board,
+            posterior_of,
+        })
+    }
+}
+
+/// The built-in estimator's posterior after `bits[..tick]` of robot `robot`.
+fn posterior_at(
+    model: &Model,
+    estimator: Estimator,
+    bits: &[bool],
+    robot: usize,
+    tick: u32,
+) -> Option<Vec<f64>> {
+    let mut localizer = Localizer::new(model, estimator).acting_as(model, robot);
+    for (k, bit) in bits.iter().take(tick as usize).enumerate() {
+        localizer.observe(k as u32 + 1, *bit);
+    }
+    (tick >= 1).then(|| localizer.posterior().as_slice().to_vec())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn positions_survive_the_file_and_a_cut_record_is_named() {
+        let mut bytes = Vec::new();
+        encode_positions(3, &[[0.5, 1.25], [2.0, -0.0]], &mut bytes);
+        encode_positions(6, &[[1.0, 1.0], [2.0, 2.0]], &mut bytes);
+        let dir = std::env::temp_dir().join(format!("swarm-view-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(POSITIONS_FILE);
+        std::fs::write(&path, &bytes).unwrap();
+        let back = read_positions(&path).unwrap();
+        assert_eq!(back.len(), 2);
+        assert_eq!(back[0], (3, vec![[0.5, 1.25], [2.0, -0.0]]));
+        std::fs::write(&path, &bytes[..bytes.len() - 3]).unwrap();
+        assert!(read_positions(&path).unwrap_err().contains("cut short"));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
