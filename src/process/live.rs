@@ -61,6 +61,7 @@ impl Live {
             None => (None, None),
             Some(addr) => {
                 let board = Board::live(
+                    model.robots,
                     model.cells(),
                     model.ring,
                     model.control.as_ref().map(|c| c.targets.clone()),

@@ -215,16 +215,28 @@ function drawCurves() {
     ["entropy", (p) => (p.mean_entropy === null ? null : p.mean_entropy / lnM)],
     ["target", (p) => p.at_target],
   ];
+  // At most one point per pixel column: the mean of the ticks that fall in it.
+  const columns = Math.max(1, c.width - 2 * pad);
+  const perColumn = Math.max(1, Math.ceil(span / columns));
   for (const [name, get] of series) {
     g.beginPath();
-    let on = false;
+    let on = false, sum = 0, n = 0, first = 0;
+    const flush = () => {
+      if (n > 0) {
+        const k = first + (n - 1) / 2;
+        on ? g.lineTo(x(k), y(sum / n)) : g.moveTo(x(k), y(sum / n));
+        on = true;
+      }
+      sum = 0; n = 0;
+    };
     for (const p of state.points) {
       if (p.tick > upto) break;
+      if ((p.tick - 1) % perColumn === 0) { flush(); first = p.tick; }
       const v = get(p);
-      if (v === null || v === undefined) { on = false; continue; }
-      on ? g.lineTo(x(p.tick), y(v)) : g.moveTo(x(p.tick), y(v));
-      on = true;
+      if (v === null || v === undefined) { flush(); on = false; continue; }
+      sum += v; n += 1;
     }
+    flush();
     g.strokeStyle = LINES[name];
     g.stroke();
   }

@@ -111,15 +111,22 @@ pub struct Board {
     ring: bool,
     targets: Option<Vec<u16>>,
     replay: bool,
+    /// Time between two whole frames.
+    every: std::time::Duration,
     inner: Mutex<Inner>,
     watchers: AtomicUsize,
     finished: AtomicBool,
+    /// When the last whole frame was kept (live boards keep at most
+    /// [`crate::frames_per_s`] a second: a browser is never sent more).
+    kept_at: Mutex<Option<std::time::Instant>>,
 }
 
 impl Board {
-    /// A live board for a run of `cells` cells.
-    pub fn live(cells: usize, ring: bool, targets: Option<Vec<u16>>) -> Arc<Self> {
-        Arc::new(Self::new(cells, ring, targets, false))
+    /// A live board for a run of `robots` robots and `cells` cells.
+    pub fn live(robots: usize, cells: usize, ring: bool, targets: Option<Vec<u16>>) -> Arc<Self> {
+        let mut board = Self::new(cells, ring, targets, false);
+        board.every = crate::frame_interval(robots);
+        Arc::new(board)
     }
 
     /// A replay board: every tick is kept.
@@ -133,9 +140,11 @@ impl Board {
             ring,
             targets,
             replay,
+            every: crate::frame_interval(1),
             inner: Mutex::new(Inner::default()),
             watchers: AtomicUsize::new(0),
             finished: AtomicBool::new(false),
+            kept_at: Mutex::new(None),
         }
     }
 
@@ -143,14 +152,27 @@ impl Board {
     /// is a replay); otherwise [`Board::push`] is given summaries only and the run pays
     /// nothing for the view but one point per tick.
     pub fn wants_frames(&self) -> bool {
-        self.replay || self.watchers.load(Ordering::Relaxed) > 0
+        if self.replay {
+            return true;
+        }
+        if self.watchers.load(Ordering::Relaxed) == 0 {
+            return false;
+        }
+        let every = self.every;
+        let mut kept = self.kept_at.lock().unwrap_or_else(|e| e.into_inner());
+        let due = kept.is_none_or(|at| at.elapsed() >= every);
+        if due {
+            *kept = Some(std::time::Instant::now());
+        }
+        due
     }
 
-    /// Takes in a finished tick; `frame.posteriors` and `frame.positions` may be empty when
-    /// [`Board::wants_frames`] said no.
+    /// Takes in a finished tick. A live board keeps it whole only if it carries posteriors
+    /// (the producer fills them in when [`Board::wants_frames`] says so, at most ten times a
+    /// second); otherwise only its point.
     pub fn push(&self, frame: TickFrame) {
         let point = Point::of(&frame, self.cells, self.ring, self.targets.as_deref());
-        let keep = self.wants_frames();
+        let keep = !frame.truth.is_empty() && (self.replay || !frame.posteriors.is_empty());
         let mut inner = self.inner.lock().unwrap_or_else(|e| e.into_inner());
         inner.points.push(point);
         if keep {
@@ -209,15 +231,35 @@ impl Board {
     pub fn ring(&self) -> bool {
         self.ring
     }
+
+    /// Time between two frames a browser is sent.
+    pub fn frame_interval(&self) -> std::time::Duration {
+        self.every
+    }
 }
 
 /// A frame as the page reads it: per cell the true and estimated occupancy, per robot
 /// `[true cell, estimate or -1, status]` (status 0 right, 1 one cell off, 2 wrong,
 /// 3 missing, 4 dead), and the counters.
-pub fn frame_json(frame: &TickFrame, cells: usize, ring: bool) -> serde_json::Value {
+#[derive(Debug, Serialize)]
+pub struct FrameView<'a> {
+    tick: u32,
+    true_counts: Vec<u32>,
+    estimated_counts: Vec<u32>,
+    robots: Vec<[i32; 3]>,
+    positions: &'a Option<Vec<[f32; 2]>>,
+    dead: &'a [u32],
+    lost: u64,
+    late: u64,
+    rejected: u64,
+    gaps: u64,
+}
+
+/// [`FrameView`] of `frame`.
+pub fn frame_view(frame: &TickFrame, cells: usize, ring: bool) -> FrameView<'_> {
     let mut true_counts = vec![0u32; cells];
     let mut estimated_counts = vec![0u32; cells];
-    let dead: std::collections::BTreeSet<u32> = frame.dead.iter().copied().collect();
+    let mut dead = frame.dead.iter().peekable();
     let robots: Vec<[i32; 3]> = frame
         .truth
         .iter()
@@ -227,8 +269,10 @@ pub fn frame_json(frame: &TickFrame, cells: usize, ring: bool) -> serde_json::Va
             if let Some(c) = true_counts.get_mut(usize::from(*truth)) {
                 *c += 1;
             }
+            while dead.next_if(|d| (**d as usize) < i).is_some() {}
+            let is_dead = dead.next_if(|d| **d as usize == i).is_some();
             let status = match estimate {
-                _ if dead.contains(&(i as u32)) => 4,
+                _ if is_dead => 4,
                 None => 3,
                 Some(e) => {
                     if let Some(c) = estimated_counts.get_mut(usize::from(*e)) {
@@ -240,18 +284,23 @@ pub fn frame_json(frame: &TickFrame, cells: usize, ring: bool) -> serde_json::Va
             [i32::from(*truth), estimate.map_or(-1, i32::from), status]
         })
         .collect();
-    serde_json::json!({
-        "tick": frame.tick,
-        "true_counts": true_counts,
-        "estimated_counts": estimated_counts,
-        "robots": robots,
-        "positions": frame.positions,
-        "dead": frame.dead,
-        "lost": frame.lost,
-        "late": frame.late,
-        "rejected": frame.rejected,
-        "gaps": frame.gaps,
-    })
+    FrameView {
+        tick: frame.tick,
+        true_counts,
+        estimated_counts,
+        robots,
+        positions: &frame.positions,
+        dead: &frame.dead,
+        lost: frame.lost,
+        late: frame.late,
+        rejected: frame.rejected,
+        gaps: frame.gaps,
+    }
+}
+
+/// [`frame_view`] as JSON.
+pub fn frame_json(frame: &TickFrame, cells: usize, ring: bool) -> serde_json::Value {
+    serde_json::to_value(frame_view(frame, cells, ring)).expect("a frame serialises")
 }
 
 #[cfg(test)]
@@ -283,11 +332,17 @@ mod tests {
 
     #[test]
     fn the_board_keeps_whole_frames_only_while_someone_looks() {
-        let board = Board::live(10, true, None);
+        let board = Board::live(4, 10, true, None);
         board.push(frame());
         assert!(board.since(0).1.is_none(), "no browser, no frame kept");
         board.watching(true);
-        board.push(TickFrame { tick: 4, ..frame() });
+        assert!(board.wants_frames());
+        assert!(!board.wants_frames(), "at most ten whole frames a second");
+        board.push(TickFrame {
+            tick: 4,
+            posteriors: vec![0.1; 40],
+            ..frame()
+        });
         let (points, latest) = board.since(1);
         assert_eq!(points.len(), 1);
         assert_eq!(latest.unwrap().tick, 4);

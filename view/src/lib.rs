@@ -20,3 +20,15 @@ pub use layout::Layout;
 
 /// Most frames a browser is sent per second.
 pub const FRAMES_PER_S: u32 = 10;
+
+/// Frames a second for a swarm of `robots`: [`FRAMES_PER_S`] up to 200 robots, fewer for
+/// larger swarms (`2000 / N`, at least 2), since drawing a frame costs the browser in
+/// proportion to N and on a small machine the browser's CPU is the run's.
+pub fn frames_per_s(robots: usize) -> u32 {
+    (2000 / robots.max(1)).clamp(2, FRAMES_PER_S as usize) as u32
+}
+
+/// The time between two frames for a swarm of `robots`.
+pub fn frame_interval(robots: usize) -> std::time::Duration {
+    std::time::Duration::from_millis(u64::from(1000 / frames_per_s(robots)))
+}

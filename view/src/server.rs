@@ -5,7 +5,6 @@
 use std::convert::Infallible;
 use std::net::SocketAddr;
 use std::sync::Arc;
-use std::time::Duration;
 
 use axum::Router;
 use axum::extract::{Path, Query, State};
@@ -15,8 +14,7 @@ use axum::response::{Html, IntoResponse, Json, Response};
 use axum::routing::get;
 use serde::Deserialize;
 
-use crate::FRAMES_PER_S;
-use crate::board::{Board, frame_json};
+use crate::board::{Board, frame_json, frame_view};
 use crate::layout::Layout;
 
 /// The page and its script and style, compiled into the binary.
@@ -205,6 +203,14 @@ async fn robot(
     .into_response()
 }
 
+/// One event of the stream.
+#[derive(serde::Serialize)]
+struct EventData<'a> {
+    points: &'a [crate::board::Point],
+    frame: Option<crate::board::FrameView<'a>>,
+    finished: bool,
+}
+
 /// Counts a browser as looking while its stream lives.
 struct Watching(Arc<Board>);
 
@@ -229,13 +235,13 @@ struct Stream {
     done: bool,
 }
 
-/// At most [`FRAMES_PER_S`] events a second: the new points and the newest frame. What a
+/// At most [`crate::frames_per_s`] events a second: the new points and the newest frame. What a
 /// slow browser does not take in time is never queued: the next event is built from the
 /// board as it is then.
 async fn events(
     State(app): State<App>,
 ) -> Sse<impl futures_util::Stream<Item = Result<Event, Infallible>>> {
-    let mut interval = tokio::time::interval(Duration::from_millis(u64::from(1000 / FRAMES_PER_S)));
+    let mut interval = tokio::time::interval(app.board.frame_interval());
     interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let state = Stream {
         watching: Watching::new(app.board.clone()),
@@ -255,17 +261,18 @@ async fn events(
             let finished = board.is_finished();
             let (points, latest) = board.since(s.sent);
             s.sent += points.len();
-            let frame = latest.filter(|f| f.tick != s.last_tick).map(|f| {
+            let fresh = latest.filter(|f| f.tick != s.last_tick);
+            if let Some(f) = &fresh {
                 s.last_tick = f.tick;
-                frame_json(&f, cells, ring)
-            });
-            s.done = finished && points.is_empty() && frame.is_none();
-            let data = serde_json::json!({
-                "points": points,
-                "frame": frame,
-                "finished": finished,
-            });
-            Some((Ok(Event::default().data(data.to_string())), s))
+            }
+            s.done = finished && points.is_empty() && fresh.is_none();
+            let data = serde_json::to_string(&EventData {
+                points: &points,
+                frame: fresh.as_deref().map(|f| frame_view(f, cells, ring)),
+                finished,
+            })
+            .expect("an event serialises");
+            Some((Ok(Event::default().data(data)), s))
         }
     });
     Sse::new(stream).keep_alive(KeepAlive::default())
