@@ -204,16 +204,7 @@ fn plan(args: &CompareArgs) -> Result<Plan, String> {
             args.estimators, scenario.name
         ));
     }
-    let out = args.out.clone().unwrap_or_else(|| {
-        crate::output::default_out_dir(&format!("compare-{}", scenario.name), seeds[0])
-    });
-    if out.join(COMPARE_JSON).exists() {
-        return Err(format!(
-            "--out {}: holds an earlier comparison ({COMPARE_JSON}); choose another directory",
-            out.display()
-        ));
-    }
-    crate::output::check_out_dir(&out)?;
+    let out = out_dir(args, &scenario.name, seeds[0])?;
     Ok(Plan {
         base,
         scenario: args.scenario.clone(),
@@ -225,7 +216,7 @@ fn plan(args: &CompareArgs) -> Result<Plan, String> {
     })
 }
 
-const COMPARE_JSON: &str = "compare.json";
+pub(crate) const COMPARE_JSON: &str = "compare.json";
 
 pub fn run(args: CompareArgs) -> ExitCode {
     // Robots that act are compared by controller, not by estimator (they act on the
@@ -246,13 +237,47 @@ pub fn run(args: CompareArgs) -> ExitCode {
         Ok(p) => p,
         Err(e) => return bad_input(e),
     };
-    match compare(&plan, &args) {
-        Ok(comparison) => {
-            if !args.quiet {
-                say!("{}", markdown(&comparison).trim_end());
-                say!("wrote {}", plan.out.display());
+    let result = compare(&plan, &args).map(|c| {
+        let identical = c.multi_process.iter().all(|p| p.identical);
+        (markdown(&c), identical)
+    });
+    conclude(result, &plan.out, args.quiet)
+}
+
+/// The output directory of a comparison: `--out`, or `runs/compare-<scenario>-...`; one
+/// that holds an earlier comparison is refused.
+pub(crate) fn out_dir(
+    args: &CompareArgs,
+    scenario: &str,
+    first_seed: u64,
+) -> Result<PathBuf, String> {
+    let out = args.out.clone().unwrap_or_else(|| {
+        crate::output::default_out_dir(&format!("compare-{scenario}"), first_seed)
+    });
+    if out.join(COMPARE_JSON).exists() {
+        return Err(format!(
+            "--out {}: holds an earlier comparison ({COMPARE_JSON}); choose another directory",
+            out.display()
+        ));
+    }
+    crate::output::check_out_dir(&out)?;
+    Ok(out)
+}
+
+/// Prints a comparison's tables (`markdown`) unless `quiet`; exit 1 if a multi-process
+/// trace was not the in-process one (`identical` false) or the comparison failed.
+pub(crate) fn conclude(
+    result: Result<(String, bool), String>,
+    out: &Path,
+    quiet: bool,
+) -> ExitCode {
+    match result {
+        Ok((tables, identical)) => {
+            if !quiet {
+                say!("{}", tables.trim_end());
+                say!("wrote {}", out.display());
             }
-            if comparison.multi_process.iter().all(|c| c.identical) {
+            if identical {
                 ExitCode::SUCCESS
             } else {
                 say_err!("error: a multi-process trace differs from the in-process one");
@@ -391,30 +416,6 @@ fn check_processes(plan: &Plan, estimator: Estimator, seed: u64) -> Result<Proce
         .out
         .join("multi-process")
         .join(estimator.to_string().replace(':', "-"));
-    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
-    let mut cmd = Command::new(exe);
-    cmd.args(["run", "--quiet", "--scenario", &plan.scenario])
-        .args(["--seed", &seed.to_string()])
-        .args(["--estimator", &estimator.to_string()])
-        .arg("--out")
-        .arg(&dir)
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped());
-    if let Some(n) = plan.base.robots {
-        cmd.args(["--robots", &n.to_string()]);
-    }
-    if let Some(k) = plan.base.ticks {
-        cmd.args(["--ticks", &k.to_string()]);
-    }
-    let output = cmd.output().map_err(|e| e.to_string())?;
-    if !output.status.success() {
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        return Err(format!(
-            "multi-process run of {estimator}: {}",
-            stderr.lines().last().unwrap_or("failed")
-        ));
-    }
     let scenario = load(
         plan,
         Overrides {
@@ -422,24 +423,83 @@ fn check_processes(plan: &Plan, estimator: Estimator, seed: u64) -> Result<Proce
             ..plan.base
         },
     )?;
-    let (_, agg) = simulate(&scenario, seed, Some(Vec::new()))?;
-    let expected = agg
-        .into_trace()
-        .map_err(|e| e.to_string())?
-        .unwrap_or_default();
-    let actual = std::fs::read(dir.join(crate::output::TRACE))
-        .map_err(|e| format!("{}: {e}", dir.display()))?;
-    let Some(swarm_monitor::ReportFile::Monitor(report)) = swarm_monitor::ReportFile::read(&dir)
-    else {
-        return Err(format!("{}: no report of the monitor", dir.display()));
+    let run = MultiProcessRun {
+        scenario_arg: &plan.scenario,
+        robots: plan.base.robots,
+        ticks: plan.base.ticks,
+        extra: &["--estimator".into(), estimator.to_string()],
+        what: &estimator.to_string(),
     };
+    let (identical, trace_bytes, report) = run.matches(&scenario, seed, &dir)?;
     Ok(ProcessCheck {
         estimator: estimator.to_string(),
         seed,
-        identical: actual == expected,
-        trace_bytes: actual.len(),
+        identical,
+        trace_bytes,
         robot_processes: report.robot_processes as u64,
     })
+}
+
+/// A `swarm run` with robot processes, to be checked against the same run in this process.
+pub(crate) struct MultiProcessRun<'a> {
+    /// `--scenario` as the user gave it.
+    pub scenario_arg: &'a str,
+    /// `--robots`, `--ticks` as the user gave them.
+    pub robots: Option<u32>,
+    pub ticks: Option<u32>,
+    /// Further flags of the run.
+    pub extra: &'a [String],
+    /// What it is, for an error message.
+    pub what: &'a str,
+}
+
+impl MultiProcessRun<'_> {
+    /// Runs it at `seed` into `dir` and compares its trace with `scenario` simulated here:
+    /// whether they are the same bytes, the trace's length, and the run's report.
+    pub(crate) fn matches(
+        &self,
+        scenario: &Scenario,
+        seed: u64,
+        dir: &Path,
+    ) -> Result<(bool, usize, Report), String> {
+        let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+        let mut cmd = Command::new(exe);
+        cmd.args(["run", "--quiet", "--scenario", self.scenario_arg])
+            .args(["--seed", &seed.to_string()])
+            .args(self.extra)
+            .arg("--out")
+            .arg(dir)
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped());
+        if let Some(n) = self.robots {
+            cmd.args(["--robots", &n.to_string()]);
+        }
+        if let Some(k) = self.ticks {
+            cmd.args(["--ticks", &k.to_string()]);
+        }
+        let output = cmd.output().map_err(|e| e.to_string())?;
+        if !output.status.success() {
+            let stderr = String::from_utf8_lossy(&output.stderr);
+            return Err(format!(
+                "multi-process run of {}: {}",
+                self.what,
+                stderr.lines().last().unwrap_or("failed")
+            ));
+        }
+        let (_, agg) = simulate(scenario, seed, Some(Vec::new()))?;
+        let expected = agg
+            .into_trace()
+            .map_err(|e| e.to_string())?
+            .unwrap_or_default();
+        let actual = std::fs::read(dir.join(crate::output::TRACE))
+            .map_err(|e| format!("{}: {e}", dir.display()))?;
+        let Some(swarm_monitor::ReportFile::Monitor(report)) = swarm_monitor::ReportFile::read(dir)
+        else {
+            return Err(format!("{}: no report of the monitor", dir.display()));
+        };
+        Ok((actual == expected, actual.len(), *report))
+    }
 }
 
 fn write_outputs(dir: &Path, c: &Comparison) -> Result<(), String> {

@@ -5,20 +5,18 @@
 //! the largest window the delay allows) to show the traces equal the in-process ones.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode, Stdio};
+use std::process::ExitCode;
 
 use serde::Serialize;
 use swarm_config::{Controller, Occupancy, Overrides, Scenario};
 use swarm_monitor::Report;
 use swarm_monitor::control::HomeStats;
 
-use super::compare::Spread;
+use super::compare::{COMPARE_JSON, MultiProcessRun, Spread, conclude, out_dir};
 use crate::cli::CompareArgs;
 use crate::exit::bad_input;
 use crate::run::inprocess::simulate;
 use crate::run::plan::load_scenario;
-
-const COMPARE_JSON: &str = "compare.json";
 
 /// One seed: the mean fraction at target over the second half, per controller.
 #[derive(Debug, Clone, Serialize)]
@@ -67,24 +65,11 @@ pub fn run(args: &CompareArgs) -> ExitCode {
         Ok(p) => p,
         Err(e) => return bad_input(e),
     };
-    match compare(args, &seeds, &out) {
-        Ok(c) => {
-            if !args.quiet {
-                say!("{}", markdown(&c).trim_end());
-                say!("wrote {}", out.display());
-            }
-            if c.multi_process.iter().all(|p| p.identical) {
-                ExitCode::SUCCESS
-            } else {
-                say_err!("error: a multi-process trace differs from the in-process one");
-                ExitCode::FAILURE
-            }
-        }
-        Err(e) => {
-            say_err!("error: {e}");
-            ExitCode::FAILURE
-        }
-    }
+    let result = compare(args, &seeds, &out).map(|c| {
+        let identical = c.multi_process.iter().all(|p| p.identical);
+        (markdown(&c), identical)
+    });
+    conclude(result, &out, args.quiet)
 }
 
 fn overrides(args: &CompareArgs, occupancy: Occupancy) -> Overrides {
@@ -102,16 +87,7 @@ fn plan(args: &CompareArgs) -> Result<(Vec<u64>, PathBuf), String> {
         .map_err(|e| format!("--seeds {}: {e}", args.seeds))?;
     let scenario = Scenario::load(&args.scenario, overrides(args, Occupancy::Controlled))
         .map_err(|e| e.to_string())?;
-    let out = args.out.clone().unwrap_or_else(|| {
-        crate::output::default_out_dir(&format!("compare-{}", scenario.name), seeds[0])
-    });
-    if out.join(COMPARE_JSON).exists() {
-        return Err(format!(
-            "--out {}: holds an earlier comparison ({COMPARE_JSON}); choose another directory",
-            out.display()
-        ));
-    }
-    crate::output::check_out_dir(&out)?;
+    let out = out_dir(args, &scenario.name, seeds[0])?;
     Ok((seeds, out))
 }
 
@@ -239,48 +215,29 @@ fn check_processes(
     let dir = out
         .join("multi-process")
         .join(format!("{occupancy}-window{window}"));
-    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
-    let mut cmd = Command::new(exe);
-    cmd.args(["run", "--quiet", "--scenario", &args.scenario])
-        .args(["--seed", &seed.to_string()])
-        .args(["--controller", "home"])
-        .args(["--occupancy", &occupancy.to_string()])
-        .args(["--window", &window.to_string()])
-        .arg("--out")
-        .arg(&dir)
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped());
-    if let Some(n) = args.robots {
-        cmd.args(["--robots", &n.to_string()]);
-    }
-    if let Some(k) = args.ticks {
-        cmd.args(["--ticks", &k.to_string()]);
-    }
-    let output = cmd.output().map_err(|e| e.to_string())?;
-    if !output.status.success() {
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        return Err(format!(
-            "multi-process run ({occupancy}, window {window}): {}",
-            stderr.lines().last().unwrap_or("failed")
-        ));
-    }
-    let (_, agg) = simulate(scenario, seed, Some(Vec::new()))?;
-    let expected = agg
-        .into_trace()
-        .map_err(|e| e.to_string())?
-        .unwrap_or_default();
-    let actual = std::fs::read(dir.join(crate::output::TRACE))
-        .map_err(|e| format!("{}: {e}", dir.display()))?;
-    let Some(swarm_monitor::ReportFile::Monitor(report)) = swarm_monitor::ReportFile::read(&dir)
-    else {
-        return Err(format!("{}: no report of the monitor", dir.display()));
+    let extra: Vec<String> = [
+        "--controller",
+        "home",
+        "--occupancy",
+        &occupancy.to_string(),
+        "--window",
+        &window.to_string(),
+    ]
+    .map(String::from)
+    .to_vec();
+    let run = MultiProcessRun {
+        scenario_arg: &args.scenario,
+        robots: args.robots,
+        ticks: args.ticks,
+        extra: &extra,
+        what: &format!("home ({occupancy}, window {window})"),
     };
+    let (identical, _, report) = run.matches(scenario, seed, &dir)?;
     Ok(ProcessCheck {
         occupancy: occupancy.to_string(),
         window,
         seed,
-        identical: actual == expected,
+        identical,
         robot_processes: report.robot_processes as u64,
         default_actions: report.control.map_or(0, |c| c.default_actions),
     })
