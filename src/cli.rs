@@ -348,6 +348,10 @@ pub struct ModelArgs {
     /// swarm running the same controller) or open-loop (the paper's P^k mu_bar).
     #[arg(long, value_parser = parse_occupancy)]
     pub occupancy: Option<swarm_config::Occupancy>,
+    /// With --robots N: deepen the scenario's rectangle cells in proportion to N, so robots
+    /// per area stay the scenario's (`swarm run --robots 5000 --keep-density`).
+    #[arg(long)]
+    pub keep_density: bool,
 }
 
 fn parse_controller(s: &str) -> Result<swarm_config::Controller, String> {
@@ -375,6 +379,7 @@ impl ModelArgs {
             controller: self.controller,
             actuation_delay: self.actuation_delay,
             occupancy: self.occupancy,
+            keep_density: self.keep_density,
         }
     }
 }

@@ -365,4 +365,7 @@ pub struct Overrides {
     pub actuation_delay: Option<u32>,
     /// `--occupancy`.
     pub occupancy: Option<Occupancy>,
+    /// `--keep-density`: with `robots`, rectangle cells are deepened in proportion to the
+    /// swarm, so robots per area (and with it the collision model) stay the scenario's.
+    pub keep_density: bool,
 }

@@ -76,15 +76,23 @@ pub(crate) fn build(
 ) -> Result<Scenario, ConfigError> {
     let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
     let (robots, ticks) = sizes(&file, &overrides, path)?;
+    let file_robots = file.robots;
     let geometry = geometry(file.geometry, file.radius, path)?;
+    let geometry = keep_density(geometry, &overrides, file_robots, robots, path)?;
     let areas = geometry.cell_areas();
     let disc = std::f64::consts::PI * file.radius * file.radius;
     let total_area: f64 = areas.iter().sum();
     if f64::from(robots) * disc > total_area {
+        let hint = match (&geometry, overrides.robots) {
+            (Geometry::Rectangles { .. }, Some(_)) if !overrides.keep_density => {
+                "; add --keep-density to deepen the cells with the swarm (the same density)"
+            }
+            _ => "; fewer robots, a smaller radius or larger cells",
+        };
         return Err(err(
             "robots",
             format!(
-                "{robots} robots of radius {} m cover {:.3} m², more than the {:.3} m² of all cells",
+                "{robots} robots of radius {} m cover {:.3} m², more than the {:.3} m² of all cells{hint}",
                 file.radius,
                 f64::from(robots) * disc,
                 total_area
@@ -181,6 +189,49 @@ pub(crate) fn build(
         source,
         calibration_file: motion.calibration_file,
     })
+}
+
+/// `--keep-density`: rectangle cells `length * robots / file_robots` deep, so the swarm
+/// of `robots` has the scenario's density in every cell (areas grow with `N`, `P` and
+/// `mu_bar` do not change, so `phi_j = 1 - exp(-mu_j N A / |D_j|)` stays the same).
+fn keep_density(
+    geometry: Geometry,
+    overrides: &Overrides,
+    file_robots: i64,
+    robots: u32,
+    path: &Path,
+) -> Result<Geometry, ConfigError> {
+    if !overrides.keep_density {
+        return Ok(geometry);
+    }
+    let err = |problem: String| ConfigError::new(path, "--keep-density", problem);
+    if overrides.robots.is_none() {
+        return Err(err("needs --robots N: the swarm the cells grow to".into()));
+    }
+    if file_robots < 1 {
+        return Err(err(format!(
+            "the scenario's own `robots` ({file_robots}) gives no density to keep"
+        )));
+    }
+    match geometry {
+        Geometry::Rectangles { widths, length } => {
+            let deeper = length * f64::from(robots) / file_robots as f64;
+            if !is_length(deeper) {
+                return Err(err(format!(
+                    "{robots} robots need cells {deeper} m deep; at most {MAX_METRES} m"
+                )));
+            }
+            Ok(Geometry::Rectangles {
+                widths,
+                length: deeper,
+            })
+        }
+        Geometry::LoopTrack(_) => Err(err(
+            "only rectangle cells grow with the swarm; a loop track's corridors would change \
+             the walk (scale its arena in the scenario file instead)"
+                .into(),
+        )),
+    }
 }
 
 /// `robots`, `ticks` (as overridden) and `radius`.

@@ -182,3 +182,41 @@ fn the_corrected_mean_field_is_an_emission_of_markov_scenarios_only() {
         "motion.emission"
     );
 }
+
+#[test]
+fn keep_density_deepens_rectangle_cells_so_the_collision_model_stays_the_scenarios() {
+    let ring = Scenario::load("ring10", Overrides::default()).unwrap();
+    let big = Scenario::load(
+        "ring10",
+        Overrides {
+            robots: Some(4500),
+            keep_density: true,
+            ..Overrides::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(big.model.robots, 4500);
+    for (a, b) in ring.model.areas.iter().zip(&big.model.areas) {
+        assert!((b / a - 100.0).abs() < 1e-9, "{a} -> {b}");
+    }
+    let mu = ring.model.initial_vector();
+    let (phi, big_phi) = (
+        ring.model.collision_probability(&mu),
+        big.model.collision_probability(&mu),
+    );
+    assert!(
+        (phi - big_phi).amax() < 1e-12,
+        "the same density, the same phi"
+    );
+    // Without it, the swarm does not fit, and the message says what to do.
+    let e = Scenario::load(
+        "ring10",
+        Overrides {
+            robots: Some(4500),
+            ..Overrides::default()
+        },
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("--keep-density"), "{e}");
+}

@@ -8,7 +8,7 @@ mod futex;
 mod sockets;
 
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, ExitCode, Stdio};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -68,42 +68,41 @@ fn ticks_for(robots: usize, window: u32, work: u64, fixed: Option<u32>) -> u32 {
     fixed.unwrap_or_else(|| ((work / robots as u64).clamp(20, 5000) as u32).max(windows))
 }
 
-/// The control table of the closed-loop rows: ring10-home's controller and targets.
-const CLOSED_LOOP: &str = "\n[control]\ncontroller = \"home\"\ntargets = \"index mod 10\"\n";
-
-/// [`scaled_scenario`] with robots that act (`home`, targets `i mod 10`, delay 1).
-fn closed_loop_scenario(dir: &Path, robots: usize) -> Result<PathBuf, String> {
-    let open = scaled_scenario(dir, robots)?;
-    let path = dir.join(format!("ring10-home-n{robots}.toml"));
-    let text = std::fs::read_to_string(&open).map_err(|e| format!("{}: {e}", open.display()))?;
-    std::fs::write(&path, text + CLOSED_LOOP).map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(path)
+/// A bench scenario: a built-in one at N robots with `--keep-density` (cells deepened in
+/// proportion to N: ring10's density and science at any N), as `swarm run` gets it.
+#[derive(Debug, Clone, Copy)]
+struct Scaled {
+    name: &'static str,
+    robots: usize,
 }
 
-/// ring10 with `robots` robots and cells `0.2 * robots / 45` m deep: the same density.
-fn scaled_scenario(dir: &Path, robots: usize) -> Result<PathBuf, String> {
-    let text = swarm_config::scenario::BUILTIN_SCENARIOS
-        .iter()
-        .find(|(n, _)| *n == "ring10")
-        .expect("ring10 is built in")
-        .1;
-    let depth = 0.2 * robots as f64 / 45.0;
-    let scaled = text
-        .replace("length = 0.2\n", &format!("length = {depth}\n"))
-        .replace("robots = 45\n", &format!("robots = {robots}\n"))
-        .replace("name = \"ring10\"", &format!("name = \"ring10-n{robots}\""));
-    let path = dir.join(format!("ring10-n{robots}.toml"));
-    std::fs::write(&path, scaled).map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(path)
+/// The open-loop rows' scenario.
+const OPEN_LOOP: &str = "ring10";
+/// The closed-loop rows' scenario: robots that act (`home`, targets `i mod 10`, delay 1).
+const CLOSED_LOOP: &str = "ring10-home";
+
+impl Scaled {
+    /// The scenario itself, for the baselines run in this process.
+    fn load(self, ticks: u32) -> Result<Scenario, String> {
+        crate::run::plan::load_scenario(
+            self.name,
+            Overrides {
+                robots: Some(u32::try_from(self.robots).map_err(|e| e.to_string())?),
+                ticks: Some(ticks),
+                keep_density: true,
+                ..Overrides::default()
+            },
+        )
+    }
 }
 
 /// `swarm run` of the bench: quiet, no trace, seed 1, stderr kept for the error message.
-fn run_command(scenario: &Path, ticks: u32, window: u32, out: &Path) -> Result<Command, String> {
+fn run_command(scenario: Scaled, ticks: u32, window: u32, out: &Path) -> Result<Command, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let mut cmd = Command::new(exe);
     cmd.args(["run", "--quiet", "--no-trace", "--seed", "1"])
-        .arg("--scenario")
-        .arg(scenario)
+        .args(["--scenario", scenario.name, "--keep-density"])
+        .args(["--robots", &scenario.robots.to_string()])
         .args([
             "--ticks",
             &ticks.to_string(),
@@ -119,7 +118,7 @@ fn run_command(scenario: &Path, ticks: u32, window: u32, out: &Path) -> Result<C
 }
 
 fn swarm_run(
-    scenario: &Path,
+    scenario: Scaled,
     ticks: u32,
     window: u32,
     out: &Path,
@@ -159,8 +158,7 @@ fn run_outputs(out: &Path) -> Result<(Report, Option<ProcessReport>), String> {
 /// plus `swarm host`, linked by zenoh over TCP on 127.0.0.1 (each side in its own iceoryx2
 /// namespace), so each tick crosses the link twice.
 fn zenoh_run(
-    scenario: &Path,
-    robots: usize,
+    scenario: Scaled,
     ticks: u32,
     window: u32,
     out: &Path,
@@ -170,7 +168,7 @@ fn zenoh_run(
         .map_err(|e| e.to_string())?
         .port();
     let endpoint = format!("tcp/127.0.0.1:{port}");
-    let range = format!("0..{}", robots - 1);
+    let range = format!("0..{}", scenario.robots - 1);
     let main = run_command(scenario, ticks, window, out)?
         .args(["--listen", &endpoint, "--remote-robots", &range])
         .spawn()
@@ -338,19 +336,13 @@ pub fn run(args: BenchArgs) -> ExitCode {
     let mut results = Vec::new();
     for &n in &sizes {
         let ticks = ticks_for(n, 1, args.work, args.ticks);
-        let scenario_path = match scaled_scenario(&out, n) {
-            Ok(p) => p,
-            Err(e) => return bad(e),
+        let open_loop = Scaled {
+            name: OPEN_LOOP,
+            robots: n,
         };
-        let scenario = match Scenario::load(
-            scenario_path.to_str().expect("utf-8 path"),
-            Overrides {
-                ticks: Some(ticks),
-                ..Overrides::default()
-            },
-        ) {
+        let scenario = match open_loop.load(ticks) {
             Ok(s) => s,
-            Err(e) => return bad(e.to_string()),
+            Err(e) => return bad(e),
         };
         bar.set_message(format!("N = {n}: in-process"));
         let dir = out.join("runs").join(format!("n{n}-in-process"));
@@ -358,7 +350,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
         // over in tens of milliseconds, too short to time on a shared machine.
         let in_process_ticks = ticks_for(n, 1, args.work * 10, args.ticks);
         results.push(
-            match swarm_run(&scenario_path, in_process_ticks, 1, &dir, true) {
+            match swarm_run(open_loop, in_process_ticks, 1, &dir, true) {
                 Ok((report, _)) => from_report("in-process", n, 1, in_process_ticks, &report, None),
                 Err(e) => failed("in-process", n, 1, in_process_ticks, e),
             },
@@ -372,7 +364,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
             };
             bar.set_message(format!("N = {n}: iceoryx2, window {w}"));
             let dir = out.join("runs").join(format!("n{n}-iceoryx2-w{w}"));
-            results.push(match swarm_run(&scenario_path, ticks, w, &dir, false) {
+            results.push(match swarm_run(open_loop, ticks, w, &dir, false) {
                 Ok((report, processes)) => {
                     from_report("iceoryx2", n, w, ticks, &report, processes.as_ref())
                 }
@@ -399,16 +391,16 @@ pub fn run(args: BenchArgs) -> ExitCode {
             let ticks = ticks_for(n, 1, args.work, args.ticks);
             bar.set_message(format!("N = {n}: iceoryx2 closed loop, lockstep"));
             let dir = out.join("runs").join(format!("n{n}-closed-loop-w1"));
-            results.push(
-                match closed_loop_scenario(&out, n)
-                    .and_then(|path| swarm_run(&path, ticks, 1, &dir, false))
-                {
-                    Ok((report, processes)) => {
-                        from_report(CLOSED_LOOP_ROW, n, 1, ticks, &report, processes.as_ref())
-                    }
-                    Err(e) => failed(CLOSED_LOOP_ROW, n, 1, ticks, e),
-                },
-            );
+            let closed_loop = Scaled {
+                name: CLOSED_LOOP,
+                robots: n,
+            };
+            results.push(match swarm_run(closed_loop, ticks, 1, &dir, false) {
+                Ok((report, processes)) => {
+                    from_report(CLOSED_LOOP_ROW, n, 1, ticks, &report, processes.as_ref())
+                }
+                Err(e) => failed(CLOSED_LOOP_ROW, n, 1, ticks, e),
+            });
             bar.inc(1);
         }
         bar.set_message(format!("N = {n}: futex wake-up loop"));
@@ -435,15 +427,15 @@ pub fn run(args: BenchArgs) -> ExitCode {
         );
     }
     for &n in zenoh_sizes.iter().filter(|_| cfg!(feature = "zenoh")) {
-        let scenario_path = match scaled_scenario(&out, n) {
-            Ok(p) => p,
-            Err(e) => return bad(e),
+        let open_loop = Scaled {
+            name: OPEN_LOOP,
+            robots: n,
         };
         for &w in &zenoh_windows {
             let ticks = ticks_for(n, w, args.work, args.ticks);
             bar.set_message(format!("N = {n}: iceoryx2 + zenoh hop, window {w}"));
             let dir = out.join("runs").join(format!("n{n}-zenoh-w{w}"));
-            results.push(match zenoh_run(&scenario_path, n, ticks, w, &dir) {
+            results.push(match zenoh_run(open_loop, ticks, w, &dir) {
                 Ok((report, processes)) => {
                     let mut r =
                         from_report("iceoryx2+zenoh", n, w, ticks, &report, processes.as_ref());
