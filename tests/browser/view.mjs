@@ -38,16 +38,25 @@ function traceExact(dir, tick) {
   return right / scored;
 }
 
+// Clicks robot `robot` where the page drew it. The click is dispatched in the same turn of
+// the page's event loop as the dot is looked up, so a live frame arriving in between
+// cannot move the robot away from under it; where dots overlap, the page picks the nearest,
+// which may be another robot: the panel must then show that one.
 async function clickRobot(page, robot) {
-  const [x, y] = await page.evaluate((r) => {
+  const picked = await page.evaluate((r) => {
     const dot = window.swarmView.dots.find((d) => d[2] === r);
     const c = document.getElementById("world"), rect = c.getBoundingClientRect();
-    return [rect.left + dot[0] * rect.width / c.width, rect.top + dot[1] * rect.height / c.height];
+    c.dispatchEvent(new MouseEvent("click", {
+      bubbles: true,
+      clientX: rect.left + dot[0] * rect.width / c.width,
+      clientY: rect.top + dot[1] * rect.height / c.height,
+    }));
+    return window.swarmView.selected;
   }, robot);
-  await page.mouse.click(x, y);
-  await page.waitForFunction((r) => document.getElementById("robot-id").textContent === String(r), robot);
+  await page.waitForFunction((r) => document.getElementById("robot-id").textContent === String(r), picked);
   await page.waitForFunction(() => Number(document.getElementById("posterior").dataset.cells || 0) > 0);
   return page.evaluate(() => ({
+    robot: Number(document.getElementById("robot-id").textContent),
     cells: Number(document.getElementById("posterior").dataset.cells),
     info: document.getElementById("robot-info").textContent,
   }));
