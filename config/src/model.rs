@@ -197,17 +197,23 @@ impl Model {
 
     /// Signed localization error `estimate - truth`, wrapped into `(-M/2, M/2]` on a ring.
     pub fn cell_error(&self, estimate: usize, truth: usize) -> i64 {
-        let m = self.cells() as i64;
-        let raw = estimate as i64 - truth as i64;
-        if !self.ring {
-            return raw;
-        }
-        let mut e = raw.rem_euclid(m);
-        if 2 * e > m {
-            e -= m;
-        }
-        e
+        cell_error(estimate, truth, self.cells(), self.ring)
     }
+}
+
+/// Signed localization error `estimate - truth` among `cells` cells, wrapped into
+/// `(-M/2, M/2]` on a ring ([`Model::cell_error`] for callers without a model).
+pub fn cell_error(estimate: usize, truth: usize, cells: usize, ring: bool) -> i64 {
+    let m = cells as i64;
+    let raw = estimate as i64 - truth as i64;
+    if !ring {
+        return raw;
+    }
+    let mut e = raw.rem_euclid(m);
+    if 2 * e > m {
+        e -= m;
+    }
+    e
 }
 
 impl Emission {

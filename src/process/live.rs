@@ -72,7 +72,7 @@ impl Live {
             }
         };
         let latest_positions = Rc::new(RefCell::new(None));
-        let sink = Sink {
+        let mut sink = Sink {
             live_out,
             board: board.clone(),
             positions: latest_positions.clone(),
@@ -82,7 +82,6 @@ impl Live {
             targets: model.control.as_ref().map(|c| c.targets.clone()),
             last_sent: None,
         };
-        let mut sink = sink;
         agg.on_tick(move |t| sink.take(t));
         Ok(Self {
             positions_in,
@@ -132,8 +131,8 @@ impl Live {
             file.flush()
                 .map_err(|e| format!("writing {POSITIONS_FILE}: {e}"))?;
         }
-        if self.server.is_some() {
-            std::thread::sleep(Duration::from_millis(3 * 1000 / u64::from(FRAMES_PER_S)));
+        if let (Some(_), Some(board)) = (&self.server, &self.board) {
+            std::thread::sleep(3 * board.frame_interval());
         }
         Ok(())
     }

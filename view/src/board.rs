@@ -90,10 +90,10 @@ impl Point {
     }
 }
 
-/// `|estimate - truth|` in cells, wrapped on a ring.
+/// `|estimate - truth|` in cells, wrapped on a ring (`swarm_config::model::cell_error`).
 pub fn cell_distance(estimate: u16, truth: u16, cells: usize, ring: bool) -> usize {
-    let d = usize::from(estimate.abs_diff(truth));
-    if ring { d.min(cells - d) } else { d }
+    swarm_config::model::cell_error(usize::from(estimate), usize::from(truth), cells, ring)
+        .unsigned_abs() as usize
 }
 
 #[derive(Debug, Default)]
