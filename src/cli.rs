@@ -142,9 +142,10 @@ pub struct RunArgs {
     /// with --remote-robots.
     #[arg(long)]
     pub listen: Option<String>,
-    /// Robots `A..B` (inclusive) that run on another host, attached with `swarm host`.
-    #[arg(long, value_parser = parse_range)]
-    pub remote_robots: Option<IndexRange>,
+    /// Robots that run on other hosts, one range `A..B` (inclusive) per robots' host:
+    /// `15..29,30..44` is two hosts, each attached with `swarm host --robots A..B`.
+    #[arg(long, value_parser = parse_range, value_delimiter = ',')]
+    pub remote_robots: Vec<IndexRange>,
     /// End the run (exit 1) when a robots' host is lost, instead of counting its robots as
     /// lost and going on.
     #[arg(long)]
@@ -180,7 +181,7 @@ impl Default for RunArgs {
             restart_robots: false,
             no_trace: false,
             listen: None,
-            remote_robots: None,
+            remote_robots: Vec::new(),
             stop_on_host_loss: false,
             live: None,
             quiet: false,
@@ -229,6 +230,14 @@ pub struct BenchArgs {
     /// the `zenoh` feature.
     #[arg(long, default_value = "1000")]
     pub zenoh_robots: String,
+    /// Numbers of robots' hosts, each in its own network and mount namespace (needs root),
+    /// with `--hosts-robots` robots split evenly over them, at window 1 and the largest
+    /// window; '' skips them. Needs the `zenoh` feature.
+    #[arg(long, default_value = "1,2,4")]
+    pub hosts: String,
+    /// Robots of the runs across namespaces.
+    #[arg(long, default_value_t = 1000)]
+    pub hosts_robots: usize,
     /// Output directory (default runs/bench-seed1-<time>).
     #[arg(long)]
     pub out: Option<PathBuf>,

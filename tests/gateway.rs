@@ -171,7 +171,7 @@ fn with_stop_on_host_loss_losing_the_host_ends_the_run_with_a_partial_report() {
 }
 
 #[test]
-fn a_host_asking_for_robots_the_run_did_not_place_there_is_refused() {
+fn hosts_asking_for_taken_overlapping_or_local_robots_are_refused_and_missing_ones_named() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "refused");
     let endpoint = free_endpoint();
@@ -179,20 +179,79 @@ fn a_host_asking_for_robots_the_run_did_not_place_there_is_refused() {
         "run",
         "--quiet",
         "--connect-timeout",
-        "5",
+        "8",
         "--listen",
         &endpoint,
         "--remote-robots",
-        "23..44",
+        "15..29,30..44",
         "--out",
         out.to_str().unwrap(),
     ]);
-    let host = run(&["host", "--connect", &endpoint, "--robots", "20..44"]);
-    assert_eq!(host.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&host.stderr).contains("--robots 20..44"));
-    // No host ever joins: the run gives up after its connect timeout, it does not hang.
-    let (code, _) = finish(main, Duration::from_secs(30), "swarm run");
-    assert_eq!(code, Some(1));
+    let first = spawn(&[
+        "host",
+        "--quiet",
+        "--connect",
+        &endpoint,
+        "--robots",
+        "15..29",
+        "--name",
+        "lab-a",
+    ]);
+    // The first host has its share before the others ask.
+    let started = Instant::now();
+    while !children_of(first.id())
+        .iter()
+        .any(|(_, cmd)| cmd.iter().any(|a| a == "gateway"))
+    {
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "the first host never attached"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    for (robots, name, expected) in [
+        (
+            "15..29",
+            "lab-b",
+            "robots 15..29 are already host lab-a's (free shares: 30..44)",
+        ),
+        (
+            "20..35",
+            "lab-c",
+            "cut across this run's remote shares (15..29,30..44)",
+        ),
+        ("0..14", "lab-d", "robots 0..14 are not remote in this run"),
+        ("30..44", "lab-a", "host name lab-a is taken"),
+    ] {
+        let host = run(&[
+            "host",
+            "--connect",
+            &endpoint,
+            "--robots",
+            robots,
+            "--name",
+            name,
+        ]);
+        let stderr = String::from_utf8_lossy(&host.stderr);
+        assert_eq!(host.status.code(), Some(2), "{robots} as {name}: {stderr}");
+        assert!(stderr.contains(expected), "{robots} as {name}: {stderr}");
+    }
+    // No host ever takes 30..44: the run gives up after its connect timeout, naming it.
+    let (code, stderr) = finish(main, Duration::from_secs(60), "swarm run");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("refused robots' host lab-c"), "{stderr}");
+    assert!(
+        stderr.contains("no robots' host joined within 8 s for robots 30..44"),
+        "{stderr}"
+    );
+    let (host_code, _) = finish(first, Duration::from_secs(30), "the first swarm host");
+    assert_eq!(host_code, Some(1), "the host whose run gave up fails too");
+    let r = report(&out);
+    assert_eq!(r["remote_hosts"][0]["host"], "lab-a");
+    assert_eq!(r["remote_hosts"][1]["joined"], false);
+    let run = run_id(&r);
+    assert!(shm_files_of(&run).is_empty());
+    assert!(shm_files_of(&format!("{run}-lab-a")).is_empty());
 }
 
 #[test]

@@ -23,10 +23,16 @@ pub fn run(args: HostArgs) -> ExitCode {
             args.name
         ));
     }
+    use swarm_transport::gateway::{AttachError, fetch_spec};
     let timeout = Duration::from_secs_f64(args.connect_timeout);
-    let served = match swarm_transport::gateway::fetch_spec(&args.connect, timeout) {
+    let claim = swarm_wire::spec::HostClaim {
+        name: args.name.clone(),
+        robots: args.robots,
+    };
+    let served = match fetch_spec(&args.connect, &claim, timeout) {
         Ok(s) => s,
-        Err(e) => {
+        Err(AttachError::Refused(why)) => return bad_input(why),
+        Err(AttachError::Unreachable(e)) => {
             say_err!("error: {e}");
             return ExitCode::FAILURE;
         }
@@ -54,16 +60,16 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
     use crate::run::supervisor::{Options, run_site};
 
     let run = served.run.clone();
-    let remote = served
+    let share = served
         .gateway
-        .clone()
-        .ok_or_else(|| format!("the run on {} has no remote robots", args.connect))?;
-    if remote.robots != args.robots {
-        return Err(format!(
-            "--robots {}: the run on {} places robots {} on this host",
-            args.robots, args.connect, remote.robots
-        ));
-    }
+        .as_ref()
+        .and_then(|g| g.hosts.iter().find(|h| h.robots == args.robots).copied())
+        .ok_or_else(|| {
+            format!(
+                "--robots {}: the run on {} has no such remote share",
+                args.robots, args.connect
+            )
+        })?;
     let dir = tempfile::Builder::new()
         .prefix(&format!("swarm-host-{run}-{}-", args.name))
         .tempdir()
@@ -75,12 +81,12 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
         trace: false,
         log_level: args.log_level.clone().or(served.log_level.clone()),
         gateway: Some(GatewaySpec {
+            hosts: vec![share],
             side: GatewaySide::Connect {
                 endpoint: args.connect.clone(),
                 link_run: run.clone(),
                 host: args.name.clone(),
             },
-            ..remote.clone()
         }),
         ..served
     };
@@ -90,9 +96,8 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
         .map_err(|e| format!("{}: {e}", spec_path.display()))?;
     let site = Site {
         main: false,
-        shards: remote.shards.indices().collect(),
+        shards: share.shards.indices().collect(),
         robots: args.robots.indices().collect(),
-        host_label: args.name.clone(),
         stop_on_host_loss: false,
     };
     if !args.quiet {
@@ -100,7 +105,7 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
             "host {}: robots {} of run {run} (shards {})",
             args.name,
             args.robots,
-            remote.shards
+            share.shards
         );
     }
     let options = Options {

@@ -274,7 +274,7 @@ impl Heartbeat {
 struct StallWatch {
     truth_tick: u32,
     shard_tick: Vec<u32>,
-    remote: Option<swarm_wire::spec::IndexRange>,
+    remote: Option<swarm_wire::spec::GatewaySpec>,
     waiting_since: Duration,
     last_seen: (u32, u32),
     named: bool,
@@ -285,7 +285,7 @@ impl StallWatch {
         Self {
             truth_tick: 0,
             shard_tick: vec![0; spec.limits().shards() as usize],
-            remote: spec.gateway.as_ref().map(|g| g.shards),
+            remote: spec.gateway.clone(),
             waiting_since: now,
             last_seen: (0, 0),
             named: false,
@@ -314,8 +314,12 @@ impl StallWatch {
             let late: Vec<String> = (0..self.shard_tick.len() as u32)
                 .filter(|k| self.shard_tick[*k as usize] < next)
                 .map(|k| {
-                    if self.remote.is_some_and(|r| r.contains(k)) {
-                        format!("shard {k} (on the robots' host)")
+                    if let Some(robots) = self
+                        .remote
+                        .as_ref()
+                        .and_then(|g| g.share_of_shard(k).map(|share| g.hosts[share].robots))
+                    {
+                        format!("shard {k} (on the robots' host of robots {robots})")
                     } else {
                         format!("shard {k}")
                     }

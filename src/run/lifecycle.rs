@@ -73,10 +73,10 @@ pub enum Action {
     Progress { tick: u32 },
     /// Ticks flow: sample the processes' memory, files and CPU now.
     SampleResources { tick: u32 },
-    /// The robots' host joined under this name.
-    HostJoined { name: String },
-    /// The robots' host was lost from tick `tick` on.
-    HostLost { tick: u32 },
+    /// The robots' host of share `share` joined under this name.
+    HostJoined { name: String, share: u32 },
+    /// The robots' host of share `share` was lost from tick `tick` on.
+    HostLost { share: u32, tick: u32 },
     /// Log a warning.
     Warn(String),
     /// A shard rejected `count` estimates of robot `robot` for `reason`.
@@ -94,6 +94,9 @@ pub enum Outcome {
     Completed,
     /// A process the run cannot do without failed, or the run could not start.
     Failed(String),
+    /// Robots' hosts the run waits for did not join within the connect timeout (what the
+    /// user must start, in words): exit code 2, like other bad input.
+    HostsMissing(String),
     /// A signal asked the launcher to stop.
     Interrupted(i32),
 }
@@ -123,21 +126,22 @@ pub struct Lifecycle {
     sample_at: u32,
     sampled: bool,
     restarts: HashMap<u32, u32>,
-    host: Option<String>,
-    host_label: String,
+    /// Per remote share: its robots (`A..B`) and the name of its host once it joined.
+    shares: Vec<(String, Option<String>)>,
     last_tick: u32,
     outcome: Option<Outcome>,
 }
 
 impl Lifecycle {
-    /// A run of `ticks` ticks on the run's host (`main`) or a robots' host.
+    /// A run of `ticks` ticks on the run's host (`main`, whose robots' hosts run the
+    /// robot ranges `shares`) or a robots' host.
     pub fn new(
         main: bool,
         ticks: u32,
         connect_timeout: Duration,
         restart_robots: bool,
         stop_on_host_loss: bool,
-        host_label: &str,
+        shares: &[String],
     ) -> Self {
         Self {
             // A robots' host has no monitor: its gateway reports progress and the end.
@@ -153,8 +157,7 @@ impl Lifecycle {
             sample_at: ticks.div_ceil(10).clamp(1, 20),
             sampled: false,
             restarts: HashMap::new(),
-            host: None,
-            host_label: host_label.to_string(),
+            shares: shares.iter().map(|r| (r.clone(), None)).collect(),
             last_tick: 0,
             outcome: None,
         }
@@ -163,6 +166,13 @@ impl Lifecycle {
     /// How the run ended, once it has.
     pub fn outcome(&self) -> Option<&Outcome> {
         self.outcome.as_ref()
+    }
+
+    /// Share `share`'s host joined under `name`.
+    fn joined(&mut self, share: u32, name: &str) {
+        if let Some((_, host)) = self.shares.get_mut(share as usize) {
+            *host = Some(name.to_string());
+        }
     }
 
     /// Whether the lead process finished its work.
@@ -207,11 +217,13 @@ impl Lifecycle {
                 };
                 Vec::new()
             }
-            Status::HostJoined { name } if role == Role::Gateway => {
-                self.host = Some(name.clone());
-                vec![Action::HostJoined { name }]
+            Status::HostJoined { name, share } if role == Role::Gateway => {
+                self.joined(share, &name);
+                vec![Action::HostJoined { name, share }]
             }
-            Status::HostLost { tick } if role == Role::Gateway => vec![Action::HostLost { tick }],
+            Status::HostLost { share, tick } if role == Role::Gateway => {
+                vec![Action::HostLost { share, tick }]
+            }
             status => rejected(role, status).into_iter().collect(),
         }
     }
@@ -277,10 +289,23 @@ impl Lifecycle {
         }
         match self.phase {
             Phase::Connecting if now > self.connect_timeout => {
-                self.outcome.get_or_insert(Outcome::Failed(format!(
-                    "not every robot connected within {:.0} s",
-                    self.connect_timeout.as_secs_f64()
-                )));
+                let waited = self.connect_timeout.as_secs_f64();
+                let missing: Vec<&str> = self
+                    .shares
+                    .iter()
+                    .filter(|(_, name)| name.is_none())
+                    .map(|(robots, _)| robots.as_str())
+                    .collect();
+                self.outcome.get_or_insert(if missing.is_empty() {
+                    Outcome::Failed(format!("not every robot connected within {waited:.0} s"))
+                } else {
+                    Outcome::HostsMissing(format!(
+                        "no robots' host joined within {waited:.0} s for robots {} (start \
+                         `swarm host --connect <this run's endpoint> --robots A..B --name NAME` \
+                         on each, or raise --connect-timeout)",
+                        missing.join(", ")
+                    ))
+                });
             }
             Phase::Finishing { since } if now.saturating_sub(since) > LINGER => {
                 self.outcome.get_or_insert(Outcome::Completed);
@@ -298,17 +323,19 @@ impl Lifecycle {
                 }
                 actions.push(Action::Connected { robots });
             }
-            Status::HostJoined { name } if role == Role::Gateway => {
-                self.host = Some(name.clone());
-                actions.push(Action::HostJoined { name });
+            Status::HostJoined { name, share } if role == Role::Gateway => {
+                self.joined(share, &name);
+                actions.push(Action::HostJoined { name, share });
             }
-            Status::HostLost { tick } if role == Role::Gateway => {
-                actions.push(Action::HostLost { tick });
-                let name = self.host.clone().unwrap_or_else(|| "?".into());
-                let what = format!(
-                    "robots' host {name} (robots {}) was lost at tick {tick}",
-                    self.host_label
-                );
+            Status::HostLost { share, tick } if role == Role::Gateway => {
+                actions.push(Action::HostLost { share, tick });
+                let (robots, name) = self
+                    .shares
+                    .get(share as usize)
+                    .cloned()
+                    .unwrap_or_else(|| ("?".into(), None));
+                let name = name.unwrap_or_else(|| "?".into());
+                let what = format!("robots' host {name} (robots {robots}) was lost at tick {tick}");
                 if self.stop_on_host_loss {
                     self.outcome = Some(Outcome::Failed(what));
                 } else {
@@ -374,7 +401,7 @@ mod tests {
     }
 
     fn life(restart: bool) -> Lifecycle {
-        Lifecycle::new(true, 300, Duration::from_secs(60), restart, false, "")
+        Lifecycle::new(true, 300, Duration::from_secs(60), restart, false, &[])
     }
 
     fn died(role: Role) -> Event {
@@ -396,8 +423,8 @@ mod tests {
         l.on_late_status(Role::Monitor, Status::Done);
         assert!(l.lead_done());
         assert_eq!(
-            l.on_late_status(Role::Gateway, Status::HostLost { tick: 4 }),
-            vec![Action::HostLost { tick: 4 }]
+            l.on_late_status(Role::Gateway, Status::HostLost { share: 0, tick: 4 }),
+            vec![Action::HostLost { share: 0, tick: 4 }]
         );
         assert_eq!(l.outcome(), Some(&Outcome::Interrupted(2)));
     }
@@ -569,40 +596,93 @@ mod tests {
         assert_eq!(l.outcome(), Some(&Outcome::Completed));
     }
 
+    fn two_shares() -> Vec<String> {
+        vec!["15..29".into(), "30..44".into()]
+    }
+
     #[test]
     fn a_lost_host_warns_or_fails_the_run_as_asked() {
-        let mut l = Lifecycle::new(true, 300, Duration::from_secs(60), false, false, "23..44");
+        let mut l = Lifecycle::new(
+            true,
+            300,
+            Duration::from_secs(60),
+            false,
+            false,
+            &two_shares(),
+        );
         l.on(
             Event::Status(
                 Role::Gateway,
                 Status::HostJoined {
                     name: "lab3".into(),
+                    share: 1,
                 },
             ),
             secs(0),
         );
         let a = l.on(
-            Event::Status(Role::Gateway, Status::HostLost { tick: 17 }),
+            Event::Status(Role::Gateway, Status::HostLost { share: 1, tick: 17 }),
             secs(0),
         );
-        assert!(a.contains(&Action::HostLost { tick: 17 }));
+        assert!(a.contains(&Action::HostLost { share: 1, tick: 17 }));
         assert!(
-            a.iter()
-                .any(|a| matches!(a, Action::Warn(w) if w.contains("lab3")))
+            a.iter().any(
+                |a| matches!(a, Action::Warn(w) if w.contains("lab3") && w.contains("30..44"))
+            )
         );
         assert_eq!(l.outcome(), None);
 
-        let mut l = Lifecycle::new(true, 300, Duration::from_secs(60), false, true, "23..44");
+        let mut l = Lifecycle::new(
+            true,
+            300,
+            Duration::from_secs(60),
+            false,
+            true,
+            &two_shares(),
+        );
         l.on(
-            Event::Status(Role::Gateway, Status::HostLost { tick: 17 }),
+            Event::Status(Role::Gateway, Status::HostLost { share: 0, tick: 17 }),
             secs(0),
         );
-        assert!(matches!(l.outcome(), Some(Outcome::Failed(w)) if w.contains("23..44")));
+        assert!(matches!(l.outcome(), Some(Outcome::Failed(w)) if w.contains("15..29")));
+    }
+
+    #[test]
+    fn hosts_that_never_joined_are_named_when_the_connect_timeout_passes() {
+        let mut l = Lifecycle::new(
+            true,
+            300,
+            Duration::from_secs(5),
+            false,
+            false,
+            &two_shares(),
+        );
+        l.on(
+            Event::Status(
+                Role::Gateway,
+                Status::HostJoined {
+                    name: "lab1".into(),
+                    share: 0,
+                },
+            ),
+            secs(1),
+        );
+        l.on(Event::Idle, secs(6));
+        match l.outcome() {
+            Some(Outcome::HostsMissing(w)) => {
+                assert!(w.contains("robots 30..44") && !w.contains("15..29"), "{w}")
+            }
+            other => panic!("{other:?}"),
+        }
+        // Every host there, robots missing: an ordinary failure.
+        let mut l = Lifecycle::new(true, 300, Duration::from_secs(5), false, false, &[]);
+        l.on(Event::Idle, secs(6));
+        assert!(matches!(l.outcome(), Some(Outcome::Failed(_))));
     }
 
     #[test]
     fn a_robots_host_is_led_by_its_gateway_and_needs_no_connection() {
-        let mut l = Lifecycle::new(false, 300, Duration::from_secs(1), false, false, "lab2");
+        let mut l = Lifecycle::new(false, 300, Duration::from_secs(1), false, false, &[]);
         l.on(Event::Idle, secs(100));
         assert_eq!(l.outcome(), None);
         l.on(

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use swarm_config::Scenario;
-use swarm_wire::spec::{GatewaySide, GatewaySpec, IndexRange, RobotProgram};
+use swarm_wire::spec::{GatewaySide, GatewaySpec, IndexRange, RemoteShare, RobotProgram};
 use swarm_wire::{PROTOCOL_VERSION, RunSpec};
 
 use crate::cli::RunArgs;
@@ -30,16 +30,42 @@ pub struct Site {
     pub shards: Vec<u32>,
     /// The robots started here.
     pub robots: Vec<u32>,
-    /// Name of the robots' host behind the gateway, as far as it is known.
-    pub host_label: String,
     /// End the run when the robots' host is lost.
     pub stop_on_host_loss: bool,
 }
 
-/// The largest shard size `s <= upto` whose shards tile `range` exactly: its first robot
-/// starts a shard and its last ends one (or is the swarm's last robot).
-pub fn aligned_shard_size(range: IndexRange, robots: u32, upto: u32) -> Option<u32> {
-    (1..=upto).rev().find(|s| aligns(range, robots, *s))
+/// The largest shard size `s <= upto` whose shards tile every range of `ranges` exactly:
+/// each range's first robot starts a shard and its last ends one (or is the swarm's last
+/// robot).
+pub fn aligned_shard_size(ranges: &[IndexRange], robots: u32, upto: u32) -> Option<u32> {
+    (1..=upto)
+        .rev()
+        .find(|s| ranges.iter().all(|r| aligns(*r, robots, *s)))
+}
+
+/// The remote ranges as the command line writes them.
+fn join_ranges(ranges: &[IndexRange]) -> String {
+    let ranges: Vec<String> = ranges.iter().map(|r| r.to_string()).collect();
+    ranges.join(",")
+}
+
+/// Every remote range names robots of the swarm, and no two overlap.
+fn check_remote_ranges(ranges: &[IndexRange], robots: u32) -> Result<(), String> {
+    for (i, range) in ranges.iter().enumerate() {
+        if range.last >= robots {
+            return Err(format!(
+                "--remote-robots {range}: robot {} does not exist (the run has {robots}, 0..{})",
+                range.last,
+                robots - 1
+            ));
+        }
+        if let Some(other) = ranges[..i].iter().find(|o| o.overlaps(range)) {
+            return Err(format!(
+                "--remote-robots: {other} and {range} overlap; each robot runs on one host"
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn aligns(range: IndexRange, robots: u32, s: u32) -> bool {
@@ -85,47 +111,47 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         None => machine::default_shard_size(open_files),
     };
     let robots = scenario.model.robots as u32;
-    let gateway = match (&args.listen, args.remote_robots) {
-        (None, None) => None,
-        (Some(_), None) => return Err("--listen needs --remote-robots A..B".into()),
-        (None, Some(_)) => return Err("--remote-robots needs --listen <zenoh endpoint>".into()),
+    let gateway = match (&args.listen, args.remote_robots.as_slice()) {
+        (None, []) => None,
+        (Some(_), []) => return Err("--listen needs --remote-robots A..B[,C..D...]".into()),
+        (None, _) => return Err("--remote-robots needs --listen <zenoh endpoint>".into()),
         (Some(_), _) if !cfg!(feature = "zenoh") => {
             return Err(NO_ZENOH.replace("{flag}", "--listen"));
         }
-        (Some(_), Some(_)) if args.in_process => {
+        (Some(_), _) if args.in_process => {
             return Err(
                 "--remote-robots: an --in-process run has no robot processes to place".into(),
             );
         }
-        (Some(listen), Some(range)) => {
-            if range.last >= robots {
-                return Err(format!(
-                    "--remote-robots {range}: robot {} does not exist (the run has {robots}, 0..{})",
-                    range.last,
-                    robots - 1
-                ));
-            }
-            if !aligns(range, robots, shard_size) {
+        (Some(listen), ranges) => {
+            check_remote_ranges(ranges, robots)?;
+            if !ranges.iter().all(|r| aligns(*r, robots, shard_size)) {
                 shard_size = match (
                     args.shard_size,
-                    aligned_shard_size(range, robots, shard_size),
+                    aligned_shard_size(ranges, robots, shard_size),
                 ) {
                     (None, Some(s)) => s,
                     _ => {
                         return Err(format!(
-                            "--remote-robots {range}: the remote robots must fill whole shards of \
+                            "--remote-robots {}: each host's robots must fill whole shards of \
                              --shard-size {shard_size} (start at a multiple of it and end at one \
-                             or at the last robot)"
+                             or at the last robot); without --shard-size the launcher picks one",
+                            join_ranges(ranges)
                         ));
                     }
                 };
             }
             Some(GatewaySpec {
-                shards: IndexRange {
-                    first: range.first / shard_size,
-                    last: range.last / shard_size,
-                },
-                robots: range,
+                hosts: ranges
+                    .iter()
+                    .map(|range| RemoteShare {
+                        robots: *range,
+                        shards: IndexRange {
+                            first: range.first / shard_size,
+                            last: range.last / shard_size,
+                        },
+                    })
+                    .collect(),
                 side: GatewaySide::Listen {
                     endpoint: listen.clone(),
                 },
@@ -289,12 +315,11 @@ pub fn main_site(spec: &RunSpec, stop_on_host_loss: bool) -> Site {
     Site {
         main: true,
         shards: (0..limits.shards())
-            .filter(|k| !remote.is_some_and(|g| g.shards.contains(*k)))
+            .filter(|k| !remote.is_some_and(|g| g.is_remote_shard(*k)))
             .collect(),
         robots: (0..limits.robots)
-            .filter(|i| !remote.is_some_and(|g| g.robots.contains(*i)))
+            .filter(|i| !remote.is_some_and(|g| g.is_remote_robot(*i)))
             .collect(),
-        host_label: remote.map_or(String::new(), |g| g.robots.to_string()),
         stop_on_host_loss,
     }
 }
@@ -307,12 +332,30 @@ mod tests {
     fn remote_robots_get_the_largest_shard_size_that_tiles_them() {
         let range = |first, last| IndexRange { first, last };
         // Half of ring10 remote: 23..44 tiles with shards of 23.
-        assert_eq!(aligned_shard_size(range(23, 44), 45, 500), Some(23));
+        assert_eq!(aligned_shard_size(&[range(23, 44)], 45, 500), Some(23));
         // All of a thousand robots with shards of 500.
-        assert_eq!(aligned_shard_size(range(0, 999), 1000, 500), Some(500));
+        assert_eq!(aligned_shard_size(&[range(0, 999)], 1000, 500), Some(500));
         // A middle block 100..199 of 1000: shards of 100.
-        assert_eq!(aligned_shard_size(range(100, 199), 1000, 500), Some(100));
+        assert_eq!(aligned_shard_size(&[range(100, 199)], 1000, 500), Some(100));
         assert!(!aligns(range(23, 44), 45, 10));
+        // Three hosts of ring10: 15..29 and 30..44 with shards of 15.
+        assert_eq!(
+            aligned_shard_size(&[range(15, 29), range(30, 44)], 45, 500),
+            Some(15)
+        );
+        // A thousand robots over four hosts: shards of 250.
+        let quarters: Vec<_> = (0..4).map(|k| range(250 * k, 250 * k + 249)).collect();
+        assert_eq!(aligned_shard_size(&quarters, 1000, 500), Some(250));
+    }
+
+    #[test]
+    fn overlapping_or_missing_remote_robots_are_refused_naming_them() {
+        let range = |first, last| IndexRange { first, last };
+        let overlap = check_remote_ranges(&[range(15, 30), range(30, 44)], 45).unwrap_err();
+        assert!(overlap.contains("15..30 and 30..44 overlap"), "{overlap}");
+        let missing = check_remote_ranges(&[range(30, 45)], 45).unwrap_err();
+        assert!(missing.contains("robot 45 does not exist"), "{missing}");
+        assert!(check_remote_ranges(&[range(15, 29), range(30, 44)], 45).is_ok());
     }
 
     #[test]

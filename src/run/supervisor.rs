@@ -81,11 +81,11 @@ struct Supervisor {
     /// The run spec every child reads.
     spec_path: PathBuf,
     site: Site,
-    /// The robots' host behind the gateway: its name once it joined, the tick it was lost.
-    host: Option<String>,
+    /// The robots' hosts behind the gateway, one per remote share: name once it joined,
+    /// the tick it was lost.
+    remote_hosts: Vec<RemoteHost>,
     /// What the shards rejected, as they told it when they ended.
     rejected: Vec<swarm_monitor::RejectedEstimates>,
-    host_lost: Option<u32>,
     /// Hands the status lines of the processes spawned first to `status`; dropped once they
     /// are all started, so the channel ends when their readers do.
     status_tx: Option<mpsc::Sender<(Role, Status)>>,
@@ -179,10 +179,9 @@ impl Supervisor {
             shard_control: HashMap::new(),
             exe,
             spec_path: spec_path.to_path_buf(),
+            remote_hosts: remote_hosts(spec, &site),
             site,
-            host: None,
             rejected: Vec::new(),
-            host_lost: None,
             status_tx: Some(tx),
         })
     }
@@ -541,12 +540,7 @@ impl Supervisor {
         let Some(mut report) = ReportFile::read(&self.out) else {
             return;
         };
-        report.set_remote_hosts(vec![RemoteHost {
-            host: self.host.clone(),
-            robots: self.site.host_label.clone(),
-            joined: self.host.is_some(),
-            lost_from_tick: self.host_lost,
-        }]);
+        report.set_remote_hosts(self.remote_hosts.clone());
         if let Err(e) = report.write(&self.out) {
             tracing::error!("writing {}: {e}", self.out.join(output::REPORT).display());
         }
@@ -571,14 +565,18 @@ impl Supervisor {
             }
             Action::Progress { tick } => self.bar.set_position(u64::from(tick)),
             Action::SampleResources { tick } => self.sample_resources(tick),
-            Action::HostJoined { name } => {
-                tracing::info!(
-                    "robots' host {name} (robots {}) joined",
-                    self.site.host_label
-                );
-                self.host = Some(name);
+            Action::HostJoined { name, share } => {
+                if let Some(host) = self.remote_hosts.get_mut(share as usize) {
+                    tracing::info!("robots' host {name} (robots {}) joined", host.robots);
+                    host.host = Some(name);
+                    host.joined = true;
+                }
             }
-            Action::HostLost { tick } => self.host_lost = Some(tick),
+            Action::HostLost { share, tick } => {
+                if let Some(host) = self.remote_hosts.get_mut(share as usize) {
+                    host.lost_from_tick = Some(tick);
+                }
+            }
             Action::Warn(message) => tracing::warn!("{message}"),
             Action::Rejected {
                 robot,
@@ -602,7 +600,11 @@ impl Supervisor {
             self.options.connect_timeout,
             self.options.restart_robots,
             self.site.stop_on_host_loss,
-            &self.site.host_label,
+            &self
+                .remote_hosts
+                .iter()
+                .map(|h| h.robots.clone())
+                .collect::<Vec<_>>(),
         );
         if let Some(why) = startup_failure {
             life.fail(why);
@@ -699,6 +701,11 @@ impl Supervisor {
                 self.ensure_report(&f, last_tick);
                 return ExitCode::FAILURE;
             }
+            Outcome::HostsMissing(f) => {
+                tracing::error!("run failed: {f}");
+                self.ensure_report(&f, last_tick);
+                return ExitCode::from(crate::exit::BAD_INPUT);
+            }
             Outcome::Completed if !lead_done => {
                 tracing::error!("the monitor ended without finishing its report");
                 return ExitCode::FAILURE;
@@ -707,5 +714,22 @@ impl Supervisor {
         }
         tracing::info!("output in {}", self.out.display());
         ExitCode::SUCCESS
+    }
+}
+
+/// The report's `remote_hosts` before any joined: one per remote share of the run's host.
+fn remote_hosts(spec: &RunSpec, site: &Site) -> Vec<RemoteHost> {
+    match (&spec.gateway, site.main) {
+        (Some(gateway), true) => gateway
+            .hosts
+            .iter()
+            .map(|share| RemoteHost {
+                host: None,
+                robots: share.robots.to_string(),
+                joined: false,
+                lost_from_tick: None,
+            })
+            .collect(),
+        _ => Vec::new(),
     }
 }

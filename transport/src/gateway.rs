@@ -15,12 +15,12 @@
 //! away, the gateway on the run's host stands in for its robots (missing estimates, which
 //! the monitor counts as lost) and says so on its status line, and the run goes on.
 
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use swarm_wire::control::Status;
-use swarm_wire::spec::GatewaySide;
+use swarm_wire::spec::{Claims, GatewaySide, GatewaySpec, HostClaim};
 use swarm_wire::{EstimateBatchHeader, EstimateMsg, HELLO_TICK, RunSpec, bytes, keys};
 use zenoh::Wait;
 use zenoh::qos::CongestionControl;
@@ -40,7 +40,13 @@ fn zerr(context: &str) -> impl Fn(zenoh::Error) -> Error + '_ {
 
 /// A zenoh session in peer mode that listens on or connects to `endpoint` only (no
 /// multicast discovery, so two runs on one network never find each other by accident).
-pub fn open_session(endpoint: &str, listen: bool) -> Result<zenoh::Session, Error> {
+/// `lease` is how long a silent link lives: after that, zenoh closes it and the other
+/// side's liveliness tokens vanish (keep-alives go four times a lease).
+pub fn open_session(
+    endpoint: &str,
+    listen: bool,
+    lease: Duration,
+) -> Result<zenoh::Session, Error> {
     let mut config = zenoh::Config::default();
     let set = |config: &mut zenoh::Config, key: &str, value: &str| {
         config
@@ -49,6 +55,12 @@ pub fn open_session(endpoint: &str, listen: bool) -> Result<zenoh::Session, Erro
     };
     set(&mut config, "mode", "\"peer\"")?;
     set(&mut config, "scouting/multicast/enabled", "false")?;
+    set(
+        &mut config,
+        "transport/link/tx/lease",
+        &lease.as_millis().max(100).to_string(),
+    )?;
+    set(&mut config, "transport/link/tx/keep_alive", "4")?;
     let endpoints = format!("[{}]", serde_json::Value::from(endpoint));
     if listen {
         set(&mut config, "listen/endpoints", &endpoints)?;
@@ -59,6 +71,12 @@ pub fn open_session(endpoint: &str, listen: bool) -> Result<zenoh::Session, Erro
     zenoh::open(config)
         .wait()
         .map_err(|e| format!("zenoh on {endpoint}: {e}").into())
+}
+
+/// How long a silent link lives before the other side counts as gone: the run's robot
+/// deadline `D`, so that a lost robots' host is treated like a robot that stopped answering.
+pub fn link_lease(spec: &RunSpec) -> Duration {
+    Duration::from_secs_f64(spec.deadline_s)
 }
 
 /// A publisher on `key` that blocks instead of dropping when the link is congested: the
@@ -76,49 +94,89 @@ fn reliable_publisher(
 
 /// Runs the gateway of `spec` (which must have one) until the run ends: `Ok(true)` when
 /// every tick crossed, `Ok(false)` when `stop` asked it to end. `status` hears what the
-/// launcher must know (ready, the robots' host joined or was lost, progress).
+/// launcher must know (ready, a robots' host joined or was lost, progress).
 pub fn run(
     spec: &RunSpec,
     stop: StopRequested,
     status: &mut dyn FnMut(Status),
 ) -> Result<bool, Error> {
     let gateway = spec.gateway.as_ref().ok_or("the run spec has no gateway")?;
-    let shards = gateway.shards.first..gateway.shards.last + 1;
     match &gateway.side {
-        GatewaySide::Listen { endpoint } => run_side(spec, endpoint, shards, stop, status),
+        GatewaySide::Listen { endpoint } => run_side(spec, gateway, endpoint, stop, status),
         GatewaySide::Connect {
             endpoint,
             link_run,
             host,
-        } => host_side(spec, endpoint, link_run, host, shards, stop, status),
+        } => {
+            let share = gateway
+                .hosts
+                .first()
+                .ok_or("a robots' host's gateway spec names no share")?;
+            let shards = share.shards.first..share.shards.last + 1;
+            host_side(spec, endpoint, link_run, host, shards, stop, status)
+        }
     }
 }
 
-/// The gateway on the run's host.
+/// The name of the robots' host whose liveliness token `key` is (`swarm/<run>/host/<name>`).
+fn host_name(key: &str) -> String {
+    key.rsplit('/').next().unwrap_or("?").to_string()
+}
+
+/// The gateway on the run's host: it admits one robots' host per share, stands in for all
+/// their shards toward the world and the monitor, and for a lost host's robots.
 fn run_side(
     spec: &RunSpec,
+    gateway: &GatewaySpec,
     endpoint: &str,
-    shards: std::ops::Range<u32>,
     stop: StopRequested,
     status: &mut dyn FnMut(Status),
 ) -> Result<bool, Error> {
     let run = spec.run.clone();
     let limits: Limits = spec.limits();
     let ticks = spec.ticks();
-    let session = open_session(endpoint, true)?;
+    let remote = gateway.remote_shards();
+    let share_of: Vec<usize> = remote
+        .iter()
+        .map(|k| gateway.share_of_shard(*k).unwrap_or(0))
+        .collect();
+    let session = open_session(endpoint, true, link_lease(spec))?;
     let _alive = session
         .liveliness()
         .declare_token(keys::run_alive(&run))
         .wait()
         .map_err(zerr("liveliness token"))?;
-    let plan = spec.to_json();
-    let _plan = session
-        .declare_queryable(keys::plan(&run))
-        .callback(move |query| {
-            let _ = query.reply(query.key_expr().clone(), plan.clone()).wait();
-        })
-        .wait()
-        .map_err(zerr("plan queryable"))?;
+    let claims = Arc::new(Mutex::new(Claims::new(gateway)));
+    let _plan = {
+        let (plan, claims, gateway) = (spec.to_json(), claims.clone(), gateway.clone());
+        session
+            .declare_queryable(keys::plan(&run))
+            .callback(move |query| {
+                let claim = query
+                    .payload()
+                    .and_then(|p| serde_json::from_slice::<HostClaim>(&p.to_bytes()).ok());
+                let answer = match claim {
+                    None => Err(
+                        "a robots' host must say its name and robots (a `swarm host` \
+                                 of another version?)"
+                            .to_string(),
+                    ),
+                    Some(claim) => {
+                        let mut claims = claims.lock().unwrap_or_else(|p| p.into_inner());
+                        claims.admit(&gateway, &claim).map_err(|why| {
+                            tracing::warn!("refused robots' host {}: {why}", claim.name);
+                            why
+                        })
+                    }
+                };
+                let _ = match answer {
+                    Ok(_) => query.reply(query.key_expr().clone(), plan.clone()).wait(),
+                    Err(why) => query.reply_err(why).wait(),
+                };
+            })
+            .wait()
+            .map_err(zerr("plan queryable"))?
+    };
     let hosts = session
         .liveliness()
         .declare_subscriber(keys::all_hosts(&run))
@@ -129,13 +187,13 @@ fn run_side(
         .declare_subscriber(keys::all_estimates(&run))
         .wait()
         .map_err(zerr("estimates subscriber"))?;
-    let batches = StandInBatches::create(&run, shards.clone(), limits)?;
+    let batches = StandInBatches::create(&run, &remote, limits)?;
     // Per remote shard, the highest tick whose bits went onto the link.
-    let sent: Arc<Vec<AtomicU32>> = Arc::new(shards.clone().map(|_| AtomicU32::new(0)).collect());
+    let sent: Arc<Vec<AtomicU32>> = Arc::new(remote.iter().map(|_| AtomicU32::new(0)).collect());
     let done = Arc::new(AtomicBool::new(false));
 
     let mut down = Vec::new();
-    for shard in shards.clone() {
+    for (i, shard) in remote.iter().copied().enumerate() {
         let (session, run, sent, done, stop) = (
             session.clone(),
             run.clone(),
@@ -143,12 +201,11 @@ fn run_side(
             done.clone(),
             stop.clone(),
         );
-        let first = shards.start;
         down.push(std::thread::spawn(move || -> Result<(), Error> {
             let ports = StandInBits::create(&run, shard, limits)?;
             let publisher = reliable_publisher(&session, keys::bits(&run, shard))?;
             let mut buf = Vec::new();
-            let slot = &sent[(shard - first) as usize];
+            let slot = &sent[i];
             while slot.load(Ordering::Acquire) < ticks && !done.load(Ordering::Acquire) {
                 if stop() {
                     return Ok(());
@@ -171,11 +228,11 @@ fn run_side(
     }
     status(Status::Ready);
 
-    let count = shards.len();
-    // Per shard: the last tick whose batch reached the monitor, and whether its hello did.
-    let mut answered = vec![0u32; count];
-    let mut helloed = vec![false; count];
-    let mut lost = false;
+    // Per remote shard: the last tick whose batch reached the monitor, and whether its
+    // hello did; per share: whether its host is lost.
+    let mut answered = vec![0u32; remote.len()];
+    let mut helloed = vec![false; remote.len()];
+    let mut lost = vec![false; gateway.hosts.len()];
     let mut batch = Vec::new();
     let result = loop {
         if stop() {
@@ -193,56 +250,87 @@ fn run_side(
             }
         }
         while let Ok(Some(sample)) = hosts.try_recv() {
-            let name = sample
-                .key_expr()
-                .as_str()
-                .rsplit('/')
-                .next()
-                .unwrap_or("?")
-                .to_string();
+            let name = host_name(sample.key_expr().as_str());
+            let share = claims
+                .lock()
+                .unwrap_or_else(|p| p.into_inner())
+                .share_of(&name);
+            let Some(share) = share else {
+                tracing::warn!(
+                    "robots' host {name} is on the link but was not admitted to this run"
+                );
+                continue;
+            };
+            let robots = gateway.hosts[share].robots;
             match sample.kind() {
+                SampleKind::Put if lost[share] => tracing::warn!(
+                    "robots' host {name} (robots {robots}) is back after it was counted lost; \
+                     its robots stay lost"
+                ),
                 SampleKind::Put => {
-                    tracing::info!("robots' host {name} joined");
-                    status(Status::HostJoined { name });
+                    tracing::info!("robots' host {name} (robots {robots}) joined");
+                    status(Status::HostJoined {
+                        name,
+                        share: share as u32,
+                    });
                 }
-                SampleKind::Delete if !lost => {
-                    lost = true;
-                    let from = answered.iter().min().copied().unwrap_or(0) + 1;
-                    tracing::warn!("robots' host {name} is gone from tick {from} on");
-                    status(Status::HostLost { tick: from });
+                SampleKind::Delete if !lost[share] => {
+                    lost[share] = true;
+                    let from = (0..remote.len())
+                        .filter(|i| share_of[*i] == share)
+                        .map(|i| answered[i])
+                        .min()
+                        .unwrap_or(0)
+                        + 1;
+                    tracing::warn!(
+                        "robots' host {name} (robots {robots}) is gone from tick {from} on"
+                    );
+                    status(Status::HostLost {
+                        share: share as u32,
+                        tick: from,
+                    });
                 }
                 SampleKind::Delete => {}
             }
         }
-        if lost {
-            // Stand in for every tick the world has sent and no one will answer.
-            for (i, shard) in shards.clone().enumerate() {
-                let robots = limits.shard_robots(shard);
-                if !helloed[i] {
-                    batch.clear();
-                    batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, HELLO_TICK)));
-                    batches.publish(EstimateBatchHeader::new(HELLO_TICK, shard, 0), &batch)?;
-                    helloed[i] = true;
-                }
-                let through = sent[i].load(Ordering::Acquire);
-                while answered[i] < through {
-                    let tick = answered[i] + 1;
-                    batch.clear();
-                    batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, tick)));
-                    batches.publish(EstimateBatchHeader::new(tick, shard, 0), &batch)?;
-                    answered[i] = tick;
-                }
+        // Stand in for every tick the world has sent a lost host and no one will answer.
+        for (i, shard) in remote.iter().copied().enumerate() {
+            if !lost[share_of[i]] {
+                continue;
             }
-            std::thread::sleep(Duration::from_millis(1));
-            continue;
+            let robots = limits.shard_robots(shard);
+            if !helloed[i] {
+                batch.clear();
+                batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, HELLO_TICK)));
+                batches.publish(EstimateBatchHeader::new(HELLO_TICK, shard, 0), &batch)?;
+                helloed[i] = true;
+            }
+            let through = sent[i].load(Ordering::Acquire);
+            while answered[i] < through {
+                let tick = answered[i] + 1;
+                batch.clear();
+                batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, tick)));
+                batches.publish(EstimateBatchHeader::new(tick, shard, 0), &batch)?;
+                answered[i] = tick;
+            }
         }
-        match estimates.recv_timeout(Duration::from_millis(50)) {
+        let wait = if lost.iter().any(|l| *l) {
+            Duration::from_millis(1)
+        } else {
+            Duration::from_millis(50)
+        };
+        match estimates.recv_timeout(wait) {
             Ok(Some(sample)) => {
                 let payload = sample.payload().to_bytes();
                 let h = bytes::decode_batch(&payload, &mut batch)?;
-                // Refuses a shard that is not remote, so the index below is in range.
+                let Some(i) = remote.iter().position(|k| *k == h.shard) else {
+                    break Err(format!("a batch of shard {}, which is not remote", h.shard).into());
+                };
+                // A lost host's late batches: its robots are stood in for already.
+                if lost[share_of[i]] {
+                    continue;
+                }
                 batches.publish(h, &batch)?;
-                let i = (h.shard - shards.start) as usize;
                 if h.tick == HELLO_TICK {
                     helloed[i] = true;
                 } else {
@@ -274,17 +362,29 @@ fn host_side(
     let run = link_run.to_string();
     let limits = spec.limits();
     let ticks = spec.ticks();
-    let session = open_session(endpoint, false)?;
+    let session = open_session(endpoint, false, link_lease(spec))?;
     let runs = session
         .liveliness()
         .declare_subscriber(keys::run_alive(&run))
         .history(true)
         .wait()
         .map_err(zerr("run liveliness"))?;
-    let bits_in = session
-        .declare_subscriber(keys::all_bits(&run))
-        .wait()
-        .map_err(zerr("bits subscriber"))?;
+    // Only this host's shards' bits cross to it, each shard's in order, into one queue.
+    let (bits_tx, bits_rx) = std::sync::mpsc::channel();
+    let mut bits_in = Vec::new();
+    for shard in shards.clone() {
+        let tx = bits_tx.clone();
+        bits_in.push(
+            session
+                .declare_subscriber(keys::bits(&run, shard))
+                .callback(move |sample| {
+                    let _ = tx.send((shard, sample.payload().to_bytes().into_owned()));
+                })
+                .wait()
+                .map_err(zerr("bits subscriber"))?,
+        );
+    }
+    drop(bits_tx);
     let mut publishers = Vec::new();
     for shard in shards.clone() {
         publishers.push(reliable_publisher(&session, keys::estimates(&run, shard))?);
@@ -297,19 +397,12 @@ fn host_side(
         std::thread::spawn(move || -> Result<(), Error> {
             let ports = HostBits::create(&local, shards.clone(), limits)?;
             while !done.load(Ordering::Acquire) && !stop() {
-                let Some(sample) = bits_in
-                    .recv_timeout(POLL)
-                    .map_err(|e| format!("bits from the link: {e}"))?
-                else {
-                    continue;
+                let (shard, payload) = match bits_rx.recv_timeout(POLL) {
+                    Ok(bits) => bits,
+                    Err(std::sync::mpsc::RecvTimeoutError::Timeout) => continue,
+                    Err(e) => return Err(format!("bits from the link: {e}").into()),
                 };
-                let payload = sample.payload().to_bytes();
                 let (h, bits) = bytes::decode_bits(&payload)?;
-                let shard = shard_of(sample.key_expr().as_str())
-                    .ok_or_else(|| format!("bits on {}", sample.key_expr()))?;
-                if !shards.contains(&shard) {
-                    continue;
-                }
                 if !ports.send(shard, h, bits)? {
                     return Err(
                         format!("tick {}: no local shard {shard} took its bits", h.tick).into(),
@@ -343,11 +436,19 @@ fn host_side(
         if down.is_finished() {
             break Err("the bits thread ended early".into());
         }
+        let mut run_gone = false;
         while let Ok(Some(sample)) = runs.try_recv() {
             match sample.kind() {
                 SampleKind::Put => run_seen = true,
-                SampleKind::Delete => return Err("the run's host is gone".into()),
+                SampleKind::Delete => run_gone = true,
             }
+        }
+        if run_gone {
+            break Err(format!(
+                "the link to the run's host is gone (silent for {:.1} s, the link lease)",
+                link_lease(spec).as_secs_f64()
+            )
+            .into());
         }
         if !run_seen && started.elapsed() > Duration::from_secs(30) {
             break Err(format!("no run {run} on the link").into());
@@ -382,47 +483,66 @@ fn host_side(
     result
 }
 
-/// `k` of `swarm/<run>/shard/<k>/bits`.
-fn shard_of(key: &str) -> Option<u32> {
-    let mut parts = key.rsplit('/');
-    parts.next()?;
-    parts.next()?.parse().ok()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn shard_numbers_come_from_the_key() {
-        assert_eq!(shard_of(&keys::bits("abc", 12)), Some(12));
-        assert_eq!(shard_of("swarm/abc/run"), None);
+    fn a_hosts_name_comes_from_its_liveliness_key() {
+        assert_eq!(host_name(&keys::host("abc", "lab-2")), "lab-2");
     }
 }
 
-/// Asks `endpoint` for the spec of the run listening there until one answers or `timeout`
-/// passes (what `swarm host` does first).
-pub fn fetch_spec(endpoint: &str, timeout: Duration) -> Result<RunSpec, String> {
-    let session = open_session(endpoint, false).map_err(|e| e.to_string())?;
+/// Why `swarm host` could not get its part of a run.
+#[derive(Debug)]
+pub enum AttachError {
+    /// No run answered, or the link failed.
+    Unreachable(String),
+    /// The run answered and refused the claim (why, in the run's words).
+    Refused(String),
+}
+
+/// Asks `endpoint` for the spec of the run listening there, claiming `claim`'s robots,
+/// until the run answers or `timeout` passes (what `swarm host` does first).
+pub fn fetch_spec(
+    endpoint: &str,
+    claim: &HostClaim,
+    timeout: Duration,
+) -> Result<RunSpec, AttachError> {
+    let unreachable = |e: String| AttachError::Unreachable(e);
+    let session = open_session(endpoint, false, Duration::from_secs(10))
+        .map_err(|e| unreachable(e.to_string()))?;
+    let asked = serde_json::to_vec(claim).map_err(|e| unreachable(e.to_string()))?;
     let deadline = Instant::now() + timeout;
     while Instant::now() < deadline {
         let replies = session
             .get(keys::ANY_PLAN)
+            .payload(asked.clone())
             .timeout(Duration::from_secs(1))
             .wait()
-            .map_err(|e| format!("asking {endpoint} for its run: {e}"))?;
-        while let Ok(reply) = replies.recv() {
-            if let Ok(sample) = reply.result() {
-                let text = String::from_utf8_lossy(&sample.payload().to_bytes()).into_owned();
-                return RunSpec::from_json(&text).map_err(|e| {
-                    format!("the run on {endpoint} sent a spec this swarm cannot use: {e}")
-                });
+            .map_err(|e| unreachable(format!("asking {endpoint} for its run: {e}")))?;
+        if let Ok(reply) = replies.recv() {
+            match reply.result() {
+                Ok(sample) => {
+                    let text = String::from_utf8_lossy(&sample.payload().to_bytes()).into_owned();
+                    return RunSpec::from_json(&text).map_err(|e| {
+                        unreachable(format!(
+                            "the run on {endpoint} sent a spec this swarm cannot use: {e}"
+                        ))
+                    });
+                }
+                Err(refusal) => {
+                    let why = String::from_utf8_lossy(&refusal.payload().to_bytes()).into_owned();
+                    return Err(AttachError::Refused(format!(
+                        "the run on {endpoint} refused this host: {why}"
+                    )));
+                }
             }
         }
         std::thread::sleep(Duration::from_millis(200));
     }
-    Err(format!(
+    Err(unreachable(format!(
         "no run answered on {endpoint} within {:.0} s (start it with `swarm run --listen {endpoint} --remote-robots ...`)",
         timeout.as_secs_f64()
-    ))
+    )))
 }

@@ -57,23 +57,23 @@ impl StandInBits {
 /// monitor, and the monitor's wake-up notifier.
 pub struct StandInBatches {
     _node: Node<Ipc>,
-    first_shard: u32,
+    shards: Vec<u32>,
     batches: Vec<Publisher<Ipc, [EstimateMsg], EstimateBatchHeader>>,
     monitor_wake: Notifier<Ipc>,
 }
 
 impl StandInBatches {
-    /// Stands in for `shards` toward the monitor of run `run`.
-    pub fn create(run: &str, shards: std::ops::Range<u32>, limits: Limits) -> Result<Self> {
+    /// Stands in for `shards` (of every robots' host) toward the monitor of run `run`.
+    pub fn create(run: &str, shards: &[u32], limits: Limits) -> Result<Self> {
         let node = node(run, "gateway-batches")?;
         let mut batches = Vec::new();
-        for shard in shards.clone() {
-            batches.push(batch_publisher(&node, run, shard, limits)?);
+        for shard in shards {
+            batches.push(batch_publisher(&node, run, *shard, limits)?);
         }
         let monitor_wake = monitor_notifier(&node, run, limits)?;
         Ok(Self {
             _node: node,
-            first_shard: shards.start,
+            shards: shards.to_vec(),
             batches,
             monitor_wake,
         })
@@ -81,7 +81,11 @@ impl StandInBatches {
 
     /// Publishes shard `header.shard`'s batch to the monitor and wakes it.
     pub fn publish(&self, header: EstimateBatchHeader, batch: &[EstimateMsg]) -> Result<()> {
-        let publisher = of_shard(&self.batches, self.first_shard, header.shard)
+        let publisher = self
+            .shards
+            .iter()
+            .position(|k| *k == header.shard)
+            .map(|i| &self.batches[i])
             .ok_or_else(|| format!("a batch of shard {}, which is not remote", header.shard))?;
         publish_batch_on(publisher, &self.monitor_wake, header, batch)
     }

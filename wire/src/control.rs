@@ -22,13 +22,19 @@ pub enum Status {
     },
     /// Finished its work and wrote its output.
     Done,
-    /// (gateway) the robots' host of this name joined over the link.
+    /// (gateway) the robots' host of this name joined over the link to run share `share`
+    /// (an index into the gateway spec's `hosts`).
     HostJoined {
         /// The host's name.
         name: String,
+        /// Its share of the swarm.
+        share: u32,
     },
-    /// (gateway) the robots' host is gone; its robots' estimates are missing from this tick.
+    /// (gateway) the robots' host of share `share` is gone; its robots' estimates are
+    /// missing from this tick.
     HostLost {
+        /// Its share of the swarm.
+        share: u32,
         /// First tick without their estimates.
         tick: u32,
     },
@@ -91,8 +97,9 @@ mod tests {
             Status::Done,
             Status::HostJoined {
                 name: "lab-2".into(),
+                share: 1,
             },
-            Status::HostLost { tick: 17 },
+            Status::HostLost { share: 1, tick: 17 },
             Status::Stalled {
                 role: "shard 3".into(),
                 tick: 9,

@@ -134,12 +134,133 @@ pub mod env {
 /// What a host's gateway bridges.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct GatewaySpec {
-    /// The shards whose robots are on the other side of the link.
-    pub shards: IndexRange,
-    /// The robots of those shards.
-    pub robots: IndexRange,
+    /// The shares of the swarm that run on robots' hosts, one host each: on the run's host
+    /// every share, on a robots' host its own one.
+    pub hosts: Vec<RemoteShare>,
     /// Which side of the link this host is.
     pub side: GatewaySide,
+}
+
+/// The robots one robots' host runs, and the shards they fill.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RemoteShare {
+    /// The robots, as given to `swarm run --remote-robots`.
+    pub robots: IndexRange,
+    /// The shards those robots fill exactly.
+    pub shards: IndexRange,
+}
+
+impl GatewaySpec {
+    /// Whether shard `shard` runs on some robots' host.
+    pub fn is_remote_shard(&self, shard: u32) -> bool {
+        self.share_of_shard(shard).is_some()
+    }
+
+    /// Whether robot `robot` runs on some robots' host.
+    pub fn is_remote_robot(&self, robot: u32) -> bool {
+        self.hosts.iter().any(|h| h.robots.contains(robot))
+    }
+
+    /// The index in [`Self::hosts`] of the share that holds shard `shard`.
+    pub fn share_of_shard(&self, shard: u32) -> Option<usize> {
+        self.hosts.iter().position(|h| h.shards.contains(shard))
+    }
+
+    /// Every remote shard, share by share.
+    pub fn remote_shards(&self) -> Vec<u32> {
+        self.hosts.iter().flat_map(|h| h.shards.indices()).collect()
+    }
+
+    /// The shares' robot ranges as the command line writes them: `15..29,30..44`.
+    pub fn robot_ranges(&self) -> String {
+        let ranges: Vec<String> = self.hosts.iter().map(|h| h.robots.to_string()).collect();
+        ranges.join(",")
+    }
+}
+
+/// What `swarm host` asks the run for when it attaches: to run `robots` under `name`.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct HostClaim {
+    /// The host's name (`swarm host --name`).
+    pub name: String,
+    /// The robots it asks for (`swarm host --robots`).
+    pub robots: IndexRange,
+}
+
+/// Which robots' host has taken each share of a run: what the run's gateway admits by.
+#[derive(Debug, Clone, Default)]
+pub struct Claims {
+    taken: Vec<Option<String>>,
+}
+
+impl Claims {
+    /// No share taken yet.
+    pub fn new(gateway: &GatewaySpec) -> Self {
+        Self {
+            taken: vec![None; gateway.hosts.len()],
+        }
+    }
+
+    /// The host that took share `share`, if one did.
+    pub fn host(&self, share: usize) -> Option<&str> {
+        self.taken.get(share).and_then(|t| t.as_deref())
+    }
+
+    /// The share host `name` took.
+    pub fn share_of(&self, name: &str) -> Option<usize> {
+        self.taken.iter().position(|t| t.as_deref() == Some(name))
+    }
+
+    /// Admits `claim` to the share whose robots it names exactly, and returns that share;
+    /// a host asking again under the same name gets the same share. Refused, with what to
+    /// do instead: robots that are not one of the shares (not remote at all, or cutting
+    /// across shares), a share another host has taken, a name another share's host has.
+    pub fn admit(&mut self, gateway: &GatewaySpec, claim: &HostClaim) -> Result<usize, String> {
+        let asked = claim.robots;
+        let shares = gateway.robot_ranges();
+        let Some(share) = gateway.hosts.iter().position(|h| h.robots == asked) else {
+            return Err(if gateway.hosts.iter().any(|h| h.robots.overlaps(&asked)) {
+                format!(
+                    "robots {asked} cut across this run's remote shares ({shares}); a host \
+                     runs exactly one of them"
+                )
+            } else {
+                format!("robots {asked} are not remote in this run (its remote shares: {shares})")
+            });
+        };
+        if let Some(other) = self.share_of(&claim.name).filter(|s| *s != share) {
+            return Err(format!(
+                "host name {} is taken by the host of robots {}; give this host another --name",
+                claim.name, gateway.hosts[other].robots
+            ));
+        }
+        match &self.taken[share] {
+            Some(holder) if *holder != claim.name => Err(format!(
+                "robots {asked} are already host {holder}'s (free shares: {})",
+                self.free(gateway)
+            )),
+            _ => {
+                self.taken[share] = Some(claim.name.clone());
+                Ok(share)
+            }
+        }
+    }
+
+    /// The robot ranges no host has taken yet, `A..B,C..D` (`none` when all are).
+    pub fn free(&self, gateway: &GatewaySpec) -> String {
+        let free: Vec<String> = gateway
+            .hosts
+            .iter()
+            .zip(&self.taken)
+            .filter(|(_, t)| t.is_none())
+            .map(|(h, _)| h.robots.to_string())
+            .collect();
+        if free.is_empty() {
+            "none".into()
+        } else {
+            free.join(",")
+        }
+    }
 }
 
 /// The two ends of a zenoh link.
@@ -180,6 +301,11 @@ impl IndexRange {
     /// Whether `i` is in the range.
     pub fn contains(&self, i: u32) -> bool {
         (self.first..=self.last).contains(&i)
+    }
+
+    /// Whether the two ranges share an index.
+    pub fn overlaps(&self, other: &IndexRange) -> bool {
+        self.first <= other.last && other.first <= self.last
     }
 
     /// How many indices it holds.
@@ -350,6 +476,70 @@ mod tests {
             live: None,
             positions_every: 0,
         }
+    }
+
+    fn range(first: u32, last: u32) -> IndexRange {
+        IndexRange { first, last }
+    }
+
+    fn three_shares() -> GatewaySpec {
+        GatewaySpec {
+            hosts: vec![
+                RemoteShare {
+                    robots: range(15, 29),
+                    shards: range(1, 1),
+                },
+                RemoteShare {
+                    robots: range(30, 44),
+                    shards: range(2, 2),
+                },
+            ],
+            side: GatewaySide::Listen {
+                endpoint: "tcp/127.0.0.1:7447".into(),
+            },
+        }
+    }
+
+    fn claim(name: &str, first: u32, last: u32) -> HostClaim {
+        HostClaim {
+            name: name.into(),
+            robots: range(first, last),
+        }
+    }
+
+    #[test]
+    fn a_host_is_admitted_to_the_share_it_names_and_again_under_the_same_name() {
+        let g = three_shares();
+        let mut claims = Claims::new(&g);
+        assert_eq!(claims.admit(&g, &claim("lab2", 30, 44)), Ok(1));
+        assert_eq!(claims.admit(&g, &claim("lab2", 30, 44)), Ok(1));
+        assert_eq!(claims.free(&g), "15..29");
+        assert_eq!(claims.admit(&g, &claim("lab1", 15, 29)), Ok(0));
+        assert_eq!(claims.free(&g), "none");
+        assert_eq!(claims.host(0), Some("lab1"));
+        assert_eq!(claims.share_of("lab2"), Some(1));
+    }
+
+    #[test]
+    fn overlapping_unknown_and_taken_claims_are_refused_saying_what_is_free() {
+        let g = three_shares();
+        let mut claims = Claims::new(&g);
+        claims.admit(&g, &claim("lab1", 15, 29)).unwrap();
+        let taken = claims.admit(&g, &claim("lab9", 15, 29)).unwrap_err();
+        assert!(
+            taken.contains("already host lab1's") && taken.contains("30..44"),
+            "{taken}"
+        );
+        let across = claims.admit(&g, &claim("lab9", 20, 35)).unwrap_err();
+        assert!(
+            across.contains("cut across") && across.contains("15..29,30..44"),
+            "{across}"
+        );
+        let local = claims.admit(&g, &claim("lab9", 0, 14)).unwrap_err();
+        assert!(local.contains("not remote"), "{local}");
+        let name = claims.admit(&g, &claim("lab1", 30, 44)).unwrap_err();
+        assert!(name.contains("another --name"), "{name}");
+        assert_eq!(claims.free(&g), "30..44", "a refusal takes nothing");
     }
 
     #[test]

@@ -154,43 +154,86 @@ fn run_outputs(out: &Path) -> Result<(Report, Option<ProcessReport>), String> {
     Ok((report, processes))
 }
 
-/// The same run with every robot on a second "host" on this machine: `swarm run --listen`
-/// plus `swarm host`, linked by zenoh over TCP on 127.0.0.1 (each side in its own iceoryx2
-/// namespace), so each tick crosses the link twice.
+/// Robot ranges `A..B` that split `robots` evenly over `hosts` (the last takes the rest).
+fn split_evenly(robots: usize, hosts: usize) -> Vec<String> {
+    let share = robots / hosts;
+    (0..hosts)
+        .map(|k| {
+            let last = if k + 1 == hosts { robots } else { (k + 1) * share };
+            format!("{}..{}", k * share, last - 1)
+        })
+        .collect()
+}
+
+/// The same run with every robot on robots' hosts linked by zenoh over TCP: one second
+/// "host" on 127.0.0.1 (`lab` = `None`; each side in its own iceoryx2 namespace), or the
+/// hosts of `lab`, each in its own network and mount namespace, the robots split evenly.
+/// Each tick crosses the link twice.
 fn zenoh_run(
     scenario: Scaled,
     ticks: u32,
     window: u32,
     out: &Path,
+    lab: Option<&swarm_netlab::Lab>,
 ) -> Result<(Report, Option<ProcessReport>), String> {
-    let port = std::net::TcpListener::bind("127.0.0.1:0")
-        .and_then(|l| l.local_addr())
-        .map_err(|e| e.to_string())?
-        .port();
-    let endpoint = format!("tcp/127.0.0.1:{port}");
-    let range = format!("0..{}", scenario.robots - 1);
-    let main = run_command(scenario, ticks, window, out)?
-        .args(["--listen", &endpoint, "--remote-robots", &range])
-        .spawn()
-        .map_err(|e| e.to_string())?;
+    let endpoint = match lab {
+        Some(lab) => format!("tcp/{}:7447", lab.run_address()),
+        None => {
+            let port = std::net::TcpListener::bind("127.0.0.1:0")
+                .and_then(|l| l.local_addr())
+                .map_err(|e| e.to_string())?
+                .port();
+            format!("tcp/127.0.0.1:{port}")
+        }
+    };
+    let ranges = split_evenly(scenario.robots, lab.map_or(1, |l| l.hosts()));
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
-    let host = Command::new(&exe)
-        .args([
+    let mut main = run_command(scenario, ticks, window, out)?;
+    main.args(["--listen", &endpoint, "--remote-robots", &ranges.join(",")]);
+    if let Some(lab) = lab {
+        main = lab.run_command(&exe, main.get_args());
+        main.stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped());
+    }
+    let main = main.spawn().map_err(|e| e.to_string())?;
+    let mut hosts = Vec::new();
+    for (k, range) in ranges.iter().enumerate() {
+        let name = format!("bench{k}");
+        let args = [
             "host",
             "--quiet",
             "--connect",
             &endpoint,
             "--robots",
-            &range,
-        ])
-        .args(["--name", "bench"])
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .output()
-        .map_err(|e| e.to_string())?;
+            range,
+            "--name",
+            &name,
+        ];
+        let mut host = match lab {
+            Some(lab) => lab.host_command(k, &exe, args, &out.join(format!("host{k}-shm-left"))),
+            None => {
+                let mut cmd = Command::new(&exe);
+                cmd.args(args);
+                cmd
+            }
+        };
+        hosts.push(
+            host.stdin(Stdio::null())
+                .stdout(Stdio::null())
+                .stderr(Stdio::piped())
+                .spawn()
+                .map_err(|e| e.to_string())?,
+        );
+    }
+    let mut outputs = Vec::new();
+    for (k, host) in hosts.into_iter().enumerate() {
+        let o = host.wait_with_output().map_err(|e| e.to_string())?;
+        outputs.push((format!("host {k}"), o));
+    }
     let main = main.wait_with_output().map_err(|e| e.to_string())?;
-    for (what, o) in [("run", &main), ("host", &host)] {
+    outputs.push(("run".into(), main));
+    for (what, o) in &outputs {
         if !o.status.success() {
             return Err(format!("{what}: {}", last_error_line(o)));
         }
@@ -310,8 +353,22 @@ pub fn run(args: BenchArgs) -> ExitCode {
     // W = 1 and the largest window, where batching shows.
     let mut zenoh_windows = vec![1];
     zenoh_windows.extend(windows.iter().copied().filter(|w| *w > 1).max());
+    let host_counts: Vec<usize> = if args.hosts.trim().is_empty() {
+        Vec::new()
+    } else {
+        match parse_counts(&args.hosts) {
+            Ok(v) if v.iter().all(|k| (1..=args.hosts_robots).contains(k)) => v,
+            Ok(_) => {
+                return bad(format!(
+                    "--hosts {}: between 1 and --hosts-robots ({}) hosts",
+                    args.hosts, args.hosts_robots
+                ));
+            }
+            Err(e) => return bad(format!("--hosts {}: {e}", args.hosts)),
+        }
+    };
     let zenoh_runs = if cfg!(feature = "zenoh") {
-        (zenoh_sizes.len() * zenoh_windows.len()) as u64
+        ((zenoh_sizes.len() + host_counts.len()) * zenoh_windows.len()) as u64
     } else {
         0
     };
@@ -426,19 +483,46 @@ pub fn run(args: BenchArgs) -> ExitCode {
                 .to_string(),
         );
     }
-    for &n in zenoh_sizes.iter().filter(|_| cfg!(feature = "zenoh")) {
+    // Loopback rows (a second "host" on 127.0.0.1), then rows across namespaces.
+    let mut placements: Vec<(usize, Option<usize>)> = zenoh_sizes
+        .iter()
+        .filter(|_| cfg!(feature = "zenoh"))
+        .map(|n| (*n, None))
+        .collect();
+    if cfg!(feature = "zenoh") && !host_counts.is_empty() {
+        match swarm_netlab::Lab::available() {
+            Ok(()) => placements.extend(host_counts.iter().map(|k| (args.hosts_robots, Some(*k)))),
+            Err(why) => notes.push(format!("no rows across namespaces: {why}")),
+        }
+    }
+    for (n, hosts) in placements {
         let open_loop = Scaled {
             name: OPEN_LOOP,
             robots: n,
         };
+        let transport = match hosts {
+            None => "iceoryx2+zenoh".to_string(),
+            Some(1) => "iceoryx2+zenoh, 1 host (netns)".to_string(),
+            Some(k) => format!("iceoryx2+zenoh, {k} hosts (netns)"),
+        };
         for &w in &zenoh_windows {
             let ticks = ticks_for(n, w, args.work, args.ticks);
-            bar.set_message(format!("N = {n}: iceoryx2 + zenoh hop, window {w}"));
-            let dir = out.join("runs").join(format!("n{n}-zenoh-w{w}"));
-            results.push(match zenoh_run(open_loop, ticks, w, &dir) {
+            bar.set_message(format!("N = {n}: {transport}, window {w}"));
+            let dir = out.join("runs").join(match hosts {
+                None => format!("n{n}-zenoh-w{w}"),
+                Some(k) => format!("n{n}-zenoh-{k}hosts-w{w}"),
+            });
+            let lab = match hosts.map(swarm_netlab::Lab::new).transpose() {
+                Ok(lab) => lab,
+                Err(e) => {
+                    results.push(failed(&transport, n, w, ticks, e));
+                    bar.inc(1);
+                    continue;
+                }
+            };
+            results.push(match zenoh_run(open_loop, ticks, w, &dir, lab.as_ref()) {
                 Ok((report, processes)) => {
-                    let mut r =
-                        from_report("iceoryx2+zenoh", n, w, ticks, &report, processes.as_ref());
+                    let mut r = from_report(&transport, n, w, ticks, &report, processes.as_ref());
                     // The robots and shards run under `swarm host`, which this run's
                     // process accounting does not see.
                     r.cpu_s_robots = None;
@@ -450,7 +534,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
                     r.shard_fds_max = None;
                     r
                 }
-                Err(e) => failed("iceoryx2+zenoh", n, w, ticks, e),
+                Err(e) => failed(&transport, n, w, ticks, e),
             });
             bar.inc(1);
         }
