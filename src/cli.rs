@@ -62,6 +62,20 @@ pub enum Command {
     /// [process] A shard relaying for a group of robots (spawned by `swarm run`).
     #[command(hide = true)]
     Shard(ShardArgs),
+    /// [process] The iceoryx2 event floor of `swarm bench`: forked robots woken through
+    /// events only; prints robot updates per second.
+    #[command(hide = true)]
+    EventFloor(EventFloorArgs),
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct EventFloorArgs {
+    /// Robot processes.
+    #[arg(long)]
+    pub robots: u32,
+    /// Lockstep ticks.
+    #[arg(long)]
+    pub ticks: u32,
 }
 
 impl Default for Command {
@@ -79,6 +93,7 @@ impl Command {
                 | Command::Monitor(_)
                 | Command::Shard(_)
                 | Command::Gateway(_)
+                | Command::EventFloor(_)
         )
     }
 }

@@ -18,6 +18,10 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
         "40",
         "--zenoh-robots",
         "20",
+        "--hosts",
+        "2",
+        "--hosts-robots",
+        "20",
         "--out",
         out.to_str().unwrap(),
     ]);
@@ -25,9 +29,36 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
         serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap();
     let results = json["results"].as_array().unwrap();
     // Per N: in-process, iceoryx2 and sockets at two windows, the closed loop (lockstep),
-    // futex; with the gateway built in, 20 robots behind it at windows 1 and 4.
+    // the event floor, futex; with the gateway built in, 20 robots behind it at windows 1
+    // and 4, on 127.0.0.1 and split over two hosts in namespaces of their own.
     let zenoh = if cfg!(feature = "zenoh") { 2 } else { 0 };
-    assert_eq!(results.len(), 2 * (1 + 2 * 2 + 1 + 1) + zenoh);
+    let namespaces = swarm_netlab::Lab::available();
+    let hosts = if cfg!(feature = "zenoh") && namespaces.is_ok() {
+        2
+    } else {
+        0
+    };
+    assert_eq!(results.len(), 2 * (1 + 2 * 2 + 1 + 1 + 1) + zenoh + hosts);
+    let floor: Vec<_> = results
+        .iter()
+        .filter(|r| r["transport"] == "iceoryx2 events only (floor)")
+        .collect();
+    assert_eq!(floor.len(), 2);
+    assert!(
+        floor
+            .iter()
+            .all(|r| r["robot_updates_per_s"].as_f64().unwrap() > 0.0)
+    );
+    if hosts > 0 {
+        let split: Vec<_> = results
+            .iter()
+            .filter(|r| r["transport"] == "iceoryx2+zenoh, 2 hosts (netns)")
+            .collect();
+        assert_eq!(split.len(), 2);
+        assert!(split.iter().all(|r| r["robots"] == 20 && r["lost"] == 0));
+    } else if let Err(why) = namespaces {
+        eprintln!("no bench rows across namespaces here: {why}");
+    }
     let closed: Vec<_> = results
         .iter()
         .filter(|r| r["transport"] == "iceoryx2 closed loop (home)")

@@ -72,7 +72,7 @@ fn start_host(lab: &Lab, tmp: &Path, k: usize, robots: &str) -> (Child, PathBuf)
         "--name",
         &name,
     ];
-    (piped(lab.host_command(k, &swarm_bin(), &args, &left)), left)
+    (piped(lab.host_command(k, &swarm_bin(), args, &left)), left)
 }
 
 /// The all-local ring10 trace for the run's arguments `extra`.
@@ -203,6 +203,27 @@ fn a_delayed_lossy_link_still_gives_the_all_local_trace() {
 /// The link lease: the run's deadline `--deadline`, as the tests below set it.
 const LEASE_S: f64 = 2.0;
 
+/// Seconds since midnight UTC of `t`.
+fn seconds_of_day(t: std::time::SystemTime) -> f64 {
+    let since = t.duration_since(std::time::UNIX_EPOCH).unwrap();
+    (since.as_secs() % 86_400) as f64 + f64::from(since.subsec_micros()) * 1e-6
+}
+
+/// Seconds since midnight UTC of a log line's timestamp (`2026-12-17T17:25:13.585520Z`).
+fn logged_at(line: &str) -> f64 {
+    let time = line
+        .split_whitespace()
+        .next()
+        .and_then(|stamp| stamp.split('T').nth(1))
+        .unwrap_or_else(|| panic!("no timestamp in {line}"));
+    let parts: Vec<f64> = time
+        .trim_end_matches('Z')
+        .split(':')
+        .map(|p| p.parse().unwrap())
+        .collect();
+    parts[0] * 3600.0 + parts[1] * 60.0 + parts[2]
+}
+
 #[test]
 fn a_link_taken_down_is_reported_within_the_lease_and_its_robots_count_as_lost() {
     let Some(lab) = lab(2) else { return };
@@ -220,6 +241,7 @@ fn a_link_taken_down_is_reported_within_the_lease_and_its_robots_count_as_lost()
     wait_for_trace(&out, 200_000);
     lab.set_link(1, false).unwrap();
     let down = Instant::now();
+    let down_at = seconds_of_day(std::time::SystemTime::now());
     let (code, err) = finish(cut, Duration::from_secs(60), "the cut-off swarm host");
     let noticed = down.elapsed().as_secs_f64();
     eprintln!("the cut-off host noticed after {noticed:.2} s (lease {LEASE_S} s)");
@@ -235,9 +257,15 @@ fn a_link_taken_down_is_reported_within_the_lease_and_its_robots_count_as_lost()
     assert_host_left_nothing(&kept_left);
     let (code, err) = finish(run, Duration::from_secs(120), "swarm run");
     assert_eq!(code, Some(0), "{err}");
+    let warning = err
+        .lines()
+        .find(|l| l.contains("robots' host lab1 (robots 30..44) was lost at tick"))
+        .unwrap_or_else(|| panic!("the run names the host: {err}"));
+    let seen = logged_at(warning) - down_at;
+    eprintln!("the run warned {seen:.2} s after the link went down (lease {LEASE_S} s)");
     assert!(
-        err.contains("robots' host lab1 (robots 30..44) was lost at tick"),
-        "the run names the host: {err}"
+        seen > 0.0 && seen < 2.0 * LEASE_S + 1.0,
+        "warned after {seen:.1} s"
     );
 
     let r = report(&out);

@@ -21,6 +21,13 @@ use std::sync::atomic::{AtomicU32, Ordering};
 /// The lab's subnet: the run's side is `.1`, robots' host `k` is `.(k + 2)`.
 const SUBNET: &str = "10.88.0";
 
+/// A name no other lab or probe of this process uses: the pid and a counter.
+fn unique_id() -> String {
+    static NEXT: AtomicU32 = AtomicU32::new(0);
+    let n = NEXT.fetch_add(1, Ordering::Relaxed);
+    format!("{:05x}{n:x}", std::process::id() & 0xfffff)
+}
+
 /// A run's namespace and its robots' hosts' namespaces, linked by a bridge.
 #[derive(Debug)]
 pub struct Lab {
@@ -86,7 +93,7 @@ impl Lab {
     /// Whether this machine lets a process make hosts of their own; `Err` says why not
     /// (not root, no iproute2, namespaces refused).
     pub fn available() -> Result<(), String> {
-        let probe = format!("swprobe{}", std::process::id());
+        let probe = format!("swprobe{}", unique_id());
         sh("ip", &["netns", "add", &probe])
             .map_err(|e| format!("network namespaces are not available here: {e}"))?;
         let mounts = sh(
@@ -110,10 +117,10 @@ impl Lab {
 
     /// A run namespace and `hosts` robots' hosts, each linked to the run's bridge.
     pub fn new(hosts: usize) -> Result<Self, String> {
-        static NEXT: AtomicU32 = AtomicU32::new(0);
-        let n = NEXT.fetch_add(1, Ordering::Relaxed);
-        let id = format!("{:05x}{n:x}", std::process::id() & 0xfffff);
-        let lab = Self { id, hosts };
+        let lab = Self {
+            id: unique_id(),
+            hosts,
+        };
         lab.build()?;
         Ok(lab)
     }

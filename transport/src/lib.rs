@@ -15,6 +15,7 @@ pub use swarm_wire::Limits;
 
 mod channels;
 pub mod cleanup;
+pub mod floor;
 #[cfg(feature = "zenoh")]
 pub mod gateway;
 mod monitor;

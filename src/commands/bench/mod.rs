@@ -76,6 +76,12 @@ struct Scaled {
     robots: usize,
 }
 
+/// The row of the iceoryx2 event floor ([`swarm_transport::floor`]).
+const EVENT_FLOOR_ROW: &str = "iceoryx2 events only (floor)";
+/// Files the event floor's world holds per robot (its event service's files and the
+/// notifier's connection): 5,014 at N = 1,000.
+const FLOOR_FDS_PER_ROBOT: u64 = 5;
+
 /// The open-loop rows' scenario.
 const OPEN_LOOP: &str = "ring10";
 /// The closed-loop rows' scenario: robots that act (`home`, targets `i mod 10`, delay 1).
@@ -154,12 +160,52 @@ fn run_outputs(out: &Path) -> Result<(Report, Option<ProcessReport>), String> {
     Ok((report, processes))
 }
 
+/// `swarm event-floor`: [`swarm_transport::floor`] in a fresh, single-threaded process (it
+/// forks the robots), in a run namespace of its own that is removed afterwards; prints
+/// the robot updates per second on stdout.
+pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
+    crate::run::machine::raise_open_file_limit();
+    let run = crate::run::plan::new_run_id();
+    let result = swarm_transport::floor::events_only_lockstep(&run, args.robots, args.ticks);
+    let _ = swarm_transport::cleanup::remove_run(&run);
+    match result {
+        Ok(rate) => {
+            println!("{rate}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => crate::exit::fail("event floor", e),
+    }
+}
+
+/// The event floor of `robots` robots over `ticks` lockstep ticks, from `swarm
+/// event-floor` in a process of its own.
+fn event_floor_run(robots: usize, ticks: u32) -> Result<f64, String> {
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let output = Command::new(exe)
+        .args(["event-floor", "--robots", &robots.to_string()])
+        .args(["--ticks", &ticks.to_string()])
+        .stdin(Stdio::null())
+        .output()
+        .map_err(|e| e.to_string())?;
+    if !output.status.success() {
+        return Err(last_error_line(&output));
+    }
+    String::from_utf8_lossy(&output.stdout)
+        .trim()
+        .parse()
+        .map_err(|e| format!("event floor: {e}"))
+}
+
 /// Robot ranges `A..B` that split `robots` evenly over `hosts` (the last takes the rest).
 fn split_evenly(robots: usize, hosts: usize) -> Vec<String> {
     let share = robots / hosts;
     (0..hosts)
         .map(|k| {
-            let last = if k + 1 == hosts { robots } else { (k + 1) * share };
+            let last = if k + 1 == hosts {
+                robots
+            } else {
+                (k + 1) * share
+            };
             format!("{}..{}", k * share, last - 1)
         })
         .collect()
@@ -372,7 +418,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
     } else {
         0
     };
-    let per_size = 2 + 2 * windows.len() as u64;
+    let per_size = 3 + 2 * windows.len() as u64;
     let closed_loop_runs = sizes
         .iter()
         .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS)
@@ -391,6 +437,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
             .progress_chars("=> "),
     );
     let mut results = Vec::new();
+    let mut notes = Vec::new();
     for &n in &sizes {
         let ticks = ticks_for(n, 1, args.work, args.ticks);
         let open_loop = Scaled {
@@ -460,6 +507,30 @@ pub fn run(args: BenchArgs) -> ExitCode {
             });
             bar.inc(1);
         }
+        bar.set_message(format!("N = {n}: iceoryx2 events only (floor)"));
+        let floor_fds = n as u64 * FLOOR_FDS_PER_ROBOT + 256;
+        let open_files = crate::run::machine::open_file_limit();
+        if floor_fds > open_files {
+            notes.push(format!(
+                "no event floor at N = {n}: its one world process holds about \
+                 {FLOOR_FDS_PER_ROBOT} files per robot ({floor_fds}), more than the open-file \
+                 limit {open_files}"
+            ));
+        } else {
+            results.push(match event_floor_run(n, ticks) {
+                Ok(rate) => TransportResult {
+                    transport: EVENT_FLOOR_ROW.into(),
+                    robots: n,
+                    window: 1,
+                    ticks,
+                    robot_updates_per_s: rate,
+                    ticks_per_s: rate / n as f64,
+                    ..TransportResult::default()
+                },
+                Err(e) => failed(EVENT_FLOOR_ROW, n, 1, ticks, e),
+            });
+        }
+        bar.inc(1);
         bar.set_message(format!("N = {n}: futex wake-up loop"));
         results.push(match futex::run(n, ticks) {
             Ok(rate) => TransportResult {
@@ -475,7 +546,6 @@ pub fn run(args: BenchArgs) -> ExitCode {
         });
         bar.inc(1);
     }
-    let mut notes = Vec::new();
     if !cfg!(feature = "zenoh") && !zenoh_sizes.is_empty() {
         notes.push(
             "no zenoh hop: this swarm was built without the `zenoh` feature \
@@ -596,6 +666,7 @@ fn markdown(results: &[TransportResult]) -> String {
         "start-up s",
         "robot-updates/s",
         "vs sockets W=1",
+        "of event floor",
         "of futex limit",
         "latency p50 / p99 µs",
         "CPU s world / monitor / shards / robots",
@@ -636,6 +707,7 @@ fn markdown(results: &[TransportResult]) -> String {
             },
             rate,
             ratio(same_n("unix-sockets", 1)),
+            ratio(same_n(EVENT_FLOOR_ROW, 1)),
             ratio(same_n("futex-limit", 1)),
             if r.latency_us_p50 > 0.0 {
                 format!("{:.0} / {:.0}", r.latency_us_p50, r.latency_us_p99)
