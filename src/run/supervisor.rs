@@ -615,6 +615,17 @@ impl Supervisor {
                 self.suspend_with_children();
             }
             if self.children.is_empty() && self.stop.signal().is_none() {
+                // Every process has exited, but their last status lines (the monitor's
+                // `done`) may still be in the reader threads: take them in first, or a
+                // loaded machine turns a finished run into "ended without finishing".
+                for reader in self.readers.drain(..) {
+                    let _ = reader.join();
+                }
+                while let Ok((role, status)) = self.status.try_recv() {
+                    for action in life.on(Event::Status(role, status), started.elapsed()) {
+                        self.apply(action);
+                    }
+                }
                 life.all_exited();
                 break;
             }
