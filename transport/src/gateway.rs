@@ -228,17 +228,19 @@ fn run_side(
     }
     status(Status::Ready);
 
-    // Per remote shard: the last tick whose batch reached the monitor, and whether its
-    // hello did; per share: whether its host is lost.
-    let mut answered = vec![0u32; remote.len()];
-    let mut helloed = vec![false; remote.len()];
-    let mut lost = vec![false; gateway.hosts.len()];
+    let mut answers = Answers {
+        remote: remote.clone(),
+        share_of: share_of.clone(),
+        answered: vec![0; remote.len()],
+        helloed: vec![false; remote.len()],
+        lost: vec![false; gateway.hosts.len()],
+    };
     let mut batch = Vec::new();
     let result = loop {
         if stop() {
             break Ok(false);
         }
-        if answered.iter().all(|t| *t >= ticks) {
+        if answers.answered.iter().all(|t| *t >= ticks) {
             break Ok(true);
         }
         if let Some(t) = down.iter().position(|d| d.is_finished()) {
@@ -256,14 +258,12 @@ fn run_side(
                 .unwrap_or_else(|p| p.into_inner())
                 .share_of(&name);
             let Some(share) = share else {
-                tracing::warn!(
-                    "robots' host {name} is on the link but was not admitted to this run"
-                );
+                tracing::warn!("robots' host {name} is on the link but was not admitted to this run");
                 continue;
             };
             let robots = gateway.hosts[share].robots;
             match sample.kind() {
-                SampleKind::Put if lost[share] => tracing::warn!(
+                SampleKind::Put if answers.lost[share] => tracing::warn!(
                     "robots' host {name} (robots {robots}) is back after it was counted lost; \
                      its robots stay lost"
                 ),
@@ -274,14 +274,18 @@ fn run_side(
                         share: share as u32,
                     });
                 }
-                SampleKind::Delete if !lost[share] => {
-                    lost[share] = true;
-                    let from = (0..remote.len())
-                        .filter(|i| share_of[*i] == share)
-                        .map(|i| answered[i])
-                        .min()
-                        .unwrap_or(0)
-                        + 1;
+                SampleKind::Delete if !answers.lost[share] => {
+                    // What the host sent before it left is still queued: take it first. A
+                    // host that has answered every tick finished; it is not lost.
+                    while let Ok(Some(sample)) = estimates.try_recv() {
+                        answers.take(&sample.payload().to_bytes(), &mut batch, &batches)?;
+                    }
+                    if answers.share_done(share, ticks) {
+                        tracing::info!("robots' host {name} (robots {robots}) finished");
+                        continue;
+                    }
+                    answers.lost[share] = true;
+                    let from = answers.first_unanswered(share);
                     tracing::warn!(
                         "robots' host {name} (robots {robots}) is gone from tick {from} on"
                     );
@@ -295,48 +299,32 @@ fn run_side(
         }
         // Stand in for every tick the world has sent a lost host and no one will answer.
         for (i, shard) in remote.iter().copied().enumerate() {
-            if !lost[share_of[i]] {
+            if !answers.lost[share_of[i]] {
                 continue;
             }
             let robots = limits.shard_robots(shard);
-            if !helloed[i] {
+            if !answers.helloed[i] {
                 batch.clear();
                 batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, HELLO_TICK)));
                 batches.publish(EstimateBatchHeader::new(HELLO_TICK, shard, 0), &batch)?;
-                helloed[i] = true;
+                answers.helloed[i] = true;
             }
             let through = sent[i].load(Ordering::Acquire);
-            while answered[i] < through {
-                let tick = answered[i] + 1;
+            while answers.answered[i] < through {
+                let tick = answers.answered[i] + 1;
                 batch.clear();
                 batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, tick)));
                 batches.publish(EstimateBatchHeader::new(tick, shard, 0), &batch)?;
-                answered[i] = tick;
+                answers.answered[i] = tick;
             }
         }
-        let wait = if lost.iter().any(|l| *l) {
+        let wait = if answers.lost.iter().any(|l| *l) {
             Duration::from_millis(1)
         } else {
             Duration::from_millis(50)
         };
         match estimates.recv_timeout(wait) {
-            Ok(Some(sample)) => {
-                let payload = sample.payload().to_bytes();
-                let h = bytes::decode_batch(&payload, &mut batch)?;
-                let Some(i) = remote.iter().position(|k| *k == h.shard) else {
-                    break Err(format!("a batch of shard {}, which is not remote", h.shard).into());
-                };
-                // A lost host's late batches: its robots are stood in for already.
-                if lost[share_of[i]] {
-                    continue;
-                }
-                batches.publish(h, &batch)?;
-                if h.tick == HELLO_TICK {
-                    helloed[i] = true;
-                } else {
-                    answered[i] = h.tick;
-                }
-            }
+            Ok(Some(sample)) => answers.take(&sample.payload().to_bytes(), &mut batch, &batches)?,
             Ok(None) => {}
             Err(e) => break Err(format!("estimates from the link: {e}").into()),
         }
@@ -346,6 +334,65 @@ fn run_side(
         let _ = handle.join();
     }
     result
+}
+
+/// What the run's gateway knows of each remote shard's answers (index `i` of
+/// `remote`) and of each share's host.
+struct Answers {
+    remote: Vec<u32>,
+    share_of: Vec<usize>,
+    /// The last tick whose batch reached the monitor.
+    answered: Vec<u32>,
+    /// Whether the shard's hello reached the monitor.
+    helloed: Vec<bool>,
+    /// Per share: its host is gone and its robots are stood in for.
+    lost: Vec<bool>,
+}
+
+impl Answers {
+    /// Hands the monitor one batch from the link, unless its host is counted lost (its
+    /// robots are stood in for already).
+    fn take(
+        &mut self,
+        payload: &[u8],
+        batch: &mut Vec<EstimateMsg>,
+        batches: &StandInBatches,
+    ) -> Result<(), Error> {
+        let h = bytes::decode_batch(payload, batch)?;
+        let i = self
+            .remote
+            .iter()
+            .position(|k| *k == h.shard)
+            .ok_or_else(|| format!("a batch of shard {}, which is not remote", h.shard))?;
+        if self.lost[self.share_of[i]] {
+            return Ok(());
+        }
+        batches.publish(h, batch)?;
+        if h.tick == HELLO_TICK {
+            self.helloed[i] = true;
+        } else {
+            self.answered[i] = h.tick;
+        }
+        Ok(())
+    }
+
+    fn shards_of(&self, share: usize) -> impl Iterator<Item = usize> + '_ {
+        (0..self.remote.len()).filter(move |i| self.share_of[*i] == share)
+    }
+
+    /// Whether share `share` answered every one of `ticks` ticks.
+    fn share_done(&self, share: usize, ticks: u32) -> bool {
+        self.shards_of(share).all(|i| self.answered[i] >= ticks)
+    }
+
+    /// The first tick share `share` has not answered on every shard.
+    fn first_unanswered(&self, share: usize) -> u32 {
+        self.shards_of(share)
+            .map(|i| self.answered[i])
+            .min()
+            .unwrap_or(0)
+            + 1
+    }
 }
 
 /// The gateway on a robots' host.
@@ -425,16 +472,11 @@ fn host_side(
     let mut reported = 0;
     let mut buf = Vec::new();
     let mut run_seen = false;
+    let mut finished_at: Option<Instant> = None;
     let started = Instant::now();
     let result = loop {
         if stop() {
             break Ok(false);
-        }
-        if forwarded.iter().all(|t| *t >= ticks) {
-            break Ok(true);
-        }
-        if down.is_finished() {
-            break Err("the bits thread ended early".into());
         }
         let mut run_gone = false;
         while let Ok(Some(sample)) = runs.try_recv() {
@@ -442,6 +484,20 @@ fn host_side(
                 SampleKind::Put => run_seen = true,
                 SampleKind::Delete => run_gone = true,
             }
+        }
+        if forwarded.iter().all(|t| *t >= ticks) {
+            // Every batch is on its way: stay on the link until the run, which leaves once
+            // it has them all, is gone (or a lease has passed), so that closing this
+            // session cannot cut off the last of them.
+            let finished = *finished_at.get_or_insert_with(Instant::now);
+            if run_gone || finished.elapsed() > link_lease(spec) {
+                break Ok(true);
+            }
+            std::thread::sleep(Duration::from_millis(5));
+            continue;
+        }
+        if down.is_finished() {
+            break Err("the bits thread ended early".into());
         }
         if run_gone {
             break Err(format!(
@@ -486,6 +542,23 @@ fn host_side(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_share_is_done_only_when_each_of_its_shards_answered_every_tick() {
+        // Shards 1 and 2 are share 0, shard 3 is share 1.
+        let mut answers = Answers {
+            remote: vec![1, 2, 3],
+            share_of: vec![0, 0, 1],
+            answered: vec![300, 299, 300],
+            helloed: vec![true; 3],
+            lost: vec![false; 2],
+        };
+        assert!(!answers.share_done(0, 300));
+        assert_eq!(answers.first_unanswered(0), 300);
+        assert!(answers.share_done(1, 300));
+        answers.answered[1] = 300;
+        assert!(answers.share_done(0, 300));
+    }
 
     #[test]
     fn a_hosts_name_comes_from_its_liveliness_key() {
