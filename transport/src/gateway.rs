@@ -258,7 +258,9 @@ fn run_side(
                 .unwrap_or_else(|p| p.into_inner())
                 .share_of(&name);
             let Some(share) = share else {
-                tracing::warn!("robots' host {name} is on the link but was not admitted to this run");
+                tracing::warn!(
+                    "robots' host {name} is on the link but was not admitted to this run"
+                );
                 continue;
             };
             let robots = gateway.hosts[share].robots;
