@@ -196,6 +196,28 @@ fn event_floor_run(robots: usize, ticks: u32) -> Result<f64, String> {
         .map_err(|e| format!("event floor: {e}"))
 }
 
+/// The row of a lockstep measurement that yields only a rate (the event floor, the futex
+/// limit).
+fn lockstep_rate(
+    transport: &str,
+    robots: usize,
+    ticks: u32,
+    rate: Result<f64, String>,
+) -> TransportResult {
+    match rate {
+        Ok(rate) => TransportResult {
+            transport: transport.into(),
+            robots,
+            window: 1,
+            ticks,
+            robot_updates_per_s: rate,
+            ticks_per_s: rate / robots as f64,
+            ..TransportResult::default()
+        },
+        Err(e) => failed(transport, robots, 1, ticks, e),
+    }
+}
+
 /// Robot ranges `A..B` that split `robots` evenly over `hosts` (the last takes the rest).
 fn split_evenly(robots: usize, hosts: usize) -> Vec<String> {
     let share = robots / hosts;
@@ -517,33 +539,16 @@ pub fn run(args: BenchArgs) -> ExitCode {
                  limit {open_files}"
             ));
         } else {
-            results.push(match event_floor_run(n, ticks) {
-                Ok(rate) => TransportResult {
-                    transport: EVENT_FLOOR_ROW.into(),
-                    robots: n,
-                    window: 1,
-                    ticks,
-                    robot_updates_per_s: rate,
-                    ticks_per_s: rate / n as f64,
-                    ..TransportResult::default()
-                },
-                Err(e) => failed(EVENT_FLOOR_ROW, n, 1, ticks, e),
-            });
+            results.push(lockstep_rate(
+                EVENT_FLOOR_ROW,
+                n,
+                ticks,
+                event_floor_run(n, ticks),
+            ));
         }
         bar.inc(1);
         bar.set_message(format!("N = {n}: futex wake-up loop"));
-        results.push(match futex::run(n, ticks) {
-            Ok(rate) => TransportResult {
-                transport: "futex-limit".into(),
-                robots: n,
-                window: 1,
-                ticks,
-                robot_updates_per_s: rate,
-                ticks_per_s: rate / n as f64,
-                ..TransportResult::default()
-            },
-            Err(e) => failed("futex-limit", n, 1, ticks, e),
-        });
+        results.push(lockstep_rate("futex-limit", n, ticks, futex::run(n, ticks)));
         bar.inc(1);
     }
     if !cfg!(feature = "zenoh") && !zenoh_sizes.is_empty() {
