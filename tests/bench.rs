@@ -28,6 +28,12 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap();
     let results = json["results"].as_array().unwrap();
+    let rows_of = |transport: &str| -> Vec<&serde_json::Value> {
+        results
+            .iter()
+            .filter(|r| r["transport"] == transport)
+            .collect()
+    };
     // Per N: in-process, iceoryx2 and sockets at two windows, the closed loop (lockstep),
     // the event floor, futex; with the gateway built in, 20 robots behind it at windows 1
     // and 4, on 127.0.0.1 and split over two hosts in namespaces of their own.
@@ -39,10 +45,7 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
         0
     };
     assert_eq!(results.len(), 2 * (1 + 2 * 2 + 1 + 1 + 1) + zenoh + hosts);
-    let floor: Vec<_> = results
-        .iter()
-        .filter(|r| r["transport"] == "iceoryx2 events only (floor)")
-        .collect();
+    let floor = rows_of("iceoryx2 events only (floor)");
     assert_eq!(floor.len(), 2);
     assert!(
         floor
@@ -50,26 +53,17 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
             .all(|r| r["robot_updates_per_s"].as_f64().unwrap() > 0.0)
     );
     if hosts > 0 {
-        let split: Vec<_> = results
-            .iter()
-            .filter(|r| r["transport"] == "iceoryx2+zenoh, 2 hosts (netns)")
-            .collect();
+        let split = rows_of("iceoryx2+zenoh, 2 hosts (netns)");
         assert_eq!(split.len(), 2);
         assert!(split.iter().all(|r| r["robots"] == 20 && r["lost"] == 0));
     } else if let Err(why) = namespaces {
         eprintln!("no bench rows across namespaces here: {why}");
     }
-    let closed: Vec<_> = results
-        .iter()
-        .filter(|r| r["transport"] == "iceoryx2 closed loop (home)")
-        .collect();
+    let closed = rows_of("iceoryx2 closed loop (home)");
     assert_eq!(closed.len(), 2);
     assert!(closed.iter().all(|r| r["window"] == 1 && r["lost"] == 0));
     if cfg!(feature = "zenoh") {
-        let hop: Vec<_> = results
-            .iter()
-            .filter(|r| r["transport"] == "iceoryx2+zenoh")
-            .collect();
+        let hop = rows_of("iceoryx2+zenoh");
         assert_eq!(hop.len(), 2);
         assert!(hop.iter().all(|r| r["robots"] == 20 && r["lost"] == 0));
     } else {

@@ -7,7 +7,7 @@
 mod common;
 
 use std::path::{Path, PathBuf};
-use std::process::{Child, Stdio};
+use std::process::Child;
 use std::time::{Duration, Instant};
 
 use common::*;
@@ -30,15 +30,6 @@ fn endpoint(lab: &Lab) -> String {
     format!("tcp/{}:{PORT}", lab.run_address())
 }
 
-fn piped(mut cmd: std::process::Command) -> Child {
-    cmd.env_remove("RUST_LOG")
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawns")
-}
-
 /// `swarm run --listen` in the run's namespace with `remote` robots' ranges.
 fn start_run(lab: &Lab, out: &Path, remote: &str, extra: &[&str]) -> Child {
     let ep = endpoint(lab);
@@ -53,7 +44,7 @@ fn start_run(lab: &Lab, out: &Path, remote: &str, extra: &[&str]) -> Child {
         out.to_str().unwrap(),
     ];
     args.extend_from_slice(extra);
-    piped(lab.run_command(&swarm_bin(), &args))
+    spawn_piped(lab.run_command(&swarm_bin(), &args))
 }
 
 /// `swarm host` for `robots` on lab host `k`, named `lab<k>`; what it leaves in its
@@ -72,7 +63,10 @@ fn start_host(lab: &Lab, tmp: &Path, k: usize, robots: &str) -> (Child, PathBuf)
         "--name",
         &name,
     ];
-    (piped(lab.host_command(k, &swarm_bin(), args, &left)), left)
+    (
+        spawn_piped(lab.host_command(k, &swarm_bin(), args, &left)),
+        left,
+    )
 }
 
 /// The all-local ring10 trace for the run's arguments `extra`.

@@ -89,6 +89,13 @@ fn sh(program: &str, args: &[&str]) -> Result<String, String> {
     }
 }
 
+/// `program args` inside network namespace `ns` (`ip netns exec`).
+fn in_ns(ns: &str, program_and_args: &[&str]) -> Result<String, String> {
+    let mut all = vec!["netns", "exec", ns];
+    all.extend_from_slice(program_and_args);
+    sh("ip", &all)
+}
+
 impl Lab {
     /// Whether this machine lets a process make hosts of their own; `Err` says why not
     /// (not root, no iproute2, namespaces refused).
@@ -96,12 +103,9 @@ impl Lab {
         let probe = format!("swprobe{}", unique_id());
         sh("ip", &["netns", "add", &probe])
             .map_err(|e| format!("network namespaces are not available here: {e}"))?;
-        let mounts = sh(
-            "ip",
+        let mounts = in_ns(
+            &probe,
             &[
-                "netns",
-                "exec",
-                &probe,
                 "unshare",
                 "-m",
                 "sh",
@@ -128,11 +132,7 @@ impl Lab {
     fn build(&self) -> Result<(), String> {
         let run = self.run_namespace();
         sh("ip", &["netns", "add", &run])?;
-        let in_run = |args: &[&str]| {
-            let mut all = vec!["netns", "exec", &run, "ip"];
-            all.extend_from_slice(args);
-            sh("ip", &all)
-        };
+        let in_run = |args: &[&str]| in_ns(&run, &[&["ip"], args].concat());
         in_run(&["link", "set", "lo", "up"])?;
         in_run(&["link", "add", "br0", "type", "bridge"])?;
         in_run(&["addr", "add", &format!("{SUBNET}.1/24"), "dev", "br0"])?;
@@ -151,11 +151,7 @@ impl Lab {
             sh("ip", &["link", "set", &inner, "netns", &host])?;
             in_run(&["link", "set", &outer, "master", "br0"])?;
             in_run(&["link", "set", &outer, "up"])?;
-            let in_host = |args: &[&str]| {
-                let mut all = vec!["netns", "exec", &host, "ip"];
-                all.extend_from_slice(args);
-                sh("ip", &all)
-            };
+            let in_host = |args: &[&str]| in_ns(&host, &[&["ip"], args].concat());
             in_host(&["link", "set", "lo", "up"])?;
             in_host(&[
                 "addr",
@@ -197,6 +193,14 @@ impl Lab {
     /// Host `k`'s link end in its own namespace.
     fn host_port(&self, k: usize) -> String {
         format!("p{}h{k}", self.id)
+    }
+
+    /// Both ends of host `k`'s link: (namespace, device) on the run's side, then the host's.
+    fn link_ends(&self, k: usize) -> [(String, String); 2] {
+        [
+            (self.run_namespace(), self.run_port(k)),
+            (self.host_namespace(k), self.host_port(k)),
+        ]
     }
 
     /// The hosts in the lab.
@@ -243,20 +247,10 @@ impl Lab {
 
     /// Sets robots' host `k`'s link down (`up = false`) or up again, at the run's bridge.
     pub fn set_link(&self, k: usize, up: bool) -> Result<(), String> {
-        let port = self.run_port(k);
         let state = if up { "up" } else { "down" };
-        sh(
-            "ip",
-            &[
-                "netns",
-                "exec",
-                &self.run_namespace(),
-                "ip",
-                "link",
-                "set",
-                &port,
-                state,
-            ],
+        in_ns(
+            &self.run_namespace(),
+            &["ip", "link", "set", &self.run_port(k), state],
         )
         .map(|_| ())
     }
@@ -265,19 +259,11 @@ impl Lab {
     /// sends). `Err` when the kernel lacks the queueing discipline (netem is a module that
     /// some kernels do not have).
     pub fn impair(&self, k: usize, impairment: &Impairment) -> Result<(), String> {
-        for (ns, dev) in [
-            (self.run_namespace(), self.run_port(k)),
-            (self.host_namespace(k), self.host_port(k)),
-        ] {
-            let mut args: Vec<String> = [
-                "netns", "exec", &ns, "tc", "qdisc", "add", "dev", &dev, "root",
-            ]
-            .iter()
-            .map(|s| s.to_string())
-            .collect();
-            args.extend(impairment.tc_args());
-            let args: Vec<&str> = args.iter().map(String::as_str).collect();
-            sh("ip", &args)?;
+        let discipline = impairment.tc_args();
+        let discipline: Vec<&str> = discipline.iter().map(String::as_str).collect();
+        for (ns, dev) in self.link_ends(k) {
+            let add = ["tc", "qdisc", "add", "dev", &dev, "root"];
+            in_ns(&ns, &[&add[..], &discipline].concat())?;
         }
         Ok(())
     }
@@ -285,20 +271,11 @@ impl Lab {
     /// Packets the impairment on host `k`'s link dropped so far, both ends together (from
     /// `tc -s qdisc`).
     pub fn dropped(&self, k: usize) -> u64 {
-        [
-            (self.run_namespace(), self.run_port(k)),
-            (self.host_namespace(k), self.host_port(k)),
-        ]
-        .iter()
-        .filter_map(|(ns, dev)| {
-            sh(
-                "ip",
-                &["netns", "exec", ns, "tc", "-s", "qdisc", "show", "dev", dev],
-            )
-            .ok()
-        })
-        .map(|text| dropped_in(&text))
-        .sum()
+        self.link_ends(k)
+            .iter()
+            .filter_map(|(ns, dev)| in_ns(ns, &["tc", "-s", "qdisc", "show", "dev", dev]).ok())
+            .map(|text| dropped_in(&text))
+            .sum()
     }
 
     /// Process ids still running in any of the lab's namespaces.
@@ -335,7 +312,6 @@ fn dropped_in(text: &str) -> u64 {
 impl Drop for Lab {
     fn drop(&mut self) {
         for pid in self.pids() {
-            // SAFETY-free: `kill` by command, so no unsafe code is needed for a signal.
             let _ = sh("kill", &["-KILL", &pid.to_string()]);
         }
         for ns in self.namespaces() {

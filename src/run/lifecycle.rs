@@ -596,20 +596,22 @@ mod tests {
         assert_eq!(l.outcome(), Some(&Outcome::Completed));
     }
 
-    fn two_shares() -> Vec<String> {
-        vec!["15..29".into(), "30..44".into()]
+    /// A run's host whose robots' hosts run 15..29 and 30..44.
+    fn with_two_shares(connect_timeout_s: u64, stop_on_host_loss: bool) -> Lifecycle {
+        let shares = ["15..29".to_string(), "30..44".to_string()];
+        Lifecycle::new(
+            true,
+            300,
+            Duration::from_secs(connect_timeout_s),
+            false,
+            stop_on_host_loss,
+            &shares,
+        )
     }
 
     #[test]
     fn a_lost_host_warns_or_fails_the_run_as_asked() {
-        let mut l = Lifecycle::new(
-            true,
-            300,
-            Duration::from_secs(60),
-            false,
-            false,
-            &two_shares(),
-        );
+        let mut l = with_two_shares(60, false);
         l.on(
             Event::Status(
                 Role::Gateway,
@@ -632,14 +634,7 @@ mod tests {
         );
         assert_eq!(l.outcome(), None);
 
-        let mut l = Lifecycle::new(
-            true,
-            300,
-            Duration::from_secs(60),
-            false,
-            true,
-            &two_shares(),
-        );
+        let mut l = with_two_shares(60, true);
         l.on(
             Event::Status(Role::Gateway, Status::HostLost { share: 0, tick: 17 }),
             secs(0),
@@ -649,14 +644,7 @@ mod tests {
 
     #[test]
     fn hosts_that_never_joined_are_named_when_the_connect_timeout_passes() {
-        let mut l = Lifecycle::new(
-            true,
-            300,
-            Duration::from_secs(5),
-            false,
-            false,
-            &two_shares(),
-        );
+        let mut l = with_two_shares(5, false);
         l.on(
             Event::Status(
                 Role::Gateway,

@@ -43,12 +43,6 @@ pub fn aligned_shard_size(ranges: &[IndexRange], robots: u32, upto: u32) -> Opti
         .find(|s| ranges.iter().all(|r| aligns(*r, robots, *s)))
 }
 
-/// The remote ranges as the command line writes them.
-fn join_ranges(ranges: &[IndexRange]) -> String {
-    let ranges: Vec<String> = ranges.iter().map(|r| r.to_string()).collect();
-    ranges.join(",")
-}
-
 /// Every remote range names robots of the swarm, and no two overlap.
 fn check_remote_ranges(ranges: &[IndexRange], robots: u32) -> Result<(), String> {
     for (i, range) in ranges.iter().enumerate() {
@@ -136,7 +130,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
                             "--remote-robots {}: each host's robots must fill whole shards of \
                              --shard-size {shard_size} (start at a multiple of it and end at one \
                              or at the last robot); without --shard-size the launcher picks one",
-                            join_ranges(ranges)
+                            IndexRange::join(ranges)
                         ));
                     }
                 };

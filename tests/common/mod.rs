@@ -113,8 +113,15 @@ pub fn free_endpoint() -> String {
 }
 
 pub fn spawn(args: &[&str]) -> Child {
-    swarm()
-        .args(args)
+    let mut cmd = swarm();
+    cmd.args(args);
+    spawn_piped(cmd)
+}
+
+/// Starts `cmd` with no stdin, its stdout and stderr piped (for [`finish`]) and no
+/// `RUST_LOG` of the test's.
+pub fn spawn_piped(mut cmd: Command) -> Child {
+    cmd.env_remove("RUST_LOG")
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())

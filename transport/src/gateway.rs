@@ -135,11 +135,8 @@ fn run_side(
     let run = spec.run.clone();
     let limits: Limits = spec.limits();
     let ticks = spec.ticks();
-    let remote = gateway.remote_shards();
-    let share_of: Vec<usize> = remote
-        .iter()
-        .map(|k| gateway.share_of_shard(*k).unwrap_or(0))
-        .collect();
+    let mut answers = Answers::new(gateway);
+    let remote = answers.remote.clone();
     let session = open_session(endpoint, true, link_lease(spec))?;
     let _alive = session
         .liveliness()
@@ -228,13 +225,6 @@ fn run_side(
     }
     status(Status::Ready);
 
-    let mut answers = Answers {
-        remote: remote.clone(),
-        share_of: share_of.clone(),
-        answered: vec![0; remote.len()],
-        helloed: vec![false; remote.len()],
-        lost: vec![false; gateway.hosts.len()],
-    };
     let mut batch = Vec::new();
     let result = loop {
         if stop() {
@@ -299,27 +289,7 @@ fn run_side(
                 SampleKind::Delete => {}
             }
         }
-        // Stand in for every tick the world has sent a lost host and no one will answer.
-        for (i, shard) in remote.iter().copied().enumerate() {
-            if !answers.lost[share_of[i]] {
-                continue;
-            }
-            let robots = limits.shard_robots(shard);
-            if !answers.helloed[i] {
-                batch.clear();
-                batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, HELLO_TICK)));
-                batches.publish(EstimateBatchHeader::new(HELLO_TICK, shard, 0), &batch)?;
-                answers.helloed[i] = true;
-            }
-            let through = sent[i].load(Ordering::Acquire);
-            while answers.answered[i] < through {
-                let tick = answers.answered[i] + 1;
-                batch.clear();
-                batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, tick)));
-                batches.publish(EstimateBatchHeader::new(tick, shard, 0), &batch)?;
-                answers.answered[i] = tick;
-            }
-        }
+        answers.stand_in_for_lost(&sent, limits, &mut batch, &batches)?;
         let wait = if answers.lost.iter().any(|l| *l) {
             Duration::from_millis(1)
         } else {
@@ -352,6 +322,51 @@ struct Answers {
 }
 
 impl Answers {
+    /// Nothing answered yet for the remote shards of `gateway`.
+    fn new(gateway: &GatewaySpec) -> Self {
+        let (remote, share_of): (Vec<u32>, Vec<usize>) =
+            gateway.remote_shards().into_iter().unzip();
+        Self {
+            answered: vec![0; remote.len()],
+            helloed: vec![false; remote.len()],
+            lost: vec![false; gateway.hosts.len()],
+            remote,
+            share_of,
+        }
+    }
+
+    /// Stands in, toward the monitor, for every tick the world has sent (`sent`, per
+    /// remote shard) a lost host's shards and no one will answer.
+    fn stand_in_for_lost(
+        &mut self,
+        sent: &[AtomicU32],
+        limits: Limits,
+        batch: &mut Vec<EstimateMsg>,
+        batches: &StandInBatches,
+    ) -> Result<(), Error> {
+        for (i, shard) in self.remote.iter().copied().enumerate() {
+            if !self.lost[self.share_of[i]] {
+                continue;
+            }
+            let robots = limits.shard_robots(shard);
+            if !self.helloed[i] {
+                batch.clear();
+                batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, HELLO_TICK)));
+                batches.publish(EstimateBatchHeader::new(HELLO_TICK, shard, 0), batch)?;
+                self.helloed[i] = true;
+            }
+            let through = sent[i].load(Ordering::Acquire);
+            while self.answered[i] < through {
+                let tick = self.answered[i] + 1;
+                batch.clear();
+                batch.extend(robots.clone().map(|r| EstimateMsg::missing(r, tick)));
+                batches.publish(EstimateBatchHeader::new(tick, shard, 0), batch)?;
+                self.answered[i] = tick;
+            }
+        }
+        Ok(())
+    }
+
     /// Hands the monitor one batch from the link, unless its host is counted lost (its
     /// robots are stood in for already).
     fn take(
@@ -427,7 +442,7 @@ fn host_side(
             session
                 .declare_subscriber(keys::bits(&run, shard))
                 .callback(move |sample| {
-                    let _ = tx.send((shard, sample.payload().to_bytes().into_owned()));
+                    let _ = tx.send((shard, sample));
                 })
                 .wait()
                 .map_err(zerr("bits subscriber"))?,
@@ -446,11 +461,12 @@ fn host_side(
         std::thread::spawn(move || -> Result<(), Error> {
             let ports = HostBits::create(&local, shards.clone(), limits)?;
             while !done.load(Ordering::Acquire) && !stop() {
-                let (shard, payload) = match bits_rx.recv_timeout(POLL) {
+                let (shard, sample) = match bits_rx.recv_timeout(POLL) {
                     Ok(bits) => bits,
                     Err(std::sync::mpsc::RecvTimeoutError::Timeout) => continue,
                     Err(e) => return Err(format!("bits from the link: {e}").into()),
                 };
+                let payload = sample.payload().to_bytes();
                 let (h, bits) = bytes::decode_bits(&payload)?;
                 if !ports.send(shard, h, bits)? {
                     return Err(

@@ -166,15 +166,18 @@ impl GatewaySpec {
         self.hosts.iter().position(|h| h.shards.contains(shard))
     }
 
-    /// Every remote shard, share by share.
-    pub fn remote_shards(&self) -> Vec<u32> {
-        self.hosts.iter().flat_map(|h| h.shards.indices()).collect()
+    /// Every remote shard with the index of its share, share by share.
+    pub fn remote_shards(&self) -> Vec<(u32, usize)> {
+        self.hosts
+            .iter()
+            .enumerate()
+            .flat_map(|(share, h)| h.shards.indices().map(move |k| (k, share)))
+            .collect()
     }
 
     /// The shares' robot ranges as the command line writes them: `15..29,30..44`.
     pub fn robot_ranges(&self) -> String {
-        let ranges: Vec<String> = self.hosts.iter().map(|h| h.robots.to_string()).collect();
-        ranges.join(",")
+        IndexRange::join(self.hosts.iter().map(|h| &h.robots))
     }
 }
 
@@ -248,18 +251,15 @@ impl Claims {
 
     /// The robot ranges no host has taken yet, `A..B,C..D` (`none` when all are).
     pub fn free(&self, gateway: &GatewaySpec) -> String {
-        let free: Vec<String> = gateway
-            .hosts
-            .iter()
-            .zip(&self.taken)
-            .filter(|(_, t)| t.is_none())
-            .map(|(h, _)| h.robots.to_string())
-            .collect();
-        if free.is_empty() {
-            "none".into()
-        } else {
-            free.join(",")
-        }
+        let free = IndexRange::join(
+            gateway
+                .hosts
+                .iter()
+                .zip(&self.taken)
+                .filter(|(_, t)| t.is_none())
+                .map(|(h, _)| &h.robots),
+        );
+        if free.is_empty() { "none".into() } else { free }
     }
 }
 
@@ -301,6 +301,12 @@ impl IndexRange {
     /// Whether `i` is in the range.
     pub fn contains(&self, i: u32) -> bool {
         (self.first..=self.last).contains(&i)
+    }
+
+    /// Ranges as the command line lists them: `15..29,30..44`.
+    pub fn join<'a>(ranges: impl IntoIterator<Item = &'a IndexRange>) -> String {
+        let ranges: Vec<String> = ranges.into_iter().map(|r| r.to_string()).collect();
+        ranges.join(",")
     }
 
     /// Whether the two ranges share an index.
