@@ -62,6 +62,10 @@ pub enum Command {
     /// [process] A shard relaying for a group of robots (spawned by `swarm run`).
     #[command(hide = true)]
     Shard(ShardArgs),
+    /// [process] Forks the run's built-in robots without exec, from a process that has
+    /// read the spec once (spawned by `swarm run`).
+    #[command(hide = true)]
+    Spawner(SpawnerArgs),
     /// [process] The iceoryx2 event floor of `swarm bench`: forked robots woken through
     /// events only; prints robot updates per second.
     #[command(hide = true)]
@@ -93,6 +97,7 @@ impl Command {
                 | Command::Monitor(_)
                 | Command::Shard(_)
                 | Command::Gateway(_)
+                | Command::Spawner(_)
                 | Command::EventFloor(_)
         )
     }
@@ -334,6 +339,17 @@ pub struct ProcessArgs {
     /// The run spec (`spec.json`) the launcher wrote.
     #[arg(long)]
     pub spec: PathBuf,
+}
+
+/// `swarm spawner`: the run spec, and room for the robots' command lines.
+#[derive(Debug, Args, Clone)]
+pub struct SpawnerArgs {
+    #[command(flatten)]
+    pub process: ProcessArgs,
+    /// Unused text that makes this command line long enough for each forked robot to write
+    /// its own (`swarm robot --spec FILE --robot I`) over it, as `ps` then shows it.
+    #[arg(long, hide = true)]
+    pub title_room: Option<String>,
 }
 
 /// What the robots run and what their sensor does, as the command line may change it.

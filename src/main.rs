@@ -76,6 +76,7 @@ fn main() -> ExitCode {
         Command::Monitor(args) => process::monitor::main(args),
         Command::Shard(args) => process::shard::main(args),
         Command::Gateway(args) => process::gateway::main(args),
+        Command::Spawner(args) => process::spawner::main(args),
         Command::EventFloor(args) => commands::bench::event_floor(args),
     }
 }

@@ -115,7 +115,11 @@ fn launcher_sigkill_leaves_no_orphan_and_clean_removes_its_shared_memory() {
         .into_iter()
         .map(|(p, _)| p)
         .collect();
-    assert_eq!(children.len(), 13, "world, monitor, shard and 10 robots");
+    assert_eq!(
+        children.len(),
+        14,
+        "world, monitor, shard, the robot spawner and 10 robots"
+    );
     launcher.kill().unwrap();
     launcher.wait().unwrap();
     let start = Instant::now();
@@ -242,6 +246,18 @@ fn a_restarted_robot_rejoins_and_its_return_is_reported() {
     let (code, _) = wait_exit(launcher, Duration::from_secs(60));
     assert_eq!(code, Some(0));
     let r = report(&out);
+    assert_robot_7_rejoined_once(&r, ticks);
+    assert!(
+        r["rejoins"][0]["reconverged_after_ticks"].is_u64(),
+        "{}",
+        r["rejoins"][0]
+    );
+    assert!(shm_files_of(&run).is_empty());
+}
+
+/// The report of a complete ring10 run of `ticks` in which robot 7 died once and was
+/// started again: one rejoin, and lost exactly the ticks between death and return.
+fn assert_robot_7_rejoined_once(r: &serde_json::Value, ticks: u64) {
     assert_eq!(r["complete"], true);
     let rejoins = r["rejoins"].as_array().unwrap();
     assert_eq!(rejoins.len(), 1, "{rejoins:?}");
@@ -249,12 +265,6 @@ fn a_restarted_robot_rejoins_and_its_return_is_reported() {
     let gone = rejoins[0]["first_missing_tick"].as_u64().unwrap();
     let back = rejoins[0]["rejoined_at_tick"].as_u64().unwrap();
     assert!(gone < back && back <= ticks, "{gone} -> {back}");
-    assert!(
-        rejoins[0]["reconverged_after_ticks"].is_u64(),
-        "{}",
-        rejoins[0]
-    );
-    // Lost are exactly the ticks between death and return.
     assert_eq!(r["lost"].as_u64().unwrap(), back - gone);
     assert_eq!(
         r["estimates_received"].as_u64().unwrap(),
@@ -264,5 +274,54 @@ fn a_restarted_robot_rejoins_and_its_return_is_reported() {
         r["robot_processes"], 46,
         "the restarted robot is a new process"
     );
+}
+
+#[test]
+fn robots_are_forked_as_the_launchers_children_and_without_the_spawner_start_by_exec() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "spawner");
+    let ticks = 4000u64;
+    let mut cmd = swarm();
+    cmd.args([
+        "run",
+        "--ticks",
+        &ticks.to_string(),
+        "--restart-robots",
+        "--quiet",
+        "--out",
+    ])
+    .arg(&out);
+    let launcher = spawn_piped(cmd);
+    wait_for_trace(&out, 100_000);
+    let children = children_of(launcher.id());
+    let role = |args: &Vec<String>| args.get(1).cloned().unwrap_or_default();
+    let spawners: Vec<u32> = children
+        .iter()
+        .filter(|(_, a)| role(a) == "spawner")
+        .map(|(p, _)| *p)
+        .collect();
+    assert_eq!(spawners.len(), 1, "{children:?}");
+    // Every robot is the launcher's own child (re-parented from the spawner), and says
+    // which robot it is on its command line as `swarm robot` would.
+    let mut robots: Vec<u32> = children
+        .iter()
+        .filter(|(_, a)| role(a) == "robot")
+        .map(|(_, a)| flag(a, "--robot").unwrap().parse().unwrap())
+        .collect();
+    robots.sort_unstable();
+    assert_eq!(robots, (0..45).collect::<Vec<u32>>());
+
+    // Without its spawner the run goes on, and a robot that dies is started again by exec.
+    unsafe { libc::kill(spawners[0] as i32, libc::SIGKILL) };
+    std::thread::sleep(Duration::from_millis(200));
+    let run = kill_robot_once_ticking(&launcher, &out, 7);
+    let output = launcher.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(0), "{stderr}");
+    assert!(
+        stderr.contains("built-in robots are started by exec from now on"),
+        "{stderr}"
+    );
+    assert_robot_7_rejoined_once(&report(&out), ticks);
     assert!(shm_files_of(&run).is_empty());
 }

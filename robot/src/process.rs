@@ -28,8 +28,12 @@ use swarm_wire::{EstimateMsg, RunSpec, wire_posterior};
 
 use crate::estimator::Estimator;
 
-/// How long a robot blocks in one wait before it looks at its stop flag and deadlines.
-const POLL: Duration = Duration::from_millis(100);
+/// The longest a robot blocks in one wait. A stop signal interrupts the wait at once and
+/// deadlines are waited for exactly; this only bounds how late a signal that lands just
+/// before a wait is seen. Robots wait this long mostly before their first observation,
+/// while the rest of the swarm starts: thousands of them waking every few milliseconds
+/// would slow that start-up down.
+const LONGEST_WAIT: Duration = Duration::from_secs(1);
 
 /// How long a robot keeps trying to say hello before it gives up.
 const HELLO_TIMEOUT: Duration = Duration::from_secs(30);
@@ -128,7 +132,7 @@ pub fn run<E: Estimator>(
         if stop.load(Ordering::SeqCst) {
             return Ok(Ending::Interrupted);
         }
-        ports.wait(POLL)?;
+        ports.wait(next_wait(&mut watch, heard, checked))?;
         observations.clear();
         estimates.clear();
         ports.receive(&mut observations)?;
@@ -206,6 +210,17 @@ fn stop_flag() -> Arc<AtomicBool> {
         let _ = signal_hook::flag::register(signal, flag.clone());
     }
     flag
+}
+
+/// How long to wait for the next observation: until the next look at the shard or the
+/// silence deadline (see [`given_up`]), at most [`LONGEST_WAIT`].
+fn next_wait(watch: &mut Watch, heard: Duration, checked: Duration) -> Duration {
+    let deadlines = watch.deadlines();
+    let now = watch.now();
+    let look = (checked + deadlines.robot()).saturating_sub(now);
+    let silence = (heard + deadlines.robot_silence()).saturating_sub(now);
+    look.min(silence)
+        .clamp(Duration::from_millis(1), LONGEST_WAIT)
 }
 
 /// Why a robot that has heard nothing since active time `heard` stops waiting, if it

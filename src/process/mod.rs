@@ -9,6 +9,7 @@ pub mod live;
 pub mod monitor;
 pub mod robot;
 pub mod shard;
+pub mod spawner;
 pub mod world;
 
 use std::process::ExitCode;

@@ -6,10 +6,11 @@ use std::process::ExitCode;
 
 use swarm_robot::Localizer;
 use swarm_robot::process::{self, Ending, RobotContext};
+use swarm_wire::RunSpec;
 
 use super::load;
 use crate::cli::RobotArgs;
-use crate::exit::{self, fail};
+use crate::exit;
 
 /// `swarm robot --spec FILE --robot I [--join]`.
 pub fn main(args: RobotArgs) -> ExitCode {
@@ -24,18 +25,24 @@ pub fn main(args: RobotArgs) -> ExitCode {
             spec.robots() - 1
         ));
     }
+    ExitCode::from(run(spec, args.robot, args.join))
+}
+
+/// Runs robot `robot` of `spec` with the scenario's estimator (`join`: a restarted robot)
+/// and returns its exit code: 0 done, 130 stopped by a signal, 1 anything else (logged).
+/// Called by `swarm robot` and by the spawner's forked children alike.
+pub fn run(spec: RunSpec, robot: u32, join: bool) -> u8 {
     let estimator = spec.scenario.estimator;
-    let robot = args.robot as usize;
-    let ctx = RobotContext {
-        spec,
-        robot: args.robot,
-        join: args.join,
-    };
+    let index = robot as usize;
+    let ctx = RobotContext { spec, robot, join };
     match process::run(&ctx, |model, first_tick| {
-        Localizer::joining_at(model, estimator, first_tick).acting_as(model, robot)
+        Localizer::joining_at(model, estimator, first_tick).acting_as(model, index)
     }) {
-        Ok(Ending::Completed) => ExitCode::SUCCESS,
-        Ok(Ending::Interrupted) => ExitCode::from(exit::INTERRUPTED),
-        Err(e) => fail(&format!("robot {}", args.robot), e),
+        Ok(Ending::Completed) => 0,
+        Ok(Ending::Interrupted) => exit::INTERRUPTED,
+        Err(e) => {
+            tracing::error!("robot {robot}: {e}");
+            1
+        }
     }
 }

@@ -8,6 +8,7 @@ pub mod machine;
 pub mod plan;
 pub mod references;
 pub mod resources;
+pub mod spawner;
 pub mod supervisor;
 
 use std::process::ExitCode;

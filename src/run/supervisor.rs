@@ -6,7 +6,7 @@ use std::collections::HashMap;
 use std::io::{BufRead, BufReader, IsTerminal};
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, ExitCode, ExitStatus, Stdio};
+use std::process::{Command, ExitCode, ExitStatus, Stdio};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
@@ -21,6 +21,7 @@ use crate::output;
 use crate::run::lifecycle::{Action, Event, Lifecycle, Outcome, Role};
 use crate::run::plan::Site;
 use crate::run::resources::{self, GroupUsage, ProcessReport};
+use crate::run::spawner::{self, Spawner};
 use crate::signals::StopFlag;
 
 /// What the launcher decides for a run beyond the spec.
@@ -47,6 +48,10 @@ fn describe(status: ExitStatus) -> String {
 /// Starts and supervises what `site` runs on this host, until it ends.
 pub fn run_site(spec: &RunSpec, spec_path: &Path, options: &Options, site: Site) -> ExitCode {
     crate::run::machine::raise_open_file_limit();
+    if let Err(e) = spawner::become_subreaper() {
+        tracing::error!("{e}");
+        return ExitCode::FAILURE;
+    }
     crate::run::clean::remove_stale_runs(true);
     let stop = StopFlag::install();
     let mut s = match Supervisor::new(spec, spec_path, options, site, &stop) {
@@ -69,7 +74,10 @@ struct Supervisor {
     out: PathBuf,
     stop: StopFlag,
     pgid: i32,
-    children: HashMap<i32, (Role, Child)>,
+    /// Every live child of the run by process id (the spawner apart).
+    children: HashMap<i32, Role>,
+    /// Forks the built-in robots; none if every robot of this host runs a program.
+    spawner: Option<Spawner>,
     status: mpsc::Receiver<(Role, Status)>,
     readers: Vec<std::thread::JoinHandle<()>>,
     bar: ProgressBar,
@@ -93,7 +101,7 @@ struct Supervisor {
 
 /// The command line of a child: its role, the spec, and its index if it has one; `join`: a
 /// restarted robot, which joins at the first tick it is sent.
-fn child_args(role: Role, spec: &Path, join: bool) -> Vec<String> {
+pub(crate) fn child_args(role: Role, spec: &Path, join: bool) -> Vec<String> {
     let spec = spec.display().to_string();
     let mut args: Vec<String> = match role {
         Role::World => vec!["world".into(), "--spec".into(), spec],
@@ -166,6 +174,7 @@ impl Supervisor {
             stop: stop.clone(),
             pgid: 0,
             children: HashMap::new(),
+            spawner: None,
             status: rx,
             readers: Vec::new(),
             bar,
@@ -201,6 +210,21 @@ impl Supervisor {
             first.push(Role::Gateway);
         }
         let ready = first.len();
+        if site
+            .robots
+            .iter()
+            .any(|&i| self.spec.program_of(i).is_none())
+        {
+            let mut cmd = Command::new(&self.exe);
+            cmd.args(["spawner", "--spec"])
+                .arg(&self.spec_path)
+                .args(["--title-room", crate::process::spawner::TITLE_ROOM]);
+            self.prepare(&mut cmd, Signal::TERM);
+            self.first_spawn.get_or_insert_with(Instant::now);
+            let spawner = Spawner::start(cmd)?;
+            self.join_group(spawner.pid());
+            self.spawner = Some(spawner);
+        }
         for role in first {
             if self.stop.is_set() {
                 return Ok(());
@@ -231,6 +255,21 @@ impl Supervisor {
             Role::Robot(i) => self.spec.program_of(i).cloned(),
             _ => None,
         };
+        if let (Role::Robot(i), None, Some(spawner)) = (role, &program, self.spawner.as_mut()) {
+            match spawner.spawn(i, join) {
+                Ok(pid) => {
+                    self.children.insert(pid, role);
+                    return Ok(());
+                }
+                // The spawner only saves start-up time: without it robots start by exec.
+                Err(e) => {
+                    tracing::warn!("{e}; built-in robots are started by exec from now on");
+                    if let Some(spawner) = self.spawner.take() {
+                        spawner.abandon();
+                    }
+                }
+            }
+        }
         let mut cmd = match (&program, role) {
             (Some(program), Role::Robot(i)) => self.external_robot(&program.command, i, join),
             _ => {
@@ -258,6 +297,45 @@ impl Supervisor {
                 Stdio::null()
             })
             .stderr(Stdio::inherit());
+        self.prepare(&mut cmd, death_signal);
+        self.first_spawn.get_or_insert_with(Instant::now);
+        let mut child = cmd.spawn().map_err(|e| match &program {
+            Some(p) => format!("starting {role} as `{}`: {e}", p.label()),
+            None => format!("spawning {role}: {e}"),
+        })?;
+        let pid = child.id() as i32;
+        self.join_group(pid);
+        if let (Role::Shard(k), Some(stdin)) = (role, child.stdin.take()) {
+            self.shard_control.insert(k, stdin);
+        }
+        if let (Some(tx), Some(stdout)) = (status, child.stdout.take()) {
+            self.readers.push(std::thread::spawn(move || {
+                for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                    if let Some(s) = control::parse::<Status>(&line)
+                        && tx.send((role, s)).is_err()
+                    {
+                        break;
+                    }
+                }
+            }));
+        }
+        // Reaped by process id (`reap`); the handle is not needed.
+        drop(child);
+        self.children.insert(pid, role);
+        Ok(())
+    }
+
+    /// Makes the first child's process group the run's.
+    fn join_group(&mut self, pid: i32) {
+        if self.pgid == 0 {
+            self.pgid = pid;
+        }
+    }
+
+    /// What every child of the run gets between fork and exec: default signal handlers, the
+    /// run's process group, `death_signal` when the launcher dies, no inherited descriptor
+    /// but stdio. The first child's process id becomes the run's process group.
+    fn prepare(&mut self, cmd: &mut Command, death_signal: Signal) {
         let pgid = Pid::from_raw(self.pgid);
         let parent = Pid::from_raw(std::process::id() as i32);
         // SAFETY: only async-signal-safe calls between fork and exec (rustix's are plain
@@ -286,31 +364,6 @@ impl Supervisor {
                 Ok(())
             });
         }
-        self.first_spawn.get_or_insert_with(Instant::now);
-        let mut child = cmd.spawn().map_err(|e| match &program {
-            Some(p) => format!("starting {role} as `{}`: {e}", p.label()),
-            None => format!("spawning {role}: {e}"),
-        })?;
-        let pid = child.id() as i32;
-        if let (Role::Shard(k), Some(stdin)) = (role, child.stdin.take()) {
-            self.shard_control.insert(k, stdin);
-        }
-        if self.pgid == 0 {
-            self.pgid = pid;
-        }
-        if let (Some(tx), Some(stdout)) = (status, child.stdout.take()) {
-            self.readers.push(std::thread::spawn(move || {
-                for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-                    if let Some(s) = control::parse::<Status>(&line)
-                        && tx.send((role, s)).is_err()
-                    {
-                        break;
-                    }
-                }
-            }));
-        }
-        self.children.insert(pid, (role, child));
-        Ok(())
     }
 
     /// Reaps every child that has exited, adding its CPU time to its group; returns the
@@ -326,7 +379,7 @@ impl Supervisor {
             if pid <= 0 {
                 break;
             }
-            if let Some((role, _child)) = self.children.remove(&pid) {
+            if let Some(role) = self.children.remove(&pid) {
                 let cpu = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
                 self.group(role).cpu_s_total += cpu(usage.ru_utime) + cpu(usage.ru_stime);
                 ended.push((role, ExitStatus::from_raw(raw), pid));
@@ -348,7 +401,7 @@ impl Supervisor {
     /// Samples memory, files and maps of every live child, and the run's shared memory.
     fn sample_resources(&mut self, tick: u32) {
         // World, monitor and shards first: reading thousands of robots takes a while.
-        let mut pids: Vec<(i32, Role)> = self.children.iter().map(|(p, (r, _))| (*p, *r)).collect();
+        let mut pids: Vec<(i32, Role)> = self.children.iter().map(|(p, r)| (*p, *r)).collect();
         pids.sort_by_key(|(_, role)| matches!(role, Role::Robot(_)));
         // CPU first, in one quick pass, so that it is read close to tick `tick`.
         for &(pid, role) in &pids {
@@ -663,6 +716,9 @@ impl Supervisor {
         let last_tick = life.last_tick();
         self.bar.finish_and_clear();
         self.shut_down();
+        if let Some(spawner) = self.spawner.take() {
+            spawner.finish();
+        }
         // The readers end at the children's EOF; then every status line is in the channel,
         // and those written while the run was stopping still count (the monitor's `done`,
         // the robots' host coming or going).

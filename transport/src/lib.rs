@@ -70,6 +70,14 @@ pub fn run_config(run: &str) -> Result<Config> {
     config.global.node.cleanup_dead_nodes_on_creation = false;
     config.global.node.cleanup_dead_nodes_on_destruction = false;
     config.global.service.cleanup_dead_nodes_on_open = false;
+    // Room for connections to publishers that left with samples unread, per subscriber.
+    // iceoryx2's default, 128, allocates and touches that many connection slots in every
+    // subscriber; every channel of a run has one publisher at a time (a restarted shard or
+    // gateway replaces it), and a subscriber holds at most 2 samples.
+    config
+        .defaults
+        .publish_subscribe
+        .subscriber_expired_connection_buffer = 4;
     Ok(config)
 }
 
