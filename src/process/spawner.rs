@@ -22,7 +22,7 @@ use swarm_wire::RunSpec;
 use super::load;
 use crate::cli::SpawnerArgs;
 
-/// How long a forked robot waits to be re-parented to the launcher before it gives up.
+/// How long a forked robot waits for its middle process to exit before it gives up.
 const REPARENT_TIMEOUT: Duration = Duration::from_secs(10);
 
 /// The argument that makes room in the spawner's command line for a robot's (see
@@ -110,6 +110,7 @@ fn fork_robot(
         // SAFETY: as above; the robot's branch never returns.
         unsafe {
             libc::close(from_middle);
+            let middle = libc::getpid();
             let pid = libc::fork();
             if pid == 0 {
                 libc::close(to_spawner);
@@ -118,6 +119,7 @@ fn fork_robot(
                     spec.take().expect("the spawner holds the spec"),
                     robot,
                     join,
+                    middle,
                     launcher,
                 );
             }
@@ -168,7 +170,7 @@ fn fork_robot(
 /// The robot's side of the fork: stdin and stdout from `/dev/null` (the spawner's are its
 /// pipes to the launcher), no other inherited descriptor, re-parented to the launcher and
 /// bound to die with it, then the robot itself; never returns.
-fn robot_child(spec: RunSpec, robot: u32, join: bool, launcher: i32) -> ! {
+fn robot_child(spec: RunSpec, robot: u32, join: bool, middle: i32, launcher: i32) -> ! {
     // SAFETY: plain system calls on this process's own descriptors.
     unsafe {
         let null = libc::open(c"/dev/null".as_ptr(), libc::O_RDWR);
@@ -180,10 +182,12 @@ fn robot_child(spec: RunSpec, robot: u32, join: bool, launcher: i32) -> ! {
     }
     let parent = || rustix::process::getppid().map_or(0, |p| p.as_raw_nonzero().get());
     let started = Instant::now();
-    while parent() != launcher {
+    // Until the middle process has exited; then the parent is the launcher, or something
+    // else if the launcher is gone already.
+    while parent() == middle {
         if started.elapsed() > REPARENT_TIMEOUT {
             tracing::error!(
-                "robot {robot}: not re-parented to the launcher (process {launcher}) within {} s",
+                "robot {robot}: its middle process {middle} has not exited within {} s",
                 REPARENT_TIMEOUT.as_secs()
             );
             // SAFETY: leaving the forked process without running the spawner's exit code.
@@ -191,7 +195,7 @@ fn robot_child(spec: RunSpec, robot: u32, join: bool, launcher: i32) -> ! {
         }
         std::thread::sleep(Duration::from_micros(50));
     }
-    // Die with the launcher, even if it is SIGKILLed; if it died already, leave now.
+    // Die with the launcher, even if it is SIGKILLed; if it is gone already, leave now.
     let _ = rustix::process::set_parent_process_death_signal(Some(rustix::process::Signal::TERM));
     if parent() != launcher {
         // SAFETY: as above.

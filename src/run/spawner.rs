@@ -10,7 +10,7 @@ use std::time::Duration;
 
 /// How long the launcher waits for the spawner to answer one request: a stopped or hung
 /// spawner must not hang the run.
-const ANSWER_TIMEOUT: Duration = Duration::from_secs(30);
+const ANSWER_TIMEOUT: Duration = Duration::from_secs(10);
 
 /// Makes this process the child subreaper of its descendants: a process whose parent exits
 /// is re-parented here, not to init. The spawner's robots rely on it.
