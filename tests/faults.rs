@@ -276,22 +276,21 @@ fn assert_robot_7_rejoined_once(r: &serde_json::Value, ticks: u64) {
     );
 }
 
+/// A ring10 run of `ticks` that restarts dead robots, its output piped.
+fn restarting_run(out: &Path, ticks: u64) -> Child {
+    let mut cmd = swarm();
+    cmd.args(["run", "--ticks", &ticks.to_string(), "--restart-robots"])
+        .args(["--quiet", "--out"])
+        .arg(out);
+    spawn_piped(cmd)
+}
+
 #[test]
 fn robots_are_forked_as_the_launchers_children_and_without_the_spawner_start_by_exec() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "spawner");
     let ticks = 4000u64;
-    let mut cmd = swarm();
-    cmd.args([
-        "run",
-        "--ticks",
-        &ticks.to_string(),
-        "--restart-robots",
-        "--quiet",
-        "--out",
-    ])
-    .arg(&out);
-    let launcher = spawn_piped(cmd);
+    let launcher = restarting_run(&out, ticks);
     wait_for_trace(&out, 100_000);
     let children = children_of(launcher.id());
     let role = |args: &Vec<String>| args.get(1).cloned().unwrap_or_default();
@@ -323,5 +322,52 @@ fn robots_are_forked_as_the_launchers_children_and_without_the_spawner_start_by_
         "{stderr}"
     );
     assert_robot_7_rejoined_once(&report(&out), ticks);
+    assert!(shm_files_of(&run).is_empty());
+}
+
+#[test]
+fn a_stopped_spawner_is_given_up_within_10_s_and_a_dead_robot_restarts_by_exec() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "stopped-spawner");
+    let launcher = restarting_run(&out, 1_000_000);
+    wait_for_trace(&out, 100_000);
+    let spawner = children_of(launcher.id())
+        .into_iter()
+        .find(|(_, a)| a.get(1).map(String::as_str) == Some("spawner"))
+        .expect("a spawner")
+        .0;
+    unsafe { libc::kill(spawner as i32, libc::SIGSTOP) };
+    let run = kill_robot_once_ticking(&launcher, &out, 7);
+    let killed = Instant::now();
+    // Robot 7 comes back as an exec'd `swarm robot --join`, the launcher's child.
+    let restarted = loop {
+        let back = children_of(launcher.id()).into_iter().find(|(_, a)| {
+            flag(a, "--robot").map(String::as_str) == Some("7") && a.iter().any(|w| w == "--join")
+        });
+        if let Some((pid, _)) = back {
+            break pid;
+        }
+        assert!(
+            killed.elapsed() < Duration::from_secs(30),
+            "robot 7 was not started again"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert!(
+        killed.elapsed() >= Duration::from_secs(9),
+        "restarted after {:?}, before the spawner was given up",
+        killed.elapsed()
+    );
+    assert!(!alive(spawner), "the stopped spawner was not ended");
+    assert!(alive(restarted));
+    unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+    let output = launcher.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(130), "{stderr}");
+    assert!(
+        stderr.contains("the robot spawner did not answer within 10 s"),
+        "{stderr}"
+    );
+    assert!(!alive(restarted));
     assert!(shm_files_of(&run).is_empty());
 }
