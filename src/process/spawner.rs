@@ -13,7 +13,7 @@
 //! writes `ROBOT JOIN` (`JOIN` 1 for a restarted robot), the spawner answers the robot's
 //! process id, or `error: REASON`. End of input ends the spawner.
 
-use std::io::{BufRead, Write};
+use std::io::{BufRead, Read, Write};
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
@@ -97,71 +97,39 @@ fn fork_robot(
             robots - 1
         ));
     }
-    let mut pipe = [0; 2];
-    // SAFETY: pipe2 fills two descriptors on success.
-    if unsafe { libc::pipe2(pipe.as_mut_ptr(), libc::O_CLOEXEC) } != 0 {
-        return Err(format!("pipe: {}", std::io::Error::last_os_error()));
-    }
-    let [from_middle, to_spawner] = pipe;
+    let (mut from_middle, mut to_spawner) = std::io::pipe().map_err(|e| format!("pipe: {e}"))?;
     // SAFETY: this process runs one thread and holds no iceoryx2 resource; the middle
     // process only forks, writes one number and leaves with `_exit`.
     let middle = unsafe { libc::fork() };
     if middle == 0 {
+        drop(from_middle);
         // SAFETY: as above; the robot's branch never returns.
-        unsafe {
-            libc::close(from_middle);
-            let middle = libc::getpid();
-            let pid = libc::fork();
-            if pid == 0 {
-                libc::close(to_spawner);
-                rename();
-                robot_child(
-                    spec.take().expect("the spawner holds the spec"),
-                    robot,
-                    join,
-                    middle,
-                    launcher,
-                );
-            }
-            let bytes = pid.to_ne_bytes();
-            libc::write(to_spawner, bytes.as_ptr().cast(), bytes.len());
-            libc::_exit(i32::from(pid < 0));
+        let (middle, pid) = unsafe { (libc::getpid(), libc::fork()) };
+        if pid == 0 {
+            drop(to_spawner);
+            rename();
+            let spec = spec.take().expect("the spawner holds the spec");
+            robot_child(spec, robot, join, middle, launcher);
         }
+        let _ = to_spawner.write_all(&pid.to_ne_bytes());
+        // SAFETY: leaving the middle process without running the spawner's exit code.
+        unsafe { libc::_exit(i32::from(pid < 0)) };
     }
-    // SAFETY: closing our copy of the middle process's end.
-    unsafe { libc::close(to_spawner) };
+    drop(to_spawner);
     if middle < 0 {
-        // SAFETY: closing our own end.
-        unsafe { libc::close(from_middle) };
         return Err(format!("fork: {}", std::io::Error::last_os_error()));
     }
     let mut bytes = [0u8; 4];
-    let mut got = 0;
-    while got < bytes.len() {
-        // SAFETY: reading into the rest of a valid buffer.
-        let n = unsafe {
-            libc::read(
-                from_middle,
-                bytes[got..].as_mut_ptr().cast(),
-                bytes.len() - got,
-            )
-        };
-        match n {
-            n if n > 0 => got += n as usize,
-            -1 if std::io::Error::last_os_error().kind() == std::io::ErrorKind::Interrupted => {}
-            _ => break,
-        }
-    }
-    // SAFETY: closing our end, then reaping our own child.
+    let read = from_middle.read_exact(&mut bytes);
+    // SAFETY: reaping our own child.
     unsafe {
-        libc::close(from_middle);
         let mut status = 0;
         while libc::waitpid(middle, &mut status, 0) < 0
             && std::io::Error::last_os_error().kind() == std::io::ErrorKind::Interrupted
         {}
     }
     let pid = i32::from_ne_bytes(bytes);
-    if got < bytes.len() || pid <= 0 {
+    if read.is_err() || pid <= 0 {
         return Err(format!("forking robot {robot} failed"));
     }
     Ok(pid)

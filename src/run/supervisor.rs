@@ -220,7 +220,6 @@ impl Supervisor {
                 .arg(&self.spec_path)
                 .args(["--title-room", crate::process::spawner::TITLE_ROOM]);
             self.prepare(&mut cmd, Signal::TERM);
-            self.first_spawn.get_or_insert_with(Instant::now);
             let spawner = Spawner::start(cmd)?;
             self.join_group(spawner.pid());
             self.spawner = Some(spawner);
@@ -298,7 +297,6 @@ impl Supervisor {
             })
             .stderr(Stdio::inherit());
         self.prepare(&mut cmd, death_signal);
-        self.first_spawn.get_or_insert_with(Instant::now);
         let mut child = cmd.spawn().map_err(|e| match &program {
             Some(p) => format!("starting {role} as `{}`: {e}", p.label()),
             None => format!("spawning {role}: {e}"),
@@ -334,8 +332,10 @@ impl Supervisor {
 
     /// What every child of the run gets between fork and exec: default signal handlers, the
     /// run's process group, `death_signal` when the launcher dies, no inherited descriptor
-    /// but stdio. The first child's process id becomes the run's process group.
+    /// but stdio. The first child's process id becomes the run's process group, and the
+    /// first child's start the start of the run's start-up.
     fn prepare(&mut self, cmd: &mut Command, death_signal: Signal) {
+        self.first_spawn.get_or_insert_with(Instant::now);
         let pgid = Pid::from_raw(self.pgid);
         let parent = Pid::from_raw(std::process::id() as i32);
         // SAFETY: only async-signal-safe calls between fork and exec (rustix's are plain
