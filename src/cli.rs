@@ -80,6 +80,12 @@ pub struct EventFloorArgs {
     /// Lockstep ticks.
     #[arg(long)]
     pub ticks: u32,
+    /// Also send each robot its observation as a publish-subscribe sample.
+    #[arg(long)]
+    pub observation_samples: bool,
+    /// Also have each robot send an estimate sample before it answers.
+    #[arg(long)]
+    pub estimate_samples: bool,
 }
 
 impl Default for Command {

@@ -35,7 +35,7 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
             .collect()
     };
     // Per N: in-process, iceoryx2 and sockets at two windows, the closed loop (lockstep),
-    // the event floor, futex; with the gateway built in, 20 robots behind it at windows 1
+    // the event floor without and with estimate samples, futex; with the gateway built in, 20 robots behind it at windows 1
     // and 4, on 127.0.0.1 and split over two hosts in namespaces of their own.
     let zenoh = if cfg!(feature = "zenoh") { 2 } else { 0 };
     let namespaces = swarm_netlab::Lab::available();
@@ -44,14 +44,18 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     } else {
         0
     };
-    assert_eq!(results.len(), 2 * (1 + 2 * 2 + 1 + 1 + 1) + zenoh + hosts);
-    let floor = rows_of("iceoryx2 events only (floor)");
-    assert_eq!(floor.len(), 2);
-    assert!(
-        floor
-            .iter()
-            .all(|r| r["robot_updates_per_s"].as_f64().unwrap() > 0.0)
-    );
+    assert_eq!(results.len(), 2 * (1 + 2 * 2 + 1 + 2 + 1) + zenoh + hosts);
+    for floor in [
+        "iceoryx2 events only (floor)",
+        "iceoryx2 events + estimate samples",
+    ] {
+        let rows = rows_of(floor);
+        assert_eq!(rows.len(), 2, "{floor}");
+        assert!(
+            rows.iter()
+                .all(|r| r["robot_updates_per_s"].as_f64().unwrap() > 0.0)
+        );
+    }
     if hosts > 0 {
         let split = rows_of("iceoryx2+zenoh, 2 hosts (netns)");
         assert_eq!(split.len(), 2);

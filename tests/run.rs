@@ -200,3 +200,66 @@ fn an_earlier_run_directory_is_refused() {
         "{}"
     );
 }
+
+/// `(carried, in samples)` from the shard's debug line.
+fn delivery(stderr: &str) -> (u64, u64) {
+    let line = stderr
+        .lines()
+        .find(|l| l.contains("observations carried by wake-ups"))
+        .unwrap_or_else(|| panic!("no delivery line in:\n{stderr}"));
+    let numbers: Vec<u64> = line
+        .split(|c: char| !c.is_ascii_digit())
+        .filter_map(|w| w.parse().ok())
+        .collect();
+    // ... shard 0: C observations carried by wake-ups, S in samples
+    let n = numbers.len();
+    (numbers[n - 2], numbers[n - 1])
+}
+
+#[test]
+fn lockstep_carries_every_observation_but_each_robots_first_in_its_wake_up() {
+    let tmp = tempfile::tempdir().unwrap();
+    let lockstep = out_dir(&tmp, "lockstep");
+    let out = run_ok(&[
+        "run",
+        "--ticks",
+        "100",
+        "--log-level",
+        "swarm=debug",
+        "--out",
+        lockstep.to_str().unwrap(),
+    ]);
+    let r = report(&lockstep);
+    assert_eq!(r["lost"], 0);
+    let (carried, sampled) = delivery(&String::from_utf8_lossy(&out.stderr));
+    assert_eq!(carried + sampled, 45 * 100);
+    // A robot's first tick always comes as a sample; after a tick it answered late, the
+    // next ones come as samples until it has caught up.
+    let late = r["late"].as_u64().unwrap();
+    assert!(
+        (45..=45 + 2 * late).contains(&sampled),
+        "{sampled} in samples, {late} late"
+    );
+
+    // With a window the world runs ahead, and batches go as samples.
+    let windowed = out_dir(&tmp, "windowed");
+    let out = run_ok(&[
+        "run",
+        "--ticks",
+        "100",
+        "--window",
+        "16",
+        "--log-level",
+        "swarm=debug",
+        "--out",
+        windowed.to_str().unwrap(),
+    ]);
+    let (carried, sampled) = delivery(&String::from_utf8_lossy(&out.stderr));
+    assert_eq!(carried + sampled, 45 * 100);
+    assert!(sampled > 45, "{sampled} in samples with a window of 16");
+    // The trace does not depend on how the observations travelled.
+    assert_eq!(
+        std::fs::read(lockstep.join("trace.csv")).unwrap(),
+        std::fs::read(windowed.join("trace.csv")).unwrap()
+    );
+}

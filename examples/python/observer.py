@@ -16,7 +16,7 @@ import iceoryx2 as iox2
 
 
 class LiveFrame(ctypes.Structure):
-    """swarm::v3::LiveFrame: how the run stands at one finished tick."""
+    """swarm::v4::LiveFrame: how the run stands at one finished tick."""
 
     _fields_ = [
         ("tick", ctypes.c_uint32),
@@ -33,7 +33,7 @@ class LiveFrame(ctypes.Structure):
 
     @staticmethod
     def type_name() -> str:
-        return "swarm::v3::LiveFrame"
+        return "swarm::v4::LiveFrame"
 
 
 def open_live(run: str, deadline: float):

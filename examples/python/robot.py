@@ -27,7 +27,7 @@ MAX_PER_SAMPLE = 64
 
 
 class Observation(ctypes.Structure):
-    """swarm::v3::Observation: the robot's own bit of one tick."""
+    """swarm::v4::Observation: the robot's own bit of one tick."""
 
     _fields_ = [
         ("tick", ctypes.c_uint32),
@@ -38,11 +38,11 @@ class Observation(ctypes.Structure):
 
     @staticmethod
     def type_name() -> str:
-        return "swarm::v3::Observation"
+        return "swarm::v4::Observation"
 
 
 class Estimate(ctypes.Structure):
-    """swarm::v3::Estimate: the robot's answer to one tick (tick 0: the hello)."""
+    """swarm::v4::Estimate: the robot's answer to one tick (tick 0: the hello)."""
 
     _fields_ = [
         ("tick", ctypes.c_uint32),
@@ -62,7 +62,7 @@ class Estimate(ctypes.Structure):
 
     @staticmethod
     def type_name() -> str:
-        return "swarm::v3::Estimate"
+        return "swarm::v4::Estimate"
 
 # Action codes of the Estimate's `action` field.
 ACTION_DEFAULT, ACTION_MOVE, ACTION_STAY = 0, 1, 2
@@ -282,19 +282,27 @@ def main() -> int:
     home = (lambda: Home(control, robot)) if control.get("controller") == "home" else (lambda: None)
     filt = None if joining else ForwardFilter(model, 1, home())
     answered, cells = 0, len(model["initial"])
+    newest = None  # the newest tick this robot was given
     heard = time.monotonic() + 60.0
     silence = 10.0 * known["deadline_s"]
     while answered < known["ticks"]:
         if stop:
             return 130
-        wake.timed_wait(iox2.Duration.from_millis(100))
+        woken = wake.timed_wait(iox2.Duration.from_millis(100))
         answers = []
         seen = []
+        # Event id 1 or 2 is itself the observation (no contact / contact) of the tick after
+        # the newest one this robot was given; it comes before any sample of this wake-up.
+        carried = [(a.id.as_value - 1, a.count) for a in woken if a.id.as_value in (1, 2)]
+        if len(carried) == 1 and carried[0][1] == 1 and newest is not None:
+            seen.append((newest + 1, carried[0][0], 0))
         while (sample := collision.receive()) is not None:
             obs = sample.payload()
             seen += [(o.tick, o.collided, o.published_ns) for o in (obs[k] for k in range(obs.number_of_elements))]
             del obs
             sample.delete()  # hand the sample back to the shard now, not when collected
+        if seen:
+            newest = max(newest or 0, max(tick for tick, _, _ in seen))
         for tick, collided, published_ns in seen:
             if filt is None:
                 filt = ForwardFilter(model, tick, home())

@@ -128,6 +128,7 @@ pub fn run<E: Estimator>(
     // The first observation may take as long as the whole swarm takes to connect.
     let mut heard = watch.now() + spec.connect_timeout();
     let mut checked = heard;
+    let mut warned_unplaced = false;
     while answered < last {
         if stop.load(Ordering::SeqCst) {
             return Ok(Ending::Interrupted);
@@ -136,6 +137,14 @@ pub fn run<E: Estimator>(
         observations.clear();
         estimates.clear();
         ports.receive(&mut observations)?;
+        if ports.unplaced_observations() > 0 && !warned_unplaced {
+            warned_unplaced = true;
+            tracing::warn!(
+                "robot {}: its shard's wake-ups carried observations it could not put in tick order; \
+                 it predicts through them",
+                ctx.robot
+            );
+        }
         let now = watch.now();
         if !observations.is_empty() {
             heard = now;

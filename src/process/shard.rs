@@ -39,9 +39,16 @@ pub fn main(args: ShardArgs) -> ExitCode {
     };
     emit(&Status::Ready);
     let mut tally = Tally::default();
-    let result = run(&ports, &args, &spec, &stop, &mut tally);
+    let mut delivery = Delivery::default();
+    let result = run(&ports, &args, &spec, &stop, &mut tally, &mut delivery);
     // Whatever ended the run, the launcher learns what was rejected.
     tally.emit();
+    tracing::debug!(
+        "shard {}: {} observations carried by wake-ups, {} in samples",
+        args.shard,
+        delivery.carried,
+        delivery.sampled
+    );
     match result {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::from(exit::INTERRUPTED),
@@ -57,6 +64,16 @@ struct PendingTick {
     delivered: u32,
     /// Active time at which its observations went out: the robots' deadline counts from it.
     opened: std::time::Duration,
+    /// When the world published the tick: the shard puts it in every answer, for the
+    /// monitor's latency (a robot given the tick by its wake-up alone never saw it).
+    published_ns: u64,
+}
+
+/// How the shard's observations went out: carried by a robot's wake-up, or in samples.
+#[derive(Debug, Default)]
+struct Delivery {
+    carried: u64,
+    sampled: u64,
 }
 
 /// A robot that missed a deadline and has not answered a tick in time since.
@@ -72,6 +89,7 @@ fn run(
     spec: &RunSpec,
     stop: &StopFlag,
     tally: &mut Tally,
+    delivery: &mut Delivery,
 ) -> Result<bool, swarm_transport::Error> {
     let robots = spec.limits().shard_robots(args.shard);
     let first = robots.start;
@@ -97,6 +115,11 @@ fn run(
     let mut late: Vec<Option<LateSpell>> = vec![None; size];
     // Per robot, the last tick it answered (well or badly): answers must come in order.
     let mut answered: Vec<u32> = vec![0; size];
+    // Per robot, the last tick its current process answered itself (0: none yet). A robot
+    // that has answered the newest tick it was given gets the next one carried by its
+    // wake-up, without a sample: it knows which tick that is.
+    let mut in_step: Vec<u32> = vec![0; size];
+    let mut carried = vec![false; size];
     let cells = spec.scenario.model.cells();
     let per_sample = spec.limits().estimates_per_sample();
     let mut watch = Watch::new(spec);
@@ -165,9 +188,17 @@ fn run(
         if let (Some(first_tick), Some(last_sent)) = (ticks.first(), ticks.last()) {
             let mut delivered = 0;
             for (i, robot) in robots.clone().enumerate() {
+                carried[i] = false;
                 if dead[i] {
                     continue;
                 }
+                if ticks.len() == 1 && in_step[i] > 0 && in_step[i] + 1 == first_tick.tick {
+                    carried[i] = true;
+                    delivered += u32::from(ports.carry_observation(robot, bits_by_tick[i])?);
+                    delivery.carried += 1;
+                    continue;
+                }
+                delivery.sampled += ticks.len() as u64;
                 observations.clear();
                 observations.extend(ticks.iter().enumerate().map(|(t, header)| Observation {
                     tick: header.tick,
@@ -200,12 +231,13 @@ fn run(
                         estimates,
                         delivered: 0,
                         opened,
+                        published_ns: header.published_ns,
                     });
                 }
                 pending[index].delivered = delivered;
             }
             for (i, robot) in robots.clone().enumerate() {
-                if !dead[i] {
+                if !dead[i] && !carried[i] {
                     ports.wake_robot(robot)?;
                 }
             }
@@ -231,6 +263,7 @@ fn run(
                         Ok(()) if dead[local] => {
                             dead[local] = false;
                             known_pid[local] = Some(m.pid);
+                            in_step[local] = 0;
                             answered[local] = newest_sent;
                             revived.push(robot);
                         }
@@ -243,6 +276,7 @@ fn run(
                         // process's death: the new process answers from now on.
                         Ok(()) if known_pid[local] != Some(m.pid) => {
                             known_pid[local] = Some(m.pid);
+                            in_step[local] = 0;
                             answered[local] = newest_sent;
                         }
                         Ok(()) => tally.add(robot, Rejection::Duplicate, 1, 0, args.shard),
@@ -267,13 +301,16 @@ fn run(
                     continue;
                 }
                 answered[local] = m.tick;
+                if known_pid[local] == Some(m.pid) {
+                    in_step[local] = m.tick;
+                }
                 let slot = m
                     .tick
                     .checked_sub(next_tick)
                     .and_then(|i| pending.get_mut(i as usize))
                     .filter(|slot| slot.estimates[local].is_none());
                 // A tick answered badly is answered, by a stand-in the monitor does not score.
-                let answer = match check_content(m, cells) {
+                let mut answer = match check_content(m, cells) {
                     Ok(()) => *m,
                     Err(reason) => {
                         tally.add(robot, reason, 1, m.tick, args.shard);
@@ -294,6 +331,7 @@ fn run(
                     );
                 }
                 if let Some(slot) = slot {
+                    answer.observation_published_ns = slot.published_ns;
                     slot.estimates[local] = Some(answer);
                     slot.received += 1;
                 }

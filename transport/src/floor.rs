@@ -4,15 +4,63 @@
 //! (`1 + bit`), and robot `i` answers with event id `i` on one back service that every
 //! robot shares. No publish-subscribe, no filter, no monitor: only the wake-ups that any
 //! design built on iceoryx2 events pays. The robots are forked before this process holds
-//! any iceoryx2 resource, so they inherit none.
+//! any iceoryx2 resource, so they inherit none. Every wait is the runtime's own
+//! (`poll`, then iceoryx2's non-blocking drain), the cheapest this machine has found.
+//!
+//! With [`Legs`] the same loop also carries payloads through publish-subscribe, one
+//! sample per robot and tick in either direction, which measures what each of the
+//! runtime's two sample legs adds to the wake-ups.
 //!
 //! Measurement only; the runtime itself is `world`, `shard` and `robot`.
 
 use std::time::{Duration, Instant};
 
+use iceoryx2::port::publisher::Publisher;
+use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
+use swarm_wire::{EstimateMsg, Observation};
 
+use crate::channels::wait_for_events;
 use crate::{Ipc, Result, err, run_config, service_name};
+
+/// Which publish-subscribe legs a floor tick carries besides its two events.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Legs {
+    /// The world sends each robot its observation as a sample before it wakes it.
+    pub observation_samples: bool,
+    /// Each robot sends an estimate sample before it answers.
+    pub estimate_samples: bool,
+}
+
+fn observation_service(run: &str, robot: u32) -> String {
+    format!("swarm/{run}/floor/observation/{robot}")
+}
+
+fn estimate_service(run: &str, robot: u32) -> String {
+    format!("swarm/{run}/floor/estimate/{robot}")
+}
+
+/// A one-publisher, one-subscriber sample service of the floor.
+fn sample_service<T: std::fmt::Debug + ZeroCopySend>(
+    node: &Node<Ipc>,
+    name: &str,
+    create: bool,
+) -> Result<iceoryx2::service::port_factory::publish_subscribe::PortFactory<Ipc, T, ()>> {
+    let builder = node
+        .service_builder(&service_name(name)?)
+        .publish_subscribe::<T>()
+        .max_publishers(1)
+        .max_subscribers(1)
+        .max_nodes(2)
+        .history_size(0)
+        .subscriber_max_buffer_size(2)
+        .enable_safe_overflow(true);
+    if create {
+        builder.create().map_err(|e| err(name, e))
+    } else {
+        builder.open().map_err(|e| err(name, e))
+    }
+}
 
 /// Event id that tells a robot to exit.
 const STOP: usize = 3;
@@ -35,7 +83,7 @@ fn floor_node(run: &str) -> Result<Node<Ipc>> {
 
 /// What a forked robot does: open its service and the back service (waiting until the
 /// parent has made them), say it is ready, then answer every wake-up until told to stop.
-fn robot_main(run: &str, robot: u32) -> Result<()> {
+fn robot_main(run: &str, robot: u32, legs: Legs) -> Result<()> {
     let node = floor_node(run)?;
     let open = |name: String| -> Result<_> {
         let started = Instant::now();
@@ -59,23 +107,56 @@ fn robot_main(run: &str, robot: u32) -> Result<()> {
         .notifier_builder()
         .create()
         .map_err(|e| err("robot notifier", e))?;
+    let observations: Option<Subscriber<Ipc, Observation, ()>> = if legs.observation_samples {
+        let service =
+            sample_service::<Observation>(&node, &observation_service(run, robot), false)?;
+        Some(
+            service
+                .subscriber_builder()
+                .create()
+                .map_err(|e| err("robot subscriber", e))?,
+        )
+    } else {
+        None
+    };
+    let estimates: Option<Publisher<Ipc, EstimateMsg, ()>> = if legs.estimate_samples {
+        let service = sample_service::<EstimateMsg>(&node, &estimate_service(run, robot), false)?;
+        Some(
+            service
+                .publisher_builder()
+                .create()
+                .map_err(|e| err("robot publisher", e))?,
+        )
+    } else {
+        None
+    };
     let me = EventId::new(robot as usize);
+    let mut estimate = EstimateMsg::hello(robot, std::process::id());
     answer
         .notify_with_custom_event_id(me)
         .map_err(|e| err("ready", e))?;
     loop {
         let mut stop = false;
         let mut woken = 0;
-        listener
-            .blocking_wait(|event| {
-                stop |= event.id.as_value() == STOP;
-                woken += event.count;
-            })
-            .map_err(|e| err("robot wait", e))?;
+        wait_for_events(&listener, Duration::from_secs(1), |event| {
+            stop |= event.id.as_value() == STOP;
+            woken += event.count;
+        })?;
         if stop {
             return Ok(());
         }
+        if let Some(observations) = &observations {
+            while let Some(sample) = observations.receive().map_err(|e| err("receive", e))? {
+                estimate.tick = sample.tick;
+                estimate.estimate = u16::from(sample.collided);
+            }
+        }
         for _ in 0..woken {
+            if let Some(estimates) = &estimates {
+                estimates
+                    .send_copy(estimate)
+                    .map_err(|e| err("estimate", e))?;
+            }
             answer
                 .notify_with_custom_event_id(me)
                 .map_err(|e| err("answer", e))?;
@@ -86,7 +167,7 @@ fn robot_main(run: &str, robot: u32) -> Result<()> {
 /// Runs `ticks` lockstep ticks of `robots` forked robots over iceoryx2 events only, in run
 /// namespace `run`; returns robot updates per second. Call it from a process that holds
 /// no iceoryx2 resource and runs one thread (it forks).
-pub fn events_only_lockstep(run: &str, robots: u32, ticks: u32) -> Result<f64> {
+pub fn events_only_lockstep(run: &str, robots: u32, ticks: u32, legs: Legs) -> Result<f64> {
     // The robots wait on this pipe until the world's services exist (its end of writing
     // closes then), rather than poll for them while the world makes them.
     let mut go = [0; 2];
@@ -111,7 +192,7 @@ pub fn events_only_lockstep(run: &str, robots: u32, ticks: u32) -> Result<f64> {
                 libc::read(go[0], (&raw mut byte).cast(), 1);
                 libc::close(go[0]);
             }
-            let code = match robot_main(run, robot) {
+            let code = match robot_main(run, robot, legs) {
                 Ok(()) => 0,
                 Err(e) => {
                     eprintln!("floor robot {robot}: {e}");
@@ -125,7 +206,7 @@ pub fn events_only_lockstep(run: &str, robots: u32, ticks: u32) -> Result<f64> {
     }
     // SAFETY: our copy of the reading end is not needed.
     unsafe { libc::close(go[0]) };
-    let result = world(run, robots, ticks, go[1]);
+    let result = world(run, robots, ticks, legs, go[1]);
     for pid in children {
         // SAFETY: ends and reaps our own children (a no-op for those already gone).
         unsafe {
@@ -140,7 +221,7 @@ pub fn events_only_lockstep(run: &str, robots: u32, ticks: u32) -> Result<f64> {
 
 /// The world's side: one notifier per robot, one listener for every answer; `go` is
 /// closed once every service exists.
-fn world(run: &str, robots: u32, ticks: u32, go: i32) -> Result<f64> {
+fn world(run: &str, robots: u32, ticks: u32, legs: Legs, go: i32) -> Result<f64> {
     let node = floor_node(run)?;
     let back = node
         .service_builder(&service_name(&back_service(run))?)
@@ -170,17 +251,52 @@ fn world(run: &str, robots: u32, ticks: u32, go: i32) -> Result<f64> {
             .notifier_builder()
             .create()
             .map_err(|e| err("world notifier", e))?;
-        wake.push((service, notifier));
+        let observations = if legs.observation_samples {
+            let service =
+                sample_service::<Observation>(&node, &observation_service(run, robot), true)?;
+            let publisher = service
+                .publisher_builder()
+                .create()
+                .map_err(|e| err("world publisher", e))?;
+            Some((service, publisher))
+        } else {
+            None
+        };
+        let estimates = if legs.estimate_samples {
+            let service =
+                sample_service::<EstimateMsg>(&node, &estimate_service(run, robot), true)?;
+            let subscriber = service
+                .subscriber_builder()
+                .create()
+                .map_err(|e| err("world subscriber", e))?;
+            Some((service, subscriber))
+        } else {
+            None
+        };
+        wake.push((service, notifier, observations, estimates));
     }
     // SAFETY: closing our own fd: every robot's read returns.
     unsafe { libc::close(go) };
-    let gather = |what: &str| -> Result<()> {
+    let mut answered = Vec::new();
+    let mut gather = |what: &str| -> Result<()> {
         let mut heard = 0u32;
         let started = Instant::now();
         while heard < robots {
-            answers
-                .timed_wait(|event| heard += event.count as u32, Duration::from_secs(1))
-                .map_err(|e| err(format!("waiting for {what}"), e))?;
+            answered.clear();
+            wait_for_events(&answers, Duration::from_secs(1), |event| {
+                heard += event.count as u32;
+                answered.push(event.id.as_value());
+            })
+            .map_err(|e| err(format!("waiting for {what}"), e))?;
+            for &robot in &answered {
+                if let Some((_, Some((_, subscriber)))) = wake.get(robot).map(|w| (&w.0, &w.3)) {
+                    while subscriber
+                        .receive()
+                        .map_err(|e| err("receiving an estimate", e))?
+                        .is_some()
+                    {}
+                }
+            }
             if started.elapsed() > Duration::from_secs(120) {
                 return Err(format!("{what}: {heard} of {robots} robots answered").into());
             }
@@ -192,10 +308,19 @@ fn world(run: &str, robots: u32, ticks: u32, go: i32) -> Result<f64> {
     let mut state = 0x9E37_79B9_7F4A_7C15u64;
     let started = Instant::now();
     for tick in 1..=ticks {
-        for (_, notifier) in &wake {
+        for (_, notifier, observations, _) in &wake {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
+            if let Some((_, publisher)) = observations {
+                publisher
+                    .send_copy(Observation {
+                        tick,
+                        collided: (state & 1) as u8,
+                        ..Observation::default()
+                    })
+                    .map_err(|e| err("sending an observation", e))?;
+            }
             notifier
                 .notify_with_custom_event_id(EventId::new(1 + (state & 1) as usize))
                 .map_err(|e| err("waking a robot", e))?;
@@ -203,7 +328,7 @@ fn world(run: &str, robots: u32, ticks: u32, go: i32) -> Result<f64> {
         gather(&format!("tick {tick}"))?;
     }
     let elapsed = started.elapsed().as_secs_f64();
-    for (_, notifier) in &wake {
+    for (_, notifier, _, _) in &wake {
         let _ = notifier.notify_with_custom_event_id(EventId::new(STOP));
     }
     Ok(f64::from(robots) * f64::from(ticks) / elapsed)

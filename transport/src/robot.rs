@@ -1,5 +1,6 @@
 //! A robot's ports.
 
+use std::cell::{Cell, RefCell};
 use std::time::Duration;
 
 use iceoryx2::port::listener::Listener;
@@ -7,6 +8,7 @@ use iceoryx2::port::notifier::Notifier;
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
+use swarm_wire::settings::robot_wake;
 use swarm_wire::{EstimateMsg, Observation, services};
 
 use crate::channels::*;
@@ -14,6 +16,11 @@ use crate::{Ipc, Limits, Result, err, node};
 
 /// A robot's ports: its own collision subscriber and wake-up listener, its own estimate
 /// publisher, and a notifier to wake its shard. Nothing that reaches another robot.
+///
+/// Observations come two ways (see [`robot_wake`]): as samples, and carried by the wake-up
+/// itself for the tick after the newest one the robot was given. [`RobotPorts::receive`]
+/// hands out both as one stream of [`Observation`]s in tick order; a carried one has
+/// `published_ns` 0 (its shard knows when the tick went out).
 pub struct RobotPorts {
     _node: Node<Ipc>,
     collision_service: Channel<[Observation]>,
@@ -24,6 +31,14 @@ pub struct RobotPorts {
     shard_wake: Notifier<Ipc>,
     /// This robot's index in its shard: the event id it wakes the shard with.
     index_in_shard: usize,
+    /// Collision bits carried by wake-ups and not yet received, oldest first.
+    carried: RefCell<Vec<u8>>,
+    /// Newest tick this robot was given, if any.
+    newest_tick: Cell<Option<u32>>,
+    /// Carried observations that could not be placed in tick order (dropped).
+    unplaced: Cell<u64>,
+    /// The last wait brought only carried observations: no sample waits to be read.
+    only_carried: Cell<bool>,
 }
 
 impl RobotPorts {
@@ -61,19 +76,54 @@ impl RobotPorts {
             estimates_per_sample: limits.estimates_per_sample(),
             shard_wake,
             index_in_shard: limits.robot_event_id(robot),
+            carried: RefCell::new(Vec::new()),
+            newest_tick: Cell::new(None),
+            unplaced: Cell::new(0),
+            only_carried: Cell::new(false),
         })
     }
 
-    /// Appends every unread observation to `into`, in tick order.
+    /// Appends every unread observation to `into`, in tick order: those carried by
+    /// wake-ups first, then the samples.
     pub fn receive(&self, into: &mut Vec<Observation>) -> Result<()> {
-        while let Some(sample) = self
-            .collision
-            .receive()
-            .map_err(|e| err("receiving observations", e))?
-        {
-            into.extend_from_slice(sample.payload());
+        let mut newest = self.newest_tick.get();
+        for collided in self.carried.borrow_mut().drain(..) {
+            match newest {
+                Some(tick) => {
+                    into.push(Observation {
+                        tick: tick + 1,
+                        collided,
+                        ..Observation::default()
+                    });
+                    newest = Some(tick + 1);
+                }
+                // Its shard never carries a robot's first observation.
+                None => self.unplaced.set(self.unplaced.get() + 1),
+            }
         }
+        // A shard wakes with `READ_SAMPLES` whenever it sent samples; a wait that brought
+        // only carried observations (and was not a timeout) leaves nothing to read.
+        let samples = !self.only_carried.replace(false);
+        while samples
+            && let Some(sample) = self
+                .collision
+                .receive()
+                .map_err(|e| err("receiving observations", e))?
+        {
+            let payload = sample.payload();
+            if let Some(last) = payload.iter().map(|o| o.tick).max() {
+                newest = Some(newest.map_or(last, |n| n.max(last)));
+            }
+            into.extend_from_slice(payload);
+        }
+        self.newest_tick.set(newest);
         Ok(())
+    }
+
+    /// Observations carried by wake-ups that could not be placed in tick order and were
+    /// dropped (its shard never sends such; a robot that sees them predicts through).
+    pub fn unplaced_observations(&self) -> u64 {
+        self.unplaced.get()
     }
 
     /// Publishes estimates, a few per sample; `Ok(false)` if one reached no shard.
@@ -109,8 +159,25 @@ impl RobotPorts {
         pids
     }
 
-    /// Blocks in the OS until its shard wakes this robot or `timeout` passes.
+    /// Blocks in the OS until its shard wakes this robot or `timeout` passes; `Ok(true)` if
+    /// it was woken. Observations the wake-up carries wait for [`RobotPorts::receive`].
     pub fn wait(&self, timeout: Duration) -> Result<bool> {
-        wait_on(&self.wake, timeout)
+        let mut carried = [0u64; 2];
+        let mut other = false;
+        let woken = wait_for_events(&self.wake, timeout, |event| {
+            match robot_wake::carried(event.id.as_value()) {
+                Some(collided) => carried[collided as usize] += event.count,
+                None => other = true,
+            }
+        })? > 0;
+        match carried {
+            [0, 0] => {}
+            [1, 0] => self.carried.borrow_mut().push(0),
+            [0, 1] => self.carried.borrow_mut().push(1),
+            // Two or more in one wait cannot be put in order.
+            [a, b] => self.unplaced.set(self.unplaced.get() + a + b),
+        }
+        self.only_carried.set(woken && !other);
+        Ok(woken)
     }
 }

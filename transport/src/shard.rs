@@ -2,11 +2,12 @@
 
 use std::time::Duration;
 
-use iceoryx2::port::listener::{Listener, ListenerWaitError};
+use iceoryx2::port::listener::Listener;
 use iceoryx2::port::notifier::Notifier;
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
+use swarm_wire::settings::robot_wake;
 use swarm_wire::{EstimateBatchHeader, EstimateMsg, Observation, ShardBitsHeader, services};
 
 use crate::channels::*;
@@ -120,12 +121,23 @@ impl ShardPorts {
         Ok(())
     }
 
-    /// Wakes robot `robot` (a global index) to read its observations.
+    /// Wakes robot `robot` (a global index) to read its observation samples.
     pub fn wake_robot(&self, robot: u32) -> Result<()> {
         self.robot_wake[(robot - self.first_robot) as usize]
-            .notify()
+            .notify_with_custom_event_id(EventId::new(robot_wake::READ_SAMPLES))
             .map_err(|e| err(format!("waking robot {robot}"), e))?;
         Ok(())
+    }
+
+    /// Wakes robot `robot` (a global index) with the observation `collided` of the tick
+    /// after the newest one it was given, carried by the wake-up itself (no sample); only
+    /// for a robot that has answered every tick it was given. `Ok(false)` if it reached no
+    /// robot process.
+    pub fn carry_observation(&self, robot: u32, collided: u8) -> Result<bool> {
+        let listeners = self.robot_wake[(robot - self.first_robot) as usize]
+            .notify_with_custom_event_id(EventId::new(robot_wake::next_tick(collided)))
+            .map_err(|e| err(format!("waking robot {robot}"), e))?;
+        Ok(listeners > 0)
     }
 
     /// Calls `f(i, sample)` for every sample waiting from the shard's robots `robots`
@@ -169,22 +181,15 @@ impl ShardPorts {
         woke.world = false;
         woke.robots.clear();
         let robots = self.estimates.len();
-        let result = self.wake.timed_wait(
-            |activation| {
-                let id = activation.id.as_value();
-                if id >= robots {
-                    woke.world = true;
-                } else {
-                    woke.robots.push(id);
-                }
-            },
-            timeout,
-        );
-        match result {
-            Ok(n) => woke.timed_out = n == 0,
-            Err(ListenerWaitError::InterruptSignal) => woke.timed_out = true,
-            Err(e) => return Err(err("waiting for an event", e)),
-        }
+        let woken = wait_for_events(&self.wake, timeout, |activation| {
+            let id = activation.id.as_value();
+            if id >= robots {
+                woke.world = true;
+            } else {
+                woke.robots.push(id);
+            }
+        })?;
+        woke.timed_out = woken == 0;
         Ok(())
     }
 }

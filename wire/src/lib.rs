@@ -1,7 +1,7 @@
 //! The contract of a swarm run: everything that crosses a process or host boundary.
 //!
 //! * [`messages`]: the `#[repr(C)]` payloads of every iceoryx2 service, each with a stable
-//!   iceoryx2 type name that carries the protocol version (`swarm::v3::Observation`), so a
+//!   iceoryx2 type name that carries the protocol version (`swarm::v4::Observation`), so a
 //!   process built against another version of this contract is refused when it opens a
 //!   service instead of misreading its bytes;
 //! * [`services`]: the service names (every one starts with `swarm/<run>/`);
@@ -34,4 +34,4 @@ pub use spec::RunSpec;
 /// Version of the protocol between the processes of a run. It is part of every message's
 /// type name and of the run spec; it changes whenever a layout, a service or a rule of the
 /// protocol changes.
-pub const PROTOCOL_VERSION: u32 = 3;
+pub const PROTOCOL_VERSION: u32 = 4;

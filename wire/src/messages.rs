@@ -20,7 +20,7 @@ pub const HELLO_TICK: u32 = 0;
 /// Shard → robot `i`: robot `i`'s own collision bit for one tick, and nothing else. A
 /// sample carries a slice of them: every tick that arrived since the robot's last batch.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v3::Observation")]
+#[type_name("swarm::v4::Observation")]
 #[repr(C)]
 pub struct Observation {
     /// Tick number, starting at 1.
@@ -35,7 +35,7 @@ pub struct Observation {
 
 /// Robot → its shard (→ monitor): the robot's estimate after processing one tick.
 #[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend)]
-#[type_name("swarm::v3::Estimate")]
+#[type_name("swarm::v4::Estimate")]
 #[repr(C)]
 pub struct EstimateMsg {
     /// Tick the estimate is for; [`HELLO_TICK`] for the hello.
@@ -65,7 +65,9 @@ pub struct EstimateMsg {
     pub heading: f32,
     /// Entropy of the posterior in nats.
     pub entropy: f64,
-    /// The observation's `published_ns`, echoed so the monitor can measure latency.
+    /// The observation's `published_ns`, echoed (0 for an observation a wake-up carried).
+    /// The shard puts the tick's own in every estimate it passes on, for the monitor's
+    /// latency.
     pub observation_published_ns: u64,
     /// Posterior `delta_k`, first `cells` entries valid.
     pub posterior: [f32; MAX_CELLS],
@@ -159,7 +161,7 @@ impl EstimateMsg {
 /// Header of the world → shard sample of one tick: the bits of the shard's robots,
 /// `first_robot..first_robot + len`, one byte each (0 or 1).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v3::ShardBitsHeader")]
+#[type_name("swarm::v4::ShardBitsHeader")]
 #[repr(C)]
 pub struct ShardBitsHeader {
     /// Tick number, starting at 1.
@@ -173,7 +175,7 @@ pub struct ShardBitsHeader {
 /// Header of the shard → monitor batch of one tick: one [`EstimateMsg`] per robot of the
 /// shard ([`HELLO_TICK`]: the hellos, once every robot of the shard is connected).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v3::EstimateBatchHeader")]
+#[type_name("swarm::v4::EstimateBatchHeader")]
 #[repr(C)]
 pub struct EstimateBatchHeader {
     /// Tick of every estimate of the batch.
@@ -202,7 +204,7 @@ impl EstimateBatchHeader {
 /// Header of the world → monitor truth sample for one tick; the payload is one
 /// [`RobotTruth`] per robot.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v3::TruthHeader")]
+#[type_name("swarm::v4::TruthHeader")]
 #[repr(C)]
 pub struct TruthHeader {
     /// Tick number, starting at 1.
@@ -215,7 +217,7 @@ pub struct TruthHeader {
 
 /// One robot's truth for one tick: its cell and its bit. Only the monitor receives it.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v3::RobotTruth")]
+#[type_name("swarm::v4::RobotTruth")]
 #[repr(C)]
 pub struct RobotTruth {
     /// The cell holding the robot (0-based).
@@ -228,7 +230,7 @@ pub struct RobotTruth {
 
 /// Monitor → world: how far the swarm has got, which paces the world.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v3::Progress")]
+#[type_name("swarm::v4::Progress")]
 #[repr(C)]
 pub struct Progress {
     /// Every live robot's estimate up to and including this tick has reached the monitor;
@@ -241,7 +243,7 @@ pub struct Progress {
 /// Header of the world → monitor positions sample (walk worlds); the payload is one
 /// [`RobotPosition`] per robot. Only the monitor (and the view) receives it.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
-#[type_name("swarm::v3::PositionsHeader")]
+#[type_name("swarm::v4::PositionsHeader")]
 #[repr(C)]
 pub struct PositionsHeader {
     /// The tick at the end of whose interval the positions were taken.
@@ -252,7 +254,7 @@ pub struct PositionsHeader {
 
 /// One robot's position, metres.
 #[derive(Debug, Clone, Copy, Default, PartialEq, ZeroCopySend)]
-#[type_name("swarm::v3::RobotPosition")]
+#[type_name("swarm::v4::RobotPosition")]
 #[repr(C)]
 pub struct RobotPosition {
     /// x, m.
@@ -264,7 +266,7 @@ pub struct RobotPosition {
 /// Monitor → observers: how the run stands at one finished tick. Published at most ten
 /// times a second, and for the last tick.
 #[derive(Debug, Clone, Copy, Default, PartialEq, ZeroCopySend)]
-#[type_name("swarm::v3::LiveFrame")]
+#[type_name("swarm::v4::LiveFrame")]
 #[repr(C)]
 pub struct LiveFrame {
     /// The tick.

@@ -98,6 +98,40 @@ impl EventSettings {
 /// every such service keeps; a notifier that names none raises id 0).
 pub const UNNAMED_EVENT_ID_MAX: usize = 255;
 
+/// The event ids a shard raises on `robot/<i>/wake`. A wake-up either says "read your
+/// observation samples", or is itself the observation of the tick after the newest one the
+/// robot was given (a collision bit needs no sample). The shard sends the second kind only
+/// to a robot that has answered every tick it was given, so that robot knows the tick
+/// number; it never raises two of them before the robot answered the first. A robot
+/// therefore takes an observation carried by a wake-up before any sample of the same
+/// wake-up: the samples, if any, are of later ticks.
+pub mod robot_wake {
+    /// Read the observation samples waiting on `robot/<i>/collision`.
+    pub const READ_SAMPLES: usize = 0;
+    /// The next tick's observation, no contact (`collided` 0).
+    pub const NEXT_TICK_NO_CONTACT: usize = 1;
+    /// The next tick's observation, a contact (`collided` 1).
+    pub const NEXT_TICK_CONTACT: usize = 2;
+
+    /// The event id that carries the next tick's observation `collided` (0 or 1).
+    pub const fn next_tick(collided: u8) -> usize {
+        if collided == 0 {
+            NEXT_TICK_NO_CONTACT
+        } else {
+            NEXT_TICK_CONTACT
+        }
+    }
+
+    /// The observation an event id carries, if it carries one: `Some(collided)`.
+    pub const fn carried(id: usize) -> Option<u8> {
+        match id {
+            NEXT_TICK_NO_CONTACT => Some(0),
+            NEXT_TICK_CONTACT => Some(1),
+            _ => None,
+        }
+    }
+}
+
 impl Limits {
     /// Number of shards.
     pub fn shards(&self) -> u32 {

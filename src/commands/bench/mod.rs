@@ -81,6 +81,13 @@ const EVENT_FLOOR_ROW: &str = "iceoryx2 events only (floor)";
 /// Files the event floor's world holds per robot (its event service's files and the
 /// notifier's connection): 5,014 at N = 1,000.
 const FLOOR_FDS_PER_ROBOT: u64 = 5;
+/// The row of the event floor with an estimate sample from each robot before it answers:
+/// the least a lockstep tick costs when the wake-up carries the observation but the
+/// estimate comes back as a sample, which is the runtime's own lockstep path.
+const ESTIMATE_LEG_ROW: &str = "iceoryx2 events + estimate samples";
+/// Files that floor's world holds per robot: the event files and, per estimate service,
+/// its files, the connection and the mapped publisher segment: 10,014 at N = 1,000.
+const ESTIMATE_LEG_FDS_PER_ROBOT: u64 = 10;
 
 /// The open-loop rows' scenario.
 const OPEN_LOOP: &str = "ring10";
@@ -166,7 +173,15 @@ fn run_outputs(out: &Path) -> Result<(Report, Option<ProcessReport>), String> {
 pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
     crate::run::machine::raise_open_file_limit();
     let run = crate::run::plan::new_run_id();
-    let result = swarm_transport::floor::events_only_lockstep(&run, args.robots, args.ticks);
+    let result = swarm_transport::floor::events_only_lockstep(
+        &run,
+        args.robots,
+        args.ticks,
+        swarm_transport::floor::Legs {
+            observation_samples: args.observation_samples,
+            estimate_samples: args.estimate_samples,
+        },
+    );
     let _ = swarm_transport::cleanup::remove_run(&run);
     match result {
         Ok(rate) => {
@@ -177,13 +192,15 @@ pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
     }
 }
 
-/// The event floor of `robots` robots over `ticks` lockstep ticks, from `swarm
-/// event-floor` in a process of its own.
-fn event_floor_run(robots: usize, ticks: u32) -> Result<f64, String> {
+/// The event floor of `robots` robots over `ticks` lockstep ticks (with an estimate sample
+/// per robot and tick if `estimate_samples`), from `swarm event-floor` in a process of its
+/// own.
+fn event_floor_run(robots: usize, ticks: u32, estimate_samples: bool) -> Result<f64, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let output = Command::new(exe)
         .args(["event-floor", "--robots", &robots.to_string()])
         .args(["--ticks", &ticks.to_string()])
+        .args(estimate_samples.then_some("--estimate-samples"))
         .stdin(Stdio::null())
         .output()
         .map_err(|e| e.to_string())?;
@@ -440,7 +457,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
     } else {
         0
     };
-    let per_size = 3 + 2 * windows.len() as u64;
+    let per_size = 4 + 2 * windows.len() as u64;
     let closed_loop_runs = sizes
         .iter()
         .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS)
@@ -529,24 +546,29 @@ pub fn run(args: BenchArgs) -> ExitCode {
             });
             bar.inc(1);
         }
-        bar.set_message(format!("N = {n}: iceoryx2 events only (floor)"));
-        let floor_fds = n as u64 * FLOOR_FDS_PER_ROBOT + 256;
         let open_files = crate::run::machine::open_file_limit();
-        if floor_fds > open_files {
-            notes.push(format!(
-                "no event floor at N = {n}: its one world process holds about \
-                 {FLOOR_FDS_PER_ROBOT} files per robot ({floor_fds}), more than the open-file \
-                 limit {open_files}"
-            ));
-        } else {
-            results.push(lockstep_rate(
-                EVENT_FLOOR_ROW,
-                n,
-                ticks,
-                event_floor_run(n, ticks),
-            ));
+        for (row, per_robot, estimate_samples) in [
+            (EVENT_FLOOR_ROW, FLOOR_FDS_PER_ROBOT, false),
+            (ESTIMATE_LEG_ROW, ESTIMATE_LEG_FDS_PER_ROBOT, true),
+        ] {
+            bar.set_message(format!("N = {n}: {row}"));
+            let floor_fds = n as u64 * per_robot + 256;
+            if floor_fds > open_files {
+                notes.push(format!(
+                    "no row \"{row}\" at N = {n}: its one world process holds about \
+                     {per_robot} files per robot ({floor_fds}), more than the open-file \
+                     limit {open_files}"
+                ));
+            } else {
+                results.push(lockstep_rate(
+                    row,
+                    n,
+                    ticks,
+                    event_floor_run(n, ticks, estimate_samples),
+                ));
+            }
+            bar.inc(1);
         }
-        bar.inc(1);
         bar.set_message(format!("N = {n}: futex wake-up loop"));
         results.push(lockstep_rate("futex-limit", n, ticks, futex::run(n, ticks)));
         bar.inc(1);
@@ -672,6 +694,7 @@ fn markdown(results: &[TransportResult]) -> String {
         "robot-updates/s",
         "vs sockets W=1",
         "of event floor",
+        "of floor + estimate samples",
         "of futex limit",
         "latency p50 / p99 µs",
         "CPU s world / monitor / shards / robots",
@@ -713,6 +736,7 @@ fn markdown(results: &[TransportResult]) -> String {
             rate,
             ratio(same_n("unix-sockets", 1)),
             ratio(same_n(EVENT_FLOOR_ROW, 1)),
+            ratio(same_n(ESTIMATE_LEG_ROW, 1)),
             ratio(same_n("futex-limit", 1)),
             if r.latency_us_p50 > 0.0 {
                 format!("{:.0} / {:.0}", r.latency_us_p50, r.latency_us_p99)

@@ -1,0 +1,119 @@
+//! Observations carried by a robot's wake-up (`swarm_wire::settings::robot_wake`), between
+//! a real shard's ports and a real robot's ports in one process: a carried observation is
+//! the tick after the newest one the robot was given, comes before the samples of the same
+//! wake-up, and is dropped (never misplaced) when it cannot be put in order.
+
+use std::time::Duration;
+
+use swarm_transport::{Limits, RobotPorts, ShardPorts};
+use swarm_wire::Observation;
+
+const WAIT: Duration = Duration::from_secs(5);
+
+fn observation(tick: u32, collided: u8) -> Observation {
+    Observation {
+        tick,
+        collided,
+        published_ns: 1_000 + u64::from(tick),
+        ..Observation::default()
+    }
+}
+
+/// A shard and a robot of a one-robot run of its own; the run's files go with the guard.
+struct Pair {
+    run: String,
+    shard: Option<ShardPorts>,
+    robot: Option<RobotPorts>,
+}
+
+impl Pair {
+    fn new(name: &str) -> Self {
+        swarm_transport::quiet_iceoryx_log();
+        let run = format!("t{}{name}", std::process::id());
+        let limits = Limits {
+            robots: 1,
+            window: 4,
+            shard_size: 1,
+            robots_act: false,
+        };
+        let shard = ShardPorts::create(&run, 0, limits).expect("shard ports");
+        let robot = RobotPorts::open(&run, 0, limits).expect("robot ports");
+        Self {
+            run,
+            shard: Some(shard),
+            robot: Some(robot),
+        }
+    }
+
+    fn shard(&self) -> &ShardPorts {
+        self.shard.as_ref().unwrap()
+    }
+
+    /// What the robot receives after one wait.
+    fn wake_and_receive(&self) -> Vec<(u32, u8, u64)> {
+        let robot = self.robot.as_ref().unwrap();
+        assert!(robot.wait(WAIT).unwrap(), "the robot was not woken");
+        let mut got = Vec::new();
+        robot.receive(&mut got).unwrap();
+        got.iter()
+            .map(|o| (o.tick, o.collided, o.published_ns))
+            .collect()
+    }
+
+    fn unplaced(&self) -> u64 {
+        self.robot.as_ref().unwrap().unplaced_observations()
+    }
+}
+
+impl Drop for Pair {
+    fn drop(&mut self) {
+        self.robot.take();
+        self.shard.take();
+        let _ = swarm_transport::cleanup::remove_run(&self.run);
+    }
+}
+
+#[test]
+fn a_carried_observation_is_the_tick_after_the_newest_and_comes_before_samples() {
+    let pair = Pair::new("order");
+    let shard = pair.shard();
+    assert!(shard.send_observations(0, &[observation(1, 1)]).unwrap());
+    shard.wake_robot(0).unwrap();
+    assert_eq!(pair.wake_and_receive(), vec![(1, 1, 1_001)]);
+
+    assert!(shard.carry_observation(0, 0).unwrap());
+    assert_eq!(pair.wake_and_receive(), vec![(2, 0, 0)]);
+
+    // Tick 3 carried, then tick 4 as a sample, before the robot wakes: in tick order.
+    assert!(shard.carry_observation(0, 1).unwrap());
+    assert!(shard.send_observations(0, &[observation(4, 0)]).unwrap());
+    shard.wake_robot(0).unwrap();
+    assert_eq!(pair.wake_and_receive(), vec![(3, 1, 0), (4, 0, 1_004)]);
+
+    assert!(shard.carry_observation(0, 1).unwrap());
+    assert_eq!(pair.wake_and_receive(), vec![(5, 1, 0)]);
+    assert_eq!(pair.unplaced(), 0);
+}
+
+#[test]
+fn carried_observations_that_cannot_be_ordered_are_dropped_not_misplaced() {
+    let pair = Pair::new("unordered");
+    let shard = pair.shard();
+    // A robot that was never given a tick cannot place a carried one.
+    assert!(shard.carry_observation(0, 1).unwrap());
+    assert_eq!(pair.wake_and_receive(), vec![]);
+    assert_eq!(pair.unplaced(), 1);
+
+    assert!(shard.send_observations(0, &[observation(1, 0)]).unwrap());
+    shard.wake_robot(0).unwrap();
+    assert_eq!(pair.wake_and_receive(), vec![(1, 0, 1_001)]);
+    // Two carried before one wait: their order is lost, so neither is used.
+    assert!(shard.carry_observation(0, 0).unwrap());
+    assert!(shard.carry_observation(0, 1).unwrap());
+    assert_eq!(pair.wake_and_receive(), vec![]);
+    assert_eq!(pair.unplaced(), 3);
+    // The next sample still arrives whole.
+    assert!(shard.send_observations(0, &[observation(4, 1)]).unwrap());
+    shard.wake_robot(0).unwrap();
+    assert_eq!(pair.wake_and_receive(), vec![(4, 1, 1_004)]);
+}
