@@ -201,8 +201,23 @@ fn an_earlier_run_directory_is_refused() {
     );
 }
 
-/// `(carried, in samples)` from the shard's debug line.
-fn delivery(stderr: &str) -> (u64, u64) {
+/// A ring10 run of 100 ticks at `window` in `dir`, logging at debug level: its report and
+/// `(carried, in samples)` from the shard's line on how its observations went out.
+fn delivery_run(dir: &std::path::Path, window: u32) -> (serde_json::Value, u64, u64) {
+    let window = window.to_string();
+    let out = run_ok(&[
+        "run",
+        "--ticks",
+        "100",
+        "--window",
+        &window,
+        "--log-level",
+        "swarm=debug",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    // ... shard 0: C observations carried by wake-ups, S in samples
     let line = stderr
         .lines()
         .find(|l| l.contains("observations carried by wake-ups"))
@@ -211,27 +226,16 @@ fn delivery(stderr: &str) -> (u64, u64) {
         .split(|c: char| !c.is_ascii_digit())
         .filter_map(|w| w.parse().ok())
         .collect();
-    // ... shard 0: C observations carried by wake-ups, S in samples
     let n = numbers.len();
-    (numbers[n - 2], numbers[n - 1])
+    (report(dir), numbers[n - 2], numbers[n - 1])
 }
 
 #[test]
 fn lockstep_carries_every_observation_but_each_robots_first_in_its_wake_up() {
     let tmp = tempfile::tempdir().unwrap();
     let lockstep = out_dir(&tmp, "lockstep");
-    let out = run_ok(&[
-        "run",
-        "--ticks",
-        "100",
-        "--log-level",
-        "swarm=debug",
-        "--out",
-        lockstep.to_str().unwrap(),
-    ]);
-    let r = report(&lockstep);
+    let (r, carried, sampled) = delivery_run(&lockstep, 1);
     assert_eq!(r["lost"], 0);
-    let (carried, sampled) = delivery(&String::from_utf8_lossy(&out.stderr));
     assert_eq!(carried + sampled, 45 * 100);
     // A robot's first tick always comes as a sample; after a tick it answered late, the
     // next ones come as samples until it has caught up.
@@ -243,18 +247,7 @@ fn lockstep_carries_every_observation_but_each_robots_first_in_its_wake_up() {
 
     // With a window the world runs ahead, and batches go as samples.
     let windowed = out_dir(&tmp, "windowed");
-    let out = run_ok(&[
-        "run",
-        "--ticks",
-        "100",
-        "--window",
-        "16",
-        "--log-level",
-        "swarm=debug",
-        "--out",
-        windowed.to_str().unwrap(),
-    ]);
-    let (carried, sampled) = delivery(&String::from_utf8_lossy(&out.stderr));
+    let (_, carried, sampled) = delivery_run(&windowed, 16);
     assert_eq!(carried + sampled, 45 * 100);
     assert!(sampled > 45, "{sampled} in samples with a window of 16");
     // The trace does not depend on how the observations travelled.

@@ -40,26 +40,21 @@ fn estimate_service(run: &str, robot: u32) -> String {
     format!("swarm/{run}/floor/estimate/{robot}")
 }
 
-/// A one-publisher, one-subscriber sample service of the floor.
+/// A one-publisher, one-subscriber sample service of the floor (its ports outlive it).
 fn sample_service<T: std::fmt::Debug + ZeroCopySend>(
     node: &Node<Ipc>,
     name: &str,
-    create: bool,
 ) -> Result<iceoryx2::service::port_factory::publish_subscribe::PortFactory<Ipc, T, ()>> {
-    let builder = node
-        .service_builder(&service_name(name)?)
+    node.service_builder(&service_name(name)?)
         .publish_subscribe::<T>()
         .max_publishers(1)
         .max_subscribers(1)
         .max_nodes(2)
         .history_size(0)
         .subscriber_max_buffer_size(2)
-        .enable_safe_overflow(true);
-    if create {
-        builder.create().map_err(|e| err(name, e))
-    } else {
-        builder.open().map_err(|e| err(name, e))
-    }
+        .enable_safe_overflow(true)
+        .open_or_create()
+        .map_err(|e| err(name, e))
 }
 
 /// Event id that tells a robot to exit.
@@ -107,29 +102,24 @@ fn robot_main(run: &str, robot: u32, legs: Legs) -> Result<()> {
         .notifier_builder()
         .create()
         .map_err(|e| err("robot notifier", e))?;
-    let observations: Option<Subscriber<Ipc, Observation, ()>> = if legs.observation_samples {
-        let service =
-            sample_service::<Observation>(&node, &observation_service(run, robot), false)?;
-        Some(
-            service
+    let observations: Option<Subscriber<Ipc, Observation, ()>> = legs
+        .observation_samples
+        .then(|| {
+            sample_service::<Observation>(&node, &observation_service(run, robot))?
                 .subscriber_builder()
                 .create()
-                .map_err(|e| err("robot subscriber", e))?,
-        )
-    } else {
-        None
-    };
-    let estimates: Option<Publisher<Ipc, EstimateMsg, ()>> = if legs.estimate_samples {
-        let service = sample_service::<EstimateMsg>(&node, &estimate_service(run, robot), false)?;
-        Some(
-            service
+                .map_err(|e| err("robot subscriber", e))
+        })
+        .transpose()?;
+    let estimates: Option<Publisher<Ipc, EstimateMsg, ()>> = legs
+        .estimate_samples
+        .then(|| {
+            sample_service::<EstimateMsg>(&node, &estimate_service(run, robot))?
                 .publisher_builder()
                 .create()
-                .map_err(|e| err("robot publisher", e))?,
-        )
-    } else {
-        None
-    };
+                .map_err(|e| err("robot publisher", e))
+        })
+        .transpose()?;
     let me = EventId::new(robot as usize);
     let mut estimate = EstimateMsg::hello(robot, std::process::id());
     answer
@@ -251,28 +241,24 @@ fn world(run: &str, robots: u32, ticks: u32, legs: Legs, go: i32) -> Result<f64>
             .notifier_builder()
             .create()
             .map_err(|e| err("world notifier", e))?;
-        let observations = if legs.observation_samples {
-            let service =
-                sample_service::<Observation>(&node, &observation_service(run, robot), true)?;
-            let publisher = service
-                .publisher_builder()
-                .create()
-                .map_err(|e| err("world publisher", e))?;
-            Some((service, publisher))
-        } else {
-            None
-        };
-        let estimates = if legs.estimate_samples {
-            let service =
-                sample_service::<EstimateMsg>(&node, &estimate_service(run, robot), true)?;
-            let subscriber = service
-                .subscriber_builder()
-                .create()
-                .map_err(|e| err("world subscriber", e))?;
-            Some((service, subscriber))
-        } else {
-            None
-        };
+        let observations = legs
+            .observation_samples
+            .then(|| {
+                sample_service::<Observation>(&node, &observation_service(run, robot))?
+                    .publisher_builder()
+                    .create()
+                    .map_err(|e| err("world publisher", e))
+            })
+            .transpose()?;
+        let estimates = legs
+            .estimate_samples
+            .then(|| {
+                sample_service::<EstimateMsg>(&node, &estimate_service(run, robot))?
+                    .subscriber_builder()
+                    .create()
+                    .map_err(|e| err("world subscriber", e))
+            })
+            .transpose()?;
         wake.push((service, notifier, observations, estimates));
     }
     // SAFETY: closing our own fd: every robot's read returns.
@@ -289,7 +275,7 @@ fn world(run: &str, robots: u32, ticks: u32, legs: Legs, go: i32) -> Result<f64>
             })
             .map_err(|e| err(format!("waiting for {what}"), e))?;
             for &robot in &answered {
-                if let Some((_, Some((_, subscriber)))) = wake.get(robot).map(|w| (&w.0, &w.3)) {
+                if let Some((_, _, _, Some(subscriber))) = wake.get(robot) {
                     while subscriber
                         .receive()
                         .map_err(|e| err("receiving an estimate", e))?
@@ -312,7 +298,7 @@ fn world(run: &str, robots: u32, ticks: u32, legs: Legs, go: i32) -> Result<f64>
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
-            if let Some((_, publisher)) = observations {
+            if let Some(publisher) = observations {
                 publisher
                     .send_copy(Observation {
                         tick,

@@ -37,8 +37,9 @@ pub struct RobotPorts {
     newest_tick: Cell<Option<u32>>,
     /// Carried observations that could not be placed in tick order (dropped).
     unplaced: Cell<u64>,
-    /// The last wait brought only carried observations: no sample waits to be read.
-    only_carried: Cell<bool>,
+    /// Whether every wait since the last receive brought only carried observations (then
+    /// no sample waits to be read); `None` if there was no wait since.
+    only_carried: Cell<Option<bool>>,
 }
 
 impl RobotPorts {
@@ -79,7 +80,7 @@ impl RobotPorts {
             carried: RefCell::new(Vec::new()),
             newest_tick: Cell::new(None),
             unplaced: Cell::new(0),
-            only_carried: Cell::new(false),
+            only_carried: Cell::new(None),
         })
     }
 
@@ -101,9 +102,9 @@ impl RobotPorts {
                 None => self.unplaced.set(self.unplaced.get() + 1),
             }
         }
-        // A shard wakes with `READ_SAMPLES` whenever it sent samples; a wait that brought
-        // only carried observations (and was not a timeout) leaves nothing to read.
-        let samples = !self.only_carried.replace(false);
+        // A shard wakes with `READ_SAMPLES` whenever it sent samples; waits that brought
+        // only carried observations (none a timeout) leave nothing to read.
+        let samples = self.only_carried.take() != Some(true);
         while samples
             && let Some(sample) = self
                 .collision
@@ -177,7 +178,8 @@ impl RobotPorts {
             // Two or more in one wait cannot be put in order.
             [a, b] => self.unplaced.set(self.unplaced.get() + a + b),
         }
-        self.only_carried.set(woken && !other);
+        let only = self.only_carried.get().unwrap_or(true) && woken && !other;
+        self.only_carried.set(Some(only));
         Ok(woken)
     }
 }

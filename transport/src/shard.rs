@@ -123,9 +123,7 @@ impl ShardPorts {
 
     /// Wakes robot `robot` (a global index) to read its observation samples.
     pub fn wake_robot(&self, robot: u32) -> Result<()> {
-        self.robot_wake[(robot - self.first_robot) as usize]
-            .notify_with_custom_event_id(EventId::new(robot_wake::READ_SAMPLES))
-            .map_err(|e| err(format!("waking robot {robot}"), e))?;
+        self.notify_robot(robot, robot_wake::READ_SAMPLES)?;
         Ok(())
     }
 
@@ -134,10 +132,14 @@ impl ShardPorts {
     /// for a robot that has answered every tick it was given. `Ok(false)` if it reached no
     /// robot process.
     pub fn carry_observation(&self, robot: u32, collided: u8) -> Result<bool> {
-        let listeners = self.robot_wake[(robot - self.first_robot) as usize]
-            .notify_with_custom_event_id(EventId::new(robot_wake::next_tick(collided)))
-            .map_err(|e| err(format!("waking robot {robot}"), e))?;
-        Ok(listeners > 0)
+        Ok(self.notify_robot(robot, robot_wake::next_tick(collided))? > 0)
+    }
+
+    /// Raises event `id` on robot `robot`'s wake-up; how many listeners it reached.
+    fn notify_robot(&self, robot: u32, id: usize) -> Result<usize> {
+        self.robot_wake[(robot - self.first_robot) as usize]
+            .notify_with_custom_event_id(EventId::new(id))
+            .map_err(|e| err(format!("waking robot {robot}"), e))
     }
 
     /// Calls `f(i, sample)` for every sample waiting from the shard's robots `robots`

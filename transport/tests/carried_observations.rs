@@ -49,6 +49,17 @@ impl Pair {
         self.shard.as_ref().unwrap()
     }
 
+    /// The shard sends tick `tick` as a sample and wakes the robot to read it.
+    fn send_sample(&self, tick: u32, collided: u8) {
+        let shard = self.shard();
+        assert!(
+            shard
+                .send_observations(0, &[observation(tick, collided)])
+                .unwrap()
+        );
+        shard.wake_robot(0).unwrap();
+    }
+
     /// What the robot receives after one wait.
     fn wake_and_receive(&self) -> Vec<(u32, u8, u64)> {
         let robot = self.robot.as_ref().unwrap();
@@ -77,8 +88,7 @@ impl Drop for Pair {
 fn a_carried_observation_is_the_tick_after_the_newest_and_comes_before_samples() {
     let pair = Pair::new("order");
     let shard = pair.shard();
-    assert!(shard.send_observations(0, &[observation(1, 1)]).unwrap());
-    shard.wake_robot(0).unwrap();
+    pair.send_sample(1, 1);
     assert_eq!(pair.wake_and_receive(), vec![(1, 1, 1_001)]);
 
     assert!(shard.carry_observation(0, 0).unwrap());
@@ -86,8 +96,7 @@ fn a_carried_observation_is_the_tick_after_the_newest_and_comes_before_samples()
 
     // Tick 3 carried, then tick 4 as a sample, before the robot wakes: in tick order.
     assert!(shard.carry_observation(0, 1).unwrap());
-    assert!(shard.send_observations(0, &[observation(4, 0)]).unwrap());
-    shard.wake_robot(0).unwrap();
+    pair.send_sample(4, 0);
     assert_eq!(pair.wake_and_receive(), vec![(3, 1, 0), (4, 0, 1_004)]);
 
     assert!(shard.carry_observation(0, 1).unwrap());
@@ -104,8 +113,7 @@ fn carried_observations_that_cannot_be_ordered_are_dropped_not_misplaced() {
     assert_eq!(pair.wake_and_receive(), vec![]);
     assert_eq!(pair.unplaced(), 1);
 
-    assert!(shard.send_observations(0, &[observation(1, 0)]).unwrap());
-    shard.wake_robot(0).unwrap();
+    pair.send_sample(1, 0);
     assert_eq!(pair.wake_and_receive(), vec![(1, 0, 1_001)]);
     // Two carried before one wait: their order is lost, so neither is used.
     assert!(shard.carry_observation(0, 0).unwrap());
@@ -113,7 +121,6 @@ fn carried_observations_that_cannot_be_ordered_are_dropped_not_misplaced() {
     assert_eq!(pair.wake_and_receive(), vec![]);
     assert_eq!(pair.unplaced(), 3);
     // The next sample still arrives whole.
-    assert!(shard.send_observations(0, &[observation(4, 1)]).unwrap());
-    shard.wake_robot(0).unwrap();
+    pair.send_sample(4, 1);
     assert_eq!(pair.wake_and_receive(), vec![(4, 1, 1_004)]);
 }
