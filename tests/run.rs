@@ -256,3 +256,36 @@ fn lockstep_carries_every_observation_but_each_robots_first_in_its_wake_up() {
         std::fs::read(windowed.join("trace.csv")).unwrap()
     );
 }
+
+#[test]
+fn robots_leave_after_their_last_tick_only_once_their_shard_says_the_run_is_over() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "end");
+    let run = run_ok(&[
+        "run",
+        "--ticks",
+        "30",
+        "--window",
+        "8",
+        "--log-level",
+        "swarm=debug",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(report(&out)["lost"], 0);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    // The shard waits for the world, which leaves once the monitor has every tick.
+    assert!(
+        stderr.contains("shard 0: the world has left; 45 robots told the run is over"),
+        "{stderr}"
+    );
+    let left: Vec<&str> = stderr
+        .lines()
+        .filter(|l| l.contains("leaves after its last tick"))
+        .collect();
+    assert_eq!(left.len(), 45, "{stderr}");
+    assert!(
+        left.iter().all(|l| l.ends_with("the run is over")),
+        "{left:#?}"
+    );
+}

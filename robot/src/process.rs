@@ -21,7 +21,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use swarm_config::Model;
-use swarm_transport::RobotPorts;
+use swarm_transport::{RobotPorts, process_alive};
 use swarm_wire::deadline::Watch;
 use swarm_wire::spec::env;
 use swarm_wire::{EstimateMsg, RunSpec, wire_posterior};
@@ -183,7 +183,40 @@ pub fn run<E: Estimator>(
             ports.wake_shard()?;
         }
     }
+    let why = linger(&ports, &stop, &mut watch, heard);
+    tracing::debug!("robot {}: leaves after its last tick: {why}", ctx.robot);
     Ok(Ending::Completed)
+}
+
+/// Keeps a robot that has answered the last tick, ports and all, until its shard says the
+/// run is over (or is gone, or has not been heard from for the robot's silence deadline
+/// since active time `heard`, or a signal came). A robot's exit costs about a millisecond
+/// of CPU (unmapping and unlinking its shared memory); robots that left while others still
+/// answered the last window took that from them, so the last ticks of a 5,000-robot run
+/// came seconds late.
+fn linger(
+    ports: &RobotPorts,
+    stop: &AtomicBool,
+    watch: &mut Watch,
+    heard: Duration,
+) -> &'static str {
+    loop {
+        if ports.run_over() {
+            return "the run is over";
+        }
+        if stop.load(Ordering::SeqCst) {
+            return "stopped by a signal";
+        }
+        if watch.now().saturating_sub(heard) > watch.deadlines().robot_silence() {
+            return "its shard has been silent for the silence deadline";
+        }
+        if !ports.observation_sources().into_iter().any(process_alive) {
+            return "its shard is gone";
+        }
+        if ports.wait(LONGEST_WAIT).is_err() {
+            return "its wake-up failed";
+        }
+    }
 }
 
 /// The whole `main` of a robot program: its context from the environment the launcher
@@ -260,15 +293,5 @@ fn given_up(
             silent.as_secs_f64(),
             deadlines.robot_silence().as_secs_f64()
         )
-    })
-}
-
-/// Whether process `pid` exists and is not a zombie (state `Z` or `X` in
-/// `/proc/<pid>/stat`, the field after the command name in parentheses).
-fn process_alive(pid: u32) -> bool {
-    std::fs::read_to_string(format!("/proc/{pid}/stat")).is_ok_and(|stat| {
-        stat.rsplit_once(") ")
-            .and_then(|(_, rest)| rest.chars().next())
-            .is_some_and(|state| !matches!(state, 'Z' | 'X'))
     })
 }

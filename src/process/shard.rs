@@ -369,6 +369,45 @@ fn run(
             next_tick = done.tick + 1;
         }
     }
+    // Every tick of this shard is in. Stay until the world (or, on a robots' host, the
+    // gateway standing in for it) has left, which it does once the monitor has every
+    // shard's ticks, then tell the robots the run is over: their exits, a millisecond of
+    // CPU each, then come after the run's last tick instead of during it.
+    let until = watch.now() + watch.deadlines().role();
+    let world_left = loop {
+        if stop.is_set() || watch.now() >= until {
+            break false;
+        }
+        if !ports
+            .bits_sources()
+            .into_iter()
+            .any(swarm_transport::process_alive)
+        {
+            break true;
+        }
+        ports.wait(POLL, &mut woke)?;
+    };
+    // Every tick is in: a robot that cannot be told leaves on its own once this shard is
+    // gone, so no failure here is the run's.
+    let mut told = 0;
+    for (i, robot) in robots.enumerate() {
+        if dead[i] {
+            continue;
+        }
+        match ports.end_run(robot) {
+            Ok(()) => told += 1,
+            Err(e) => tracing::debug!("shard {}: {e}", args.shard),
+        }
+    }
+    tracing::debug!(
+        "shard {}: {}; {told} robots told the run is over",
+        args.shard,
+        if world_left {
+            "the world has left"
+        } else {
+            "stopped waiting for the world to leave"
+        }
+    );
     Ok(true)
 }
 

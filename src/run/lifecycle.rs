@@ -250,11 +250,9 @@ impl Lifecycle {
                 )));
             }
             Event::Exited { success: true, .. } => {}
-            // After the monitor is done a robot's end no longer matters.
-            Event::Exited {
-                role: Role::Robot(_),
-                ..
-            } if self.lead_done() => {}
+            // After the lead is done (every tick in, the report written) no process's end
+            // matters: shards and robots stay only to leave after the last tick.
+            Event::Exited { .. } if self.lead_done() => {}
             // A robot that dies does not end the run: its shard stands in for it and the
             // monitor counts its estimates as lost from then on.
             Event::Exited {
@@ -577,8 +575,10 @@ mod tests {
         assert_eq!(l.last_tick(), 25);
 
         l.on(Event::Status(Role::Monitor, Status::Done), secs(10));
-        // A robot that dies now changes nothing.
+        // A robot or a shard that dies now changes nothing.
         assert!(l.on(died(Role::Robot(1)), secs(10)).is_empty());
+        assert!(l.on(died(Role::Shard(0)), secs(10)).is_empty());
+        assert_eq!(l.outcome(), None);
         l.on(Event::Idle, secs(11));
         assert_eq!(l.outcome(), None);
         l.on(Event::Idle, secs(13));

@@ -128,6 +128,25 @@ pub(crate) fn wait_for_events(
     }
 }
 
+/// Process ids of the nodes with a publisher on `service`. A process that died keeps its
+/// entry until its resources are cleaned up, so callers check [`crate::process_alive`].
+pub(crate) fn publisher_pids<
+    T: std::fmt::Debug + IceoryxSend + ?Sized,
+    H: std::fmt::Debug + ZeroCopySend,
+>(
+    service: &iceoryx2::service::port_factory::publish_subscribe::PortFactory<Ipc, T, H>,
+) -> Vec<u32> {
+    use iceoryx2::service::port_factory::PortFactory;
+    let mut pids = Vec::new();
+    service.dynamic_config().list_publishers(|details| {
+        if let Ok(pid) = details.node_id.pid::<Ipc>() {
+            pids.push(pid.value() as u32);
+        }
+        CallbackProgression::Continue
+    });
+    pids
+}
+
 /// A publisher of slices of up to `max_len` items.
 pub(crate) fn slice_publisher<T: std::fmt::Debug + ZeroCopySend>(
     factory: &Channel<[T]>,
@@ -224,6 +243,8 @@ pub(crate) fn drain_batches_on(
 /// The two ends of a shard's bits service.
 pub(crate) type BitsPublisher = Publisher<Ipc, [u8], ShardBitsHeader>;
 pub(crate) type BitsSubscriber = Subscriber<Ipc, [u8], ShardBitsHeader>;
+/// A shard's bits service, which says who publishes into it.
+pub(crate) type BitsService = Channel<[u8], ShardBitsHeader>;
 
 /// What sends a shard its bits and wakes it: the bits publisher and the shard's wake-up
 /// notifier (the world's side, or a gateway standing in for the world).
@@ -316,8 +337,9 @@ pub(crate) fn shard_inbox(
     run: &str,
     shard: u32,
     limits: Limits,
-) -> Result<(BitsSubscriber, Listener<Ipc>)> {
-    let bits = shard_bits_service(node, run, shard, limits)?
+) -> Result<(BitsService, BitsSubscriber, Listener<Ipc>)> {
+    let service = shard_bits_service(node, run, shard, limits)?;
+    let bits = service
         .subscriber_builder()
         .buffer_size(limits.downstream_channel().buffer)
         .create()
@@ -326,7 +348,7 @@ pub(crate) fn shard_inbox(
         .listener_builder()
         .create()
         .map_err(|e| err("shard wake listener", e))?;
-    Ok((bits, wake))
+    Ok((service, bits, wake))
 }
 
 /// Creates the estimate-batch publisher of `shard` (the shard's side, or a stand-in).

@@ -96,8 +96,45 @@ pub(crate) fn node(run: &str, name: &str) -> Result<Node<Ipc>> {
         .map_err(|e| err(format!("creating node {name}"), e))
 }
 
+/// Whether process `pid` exists and is not a zombie (state `Z` or `X` in
+/// `/proc/<pid>/stat`, the field after the command name in parentheses): what tells a live
+/// peer from a dead one whose iceoryx2 entries are still there.
+pub fn process_alive(pid: u32) -> bool {
+    std::fs::read_to_string(format!("/proc/{pid}/stat")).is_ok_and(|stat| {
+        stat.rsplit_once(") ")
+            .and_then(|(_, rest)| rest.chars().next())
+            .is_some_and(|state| !matches!(state, 'Z' | 'X'))
+    })
+}
+
 pub(crate) fn service_name(name: &str) -> Result<ServiceName> {
     ServiceName::new(name).map_err(|e| err(format!("service name {name}"), e))
 }
 
 pub use swarm_wire::settings::{MAX_ESTIMATES_PER_SAMPLE, MAX_OBSERVATIONS_PER_SAMPLE};
+
+#[cfg(test)]
+mod tests {
+    use super::process_alive;
+
+    #[test]
+    fn a_process_is_alive_until_it_ends_and_its_zombie_is_not() {
+        let mut child = std::process::Command::new("sleep")
+            .arg("30")
+            .spawn()
+            .expect("sleep");
+        let pid = child.id();
+        assert!(process_alive(pid));
+        child.kill().expect("kill");
+        // Killed and not yet reaped, it is a zombie once the kernel has ended it.
+        let zombie = (0..500).any(|_| {
+            std::thread::sleep(std::time::Duration::from_millis(10));
+            std::fs::read_to_string(format!("/proc/{pid}/stat"))
+                .is_ok_and(|s| s.rsplit_once(") ").is_some_and(|(_, r)| r.starts_with('Z')))
+        });
+        assert!(zombie, "process {pid} never became a zombie");
+        assert!(!process_alive(pid));
+        child.wait().expect("reap");
+        assert!(!process_alive(pid));
+    }
+}

@@ -40,6 +40,8 @@ pub struct RobotPorts {
     /// Whether every wait since the last receive brought only carried observations (then
     /// no sample waits to be read); `None` if there was no wait since.
     only_carried: Cell<Option<bool>>,
+    /// Its shard said the run is over ([`robot_wake::RUN_OVER`]).
+    run_over: Cell<bool>,
 }
 
 impl RobotPorts {
@@ -81,6 +83,7 @@ impl RobotPorts {
             newest_tick: Cell::new(None),
             unplaced: Cell::new(0),
             only_carried: Cell::new(None),
+            run_over: Cell::new(false),
         })
     }
 
@@ -147,17 +150,12 @@ impl RobotPorts {
     /// publisher; a process that died keeps its entry until its resources are cleaned up,
     /// so the caller checks whether the process is alive.
     pub fn observation_sources(&self) -> Vec<u32> {
-        use iceoryx2::service::port_factory::PortFactory;
-        let mut pids = Vec::new();
-        self.collision_service
-            .dynamic_config()
-            .list_publishers(|details| {
-                if let Ok(pid) = details.node_id.pid::<Ipc>() {
-                    pids.push(pid.value() as u32);
-                }
-                CallbackProgression::Continue
-            });
-        pids
+        publisher_pids(&self.collision_service)
+    }
+
+    /// Whether its shard said the run is over: every tick is in and nothing more will come.
+    pub fn run_over(&self) -> bool {
+        self.run_over.get()
     }
 
     /// Blocks in the OS until its shard wakes this robot or `timeout` passes; `Ok(true)` if
@@ -166,8 +164,10 @@ impl RobotPorts {
         let mut carried = [0u64; 2];
         let mut other = false;
         let woken = wait_for_events(&self.wake, timeout, |event| {
-            match robot_wake::carried(event.id.as_value()) {
+            let id = event.id.as_value();
+            match robot_wake::carried(id) {
                 Some(collided) => carried[collided as usize] += event.count,
+                None if id == robot_wake::RUN_OVER => self.run_over.set(true),
                 None => other = true,
             }
         })? > 0;

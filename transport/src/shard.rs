@@ -30,6 +30,7 @@ pub struct ShardWake {
 pub struct ShardPorts {
     _node: Node<Ipc>,
     first_robot: u32,
+    bits_service: BitsService,
     bits: Subscriber<Ipc, [u8], ShardBitsHeader>,
     wake: Listener<Ipc>,
     collision: Vec<Publisher<Ipc, [Observation], ()>>,
@@ -71,12 +72,13 @@ impl ShardPorts {
                     .map_err(|e| err(format!("estimate subscriber of robot {robot}"), e))?,
             );
         }
-        let (bits, wake) = shard_inbox(&node, run, shard, limits)?;
+        let (bits_service, bits, wake) = shard_inbox(&node, run, shard, limits)?;
         let batch = batch_publisher(&node, run, shard, limits)?;
         let monitor_wake = monitor_notifier(&node, run, limits)?;
         Ok(Self {
             _node: node,
             first_robot: robots.start,
+            bits_service,
             bits,
             wake,
             collision,
@@ -133,6 +135,20 @@ impl ShardPorts {
     /// robot process.
     pub fn carry_observation(&self, robot: u32, collided: u8) -> Result<bool> {
         Ok(self.notify_robot(robot, robot_wake::next_tick(collided))? > 0)
+    }
+
+    /// Tells robot `robot` (a global index) that the run is over: nothing more will come.
+    pub fn end_run(&self, robot: u32) -> Result<()> {
+        self.notify_robot(robot, robot_wake::RUN_OVER)?;
+        Ok(())
+    }
+
+    /// Process ids of what publishes this shard's bits: the world (or, on a robots' host,
+    /// the gateway standing in for it). Empty once it has removed its publisher; a process
+    /// that died keeps its entry until its resources are cleaned up (see
+    /// [`crate::process_alive`]).
+    pub fn bits_sources(&self) -> Vec<u32> {
+        publisher_pids(&self.bits_service)
     }
 
     /// Raises event `id` on robot `robot`'s wake-up; how many listeners it reached.

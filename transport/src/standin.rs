@@ -28,7 +28,7 @@ impl StandInBits {
     /// Stands in for shard `shard` toward the world of run `run`.
     pub fn create(run: &str, shard: u32, limits: Limits) -> Result<Self> {
         let node = node(run, &format!("gateway-bits-{shard}"))?;
-        let (bits, wake) = shard_inbox(&node, run, shard, limits)?;
+        let (_, bits, wake) = shard_inbox(&node, run, shard, limits)?;
         Ok(Self {
             _node: node,
             shard,

@@ -112,6 +112,11 @@ pub mod robot_wake {
     pub const NEXT_TICK_NO_CONTACT: usize = 1;
     /// The next tick's observation, a contact (`collided` 1).
     pub const NEXT_TICK_CONTACT: usize = 2;
+    /// The run is over: every tick of the run is in, nothing more will come. A robot that
+    /// has answered the last tick keeps its process until then (or until its shard is
+    /// gone), so that its exit does not take the CPU from robots still answering; a robot
+    /// that leaves at once may ignore it.
+    pub const RUN_OVER: usize = 3;
 
     /// The event id that carries the next tick's observation `collided` (0 or 1).
     pub const fn next_tick(collided: u8) -> usize {

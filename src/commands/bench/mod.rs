@@ -60,9 +60,9 @@ pub struct TransportResult {
 }
 
 /// Ticks for a run of `robots` at `window`: about `work` robot updates, and at least 30
-/// full windows up to 2 M updates (never fewer than 10 windows). The first windows run
-/// slower than the steady state (cold caches, first touches of fresh buffers): at N = 1,000,
-/// W = 64, 30 windows measured 0.96–1.10 M updates/s and 200 windows 1.45 M.
+/// full windows up to 2 M updates (never fewer than 10 windows). The first windows run a
+/// little slower than the steady state (cold caches, first touches of fresh buffers): at
+/// N = 1,000, W = 64, 30 windows measured 1.31–1.42 M updates/s and 100 windows 1.47–1.57 M.
 fn ticks_for(robots: usize, window: u32, work: u64, fixed: Option<u32>) -> u32 {
     let windows = (30 * window).min(((2_000_000 / robots as u64) as u32).max(10 * window));
     fixed.unwrap_or_else(|| ((work / robots as u64).clamp(20, 5000) as u32).max(windows))
@@ -188,7 +188,11 @@ pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
             println!("{rate}");
             ExitCode::SUCCESS
         }
-        Err(e) => crate::exit::fail("event floor", e),
+        // A hidden process sets up no logging: the bench reads the reason from stderr.
+        Err(e) => {
+            eprintln!("event floor: {e}");
+            ExitCode::FAILURE
+        }
     }
 }
 

@@ -1,14 +1,23 @@
-//! Observations carried by a robot's wake-up (`swarm_wire::settings::robot_wake`), between
-//! a real shard's ports and a real robot's ports in one process: a carried observation is
-//! the tick after the newest one the robot was given, comes before the samples of the same
-//! wake-up, and is dropped (never misplaced) when it cannot be put in order.
+//! A robot's wake-ups (`swarm_wire::settings::robot_wake`), between a real shard's ports and
+//! a real robot's ports in one process: a carried observation is the tick after the newest
+//! one the robot was given, comes before the samples of the same wake-up, and is dropped
+//! (never misplaced) when it cannot be put in order; the end of the run is a wake-up of its
+//! own, and a shard can tell whether the world that feeds it is still there.
 
 use std::time::Duration;
 
-use swarm_transport::{Limits, RobotPorts, ShardPorts};
+use swarm_transport::{Limits, RobotPorts, ShardPorts, WorldPorts};
 use swarm_wire::Observation;
 
 const WAIT: Duration = Duration::from_secs(5);
+
+/// A one-robot run of its own.
+const LIMITS: Limits = Limits {
+    robots: 1,
+    window: 4,
+    shard_size: 1,
+    robots_act: false,
+};
 
 fn observation(tick: u32, collided: u8) -> Observation {
     Observation {
@@ -30,14 +39,8 @@ impl Pair {
     fn new(name: &str) -> Self {
         swarm_transport::quiet_iceoryx_log();
         let run = format!("t{}{name}", std::process::id());
-        let limits = Limits {
-            robots: 1,
-            window: 4,
-            shard_size: 1,
-            robots_act: false,
-        };
-        let shard = ShardPorts::create(&run, 0, limits).expect("shard ports");
-        let robot = RobotPorts::open(&run, 0, limits).expect("robot ports");
+        let shard = ShardPorts::create(&run, 0, LIMITS).expect("shard ports");
+        let robot = RobotPorts::open(&run, 0, LIMITS).expect("robot ports");
         Self {
             run,
             shard: Some(shard),
@@ -62,7 +65,7 @@ impl Pair {
 
     /// What the robot receives after one wait.
     fn wake_and_receive(&self) -> Vec<(u32, u8, u64)> {
-        let robot = self.robot.as_ref().unwrap();
+        let robot = self.robot();
         assert!(robot.wait(WAIT).unwrap(), "the robot was not woken");
         let mut got = Vec::new();
         robot.receive(&mut got).unwrap();
@@ -71,8 +74,12 @@ impl Pair {
             .collect()
     }
 
+    fn robot(&self) -> &RobotPorts {
+        self.robot.as_ref().unwrap()
+    }
+
     fn unplaced(&self) -> u64 {
-        self.robot.as_ref().unwrap().unplaced_observations()
+        self.robot().unplaced_observations()
     }
 }
 
@@ -123,4 +130,28 @@ fn carried_observations_that_cannot_be_ordered_are_dropped_not_misplaced() {
     // The next sample still arrives whole.
     pair.send_sample(4, 1);
     assert_eq!(pair.wake_and_receive(), vec![(4, 1, 1_004)]);
+}
+
+#[test]
+fn the_end_of_the_run_is_a_wake_up_that_carries_no_observation() {
+    let pair = Pair::new("end");
+    pair.send_sample(1, 1);
+    assert_eq!(pair.wake_and_receive(), vec![(1, 1, 1_001)]);
+    assert!(!pair.robot().run_over());
+
+    pair.shard().end_run(0).unwrap();
+    assert_eq!(pair.wake_and_receive(), vec![]);
+    assert!(pair.robot().run_over());
+    assert_eq!(pair.unplaced(), 0);
+}
+
+#[test]
+fn a_shard_names_the_world_as_its_bits_source_until_the_world_leaves() {
+    let pair = Pair::new("source");
+    assert_eq!(pair.shard().bits_sources(), Vec::<u32>::new());
+    let world = WorldPorts::create(&pair.run, LIMITS).expect("world ports");
+    assert_eq!(pair.shard().bits_sources(), vec![std::process::id()]);
+    assert!(swarm_transport::process_alive(std::process::id()));
+    drop(world);
+    assert_eq!(pair.shard().bits_sources(), Vec::<u32>::new());
 }
