@@ -248,10 +248,16 @@ pub fn summary(report: &ReportFile, dir: &Path) -> String {
         ReportFile::Monitor(r) => r.control.as_ref().map_or(String::new(), control_table),
         ReportFile::Launcher(_) => String::new(),
     };
+    // An output directory never holds an earlier run, so a trace there is this run's.
+    let trace = dir.join(TRACE);
+    let trace = if trace.is_file() {
+        format!("trace:  {}\n", trace.display())
+    } else {
+        String::new()
+    };
     format!(
-        "{table}\n{programs}{control}report: {}\ntrace:  {}\n",
-        dir.join(REPORT).display(),
-        dir.join(TRACE).display()
+        "{table}\n{programs}{control}report: {}\n{trace}",
+        dir.join(REPORT).display()
     )
 }
 

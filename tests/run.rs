@@ -289,3 +289,24 @@ fn robots_leave_after_their_last_tick_only_once_their_shard_says_the_run_is_over
         "{left:#?}"
     );
 }
+
+#[test]
+fn the_summary_names_a_trace_only_when_the_run_wrote_one() {
+    let tmp = tempfile::tempdir().unwrap();
+    for (name, extra) in [("traced", None), ("untraced", Some("--no-trace"))] {
+        let out = out_dir(&tmp, name);
+        let mut args = vec!["run", "--ticks", "20", "--out", out.to_str().unwrap()];
+        args.extend(extra);
+        let run = run_ok(&args);
+        let said = String::from_utf8_lossy(&run.stdout).into_owned()
+            + &String::from_utf8_lossy(&run.stderr);
+        assert!(said.contains("report: "), "{name}: {said}");
+        let trace = out.join("trace.csv");
+        assert_eq!(trace.is_file(), extra.is_none(), "{name}");
+        assert_eq!(
+            said.contains(&format!("trace:  {}", trace.display())),
+            extra.is_none(),
+            "{name}: {said}"
+        );
+    }
+}
