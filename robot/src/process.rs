@@ -279,8 +279,7 @@ fn given_up(
     let silent = now.saturating_sub(heard);
     if now.saturating_sub(*checked) >= deadlines.robot() {
         *checked = now;
-        let sources = ports.observation_sources();
-        if !sources.iter().any(|pid| process_alive(*pid)) {
+        if !ports.observation_sources().into_iter().any(process_alive) {
             return Some(format!(
                 "its shard is gone (no live process publishes its observations; last heard {:.1} s ago)",
                 silent.as_secs_f64()

@@ -57,6 +57,36 @@ fn sample_service<T: std::fmt::Debug + ZeroCopySend>(
         .map_err(|e| err(name, e))
 }
 
+/// The publisher of floor sample service `name`, if this leg is `on`.
+fn sample_publisher<T: std::fmt::Debug + ZeroCopySend>(
+    on: bool,
+    node: &Node<Ipc>,
+    name: &str,
+) -> Result<Option<Publisher<Ipc, T, ()>>> {
+    on.then(|| {
+        sample_service::<T>(node, name)?
+            .publisher_builder()
+            .create()
+            .map_err(|e| err(format!("publisher of {name}"), e))
+    })
+    .transpose()
+}
+
+/// The subscriber of floor sample service `name`, if this leg is `on`.
+fn sample_subscriber<T: std::fmt::Debug + ZeroCopySend>(
+    on: bool,
+    node: &Node<Ipc>,
+    name: &str,
+) -> Result<Option<Subscriber<Ipc, T, ()>>> {
+    on.then(|| {
+        sample_service::<T>(node, name)?
+            .subscriber_builder()
+            .create()
+            .map_err(|e| err(format!("subscriber of {name}"), e))
+    })
+    .transpose()
+}
+
 /// Event id that tells a robot to exit.
 const STOP: usize = 3;
 
@@ -102,24 +132,16 @@ fn robot_main(run: &str, robot: u32, legs: Legs) -> Result<()> {
         .notifier_builder()
         .create()
         .map_err(|e| err("robot notifier", e))?;
-    let observations: Option<Subscriber<Ipc, Observation, ()>> = legs
-        .observation_samples
-        .then(|| {
-            sample_service::<Observation>(&node, &observation_service(run, robot))?
-                .subscriber_builder()
-                .create()
-                .map_err(|e| err("robot subscriber", e))
-        })
-        .transpose()?;
-    let estimates: Option<Publisher<Ipc, EstimateMsg, ()>> = legs
-        .estimate_samples
-        .then(|| {
-            sample_service::<EstimateMsg>(&node, &estimate_service(run, robot))?
-                .publisher_builder()
-                .create()
-                .map_err(|e| err("robot publisher", e))
-        })
-        .transpose()?;
+    let observations = sample_subscriber::<Observation>(
+        legs.observation_samples,
+        &node,
+        &observation_service(run, robot),
+    )?;
+    let estimates = sample_publisher::<EstimateMsg>(
+        legs.estimate_samples,
+        &node,
+        &estimate_service(run, robot),
+    )?;
     let me = EventId::new(robot as usize);
     let mut estimate = EstimateMsg::hello(robot, std::process::id());
     answer
@@ -241,24 +263,16 @@ fn world(run: &str, robots: u32, ticks: u32, legs: Legs, go: i32) -> Result<f64>
             .notifier_builder()
             .create()
             .map_err(|e| err("world notifier", e))?;
-        let observations = legs
-            .observation_samples
-            .then(|| {
-                sample_service::<Observation>(&node, &observation_service(run, robot))?
-                    .publisher_builder()
-                    .create()
-                    .map_err(|e| err("world publisher", e))
-            })
-            .transpose()?;
-        let estimates = legs
-            .estimate_samples
-            .then(|| {
-                sample_service::<EstimateMsg>(&node, &estimate_service(run, robot))?
-                    .subscriber_builder()
-                    .create()
-                    .map_err(|e| err("world subscriber", e))
-            })
-            .transpose()?;
+        let observations = sample_publisher::<Observation>(
+            legs.observation_samples,
+            &node,
+            &observation_service(run, robot),
+        )?;
+        let estimates = sample_subscriber::<EstimateMsg>(
+            legs.estimate_samples,
+            &node,
+            &estimate_service(run, robot),
+        )?;
         wake.push((service, notifier, observations, estimates));
     }
     // SAFETY: closing our own fd: every robot's read returns.
