@@ -67,7 +67,8 @@ pub enum Command {
     #[command(hide = true)]
     Spawner(SpawnerArgs),
     /// [process] The iceoryx2 event floor of `swarm bench`: forked robots woken through
-    /// events only; prints robot updates per second.
+    /// events only; prints robot updates per second, start-up seconds and start-up CPU
+    /// seconds.
     #[command(hide = true)]
     EventFloor(EventFloorArgs),
 }
@@ -86,6 +87,17 @@ pub struct EventFloorArgs {
     /// Also have each robot send an estimate sample before it answers.
     #[arg(long)]
     pub estimate_samples: bool,
+    /// Also have each robot hold an observation subscriber that nothing is sent on (with
+    /// `--estimate-samples`: a runtime robot's four ports).
+    #[arg(long)]
+    pub observation_port: bool,
+    /// Split the robots into shards of this many, each woken by a process of its own (0:
+    /// one process wakes them all).
+    #[arg(long, default_value_t = 0)]
+    pub shard_size: u32,
+    /// Run namespace of its iceoryx2 files (default: a new one), removed at the end.
+    #[arg(long)]
+    pub run: Option<String>,
 }
 
 impl Default for Command {

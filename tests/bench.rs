@@ -52,10 +52,12 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     ] {
         let rows = rows_of(floor);
         assert_eq!(rows.len(), 2, "{floor}");
-        assert!(
-            rows.iter()
-                .all(|r| r["robot_updates_per_s"].as_f64().unwrap() > 0.0)
-        );
+        // Each floor times its own start-up: wall time and the CPU of all its processes.
+        assert!(rows.iter().all(|r| {
+            r["robot_updates_per_s"].as_f64().unwrap() > 0.0
+                && r["startup_s"].as_f64().unwrap() > 0.0
+                && r["startup_cpu_s"].as_f64().unwrap() > 0.0
+        }));
     }
     if hosts > 0 {
         let split = rows_of("iceoryx2+zenoh, 2 hosts (netns)");
@@ -95,6 +97,7 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
             assert!(r["pss_kib_per_robot"].as_f64().unwrap() > 0.0);
             assert!(r["world_fds"].as_u64().unwrap() > 0);
             assert!(r["startup_s"].as_f64().unwrap() > 0.0);
+            assert!(r["startup_cpu_s"].as_f64().unwrap() > 0.0);
         }
     }
     let table = std::fs::read_to_string(out.join("bench.md")).unwrap();
@@ -137,4 +140,88 @@ fn a_swarm_beyond_the_process_limit_is_refused_before_anything_starts() {
         "{stderr}"
     );
     assert!(!out.exists());
+}
+
+/// A run namespace of this test's own.
+fn floor_run_id(test: &str) -> String {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap()
+        .as_nanos() as u64;
+    format!("{:010x}", (nanos ^ test.len() as u64) >> 20)
+}
+
+#[test]
+fn a_sharded_event_floor_wakes_every_robot_and_leaves_nothing_behind() {
+    let run = floor_run_id("sharded");
+    // 30 robots in shards of 8: four shard processes, the last with 6 robots.
+    let out = run_ok(&[
+        "event-floor",
+        "--robots",
+        "30",
+        "--ticks",
+        "50",
+        "--shard-size",
+        "8",
+        "--estimate-samples",
+        "--observation-port",
+        "--run",
+        &run,
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    let numbers: Vec<f64> = text
+        .split_whitespace()
+        .map(|w| w.parse().unwrap())
+        .collect();
+    assert_eq!(numbers.len(), 3, "{text}");
+    assert!(numbers.iter().all(|&x| x > 0.0), "{text}");
+    assert!(shm_files_of(&run).is_empty(), "{:?}", shm_files_of(&run));
+}
+
+#[test]
+fn an_event_floor_whose_shard_is_killed_fails_naming_the_tick_and_leaves_nothing_behind() {
+    let run = floor_run_id("killed shard");
+    let floor = spawn(&[
+        "event-floor",
+        "--robots",
+        "24",
+        "--ticks",
+        "100000000",
+        "--shard-size",
+        "8",
+        "--run",
+        &run,
+    ]);
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    // Three shards, each with its 8 robots forked.
+    let (shard, robots) = loop {
+        let shards = children_of(floor.id());
+        let robots: Vec<Vec<(u32, Vec<String>)>> =
+            shards.iter().map(|(pid, _)| children_of(*pid)).collect();
+        if shards.len() == 3 && robots.iter().all(|r| r.len() == 8) {
+            break (
+                shards[0].0,
+                robots[0].iter().map(|(p, _)| *p).collect::<Vec<_>>(),
+            );
+        }
+        assert!(
+            std::time::Instant::now() < deadline,
+            "the floor never forked every robot"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    };
+    // Ticking: the shard's robots have used CPU answering.
+    std::thread::sleep(std::time::Duration::from_secs(1));
+    rustix::process::kill_process(
+        rustix::process::Pid::from_raw(shard as i32).unwrap(),
+        rustix::process::Signal::KILL,
+    )
+    .unwrap();
+    let (code, stderr) = finish(floor, std::time::Duration::from_secs(60), "the floor");
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(stderr.contains("answered, and one has exited"), "{stderr}");
+    assert!(stderr.contains("event floor: tick "), "{stderr}");
+    // The killed shard's robots died with it.
+    assert!(robots.iter().all(|&pid| !alive(pid)), "{robots:?}");
+    assert!(shm_files_of(&run).is_empty(), "{:?}", shm_files_of(&run));
 }

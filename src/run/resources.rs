@@ -92,6 +92,11 @@ pub struct ProcessReport {
     pub run: String,
     /// First spawn until every robot has said hello, in seconds.
     pub startup_s: f64,
+    /// CPU seconds the launcher (since its first spawn), the spawner and every process of
+    /// the run had used when every robot had said hello; not the spawner's short-lived
+    /// middle processes.
+    #[serde(default)]
+    pub startup_cpu_s: f64,
     pub shards: u32,
     pub shard_size: u32,
     /// Tick at which memory, files and maps were sampled (connections are opened lazily,

@@ -83,6 +83,8 @@ struct Supervisor {
     bar: ProgressBar,
     usage: ProcessReport,
     first_spawn: Option<Instant>,
+    /// The launcher's CPU seconds at its first spawn.
+    cpu_at_first_spawn: f64,
     /// Each shard's stdin, on which it learns which of its robots died.
     shard_control: HashMap<u32, std::process::ChildStdin>,
     exe: PathBuf,
@@ -185,6 +187,7 @@ impl Supervisor {
                 ..ProcessReport::default()
             },
             first_spawn: None,
+            cpu_at_first_spawn: 0.0,
             shard_control: HashMap::new(),
             exe,
             spec_path: spec_path.to_path_buf(),
@@ -335,7 +338,10 @@ impl Supervisor {
     /// but stdio. The first child's process id becomes the run's process group, and the
     /// first child's start the start of the run's start-up.
     fn prepare(&mut self, cmd: &mut Command, death_signal: Signal) {
-        self.first_spawn.get_or_insert_with(Instant::now);
+        if self.first_spawn.is_none() {
+            self.first_spawn = Some(Instant::now());
+            self.cpu_at_first_spawn = resources::cpu_s(std::process::id() as i32).unwrap_or(0.0);
+        }
         let pgid = Pid::from_raw(self.pgid);
         let parent = Pid::from_raw(std::process::id() as i32);
         // SAFETY: only async-signal-safe calls between fork and exec (rustix's are plain
@@ -399,6 +405,22 @@ impl Supervisor {
     }
 
     /// Samples memory, files and maps of every live child, and the run's shared memory.
+    /// CPU seconds spent so far by the launcher since its first spawn, the spawner and every
+    /// live child.
+    fn startup_cpu_s(&self) -> f64 {
+        let launcher =
+            resources::cpu_s(std::process::id() as i32).unwrap_or(0.0) - self.cpu_at_first_spawn;
+        let spawner = self.spawner.as_ref().map(Spawner::pid);
+        let children: f64 = self
+            .children
+            .keys()
+            .copied()
+            .chain(spawner)
+            .filter_map(resources::cpu_s)
+            .sum();
+        launcher + children
+    }
+
     fn sample_resources(&mut self, tick: u32) {
         // World, monitor and shards first: reading thousands of robots takes a while.
         let mut pids: Vec<(i32, Role)> = self.children.iter().map(|(p, r)| (*p, *r)).collect();
@@ -611,6 +633,7 @@ impl Supervisor {
             Action::Connected { robots } => {
                 self.bar.set_message("running");
                 self.usage.startup_s = self.first_spawn.map_or(0.0, |t| t.elapsed().as_secs_f64());
+                self.usage.startup_cpu_s = self.startup_cpu_s();
                 tracing::info!(
                     "{robots} robots connected {:.2} s after the first process was spawned",
                     self.usage.startup_s

@@ -7,14 +7,26 @@
 //! any iceoryx2 resource, so they inherit none. Every wait is the runtime's own
 //! (`poll`, then iceoryx2's non-blocking drain), the cheapest this machine has found.
 //!
+//! One process can wake only so many robots (it holds 5 to 15 files per robot), so a
+//! larger floor is split into shards as the runtime is: each shard a process that forks
+//! and wakes its own robots, and answers one back service of its own; a coordinator starts
+//! every tick on every shard through one event each and waits for each shard's answer.
+//!
 //! With [`Legs`] the same loop also carries payloads through publish-subscribe, one
 //! sample per robot and tick in either direction, which measures what each of the
-//! runtime's two sample legs adds to the wake-ups.
+//! runtime's two sample legs adds to the wake-ups; and its robots may hold the
+//! observation subscriber the runtime's robot holds but needs on few ticks.
+//!
+//! Each run also times its start-up ([`FloorRun`]): N forked processes bringing up their
+//! iceoryx2 node, services and ports and nothing else, no spec, no model, no filter.
 //!
 //! Measurement only; the runtime itself is `world`, `shard` and `robot`.
 
+use std::ops::Range;
 use std::time::{Duration, Instant};
 
+use iceoryx2::port::listener::Listener;
+use iceoryx2::port::notifier::Notifier;
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
@@ -30,6 +42,37 @@ pub struct Legs {
     pub observation_samples: bool,
     /// Each robot sends an estimate sample before it answers.
     pub estimate_samples: bool,
+    /// Each robot holds an observation subscriber (the world its publisher) even if no
+    /// sample is sent on it: with `estimate_samples`, the four ports a runtime robot
+    /// holds (its observations mostly ride in the wake-up).
+    pub observation_port: bool,
+}
+
+impl Legs {
+    fn observation_ports(self) -> bool {
+        self.observation_samples || self.observation_port
+    }
+}
+
+/// What one floor run measured.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FloorRun {
+    /// Robot updates per second over the ticks.
+    pub updates_per_s: f64,
+    /// Seconds from the first fork until every robot has said it is ready: the forks, the
+    /// world's services and ports, then each robot's node, services and ports.
+    pub startup_s: f64,
+    /// CPU seconds all of the floor's processes spent in that start-up. Over the
+    /// machine's cores it bounds how short any arrangement of the same work could be.
+    pub startup_cpu_s: f64,
+}
+
+/// CPU seconds process `pid` has used (`/proc/<pid>/schedstat`, to the nanosecond); 0 if
+/// it cannot be read.
+fn cpu_s(pid: i32) -> f64 {
+    procfs::process::Process::new(pid)
+        .and_then(|p| p.schedstat())
+        .map_or(0.0, |s| s.sum_exec_runtime as f64 * 1e-9)
 }
 
 fn observation_service(run: &str, robot: u32) -> String {
@@ -87,15 +130,30 @@ fn sample_subscriber<T: std::fmt::Debug + ZeroCopySend>(
     .transpose()
 }
 
-/// Event id that tells a robot to exit.
+/// Event id that tells a floor shard to run one tick.
+const TICK: usize = 1;
+/// Event id that tells a robot or a floor shard to exit.
 const STOP: usize = 3;
+/// How long any side waits for the others before it gives up.
+const PATIENCE: Duration = Duration::from_secs(120);
+
+type EventService = iceoryx2::service::port_factory::event::PortFactory<Ipc>;
 
 fn robot_service(run: &str, robot: u32) -> String {
     format!("swarm/{run}/floor/robot/{robot}")
 }
 
-fn back_service(run: &str) -> String {
-    format!("swarm/{run}/floor/back")
+/// The back service of the robots from `first` on (all of them, or one shard's).
+fn back_service(run: &str, first: u32) -> String {
+    format!("swarm/{run}/floor/back/{first}")
+}
+
+fn shard_service(run: &str, shard: u32) -> String {
+    format!("swarm/{run}/floor/shard/{shard}")
+}
+
+fn shards_back_service(run: &str) -> String {
+    format!("swarm/{run}/floor/shards")
 }
 
 fn floor_node(run: &str) -> Result<Node<Ipc>> {
@@ -106,24 +164,43 @@ fn floor_node(run: &str) -> Result<Node<Ipc>> {
         .map_err(|e| err("floor node", e))
 }
 
-/// What a forked robot does: open its service and the back service (waiting until the
-/// parent has made them), say it is ready, then answer every wake-up until told to stop.
-fn robot_main(run: &str, robot: u32, legs: Legs) -> Result<()> {
-    let node = floor_node(run)?;
-    let open = |name: String| -> Result<_> {
-        let started = Instant::now();
-        loop {
-            match node.service_builder(&service_name(&name)?).event().open() {
-                Ok(service) => return Ok(service),
-                Err(_) if started.elapsed() < Duration::from_secs(120) => {
-                    std::thread::sleep(Duration::from_millis(5))
-                }
-                Err(e) => return Err(err(format!("opening {name}"), e)),
-            }
+/// Opens event service `name`, waiting until the process that makes it has.
+fn open_event(node: &Node<Ipc>, name: &str) -> Result<EventService> {
+    let started = Instant::now();
+    loop {
+        match node.service_builder(&service_name(name)?).event().open() {
+            Ok(service) => return Ok(service),
+            Err(_) if started.elapsed() < PATIENCE => std::thread::sleep(Duration::from_millis(5)),
+            Err(e) => return Err(err(format!("opening {name}"), e)),
         }
-    };
-    let mine = open(robot_service(run, robot))?;
-    let back = open(back_service(run))?;
+    }
+}
+
+/// Creates event service `name` for `notifiers` notifiers and one listener, with event
+/// ids up to `max_id`.
+fn create_event(
+    node: &Node<Ipc>,
+    name: &str,
+    notifiers: usize,
+    max_id: usize,
+) -> Result<EventService> {
+    node.service_builder(&service_name(name)?)
+        .event()
+        .max_notifiers(notifiers)
+        .max_listeners(1)
+        .max_nodes(notifiers + 1)
+        .event_id_max_value(max_id)
+        .create()
+        .map_err(|e| err(name, e))
+}
+
+/// What a forked robot does: open its service and its group's back service (waiting until
+/// the parent has made them), say it is ready, then answer every wake-up with its index in
+/// the group until told to stop.
+fn robot_main(run: &str, robot: u32, first: u32, legs: Legs) -> Result<()> {
+    let node = floor_node(run)?;
+    let mine = open_event(&node, &robot_service(run, robot))?;
+    let back = open_event(&node, &back_service(run, first))?;
     let listener = mine
         .listener_builder()
         .create()
@@ -133,7 +210,7 @@ fn robot_main(run: &str, robot: u32, legs: Legs) -> Result<()> {
         .create()
         .map_err(|e| err("robot notifier", e))?;
     let observations = sample_subscriber::<Observation>(
-        legs.observation_samples,
+        legs.observation_ports(),
         &node,
         &observation_service(run, robot),
     )?;
@@ -142,7 +219,7 @@ fn robot_main(run: &str, robot: u32, legs: Legs) -> Result<()> {
         &node,
         &estimate_service(run, robot),
     )?;
-    let me = EventId::new(robot as usize);
+    let me = EventId::new((robot - first) as usize);
     let mut estimate = EstimateMsg::hello(robot, std::process::id());
     answer
         .notify_with_custom_event_id(me)
@@ -157,7 +234,7 @@ fn robot_main(run: &str, robot: u32, legs: Legs) -> Result<()> {
         if stop {
             return Ok(());
         }
-        if let Some(observations) = &observations {
+        if let Some(observations) = observations.as_ref().filter(|_| legs.observation_samples) {
             while let Some(sample) = observations.receive().map_err(|e| err("receive", e))? {
                 estimate.tick = sample.tick;
                 estimate.estimate = u16::from(sample.collided);
@@ -176,160 +253,487 @@ fn robot_main(run: &str, robot: u32, legs: Legs) -> Result<()> {
     }
 }
 
-/// Runs `ticks` lockstep ticks of `robots` forked robots over iceoryx2 events only, in run
-/// namespace `run`; returns robot updates per second. Call it from a process that holds
-/// no iceoryx2 resource and runs one thread (it forks).
-pub fn events_only_lockstep(run: &str, robots: u32, ticks: u32, legs: Legs) -> Result<f64> {
-    // The robots wait on this pipe until the world's services exist (its end of writing
-    // closes then), rather than poll for them while the world makes them.
-    let mut go = [0; 2];
-    // SAFETY: pipe fills two fds on success.
-    if unsafe { libc::pipe(go.as_mut_ptr()) } != 0 {
-        return Err("pipe failed".into());
+/// Forks a child that runs `main` and leaves with its exit code; it dies with this process.
+/// Call it only while this process runs one thread and holds no iceoryx2 resource.
+fn fork_child(main: impl FnOnce() -> Result<()>) -> Result<i32> {
+    // SAFETY: getpid has no preconditions.
+    let parent = unsafe { libc::getpid() };
+    // SAFETY: the caller guarantees one thread and no iceoryx2 resource; the child never
+    // returns here (it leaves with `_exit`).
+    let pid = unsafe { libc::fork() };
+    if pid < 0 {
+        return Err(format!("fork failed: {}", std::io::Error::last_os_error()).into());
     }
-    let mut children = Vec::new();
-    for robot in 0..robots {
-        // SAFETY: this process is single-threaded and holds no iceoryx2 resource; the
-        // child runs the robot and leaves with `_exit`, never returning here.
-        let pid = unsafe { libc::fork() };
-        if pid < 0 {
-            return Err(format!("fork failed after {robot} robots").into());
-        }
-        if pid == 0 {
-            let mut byte = 0u8;
-            // SAFETY: closing our copy of the writing end, then a blocking read into a
-            // valid byte: returns 0 once the world closes its end.
-            unsafe {
-                libc::close(go[1]);
-                libc::read(go[0], (&raw mut byte).cast(), 1);
-                libc::close(go[0]);
+    if pid == 0 {
+        // SAFETY: prctl with integer arguments; a child whose parent is already gone
+        // leaves at once.
+        unsafe {
+            libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL);
+            if libc::getppid() != parent {
+                libc::_exit(1);
             }
-            let code = match robot_main(run, robot, legs) {
-                Ok(()) => 0,
-                Err(e) => {
-                    eprintln!("floor robot {robot}: {e}");
-                    1
-                }
-            };
-            // SAFETY: ends the forked child without running the parent's exit handlers.
-            unsafe { libc::_exit(code) };
         }
-        children.push(pid);
+        let code = match main() {
+            Ok(()) => 0,
+            Err(e) => {
+                eprintln!("floor process {}: {e}", std::process::id());
+                1
+            }
+        };
+        // SAFETY: ends the forked child without running the parent's exit handlers.
+        unsafe { libc::_exit(code) };
     }
+    Ok(pid)
+}
+
+/// A pipe: its reading and its writing end.
+fn pipe() -> Result<[i32; 2]> {
+    let mut ends = [0; 2];
+    // SAFETY: pipe fills two fds on success.
+    if unsafe { libc::pipe(ends.as_mut_ptr()) } != 0 {
+        return Err(format!("pipe failed: {}", std::io::Error::last_os_error()).into());
+    }
+    Ok(ends)
+}
+
+/// Forks one child per item, each running `main(item)`; if a fork fails, those forked
+/// already are killed and reaped.
+fn fork_each<T>(
+    items: impl Iterator<Item = T>,
+    main: impl Fn(T) -> Result<()>,
+) -> Result<Vec<i32>> {
+    let mut children = Vec::new();
+    for item in items {
+        match fork_child(|| main(item)) {
+            Ok(pid) => children.push(pid),
+            Err(e) => {
+                reap(&children, true);
+                return Err(e);
+            }
+        }
+    }
+    Ok(children)
+}
+
+/// Forks the robots `robots`; each waits until the returned pipe end is closed, which
+/// [`Fanout::create`] does once their services exist.
+fn fork_robots(run: &str, robots: Range<u32>, legs: Legs) -> Result<(Vec<i32>, i32)> {
+    let go = pipe()?;
+    let first = robots.start;
+    let children = fork_each(robots, |robot| {
+        let mut byte = 0u8;
+        // SAFETY: closing our copy of the writing end, then a blocking read into a valid
+        // byte: returns 0 once the parent closes its end.
+        unsafe {
+            libc::close(go[1]);
+            libc::read(go[0], (&raw mut byte).cast(), 1);
+            libc::close(go[0]);
+        }
+        robot_main(run, robot, first, legs)
+    });
     // SAFETY: our copy of the reading end is not needed.
     unsafe { libc::close(go[0]) };
-    let result = world(run, robots, ticks, legs, go[1]);
-    for pid in children {
+    match children {
+        Ok(children) => Ok((children, go[1])),
+        Err(e) => {
+            // SAFETY: closing our own fd.
+            unsafe { libc::close(go[1]) };
+            Err(e)
+        }
+    }
+}
+
+/// Waits for `children` to exit, killing them first if `kill`.
+fn reap(children: &[i32], kill: bool) {
+    for &pid in children {
         // SAFETY: ends and reaps our own children (a no-op for those already gone).
         unsafe {
-            if result.is_err() {
+            if kill {
                 libc::kill(pid, libc::SIGKILL);
             }
             libc::waitpid(pid, std::ptr::null_mut(), 0);
         }
     }
-    result
 }
 
-/// The world's side: one notifier per robot, one listener for every answer; `go` is
-/// closed once every service exists.
-fn world(run: &str, robots: u32, ticks: u32, legs: Legs, go: i32) -> Result<f64> {
-    let node = floor_node(run)?;
-    let back = node
-        .service_builder(&service_name(&back_service(run))?)
-        .event()
-        .max_notifiers(robots as usize)
-        .max_listeners(1)
-        .max_nodes(robots as usize + 1)
-        .event_id_max_value(robots as usize)
-        .create()
-        .map_err(|e| err("back service", e))?;
-    let answers = back
-        .listener_builder()
-        .create()
-        .map_err(|e| err("back listener", e))?;
-    let mut wake = Vec::with_capacity(robots as usize);
-    for robot in 0..robots {
-        let service = node
-            .service_builder(&service_name(&robot_service(run, robot))?)
-            .event()
-            .max_notifiers(1)
-            .max_listeners(1)
-            .max_nodes(2)
-            .event_id_max_value(STOP)
-            .create()
-            .map_err(|e| err(format!("robot {robot}'s service"), e))?;
-        let notifier = service
-            .notifier_builder()
-            .create()
-            .map_err(|e| err("world notifier", e))?;
-        let observations = sample_publisher::<Observation>(
-            legs.observation_samples,
-            &node,
-            &observation_service(run, robot),
-        )?;
-        let estimates = sample_subscriber::<EstimateMsg>(
-            legs.estimate_samples,
-            &node,
-            &estimate_service(run, robot),
-        )?;
-        wake.push((service, notifier, observations, estimates));
+/// Whether one of `children` has exited (it is reaped then).
+fn one_exited(children: &[i32]) -> bool {
+    children.iter().any(|&pid| {
+        // SAFETY: polls our own child without blocking.
+        unsafe { libc::waitpid(pid, std::ptr::null_mut(), libc::WNOHANG) == pid }
+    })
+}
+
+/// Blocks until `expected` events have come on `listener`, handing each event id to
+/// `each`; fails after [`PATIENCE`] or if one of `children` exits meanwhile.
+fn gather(
+    listener: &Listener<Ipc>,
+    expected: u32,
+    children: &[i32],
+    what: &str,
+    mut each: impl FnMut(usize) -> Result<()>,
+) -> Result<()> {
+    let mut heard = 0u32;
+    let mut ids = Vec::new();
+    let started = Instant::now();
+    while heard < expected {
+        ids.clear();
+        let woken = wait_for_events(listener, Duration::from_secs(1), |event| {
+            heard += event.count as u32;
+            ids.push(event.id.as_value());
+        })
+        .map_err(|e| err(format!("waiting for {what}"), e))?;
+        for &id in &ids {
+            each(id)?;
+        }
+        if woken == 0 && one_exited(children) {
+            return Err(
+                format!("{what}: {heard} of {expected} answered, and one has exited").into(),
+            );
+        }
+        if woken == 0 && started.elapsed() > PATIENCE {
+            let secs = PATIENCE.as_secs();
+            return Err(format!("{what}: {heard} of {expected} answered within {secs} s").into());
+        }
     }
-    // SAFETY: closing our own fd: every robot's read returns.
-    unsafe { libc::close(go) };
-    let mut answered = Vec::new();
-    let mut gather = |what: &str| -> Result<()> {
-        let mut heard = 0u32;
-        let started = Instant::now();
-        while heard < robots {
-            answered.clear();
-            wait_for_events(&answers, Duration::from_secs(1), |event| {
-                heard += event.count as u32;
-                answered.push(event.id.as_value());
-            })
-            .map_err(|e| err(format!("waiting for {what}"), e))?;
-            for &robot in &answered {
-                if let Some((_, _, _, Some(subscriber))) = wake.get(robot) {
+    Ok(())
+}
+
+/// The ports of one robot, on the side that wakes it.
+struct RobotLink {
+    notifier: Notifier<Ipc>,
+    observations: Option<Publisher<Ipc, Observation, ()>>,
+    estimates: Option<Subscriber<Ipc, EstimateMsg, ()>>,
+    _service: EventService,
+}
+
+/// What wakes a group of robots (all of them, or one shard's) and gathers their answers.
+struct Fanout {
+    node: Node<Ipc>,
+    answers: Listener<Ipc>,
+    robots: Vec<RobotLink>,
+    children: Vec<i32>,
+    /// A cheap stream of bits (xorshift): the ids must vary as real collision bits do.
+    bits: u64,
+    _back: EventService,
+}
+
+impl Fanout {
+    /// Makes the services of `robots` (forked as `children`) and their ports, then closes
+    /// `go` so that the robots open theirs.
+    fn create(
+        run: &str,
+        robots: Range<u32>,
+        children: Vec<i32>,
+        legs: Legs,
+        go: i32,
+    ) -> Result<Self> {
+        let node = floor_node(run)?;
+        let count = robots.len();
+        let back = create_event(&node, &back_service(run, robots.start), count, count)?;
+        let answers = back
+            .listener_builder()
+            .create()
+            .map_err(|e| err("back listener", e))?;
+        let mut links = Vec::with_capacity(count);
+        for robot in robots.clone() {
+            let service = create_event(&node, &robot_service(run, robot), 1, STOP)?;
+            let notifier = service
+                .notifier_builder()
+                .create()
+                .map_err(|e| err("world notifier", e))?;
+            links.push(RobotLink {
+                notifier,
+                observations: sample_publisher(
+                    legs.observation_ports(),
+                    &node,
+                    &observation_service(run, robot),
+                )?,
+                estimates: sample_subscriber(
+                    legs.estimate_samples,
+                    &node,
+                    &estimate_service(run, robot),
+                )?,
+                _service: service,
+            });
+        }
+        // SAFETY: closing our own fd: every robot's read returns.
+        unsafe { libc::close(go) };
+        Ok(Self {
+            node,
+            answers,
+            robots: links,
+            children,
+            bits: 0x9E37_79B9_7F4A_7C15u64 ^ u64::from(robots.start),
+            _back: back,
+        })
+    }
+
+    /// Blocks until every robot has answered once; reads the estimates that came.
+    fn gather(&self, what: &str) -> Result<()> {
+        gather(
+            &self.answers,
+            self.robots.len() as u32,
+            &self.children,
+            what,
+            |robot| {
+                if let Some(RobotLink {
+                    estimates: Some(subscriber),
+                    ..
+                }) = self.robots.get(robot)
+                {
                     while subscriber
                         .receive()
                         .map_err(|e| err("receiving an estimate", e))?
                         .is_some()
                     {}
                 }
-            }
-            if started.elapsed() > Duration::from_secs(120) {
-                return Err(format!("{what}: {heard} of {robots} robots answered").into());
-            }
-        }
-        Ok(())
-    };
-    gather("every robot's ready")?;
-    // A cheap stream of bits (xorshift): the ids must vary as real collision bits do.
-    let mut state = 0x9E37_79B9_7F4A_7C15u64;
-    let started = Instant::now();
-    for tick in 1..=ticks {
-        for (_, notifier, observations, _) in &wake {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            if let Some(publisher) = observations {
+                Ok(())
+            },
+        )
+    }
+
+    /// One lockstep tick: wakes every robot with its bit, then waits for every answer.
+    fn tick(&mut self, tick: u32) -> Result<()> {
+        for link in &self.robots {
+            self.bits ^= self.bits << 13;
+            self.bits ^= self.bits >> 7;
+            self.bits ^= self.bits << 17;
+            let collided = (self.bits & 1) as u8;
+            if let Some(publisher) = &link.observations {
                 publisher
                     .send_copy(Observation {
                         tick,
-                        collided: (state & 1) as u8,
+                        collided,
                         ..Observation::default()
                     })
                     .map_err(|e| err("sending an observation", e))?;
             }
-            notifier
-                .notify_with_custom_event_id(EventId::new(1 + (state & 1) as usize))
+            link.notifier
+                .notify_with_custom_event_id(EventId::new(1 + usize::from(collided)))
                 .map_err(|e| err("waking a robot", e))?;
         }
-        gather(&format!("tick {tick}"))?;
+        self.gather(&format!("tick {tick}"))
     }
-    let elapsed = started.elapsed().as_secs_f64();
-    for (_, notifier, _, _) in &wake {
+
+    /// CPU seconds of its robots so far.
+    fn robots_cpu_s(&self) -> f64 {
+        self.children.iter().map(|&pid| cpu_s(pid)).sum()
+    }
+
+    /// Tells every robot to exit and reaps them.
+    fn stop(&self) {
+        for link in &self.robots {
+            let _ = link
+                .notifier
+                .notify_with_custom_event_id(EventId::new(STOP));
+        }
+        reap(&self.children, false);
+    }
+}
+
+/// Runs `ticks` lockstep ticks of `robots` forked robots over iceoryx2 events only, in run
+/// namespace `run`. Up to `shard_size` robots (or any number, if it is 0) are woken by
+/// this process itself; more are split into shards of `shard_size`, each a process of its
+/// own that forks and wakes its robots when this one tells it a tick has begun, as the
+/// runtime's shards do. Call it from a process that holds no iceoryx2 resource and runs
+/// one thread (it forks).
+pub fn events_only_lockstep(
+    run: &str,
+    robots: u32,
+    ticks: u32,
+    legs: Legs,
+    shard_size: u32,
+) -> Result<FloorRun> {
+    let started = Instant::now();
+    let cpu_before = cpu_s(std::process::id() as i32);
+    if shard_size == 0 || robots <= shard_size {
+        let (children, go) = fork_robots(run, 0..robots, legs)?;
+        let mut fanout = match Fanout::create(run, 0..robots, children.clone(), legs, go) {
+            Ok(fanout) => fanout,
+            Err(e) => {
+                reap(&children, true);
+                return Err(e);
+            }
+        };
+        let result = (|| {
+            fanout.gather("every robot's ready")?;
+            let startup_s = started.elapsed().as_secs_f64();
+            let own = cpu_s(std::process::id() as i32) - cpu_before;
+            let startup_cpu_s = own + fanout.robots_cpu_s();
+            let ticking = Instant::now();
+            for tick in 1..=ticks {
+                fanout.tick(tick)?;
+            }
+            Ok(FloorRun {
+                updates_per_s: f64::from(robots) * f64::from(ticks)
+                    / ticking.elapsed().as_secs_f64(),
+                startup_s,
+                startup_cpu_s,
+            })
+        })();
+        match result {
+            Ok(_) => fanout.stop(),
+            Err(_) => reap(&children, true),
+        }
+        return result;
+    }
+    let shards = robots.div_ceil(shard_size);
+    // Each shard writes the CPU seconds of its start-up here, as 8 bytes (atomic in a pipe).
+    let report = pipe()?;
+    let children = fork_each(0..shards, |shard| {
+        // SAFETY: closing our copy of the reading end.
+        unsafe { libc::close(report[0]) };
+        let group = shard * shard_size..((shard + 1) * shard_size).min(robots);
+        shard_main(run, shard, group, legs, report[1])
+    });
+    let children = match children {
+        Ok(children) => children,
+        Err(e) => {
+            // SAFETY: closing our own fds.
+            unsafe {
+                libc::close(report[0]);
+                libc::close(report[1]);
+            }
+            return Err(e);
+        }
+    };
+    // SAFETY: our copy of the writing end is not needed.
+    unsafe { libc::close(report[1]) };
+    let result = coordinate(
+        run,
+        robots,
+        ticks,
+        &children,
+        report[0],
+        (started, cpu_before),
+    );
+    reap(&children, result.is_err());
+    // SAFETY: closing our own fd.
+    unsafe { libc::close(report[0]) };
+    result
+}
+
+/// A floor shard: forks and wakes its robots `group`, one tick each time the coordinator
+/// says so, and reports the CPU seconds of its start-up on `report`.
+fn shard_main(run: &str, shard: u32, group: Range<u32>, legs: Legs, report: i32) -> Result<()> {
+    let (children, go) = fork_robots(run, group.clone(), legs)?;
+    let result = (|| {
+        let mut fanout = Fanout::create(run, group, children.clone(), legs, go)?;
+        fanout.gather("every robot's ready")?;
+        let cpu = (cpu_s(std::process::id() as i32) + fanout.robots_cpu_s()).to_ne_bytes();
+        // SAFETY: writes 8 valid bytes to our own pipe end.
+        if unsafe { libc::write(report, cpu.as_ptr().cast(), cpu.len()) } != cpu.len() as isize {
+            return Err("reporting the start-up".into());
+        }
+        let ticks = open_event(&fanout.node, &shard_service(run, shard))?
+            .listener_builder()
+            .create()
+            .map_err(|e| err("shard listener", e))?;
+        let done = open_event(&fanout.node, &shards_back_service(run))?
+            .notifier_builder()
+            .create()
+            .map_err(|e| err("shard notifier", e))?;
+        let me = EventId::new(shard as usize);
+        done.notify_with_custom_event_id(me)
+            .map_err(|e| err("ready", e))?;
+        let mut tick = 0;
+        let mut heard = Instant::now();
+        loop {
+            let mut stop = false;
+            let mut begun = 0;
+            wait_for_events(&ticks, Duration::from_secs(1), |event| {
+                stop |= event.id.as_value() == STOP;
+                begun += event.count;
+            })?;
+            if stop {
+                fanout.stop();
+                return Ok(());
+            }
+            if begun == 0 && heard.elapsed() > PATIENCE {
+                return Err("the coordinator fell silent".into());
+            }
+            for _ in 0..begun {
+                heard = Instant::now();
+                tick += 1;
+                fanout.tick(tick)?;
+                done.notify_with_custom_event_id(me)
+                    .map_err(|e| err("tick done", e))?;
+            }
+        }
+    })();
+    if result.is_err() {
+        reap(&children, true);
+    }
+    result
+}
+
+/// The coordinator of a sharded floor: starts each tick on every shard and waits until
+/// every shard is done. `report` carries the shards' start-up CPU seconds; `start` is when
+/// the start-up began and this process's CPU seconds then.
+fn coordinate(
+    run: &str,
+    robots: u32,
+    ticks: u32,
+    shards: &[i32],
+    report: i32,
+    (started, cpu_before): (Instant, f64),
+) -> Result<FloorRun> {
+    let node = floor_node(run)?;
+    let count = shards.len();
+    let back = create_event(&node, &shards_back_service(run), count, count)?;
+    let answers = back
+        .listener_builder()
+        .create()
+        .map_err(|e| err("shards' listener", e))?;
+    let mut starts = Vec::with_capacity(count);
+    for shard in 0..count as u32 {
+        let service = create_event(&node, &shard_service(run, shard), 1, STOP)?;
+        let notifier = service
+            .notifier_builder()
+            .create()
+            .map_err(|e| err("coordinator notifier", e))?;
+        starts.push((notifier, service));
+    }
+    gather(
+        &answers,
+        count as u32,
+        shards,
+        "every shard's ready",
+        |_| Ok(()),
+    )?;
+    let startup_s = started.elapsed().as_secs_f64();
+    let mut startup_cpu_s = cpu_s(std::process::id() as i32) - cpu_before;
+    for _ in 0..count {
+        let mut bytes = [0u8; 8];
+        // SAFETY: reads 8 bytes into a valid buffer from our own pipe end.
+        if unsafe { libc::read(report, bytes.as_mut_ptr().cast(), bytes.len()) } != 8 {
+            return Err("a shard did not report its start-up".into());
+        }
+        startup_cpu_s += f64::from_ne_bytes(bytes);
+    }
+    let ticking = Instant::now();
+    for tick in 1..=ticks {
+        for (notifier, _) in &starts {
+            notifier
+                .notify_with_custom_event_id(EventId::new(TICK))
+                .map_err(|e| err("starting a tick", e))?;
+        }
+        gather(
+            &answers,
+            count as u32,
+            shards,
+            &format!("tick {tick}"),
+            |_| Ok(()),
+        )?;
+    }
+    let elapsed = ticking.elapsed().as_secs_f64();
+    for (notifier, _) in &starts {
         let _ = notifier.notify_with_custom_event_id(EventId::new(STOP));
     }
-    Ok(f64::from(robots) * f64::from(ticks) / elapsed)
+    Ok(FloorRun {
+        updates_per_s: f64::from(robots) * f64::from(ticks) / elapsed,
+        startup_s,
+        startup_cpu_s,
+    })
 }

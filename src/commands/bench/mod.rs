@@ -15,6 +15,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 use swarm_config::{Overrides, Scenario};
 use swarm_monitor::{Report, ReportFile};
+use swarm_transport::floor::FloorRun;
 
 use crate::cli::BenchArgs;
 use crate::cli::parse_counts;
@@ -35,6 +36,8 @@ pub struct TransportResult {
     pub window: u32,
     pub ticks: u32,
     pub startup_s: f64,
+    /// CPU seconds every process of the run spent in its start-up.
+    pub startup_cpu_s: Option<f64>,
     pub wall_s: f64,
     pub ticks_per_s: f64,
     pub robot_updates_per_s: f64,
@@ -78,16 +81,12 @@ struct Scaled {
 
 /// The row of the iceoryx2 event floor ([`swarm_transport::floor`]).
 const EVENT_FLOOR_ROW: &str = "iceoryx2 events only (floor)";
-/// Files the event floor's world holds per robot (its event service's files and the
-/// notifier's connection): 5,014 at N = 1,000.
-const FLOOR_FDS_PER_ROBOT: u64 = 5;
-/// The row of the event floor with an estimate sample from each robot before it answers:
-/// the least a lockstep tick costs when the wake-up carries the observation but the
-/// estimate comes back as a sample, which is the runtime's own lockstep path.
+/// The row of the event floor with an estimate sample from each robot before it answers,
+/// and an observation subscriber on each robot that nothing is sent on: the least a
+/// lockstep tick costs when the wake-up carries the observation but the estimate comes
+/// back as a sample, which is the runtime's own lockstep path, and the least its start-up
+/// costs with a runtime robot's four ports.
 const ESTIMATE_LEG_ROW: &str = "iceoryx2 events + estimate samples";
-/// Files that floor's world holds per robot: the event files and, per estimate service,
-/// its files, the connection and the mapped publisher segment: 10,014 at N = 1,000.
-const ESTIMATE_LEG_FDS_PER_ROBOT: u64 = 10;
 
 /// The open-loop rows' scenario.
 const OPEN_LOOP: &str = "ring10";
@@ -169,10 +168,10 @@ fn run_outputs(out: &Path) -> Result<(Report, Option<ProcessReport>), String> {
 
 /// `swarm event-floor`: [`swarm_transport::floor`] in a fresh, single-threaded process (it
 /// forks the robots), in a run namespace of its own that is removed afterwards; prints
-/// the robot updates per second on stdout.
+/// robot updates per second, start-up seconds and start-up CPU seconds on one line.
 pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
     crate::run::machine::raise_open_file_limit();
-    let run = crate::run::plan::new_run_id();
+    let run = args.run.unwrap_or_else(crate::run::plan::new_run_id);
     let result = swarm_transport::floor::events_only_lockstep(
         &run,
         args.robots,
@@ -180,12 +179,17 @@ pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
         swarm_transport::floor::Legs {
             observation_samples: args.observation_samples,
             estimate_samples: args.estimate_samples,
+            observation_port: args.observation_port,
         },
+        args.shard_size,
     );
     let _ = swarm_transport::cleanup::remove_run(&run);
     match result {
-        Ok(rate) => {
-            println!("{rate}");
+        Ok(floor) => {
+            println!(
+                "{} {} {}",
+                floor.updates_per_s, floor.startup_s, floor.startup_cpu_s
+            );
             ExitCode::SUCCESS
         }
         // A hidden process sets up no logging: the bench reads the reason from stderr.
@@ -196,29 +200,64 @@ pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
     }
 }
 
-/// The event floor of `robots` robots over `ticks` lockstep ticks (with an estimate sample
-/// per robot and tick if `estimate_samples`), from `swarm event-floor` in a process of its
-/// own.
-fn event_floor_run(robots: usize, ticks: u32, estimate_samples: bool) -> Result<f64, String> {
+/// The event floor of `robots` robots over `ticks` lockstep ticks, in shards of
+/// `shard_size` (0: one process wakes all), from `swarm event-floor` in a process of its
+/// own. With `runtime_ports`, each robot also sends an estimate sample before it answers
+/// and holds an observation subscriber: the runtime robot's ports and lockstep path.
+fn event_floor_run(
+    robots: usize,
+    ticks: u32,
+    runtime_ports: bool,
+    shard_size: u32,
+) -> Result<FloorRun, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let output = Command::new(exe)
         .args(["event-floor", "--robots", &robots.to_string()])
         .args(["--ticks", &ticks.to_string()])
-        .args(estimate_samples.then_some("--estimate-samples"))
+        .args(["--shard-size", &shard_size.to_string()])
+        .args(runtime_ports.then_some("--estimate-samples"))
+        .args(runtime_ports.then_some("--observation-port"))
         .stdin(Stdio::null())
         .output()
         .map_err(|e| e.to_string())?;
     if !output.status.success() {
         return Err(last_error_line(&output));
     }
-    String::from_utf8_lossy(&output.stdout)
-        .trim()
-        .parse()
-        .map_err(|e| format!("event floor: {e}"))
+    let text = String::from_utf8_lossy(&output.stdout);
+    let numbers: Vec<f64> = text
+        .split_whitespace()
+        .map(str::parse)
+        .collect::<Result<_, _>>()
+        .map_err(|e| format!("event floor: {e} in `{}`", text.trim()))?;
+    match numbers[..] {
+        [updates_per_s, startup_s, startup_cpu_s] => Ok(FloorRun {
+            updates_per_s,
+            startup_s,
+            startup_cpu_s,
+        }),
+        _ => Err(format!("event floor printed `{}`", text.trim())),
+    }
 }
 
-/// The row of a lockstep measurement that yields only a rate (the event floor, the futex
-/// limit).
+/// The row of an event floor run.
+fn floor_row(
+    row: &str,
+    robots: usize,
+    ticks: u32,
+    run: Result<FloorRun, String>,
+) -> TransportResult {
+    match run {
+        Ok(floor) => TransportResult {
+            startup_s: floor.startup_s,
+            startup_cpu_s: Some(floor.startup_cpu_s),
+            ..lockstep_rate(row, robots, ticks, Ok(floor.updates_per_s))
+        },
+        Err(e) => failed(row, robots, 1, ticks, e),
+    }
+}
+
+/// The row of a lockstep measurement that yields only a rate (the futex limit; the event
+/// floors add their start-up, [`floor_row`]).
 fn lockstep_rate(
     transport: &str,
     robots: usize,
@@ -354,6 +393,7 @@ fn from_report(
     };
     if let Some(p) = processes {
         r.startup_s = p.startup_s;
+        r.startup_cpu_s = Some(p.startup_cpu_s);
         r.cpu_s_world = Some(p.world.cpu_s_total);
         r.cpu_s_monitor = Some(p.monitor.cpu_s_total);
         r.cpu_s_shards = Some(p.shard.cpu_s_total);
@@ -550,27 +590,17 @@ pub fn run(args: BenchArgs) -> ExitCode {
             });
             bar.inc(1);
         }
-        let open_files = crate::run::machine::open_file_limit();
-        for (row, per_robot, estimate_samples) in [
-            (EVENT_FLOOR_ROW, FLOOR_FDS_PER_ROBOT, false),
-            (ESTIMATE_LEG_ROW, ESTIMATE_LEG_FDS_PER_ROBOT, true),
-        ] {
+        // The floors split their robots into shards as the runtime does by default.
+        let shard_size =
+            crate::run::machine::default_shard_size(crate::run::machine::open_file_limit());
+        for (row, runtime_ports) in [(EVENT_FLOOR_ROW, false), (ESTIMATE_LEG_ROW, true)] {
             bar.set_message(format!("N = {n}: {row}"));
-            let floor_fds = n as u64 * per_robot + 256;
-            if floor_fds > open_files {
-                notes.push(format!(
-                    "no row \"{row}\" at N = {n}: its one world process holds about \
-                     {per_robot} files per robot ({floor_fds}), more than the open-file \
-                     limit {open_files}"
-                ));
-            } else {
-                results.push(lockstep_rate(
-                    row,
-                    n,
-                    ticks,
-                    event_floor_run(n, ticks, estimate_samples),
-                ));
-            }
+            results.push(floor_row(
+                row,
+                n,
+                ticks,
+                event_floor_run(n, ticks, runtime_ports, shard_size),
+            ));
             bar.inc(1);
         }
         bar.set_message(format!("N = {n}: futex wake-up loop"));
@@ -628,6 +658,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
                     // process accounting does not see.
                     r.cpu_s_robots = None;
                     r.cpu_s_shards = None;
+                    r.startup_cpu_s = None;
                     r.cpu_us_per_update_fanout = None;
                     r.cpu_us_per_update_robots = None;
                     r.pss_kib_per_robot = None;
@@ -694,7 +725,7 @@ fn markdown(results: &[TransportResult]) -> String {
         "N",
         "transport",
         "W",
-        "start-up s",
+        "start-up s / CPU s",
         "robot-updates/s",
         "vs sockets W=1",
         "of event floor",
@@ -732,10 +763,10 @@ fn markdown(results: &[TransportResult]) -> String {
             r.robots.to_string(),
             r.transport.clone(),
             r.window.to_string(),
-            if r.startup_s > 0.0 {
-                format!("{:.2}", r.startup_s)
-            } else {
-                "–".into()
+            match (r.startup_s > 0.0, r.startup_cpu_s) {
+                (true, Some(cpu)) => format!("{:.2} / {cpu:.2}", r.startup_s),
+                (true, None) => format!("{:.2}", r.startup_s),
+                _ => "–".into(),
             },
             rate,
             ratio(same_n("unix-sockets", 1)),
