@@ -91,6 +91,31 @@ fn a_swarm_of_python_robots_estimates_what_the_built_in_forward_filter_estimates
 }
 
 #[test]
+fn python_robots_leave_only_once_their_shard_says_the_run_is_over() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "end");
+    let run = run_ok(&[
+        "run",
+        "--ticks",
+        "30",
+        "--window",
+        "8",
+        "--robot-cmd",
+        &robot_cmd(""),
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(report(&out)["lost"], 0);
+    // A robot that never heard the end lingers until the launcher stops it, and says so.
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        !stderr.contains("before its shard said the run is over"),
+        "{stderr}"
+    );
+}
+
+#[test]
 fn built_in_and_python_robots_share_a_run_with_nothing_lost() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "mixed");

@@ -66,6 +66,8 @@ class Estimate(ctypes.Structure):
 
 # Action codes of the Estimate's `action` field.
 ACTION_DEFAULT, ACTION_MOVE, ACTION_STAY = 0, 1, 2
+# The wake-up event id with which a shard says the run is over.
+RUN_OVER = 3
 
 
 class Emission:
@@ -324,6 +326,15 @@ def main() -> int:
         elif time.monotonic() - heard > silence:
             print(f"robot {robot}: no observation for {silence:.0f} s", file=sys.stderr)
             return 1
+    # Every tick is answered. Stay until the shard says the run is over (event id 3), so
+    # that this process's exit takes no CPU from robots still answering the last ticks;
+    # leave anyway on a signal or once the shard has been silent too long.
+    heard = time.monotonic()
+    while not stop and time.monotonic() - heard < silence:
+        if any(a.id.as_value == RUN_OVER for a in wake.timed_wait(iox2.Duration.from_millis(100))):
+            return 0
+    why = "stopped" if stop else f"no word from its shard for {silence:.0f} s"
+    print(f"robot {robot}: {why} before its shard said the run is over", file=sys.stderr)
     return 0
 
 
