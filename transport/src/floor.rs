@@ -1,16 +1,17 @@
 //! The iceoryx2 event floor (for `swarm bench`): the least a lockstep tick can cost when
-//! every robot is woken through iceoryx2's event service. The world wakes robot `i`
+//! every robot is woken through iceoryx2's event service. A process wakes robot `i`
 //! through an event service of its own, with the tick's collision bit in the event id
-//! (`1 + bit`), and robot `i` answers with event id `i` on one back service that every
-//! robot shares. No publish-subscribe, no filter, no monitor: only the wake-ups that any
-//! design built on iceoryx2 events pays. The robots are forked before this process holds
-//! any iceoryx2 resource, so they inherit none. Every wait is the runtime's own
-//! (`poll`, then iceoryx2's non-blocking drain), the cheapest this machine has found.
+//! (`1 + bit`), and robot `i` answers with its index among the robots that process wakes,
+//! on one back service they share. No publish-subscribe, no filter, no monitor: only the
+//! wake-ups that any design built on iceoryx2 events pays. The robots are forked before
+//! their waker holds any iceoryx2 resource, so they inherit none. Every wait is the
+//! runtime's own (`poll`, then iceoryx2's non-blocking drain), the cheapest this machine
+//! has found.
 //!
 //! One process can wake only so many robots (it holds 5 to 15 files per robot), so a
 //! larger floor is split into shards as the runtime is: each shard a process that forks
-//! and wakes its own robots, and answers one back service of its own; a coordinator starts
-//! every tick on every shard through one event each and waits for each shard's answer.
+//! and wakes its own robots; a coordinator starts every tick on every shard through one
+//! event each and waits for each shard's answer on a back service of their own.
 //!
 //! With [`Legs`] the same loop also carries payloads through publish-subscribe, one
 //! sample per robot and tick in either direction, which measures what each of the
@@ -409,13 +410,14 @@ struct RobotLink {
 
 /// What wakes a group of robots (all of them, or one shard's) and gathers their answers.
 struct Fanout {
-    node: Node<Ipc>,
     answers: Listener<Ipc>,
     robots: Vec<RobotLink>,
     children: Vec<i32>,
     /// A cheap stream of bits (xorshift): the ids must vary as real collision bits do.
     bits: u64,
     _back: EventService,
+    /// Last, so that it outlives the ports above when dropped.
+    node: Node<Ipc>,
 }
 
 impl Fanout {
