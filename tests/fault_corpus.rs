@@ -514,7 +514,11 @@ fn a_stopped_robot_is_stood_in_for_counted_late_and_the_run_completes() {
         );
         let r = report(&out);
         assert_eq!(r["complete"], true);
-        assert_eq!(r["lost"], 0, "a late robot is not a lost one: {r}");
+        let robot_said: Vec<&str> = stderr.lines().filter(|l| l.contains("robot 3:")).collect();
+        assert_eq!(
+            r["lost"], 0,
+            "a late robot is not a lost one; it said {robot_said:#?}; report: {r}"
+        );
         let late = r["late"].as_u64().unwrap();
         assert!(late > 0, "{r}");
         let late_robots = r["late_robots"].as_array().unwrap();

@@ -129,6 +129,7 @@ pub fn run<E: Estimator>(
     let mut heard = watch.now() + spec.connect_timeout();
     let mut checked = heard;
     let mut warned_unplaced = false;
+    let mut warned_crowded = false;
     while answered < last {
         if stop.load(Ordering::SeqCst) {
             return Ok(Ending::Interrupted);
@@ -181,6 +182,14 @@ pub fn run<E: Estimator>(
                 .into());
             }
             ports.wake_shard()?;
+            if ports.crowded_publishes() > 0 && !warned_crowded {
+                warned_crowded = true;
+                tracing::warn!(
+                    "robot {}: its shard had no room for some of its estimates (it had not read \
+                     the earlier ones yet); it stands in for those ticks",
+                    ctx.robot
+                );
+            }
         }
     }
     let why = linger(&ports, &stop, &mut watch, heard);

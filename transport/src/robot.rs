@@ -26,8 +26,11 @@ pub struct RobotPorts {
     collision_service: Channel<[Observation]>,
     collision: Subscriber<Ipc, [Observation], ()>,
     wake: Listener<Ipc>,
+    estimate_service: Channel<[EstimateMsg]>,
     estimate: Publisher<Ipc, [EstimateMsg], ()>,
     estimates_per_sample: usize,
+    /// Publishes whose estimates did not all fit its shard's buffer (dropped).
+    crowded: Cell<u64>,
     shard_wake: Notifier<Ipc>,
     /// This robot's index in its shard: the event id it wakes the shard with.
     index_in_shard: usize,
@@ -62,10 +65,8 @@ impl RobotPorts {
         .listener_builder()
         .create()
         .map_err(|e| err("robot wake listener", e))?;
-        let estimate = slice_publisher(
-            &estimate_service(&node, run, robot, limits)?,
-            limits.estimates_per_sample(),
-        )?;
+        let estimate_service = estimate_service(&node, run, robot, limits)?;
+        let estimate = slice_publisher(&estimate_service, limits.estimates_per_sample())?;
         let shard_wake = shard_wake_service(&node, run, limits.shard_of(robot), limits)?
             .notifier_builder()
             .create()
@@ -75,8 +76,10 @@ impl RobotPorts {
             collision_service: service,
             collision,
             wake,
+            estimate_service,
             estimate,
             estimates_per_sample: limits.estimates_per_sample(),
+            crowded: Cell::new(0),
             shard_wake,
             index_in_shard: limits.robot_event_id(robot),
             carried: RefCell::new(Vec::new()),
@@ -130,11 +133,35 @@ impl RobotPorts {
         self.unplaced.get()
     }
 
-    /// Publishes estimates, a few per sample; `Ok(false)` if one reached no shard.
+    /// Publishes estimates, a few per sample; `Ok(false)` if no shard subscribes to them.
+    ///
+    /// A sample its shard has no room for is dropped, and the publish counted
+    /// ([`RobotPorts::crowded_publishes`]): the shard has not yet read this robot's earlier
+    /// answers, as when a robot that was stopped catches up faster than a busy shard reads.
+    /// Its shard stands in for the ticks those estimates were for, as for any late robot.
     pub fn publish(&self, estimates: &[EstimateMsg]) -> Result<bool> {
-        send_in_slices(&self.estimate, estimates, self.estimates_per_sample, || {
+        use iceoryx2::service::port_factory::PortFactory;
+        if send_in_slices(&self.estimate, estimates, self.estimates_per_sample, || {
             "estimates".to_string()
-        })
+        })? {
+            return Ok(true);
+        }
+        if self
+            .estimate_service
+            .dynamic_config()
+            .number_of_subscribers()
+            == 0
+        {
+            return Ok(false);
+        }
+        self.crowded.set(self.crowded.get() + 1);
+        Ok(true)
+    }
+
+    /// Publishes some of whose estimates found no room at the shard (see
+    /// [`RobotPorts::publish`]).
+    pub fn crowded_publishes(&self) -> u64 {
+        self.crowded.get()
     }
 
     /// Wakes the robot's shard to collect what it published.

@@ -2,7 +2,8 @@
 //! a real robot's ports in one process: a carried observation is the tick after the newest
 //! one the robot was given, comes before the samples of the same wake-up, and is dropped
 //! (never misplaced) when it cannot be put in order; the end of the run is a wake-up of its
-//! own, and a shard can tell whether the world that feeds it is still there.
+//! own, and a shard can tell whether the world that feeds it is still there. And the other
+//! way: a robot whose shard has no room yet for its estimates loses those, not its run.
 
 use std::time::Duration;
 
@@ -154,4 +155,33 @@ fn a_shard_names_the_world_as_its_bits_source_until_the_world_leaves() {
     assert!(swarm_transport::process_alive(std::process::id()));
     drop(world);
     assert_eq!(pair.shard().bits_sources(), Vec::<u32>::new());
+}
+
+#[test]
+fn estimates_a_busy_shard_has_no_room_for_are_dropped_and_the_robot_goes_on() {
+    let mut pair = Pair::new("crowded");
+    let estimate = |tick| swarm_wire::EstimateMsg {
+        tick,
+        ..swarm_wire::EstimateMsg::hello(0, std::process::id())
+    };
+    // With W = 4 the shard holds W + 2 of a robot's samples (one estimate each here,
+    // `estimates_per_sample` = 4 is only the most): more before it reads are dropped.
+    let room = LIMITS.window as u32 + 2;
+    for tick in 1..=room {
+        assert!(pair.robot().publish(&[estimate(tick)]).unwrap());
+    }
+    assert_eq!(pair.robot().crowded_publishes(), 0);
+    assert!(pair.robot().publish(&[estimate(room + 1)]).unwrap());
+    assert_eq!(pair.robot().crowded_publishes(), 1);
+    let mut got = Vec::new();
+    pair.shard()
+        .drain_estimates(None, |_, sample| got.extend(sample.iter().map(|e| e.tick)))
+        .unwrap();
+    assert_eq!(got, (1..=room).collect::<Vec<_>>());
+    // Read, there is room again.
+    assert!(pair.robot().publish(&[estimate(room + 2)]).unwrap());
+    assert_eq!(pair.robot().crowded_publishes(), 1);
+    // With no shard at all, a publish reaches nobody.
+    pair.shard.take();
+    assert!(!pair.robot().publish(&[estimate(room + 3)]).unwrap());
 }
