@@ -186,7 +186,7 @@ pub fn run<E: Estimator>(
                 warned_crowded = true;
                 tracing::warn!(
                     "robot {}: its shard had no room for some of its estimates (it had not read \
-                     the earlier ones yet); it stands in for those ticks",
+                     the earlier ones yet); the shard stands in for those ticks",
                     ctx.robot
                 );
             }

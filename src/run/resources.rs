@@ -17,13 +17,7 @@ pub fn pss_kib(pid: i32) -> Option<u64> {
     Some(whole.extension.map.get("Pss")? / 1024)
 }
 
-/// CPU time a live process has used so far, in seconds, to the nanosecond
-/// (`/proc/<pid>/schedstat`; `/proc/<pid>/stat` counts in 10 ms clock ticks, coarser than a
-/// robot's whole start-up).
-pub fn cpu_s(pid: i32) -> Option<f64> {
-    let ns = process(pid)?.schedstat().ok()?.sum_exec_runtime;
-    Some(ns as f64 * 1e-9)
-}
+pub use swarm_transport::cpu_s;
 
 /// Open file descriptors of a process.
 pub fn open_fds(pid: i32) -> Option<usize> {

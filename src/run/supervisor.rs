@@ -404,7 +404,6 @@ impl Supervisor {
         }
     }
 
-    /// Samples memory, files and maps of every live child, and the run's shared memory.
     /// CPU seconds spent so far by the launcher since its first spawn, the spawner and every
     /// live child.
     fn startup_cpu_s(&self) -> f64 {
@@ -421,6 +420,7 @@ impl Supervisor {
         launcher + children
     }
 
+    /// Samples memory, files and maps of every live child, and the run's shared memory.
     fn sample_resources(&mut self, tick: u32) {
         // World, monitor and shards first: reading thousands of robots takes a while.
         let mut pids: Vec<(i32, Role)> = self.children.iter().map(|(p, r)| (*p, *r)).collect();

@@ -68,12 +68,14 @@ pub struct FloorRun {
     pub startup_cpu_s: f64,
 }
 
-/// CPU seconds process `pid` has used (`/proc/<pid>/schedstat`, to the nanosecond); 0 if
-/// it cannot be read.
+/// CPU seconds process `pid` has used ([`crate::cpu_s`]); 0 if it cannot be read.
 fn cpu_s(pid: i32) -> f64 {
-    procfs::process::Process::new(pid)
-        .and_then(|p| p.schedstat())
-        .map_or(0.0, |s| s.sum_exec_runtime as f64 * 1e-9)
+    crate::cpu_s(pid).unwrap_or(0.0)
+}
+
+/// CPU seconds this process has used.
+fn own_cpu_s() -> f64 {
+    cpu_s(std::process::id() as i32)
 }
 
 fn observation_service(run: &str, robot: u32) -> String {
@@ -366,12 +368,13 @@ fn one_exited(children: &[i32]) -> bool {
 }
 
 /// Blocks until `expected` events have come on `listener`, handing each event id to
-/// `each`; fails after [`PATIENCE`] or if one of `children` exits meanwhile.
+/// `each`; fails after [`PATIENCE`] or if one of `children` exits meanwhile. `what` names
+/// the wait in errors only, so it is formatted only then.
 fn gather(
     listener: &Listener<Ipc>,
     expected: u32,
     children: &[i32],
-    what: &str,
+    what: std::fmt::Arguments,
     mut each: impl FnMut(usize) -> Result<()>,
 ) -> Result<()> {
     let mut heard = 0u32;
@@ -472,7 +475,7 @@ impl Fanout {
     }
 
     /// Blocks until every robot has answered once; reads the estimates that came.
-    fn gather(&self, what: &str) -> Result<()> {
+    fn gather(&self, what: std::fmt::Arguments) -> Result<()> {
         gather(
             &self.answers,
             self.robots.len() as u32,
@@ -515,12 +518,12 @@ impl Fanout {
                 .notify_with_custom_event_id(EventId::new(1 + usize::from(collided)))
                 .map_err(|e| err("waking a robot", e))?;
         }
-        self.gather(&format!("tick {tick}"))
+        self.gather(format_args!("tick {tick}"))
     }
 
-    /// CPU seconds of its robots so far.
-    fn robots_cpu_s(&self) -> f64 {
-        self.children.iter().map(|&pid| cpu_s(pid)).sum()
+    /// CPU seconds of this process and its robots so far.
+    fn cpu_s(&self) -> f64 {
+        own_cpu_s() + self.children.iter().map(|&pid| cpu_s(pid)).sum::<f64>()
     }
 
     /// Tells every robot to exit and reaps them.
@@ -548,7 +551,7 @@ pub fn events_only_lockstep(
     shard_size: u32,
 ) -> Result<FloorRun> {
     let started = Instant::now();
-    let cpu_before = cpu_s(std::process::id() as i32);
+    let cpu_before = own_cpu_s();
     if shard_size == 0 || robots <= shard_size {
         let (children, go) = fork_robots(run, 0..robots, legs)?;
         let mut fanout = match Fanout::create(run, 0..robots, children.clone(), legs, go) {
@@ -559,10 +562,9 @@ pub fn events_only_lockstep(
             }
         };
         let result = (|| {
-            fanout.gather("every robot's ready")?;
+            fanout.gather(format_args!("every robot's ready"))?;
             let startup_s = started.elapsed().as_secs_f64();
-            let own = cpu_s(std::process::id() as i32) - cpu_before;
-            let startup_cpu_s = own + fanout.robots_cpu_s();
+            let startup_cpu_s = fanout.cpu_s() - cpu_before;
             let ticking = Instant::now();
             for tick in 1..=ticks {
                 fanout.tick(tick)?;
@@ -622,8 +624,8 @@ fn shard_main(run: &str, shard: u32, group: Range<u32>, legs: Legs, report: i32)
     let (children, go) = fork_robots(run, group.clone(), legs)?;
     let result = (|| {
         let mut fanout = Fanout::create(run, group, children.clone(), legs, go)?;
-        fanout.gather("every robot's ready")?;
-        let cpu = (cpu_s(std::process::id() as i32) + fanout.robots_cpu_s()).to_ne_bytes();
+        fanout.gather(format_args!("every robot's ready"))?;
+        let cpu = fanout.cpu_s().to_ne_bytes();
         // SAFETY: writes 8 valid bytes to our own pipe end.
         if unsafe { libc::write(report, cpu.as_ptr().cast(), cpu.len()) } != cpu.len() as isize {
             return Err("reporting the start-up".into());
@@ -701,11 +703,11 @@ fn coordinate(
         &answers,
         count as u32,
         shards,
-        "every shard's ready",
+        format_args!("every shard's ready"),
         |_| Ok(()),
     )?;
     let startup_s = started.elapsed().as_secs_f64();
-    let mut startup_cpu_s = cpu_s(std::process::id() as i32) - cpu_before;
+    let mut startup_cpu_s = own_cpu_s() - cpu_before;
     for _ in 0..count {
         let mut bytes = [0u8; 8];
         // SAFETY: reads 8 bytes into a valid buffer from our own pipe end.
@@ -725,7 +727,7 @@ fn coordinate(
             &answers,
             count as u32,
             shards,
-            &format!("tick {tick}"),
+            format_args!("tick {tick}"),
             |_| Ok(()),
         )?;
     }

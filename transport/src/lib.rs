@@ -107,6 +107,14 @@ pub fn process_alive(pid: u32) -> bool {
     })
 }
 
+/// CPU time a live process has used so far, in seconds, to the nanosecond
+/// (`/proc/<pid>/schedstat`; `/proc/<pid>/stat` counts in 10 ms clock ticks, coarser than a
+/// robot's whole start-up).
+pub fn cpu_s(pid: i32) -> Option<f64> {
+    let stat = procfs::process::Process::new(pid).ok()?.schedstat().ok()?;
+    Some(stat.sum_exec_runtime as f64 * 1e-9)
+}
+
 pub(crate) fn service_name(name: &str) -> Result<ServiceName> {
     ServiceName::new(name).map_err(|e| err(format!("service name {name}"), e))
 }
