@@ -235,6 +235,13 @@ fn robot_main(run: &str, robot: u32, first: u32, legs: Legs) -> Result<()> {
             woken += event.count;
         })?;
         if stop {
+            // A sample on a port that carries none would mean this floor paid for a leg
+            // it does not name.
+            if let Some(observations) = observations.as_ref().filter(|_| !legs.observation_samples)
+                && observations.has_samples().map_err(|e| err("receive", e))?
+            {
+                return Err("an observation sample came on a port that carries none".into());
+            }
             return Ok(());
         }
         if let Some(observations) = observations.as_ref().filter(|_| legs.observation_samples) {
@@ -346,17 +353,24 @@ fn fork_robots(run: &str, robots: Range<u32>, legs: Legs) -> Result<(Vec<i32>, i
     }
 }
 
-/// Waits for `children` to exit, killing them first if `kill`.
-fn reap(children: &[i32], kill: bool) {
+/// Waits for `children` to exit, killing them first if `kill`; how many of those reaped
+/// here failed (exited other than 0, or by a signal).
+fn reap(children: &[i32], kill: bool) -> usize {
+    let mut failed = 0;
     for &pid in children {
+        let mut status = 0;
         // SAFETY: ends and reaps our own children (a no-op for those already gone).
-        unsafe {
+        let reaped = unsafe {
             if kill {
                 libc::kill(pid, libc::SIGKILL);
             }
-            libc::waitpid(pid, std::ptr::null_mut(), 0);
+            libc::waitpid(pid, &mut status, 0)
+        };
+        if reaped == pid && !(libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0) {
+            failed += 1;
         }
     }
+    failed
 }
 
 /// Whether one of `children` has exited (it is reaped then).
@@ -418,6 +432,9 @@ struct Fanout {
     children: Vec<i32>,
     /// A cheap stream of bits (xorshift): the ids must vary as real collision bits do.
     bits: u64,
+    /// Whether a tick sends each robot its observation as a sample (the publisher may
+    /// exist with nothing sent on it: [`Legs::observation_port`]).
+    send_observations: bool,
     _back: EventService,
     /// Last, so that it outlives the ports above when dropped.
     node: Node<Ipc>,
@@ -470,6 +487,7 @@ impl Fanout {
             robots: links,
             children,
             bits: 0x9E37_79B9_7F4A_7C15u64 ^ u64::from(robots.start),
+            send_observations: legs.observation_samples,
             _back: back,
         })
     }
@@ -505,7 +523,11 @@ impl Fanout {
             self.bits ^= self.bits >> 7;
             self.bits ^= self.bits << 17;
             let collided = (self.bits & 1) as u8;
-            if let Some(publisher) = &link.observations {
+            if let Some(publisher) = link
+                .observations
+                .as_ref()
+                .filter(|_| self.send_observations)
+            {
                 publisher
                     .send_copy(Observation {
                         tick,
@@ -526,14 +548,17 @@ impl Fanout {
         own_cpu_s() + self.children.iter().map(|&pid| cpu_s(pid)).sum::<f64>()
     }
 
-    /// Tells every robot to exit and reaps them.
-    fn stop(&self) {
+    /// Tells every robot to exit and reaps them; fails if one of them failed.
+    fn stop(&self) -> Result<()> {
         for link in &self.robots {
             let _ = link
                 .notifier
                 .notify_with_custom_event_id(EventId::new(STOP));
         }
-        reap(&self.children, false);
+        match reap(&self.children, false) {
+            0 => Ok(()),
+            failed => Err(format!("{failed} of {} robots failed", self.children.len()).into()),
+        }
     }
 }
 
@@ -576,11 +601,13 @@ pub fn events_only_lockstep(
                 startup_cpu_s,
             })
         })();
-        match result {
-            Ok(_) => fanout.stop(),
-            Err(_) => reap(&children, true),
-        }
-        return result;
+        return match result {
+            Ok(run) => fanout.stop().map(|()| run),
+            Err(e) => {
+                reap(&children, true);
+                Err(e)
+            }
+        };
     }
     let shards = robots.div_ceil(shard_size);
     // Each shard writes the CPU seconds of its start-up here, as 8 bytes (atomic in a pipe).
@@ -612,10 +639,13 @@ pub fn events_only_lockstep(
         report[0],
         (started, cpu_before),
     );
-    reap(&children, result.is_err());
+    let failed = reap(&children, result.is_err());
     // SAFETY: closing our own fd.
     unsafe { libc::close(report[0]) };
-    result
+    match result {
+        Ok(_) if failed > 0 => Err(format!("{failed} of {shards} shards failed").into()),
+        result => result,
+    }
 }
 
 /// A floor shard: forks and wakes its robots `group`, one tick each time the coordinator
@@ -651,8 +681,7 @@ fn shard_main(run: &str, shard: u32, group: Range<u32>, legs: Legs, report: i32)
                 begun += event.count;
             })?;
             if stop {
-                fanout.stop();
-                return Ok(());
+                return fanout.stop();
             }
             if begun == 0 && heard.elapsed() > PATIENCE {
                 return Err("the coordinator fell silent".into());
