@@ -147,8 +147,8 @@ pub struct RunArgs {
     /// once per batch, which is where shared memory pays.
     #[arg(long, default_value_t = 1, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_WINDOW)))]
     pub window: u32,
-    /// Robots per shard process (default: as many as one process's open-file limit allows,
-    /// at most 500).
+    /// Robots per shard process (default: as few shards as one process's open-file limit
+    /// allows, at most 500 robots each, split evenly).
     #[arg(long, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..))]
     pub shard_size: Option<u32>,
     /// Seconds to wait for every process to connect before giving up.
@@ -254,9 +254,14 @@ pub struct BenchArgs {
     /// Swarm sizes: a list `100,1000` or a range `A..B:STEP`.
     #[arg(long, default_value = "100,1000,2000,5000")]
     pub robots: String,
-    /// Windows (ticks the world may run ahead) to sweep, for iceoryx2 and for sockets.
-    #[arg(long, default_value = "1,4,16,64")]
+    /// Windows (ticks the world may run ahead) to sweep over iceoryx2.
+    #[arg(long, default_value = "1,4,16,64,256")]
     pub window: String,
+    /// Windows to sweep over the Unix-socket baseline. It sends one message per robot and
+    /// tick whatever the window, so its rate hardly moves with W, while each of its windowed
+    /// runs at N = 5,000 takes half a minute or more; every row is compared with its W = 1.
+    #[arg(long, default_value = "1,4,64")]
+    pub socket_window: String,
     /// Ticks per run (default: about `--work` robot updates per run, at least 20 ticks).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
     pub ticks: Option<u32>,

@@ -14,6 +14,8 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
         "12,30",
         "--window",
         "1,4",
+        "--socket-window",
+        "1",
         "--ticks",
         "40",
         "--zenoh-robots",
@@ -34,10 +36,10 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
             .filter(|r| r["transport"] == transport)
             .collect()
     };
-    // Per N: in-process, iceoryx2 and sockets at two windows, the closed loop (lockstep),
-    // the event floor without and with estimate samples, futex; with the gateway built in,
-    // 20 robots behind it at windows 1 and 4, on 127.0.0.1 and split over two hosts in
-    // namespaces of their own.
+    // Per N: in-process, iceoryx2 at two windows and sockets at one, the closed loop
+    // (lockstep), the event floor without and with estimate samples, futex; with the
+    // gateway built in, 20 robots behind it at windows 1 and 4, on 127.0.0.1 and split
+    // over two hosts in namespaces of their own.
     let zenoh = if cfg!(feature = "zenoh") { 2 } else { 0 };
     let namespaces = swarm_netlab::Lab::available();
     let hosts = if cfg!(feature = "zenoh") && namespaces.is_ok() {
@@ -45,7 +47,15 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     } else {
         0
     };
-    assert_eq!(results.len(), 2 * (1 + 2 * 2 + 1 + 2 + 1) + zenoh + hosts);
+    assert_eq!(results.len(), 2 * (1 + 2 + 1 + 1 + 2 + 1) + zenoh + hosts);
+    let windows_of = |transport: &str| -> Vec<u64> {
+        rows_of(transport)
+            .iter()
+            .map(|r| r["window"].as_u64().unwrap())
+            .collect()
+    };
+    assert_eq!(windows_of("iceoryx2"), [1, 4, 1, 4]);
+    assert_eq!(windows_of("unix-sockets"), [1, 1]);
     for floor in [
         "iceoryx2 events only (floor)",
         "iceoryx2 events + estimate samples",

@@ -411,6 +411,37 @@ fn a_too_low_open_file_limit_is_refused_before_anything_starts() {
 }
 
 #[test]
+fn a_low_open_file_limit_splits_the_swarm_into_even_shards() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "even");
+    // 1,024 files leave room for 48 robots per shard: 49 robots are two shards of 25 and
+    // 24, not 48 and 1.
+    let result = swarm_with_limit(rustix::process::Resource::Nofile, 1024)
+        .args([
+            "run",
+            "--quiet",
+            "--robots",
+            "49",
+            "--keep-density",
+            "--ticks",
+            "5",
+            "--no-trace",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert_eq!(result.status.code(), Some(0), "{stderr}");
+    assert_eq!(report(&out)["complete"], true);
+    let processes: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("processes.json")).unwrap()).unwrap();
+    assert_eq!(processes["shards"], 2, "{processes}");
+    assert_eq!(processes["shard_size"], 25, "{processes}");
+}
+
+#[test]
 fn the_process_limit_counts_this_users_tasks_and_not_for_root() {
     let _serial = one_at_a_time();
     let tmp = tempfile::tempdir().unwrap();

@@ -50,6 +50,14 @@ pub fn default_shard_size(open_files: u64) -> u32 {
     robots_per_shard_that_fit(open_files).min(MAX_DEFAULT_SHARD)
 }
 
+/// The default shard size for `robots` robots when a shard may serve at most `most`: as few
+/// shards as that allows, as even as they can be, `⌈robots / ⌈robots / most⌉⌉` (1,001 robots
+/// in shards of at most 500 are three shards of 334, 334 and 333, not 500, 500 and 1).
+pub fn even_shard_size(robots: u32, most: u32) -> u32 {
+    let most = most.max(1);
+    robots.div_ceil(robots.div_ceil(most).max(1)).max(1)
+}
+
 /// Checks that `processes` more processes, shards of `shard_size` robots and `robots`
 /// robots fit this machine's limits; the error names the limit and how to raise it.
 pub fn check_machine_limits(robots: u32, shard_size: u32, processes: u64) -> Result<(), String> {
@@ -170,5 +178,21 @@ mod tests {
         assert_eq!(default_shard_size(1024), 48);
         // Never zero, however low the limit.
         assert_eq!(default_shard_size(64), 1);
+    }
+
+    #[test]
+    fn robots_are_split_into_as_few_shards_as_fit_and_as_even_as_they_can_be() {
+        // Whole shards stay whole.
+        assert_eq!(even_shard_size(1000, 500), 500);
+        assert_eq!(even_shard_size(5000, 500), 500);
+        assert_eq!(even_shard_size(45, 500), 45);
+        // 1,001 robots: three shards of 334, 334 and 333 instead of 500, 500 and 1.
+        assert_eq!(even_shard_size(1001, 500), 334);
+        assert_eq!(1001u32.div_ceil(334), 3);
+        // 501: two shards of 251 and 250.
+        assert_eq!(even_shard_size(501, 500), 251);
+        // Never zero.
+        assert_eq!(even_shard_size(0, 500), 1);
+        assert_eq!(even_shard_size(7, 0), 1);
     }
 }

@@ -91,6 +91,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
     output::check_out_dir(&out)?;
     let open_files = machine::open_file_limit();
     let fit = machine::robots_per_shard_that_fit(open_files);
+    let robots = scenario.model.robots as u32;
     let mut shard_size = match args.shard_size {
         Some(s) if s > fit => {
             return Err(format!(
@@ -102,9 +103,8 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
             ));
         }
         Some(s) => s,
-        None => machine::default_shard_size(open_files),
+        None => machine::even_shard_size(robots, machine::default_shard_size(open_files)),
     };
-    let robots = scenario.model.robots as u32;
     let gateway = match (&args.listen, args.remote_robots.as_slice()) {
         (None, []) => None,
         (Some(_), []) => return Err("--listen needs --remote-robots A..B[,C..D...]".into()),
@@ -122,7 +122,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
             if !ranges.iter().all(|r| aligns(*r, robots, shard_size)) {
                 shard_size = match (
                     args.shard_size,
-                    aligned_shard_size(ranges, robots, shard_size),
+                    aligned_shard_size(ranges, robots, machine::default_shard_size(open_files)),
                 ) {
                     (None, Some(s)) => s,
                     _ => {

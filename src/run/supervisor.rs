@@ -159,8 +159,9 @@ impl Supervisor {
         bar.set_message("starting");
         let out = spec_path.parent().unwrap_or(Path::new(".")).to_path_buf();
         tracing::info!(
-            "run {run}: {} with {robots} robot processes in {shards} shards, {ticks} ticks, seed {}, window {}, out {}",
+            "run {run}: {} with {robots} robot processes in {shards} shard{}, {ticks} ticks, seed {}, window {}, out {}",
             spec.scenario.name,
+            if shards == 1 { "" } else { "s" },
             spec.seed,
             spec.window,
             out.display()

@@ -430,22 +430,34 @@ pub fn run(args: BenchArgs) -> ExitCode {
         Ok(v) => v,
         Err(e) => return bad(format!("--robots {}: {e}", args.robots)),
     };
-    let windows: Vec<u32> = match parse_counts(&args.window) {
+    let parse_windows = |flag: &str, list: &str| match parse_counts(list) {
         Ok(v) if v.iter().all(|w| *w <= MAX_WINDOW as usize) => {
-            v.into_iter().map(|w| w as u32).collect()
+            Ok(v.into_iter().map(|w| w as u32).collect::<Vec<u32>>())
         }
-        Ok(_) => return bad(format!("--window {}: at most {MAX_WINDOW}", args.window)),
-        Err(e) => return bad(format!("--window {}: {e}", args.window)),
+        Ok(_) => Err(format!("{flag} {list}: at most {MAX_WINDOW}")),
+        Err(e) => Err(format!("{flag} {list}: {e}")),
     };
+    let (windows, socket_windows) = match (
+        parse_windows("--window", &args.window),
+        parse_windows("--socket-window", &args.socket_window),
+    ) {
+        (Ok(w), Ok(s)) => (w, s),
+        (Err(e), _) | (_, Err(e)) => return bad(e),
+    };
+    // Both sweeps in one pass, each window once, in order.
+    let mut all_windows: Vec<u32> = windows.iter().chain(&socket_windows).copied().collect();
+    all_windows.sort_unstable();
+    all_windows.dedup();
     // Every size must fit the machine before anything runs (as `swarm run` checks).
     for &n in &sizes {
         let fits = u32::try_from(n)
             .map_err(|_| format!("at most {} robots", u32::MAX))
             .and_then(|n| {
                 let ticks = ticks_for(n as usize, 1, args.work * 10, args.ticks);
-                let shard_size =
-                    crate::run::machine::default_shard_size(crate::run::machine::open_file_limit())
-                        .min(n);
+                let shard_size = crate::run::machine::even_shard_size(
+                    n,
+                    crate::run::machine::default_shard_size(crate::run::machine::open_file_limit()),
+                );
                 crate::run::machine::check_run_size(n, ticks)?;
                 crate::run::machine::check_machine_limits(
                     n,
@@ -501,7 +513,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
     } else {
         0
     };
-    let per_size = 4 + 2 * windows.len() as u64;
+    let per_size = 4 + (windows.len() + socket_windows.len()) as u64;
     let closed_loop_runs = sizes
         .iter()
         .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS)
@@ -543,21 +555,26 @@ pub fn run(args: BenchArgs) -> ExitCode {
             },
         );
         bar.inc(1);
-        for &w in &windows {
+        for &w in &all_windows {
             let ticks = ticks_for(n, w, args.work, args.ticks);
             let scenario = Scenario {
                 ticks,
                 ..scenario.clone()
             };
-            bar.set_message(format!("N = {n}: iceoryx2, window {w}"));
-            let dir = out.join("runs").join(format!("n{n}-iceoryx2-w{w}"));
-            results.push(match swarm_run(open_loop, ticks, w, &dir, false) {
-                Ok((report, processes)) => {
-                    from_report("iceoryx2", n, w, ticks, &report, processes.as_ref())
-                }
-                Err(e) => failed("iceoryx2", n, w, ticks, e),
-            });
-            bar.inc(1);
+            if windows.contains(&w) {
+                bar.set_message(format!("N = {n}: iceoryx2, window {w}"));
+                let dir = out.join("runs").join(format!("n{n}-iceoryx2-w{w}"));
+                results.push(match swarm_run(open_loop, ticks, w, &dir, false) {
+                    Ok((report, processes)) => {
+                        from_report("iceoryx2", n, w, ticks, &report, processes.as_ref())
+                    }
+                    Err(e) => failed("iceoryx2", n, w, ticks, e),
+                });
+                bar.inc(1);
+            }
+            if !socket_windows.contains(&w) {
+                continue;
+            }
             bar.set_message(format!("N = {n}: unix sockets, window {w}"));
             results.push(match sockets::run(&scenario, w, 1) {
                 Ok(mut r) => {
@@ -591,8 +608,10 @@ pub fn run(args: BenchArgs) -> ExitCode {
             bar.inc(1);
         }
         // The floors split their robots into shards as the runtime does by default.
-        let shard_size =
-            crate::run::machine::default_shard_size(crate::run::machine::open_file_limit());
+        let shard_size = crate::run::machine::even_shard_size(
+            n as u32,
+            crate::run::machine::default_shard_size(crate::run::machine::open_file_limit()),
+        );
         for (row, runtime_ports) in [(EVENT_FLOOR_ROW, false), (ESTIMATE_LEG_ROW, true)] {
             bar.set_message(format!("N = {n}: {row}"));
             results.push(floor_row(
