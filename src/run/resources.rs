@@ -55,6 +55,8 @@ pub fn shm_bytes(dir: &Path, prefix: &str) -> u64 {
 /// Resource use of one group of processes (all robots, all shards, ...).
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct GroupUsage {
+    /// Processes whose memory was read: one that left before the launcher reached it (a
+    /// short run of thousands of robots may end during the sample) counts in nothing.
     pub processes: usize,
     pub pss_kib_total: u64,
     pub pss_kib_max: u64,
@@ -67,8 +69,12 @@ pub struct GroupUsage {
 }
 
 impl GroupUsage {
+    /// Adds process `pid`'s memory, files and maps, if it is still there.
     pub fn add_sample(&mut self, pid: i32) {
-        let pss = pss_kib(pid).unwrap_or(0);
+        let Some(pss) = pss_kib(pid) else {
+            return;
+        };
+        self.processes += 1;
         self.pss_kib_total += pss;
         self.pss_kib_max = self.pss_kib_max.max(pss);
         self.fds_max = self.fds_max.max(open_fds(pid).unwrap_or(0));
@@ -104,4 +110,24 @@ pub struct ProcessReport {
     /// The zenoh gateway, in a run with robots on another host.
     pub gateway: GroupUsage,
     pub robot_pss_kib_mean: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_process_that_has_left_counts_in_no_sample() {
+        let mut child = std::process::Command::new("true").spawn().unwrap();
+        let gone = child.id() as i32;
+        child.wait().unwrap();
+        let mut group = GroupUsage::default();
+        group.add_sample(gone);
+        assert_eq!(group.processes, 0);
+        assert_eq!(group.pss_kib_mean(), 0.0);
+        group.add_sample(std::process::id() as i32);
+        assert_eq!(group.processes, 1);
+        assert!(group.pss_kib_total > 0);
+        assert_eq!(group.pss_kib_mean(), group.pss_kib_total as f64);
+    }
 }

@@ -430,16 +430,16 @@ impl Supervisor {
         for &(pid, role) in &pids {
             self.group(role).cpu_s_at_sample += resources::cpu_s(pid).unwrap_or(0.0);
         }
-        for (pid, role) in pids {
-            let group = self.group(role);
-            group.processes += 1;
-            group.add_sample(pid);
-        }
-        self.usage.sample_tick = tick;
+        // Shared memory next, while every robot still holds its segments: a short run of
+        // thousands of robots may be over before their memory has been read.
         self.usage.shm_bytes = resources::shm_bytes(
             Path::new("/dev/shm"),
             &swarm_transport::run_prefix(&self.spec.run),
         );
+        for (pid, role) in pids {
+            self.group(role).add_sample(pid);
+        }
+        self.usage.sample_tick = tick;
     }
 
     fn await_ready(&mut self, processes: usize) -> Result<(), String> {
