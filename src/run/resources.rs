@@ -52,12 +52,26 @@ pub fn shm_bytes(dir: &Path, prefix: &str) -> u64 {
     walk(dir, false, prefix)
 }
 
+/// How many robots' memory a run reads, spread evenly over the swarm: robots are alike,
+/// and reading thousands takes seconds of the launcher's CPU, longer than a short run of
+/// 5,000 robots lasts.
+pub const ROBOTS_READ: usize = 200;
+
+/// Every `k`-th of `count` items so that at most `most` are picked, evenly spread.
+pub fn evenly_spread(count: usize, most: usize) -> impl Iterator<Item = usize> {
+    (0..count).step_by(count.div_ceil(most.max(1)).max(1))
+}
+
 /// Resource use of one group of processes (all robots, all shards, ...).
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct GroupUsage {
-    /// Processes whose memory was read: one that left before the launcher reached it (a
-    /// short run of thousands of robots may end during the sample) counts in nothing.
+    /// Processes whose memory was read: one that left before the launcher reached it
+    /// counts in nothing. Of the robots only an evenly spread few are read (see
+    /// [`ROBOTS_READ`]).
     pub processes: usize,
+    /// Processes of the group alive when it was sampled.
+    #[serde(default)]
+    pub alive: usize,
     pub pss_kib_total: u64,
     pub pss_kib_max: u64,
     pub fds_max: usize,
@@ -81,8 +95,16 @@ impl GroupUsage {
         self.maps_max = self.maps_max.max(memory_maps(pid).unwrap_or(0));
     }
 
-    pub fn pss_kib_mean(&self) -> f64 {
-        self.pss_kib_total as f64 / self.processes.max(1) as f64
+    /// Mean PSS of the processes read, if any was.
+    pub fn pss_kib_mean(&self) -> Option<f64> {
+        (self.processes > 0).then(|| self.pss_kib_total as f64 / self.processes as f64)
+    }
+
+    /// PSS of the whole group: the mean of those read times those alive.
+    pub fn pss_kib_of_all(&self) -> u64 {
+        self.pss_kib_mean().map_or(0, |mean| {
+            (mean * self.alive.max(self.processes) as f64) as u64
+        })
     }
 }
 
@@ -109,7 +131,8 @@ pub struct ProcessReport {
     pub robot: GroupUsage,
     /// The zenoh gateway, in a run with robots on another host.
     pub gateway: GroupUsage,
-    pub robot_pss_kib_mean: f64,
+    /// Mean PSS of the robots read; `None` if the run was over before any was.
+    pub robot_pss_kib_mean: Option<f64>,
 }
 
 #[cfg(test)]
@@ -124,10 +147,26 @@ mod tests {
         let mut group = GroupUsage::default();
         group.add_sample(gone);
         assert_eq!(group.processes, 0);
-        assert_eq!(group.pss_kib_mean(), 0.0);
+        assert_eq!(group.pss_kib_mean(), None);
         group.add_sample(std::process::id() as i32);
         assert_eq!(group.processes, 1);
         assert!(group.pss_kib_total > 0);
-        assert_eq!(group.pss_kib_mean(), group.pss_kib_total as f64);
+        assert_eq!(group.pss_kib_mean(), Some(group.pss_kib_total as f64));
+        // One read of ten alive: the group's total is ten times it.
+        group.alive = 10;
+        assert_eq!(group.pss_kib_of_all(), 10 * group.pss_kib_total);
+    }
+
+    #[test]
+    fn robots_read_are_at_most_the_bound_and_spread_over_the_swarm() {
+        let picked: Vec<usize> = evenly_spread(5000, ROBOTS_READ).collect();
+        assert_eq!(picked.len(), 200);
+        assert_eq!((picked[0], picked[1], picked[199]), (0, 25, 4975));
+        assert_eq!(evenly_spread(45, ROBOTS_READ).count(), 45);
+        assert_eq!(
+            evenly_spread(201, 200).collect::<Vec<_>>(),
+            (0..201).step_by(2).collect::<Vec<_>>()
+        );
+        assert_eq!(evenly_spread(0, 200).count(), 0);
     }
 }

@@ -421,24 +421,37 @@ impl Supervisor {
         launcher + children
     }
 
-    /// Samples memory, files and maps of every live child, and the run's shared memory.
+    /// Samples CPU of every live child; memory, files and maps of every one but the robots,
+    /// of which an evenly spread [`resources::ROBOTS_READ`] are read; and the run's shared
+    /// memory. All of it while the run still goes: a short run of thousands of robots can
+    /// be over within a second or two.
     fn sample_resources(&mut self, tick: u32) {
-        // World, monitor and shards first: reading thousands of robots takes a while.
         let mut pids: Vec<(i32, Role)> = self.children.iter().map(|(p, r)| (*p, *r)).collect();
-        pids.sort_by_key(|(_, role)| matches!(role, Role::Robot(_)));
+        // World, monitor and shards first, then the robots in index order.
+        pids.sort_by_key(|(_, role)| match role {
+            Role::Robot(i) => (1, *i),
+            _ => (0, 0),
+        });
         // CPU first, in one quick pass, so that it is read close to tick `tick`.
         for &(pid, role) in &pids {
-            self.group(role).cpu_s_at_sample += resources::cpu_s(pid).unwrap_or(0.0);
+            let group = self.group(role);
+            group.cpu_s_at_sample += resources::cpu_s(pid).unwrap_or(0.0);
+            group.alive += 1;
         }
-        // Shared memory next, while every robot still holds its segments: a short run of
-        // thousands of robots may be over before their memory has been read.
+        let robots_from = pids
+            .iter()
+            .position(|(_, role)| matches!(role, Role::Robot(_)))
+            .unwrap_or(pids.len());
+        let robots = &pids[robots_from..];
+        let read =
+            resources::evenly_spread(robots.len(), resources::ROBOTS_READ).map(|i| robots[i]);
+        for (pid, role) in pids[..robots_from].iter().copied().chain(read) {
+            self.group(role).add_sample(pid);
+        }
         self.usage.shm_bytes = resources::shm_bytes(
             Path::new("/dev/shm"),
             &swarm_transport::run_prefix(&self.spec.run),
         );
-        for (pid, role) in pids {
-            self.group(role).add_sample(pid);
-        }
         self.usage.sample_tick = tick;
     }
 

@@ -409,11 +409,11 @@ fn from_report(
         };
         r.cpu_us_per_update_fanout = steady(&[&p.world, &p.monitor, &p.shard]);
         r.cpu_us_per_update_robots = steady(&[&p.robot]);
-        r.pss_kib_per_robot = Some(p.robot_pss_kib_mean);
+        r.pss_kib_per_robot = p.robot_pss_kib_mean;
         r.pss_kib_total = Some(
             [&p.world, &p.monitor, &p.shard, &p.robot]
                 .iter()
-                .map(|g| g.pss_kib_total)
+                .map(|g| g.pss_kib_of_all())
                 .sum(),
         );
         r.world_fds = Some(p.world.fds_max);
