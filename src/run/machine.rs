@@ -58,6 +58,12 @@ pub fn even_shard_size(robots: u32, most: u32) -> u32 {
     robots.div_ceil(robots.div_ceil(most).max(1)).max(1)
 }
 
+/// The shard size a run of `robots` robots gets without `--shard-size`: the default split
+/// evenly ([`even_shard_size`] of [`default_shard_size`]).
+pub fn default_shard_size_for(robots: u32, open_files: u64) -> u32 {
+    even_shard_size(robots, default_shard_size(open_files))
+}
+
 /// Checks that `processes` more processes, shards of `shard_size` robots and `robots`
 /// robots fit this machine's limits; the error names the limit and how to raise it.
 pub fn check_machine_limits(robots: u32, shard_size: u32, processes: u64) -> Result<(), String> {

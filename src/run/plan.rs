@@ -103,7 +103,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
             ));
         }
         Some(s) => s,
-        None => machine::even_shard_size(robots, machine::default_shard_size(open_files)),
+        None => machine::default_shard_size_for(robots, open_files),
     };
     let gateway = match (&args.listen, args.remote_robots.as_slice()) {
         (None, []) => None,

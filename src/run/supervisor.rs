@@ -426,26 +426,25 @@ impl Supervisor {
     /// memory. All of it while the run still goes: a short run of thousands of robots can
     /// be over within a second or two.
     fn sample_resources(&mut self, tick: u32) {
-        let mut pids: Vec<(i32, Role)> = self.children.iter().map(|(p, r)| (*p, *r)).collect();
-        // World, monitor and shards first, then the robots in index order.
-        pids.sort_by_key(|(_, role)| match role {
-            Role::Robot(i) => (1, *i),
-            _ => (0, 0),
+        let (mut robots, others): (Vec<_>, Vec<_>) = self
+            .children
+            .iter()
+            .map(|(p, r)| (*p, *r))
+            .partition(|(_, role)| matches!(role, Role::Robot(_)));
+        // In index order, so that those read are spread over the swarm.
+        robots.sort_by_key(|(_, role)| match role {
+            Role::Robot(i) => *i,
+            _ => 0,
         });
         // CPU first, in one quick pass, so that it is read close to tick `tick`.
-        for &(pid, role) in &pids {
+        for &(pid, role) in others.iter().chain(&robots) {
             let group = self.group(role);
             group.cpu_s_at_sample += resources::cpu_s(pid).unwrap_or(0.0);
             group.alive += 1;
         }
-        let robots_from = pids
-            .iter()
-            .position(|(_, role)| matches!(role, Role::Robot(_)))
-            .unwrap_or(pids.len());
-        let robots = &pids[robots_from..];
         let read =
             resources::evenly_spread(robots.len(), resources::ROBOTS_READ).map(|i| robots[i]);
-        for (pid, role) in pids[..robots_from].iter().copied().chain(read) {
+        for (pid, role) in others.into_iter().chain(read) {
             self.group(role).add_sample(pid);
         }
         self.usage.shm_bytes = resources::shm_bytes(

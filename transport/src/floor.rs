@@ -227,24 +227,22 @@ fn robot_main(run: &str, robot: u32, first: u32, legs: Legs) -> Result<()> {
     answer
         .notify_with_custom_event_id(me)
         .map_err(|e| err("ready", e))?;
+    let (read_from, idle) = match observations {
+        Some(port) if legs.observation_samples => (Some(port), None),
+        port => (None, port),
+    };
     loop {
-        let mut stop = false;
-        let mut woken = 0;
-        wait_for_events(&listener, Duration::from_secs(1), |event| {
-            stop |= event.id.as_value() == STOP;
-            woken += event.count;
-        })?;
-        if stop {
+        let Some(woken) = wait_for_starts(&listener)? else {
             // A sample on a port that carries none would mean this floor paid for a leg
             // it does not name.
-            if let Some(observations) = observations.as_ref().filter(|_| !legs.observation_samples)
-                && observations.has_samples().map_err(|e| err("receive", e))?
+            if let Some(port) = &idle
+                && port.has_samples().map_err(|e| err("receive", e))?
             {
                 return Err("an observation sample came on a port that carries none".into());
             }
             return Ok(());
-        }
-        if let Some(observations) = observations.as_ref().filter(|_| legs.observation_samples) {
+        };
+        if let Some(observations) = &read_from {
             while let Some(sample) = observations.receive().map_err(|e| err("receive", e))? {
                 estimate.tick = sample.tick;
                 estimate.estimate = u16::from(sample.collided);
@@ -261,6 +259,18 @@ fn robot_main(run: &str, robot: u32, first: u32, legs: Legs) -> Result<()> {
                 .map_err(|e| err("answer", e))?;
         }
     }
+}
+
+/// Waits up to a second on `listener`; how many notifications came (0 on timeout), or
+/// `None` if one of them was [`STOP`].
+fn wait_for_starts(listener: &Listener<Ipc>) -> Result<Option<u64>> {
+    let mut stop = false;
+    let mut count = 0;
+    wait_for_events(listener, Duration::from_secs(1), |event| {
+        stop |= event.id.as_value() == STOP;
+        count += event.count;
+    })?;
+    Ok((!stop).then_some(count))
 }
 
 /// Forks a child that runs `main` and leaves with its exit code; it dies with this process.
@@ -674,15 +684,9 @@ fn shard_main(run: &str, shard: u32, group: Range<u32>, legs: Legs, report: i32)
         let mut tick = 0;
         let mut heard = Instant::now();
         loop {
-            let mut stop = false;
-            let mut begun = 0;
-            wait_for_events(&ticks, Duration::from_secs(1), |event| {
-                stop |= event.id.as_value() == STOP;
-                begun += event.count;
-            })?;
-            if stop {
+            let Some(begun) = wait_for_starts(&ticks)? else {
                 return fanout.stop();
-            }
+            };
             if begun == 0 && heard.elapsed() > PATIENCE {
                 return Err("the coordinator fell silent".into());
             }

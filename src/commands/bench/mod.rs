@@ -454,9 +454,9 @@ pub fn run(args: BenchArgs) -> ExitCode {
             .map_err(|_| format!("at most {} robots", u32::MAX))
             .and_then(|n| {
                 let ticks = ticks_for(n as usize, 1, args.work * 10, args.ticks);
-                let shard_size = crate::run::machine::even_shard_size(
+                let shard_size = crate::run::machine::default_shard_size_for(
                     n,
-                    crate::run::machine::default_shard_size(crate::run::machine::open_file_limit()),
+                    crate::run::machine::open_file_limit(),
                 );
                 crate::run::machine::check_run_size(n, ticks)?;
                 crate::run::machine::check_machine_limits(
@@ -608,9 +608,9 @@ pub fn run(args: BenchArgs) -> ExitCode {
             bar.inc(1);
         }
         // The floors split their robots into shards as the runtime does by default.
-        let shard_size = crate::run::machine::even_shard_size(
+        let shard_size = crate::run::machine::default_shard_size_for(
             n as u32,
-            crate::run::machine::default_shard_size(crate::run::machine::open_file_limit()),
+            crate::run::machine::open_file_limit(),
         );
         for (row, runtime_ports) in [(EVENT_FLOOR_ROW, false), (ESTIMATE_LEG_ROW, true)] {
             bar.set_message(format!("N = {n}: {row}"));
