@@ -88,9 +88,13 @@ pub struct EventFloorArgs {
     #[arg(long)]
     pub estimate_samples: bool,
     /// Also have each robot hold an observation subscriber that nothing is sent on (with
-    /// `--estimate-samples`: a runtime robot's four ports).
+    /// `--estimate-blackboard`: a runtime robot's four ports in lockstep).
     #[arg(long)]
     pub observation_port: bool,
+    /// Also have each robot write its estimate into a blackboard of its own before it
+    /// answers (the estimate without a sample, as the runtime's robots do in lockstep).
+    #[arg(long)]
+    pub estimate_blackboard: bool,
     /// Split the robots into shards of this many, each woken by a process of its own (0:
     /// one process wakes them all).
     #[arg(long, default_value_t = 0)]

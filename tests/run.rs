@@ -201,9 +201,30 @@ fn an_earlier_run_directory_is_refused() {
     );
 }
 
+/// How a run's shard 0 says its observations went out and its estimates came in.
+struct Delivery {
+    /// Observations carried by wake-ups.
+    carried: u64,
+    /// Observations sent in samples.
+    sampled: u64,
+    /// Estimates read from the robots' blackboards (the rest came as samples).
+    from_boards: u64,
+}
+
+/// The numbers of the one line of `stderr` that contains `marker`.
+fn numbers_of_line(stderr: &str, marker: &str) -> Vec<u64> {
+    let line = stderr
+        .lines()
+        .find(|l| l.contains(marker))
+        .unwrap_or_else(|| panic!("no line with {marker:?} in:\n{stderr}"));
+    line.split(|c: char| !c.is_ascii_digit())
+        .filter_map(|w| w.parse().ok())
+        .collect()
+}
+
 /// A ring10 run of 100 ticks at `window` in `dir`, logging at debug level: its report and
-/// `(carried, in samples)` from the shard's line on how its observations went out.
-fn delivery_run(dir: &std::path::Path, window: u32) -> (serde_json::Value, u64, u64) {
+/// what the shard's lines say of how its observations and estimates travelled.
+fn delivery_run(dir: &std::path::Path, window: u32) -> (serde_json::Value, Delivery) {
     let window = window.to_string();
     let out = run_ok(&[
         "run",
@@ -218,23 +239,28 @@ fn delivery_run(dir: &std::path::Path, window: u32) -> (serde_json::Value, u64, 
     ]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     // ... shard 0: C observations carried by wake-ups, S in samples
-    let line = stderr
-        .lines()
-        .find(|l| l.contains("observations carried by wake-ups"))
-        .unwrap_or_else(|| panic!("no delivery line in:\n{stderr}"));
-    let numbers: Vec<u64> = line
-        .split(|c: char| !c.is_ascii_digit())
-        .filter_map(|w| w.parse().ok())
-        .collect();
-    let n = numbers.len();
-    (report(dir), numbers[n - 2], numbers[n - 1])
+    let observations = numbers_of_line(&stderr, "observations carried by wake-ups");
+    // ... shard 0: B estimates read from robots' boards
+    let estimates = numbers_of_line(&stderr, "estimates read from robots' boards");
+    let n = observations.len();
+    let delivery = Delivery {
+        carried: observations[n - 2],
+        sampled: observations[n - 1],
+        from_boards: estimates[estimates.len() - 1],
+    };
+    (report(dir), delivery)
 }
 
 #[test]
 fn lockstep_carries_every_observation_but_each_robots_first_in_its_wake_up() {
     let tmp = tempfile::tempdir().unwrap();
     let lockstep = out_dir(&tmp, "lockstep");
-    let (r, carried, sampled) = delivery_run(&lockstep, 1);
+    let (
+        r,
+        Delivery {
+            carried, sampled, ..
+        },
+    ) = delivery_run(&lockstep, 1);
     assert_eq!(r["lost"], 0);
     assert_eq!(carried + sampled, 45 * 100);
     // A robot's first tick always comes as a sample; after a tick it answered late, the
@@ -247,10 +273,41 @@ fn lockstep_carries_every_observation_but_each_robots_first_in_its_wake_up() {
 
     // With a window the world runs ahead, and batches go as samples.
     let windowed = out_dir(&tmp, "windowed");
-    let (_, carried, sampled) = delivery_run(&windowed, 16);
+    let (
+        _,
+        Delivery {
+            carried, sampled, ..
+        },
+    ) = delivery_run(&windowed, 16);
     assert_eq!(carried + sampled, 45 * 100);
     assert!(sampled > 45, "{sampled} in samples with a window of 16");
     // The trace does not depend on how the observations travelled.
+    assert_eq!(
+        std::fs::read(lockstep.join("trace.csv")).unwrap(),
+        std::fs::read(windowed.join("trace.csv")).unwrap()
+    );
+}
+
+#[test]
+fn lockstep_estimates_come_on_the_robots_boards_and_windowed_ones_in_samples() {
+    let tmp = tempfile::tempdir().unwrap();
+    let lockstep = out_dir(&tmp, "lockstep");
+    let (r, delivery) = delivery_run(&lockstep, 1);
+    assert_eq!(r["lost"], 0);
+    // Every hello and every tick a robot answers goes on its board; a robot catching up
+    // after a late tick writes only the newest of the ticks it answers at once.
+    let late = r["late"].as_u64().unwrap();
+    assert!(
+        (45 * 101 - 2 * late..=45 * 101).contains(&delivery.from_boards),
+        "{} estimates from boards, {late} late",
+        delivery.from_boards
+    );
+
+    let windowed = out_dir(&tmp, "windowed");
+    let (r, delivery) = delivery_run(&windowed, 16);
+    assert_eq!(r["lost"], 0);
+    assert_eq!(delivery.from_boards, 0);
+    // The trace does not depend on how the estimates travelled.
     assert_eq!(
         std::fs::read(lockstep.join("trace.csv")).unwrap(),
         std::fs::read(windowed.join("trace.csv")).unwrap()

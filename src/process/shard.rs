@@ -33,14 +33,16 @@ pub fn main(args: ShardArgs) -> ExitCode {
             spec.limits().shards()
         ));
     }
-    let ports = match ShardPorts::create(&spec.run, args.shard, spec.limits()) {
+    let mut ports = match ShardPorts::create(&spec.run, args.shard, spec.limits(), |robot| {
+        spec.program_of(robot).is_none()
+    }) {
         Ok(p) => p,
         Err(e) => return fail(&role, e),
     };
     emit(&Status::Ready);
     let mut tally = Tally::default();
     let mut delivery = Delivery::default();
-    let result = run(&ports, &args, &spec, &stop, &mut tally, &mut delivery);
+    let result = run(&mut ports, &args, &spec, &stop, &mut tally, &mut delivery);
     // Whatever ended the run, the launcher learns what was rejected.
     tally.emit();
     tracing::debug!(
@@ -48,6 +50,11 @@ pub fn main(args: ShardArgs) -> ExitCode {
         args.shard,
         delivery.carried,
         delivery.sampled
+    );
+    tracing::debug!(
+        "shard {}: {} estimates read from robots' boards",
+        args.shard,
+        ports.estimates_from_boards()
     );
     match result {
         Ok(true) => ExitCode::SUCCESS,
@@ -84,7 +91,7 @@ struct LateSpell {
 }
 
 fn run(
-    ports: &ShardPorts,
+    ports: &mut ShardPorts,
     args: &ShardArgs,
     spec: &RunSpec,
     stop: &StopFlag,
@@ -133,6 +140,7 @@ fn run(
                 continue;
             }
             let local = (robot - first) as usize;
+            ports.accept_samples_from(robot)?;
             // A restarted process may have said hello before this notice arrived: then the
             // robot stays alive; only the ticks the dead process left open are stood in for.
             let replaced = known_pid[local].is_some_and(|known| known != pid);

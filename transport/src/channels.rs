@@ -11,8 +11,8 @@ use iceoryx2::prelude::*;
 use iceoryx2::service::builder::publish_subscribe::Builder as PubSubBuilder;
 use swarm_wire::settings::{ChannelSettings, EventSettings};
 use swarm_wire::{
-    EstimateBatchHeader, EstimateMsg, Observation, Progress, RobotTruth, ShardBitsHeader,
-    TruthHeader, services,
+    EstimateBatchHeader, EstimateMsg, HELLO_TICK, Observation, Progress, RobotTruth,
+    ShardBitsHeader, TruthHeader, services,
 };
 
 use crate::{Ipc, Limits, Result, err, service_name};
@@ -66,6 +66,37 @@ pub(crate) fn estimate_service(
     )
     .open_or_create()
     .map_err(|e| err(format!("estimate service of robot {robot}"), e))
+}
+
+/// Robot `robot`'s estimate blackboard ([`services::estimate_board`]), made by its shard
+/// (its entry at first a robot that has not said hello: process id 0), or opened if it is
+/// there already.
+pub(crate) fn create_board(
+    node: &Node<Ipc>,
+    run: &str,
+    robot: u32,
+    limits: Limits,
+) -> Result<crate::board::Board> {
+    crate::board::create(
+        node,
+        &service_name(&services::estimate_board(run, robot))?,
+        limits.upstream_channel().max_nodes,
+        EstimateMsg::missing(robot, HELLO_TICK),
+    )
+}
+
+/// Opens robot `robot`'s estimate blackboard; fails if its shard made none.
+pub(crate) fn open_board(
+    node: &Node<Ipc>,
+    run: &str,
+    robot: u32,
+    limits: Limits,
+) -> Result<crate::board::Board> {
+    crate::board::open(
+        node,
+        &service_name(&services::estimate_board(run, robot))?,
+        limits.upstream_channel().max_nodes,
+    )
 }
 
 pub(crate) fn event_service(

@@ -13,10 +13,11 @@
 //! and wakes its own robots; a coordinator starts every tick on every shard through one
 //! event each and waits for each shard's answer on a back service of their own.
 //!
-//! With [`Legs`] the same loop also carries payloads through publish-subscribe, one
-//! sample per robot and tick in either direction, which measures what each of the
-//! runtime's two sample legs adds to the wake-ups; and its robots may hold the
-//! observation subscriber the runtime's robot holds but needs on few ticks.
+//! With [`Legs`] the same loop also carries payloads: through publish-subscribe, one
+//! sample per robot and tick in either direction, which measures what a sample leg adds to
+//! the wake-ups; or each robot's estimate on a blackboard of its own, the runtime's
+//! lockstep path. Its robots may hold the observation subscriber the runtime's robot holds
+//! but needs on few ticks.
 //!
 //! Each run also times its start-up ([`FloorRun`]): N forked processes bringing up their
 //! iceoryx2 node, services and ports and nothing else, no spec, no model, no filter.
@@ -33,6 +34,7 @@ use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
 use swarm_wire::{EstimateMsg, Observation};
 
+use crate::board::{self, Board, BoardReader, BoardWriter};
 use crate::channels::wait_for_events;
 use crate::{Ipc, Result, err, run_config, service_name};
 
@@ -44,9 +46,14 @@ pub struct Legs {
     /// Each robot sends an estimate sample before it answers.
     pub estimate_samples: bool,
     /// Each robot holds an observation subscriber (the world its publisher) even if no
-    /// sample is sent on it: with `estimate_samples`, the four ports a runtime robot
-    /// holds (its observations mostly ride in the wake-up).
+    /// sample is sent on it: with `estimate_blackboard`, the four ports a runtime robot
+    /// holds in lockstep (its observations mostly ride in the wake-up).
     pub observation_port: bool,
+    /// Each robot writes its estimate into a blackboard entry of its own (made by its
+    /// waker) before it answers, and its waker reads it when the answer comes: the
+    /// runtime's lockstep path, the estimate without a sample (no loan, send, receive or
+    /// release).
+    pub estimate_blackboard: bool,
 }
 
 impl Legs {
@@ -84,6 +91,33 @@ fn observation_service(run: &str, robot: u32) -> String {
 
 fn estimate_service(run: &str, robot: u32) -> String {
     format!("swarm/{run}/floor/estimate/{robot}")
+}
+
+fn board_service(run: &str, robot: u32) -> String {
+    format!("swarm/{run}/floor/board/{robot}")
+}
+
+/// Robot `robot`'s estimate blackboard, made by its waker (one reader, one writer).
+fn create_board(node: &Node<Ipc>, run: &str, robot: u32) -> Result<Board> {
+    board::create(
+        node,
+        &service_name(&board_service(run, robot))?,
+        2,
+        EstimateMsg::missing(robot, 0),
+    )
+}
+
+/// Opens robot `robot`'s estimate blackboard, waiting until its waker has made it.
+fn open_board(node: &Node<Ipc>, run: &str, robot: u32) -> Result<Board> {
+    let name = service_name(&board_service(run, robot))?;
+    let started = Instant::now();
+    loop {
+        match board::open(node, &name, 2) {
+            Ok(board) => return Ok(board),
+            Err(_) if started.elapsed() < PATIENCE => std::thread::sleep(Duration::from_millis(5)),
+            Err(e) => return Err(e),
+        }
+    }
 }
 
 /// A one-publisher, one-subscriber sample service of the floor (its ports outlive it).
@@ -222,8 +256,13 @@ fn robot_main(run: &str, robot: u32, first: u32, legs: Legs) -> Result<()> {
         &node,
         &estimate_service(run, robot),
     )?;
+    let board = legs
+        .estimate_blackboard
+        .then(|| BoardWriter::new(open_board(&node, run, robot)?))
+        .transpose()?;
     let me = EventId::new((robot - first) as usize);
     let mut estimate = EstimateMsg::hello(robot, std::process::id());
+    let mut answered = 0u32;
     answer
         .notify_with_custom_event_id(me)
         .map_err(|e| err("ready", e))?;
@@ -249,6 +288,11 @@ fn robot_main(run: &str, robot: u32, first: u32, legs: Legs) -> Result<()> {
             }
         }
         for _ in 0..woken {
+            answered += 1;
+            if let Some(board) = &board {
+                estimate.tick = answered;
+                board.write(estimate);
+            }
             if let Some(estimates) = &estimates {
                 estimates
                     .send_copy(estimate)
@@ -432,6 +476,7 @@ struct RobotLink {
     notifier: Notifier<Ipc>,
     observations: Option<Publisher<Ipc, Observation, ()>>,
     estimates: Option<Subscriber<Ipc, EstimateMsg, ()>>,
+    board: Option<BoardReader>,
     _service: EventService,
 }
 
@@ -486,6 +531,10 @@ impl Fanout {
                     &node,
                     &estimate_service(run, robot),
                 )?,
+                board: legs
+                    .estimate_blackboard
+                    .then(|| BoardReader::new(create_board(&node, run, robot)?))
+                    .transpose()?,
                 _service: service,
             });
         }
@@ -502,24 +551,33 @@ impl Fanout {
         })
     }
 
-    /// Blocks until every robot has answered once; reads the estimates that came.
-    fn gather(&self, what: std::fmt::Arguments) -> Result<()> {
+    /// Blocks until every robot has answered `tick` (0: said it is ready); reads the
+    /// estimates that came.
+    fn gather(&self, tick: u32, what: std::fmt::Arguments) -> Result<()> {
         gather(
             &self.answers,
             self.robots.len() as u32,
             &self.children,
             what,
             |robot| {
-                if let Some(RobotLink {
-                    estimates: Some(subscriber),
-                    ..
-                }) = self.robots.get(robot)
-                {
+                let Some(link) = self.robots.get(robot) else {
+                    return Ok(());
+                };
+                if let Some(subscriber) = &link.estimates {
                     while subscriber
                         .receive()
                         .map_err(|e| err("receiving an estimate", e))?
                         .is_some()
                     {}
+                }
+                if let Some(board) = &link.board {
+                    let written = board.peek().tick;
+                    if written != tick {
+                        return Err(format!(
+                            "robot {robot}'s blackboard holds tick {written} when it answered {tick}"
+                        )
+                        .into());
+                    }
                 }
                 Ok(())
             },
@@ -550,7 +608,7 @@ impl Fanout {
                 .notify_with_custom_event_id(EventId::new(1 + usize::from(collided)))
                 .map_err(|e| err("waking a robot", e))?;
         }
-        self.gather(format_args!("tick {tick}"))
+        self.gather(tick, format_args!("tick {tick}"))
     }
 
     /// CPU seconds of this process and its robots so far.
@@ -597,7 +655,7 @@ pub fn events_only_lockstep(
             }
         };
         let result = (|| {
-            fanout.gather(format_args!("every robot's ready"))?;
+            fanout.gather(0, format_args!("every robot's ready"))?;
             let startup_s = started.elapsed().as_secs_f64();
             let startup_cpu_s = fanout.cpu_s() - cpu_before;
             let ticking = Instant::now();
@@ -664,7 +722,7 @@ fn shard_main(run: &str, shard: u32, group: Range<u32>, legs: Legs, report: i32)
     let (children, go) = fork_robots(run, group.clone(), legs)?;
     let result = (|| {
         let mut fanout = Fanout::create(run, group, children.clone(), legs, go)?;
-        fanout.gather(format_args!("every robot's ready"))?;
+        fanout.gather(0, format_args!("every robot's ready"))?;
         let cpu = fanout.cpu_s().to_ne_bytes();
         // SAFETY: writes 8 valid bytes to our own pipe end.
         if unsafe { libc::write(report, cpu.as_ptr().cast(), cpu.len()) } != cpu.len() as isize {

@@ -13,6 +13,7 @@
 use iceoryx2::prelude::*;
 pub use swarm_wire::Limits;
 
+mod board;
 mod channels;
 pub mod cleanup;
 pub mod floor;

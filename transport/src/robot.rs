@@ -11,11 +11,14 @@ use iceoryx2::prelude::*;
 use swarm_wire::settings::robot_wake;
 use swarm_wire::{EstimateMsg, Observation, services};
 
+use crate::board::BoardWriter;
 use crate::channels::*;
 use crate::{Ipc, Limits, Result, err, node};
 
 /// A robot's ports: its own collision subscriber and wake-up listener, its own estimate
-/// publisher, and a notifier to wake its shard. Nothing that reaches another robot.
+/// publisher (in lockstep its estimate blackboard instead), and a notifier to wake its
+/// shard.
+/// Nothing that reaches another robot.
 ///
 /// Observations come two ways (see [`robot_wake`]): as samples, and carried by the wake-up
 /// itself for the tick after the newest one the robot was given. [`RobotPorts::receive`]
@@ -26,8 +29,7 @@ pub struct RobotPorts {
     collision_service: Channel<[Observation]>,
     collision: Subscriber<Ipc, [Observation], ()>,
     wake: Listener<Ipc>,
-    estimate_service: Channel<[EstimateMsg]>,
-    estimate: Publisher<Ipc, [EstimateMsg], ()>,
+    estimates: Upstream,
     estimates_per_sample: usize,
     /// Publishes whose estimates did not all fit its shard's buffer (dropped).
     crowded: Cell<u64>,
@@ -65,8 +67,28 @@ impl RobotPorts {
         .listener_builder()
         .create()
         .map_err(|e| err("robot wake listener", e))?;
-        let estimate_service = estimate_service(&node, run, robot, limits)?;
-        let estimate = slice_publisher(&estimate_service, limits.estimates_per_sample())?;
+        // In lockstep, a shard that trusts this robot has made its board already (shards
+        // are up before their robots start); without one, it reads samples.
+        let board = limits
+            .estimates_on_board()
+            .then(|| open_board(&node, run, robot, limits).ok())
+            .flatten()
+            // A restarted robot may not get the writer (see `BoardWriter::new`): it then
+            // answers with samples, which its shard reads from then on
+            // (`ShardPorts::accept_samples_from`).
+            .and_then(|service| {
+                BoardWriter::new(service)
+                    .map_err(|e| tracing::debug!("robot {robot}: answers with samples: {e}"))
+                    .ok()
+            });
+        let estimates = match board {
+            Some(board) => Upstream::Board(Box::new(board)),
+            None => {
+                let service = estimate_service(&node, run, robot, limits)?;
+                let publisher = slice_publisher(&service, limits.estimates_per_sample())?;
+                Upstream::Samples { service, publisher }
+            }
+        };
         let shard_wake = shard_wake_service(&node, run, limits.shard_of(robot), limits)?
             .notifier_builder()
             .create()
@@ -76,8 +98,7 @@ impl RobotPorts {
             collision_service: service,
             collision,
             wake,
-            estimate_service,
-            estimate,
+            estimates,
             estimates_per_sample: limits.estimates_per_sample(),
             crowded: Cell::new(0),
             shard_wake,
@@ -139,23 +160,39 @@ impl RobotPorts {
     /// ([`RobotPorts::crowded_publishes`]): the shard has not yet read this robot's earlier
     /// answers, as when a robot that was stopped catches up faster than a busy shard reads.
     /// Its shard stands in for the ticks those estimates were for, as for any late robot.
+    ///
+    /// On a blackboard ([`RobotPorts::has_board`]: lockstep), only the newest of
+    /// `estimates` is written: its shard has stood in for the older ones already.
     pub fn publish(&self, estimates: &[EstimateMsg]) -> Result<bool> {
         use iceoryx2::service::port_factory::PortFactory;
-        if send_in_slices(&self.estimate, estimates, self.estimates_per_sample, || {
+        let (service, publisher) = match &self.estimates {
+            Upstream::Board(board) => {
+                if !board.has_reader() {
+                    return Ok(false);
+                }
+                if let Some(newest) = estimates.last() {
+                    board.write(*newest);
+                }
+                return Ok(true);
+            }
+            Upstream::Samples { service, publisher } => (service, publisher),
+        };
+        if send_in_slices(publisher, estimates, self.estimates_per_sample, || {
             "estimates".to_string()
         })? {
             return Ok(true);
         }
-        if self
-            .estimate_service
-            .dynamic_config()
-            .number_of_subscribers()
-            == 0
-        {
+        if service.dynamic_config().number_of_subscribers() == 0 {
             return Ok(false);
         }
         self.crowded.set(self.crowded.get() + 1);
         Ok(true)
+    }
+
+    /// Whether this robot answers on its estimate blackboard (lockstep, and a shard that
+    /// made one for it) rather than with samples.
+    pub fn has_board(&self) -> bool {
+        matches!(self.estimates, Upstream::Board(_))
     }
 
     /// Publishes some of whose estimates found no room at the shard (see
@@ -209,4 +246,16 @@ impl RobotPorts {
         self.only_carried.set(Some(only));
         Ok(woken)
     }
+}
+
+/// Where a robot's estimates go (see `ShardPorts`' `Upstream` for why a board suffices in
+/// lockstep).
+enum Upstream {
+    /// Samples on its estimate service.
+    Samples {
+        service: Channel<[EstimateMsg]>,
+        publisher: Publisher<Ipc, [EstimateMsg], ()>,
+    },
+    /// Its estimate blackboard, which its shard made and reads.
+    Board(Box<BoardWriter>),
 }

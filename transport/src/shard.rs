@@ -1,5 +1,6 @@
 //! A shard's ports.
 
+use std::cell::Cell;
 use std::time::Duration;
 
 use iceoryx2::port::listener::Listener;
@@ -10,6 +11,7 @@ use iceoryx2::prelude::*;
 use swarm_wire::settings::robot_wake;
 use swarm_wire::{EstimateBatchHeader, EstimateMsg, Observation, ShardBitsHeader, services};
 
+use crate::board::BoardReader;
 use crate::channels::*;
 use crate::{Ipc, Limits, Result, err, node};
 
@@ -26,7 +28,8 @@ pub struct ShardWake {
 
 /// A shard's ports: the bits subscriber from the world and its wake-up listener; per robot
 /// of the shard, the collision publisher, the robot's wake-up notifier and the estimate
-/// subscriber; and the batch publisher to the monitor with the monitor's wake-up notifier.
+/// subscriber, or in lockstep the reader of its estimate blackboard (see `Upstream`); and
+/// the batch publisher to the monitor with the monitor's wake-up notifier.
 pub struct ShardPorts {
     _node: Node<Ipc>,
     first_robot: u32,
@@ -36,14 +39,25 @@ pub struct ShardPorts {
     collision: Vec<Publisher<Ipc, [Observation], ()>>,
     observations_per_sample: usize,
     robot_wake: Vec<Notifier<Ipc>>,
-    estimates: Vec<Subscriber<Ipc, [EstimateMsg], ()>>,
+    estimates: Vec<Upstream>,
+    /// Estimates read from boards so far.
+    board_reads: Cell<u64>,
+    run: String,
+    limits: Limits,
     batch: Publisher<Ipc, [EstimateMsg], EstimateBatchHeader>,
     monitor_wake: Notifier<Ipc>,
 }
 
 impl ShardPorts {
-    /// Creates shard `shard`'s ports in run `run`.
-    pub fn create(run: &str, shard: u32, limits: Limits) -> Result<Self> {
+    /// Creates shard `shard`'s ports in run `run`. In lockstep, the robots `trusted` to run
+    /// this project's own code answer on estimate blackboards the shard makes for them
+    /// (see `Upstream`); every other robot with samples.
+    pub fn create(
+        run: &str,
+        shard: u32,
+        limits: Limits,
+        trusted: impl Fn(u32) -> bool,
+    ) -> Result<Self> {
         let node = node(run, &format!("shard-{shard}"))?;
         let robots = limits.shard_robots(shard);
         let mut collision = Vec::with_capacity(robots.len());
@@ -64,13 +78,17 @@ impl ShardPorts {
                 .create()
                 .map_err(|e| err("robot wake notifier", e))?,
             );
-            estimates.push(
-                estimate_service(&node, run, robot, limits)?
-                    .subscriber_builder()
-                    .buffer_size(limits.upstream_channel().buffer)
-                    .create()
-                    .map_err(|e| err(format!("estimate subscriber of robot {robot}"), e))?,
-            );
+            estimates.push(if limits.estimates_on_board() && trusted(robot) {
+                Upstream {
+                    samples: None,
+                    board: Some(BoardReader::new(create_board(&node, run, robot, limits)?)?),
+                }
+            } else {
+                Upstream {
+                    samples: Some(estimate_subscriber(&node, run, robot, limits)?),
+                    board: None,
+                }
+            });
         }
         let (bits_service, bits, wake) = shard_inbox(&node, run, shard, limits)?;
         let batch = batch_publisher(&node, run, shard, limits)?;
@@ -84,7 +102,10 @@ impl ShardPorts {
             collision,
             observations_per_sample: limits.observations_per_sample(),
             robot_wake,
+            board_reads: Cell::new(0),
             estimates,
+            run: run.to_string(),
+            limits,
             batch,
             monitor_wake,
         })
@@ -123,6 +144,28 @@ impl ShardPorts {
         Ok(())
     }
 
+    /// Reads robot `robot`'s (a global index) estimate samples from now on, besides its
+    /// board: call it when its process died, before a new one can start. A restarted
+    /// process may not get its board's writer (see `RobotPorts`), and then answers with
+    /// samples; which of the two it uses, the shard reads.
+    pub fn accept_samples_from(&mut self, robot: u32) -> Result<()> {
+        let upstream = &mut self.estimates[(robot - self.first_robot) as usize];
+        if upstream.samples.is_none() {
+            upstream.samples = Some(estimate_subscriber(
+                &self._node,
+                &self.run,
+                robot,
+                self.limits,
+            )?);
+        }
+        Ok(())
+    }
+
+    /// Estimates read from the robots' blackboards so far (the rest came as samples).
+    pub fn estimates_from_boards(&self) -> u64 {
+        self.board_reads.get()
+    }
+
     /// Wakes robot `robot` (a global index) to read its observation samples.
     pub fn wake_robot(&self, robot: u32) -> Result<()> {
         self.notify_robot(robot, robot_wake::READ_SAMPLES)?;
@@ -159,8 +202,9 @@ impl ShardPorts {
     }
 
     /// Calls `f(i, sample)` for every sample waiting from the shard's robots `robots`
-    /// (indices `i` in the shard), or from all of them if `None`. A sample is whatever the
-    /// robot sent: the caller checks it.
+    /// (indices `i` in the shard), or from all of them if `None`; for a robot that answers
+    /// on its blackboard, the estimate there if it is new, as a sample of one. A sample is
+    /// whatever the robot sent: the caller checks it.
     pub fn drain_estimates(
         &self,
         robots: Option<&[usize]>,
@@ -168,16 +212,24 @@ impl ShardPorts {
     ) -> Result<usize> {
         let mut count = 0;
         let mut drain = |i: usize| -> Result<()> {
-            while let Some(sample) = self.estimates[i].receive().map_err(|e| {
-                err(
-                    format!(
-                        "receiving estimate of robot {}",
-                        self.first_robot + i as u32
-                    ),
-                    e,
-                )
-            })? {
-                f(i, sample.payload());
+            let Upstream { samples, board } = &self.estimates[i];
+            if let Some(subscriber) = samples {
+                while let Some(sample) = subscriber.receive().map_err(|e| {
+                    err(
+                        format!(
+                            "receiving estimate of robot {}",
+                            self.first_robot + i as u32
+                        ),
+                        e,
+                    )
+                })? {
+                    f(i, sample.payload());
+                    count += 1;
+                }
+            }
+            if let Some(estimate) = board.as_ref().and_then(BoardReader::take_new) {
+                self.board_reads.set(self.board_reads.get() + 1);
+                f(i, std::slice::from_ref(&estimate));
                 count += 1;
             }
             Ok(())
@@ -210,4 +262,35 @@ impl ShardPorts {
         woke.timed_out = woken == 0;
         Ok(())
     }
+}
+
+/// Where a shard reads one robot's estimates: samples, its blackboard, or (for a robot that
+/// was restarted) both.
+///
+/// Samples come on the robot's estimate service in windowed runs and from robot programs
+/// of the user's. This project's own robots in lockstep answer on their board instead:
+/// each tick's estimate is written into one entry (no loan, send, receive or release,
+/// which is what a sample adds to each tick's wake-ups), and the entry holds the newest
+/// only. That loses nothing in lockstep: the robot is given a tick only once its shard has
+/// read or stood in for the one before, so a robot answering several ticks at once was
+/// late for all but the newest. A board is shared memory its robot may write any bytes
+/// into, so a user's program, which the shard does not trust with that, answers with
+/// samples, which iceoryx2 hands over whole.
+struct Upstream {
+    samples: Option<Subscriber<Ipc, [EstimateMsg], ()>>,
+    board: Option<BoardReader>,
+}
+
+/// The shard's subscriber to robot `robot`'s estimate samples.
+fn estimate_subscriber(
+    node: &Node<Ipc>,
+    run: &str,
+    robot: u32,
+    limits: Limits,
+) -> Result<Subscriber<Ipc, [EstimateMsg], ()>> {
+    estimate_service(node, run, robot, limits)?
+        .subscriber_builder()
+        .buffer_size(limits.upstream_channel().buffer)
+        .create()
+        .map_err(|e| err(format!("estimate subscriber of robot {robot}"), e))
 }

@@ -38,10 +38,15 @@ struct Pair {
 
 impl Pair {
     fn new(name: &str) -> Self {
+        Self::with(name, LIMITS, true)
+    }
+
+    /// A pair of a run with `limits`, whose shard trusts its robot or not.
+    fn with(name: &str, limits: Limits, trusted: bool) -> Self {
         swarm_transport::quiet_iceoryx_log();
         let run = format!("t{}{name}", std::process::id());
-        let shard = ShardPorts::create(&run, 0, LIMITS).expect("shard ports");
-        let robot = RobotPorts::open(&run, 0, LIMITS).expect("robot ports");
+        let shard = ShardPorts::create(&run, 0, limits, |_| trusted).expect("shard ports");
+        let robot = RobotPorts::open(&run, 0, limits).expect("robot ports");
         Self {
             run,
             shard: Some(shard),
@@ -184,4 +189,71 @@ fn estimates_a_busy_shard_has_no_room_for_are_dropped_and_the_robot_goes_on() {
     // With no shard at all, a publish reaches nobody.
     pair.shard.take();
     assert!(!pair.robot().publish(&[estimate(room + 3)]).unwrap());
+}
+
+/// The same one-robot run in lockstep.
+const LOCKSTEP: Limits = Limits {
+    window: 1,
+    ..LIMITS
+};
+
+/// Ticks of the estimates the shard reads now, per call of its closure.
+fn drained(pair: &Pair) -> Vec<Vec<u32>> {
+    let mut got = Vec::new();
+    pair.shard()
+        .drain_estimates(None, |_, sample| {
+            got.push(sample.iter().map(|e| e.tick).collect())
+        })
+        .unwrap();
+    got
+}
+
+fn estimate(tick: u32, pid: u32) -> swarm_wire::EstimateMsg {
+    swarm_wire::EstimateMsg {
+        tick,
+        ..swarm_wire::EstimateMsg::hello(0, pid)
+    }
+}
+
+#[test]
+fn in_lockstep_a_trusted_robot_answers_on_its_board_and_each_estimate_is_read_once() {
+    let mut pair = Pair::with("board", LOCKSTEP, true);
+    assert!(pair.robot().has_board());
+    let pid = std::process::id();
+    // Nothing written yet: nothing to read.
+    assert_eq!(drained(&pair), Vec::<Vec<u32>>::new());
+    assert!(pair.robot().publish(&[estimate(0, pid)]).unwrap());
+    assert_eq!(drained(&pair), vec![vec![0]]);
+    assert_eq!(drained(&pair), Vec::<Vec<u32>>::new());
+    assert!(pair.robot().publish(&[estimate(1, pid)]).unwrap());
+    assert_eq!(drained(&pair), vec![vec![1]]);
+    // A robot catching up answers several ticks: the shard stood in for all but the newest.
+    assert!(
+        pair.robot()
+            .publish(&[estimate(2, pid), estimate(3, pid)])
+            .unwrap()
+    );
+    assert_eq!(drained(&pair), vec![vec![3]]);
+    // A restarted process starts over with its hello, and that is new.
+    assert!(pair.robot().publish(&[estimate(0, pid + 1)]).unwrap());
+    assert_eq!(drained(&pair), vec![vec![0]]);
+    assert_eq!(pair.shard().estimates_from_boards(), 4);
+    assert_eq!(pair.robot().crowded_publishes(), 0);
+    // With no shard reading the board, a publish reaches nobody.
+    pair.shard.take();
+    assert!(!pair.robot().publish(&[estimate(4, pid)]).unwrap());
+}
+
+#[test]
+fn a_robot_its_shard_does_not_trust_or_a_window_answers_with_samples() {
+    for (name, limits, trusted) in [("untrusted", LOCKSTEP, false), ("windowed", LIMITS, true)] {
+        let pair = Pair::with(name, limits, trusted);
+        assert!(!pair.robot().has_board(), "{name}");
+        let pid = std::process::id();
+        assert!(pair.robot().publish(&[estimate(1, pid)]).unwrap());
+        assert!(pair.robot().publish(&[estimate(2, pid)]).unwrap());
+        // Every sample arrives, none replaces another.
+        assert_eq!(drained(&pair), vec![vec![1], vec![2]], "{name}");
+        assert_eq!(pair.shard().estimates_from_boards(), 0, "{name}");
+    }
 }

@@ -36,6 +36,12 @@ pub fn estimate(run: &str, robot: u32) -> String {
     format!("swarm/{run}/robot/{robot}/estimate")
 }
 
+/// Robot `i` → its shard, in lockstep: a blackboard with one entry, the robot's newest
+/// estimate ([`crate::settings::Limits::estimates_on_board`]).
+pub fn estimate_board(run: &str, robot: u32) -> String {
+    format!("swarm/{run}/robot/{robot}/board")
+}
+
 /// Event shards and the world raise when the monitor has new input.
 pub fn monitor_wake(run: &str) -> String {
     format!("swarm/{run}/monitor/wake")

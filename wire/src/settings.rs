@@ -160,6 +160,15 @@ impl Limits {
         (self.window as usize).min(MAX_OBSERVATIONS_PER_SAMPLE)
     }
 
+    /// Whether this project's own robots answer on an estimate blackboard
+    /// ([`crate::services::estimate_board`]: one entry, the newest estimate) rather than
+    /// with samples: only in lockstep, where a robot is given a tick only once its shard
+    /// has read or stood in for the one before, so an estimate it overwrites was never
+    /// needed.
+    pub fn estimates_on_board(&self) -> bool {
+        self.window == 1
+    }
+
     /// Most estimates one sample from a robot carries.
     pub fn estimates_per_sample(&self) -> usize {
         (self.window as usize).min(MAX_ESTIMATES_PER_SAMPLE)

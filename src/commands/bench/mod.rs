@@ -81,12 +81,12 @@ struct Scaled {
 
 /// The row of the iceoryx2 event floor ([`swarm_transport::floor`]).
 const EVENT_FLOOR_ROW: &str = "iceoryx2 events only (floor)";
-/// The row of the event floor with an estimate sample from each robot before it answers,
-/// and an observation subscriber on each robot that nothing is sent on: the least a
-/// lockstep tick costs when the wake-up carries the observation but the estimate comes
-/// back as a sample, which is the runtime's own lockstep path, and the least its start-up
-/// costs with a runtime robot's four ports.
-const ESTIMATE_LEG_ROW: &str = "iceoryx2 events + estimate samples";
+/// The row of the event floor with each robot's estimate written on a blackboard of its own
+/// before it answers, and an observation subscriber on each robot that nothing is sent on:
+/// the runtime's own lockstep path (the observation in the wake-up, the estimate on the
+/// board), so the least a lockstep tick of it costs, and the least its start-up costs
+/// with a runtime robot's four ports.
+const ESTIMATE_LEG_ROW: &str = "iceoryx2 events + estimate board";
 
 /// The open-loop rows' scenario.
 const OPEN_LOOP: &str = "ring10";
@@ -180,6 +180,7 @@ pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
             observation_samples: args.observation_samples,
             estimate_samples: args.estimate_samples,
             observation_port: args.observation_port,
+            estimate_blackboard: args.estimate_blackboard,
         },
         args.shard_size,
     );
@@ -202,8 +203,9 @@ pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
 
 /// The event floor of `robots` robots over `ticks` lockstep ticks, in shards of
 /// `shard_size` (0: one process wakes all), from `swarm event-floor` in a process of its
-/// own. With `runtime_ports`, each robot also sends an estimate sample before it answers
-/// and holds an observation subscriber: the runtime robot's ports and lockstep path.
+/// own. With `runtime_ports`, each robot also writes its estimate on its blackboard before
+/// it answers and holds an observation subscriber: the runtime robot's ports and lockstep
+/// path.
 fn event_floor_run(
     robots: usize,
     ticks: u32,
@@ -215,7 +217,7 @@ fn event_floor_run(
         .args(["event-floor", "--robots", &robots.to_string()])
         .args(["--ticks", &ticks.to_string()])
         .args(["--shard-size", &shard_size.to_string()])
-        .args(runtime_ports.then_some("--estimate-samples"))
+        .args(runtime_ports.then_some("--estimate-blackboard"))
         .args(runtime_ports.then_some("--observation-port"))
         .stdin(Stdio::null())
         .output()
@@ -748,7 +750,7 @@ fn markdown(results: &[TransportResult]) -> String {
         "robot-updates/s",
         "vs sockets W=1",
         "of event floor",
-        "of floor + estimate samples",
+        "of floor + estimate board",
         "of futex limit",
         "latency p50 / p99 µs",
         "CPU s world / monitor / shards / robots",

@@ -1,0 +1,136 @@
+//! A robot's estimate blackboard: an iceoryx2 blackboard with one entry, the robot's newest
+//! estimate, which the robot writes and its shard reads ([`swarm_wire::services::estimate_board`];
+//! why a single entry loses nothing in lockstep is `ShardPorts`' `Upstream`).
+
+use std::cell::Cell;
+
+use iceoryx2::port::reader::{EntryHandle, Reader};
+use iceoryx2::port::writer::{EntryHandleMut, Writer};
+use iceoryx2::prelude::*;
+use iceoryx2::service::port_factory::PortFactory;
+use iceoryx2::service::service_name::ServiceName;
+use swarm_wire::EstimateMsg;
+
+use crate::{Ipc, Result, err};
+
+/// An estimate blackboard service.
+pub(crate) type Board = iceoryx2::service::port_factory::blackboard::PortFactory<Ipc, u8>;
+
+/// The one key of an estimate blackboard.
+const KEY: u8 = 0;
+
+/// Creates blackboard `name` for one reader and up to `nodes` nodes, its entry at
+/// `initial`, or opens it if it is there already.
+pub(crate) fn create(
+    node: &Node<Ipc>,
+    name: &ServiceName,
+    nodes: usize,
+    initial: EstimateMsg,
+) -> Result<Board> {
+    match node
+        .service_builder(name)
+        .blackboard_creator::<u8>()
+        .max_readers(1)
+        .max_nodes(nodes)
+        .add::<EstimateMsg>(KEY, initial)
+        .create()
+    {
+        Ok(board) => Ok(board),
+        Err(_) => open(node, name, nodes),
+    }
+}
+
+/// Opens blackboard `name`; fails if nobody made it.
+pub(crate) fn open(node: &Node<Ipc>, name: &ServiceName, nodes: usize) -> Result<Board> {
+    node.service_builder(name)
+        .blackboard_opener::<u8>()
+        .max_readers(1)
+        .max_nodes(nodes)
+        .open()
+        .map_err(|e| err(format!("estimate board {name}"), e))
+}
+
+/// The writer's side of a board (the entry first: it is dropped before the writer and the
+/// service it writes to).
+pub(crate) struct BoardWriter {
+    entry: EntryHandleMut<Ipc, u8, EstimateMsg>,
+    _writer: Writer<Ipc, u8>,
+    service: Board,
+}
+
+impl BoardWriter {
+    /// The writer of board `service`. It fails if the board has had a writer: a restarted
+    /// robot's old process, whose entry handle iceoryx2 0.10 keeps even once the dead
+    /// process is cleaned up (`HandleAlreadyExists`).
+    pub(crate) fn new(service: Board) -> Result<Self> {
+        let writer = service
+            .writer_builder()
+            .create()
+            .map_err(|e| err("estimate board writer", e))?;
+        let entry = writer
+            .entry::<EstimateMsg>(&KEY)
+            .map_err(|e| err("estimate board entry", e))?;
+        Ok(Self {
+            entry,
+            _writer: writer,
+            service,
+        })
+    }
+
+    /// Replaces the board's estimate.
+    pub(crate) fn write(&self, estimate: EstimateMsg) {
+        self.entry.update_with_copy(estimate);
+    }
+
+    /// Whether anybody reads the board.
+    pub(crate) fn has_reader(&self) -> bool {
+        self.service.dynamic_config().number_of_readers() > 0
+    }
+}
+
+/// The reader's side of a board (the entry first: it is dropped before the reader and the
+/// service it reads from).
+pub(crate) struct BoardReader {
+    entry: EntryHandle<Ipc, u8, EstimateMsg>,
+    _reader: Reader<Ipc, u8>,
+    _service: Board,
+    /// Tick and process id of the estimate read last: the board's one estimate is new if
+    /// either differs (a robot answers ticks in order; a restarted one starts over with its
+    /// hello).
+    last: Cell<(u32, u32)>,
+}
+
+impl BoardReader {
+    /// The reader of board `service`.
+    pub(crate) fn new(service: Board) -> Result<Self> {
+        let reader = service
+            .reader_builder()
+            .create()
+            .map_err(|e| err("estimate board reader", e))?;
+        let entry = reader
+            .entry::<EstimateMsg>(&KEY)
+            .map_err(|e| err("estimate board entry", e))?;
+        let first = *entry.get();
+        Ok(Self {
+            entry,
+            _reader: reader,
+            _service: service,
+            last: Cell::new((first.tick, first.pid)),
+        })
+    }
+
+    /// The board's estimate now, read or not.
+    pub(crate) fn peek(&self) -> EstimateMsg {
+        *self.entry.get()
+    }
+
+    /// The board's estimate if it was not read before.
+    pub(crate) fn take_new(&self) -> Option<EstimateMsg> {
+        let estimate = self.peek();
+        let key = (estimate.tick, estimate.pid);
+        (key != self.last.get()).then(|| {
+            self.last.set(key);
+            estimate
+        })
+    }
+}
