@@ -371,3 +371,28 @@ fn a_stopped_spawner_is_given_up_within_10_s_and_a_dead_robot_restarts_by_exec()
     assert!(!alive(restarted));
     assert!(shm_files_of(&run).is_empty());
 }
+
+#[test]
+fn an_interrupted_run_reports_no_error_from_processes_whose_peers_stopped_first() {
+    // Ten robots tick fast, so a signal finds most of them mid-tick: their shard, stopped
+    // by the same signal, is often gone by the time they answer, and the world's shards
+    // by the time it publishes. None of that is an error of theirs.
+    let tmp = tempfile::tempdir().unwrap();
+    for attempt in 0..4 {
+        let out = out_dir(&tmp, &format!("interrupted-{attempt}"));
+        let mut cmd = swarm();
+        cmd.args(["run", "--scenario", "static10", "--robots", "10"])
+            .args(["--ticks", "1000000", "--quiet", "--out"])
+            .arg(&out);
+        let launcher = spawn_piped(cmd);
+        wait_for_trace(&out, 500_000);
+        unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+        let (code, stderr) = finish(launcher, Duration::from_secs(60), "swarm run");
+        assert_eq!(code, Some(130), "{stderr}");
+        let complaints: Vec<&str> = stderr
+            .lines()
+            .filter(|l| l.contains("ERROR") || l.contains("reached"))
+            .collect();
+        assert!(complaints.is_empty(), "attempt {attempt}:\n{stderr}");
+    }
+}

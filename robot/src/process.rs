@@ -175,6 +175,11 @@ pub fn run<E: Estimator>(
         }
         if let (Some(oldest), Some(newest)) = (estimates.first(), estimates.last()) {
             if !ports.publish(&estimates)? {
+                // A run being stopped ends its shards too, often before this robot's last
+                // answer: that is no failure of the robot's.
+                if stop.load(Ordering::SeqCst) {
+                    return Ok(Ending::Interrupted);
+                }
                 return Err(format!(
                     "estimates of ticks {}..={} reached no shard",
                     oldest.tick, newest.tick

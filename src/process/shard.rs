@@ -217,7 +217,8 @@ fn run(
                 delivered += u32::from(ports.send_observations(robot, &observations)?);
             }
             let answering = (0..size).filter(|&i| !dead[i] && late[i].is_none()).count() as u32;
-            if delivered < answering {
+            // Robots leave first when the run is being stopped: no news then.
+            if delivered < answering && !stop.is_set() {
                 tracing::warn!(
                     "shard {}: ticks {}..={}: the observations reached {delivered} of {answering} robots",
                     args.shard,

@@ -128,6 +128,10 @@ fn run(
             };
             let slice = &bits[range.start as usize..range.end as usize];
             if !ports.send_bits(shard, header, slice)? {
+                // A run being stopped ends its shards too, often before the world stops.
+                if stop.is_set() {
+                    return Ok(false);
+                }
                 return Err(
                     format!("tick {tick}: the bits reached no process of shard {shard}").into(),
                 );

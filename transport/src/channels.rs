@@ -133,6 +133,14 @@ pub(crate) fn wait_on(listener: &Listener<Ipc>, timeout: Duration) -> Result<boo
 /// than this (measured: 7.6 % more robot updates per second at N = 1,000 in lockstep).
 /// `poll` consumes nothing, so a notification that arrives between the two is drained, or
 /// found by the next wait.
+///
+/// A timeout drains too. iceoryx2 marks a listener "notified" and sends no datagram to a
+/// listener so marked, and its drain can take a notifier's datagram a moment before that
+/// notifier marks it: then the listener is marked with no datagram to wake a `poll`, and
+/// every later notification to it is swallowed. iceoryx2's own waits look at the mark
+/// first; here the drain after a timeout clears it, so such a race costs one timeout, not
+/// the rest of the run (a robot stopped between its send and its mark, as Ctrl-Z does,
+/// left a shard woken by timeouts alone, 100 ms a tick).
 pub(crate) fn wait_for_events(
     listener: &Listener<Ipc>,
     timeout: Duration,
@@ -149,7 +157,7 @@ pub(crate) fn wait_for_events(
         };
         libc::poll(&mut fd, 1, ms)
     };
-    if ready <= 0 {
+    if ready < 0 {
         return Ok(0);
     }
     match listener.try_wait(f) {
@@ -495,4 +503,55 @@ pub(crate) fn monitor_wake_service(
     limits: Limits,
 ) -> Result<iceoryx2::service::port_factory::event::PortFactory<Ipc>> {
     event_service(node, &services::monitor_wake(run), limits.monitor_wake())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_listener_marked_notified_without_a_datagram_is_drained_on_the_next_timeout() {
+        crate::quiet_iceoryx_log();
+        let run = format!("t{}marked", std::process::id());
+        let node = crate::node(&run, "test").unwrap();
+        let service = event_service(
+            &node,
+            &format!("swarm/{run}/wake"),
+            EventSettings::to_one_listener(2, 8),
+        )
+        .unwrap();
+        let listener = service.listener_builder().create().unwrap();
+        let first = service.notifier_builder().create().unwrap();
+        let second = service.notifier_builder().create().unwrap();
+        first.notify_with_custom_event_id(EventId::new(1)).unwrap();
+        // What a drain does when it takes a notifier's datagram just before that notifier
+        // marks the listener: the datagram is gone, the mark stays.
+        let mut byte = [0u8; 32];
+        // SAFETY: reads into a buffer of the length given, from the listener's own socket,
+        // which it keeps open while borrowed.
+        let taken = unsafe {
+            let fd = listener.file_descriptor().native_handle();
+            libc::recv(fd, byte.as_mut_ptr().cast(), 32, libc::MSG_DONTWAIT)
+        };
+        assert_eq!(taken, 1);
+        // Marked, so iceoryx2 sends no datagram for this one.
+        second.notify_with_custom_event_id(EventId::new(2)).unwrap();
+        let mut ids = Vec::new();
+        let woken = wait_for_events(&listener, Duration::from_millis(20), |event| {
+            ids.push(event.id.as_value())
+        })
+        .unwrap();
+        ids.sort_unstable();
+        assert_eq!((woken, ids), (2, vec![1, 2]));
+        // And the mark is cleared: the next notification wakes a poll again.
+        first.notify_with_custom_event_id(EventId::new(3)).unwrap();
+        let mut next = Vec::new();
+        wait_for_events(&listener, Duration::from_secs(5), |event| {
+            next.push(event.id.as_value())
+        })
+        .unwrap();
+        assert_eq!(next, vec![3]);
+        drop((first, second, listener, service, node));
+        let _ = crate::cleanup::remove_run(&run);
+    }
 }
