@@ -95,6 +95,11 @@ pub struct EventFloorArgs {
     /// answers (the estimate without a sample, as the runtime's robots do in lockstep).
     #[arg(long)]
     pub estimate_blackboard: bool,
+    /// Also have each robot run the runtime's filter on the bit its wake-up carries and
+    /// answer with that estimate (ring10's model at `--robots` with its density kept, the
+    /// bench's lockstep scenario).
+    #[arg(long)]
+    pub filter: bool,
     /// Split the robots into shards of this many, each woken by a process of its own (0:
     /// one process wakes them all).
     #[arg(long, default_value_t = 0)]

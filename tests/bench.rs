@@ -37,7 +37,7 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
             .collect()
     };
     // Per N: in-process, iceoryx2 at two windows and sockets at one, the closed loop
-    // (lockstep), the event floor without and with estimate boards, futex; with the
+    // (lockstep), the event floor without and with boards and the filter, futex; with the
     // gateway built in, 20 robots behind it at windows 1 and 4, on 127.0.0.1 and split
     // over two hosts in namespaces of their own.
     let zenoh = if cfg!(feature = "zenoh") { 2 } else { 0 };
@@ -58,7 +58,7 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     assert_eq!(windows_of("unix-sockets"), [1, 1]);
     for floor in [
         "iceoryx2 events only (floor)",
-        "iceoryx2 events + estimate board",
+        "iceoryx2 events + board + filter",
     ] {
         let rows = rows_of(floor);
         assert_eq!(rows.len(), 2, "{floor}");
@@ -164,30 +164,40 @@ fn floor_run_id(test: &str) -> String {
 #[test]
 fn a_sharded_event_floor_wakes_every_robot_and_leaves_nothing_behind() {
     // A floor robot fails if a sample comes on its idle observation port, and a floor
-    // fails if its waker reads a board that does not hold the tick just answered.
-    for estimates in ["--estimate-samples", "--estimate-blackboard"] {
-        let run = floor_run_id(estimates);
+    // fails if its waker reads a board that does not hold the tick just answered (with
+    // `--filter`: if the filter's estimate is not of that tick).
+    for estimates in [
+        &["--estimate-samples"][..],
+        &["--estimate-blackboard"],
+        &["--estimate-blackboard", "--filter"],
+    ] {
+        let run = floor_run_id(&estimates.concat());
         // 30 robots in shards of 8: four shard processes, the last with 6 robots.
-        let out = run_ok(&[
-            "event-floor",
-            "--robots",
-            "30",
-            "--ticks",
-            "50",
-            "--shard-size",
-            "8",
-            estimates,
-            "--observation-port",
-            "--run",
-            &run,
-        ]);
+        let out = run_ok(
+            &[
+                "event-floor",
+                "--robots",
+                "30",
+                "--ticks",
+                "50",
+                "--shard-size",
+                "8",
+                "--observation-port",
+                "--run",
+                &run,
+            ]
+            .iter()
+            .chain(estimates)
+            .copied()
+            .collect::<Vec<_>>(),
+        );
         let text = String::from_utf8_lossy(&out.stdout);
         let numbers: Vec<f64> = text
             .split_whitespace()
             .map(|w| w.parse().unwrap())
             .collect();
-        assert_eq!(numbers.len(), 3, "{estimates}: {text}");
-        assert!(numbers.iter().all(|&x| x > 0.0), "{estimates}: {text}");
+        assert_eq!(numbers.len(), 3, "{estimates:?}: {text}");
+        assert!(numbers.iter().all(|&x| x > 0.0), "{estimates:?}: {text}");
         assert!(shm_files_of(&run).is_empty(), "{:?}", shm_files_of(&run));
     }
 }

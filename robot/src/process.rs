@@ -26,6 +26,7 @@ use swarm_wire::deadline::Watch;
 use swarm_wire::spec::env;
 use swarm_wire::{EstimateMsg, RunSpec, wire_posterior};
 
+use crate::Estimate;
 use crate::estimator::Estimator;
 
 /// The longest a robot blocks in one wait. A stop signal interrupts the wait at once and
@@ -160,17 +161,8 @@ pub fn run<E: Estimator>(
                 continue;
             };
             answered = answered.max(estimate.tick);
-            msg.tick = estimate.tick;
-            msg.about = estimate.about;
-            msg.estimate = estimate.cell as u16;
-            msg.entropy = estimate.entropy;
-            msg.gap = estimate.gap;
-            msg.action = estimate.action.code();
-            msg.heading = estimate.action.heading();
+            put_estimate(&mut msg, &estimate, estimator.posterior());
             msg.observation_published_ns = obs.published_ns;
-            let posterior = estimator.posterior();
-            msg.cells = posterior.len() as u16;
-            msg.posterior = wire_posterior(posterior);
             estimates.push(msg);
         }
         if let (Some(oldest), Some(newest)) = (estimates.first(), estimates.last()) {
@@ -200,6 +192,20 @@ pub fn run<E: Estimator>(
     let why = linger(&ports, &stop, &mut watch, heard);
     tracing::debug!("robot {}: leaves after its last tick: {why}", ctx.robot);
     Ok(Ending::Completed)
+}
+
+/// Writes `estimate` and the `posterior` it came from into the answer `msg` (which keeps
+/// its robot, process id and observation time).
+pub fn put_estimate(msg: &mut EstimateMsg, estimate: &Estimate, posterior: &[f64]) {
+    msg.tick = estimate.tick;
+    msg.about = estimate.about;
+    msg.estimate = estimate.cell as u16;
+    msg.entropy = estimate.entropy;
+    msg.gap = estimate.gap;
+    msg.action = estimate.action.code();
+    msg.heading = estimate.action.heading();
+    msg.cells = posterior.len() as u16;
+    msg.posterior = wire_posterior(posterior);
 }
 
 /// Keeps a robot that has answered the last tick, ports and all, until its shard says the

@@ -19,8 +19,12 @@
 //! lockstep path. Its robots may hold the observation subscriber the runtime's robot holds
 //! but needs on few ticks.
 //!
+//! With [`Work`] each robot also runs a filter on the bit its wake-up carries and answers
+//! with that estimate: the robots' science with nothing of the runtime around it.
+//!
 //! Each run also times its start-up ([`FloorRun`]): N forked processes bringing up their
-//! iceoryx2 node, services and ports and nothing else, no spec, no model, no filter.
+//! iceoryx2 node, services and ports (and with [`Work`] their filters) and nothing else:
+//! no spec, no deadlines, no world, no monitor.
 //!
 //! Measurement only; the runtime itself is `world`, `shard` and `robot`.
 
@@ -61,6 +65,13 @@ impl Legs {
         self.observation_samples || self.observation_port
     }
 }
+
+/// What a floor robot computes each tick between its wake-up and its answer: `work(robot)`,
+/// called once in the forked robot, gives the function from a tick and its collision bit
+/// to the estimate it answers with (the runtime's filter, for a floor that differs from
+/// the runtime only in what the runtime adds around its robots' science). Without it a
+/// floor robot answers at once with a fixed estimate.
+pub type Work<'a> = &'a dyn Fn(u32) -> Box<dyn FnMut(u32, bool) -> EstimateMsg>;
 
 /// What one floor run measured.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -234,7 +245,7 @@ fn create_event(
 /// What a forked robot does: open its service and its group's back service (waiting until
 /// the parent has made them), say it is ready, then answer every wake-up with its index in
 /// the group until told to stop.
-fn robot_main(run: &str, robot: u32, first: u32, legs: Legs) -> Result<()> {
+fn robot_main(run: &str, robot: u32, first: u32, legs: Legs, work: Option<Work>) -> Result<()> {
     let node = floor_node(run)?;
     let mine = open_event(&node, &robot_service(run, robot))?;
     let back = open_event(&node, &back_service(run, first))?;
@@ -261,6 +272,7 @@ fn robot_main(run: &str, robot: u32, first: u32, legs: Legs) -> Result<()> {
         .then(|| BoardWriter::new(open_board(&node, run, robot)?))
         .transpose()?;
     let me = EventId::new((robot - first) as usize);
+    let mut step = work.map(|work| work(robot));
     let mut estimate = EstimateMsg::hello(robot, std::process::id());
     let mut answered = 0u32;
     answer
@@ -270,8 +282,9 @@ fn robot_main(run: &str, robot: u32, first: u32, legs: Legs) -> Result<()> {
         Some(port) if legs.observation_samples => (Some(port), None),
         port => (None, port),
     };
+    let mut last_id = 0;
     loop {
-        let Some(woken) = wait_for_starts(&listener)? else {
+        let Some(woken) = wait_for_starts(&listener, &mut last_id)? else {
             // A sample on a port that carries none would mean this floor paid for a leg
             // it does not name.
             if let Some(port) = &idle
@@ -289,8 +302,12 @@ fn robot_main(run: &str, robot: u32, first: u32, legs: Legs) -> Result<()> {
         }
         for _ in 0..woken {
             answered += 1;
+            match &mut step {
+                // The waker's ids are `1 + bit`.
+                Some(step) => estimate = step(answered, last_id == 2),
+                None => estimate.tick = answered,
+            }
             if let Some(board) = &board {
-                estimate.tick = answered;
                 board.write(estimate);
             }
             if let Some(estimates) = &estimates {
@@ -306,12 +323,13 @@ fn robot_main(run: &str, robot: u32, first: u32, legs: Legs) -> Result<()> {
 }
 
 /// Waits up to a second on `listener`; how many notifications came (0 on timeout), or
-/// `None` if one of them was [`STOP`].
-fn wait_for_starts(listener: &Listener<Ipc>) -> Result<Option<u64>> {
+/// `None` if one of them was [`STOP`]. The id of the last one goes into `last_id`.
+fn wait_for_starts(listener: &Listener<Ipc>, last_id: &mut usize) -> Result<Option<u64>> {
     let mut stop = false;
     let mut count = 0;
     wait_for_events(listener, Duration::from_secs(1), |event| {
         stop |= event.id.as_value() == STOP;
+        *last_id = event.id.as_value();
         count += event.count;
     })?;
     Ok((!stop).then_some(count))
@@ -381,7 +399,12 @@ fn fork_each<T>(
 
 /// Forks the robots `robots`; each waits until the returned pipe end is closed, which
 /// [`Fanout::create`] does once their services exist.
-fn fork_robots(run: &str, robots: Range<u32>, legs: Legs) -> Result<(Vec<i32>, i32)> {
+fn fork_robots(
+    run: &str,
+    robots: Range<u32>,
+    legs: Legs,
+    work: Option<Work>,
+) -> Result<(Vec<i32>, i32)> {
     let go = pipe()?;
     let first = robots.start;
     let children = fork_each(robots, |robot| {
@@ -393,7 +416,7 @@ fn fork_robots(run: &str, robots: Range<u32>, legs: Legs) -> Result<(Vec<i32>, i
             libc::read(go[0], (&raw mut byte).cast(), 1);
             libc::close(go[0]);
         }
-        robot_main(run, robot, first, legs)
+        robot_main(run, robot, first, legs, work)
     });
     // SAFETY: our copy of the reading end is not needed.
     unsafe { libc::close(go[0]) };
@@ -641,12 +664,13 @@ pub fn events_only_lockstep(
     robots: u32,
     ticks: u32,
     legs: Legs,
+    work: Option<Work>,
     shard_size: u32,
 ) -> Result<FloorRun> {
     let started = Instant::now();
     let cpu_before = own_cpu_s();
     if shard_size == 0 || robots <= shard_size {
-        let (children, go) = fork_robots(run, 0..robots, legs)?;
+        let (children, go) = fork_robots(run, 0..robots, legs, work)?;
         let mut fanout = match Fanout::create(run, 0..robots, children.clone(), legs, go) {
             Ok(fanout) => fanout,
             Err(e) => {
@@ -684,7 +708,7 @@ pub fn events_only_lockstep(
         // SAFETY: closing our copy of the reading end.
         unsafe { libc::close(report[0]) };
         let group = shard * shard_size..((shard + 1) * shard_size).min(robots);
-        shard_main(run, shard, group, legs, report[1])
+        shard_main(run, shard, group, legs, work, report[1])
     });
     let children = match children {
         Ok(children) => children,
@@ -718,8 +742,15 @@ pub fn events_only_lockstep(
 
 /// A floor shard: forks and wakes its robots `group`, one tick each time the coordinator
 /// says so, and reports the CPU seconds of its start-up on `report`.
-fn shard_main(run: &str, shard: u32, group: Range<u32>, legs: Legs, report: i32) -> Result<()> {
-    let (children, go) = fork_robots(run, group.clone(), legs)?;
+fn shard_main(
+    run: &str,
+    shard: u32,
+    group: Range<u32>,
+    legs: Legs,
+    work: Option<Work>,
+    report: i32,
+) -> Result<()> {
+    let (children, go) = fork_robots(run, group.clone(), legs, work)?;
     let result = (|| {
         let mut fanout = Fanout::create(run, group, children.clone(), legs, go)?;
         fanout.gather(0, format_args!("every robot's ready"))?;
@@ -741,8 +772,9 @@ fn shard_main(run: &str, shard: u32, group: Range<u32>, legs: Legs, report: i32)
             .map_err(|e| err("ready", e))?;
         let mut tick = 0;
         let mut heard = Instant::now();
+        let mut last_id = 0;
         loop {
-            let Some(begun) = wait_for_starts(&ticks)? else {
+            let Some(begun) = wait_for_starts(&ticks, &mut last_id)? else {
                 return fanout.stop();
             };
             if begun == 0 && heard.elapsed() > PATIENCE {

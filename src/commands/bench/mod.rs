@@ -15,7 +15,10 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 use swarm_config::{Overrides, Scenario};
 use swarm_monitor::{Report, ReportFile};
+use swarm_robot::Localizer;
+use swarm_robot::process::put_estimate;
 use swarm_transport::floor::FloorRun;
+use swarm_wire::EstimateMsg;
 
 use crate::cli::BenchArgs;
 use crate::cli::parse_counts;
@@ -81,12 +84,49 @@ struct Scaled {
 
 /// The row of the iceoryx2 event floor ([`swarm_transport::floor`]).
 const EVENT_FLOOR_ROW: &str = "iceoryx2 events only (floor)";
-/// The row of the event floor with each robot's estimate written on a blackboard of its own
-/// before it answers, and an observation subscriber on each robot that nothing is sent on:
-/// the runtime's own lockstep path (the observation in the wake-up, the estimate on the
-/// board), so the least a lockstep tick of it costs, and the least its start-up costs
-/// with a runtime robot's four ports.
-const ESTIMATE_LEG_ROW: &str = "iceoryx2 events + estimate board";
+/// The row of the event floor whose robots hold a runtime robot's four lockstep ports (an
+/// observation subscriber that nothing is sent on, the estimate written on a blackboard of
+/// its own before it answers) and run the runtime's filter on the bit each wake-up carries:
+/// a runtime robot's ports, path and science with none of the runtime around them (no
+/// spec, deadlines, answer checks, stand-ins, batches, world model or monitor). So the most
+/// the runtime's lockstep can reach, and the least its start-up can cost.
+const FILTER_FLOOR_ROW: &str = "iceoryx2 events + board + filter";
+
+/// The event floors of the bench, each with the options of `swarm event-floor` it runs with
+/// (`--estimate-blackboard --observation-port` alone, the same floor without the filter,
+/// measures by hand what the filter adds).
+const FLOORS: [(&str, &[&str]); 2] = [
+    (EVENT_FLOOR_ROW, &[]),
+    (
+        FILTER_FLOOR_ROW,
+        &["--estimate-blackboard", "--observation-port", "--filter"],
+    ),
+];
+
+/// The bounds of the lockstep rows at `n` robots over `ticks`: the event floors and the
+/// futex limit. The bench runs them right after the lockstep rows of the transports, so
+/// that the rows it compares are measured within seconds of each other, not minutes, on a
+/// machine whose speed drifts.
+fn lockstep_bounds(results: &mut Vec<TransportResult>, bar: &ProgressBar, n: usize, ticks: u32) {
+    // The floors split their robots into shards as the runtime does by default.
+    let shard_size = crate::run::machine::default_shard_size_for(
+        n as u32,
+        crate::run::machine::open_file_limit(),
+    );
+    for (row, legs) in FLOORS {
+        bar.set_message(format!("N = {n}: {row}"));
+        results.push(floor_row(
+            row,
+            n,
+            ticks,
+            event_floor_run(n, ticks, legs, shard_size),
+        ));
+        bar.inc(1);
+    }
+    bar.set_message(format!("N = {n}: futex wake-up loop"));
+    results.push(lockstep_rate("futex-limit", n, ticks, futex::run(n, ticks)));
+    bar.inc(1);
+}
 
 /// The open-loop rows' scenario.
 const OPEN_LOOP: &str = "ring10";
@@ -171,6 +211,35 @@ fn run_outputs(out: &Path) -> Result<(Report, Option<ProcessReport>), String> {
 /// robot updates per second, start-up seconds and start-up CPU seconds on one line.
 pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
     crate::run::machine::raise_open_file_limit();
+    let scenario = match args
+        .filter
+        .then(|| {
+            Scaled {
+                name: OPEN_LOOP,
+                robots: args.robots as usize,
+            }
+            .load(args.ticks)
+        })
+        .transpose()
+    {
+        Ok(scenario) => scenario,
+        Err(e) => {
+            eprintln!("event floor: {e}");
+            return ExitCode::from(crate::exit::BAD_INPUT);
+        }
+    };
+    let filter = scenario.as_ref().map(|scenario| {
+        move |robot: u32| -> Box<dyn FnMut(u32, bool) -> EstimateMsg> {
+            let mut localizer = Localizer::new(&scenario.model, scenario.estimator);
+            let mut msg = EstimateMsg::hello(robot, std::process::id());
+            Box::new(move |tick, collided| {
+                if let Some(estimate) = localizer.observe(tick, collided) {
+                    put_estimate(&mut msg, &estimate, localizer.posterior().as_slice());
+                }
+                msg
+            })
+        }
+    });
     let run = args.run.unwrap_or_else(crate::run::plan::new_run_id);
     let result = swarm_transport::floor::events_only_lockstep(
         &run,
@@ -182,9 +251,10 @@ pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
             observation_port: args.observation_port,
             estimate_blackboard: args.estimate_blackboard,
         },
+        filter.as_ref().map(|f| f as swarm_transport::floor::Work),
         args.shard_size,
     );
-    let _ = swarm_transport::cleanup::remove_run(&run);
+    remove_floor_run(&run);
     match result {
         Ok(floor) => {
             println!(
@@ -201,15 +271,25 @@ pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
     }
 }
 
+/// Removes what floor run `run` left. A floor that failed killed its shards, and their
+/// robots die by their parent-death signal a moment later, not with them: until they are
+/// gone their nodes count as alive and nothing may be removed, so this waits up to 10 s
+/// for them.
+fn remove_floor_run(run: &str) {
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
+    while swarm_transport::cleanup::remove_run(run).is_err() && std::time::Instant::now() < deadline
+    {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
+
 /// The event floor of `robots` robots over `ticks` lockstep ticks, in shards of
-/// `shard_size` (0: one process wakes all), from `swarm event-floor` in a process of its
-/// own. With `runtime_ports`, each robot also writes its estimate on its blackboard before
-/// it answers and holds an observation subscriber: the runtime robot's ports and lockstep
-/// path.
+/// `shard_size` (0: one process wakes all), from `swarm event-floor` with `legs` (its
+/// options, [`FLOORS`]) in a process of its own.
 fn event_floor_run(
     robots: usize,
     ticks: u32,
-    runtime_ports: bool,
+    legs: &[&str],
     shard_size: u32,
 ) -> Result<FloorRun, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
@@ -217,8 +297,7 @@ fn event_floor_run(
         .args(["event-floor", "--robots", &robots.to_string()])
         .args(["--ticks", &ticks.to_string()])
         .args(["--shard-size", &shard_size.to_string()])
-        .args(runtime_ports.then_some("--estimate-blackboard"))
-        .args(runtime_ports.then_some("--observation-port"))
+        .args(legs)
         .stdin(Stdio::null())
         .output()
         .map_err(|e| e.to_string())?;
@@ -515,7 +594,8 @@ pub fn run(args: BenchArgs) -> ExitCode {
     } else {
         0
     };
-    let per_size = 4 + (windows.len() + socket_windows.len()) as u64;
+    // In-process, the floors and the futex limit, then the windows of each transport.
+    let per_size = (2 + FLOORS.len() + windows.len() + socket_windows.len()) as u64;
     let closed_loop_runs = sizes
         .iter()
         .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS)
@@ -557,7 +637,12 @@ pub fn run(args: BenchArgs) -> ExitCode {
             },
         );
         bar.inc(1);
+        let mut bounds_measured = false;
         for &w in &all_windows {
+            if w > 1 && !bounds_measured {
+                lockstep_bounds(&mut results, &bar, n, ticks);
+                bounds_measured = true;
+            }
             let ticks = ticks_for(n, w, args.work, args.ticks);
             let scenario = Scenario {
                 ticks,
@@ -609,24 +694,9 @@ pub fn run(args: BenchArgs) -> ExitCode {
             });
             bar.inc(1);
         }
-        // The floors split their robots into shards as the runtime does by default.
-        let shard_size = crate::run::machine::default_shard_size_for(
-            n as u32,
-            crate::run::machine::open_file_limit(),
-        );
-        for (row, runtime_ports) in [(EVENT_FLOOR_ROW, false), (ESTIMATE_LEG_ROW, true)] {
-            bar.set_message(format!("N = {n}: {row}"));
-            results.push(floor_row(
-                row,
-                n,
-                ticks,
-                event_floor_run(n, ticks, runtime_ports, shard_size),
-            ));
-            bar.inc(1);
+        if !bounds_measured {
+            lockstep_bounds(&mut results, &bar, n, ticks);
         }
-        bar.set_message(format!("N = {n}: futex wake-up loop"));
-        results.push(lockstep_rate("futex-limit", n, ticks, futex::run(n, ticks)));
-        bar.inc(1);
     }
     if !cfg!(feature = "zenoh") && !zenoh_sizes.is_empty() {
         notes.push(
@@ -750,7 +820,7 @@ fn markdown(results: &[TransportResult]) -> String {
         "robot-updates/s",
         "vs sockets W=1",
         "of event floor",
-        "of floor + estimate board",
+        "of floor + filter",
         "of futex limit",
         "latency p50 / p99 µs",
         "CPU s world / monitor / shards / robots",
@@ -792,7 +862,7 @@ fn markdown(results: &[TransportResult]) -> String {
             rate,
             ratio(same_n("unix-sockets", 1)),
             ratio(same_n(EVENT_FLOOR_ROW, 1)),
-            ratio(same_n(ESTIMATE_LEG_ROW, 1)),
+            ratio(same_n(FILTER_FLOOR_ROW, 1)),
             ratio(same_n("futex-limit", 1)),
             if r.latency_us_p50 > 0.0 {
                 format!("{:.0} / {:.0}", r.latency_us_p50, r.latency_us_p99)
