@@ -152,13 +152,21 @@ fn a_swarm_beyond_the_process_limit_is_refused_before_anything_starts() {
     assert!(!out.exists());
 }
 
-/// A run namespace of this test's own.
+/// A run namespace of this test's own: tests run at once, so the clock alone (to about a
+/// millisecond) does not tell them apart; the test's name does.
 fn floor_run_id(test: &str) -> String {
+    use std::hash::{Hash, Hasher};
     let nanos = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .unwrap()
         .as_nanos() as u64;
-    format!("{:010x}", (nanos ^ test.len() as u64) >> 20)
+    let mut name = std::collections::hash_map::DefaultHasher::new();
+    test.hash(&mut name);
+    format!(
+        "{:07x}{:04x}",
+        (nanos >> 20) & 0xfff_ffff,
+        name.finish() & 0xffff
+    )
 }
 
 #[test]
@@ -202,10 +210,14 @@ fn a_sharded_event_floor_wakes_every_robot_and_leaves_nothing_behind() {
     }
 }
 
-#[test]
-fn an_event_floor_whose_shard_is_killed_fails_naming_the_tick_and_leaves_nothing_behind() {
-    let run = floor_run_id("killed shard");
-    let floor = spawn(&[
+/// Starts a floor of 24 robots in three shards of 8 that would tick for hours, in a
+/// process group of its own (as a terminal's foreground job), and waits until every robot
+/// is forked and the floor has ticked for a second: the floor, and each shard's pid with
+/// its robots' pids.
+fn ticking_floor(run: &str) -> (std::process::Child, Vec<(u32, Vec<u32>)>) {
+    use std::os::unix::process::CommandExt;
+    let mut cmd = swarm();
+    cmd.args([
         "event-floor",
         "--robots",
         "24",
@@ -214,28 +226,39 @@ fn an_event_floor_whose_shard_is_killed_fails_naming_the_tick_and_leaves_nothing
         "--shard-size",
         "8",
         "--run",
-        &run,
-    ]);
+        run,
+    ])
+    .process_group(0);
+    let mut floor = spawn_piped(cmd);
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
-    // Three shards, each with its 8 robots forked.
-    let (shard, robots) = loop {
-        let shards = children_of(floor.id());
-        let robots: Vec<Vec<(u32, Vec<String>)>> =
-            shards.iter().map(|(pid, _)| children_of(*pid)).collect();
-        if shards.len() == 3 && robots.iter().all(|r| r.len() == 8) {
-            break (
-                shards[0].0,
-                robots[0].iter().map(|(p, _)| *p).collect::<Vec<_>>(),
-            );
+    let shards = loop {
+        if floor.try_wait().unwrap().is_some() {
+            let (code, stderr) = finish(floor, std::time::Duration::from_secs(1), "the floor");
+            panic!("the floor exited ({code:?}) before it ticked: {stderr}");
+        }
+        let shards: Vec<(u32, Vec<u32>)> = children_of(floor.id())
+            .into_iter()
+            .map(|(pid, _)| (pid, children_of(pid).into_iter().map(|(p, _)| p).collect()))
+            .collect();
+        if shards.len() == 3 && shards.iter().all(|(_, robots)| robots.len() == 8) {
+            break shards;
         }
         assert!(
             std::time::Instant::now() < deadline,
-            "the floor never forked every robot"
+            "the floor never forked every robot: {shards:?}"
         );
         std::thread::sleep(std::time::Duration::from_millis(50));
     };
-    // Ticking: the shard's robots have used CPU answering.
+    // Ticking: the robots have used CPU answering.
     std::thread::sleep(std::time::Duration::from_secs(1));
+    (floor, shards)
+}
+
+#[test]
+fn an_event_floor_whose_shard_is_killed_fails_naming_the_tick_and_leaves_nothing_behind() {
+    let run = floor_run_id("killed shard");
+    let (floor, shards) = ticking_floor(&run);
+    let (shard, robots) = shards[0].clone();
     rustix::process::kill_process(
         rustix::process::Pid::from_raw(shard as i32).unwrap(),
         rustix::process::Signal::KILL,
@@ -248,4 +271,32 @@ fn an_event_floor_whose_shard_is_killed_fails_naming_the_tick_and_leaves_nothing
     // The killed shard's robots died with it.
     assert!(robots.iter().all(|&pid| !alive(pid)), "{robots:?}");
     assert!(shm_files_of(&run).is_empty(), "{:?}", shm_files_of(&run));
+}
+
+#[test]
+fn an_event_floor_stopped_by_ctrl_c_or_sigterm_ends_every_process_and_leaves_nothing_behind() {
+    // Ctrl-C reaches every process of the terminal's foreground group at once; SIGTERM
+    // only the floor's first process.
+    for (signal, group) in [(libc::SIGINT, true), (libc::SIGTERM, false)] {
+        let run = floor_run_id(&format!("stopped {signal}"));
+        let (floor, shards) = ticking_floor(&run);
+        let target = if group {
+            -(floor.id() as i32)
+        } else {
+            floor.id() as i32
+        };
+        // SAFETY: signals the floor's process group, or its first process.
+        assert_eq!(unsafe { libc::kill(target, signal) }, 0);
+        let (code, stderr) = finish(floor, std::time::Duration::from_secs(60), "the floor");
+        assert_eq!(code, Some(130), "signal {signal}: {stderr}");
+        assert!(stderr.contains("stopped by a signal"), "{stderr}");
+        let left: Vec<u32> = shards
+            .iter()
+            .flat_map(|(shard, robots)| std::iter::once(shard).chain(robots))
+            .copied()
+            .filter(|&pid| alive(pid))
+            .collect();
+        assert!(left.is_empty(), "signal {signal}: still running {left:?}");
+        assert!(shm_files_of(&run).is_empty(), "{:?}", shm_files_of(&run));
+    }
 }

@@ -29,6 +29,7 @@
 //! Measurement only; the runtime itself is `world`, `shard` and `robot`.
 
 use std::ops::Range;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use iceoryx2::port::listener::Listener;
@@ -184,6 +185,8 @@ const TICK: usize = 1;
 const STOP: usize = 3;
 /// How long any side waits for the others before it gives up.
 const PATIENCE: Duration = Duration::from_secs(120);
+/// How a floor that was told to stop fails.
+pub const STOPPED: &str = "stopped by a signal";
 
 type EventService = iceoryx2::service::port_factory::event::PortFactory<Ipc>;
 
@@ -466,12 +469,16 @@ fn gather(
     expected: u32,
     children: &[i32],
     what: std::fmt::Arguments,
+    stop: &AtomicBool,
     mut each: impl FnMut(usize) -> Result<()>,
 ) -> Result<()> {
     let mut heard = 0u32;
     let mut ids = Vec::new();
     let started = Instant::now();
     while heard < expected {
+        if stop.load(Ordering::SeqCst) {
+            return Err(format!("{what}: {STOPPED}").into());
+        }
         ids.clear();
         let woken = wait_for_events(listener, Duration::from_secs(1), |event| {
             heard += event.count as u32;
@@ -513,6 +520,8 @@ struct Fanout {
     /// Whether a tick sends each robot its observation as a sample (the publisher may
     /// exist with nothing sent on it: [`Legs::observation_port`]).
     send_observations: bool,
+    /// Set when this process is to stop (its signal handler): every wait checks it.
+    stop: &'static AtomicBool,
     _back: EventService,
     /// Last, so that it outlives the ports above when dropped.
     node: Node<Ipc>,
@@ -526,6 +535,7 @@ impl Fanout {
         robots: Range<u32>,
         children: Vec<i32>,
         legs: Legs,
+        stop: &'static AtomicBool,
         go: i32,
     ) -> Result<Self> {
         let node = floor_node(run)?;
@@ -570,6 +580,7 @@ impl Fanout {
             children,
             bits: 0x9E37_79B9_7F4A_7C15u64 ^ u64::from(robots.start),
             send_observations: legs.observation_samples,
+            stop,
             _back: back,
         })
     }
@@ -582,6 +593,7 @@ impl Fanout {
             self.robots.len() as u32,
             &self.children,
             what,
+            self.stop,
             |robot| {
                 let Some(link) = self.robots.get(robot) else {
                     return Ok(());
@@ -659,6 +671,11 @@ impl Fanout {
 /// own that forks and wakes its robots when this one tells it a tick has begun, as the
 /// runtime's shards do. Call it from a process that holds no iceoryx2 resource and runs
 /// one thread (it forks).
+///
+/// `stop` is what this process's signal handlers set (its forked processes inherit the
+/// handlers, each setting its own copy): once it is set, every wait for answers fails
+/// with [`STOPPED`], and each waker kills and reaps what it forked, so that the caller can
+/// remove the run's files.
 pub fn events_only_lockstep(
     run: &str,
     robots: u32,
@@ -666,12 +683,13 @@ pub fn events_only_lockstep(
     legs: Legs,
     work: Option<Work>,
     shard_size: u32,
+    stop: &'static AtomicBool,
 ) -> Result<FloorRun> {
     let started = Instant::now();
     let cpu_before = own_cpu_s();
     if shard_size == 0 || robots <= shard_size {
         let (children, go) = fork_robots(run, 0..robots, legs, work)?;
-        let mut fanout = match Fanout::create(run, 0..robots, children.clone(), legs, go) {
+        let mut fanout = match Fanout::create(run, 0..robots, children.clone(), legs, stop, go) {
             Ok(fanout) => fanout,
             Err(e) => {
                 reap(&children, true);
@@ -708,7 +726,7 @@ pub fn events_only_lockstep(
         // SAFETY: closing our copy of the reading end.
         unsafe { libc::close(report[0]) };
         let group = shard * shard_size..((shard + 1) * shard_size).min(robots);
-        shard_main(run, shard, group, legs, work, report[1])
+        shard_main(run, shard, group, legs, work, report[1], stop)
     });
     let children = match children {
         Ok(children) => children,
@@ -730,6 +748,7 @@ pub fn events_only_lockstep(
         &children,
         report[0],
         (started, cpu_before),
+        stop,
     );
     let failed = reap(&children, result.is_err());
     // SAFETY: closing our own fd.
@@ -749,10 +768,11 @@ fn shard_main(
     legs: Legs,
     work: Option<Work>,
     report: i32,
+    stop: &'static AtomicBool,
 ) -> Result<()> {
     let (children, go) = fork_robots(run, group.clone(), legs, work)?;
     let result = (|| {
-        let mut fanout = Fanout::create(run, group, children.clone(), legs, go)?;
+        let mut fanout = Fanout::create(run, group, children.clone(), legs, stop, go)?;
         fanout.gather(0, format_args!("every robot's ready"))?;
         let cpu = fanout.cpu_s().to_ne_bytes();
         // SAFETY: writes 8 valid bytes to our own pipe end.
@@ -774,6 +794,9 @@ fn shard_main(
         let mut heard = Instant::now();
         let mut last_id = 0;
         loop {
+            if stop.load(Ordering::SeqCst) {
+                return Err(STOPPED.into());
+            }
             let Some(begun) = wait_for_starts(&ticks, &mut last_id)? else {
                 return fanout.stop();
             };
@@ -805,6 +828,7 @@ fn coordinate(
     shards: &[i32],
     report: i32,
     (started, cpu_before): (Instant, f64),
+    stop: &AtomicBool,
 ) -> Result<FloorRun> {
     let node = floor_node(run)?;
     let count = shards.len();
@@ -827,6 +851,7 @@ fn coordinate(
         count as u32,
         shards,
         format_args!("every shard's ready"),
+        stop,
         |_| Ok(()),
     )?;
     let startup_s = started.elapsed().as_secs_f64();
@@ -851,6 +876,7 @@ fn coordinate(
             count as u32,
             shards,
             format_args!("tick {tick}"),
+            stop,
             |_| Ok(()),
         )?;
     }
