@@ -44,6 +44,11 @@ impl StopFlag {
         self.stop.load(Ordering::SeqCst)
     }
 
+    /// The flag itself, for code that knows nothing of this type (the event floor).
+    pub fn flag(&self) -> &AtomicBool {
+        &self.stop
+    }
+
     /// How many termination signals arrived.
     pub fn count(&self) -> i32 {
         self.count.load(Ordering::SeqCst)

@@ -511,7 +511,7 @@ struct RobotLink {
 }
 
 /// What wakes a group of robots (all of them, or one shard's) and gathers their answers.
-struct Fanout {
+struct Fanout<'a> {
     answers: Listener<Ipc>,
     robots: Vec<RobotLink>,
     children: Vec<i32>,
@@ -521,13 +521,13 @@ struct Fanout {
     /// exist with nothing sent on it: [`Legs::observation_port`]).
     send_observations: bool,
     /// Set when this process is to stop (its signal handler): every wait checks it.
-    stop: &'static AtomicBool,
+    stop: &'a AtomicBool,
     _back: EventService,
     /// Last, so that it outlives the ports above when dropped.
     node: Node<Ipc>,
 }
 
-impl Fanout {
+impl<'a> Fanout<'a> {
     /// Makes the services of `robots` (forked as `children`) and their ports, then closes
     /// `go` so that the robots open theirs.
     fn create(
@@ -535,7 +535,7 @@ impl Fanout {
         robots: Range<u32>,
         children: Vec<i32>,
         legs: Legs,
-        stop: &'static AtomicBool,
+        stop: &'a AtomicBool,
         go: i32,
     ) -> Result<Self> {
         let node = floor_node(run)?;
@@ -683,7 +683,7 @@ pub fn events_only_lockstep(
     legs: Legs,
     work: Option<Work>,
     shard_size: u32,
-    stop: &'static AtomicBool,
+    stop: &AtomicBool,
 ) -> Result<FloorRun> {
     let started = Instant::now();
     let cpu_before = own_cpu_s();
@@ -768,7 +768,7 @@ fn shard_main(
     legs: Legs,
     work: Option<Work>,
     report: i32,
-    stop: &'static AtomicBool,
+    stop: &AtomicBool,
 ) -> Result<()> {
     let (children, go) = fork_robots(run, group.clone(), legs, work)?;
     let result = (|| {

@@ -13,8 +13,6 @@ use std::process::{Command, ExitCode, Stdio};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
-use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
-use std::sync::atomic::{AtomicBool, Ordering};
 use swarm_config::{Overrides, Scenario};
 use swarm_monitor::{Report, ReportFile};
 use swarm_robot::Localizer;
@@ -213,15 +211,9 @@ fn run_outputs(out: &Path) -> Result<(Report, Option<ProcessReport>), String> {
 /// forks the robots), in a run namespace of its own that is removed afterwards; prints
 /// robot updates per second, start-up seconds and start-up CPU seconds on one line.
 pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
-    /// Set by SIGINT, SIGTERM and SIGHUP, in this process and in each it forks.
-    static STOP: AtomicBool = AtomicBool::new(false);
+    // Before the forks: each forked process inherits the handlers and sets its own copy.
+    let stop = crate::signals::StopFlag::install();
     crate::run::machine::raise_open_file_limit();
-    for signal in [SIGINT, SIGTERM, SIGHUP] {
-        // SAFETY: the handler only stores into an atomic, which is async-signal-safe.
-        let _ = unsafe {
-            signal_hook::low_level::register(signal, || STOP.store(true, Ordering::SeqCst))
-        };
-    }
     let scenario = match args
         .filter
         .then(|| {
@@ -264,7 +256,7 @@ pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
         },
         filter.as_ref().map(|f| f as swarm_transport::floor::Work),
         args.shard_size,
-        &STOP,
+        stop.flag(),
     );
     remove_floor_run(&run);
     match result {
@@ -278,7 +270,7 @@ pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
         // A hidden process sets up no logging: the bench reads the reason from stderr.
         Err(e) => {
             eprintln!("event floor: {e}");
-            if STOP.load(Ordering::SeqCst) {
+            if stop.is_set() {
                 ExitCode::from(INTERRUPTED)
             } else {
                 ExitCode::FAILURE
