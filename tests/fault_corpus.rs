@@ -185,6 +185,73 @@ fn clean_dry_run_lists_a_dead_runs_files_and_removes_none() {
     assert!(shm_files_of(&run).is_empty());
 }
 
+/// Every file of `run` under `/dev/shm`, counted inside its directories too.
+fn shm_file_count(run: &str) -> usize {
+    shm_files_of(run)
+        .iter()
+        .map(|p| swarm_transport::cleanup::files_under(p))
+        .sum()
+}
+
+#[test]
+fn clean_removes_and_counts_every_file_of_a_run_whose_every_process_was_sigkilled() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "all_killed");
+    let mut launcher = launch(&["run", "--ticks", "1000000"], &out);
+    let _reap_launcher = KillOnDrop(launcher.id());
+    wait_until_ticking(&out);
+    let run = run_id_of(&out);
+    let mut everyone = processes_of_run(&out);
+    everyone.push(launcher.id());
+    assert!(
+        everyone.len() >= 49,
+        "launcher, world, monitor, shard, spawner and 45 robots"
+    );
+    for pid in &everyone {
+        unsafe { libc::kill(*pid as i32, libc::SIGKILL) };
+    }
+    launcher.wait().unwrap();
+    let start = Instant::now();
+    while !processes_of_run(&out).is_empty() {
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "a process survived SIGKILL"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let dry = String::from_utf8_lossy(&run_ok(&["clean", "--dry-run"]).stdout).into_owned();
+    let files = shm_file_count(&run);
+    assert!(
+        files > 100,
+        "a killed swarm of 45 leaves its nodes' files: {files}"
+    );
+    assert!(
+        dry.contains(&format!("run {run}: {files} files, 0 live and ")),
+        "--dry-run counts the files inside the run's directories: {dry}"
+    );
+    let dead: usize = dry
+        .split(&format!("run {run}: {files} files, 0 live and "))
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap();
+    assert!(
+        dead >= 40,
+        "most of the swarm died without cleaning up: {dry}"
+    );
+    let clean = String::from_utf8_lossy(&run_ok(&["clean"]).stdout).into_owned();
+    assert!(
+        clean.contains(&format!("run {run}: removed {files} files\n")),
+        "{clean}"
+    );
+    assert!(
+        shm_files_of(&run).is_empty(),
+        "left: {:?}",
+        shm_files_of(&run)
+    );
+}
+
 #[test]
 fn sighup_from_a_closed_terminal_ends_a_run_like_sigterm() {
     let _serial = one_at_a_time();

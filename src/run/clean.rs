@@ -14,9 +14,10 @@ const STALE_AFTER: Duration = Duration::from_secs(30);
 
 /// Removes the shared memory of earlier runs none of whose processes is alive; with
 /// `settled`, only of runs none of whose files changed in the last [`STALE_AFTER`] (so a
-/// launcher never removes another launcher's run while it starts).
-pub fn remove_stale_runs(settled: bool) -> usize {
-    let mut removed = 0;
+/// launcher never removes another launcher's run while it starts). Returns each run removed
+/// with how many files it had.
+pub fn remove_stale_runs(settled: bool) -> Vec<(String, usize)> {
+    let mut removed = Vec::new();
     for run in cleanup::runs_with_files() {
         if settled
             && cleanup::last_change(&run)
@@ -26,10 +27,7 @@ pub fn remove_stale_runs(settled: bool) -> usize {
             continue;
         }
         if let Ok(n) = cleanup::remove_run(&run) {
-            if n > 0 {
-                tracing::info!("removed {n} stale shared-memory files of run {run}");
-            }
-            removed += n;
+            removed.push((run, n));
         }
     }
     removed
@@ -48,7 +46,10 @@ pub fn clean(args: CleanArgs) -> ExitCode {
             };
             say!(
                 "run {run}: {} files, {} live and {} dead nodes: {verdict}",
-                cleanup::run_files(run).len(),
+                cleanup::run_files(run)
+                    .iter()
+                    .map(|p| cleanup::files_under(p))
+                    .sum::<usize>(),
                 nodes.alive,
                 nodes.dead
             );
@@ -56,6 +57,14 @@ pub fn clean(args: CleanArgs) -> ExitCode {
         return ExitCode::SUCCESS;
     }
     let removed = remove_stale_runs(false);
-    say!("removed {removed} files of {} runs", runs.len());
+    for (run, n) in &removed {
+        say!("run {run}: removed {n} files");
+    }
+    say!(
+        "removed {} files of {} runs; {} runs kept",
+        removed.iter().map(|(_, n)| n).sum::<usize>(),
+        removed.len(),
+        runs.len() - removed.len()
+    );
     ExitCode::SUCCESS
 }

@@ -52,7 +52,9 @@ pub fn run_site(spec: &RunSpec, spec_path: &Path, options: &Options, site: Site)
         tracing::error!("{e}");
         return ExitCode::FAILURE;
     }
-    crate::run::clean::remove_stale_runs(true);
+    for (run, n) in crate::run::clean::remove_stale_runs(true) {
+        tracing::info!("removed {n} stale shared-memory files of run {run}");
+    }
     let stop = StopFlag::install();
     let mut s = match Supervisor::new(spec, spec_path, options, site, &stop) {
         Ok(s) => s,

@@ -1,9 +1,12 @@
 //! Removing what runs leave behind in shared memory.
 //!
-//! A run's segments and files all carry its prefix (`swarm_<run>_`). After a run, and for
-//! runs whose processes were killed, iceoryx2's dead-node detection releases what dead nodes
-//! held; what remains with the prefix once no node of the run is alive (the global
-//! management segment always does) is then removed by name.
+//! A run's segments and files all carry its prefix (`swarm_<run>_`) or live in its root
+//! directory (`swarm_<run>_root/`). Once no node of the run is alive, everything of it is
+//! removed by name. iceoryx2's own release of a dead node's resources is kept for a run that
+//! goes on ([`remove_dead_nodes`], a restarted robot's ports): it lists every service of the
+//! run for each dead node, so for a run whose whole swarm was killed it is quadratic in N
+//! (1,003 dead nodes took 3 min 41 s and a million `openat` under `strace`), where removing
+//! by name is one walk of the run's files.
 
 use std::path::{Path, PathBuf};
 
@@ -86,22 +89,32 @@ fn collect_with_prefix(dir: &Path, prefix: &str, found: &mut Vec<PathBuf>) {
 /// Removes everything `run` left, once none of its nodes is alive. Returns how many files
 /// were removed; refuses (and removes nothing) while a node of the run is alive.
 pub fn remove_run(run: &str) -> Result<usize> {
-    let nodes = remove_dead_nodes(run)?;
+    let nodes = count_nodes(run)?;
     if nodes.alive > 0 {
         return Err(format!("run {run} still has {} live nodes", nodes.alive).into());
     }
     let mut removed = 0;
     for path in run_files(run) {
-        let result = if path.is_dir() {
+        let before = files_under(&path);
+        let _ = if path.is_dir() {
             std::fs::remove_dir_all(&path)
         } else {
             std::fs::remove_file(&path)
         };
-        if result.is_ok() {
-            removed += 1;
-        }
+        removed += before - files_under(&path).min(before);
     }
     Ok(removed)
+}
+
+/// How many files (anything but a directory) `path` is or holds; 0 if it is gone.
+pub fn files_under(path: &Path) -> usize {
+    match std::fs::symlink_metadata(path) {
+        Ok(meta) if meta.is_dir() => std::fs::read_dir(path)
+            .map(|entries| entries.flatten().map(|e| files_under(&e.path())).sum())
+            .unwrap_or(0),
+        Ok(_) => 1,
+        Err(_) => 0,
+    }
 }
 
 /// The last time any file of `run` (or its root directory's list of files) changed.
