@@ -18,7 +18,7 @@ fn main() -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
     let ctx = RobotContext::from_env()?;
     let (spec, robot) = (&ctx.spec, ctx.robot);
     swarm_transport::quiet_iceoryx_log();
-    let ports = RobotPorts::open(&spec.run, robot, spec.limits())?;
+    let ports = RobotPorts::open(&spec.run, robot, spec.limits(), ctx.join)?;
     let mut filter = Localizer::new(&spec.scenario.model, spec.scenario.estimator);
     let hello = EstimateMsg::hello(robot, std::process::id());
     while !ports.publish(&[hello])? {

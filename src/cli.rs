@@ -88,7 +88,8 @@ pub struct EventFloorArgs {
     #[arg(long)]
     pub estimate_samples: bool,
     /// Also have each robot hold an observation subscriber that nothing is sent on (with
-    /// `--estimate-blackboard`: a runtime robot's four ports in lockstep).
+    /// `--estimate-blackboard`: the four ports a runtime robot held in lockstep before it
+    /// opened its subscriber only when its shard asks).
     #[arg(long)]
     pub observation_port: bool,
     /// Also have each robot write its estimate into a blackboard of its own before it

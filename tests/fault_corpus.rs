@@ -619,6 +619,12 @@ fn a_stopped_robot_is_stood_in_for_counted_late_and_the_run_completes() {
         );
         let late = r["late"].as_u64().unwrap();
         assert!(late > 0, "{r}");
+        // It answers again once continued (in lockstep it catches up on samples its shard
+        // held until it had subscribed): stood in for far fewer ticks than the run has.
+        assert!(
+            late * 4 < r["ticks"].as_u64().unwrap(),
+            "window {window}: robot 3 did not answer after SIGCONT: {r}"
+        );
         let late_robots = r["late_robots"].as_array().unwrap();
         assert_eq!(late_robots.len(), 1, "{r}");
         assert_eq!(late_robots[0]["robot"], 3);

@@ -205,6 +205,8 @@ fn an_earlier_run_directory_is_refused() {
 struct Delivery {
     /// Observations carried by wake-ups.
     carried: u64,
+    /// Robots the shard made a collision publisher for (it sent them samples).
+    publishers: u64,
     /// Observations sent in samples.
     sampled: u64,
     /// Estimates read from the robots' blackboards (the rest came as samples).
@@ -243,7 +245,10 @@ fn delivery_run(dir: &std::path::Path, window: u32) -> (serde_json::Value, Deliv
     // ... shard 0: B estimates read from robots' boards
     let estimates = numbers_of_line(&stderr, "estimates read from robots' boards");
     let n = observations.len();
+    // ... shard 0: P collision publishers made for its R robots
+    let publishers = numbers_of_line(&stderr, "collision publishers made for its");
     let delivery = Delivery {
+        publishers: publishers[publishers.len() - 2],
         carried: observations[n - 2],
         sampled: observations[n - 1],
         from_boards: estimates[estimates.len() - 1],
@@ -252,23 +257,27 @@ fn delivery_run(dir: &std::path::Path, window: u32) -> (serde_json::Value, Deliv
 }
 
 #[test]
-fn lockstep_carries_every_observation_but_each_robots_first_in_its_wake_up() {
+fn lockstep_carries_every_observation_in_the_wake_up_and_subscribes_only_robots_that_fell_behind() {
     let tmp = tempfile::tempdir().unwrap();
     let lockstep = out_dir(&tmp, "lockstep");
     let (
         r,
         Delivery {
-            carried, sampled, ..
+            carried,
+            sampled,
+            publishers,
+            ..
         },
     ) = delivery_run(&lockstep, 1);
     assert_eq!(r["lost"], 0);
     assert_eq!(carried + sampled, 45 * 100);
-    // A robot's first tick always comes as a sample; after a tick it answered late, the
-    // next ones come as samples until it has caught up.
+    // Tick 1 is carried too; after a tick it answered late, the next ones come as samples
+    // until it has caught up, and only then does a robot get a collision service.
     let late = r["late"].as_u64().unwrap();
+    assert!(sampled <= 2 * late, "{sampled} in samples, {late} late");
     assert!(
-        (45..=45 + 2 * late).contains(&sampled),
-        "{sampled} in samples, {late} late"
+        publishers <= sampled.min(45),
+        "{publishers} collision publishers, {sampled} samples"
     );
 
     // With a window the world runs ahead, and batches go as samples.
@@ -276,11 +285,15 @@ fn lockstep_carries_every_observation_but_each_robots_first_in_its_wake_up() {
     let (
         _,
         Delivery {
-            carried, sampled, ..
+            carried,
+            sampled,
+            publishers,
+            ..
         },
     ) = delivery_run(&windowed, 16);
     assert_eq!(carried + sampled, 45 * 100);
     assert!(sampled > 45, "{sampled} in samples with a window of 16");
+    assert_eq!(publishers, 45);
     // The trace does not depend on how the observations travelled.
     assert_eq!(
         std::fs::read(lockstep.join("trace.csv")).unwrap(),

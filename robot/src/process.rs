@@ -104,7 +104,7 @@ pub fn run<E: Estimator>(
     let stop = stop_flag();
     let spec = &ctx.spec;
     let model = &spec.scenario.model;
-    let ports = RobotPorts::open(&spec.run, ctx.robot, spec.limits())?;
+    let ports = RobotPorts::open(&spec.run, ctx.robot, spec.limits(), ctx.join)?;
     let mut estimator = (!ctx.join).then(|| make(model, 1));
     let pid = std::process::id();
     let started = Instant::now();

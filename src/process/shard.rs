@@ -56,6 +56,12 @@ pub fn main(args: ShardArgs) -> ExitCode {
         args.shard,
         ports.estimates_from_boards()
     );
+    tracing::debug!(
+        "shard {}: {} collision publishers made for its {} robots",
+        args.shard,
+        ports.collision_publishers(),
+        spec.limits().shard_robots(args.shard).len()
+    );
     match result {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::from(exit::INTERRUPTED),
@@ -126,6 +132,9 @@ fn run(
     // that has answered the newest tick it was given gets the next one carried by its
     // wake-up, without a sample: it knows which tick that is.
     let mut in_step: Vec<u32> = vec![0; size];
+    // Per robot, whether its current process is the one that started with the run: one
+    // without a collision subscriber then gets tick 1 carried too (`RobotPorts`).
+    let mut first_process: Vec<bool> = vec![false; size];
     let mut carried = vec![false; size];
     let cells = spec.scenario.model.cells();
     let per_sample = spec.limits().estimates_per_sample();
@@ -200,7 +209,9 @@ fn run(
                 if dead[i] {
                     continue;
                 }
-                if ticks.len() == 1 && in_step[i] > 0 && in_step[i] + 1 == first_tick.tick {
+                let knows_tick =
+                    in_step[i] > 0 || (first_process[i] && ports.starts_unsubscribed(robot));
+                if ticks.len() == 1 && knows_tick && in_step[i] + 1 == first_tick.tick {
                     carried[i] = true;
                     delivered += u32::from(ports.carry_observation(robot, bits_by_tick[i])?);
                     delivery.carried += 1;
@@ -273,11 +284,13 @@ fn run(
                             dead[local] = false;
                             known_pid[local] = Some(m.pid);
                             in_step[local] = 0;
+                            first_process[local] = false;
                             answered[local] = newest_sent;
                             revived.push(robot);
                         }
                         Ok(()) if hello[local].is_none() => {
                             known_pid[local] = Some(m.pid);
+                            first_process[local] = true;
                             hellos += 1;
                             hello[local] = Some(*m);
                         }
@@ -286,6 +299,7 @@ fn run(
                         Ok(()) if known_pid[local] != Some(m.pid) => {
                             known_pid[local] = Some(m.pid);
                             in_step[local] = 0;
+                            first_process[local] = false;
                             answered[local] = newest_sent;
                         }
                         Ok(()) => tally.add(robot, Rejection::Duplicate, 1, 0, args.shard),
@@ -346,6 +360,7 @@ fn run(
                 }
             }
         })?;
+        ports.send_held()?;
 
         for robot in revived {
             tracing::warn!(

@@ -24,10 +24,21 @@ use crate::{Ipc, Limits, Result, err, node};
 /// itself for the tick after the newest one the robot was given. [`RobotPorts::receive`]
 /// hands out both as one stream of [`Observation`]s in tick order; a carried one has
 /// `published_ns` 0 (its shard knows when the tick went out).
+///
+/// A robot with an estimate blackboard (this project's own, in lockstep) that starts with
+/// the run opens no collision subscriber until its shard asks ([`robot_wake::SUBSCRIBE`]):
+/// its shard carries it every tick it keeps up with, its first one included, so most such
+/// robots never open one, and a swarm starts without a service and two ports per robot.
 pub struct RobotPorts {
-    _node: Node<Ipc>,
-    collision_service: Channel<[Observation]>,
-    collision: Subscriber<Ipc, [Observation], ()>,
+    node: Node<Ipc>,
+    run: String,
+    robot: u32,
+    limits: Limits,
+    /// Its collision subscriber, once it has one.
+    collision: RefCell<Option<Subscriber<Ipc, [Observation], ()>>>,
+    /// Its shard asked it to open its collision subscriber ([`robot_wake::SUBSCRIBE`]).
+    subscribe_asked: Cell<bool>,
+    wake_service: iceoryx2::service::port_factory::event::PortFactory<Ipc>,
     wake: Listener<Ipc>,
     estimates: Upstream,
     estimates_per_sample: usize,
@@ -50,23 +61,20 @@ pub struct RobotPorts {
 }
 
 impl RobotPorts {
-    /// Opens robot `robot`'s ports in run `run`.
-    pub fn open(run: &str, robot: u32, limits: Limits) -> Result<Self> {
+    /// Opens robot `robot`'s ports in run `run`; `joins` for a robot that joins a run
+    /// already going (a restarted one), whose first tick it learns from its first sample.
+    /// One that does not join gets tick 1 first.
+    pub fn open(run: &str, robot: u32, limits: Limits, joins: bool) -> Result<Self> {
         let node = node(run, &format!("robot-{robot}"))?;
-        let service = collision_service(&node, run, robot, limits)?;
-        let collision = service
-            .subscriber_builder()
-            .buffer_size(limits.downstream_channel().buffer)
-            .create()
-            .map_err(|e| err("collision subscriber", e))?;
-        let wake = event_service(
+        let wake_service = event_service(
             &node,
             &services::robot_wake(run, robot),
             limits.single_wake(),
-        )?
-        .listener_builder()
-        .create()
-        .map_err(|e| err("robot wake listener", e))?;
+        )?;
+        let wake = wake_service
+            .listener_builder()
+            .create()
+            .map_err(|e| err("robot wake listener", e))?;
         // In lockstep, a shard that trusts this robot has made its board already (shards
         // are up before their robots start); without one, it reads samples.
         let board = limits
@@ -93,10 +101,19 @@ impl RobotPorts {
             .notifier_builder()
             .create()
             .map_err(|e| err("shard wake notifier", e))?;
+        let collision = if matches!(estimates, Upstream::Board(_)) && !joins {
+            None
+        } else {
+            Some(collision_subscriber(&node, run, robot, limits)?)
+        };
         Ok(Self {
-            _node: node,
-            collision_service: service,
-            collision,
+            node,
+            run: run.to_string(),
+            robot,
+            limits,
+            collision: RefCell::new(collision),
+            subscribe_asked: Cell::new(false),
+            wake_service,
             wake,
             estimates,
             estimates_per_sample: limits.estimates_per_sample(),
@@ -104,7 +121,7 @@ impl RobotPorts {
             shard_wake,
             index_in_shard: limits.robot_event_id(robot),
             carried: RefCell::new(Vec::new()),
-            newest_tick: Cell::new(None),
+            newest_tick: Cell::new((!joins).then_some(0)),
             unplaced: Cell::new(0),
             only_carried: Cell::new(None),
             run_over: Cell::new(false),
@@ -125,16 +142,22 @@ impl RobotPorts {
                     });
                     newest = Some(tick + 1);
                 }
-                // Its shard never carries a robot's first observation.
+                // Its shard never carries the first observation of a robot that joins.
                 None => self.unplaced.set(self.unplaced.get() + 1),
             }
+        }
+        if self.subscribe_asked.take() && self.collision.borrow().is_none() {
+            let subscriber = collision_subscriber(&self.node, &self.run, self.robot, self.limits)?;
+            *self.collision.borrow_mut() = Some(subscriber);
+            self.wake_shard()?;
         }
         // A shard wakes with `READ_SAMPLES` whenever it sent samples; waits that brought
         // only carried observations (none a timeout) leave nothing to read.
         let samples = self.only_carried.take() != Some(true);
+        let collision = self.collision.borrow();
         while samples
-            && let Some(sample) = self
-                .collision
+            && let Some(subscriber) = collision.as_ref()
+            && let Some(sample) = subscriber
                 .receive()
                 .map_err(|e| err("receiving observations", e))?
         {
@@ -209,12 +232,27 @@ impl RobotPorts {
         Ok(())
     }
 
-    /// Process ids of what publishes this robot's observations: its shard's process (or, on
-    /// a robots' host, whatever stands in for it). Empty once that process has removed its
-    /// publisher; a process that died keeps its entry until its resources are cleaned up,
-    /// so the caller checks whether the process is alive.
+    /// Process ids of what sends this robot its observations: its shard's process, which
+    /// wakes it. Empty once that process has removed its notifier; a process that died
+    /// keeps its entry until its resources are cleaned up, so the caller checks whether
+    /// the process is alive.
     pub fn observation_sources(&self) -> Vec<u32> {
-        publisher_pids(&self.collision_service)
+        use iceoryx2::service::port_factory::PortFactory;
+        let mut pids = Vec::new();
+        self.wake_service
+            .dynamic_config()
+            .list_notifiers(|details| {
+                if let Ok(pid) = details.node_id.pid::<Ipc>() {
+                    pids.push(pid.value() as u32);
+                }
+                CallbackProgression::Continue
+            });
+        pids
+    }
+
+    /// Whether the robot has its collision subscriber (it opens it when its shard asks).
+    pub fn subscribed(&self) -> bool {
+        self.collision.borrow().is_some()
     }
 
     /// Whether its shard said the run is over: every tick is in and nothing more will come.
@@ -232,6 +270,10 @@ impl RobotPorts {
             match robot_wake::carried(id) {
                 Some(collided) => carried[collided as usize] += event.count,
                 None if id == robot_wake::RUN_OVER => self.run_over.set(true),
+                None if id == robot_wake::SUBSCRIBE => {
+                    self.subscribe_asked.set(true);
+                    other = true;
+                }
                 None => other = true,
             }
         })? > 0;
@@ -246,6 +288,20 @@ impl RobotPorts {
         self.only_carried.set(Some(only));
         Ok(woken)
     }
+}
+
+/// Robot `robot`'s subscriber to its observation samples.
+fn collision_subscriber(
+    node: &Node<Ipc>,
+    run: &str,
+    robot: u32,
+    limits: Limits,
+) -> Result<Subscriber<Ipc, [Observation], ()>> {
+    collision_service(node, run, robot, limits)?
+        .subscriber_builder()
+        .buffer_size(limits.downstream_channel().buffer)
+        .create()
+        .map_err(|e| err("collision subscriber", e))
 }
 
 /// Where a robot's estimates go (see `ShardPorts`' `Upstream` for why a board suffices in

@@ -1,6 +1,6 @@
 //! A shard's ports.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::time::Duration;
 
 use iceoryx2::port::listener::Listener;
@@ -30,13 +30,23 @@ pub struct ShardWake {
 /// of the shard, the collision publisher, the robot's wake-up notifier and the estimate
 /// subscriber, or in lockstep the reader of its estimate blackboard (see `Upstream`); and
 /// the batch publisher to the monitor with the monitor's wake-up notifier.
+///
+/// A robot with a board starts without a collision subscriber (see `RobotPorts`), and its
+/// shard makes that robot's collision service and publisher only when it first has samples
+/// for it. It holds them until the robot has subscribed, asking it to
+/// ([`robot_wake::SUBSCRIBE`]), and sends them then ([`ShardPorts::send_held`]).
 pub struct ShardPorts {
     _node: Node<Ipc>,
     first_robot: u32,
     bits_service: BitsService,
     bits: Subscriber<Ipc, [u8], ShardBitsHeader>,
     wake: Listener<Ipc>,
-    collision: Vec<Publisher<Ipc, [Observation], ()>>,
+    /// Per robot, its collision service and publisher, once made.
+    collision: Vec<RefCell<Option<Downstream>>>,
+    /// Per robot, observations held until it has subscribed, oldest first.
+    held: Vec<RefCell<Vec<Observation>>>,
+    /// How many robots have observations held.
+    holding: Cell<usize>,
     observations_per_sample: usize,
     robot_wake: Vec<Notifier<Ipc>>,
     estimates: Vec<Upstream>,
@@ -64,10 +74,12 @@ impl ShardPorts {
         let mut robot_wake = Vec::with_capacity(robots.len());
         let mut estimates = Vec::with_capacity(robots.len());
         for robot in robots.clone() {
-            collision.push(slice_publisher(
-                &collision_service(&node, run, robot, limits)?,
-                limits.observations_per_sample(),
-            )?);
+            let board = limits.estimates_on_board() && trusted(robot);
+            collision.push(RefCell::new(if board {
+                None
+            } else {
+                Some(Downstream::new(&node, run, robot, limits)?)
+            }));
             robot_wake.push(
                 event_service(
                     &node,
@@ -78,7 +90,7 @@ impl ShardPorts {
                 .create()
                 .map_err(|e| err("robot wake notifier", e))?,
             );
-            estimates.push(if limits.estimates_on_board() && trusted(robot) {
+            estimates.push(if board {
                 Upstream {
                     samples: None,
                     board: Some(BoardReader::new(create_board(&node, run, robot, limits)?)?),
@@ -99,6 +111,8 @@ impl ShardPorts {
             bits_service,
             bits,
             wake,
+            held: (0..collision.len()).map(|_| RefCell::default()).collect(),
+            holding: Cell::new(0),
             collision,
             observations_per_sample: limits.observations_per_sample(),
             robot_wake,
@@ -118,13 +132,82 @@ impl ShardPorts {
 
     /// Sends robot `robot` (a global index) its observations of one or more ticks, as few
     /// samples as the sample size allows; `Ok(false)` if they reached no robot process.
+    ///
+    /// To a robot that has not subscribed yet they are held, and the robot is asked to
+    /// subscribe; `Ok(false)` then if no robot process heard that.
     pub fn send_observations(&self, robot: u32, observations: &[Observation]) -> Result<bool> {
+        let i = (robot - self.first_robot) as usize;
+        let mut collision = self.collision[i].borrow_mut();
+        let down = match collision.as_mut() {
+            Some(down) => down,
+            None => collision.insert(Downstream::new(&self._node, &self.run, robot, self.limits)?),
+        };
+        let mut held = self.held[i].borrow_mut();
+        if held.is_empty() && down.subscribed() {
+            return self.send_on(down, robot, observations);
+        }
+        if held.is_empty() {
+            self.holding.set(self.holding.get() + 1);
+        }
+        held.extend_from_slice(observations);
+        if down.subscribed() {
+            let sent = self.send_on(down, robot, &held)?;
+            held.clear();
+            self.holding.set(self.holding.get() - 1);
+            return Ok(sent);
+        }
+        Ok(self.notify_robot(robot, robot_wake::SUBSCRIBE)? > 0)
+    }
+
+    /// Sends the observations held for robots that have subscribed since, and wakes them
+    /// to read them; how many robots it sent to.
+    pub fn send_held(&self) -> Result<usize> {
+        if self.holding.get() == 0 {
+            return Ok(0);
+        }
+        let mut sent = 0;
+        for (i, held) in self.held.iter().enumerate() {
+            let mut held = held.borrow_mut();
+            let collision = self.collision[i].borrow();
+            let Some(down) = collision
+                .as_ref()
+                .filter(|d| !held.is_empty() && d.subscribed())
+            else {
+                continue;
+            };
+            let robot = self.first_robot + i as u32;
+            self.send_on(down, robot, &held)?;
+            held.clear();
+            self.holding.set(self.holding.get() - 1);
+            self.notify_robot(robot, robot_wake::READ_SAMPLES)?;
+            sent += 1;
+        }
+        Ok(sent)
+    }
+
+    fn send_on(&self, down: &Downstream, robot: u32, observations: &[Observation]) -> Result<bool> {
         send_in_slices(
-            &self.collision[(robot - self.first_robot) as usize],
+            &down.publisher,
             observations,
             self.observations_per_sample,
             || format!("observations to robot {robot}"),
         )
+    }
+
+    /// How many of the shard's robots it has made a collision publisher for.
+    pub fn collision_publishers(&self) -> usize {
+        self.collision
+            .iter()
+            .filter(|c| c.borrow().is_some())
+            .count()
+    }
+
+    /// Whether robot `robot` (a global index) starts without a collision subscriber, so
+    /// that its first process gets tick 1 carried by its wake-up.
+    pub fn starts_unsubscribed(&self, robot: u32) -> bool {
+        self.estimates[(robot - self.first_robot) as usize]
+            .board
+            .is_some()
     }
 
     /// Opens the connections to every robot's collision subscriber and wake-up listener now
@@ -132,11 +215,13 @@ impl ShardPorts {
     /// not by the first ticks.
     pub fn connect_robots(&self) -> Result<()> {
         use iceoryx2::port::update_connections::UpdateConnections;
-        for (i, (publisher, notifier)) in self.collision.iter().zip(&self.robot_wake).enumerate() {
+        for (i, (collision, notifier)) in self.collision.iter().zip(&self.robot_wake).enumerate() {
             let robot = self.first_robot + i as u32;
-            publisher
-                .update_connections()
-                .map_err(|e| err(format!("connecting to robot {robot}"), e))?;
+            if let Some(down) = collision.borrow().as_ref() {
+                down.publisher
+                    .update_connections()
+                    .map_err(|e| err(format!("connecting to robot {robot}"), e))?;
+            }
             notifier
                 .update_connections()
                 .map_err(|e| err(format!("connecting to robot {robot}'s wake-up"), e))?;
@@ -148,7 +233,15 @@ impl ShardPorts {
     /// board: call it when its process died, before a new one can start. A restarted
     /// process may not get its board's writer (see `RobotPorts`), and then answers with
     /// samples; which of the two it uses, the shard reads.
+    ///
+    /// Observations held for the dead process are dropped: its successor starts at the
+    /// ticks sent after it said hello.
     pub fn accept_samples_from(&mut self, robot: u32) -> Result<()> {
+        let held = self.held[(robot - self.first_robot) as usize].get_mut();
+        if !held.is_empty() {
+            held.clear();
+            self.holding.set(self.holding.get() - 1);
+        }
         let upstream = &mut self.estimates[(robot - self.first_robot) as usize];
         if upstream.samples.is_none() {
             upstream.samples = Some(estimate_subscriber(
@@ -166,9 +259,15 @@ impl ShardPorts {
         self.board_reads.get()
     }
 
-    /// Wakes robot `robot` (a global index) to read its observation samples.
+    /// Wakes robot `robot` (a global index) to read its observation samples (unless they
+    /// are held until it subscribes: it has been asked to, then).
     pub fn wake_robot(&self, robot: u32) -> Result<()> {
-        self.notify_robot(robot, robot_wake::READ_SAMPLES)?;
+        if self.held[(robot - self.first_robot) as usize]
+            .borrow()
+            .is_empty()
+        {
+            self.notify_robot(robot, robot_wake::READ_SAMPLES)?;
+        }
         Ok(())
     }
 
@@ -261,6 +360,26 @@ impl ShardPorts {
         })?;
         woke.timed_out = woken == 0;
         Ok(())
+    }
+}
+
+/// A robot's collision service and the shard's publisher on it.
+struct Downstream {
+    service: Channel<[Observation]>,
+    publisher: Publisher<Ipc, [Observation], ()>,
+}
+
+impl Downstream {
+    fn new(node: &Node<Ipc>, run: &str, robot: u32, limits: Limits) -> Result<Self> {
+        let service = collision_service(node, run, robot, limits)?;
+        let publisher = slice_publisher(&service, limits.observations_per_sample())?;
+        Ok(Self { service, publisher })
+    }
+
+    /// Whether the robot's subscriber is there.
+    fn subscribed(&self) -> bool {
+        use iceoryx2::service::port_factory::PortFactory;
+        self.service.dynamic_config().number_of_subscribers() > 0
     }
 }
 

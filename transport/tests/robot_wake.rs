@@ -37,16 +37,22 @@ struct Pair {
 }
 
 impl Pair {
+    /// A windowed run's pair, whose robot joins (it learns its first tick from a sample).
     fn new(name: &str) -> Self {
-        Self::with(name, LIMITS, true)
+        Self::joining(name, LIMITS, true, true)
     }
 
     /// A pair of a run with `limits`, whose shard trusts its robot or not.
     fn with(name: &str, limits: Limits, trusted: bool) -> Self {
+        Self::joining(name, limits, trusted, true)
+    }
+
+    /// A pair whose robot `joins` the run late or starts with it (then its first tick is 1).
+    fn joining(name: &str, limits: Limits, trusted: bool, joins: bool) -> Self {
         swarm_transport::quiet_iceoryx_log();
         let run = format!("t{}{name}", std::process::id());
         let shard = ShardPorts::create(&run, 0, limits, |_| trusted).expect("shard ports");
-        let robot = RobotPorts::open(&run, 0, limits).expect("robot ports");
+        let robot = RobotPorts::open(&run, 0, limits, joins).expect("robot ports");
         Self {
             run,
             shard: Some(shard),
@@ -256,4 +262,77 @@ fn a_robot_its_shard_does_not_trust_or_a_window_answers_with_samples() {
         assert_eq!(drained(&pair), vec![vec![1], vec![2]], "{name}");
         assert_eq!(pair.shard().estimates_from_boards(), 0, "{name}");
     }
+}
+
+#[test]
+fn a_board_robot_that_starts_with_the_run_gets_tick_1_carried_and_opens_no_subscriber() {
+    let pair = Pair::joining("first", LOCKSTEP, true, false);
+    assert!(pair.shard().starts_unsubscribed(0));
+    assert!(!pair.robot().subscribed());
+    assert!(pair.shard().carry_observation(0, 1).unwrap());
+    assert_eq!(pair.wake_and_receive(), vec![(1, 1, 0)]);
+    assert!(pair.shard().carry_observation(0, 0).unwrap());
+    assert_eq!(pair.wake_and_receive(), vec![(2, 0, 0)]);
+    assert!(!pair.robot().subscribed());
+    assert_eq!(pair.unplaced(), 0);
+    // What wakes it is its shard, which it can tell is alive without a collision service.
+    assert_eq!(pair.robot().observation_sources(), vec![std::process::id()]);
+    // A robot that joins or answers with samples subscribes at once.
+    for (name, limits, trusted, joins) in [
+        ("eager-joins", LOCKSTEP, true, true),
+        ("eager-untrusted", LOCKSTEP, false, false),
+        ("eager-window", LIMITS, true, false),
+    ] {
+        let pair = Pair::joining(name, limits, trusted, joins);
+        assert!(pair.robot().subscribed(), "{name}");
+        assert_eq!(
+            pair.shard().starts_unsubscribed(0),
+            trusted && limits.window == 1
+        );
+    }
+}
+
+#[test]
+fn samples_for_a_robot_without_a_subscriber_are_held_until_it_subscribes_then_come_in_order() {
+    let pair = Pair::joining("held", LOCKSTEP, true, false);
+    let (shard, robot) = (pair.shard(), pair.robot());
+    assert!(shard.carry_observation(0, 0).unwrap());
+    assert_eq!(pair.wake_and_receive(), vec![(1, 0, 0)]);
+    // It fell behind: ticks 2 and 3 go as samples, which wait for its subscriber.
+    assert!(shard.send_observations(0, &[observation(2, 1)]).unwrap());
+    shard.wake_robot(0).unwrap();
+    assert!(shard.send_observations(0, &[observation(3, 0)]).unwrap());
+    assert_eq!(shard.send_held().unwrap(), 0, "nothing to send to yet");
+    // The wake-up asks it to subscribe; it does and wakes its shard.
+    assert_eq!(pair.wake_and_receive(), vec![]);
+    assert!(robot.subscribed());
+    let mut woke = swarm_transport::ShardWake::default();
+    shard.wait(WAIT, &mut woke).unwrap();
+    assert_eq!(woke.robots, vec![0]);
+    assert_eq!(shard.send_held().unwrap(), 1);
+    assert_eq!(pair.wake_and_receive(), vec![(2, 1, 1_002), (3, 0, 1_003)]);
+    // From then on samples go straight to it, and carried ones follow them in order.
+    pair.send_sample(4, 1);
+    assert_eq!(pair.wake_and_receive(), vec![(4, 1, 1_004)]);
+    assert!(shard.carry_observation(0, 1).unwrap());
+    assert_eq!(pair.wake_and_receive(), vec![(5, 1, 0)]);
+    assert_eq!(pair.unplaced(), 0);
+}
+
+#[test]
+fn observations_held_for_a_robot_whose_process_died_are_not_sent_to_its_successor() {
+    let mut pair = Pair::joining("successor", LOCKSTEP, true, false);
+    assert!(
+        pair.shard()
+            .send_observations(0, &[observation(2, 1)])
+            .unwrap()
+    );
+    pair.robot.take();
+    pair.shard.as_mut().unwrap().accept_samples_from(0).unwrap();
+    let successor = RobotPorts::open(&pair.run, 0, LOCKSTEP, true).unwrap();
+    pair.robot = Some(successor);
+    assert!(pair.robot().subscribed());
+    assert_eq!(pair.shard().send_held().unwrap(), 0);
+    pair.send_sample(7, 0);
+    assert_eq!(pair.wake_and_receive(), vec![(7, 0, 1_007)]);
 }

@@ -117,6 +117,13 @@ pub mod robot_wake {
     /// gone), so that its exit does not take the CPU from robots still answering; a robot
     /// that leaves at once may ignore it.
     pub const RUN_OVER: usize = 3;
+    /// Open your subscriber on `robot/<i>/collision` and wake your shard: it holds
+    /// observation samples for you. Only this project's own robots in lockstep hear it:
+    /// they start without that subscriber, because their shard carries every tick they
+    /// keep up with in the wake-up (their first, tick 1, too), and a subscriber per robot
+    /// was a fifth of a swarm's start-up. A shard raises it when such a robot fell behind
+    /// (or joined late) and sends the samples once the subscriber is there.
+    pub const SUBSCRIBE: usize = 4;
 
     /// The event id that carries the next tick's observation `collided` (0 or 1).
     pub const fn next_tick(collided: u8) -> usize {

@@ -85,23 +85,21 @@ struct Scaled {
 
 /// The row of the iceoryx2 event floor ([`swarm_transport::floor`]).
 const EVENT_FLOOR_ROW: &str = "iceoryx2 events only (floor)";
-/// The row of the event floor whose robots hold a runtime robot's four lockstep ports (an
-/// observation subscriber that nothing is sent on, the estimate written on a blackboard of
-/// its own before it answers) and run the runtime's filter on the bit each wake-up carries:
+/// The row of the event floor whose robots hold a runtime robot's three lockstep ports (its
+/// wake-up listener, its shard's notifier, and the estimate written on a blackboard of its
+/// own before it answers) and run the runtime's filter on the bit each wake-up carries:
 /// a runtime robot's ports, path and science with none of the runtime around them (no
 /// spec, deadlines, answer checks, stand-ins, batches, world model or monitor). So the most
 /// the runtime's lockstep can reach, and the least its start-up can cost.
 const FILTER_FLOOR_ROW: &str = "iceoryx2 events + board + filter";
 
 /// The event floors of the bench, each with the options of `swarm event-floor` it runs with
-/// (`--estimate-blackboard --observation-port` alone, the same floor without the filter,
-/// measures by hand what the filter adds).
+/// (`--estimate-blackboard` alone, the same floor without the filter, measures by hand what
+/// the filter adds; `--observation-port` adds the collision subscriber a runtime robot held
+/// in lockstep until it opened one only when its shard asks).
 const FLOORS: [(&str, &[&str]); 2] = [
     (EVENT_FLOOR_ROW, &[]),
-    (
-        FILTER_FLOOR_ROW,
-        &["--estimate-blackboard", "--observation-port", "--filter"],
-    ),
+    (FILTER_FLOOR_ROW, &["--estimate-blackboard", "--filter"]),
 ];
 
 /// The bounds of the lockstep rows at `n` robots over `ticks`: the event floors and the
