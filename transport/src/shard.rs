@@ -43,8 +43,12 @@ pub struct ShardPorts {
     wake: Listener<Ipc>,
     /// Per robot, its collision service and publisher, once made.
     collision: Vec<RefCell<Option<Downstream>>>,
-    /// Per robot, observations held until it has subscribed, oldest first.
+    /// Per robot, observations held until it has subscribed, oldest first: at most
+    /// `hold_at_most`, the newest.
     held: Vec<RefCell<Vec<Observation>>>,
+    /// What a robot's subscriber buffer takes: a robot that stays behind longer would lose
+    /// the rest in its channel anyway, and its shard holds no more than that for it.
+    hold_at_most: usize,
     /// How many robots have observations held.
     holding: Cell<usize>,
     observations_per_sample: usize,
@@ -113,6 +117,7 @@ impl ShardPorts {
             wake,
             held: (0..collision.len()).map(|_| RefCell::default()).collect(),
             holding: Cell::new(0),
+            hold_at_most: limits.downstream_channel().buffer * limits.observations_per_sample(),
             collision,
             observations_per_sample: limits.observations_per_sample(),
             robot_wake,
@@ -133,8 +138,9 @@ impl ShardPorts {
     /// Sends robot `robot` (a global index) its observations of one or more ticks, as few
     /// samples as the sample size allows; `Ok(false)` if they reached no robot process.
     ///
-    /// To a robot that has not subscribed yet they are held, and the robot is asked to
-    /// subscribe; `Ok(false)` then if no robot process heard that.
+    /// To a robot that has not subscribed yet they are held (the newest that its
+    /// subscriber's buffer would take), and the robot is asked to subscribe; `Ok(false)`
+    /// then if no robot process heard that.
     pub fn send_observations(&self, robot: u32, observations: &[Observation]) -> Result<bool> {
         let i = (robot - self.first_robot) as usize;
         let mut collision = self.collision[i].borrow_mut();
@@ -150,6 +156,8 @@ impl ShardPorts {
             self.holding.set(self.holding.get() + 1);
         }
         held.extend_from_slice(observations);
+        let dropped = held.len().saturating_sub(self.hold_at_most);
+        held.drain(..dropped);
         if down.subscribed() {
             let sent = self.send_on(down, robot, &held)?;
             held.clear();

@@ -336,3 +336,27 @@ fn observations_held_for_a_robot_whose_process_died_are_not_sent_to_its_successo
     pair.send_sample(7, 0);
     assert_eq!(pair.wake_and_receive(), vec![(7, 0, 1_007)]);
 }
+
+#[test]
+fn a_robot_that_stays_behind_is_held_only_the_newest_ticks_its_buffer_would_take() {
+    let pair = Pair::joining("held-newest", LOCKSTEP, true, false);
+    let (shard, robot) = (pair.shard(), pair.robot());
+    // A robot stopped for a long time: its shard does not keep every tick for it.
+    for tick in 1..=1_000 {
+        assert!(
+            shard
+                .send_observations(0, &[observation(tick, (tick % 2) as u8)])
+                .unwrap()
+        );
+    }
+    assert_eq!(pair.wake_and_receive(), vec![]);
+    assert!(robot.subscribed());
+    let mut woke = swarm_transport::ShardWake::default();
+    shard.wait(WAIT, &mut woke).unwrap();
+    assert_eq!(shard.send_held().unwrap(), 1);
+    // Lockstep: a buffer of two samples of one tick each, the newest two.
+    assert_eq!(
+        pair.wake_and_receive(),
+        vec![(999, 1, 1_999), (1_000, 0, 2_000)]
+    );
+}
