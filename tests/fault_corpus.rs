@@ -208,8 +208,12 @@ fn clean_removes_and_counts_every_file_of_a_run_whose_every_process_was_sigkille
         everyone.len() >= 49,
         "launcher, world, monitor, shard, spawner and 45 robots"
     );
-    for pid in &everyone {
-        unsafe { libc::kill(*pid as i32, libc::SIGKILL) };
+    // Stopped first, so that no robot sees its shard die and cleans up after itself
+    // before its own SIGKILL arrives.
+    for signal in [libc::SIGSTOP, libc::SIGKILL] {
+        for pid in &everyone {
+            unsafe { libc::kill(*pid as i32, signal) };
+        }
     }
     launcher.wait().unwrap();
     let start = Instant::now();

@@ -132,9 +132,6 @@ fn run(
     // that has answered the newest tick it was given gets the next one carried by its
     // wake-up, without a sample: it knows which tick that is.
     let mut in_step: Vec<u32> = vec![0; size];
-    // Per robot, whether its current process is the one that started with the run: one
-    // without a collision subscriber then gets tick 1 carried too (`RobotPorts`).
-    let mut first_process: Vec<bool> = vec![false; size];
     let mut carried = vec![false; size];
     let cells = spec.scenario.model.cells();
     let per_sample = spec.limits().estimates_per_sample();
@@ -209,8 +206,12 @@ fn run(
                 if dead[i] {
                     continue;
                 }
-                let knows_tick =
-                    in_step[i] > 0 || (first_process[i] && ports.starts_unsubscribed(robot));
+                // The process whose hello came first started with the run: one without a
+                // collision subscriber knows its first tick is 1 (`RobotPorts`).
+                let knows_tick = in_step[i] > 0
+                    || (ports.starts_unsubscribed(robot)
+                        && known_pid[i]
+                            .is_some_and(|pid| hello[i].as_ref().is_some_and(|h| h.pid == pid)));
                 if ticks.len() == 1 && knows_tick && in_step[i] + 1 == first_tick.tick {
                     carried[i] = true;
                     delivered += u32::from(ports.carry_observation(robot, bits_by_tick[i])?);
@@ -284,13 +285,11 @@ fn run(
                             dead[local] = false;
                             known_pid[local] = Some(m.pid);
                             in_step[local] = 0;
-                            first_process[local] = false;
                             answered[local] = newest_sent;
                             revived.push(robot);
                         }
                         Ok(()) if hello[local].is_none() => {
                             known_pid[local] = Some(m.pid);
-                            first_process[local] = true;
                             hellos += 1;
                             hello[local] = Some(*m);
                         }
@@ -299,7 +298,6 @@ fn run(
                         Ok(()) if known_pid[local] != Some(m.pid) => {
                             known_pid[local] = Some(m.pid);
                             in_step[local] = 0;
-                            first_process[local] = false;
                             answered[local] = newest_sent;
                         }
                         Ok(()) => tally.add(robot, Rejection::Duplicate, 1, 0, args.shard),

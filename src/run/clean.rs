@@ -15,29 +15,31 @@ const STALE_AFTER: Duration = Duration::from_secs(30);
 /// Removes the shared memory of earlier runs none of whose processes is alive; with
 /// `settled`, only of runs none of whose files changed in the last [`STALE_AFTER`] (so a
 /// launcher never removes another launcher's run while it starts). Returns each run removed
-/// with how many files it had.
-pub fn remove_stale_runs(settled: bool) -> Vec<(String, usize)> {
+/// with how many files it had, and how many runs it kept.
+pub fn remove_stale_runs(settled: bool) -> (Vec<(String, usize)>, usize) {
     let mut removed = Vec::new();
+    let mut kept = 0;
     for run in cleanup::runs_with_files() {
         if settled
             && cleanup::last_change(&run)
                 .and_then(|t| t.elapsed().ok())
                 .is_some_and(|age| age < STALE_AFTER)
         {
+            kept += 1;
             continue;
         }
-        if let Ok(n) = cleanup::remove_run(&run) {
-            removed.push((run, n));
+        match cleanup::remove_run(&run) {
+            Ok(n) => removed.push((run, n)),
+            Err(_) => kept += 1,
         }
     }
-    removed
+    (removed, kept)
 }
 
 /// `swarm clean [--dry-run]`.
 pub fn clean(args: CleanArgs) -> ExitCode {
-    let runs = cleanup::runs_with_files();
     if args.dry_run {
-        for run in &runs {
+        for run in &cleanup::runs_with_files() {
             let nodes = cleanup::count_nodes(run).unwrap_or_default();
             let verdict = if nodes.alive > 0 {
                 "alive, would be kept"
@@ -46,25 +48,21 @@ pub fn clean(args: CleanArgs) -> ExitCode {
             };
             say!(
                 "run {run}: {} files, {} live and {} dead nodes: {verdict}",
-                cleanup::run_files(run)
-                    .iter()
-                    .map(|p| cleanup::files_under(p))
-                    .sum::<usize>(),
+                cleanup::file_count(run),
                 nodes.alive,
                 nodes.dead
             );
         }
         return ExitCode::SUCCESS;
     }
-    let removed = remove_stale_runs(false);
+    let (removed, kept) = remove_stale_runs(false);
     for (run, n) in &removed {
         say!("run {run}: removed {n} files");
     }
     say!(
-        "removed {} files of {} runs; {} runs kept",
+        "removed {} files of {} runs; {kept} runs kept",
         removed.iter().map(|(_, n)| n).sum::<usize>(),
         removed.len(),
-        runs.len() - removed.len()
     );
     ExitCode::SUCCESS
 }

@@ -52,7 +52,7 @@ pub fn run_site(spec: &RunSpec, spec_path: &Path, options: &Options, site: Site)
         tracing::error!("{e}");
         return ExitCode::FAILURE;
     }
-    for (run, n) in crate::run::clean::remove_stale_runs(true) {
+    for (run, n) in crate::run::clean::remove_stale_runs(true).0 {
         tracing::info!("removed {n} stale shared-memory files of run {run}");
     }
     let stop = StopFlag::install();

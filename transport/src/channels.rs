@@ -186,6 +186,22 @@ pub(crate) fn publisher_pids<
     pids
 }
 
+/// Process ids of the nodes with a notifier on event service `service`; as for
+/// [`publisher_pids`], a dead process keeps its entry until it is cleaned up.
+pub(crate) fn notifier_pids(
+    service: &iceoryx2::service::port_factory::event::PortFactory<Ipc>,
+) -> Vec<u32> {
+    use iceoryx2::service::port_factory::PortFactory;
+    let mut pids = Vec::new();
+    service.dynamic_config().list_notifiers(|details| {
+        if let Ok(pid) = details.node_id.pid::<Ipc>() {
+            pids.push(pid.value() as u32);
+        }
+        CallbackProgression::Continue
+    });
+    pids
+}
+
 /// A publisher of slices of up to `max_len` items.
 pub(crate) fn slice_publisher<T: std::fmt::Debug + ZeroCopySend>(
     factory: &Channel<[T]>,

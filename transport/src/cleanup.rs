@@ -106,6 +106,12 @@ pub fn remove_run(run: &str) -> Result<usize> {
     Ok(removed)
 }
 
+/// How many files (anything but a directory) `run` has left, counted inside its
+/// directories.
+pub fn file_count(run: &str) -> usize {
+    run_files(run).iter().map(|p| files_under(p)).sum()
+}
+
 /// How many files (anything but a directory) `path` is or holds; 0 if it is gone.
 pub fn files_under(path: &Path) -> usize {
     match std::fs::symlink_metadata(path) {

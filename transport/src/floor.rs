@@ -37,6 +37,7 @@ use iceoryx2::port::notifier::Notifier;
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
+use swarm_wire::settings::robot_wake;
 use swarm_wire::{EstimateMsg, Observation};
 
 use crate::board::{self, Board, BoardReader, BoardWriter};
@@ -306,8 +307,8 @@ fn robot_main(run: &str, robot: u32, first: u32, legs: Legs, work: Option<Work>)
         for _ in 0..woken {
             answered += 1;
             match &mut step {
-                // The waker's ids are `1 + bit`.
-                Some(step) => estimate = step(answered, last_id == 2),
+                // The waker's ids carry the bit as the runtime's do.
+                Some(step) => estimate = step(answered, robot_wake::carried(last_id) == Some(1)),
                 None => estimate.tick = answered,
             }
             if let Some(board) = &board {
@@ -640,7 +641,7 @@ impl<'a> Fanout<'a> {
                     .map_err(|e| err("sending an observation", e))?;
             }
             link.notifier
-                .notify_with_custom_event_id(EventId::new(1 + usize::from(collided)))
+                .notify_with_custom_event_id(EventId::new(robot_wake::next_tick(collided)))
                 .map_err(|e| err("waking a robot", e))?;
         }
         self.gather(tick, format_args!("tick {tick}"))

@@ -237,17 +237,7 @@ impl RobotPorts {
     /// keeps its entry until its resources are cleaned up, so the caller checks whether
     /// the process is alive.
     pub fn observation_sources(&self) -> Vec<u32> {
-        use iceoryx2::service::port_factory::PortFactory;
-        let mut pids = Vec::new();
-        self.wake_service
-            .dynamic_config()
-            .list_notifiers(|details| {
-                if let Ok(pid) = details.node_id.pid::<Ipc>() {
-                    pids.push(pid.value() as u32);
-                }
-                CallbackProgression::Continue
-            });
-        pids
+        notifier_pids(&self.wake_service)
     }
 
     /// Whether the robot has its collision subscriber (it opens it when its shard asks).

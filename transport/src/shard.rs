@@ -79,10 +79,11 @@ impl ShardPorts {
         let mut estimates = Vec::with_capacity(robots.len());
         for robot in robots.clone() {
             let board = limits.estimates_on_board() && trusted(robot);
+            // Any other robot subscribes before its hello, and nothing is sent to it before.
             collision.push(RefCell::new(if board {
                 None
             } else {
-                Some(Downstream::new(&node, run, robot, limits)?)
+                Some(Downstream::new(&node, run, robot, limits, true)?)
             }));
             robot_wake.push(
                 event_service(
@@ -146,7 +147,13 @@ impl ShardPorts {
         let mut collision = self.collision[i].borrow_mut();
         let down = match collision.as_mut() {
             Some(down) => down,
-            None => collision.insert(Downstream::new(&self._node, &self.run, robot, self.limits)?),
+            None => collision.insert(Downstream::new(
+                &self._node,
+                &self.run,
+                robot,
+                self.limits,
+                false,
+            )?),
         };
         let mut held = self.held[i].borrow_mut();
         if held.is_empty() && down.subscribed() {
@@ -176,13 +183,16 @@ impl ShardPorts {
         let mut sent = 0;
         for (i, held) in self.held.iter().enumerate() {
             let mut held = held.borrow_mut();
-            let collision = self.collision[i].borrow();
-            let Some(down) = collision
-                .as_ref()
-                .filter(|d| !held.is_empty() && d.subscribed())
-            else {
+            if held.is_empty() {
+                continue;
+            }
+            let mut collision = self.collision[i].borrow_mut();
+            let Some(down) = collision.as_mut() else {
                 continue;
             };
+            if !down.subscribed() {
+                continue;
+            }
             let robot = self.first_robot + i as u32;
             self.send_on(down, robot, &held)?;
             held.clear();
@@ -375,19 +385,34 @@ impl ShardPorts {
 struct Downstream {
     service: Channel<[Observation]>,
     publisher: Publisher<Ipc, [Observation], ()>,
+    /// The robot has subscribed: a process of it that replaces this one subscribes before
+    /// its hello (`RobotPorts`), so this stays true.
+    subscribed: bool,
 }
 
 impl Downstream {
-    fn new(node: &Node<Ipc>, run: &str, robot: u32, limits: Limits) -> Result<Self> {
+    fn new(
+        node: &Node<Ipc>,
+        run: &str,
+        robot: u32,
+        limits: Limits,
+        subscribed: bool,
+    ) -> Result<Self> {
         let service = collision_service(node, run, robot, limits)?;
         let publisher = slice_publisher(&service, limits.observations_per_sample())?;
-        Ok(Self { service, publisher })
+        Ok(Self {
+            service,
+            publisher,
+            subscribed,
+        })
     }
 
-    /// Whether the robot's subscriber is there.
-    fn subscribed(&self) -> bool {
+    /// Whether the robot's subscriber is there (looked up in shared memory until it is).
+    fn subscribed(&mut self) -> bool {
         use iceoryx2::service::port_factory::PortFactory;
-        self.service.dynamic_config().number_of_subscribers() > 0
+        self.subscribed =
+            self.subscribed || self.service.dynamic_config().number_of_subscribers() > 0;
+        self.subscribed
     }
 }
 
