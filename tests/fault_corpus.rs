@@ -282,6 +282,42 @@ fn sighup_from_a_closed_terminal_ends_a_run_like_sigterm() {
 }
 
 #[test]
+fn sigterm_to_every_process_of_a_run_at_once_ends_it_as_interrupted_with_no_robot_reported_lost() {
+    // What `pkill swarm` or a service manager stopping its control group does: the
+    // launcher first, then every other process, all within a moment.
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "all_terminated");
+    let launcher = launch(&["run", "--ticks", "1000000"], &out);
+    let _reap_launcher = KillOnDrop(launcher.id());
+    wait_until_ticking(&out);
+    let run = run_id_of(&out);
+    let children = processes_of_run(&out);
+    assert!(
+        children.len() >= 49,
+        "world, monitor, shard, spawner and 45 robots"
+    );
+    unsafe { libc::kill(launcher.id() as i32, libc::SIGTERM) };
+    for pid in &children {
+        unsafe { libc::kill(*pid as i32, libc::SIGTERM) };
+    }
+    let (code, stderr) = finish(launcher, Duration::from_secs(60), "swarm run");
+    assert_eq!(code, Some(143), "{stderr}");
+    assert!(
+        !stderr.contains("the run goes on") && !stderr.contains("that robot"),
+        "robots stopped with the run were reported lost one by one:\n{stderr}"
+    );
+    let r = report(&out);
+    assert_eq!(r["complete"], false);
+    assert!(r["failure"].as_str().unwrap().contains("signal 15"), "{r}");
+    assert!(
+        children.iter().all(|p| !alive(*p)),
+        "a process outlived the run"
+    );
+    assert!(shm_files_of(&run).is_empty());
+}
+
+#[test]
 fn a_closed_stdout_and_stderr_change_neither_the_run_nor_its_exit_code() {
     let _serial = one_at_a_time();
     let tmp = tempfile::tempdir().unwrap();

@@ -720,19 +720,22 @@ impl Supervisor {
                 life.all_exited();
                 break;
             }
-            let mut events: Vec<Event> = self
-                .reap()
-                .into_iter()
-                .map(|(role, status, pid)| Event::Exited {
-                    role,
-                    pid,
-                    success: status.success(),
-                    how: describe(status),
-                })
-                .collect();
-            if let Some(signal) = self.stop.signal() {
-                events.push(Event::Signal(signal));
-            } else if events.is_empty() {
+            // A stop signal goes first: when the whole run was signalled at once (`pkill
+            // swarm`, a service manager stopping its control group), the robots that died
+            // of it are part of the stop, not robots lost from a run that goes on.
+            let mut events: Vec<Event> =
+                self.stop.signal().map(Event::Signal).into_iter().collect();
+            events.extend(
+                self.reap()
+                    .into_iter()
+                    .map(|(role, status, pid)| Event::Exited {
+                        role,
+                        pid,
+                        success: status.success(),
+                        how: describe(status),
+                    }),
+            );
+            if events.is_empty() {
                 let wait = Duration::from_millis(50);
                 events.push(match self.status.recv_timeout(wait) {
                     Ok((role, status)) => Event::Status(role, status),

@@ -41,7 +41,7 @@ impl MonitorPorts {
             .publisher_builder()
             .create()
             .map_err(|e| err("progress publisher", e))?;
-        let world_wake = event_service(&node, &services::world_wake(run), limits.single_wake())?
+        let world_wake = event_service(&node, &services::world_wake(run), limits.world_wake())?
             .notifier_builder()
             .create()
             .map_err(|e| err("world wake notifier", e))?;

@@ -69,7 +69,7 @@ impl RobotPorts {
         let wake_service = event_service(
             &node,
             &services::robot_wake(run, robot),
-            limits.single_wake(),
+            limits.robot_wake(),
         )?;
         let wake = wake_service
             .listener_builder()

@@ -89,7 +89,7 @@ impl ShardPorts {
                 event_service(
                     &node,
                     &services::robot_wake(run, robot),
-                    limits.single_wake(),
+                    limits.robot_wake(),
                 )?
                 .notifier_builder()
                 .create()

@@ -45,7 +45,7 @@ impl WorldPorts {
             .subscriber_builder()
             .create()
             .map_err(|e| err("progress subscriber", e))?;
-        let wake = event_service(&node, &services::world_wake(run), limits.single_wake())?
+        let wake = event_service(&node, &services::world_wake(run), limits.world_wake())?
             .listener_builder()
             .create()
             .map_err(|e| err("world wake listener", e))?;

@@ -94,9 +94,13 @@ impl EventSettings {
     }
 }
 
-/// Largest event id of the wake-ups whose notifiers name no id (iceoryx2's default, which
-/// every such service keeps; a notifier that names none raises id 0).
-pub const UNNAMED_EVENT_ID_MAX: usize = 255;
+/// The one event id of the wake-ups whose notifiers name none (`notify()` raises id 0):
+/// `world/wake` and `monitor/wake`.
+///
+/// An event service's largest id is not free: a listener's every drain resets one counter
+/// per id, each an atomic swap on memory that is cold after a context switch. At
+/// iceoryx2's default of 255, that was 256 swaps over 2 KiB per wake-up of every robot.
+pub const UNNAMED_EVENT_ID: usize = 0;
 
 /// The event ids a shard raises on `robot/<i>/wake`. A wake-up either says "read your
 /// observation samples", or is itself the observation of the tick after the newest one the
@@ -124,6 +128,8 @@ pub mod robot_wake {
     /// was a fifth of a swarm's start-up. A shard raises it when such a robot fell behind
     /// (or joined late) and sends the samples once the subscriber is there.
     pub const SUBSCRIBE: usize = 4;
+    /// The largest of these ids, the largest `robot/<i>/wake` supports.
+    pub const LARGEST: usize = SUBSCRIBE;
 
     /// The event id that carries the next tick's observation `collided` (0 or 1).
     pub const fn next_tick(collided: u8) -> usize {
@@ -217,16 +223,21 @@ impl Limits {
         }
     }
 
-    /// `robot/<i>/wake` and `world/wake`: one notifier (the shard; the monitor).
-    pub fn single_wake(&self) -> EventSettings {
-        EventSettings::to_one_listener(1, UNNAMED_EVENT_ID_MAX)
+    /// `robot/<i>/wake`: one notifier (the shard), the ids of [`robot_wake`].
+    pub fn robot_wake(&self) -> EventSettings {
+        EventSettings::to_one_listener(1, robot_wake::LARGEST)
+    }
+
+    /// `world/wake`: one notifier (the monitor), which names no id.
+    pub fn world_wake(&self) -> EventSettings {
+        EventSettings::to_one_listener(1, UNNAMED_EVENT_ID)
     }
 
     /// `monitor/wake`: every shard (or a gateway standing in for remote ones) and the world
     /// notify it.
     pub fn monitor_wake(&self) -> EventSettings {
         let shards = self.shards() as usize;
-        EventSettings::to_one_listener(shards + 2, UNNAMED_EVENT_ID_MAX)
+        EventSettings::to_one_listener(shards + 2, UNNAMED_EVENT_ID)
     }
 
     /// `shard/<k>/wake`: each robot of the shard notifies with its index in the shard
