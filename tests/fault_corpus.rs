@@ -317,6 +317,69 @@ fn sigterm_to_every_process_of_a_run_at_once_ends_it_as_interrupted_with_no_robo
     assert!(shm_files_of(&run).is_empty());
 }
 
+/// `swarm run ARGS` with a `/dev/shm` of its own of `size` (a tmpfs in a mount namespace,
+/// as a container has); `None` where mount namespaces are not allowed.
+fn run_with_shm_of(size: &str, args: &[&str]) -> Option<std::process::Output> {
+    let allowed = std::process::Command::new("unshare")
+        .args(["-m", "true"])
+        .status()
+        .is_ok_and(|s| s.success());
+    if !allowed {
+        eprintln!("SKIPPED: unshare -m is not allowed here");
+        return None;
+    }
+    let script = format!("mount -t tmpfs -o size={size} tmpfs /dev/shm && exec \"$0\" \"$@\"");
+    let output = std::process::Command::new("unshare")
+        .args(["-m", "sh", "-c", &script])
+        .arg(swarm_bin())
+        .args(args)
+        .env_remove("RUST_LOG")
+        .output()
+        .unwrap();
+    Some(output)
+}
+
+#[test]
+fn a_dev_shm_too_small_for_the_swarm_is_refused_before_anything_starts_and_one_that_fills_up_is_named()
+ {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    // 45 robots take about 1.8 MiB; at least 1.5 MiB by the launcher's bound.
+    let out = out_dir(&tmp, "shm_tiny");
+    let out_arg = out.to_str().unwrap();
+    let Some(refused) = run_with_shm_of("1M", &["run", "--quiet", "--out", out_arg]) else {
+        return;
+    };
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert_eq!(refused.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("at least 1.5 MiB of /dev/shm")
+            && stderr.contains("1.0 MiB free of 1.0 MiB")
+            && stderr.contains("--shm-size"),
+        "{stderr}"
+    );
+    assert!(
+        !out.exists() || std::fs::read_dir(&out).unwrap().next().is_none(),
+        "a refused run wrote to its --out"
+    );
+    // Room for the bound but not for the swarm: the run fails as it starts and says why.
+    let out = out_dir(&tmp, "shm_small");
+    let out_arg = out.to_str().unwrap();
+    let failed = run_with_shm_of("1600K", &["run", "--quiet", "--out", out_arg]).unwrap();
+    let stderr = String::from_utf8_lossy(&failed.stderr);
+    assert_eq!(failed.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("/dev/shm is nearly full"), "{stderr}");
+    let r = report(&out);
+    assert_eq!(r["complete"], false);
+    assert!(
+        r["failure"]
+            .as_str()
+            .unwrap()
+            .contains("/dev/shm is nearly full"),
+        "{r}"
+    );
+}
+
 #[test]
 fn a_closed_stdout_and_stderr_change_neither_the_run_nor_its_exit_code() {
     let _serial = one_at_a_time();

@@ -70,6 +70,22 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
                 args.robots, args.connect
             )
         })?;
+    // The same checks as a local run's, for this host's share: refused here, before
+    // anything is started, rather than failing half-way.
+    let robots_here = share.robots.last - share.robots.first + 1;
+    let shards_here = share.shards.last - share.shards.first + 1;
+    crate::run::machine::raise_open_file_limit();
+    crate::run::machine::check_open_files(served.shard_size)?;
+    crate::run::machine::check_machine_limits(
+        robots_here,
+        served.shard_size,
+        u64::from(robots_here) + u64::from(shards_here) + 2,
+    )?;
+    crate::run::machine::check_shm(
+        &format!("--robots {}", args.robots),
+        robots_here,
+        served.window,
+    )?;
     let dir = tempfile::Builder::new()
         .prefix(&format!("swarm-host-{run}-{}-", args.name))
         .tempdir()

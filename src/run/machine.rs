@@ -12,6 +12,23 @@ pub const MAPS_PER_ROBOT_IN_SHARD: u64 = 10;
 /// Memory a robot costs the machine: its own PSS plus its share of its shard's segments.
 pub const BYTES_PER_ROBOT: u64 = 3 << 20;
 
+/// Shared memory a robot's services take in `/dev/shm` at least, whatever the window:
+/// 36.5–39.5 KiB were measured per robot of lockstep runs of 45 to 5,000 robots, so a run
+/// refused for this could not have started.
+pub const SHM_BYTES_PER_ROBOT: u64 = 34 << 10;
+
+/// Shared memory each tick of the window adds per robot at least, up to
+/// [`SHM_WINDOW_TICKS_COUNTED`] (its buffers and the samples in them): measured 79 KiB per
+/// robot at W = 64, 145 KiB at 256 and 180 KiB at 1,024.
+pub const SHM_BYTES_PER_ROBOT_AND_WINDOW_TICK: u64 = 256;
+
+/// Window ticks counted in [`SHM_BYTES_PER_ROBOT_AND_WINDOW_TICK`]: beyond, a sample holds
+/// up to 64 ticks and the buffers grow slowly.
+pub const SHM_WINDOW_TICKS_COUNTED: u64 = 256;
+
+/// Where iceoryx2 keeps a run's files and segments.
+const SHM_DIR: &str = "/dev/shm";
+
 /// Largest default shard: beyond this a shard's per-wake scan of its robots gets long.
 pub const MAX_DEFAULT_SHARD: u32 = 500;
 
@@ -115,6 +132,62 @@ pub fn check_machine_limits(robots: u32, shard_size: u32, processes: u64) -> Res
     Ok(())
 }
 
+/// The least `/dev/shm` a run of `robots` robot processes on this host at window `window`
+/// takes: `robots × (34 KiB + 256 B × min(window, 256))`.
+pub fn shm_bytes_at_least(robots: u32, window: u32) -> u64 {
+    let window = u64::from(window).min(SHM_WINDOW_TICKS_COUNTED);
+    u64::from(robots) * (SHM_BYTES_PER_ROBOT + SHM_BYTES_PER_ROBOT_AND_WINDOW_TICK * window)
+}
+
+/// Free and total bytes of the file system at `/dev/shm`.
+pub fn shm_space() -> Option<(u64, u64)> {
+    let fs = rustix::fs::statvfs(SHM_DIR).ok()?;
+    Some((
+        fs.f_bavail.saturating_mul(fs.f_frsize),
+        fs.f_blocks.saturating_mul(fs.f_frsize),
+    ))
+}
+
+/// How to get a larger `/dev/shm`.
+const SHM_LARGER: &str = "`mount -o remount,size=2G /dev/shm`, or `docker run --shm-size=2g`";
+
+/// Checks that `/dev/shm` has room for `robots` robot processes at window `window` (a
+/// container's is often 64 MiB); the error, which starts with `what` (the flag that asks
+/// for the robots), says how much there is and how to get more.
+pub fn check_shm(what: &str, robots: u32, window: u32) -> Result<(), String> {
+    let needed = shm_bytes_at_least(robots, window);
+    match shm_space() {
+        Some((free, total)) if needed > free => Err(format!(
+            "{what}: the run's shared memory takes at least {} of /dev/shm at \
+             --window {window}, and /dev/shm has {} free of {} (make it larger: {SHM_LARGER}; \
+             or run fewer robots or a smaller --window)",
+            mib(needed),
+            mib(free),
+            mib(total)
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// What to add to the failure of a run when `/dev/shm` is nearly full (less than a tenth
+/// or 4 MiB free), as it is once iceoryx2 could not create a segment there: the error
+/// iceoryx2 gives then names the service it could not open, not the lack of room.
+pub fn shm_full_note() -> Option<String> {
+    let (free, total) = shm_space()?;
+    (total > 0 && free < (total / 10).max(4 << 20)).then(|| {
+        format!(
+            " (/dev/shm is nearly full, {} free of {}: make it larger, {SHM_LARGER})",
+            mib(free),
+            mib(total)
+        )
+    })
+}
+
+/// `bytes` in MiB with one decimal.
+fn mib(bytes: u64) -> String {
+    format!("{:.1} MiB", bytes as f64 / f64::from(1 << 20))
+}
+
 /// Tasks (threads) of the processes of user `uid`, as RLIMIT_NPROC counts them.
 fn tasks_of_user(uid: u32) -> u64 {
     let Ok(all) = procfs::process::all_processes() else {
@@ -184,6 +257,18 @@ mod tests {
         assert_eq!(default_shard_size(1024), 48);
         // Never zero, however low the limit.
         assert_eq!(default_shard_size(64), 1);
+    }
+
+    #[test]
+    fn shared_memory_needed_grows_with_robots_and_window_and_stays_under_what_was_measured() {
+        // Measured per robot: 37 KiB in lockstep, 79 KiB at W = 64, 145 KiB at 256, 180 KiB
+        // at 1,024; the bound is below each.
+        let kib = |w| shm_bytes_at_least(1, w) >> 10;
+        assert_eq!(kib(1), 34);
+        assert_eq!(kib(64), 50);
+        assert_eq!(kib(256), 98);
+        assert_eq!(kib(1024), 98);
+        assert_eq!(shm_bytes_at_least(1000, 1), 1000 * (34 << 10) + 1000 * 256);
     }
 
     #[test]

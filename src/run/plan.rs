@@ -157,6 +157,16 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         machine::check_open_files(shard_size)?;
         let shards = u64::from(robots.div_ceil(shard_size));
         machine::check_machine_limits(robots, shard_size, u64::from(robots) + shards + 2)?;
+        let remote: u32 = args
+            .remote_robots
+            .iter()
+            .map(|r| r.last - r.first + 1)
+            .sum();
+        machine::check_shm(
+            &format!("--robots {robots}"),
+            robots.saturating_sub(remote),
+            args.window,
+        )?;
     }
     let (scenario_motion, ticks) = (scenario.motion.clone(), scenario.ticks);
     let spec = RunSpec {

@@ -753,7 +753,13 @@ impl Supervisor {
                 }
             }
         }
-        let outcome = life.outcome().cloned().unwrap_or(Outcome::Completed);
+        let mut outcome = life.outcome().cloned().unwrap_or(Outcome::Completed);
+        // Looked at before the run's files are removed, which frees the room again.
+        if let (Outcome::Failed(why), Some(note)) =
+            (&mut outcome, crate::run::machine::shm_full_note())
+        {
+            why.push_str(&note);
+        }
         let last_tick = life.last_tick();
         self.bar.finish_and_clear();
         self.shut_down();

@@ -550,7 +550,9 @@ pub fn run(args: BenchArgs) -> ExitCode {
                     n,
                     shard_size,
                     u64::from(n) + u64::from(n.div_ceil(shard_size)) + 2,
-                )
+                )?;
+                let window = windows.iter().copied().max().unwrap_or(1);
+                crate::run::machine::check_shm(&format!("--window {window}"), n, window)
             });
         if let Err(e) = fits {
             return bad(format!("--robots {}: N = {n}: {e}", args.robots));
