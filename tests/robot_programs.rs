@@ -91,3 +91,61 @@ fn a_killed_external_robot_is_lost_like_a_built_in_one_and_rejoins_when_restarte
         assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
     }
 }
+
+#[test]
+fn what_a_robot_program_leaves_running_outside_the_run_group_is_stopped_with_the_run() {
+    // Robots 0..4 start a daemon of their own (`setsid`: out of the run's process group,
+    // which the launcher signals) and then run the SDK example; robots 5..9 start one and
+    // exit at once, so theirs is orphaned long before the run ends.
+    let tmp = tempfile::tempdir().unwrap();
+    let pids = tmp.path().join("daemon_pids");
+    let script = tmp.path().join("with_daemon.sh");
+    std::fs::write(
+        &script,
+        format!(
+            "setsid sh -c 'echo $$ >> \"$0\"; exec sleep 300' {} </dev/null >/dev/null 2>&1 &\n\
+             sleep 0.1\n\
+             [ \"$1\" = exit ] && exit 3\n\
+             exec {}\n",
+            pids.display(),
+            own_robot().display()
+        ),
+    )
+    .unwrap();
+    let out = out_dir(&tmp, "daemons");
+    let running = format!("0..4=sh {}", script.display());
+    let exiting = format!("5..9=sh {} exit", script.display());
+    run_ok(&[
+        "run",
+        "--robot-cmd",
+        &running,
+        "--robot-cmd",
+        &exiting,
+        "--ticks",
+        "100",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    let daemons: Vec<i32> = std::fs::read_to_string(&pids)
+        .unwrap()
+        .lines()
+        .map(|l| l.trim().parse().unwrap())
+        .collect();
+    assert_eq!(daemons.len(), 10, "every robot program started its daemon");
+    let alive: Vec<i32> = daemons
+        .iter()
+        .copied()
+        .filter(|&p| std::path::Path::new(&format!("/proc/{p}")).exists())
+        .filter(|&p| {
+            std::fs::read_to_string(format!("/proc/{p}/stat"))
+                .is_ok_and(|s| s.rsplit(')').next().is_some_and(|t| !t.starts_with(" Z")))
+        })
+        .collect();
+    for &p in &alive {
+        unsafe { libc::kill(p, libc::SIGKILL) };
+    }
+    assert!(alive.is_empty(), "daemons outlived the run: {alive:?}");
+}

@@ -546,6 +546,63 @@ impl Supervisor {
         }
     }
 
+    /// Ends every process left that the launcher did not start itself: what a robot program
+    /// left behind outside the run's process group (a `setsid` child, a daemon), which no
+    /// signal to the group reaches. The launcher is the child subreaper of everything it
+    /// started, so such a process is its child once the process that forked it is gone;
+    /// SIGTERM, then SIGKILL after the stop grace, until none is left (a stray's own
+    /// children become the launcher's as it dies).
+    fn end_strays(&mut self) {
+        let me = std::process::id() as i32;
+        let strays = || -> Vec<i32> {
+            procfs::process::all_processes()
+                .map(|all| {
+                    all.flatten()
+                        .filter_map(|p| p.stat().ok())
+                        .filter(|s| s.ppid == me && s.state != 'Z')
+                        .map(|s| s.pid)
+                        .collect()
+                })
+                .unwrap_or_default()
+        };
+        let mut left = strays();
+        if left.is_empty() {
+            return;
+        }
+        tracing::warn!(
+            "{} processes that robot programs started outside the run's process group are \
+             still running; stopping them",
+            left.len()
+        );
+        let started = Instant::now();
+        let mut signalled = std::collections::HashSet::new();
+        let mut killing = false;
+        while !left.is_empty() {
+            let elapsed = started.elapsed();
+            if elapsed > self.options.stop_grace * 2 + Duration::from_secs(1) {
+                tracing::warn!("{} of them could not be stopped", left.len());
+                return;
+            }
+            if !killing && elapsed > self.options.stop_grace {
+                killing = true;
+                signalled.clear();
+            }
+            for pid in left.iter().filter_map(|&p| Pid::from_raw(p)) {
+                if signalled.insert(pid) {
+                    if killing {
+                        let _ = process::kill_process(pid, Signal::KILL);
+                    } else {
+                        let _ = process::kill_process(pid, Signal::TERM);
+                        let _ = process::kill_process(pid, Signal::CONT);
+                    }
+                }
+            }
+            std::thread::sleep(Duration::from_millis(10));
+            self.reap();
+            left = strays();
+        }
+    }
+
     /// Starts robot `robot` again. Its dead process still holds its place in its one-to-one
     /// services, so that place is released first (iceoryx2's dead-node clean-up); the new
     /// process joins at the first tick it is sent.
@@ -766,6 +823,7 @@ impl Supervisor {
         if let Some(spawner) = self.spawner.take() {
             spawner.finish();
         }
+        self.end_strays();
         // The readers end at the children's EOF; then every status line is in the channel,
         // and those written while the run was stopping still count (the monitor's `done`,
         // the robots' host coming or going).
