@@ -31,6 +31,7 @@ mod commands;
 mod exit;
 mod output;
 mod process;
+mod repeated;
 mod run;
 mod signals;
 

@@ -149,3 +149,38 @@ fn what_a_robot_program_leaves_running_outside_the_run_group_is_stopped_with_the
     }
     assert!(alive.is_empty(), "daemons outlived the run: {alive:?}");
 }
+
+#[test]
+fn a_robot_program_that_fails_for_every_robot_names_ten_and_counts_the_rest() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "all_fail");
+    let output = swarm()
+        .args([
+            "run",
+            "--robot-cmd",
+            "false",
+            "--ticks",
+            "50",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    let lines = |needle: &str| stderr.lines().filter(|l| l.contains(needle)).count();
+    assert_eq!(lines("the run goes on"), 10, "{stderr}");
+    assert_eq!(lines(" is gone from tick "), 10, "{stderr}");
+    assert!(
+        stderr.contains("and 35 more robots ended or were restarted"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("shard 0: and 35 more of its robots are gone"),
+        "{stderr}"
+    );
+    // Counted, not dropped: the report still lists every robot lost.
+    let r = report(&out);
+    assert_eq!(r["missing_robots"].as_array().unwrap().len(), 45, "{r}");
+    assert_eq!(r["lost"], 45 * 50);
+}

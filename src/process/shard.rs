@@ -16,6 +16,7 @@ use swarm_wire::{
 use super::{POLL, Watch, emit, load};
 use crate::cli::ShardArgs;
 use crate::exit::{self, fail};
+use crate::repeated::RepeatedWarning;
 use crate::signals::StopFlag;
 
 /// `swarm shard --spec FILE --shard K`.
@@ -42,9 +43,25 @@ pub fn main(args: ShardArgs) -> ExitCode {
     emit(&Status::Ready);
     let mut tally = Tally::default();
     let mut delivery = Delivery::default();
-    let result = run(&mut ports, &args, &spec, &stop, &mut tally, &mut delivery);
+    let mut gone = RepeatedWarning::default();
+    let result = run(
+        &mut ports,
+        &args,
+        &spec,
+        &stop,
+        (&mut tally, &mut gone),
+        &mut delivery,
+    );
     // Whatever ended the run, the launcher learns what was rejected.
     tally.emit();
+    if gone.unnamed() > 0 {
+        tracing::warn!(
+            "shard {}: and {} more of its robots are gone (the first {} are named above)",
+            args.shard,
+            gone.unnamed(),
+            crate::repeated::NAMED
+        );
+    }
     tracing::debug!(
         "shard {}: {} observations carried by wake-ups, {} in samples",
         args.shard,
@@ -101,7 +118,7 @@ fn run(
     args: &ShardArgs,
     spec: &RunSpec,
     stop: &StopFlag,
-    tally: &mut Tally,
+    (tally, gone): (&mut Tally, &mut RepeatedWarning),
     delivery: &mut Delivery,
 ) -> Result<bool, swarm_transport::Error> {
     let robots = spec.limits().shard_robots(args.shard);
@@ -155,10 +172,12 @@ fn run(
                 if dead[local] {
                     late[local] = None;
                 }
-                tracing::warn!(
-                    "shard {}: robot {robot} is gone from tick {next_tick} on",
-                    args.shard
-                );
+                if gone.give() {
+                    tracing::warn!(
+                        "shard {}: robot {robot} is gone from tick {next_tick} on",
+                        args.shard
+                    );
+                }
                 if hello[local].is_none() {
                     hello[local] = Some(EstimateMsg::missing(robot, HELLO_TICK));
                     hellos += 1;

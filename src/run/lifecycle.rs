@@ -7,6 +7,8 @@ use std::time::Duration;
 
 use swarm_wire::control::Status;
 
+use crate::repeated::RepeatedWarning;
+
 /// Restarts of one robot before it is left dead (a robot that crashes at once would
 /// otherwise be restarted forever).
 pub const MAX_RESTARTS: u32 = 3;
@@ -130,6 +132,9 @@ pub struct Lifecycle {
     shares: Vec<(String, Option<String>)>,
     last_tick: u32,
     outcome: Option<Outcome>,
+    /// Warnings about robots that ended or were restarted: a robot program that fails for
+    /// every robot must not give one per robot.
+    robot_warnings: RepeatedWarning,
 }
 
 impl Lifecycle {
@@ -160,6 +165,7 @@ impl Lifecycle {
             shares: shares.iter().map(|r| (r.clone(), None)).collect(),
             last_tick: 0,
             outcome: None,
+            robot_warnings: RepeatedWarning::default(),
         }
     }
 
@@ -183,6 +189,19 @@ impl Lifecycle {
     /// The last tick the lead reported complete.
     pub fn last_tick(&self) -> u32 {
         self.last_tick
+    }
+
+    /// Warnings about robots that ended or were restarted that were counted, not given
+    /// (beyond the first [`crate::repeated::NAMED`]).
+    pub fn unnamed_robot_warnings(&self) -> u32 {
+        self.robot_warnings.unnamed()
+    }
+
+    /// `warning`, unless enough robots were named already.
+    fn robot_warning(&mut self, warning: String, actions: &mut Vec<Action>) {
+        if self.robot_warnings.give() {
+            actions.push(Action::Warn(warning));
+        }
     }
 
     /// Restarts of robot `robot` so far.
@@ -245,9 +264,12 @@ impl Lifecycle {
                 ..
             } if self.phase == Phase::Connecting => {
                 actions.push(Action::ReportDeadRobot { robot, pid });
-                actions.push(Action::Warn(format!(
-                    "robot {robot} ended before it said hello; the run goes on and its estimates count as lost"
-                )));
+                self.robot_warning(
+                    format!(
+                        "robot {robot} ended before it said hello; the run goes on and its estimates count as lost"
+                    ),
+                    &mut actions,
+                );
             }
             Event::Exited { success: true, .. } => {}
             // After the lead is done (every tick in, the report written) no process's end
@@ -265,17 +287,19 @@ impl Lifecycle {
                 let restarts = self.restarts.entry(robot).or_default();
                 if self.restart_robots && *restarts < MAX_RESTARTS {
                     *restarts += 1;
-                    actions.push(Action::Warn(format!(
-                        "robot {robot} {how}; starting it again (restart {restarts})"
-                    )));
-                    actions.push(Action::RestartRobot {
-                        robot,
-                        restart: *restarts,
-                    });
+                    let restart = *restarts;
+                    self.robot_warning(
+                        format!("robot {robot} {how}; starting it again (restart {restart})"),
+                        &mut actions,
+                    );
+                    actions.push(Action::RestartRobot { robot, restart });
                 } else {
-                    actions.push(Action::Warn(format!(
-                        "robot {robot} {how}; the run goes on and its estimates count as lost"
-                    )));
+                    self.robot_warning(
+                        format!(
+                            "robot {robot} {how}; the run goes on and its estimates count as lost"
+                        ),
+                        &mut actions,
+                    );
                 }
             }
             Event::Exited { role, how, .. } => {
@@ -444,6 +468,35 @@ mod tests {
         );
         assert!(l.on(exited(4), secs(3)).is_empty());
         assert_eq!(l.outcome(), None);
+    }
+
+    #[test]
+    fn every_dead_robot_is_reported_to_its_shard_but_only_the_first_ten_are_warned_about() {
+        let mut l = life(false);
+        let mut dead = 0;
+        let mut warned = 0;
+        for robot in 0..45 {
+            let actions = l.on(
+                Event::Exited {
+                    role: Role::Robot(robot),
+                    pid: 100 + robot as i32,
+                    success: false,
+                    how: "exited with code 1".into(),
+                },
+                secs(1),
+            );
+            dead += actions
+                .iter()
+                .filter(|a| matches!(a, Action::ReportDeadRobot { .. }))
+                .count();
+            warned += actions
+                .iter()
+                .filter(|a| matches!(a, Action::Warn(_)))
+                .count();
+        }
+        assert_eq!((dead, warned), (45, 10));
+        assert_eq!(l.unnamed_robot_warnings(), 35);
+        assert!(l.outcome().is_none(), "dead robots do not end the run");
     }
 
     #[test]

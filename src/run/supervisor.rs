@@ -835,6 +835,14 @@ impl Supervisor {
                 self.apply(action);
             }
         }
+        let unnamed = life.unnamed_robot_warnings();
+        if unnamed > 0 {
+            tracing::warn!(
+                "and {unnamed} more robots ended or were restarted (the first {} are named \
+                 above; report.json lists every robot lost)",
+                crate::repeated::NAMED
+            );
+        }
         let lead_done = life.lead_done();
         let run = &self.spec.run;
         if let Err(e) = cleanup::remove_run(run) {
