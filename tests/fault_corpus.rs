@@ -92,6 +92,55 @@ fn launch(args: &[&str], out: &Path) -> Child {
         .unwrap()
 }
 
+/// A default run of a million ticks, ticking: its launcher (killed if the test ends
+/// early), its output, its run id and every process it started.
+struct TickingRun {
+    launcher: Child,
+    _reap_launcher: KillOnDrop,
+    out: PathBuf,
+    run: String,
+    children: Vec<u32>,
+}
+
+fn ticking_run(tmp: &tempfile::TempDir, name: &str) -> TickingRun {
+    let out = out_dir(tmp, name);
+    let launcher = launch(&["run", "--ticks", "1000000"], &out);
+    let reap = KillOnDrop(launcher.id());
+    wait_until_ticking(&out);
+    let run = run_id_of(&out);
+    let children = processes_of_run(&out);
+    TickingRun {
+        launcher,
+        _reap_launcher: reap,
+        out,
+        run,
+        children,
+    }
+}
+
+/// Waits for `run`'s launcher, stopped by `signal`: its exit code is `128 + signal`, the
+/// report is partial and names the signal, and no process or shared memory is left.
+/// Returns the launcher's stderr.
+fn assert_ended_by_signal(run: TickingRun, signal: i32) -> String {
+    let (code, stderr) = finish(run.launcher, Duration::from_secs(60), "swarm run");
+    assert_eq!(code, Some(128 + signal), "{stderr}");
+    let r = report(&run.out);
+    assert_eq!(r["complete"], false);
+    assert!(
+        r["failure"]
+            .as_str()
+            .unwrap()
+            .contains(&format!("signal {signal}")),
+        "{r}"
+    );
+    assert!(
+        run.children.iter().all(|p| !alive(*p)),
+        "a process outlived the run"
+    );
+    assert!(shm_files_of(&run.run).is_empty());
+    stderr
+}
+
 #[test]
 fn changing_the_scenario_file_while_a_run_starts_changes_nothing_in_it() {
     let _serial = one_at_a_time();
@@ -197,12 +246,13 @@ fn shm_file_count(run: &str) -> usize {
 fn clean_removes_and_counts_every_file_of_a_run_whose_every_process_was_sigkilled() {
     let _serial = one_at_a_time();
     let tmp = tempfile::tempdir().unwrap();
-    let out = out_dir(&tmp, "all_killed");
-    let mut launcher = launch(&["run", "--ticks", "1000000"], &out);
-    let _reap_launcher = KillOnDrop(launcher.id());
-    wait_until_ticking(&out);
-    let run = run_id_of(&out);
-    let mut everyone = processes_of_run(&out);
+    let TickingRun {
+        mut launcher,
+        _reap_launcher,
+        out,
+        run,
+        children: mut everyone,
+    } = ticking_run(&tmp, "all_killed");
     everyone.push(launcher.id());
     assert!(
         everyone.len() >= 49,
@@ -260,25 +310,12 @@ fn clean_removes_and_counts_every_file_of_a_run_whose_every_process_was_sigkille
 fn sighup_from_a_closed_terminal_ends_a_run_like_sigterm() {
     let _serial = one_at_a_time();
     let tmp = tempfile::tempdir().unwrap();
-    let out = out_dir(&tmp, "hup");
-    let launcher = launch(&["run", "--ticks", "1000000"], &out);
-    let _reap_launcher = KillOnDrop(launcher.id());
-    wait_until_ticking(&out);
-    let run = run_id_of(&out);
-    let children = processes_of_run(&out);
-    assert!(children.len() >= 45);
-    unsafe { libc::kill(launcher.id() as i32, libc::SIGHUP) };
-    let (code, stderr) = finish(launcher, Duration::from_secs(60), "swarm run");
-    assert_eq!(code, Some(129), "{stderr}");
-    let r = report(&out);
-    assert_eq!(r["complete"], false);
-    assert!(r["failure"].as_str().unwrap().contains("signal 1"), "{r}");
+    let run = ticking_run(&tmp, "hup");
+    assert!(run.children.len() >= 45);
+    unsafe { libc::kill(run.launcher.id() as i32, libc::SIGHUP) };
+    let out = run.out.clone();
+    assert_ended_by_signal(run, libc::SIGHUP);
     assert!(out.join("processes.json").exists());
-    assert!(
-        children.iter().all(|p| !alive(*p)),
-        "a process outlived the run"
-    );
-    assert!(shm_files_of(&run).is_empty());
 }
 
 #[test]
@@ -287,34 +324,20 @@ fn sigterm_to_every_process_of_a_run_at_once_ends_it_as_interrupted_with_no_robo
     // launcher first, then every other process, all within a moment.
     let _serial = one_at_a_time();
     let tmp = tempfile::tempdir().unwrap();
-    let out = out_dir(&tmp, "all_terminated");
-    let launcher = launch(&["run", "--ticks", "1000000"], &out);
-    let _reap_launcher = KillOnDrop(launcher.id());
-    wait_until_ticking(&out);
-    let run = run_id_of(&out);
-    let children = processes_of_run(&out);
+    let run = ticking_run(&tmp, "all_terminated");
     assert!(
-        children.len() >= 49,
+        run.children.len() >= 49,
         "world, monitor, shard, spawner and 45 robots"
     );
-    unsafe { libc::kill(launcher.id() as i32, libc::SIGTERM) };
-    for pid in &children {
+    unsafe { libc::kill(run.launcher.id() as i32, libc::SIGTERM) };
+    for pid in &run.children {
         unsafe { libc::kill(*pid as i32, libc::SIGTERM) };
     }
-    let (code, stderr) = finish(launcher, Duration::from_secs(60), "swarm run");
-    assert_eq!(code, Some(143), "{stderr}");
+    let stderr = assert_ended_by_signal(run, libc::SIGTERM);
     assert!(
         !stderr.contains("the run goes on") && !stderr.contains("that robot"),
         "robots stopped with the run were reported lost one by one:\n{stderr}"
     );
-    let r = report(&out);
-    assert_eq!(r["complete"], false);
-    assert!(r["failure"].as_str().unwrap().contains("signal 15"), "{r}");
-    assert!(
-        children.iter().all(|p| !alive(*p)),
-        "a process outlived the run"
-    );
-    assert!(shm_files_of(&run).is_empty());
 }
 
 /// `swarm run ARGS` with a `/dev/shm` of its own of `size` (a tmpfs in a mount namespace,

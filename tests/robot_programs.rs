@@ -129,25 +129,17 @@ fn what_a_robot_program_leaves_running_outside_the_run_group_is_stopped_with_the
     ]);
     let r = report(&out);
     assert_eq!(r["complete"], true);
-    let daemons: Vec<i32> = std::fs::read_to_string(&pids)
+    let daemons: Vec<u32> = std::fs::read_to_string(&pids)
         .unwrap()
         .lines()
         .map(|l| l.trim().parse().unwrap())
         .collect();
     assert_eq!(daemons.len(), 10, "every robot program started its daemon");
-    let alive: Vec<i32> = daemons
-        .iter()
-        .copied()
-        .filter(|&p| std::path::Path::new(&format!("/proc/{p}")).exists())
-        .filter(|&p| {
-            std::fs::read_to_string(format!("/proc/{p}/stat"))
-                .is_ok_and(|s| s.rsplit(')').next().is_some_and(|t| !t.starts_with(" Z")))
-        })
-        .collect();
-    for &p in &alive {
-        unsafe { libc::kill(p, libc::SIGKILL) };
+    let left: Vec<u32> = daemons.into_iter().filter(|&p| alive(p)).collect();
+    for &p in &left {
+        unsafe { libc::kill(p as i32, libc::SIGKILL) };
     }
-    assert!(alive.is_empty(), "daemons outlived the run: {alive:?}");
+    assert!(left.is_empty(), "daemons outlived the run: {left:?}");
 }
 
 #[test]

@@ -72,8 +72,7 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
         })?;
     // The same checks as a local run's, for this host's share: refused here, before
     // anything is started, rather than failing half-way.
-    let robots_here = share.robots.last - share.robots.first + 1;
-    let shards_here = share.shards.last - share.shards.first + 1;
+    let (robots_here, shards_here) = (share.robots.len(), share.shards.len());
     crate::run::machine::raise_open_file_limit();
     crate::run::machine::check_open_files(served.shard_size)?;
     crate::run::machine::check_machine_limits(

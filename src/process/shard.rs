@@ -49,7 +49,8 @@ pub fn main(args: ShardArgs) -> ExitCode {
         &args,
         &spec,
         &stop,
-        (&mut tally, &mut gone),
+        &mut tally,
+        &mut gone,
         &mut delivery,
     );
     // Whatever ended the run, the launcher learns what was rejected.
@@ -118,7 +119,8 @@ fn run(
     args: &ShardArgs,
     spec: &RunSpec,
     stop: &StopFlag,
-    (tally, gone): (&mut Tally, &mut RepeatedWarning),
+    tally: &mut Tally,
+    gone: &mut RepeatedWarning,
     delivery: &mut Delivery,
 ) -> Result<bool, swarm_transport::Error> {
     let robots = spec.limits().shard_robots(args.shard);
@@ -229,8 +231,8 @@ fn run(
                 // collision subscriber knows its first tick is 1 (`RobotPorts`).
                 let knows_tick = in_step[i] > 0
                     || (ports.starts_unsubscribed(robot)
-                        && known_pid[i]
-                            .is_some_and(|pid| hello[i].as_ref().is_some_and(|h| h.pid == pid)));
+                        && known_pid[i].is_some()
+                        && known_pid[i] == hello[i].as_ref().map(|h| h.pid));
                 if ticks.len() == 1 && knows_tick && in_step[i] + 1 == first_tick.tick {
                     carried[i] = true;
                     delivered += u32::from(ports.carry_observation(robot, bits_by_tick[i])?);

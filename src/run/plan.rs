@@ -157,11 +157,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         machine::check_open_files(shard_size)?;
         let shards = u64::from(robots.div_ceil(shard_size));
         machine::check_machine_limits(robots, shard_size, u64::from(robots) + shards + 2)?;
-        let remote: u32 = args
-            .remote_robots
-            .iter()
-            .map(|r| r.last - r.first + 1)
-            .sum();
+        let remote: u32 = args.remote_robots.iter().map(IndexRange::len).sum();
         machine::check_shm(
             &format!("--robots {robots}"),
             robots.saturating_sub(remote),

@@ -575,26 +575,20 @@ impl Supervisor {
             left.len()
         );
         let started = Instant::now();
-        let mut signalled = std::collections::HashSet::new();
-        let mut killing = false;
+        // Each is asked once to stop; past the grace, whatever is left is killed.
+        let mut asked = std::collections::HashSet::new();
         while !left.is_empty() {
             let elapsed = started.elapsed();
             if elapsed > self.options.stop_grace * 2 + Duration::from_secs(1) {
                 tracing::warn!("{} of them could not be stopped", left.len());
                 return;
             }
-            if !killing && elapsed > self.options.stop_grace {
-                killing = true;
-                signalled.clear();
-            }
             for pid in left.iter().filter_map(|&p| Pid::from_raw(p)) {
-                if signalled.insert(pid) {
-                    if killing {
-                        let _ = process::kill_process(pid, Signal::KILL);
-                    } else {
-                        let _ = process::kill_process(pid, Signal::TERM);
-                        let _ = process::kill_process(pid, Signal::CONT);
-                    }
+                if elapsed > self.options.stop_grace {
+                    let _ = process::kill_process(pid, Signal::KILL);
+                } else if asked.insert(pid) {
+                    let _ = process::kill_process(pid, Signal::TERM);
+                    let _ = process::kill_process(pid, Signal::CONT);
                 }
             }
             std::thread::sleep(Duration::from_millis(10));
