@@ -143,7 +143,8 @@ fn what_a_robot_program_leaves_running_outside_the_run_group_is_stopped_with_the
 }
 
 #[test]
-fn a_robot_program_that_fails_for_every_robot_names_ten_and_counts_the_rest() {
+fn a_robot_program_that_fails_for_every_robot_ends_the_run_at_once_naming_ten_and_counting_the_rest()
+ {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "all_fail");
     let output = swarm()
@@ -160,19 +161,30 @@ fn a_robot_program_that_fails_for_every_robot_names_ten_and_counts_the_rest() {
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&output.stderr);
+    // Nothing is left to localize: the run fails instead of ticking on stand-ins.
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains(
+            "every robot's process has ended, so nothing is left to localize (the first: robot "
+        ),
+        "{stderr}"
+    );
     let lines = |needle: &str| stderr.lines().filter(|l| l.contains(needle)).count();
+    // 44 robots leave a run that goes on, the 45th ends it: 10 named, 34 counted.
     assert_eq!(lines("the run goes on"), 10, "{stderr}");
-    assert_eq!(lines(" is gone from tick "), 10, "{stderr}");
     assert!(
-        stderr.contains("and 35 more robots ended or were restarted"),
+        stderr.contains("and 34 more robots ended or were restarted"),
         "{stderr}"
     );
-    assert!(
-        stderr.contains("shard 0: and 35 more of its robots are gone"),
-        "{stderr}"
-    );
-    // Counted, not dropped: the report still lists every robot lost.
+    // The shards, stopped as the run ends, name at most ten too.
+    assert!(lines(" is gone from tick ") <= 10, "{stderr}");
     let r = report(&out);
-    assert_eq!(r["missing_robots"].as_array().unwrap().len(), 45, "{r}");
-    assert_eq!(r["lost"], 45 * 50);
+    assert_eq!(r["complete"], false, "{r}");
+    assert!(
+        r["failure"]
+            .as_str()
+            .is_some_and(|f| f.starts_with("every robot's process has ended")),
+        "{r}"
+    );
+    assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
 }

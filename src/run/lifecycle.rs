@@ -2,7 +2,7 @@
 //! what happened ([`Event`]: a child ended, a status line, a signal, time passing) and says
 //! what to do ([`Action`]), until the run has an [`Outcome`]. The supervisor does the I/O.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::time::Duration;
 
 use swarm_wire::control::Status;
@@ -135,6 +135,12 @@ pub struct Lifecycle {
     /// Warnings about robots that ended or were restarted: a robot program that fails for
     /// every robot must not give one per robot.
     robot_warnings: RepeatedWarning,
+    /// How many robots the run has, when this launcher starts every one of them.
+    every_robot_here: Option<u32>,
+    /// Robots whose process ended and will not be started again.
+    gone: HashSet<u32>,
+    /// How the first of them ended.
+    first_gone: Option<String>,
 }
 
 impl Lifecycle {
@@ -166,6 +172,40 @@ impl Lifecycle {
             last_tick: 0,
             outcome: None,
             robot_warnings: RepeatedWarning::default(),
+            every_robot_here: None,
+            gone: HashSet::new(),
+            first_gone: None,
+        }
+    }
+
+    /// This launcher starts all `robots` robots of the run (none is on another host): once
+    /// every one of them has ended for good (dead, not restarted, before the run is done),
+    /// the run fails instead of going on with nothing to localize. A robot program that
+    /// cannot start at all then ends the run at once, with exit 1 and the first robot's
+    /// end in the failure, instead of a whole run of stand-ins and a report of lost
+    /// estimates.
+    pub fn with_every_robot_here(mut self, robots: u32) -> Self {
+        self.every_robot_here = Some(robots);
+        self
+    }
+
+    /// Robot `robot` ended for good (`how`: "robot 3 exited with code 1"): the run goes
+    /// on without it, unless it was the last one left.
+    fn robot_gone(&mut self, robot: u32, how: String, actions: &mut Vec<Action>) {
+        self.gone.insert(robot);
+        let first = self.first_gone.get_or_insert_with(|| how.clone()).clone();
+        let last_left = self
+            .every_robot_here
+            .is_some_and(|robots| robots > 0 && self.gone.len() as u32 >= robots);
+        if last_left && !self.lead_done() {
+            self.outcome.get_or_insert(Outcome::Failed(format!(
+                "every robot's process has ended, so nothing is left to localize (the first: {first})"
+            )));
+        } else {
+            self.robot_warning(
+                format!("{how}; the run goes on and its estimates count as lost"),
+                actions,
+            );
         }
     }
 
@@ -264,12 +304,8 @@ impl Lifecycle {
                 ..
             } if self.phase == Phase::Connecting => {
                 actions.push(Action::ReportDeadRobot { robot, pid });
-                self.robot_warning(
-                    format!(
-                        "robot {robot} ended before it said hello; the run goes on and its estimates count as lost"
-                    ),
-                    &mut actions,
-                );
+                let how = format!("robot {robot} ended before it said hello");
+                self.robot_gone(robot, how, &mut actions);
             }
             Event::Exited { success: true, .. } => {}
             // After the lead is done (every tick in, the report written) no process's end
@@ -294,12 +330,7 @@ impl Lifecycle {
                     );
                     actions.push(Action::RestartRobot { robot, restart });
                 } else {
-                    self.robot_warning(
-                        format!(
-                            "robot {robot} {how}; the run goes on and its estimates count as lost"
-                        ),
-                        &mut actions,
-                    );
+                    self.robot_gone(robot, format!("robot {robot} {how}"), &mut actions);
                 }
             }
             Event::Exited { role, how, .. } => {
@@ -497,6 +528,78 @@ mod tests {
         assert_eq!((dead, warned), (45, 10));
         assert_eq!(l.unnamed_robot_warnings(), 35);
         assert!(l.outcome().is_none(), "dead robots do not end the run");
+    }
+
+    #[test]
+    fn a_run_whose_every_robot_has_ended_for_good_fails_naming_the_first_to_end() {
+        let mut l = life(false).with_every_robot_here(3);
+        let warned = |actions: &[Action]| actions.iter().any(|a| matches!(a, Action::Warn(_)));
+        let actions = l.on(
+            Event::Exited {
+                role: Role::Robot(1),
+                pid: 7,
+                success: false,
+                how: "exited with code 1".into(),
+            },
+            secs(1),
+        );
+        assert!(warned(&actions));
+        // Ending with code 0 before its hello is dead too.
+        l.on(
+            Event::Exited {
+                role: Role::Robot(0),
+                pid: 8,
+                success: true,
+                how: "exited with code 0".into(),
+            },
+            secs(1),
+        );
+        assert_eq!(l.outcome(), None, "one robot is left");
+        let actions = l.on(died(Role::Robot(2)), secs(2));
+        assert!(
+            actions.contains(&Action::ReportDeadRobot { robot: 2, pid: 42 }),
+            "{actions:?}"
+        );
+        assert!(
+            !warned(&actions),
+            "the last one is not said to leave a run going on"
+        );
+        assert_eq!(
+            l.outcome(),
+            Some(&Outcome::Failed(
+                "every robot's process has ended, so nothing is left to localize \
+                 (the first: robot 1 exited with code 1)"
+                    .into()
+            ))
+        );
+    }
+
+    #[test]
+    fn robots_restarted_or_on_other_hosts_or_ending_after_the_run_do_not_fail_it() {
+        // Restarted robots are not gone until their last restart is used up.
+        let mut l = life(true).with_every_robot_here(1);
+        for _ in 0..MAX_RESTARTS {
+            l.on(died(Role::Robot(0)), secs(1));
+            assert_eq!(l.outcome(), None);
+        }
+        l.on(died(Role::Robot(0)), secs(2));
+        assert!(matches!(l.outcome(), Some(Outcome::Failed(_))));
+        // Without every robot here (some on robots' hosts) the launcher cannot tell.
+        let mut l = life(false);
+        for robot in 0..45 {
+            l.on(died(Role::Robot(robot)), secs(1));
+        }
+        assert_eq!(l.outcome(), None);
+        // Once the monitor is done, robots that end change nothing.
+        let mut l = life(false).with_every_robot_here(2);
+        l.on(
+            Event::Status(Role::Monitor, Status::Connected { robots: 2 }),
+            secs(1),
+        );
+        l.on(Event::Status(Role::Monitor, Status::Done), secs(2));
+        l.on(died(Role::Robot(0)), secs(2));
+        l.on(died(Role::Robot(1)), secs(2));
+        assert_eq!(l.outcome(), None);
     }
 
     #[test]

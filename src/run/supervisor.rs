@@ -748,6 +748,9 @@ impl Supervisor {
                 .map(|h| h.robots.clone())
                 .collect::<Vec<_>>(),
         );
+        if self.site.main && self.remote_hosts.is_empty() {
+            life = life.with_every_robot_here(self.site.robots.len() as u32);
+        }
         if let Some(why) = startup_failure {
             life.fail(why);
         }
@@ -831,9 +834,16 @@ impl Supervisor {
         }
         let unnamed = life.unnamed_robot_warnings();
         if unnamed > 0 {
+            // A complete report has every robot lost; a partial one only those of the
+            // ticks it completed.
+            let listed = if life.outcome() == Some(&Outcome::Completed) {
+                "; report.json lists every robot lost"
+            } else {
+                ""
+            };
             tracing::warn!(
                 "and {unnamed} more robots ended or were restarted (the first {} are named \
-                 above; report.json lists every robot lost)",
+                 above{listed})",
                 crate::repeated::NAMED
             );
         }
