@@ -4,7 +4,8 @@
 //! `negative-posterior`, `unnormalised-posterior`, `wrong-cell-count`, `bad-entropy`,
 //! `forged-stand-in`. Kinds that come on top of a correct answer: `wrong-robot`,
 //! `never-sent-tick`, `duplicate`, `flood` (the answer sent 1,000 times: the service's
-//! buffer takes a few). `silent` says hello and never answers.
+//! buffer takes a few). `silent` says hello and never answers. `chatty` answers every
+//! tick correctly and writes a line about it to stderr.
 
 use std::time::Duration;
 
@@ -51,7 +52,15 @@ fn main() -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
             if kind == "silent" {
                 continue;
             }
-            if e.tick % 3 != 0 {
+            if kind == "chatty" {
+                // `eprintln!` panics when stderr fails, as many a robot program's logging
+                // gives up.
+                eprintln!(
+                    "robot {robot}: tick {} in cell {} with entropy {:.3}",
+                    e.tick, e.cell, e.entropy
+                );
+                out.push(good);
+            } else if e.tick % 3 != 0 {
                 out.push(good);
             } else {
                 match kind.as_str() {

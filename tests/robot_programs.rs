@@ -188,3 +188,43 @@ fn a_robot_program_that_fails_for_every_robot_ends_the_run_at_once_naming_ten_an
     );
     assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
 }
+
+#[test]
+fn robot_programs_that_log_to_stderr_run_on_when_the_launchers_stderr_is_closed() {
+    use std::io::BufRead;
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "chatty");
+    let cmd = format!("0..9={}", example("misbehaving_robot").display());
+    let mut command = swarm();
+    command
+        .args([
+            "run",
+            "--robot-cmd",
+            &cmd,
+            "--ticks",
+            "1000",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&out)
+        .env("MISBEHAVE", "chatty");
+    let mut launcher = spawn_piped(command);
+    // `swarm run 2>&1 | head -1`: the reader leaves after the first line, which comes from
+    // a robot program through the launcher.
+    let mut first = String::new();
+    std::io::BufReader::new(launcher.stderr.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    assert!(
+        first.starts_with("robot ") && first.contains(": tick "),
+        "{first:?}"
+    );
+    let (code, _) = finish(launcher, Duration::from_secs(120), "swarm run");
+    assert_eq!(code, Some(0));
+    // Before, each of the ten died at its next line (`eprintln!` panics on a closed pipe).
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    assert_eq!(r["lost"], 0, "{}", r["missing_robots"]);
+    assert_eq!(r["robot_processes"], 45);
+    assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
+}

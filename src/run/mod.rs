@@ -6,6 +6,7 @@ pub mod inprocess;
 pub mod lifecycle;
 pub mod machine;
 pub mod plan;
+pub mod program_output;
 pub mod references;
 pub mod resources;
 pub mod spawner;

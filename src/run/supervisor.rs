@@ -20,6 +20,7 @@ use swarm_wire::control::{self, Control, Status};
 use crate::output;
 use crate::run::lifecycle::{Action, Event, Lifecycle, Outcome, Role};
 use crate::run::plan::Site;
+use crate::run::program_output::ProgramOutput;
 use crate::run::resources::{self, GroupUsage, ProcessReport};
 use crate::run::spawner::{self, Spawner};
 use crate::signals::StopFlag;
@@ -82,6 +83,8 @@ struct Supervisor {
     spawner: Option<Spawner>,
     status: mpsc::Receiver<(Role, Status)>,
     readers: Vec<std::thread::JoinHandle<()>>,
+    /// The robot programs' stderr, once one is started.
+    program_output: Option<ProgramOutput>,
     bar: ProgressBar,
     usage: ProcessReport,
     first_spawn: Option<Instant>,
@@ -182,6 +185,7 @@ impl Supervisor {
             spawner: None,
             status: rx,
             readers: Vec::new(),
+            program_output: None,
             bar,
             usage: ProcessReport {
                 run: run.clone(),
@@ -301,7 +305,10 @@ impl Supervisor {
             } else {
                 Stdio::null()
             })
-            .stderr(Stdio::inherit());
+            .stderr(match &program {
+                Some(_) => self.program_stderr(),
+                None => Stdio::inherit(),
+            });
         self.prepare(&mut cmd, death_signal);
         let mut child = cmd.spawn().map_err(|e| match &program {
             Some(p) => format!("starting {role} as `{}`: {e}", p.label()),
@@ -327,6 +334,23 @@ impl Supervisor {
         drop(child);
         self.children.insert(pid, role);
         Ok(())
+    }
+
+    /// The stderr for a robot program: the pipe the launcher copies to its own
+    /// ([`ProgramOutput`]), or, if that cannot be had, the launcher's stderr itself.
+    fn program_stderr(&mut self) -> Stdio {
+        if self.program_output.is_none() {
+            match ProgramOutput::start() {
+                Ok(output) => self.program_output = Some(output),
+                Err(e) => {
+                    tracing::warn!("robot programs write to the launcher's stderr directly: {e}");
+                }
+            }
+        }
+        self.program_output
+            .as_ref()
+            .and_then(|output| output.stderr().ok())
+            .unwrap_or_else(Stdio::inherit)
     }
 
     /// Makes the first child's process group the run's.
@@ -821,6 +845,15 @@ impl Supervisor {
             spawner.finish();
         }
         self.end_strays();
+        if let Some(output) = self.program_output.take() {
+            let dropped = output.finish(Duration::from_secs(1));
+            if dropped > 0 {
+                tracing::warn!(
+                    "{dropped} bytes that robot programs wrote to stderr were dropped: the \
+                     launcher's stderr was closed or did not take them"
+                );
+            }
+        }
         // The readers end at the children's EOF; then every status line is in the channel,
         // and those written while the run was stopping still count (the monitor's `done`,
         // the robots' host coming or going).
