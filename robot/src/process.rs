@@ -275,9 +275,10 @@ fn stop_flag() -> Arc<AtomicBool> {
 }
 
 /// How long to wait for the next observation: until the next look at the shard or the
-/// silence deadline (see [`given_up`]), at most [`LONGEST_WAIT`].
+/// silence deadline (see [`given_up`], which decides on them at the current load), at
+/// most [`LONGEST_WAIT`].
 fn next_wait(watch: &mut Watch, heard: Duration, checked: Duration) -> Duration {
-    let deadlines = watch.deadlines();
+    let deadlines = watch.deadlines_as_last_read();
     let now = watch.now();
     let look = (checked + deadlines.robot()).saturating_sub(now);
     let silence = (heard + deadlines.robot_silence()).saturating_sub(now);

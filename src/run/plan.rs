@@ -278,7 +278,7 @@ fn robot_programs(flags: &[String], robots: u32) -> Result<Vec<RobotProgram>, St
             };
             if !is_executable(program) {
                 return Err(format!(
-                    "--robot-cmd {flag:?}: {program} is no executable file{}",
+                    "--robot-cmd {flag:?}: {program} is not an executable file{}",
                     if program.contains('/') {
                         ""
                     } else {

@@ -165,6 +165,15 @@ impl Watch {
         self.clock.read()
     }
 
+    /// The deadlines at the load last read, without reading it again: for what only
+    /// schedules the next look (how long to wait), whose decisions then read
+    /// [`Self::deadlines`]. A robot that hears every tick never needs more, and so never
+    /// reads `/proc/loadavg` while the run goes (a robot per second each, before: at 5,000
+    /// robots 5,000 opens, reads and closes a second).
+    pub fn deadlines_as_last_read(&self) -> Deadlines {
+        self.deadlines
+    }
+
     /// The deadlines at the current load.
     pub fn deadlines(&mut self) -> Deadlines {
         let now = self.now();
