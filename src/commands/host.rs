@@ -72,14 +72,10 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
         })?;
     // The same checks as a local run's, for this host's share: refused here, before
     // anything is started, rather than failing half-way.
-    let (robots_here, shards_here) = (share.robots.len(), share.shards.len());
+    let robots_here = share.robots.len();
     crate::run::machine::raise_open_file_limit();
     crate::run::machine::check_open_files(served.shard_size)?;
-    crate::run::machine::check_machine_limits(
-        robots_here,
-        served.shard_size,
-        u64::from(robots_here) + u64::from(shards_here) + 2,
-    )?;
+    crate::run::machine::check_machine_limits(robots_here, served.shard_size)?;
     crate::run::machine::check_shm(
         &format!("--robots {}", args.robots),
         robots_here,

@@ -193,11 +193,11 @@ impl Lifecycle {
     /// on without it, unless it was the last one left.
     fn robot_gone(&mut self, robot: u32, how: String, actions: &mut Vec<Action>) {
         self.gone.insert(robot);
-        let first = self.first_gone.get_or_insert_with(|| how.clone()).clone();
         let last_left = self
             .every_robot_here
-            .is_some_and(|robots| robots > 0 && self.gone.len() as u32 >= robots);
+            .is_some_and(|robots| self.gone.len() as u32 >= robots);
         if last_left && !self.lead_done() {
+            let first = self.first_gone.as_deref().unwrap_or(&how);
             self.outcome.get_or_insert(Outcome::Failed(format!(
                 "every robot's process has ended, so nothing is left to localize (the first: {first})"
             )));
@@ -207,6 +207,7 @@ impl Lifecycle {
                 actions,
             );
         }
+        self.first_gone.get_or_insert(how);
     }
 
     /// How the run ended, once it has.

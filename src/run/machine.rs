@@ -81,9 +81,11 @@ pub fn default_shard_size_for(robots: u32, open_files: u64) -> u32 {
     even_shard_size(robots, default_shard_size(open_files))
 }
 
-/// Checks that `processes` more processes, shards of `shard_size` robots and `robots`
-/// robots fit this machine's limits; the error names the limit and how to raise it.
-pub fn check_machine_limits(robots: u32, shard_size: u32, processes: u64) -> Result<(), String> {
+/// Checks that `robots` robots in shards of `shard_size` fit this machine's limits; the
+/// error names the limit and how to raise it. The processes counted are the robots, their
+/// shards and two more (world and monitor, or a robots' host's gateway and spawner).
+pub fn check_machine_limits(robots: u32, shard_size: u32) -> Result<(), String> {
+    let processes = u64::from(robots) + u64::from(robots.div_ceil(shard_size.max(1))) + 2;
     let running = procfs::process::all_processes().map_or(0, |all| all.count() as u64);
     if let Ok(pid_max) = procfs::sys::kernel::pid_max().map(|p| p as u64)
         && running + processes > pid_max

@@ -155,8 +155,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
     machine::check_run_size(robots, scenario.ticks)?;
     if !args.in_process {
         machine::check_open_files(shard_size)?;
-        let shards = u64::from(robots.div_ceil(shard_size));
-        machine::check_machine_limits(robots, shard_size, u64::from(robots) + shards + 2)?;
+        machine::check_machine_limits(robots, shard_size)?;
         let remote: u32 = args.remote_robots.iter().map(IndexRange::len).sum();
         machine::check_shm(
             &format!("--robots {robots}"),

@@ -83,8 +83,9 @@ struct Supervisor {
     spawner: Option<Spawner>,
     status: mpsc::Receiver<(Role, Status)>,
     readers: Vec<std::thread::JoinHandle<()>>,
-    /// The robot programs' stderr, once one is started.
-    program_output: Option<ProgramOutput>,
+    /// The robot programs' stderr once one was started (`Some(None)`: the pipe could not
+    /// be made, and they write to the launcher's).
+    program_output: Option<Option<ProgramOutput>>,
     bar: ProgressBar,
     usage: ProcessReport,
     first_spawn: Option<Instant>,
@@ -339,15 +340,16 @@ impl Supervisor {
     /// The stderr for a robot program: the pipe the launcher copies to its own
     /// ([`ProgramOutput`]), or, if that cannot be had, the launcher's stderr itself.
     fn program_stderr(&mut self) -> Stdio {
-        if self.program_output.is_none() {
-            match ProgramOutput::start() {
-                Ok(output) => self.program_output = Some(output),
-                Err(e) => {
-                    tracing::warn!("robot programs write to the launcher's stderr directly: {e}");
-                }
-            }
-        }
         self.program_output
+            .get_or_insert_with(|| {
+                ProgramOutput::start()
+                    .map_err(|e| {
+                        tracing::warn!(
+                            "robot programs write to the launcher's stderr directly: {e}"
+                        )
+                    })
+                    .ok()
+            })
             .as_ref()
             .and_then(|output| output.stderr().ok())
             .unwrap_or_else(Stdio::inherit)
@@ -845,7 +847,7 @@ impl Supervisor {
             spawner.finish();
         }
         self.end_strays();
-        if let Some(output) = self.program_output.take() {
+        if let Some(Some(output)) = self.program_output.take() {
             let dropped = output.finish(Duration::from_secs(1));
             if dropped > 0 {
                 tracing::warn!(
@@ -869,7 +871,7 @@ impl Supervisor {
         if unnamed > 0 {
             // A complete report has every robot lost; a partial one only those of the
             // ticks it completed.
-            let listed = if life.outcome() == Some(&Outcome::Completed) {
+            let listed = if outcome == Outcome::Completed {
                 "; report.json lists every robot lost"
             } else {
                 ""

@@ -546,11 +546,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
                     crate::run::machine::open_file_limit(),
                 );
                 crate::run::machine::check_run_size(n, ticks)?;
-                crate::run::machine::check_machine_limits(
-                    n,
-                    shard_size,
-                    u64::from(n) + u64::from(n.div_ceil(shard_size)) + 2,
-                )?;
+                crate::run::machine::check_machine_limits(n, shard_size)?;
                 let window = windows.iter().copied().max().unwrap_or(1);
                 crate::run::machine::check_shm(&format!("--window {window}"), n, window)
             });
