@@ -226,6 +226,41 @@ fn robot_sigkill_mid_run_completes_the_run_and_counts_exactly_its_missing_estima
 }
 
 #[test]
+fn a_launcher_whose_parent_blocked_sigchld_still_counts_a_killed_robot_as_lost() {
+    use std::os::unix::process::CommandExt;
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "sigchld-blocked");
+    let ticks = 3000;
+    let mut cmd = swarm();
+    cmd.args(["run", "--ticks", &ticks.to_string(), "--quiet", "--out"])
+        .arg(&out);
+    // The launcher looks for children that ended when SIGCHLD says so; a parent that
+    // blocked the signal (inherited across exec) leaves it its look every 0.1 s.
+    // SAFETY: sigemptyset, sigaddset and sigprocmask are async-signal-safe.
+    unsafe {
+        cmd.pre_exec(|| {
+            let mut set: libc::sigset_t = std::mem::zeroed();
+            libc::sigemptyset(&mut set);
+            libc::sigaddset(&mut set, libc::SIGCHLD);
+            libc::sigprocmask(libc::SIG_BLOCK, &set, std::ptr::null_mut());
+            Ok(())
+        });
+    }
+    let launcher = cmd.spawn().unwrap();
+    let run = kill_robot_once_ticking(&launcher, &out, 7);
+    let (code, _) = wait_exit(launcher, Duration::from_secs(60));
+    assert_eq!(code, Some(0), "the run goes on without the robot");
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    let missing = r["missing_robots"].as_array().unwrap();
+    assert_eq!(missing.len(), 1, "{missing:?}");
+    assert_eq!(missing[0]["robot"], 7);
+    let first = missing[0]["first_missing_tick"].as_u64().unwrap();
+    assert_eq!(r["lost"].as_u64().unwrap(), ticks - first + 1);
+    assert!(shm_files_of(&run).is_empty());
+}
+
+#[test]
 fn a_restarted_robot_rejoins_and_its_return_is_reported() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "restart");

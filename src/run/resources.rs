@@ -29,6 +29,92 @@ pub fn memory_maps(pid: i32) -> Option<usize> {
     Some(process(pid)?.maps().ok()?.len())
 }
 
+/// What a file system held before a run started, to tell the run's shared memory by the
+/// growth of the mount instead of a `stat` of each of the run's files: those are 25,000
+/// at 5,000 robots, and stating them took the launcher 0.45 CPU s in the middle of the
+/// ticks it was measuring (0.09 s at 1,000 robots).
+#[derive(Debug, Clone)]
+pub struct ShmBaseline {
+    dir: std::path::PathBuf,
+    prefix: String,
+    /// Bytes in use on the mount, if `dir` is one and its root holds only files.
+    used: Option<u64>,
+    /// Names in `dir` that are not the run's.
+    others: Vec<std::ffi::OsString>,
+}
+
+impl ShmBaseline {
+    /// Reads `dir` before the run whose files start with `prefix` makes any.
+    pub fn take(dir: &Path, prefix: &str) -> Self {
+        let others = other_files(dir, prefix);
+        Self {
+            dir: dir.to_path_buf(),
+            prefix: prefix.to_string(),
+            used: others.as_ref().and_then(|_| mount_used(dir)),
+            others: others.unwrap_or_default(),
+        }
+    }
+
+    /// Bytes the run's files take now: the mount's growth since [`ShmBaseline::take`] if
+    /// nothing but the run's files came or went in `dir` meanwhile (one `statvfs` and one
+    /// listing), otherwise [`shm_bytes`]. A file of someone else's that grew in place
+    /// without changing its name would count as the run's; iceoryx2's segments keep their
+    /// size.
+    pub fn run_bytes(&self) -> u64 {
+        self.growth()
+            .unwrap_or_else(|| shm_bytes(&self.dir, &self.prefix))
+    }
+
+    /// The mount's growth, if nothing but the run's files came or went.
+    fn growth(&self) -> Option<u64> {
+        let before = self.used?;
+        let others = other_files(&self.dir, &self.prefix)?;
+        let used = mount_used(&self.dir)?;
+        (others == self.others).then(|| used.saturating_sub(before))
+    }
+}
+
+/// Bytes in use on the file system whose root is `dir`; `None` if `dir` is not the root
+/// of a mount (then the mount's use says nothing about `dir` alone) or the file system
+/// does not count its blocks.
+fn mount_used(dir: &Path) -> Option<u64> {
+    use std::os::unix::fs::MetadataExt;
+    let here = std::fs::metadata(dir).ok()?;
+    let parent = std::fs::metadata(dir.join("..")).ok()?;
+    if here.dev() == parent.dev() && here.ino() != parent.ino() {
+        return None;
+    }
+    let fs = rustix::fs::statvfs(dir).ok()?;
+    // A tmpfs mounted without a size reports no blocks at all, used or free.
+    if fs.f_blocks == 0 {
+        return None;
+    }
+    Some(
+        fs.f_blocks
+            .saturating_sub(fs.f_bfree)
+            .saturating_mul(fs.f_frsize),
+    )
+}
+
+/// Names in `dir` that do not start with `prefix`, sorted; `None` if `dir` cannot be read
+/// or holds a directory that is not the run's (whose contents a listing does not see).
+fn other_files(dir: &Path, prefix: &str) -> Option<Vec<std::ffi::OsString>> {
+    let mut others = Vec::new();
+    for e in std::fs::read_dir(dir).ok()? {
+        let e = e.ok()?;
+        let name = e.file_name();
+        if name.as_encoded_bytes().starts_with(prefix.as_bytes()) {
+            continue;
+        }
+        if e.file_type().ok()?.is_dir() {
+            return None;
+        }
+        others.push(name);
+    }
+    others.sort();
+    Some(others)
+}
+
 /// Bytes of memory used by files under `dir` whose names start with `prefix` (recursing
 /// into matching directories).
 pub fn shm_bytes(dir: &Path, prefix: &str) -> u64 {
@@ -53,9 +139,9 @@ pub fn shm_bytes(dir: &Path, prefix: &str) -> u64 {
 }
 
 /// How many robots' memory a run reads, spread evenly over the swarm: robots are alike,
-/// and reading thousands takes seconds of the launcher's CPU, longer than a short run of
-/// 5,000 robots lasts.
-pub const ROBOTS_READ: usize = 200;
+/// and each read walks the robot's page tables while the run ticks (200 of them took the
+/// launcher 0.21 CPU s at 5,000 robots, 0.10 s at 1,000; reading thousands takes seconds).
+pub const ROBOTS_READ: usize = 40;
 
 /// Every `k`-th of `count` items so that at most `most` are picked, evenly spread.
 pub fn evenly_spread(count: usize, most: usize) -> impl Iterator<Item = usize> {
@@ -160,13 +246,61 @@ mod tests {
     #[test]
     fn robots_read_are_at_most_the_bound_and_spread_over_the_swarm() {
         let picked: Vec<usize> = evenly_spread(5000, ROBOTS_READ).collect();
-        assert_eq!(picked.len(), 200);
-        assert_eq!((picked[0], picked[1], picked[199]), (0, 25, 4975));
-        assert_eq!(evenly_spread(45, ROBOTS_READ).count(), 45);
+        assert_eq!(picked.len(), 40);
+        assert_eq!((picked[0], picked[1], picked[39]), (0, 125, 4875));
+        assert_eq!(evenly_spread(40, ROBOTS_READ).count(), 40);
+        assert_eq!(evenly_spread(45, ROBOTS_READ).count(), 23);
         assert_eq!(
             evenly_spread(201, 200).collect::<Vec<_>>(),
             (0..201).step_by(2).collect::<Vec<_>>()
         );
         assert_eq!(evenly_spread(0, 200).count(), 0);
+    }
+
+    /// Writes `n` files of `size` bytes (every page written, so tmpfs holds them) named
+    /// `prefix` and a number into `dir`.
+    fn write_files(dir: &Path, prefix: &str, n: usize, size: usize) {
+        for i in 0..n {
+            std::fs::write(dir.join(format!("{prefix}{i}")), vec![1u8; size]).unwrap();
+        }
+    }
+
+    #[test]
+    fn a_runs_shared_memory_is_the_growth_of_dev_shm_when_nothing_else_came_or_went() {
+        let dir = Path::new("/dev/shm");
+        let prefix = format!("swarm_resources_test_{}_", std::process::id());
+        let before = ShmBaseline::take(dir, &prefix);
+        write_files(dir, &prefix, 3, 64 << 10);
+        let by_growth = before.growth();
+        let walked = shm_bytes(dir, &prefix);
+        // Someone else's file that came meanwhile: the files are walked instead.
+        let stranger = dir.join(format!("swarm_resources_stranger_{}", std::process::id()));
+        std::fs::write(&stranger, vec![1u8; 8 << 10]).unwrap();
+        let with_stranger = before.run_bytes();
+        std::fs::remove_file(&stranger).unwrap();
+        // The run's own directory (its iceoryx2 root) counts like its files.
+        let root = dir.join(format!("{prefix}root"));
+        std::fs::create_dir(&root).unwrap();
+        write_files(&root, "node_", 1, 16 << 10);
+        let with_root = before.run_bytes();
+        std::fs::remove_dir_all(&root).unwrap();
+        for i in 0..3 {
+            std::fs::remove_file(dir.join(format!("{prefix}{i}"))).unwrap();
+        }
+        assert_eq!(walked, 3 * (64 << 10));
+        assert_eq!(by_growth, Some(walked), "read by the growth of /dev/shm");
+        assert_eq!(with_stranger, walked);
+        assert_eq!(with_root, walked + (16 << 10));
+    }
+
+    #[test]
+    fn in_a_directory_that_is_no_mounts_root_the_runs_files_are_walked() {
+        let dir = tempfile::tempdir().unwrap();
+        let before = ShmBaseline::take(dir.path(), "run_");
+        assert_eq!(before.growth(), None);
+        write_files(dir.path(), "run_", 2, 4096);
+        write_files(dir.path(), "other_", 1, 4096);
+        assert_eq!(before.run_bytes(), shm_bytes(dir.path(), "run_"));
+        assert_eq!(shm_bytes(dir.path(), "run_"), 2 * 4096);
     }
 }

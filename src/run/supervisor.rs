@@ -7,7 +7,8 @@ use std::io::{BufRead, BufReader, IsTerminal};
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, ExitStatus, Stdio};
-use std::sync::mpsc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, mpsc};
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -36,6 +37,19 @@ pub struct Options {
     pub stop_grace: Duration,
     /// No progress bar.
     pub quiet: bool,
+}
+
+/// The longest the launcher goes without asking the kernel for children that ended, even
+/// without a SIGCHLD (one its parent blocked, or a handler that could not be installed).
+const REAP_AT_LEAST_EVERY: Duration = Duration::from_millis(100);
+
+/// A flag that SIGCHLD sets; set from the start, so that the first look reaps.
+fn child_exit_flag() -> Arc<AtomicBool> {
+    let flag = Arc::new(AtomicBool::new(true));
+    if let Err(e) = signal_hook::flag::register(signal_hook::consts::SIGCHLD, flag.clone()) {
+        tracing::debug!("no SIGCHLD handler ({e}): children are looked for every 0.1 s");
+    }
+    flag
 }
 
 fn describe(status: ExitStatus) -> String {
@@ -91,6 +105,11 @@ struct Supervisor {
     first_spawn: Option<Instant>,
     /// The launcher's CPU seconds at its first spawn.
     cpu_at_first_spawn: f64,
+    /// `/dev/shm` before the first spawn, to read the run's shared memory from.
+    shm_before: Option<resources::ShmBaseline>,
+    /// Set by SIGCHLD: a child may have ended since the last [`Supervisor::reap`].
+    child_exits: Arc<AtomicBool>,
+    last_reap: Instant,
     /// Each shard's stdin, on which it learns which of its robots died.
     shard_control: HashMap<u32, std::process::ChildStdin>,
     exe: PathBuf,
@@ -196,6 +215,9 @@ impl Supervisor {
             },
             first_spawn: None,
             cpu_at_first_spawn: 0.0,
+            shm_before: None,
+            child_exits: child_exit_flag(),
+            last_reap: Instant::now(),
             shard_control: HashMap::new(),
             exe,
             spec_path: spec_path.to_path_buf(),
@@ -370,6 +392,10 @@ impl Supervisor {
         if self.first_spawn.is_none() {
             self.first_spawn = Some(Instant::now());
             self.cpu_at_first_spawn = resources::cpu_s(std::process::id() as i32).unwrap_or(0.0);
+            self.shm_before = Some(resources::ShmBaseline::take(
+                Path::new("/dev/shm"),
+                &swarm_transport::run_prefix(&self.spec.run),
+            ));
         }
         let pgid = Pid::from_raw(self.pgid);
         let parent = Pid::from_raw(std::process::id() as i32);
@@ -402,8 +428,16 @@ impl Supervisor {
     }
 
     /// Reaps every child that has exited, adding its CPU time to its group; returns the
-    /// ones that ended now.
+    /// ones that ended now. It asks the kernel only once a SIGCHLD came since it last did,
+    /// or [`REAP_AT_LEAST_EVERY`] has passed: each `wait4` walks the launcher's whole list
+    /// of children, thousands of them, and the supervisor loop turns once per status line
+    /// (every tick the monitor completes).
     fn reap(&mut self) -> Vec<(Role, ExitStatus, i32)> {
+        let signalled = self.child_exits.swap(false, Ordering::SeqCst);
+        if !signalled && self.last_reap.elapsed() < REAP_AT_LEAST_EVERY {
+            return Vec::new();
+        }
+        self.last_reap = Instant::now();
         let mut ended = Vec::new();
         loop {
             let mut raw = 0;
@@ -475,9 +509,10 @@ impl Supervisor {
         for (pid, role) in others.into_iter().chain(read) {
             self.group(role).add_sample(pid);
         }
-        self.usage.shm_bytes = resources::shm_bytes(
-            Path::new("/dev/shm"),
-            &swarm_transport::run_prefix(&self.spec.run),
+        let prefix = swarm_transport::run_prefix(&self.spec.run);
+        self.usage.shm_bytes = self.shm_before.as_ref().map_or_else(
+            || resources::shm_bytes(Path::new("/dev/shm"), &prefix),
+            resources::ShmBaseline::run_bytes,
         );
         self.usage.sample_tick = tick;
     }
