@@ -197,22 +197,8 @@ fn robot_sigkill_mid_run_completes_the_run_and_counts_exactly_its_missing_estima
         .arg(&out)
         .spawn()
         .unwrap();
-    let run = kill_robot_once_ticking(&launcher, &out, 7);
-    let (code, _) = wait_exit(launcher, Duration::from_secs(60));
-    assert_eq!(code, Some(0), "the run goes on without the robot");
-    let r = report(&out);
-    assert_eq!(r["complete"], true);
-    let missing = r["missing_robots"].as_array().unwrap();
-    assert_eq!(missing.len(), 1, "{missing:?}");
-    assert_eq!(missing[0]["robot"], 7);
-    let first = missing[0]["first_missing_tick"].as_u64().unwrap();
-    assert!(first > 1 && first <= ticks, "{first}");
+    let r = robot_7_killed_is_counted_lost(launcher, &out, ticks);
     let lost = r["lost"].as_u64().unwrap();
-    assert_eq!(
-        lost,
-        ticks - first + 1,
-        "lost counts exactly robot 7's missing ticks"
-    );
     assert_eq!(r["estimates_received"].as_u64().unwrap(), 45 * ticks - lost);
     assert_eq!(r["robot_processes"], 45);
     // The trace keeps a row for every (tick, robot); robot 7's estimate is empty from then on.
@@ -222,7 +208,29 @@ fn robot_sigkill_mid_run_completes_the_run_and_counts_exactly_its_missing_estima
         .filter(|l| l.split(',').nth(3) == Some(""))
         .count() as u64;
     assert_eq!(empty, lost);
+}
+
+/// Kills robot 7 of the run of `launcher` once it ticks, waits for the launcher, and
+/// checks that the run went on without it: robot 7 missing from some tick on, every tick
+/// of it from then lost, no shared memory left. Returns the report.
+fn robot_7_killed_is_counted_lost(launcher: Child, out: &Path, ticks: u64) -> serde_json::Value {
+    let run = kill_robot_once_ticking(&launcher, out, 7);
+    let (code, _) = wait_exit(launcher, Duration::from_secs(60));
+    assert_eq!(code, Some(0), "the run goes on without the robot");
+    let r = report(out);
+    assert_eq!(r["complete"], true);
+    let missing = r["missing_robots"].as_array().unwrap();
+    assert_eq!(missing.len(), 1, "{missing:?}");
+    assert_eq!(missing[0]["robot"], 7);
+    let first = missing[0]["first_missing_tick"].as_u64().unwrap();
+    assert!(first > 1 && first <= ticks, "{first}");
+    assert_eq!(
+        r["lost"].as_u64().unwrap(),
+        ticks - first + 1,
+        "lost counts exactly robot 7's missing ticks"
+    );
     assert!(shm_files_of(&run).is_empty());
+    r
 }
 
 #[test]
@@ -246,18 +254,7 @@ fn a_launcher_whose_parent_blocked_sigchld_still_counts_a_killed_robot_as_lost()
             Ok(())
         });
     }
-    let launcher = cmd.spawn().unwrap();
-    let run = kill_robot_once_ticking(&launcher, &out, 7);
-    let (code, _) = wait_exit(launcher, Duration::from_secs(60));
-    assert_eq!(code, Some(0), "the run goes on without the robot");
-    let r = report(&out);
-    assert_eq!(r["complete"], true);
-    let missing = r["missing_robots"].as_array().unwrap();
-    assert_eq!(missing.len(), 1, "{missing:?}");
-    assert_eq!(missing[0]["robot"], 7);
-    let first = missing[0]["first_missing_tick"].as_u64().unwrap();
-    assert_eq!(r["lost"].as_u64().unwrap(), ticks - first + 1);
-    assert!(shm_files_of(&run).is_empty());
+    robot_7_killed_is_counted_lost(cmd.spawn().unwrap(), &out, ticks);
 }
 
 #[test]
