@@ -265,6 +265,10 @@ impl Supervisor {
         }
         drop(tx);
         self.await_ready(ready)?;
+        tracing::debug!(
+            "world, monitor and shards ready {:.2} s after the first spawn",
+            self.first_spawn.map_or(0.0, |t| t.elapsed().as_secs_f64())
+        );
         for &i in &site.robots {
             if self.stop.is_set() {
                 return Ok(());
