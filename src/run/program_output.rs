@@ -15,7 +15,7 @@ use std::process::Stdio;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use rustix::event::{PollFd, PollFlags, Timespec, poll};
 use rustix::io::Errno;
@@ -101,19 +101,32 @@ fn copy(from: &OwnedFd, to: BorrowedFd<'_>, dropped: &AtomicU64) {
     }
 }
 
-/// Whether `fd` takes a write within [`PATIENCE`] (false if it is closed or failing).
+/// Whether `fd` takes a write within [`PATIENCE`] (false if it is closed or failing). A
+/// signal that interrupts the wait (the launcher's SIGCHLD, whenever a child ends) does not
+/// count as a refusal: the wait goes on for what is left of the patience.
 fn writable(fd: BorrowedFd<'_>) -> bool {
-    let mut fds = [PollFd::new(&fd, PollFlags::OUT)];
-    let patience = Timespec {
-        tv_sec: 0,
-        tv_nsec: PATIENCE.as_nanos() as _,
-    };
-    match poll(&mut fds, Some(&patience)) {
-        Ok(1) => {
-            let got = fds[0].revents();
-            got.contains(PollFlags::OUT) && !got.intersects(PollFlags::ERR | PollFlags::HUP)
+    writable_within(fd, PATIENCE)
+}
+
+/// Whether `fd` takes a write within `patience`, signals or not (see [`writable`]).
+fn writable_within(fd: BorrowedFd<'_>, patience: Duration) -> bool {
+    let until = Instant::now() + patience;
+    loop {
+        let mut fds = [PollFd::new(&fd, PollFlags::OUT)];
+        let left = until.saturating_duration_since(Instant::now());
+        let wait = Timespec {
+            tv_sec: left.as_secs() as _,
+            tv_nsec: left.subsec_nanos() as _,
+        };
+        match poll(&mut fds, Some(&wait)) {
+            Ok(1) => {
+                let got = fds[0].revents();
+                return got.contains(PollFlags::OUT)
+                    && !got.intersects(PollFlags::ERR | PollFlags::HUP);
+            }
+            Err(Errno::INTR) if !left.is_zero() => {}
+            _ => return false,
         }
-        _ => false,
     }
 }
 
@@ -183,5 +196,34 @@ mod tests {
         copier.join().unwrap();
         assert_eq!(reader.join().unwrap(), sent);
         assert_eq!(dropped.load(Ordering::Relaxed), 0);
+    }
+
+    #[test]
+    fn a_signal_while_the_stderr_is_full_does_not_drop_what_it_takes_in_time() {
+        // A handled signal interrupts `poll`, as the launcher's SIGCHLD does.
+        let _ = signal_hook::flag::register(
+            signal_hook::consts::SIGWINCH,
+            Arc::new(std::sync::atomic::AtomicBool::new(false)),
+        );
+        let (to_read, to) = rustix::pipe::pipe_with(rustix::pipe::PipeFlags::CLOEXEC).unwrap();
+        rustix::fs::fcntl_setfl(&to, rustix::fs::OFlags::NONBLOCK).unwrap();
+        while rustix::io::write(&to, &[0u8; 4096]).is_ok() {}
+        assert!(!writable(to.as_fd()), "a full pipe takes nothing");
+        // SAFETY: the id of this thread, which outlives the signal sent to it below.
+        let me = unsafe { libc::pthread_self() };
+        let reader = std::thread::spawn(move || {
+            std::thread::sleep(Duration::from_millis(20));
+            // SAFETY: `me` is the test's thread, blocked in `writable` until it returns.
+            unsafe { libc::pthread_kill(me, libc::SIGWINCH) };
+            std::thread::sleep(Duration::from_millis(30));
+            let mut buf = vec![0u8; 64 * 1024];
+            let _ = rustix::io::read(&to_read, &mut buf);
+            to_read
+        });
+        assert!(
+            writable_within(to.as_fd(), Duration::from_secs(10)),
+            "the stderr takes more 50 ms in; the signal came at 20 ms"
+        );
+        drop(reader.join().unwrap());
     }
 }
