@@ -125,11 +125,18 @@ pub fn shm_bytes(dir: &Path, prefix: &str) -> u64 {
         };
         let mut total = 0;
         for e in entries.flatten() {
-            let matches = inside || e.file_name().to_string_lossy().starts_with(prefix);
+            if !inside
+                && !e
+                    .file_name()
+                    .as_encoded_bytes()
+                    .starts_with(prefix.as_bytes())
+            {
+                continue;
+            }
             let Ok(meta) = e.metadata() else { continue };
-            if meta.is_dir() && matches {
+            if meta.is_dir() {
                 total += walk(&e.path(), true, prefix);
-            } else if matches {
+            } else {
                 total += meta.blocks() * 512;
             }
         }

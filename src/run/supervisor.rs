@@ -105,8 +105,8 @@ struct Supervisor {
     first_spawn: Option<Instant>,
     /// The launcher's CPU seconds at its first spawn.
     cpu_at_first_spawn: f64,
-    /// `/dev/shm` before the first spawn, to read the run's shared memory from.
-    shm_before: Option<resources::ShmBaseline>,
+    /// `/dev/shm` before anything of the run was started, to read its shared memory from.
+    shm_before: resources::ShmBaseline,
     /// Set by SIGCHLD: a child may have ended since the last [`Supervisor::reap`].
     child_exits: Arc<AtomicBool>,
     last_reap: Instant,
@@ -215,7 +215,10 @@ impl Supervisor {
             },
             first_spawn: None,
             cpu_at_first_spawn: 0.0,
-            shm_before: None,
+            shm_before: resources::ShmBaseline::take(
+                Path::new("/dev/shm"),
+                &swarm_transport::run_prefix(&run),
+            ),
             child_exits: child_exit_flag(),
             last_reap: Instant::now(),
             shard_control: HashMap::new(),
@@ -396,10 +399,6 @@ impl Supervisor {
         if self.first_spawn.is_none() {
             self.first_spawn = Some(Instant::now());
             self.cpu_at_first_spawn = resources::cpu_s(std::process::id() as i32).unwrap_or(0.0);
-            self.shm_before = Some(resources::ShmBaseline::take(
-                Path::new("/dev/shm"),
-                &swarm_transport::run_prefix(&self.spec.run),
-            ));
         }
         let pgid = Pid::from_raw(self.pgid);
         let parent = Pid::from_raw(std::process::id() as i32);
@@ -513,11 +512,7 @@ impl Supervisor {
         for (pid, role) in others.into_iter().chain(read) {
             self.group(role).add_sample(pid);
         }
-        let prefix = swarm_transport::run_prefix(&self.spec.run);
-        self.usage.shm_bytes = self.shm_before.as_ref().map_or_else(
-            || resources::shm_bytes(Path::new("/dev/shm"), &prefix),
-            resources::ShmBaseline::run_bytes,
-        );
+        self.usage.shm_bytes = self.shm_before.run_bytes();
         self.usage.sample_tick = tick;
     }
 
