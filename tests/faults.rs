@@ -405,6 +405,67 @@ fn a_stopped_spawner_is_given_up_within_10_s_and_a_dead_robot_restarts_by_exec()
 }
 
 #[test]
+fn a_spawner_killed_while_it_starts_the_swarm_leaves_each_robot_started_exactly_once() {
+    // The launcher asks for robots ahead of the spawner's answers. Killed at a different
+    // point of the start-up each time, the spawner leaves robots asked for and not forked
+    // (started by exec instead), and at times one forked and not reported (killed, then
+    // started by exec like the others).
+    let tmp = tempfile::tempdir().unwrap();
+    let robots = 300usize;
+    let mut mid_launch = 0;
+    for attempt in 0..4usize {
+        let out = out_dir(&tmp, &format!("spawner-killed-{attempt}"));
+        let mut cmd = swarm();
+        cmd.args(["run", "--robots", &robots.to_string(), "--keep-density"])
+            .args(["--ticks", "1000000", "--quiet", "--out"])
+            .arg(&out);
+        let launcher = spawn_piped(cmd);
+        let robots_of = |children: &[(u32, Vec<String>)]| -> Vec<u32> {
+            children
+                .iter()
+                .filter(|(_, a)| a.get(1).map(String::as_str) == Some("robot"))
+                .map(|(_, a)| flag(a, "--robot").unwrap().parse().unwrap())
+                .collect()
+        };
+        let started = Instant::now();
+        let spawner = loop {
+            let children = children_of(launcher.id());
+            let spawner = children
+                .iter()
+                .find(|(_, a)| a.get(1).map(String::as_str) == Some("spawner"));
+            let seen = robots_of(&children).len();
+            if let Some((pid, _)) = spawner
+                && seen >= 10 + 30 * attempt
+            {
+                break *pid;
+            }
+            assert!(started.elapsed() < Duration::from_secs(60), "no robots");
+        };
+        unsafe { libc::kill(spawner as i32, libc::SIGKILL) };
+        // Ticking means every robot said hello.
+        wait_for_trace(&out, 200_000);
+        let run = run_id(&launcher);
+        let mut started: Vec<u32> = robots_of(&children_of(launcher.id()));
+        started.sort_unstable();
+        assert_eq!(
+            started,
+            (0..robots as u32).collect::<Vec<u32>>(),
+            "attempt {attempt}: each robot has exactly one process"
+        );
+        unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+        let output = launcher.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(130), "{stderr}");
+        // A robot is counted once it runs, which can be well after its fork: the launch may
+        // have been over, and the spawner's death then goes unnoticed.
+        mid_launch +=
+            usize::from(stderr.contains("built-in robots are started by exec from now on"));
+        assert!(shm_files_of(&run).is_empty());
+    }
+    assert!(mid_launch > 0, "the spawner was never killed mid-launch");
+}
+
+#[test]
 fn an_interrupted_run_reports_no_error_from_processes_whose_peers_stopped_first() {
     // Ten robots tick fast, so a signal finds most of them mid-tick: their shard, stopped
     // by the same signal, is often gone by the time they answer, and the world's shards

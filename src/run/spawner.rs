@@ -2,7 +2,12 @@
 //! one request line per built-in robot, answered with the forked robot's process id. The
 //! robots become the launcher's own children (it is their child subreaper), so they are
 //! reaped, measured and signalled like every other process of the run.
+//!
+//! Requests may run ahead of their answers ([`Spawner::request`], [`Spawner::answer`]): the
+//! spawner then forks the next robot while the launcher takes in the last one, and neither
+//! waits for the other between robots.
 
+use std::collections::VecDeque;
 use std::io::{BufRead, BufReader, Write};
 use std::os::fd::AsFd;
 use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
@@ -25,11 +30,32 @@ pub fn become_subreaper() -> Result<(), String> {
     Ok(())
 }
 
+/// Why the spawner did not fork a robot.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Refusal {
+    /// It answered that it could not (the fork failed, say); it still answers the
+    /// requests after this one.
+    Refused(String),
+    /// It did not answer: stopped, hung, gone, or it answered nonsense. Requests after this
+    /// one may never be answered.
+    Lost(String),
+}
+
+impl std::fmt::Display for Refusal {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Refusal::Refused(why) | Refusal::Lost(why) => f.write_str(why),
+        }
+    }
+}
+
 /// A running spawner.
 pub struct Spawner {
     child: Child,
     requests: ChildStdin,
     answers: BufReader<ChildStdout>,
+    /// Robots asked for and not yet answered, oldest first.
+    pending: VecDeque<u32>,
 }
 
 impl Spawner {
@@ -48,6 +74,7 @@ impl Spawner {
             child,
             requests,
             answers,
+            pending: VecDeque::new(),
         })
     }
 
@@ -56,28 +83,64 @@ impl Spawner {
         self.child.id() as i32
     }
 
-    /// Forks robot `robot` (`join`: a restarted robot); returns its process id.
-    pub fn spawn(&mut self, robot: u32, join: bool) -> Result<i32, String> {
-        let gone = |e: std::io::Error| format!("the robot spawner is gone: {e}");
+    /// Forks robot `robot` (`join`: a restarted robot) and waits for it; returns its
+    /// process id. Answers to earlier requests must have been taken.
+    pub fn spawn(&mut self, robot: u32, join: bool) -> Result<i32, Refusal> {
+        debug_assert!(
+            self.pending.is_empty(),
+            "answers of earlier requests not taken"
+        );
+        self.request(robot, join)?;
+        self.answer().expect("one request pending").1
+    }
+
+    /// Asks for robot `robot` (`join`: a restarted robot) without waiting for it; its
+    /// answer comes, in the order asked, from [`Spawner::answer`].
+    pub fn request(&mut self, robot: u32, join: bool) -> Result<(), Refusal> {
         writeln!(self.requests, "{robot} {}", u8::from(join))
             .and_then(|()| self.requests.flush())
-            .map_err(gone)?;
+            .map_err(|e| Refusal::Lost(format!("the robot spawner is gone: {e}")))?;
+        self.pending.push_back(robot);
+        Ok(())
+    }
+
+    /// How many requests wait for their answer.
+    pub fn pending(&self) -> usize {
+        self.pending.len()
+    }
+
+    /// The robots of the requests not answered yet, oldest first; they are forgotten.
+    pub fn take_pending(&mut self) -> Vec<u32> {
+        self.pending.drain(..).collect()
+    }
+
+    /// The answer to the oldest request not answered yet: its robot, and the robot's
+    /// process id or why there is none; `None` if no request waits.
+    pub fn answer(&mut self) -> Option<(u32, Result<i32, Refusal>)> {
+        let robot = self.pending.pop_front()?;
+        Some((robot, self.read_answer(robot)))
+    }
+
+    fn read_answer(&mut self, robot: u32) -> Result<i32, Refusal> {
+        let gone = |e: std::io::Error| Refusal::Lost(format!("the robot spawner is gone: {e}"));
         if self.answers.buffer().is_empty() && !readable(&self.answers, ANSWER_TIMEOUT) {
-            return Err(format!(
+            return Err(Refusal::Lost(format!(
                 "the robot spawner did not answer within {} s (stopped or hung)",
                 ANSWER_TIMEOUT.as_secs()
-            ));
+            )));
         }
         let mut line = String::new();
         match self.answers.read_line(&mut line) {
-            Ok(0) => Err("the robot spawner ended".into()),
+            Ok(0) => Err(Refusal::Lost("the robot spawner ended".into())),
             Ok(_) => {
                 let line = line.trim_end();
                 match line.strip_prefix("error: ") {
-                    Some(reason) => Err(format!("spawning robot {robot}: {reason}")),
+                    Some(reason) => Err(Refusal::Refused(format!(
+                        "spawning robot {robot}: {reason}"
+                    ))),
                     None => line
                         .parse()
-                        .map_err(|_| format!("the robot spawner answered `{line}`")),
+                        .map_err(|_| Refusal::Lost(format!("the robot spawner answered `{line}`"))),
                 }
             }
             Err(e) => Err(gone(e)),
@@ -104,6 +167,44 @@ impl Spawner {
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
+}
+
+/// Kills what a failed spawner may have left running: a robot it forked and never
+/// reported (it died or stopped between the fork and the answer), and a middle process that
+/// may still fork one. Both are this launcher's children by then (it is their subreaper),
+/// run its own binary as `spawner` or `robot`, and are not among the `known` process ids.
+/// Goes on until none is left alive, since a middle killed after its fork leaves a robot to
+/// the launcher; returns how many it killed. Without it, the launcher would start such a
+/// robot again by exec, and two processes would answer for it.
+pub fn kill_unreported(known: impl Fn(i32) -> bool) -> usize {
+    let me = std::process::id() as i32;
+    let exe = std::fs::read_link("/proc/self/exe").ok();
+    let mut killed = 0;
+    for _ in 0..1000 {
+        let Ok(all) = procfs::process::all_processes() else {
+            break;
+        };
+        let left: Vec<i32> = all
+            .flatten()
+            .filter(|p| p.stat().is_ok_and(|s| s.ppid == me && s.state != 'Z'))
+            .filter(|p| !known(p.pid) && p.exe().ok() == exe)
+            .filter(|p| {
+                let role = p.cmdline().ok().and_then(|c| c.get(1).cloned());
+                matches!(role.as_deref(), Some("spawner" | "robot"))
+            })
+            .map(|p| p.pid)
+            .collect();
+        if left.is_empty() {
+            break;
+        }
+        for &pid in &left {
+            // SAFETY: a signal to our own child.
+            unsafe { libc::kill(pid, libc::SIGKILL) };
+        }
+        killed += left.len();
+        std::thread::sleep(Duration::from_millis(1));
+    }
+    killed
 }
 
 /// Whether `answers` has something to read within `timeout`.

@@ -23,7 +23,7 @@ use crate::run::lifecycle::{Action, Event, Lifecycle, Outcome, Role};
 use crate::run::plan::Site;
 use crate::run::program_output::ProgramOutput;
 use crate::run::resources::{self, GroupUsage, ProcessReport};
-use crate::run::spawner::{self, Spawner};
+use crate::run::spawner::{self, Refusal, Spawner};
 use crate::signals::StopFlag;
 
 /// What the launcher decides for a run beyond the spec.
@@ -42,6 +42,11 @@ pub struct Options {
 /// The longest the launcher goes without asking the kernel for children that ended, even
 /// without a SIGCHLD (one its parent blocked, or a handler that could not be installed).
 const REAP_AT_LEAST_EVERY: Duration = Duration::from_millis(100);
+
+/// How many robots the launcher asks the spawner for before it takes the answer to the
+/// first: enough that the spawner forks the next robot while the launcher takes in the
+/// last, so that neither waits for the other between robots.
+const SPAWN_AHEAD: usize = 16;
 
 /// A flag that SIGCHLD sets; set from the start, so that the first look reaps.
 fn child_exit_flag() -> Arc<AtomicBool> {
@@ -272,13 +277,92 @@ impl Supervisor {
             "world, monitor and shards ready {:.2} s after the first spawn",
             self.first_spawn.map_or(0.0, |t| t.elapsed().as_secs_f64())
         );
-        for &i in &site.robots {
-            if self.stop.is_set() {
-                return Ok(());
-            }
-            self.spawn(Role::Robot(i), None, false)?;
-        }
+        self.spawn_robots(&site.robots)?;
         self.bar.set_message("connecting");
+        Ok(())
+    }
+
+    /// Starts `robots` until a stop signal arrives: the built-in ones through the spawner,
+    /// up to [`SPAWN_AHEAD`] asked for before the answer to the first of them is taken; the
+    /// others, and every robot once the spawner has failed, by exec.
+    fn spawn_robots(&mut self, robots: &[u32]) -> Result<(), String> {
+        for &i in robots {
+            if self.stop.is_set() {
+                break;
+            }
+            let forked = self.spec.program_of(i).is_none();
+            if forked
+                && self
+                    .spawner
+                    .as_ref()
+                    .is_some_and(|s| s.pending() >= SPAWN_AHEAD)
+            {
+                self.take_spawner_answer()?;
+            }
+            match self.spawner.as_mut() {
+                Some(spawner) if forked => {
+                    if let Err(why) = spawner.request(i, false) {
+                        self.give_up_spawner(i, false, why)?;
+                    }
+                }
+                _ => self.spawn(Role::Robot(i), None, false)?,
+            }
+        }
+        // Also after a stop signal: a robot forked and not known would be left running.
+        while self.spawner.as_ref().is_some_and(|s| s.pending() > 0) {
+            self.take_spawner_answer()?;
+        }
+        Ok(())
+    }
+
+    /// Takes the spawner's answer to its oldest request, if one waits.
+    fn take_spawner_answer(&mut self) -> Result<(), String> {
+        let Some((robot, answer)) = self.spawner.as_mut().and_then(Spawner::answer) else {
+            return Ok(());
+        };
+        match answer {
+            Ok(pid) => {
+                self.children.insert(pid, Role::Robot(robot));
+                Ok(())
+            }
+            Err(why) => self.give_up_spawner(robot, false, why),
+        }
+    }
+
+    /// Ends the spawner, which did not fork robot `robot` (`join`: a restarted one) for
+    /// `why`, and starts by exec that robot and every one asked for and not forked. The
+    /// spawner only saves start-up time: without it robots start by exec. One that refused
+    /// a robot still answers the requests after it, and those answers are taken first, so
+    /// that no robot it forked is started twice.
+    fn give_up_spawner(&mut self, robot: u32, join: bool, why: Refusal) -> Result<(), String> {
+        tracing::warn!("{why}; built-in robots are started by exec from now on");
+        let mut unforked = vec![(robot, join)];
+        if let Some(mut spawner) = self.spawner.take() {
+            let mut answering = matches!(why, Refusal::Refused(_));
+            while answering && let Some((robot, answer)) = spawner.answer() {
+                match answer {
+                    Ok(pid) => {
+                        self.children.insert(pid, Role::Robot(robot));
+                    }
+                    Err(why) => {
+                        tracing::debug!("{why}");
+                        unforked.push((robot, false));
+                        answering = matches!(why, Refusal::Refused(_));
+                    }
+                }
+            }
+            unforked.extend(spawner.take_pending().into_iter().map(|r| (r, false)));
+            spawner.abandon();
+            // A killed robot may hold its place in its one-to-one services already.
+            let killed = spawner::kill_unreported(|pid| self.children.contains_key(&pid));
+            if killed > 0 {
+                tracing::debug!("killed {killed} robot or middle processes the spawner left");
+                cleanup::remove_dead_nodes(&self.spec.run).map_err(|e| e.to_string())?;
+            }
+        }
+        for (robot, join) in unforked {
+            self.spawn(Role::Robot(robot), None, join)?;
+        }
         Ok(())
     }
 
@@ -295,19 +379,13 @@ impl Supervisor {
             _ => None,
         };
         if let (Role::Robot(i), None, Some(spawner)) = (role, &program, self.spawner.as_mut()) {
-            match spawner.spawn(i, join) {
+            return match spawner.spawn(i, join) {
                 Ok(pid) => {
                     self.children.insert(pid, role);
-                    return Ok(());
+                    Ok(())
                 }
-                // The spawner only saves start-up time: without it robots start by exec.
-                Err(e) => {
-                    tracing::warn!("{e}; built-in robots are started by exec from now on");
-                    if let Some(spawner) = self.spawner.take() {
-                        spawner.abandon();
-                    }
-                }
-            }
+                Err(why) => self.give_up_spawner(i, join, why),
+            };
         }
         let mut cmd = match (&program, role) {
             (Some(program), Role::Robot(i)) => self.external_robot(&program.command, i, join),
