@@ -2,6 +2,7 @@
 
 mod common;
 
+use std::collections::HashMap;
 use std::path::Path;
 use std::process::Child;
 use std::time::{Duration, Instant};
@@ -404,27 +405,41 @@ fn a_stopped_spawner_is_given_up_within_10_s_and_a_dead_robot_restarts_by_exec()
     assert!(shm_files_of(&run).is_empty());
 }
 
-#[test]
-fn a_spawner_killed_while_it_starts_the_swarm_leaves_each_robot_started_exactly_once() {
-    // The launcher asks for robots ahead of the spawner's answers. Killed at a different
-    // point of the start-up each time, the spawner leaves robots asked for and not forked
-    // (started by exec instead), and at times one forked and not reported (killed, then
-    // started by exec like the others).
+/// Interrupts the launcher it holds if the test fails while the run goes on, so that a
+/// failed attempt does not leave a swarm running under the tests after it.
+struct InterruptOnPanic(Option<u32>);
+
+impl Drop for InterruptOnPanic {
+    fn drop(&mut self) {
+        if let Some(pid) = self.0
+            && std::thread::panicking()
+        {
+            unsafe { libc::kill(pid as i32, libc::SIGINT) };
+        }
+    }
+}
+
+/// Starts 300 robots once per entry of `after`, hits the spawner with `signal` once that
+/// many robots run, and checks that each robot ends up with exactly one process, and that a
+/// robot that had a process right after the hit keeps it. Returns in how many attempts the
+/// launcher gave the spawner up while robots were still to start.
+fn hit_the_spawner_while_it_starts_the_swarm(signal: i32, after: &[usize]) -> usize {
     let tmp = tempfile::tempdir().unwrap();
     let robots = 300usize;
     let mut mid_launch = 0;
-    for attempt in 0..4usize {
-        let out = out_dir(&tmp, &format!("spawner-killed-{attempt}"));
+    for (attempt, &after) in after.iter().enumerate() {
+        let out = out_dir(&tmp, &format!("spawner-hit-{attempt}"));
         let mut cmd = swarm();
         cmd.args(["run", "--robots", &robots.to_string(), "--keep-density"])
             .args(["--ticks", "1000000", "--quiet", "--out"])
             .arg(&out);
         let launcher = spawn_piped(cmd);
-        let robots_of = |children: &[(u32, Vec<String>)]| -> Vec<u32> {
+        let mut interrupt_if_failed = InterruptOnPanic(Some(launcher.id()));
+        let robots_of = |children: &[(u32, Vec<String>)]| -> Vec<(u32, u32)> {
             children
                 .iter()
                 .filter(|(_, a)| a.get(1).map(String::as_str) == Some("robot"))
-                .map(|(_, a)| flag(a, "--robot").unwrap().parse().unwrap())
+                .map(|(pid, a)| (flag(a, "--robot").unwrap().parse().unwrap(), *pid))
                 .collect()
         };
         let started = Instant::now();
@@ -433,36 +448,66 @@ fn a_spawner_killed_while_it_starts_the_swarm_leaves_each_robot_started_exactly_
             let spawner = children
                 .iter()
                 .find(|(_, a)| a.get(1).map(String::as_str) == Some("spawner"));
-            let seen = robots_of(&children).len();
             if let Some((pid, _)) = spawner
-                && seen >= 10 + 30 * attempt
+                && robots_of(&children).len() >= after
             {
                 break *pid;
             }
             assert!(started.elapsed() < Duration::from_secs(60), "no robots");
         };
-        unsafe { libc::kill(spawner as i32, libc::SIGKILL) };
+        unsafe { libc::kill(spawner as i32, signal) };
+        std::thread::sleep(Duration::from_millis(200));
+        let before: HashMap<u32, u32> =
+            robots_of(&children_of(launcher.id())).into_iter().collect();
         // Ticking means every robot said hello.
         wait_for_trace(&out, 200_000);
         let run = run_id(&launcher);
-        let mut started: Vec<u32> = robots_of(&children_of(launcher.id()));
-        started.sort_unstable();
+        let mut now = robots_of(&children_of(launcher.id()));
+        now.sort_unstable();
+        let indices: Vec<u32> = now.iter().map(|&(robot, _)| robot).collect();
         assert_eq!(
-            started,
+            indices,
             (0..robots as u32).collect::<Vec<u32>>(),
             "attempt {attempt}: each robot has exactly one process"
         );
+        for (robot, pid) in now {
+            if let Some(&first) = before.get(&robot) {
+                assert_eq!(
+                    pid, first,
+                    "attempt {attempt}: robot {robot} was started again"
+                );
+            }
+        }
         unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
         let output = launcher.wait_with_output().unwrap();
+        interrupt_if_failed.0 = None;
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert_eq!(output.status.code(), Some(130), "{stderr}");
+        assert!(!stderr.contains("exited with code"), "{stderr}");
         // A robot is counted once it runs, which can be well after its fork: the launch may
-        // have been over, and the spawner's death then goes unnoticed.
+        // have been over, and the spawner's end then goes unnoticed.
         mid_launch +=
             usize::from(stderr.contains("built-in robots are started by exec from now on"));
         assert!(shm_files_of(&run).is_empty());
     }
+    mid_launch
+}
+
+#[test]
+fn a_spawner_killed_while_it_starts_the_swarm_leaves_each_robot_started_exactly_once() {
+    // Killed at a different point of the start-up each time, the spawner leaves robots
+    // asked for and not forked (started by exec instead), and most times one forked and not
+    // reported (taken on as it is).
+    let mid_launch = hit_the_spawner_while_it_starts_the_swarm(libc::SIGKILL, &[10, 40, 70, 100]);
     assert!(mid_launch > 0, "the spawner was never killed mid-launch");
+}
+
+#[test]
+fn a_spawner_stopped_while_it_starts_the_swarm_leaves_each_robot_started_exactly_once() {
+    // Given up after 10 s without an answer. A robot it forked and did not report has said
+    // hello by then: a second process of that robot could not take its place in its shard.
+    let mid_launch = hit_the_spawner_while_it_starts_the_swarm(libc::SIGSTOP, &[40, 100]);
+    assert!(mid_launch > 0, "the spawner was never stopped mid-launch");
 }
 
 #[test]

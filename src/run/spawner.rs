@@ -169,42 +169,88 @@ impl Spawner {
     }
 }
 
-/// Kills what a failed spawner may have left running: a robot it forked and never
-/// reported (it died or stopped between the fork and the answer), and a middle process that
-/// may still fork one. Both are this launcher's children by then (it is their subreaper),
-/// run its own binary as `spawner` or `robot`, and are not among the `known` process ids.
-/// Goes on until none is left alive, since a middle killed after its fork leaves a robot to
-/// the launcher; returns how many it killed. Without it, the launcher would start such a
-/// robot again by exec, and two processes would answer for it.
-pub fn kill_unreported(known: impl Fn(i32) -> bool) -> usize {
-    let me = std::process::id() as i32;
-    let exe = std::fs::read_link("/proc/self/exe").ok();
-    let mut killed = 0;
-    for _ in 0..1000 {
-        let Ok(all) = procfs::process::all_processes() else {
-            break;
-        };
-        let left: Vec<i32> = all
-            .flatten()
-            .filter(|p| p.stat().is_ok_and(|s| s.ppid == me && s.state != 'Z'))
-            .filter(|p| !known(p.pid) && p.exe().ok() == exe)
-            .filter(|p| {
-                let role = p.cmdline().ok().and_then(|c| c.get(1).cloned());
-                matches!(role.as_deref(), Some("spawner" | "robot"))
-            })
-            .map(|p| p.pid)
-            .collect();
-        if left.is_empty() {
-            break;
+/// How long the middle processes a failed spawner left get to finish their fork and exit
+/// (they do at once unless stopped) before they are killed.
+const MIDDLE_GRACE: Duration = Duration::from_secs(2);
+
+/// What a failed spawner left running, once it has been ended: the robots it forked and
+/// never reported (it died or stopped between the fork and the answer), as (robot, process
+/// id), and how many processes were killed. The robots run normally and can be taken on as
+/// they are; started again by exec, a robot would run twice, and a new process could not
+/// take the old one's place in its shard.
+#[derive(Debug, Default)]
+pub struct LeftBehind {
+    pub robots: Vec<(u32, i32)>,
+    /// Middle processes, and robots forked a moment ago, that had not exited or taken their
+    /// robot's command line within [`MIDDLE_GRACE`]; neither holds any iceoryx2 resource
+    /// yet. Also robots whose command line names no robot.
+    pub killed: usize,
+}
+
+/// Finds what a failed spawner left among this launcher's children (it is their
+/// subreaper): processes of its own binary running as `spawner` or `robot` whose ids are
+/// not `known`. Middle processes (and a robot forked a moment ago still shows the
+/// spawner's command line) are waited for up to [`MIDDLE_GRACE`], then killed, so that no
+/// fork is still to come when the robots are counted.
+pub fn left_behind(known: impl Fn(i32) -> bool) -> LeftBehind {
+    let mut left = LeftBehind::default();
+    let started = std::time::Instant::now();
+    loop {
+        let (middles, robots) = unknown_children(&known);
+        if middles.is_empty() {
+            for (pid, robot) in robots {
+                match robot {
+                    Some(robot) => left.robots.push((robot, pid)),
+                    None => {
+                        kill(pid);
+                        left.killed += 1;
+                    }
+                }
+            }
+            return left;
         }
-        for &pid in &left {
-            // SAFETY: a signal to our own child.
-            unsafe { libc::kill(pid, libc::SIGKILL) };
+        if started.elapsed() > MIDDLE_GRACE {
+            middles.iter().for_each(|&pid| kill(pid));
+            left.killed += middles.len();
         }
-        killed += left.len();
         std::thread::sleep(Duration::from_millis(1));
     }
-    killed
+}
+
+/// Live children of this process running its own binary and not `known`: those that show
+/// the spawner's command line, and those that show a robot's, with the robot's index if it
+/// names one.
+fn unknown_children(known: &impl Fn(i32) -> bool) -> (Vec<i32>, Vec<(i32, Option<u32>)>) {
+    let me = std::process::id() as i32;
+    let exe = std::fs::read_link("/proc/self/exe").ok();
+    let (mut middles, mut robots) = (Vec::new(), Vec::new());
+    let Ok(all) = procfs::process::all_processes() else {
+        return (middles, robots);
+    };
+    for p in all.flatten() {
+        if !p.stat().is_ok_and(|s| s.ppid == me && s.state != 'Z')
+            || known(p.pid)
+            || p.exe().ok() != exe
+        {
+            continue;
+        }
+        let Ok(args) = p.cmdline() else { continue };
+        match args.get(1).map(String::as_str) {
+            Some("spawner") => middles.push(p.pid),
+            Some("robot") => {
+                let index = args.iter().position(|a| a == "--robot");
+                let robot = index.and_then(|i| args.get(i + 1)?.parse().ok());
+                robots.push((p.pid, robot));
+            }
+            _ => {}
+        }
+    }
+    (middles, robots)
+}
+
+fn kill(pid: i32) {
+    // SAFETY: a signal to our own child.
+    unsafe { libc::kill(pid, libc::SIGKILL) };
 }
 
 /// Whether `answers` has something to read within `timeout`.

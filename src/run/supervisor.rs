@@ -332,8 +332,9 @@ impl Supervisor {
     /// Ends the spawner, which did not fork robot `robot` (`join`: a restarted one) for
     /// `why`, and starts by exec that robot and every one asked for and not forked. The
     /// spawner only saves start-up time: without it robots start by exec. One that refused
-    /// a robot still answers the requests after it, and those answers are taken first, so
-    /// that no robot it forked is started twice.
+    /// a robot still answers the requests after it, and those answers are taken first; a
+    /// robot it forked and did not report is found among the launcher's children and taken
+    /// on; so no robot it forked is started twice.
     fn give_up_spawner(&mut self, robot: u32, join: bool, why: Refusal) -> Result<(), String> {
         tracing::warn!("{why}; built-in robots are started by exec from now on");
         let mut unforked = vec![(robot, join)];
@@ -353,12 +354,25 @@ impl Supervisor {
             }
             unforked.extend(spawner.take_pending().into_iter().map(|r| (r, false)));
             spawner.abandon();
-            // A killed robot may hold its place in its one-to-one services already.
-            let killed = spawner::kill_unreported(|pid| self.children.contains_key(&pid));
+            let left = spawner::left_behind(|pid| self.children.contains_key(&pid));
+            let mut killed = left.killed;
+            for (robot, pid) in left.robots {
+                if let Some(at) = unforked.iter().position(|&(r, _)| r == robot) {
+                    tracing::debug!("robot {robot}: forked as {pid} and not reported; taken on");
+                    unforked.swap_remove(at);
+                    self.children.insert(pid, Role::Robot(robot));
+                } else {
+                    // SAFETY: a signal to our own child, a robot that has a process already.
+                    unsafe { libc::kill(pid, libc::SIGKILL) };
+                    killed += 1;
+                }
+            }
             if killed > 0 {
-                tracing::debug!("killed {killed} robot or middle processes the spawner left");
+                tracing::debug!("killed {killed} processes the spawner left");
+                // A killed robot may hold its place in its one-to-one services already.
                 cleanup::remove_dead_nodes(&self.spec.run).map_err(|e| e.to_string())?;
             }
+            unforked.sort_unstable();
         }
         for (robot, join) in unforked {
             self.spawn(Role::Robot(robot), None, join)?;
