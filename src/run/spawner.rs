@@ -221,17 +221,10 @@ pub fn left_behind(known: impl Fn(i32) -> bool) -> LeftBehind {
 /// the spawner's command line, and those that show a robot's, with the robot's index if it
 /// names one.
 fn unknown_children(known: &impl Fn(i32) -> bool) -> (Vec<i32>, Vec<(i32, Option<u32>)>) {
-    let me = std::process::id() as i32;
     let exe = std::fs::read_link("/proc/self/exe").ok();
     let (mut middles, mut robots) = (Vec::new(), Vec::new());
-    let Ok(all) = procfs::process::all_processes() else {
-        return (middles, robots);
-    };
-    for p in all.flatten() {
-        if !p.stat().is_ok_and(|s| s.ppid == me && s.state != 'Z')
-            || known(p.pid)
-            || p.exe().ok() != exe
-        {
+    for p in live_children() {
+        if known(p.pid) || p.exe().ok() != exe {
             continue;
         }
         let Ok(args) = p.cmdline() else { continue };
@@ -248,9 +241,25 @@ fn unknown_children(known: &impl Fn(i32) -> bool) -> (Vec<i32>, Vec<(i32, Option
     (middles, robots)
 }
 
-fn kill(pid: i32) {
-    // SAFETY: a signal to our own child.
-    unsafe { libc::kill(pid, libc::SIGKILL) };
+/// The children of this process that have not exited; as a subreaper, it also has those
+/// whose own parent is gone.
+pub fn live_children() -> Vec<procfs::process::Process> {
+    let me = std::process::id() as i32;
+    procfs::process::all_processes().map_or_else(
+        |_| Vec::new(),
+        |all| {
+            all.flatten()
+                .filter(|p| p.stat().is_ok_and(|s| s.ppid == me && s.state != 'Z'))
+                .collect()
+        },
+    )
+}
+
+/// SIGKILL to process `pid`, one of this process's children.
+pub fn kill(pid: i32) {
+    if let Some(pid) = rustix::process::Pid::from_raw(pid) {
+        let _ = rustix::process::kill_process(pid, rustix::process::Signal::KILL);
+    }
 }
 
 /// Whether `answers` has something to read within `timeout`.

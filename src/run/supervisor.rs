@@ -362,8 +362,8 @@ impl Supervisor {
                     unforked.swap_remove(at);
                     self.children.insert(pid, Role::Robot(robot));
                 } else {
-                    // SAFETY: a signal to our own child, a robot that has a process already.
-                    unsafe { libc::kill(pid, libc::SIGKILL) };
+                    // A robot that has a process already.
+                    spawner::kill(pid);
                     killed += 1;
                 }
             }
@@ -705,18 +705,7 @@ impl Supervisor {
     /// SIGTERM, then SIGKILL after the stop grace, until none is left (a stray's own
     /// children become the launcher's as it dies).
     fn end_strays(&mut self) {
-        let me = std::process::id() as i32;
-        let strays = || -> Vec<i32> {
-            procfs::process::all_processes()
-                .map(|all| {
-                    all.flatten()
-                        .filter_map(|p| p.stat().ok())
-                        .filter(|s| s.ppid == me && s.state != 'Z')
-                        .map(|s| s.pid)
-                        .collect()
-                })
-                .unwrap_or_default()
-        };
+        let strays = || -> Vec<i32> { spawner::live_children().iter().map(|p| p.pid).collect() };
         let mut left = strays();
         if left.is_empty() {
             return;
