@@ -834,14 +834,23 @@ fn ctrl_z_suspends_the_whole_run_and_fg_continues_it_without_a_missed_deadline()
     let children = processes_of_run(&out);
     unsafe { libc::kill(launcher.id() as i32, libc::SIGTSTP) };
     let start = Instant::now();
-    while !children.iter().all(|p| state_of(*p) == Some('T')) {
+    // The launcher stops its children first, then itself.
+    while !children
+        .iter()
+        .chain([&launcher.id()])
+        .all(|p| state_of(*p) == Some('T'))
+    {
         assert!(
             start.elapsed() < Duration::from_secs(30),
-            "Ctrl-Z did not stop every process of the run"
+            "Ctrl-Z did not stop every process of the run and the launcher: {:?}",
+            children
+                .iter()
+                .chain([&launcher.id()])
+                .map(|p| (*p, state_of(*p)))
+                .collect::<Vec<_>>()
         );
         std::thread::sleep(Duration::from_millis(10));
     }
-    assert_eq!(state_of(launcher.id()), Some('T'));
     let paused_at = trace_len(&out);
     // Far longer than every deadline of the run (0.5 s for robots, 1.5 s for the others).
     std::thread::sleep(Duration::from_secs(2));
