@@ -194,37 +194,46 @@ pub struct LeftBehind {
 /// fork is still to come when the robots are counted.
 pub fn left_behind(known: impl Fn(i32) -> bool) -> LeftBehind {
     let mut left = LeftBehind::default();
+    let exe = std::fs::read_link("/proc/self/exe").ok();
+    // Middles already sent SIGKILL, which may take a moment to die.
+    let mut killed = std::collections::HashSet::new();
     let started = std::time::Instant::now();
     loop {
-        let (middles, robots) = unknown_children(&known);
+        let (middles, robots) = unknown_children(&known, exe.as_deref());
         if middles.is_empty() {
             for (pid, robot) in robots {
                 match robot {
                     Some(robot) => left.robots.push((robot, pid)),
                     None => {
                         kill(pid);
-                        left.killed += 1;
+                        killed.insert(pid);
                     }
                 }
             }
+            left.killed = killed.len();
             return left;
         }
         if started.elapsed() > MIDDLE_GRACE {
-            middles.iter().for_each(|&pid| kill(pid));
-            left.killed += middles.len();
+            for pid in middles {
+                if killed.insert(pid) {
+                    kill(pid);
+                }
+            }
         }
         std::thread::sleep(Duration::from_millis(1));
     }
 }
 
-/// Live children of this process running its own binary and not `known`: those that show
+/// Live children of this process running its binary `exe` and not `known`: those that show
 /// the spawner's command line, and those that show a robot's, with the robot's index if it
 /// names one.
-fn unknown_children(known: &impl Fn(i32) -> bool) -> (Vec<i32>, Vec<(i32, Option<u32>)>) {
-    let exe = std::fs::read_link("/proc/self/exe").ok();
+fn unknown_children(
+    known: &impl Fn(i32) -> bool,
+    exe: Option<&std::path::Path>,
+) -> (Vec<i32>, Vec<(i32, Option<u32>)>) {
     let (mut middles, mut robots) = (Vec::new(), Vec::new());
     for p in live_children() {
-        if known(p.pid) || p.exe().ok() != exe {
+        if known(p.pid) || p.exe().ok().as_deref() != exe {
             continue;
         }
         let Ok(args) = p.cmdline() else { continue };

@@ -26,12 +26,21 @@ fn pid_of(node: &Node<ipc::Service>) -> i32 {
     node.id().pid::<ipc::Service>().expect("node pid").value()
 }
 
-/// Runs `f` in a forked child and returns what it returned; the child leaves with `_exit`
-/// and is reaped.
-fn in_child(f: impl FnOnce() -> [i32; 2]) -> [i32; 2] {
+/// What a child forked by [`fork_answering`] does once it has answered.
+#[derive(Clone, Copy, PartialEq)]
+enum Then {
+    /// Leaves with `_exit`.
+    Exit,
+    /// Waits with whatever it made, until its parent kills it.
+    WaitToBeKilled,
+}
+
+/// Forks a child that runs `f` and writes its answer; returns the child's pid and that
+/// answer once the child has left or been killed (`then`), and been reaped.
+fn fork_answering(then: Then, f: impl FnOnce() -> [i32; 2]) -> (i32, [i32; 2]) {
     let (mut from_child, mut to_parent) = std::io::pipe().expect("pipe");
-    // SAFETY: the child runs `f`, writes its answer and leaves with `_exit`; it never
-    // returns into the test harness.
+    // SAFETY: the child runs `f`, writes its answer and then leaves with `_exit` or waits
+    // for SIGKILL; it never returns into the test harness.
     let child = unsafe { libc::fork() };
     assert!(child >= 0, "fork: {}", std::io::Error::last_os_error());
     if child == 0 {
@@ -39,45 +48,39 @@ fn in_child(f: impl FnOnce() -> [i32; 2]) -> [i32; 2] {
         let answer = f();
         let bytes: Vec<u8> = answer.iter().flat_map(|v| v.to_ne_bytes()).collect();
         let _ = to_parent.write_all(&bytes);
+        while then == Then::WaitToBeKilled {
+            // SAFETY: waits for the parent's SIGKILL.
+            unsafe { libc::pause() };
+        }
         // SAFETY: leaving the forked child without the harness's exit code.
         unsafe { libc::_exit(0) };
     }
     drop(to_parent);
     let mut bytes = [0u8; 8];
     let read = from_child.read_exact(&mut bytes);
-    // SAFETY: reaping our own child.
-    unsafe { libc::waitpid(child, std::ptr::null_mut(), 0) };
-    read.expect("the child's answer");
-    [0, 1].map(|i| i32::from_ne_bytes(bytes[4 * i..4 * i + 4].try_into().unwrap()))
-}
-
-/// Forks a child that makes a node of `config` and waits to be killed; kills and reaps it
-/// and returns its pid and the pid in its node's id.
-fn node_of_a_killed_child(config: &Config) -> [i32; 2] {
-    let (mut from_child, mut to_parent) = std::io::pipe().expect("pipe");
-    // SAFETY: the child makes one node, writes its pid and waits to be killed; it never
-    // returns into its parent's code.
-    let child = unsafe { libc::fork() };
-    assert!(child >= 0, "fork: {}", std::io::Error::last_os_error());
-    if child == 0 {
-        drop(from_child);
-        let node = node(config);
-        let _ = to_parent.write_all(&pid_of(&node).to_ne_bytes());
-        loop {
-            // SAFETY: waits for the parent's SIGKILL.
-            unsafe { libc::pause() };
-        }
-    }
-    drop(to_parent);
-    let mut bytes = [0u8; 4];
-    let read = from_child.read_exact(&mut bytes);
     // SAFETY: killing and reaping our own child.
     unsafe {
-        libc::kill(child, libc::SIGKILL);
+        if then == Then::WaitToBeKilled {
+            libc::kill(child, libc::SIGKILL);
+        }
         libc::waitpid(child, std::ptr::null_mut(), 0);
     }
-    read.expect("the child's node pid");
-    [child, i32::from_ne_bytes(bytes)]
+    read.expect("the child's answer");
+    let answer = [0, 1].map(|i| i32::from_ne_bytes(bytes[4 * i..4 * i + 4].try_into().unwrap()));
+    (child, answer)
+}
+
+/// Forks a child that makes a node of `config` and keeps it until it is killed; returns
+/// the child's pid and the pid in its node's id.
+fn node_of_a_killed_child(config: &Config) -> [i32; 2] {
+    let (child, [node_pid, _]) = fork_answering(Then::WaitToBeKilled, || {
+        let node = node(config);
+        let pid = pid_of(&node);
+        // Held until the child is killed.
+        std::mem::forget(node);
+        [pid, 0]
+    });
+    [child, node_pid]
 }
 
 /// Removes a run's files when the test ends, passed or not.
@@ -102,7 +105,7 @@ fn a_node_made_after_a_fork_carries_the_childs_pid_and_a_killed_childs_node_is_r
     let [first, first_node_pid] = node_of_a_killed_child(&config);
     // A parent that made a node (and so read its host pid) before the fork, in a process of
     // its own; this process has made no node and listed none yet (see the top of the file).
-    let [second, second_node_pid] = in_child(|| {
+    let (_, [second, second_node_pid]) = fork_answering(Then::Exit, || {
         let parent_node = node(&config);
         if pid_of(&parent_node) != std::process::id() as i32 {
             return [-1, pid_of(&parent_node)];
