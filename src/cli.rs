@@ -96,6 +96,12 @@ pub struct EventFloorArgs {
     /// answers (the estimate without a sample, as the runtime's robots do in lockstep).
     #[arg(long)]
     pub estimate_blackboard: bool,
+    /// Also carry the runtime's traffic around its robots (with `--estimate-blackboard`):
+    /// each shard gets its robots' bits as one sample before it wakes them, and hands the
+    /// coordinator one sample of their estimates once all have answered, as a runtime
+    /// shard does with the world and the monitor.
+    #[arg(long, requires = "estimate_blackboard")]
+    pub batches: bool,
     /// Also have each robot run the runtime's filter on the bit its wake-up carries and
     /// answer with that estimate (ring10's model at `--robots` with its density kept, the
     /// bench's lockstep scenario).

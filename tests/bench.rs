@@ -37,7 +37,8 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
             .collect()
     };
     // Per N: in-process, iceoryx2 at two windows and sockets at one, the closed loop
-    // (lockstep), the event floor without and with boards and the filter, futex; with the
+    // (lockstep), the event floor without and with boards and the filter, and with the
+    // batches too, futex; with the
     // gateway built in, 20 robots behind it at windows 1 and 4, on 127.0.0.1 and split
     // over two hosts in namespaces of their own.
     let zenoh = if cfg!(feature = "zenoh") { 2 } else { 0 };
@@ -47,7 +48,7 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     } else {
         0
     };
-    assert_eq!(results.len(), 2 * (1 + 2 + 1 + 1 + 2 + 1) + zenoh + hosts);
+    assert_eq!(results.len(), 2 * (1 + 2 + 1 + 1 + 3 + 1) + zenoh + hosts);
     let windows_of = |transport: &str| -> Vec<u64> {
         rows_of(transport)
             .iter()
@@ -59,6 +60,7 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     for floor in [
         "iceoryx2 events only (floor)",
         "iceoryx2 events + board + filter",
+        "iceoryx2 events + board + filter + batches",
     ] {
         let rows = rows_of(floor);
         assert_eq!(rows.len(), 2, "{floor}");
@@ -173,11 +175,13 @@ fn floor_run_id(test: &str) -> String {
 fn a_sharded_event_floor_wakes_every_robot_and_leaves_nothing_behind() {
     // A floor robot fails if a sample comes on its idle observation port, and a floor
     // fails if its waker reads a board that does not hold the tick just answered (with
-    // `--filter`: if the filter's estimate is not of that tick).
+    // `--filter`: if the filter's estimate is not of that tick; with `--batches`, if a
+    // shard's batch is not every robot's estimate of that tick).
     for estimates in [
         &["--estimate-samples"][..],
         &["--estimate-blackboard"],
         &["--estimate-blackboard", "--filter"],
+        &["--estimate-blackboard", "--filter", "--batches"],
     ] {
         let run = floor_run_id(&estimates.concat());
         // 30 robots in shards of 8: four shard processes, the last with 6 robots.

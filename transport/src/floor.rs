@@ -22,6 +22,14 @@
 //! With [`Work`] each robot also runs a filter on the bit its wake-up carries and answers
 //! with that estimate: the robots' science with nothing of the runtime around it.
 //!
+//! With [`Legs::batches`] (and the blackboard) the floor also carries the traffic a
+//! runtime tick has besides its robots': each shard gets its robots' bits of the tick as
+//! one sample from the coordinator (the world's place) before it wakes them, and hands the
+//! coordinator (the monitor's place) one sample with their estimates once all have
+//! answered, which the coordinator reads and checks. So a floor with the runtime's whole
+//! data path and none of its logic (no spec, world model, deadlines, answer checks,
+//! stand-ins or statistics).
+//!
 //! Each run also times its start-up ([`FloorRun`]): N forked processes bringing up their
 //! iceoryx2 node, services and ports (and with [`Work`] their filters) and nothing else:
 //! no spec, no deadlines, no world, no monitor.
@@ -37,11 +45,11 @@ use iceoryx2::port::notifier::Notifier;
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
-use swarm_wire::settings::robot_wake;
+use swarm_wire::settings::{ChannelSettings, robot_wake};
 use swarm_wire::{EstimateMsg, Observation};
 
 use crate::board::{self, Board, BoardReader, BoardWriter};
-use crate::channels::wait_for_events;
+use crate::channels::{Channel, wait_for_events, with_settings};
 use crate::{Ipc, Result, err, run_config, service_name};
 
 /// Which publish-subscribe legs a floor tick carries besides its two events.
@@ -60,6 +68,13 @@ pub struct Legs {
     /// runtime's lockstep path, the estimate without a sample (no loan, send, receive or
     /// release).
     pub estimate_blackboard: bool,
+    /// The runtime's per-tick traffic between the world, its shards and the monitor: the
+    /// coordinator sends each shard its robots' bits as one sample before it starts the
+    /// tick there, and each shard answers with one sample of its robots' estimates (read
+    /// from their blackboards), which the coordinator reads. Needs `estimate_blackboard`.
+    /// A floor run by one process copies the estimates into a batch of its own instead
+    /// (world, monitor and waker are then one process).
+    pub batches: bool,
 }
 
 impl Legs {
@@ -133,21 +148,42 @@ fn open_board(node: &Node<Ipc>, run: &str, robot: u32) -> Result<Board> {
     }
 }
 
-/// A one-publisher, one-subscriber sample service of the floor (its ports outlive it).
+/// Every sample service of the floor: one publisher, one subscriber, two samples buffered.
+const SAMPLES: ChannelSettings = ChannelSettings {
+    max_publishers: 1,
+    max_subscribers: 1,
+    max_nodes: 2,
+    history: 0,
+    buffer: 2,
+    overwrite_oldest: true,
+};
+
+/// A sample service of the floor ([`SAMPLES`]; its ports outlive it).
 fn sample_service<T: std::fmt::Debug + ZeroCopySend>(
     node: &Node<Ipc>,
     name: &str,
-) -> Result<iceoryx2::service::port_factory::publish_subscribe::PortFactory<Ipc, T, ()>> {
-    node.service_builder(&service_name(name)?)
-        .publish_subscribe::<T>()
-        .max_publishers(1)
-        .max_subscribers(1)
-        .max_nodes(2)
-        .history_size(0)
-        .subscriber_max_buffer_size(2)
-        .enable_safe_overflow(true)
-        .open_or_create()
-        .map_err(|e| err(name, e))
+) -> Result<Channel<T>> {
+    with_settings(
+        node.service_builder(&service_name(name)?)
+            .publish_subscribe::<T>(),
+        SAMPLES,
+    )
+    .open_or_create()
+    .map_err(|e| err(name, e))
+}
+
+/// A slice service of the floor ([`SAMPLES`]).
+fn slice_service<T: std::fmt::Debug + ZeroCopySend>(
+    node: &Node<Ipc>,
+    name: &str,
+) -> Result<Channel<[T]>> {
+    with_settings(
+        node.service_builder(&service_name(name)?)
+            .publish_subscribe::<[T]>(),
+        SAMPLES,
+    )
+    .open_or_create()
+    .map_err(|e| err(name, e))
 }
 
 /// The publisher of floor sample service `name`, if this leg is `on`.
@@ -206,6 +242,62 @@ fn shard_service(run: &str, shard: u32) -> String {
 
 fn shards_back_service(run: &str) -> String {
     format!("swarm/{run}/floor/shards")
+}
+
+fn bits_service(run: &str, shard: u32) -> String {
+    format!("swarm/{run}/floor/bits/{shard}")
+}
+
+fn batch_service(run: &str, shard: u32) -> String {
+    format!("swarm/{run}/floor/batch/{shard}")
+}
+
+/// The publisher of floor slice service `name`, slices up to `max_len` long.
+fn slice_publisher<T: std::fmt::Debug + ZeroCopySend>(
+    node: &Node<Ipc>,
+    name: &str,
+    max_len: usize,
+) -> Result<Publisher<Ipc, [T], ()>> {
+    slice_service::<T>(node, name)?
+        .publisher_builder()
+        .initial_max_slice_len(max_len)
+        .create()
+        .map_err(|e| err(format!("publisher of {name}"), e))
+}
+
+/// The subscriber of floor slice service `name`.
+fn slice_subscriber<T: std::fmt::Debug + ZeroCopySend>(
+    node: &Node<Ipc>,
+    name: &str,
+) -> Result<Subscriber<Ipc, [T], ()>> {
+    slice_service::<T>(node, name)?
+        .subscriber_builder()
+        .create()
+        .map_err(|e| err(format!("subscriber of {name}"), e))
+}
+
+/// Fails unless `batch` holds the estimates of `tick` of `robots` robots.
+fn check_batch(
+    batch: &[EstimateMsg],
+    robots: usize,
+    tick: u32,
+    from: &dyn std::fmt::Display,
+) -> Result<()> {
+    if batch.len() != robots {
+        return Err(format!(
+            "{from}'s batch of tick {tick} holds {} estimates of {robots}",
+            batch.len()
+        )
+        .into());
+    }
+    match batch.iter().find(|m| m.tick != tick) {
+        Some(m) => Err(format!(
+            "{from}'s batch of tick {tick} holds robot {}'s estimate of tick {}",
+            m.robot, m.tick
+        )
+        .into()),
+        None => Ok(()),
+    }
 }
 
 fn floor_node(run: &str) -> Result<Node<Ipc>> {
@@ -523,6 +615,8 @@ struct Fanout<'a> {
     send_observations: bool,
     /// Set when this process is to stop (its signal handler): every wait checks it.
     stop: &'a AtomicBool,
+    /// With [`Legs::batches`] in a floor of one process: each tick's estimates, copied.
+    batch: Option<Vec<EstimateMsg>>,
     _back: EventService,
     /// Last, so that it outlives the ports above when dropped.
     node: Node<Ipc>,
@@ -582,6 +676,7 @@ impl<'a> Fanout<'a> {
             bits: 0x9E37_79B9_7F4A_7C15u64 ^ u64::from(robots.start),
             send_observations: legs.observation_samples,
             stop,
+            batch: None,
             _back: back,
         })
     }
@@ -620,13 +715,22 @@ impl<'a> Fanout<'a> {
         )
     }
 
-    /// One lockstep tick: wakes every robot with its bit, then waits for every answer.
-    fn tick(&mut self, tick: u32) -> Result<()> {
-        for link in &self.robots {
-            self.bits ^= self.bits << 13;
-            self.bits ^= self.bits >> 7;
-            self.bits ^= self.bits << 17;
-            let collided = (self.bits & 1) as u8;
+    /// One lockstep tick: wakes every robot with its bit (from `bits`, one per robot, or
+    /// its own stream), then waits for every answer.
+    fn tick(&mut self, tick: u32, bits: Option<&[u8]>) -> Result<()> {
+        if bits.is_some_and(|bits| bits.len() != self.robots.len()) {
+            return Err(format!("tick {tick}'s bits are not one per robot").into());
+        }
+        for (i, link) in self.robots.iter().enumerate() {
+            let collided = match bits {
+                Some(bits) => bits[i],
+                None => {
+                    self.bits ^= self.bits << 13;
+                    self.bits ^= self.bits >> 7;
+                    self.bits ^= self.bits << 17;
+                    (self.bits & 1) as u8
+                }
+            };
             if let Some(publisher) = link
                 .observations
                 .as_ref()
@@ -644,7 +748,22 @@ impl<'a> Fanout<'a> {
                 .notify_with_custom_event_id(EventId::new(robot_wake::next_tick(collided)))
                 .map_err(|e| err("waking a robot", e))?;
         }
-        self.gather(tick, format_args!("tick {tick}"))
+        self.gather(tick, format_args!("tick {tick}"))?;
+        if let Some(mut batch) = self.batch.take() {
+            batch.clear();
+            batch.extend(self.estimates());
+            let checked = check_batch(&batch, self.robots.len(), tick, &"the waker");
+            self.batch = Some(batch);
+            checked?;
+        }
+        Ok(())
+    }
+
+    /// Every robot's estimate on its blackboard, in robot order (none without boards).
+    fn estimates(&self) -> impl Iterator<Item = EstimateMsg> + '_ {
+        self.robots
+            .iter()
+            .filter_map(|link| link.board.as_ref().map(BoardReader::peek))
     }
 
     /// CPU seconds of this process and its robots so far.
@@ -686,6 +805,11 @@ pub fn events_only_lockstep(
     shard_size: u32,
     stop: &AtomicBool,
 ) -> Result<FloorRun> {
+    if legs.batches && !legs.estimate_blackboard {
+        return Err(
+            "batches carry the robots' blackboards: they need the estimate blackboard".into(),
+        );
+    }
     let started = Instant::now();
     let cpu_before = own_cpu_s();
     if shard_size == 0 || robots <= shard_size {
@@ -697,13 +821,14 @@ pub fn events_only_lockstep(
                 return Err(e);
             }
         };
+        fanout.batch = legs.batches.then(Vec::new);
         let result = (|| {
             fanout.gather(0, format_args!("every robot's ready"))?;
             let startup_s = started.elapsed().as_secs_f64();
             let startup_cpu_s = fanout.cpu_s() - cpu_before;
             let ticking = Instant::now();
             for tick in 1..=ticks {
-                fanout.tick(tick)?;
+                fanout.tick(tick, None)?;
             }
             Ok(FloorRun {
                 updates_per_s: f64::from(robots) * f64::from(ticks)
@@ -744,8 +869,12 @@ pub fn events_only_lockstep(
     unsafe { libc::close(report[1]) };
     let result = coordinate(
         run,
-        robots,
-        ticks,
+        Plan {
+            robots,
+            shard_size,
+            ticks,
+            batches: legs.batches,
+        },
         &children,
         report[0],
         (started, cpu_before),
@@ -788,6 +917,19 @@ fn shard_main(
             .notifier_builder()
             .create()
             .map_err(|e| err("shard notifier", e))?;
+        let batches = legs
+            .batches
+            .then(|| -> Result<_> {
+                Ok((
+                    slice_subscriber::<u8>(&fanout.node, &bits_service(run, shard))?,
+                    slice_publisher::<EstimateMsg>(
+                        &fanout.node,
+                        &batch_service(run, shard),
+                        fanout.robots.len(),
+                    )?,
+                ))
+            })
+            .transpose()?;
         let me = EventId::new(shard as usize);
         done.notify_with_custom_event_id(me)
             .map_err(|e| err("ready", e))?;
@@ -807,7 +949,29 @@ fn shard_main(
             for _ in 0..begun {
                 heard = Instant::now();
                 tick += 1;
-                fanout.tick(tick)?;
+                match &batches {
+                    Some((bits, batch)) => {
+                        let Some(sample) = bits.receive().map_err(|e| err("receiving bits", e))?
+                        else {
+                            return Err(format!("tick {tick} began without its bits").into());
+                        };
+                        fanout.tick(tick, Some(sample.payload()))?;
+                        drop(sample);
+                        let estimates = batch
+                            .loan_slice_uninit(fanout.robots.len())
+                            .map_err(|e| err("loaning a batch", e))?;
+                        let mut from_boards = fanout.estimates();
+                        estimates
+                            .write_from_fn(|_| {
+                                from_boards
+                                    .next()
+                                    .unwrap_or_else(|| EstimateMsg::missing(u32::MAX, 0))
+                            })
+                            .send()
+                            .map_err(|e| err("sending a batch", e))?;
+                    }
+                    None => fanout.tick(tick, None)?,
+                }
                 done.notify_with_custom_event_id(me)
                     .map_err(|e| err("tick done", e))?;
             }
@@ -819,13 +983,29 @@ fn shard_main(
     result
 }
 
-/// The coordinator of a sharded floor: starts each tick on every shard and waits until
-/// every shard is done. `report` carries the shards' start-up CPU seconds; `start` is when
-/// the start-up began and this process's CPU seconds then.
+/// What a sharded floor's coordinator runs.
+#[derive(Debug, Clone, Copy)]
+struct Plan {
+    robots: u32,
+    shard_size: u32,
+    ticks: u32,
+    /// [`Legs::batches`].
+    batches: bool,
+}
+
+/// The coordinator of a sharded floor: starts each tick on every shard (with
+/// [`Legs::batches`], sending it its robots' bits first) and waits until every shard is
+/// done (with batches, reading its estimates). `report` carries the
+/// shards' start-up CPU seconds; `start` is when the start-up began and this process's CPU
+/// seconds then.
 fn coordinate(
     run: &str,
-    robots: u32,
-    ticks: u32,
+    Plan {
+        robots,
+        shard_size,
+        ticks,
+        batches,
+    }: Plan,
     shards: &[i32],
     report: i32,
     (started, cpu_before): (Instant, f64),
@@ -847,6 +1027,22 @@ fn coordinate(
             .map_err(|e| err("coordinator notifier", e))?;
         starts.push((notifier, service));
     }
+    let group = |shard: usize| {
+        let first = shard as u32 * shard_size;
+        (first..(first + shard_size).min(robots)).len()
+    };
+    let mut links = Vec::new();
+    if batches {
+        for shard in 0..count {
+            links.push((
+                slice_publisher::<u8>(&node, &bits_service(run, shard as u32), group(shard))?,
+                slice_subscriber::<EstimateMsg>(&node, &batch_service(run, shard as u32))?,
+            ));
+        }
+    }
+    // A cheap stream of bits (xorshift), as a world's would vary.
+    let mut stream = 0x2545_F491_4F6C_DD1Du64;
+    let mut bits = Vec::new();
     gather(
         &answers,
         count as u32,
@@ -867,7 +1063,22 @@ fn coordinate(
     }
     let ticking = Instant::now();
     for tick in 1..=ticks {
-        for (notifier, _) in &starts {
+        for (shard, (notifier, _)) in starts.iter().enumerate() {
+            if let Some((publisher, _)) = links.get(shard) {
+                bits.clear();
+                bits.extend((0..group(shard)).map(|_| {
+                    stream ^= stream << 13;
+                    stream ^= stream >> 7;
+                    stream ^= stream << 17;
+                    (stream & 1) as u8
+                }));
+                publisher
+                    .loan_slice_uninit(bits.len())
+                    .map_err(|e| err("loaning bits", e))?
+                    .write_from_slice(&bits)
+                    .send()
+                    .map_err(|e| err("sending bits", e))?;
+            }
             notifier
                 .notify_with_custom_event_id(EventId::new(TICK))
                 .map_err(|e| err("starting a tick", e))?;
@@ -880,6 +1091,20 @@ fn coordinate(
             stop,
             |_| Ok(()),
         )?;
+        for (shard, (_, subscriber)) in links.iter().enumerate() {
+            let Some(batch) = subscriber
+                .receive()
+                .map_err(|e| err("receiving a batch", e))?
+            else {
+                return Err(format!("shard {shard} answered tick {tick} without its batch").into());
+            };
+            check_batch(
+                batch.payload(),
+                group(shard),
+                tick,
+                &format_args!("shard {shard}"),
+            )?;
+        }
     }
     let elapsed = ticking.elapsed().as_secs_f64();
     for (notifier, _) in &starts {
@@ -890,4 +1115,34 @@ fn coordinate(
         startup_s,
         startup_cpu_s,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn estimate(robot: u32, tick: u32) -> EstimateMsg {
+        EstimateMsg {
+            tick,
+            ..EstimateMsg::missing(robot, tick)
+        }
+    }
+
+    #[test]
+    fn a_batch_is_accepted_only_with_every_robots_estimate_of_its_tick() {
+        let batch: Vec<_> = (0..4).map(|r| estimate(r, 7)).collect();
+        assert!(check_batch(&batch, 4, 7, &"shard 0").is_ok());
+        let short = check_batch(&batch[..3], 4, 7, &"shard 0").unwrap_err();
+        assert_eq!(
+            short.to_string(),
+            "shard 0's batch of tick 7 holds 3 estimates of 4"
+        );
+        let mut stale = batch.clone();
+        stale[2].tick = 6;
+        let stale = check_batch(&stale, 4, 7, &"shard 1").unwrap_err();
+        assert_eq!(
+            stale.to_string(),
+            "shard 1's batch of tick 7 holds robot 2's estimate of tick 6"
+        );
+    }
 }

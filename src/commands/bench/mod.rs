@@ -92,14 +92,24 @@ const EVENT_FLOOR_ROW: &str = "iceoryx2 events only (floor)";
 /// spec, deadlines, answer checks, stand-ins, batches, world model or monitor). So the most
 /// the runtime's lockstep can reach, and the least its start-up can cost.
 const FILTER_FLOOR_ROW: &str = "iceoryx2 events + board + filter";
+/// The floor with the filter plus the traffic of a runtime tick around its robots: each
+/// shard gets its robots' bits as one sample before it wakes them and hands one sample of
+/// their estimates back once all have answered (to the coordinator, in the world's and the
+/// monitor's place). The runtime's whole data path with none of its logic: no spec, world
+/// model, deadlines, answer checks, stand-ins or statistics.
+const BATCH_FLOOR_ROW: &str = "iceoryx2 events + board + filter + batches";
 
 /// The event floors of the bench, each with the options of `swarm event-floor` it runs with
 /// (`--estimate-blackboard` alone, the same floor without the filter, measures by hand what
 /// the filter adds; `--observation-port` adds the collision subscriber a runtime robot held
 /// in lockstep until it opened one only when its shard asks).
-const FLOORS: [(&str, &[&str]); 2] = [
+const FLOORS: [(&str, &[&str]); 3] = [
     (EVENT_FLOOR_ROW, &[]),
     (FILTER_FLOOR_ROW, &["--estimate-blackboard", "--filter"]),
+    (
+        BATCH_FLOOR_ROW,
+        &["--estimate-blackboard", "--filter", "--batches"],
+    ),
 ];
 
 /// The bounds of the lockstep rows at `n` robots over `ticks`: the event floors and the
@@ -251,6 +261,7 @@ pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
             estimate_samples: args.estimate_samples,
             observation_port: args.observation_port,
             estimate_blackboard: args.estimate_blackboard,
+            batches: args.batches,
         },
         filter.as_ref().map(|f| f as swarm_transport::floor::Work),
         args.shard_size,
@@ -825,6 +836,7 @@ fn markdown(results: &[TransportResult]) -> String {
         "vs sockets W=1",
         "of event floor",
         "of floor + filter",
+        "of floor + batches",
         "of futex limit",
         "latency p50 / p99 µs",
         "CPU s world / monitor / shards / robots",
@@ -867,6 +879,7 @@ fn markdown(results: &[TransportResult]) -> String {
             ratio(same_n("unix-sockets", 1)),
             ratio(same_n(EVENT_FLOOR_ROW, 1)),
             ratio(same_n(FILTER_FLOOR_ROW, 1)),
+            ratio(same_n(BATCH_FLOOR_ROW, 1)),
             ratio(same_n("futex-limit", 1)),
             if r.latency_us_p50 > 0.0 {
                 format!("{:.0} / {:.0}", r.latency_us_p50, r.latency_us_p99)
