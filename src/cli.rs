@@ -274,9 +274,10 @@ pub struct BenchArgs {
     #[arg(long, default_value = "1,4,16,64,256")]
     pub window: String,
     /// Windows to sweep over the Unix-socket baseline. It sends one message per robot and
-    /// tick whatever the window, so its rate hardly moves with W, while each of its windowed
-    /// runs at N = 5,000 takes half a minute or more; every row is compared with its W = 1.
-    #[arg(long, default_value = "1,4,64")]
+    /// tick whatever the window, so its rate hardly moves with W, while a run at a large
+    /// window is long (at least 30 windows: at W = 64 and N = 5,000, 40 s); every row is
+    /// compared with its W = 1.
+    #[arg(long, default_value = "1,4")]
     pub socket_window: String,
     /// Ticks per run (default: about `--work` robot updates per run, at least 20 ticks).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
@@ -284,6 +285,11 @@ pub struct BenchArgs {
     /// Robot updates per run when `--ticks` is not given.
     #[arg(long, default_value_t = 200_000)]
     pub work: u64,
+    /// Rounds of the lockstep rows (the transports at window 1, the event floors and the
+    /// futex limit): each runs this many times, interleaved with the others round by round,
+    /// and is reported by its median round.
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..))]
+    pub rounds: u32,
     /// Swarm sizes to run with every robot behind a zenoh gateway on 127.0.0.1 (a second
     /// "host" on this machine), at window 1 and the largest window; '' skips them. Needs
     /// the `zenoh` feature.

@@ -18,6 +18,8 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
         "1",
         "--ticks",
         "40",
+        "--rounds",
+        "3",
         "--zenoh-robots",
         "20",
         "--hosts",
@@ -92,6 +94,24 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
                 .unwrap()
                 .contains("--features zenoh")
         );
+    }
+    // The lockstep rows ran three times each, interleaved, and report their median round;
+    // the windowed rows and the closed loop ran once.
+    for r in results {
+        let lockstep = r["window"] == 1
+            && r["transport"] != "in-process"
+            && r["transport"] != "iceoryx2 closed loop (home)"
+            && !r["transport"].as_str().unwrap().contains("zenoh");
+        match r["rounds_updates_per_s"].as_array() {
+            Some(rounds) => {
+                assert!(lockstep, "{r}");
+                let mut rates: Vec<f64> = rounds.iter().map(|x| x.as_f64().unwrap()).collect();
+                assert_eq!(rates.len(), 3, "{r}");
+                rates.sort_by(f64::total_cmp);
+                assert_eq!(r["robot_updates_per_s"].as_f64().unwrap(), rates[1], "{r}");
+            }
+            None => assert!(!lockstep, "{r}"),
+        }
     }
     for r in results {
         assert!(r["error"].is_null(), "{r}");

@@ -59,6 +59,10 @@ pub struct TransportResult {
     pub cpu_us_per_update_robots: Option<f64>,
     pub pss_kib_per_robot: Option<f64>,
     pub pss_kib_total: Option<u64>,
+    /// A lockstep row's rate in each of its rounds, in the order they ran; the row is its
+    /// median round ([`interleaved`]). Empty for rows run once.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub rounds_updates_per_s: Vec<f64>,
     pub world_fds: Option<usize>,
     pub world_maps: Option<usize>,
     pub shard_fds_max: Option<usize>,
@@ -112,29 +116,71 @@ const FLOORS: [(&str, &[&str]); 3] = [
     ),
 ];
 
+/// One lockstep row of the bench: what the progress bar calls it, and its run in a given
+/// round (from 0).
+type LockstepRow<'a> = (String, Box<dyn Fn(u32) -> TransportResult + 'a>);
+
 /// The bounds of the lockstep rows at `n` robots over `ticks`: the event floors and the
-/// futex limit. The bench runs them right after the lockstep rows of the transports, so
-/// that the rows it compares are measured within seconds of each other, not minutes, on a
-/// machine whose speed drifts.
-fn lockstep_bounds(results: &mut Vec<TransportResult>, bar: &ProgressBar, n: usize, ticks: u32) {
+/// futex limit.
+fn lockstep_bounds<'a>(n: usize, ticks: u32) -> Vec<LockstepRow<'a>> {
     // The floors split their robots into shards as the runtime does by default.
     let shard_size = crate::run::machine::default_shard_size_for(
         n as u32,
         crate::run::machine::open_file_limit(),
     );
-    for (row, legs) in FLOORS {
-        bar.set_message(format!("N = {n}: {row}"));
-        results.push(floor_row(
-            row,
-            n,
-            ticks,
-            event_floor_run(n, ticks, legs, shard_size),
-        ));
-        bar.inc(1);
+    let mut rows: Vec<LockstepRow> = FLOORS
+        .iter()
+        .map(|&(row, legs)| -> LockstepRow {
+            (
+                row.to_string(),
+                Box::new(move |_| {
+                    floor_row(row, n, ticks, event_floor_run(n, ticks, legs, shard_size))
+                }),
+            )
+        })
+        .collect();
+    rows.push((
+        "futex wake-up loop".into(),
+        Box::new(move |_| lockstep_rate("futex-limit", n, ticks, futex::run(n, ticks))),
+    ));
+    rows
+}
+
+/// Runs `rows` `rounds` times, round by round (every row once, then every row again), and
+/// keeps of each row its median round, with every round's rate in `rounds_updates_per_s`
+/// (of an even number of rounds, the slower of the two middle ones). The lockstep rows are
+/// compared with each other, on a machine whose speed drifts by a third within a minute:
+/// interleaved, every row sees the same drift, and one round caught in a slow moment does
+/// not decide a ratio. A row that failed in any round is reported failed.
+fn interleaved(
+    rows: &[LockstepRow],
+    rounds: u32,
+    bar: &ProgressBar,
+    n: usize,
+) -> Vec<TransportResult> {
+    let mut runs: Vec<Vec<TransportResult>> = vec![Vec::new(); rows.len()];
+    for round in 0..rounds {
+        for ((label, run), results) in rows.iter().zip(&mut runs) {
+            bar.set_message(format!("N = {n}: {label}, round {} of {rounds}", round + 1));
+            results.push(run(round));
+            bar.inc(1);
+        }
     }
-    bar.set_message(format!("N = {n}: futex wake-up loop"));
-    results.push(lockstep_rate("futex-limit", n, ticks, futex::run(n, ticks)));
-    bar.inc(1);
+    runs.into_iter().map(median_round).collect()
+}
+
+/// The median of one row's rounds ([`interleaved`]); a failed round if there is one.
+fn median_round(mut rounds: Vec<TransportResult>) -> TransportResult {
+    let rates: Vec<f64> = rounds.iter().map(|r| r.robot_updates_per_s).collect();
+    let mut kept = match rounds.iter().position(|r| r.error.is_some()) {
+        Some(failed) => rounds.swap_remove(failed),
+        None => {
+            rounds.sort_by(|a, b| a.robot_updates_per_s.total_cmp(&b.robot_updates_per_s));
+            rounds.swap_remove((rounds.len() - 1) / 2)
+        }
+    };
+    kept.rounds_updates_per_s = rates;
+    kept
 }
 
 /// The open-loop rows' scenario.
@@ -609,8 +655,14 @@ pub fn run(args: BenchArgs) -> ExitCode {
     } else {
         0
     };
-    // In-process, the floors and the futex limit, then the windows of each transport.
-    let per_size = (2 + FLOORS.len() + windows.len() + socket_windows.len()) as u64;
+    // In-process; the lockstep rows (the transports at W = 1, the floors and the futex
+    // limit), each once per round; then the other windows of each transport.
+    let lockstep_per_round =
+        (windows.contains(&1) as usize + socket_windows.contains(&1) as usize + FLOORS.len() + 1)
+            as u64;
+    let windowed = (windows.iter().filter(|&&w| w > 1).count()
+        + socket_windows.iter().filter(|&&w| w > 1).count()) as u64;
+    let per_size = 1 + u64::from(args.rounds) * lockstep_per_round + windowed;
     let closed_loop_runs = sizes
         .iter()
         .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS)
@@ -652,17 +704,35 @@ pub fn run(args: BenchArgs) -> ExitCode {
             },
         );
         bar.inc(1);
-        let mut bounds_measured = false;
-        for &w in &all_windows {
-            if w > 1 && !bounds_measured {
-                lockstep_bounds(&mut results, &bar, n, ticks);
-                bounds_measured = true;
-            }
+        let mut lockstep: Vec<LockstepRow> = Vec::new();
+        if windows.contains(&1) {
+            let out = &out;
+            lockstep.push((
+                "iceoryx2, window 1".into(),
+                Box::new(move |round| {
+                    let dir = out
+                        .join("runs")
+                        .join(format!("n{n}-iceoryx2-w1-r{}", round + 1));
+                    match swarm_run(open_loop, ticks, 1, &dir, false) {
+                        Ok((report, processes)) => {
+                            from_report("iceoryx2", n, 1, ticks, &report, processes.as_ref())
+                        }
+                        Err(e) => failed("iceoryx2", n, 1, ticks, e),
+                    }
+                }),
+            ));
+        }
+        if socket_windows.contains(&1) {
+            let scenario = &scenario;
+            lockstep.push((
+                "unix sockets, window 1".into(),
+                Box::new(move |_| socket_row(scenario, n, 1, ticks)),
+            ));
+        }
+        lockstep.extend(lockstep_bounds(n, ticks));
+        results.extend(interleaved(&lockstep, args.rounds, &bar, n));
+        for &w in all_windows.iter().filter(|&&w| w > 1) {
             let ticks = ticks_for(n, w, args.work, args.ticks);
-            let scenario = Scenario {
-                ticks,
-                ..scenario.clone()
-            };
             if windows.contains(&w) {
                 bar.set_message(format!("N = {n}: iceoryx2, window {w}"));
                 let dir = out.join("runs").join(format!("n{n}-iceoryx2-w{w}"));
@@ -678,17 +748,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
                 continue;
             }
             bar.set_message(format!("N = {n}: unix sockets, window {w}"));
-            results.push(match sockets::run(&scenario, w, 1) {
-                Ok(mut r) => {
-                    r.transport = "unix-sockets".into();
-                    r.robots = n;
-                    r.window = w;
-                    r.ticks = ticks;
-                    r.ticks_per_s = f64::from(ticks) / r.wall_s;
-                    r
-                }
-                Err(e) => failed("unix-sockets", n, w, ticks, e),
-            });
+            results.push(socket_row(&scenario, n, w, ticks));
             bar.inc(1);
         }
         // Robots that act: the world waits for every robot's action (delay 1), lockstep.
@@ -708,9 +768,6 @@ pub fn run(args: BenchArgs) -> ExitCode {
                 Err(e) => failed(CLOSED_LOOP_ROW, n, 1, ticks, e),
             });
             bar.inc(1);
-        }
-        if !bounds_measured {
-            lockstep_bounds(&mut results, &bar, n, ticks);
         }
     }
     if !cfg!(feature = "zenoh") && !zenoh_sizes.is_empty() {
@@ -807,6 +864,25 @@ pub fn run(args: BenchArgs) -> ExitCode {
         return ExitCode::FAILURE;
     }
     ExitCode::SUCCESS
+}
+
+/// The Unix-socket baseline of `scenario` (`n` robots, `ticks` ticks) at window `w`.
+fn socket_row(scenario: &Scenario, n: usize, w: u32, ticks: u32) -> TransportResult {
+    let scenario = Scenario {
+        ticks,
+        ..scenario.clone()
+    };
+    match sockets::run(&scenario, w, 1) {
+        Ok(mut r) => {
+            r.transport = "unix-sockets".into();
+            r.robots = n;
+            r.window = w;
+            r.ticks = ticks;
+            r.ticks_per_s = f64::from(ticks) / r.wall_s;
+            r
+        }
+        Err(e) => failed("unix-sockets", n, w, ticks, e),
+    }
 }
 
 fn failed(transport: &str, robots: usize, window: u32, ticks: u32, e: String) -> TransportResult {
@@ -942,4 +1018,37 @@ fn plot(out: &Path, results: &[TransportResult]) -> Result<(), String> {
         "robot updates / s (log)",
         &lines,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn round(rate: f64) -> TransportResult {
+        TransportResult {
+            robot_updates_per_s: rate,
+            ..TransportResult::default()
+        }
+    }
+
+    #[test]
+    fn a_row_of_several_rounds_is_its_median_round_with_every_rate_kept() {
+        let odd = median_round(vec![round(3.0), round(1.0), round(2.0)]);
+        assert_eq!(odd.robot_updates_per_s, 2.0);
+        assert_eq!(odd.rounds_updates_per_s, [3.0, 1.0, 2.0]);
+        // Of an even number, the slower of the two middle rounds.
+        let even = median_round(vec![round(4.0), round(1.0), round(3.0), round(2.0)]);
+        assert_eq!(even.robot_updates_per_s, 2.0);
+        let one = median_round(vec![round(5.0)]);
+        assert_eq!(one.robot_updates_per_s, 5.0);
+    }
+
+    #[test]
+    fn a_row_that_failed_in_any_round_is_reported_failed() {
+        let mut broken = round(f64::NAN);
+        broken.error = Some("the floor stopped".into());
+        let row = median_round(vec![round(3.0), broken, round(2.0)]);
+        assert_eq!(row.error.as_deref(), Some("the floor stopped"));
+        assert_eq!(row.rounds_updates_per_s.len(), 3);
+    }
 }
