@@ -39,10 +39,9 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
             .collect()
     };
     // Per N: in-process, iceoryx2 at two windows and sockets at one, the closed loop
-    // (lockstep), the event floor without and with boards and the filter, and with the
-    // batches too, futex; with the
-    // gateway built in, 20 robots behind it at windows 1 and 4, on 127.0.0.1 and split
-    // over two hosts in namespaces of their own.
+    // (lockstep), the event floor without and with boards and the filter and with the
+    // batches too, futex; with the gateway built in, 20 robots behind it at windows 1 and
+    // 4, on 127.0.0.1 and split over two hosts in namespaces of their own.
     let zenoh = if cfg!(feature = "zenoh") { 2 } else { 0 };
     let namespaces = swarm_netlab::Lab::available();
     let hosts = if cfg!(feature = "zenoh") && namespaces.is_ok() {

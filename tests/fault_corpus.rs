@@ -835,17 +835,13 @@ fn ctrl_z_suspends_the_whole_run_and_fg_continues_it_without_a_missed_deadline()
     unsafe { libc::kill(launcher.id() as i32, libc::SIGTSTP) };
     let start = Instant::now();
     // The launcher stops its children first, then itself.
-    while !children
-        .iter()
-        .chain([&launcher.id()])
-        .all(|p| state_of(*p) == Some('T'))
-    {
+    let run_and_launcher: Vec<_> = children.iter().copied().chain([launcher.id()]).collect();
+    while !run_and_launcher.iter().all(|p| state_of(*p) == Some('T')) {
         assert!(
             start.elapsed() < Duration::from_secs(30),
             "Ctrl-Z did not stop every process of the run and the launcher: {:?}",
-            children
+            run_and_launcher
                 .iter()
-                .chain([&launcher.id()])
                 .map(|p| (*p, state_of(*p)))
                 .collect::<Vec<_>>()
         );

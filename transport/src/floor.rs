@@ -300,6 +300,20 @@ fn check_batch(
     }
 }
 
+/// The next bit of a cheap stream (xorshift): wake-up ids must vary as real collision
+/// bits do.
+fn next_bit(stream: &mut u64) -> u8 {
+    *stream ^= *stream << 13;
+    *stream ^= *stream >> 7;
+    *stream ^= *stream << 17;
+    (*stream & 1) as u8
+}
+
+/// The robots of shard `shard` when `robots` are split into shards of `shard_size`.
+fn shard_group(shard: u32, shard_size: u32, robots: u32) -> Range<u32> {
+    shard * shard_size..((shard + 1) * shard_size).min(robots)
+}
+
 fn floor_node(run: &str) -> Result<Node<Ipc>> {
     NodeBuilder::new()
         .config(&run_config(run)?)
@@ -608,15 +622,13 @@ struct Fanout<'a> {
     answers: Listener<Ipc>,
     robots: Vec<RobotLink>,
     children: Vec<i32>,
-    /// A cheap stream of bits (xorshift): the ids must vary as real collision bits do.
+    /// The stream its robots' bits come from without a coordinator's ([`next_bit`]).
     bits: u64,
     /// Whether a tick sends each robot its observation as a sample (the publisher may
     /// exist with nothing sent on it: [`Legs::observation_port`]).
     send_observations: bool,
     /// Set when this process is to stop (its signal handler): every wait checks it.
     stop: &'a AtomicBool,
-    /// With [`Legs::batches`] in a floor of one process: each tick's estimates, copied.
-    batch: Option<Vec<EstimateMsg>>,
     _back: EventService,
     /// Last, so that it outlives the ports above when dropped.
     node: Node<Ipc>,
@@ -676,7 +688,6 @@ impl<'a> Fanout<'a> {
             bits: 0x9E37_79B9_7F4A_7C15u64 ^ u64::from(robots.start),
             send_observations: legs.observation_samples,
             stop,
-            batch: None,
             _back: back,
         })
     }
@@ -724,12 +735,7 @@ impl<'a> Fanout<'a> {
         for (i, link) in self.robots.iter().enumerate() {
             let collided = match bits {
                 Some(bits) => bits[i],
-                None => {
-                    self.bits ^= self.bits << 13;
-                    self.bits ^= self.bits >> 7;
-                    self.bits ^= self.bits << 17;
-                    (self.bits & 1) as u8
-                }
+                None => next_bit(&mut self.bits),
             };
             if let Some(publisher) = link
                 .observations
@@ -748,15 +754,7 @@ impl<'a> Fanout<'a> {
                 .notify_with_custom_event_id(EventId::new(robot_wake::next_tick(collided)))
                 .map_err(|e| err("waking a robot", e))?;
         }
-        self.gather(tick, format_args!("tick {tick}"))?;
-        if let Some(mut batch) = self.batch.take() {
-            batch.clear();
-            batch.extend(self.estimates());
-            let checked = check_batch(&batch, self.robots.len(), tick, &"the waker");
-            self.batch = Some(batch);
-            checked?;
-        }
-        Ok(())
+        self.gather(tick, format_args!("tick {tick}"))
     }
 
     /// Every robot's estimate on its blackboard, in robot order (none without boards).
@@ -821,7 +819,9 @@ pub fn events_only_lockstep(
                 return Err(e);
             }
         };
-        fanout.batch = legs.batches.then(Vec::new);
+        // With batches, world, monitor and waker are this one process: each tick's
+        // estimates are copied into a batch of its own.
+        let mut batch = Vec::new();
         let result = (|| {
             fanout.gather(0, format_args!("every robot's ready"))?;
             let startup_s = started.elapsed().as_secs_f64();
@@ -829,6 +829,11 @@ pub fn events_only_lockstep(
             let ticking = Instant::now();
             for tick in 1..=ticks {
                 fanout.tick(tick, None)?;
+                if legs.batches {
+                    batch.clear();
+                    batch.extend(fanout.estimates());
+                    check_batch(&batch, robots as usize, tick, &"the waker")?;
+                }
             }
             Ok(FloorRun {
                 updates_per_s: f64::from(robots) * f64::from(ticks)
@@ -851,7 +856,7 @@ pub fn events_only_lockstep(
     let children = fork_each(0..shards, |shard| {
         // SAFETY: closing our copy of the reading end.
         unsafe { libc::close(report[0]) };
-        let group = shard * shard_size..((shard + 1) * shard_size).min(robots);
+        let group = shard_group(shard, shard_size, robots);
         shard_main(run, shard, group, legs, work, report[1], stop)
     });
     let children = match children {
@@ -1027,10 +1032,7 @@ fn coordinate(
             .map_err(|e| err("coordinator notifier", e))?;
         starts.push((notifier, service));
     }
-    let group = |shard: usize| {
-        let first = shard as u32 * shard_size;
-        (first..(first + shard_size).min(robots)).len()
-    };
+    let group = |shard: usize| shard_group(shard as u32, shard_size, robots).len();
     let mut links = Vec::new();
     if batches {
         for shard in 0..count {
@@ -1040,9 +1042,8 @@ fn coordinate(
             ));
         }
     }
-    // A cheap stream of bits (xorshift), as a world's would vary.
+    // The world's bits ([`next_bit`]).
     let mut stream = 0x2545_F491_4F6C_DD1Du64;
-    let mut bits = Vec::new();
     gather(
         &answers,
         count as u32,
@@ -1065,17 +1066,10 @@ fn coordinate(
     for tick in 1..=ticks {
         for (shard, (notifier, _)) in starts.iter().enumerate() {
             if let Some((publisher, _)) = links.get(shard) {
-                bits.clear();
-                bits.extend((0..group(shard)).map(|_| {
-                    stream ^= stream << 13;
-                    stream ^= stream >> 7;
-                    stream ^= stream << 17;
-                    (stream & 1) as u8
-                }));
                 publisher
-                    .loan_slice_uninit(bits.len())
+                    .loan_slice_uninit(group(shard))
                     .map_err(|e| err("loaning bits", e))?
-                    .write_from_slice(&bits)
+                    .write_from_fn(|_| next_bit(&mut stream))
                     .send()
                     .map_err(|e| err("sending bits", e))?;
             }
@@ -1121,16 +1115,9 @@ fn coordinate(
 mod tests {
     use super::*;
 
-    fn estimate(robot: u32, tick: u32) -> EstimateMsg {
-        EstimateMsg {
-            tick,
-            ..EstimateMsg::missing(robot, tick)
-        }
-    }
-
     #[test]
     fn a_batch_is_accepted_only_with_every_robots_estimate_of_its_tick() {
-        let batch: Vec<_> = (0..4).map(|r| estimate(r, 7)).collect();
+        let batch: Vec<_> = (0..4).map(|r| EstimateMsg::missing(r, 7)).collect();
         assert!(check_batch(&batch, 4, 7, &"shard 0").is_ok());
         let short = check_batch(&batch[..3], 4, 7, &"shard 0").unwrap_err();
         assert_eq!(

@@ -713,12 +713,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
                     let dir = out
                         .join("runs")
                         .join(format!("n{n}-iceoryx2-w1-r{}", round + 1));
-                    match swarm_run(open_loop, ticks, 1, &dir, false) {
-                        Ok((report, processes)) => {
-                            from_report("iceoryx2", n, 1, ticks, &report, processes.as_ref())
-                        }
-                        Err(e) => failed("iceoryx2", n, 1, ticks, e),
-                    }
+                    iceoryx2_row("iceoryx2", open_loop, 1, ticks, &dir)
                 }),
             ));
         }
@@ -736,12 +731,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
             if windows.contains(&w) {
                 bar.set_message(format!("N = {n}: iceoryx2, window {w}"));
                 let dir = out.join("runs").join(format!("n{n}-iceoryx2-w{w}"));
-                results.push(match swarm_run(open_loop, ticks, w, &dir, false) {
-                    Ok((report, processes)) => {
-                        from_report("iceoryx2", n, w, ticks, &report, processes.as_ref())
-                    }
-                    Err(e) => failed("iceoryx2", n, w, ticks, e),
-                });
+                results.push(iceoryx2_row("iceoryx2", open_loop, w, ticks, &dir));
                 bar.inc(1);
             }
             if !socket_windows.contains(&w) {
@@ -761,12 +751,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
                 name: CLOSED_LOOP,
                 robots: n,
             };
-            results.push(match swarm_run(closed_loop, ticks, 1, &dir, false) {
-                Ok((report, processes)) => {
-                    from_report(CLOSED_LOOP_ROW, n, 1, ticks, &report, processes.as_ref())
-                }
-                Err(e) => failed(CLOSED_LOOP_ROW, n, 1, ticks, e),
-            });
+            results.push(iceoryx2_row(CLOSED_LOOP_ROW, closed_loop, 1, ticks, &dir));
             bar.inc(1);
         }
     }
@@ -864,6 +849,21 @@ pub fn run(args: BenchArgs) -> ExitCode {
         return ExitCode::FAILURE;
     }
     ExitCode::SUCCESS
+}
+
+/// The row `transport` of `swarm run` of `scenario` over iceoryx2 at window `w`, in `dir`.
+fn iceoryx2_row(
+    transport: &str,
+    scenario: Scaled,
+    w: u32,
+    ticks: u32,
+    dir: &Path,
+) -> TransportResult {
+    let n = scenario.robots;
+    match swarm_run(scenario, ticks, w, dir, false) {
+        Ok((report, processes)) => from_report(transport, n, w, ticks, &report, processes.as_ref()),
+        Err(e) => failed(transport, n, w, ticks, e),
+    }
 }
 
 /// The Unix-socket baseline of `scenario` (`n` robots, `ticks` ticks) at window `w`.
