@@ -131,7 +131,41 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
             assert!(r["startup_cpu_s"].as_f64().unwrap() > 0.0);
         }
     }
+    // Every lockstep row against every bound of its N (sockets, the three floors, futex)
+    // but itself, round by round.
+    let rounds_of = |robots: &serde_json::Value, transport: &str| -> Vec<f64> {
+        let row = results
+            .iter()
+            .find(|r| &r["robots"] == robots && r["transport"] == transport && r["window"] == 1)
+            .unwrap();
+        row["rounds_updates_per_s"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let paired = json["paired_ratios"].as_array().unwrap();
+    assert_eq!(paired.len(), 2 * (5 + 5 * 4), "{paired:?}");
+    for p in paired {
+        let (rates, bounds) = (
+            rounds_of(&p["robots"], p["transport"].as_str().unwrap()),
+            rounds_of(&p["robots"], p["of"].as_str().unwrap()),
+        );
+        let rounds: Vec<f64> = p["rounds"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        let expected: Vec<f64> = rates.iter().zip(&bounds).map(|(a, b)| a / b).collect();
+        assert_eq!(rounds, expected, "{p}");
+        let mut sorted = expected.clone();
+        sorted.sort_by(f64::total_cmp);
+        assert_eq!(p["median"].as_f64().unwrap(), sorted[1], "{p}");
+    }
     let table = std::fs::read_to_string(out.join("bench.md")).unwrap();
+    assert!(table.contains("Lockstep rows paired by round"), "{table}");
     let row_of =
         |line: &str| -> Vec<String> { line.split('|').map(|c| c.trim().to_string()).collect() };
     assert!(

@@ -151,7 +151,9 @@ fn lockstep_bounds<'a>(n: usize, ticks: u32) -> Vec<LockstepRow<'a>> {
 /// (of an even number of rounds, the slower of the two middle ones). The lockstep rows are
 /// compared with each other, on a machine whose speed drifts by a third within a minute:
 /// interleaved, every row sees the same drift, and one round caught in a slow moment does
-/// not decide a ratio. A row that failed in any round is reported failed.
+/// not decide a ratio. Each round starts one row further along (round `r` with row
+/// `r mod rows`), so that no row always runs right after the same one. A row that failed
+/// in any round is reported failed.
 fn interleaved(
     rows: &[LockstepRow],
     rounds: u32,
@@ -160,13 +162,115 @@ fn interleaved(
 ) -> Vec<TransportResult> {
     let mut runs: Vec<Vec<TransportResult>> = vec![Vec::new(); rows.len()];
     for round in 0..rounds {
-        for ((label, run), results) in rows.iter().zip(&mut runs) {
+        for i in 0..rows.len() {
+            let row = (i + round as usize) % rows.len();
+            let (label, run) = &rows[row];
             bar.set_message(format!("N = {n}: {label}, round {} of {rounds}", round + 1));
-            results.push(run(round));
+            runs[row].push(run(round));
             bar.inc(1);
         }
     }
     runs.into_iter().map(median_round).collect()
+}
+
+/// The rows every row of the tables is compared with, in their columns' order: the socket
+/// baseline, the three event floors and the futex limit, each at W = 1 and the same N.
+const BOUNDS: [&str; 5] = [
+    "unix-sockets",
+    EVENT_FLOOR_ROW,
+    FILTER_FLOOR_ROW,
+    BATCH_FLOOR_ROW,
+    "futex-limit",
+];
+
+/// What the table of [`paired_markdown`] is, above it in `bench.md`.
+const PAIRED_HEADING: &str = "Lockstep rows paired by round: in each round, the row's rate over \
+    the bound's rate of the same round; the median of those ratios, and in parentheses each \
+    round's.";
+
+/// The tables' headings of the comparisons with [`BOUNDS`].
+const BOUND_COLUMNS: [&str; 5] = [
+    "vs sockets W=1",
+    "of event floor",
+    "of floor + filter",
+    "of floor + batches",
+    "of futex limit",
+];
+
+/// A lockstep row against one of the [`BOUNDS`] of the same N, round by round.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PairedRatio {
+    pub robots: usize,
+    pub transport: String,
+    /// The bound it is compared with.
+    pub of: String,
+    /// The row's rate over the bound's in each round: two runs of one round are seconds
+    /// apart and saw the same moment of the machine.
+    pub rounds: Vec<f64>,
+    /// The median of `rounds` (of an even number, the lower of the two middle ones).
+    pub median: f64,
+}
+
+/// Every lockstep row that ran in rounds against every bound of its N that ran as many
+/// rounds: the main table divides two rows' median rounds, which may come from different
+/// rounds; this divides within each round first. Rows that failed have none.
+fn paired_ratios(results: &[TransportResult]) -> Vec<PairedRatio> {
+    let rounds_of = |transport: &str, robots: usize| {
+        results
+            .iter()
+            .find(|r| r.robots == robots && r.window == 1 && r.transport == transport)
+            .filter(|r| r.error.is_none() && !r.rounds_updates_per_s.is_empty())
+            .map(|r| &r.rounds_updates_per_s)
+    };
+    let mut paired = Vec::new();
+    for row in results.iter().filter(|r| r.window == 1) {
+        let Some(rates) = rounds_of(&row.transport, row.robots) else {
+            continue;
+        };
+        for bound in BOUNDS.iter().filter(|b| **b != row.transport) {
+            let Some(bounds) = rounds_of(bound, row.robots).filter(|b| b.len() == rates.len())
+            else {
+                continue;
+            };
+            let rounds: Vec<f64> = rates.iter().zip(bounds).map(|(a, b)| a / b).collect();
+            let mut sorted = rounds.clone();
+            sorted.sort_by(f64::total_cmp);
+            paired.push(PairedRatio {
+                robots: row.robots,
+                transport: row.transport.clone(),
+                of: bound.to_string(),
+                median: sorted[(sorted.len() - 1) / 2],
+                rounds,
+            });
+        }
+    }
+    paired
+}
+
+/// The table of [`paired_ratios`]: per lockstep row, the median ratio to each bound and, in
+/// parentheses, the ratio in each round.
+fn paired_markdown(paired: &[PairedRatio]) -> String {
+    let mut header = vec!["N", "transport"];
+    header.extend(BOUND_COLUMNS);
+    let mut rows: Vec<(usize, &str)> = paired
+        .iter()
+        .map(|p| (p.robots, p.transport.as_str()))
+        .collect();
+    rows.dedup();
+    let lines = rows.into_iter().map(|(robots, transport)| {
+        let mut line = vec![robots.to_string(), transport.to_string()];
+        line.extend(BOUNDS.iter().map(|bound| {
+            paired
+                .iter()
+                .find(|p| p.robots == robots && p.transport == transport && p.of == *bound)
+                .map_or("–".into(), |p| {
+                    let each: Vec<String> = p.rounds.iter().map(|r| format!("{r:.2}")).collect();
+                    format!("{:.2}x ({})", p.median, each.join(", "))
+                })
+        }));
+        line
+    });
+    crate::output::markdown_table(&header, lines)
 }
 
 /// The median of one row's rounds ([`interleaved`]); a failed round if there is one.
@@ -821,11 +925,19 @@ pub fn run(args: BenchArgs) -> ExitCode {
     }
     bar.finish_and_clear();
 
-    let table = markdown(&results);
+    let paired = paired_ratios(&results);
+    let mut table = markdown(&results);
+    if !paired.is_empty() {
+        table.push_str(&format!(
+            "\n{PAIRED_HEADING}\n\n{}",
+            paired_markdown(&paired)
+        ));
+    }
     let json = serde_json::json!({
         "machine": { "cpus": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(0) },
         "work_per_run": args.work,
         "results": results,
+        "paired_ratios": paired,
         "notes": notes,
     });
     let written = std::fs::write(
@@ -909,11 +1021,11 @@ fn markdown(results: &[TransportResult]) -> String {
         "W",
         "start-up s / CPU s",
         "robot-updates/s",
-        "vs sockets W=1",
-        "of event floor",
-        "of floor + filter",
-        "of floor + batches",
-        "of futex limit",
+        BOUND_COLUMNS[0],
+        BOUND_COLUMNS[1],
+        BOUND_COLUMNS[2],
+        BOUND_COLUMNS[3],
+        BOUND_COLUMNS[4],
         "latency p50 / p99 µs",
         "CPU s world / monitor / shards / robots",
         "CPU µs per update: fan-out / robots",
@@ -952,11 +1064,11 @@ fn markdown(results: &[TransportResult]) -> String {
                 _ => "–".into(),
             },
             rate,
-            ratio(same_n("unix-sockets", 1)),
-            ratio(same_n(EVENT_FLOOR_ROW, 1)),
-            ratio(same_n(FILTER_FLOOR_ROW, 1)),
-            ratio(same_n(BATCH_FLOOR_ROW, 1)),
-            ratio(same_n("futex-limit", 1)),
+            ratio(same_n(BOUNDS[0], 1)),
+            ratio(same_n(BOUNDS[1], 1)),
+            ratio(same_n(BOUNDS[2], 1)),
+            ratio(same_n(BOUNDS[3], 1)),
+            ratio(same_n(BOUNDS[4], 1)),
             if r.latency_us_p50 > 0.0 {
                 format!("{:.0} / {:.0}", r.latency_us_p50, r.latency_us_p99)
             } else {
@@ -1041,6 +1153,101 @@ mod tests {
         assert_eq!(even.robot_updates_per_s, 2.0);
         let one = median_round(vec![round(5.0)]);
         assert_eq!(one.robot_updates_per_s, 5.0);
+    }
+
+    fn lockstep(transport: &str, robots: usize, rounds: &[f64]) -> TransportResult {
+        TransportResult {
+            transport: transport.into(),
+            robots,
+            window: 1,
+            rounds_updates_per_s: rounds.to_vec(),
+            ..median_round(rounds.iter().map(|r| round(*r)).collect())
+        }
+    }
+
+    #[test]
+    fn every_round_starts_one_row_further_along_and_each_row_keeps_its_rounds_in_order() {
+        let order = std::cell::RefCell::new(Vec::new());
+        let rows: Vec<LockstepRow> = ["a", "b", "c"]
+            .into_iter()
+            .map(|name| -> LockstepRow {
+                let order = &order;
+                (
+                    name.to_string(),
+                    Box::new(move |r| {
+                        order.borrow_mut().push((name, r));
+                        TransportResult {
+                            transport: name.into(),
+                            ..round(f64::from(r))
+                        }
+                    }),
+                )
+            })
+            .collect();
+        let results = interleaved(&rows, 3, &ProgressBar::hidden(), 10);
+        assert_eq!(
+            *order.borrow(),
+            [
+                ("a", 0),
+                ("b", 0),
+                ("c", 0),
+                ("b", 1),
+                ("c", 1),
+                ("a", 1),
+                ("c", 2),
+                ("a", 2),
+                ("b", 2)
+            ]
+        );
+        let names: Vec<&str> = results.iter().map(|r| r.transport.as_str()).collect();
+        assert_eq!(names, ["a", "b", "c"]);
+        for r in &results {
+            assert_eq!(r.rounds_updates_per_s, [0.0, 1.0, 2.0]);
+        }
+    }
+
+    #[test]
+    fn a_paired_ratio_divides_within_each_round_before_it_takes_the_median() {
+        let results = vec![
+            lockstep("iceoryx2", 1000, &[98.0, 110.0, 97.0]),
+            lockstep(EVENT_FLOOR_ROW, 1000, &[140.0, 110.0, 100.0]),
+            // Rows of another N are never compared.
+            lockstep(FILTER_FLOOR_ROW, 5000, &[1.0, 1.0, 1.0]),
+        ];
+        let paired = paired_ratios(&results);
+        assert_eq!(paired.len(), 1, "{paired:?}");
+        let p = &paired[0];
+        assert_eq!((p.robots, p.transport.as_str()), (1000, "iceoryx2"));
+        assert_eq!(p.of, EVENT_FLOOR_ROW);
+        assert_eq!(p.rounds, [98.0 / 140.0, 1.0, 97.0 / 100.0]);
+        assert_eq!(p.median, 0.97);
+        // The ratio of the two rows' median rounds, which ran in different rounds: 98 / 110.
+        let medians = results[0].robot_updates_per_s / results[1].robot_updates_per_s;
+        assert!((medians - 98.0 / 110.0).abs() < 1e-12);
+        let table = paired_markdown(&paired);
+        assert!(table.contains("| 0.97x (0.70, 1.00, 0.97) |"), "{table}");
+    }
+
+    #[test]
+    fn rows_that_failed_or_ran_other_rounds_are_not_paired() {
+        let mut failed = lockstep(EVENT_FLOOR_ROW, 100, &[1.0, 2.0, 3.0]);
+        failed.error = Some("a shard died".into());
+        let results = vec![
+            lockstep("iceoryx2", 100, &[1.0, 2.0, 3.0]),
+            failed,
+            lockstep(FILTER_FLOOR_ROW, 100, &[1.0, 2.0]),
+            lockstep("futex-limit", 100, &[4.0, 2.0, 1.0, 8.0]),
+            lockstep("iceoryx2", 200, &[1.0, 2.0, 3.0, 4.0]),
+            lockstep("futex-limit", 200, &[4.0, 2.0, 1.0, 8.0]),
+        ];
+        let paired = paired_ratios(&results);
+        let pairs: Vec<(usize, &str, &str)> = paired
+            .iter()
+            .map(|p| (p.robots, p.transport.as_str(), p.of.as_str()))
+            .collect();
+        assert_eq!(pairs, [(200, "iceoryx2", "futex-limit")]);
+        // Of an even number of rounds, the lower middle ratio: 0.25, 1, 3, 0.5.
+        assert_eq!(paired[0].median, 0.5);
     }
 
     #[test]
