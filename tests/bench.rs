@@ -101,10 +101,9 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
             && r["transport"] != "in-process"
             && r["transport"] != "iceoryx2 closed loop (home)"
             && !r["transport"].as_str().unwrap().contains("zenoh");
-        match r["rounds_updates_per_s"].as_array() {
-            Some(rounds) => {
+        match r.get("rounds_updates_per_s").map(numbers) {
+            Some(mut rates) => {
                 assert!(lockstep, "{r}");
-                let mut rates: Vec<f64> = rounds.iter().map(|x| x.as_f64().unwrap()).collect();
                 assert_eq!(rates.len(), 3, "{r}");
                 rates.sort_by(f64::total_cmp);
                 assert_eq!(r["robot_updates_per_s"].as_f64().unwrap(), rates[1], "{r}");
@@ -138,12 +137,7 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
             .iter()
             .find(|r| &r["robots"] == robots && r["transport"] == transport && r["window"] == 1)
             .unwrap();
-        row["rounds_updates_per_s"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect()
+        numbers(&row["rounds_updates_per_s"])
     };
     let paired = json["paired_ratios"].as_array().unwrap();
     assert_eq!(paired.len(), 2 * (5 + 5 * 4), "{paired:?}");
@@ -152,12 +146,7 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
             rounds_of(&p["robots"], p["transport"].as_str().unwrap()),
             rounds_of(&p["robots"], p["of"].as_str().unwrap()),
         );
-        let rounds: Vec<f64> = p["rounds"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect();
+        let rounds = numbers(&p["rounds"]);
         let expected: Vec<f64> = rates.iter().zip(&bounds).map(|(a, b)| a / b).collect();
         assert_eq!(rounds, expected, "{p}");
         let mut sorted = expected.clone();

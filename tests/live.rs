@@ -194,12 +194,7 @@ fn swarm_view_replays_a_walk_run_as_its_trace_has_it_and_recomputes_posteriors()
         .find(|r| &r[0] == "100" && &r[1] == "3")
         .unwrap();
     let robot = get_json(&format!("http://{addr}/robot/3?tick=100"));
-    let posterior: Vec<f64> = robot["posterior"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|v| v.as_f64().unwrap())
-        .collect();
+    let posterior = numbers(&robot["posterior"]);
     assert!((posterior.iter().sum::<f64>() - 1.0).abs() < 1e-9);
     let argmax = (0..posterior.len()).fold(0, |best, j| {
         if posterior[j] > posterior[best] {

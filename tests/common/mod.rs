@@ -35,6 +35,16 @@ pub fn run_ok(args: &[&str]) -> Output {
     result
 }
 
+/// The numbers of JSON array `value`; panics on anything else.
+pub fn numbers(value: &serde_json::Value) -> Vec<f64> {
+    value
+        .as_array()
+        .expect("a JSON array")
+        .iter()
+        .map(|x| x.as_f64().expect("a number"))
+        .collect()
+}
+
 pub fn report(dir: &Path) -> serde_json::Value {
     let text = std::fs::read_to_string(dir.join("report.json")).expect("report.json exists");
     serde_json::from_str(&text).expect("report.json is JSON")

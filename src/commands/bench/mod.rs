@@ -215,36 +215,41 @@ pub struct PairedRatio {
 /// rounds: the main table divides two rows' median rounds, which may come from different
 /// rounds; this divides within each round first. Rows that failed have none.
 fn paired_ratios(results: &[TransportResult]) -> Vec<PairedRatio> {
-    let rounds_of = |transport: &str, robots: usize| {
-        results
-            .iter()
-            .find(|r| r.robots == robots && r.window == 1 && r.transport == transport)
-            .filter(|r| r.error.is_none() && !r.rounds_updates_per_s.is_empty())
-            .map(|r| &r.rounds_updates_per_s)
+    let in_rounds = |r: &&TransportResult| {
+        r.window == 1 && r.error.is_none() && !r.rounds_updates_per_s.is_empty()
     };
     let mut paired = Vec::new();
-    for row in results.iter().filter(|r| r.window == 1) {
-        let Some(rates) = rounds_of(&row.transport, row.robots) else {
-            continue;
-        };
+    for row in results.iter().filter(in_rounds) {
         for bound in BOUNDS.iter().filter(|b| **b != row.transport) {
-            let Some(bounds) = rounds_of(bound, row.robots).filter(|b| b.len() == rates.len())
-            else {
+            let Some(of) = results.iter().filter(in_rounds).find(|r| {
+                r.robots == row.robots
+                    && r.transport == *bound
+                    && r.rounds_updates_per_s.len() == row.rounds_updates_per_s.len()
+            }) else {
                 continue;
             };
-            let rounds: Vec<f64> = rates.iter().zip(bounds).map(|(a, b)| a / b).collect();
+            let rounds: Vec<f64> = (row.rounds_updates_per_s.iter())
+                .zip(&of.rounds_updates_per_s)
+                .map(|(a, b)| a / b)
+                .collect();
             let mut sorted = rounds.clone();
             sorted.sort_by(f64::total_cmp);
             paired.push(PairedRatio {
                 robots: row.robots,
                 transport: row.transport.clone(),
                 of: bound.to_string(),
-                median: sorted[(sorted.len() - 1) / 2],
+                median: lower_middle(sorted),
                 rounds,
             });
         }
     }
     paired
+}
+
+/// The middle one of `sorted`, of an even number the lower of the two middle ones: the
+/// median the bench reports, of rounds and of their ratios alike.
+fn lower_middle<T>(mut sorted: Vec<T>) -> T {
+    sorted.swap_remove((sorted.len() - 1) / 2)
 }
 
 /// The table of [`paired_ratios`]: per lockstep row, the median ratio to each bound and, in
@@ -280,7 +285,7 @@ fn median_round(mut rounds: Vec<TransportResult>) -> TransportResult {
         Some(failed) => rounds.swap_remove(failed),
         None => {
             rounds.sort_by(|a, b| a.robot_updates_per_s.total_cmp(&b.robot_updates_per_s));
-            rounds.swap_remove((rounds.len() - 1) / 2)
+            lower_middle(rounds)
         }
     };
     kept.rounds_updates_per_s = rates;
@@ -1021,11 +1026,10 @@ fn markdown(results: &[TransportResult]) -> String {
         "W",
         "start-up s / CPU s",
         "robot-updates/s",
-        BOUND_COLUMNS[0],
-        BOUND_COLUMNS[1],
-        BOUND_COLUMNS[2],
-        BOUND_COLUMNS[3],
-        BOUND_COLUMNS[4],
+    ]
+    .into_iter()
+    .chain(BOUND_COLUMNS)
+    .chain([
         "latency p50 / p99 µs",
         "CPU s world / monitor / shards / robots",
         "CPU µs per update: fan-out / robots",
@@ -1034,7 +1038,8 @@ fn markdown(results: &[TransportResult]) -> String {
         "shard fds",
         "/dev/shm MiB",
         "lost",
-    ];
+    ])
+    .collect::<Vec<_>>();
     let rows = results.iter().map(|r| {
         let same_n = |t: &str, w: u32| {
             results
@@ -1054,7 +1059,7 @@ fn markdown(results: &[TransportResult]) -> String {
         } else {
             format!("{:.0}", r.robot_updates_per_s)
         };
-        vec![
+        let mut line = vec![
             r.robots.to_string(),
             r.transport.clone(),
             r.window.to_string(),
@@ -1064,11 +1069,9 @@ fn markdown(results: &[TransportResult]) -> String {
                 _ => "–".into(),
             },
             rate,
-            ratio(same_n(BOUNDS[0], 1)),
-            ratio(same_n(BOUNDS[1], 1)),
-            ratio(same_n(BOUNDS[2], 1)),
-            ratio(same_n(BOUNDS[3], 1)),
-            ratio(same_n(BOUNDS[4], 1)),
+        ];
+        line.extend(BOUNDS.iter().map(|bound| ratio(same_n(bound, 1))));
+        line.extend([
             if r.latency_us_p50 > 0.0 {
                 format!("{:.0} / {:.0}", r.latency_us_p50, r.latency_us_p99)
             } else {
@@ -1104,7 +1107,8 @@ fn markdown(results: &[TransportResult]) -> String {
             } else {
                 r.lost.to_string()
             },
-        ]
+        ]);
+        line
     });
     crate::output::markdown_table(&header, rows)
 }
