@@ -270,8 +270,25 @@ fn stop_flag() -> Arc<AtomicBool> {
         signal_hook::consts::SIGHUP,
     ] {
         let _ = signal_hook::flag::register(signal, flag.clone());
+        interrupt_waits_on(signal);
     }
     flag
+}
+
+/// Makes `signal` end a blocking wait instead of resuming it. signal-hook installs its
+/// handler with `SA_RESTART`, under which the kernel resumes a futex wait (a robot waiting
+/// on its bell) after the handler: the robot would see a stop only when its wait timed
+/// out, up to [`LONGEST_WAIT`] later. A `poll` ends either way.
+fn interrupt_waits_on(signal: libc::c_int) {
+    // SAFETY: reads and writes back this process's own action for `signal`, changing only
+    // its flags; the handler signal-hook installed stays.
+    unsafe {
+        let mut action: libc::sigaction = std::mem::zeroed();
+        if libc::sigaction(signal, std::ptr::null(), &mut action) == 0 {
+            action.sa_flags &= !libc::SA_RESTART;
+            libc::sigaction(signal, &action, std::ptr::null_mut());
+        }
+    }
 }
 
 /// How long to wait for the next observation: until the next look at the shard or the

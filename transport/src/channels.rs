@@ -146,7 +146,9 @@ pub(crate) fn wait_for_events(
     timeout: Duration,
     f: impl FnMut(EventActivation),
 ) -> Result<u64> {
-    let ms = timeout.as_micros().div_ceil(1000).min(i32::MAX as u128) as i32;
+    let ms = (timeout.as_secs().saturating_mul(1000))
+        .saturating_add(u64::from(timeout.subsec_nanos().div_ceil(1_000_000)))
+        .min(i32::MAX as u64) as i32;
     // SAFETY: the listener owns the socket for as long as we borrow it, and `poll` gets one
     // valid pollfd; nothing here closes or changes the descriptor.
     let ready = unsafe {
@@ -160,6 +162,14 @@ pub(crate) fn wait_for_events(
     if ready < 0 {
         return Ok(0);
     }
+    drain_events(listener, f)
+}
+
+/// Calls `f` for every event waiting on `listener`, without blocking; how many there were.
+pub(crate) fn drain_events(
+    listener: &Listener<Ipc>,
+    f: impl FnMut(EventActivation),
+) -> Result<u64> {
     match listener.try_wait(f) {
         Ok(n) => Ok(n),
         Err(ListenerWaitError::InterruptSignal) => Ok(0),

@@ -11,6 +11,7 @@ use iceoryx2::prelude::*;
 use swarm_wire::settings::robot_wake;
 use swarm_wire::{EstimateMsg, Observation, services};
 
+use crate::bell::BellWaiter;
 use crate::board::BoardWriter;
 use crate::channels::*;
 use crate::{Ipc, Limits, Result, err, node};
@@ -40,6 +41,11 @@ pub struct RobotPorts {
     subscribe_asked: Cell<bool>,
     wake_service: iceoryx2::service::port_factory::event::PortFactory<Ipc>,
     wake: Listener<Ipc>,
+    /// Its bell, if its shard made one (`crate::bell`): then it waits on the bell alone.
+    bell: Option<BellWaiter>,
+    /// Events raised before this process waited on its bell went to its listener only: the
+    /// first wait looks there too.
+    look_at_listener: Cell<bool>,
     estimates: Upstream,
     estimates_per_sample: usize,
     /// Publishes whose estimates did not all fit its shard's buffer (dropped).
@@ -101,6 +107,10 @@ impl RobotPorts {
             .notifier_builder()
             .create()
             .map_err(|e| err("shard wake notifier", e))?;
+        let bell = limits
+            .estimates_on_board()
+            .then(|| BellWaiter::open(run, robot))
+            .flatten();
         let collision = if matches!(estimates, Upstream::Board(_)) && !joins {
             None
         } else {
@@ -115,6 +125,8 @@ impl RobotPorts {
             subscribe_asked: Cell::new(false),
             wake_service,
             wake,
+            bell,
+            look_at_listener: Cell::new(true),
             estimates,
             estimates_per_sample: limits.estimates_per_sample(),
             crowded: Cell::new(0),
@@ -212,6 +224,12 @@ impl RobotPorts {
         Ok(true)
     }
 
+    /// Whether this robot is woken through its bell (`crate::bell`: lockstep, and a shard
+    /// that made one for it) rather than on its listener alone.
+    pub fn has_bell(&self) -> bool {
+        self.bell.is_some()
+    }
+
     /// Whether this robot answers on its estimate blackboard (lockstep, and a shard that
     /// made one for it) rather than with samples.
     pub fn has_board(&self) -> bool {
@@ -255,7 +273,7 @@ impl RobotPorts {
     pub fn wait(&self, timeout: Duration) -> Result<bool> {
         let mut carried = [0u64; 2];
         let mut other = false;
-        let woken = wait_for_events(&self.wake, timeout, |event| {
+        let on_event = |event: EventActivation| {
             let id = event.id.as_value();
             match robot_wake::carried(id) {
                 Some(collided) => carried[collided as usize] += event.count,
@@ -266,7 +284,22 @@ impl RobotPorts {
                 }
                 None => other = true,
             }
-        })? > 0;
+        };
+        let woken = match &self.bell {
+            Some(bell) => {
+                let rung = bell.wait(timeout);
+                // A timeout looks at the listener too, as `wait_for_events` drains after one.
+                let events = if rung.events || !rung.rung || self.look_at_listener.take() {
+                    drain_events(&self.wake, on_event)?
+                } else {
+                    0
+                };
+                carried[0] += rung.carried[0];
+                carried[1] += rung.carried[1];
+                rung.rung || events > 0
+            }
+            None => wait_for_events(&self.wake, timeout, on_event)? > 0,
+        };
         match carried {
             [0, 0] => {}
             [1, 0] => self.carried.borrow_mut().push(0),

@@ -11,6 +11,7 @@ use iceoryx2::prelude::*;
 use swarm_wire::settings::robot_wake;
 use swarm_wire::{EstimateBatchHeader, EstimateMsg, Observation, ShardBitsHeader, services};
 
+use crate::bell::BellRinger;
 use crate::board::BoardReader;
 use crate::channels::*;
 use crate::{Ipc, Limits, Result, err, node};
@@ -53,6 +54,9 @@ pub struct ShardPorts {
     holding: Cell<usize>,
     observations_per_sample: usize,
     robot_wake: Vec<Notifier<Ipc>>,
+    /// Per robot with a board, its bell (`crate::bell`): how it is woken once its process
+    /// waits on it.
+    bells: Vec<Option<BellRinger>>,
     estimates: Vec<Upstream>,
     /// Estimates read from boards so far.
     board_reads: Cell<u64>,
@@ -77,6 +81,7 @@ impl ShardPorts {
         let mut collision = Vec::with_capacity(robots.len());
         let mut robot_wake = Vec::with_capacity(robots.len());
         let mut estimates = Vec::with_capacity(robots.len());
+        let mut bells = Vec::with_capacity(robots.len());
         for robot in robots.clone() {
             let board = limits.estimates_on_board() && trusted(robot);
             // Any other robot subscribes before its hello, and nothing is sent to it before.
@@ -95,6 +100,7 @@ impl ShardPorts {
                 .create()
                 .map_err(|e| err("robot wake notifier", e))?,
             );
+            bells.push(board.then(|| BellRinger::create(run, robot)).transpose()?);
             estimates.push(if board {
                 Upstream {
                     samples: None,
@@ -122,6 +128,7 @@ impl ShardPorts {
             collision,
             observations_per_sample: limits.observations_per_sample(),
             robot_wake,
+            bells,
             board_reads: Cell::new(0),
             estimates,
             run: run.to_string(),
@@ -311,11 +318,23 @@ impl ShardPorts {
         publisher_pids(&self.bits_service)
     }
 
-    /// Raises event `id` on robot `robot`'s wake-up; how many listeners it reached.
+    /// Raises event `id` on robot `robot`'s wake-up; how many listeners it reached. A robot
+    /// that waits on its bell gets an observation on the bell alone, and any other event on
+    /// its listener with a ring of the bell that says so.
     fn notify_robot(&self, robot: u32, id: usize) -> Result<usize> {
-        self.robot_wake[(robot - self.first_robot) as usize]
+        let local = (robot - self.first_robot) as usize;
+        let bell = self.bells[local].as_ref().filter(|b| b.has_waiter());
+        if let (Some(bell), Some(collided)) = (bell, robot_wake::carried(id)) {
+            bell.carry(collided);
+            return Ok(1);
+        }
+        let reached = self.robot_wake[local]
             .notify_with_custom_event_id(EventId::new(id))
-            .map_err(|e| err(format!("waking robot {robot}"), e))
+            .map_err(|e| err(format!("waking robot {robot}"), e))?;
+        if let Some(bell) = bell {
+            bell.ring_for_events();
+        }
+        Ok(reached)
     }
 
     /// Calls `f(i, sample)` for every sample waiting from the shard's robots `robots`

@@ -360,3 +360,33 @@ fn a_robot_that_stays_behind_is_held_only_the_newest_ticks_its_buffer_would_take
         vec![(999, 1, 1_999), (1_000, 0, 2_000)]
     );
 }
+
+#[test]
+fn in_lockstep_a_trusted_robot_waits_on_its_bell_and_still_hears_its_listener() {
+    let pair = Pair::joining("bell", LOCKSTEP, true, false);
+    let (shard, robot) = (pair.shard(), pair.robot());
+    assert!(robot.has_bell());
+    assert!(shard.carry_observation(0, 1).unwrap());
+    assert_eq!(pair.wake_and_receive(), vec![(1, 1, 0)]);
+    // Two carried before one wait are dropped on the bell as on the listener.
+    assert!(shard.carry_observation(0, 0).unwrap());
+    assert!(shard.carry_observation(0, 1).unwrap());
+    assert_eq!(pair.wake_and_receive(), vec![]);
+    assert_eq!(pair.unplaced(), 2);
+    // A bell that does not ring lets the wait time out.
+    let started = std::time::Instant::now();
+    assert!(!robot.wait(Duration::from_millis(50)).unwrap());
+    assert!(started.elapsed() >= Duration::from_millis(50));
+    // What is not an observation still comes on the listener, and the bell says so.
+    shard.end_run(0).unwrap();
+    assert_eq!(pair.wake_and_receive(), vec![]);
+    assert!(robot.run_over());
+    // Robots of the user's and windowed runs have no bell.
+    for (name, limits, trusted) in [
+        ("nb-untrusted", LOCKSTEP, false),
+        ("nb-window", LIMITS, true),
+    ] {
+        let pair = Pair::joining(name, limits, trusted, false);
+        assert!(!pair.robot().has_bell(), "{name}");
+    }
+}

@@ -1,0 +1,321 @@
+//! A robot's bell: what its shard wakes it through in lockstep, a futex word in a
+//! shared-memory segment that iceoryx2's storage layer creates for that robot alone.
+//!
+//! A wake-up through a robot's iceoryx2 event service is a Unix datagram: the shard's
+//! `sendto` allocates, charges and queues a socket buffer, and the robot takes it with a
+//! `poll` and a `recvfrom` or two and frees it. Through the bell it is one `futex` call on
+//! each side and no buffer. The observation the wake-up carries (event id 1 or 2 on the
+//! event service) is a counter in the same segment.
+//!
+//! The event service stays for everything else: the run is over, subscribe, read samples
+//! ([`swarm_wire::settings::robot_wake`]). A shard that raises one of those on a robot that
+//! waits on its bell rings the bell too, marked "look at your listener", so such a robot
+//! blocks on its bell alone. Robots without a bell (programs of the user's, Python robots,
+//! windowed runs) are woken through the event service as before, and so is a robot whose
+//! process has not opened its bell yet ([`BellState::waiter`]).
+//!
+//! A robot maps only its own bell, which its shard creates and removes; the segment carries
+//! the run's prefix, so the launcher's clean-up removes it with the rest of a run that
+//! crashed.
+
+use std::cell::Cell;
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::time::Duration;
+
+use iceoryx2::prelude::{FileName, SemanticString, ZeroCopySend};
+use iceoryx2_bb_posix::file::AccessMode;
+use iceoryx2_cal::dynamic_storage::posix_shared_memory::{Builder, Configuration, Storage};
+use iceoryx2_cal::dynamic_storage::{DynamicStorage, DynamicStorageBuilder};
+use iceoryx2_cal::named_concept::{NamedConceptBuilder, NamedConceptConfiguration};
+
+use crate::{Result, err, run_prefix};
+
+/// The bell's shared state.
+#[derive(Debug, Default)]
+#[repr(C)]
+pub struct BellState {
+    /// The futex word: the number of rings so far (wrapping).
+    rings: AtomicU32,
+    /// Observations carried and not yet taken: how many with no contact in the low 16 bits,
+    /// how many with a contact in the high 16 (in lockstep at most one is ever waiting).
+    carried: AtomicU32,
+    /// Non-zero when the shard also raised an event on the robot's listener since the robot
+    /// last looked.
+    events: AtomicU32,
+    /// The process id of the robot process that waits on this bell; 0 until one does.
+    /// Its shard wakes the robot through its event service until then.
+    waiter: AtomicU32,
+}
+
+// SAFETY: four plain atomics, no pointers: valid at any address in any process.
+unsafe impl ZeroCopySend for BellState {}
+
+/// Carried observations with a contact count in the high half of [`BellState::carried`].
+const CONTACT: u32 = 1 << 16;
+
+fn storage_name(robot: u32) -> Result<FileName> {
+    FileName::new(format!("bell_{robot}").as_bytes()).map_err(|e| err("bell name", e))
+}
+
+fn config(run: &str) -> Result<Configuration<BellState>> {
+    let prefix = FileName::new(run_prefix(run).as_bytes()).map_err(|e| err("run id", e))?;
+    Ok(Configuration::default().prefix(&prefix))
+}
+
+/// The bell of one robot, mapped.
+#[derive(Debug)]
+struct Mapped {
+    storage: Storage<BellState>,
+}
+
+impl Mapped {
+    fn state(&self) -> &BellState {
+        self.storage.get()
+    }
+}
+
+/// `futex(2)` on a word of a shared mapping (not `FUTEX_PRIVATE`: the other side is another
+/// process).
+fn futex(word: &AtomicU32, op: libc::c_int, value: u32, timeout: Option<&libc::timespec>) {
+    let timeout = timeout.map_or(std::ptr::null(), |t| t as *const libc::timespec);
+    // SAFETY: `word` is a live, aligned u32 in a mapping that outlives the call; the kernel
+    // only reads `timeout`. Every result (woken, timed out, interrupted, value changed) is
+    // handled by the caller's look at the word afterwards.
+    unsafe {
+        libc::syscall(libc::SYS_futex, word.as_ptr(), op, value, timeout);
+    }
+}
+
+/// The shard's side of a robot's bell: it creates the segment and removes it when dropped.
+#[derive(Debug)]
+pub(crate) struct BellRinger {
+    bell: Mapped,
+}
+
+impl BellRinger {
+    /// Creates robot `robot`'s bell in run `run` (replacing one a crashed shard left).
+    pub(crate) fn create(run: &str, robot: u32) -> Result<Self> {
+        let name = storage_name(robot)?;
+        let config = config(run)?;
+        let build = || {
+            Builder::<BellState>::new(&name)
+                .config(&config)
+                .has_ownership(true)
+                .initializer(|state, _| {
+                    state.write(BellState::default());
+                    true
+                })
+                .create()
+        };
+        let storage = match build() {
+            Ok(s) => s,
+            Err(_) => {
+                // SAFETY: the name is this run's robot's bell, which only its shard makes.
+                let _ = unsafe {
+                    <Storage<BellState> as iceoryx2_cal::named_concept::NamedConceptMgmt>::remove_cfg(
+                        &name, &config,
+                    )
+                };
+                build().map_err(|e| err(format!("bell of robot {robot}"), e))?
+            }
+        };
+        Ok(Self {
+            bell: Mapped { storage },
+        })
+    }
+
+    /// Whether a robot process waits on this bell (then wake it through the bell).
+    pub(crate) fn has_waiter(&self) -> bool {
+        self.bell.state().waiter.load(Ordering::Acquire) != 0
+    }
+
+    /// Rings with the next tick's observation `collided` (0 or 1).
+    pub(crate) fn carry(&self, collided: u8) {
+        let add = if collided == 0 { 1 } else { CONTACT };
+        self.bell.state().carried.fetch_add(add, Ordering::AcqRel);
+        self.ring();
+    }
+
+    /// Rings to say an event waits on the robot's listener.
+    pub(crate) fn ring_for_events(&self) {
+        self.bell.state().events.store(1, Ordering::Release);
+        self.ring();
+    }
+
+    fn ring(&self) {
+        let rings = &self.bell.state().rings;
+        rings.fetch_add(1, Ordering::AcqRel);
+        futex(rings, libc::FUTEX_WAKE, u32::MAX, None);
+    }
+}
+
+/// What a robot found on its bell after a wait.
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Rung {
+    /// The bell rang since the last wait.
+    pub rung: bool,
+    /// Observations carried: how many with no contact and how many with one.
+    pub carried: [u64; 2],
+    /// Events wait on the robot's listener.
+    pub events: bool,
+}
+
+/// The robot's side of its bell.
+#[derive(Debug)]
+pub(crate) struct BellWaiter {
+    bell: Mapped,
+    /// The ring count the robot last saw.
+    seen: Cell<u32>,
+}
+
+impl BellWaiter {
+    /// Opens robot `robot`'s bell in run `run` and says this process waits on it; `None` if
+    /// its shard made none.
+    pub(crate) fn open(run: &str, robot: u32) -> Option<Self> {
+        let storage = Builder::<BellState>::new(&storage_name(robot).ok()?)
+            .config(&config(run).ok()?)
+            .open(AccessMode::ReadWrite)
+            .ok()?;
+        let bell = Mapped { storage };
+        let state = bell.state();
+        let seen = state.rings.load(Ordering::Acquire);
+        state.waiter.store(std::process::id(), Ordering::Release);
+        // What a robot's earlier process left untaken was for that process: its shard
+        // carries nothing to this one before its hello.
+        state.carried.store(0, Ordering::Release);
+        Some(Self {
+            bell,
+            seen: Cell::new(seen),
+        })
+    }
+
+    /// Blocks until the bell rings or `timeout` passes (or a signal comes), then takes what
+    /// it carried.
+    pub(crate) fn wait(&self, timeout: Duration) -> Rung {
+        let state = self.bell.state();
+        let seen = self.seen.get();
+        if state.rings.load(Ordering::Acquire) == seen {
+            let timeout = libc::timespec {
+                tv_sec: timeout.as_secs().min(i32::MAX as u64) as libc::time_t,
+                tv_nsec: timeout.subsec_nanos() as libc::c_long,
+            };
+            futex(&state.rings, libc::FUTEX_WAIT, seen, Some(&timeout));
+        }
+        let now = state.rings.load(Ordering::Acquire);
+        self.seen.set(now);
+        let carried = state.carried.swap(0, Ordering::AcqRel);
+        Rung {
+            rung: now != seen,
+            carried: [u64::from(carried % CONTACT), u64::from(carried / CONTACT)],
+            events: state.events.swap(0, Ordering::AcqRel) != 0,
+        }
+    }
+}
+
+impl Drop for BellWaiter {
+    fn drop(&mut self) {
+        let _ = self.bell.state().waiter.compare_exchange(
+            std::process::id(),
+            0,
+            Ordering::AcqRel,
+            Ordering::Acquire,
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run_id(name: &str) -> String {
+        format!("belltest{}{name}", std::process::id())
+    }
+
+    #[test]
+    fn a_carried_observation_reaches_the_waiter_in_one_ring() {
+        let run = run_id("carry");
+        let ringer = BellRinger::create(&run, 7).unwrap();
+        assert!(!ringer.has_waiter());
+        let waiter = BellWaiter::open(&run, 7).expect("the shard made it");
+        assert!(ringer.has_waiter());
+        ringer.carry(1);
+        let rung = waiter.wait(Duration::from_secs(5));
+        assert_eq!(
+            rung,
+            Rung {
+                rung: true,
+                carried: [0, 1],
+                events: false
+            }
+        );
+        ringer.carry(0);
+        ringer.ring_for_events();
+        let rung = waiter.wait(Duration::from_secs(5));
+        assert_eq!(rung.carried, [1, 0]);
+        assert!(rung.events);
+    }
+
+    #[test]
+    fn what_a_dead_process_left_on_its_bell_is_not_taken_by_the_next_one() {
+        let run = run_id("next");
+        let ringer = BellRinger::create(&run, 2).unwrap();
+        // A process that dies (nothing of it is dropped) before it takes its observation.
+        std::mem::forget(BellWaiter::open(&run, 2).unwrap());
+        ringer.carry(1);
+        let next = BellWaiter::open(&run, 2).unwrap();
+        assert_eq!(next.wait(Duration::from_millis(1)).carried, [0, 0]);
+        ringer.carry(0);
+        assert_eq!(next.wait(Duration::from_secs(5)).carried, [1, 0]);
+    }
+
+    #[test]
+    fn a_wait_on_a_silent_bell_times_out_with_nothing() {
+        let run = run_id("silent");
+        let _ringer = BellRinger::create(&run, 0).unwrap();
+        let waiter = BellWaiter::open(&run, 0).unwrap();
+        let started = std::time::Instant::now();
+        assert_eq!(waiter.wait(Duration::from_millis(30)), Rung::default());
+        assert!(started.elapsed() >= Duration::from_millis(30));
+    }
+
+    #[test]
+    fn no_bell_opens_where_its_shard_made_none_and_a_dropped_ringer_removes_it() {
+        let run = run_id("none");
+        assert!(BellWaiter::open(&run, 3).is_none());
+        let ringer = BellRinger::create(&run, 3).unwrap();
+        drop(ringer);
+        assert!(BellWaiter::open(&run, 3).is_none());
+        assert!(crate::cleanup::run_files(&run).is_empty());
+    }
+
+    #[test]
+    fn a_ring_wakes_a_waiter_blocked_in_another_process() {
+        let run = run_id("fork");
+        let ringer = BellRinger::create(&run, 1).unwrap();
+        // SAFETY: the child only waits on the bell and leaves with _exit.
+        let pid = unsafe { libc::fork() };
+        assert!(pid >= 0);
+        if pid == 0 {
+            let code = match BellWaiter::open(&run, 1) {
+                Some(w) => {
+                    let rung = w.wait(Duration::from_secs(10));
+                    i32::from(rung.carried != [1, 0])
+                }
+                None => 2,
+            };
+            // SAFETY: leaves the forked child without running the test harness' exit.
+            unsafe { libc::_exit(code) };
+        }
+        while !ringer.has_waiter() {
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        // Give the child time to block in the futex.
+        std::thread::sleep(Duration::from_millis(50));
+        ringer.carry(0);
+        let mut status = 0;
+        // SAFETY: waits for our own child.
+        unsafe { libc::waitpid(pid, &mut status, 0) };
+        assert!(libc::WIFEXITED(status));
+        assert_eq!(libc::WEXITSTATUS(status), 0);
+    }
+}
