@@ -333,7 +333,7 @@ fn robots_are_forked_as_the_launchers_children_and_without_the_spawner_start_by_
         .map(|(p, _)| *p)
         .collect();
     assert_eq!(spawners.len(), 1, "{children:?}");
-    // Every robot is the launcher's own child (re-parented from the spawner), and says
+    // Every robot is the launcher's own child (forked for it by the spawner), and says
     // which robot it is on its command line as `swarm robot` would.
     let mut robots: Vec<u32> = children
         .iter()

@@ -5,25 +5,20 @@
 //!
 //! The spawner holds no iceoryx2 resource and runs one thread, so a fork copies nothing a
 //! robot must not have; each robot creates its own node after the fork. Every robot is
-//! forked through a short-lived middle process that exits at once, so the robot is
-//! re-parented to the launcher (a child subreaper): the launcher reaps it, reads its CPU
-//! time and sees it die exactly as it sees an exec'd child.
+//! forked as the launcher's child, not the spawner's ([`fork_for_parent`]): the launcher
+//! reaps it, reads its CPU time and sees it die exactly as it sees an exec'd child.
 //!
 //! Protocol on the spawner's stdin and stdout, one line each way per robot: the launcher
 //! writes `ROBOT JOIN` (`JOIN` 1 for a restarted robot), the spawner answers the robot's
 //! process id, or `error: REASON`. End of input ends the spawner.
 
-use std::io::{BufRead, Read, Write};
+use std::io::{BufRead, Write};
 use std::process::ExitCode;
-use std::time::{Duration, Instant};
 
 use swarm_wire::RunSpec;
 
 use super::load;
 use crate::cli::SpawnerArgs;
-
-/// How long a forked robot waits for its middle process to exit before it gives up.
-const REPARENT_TIMEOUT: Duration = Duration::from_secs(10);
 
 /// The argument that makes room in the spawner's command line for a robot's (see
 /// [`Title`]): longer than what a robot's adds (`--robot 4294967295 --join`, and `robot`
@@ -81,8 +76,8 @@ fn parse_request(line: &str) -> Result<(u32, bool), String> {
     }
 }
 
-/// Forks robot `robot` through a middle process that exits at once; returns the robot's
-/// process id. The spec is taken only in the robot's copy of this process.
+/// Forks robot `robot` as a child of the launcher; returns the robot's process id. The spec
+/// is taken only in the robot's copy of this process.
 fn fork_robot(
     spec: &mut Option<RunSpec>,
     robot: u32,
@@ -97,48 +92,84 @@ fn fork_robot(
             robots - 1
         ));
     }
-    let (mut from_middle, mut to_spawner) = std::io::pipe().map_err(|e| format!("pipe: {e}"))?;
-    // SAFETY: this process runs one thread and holds no iceoryx2 resource; the middle
-    // process only forks, writes one number and leaves with `_exit`.
-    let middle = unsafe { libc::fork() };
-    if middle == 0 {
-        drop(from_middle);
-        // SAFETY: as above; the robot's branch never returns.
-        let (middle, pid) = unsafe { (libc::getpid(), libc::fork()) };
-        if pid == 0 {
-            drop(to_spawner);
+    // SAFETY: this process runs one thread and holds no iceoryx2 resource; the robot's
+    // branch never returns.
+    match unsafe { fork_for_parent() } {
+        Ok(0) => {
             rename();
             let spec = spec.take().expect("the spawner holds the spec");
-            robot_child(spec, robot, join, middle, launcher);
+            robot_child(spec, robot, join, launcher)
         }
-        let _ = to_spawner.write_all(&pid.to_ne_bytes());
-        // SAFETY: leaving the middle process without running the spawner's exit code.
-        unsafe { libc::_exit(i32::from(pid < 0)) };
+        Ok(pid) => Ok(pid),
+        Err(e) => Err(format!("forking robot {robot} failed: {e}")),
     }
-    drop(to_spawner);
-    if middle < 0 {
-        return Err(format!("fork: {}", std::io::Error::last_os_error()));
-    }
-    let mut bytes = [0u8; 4];
-    let read = from_middle.read_exact(&mut bytes);
-    // SAFETY: reaping our own child.
+}
+
+/// `fork(2)` whose child is this process's parent's child, not its own (`clone3` with
+/// `CLONE_PARENT`): a forked robot is the launcher's child from its first instruction, so
+/// the launcher (its child subreaper) reaps it, reads its CPU time and sees it die exactly
+/// as it sees an exec'd child, with no middle process to fork through, wait for and tear
+/// down. The rest is what glibc's `fork` does for a process of one thread: the child's
+/// thread id is written into the word glibc keeps it in (`CLONE_CHILD_SETTID` and
+/// `CLONE_CHILD_CLEARTID` on the address `PR_GET_TID_ADDRESS` gives), and the child
+/// registers this thread's robust-futex list with the kernel again.
+///
+/// # Safety
+/// As for `fork`: the calling process must run one thread.
+unsafe fn fork_for_parent() -> std::io::Result<i32> {
+    let mut tid_word: *mut libc::c_int = std::ptr::null_mut();
+    let mut robust_head: *mut libc::c_void = std::ptr::null_mut();
+    let mut robust_len: libc::size_t = 0;
+    // SAFETY: both calls only write the pointers given.
     unsafe {
-        let mut status = 0;
-        while libc::waitpid(middle, &mut status, 0) < 0
-            && std::io::Error::last_os_error().kind() == std::io::ErrorKind::Interrupted
-        {}
+        if libc::prctl(
+            libc::PR_GET_TID_ADDRESS,
+            &mut tid_word as *mut *mut libc::c_int,
+        ) != 0
+            || tid_word.is_null()
+        {
+            return Err(std::io::Error::other(
+                "the kernel does not say where this thread's id is kept (PR_GET_TID_ADDRESS)",
+            ));
+        }
+        if libc::syscall(
+            libc::SYS_get_robust_list,
+            0,
+            &mut robust_head as *mut *mut libc::c_void,
+            &mut robust_len as *mut libc::size_t,
+        ) != 0
+        {
+            return Err(std::io::Error::last_os_error());
+        }
     }
-    let pid = i32::from_ne_bytes(bytes);
-    if read.is_err() || pid <= 0 {
-        return Err(format!("forking robot {robot} failed"));
+    let mut args: libc::clone_args = unsafe { std::mem::zeroed() };
+    args.flags =
+        (libc::CLONE_PARENT | libc::CLONE_CHILD_SETTID | libc::CLONE_CHILD_CLEARTID) as u64;
+    args.child_tid = tid_word as u64;
+    // No exit signal of its own: with `CLONE_PARENT` the child's is this process's, the
+    // SIGCHLD its launcher gets for its children.
+    // SAFETY: a fork-like clone (no new stack: the child runs on its copy of this one).
+    let pid = unsafe {
+        libc::syscall(
+            libc::SYS_clone3,
+            &mut args as *mut libc::clone_args,
+            std::mem::size_of::<libc::clone_args>(),
+        )
+    };
+    if pid < 0 {
+        return Err(std::io::Error::last_os_error());
     }
-    Ok(pid)
+    if pid == 0 {
+        // SAFETY: the list head lives in this thread's copy of its control block.
+        unsafe { libc::syscall(libc::SYS_set_robust_list, robust_head, robust_len) };
+    }
+    Ok(pid as i32)
 }
 
 /// The robot's side of the fork: stdin and stdout from `/dev/null` (the spawner's are its
-/// pipes to the launcher), no other inherited descriptor, re-parented to the launcher and
-/// bound to die with it, then the robot itself; never returns.
-fn robot_child(spec: RunSpec, robot: u32, join: bool, middle: i32, launcher: i32) -> ! {
+/// pipes to the launcher), no other inherited descriptor, bound to die with the launcher,
+/// then the robot itself; never returns.
+fn robot_child(spec: RunSpec, robot: u32, join: bool, launcher: i32) -> ! {
     // SAFETY: plain system calls on this process's own descriptors.
     unsafe {
         let null = libc::open(c"/dev/null".as_ptr(), libc::O_RDWR);
@@ -148,25 +179,11 @@ fn robot_child(spec: RunSpec, robot: u32, join: bool, middle: i32, launcher: i32
         }
         libc::syscall(libc::SYS_close_range, 3u32, u32::MAX, 0u32);
     }
-    let parent = || rustix::process::getppid().map_or(0, |p| p.as_raw_nonzero().get());
-    let started = Instant::now();
-    // Until the middle process has exited; then the parent is the launcher, or something
-    // else if the launcher is gone already.
-    while parent() == middle {
-        if started.elapsed() > REPARENT_TIMEOUT {
-            tracing::error!(
-                "robot {robot}: its middle process {middle} has not exited within {} s",
-                REPARENT_TIMEOUT.as_secs()
-            );
-            // SAFETY: leaving the forked process without running the spawner's exit code.
-            unsafe { libc::_exit(1) };
-        }
-        std::thread::sleep(Duration::from_micros(50));
-    }
     // Die with the launcher, even if it is SIGKILLed; if it is gone already, leave now.
     let _ = rustix::process::set_parent_process_death_signal(Some(rustix::process::Signal::TERM));
-    if parent() != launcher {
-        // SAFETY: as above.
+    let parent = rustix::process::getppid().map_or(0, |p| p.as_raw_nonzero().get());
+    if parent != launcher {
+        // SAFETY: leaving the forked process without running the spawner's exit code.
         unsafe { libc::_exit(1) };
     }
     let code = super::robot::run(spec, robot, join);
@@ -225,7 +242,64 @@ impl Title {
 
 #[cfg(test)]
 mod tests {
-    use super::{parse_request, robot_command_line};
+    use super::{fork_for_parent, parse_request, robot_command_line};
+
+    /// A helper process (forked normally, so of one thread) forks a child for its parent,
+    /// this test; the child takes a robust lock shared with the test and dies holding it.
+    /// The test can wait for the child only if it is its own, and finds the lock's owner
+    /// dead only if the child's thread id and robust-futex list were set up as glibc's
+    /// `fork` sets them (otherwise the lock would still look held by the helper).
+    #[test]
+    fn a_child_forked_for_the_parent_is_the_parents_and_its_robust_locks_die_with_it() {
+        // SAFETY: a shared anonymous mapping for one mutex, set up before any fork; the
+        // forked processes only make system calls, lock the mutex and `_exit`.
+        unsafe {
+            let size = std::mem::size_of::<libc::pthread_mutex_t>();
+            let shared = libc::mmap(
+                std::ptr::null_mut(),
+                size,
+                libc::PROT_READ | libc::PROT_WRITE,
+                libc::MAP_SHARED | libc::MAP_ANONYMOUS,
+                -1,
+                0,
+            );
+            assert_ne!(shared, libc::MAP_FAILED);
+            let mutex = shared.cast::<libc::pthread_mutex_t>();
+            let mut attr: libc::pthread_mutexattr_t = std::mem::zeroed();
+            libc::pthread_mutexattr_init(&mut attr);
+            libc::pthread_mutexattr_setpshared(&mut attr, libc::PTHREAD_PROCESS_SHARED);
+            libc::pthread_mutexattr_setrobust(&mut attr, libc::PTHREAD_MUTEX_ROBUST);
+            assert_eq!(libc::pthread_mutex_init(mutex, &attr), 0);
+            let mut pipe = [0; 2];
+            assert_eq!(libc::pipe(pipe.as_mut_ptr()), 0);
+            let helper = libc::fork();
+            if helper == 0 {
+                let code = match fork_for_parent() {
+                    Ok(0) => {
+                        let locked = libc::pthread_mutex_lock(mutex) == 0;
+                        libc::_exit(if locked { 0 } else { 3 })
+                    }
+                    Ok(child) => {
+                        let written = libc::write(pipe[1], (&raw const child).cast(), 4);
+                        i32::from(written != 4)
+                    }
+                    Err(_) => 2,
+                };
+                libc::_exit(code);
+            }
+            let mut status = 0;
+            assert_eq!(libc::waitpid(helper, &mut status, 0), helper);
+            assert!(libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0);
+            let mut child = 0i32;
+            assert_eq!(libc::read(pipe[0], (&raw mut child).cast(), 4), 4);
+            assert_eq!(libc::waitpid(child, &mut status, 0), child, "not our child");
+            assert!(libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0);
+            assert_eq!(libc::pthread_mutex_trylock(mutex), libc::EOWNERDEAD);
+            libc::close(pipe[0]);
+            libc::close(pipe[1]);
+            libc::munmap(shared, size);
+        }
+    }
 
     #[test]
     fn a_robot_is_titled_with_the_command_line_swarm_robot_would_have() {

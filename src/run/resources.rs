@@ -208,8 +208,7 @@ pub struct ProcessReport {
     /// First spawn until every robot has said hello, in seconds.
     pub startup_s: f64,
     /// CPU seconds the launcher (since its first spawn), the spawner and every process of
-    /// the run had used when every robot had said hello; not the spawner's short-lived
-    /// middle processes.
+    /// the run had used when every robot had said hello.
     #[serde(default)]
     pub startup_cpu_s: f64,
     pub shards: u32,

@@ -169,9 +169,9 @@ impl Spawner {
     }
 }
 
-/// How long the middle processes a failed spawner left get to finish their fork and exit
-/// (they do at once unless stopped) before they are killed.
-const MIDDLE_GRACE: Duration = Duration::from_secs(2);
+/// How long a robot a failed spawner forked a moment ago gets to take its own command line
+/// (it does at once unless stopped) before it is killed.
+const UNNAMED_GRACE: Duration = Duration::from_secs(2);
 
 /// What a failed spawner left running, once it has been ended: the robots it forked and
 /// never reported (it died or stopped between the fork and the answer), as (robot, process
@@ -181,26 +181,26 @@ const MIDDLE_GRACE: Duration = Duration::from_secs(2);
 #[derive(Debug, Default)]
 pub struct LeftBehind {
     pub robots: Vec<(u32, i32)>,
-    /// Middle processes, and robots forked a moment ago, that had not exited or taken their
-    /// robot's command line within [`MIDDLE_GRACE`]; neither holds any iceoryx2 resource
-    /// yet. Also robots whose command line names no robot.
+    /// Robots forked a moment ago that had not taken their robot's command line within
+    /// [`UNNAMED_GRACE`] (they hold no iceoryx2 resource yet), and robots whose command line
+    /// names no robot.
     pub killed: usize,
 }
 
 /// Finds what a failed spawner left among this launcher's children (it is their
 /// subreaper): processes of its own binary running as `spawner` or `robot` whose ids are
-/// not `known`. Middle processes (and a robot forked a moment ago still shows the
-/// spawner's command line) are waited for up to [`MIDDLE_GRACE`], then killed, so that no
-/// fork is still to come when the robots are counted.
+/// not `known`. A robot forked a moment ago still shows the spawner's command line: those
+/// are waited for up to [`UNNAMED_GRACE`], then killed, so that every robot counted says
+/// which one it is.
 pub fn left_behind(known: impl Fn(i32) -> bool) -> LeftBehind {
     let mut left = LeftBehind::default();
     let exe = std::fs::read_link("/proc/self/exe").ok();
-    // Middles already sent SIGKILL, which may take a moment to die.
+    // Processes already sent SIGKILL, which may take a moment to die.
     let mut killed = std::collections::HashSet::new();
     let started = std::time::Instant::now();
     loop {
-        let (middles, robots) = unknown_children(&known, exe.as_deref());
-        if middles.is_empty() {
+        let (unnamed, robots) = unknown_children(&known, exe.as_deref());
+        if unnamed.is_empty() {
             for (pid, robot) in robots {
                 match robot {
                     Some(robot) => left.robots.push((robot, pid)),
@@ -213,8 +213,8 @@ pub fn left_behind(known: impl Fn(i32) -> bool) -> LeftBehind {
             left.killed = killed.len();
             return left;
         }
-        if started.elapsed() > MIDDLE_GRACE {
-            for pid in middles {
+        if started.elapsed() > UNNAMED_GRACE {
+            for pid in unnamed {
                 if killed.insert(pid) {
                     kill(pid);
                 }
@@ -231,14 +231,14 @@ fn unknown_children(
     known: &impl Fn(i32) -> bool,
     exe: Option<&std::path::Path>,
 ) -> (Vec<i32>, Vec<(i32, Option<u32>)>) {
-    let (mut middles, mut robots) = (Vec::new(), Vec::new());
+    let (mut unnamed, mut robots) = (Vec::new(), Vec::new());
     for p in live_children() {
         if known(p.pid) || p.exe().ok().as_deref() != exe {
             continue;
         }
         let Ok(args) = p.cmdline() else { continue };
         match args.get(1).map(String::as_str) {
-            Some("spawner") => middles.push(p.pid),
+            Some("spawner") => unnamed.push(p.pid),
             Some("robot") => {
                 let index = args.iter().position(|a| a == "--robot");
                 let robot = index.and_then(|i| args.get(i + 1)?.parse().ok());
@@ -247,7 +247,7 @@ fn unknown_children(
             _ => {}
         }
     }
-    (middles, robots)
+    (unnamed, robots)
 }
 
 /// The children of this process that have not exited; as a subreaper, it also has those
