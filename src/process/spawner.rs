@@ -112,11 +112,36 @@ fn fork_robot(
 /// down. The rest is what glibc's `fork` does for a process of one thread: the child's
 /// thread id is written into the word glibc keeps it in (`CLONE_CHILD_SETTID` and
 /// `CLONE_CHILD_CLEARTID` on the address `PR_GET_TID_ADDRESS` gives), and the child
-/// registers this thread's robust-futex list with the kernel again.
+/// registers this thread's robust-futex list with the kernel again. Where `clone3` is
+/// refused with ENOSYS, as container runtimes' default seccomp filters do (Docker's among
+/// them) so that callers fall back, the same is asked of `clone`.
 ///
 /// # Safety
 /// As for `fork`: the calling process must run one thread.
 unsafe fn fork_for_parent() -> std::io::Result<i32> {
+    // SAFETY: as the caller promised.
+    match unsafe { fork_for_parent_by(CloneCall::Clone3) } {
+        Err(e) if e.raw_os_error() == Some(libc::ENOSYS) => unsafe {
+            fork_for_parent_by(CloneCall::Clone)
+        },
+        forked => forked,
+    }
+}
+
+/// The system call [`fork_for_parent_by`] makes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum CloneCall {
+    Clone3,
+    /// The older `clone`, whose order of arguments differs between architectures: only on
+    /// x86-64 here, elsewhere ENOSYS (and robots start by exec).
+    Clone,
+}
+
+/// [`fork_for_parent`] through `call`.
+///
+/// # Safety
+/// As for `fork`: the calling process must run one thread.
+unsafe fn fork_for_parent_by(call: CloneCall) -> std::io::Result<i32> {
     let mut tid_word: *mut libc::c_int = std::ptr::null_mut();
     let mut robust_head: *mut libc::c_void = std::ptr::null_mut();
     let mut robust_len: libc::size_t = 0;
@@ -142,19 +167,37 @@ unsafe fn fork_for_parent() -> std::io::Result<i32> {
             return Err(std::io::Error::last_os_error());
         }
     }
-    let mut args: libc::clone_args = unsafe { std::mem::zeroed() };
-    args.flags =
-        (libc::CLONE_PARENT | libc::CLONE_CHILD_SETTID | libc::CLONE_CHILD_CLEARTID) as u64;
-    args.child_tid = tid_word as u64;
     // No exit signal of its own: with `CLONE_PARENT` the child's is this process's, the
     // SIGCHLD its launcher gets for its children.
+    let flags = libc::CLONE_PARENT | libc::CLONE_CHILD_SETTID | libc::CLONE_CHILD_CLEARTID;
     // SAFETY: a fork-like clone (no new stack: the child runs on its copy of this one).
-    let pid = unsafe {
-        libc::syscall(
-            libc::SYS_clone3,
-            &mut args as *mut libc::clone_args,
-            std::mem::size_of::<libc::clone_args>(),
-        )
+    let pid = match call {
+        CloneCall::Clone3 => {
+            // SAFETY: an all-zero `clone_args` is a valid one (no optional field given).
+            let mut args: libc::clone_args = unsafe { std::mem::zeroed() };
+            args.flags = flags as u64;
+            args.child_tid = tid_word as u64;
+            unsafe {
+                libc::syscall(
+                    libc::SYS_clone3,
+                    &mut args as *mut libc::clone_args,
+                    std::mem::size_of::<libc::clone_args>(),
+                )
+            }
+        }
+        #[cfg(target_arch = "x86_64")]
+        CloneCall::Clone => unsafe {
+            libc::syscall(
+                libc::SYS_clone,
+                flags as libc::c_ulong,
+                0usize,
+                std::ptr::null_mut::<libc::c_int>(),
+                tid_word,
+                0usize,
+            )
+        },
+        #[cfg(not(target_arch = "x86_64"))]
+        CloneCall::Clone => return Err(std::io::Error::from_raw_os_error(libc::ENOSYS)),
     };
     if pid < 0 {
         return Err(std::io::Error::last_os_error());
@@ -242,7 +285,9 @@ impl Title {
 
 #[cfg(test)]
 mod tests {
-    use super::{fork_for_parent, parse_request, robot_command_line};
+    use super::{
+        CloneCall, fork_for_parent, fork_for_parent_by, parse_request, robot_command_line,
+    };
 
     /// A helper process (forked normally, so of one thread) forks a child for its parent,
     /// this test; the child takes a robust lock shared with the test and dies holding it.
@@ -251,6 +296,61 @@ mod tests {
     /// `fork` sets them (otherwise the lock would still look held by the helper).
     #[test]
     fn a_child_forked_for_the_parent_is_the_parents_and_its_robust_locks_die_with_it() {
+        child_of_the_parent_holds_a_robust_lock_that_dies_with_it(Fork::By(CloneCall::Clone3));
+        #[cfg(target_arch = "x86_64")]
+        child_of_the_parent_holds_a_robust_lock_that_dies_with_it(Fork::By(CloneCall::Clone));
+    }
+
+    /// As in a container whose seccomp filter answers `clone3` with ENOSYS.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn where_clone3_is_refused_a_child_is_still_forked_for_the_parent() {
+        child_of_the_parent_holds_a_robust_lock_that_dies_with_it(Fork::WithoutClone3);
+    }
+
+    #[derive(Debug, Clone, Copy)]
+    enum Fork {
+        By(CloneCall),
+        /// `fork_for_parent` in a helper whose `clone3` fails with ENOSYS.
+        #[cfg(target_arch = "x86_64")]
+        WithoutClone3,
+    }
+
+    /// Makes `clone3` fail with ENOSYS in this process from now on (a seccomp filter).
+    #[cfg(target_arch = "x86_64")]
+    fn refuse_clone3() {
+        const LOAD_SYSCALL_NUMBER: u16 = 0x20; // BPF_LD | BPF_W | BPF_ABS, offset 0: `nr`
+        const JUMP_IF_EQUAL: u16 = 0x15; // BPF_JMP | BPF_JEQ | BPF_K
+        const RETURN: u16 = 0x06; // BPF_RET | BPF_K
+        const SECCOMP_RET_ERRNO: u32 = 0x0005_0000;
+        const SECCOMP_RET_ALLOW: u32 = 0x7fff_0000;
+        let op = |code, jt, jf, k| libc::sock_filter { code, jt, jf, k };
+        let mut program = [
+            op(LOAD_SYSCALL_NUMBER, 0, 0, 0),
+            op(JUMP_IF_EQUAL, 0, 1, libc::SYS_clone3 as u32),
+            op(RETURN, 0, 0, SECCOMP_RET_ERRNO | libc::ENOSYS as u32),
+            op(RETURN, 0, 0, SECCOMP_RET_ALLOW),
+        ];
+        let filter = libc::sock_fprog {
+            len: program.len() as u16,
+            filter: program.as_mut_ptr(),
+        };
+        // SAFETY: a filter that only turns one system call into an error.
+        unsafe {
+            assert_eq!(libc::prctl(libc::PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0), 0);
+            assert_eq!(
+                libc::prctl(libc::PR_SET_SECCOMP, libc::SECCOMP_MODE_FILTER, &filter),
+                0
+            );
+            let refused = fork_for_parent_by(CloneCall::Clone3);
+            assert_eq!(
+                refused.map_err(|e| e.raw_os_error()),
+                Err(Some(libc::ENOSYS))
+            );
+        }
+    }
+
+    fn child_of_the_parent_holds_a_robust_lock_that_dies_with_it(fork: Fork) {
         // SAFETY: a shared anonymous mapping for one mutex, set up before any fork; the
         // forked processes only make system calls, lock the mutex and `_exit`.
         unsafe {
@@ -274,17 +374,29 @@ mod tests {
             assert_eq!(libc::pipe(pipe.as_mut_ptr()), 0);
             let helper = libc::fork();
             if helper == 0 {
-                let code = match fork_for_parent() {
-                    Ok(0) => {
-                        let locked = libc::pthread_mutex_lock(mutex) == 0;
-                        libc::_exit(if locked { 0 } else { 3 })
+                // A panic here must end the helper, not run the test harness on in it.
+                let code = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                    let forked = match fork {
+                        Fork::By(call) => fork_for_parent_by(call),
+                        #[cfg(target_arch = "x86_64")]
+                        Fork::WithoutClone3 => {
+                            refuse_clone3();
+                            fork_for_parent()
+                        }
+                    };
+                    match forked {
+                        Ok(0) => {
+                            let locked = libc::pthread_mutex_lock(mutex) == 0;
+                            libc::_exit(if locked { 0 } else { 3 })
+                        }
+                        Ok(child) => {
+                            let written = libc::write(pipe[1], (&raw const child).cast(), 4);
+                            i32::from(written != 4)
+                        }
+                        Err(_) => 2,
                     }
-                    Ok(child) => {
-                        let written = libc::write(pipe[1], (&raw const child).cast(), 4);
-                        i32::from(written != 4)
-                    }
-                    Err(_) => 2,
-                };
+                }))
+                .unwrap_or(4);
                 libc::_exit(code);
             }
             let mut status = 0;
@@ -292,9 +404,17 @@ mod tests {
             assert!(libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0);
             let mut child = 0i32;
             assert_eq!(libc::read(pipe[0], (&raw mut child).cast(), 4), 4);
-            assert_eq!(libc::waitpid(child, &mut status, 0), child, "not our child");
+            assert_eq!(
+                libc::waitpid(child, &mut status, 0),
+                child,
+                "{fork:?}: not our child"
+            );
             assert!(libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0);
-            assert_eq!(libc::pthread_mutex_trylock(mutex), libc::EOWNERDEAD);
+            assert_eq!(
+                libc::pthread_mutex_trylock(mutex),
+                libc::EOWNERDEAD,
+                "{fork:?}"
+            );
             libc::close(pipe[0]);
             libc::close(pipe[1]);
             libc::munmap(shared, size);
