@@ -119,12 +119,54 @@ fn fork_robot(
 /// # Safety
 /// As for `fork`: the calling process must run one thread.
 unsafe fn fork_for_parent() -> std::io::Result<i32> {
+    let thread = ThisThread::get()?;
     // SAFETY: as the caller promised.
-    match unsafe { fork_for_parent_by(CloneCall::Clone3) } {
+    match unsafe { fork_for_parent_by(CloneCall::Clone3, &thread) } {
         Err(e) if e.raw_os_error() == Some(libc::ENOSYS) => unsafe {
-            fork_for_parent_by(CloneCall::Clone)
+            fork_for_parent_by(CloneCall::Clone, &thread)
         },
         forked => forked,
+    }
+}
+
+/// What glibc's `fork` hands on to the child about the calling thread: where glibc keeps
+/// its thread id, and its robust-futex list.
+struct ThisThread {
+    tid_word: *mut libc::c_int,
+    robust_head: *mut libc::c_void,
+    robust_len: libc::size_t,
+}
+
+impl ThisThread {
+    fn get() -> std::io::Result<Self> {
+        let mut thread = Self {
+            tid_word: std::ptr::null_mut(),
+            robust_head: std::ptr::null_mut(),
+            robust_len: 0,
+        };
+        // SAFETY: both calls only write the pointers given.
+        unsafe {
+            if libc::prctl(
+                libc::PR_GET_TID_ADDRESS,
+                &mut thread.tid_word as *mut *mut libc::c_int,
+            ) != 0
+                || thread.tid_word.is_null()
+            {
+                return Err(std::io::Error::other(
+                    "the kernel does not say where this thread's id is kept (PR_GET_TID_ADDRESS)",
+                ));
+            }
+            if libc::syscall(
+                libc::SYS_get_robust_list,
+                0,
+                &mut thread.robust_head as *mut *mut libc::c_void,
+                &mut thread.robust_len as *mut libc::size_t,
+            ) != 0
+            {
+                return Err(std::io::Error::last_os_error());
+            }
+        }
+        Ok(thread)
     }
 }
 
@@ -137,36 +179,11 @@ enum CloneCall {
     Clone,
 }
 
-/// [`fork_for_parent`] through `call`.
+/// [`fork_for_parent`] through `call`, for the calling `thread`.
 ///
 /// # Safety
-/// As for `fork`: the calling process must run one thread.
-unsafe fn fork_for_parent_by(call: CloneCall) -> std::io::Result<i32> {
-    let mut tid_word: *mut libc::c_int = std::ptr::null_mut();
-    let mut robust_head: *mut libc::c_void = std::ptr::null_mut();
-    let mut robust_len: libc::size_t = 0;
-    // SAFETY: both calls only write the pointers given.
-    unsafe {
-        if libc::prctl(
-            libc::PR_GET_TID_ADDRESS,
-            &mut tid_word as *mut *mut libc::c_int,
-        ) != 0
-            || tid_word.is_null()
-        {
-            return Err(std::io::Error::other(
-                "the kernel does not say where this thread's id is kept (PR_GET_TID_ADDRESS)",
-            ));
-        }
-        if libc::syscall(
-            libc::SYS_get_robust_list,
-            0,
-            &mut robust_head as *mut *mut libc::c_void,
-            &mut robust_len as *mut libc::size_t,
-        ) != 0
-        {
-            return Err(std::io::Error::last_os_error());
-        }
-    }
+/// As for `fork`: the calling process must run one thread, the one `thread` describes.
+unsafe fn fork_for_parent_by(call: CloneCall, thread: &ThisThread) -> std::io::Result<i32> {
     // No exit signal of its own: with `CLONE_PARENT` the child's is this process's, the
     // SIGCHLD its launcher gets for its children.
     let flags = libc::CLONE_PARENT | libc::CLONE_CHILD_SETTID | libc::CLONE_CHILD_CLEARTID;
@@ -176,7 +193,7 @@ unsafe fn fork_for_parent_by(call: CloneCall) -> std::io::Result<i32> {
             // SAFETY: an all-zero `clone_args` is a valid one (no optional field given).
             let mut args: libc::clone_args = unsafe { std::mem::zeroed() };
             args.flags = flags as u64;
-            args.child_tid = tid_word as u64;
+            args.child_tid = thread.tid_word as u64;
             unsafe {
                 libc::syscall(
                     libc::SYS_clone3,
@@ -192,7 +209,7 @@ unsafe fn fork_for_parent_by(call: CloneCall) -> std::io::Result<i32> {
                 flags as libc::c_ulong,
                 0usize,
                 std::ptr::null_mut::<libc::c_int>(),
-                tid_word,
+                thread.tid_word,
                 0usize,
             )
         },
@@ -204,7 +221,13 @@ unsafe fn fork_for_parent_by(call: CloneCall) -> std::io::Result<i32> {
     }
     if pid == 0 {
         // SAFETY: the list head lives in this thread's copy of its control block.
-        unsafe { libc::syscall(libc::SYS_set_robust_list, robust_head, robust_len) };
+        unsafe {
+            libc::syscall(
+                libc::SYS_set_robust_list,
+                thread.robust_head,
+                thread.robust_len,
+            )
+        };
     }
     Ok(pid as i32)
 }
@@ -286,7 +309,8 @@ impl Title {
 #[cfg(test)]
 mod tests {
     use super::{
-        CloneCall, fork_for_parent, fork_for_parent_by, parse_request, robot_command_line,
+        CloneCall, ThisThread, fork_for_parent, fork_for_parent_by, parse_request,
+        robot_command_line,
     };
 
     /// A helper process (forked normally, so of one thread) forks a child for its parent,
@@ -342,7 +366,7 @@ mod tests {
                 libc::prctl(libc::PR_SET_SECCOMP, libc::SECCOMP_MODE_FILTER, &filter),
                 0
             );
-            let refused = fork_for_parent_by(CloneCall::Clone3);
+            let refused = fork_for_parent_by(CloneCall::Clone3, &ThisThread::get().unwrap());
             assert_eq!(
                 refused.map_err(|e| e.raw_os_error()),
                 Err(Some(libc::ENOSYS))
@@ -377,7 +401,9 @@ mod tests {
                 // A panic here must end the helper, not run the test harness on in it.
                 let code = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
                     let forked = match fork {
-                        Fork::By(call) => fork_for_parent_by(call),
+                        Fork::By(call) => {
+                            ThisThread::get().and_then(|t| fork_for_parent_by(call, &t))
+                        }
                         #[cfg(target_arch = "x86_64")]
                         Fork::WithoutClone3 => {
                             refuse_clone3();
