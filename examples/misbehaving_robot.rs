@@ -11,23 +11,22 @@ use std::time::Duration;
 
 use swarm_robot::Localizer;
 use swarm_robot::process::RobotContext;
-use swarm_transport::RobotPorts;
 use swarm_wire::{EstimateMsg, wire_posterior};
 
 fn main() -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
     let kind = std::env::var("MISBEHAVE").unwrap_or_default();
     let ctx = RobotContext::from_env()?;
-    let (spec, robot) = (&ctx.spec, ctx.robot);
+    let robot = ctx.robot;
     swarm_transport::quiet_iceoryx_log();
-    let ports = RobotPorts::open(&spec.run, robot, spec.limits(), ctx.join)?;
-    let mut filter = Localizer::new(&spec.scenario.model, spec.scenario.estimator);
-    let hello = EstimateMsg::hello(robot, std::process::id());
+    let ports = ctx.open_ports()?;
+    let mut filter = Localizer::new(ctx.model(), swarm_config::Estimator::Forward);
+    let hello = EstimateMsg::hello(robot, ctx.pid);
     while !ports.publish(&[hello])? {
         std::thread::sleep(Duration::from_millis(10));
     }
     ports.wake_shard()?;
     let (mut observations, mut out) = (Vec::new(), Vec::new());
-    while filter.last_tick() < spec.ticks() {
+    while filter.last_tick() < ctx.known.ticks {
         ports.wait(Duration::from_millis(100))?;
         observations.clear();
         ports.receive(&mut observations)?;
@@ -71,7 +70,7 @@ fn main() -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
                     "wrong-cell-count" => bad.cells += 1,
                     "bad-entropy" => bad.entropy = f64::NAN,
                     "forged-stand-in" => bad.stand_in = 1,
-                    "wrong-robot" => bad.robot = (robot + 1) % spec.robots(),
+                    "wrong-robot" => bad.robot = (robot + 1) % ctx.known.robots,
                     "never-sent-tick" => bad.tick += 1_000_000,
                     "duplicate" | "flood" => {}
                     other => return Err(format!("MISBEHAVE={other:?}: no such kind").into()),

@@ -66,6 +66,10 @@ pub enum Command {
     /// read the spec once (spawned by `swarm run`).
     #[command(hide = true)]
     Spawner(SpawnerArgs),
+    /// [process] Tries every step of a robot program's sandbox once (spawned by `swarm
+    /// run` before it starts robot programs).
+    #[command(hide = true)]
+    SandboxProbe,
     /// [process] The iceoryx2 event floor of `swarm bench`: forked robots woken through
     /// events only; prints robot updates per second, start-up seconds and start-up CPU
     /// seconds.
@@ -132,6 +136,7 @@ impl Command {
                 | Command::Shard(_)
                 | Command::Gateway(_)
                 | Command::Spawner(_)
+                | Command::SandboxProbe
                 | Command::EventFloor(_)
         )
     }
@@ -185,6 +190,12 @@ pub struct RunArgs {
     /// program speaks the robot protocol (docs/robot-protocol.md).
     #[arg(long, value_name = "[A..B=]COMMAND")]
     pub robot_cmd: Vec<String>,
+    /// Run robot programs (`--robot-cmd`) unsandboxed, as you, with everything you can
+    /// reach (the run's truth included). The report records it (`"sandbox": "none"`).
+    #[arg(long)]
+    pub no_sandbox: bool,
+    #[command(flatten)]
+    pub sandbox: SandboxArgs,
     /// Start a robot process again when it dies; it rejoins at the current tick from the
     /// prediction-only prior (at most 3 restarts per robot).
     #[arg(long)]
@@ -232,6 +243,8 @@ impl Default for RunArgs {
             deadline: swarm_wire::deadline::DEFAULT_DEADLINE_S,
             stop_grace: 2.0,
             robot_cmd: Vec::new(),
+            no_sandbox: false,
+            sandbox: SandboxArgs::default(),
             restart_robots: false,
             no_trace: false,
             listen: None,
@@ -240,6 +253,44 @@ impl Default for RunArgs {
             live: None,
             quiet: false,
             log_level: None,
+        }
+    }
+}
+
+/// The limits of every sandboxed robot program (docs/security.md).
+#[derive(Debug, Args, Clone)]
+pub struct SandboxArgs {
+    /// Address space of each sandboxed robot program, MiB.
+    #[arg(long, value_name = "MIB", default_value_t = 2048, value_parser = clap::value_parser!(u64).range(16..=1_048_576))]
+    pub sandbox_memory: u64,
+    /// Processes and threads each sandboxed robot program may have at once.
+    #[arg(long, value_name = "N", default_value_t = 64, value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    pub sandbox_tasks: u64,
+    /// Open files of each sandboxed robot program.
+    #[arg(long, value_name = "N", default_value_t = 256, value_parser = clap::value_parser!(u64).range(16..=20_000))]
+    pub sandbox_files: u64,
+    /// Largest file a sandboxed robot program may write, MiB.
+    #[arg(long, value_name = "MIB", default_value_t = 64, value_parser = clap::value_parser!(u64).range(1..=1_048_576))]
+    pub sandbox_file_size: u64,
+    /// CPU seconds after which the kernel ends a sandboxed robot program (default: none).
+    #[arg(long, value_name = "SECONDS", value_parser = clap::value_parser!(u64).range(1..=86_400))]
+    pub sandbox_cpu: Option<u64>,
+    /// A directory to hide from sandboxed robot programs, besides the run's own output and
+    /// `runs/` (repeatable): where earlier runs' traces are kept, say.
+    #[arg(long, value_name = "DIR")]
+    pub sandbox_hide: Vec<PathBuf>,
+}
+
+impl Default for SandboxArgs {
+    fn default() -> Self {
+        let limits = swarm_wire::spec::SandboxLimits::default();
+        Self {
+            sandbox_memory: limits.memory_mib,
+            sandbox_tasks: limits.tasks,
+            sandbox_files: limits.files,
+            sandbox_file_size: limits.file_size_mib,
+            sandbox_cpu: limits.cpu_s,
+            sandbox_hide: limits.hidden,
         }
     }
 }

@@ -33,6 +33,7 @@ mod output;
 mod process;
 mod repeated;
 mod run;
+mod sandbox;
 mod signals;
 
 use std::process::ExitCode;
@@ -78,6 +79,7 @@ fn main() -> ExitCode {
         Command::Shard(args) => process::shard::main(args),
         Command::Gateway(args) => process::gateway::main(args),
         Command::Spawner(args) => process::spawner::main(args),
+        Command::SandboxProbe => sandbox::probe_main(),
         Command::EventFloor(args) => commands::bench::event_floor(args),
     }
 }

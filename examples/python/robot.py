@@ -273,7 +273,8 @@ def main() -> int:
         shard_wake.notify_with_custom_event_id(my_id)
         return reached
 
-    pid = os.getpid()
+    # As the run's host sees it: in its sandbox this process is 1 of a PID namespace of its own.
+    pid = int(os.environ.get("SWARM_PID", os.getpid()))
     started = time.monotonic()
     while publish([Estimate(tick=0, robot=robot, pid=pid)]) == 0:
         if stop or time.monotonic() - started > 30.0:

@@ -74,6 +74,7 @@ impl<W: Write> Aggregator<W> {
             estimator: info.estimator,
             sensor: info.sensor,
             robot_processes: self.robot_processes(),
+            sandbox: None,
             ticks_completed: self.completed_tick(),
             observations_sent: counts.observations_sent,
             estimates_received: counts.estimates_received,

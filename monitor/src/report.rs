@@ -262,6 +262,10 @@ pub struct Report {
     pub sensor: swarm_config::SensorNoise,
     /// Distinct robot process ids the monitor saw.
     pub robot_processes: usize,
+    /// How the run's robot programs were contained: `"isolated"` (each in a sandbox of
+    /// its own), `"none"` (`--no-sandbox`), or null when every robot is built-in.
+    #[serde(default)]
+    pub sandbox: Option<String>,
     /// The last tick every estimate of which arrived.
     pub ticks_completed: u32,
     /// Observations that reached a robot.

@@ -21,9 +21,9 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use swarm_config::Model;
-use swarm_transport::{RobotPorts, process_alive};
+use swarm_transport::{Namespace, RobotPorts};
 use swarm_wire::deadline::Watch;
-use swarm_wire::spec::env;
+use swarm_wire::spec::{RobotModel, env};
 use swarm_wire::{EstimateMsg, RunSpec, wire_posterior};
 
 use crate::Estimate;
@@ -45,40 +45,99 @@ pub const INTERRUPTED: u8 = 130;
 /// Exit code of a robot started wrongly (environment, spec, index).
 pub const BAD_INPUT: u8 = 2;
 
-/// What a robot process is: the run it belongs to, its index, and whether it was started
-/// again after a crash (then it joins at the first tick it is sent).
+/// What a robot process is: what it may know of its run (the model file, never its true
+/// cell nor the run spec), its index, whether it was started again after a crash (then it
+/// joins at the first tick it is sent), where its ports live and its process id.
 #[derive(Debug, Clone)]
 pub struct RobotContext {
-    /// The run spec.
-    pub spec: RunSpec,
+    /// What the robot may know: `model.json`.
+    pub known: RobotModel,
     /// The robot's index in the swarm.
     pub robot: u32,
     /// Started again after its process died.
     pub join: bool,
+    /// Where its shard made its services: the run's namespace, or a sandboxed robot
+    /// program's own.
+    pub namespace: Namespace,
+    /// Its process id as the run's host sees it, for its answers.
+    pub pid: u32,
 }
 
 impl RobotContext {
-    /// The context of a robot whose spec is at `spec`.
-    pub fn new(spec: &std::path::Path, robot: u32, join: bool) -> Result<Self, String> {
-        let spec = RunSpec::read(spec).map_err(|e| e.to_string())?;
+    /// The context of built-in robot `robot` of `spec`'s run, in the run's namespace.
+    pub fn of_spec(spec: &RunSpec, robot: u32, join: bool) -> Result<Self, String> {
         if robot >= spec.robots() {
             return Err(format!(
                 "robot {robot}: the run has robots 0..{}",
                 spec.robots() - 1
             ));
         }
-        Ok(Self { spec, robot, join })
+        Ok(Self {
+            known: RobotModel::of(spec),
+            robot,
+            join,
+            namespace: Namespace::of_run(&spec.run),
+            pid: std::process::id(),
+        })
     }
 
     /// The context the launcher gives a robot program, from its environment
-    /// (`SWARM_SPEC`, `SWARM_ROBOT`, `SWARM_JOIN`).
+    /// (`SWARM_MODEL`, `SWARM_ROBOT`, `SWARM_JOIN`, `SWARM_IOX_PREFIX`, `SWARM_IOX_ROOT`,
+    /// `SWARM_PID`).
     pub fn from_env() -> Result<Self, String> {
         let var = |name: &str| std::env::var(name).map_err(|_| format!("{name} is not set"));
-        let robot = var(env::ROBOT)?
+        let robot: u32 = var(env::ROBOT)?
             .parse()
             .map_err(|_| format!("{} is not a robot index", env::ROBOT))?;
         let join = std::env::var(env::JOIN).is_ok_and(|v| v == "1");
-        Self::new(var(env::SPEC)?.as_ref(), robot, join)
+        let known = RobotModel::read(var(env::MODEL)?.as_ref()).map_err(|e| e.to_string())?;
+        if robot >= known.robots {
+            return Err(format!(
+                "robot {robot}: the run has robots 0..{}",
+                known.robots - 1
+            ));
+        }
+        let namespace =
+            Namespace::from_env(&known.run).unwrap_or_else(|| Namespace::of_run(&known.run));
+        let pid = match std::env::var(env::PID) {
+            Ok(pid) => pid
+                .parse()
+                .map_err(|_| format!("{} is not a process id", env::PID))?,
+            Err(_) => std::process::id(),
+        };
+        Ok(Self {
+            known,
+            robot,
+            join,
+            namespace,
+            pid,
+        })
+    }
+
+    /// The run id.
+    pub fn run(&self) -> &str {
+        &self.known.run
+    }
+
+    /// The model: `P`, `mu_bar`, areas, `N`, `r`, emission, sensor noise, control.
+    pub fn model(&self) -> &Model {
+        &self.known.model
+    }
+
+    /// The sizes every side of the run agrees on.
+    pub fn limits(&self) -> swarm_wire::Limits {
+        self.known.limits()
+    }
+
+    /// The ports of this robot: in its namespace, as its shard made them.
+    pub fn open_ports(&self) -> Result<RobotPorts, Error> {
+        RobotPorts::open(
+            &self.namespace,
+            &self.known.run,
+            self.robot,
+            self.limits(),
+            self.join,
+        )
     }
 }
 
@@ -102,11 +161,10 @@ pub fn run<E: Estimator>(
     mut make: impl FnMut(&Model, u32) -> E,
 ) -> Result<Ending, Error> {
     let stop = stop_flag();
-    let spec = &ctx.spec;
-    let model = &spec.scenario.model;
-    let ports = RobotPorts::open(&spec.run, ctx.robot, spec.limits(), ctx.join)?;
+    let model = ctx.model();
+    let ports = ctx.open_ports()?;
     let mut estimator = (!ctx.join).then(|| make(model, 1));
-    let pid = std::process::id();
+    let pid = ctx.pid;
     let started = Instant::now();
     while !ports.publish(&[EstimateMsg::hello(ctx.robot, pid)])? {
         if stop.load(Ordering::SeqCst) {
@@ -119,15 +177,15 @@ pub fn run<E: Estimator>(
     }
     ports.wake_shard()?;
 
-    let last = spec.ticks();
+    let last = ctx.known.ticks;
     let mut answered = 0;
     let mut msg = EstimateMsg::hello(ctx.robot, pid);
     // A wake-up may bring several ticks (up to the window): all are answered at once.
     let mut observations = Vec::new();
     let mut estimates = Vec::new();
-    let mut watch = Watch::new(spec);
+    let mut watch = Watch::with_deadline_s(ctx.known.deadline_s);
     // The first observation may take as long as the whole swarm takes to connect.
-    let mut heard = watch.now() + spec.connect_timeout();
+    let mut heard = watch.now() + Duration::from_secs_f64(ctx.known.connect_timeout_s);
     let mut checked = heard;
     let mut warned_unplaced = false;
     let mut warned_crowded = false;
@@ -230,7 +288,7 @@ fn linger(
         if watch.now().saturating_sub(heard) > watch.deadlines().robot_silence() {
             return "its shard has been silent for the silence deadline";
         }
-        if !ports.observation_sources().into_iter().any(process_alive) {
+        if !ports.shard_alive() {
             return "its shard is gone";
         }
         if ports.wait(LONGEST_WAIT).is_err() {
@@ -317,7 +375,7 @@ fn given_up(
     let silent = now.saturating_sub(heard);
     if now.saturating_sub(*checked) >= deadlines.robot() {
         *checked = now;
-        if !ports.observation_sources().into_iter().any(process_alive) {
+        if !ports.shard_alive() {
             return Some(format!(
                 "its shard is gone (no live process publishes its observations; last heard {:.1} s ago)",
                 silent.as_secs_f64()

@@ -74,6 +74,7 @@ pub fn main(args: ProcessArgs) -> ExitCode {
     }
     let mut report = agg.report(&info, &scenario.model, ticks);
     report.complete &= !interrupted;
+    report.sandbox = (!spec.robot_programs.is_empty()).then(|| spec.sandbox.name().to_string());
     if let Some(control) = report.control.as_mut() {
         control.references = crate::run::references::of(scenario, spec.seed);
     }

@@ -34,7 +34,14 @@ pub fn main(args: RobotArgs) -> ExitCode {
 pub fn run(spec: RunSpec, robot: u32, join: bool) -> u8 {
     let estimator = spec.scenario.estimator;
     let index = robot as usize;
-    let ctx = RobotContext { spec, robot, join };
+    let ctx = match RobotContext::of_spec(&spec, robot, join) {
+        Ok(ctx) => ctx,
+        Err(e) => {
+            tracing::error!("{e}");
+            return exit::BAD_INPUT;
+        }
+    };
+    drop(spec);
     match process::run(&ctx, |model, first_tick| {
         Localizer::joining_at(model, estimator, first_tick).acting_as(model, index)
     }) {

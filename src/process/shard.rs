@@ -6,7 +6,7 @@
 use std::collections::VecDeque;
 use std::process::ExitCode;
 
-use swarm_transport::{ShardPorts, ShardWake};
+use swarm_transport::{RobotKind, ShardPorts, ShardWake};
 use swarm_wire::checks::{Rejection, check_content, check_hello, check_sender};
 use swarm_wire::control::{self, Control, Status};
 use swarm_wire::{
@@ -34,9 +34,12 @@ pub fn main(args: ShardArgs) -> ExitCode {
             spec.limits().shards()
         ));
     }
-    let mut ports = match ShardPorts::create(&spec.run, args.shard, spec.limits(), |robot| {
-        spec.program_of(robot).is_none()
-    }) {
+    let kind = |robot| match spec.program_of(robot) {
+        None => RobotKind::BuiltIn,
+        Some(_) if spec.is_sandboxed(robot) => RobotKind::Sandboxed,
+        Some(_) => RobotKind::Program,
+    };
+    let mut ports = match ShardPorts::create(&spec.run, args.shard, spec.limits(), kind) {
         Ok(p) => p,
         Err(e) => return fail(&role, e),
     };

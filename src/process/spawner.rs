@@ -39,9 +39,36 @@ pub fn main(args: SpawnerArgs) -> ExitCode {
     let launcher = rustix::process::getppid().map_or(0, |p| p.as_raw_nonzero().get());
     let stdin = std::io::stdin();
     let mut stdout = std::io::stdout();
+    // The robot programs' stderr, which the launcher hands on as descriptor 3 when it has
+    // sandboxed ones to start.
+    let program_stderr = rustix::io::fcntl_getfd(unsafe {
+        // SAFETY: only asks whether descriptor 3 is open.
+        std::os::fd::BorrowedFd::borrow_raw(PROGRAM_STDERR)
+    })
+    .is_ok()
+    .then_some(PROGRAM_STDERR);
+    let mut filters = None;
     for line in stdin.lock().lines().map_while(Result::ok) {
         let reply = parse_request(&line)
             .and_then(|(robot, join)| {
+                if let Some(command) = spec
+                    .as_ref()
+                    .filter(|s| s.is_sandboxed(robot))
+                    .and_then(|s| s.program_of(robot))
+                    .map(|p| p.command.clone())
+                {
+                    let spec = spec.as_ref().expect("the spawner holds the spec");
+                    return fork_sandboxed(
+                        spec,
+                        &args.process.spec,
+                        &command,
+                        robot,
+                        join,
+                        launcher,
+                        program_stderr,
+                        &mut filters,
+                    );
+                }
                 let text = robot_command_line(&exe, &spec_path, robot, join);
                 let rename = || {
                     if let Some(title) = &title {
@@ -59,6 +86,46 @@ pub fn main(args: SpawnerArgs) -> ExitCode {
         }
     }
     ExitCode::SUCCESS
+}
+
+/// Where the spawner finds the robot programs' stderr.
+const PROGRAM_STDERR: i32 = 3;
+
+/// Forks robot `robot`'s program `command` into a sandbox of its own
+/// ([`crate::sandbox`]) as a child of the launcher; returns its process id.
+#[allow(clippy::too_many_arguments)]
+fn fork_sandboxed(
+    spec: &RunSpec,
+    spec_path: &std::path::Path,
+    command: &[String],
+    robot: u32,
+    join: bool,
+    launcher: i32,
+    stderr: Option<i32>,
+    filters: &mut Option<std::sync::Arc<crate::sandbox::Filters>>,
+) -> Result<i32, String> {
+    let swarm_wire::spec::Sandbox::Isolated(limits) = &spec.sandbox else {
+        return Err(format!("robot {robot} is not sandboxed"));
+    };
+    let filters = match filters {
+        Some(f) => f.clone(),
+        None => filters
+            .insert(std::sync::Arc::new(crate::sandbox::Filters::build()?))
+            .clone(),
+    };
+    let prepared =
+        crate::sandbox::Prepared::new(spec, spec_path, command, robot, join, limits, filters)?;
+    let namespaces =
+        (libc::CLONE_NEWUSER | libc::CLONE_NEWNS | libc::CLONE_NEWPID | libc::CLONE_NEWIPC) as u64;
+    // SAFETY: this process runs one thread and holds no iceoryx2 resource; the robot's
+    // branch never returns.
+    match unsafe { fork_for_parent(namespaces) } {
+        Ok(0) => crate::sandbox::enter_and_exec(&prepared, launcher, stderr),
+        Ok(pid) => Ok(pid),
+        Err(e) => Err(format!(
+            "forking robot {robot} into its sandbox failed: {e}"
+        )),
+    }
 }
 
 /// `ROBOT JOIN` as (robot, join).
@@ -94,7 +161,7 @@ fn fork_robot(
     }
     // SAFETY: this process runs one thread and holds no iceoryx2 resource; the robot's
     // branch never returns.
-    match unsafe { fork_for_parent() } {
+    match unsafe { fork_for_parent(0) } {
         Ok(0) => {
             rename();
             let spec = spec.take().expect("the spawner holds the spec");
@@ -116,14 +183,17 @@ fn fork_robot(
 /// refused with ENOSYS, as container runtimes' default seccomp filters do (Docker's among
 /// them) so that callers fall back, the same is asked of `clone`.
 ///
+/// `namespaces` are `CLONE_NEW*` flags: the child starts in new namespaces of those kinds
+/// (a sandboxed robot program's).
+///
 /// # Safety
 /// As for `fork`: the calling process must run one thread.
-unsafe fn fork_for_parent() -> std::io::Result<i32> {
+unsafe fn fork_for_parent(namespaces: u64) -> std::io::Result<i32> {
     let thread = ThisThread::get()?;
     // SAFETY: as the caller promised.
-    match unsafe { fork_for_parent_by(CloneCall::Clone3, &thread) } {
+    match unsafe { fork_for_parent_by(CloneCall::Clone3, &thread, namespaces) } {
         Err(e) if e.raw_os_error() == Some(libc::ENOSYS) => unsafe {
-            fork_for_parent_by(CloneCall::Clone, &thread)
+            fork_for_parent_by(CloneCall::Clone, &thread, namespaces)
         },
         forked => forked,
     }
@@ -183,16 +253,21 @@ enum CloneCall {
 ///
 /// # Safety
 /// As for `fork`: the calling process must run one thread, the one `thread` describes.
-unsafe fn fork_for_parent_by(call: CloneCall, thread: &ThisThread) -> std::io::Result<i32> {
+unsafe fn fork_for_parent_by(
+    call: CloneCall,
+    thread: &ThisThread,
+    namespaces: u64,
+) -> std::io::Result<i32> {
     // No exit signal of its own: with `CLONE_PARENT` the child's is this process's, the
     // SIGCHLD its launcher gets for its children.
-    let flags = libc::CLONE_PARENT | libc::CLONE_CHILD_SETTID | libc::CLONE_CHILD_CLEARTID;
+    let flags = (libc::CLONE_PARENT | libc::CLONE_CHILD_SETTID | libc::CLONE_CHILD_CLEARTID) as u64
+        | namespaces;
     // SAFETY: a fork-like clone (no new stack: the child runs on its copy of this one).
     let pid = match call {
         CloneCall::Clone3 => {
             // SAFETY: an all-zero `clone_args` is a valid one (no optional field given).
             let mut args: libc::clone_args = unsafe { std::mem::zeroed() };
-            args.flags = flags as u64;
+            args.flags = flags;
             args.child_tid = thread.tid_word as u64;
             unsafe {
                 libc::syscall(
@@ -366,7 +441,7 @@ mod tests {
                 libc::prctl(libc::PR_SET_SECCOMP, libc::SECCOMP_MODE_FILTER, &filter),
                 0
             );
-            let refused = fork_for_parent_by(CloneCall::Clone3, &ThisThread::get().unwrap());
+            let refused = fork_for_parent_by(CloneCall::Clone3, &ThisThread::get().unwrap(), 0);
             assert_eq!(
                 refused.map_err(|e| e.raw_os_error()),
                 Err(Some(libc::ENOSYS))
@@ -402,12 +477,12 @@ mod tests {
                 let code = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
                     let forked = match fork {
                         Fork::By(call) => {
-                            ThisThread::get().and_then(|t| fork_for_parent_by(call, &t))
+                            ThisThread::get().and_then(|t| fork_for_parent_by(call, &t, 0))
                         }
                         #[cfg(target_arch = "x86_64")]
                         Fork::WithoutClone3 => {
                             refuse_clone3();
-                            fork_for_parent()
+                            fork_for_parent(0)
                         }
                     };
                     match forked {

@@ -4,7 +4,9 @@
 use std::path::PathBuf;
 
 use swarm_config::Scenario;
-use swarm_wire::spec::{GatewaySide, GatewaySpec, IndexRange, RemoteShare, RobotProgram};
+use swarm_wire::spec::{
+    GatewaySide, GatewaySpec, IndexRange, RemoteShare, RobotProgram, Sandbox, SandboxLimits,
+};
 use swarm_wire::{PROTOCOL_VERSION, RunSpec};
 
 use crate::cli::RunArgs;
@@ -180,8 +182,39 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         robot_programs: robot_programs(&args.robot_cmd, robots)?,
         live: args.live.as_deref().map(live_address).transpose()?,
         positions_every: positions_every(&scenario_motion, ticks),
+        sandbox: sandbox_of(args)?,
     };
+    if !spec.robot_programs.is_empty()
+        && !args.in_process
+        && let Sandbox::Isolated(limits) = &spec.sandbox
+    {
+        crate::sandbox::check_available(limits)?;
+    }
     Ok(Plan { spec, out })
+}
+
+/// `--no-sandbox` and the `--sandbox-*` limits; every hidden directory must exist.
+fn sandbox_of(args: &RunArgs) -> Result<Sandbox, String> {
+    if args.no_sandbox {
+        return Ok(Sandbox::None);
+    }
+    let a = &args.sandbox;
+    let mut hidden = Vec::new();
+    for dir in &a.sandbox_hide {
+        let canonical = std::fs::canonicalize(dir)
+            .ok()
+            .filter(|d| d.is_dir())
+            .ok_or_else(|| format!("--sandbox-hide {}: no such directory", dir.display()))?;
+        hidden.push(canonical);
+    }
+    Ok(Sandbox::Isolated(SandboxLimits {
+        memory_mib: a.sandbox_memory,
+        tasks: a.sandbox_tasks,
+        files: a.sandbox_files,
+        file_size_mib: a.sandbox_file_size,
+        cpu_s: a.sandbox_cpu,
+        hidden,
+    }))
 }
 
 /// Loads and validates a scenario and completes the model its robots get: with robots that

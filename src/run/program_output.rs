@@ -59,6 +59,12 @@ impl ProgramOutput {
         })
     }
 
+    /// The pipe's write end as a raw descriptor, for a child to take at exec (the
+    /// launcher keeps it open until [`ProgramOutput::finish`]).
+    pub fn raw_writer(&self) -> io::Result<std::os::fd::RawFd> {
+        Ok(std::os::fd::AsRawFd::as_raw_fd(&self.write))
+    }
+
     /// The stderr to give a robot program.
     pub fn stderr(&self) -> io::Result<Stdio> {
         Ok(Stdio::from(self.write.try_clone()?))

@@ -251,16 +251,15 @@ impl Supervisor {
             first.push(Role::Gateway);
         }
         let ready = first.len();
-        if site
-            .robots
-            .iter()
-            .any(|&i| self.spec.program_of(i).is_none())
-        {
+        if site.robots.iter().any(|&i| self.forked(i)) {
             let mut cmd = Command::new(&self.exe);
             cmd.args(["spawner", "--spec"])
                 .arg(&self.spec_path)
                 .args(["--title-room", crate::process::spawner::TITLE_ROOM]);
             self.prepare(&mut cmd, Signal::TERM);
+            if site.robots.iter().any(|&i| self.spec.is_sandboxed(i)) {
+                self.hand_program_stderr_to(&mut cmd)?;
+            }
             let spawner = Spawner::start(cmd)?;
             self.join_group(spawner.pid());
             self.spawner = Some(spawner);
@@ -290,7 +289,7 @@ impl Supervisor {
             if self.stop.is_set() {
                 break;
             }
-            let forked = self.spec.program_of(i).is_none();
+            let forked = self.forked(i);
             if forked
                 && self
                     .spawner
@@ -392,7 +391,17 @@ impl Supervisor {
             Role::Robot(i) => self.spec.program_of(i).cloned(),
             _ => None,
         };
-        if let (Role::Robot(i), None, Some(spawner)) = (role, &program, self.spawner.as_mut()) {
+        if let Role::Robot(i) = role
+            && self.forked(i)
+        {
+            let Some(spawner) = self.spawner.as_mut() else {
+                if self.spec.is_sandboxed(i) {
+                    return Err(format!(
+                        "robot {i}: sandboxed robot programs are started by the robot spawner,                          which is gone"
+                    ));
+                }
+                return self.exec_robot(role, join, program);
+            };
             return match spawner.spawn(i, join) {
                 Ok(pid) => {
                     self.children.insert(pid, role);
@@ -401,6 +410,55 @@ impl Supervisor {
                 Err(why) => self.give_up_spawner(i, join, why),
             };
         }
+        self.exec_child(role, status, join, program)
+    }
+
+    /// Whether robot `robot` is forked by the spawner: built-in robots, and robot programs
+    /// in their sandbox.
+    fn forked(&self, robot: u32) -> bool {
+        self.spec.program_of(robot).is_none() || self.spec.is_sandboxed(robot)
+    }
+
+    /// Hands the robot programs' stderr to the spawner as its descriptor 3.
+    fn hand_program_stderr_to(&mut self, cmd: &mut Command) -> Result<(), String> {
+        let output = self
+            .program_output
+            .get_or_insert_with(|| ProgramOutput::start().ok())
+            .as_ref()
+            .ok_or("the robot programs' stderr pipe could not be made")?;
+        let fd = output
+            .raw_writer()
+            .map_err(|e| format!("the robot programs' stderr: {e}"))?;
+        // SAFETY: dup2 is async-signal-safe; the descriptor stays open in the launcher.
+        unsafe {
+            cmd.pre_exec(move || {
+                if libc::dup2(fd, 3) < 0 {
+                    return Err(std::io::Error::last_os_error());
+                }
+                Ok(())
+            });
+        }
+        Ok(())
+    }
+
+    /// Starts the process of `role` by exec: every role but the forked robots.
+    fn exec_robot(
+        &mut self,
+        role: Role,
+        join: bool,
+        program: Option<swarm_wire::spec::RobotProgram>,
+    ) -> Result<(), String> {
+        let status: Option<mpsc::Sender<(Role, Status)>> = None;
+        self.exec_child(role, status, join, program)
+    }
+
+    fn exec_child(
+        &mut self,
+        role: Role,
+        status: Option<mpsc::Sender<(Role, Status)>>,
+        join: bool,
+        program: Option<swarm_wire::spec::RobotProgram>,
+    ) -> Result<(), String> {
         let mut cmd = match (&program, role) {
             (Some(program), Role::Robot(i)) => self.external_robot(&program.command, i, join),
             _ => {

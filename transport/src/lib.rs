@@ -21,6 +21,7 @@ pub mod floor;
 #[cfg(feature = "zenoh")]
 pub mod gateway;
 mod monitor;
+pub mod namespace;
 mod robot;
 mod shard;
 mod standin;
@@ -28,8 +29,9 @@ mod view;
 mod world;
 
 pub use monitor::MonitorPorts;
+pub use namespace::Namespace;
 pub use robot::RobotPorts;
-pub use shard::{ShardPorts, ShardWake};
+pub use shard::{RobotKind, ShardPorts, ShardWake};
 pub use standin::{HostBatches, HostBits, StandInBatches, StandInBits};
 pub use view::{LiveOut, PositionsIn, PositionsOut};
 pub use world::WorldPorts;

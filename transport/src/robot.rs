@@ -14,7 +14,8 @@ use swarm_wire::{EstimateMsg, Observation, services};
 use crate::bell::BellWaiter;
 use crate::board::BoardWriter;
 use crate::channels::*;
-use crate::{Ipc, Limits, Result, err, node};
+use crate::namespace::{Namespace, other_node_alive};
+use crate::{Ipc, Limits, Result, err, process_alive};
 
 /// A robot's ports: its own collision subscriber and wake-up listener, its own estimate
 /// publisher (in lockstep its estimate blackboard instead), and a notifier to wake its
@@ -32,6 +33,8 @@ use crate::{Ipc, Limits, Result, err, node};
 /// robots never open one, and a swarm starts without a service and two ports per robot.
 pub struct RobotPorts {
     node: Node<Ipc>,
+    /// The namespace its ports live in: the run's, or (a sandboxed robot program) its own.
+    namespace: Namespace,
     run: String,
     robot: u32,
     limits: Limits,
@@ -70,8 +73,19 @@ impl RobotPorts {
     /// Opens robot `robot`'s ports in run `run`; `joins` for a robot that joins a run
     /// already going (a restarted one), whose first tick it learns from its first sample.
     /// One that does not join gets tick 1 first.
-    pub fn open(run: &str, robot: u32, limits: Limits, joins: bool) -> Result<Self> {
-        let node = node(run, &format!("robot-{robot}"))?;
+    ///
+    /// `namespace` is where its shard made its services: the run's, or for a sandboxed
+    /// robot program its own ([`Namespace::from_env`]), where it has neither a board nor a
+    /// bell.
+    pub fn open(
+        namespace: &Namespace,
+        run: &str,
+        robot: u32,
+        limits: Limits,
+        joins: bool,
+    ) -> Result<Self> {
+        let node = namespace.node(run, &format!("robot-{robot}"))?;
+        let fast_path = limits.estimates_on_board() && !namespace.isolated;
         let wake_service = event_service(
             &node,
             &services::robot_wake(run, robot),
@@ -83,8 +97,7 @@ impl RobotPorts {
             .map_err(|e| err("robot wake listener", e))?;
         // In lockstep, a shard that trusts this robot has made its board already (shards
         // are up before their robots start); without one, it reads samples.
-        let board = limits
-            .estimates_on_board()
+        let board = fast_path
             .then(|| open_board(&node, run, robot, limits).ok())
             .flatten()
             // A restarted robot may not get the writer (see `BoardWriter::new`): it then
@@ -107,10 +120,7 @@ impl RobotPorts {
             .notifier_builder()
             .create()
             .map_err(|e| err("shard wake notifier", e))?;
-        let bell = limits
-            .estimates_on_board()
-            .then(|| BellWaiter::open(run, robot))
-            .flatten();
+        let bell = fast_path.then(|| BellWaiter::open(run, robot)).flatten();
         let collision = if matches!(estimates, Upstream::Board(_)) && !joins {
             None
         } else {
@@ -118,6 +128,7 @@ impl RobotPorts {
         };
         Ok(Self {
             node,
+            namespace: namespace.clone(),
             run: run.to_string(),
             robot,
             limits,
@@ -256,6 +267,17 @@ impl RobotPorts {
     /// the process is alive.
     pub fn observation_sources(&self) -> Vec<u32> {
         notifier_pids(&self.wake_service)
+    }
+
+    /// Whether its shard is still there: a live process that wakes it, or, for a robot in
+    /// a namespace of its own (whose sandbox shows it no other process), a live node in
+    /// that namespace besides its own, by iceoryx2's liveness token.
+    pub fn shard_alive(&self) -> bool {
+        if self.namespace.isolated {
+            other_node_alive(&self.namespace, &self.run, self.node.id())
+        } else {
+            self.observation_sources().into_iter().any(process_alive)
+        }
     }
 
     /// Whether the robot has its collision subscriber (it opens it when its shard asks).

@@ -14,7 +14,24 @@ use swarm_wire::{EstimateBatchHeader, EstimateMsg, Observation, ShardBitsHeader,
 use crate::bell::BellRinger;
 use crate::board::BoardReader;
 use crate::channels::*;
+use crate::namespace::{Namespace, route_robot};
 use crate::{Ipc, Limits, Result, err, node};
+
+/// What runs as a robot, as its shard sees it: what decides where the robot's services live
+/// and how it answers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RobotKind {
+    /// `swarm robot`, this project's own code (trusted): in the run's namespace; in
+    /// lockstep it answers on its estimate blackboard and is woken through its bell.
+    BuiltIn,
+    /// A robot program run with `--no-sandbox`: in the run's namespace, answering with
+    /// samples.
+    Program,
+    /// A sandboxed robot program: its services in a namespace of its own
+    /// ([`crate::namespace`]), answering with samples, and waking the shard through a wake
+    /// service of its own.
+    Sandboxed,
+}
 
 /// What woke a shard: the world (new bits), or robots (by index in the shard).
 #[derive(Debug, Default, Clone, PartialEq, Eq)]
@@ -38,6 +55,13 @@ pub struct ShardWake {
 /// ([`robot_wake::SUBSCRIBE`]), and sends them then ([`ShardPorts::send_held`]).
 pub struct ShardPorts {
     _node: Node<Ipc>,
+    /// Per robot, the node in its own namespace, for a sandboxed robot program.
+    own_nodes: Vec<Option<Node<Ipc>>>,
+    /// Per robot, the listener of its own copy of the shard's wake-up (a sandboxed robot
+    /// cannot reach the shard's shared one).
+    own_wakes: Vec<Option<Listener<Ipc>>>,
+    /// With sandboxed robots: one epoll set over the shard's wake-up listener and theirs.
+    epoll: Option<std::os::fd::OwnedFd>,
     first_robot: u32,
     bits_service: BitsService,
     bits: Subscriber<Ipc, [u8], ShardBitsHeader>,
@@ -74,7 +98,7 @@ impl ShardPorts {
         run: &str,
         shard: u32,
         limits: Limits,
-        trusted: impl Fn(u32) -> bool,
+        kind: impl Fn(u32) -> RobotKind,
     ) -> Result<Self> {
         let node = node(run, &format!("shard-{shard}"))?;
         let robots = limits.shard_robots(shard);
@@ -82,42 +106,66 @@ impl ShardPorts {
         let mut robot_wake = Vec::with_capacity(robots.len());
         let mut estimates = Vec::with_capacity(robots.len());
         let mut bells = Vec::with_capacity(robots.len());
+        let mut own_nodes = Vec::with_capacity(robots.len());
+        let mut own_wakes = Vec::with_capacity(robots.len());
         for robot in robots.clone() {
-            let board = limits.estimates_on_board() && trusted(robot);
+            let kind = kind(robot);
+            let own = match kind {
+                RobotKind::Sandboxed => {
+                    route_robot(run, robot)?;
+                    Some(
+                        Namespace::of_robot(run, robot)
+                            .node(run, &format!("shard-{shard}-for-robot-{robot}"))?,
+                    )
+                }
+                RobotKind::BuiltIn | RobotKind::Program => None,
+            };
+            let at = own.as_ref().unwrap_or(&node);
+            let board = limits.estimates_on_board() && kind == RobotKind::BuiltIn;
             // Any other robot subscribes before its hello, and nothing is sent to it before.
             collision.push(RefCell::new(if board {
                 None
             } else {
-                Some(Downstream::new(&node, run, robot, limits, true)?)
+                Some(Downstream::new(at, run, robot, limits, true)?)
             }));
             robot_wake.push(
-                event_service(
-                    &node,
-                    &services::robot_wake(run, robot),
-                    limits.robot_wake(),
-                )?
-                .notifier_builder()
-                .create()
-                .map_err(|e| err("robot wake notifier", e))?,
+                event_service(at, &services::robot_wake(run, robot), limits.robot_wake())?
+                    .notifier_builder()
+                    .create()
+                    .map_err(|e| err("robot wake notifier", e))?,
             );
             bells.push(board.then(|| BellRinger::create(run, robot)).transpose()?);
             estimates.push(if board {
                 Upstream {
                     samples: None,
-                    board: Some(BoardReader::new(create_board(&node, run, robot, limits)?)?),
+                    board: Some(BoardReader::new(create_board(at, run, robot, limits)?)?),
                 }
             } else {
                 Upstream {
-                    samples: Some(estimate_subscriber(&node, run, robot, limits)?),
+                    samples: Some(estimate_subscriber(at, run, robot, limits)?),
                     board: None,
                 }
             });
+            own_wakes.push(match &own {
+                Some(own) => Some(
+                    shard_wake_service(own, run, shard, limits)?
+                        .listener_builder()
+                        .create()
+                        .map_err(|e| err(format!("wake listener of robot {robot}"), e))?,
+                ),
+                None => None,
+            });
+            own_nodes.push(own);
         }
         let (bits_service, bits, wake) = shard_inbox(&node, run, shard, limits)?;
         let batch = batch_publisher(&node, run, shard, limits)?;
         let monitor_wake = monitor_notifier(&node, run, limits)?;
+        let epoll = wake_set(&wake, &own_wakes)?;
         Ok(Self {
             _node: node,
+            own_nodes,
+            own_wakes,
+            epoll,
             first_robot: robots.start,
             bits_service,
             bits,
@@ -155,7 +203,7 @@ impl ShardPorts {
         let down = match collision.as_mut() {
             Some(down) => down,
             None => collision.insert(Downstream::new(
-                &self._node,
+                self.node_of(i),
                 &self.run,
                 robot,
                 self.limits,
@@ -267,16 +315,18 @@ impl ShardPorts {
             held.clear();
             self.holding.set(self.holding.get() - 1);
         }
-        let upstream = &mut self.estimates[(robot - self.first_robot) as usize];
-        if upstream.samples.is_none() {
-            upstream.samples = Some(estimate_subscriber(
-                &self._node,
-                &self.run,
-                robot,
-                self.limits,
-            )?);
+        let i = (robot - self.first_robot) as usize;
+        if self.estimates[i].samples.is_none() {
+            let subscriber = estimate_subscriber(self.node_of(i), &self.run, robot, self.limits)?;
+            self.estimates[i].samples = Some(subscriber);
         }
         Ok(())
+    }
+
+    /// The node robot `i` (its index in the shard) is served from: its own namespace's for
+    /// a sandboxed robot, else the shard's.
+    fn node_of(&self, i: usize) -> &Node<Ipc> {
+        self.own_nodes[i].as_ref().unwrap_or(&self._node)
     }
 
     /// Estimates read from the robots' blackboards so far (the rest came as samples).
@@ -387,17 +437,103 @@ impl ShardPorts {
         woke.world = false;
         woke.robots.clear();
         let robots = self.estimates.len();
-        let woken = wait_for_events(&self.wake, timeout, |activation| {
+        let mut on_shared = |activation: EventActivation| {
             let id = activation.id.as_value();
             if id >= robots {
                 woke.world = true;
             } else {
                 woke.robots.push(id);
             }
-        })?;
+        };
+        let Some(epoll) = &self.epoll else {
+            let woken = wait_for_events(&self.wake, timeout, on_shared)?;
+            woke.timed_out = woken == 0;
+            return Ok(());
+        };
+        // Sandboxed robots wake the shard on listeners of their own: wait on all at once.
+        let mut ready = Vec::with_capacity(16);
+        let timeout = rustix::time::Timespec::try_from(timeout).unwrap_or(rustix::time::Timespec {
+            tv_sec: 1,
+            tv_nsec: 0,
+        });
+        match rustix::event::epoll::wait(
+            epoll,
+            rustix::buffer::spare_capacity(&mut ready),
+            Some(&timeout),
+        ) {
+            Ok(_) | Err(rustix::io::Errno::INTR) => {}
+            Err(e) => return Err(err("waiting for wake-ups", e)),
+        }
+        let mut own_woken = Vec::new();
+        // A timeout drains everything, as `wait_for_events` does (see there).
+        let all = ready.is_empty();
+        let shared = all || ready.iter().any(|e| e.data.u64() == SHARED_WAKE);
+        let mut woken = if shared {
+            drain_events(&self.wake, &mut on_shared)?
+        } else {
+            0
+        };
+        let mut drain_own = |i: usize| -> Result<()> {
+            if let Some(listener) = &self.own_wakes[i]
+                && drain_events(listener, |_| {})? > 0
+            {
+                own_woken.push(i);
+            }
+            Ok(())
+        };
+        if all {
+            (0..robots).try_for_each(&mut drain_own)?;
+        } else {
+            for event in &ready {
+                let data = event.data.u64();
+                if data != SHARED_WAKE {
+                    drain_own(data as usize)?;
+                }
+            }
+        }
+        woken += own_woken.len() as u64;
+        woke.robots.extend(own_woken);
         woke.timed_out = woken == 0;
         Ok(())
     }
+}
+
+/// The epoll key of the shard's shared wake-up listener; a sandboxed robot's listener is
+/// keyed by the robot's index in the shard.
+const SHARED_WAKE: u64 = u64::MAX;
+
+/// One epoll set over the shard's wake-up listener and those of its sandboxed robots, if
+/// it has any (else it waits on its one listener alone).
+fn wake_set(
+    shared: &Listener<Ipc>,
+    own: &[Option<Listener<Ipc>>],
+) -> Result<Option<std::os::fd::OwnedFd>> {
+    use rustix::event::epoll;
+    if own.iter().all(Option::is_none) {
+        return Ok(None);
+    }
+    let set = epoll::create(epoll::CreateFlags::CLOEXEC).map_err(|e| err("epoll", e))?;
+    let add = |listener: &Listener<Ipc>, key: u64| {
+        // SAFETY: the listener keeps its socket open for as long as the shard holds it,
+        // and the set is dropped with the shard's ports.
+        let fd = unsafe {
+            std::os::fd::BorrowedFd::borrow_raw(listener.file_descriptor().native_handle())
+        };
+        epoll::add(
+            &set,
+            fd,
+            epoll::EventData::new_u64(key),
+            epoll::EventFlags::IN,
+        )
+        .map_err(|e| err("epoll", e))
+    };
+    add(shared, SHARED_WAKE)?;
+    for (i, listener) in own.iter().enumerate() {
+        if let Some(listener) = listener {
+            add(listener, i as u64)?;
+        }
+    }
+    Ok(Some(set))
 }
 
 /// A robot's collision service and the shard's publisher on it.

@@ -151,7 +151,13 @@ pub struct Watch {
 impl Watch {
     /// The deadlines of `spec`'s run at the load of now.
     pub fn new(spec: &crate::RunSpec) -> Self {
-        let base = Duration::from_secs_f64(spec.deadline_s);
+        Self::with_deadline_s(spec.deadline_s)
+    }
+
+    /// The deadlines of a run whose robot deadline is `deadline_s` seconds, at the load of
+    /// now (what a robot program knows from its model file).
+    pub fn with_deadline_s(deadline_s: f64) -> Self {
+        let base = Duration::from_secs_f64(deadline_s);
         Self {
             base,
             clock: ActiveClock::new(),

@@ -52,6 +52,67 @@ pub struct RunSpec {
     /// (0: never), and the monitor records them in `positions.bin`.
     #[serde(default)]
     pub positions_every: u32,
+    /// How robot programs are contained: sandboxed (the default) or not (`--no-sandbox`).
+    #[serde(default)]
+    pub sandbox: Sandbox,
+}
+
+/// How the robot programs of a run are contained (`docs/security.md`).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Sandbox {
+    /// Each robot program runs in a sandbox of its own that shows it its own services and
+    /// nothing else of the run, with these limits.
+    Isolated(SandboxLimits),
+    /// `--no-sandbox`: robot programs run as the user, with everything the user can reach.
+    None,
+}
+
+impl Default for Sandbox {
+    fn default() -> Self {
+        Sandbox::Isolated(SandboxLimits::default())
+    }
+}
+
+impl Sandbox {
+    /// The name the report gives it: `isolated` or `none`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Sandbox::Isolated(_) => "isolated",
+            Sandbox::None => "none",
+        }
+    }
+}
+
+/// What a sandboxed robot program may use.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SandboxLimits {
+    /// Address space, MiB (`RLIMIT_AS`).
+    pub memory_mib: u64,
+    /// Processes and threads it may have at once (`RLIMIT_NPROC`, counted in its own user
+    /// namespace).
+    pub tasks: u64,
+    /// Open files (`RLIMIT_NOFILE`).
+    pub files: u64,
+    /// Largest file it may write, MiB (`RLIMIT_FSIZE`).
+    pub file_size_mib: u64,
+    /// CPU seconds before the kernel ends it (`RLIMIT_CPU`); `None`: no limit.
+    pub cpu_s: Option<u64>,
+    /// Directories hidden from it besides the run's own (`--sandbox-hide`).
+    pub hidden: Vec<PathBuf>,
+}
+
+impl Default for SandboxLimits {
+    fn default() -> Self {
+        Self {
+            memory_mib: 2048,
+            tasks: 64,
+            files: 256,
+            file_size_mib: 64,
+            cpu_s: None,
+            hidden: Vec::new(),
+        }
+    }
 }
 
 /// A program of the user's that runs as robots `robots` (see `docs/robot-protocol.md`).
@@ -92,8 +153,16 @@ pub struct RobotModel {
     pub shard_size: u32,
     /// The robot deadline `D`, seconds.
     pub deadline_s: f64,
+    /// Seconds the launcher waits for every robot to say hello: the longest a robot may
+    /// wait for its first observation.
+    #[serde(default = "default_connect_timeout_s")]
+    pub connect_timeout_s: f64,
     /// The swarm's model: `P`, `mu_bar`, cell areas, `N`, `r`, emission, sensor noise.
     pub model: swarm_config::Model,
+}
+
+fn default_connect_timeout_s() -> f64 {
+    60.0
 }
 
 impl RobotModel {
@@ -107,8 +176,42 @@ impl RobotModel {
             window: spec.window,
             shard_size: spec.shard_size,
             deadline_s: spec.deadline_s,
+            connect_timeout_s: spec.connect_timeout_s,
             model: spec.scenario.model.clone(),
         }
+    }
+
+    /// The sizes every side of the run agrees on.
+    pub fn limits(&self) -> Limits {
+        Limits {
+            robots: self.robots,
+            window: self.window,
+            shard_size: self.shard_size,
+            robots_act: self.model.robots_act(),
+        }
+    }
+
+    /// Reads a model file.
+    pub fn read(path: &Path) -> Result<Self, SpecError> {
+        let text = std::fs::read_to_string(path).map_err(|source| SpecError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let model: Self = serde_json::from_str(&text).map_err(|e| SpecError::Invalid {
+            path: path.to_path_buf(),
+            problem: e.to_string(),
+        })?;
+        if model.protocol != crate::PROTOCOL_VERSION {
+            return Err(SpecError::Invalid {
+                path: path.to_path_buf(),
+                problem: format!(
+                    "protocol version {}, this swarm speaks {}",
+                    model.protocol,
+                    crate::PROTOCOL_VERSION
+                ),
+            });
+        }
+        Ok(model)
     }
 }
 
@@ -129,6 +232,9 @@ pub mod env {
     /// `1` when the robot was started again after a crash: it joins at the first tick it
     /// is sent, from the prediction `P^(k-1) mu_bar`.
     pub const JOIN: &str = "SWARM_JOIN";
+    /// The robot's process id as the run's host sees it: what it puts in its answers. A
+    /// sandboxed robot lives in a PID namespace of its own, where its own id is 1.
+    pub const PID: &str = "SWARM_PID";
 }
 
 /// What a host's gateway bridges.
@@ -419,6 +525,12 @@ impl RunSpec {
             .find(|p| p.robots.contains(robot))
     }
 
+    /// Whether robot `robot` runs a program of the user's in a sandbox (and so has an
+    /// iceoryx2 namespace of its own).
+    pub fn is_sandboxed(&self, robot: u32) -> bool {
+        matches!(self.sandbox, Sandbox::Isolated(_)) && self.program_of(robot).is_some()
+    }
+
     /// What robot `robot` runs, as the report names it: the program's command line, or
     /// `swarm robot (<estimator>)`.
     pub fn program_label(&self, robot: u32) -> String {
@@ -481,6 +593,7 @@ mod tests {
             robot_programs: Vec::new(),
             live: None,
             positions_every: 0,
+            sandbox: Sandbox::default(),
         }
     }
 
