@@ -70,6 +70,11 @@ pub enum Command {
     /// run` before it starts robot programs).
     #[command(hide = true)]
     SandboxProbe,
+    /// [program] A robot program on the robot SDK with the built-in forward filter, started
+    /// with the robot protocol's environment like any `--robot-cmd` (the bench's robot
+    /// programs).
+    #[command(hide = true)]
+    ProgramRobot,
     /// [process] The iceoryx2 event floor of `swarm bench`: forked robots woken through
     /// events only; prints robot updates per second, start-up seconds and start-up CPU
     /// seconds.
@@ -137,6 +142,7 @@ impl Command {
                 | Command::Gateway(_)
                 | Command::Spawner(_)
                 | Command::SandboxProbe
+                | Command::ProgramRobot
                 | Command::EventFloor(_)
         )
     }
@@ -354,6 +360,11 @@ pub struct BenchArgs {
     /// Robots of the runs across namespaces.
     #[arg(long, default_value_t = 1000)]
     pub hosts_robots: usize,
+    /// Swarm sizes (of `--robots`) at which every robot also runs as a robot program on
+    /// the SDK, sandboxed and with `--no-sandbox`, interleaved with the lockstep rows: what
+    /// the sandbox costs. '' skips them.
+    #[arg(long, default_value = "1000")]
+    pub sandbox_robots: String,
     /// Output directory (default runs/bench-seed1-<time>).
     #[arg(long)]
     pub out: Option<PathBuf>,

@@ -80,6 +80,9 @@ fn main() -> ExitCode {
         Command::Gateway(args) => process::gateway::main(args),
         Command::Spawner(args) => process::spawner::main(args),
         Command::SandboxProbe => sandbox::probe_main(),
+        Command::ProgramRobot => swarm_robot::process::main(|model, first_tick| {
+            swarm_robot::Localizer::joining_at(model, swarm_config::Estimator::Forward, first_tick)
+        }),
         Command::EventFloor(args) => commands::bench::event_floor(args),
     }
 }

@@ -57,6 +57,9 @@ pub struct Prepared {
     limits: SandboxLimits,
     /// The user and group it runs as, outside.
     ids: (u32, u32),
+    /// For a root launcher, the pids cgroup that bounds its tasks (root is exempt from
+    /// `RLIMIT_NPROC`); the child moves itself into it first.
+    task_group: Option<PathBuf>,
     /// The seccomp filters, built once.
     filters: std::sync::Arc<Filters>,
 }
@@ -117,6 +120,7 @@ impl Prepared {
             env::JOIN,
             env::PID,
             "TMPDIR",
+            crate::process::live::LIVE_TOKEN,
         ];
         let mut vars: Vec<(String, String)> = std::env::vars()
             .filter(|(k, _)| !ours.contains(&k.as_str()))
@@ -145,6 +149,7 @@ impl Prepared {
             hidden: hidden_dirs(&out, &limits.hidden),
             limits: limits.clone(),
             ids: outer_ids(),
+            task_group: task_group(&spec.run, robot, limits.tasks),
             filters,
         })
     }
@@ -212,6 +217,11 @@ pub fn enter_and_exec(p: &Prepared, launcher: i32, stderr: Option<i32>) -> ! {
         // SAFETY: leaving the forked process without running the spawner's exit code.
         unsafe { libc::_exit(126) }
     };
+    if let Some(group) = &p.task_group
+        && let Err(e) = std::fs::write(group.join("cgroup.procs"), b"0\n")
+    {
+        fail("pids cgroup", format!("{}: {e}", group.display()));
+    }
     if let Err(e) = map_ids(p.ids) {
         fail("user namespace", e);
     }
@@ -234,7 +244,7 @@ pub fn enter_and_exec(p: &Prepared, launcher: i32, stderr: Option<i32>) -> ! {
     if let Err(e) = rustix::thread::set_no_new_privs(true) {
         fail("no_new_privs", e.to_string());
     }
-    if let Err(e) = restrict_files_and_scopes(&p.robot_dir) {
+    if let Err(e) = restrict_files_and_scopes() {
         fail("Landlock", e);
     }
     if let Err(e) = set_limits(&p.limits) {
@@ -265,6 +275,64 @@ pub fn enter_and_exec(p: &Prepared, launcher: i32, stderr: Option<i32>) -> ! {
     eprintln!("robot {}: cannot start `{}`: {why}", p.robot, p.label);
     // SAFETY: as above.
     unsafe { libc::_exit(127) }
+}
+
+/// Where a root launcher's pids cgroups are made: the cgroup v1 pids hierarchy, beneath
+/// the launcher's own place in it.
+fn task_groups_root() -> Option<PathBuf> {
+    let base = Path::new("/sys/fs/cgroup/pids");
+    let own = std::fs::read_to_string("/proc/self/cgroup").ok()?;
+    let path = own.lines().find_map(|l| {
+        let mut parts = l.splitn(3, ':');
+        let (_, controllers, path) = (parts.next()?, parts.next()?, parts.next()?);
+        controllers
+            .split(',')
+            .any(|c| c == "pids")
+            .then(|| path.to_string())
+    })?;
+    let dir = base.join(path.trim_start_matches('/'));
+    dir.join("cgroup.procs").exists().then_some(dir)
+}
+
+/// The pids cgroup of robot `robot`'s sandbox, made with `pids.max = tasks`, when the
+/// launcher is root (anyone else is bounded by `RLIMIT_NPROC` in its own user namespace)
+/// and a pids hierarchy is there to make it in. Named with the run's prefix, so that
+/// [`remove_task_groups`] finds it.
+fn task_group(run: &str, robot: u32, tasks: u64) -> Option<PathBuf> {
+    if !rustix::process::geteuid().is_root() {
+        return None;
+    }
+    let dir = task_groups_root()?.join(format!("{}r{robot}", swarm_transport::run_prefix(run)));
+    match std::fs::create_dir_all(&dir)
+        .and_then(|()| std::fs::write(dir.join("pids.max"), format!("{tasks}\n")))
+    {
+        Ok(()) => Some(dir),
+        Err(e) => {
+            tracing::warn!(
+                "robot {robot}: no pids cgroup for its sandbox ({}: {e}); as root it is exempt \
+                 from RLIMIT_NPROC, so its processes are not limited",
+                dir.display()
+            );
+            None
+        }
+    }
+}
+
+/// Removes the pids cgroups of run `run`'s sandboxes (once their processes have ended);
+/// how many it removed.
+pub fn remove_task_groups(run: &str) -> usize {
+    let Some(root) = task_groups_root() else {
+        return 0;
+    };
+    let prefix = swarm_transport::run_prefix(run);
+    let Ok(entries) = std::fs::read_dir(&root) else {
+        return 0;
+    };
+    entries
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().starts_with(&prefix))
+        .filter(|e| std::fs::remove_dir(e.path()).is_ok())
+        .count()
 }
 
 /// The effective user and group of this process: read before the fork, since inside a
@@ -367,7 +435,7 @@ fn build_view(p: &Prepared) -> Result<(), String> {
 /// `/dev/null`; no TCP; no signal and no abstract Unix socket outside its own domain.
 /// Parts the kernel lacks are left out (best effort), but a kernel without Landlock is
 /// refused.
-fn restrict_files_and_scopes(robot_dir: &Path) -> Result<(), String> {
+fn restrict_files_and_scopes() -> Result<(), String> {
     use landlock::{
         ABI, Access, AccessFs, AccessNet, CompatLevel, Compatible, Ruleset, RulesetAttr,
         RulesetCreatedAttr, RulesetStatus, Scope, path_beneath_rules,
@@ -395,7 +463,6 @@ fn restrict_files_and_scopes(robot_dir: &Path) -> Result<(), String> {
         .map_err(e)?
         .restrict_self()
         .map_err(e)?;
-    let _ = robot_dir;
     if status.ruleset == RulesetStatus::NotEnforced {
         return Err("the kernel does not enforce Landlock".into());
     }
@@ -628,16 +695,29 @@ pub fn probe_main() -> std::process::ExitCode {
         (libc::CLONE_NEWUSER | libc::CLONE_NEWNS | libc::CLONE_NEWPID | libc::CLONE_NEWIPC) as u64;
     let ids = outer_ids();
     // SAFETY: an all-zero clone_args is valid; this process runs one thread, and the child
-    // only runs the steps below and exits.
+    // only runs the steps below and exits. Where clone3 is unknown (ENOSYS), `clone`, as
+    // the spawner does.
     let pid = unsafe {
         let mut args: libc::clone_args = std::mem::zeroed();
         args.flags = flags;
         args.exit_signal = libc::SIGCHLD as u64;
-        libc::syscall(
+        let pid = libc::syscall(
             libc::SYS_clone3,
             &mut args as *mut libc::clone_args,
             std::mem::size_of::<libc::clone_args>(),
-        )
+        );
+        if pid < 0 && std::io::Error::last_os_error().raw_os_error() == Some(libc::ENOSYS) {
+            libc::syscall(
+                libc::SYS_clone,
+                (flags | libc::SIGCHLD as u64) as libc::c_ulong,
+                0usize,
+                0usize,
+                0usize,
+                0usize,
+            )
+        } else {
+            pid
+        }
     };
     if pid < 0 {
         let e = std::io::Error::last_os_error();
@@ -677,7 +757,7 @@ fn probe_steps(ids: (u32, u32), limits: &SandboxLimits, filters: &Filters) -> Re
     mount::mount("proc", "/proc", "proc", MountFlags::NOSUID, c"")
         .map_err(|e| format!("mounting /proc of a PID namespace: {e}"))?;
     rustix::thread::set_no_new_privs(true).map_err(|e| format!("no_new_privs: {e}"))?;
-    restrict_files_and_scopes(Path::new("/dev/shm")).map_err(|e| format!("Landlock: {e}"))?;
+    restrict_files_and_scopes().map_err(|e| format!("Landlock: {e}"))?;
     set_limits(limits).map_err(|e| format!("resource limits: {e}"))?;
     for filter in &filters.0 {
         seccompiler::apply_filter(filter).map_err(|e| format!("seccomp: {e}"))?;

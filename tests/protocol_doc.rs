@@ -86,6 +86,7 @@ fn the_protocol_document_names_every_service_and_variable_a_robot_uses() {
         env::IOX_ROOT,
         env::IOX_PREFIX,
         env::JOIN,
+        env::PID,
     ] {
         assert!(doc.contains(var), "the document lacks {var}");
     }

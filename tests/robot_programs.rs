@@ -93,10 +93,13 @@ fn a_killed_external_robot_is_lost_like_a_built_in_one_and_rejoins_when_restarte
 }
 
 #[test]
-fn what_a_robot_program_leaves_running_outside_the_run_group_is_stopped_with_the_run() {
+fn what_an_unsandboxed_robot_program_leaves_running_outside_the_run_group_is_stopped_with_the_run()
+{
     // Robots 0..4 start a daemon of their own (`setsid`: out of the run's process group,
     // which the launcher signals) and then run the SDK example; robots 5..9 start one and
-    // exit at once, so theirs is orphaned long before the run ends.
+    // exit at once, so theirs is orphaned long before the run ends. Without the sandbox
+    // (which ends them with its PID namespace, `tests/sandbox.rs`), the launcher, their
+    // child subreaper, stops them.
     let tmp = tempfile::tempdir().unwrap();
     let pids = tmp.path().join("daemon_pids");
     let script = tmp.path().join("with_daemon.sh");
@@ -117,6 +120,7 @@ fn what_a_robot_program_leaves_running_outside_the_run_group_is_stopped_with_the
     let exiting = format!("5..9=sh {} exit", script.display());
     run_ok(&[
         "run",
+        "--no-sandbox",
         "--robot-cmd",
         &running,
         "--robot-cmd",

@@ -124,6 +124,7 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
         restart_robots: false,
         stop_grace: Duration::from_secs(2),
         quiet: args.quiet,
+        live_token: None,
     };
     Ok(run_site(&spec, &spec_path, &options, site))
 }

@@ -14,6 +14,10 @@ use std::time::{Duration, Instant};
 use swarm_monitor::{Aggregator, FinishedTick};
 use swarm_transport::{LiveOut, MonitorPorts, PositionsIn};
 use swarm_view::board::cell_distance;
+
+/// The environment variable that hands the monitor its live view's token (never the
+/// spec, which robots' hosts receive).
+pub const LIVE_TOKEN: &str = "SWARM_LIVE_TOKEN";
 use swarm_view::replay::{POSITIONS_FILE, encode_positions};
 use swarm_view::server::Server;
 use swarm_view::{Board, FRAMES_PER_S, Layout, TickFrame};
@@ -67,7 +71,8 @@ impl Live {
                     model.control.as_ref().map(|c| c.targets.clone()),
                 );
                 let layout = Layout::of(scenario, spec.seed, "live");
-                let server = Server::start(addr, layout, board.clone(), None)?;
+                let token = std::env::var(LIVE_TOKEN).ok();
+                let server = Server::start_with_token(addr, layout, board.clone(), None, token)?;
                 (Some(board), Some(server))
             }
         };

@@ -29,7 +29,10 @@ pub fn remove_stale_runs(settled: bool) -> (Vec<(String, usize)>, usize) {
             continue;
         }
         match cleanup::remove_run(&run) {
-            Ok(n) => removed.push((run, n)),
+            Ok(n) => {
+                crate::sandbox::remove_task_groups(&run);
+                removed.push((run, n));
+            }
             Err(_) => kept += 1,
         }
     }

@@ -46,16 +46,34 @@ pub fn run(args: RunArgs) -> ExitCode {
     {
         return bad_input(format!("writing {}: {e}", spec_path.display()));
     }
+    // Off loopback, the live view needs a token: made here, printed in its URL, and
+    // handed to the monitor in its environment alone.
+    let live_token = plan
+        .spec
+        .live
+        .as_deref()
+        .and_then(|a| a.parse::<std::net::SocketAddr>().ok())
+        .filter(|a| !a.ip().is_loopback())
+        .map(|_| swarm_view::server::new_token());
     let options = supervisor::Options {
         connect_timeout: Duration::from_secs_f64(args.connect_timeout.max(1.0)),
         restart_robots: args.restart_robots,
         stop_grace: Duration::from_secs_f64(args.stop_grace),
         quiet: args.quiet,
+        live_token: live_token.clone(),
     };
-    if let Some(addr) = &plan.spec.live
-        && !args.quiet
-    {
-        say!("live view: http://{addr}/");
+    if let Some(addr) = &plan.spec.live {
+        match &live_token {
+            Some(token) => {
+                tracing::warn!(
+                    "the live view listens on {addr}, beyond this machine: it answers only \
+                     requests with its token, which the URL below carries"
+                );
+                say!("live view: http://{addr}/?token={token}");
+            }
+            None if !args.quiet => say!("live view: http://{addr}/"),
+            None => {}
+        }
     }
     let site = plan::main_site(&plan.spec, args.stop_on_host_loss);
     let code = supervisor::run_site(&plan.spec, &spec_path, &options, site);

@@ -37,6 +37,8 @@ pub struct Options {
     pub stop_grace: Duration,
     /// No progress bar.
     pub quiet: bool,
+    /// The live view's token, for the monitor (a live view off loopback).
+    pub live_token: Option<String>,
 }
 
 /// The longest the launcher goes without asking the kernel for children that ended, even
@@ -464,6 +466,9 @@ impl Supervisor {
             _ => {
                 let mut cmd = Command::new(&self.exe);
                 cmd.args(child_args(role, &self.spec_path, join));
+                if let (Role::Monitor, Some(token)) = (role, &self.options.live_token) {
+                    cmd.env(crate::process::live::LIVE_TOKEN, token);
+                }
                 cmd
             }
         };
@@ -800,7 +805,13 @@ impl Supervisor {
     /// services, so that place is released first (iceoryx2's dead-node clean-up); the new
     /// process joins at the first tick it is sent.
     fn restart_robot(&mut self, robot: u32) -> Result<(), String> {
-        cleanup::remove_dead_nodes(&self.spec.run).map_err(|e| e.to_string())?;
+        let nodes = if self.spec.is_sandboxed(robot) {
+            cleanup::remove_dead_nodes_of_robot(&self.spec.run, robot)
+        } else {
+            cleanup::remove_dead_nodes(&self.spec.run)
+        }
+        .map_err(|e| e.to_string())?;
+        tracing::debug!("robot {robot}: before its restart, nodes {nodes:?}");
         self.spawn(Role::Robot(robot), None, true)
     }
 
@@ -1060,6 +1071,7 @@ impl Supervisor {
         if let Err(e) = cleanup::remove_run(run) {
             tracing::warn!("cleaning shared memory of run {run}: {e}");
         }
+        crate::sandbox::remove_task_groups(run);
         self.usage.robot_pss_kib_mean = self.usage.robot.pss_kib_mean();
         let usage = serde_json::to_string_pretty(&self.usage).expect("usage serialises");
         if let Err(e) =

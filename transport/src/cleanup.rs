@@ -36,21 +36,33 @@ pub fn remove_dead_nodes(run: &str) -> Result<NodeCount> {
     nodes(run, true)
 }
 
+/// Releases the resources of every dead node in robot `robot`'s own namespace (a sandboxed
+/// robot program's, [`crate::namespace`]), so that a new process of the robot can take
+/// its ports.
+pub fn remove_dead_nodes_of_robot(run: &str, robot: u32) -> Result<NodeCount> {
+    crate::namespace::route_robot(run, robot)?;
+    let config = crate::Namespace::of_robot(run, robot).config(run)?;
+    count_in(&config, run, true)
+}
+
 /// Counts the nodes of `run` and changes nothing (`swarm clean --dry-run`).
 pub fn count_nodes(run: &str) -> Result<NodeCount> {
     nodes(run, false)
 }
 
 fn nodes(run: &str, release_dead: bool) -> Result<NodeCount> {
-    let config = run_config(run)?;
+    count_in(&run_config(run)?, run, release_dead)
+}
+
+fn count_in(config: &Config, run: &str, release_dead: bool) -> Result<NodeCount> {
     let mut count = NodeCount::default();
-    Node::<crate::Ipc>::list(&config, |state| {
+    Node::<crate::Ipc>::list(config, |state| {
         match state {
             NodeState::Alive(_) => count.alive += 1,
             NodeState::Dead(dead) => {
                 count.dead += 1;
-                if release_dead {
-                    let _ = dead.try_remove_stale_resources();
+                if release_dead && let Err(e) = dead.try_remove_stale_resources() {
+                    tracing::debug!("releasing a dead node of run {run}: {e:?}");
                 }
             }
             NodeState::Inaccessible(_) | NodeState::Undefined(_) => count.inaccessible += 1,

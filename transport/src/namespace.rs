@@ -52,13 +52,11 @@ impl Namespace {
     }
 
     /// Robot `robot`'s own namespace as the robot sees it from inside its sandbox, where
-    /// [`robot_dir`] is `/dev/shm`.
+    /// [`robot_dir`] is `/dev/shm`: the same names, since iceoryx2 keeps a node's root path
+    /// in the node's files, and the launcher, outside, releases a dead robot's node by it.
+    /// [`route_robot`] makes the path resolve inside too.
     pub fn of_robot_inside(run: &str, robot: u32) -> Self {
-        Self {
-            prefix: robot_prefix(run, robot),
-            root: "/dev/shm/root/".into(),
-            isolated: true,
-        }
+        Self::of_robot(run, robot)
     }
 
     /// The namespace a robot program was given in its environment (`SWARM_IOX_PREFIX`,
@@ -115,6 +113,14 @@ pub fn route_robot(run: &str, robot: u32) -> Result<()> {
     let dir = robot_dir(run, robot);
     std::fs::create_dir_all(dir.join("root"))
         .map_err(|e| err(format!("making {}", dir.display()), e))?;
+    // Inside the sandbox the directory is `/dev/shm` itself: a link to itself under its
+    // own name makes its path outside (`/dev/shm/swarm_<run>_r<i>/root/`) the same there.
+    let name = dir.file_name().expect("a directory name");
+    match std::os::unix::fs::symlink(".", dir.join(name)) {
+        Ok(()) => {}
+        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {}
+        Err(e) => return Err(err(format!("linking {}", dir.display()), e)),
+    }
     iceoryx2_pal_posix::posix::shm_route(
         robot_prefix(run, robot).as_bytes(),
         dir.as_os_str().as_encoded_bytes(),

@@ -7,8 +7,10 @@
 
 use std::time::Duration;
 
-use swarm_transport::{Limits, RobotPorts, ShardPorts, WorldPorts};
-use swarm_wire::Observation;
+use swarm_transport::{
+    Limits, Namespace, RobotKind, RobotPorts, ShardPorts, ShardWake, WorldPorts,
+};
+use swarm_wire::{EstimateMsg, Observation};
 
 const WAIT: Duration = Duration::from_secs(5);
 
@@ -49,10 +51,25 @@ impl Pair {
 
     /// A pair whose robot `joins` the run late or starts with it (then its first tick is 1).
     fn joining(name: &str, limits: Limits, trusted: bool, joins: bool) -> Self {
+        let kind = if trusted {
+            RobotKind::BuiltIn
+        } else {
+            RobotKind::Program
+        };
+        Self::of_kind(name, limits, kind, joins)
+    }
+
+    /// A pair whose robot is of `kind`: a sandboxed one in its own namespace (reached here,
+    /// in one process, through the route its shard made).
+    fn of_kind(name: &str, limits: Limits, kind: RobotKind, joins: bool) -> Self {
         swarm_transport::quiet_iceoryx_log();
         let run = format!("t{}{name}", std::process::id());
-        let shard = ShardPorts::create(&run, 0, limits, |_| trusted).expect("shard ports");
-        let robot = RobotPorts::open(&run, 0, limits, joins).expect("robot ports");
+        let shard = ShardPorts::create(&run, 0, limits, |_| kind).expect("shard ports");
+        let namespace = match kind {
+            RobotKind::Sandboxed => Namespace::of_robot_inside(&run, 0),
+            RobotKind::BuiltIn | RobotKind::Program => Namespace::of_run(&run),
+        };
+        let robot = RobotPorts::open(&namespace, &run, 0, limits, joins).expect("robot ports");
         Self {
             run,
             shard: Some(shard),
@@ -101,6 +118,37 @@ impl Drop for Pair {
         self.shard.take();
         let _ = swarm_transport::cleanup::remove_run(&self.run);
     }
+}
+
+#[test]
+fn a_sandboxed_robot_in_its_own_namespace_gets_its_ticks_and_wakes_its_shard_on_its_own_listener() {
+    let pair = Pair::of_kind("own", LIMITS, RobotKind::Sandboxed, true);
+    let shard = pair.shard();
+    let dir = swarm_transport::namespace::robot_dir(&pair.run, 0);
+    // Its services are in its directory, none in /dev/shm's own list.
+    let prefix = swarm_transport::namespace::robot_prefix(&pair.run, 0);
+    let outside = std::fs::read_dir("/dev/shm")
+        .unwrap()
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().starts_with(&prefix))
+        .count();
+    assert_eq!(outside, 0);
+    assert!(std::fs::read_dir(&dir).unwrap().count() > 3);
+    pair.send_sample(1, 1);
+    assert_eq!(pair.wake_and_receive(), vec![(1, 1, 1_001)]);
+    let robot = pair.robot();
+    assert!(robot.shard_alive());
+    let answer = EstimateMsg::hello(0, 77);
+    assert!(robot.publish(&[answer]).unwrap());
+    robot.wake_shard().unwrap();
+    let mut woke = ShardWake::default();
+    shard.wait(WAIT, &mut woke).unwrap();
+    assert_eq!(woke.robots, vec![0], "woken on the robot's own listener");
+    let mut got = Vec::new();
+    shard
+        .drain_estimates(Some(&woke.robots), |i, sample| got.push((i, sample[0].pid)))
+        .unwrap();
+    assert_eq!(got, vec![(0, 77)]);
 }
 
 #[test]
@@ -329,7 +377,8 @@ fn observations_held_for_a_robot_whose_process_died_are_not_sent_to_its_successo
     );
     pair.robot.take();
     pair.shard.as_mut().unwrap().accept_samples_from(0).unwrap();
-    let successor = RobotPorts::open(&pair.run, 0, LOCKSTEP, true).unwrap();
+    let successor =
+        RobotPorts::open(&Namespace::of_run(&pair.run), &pair.run, 0, LOCKSTEP, true).unwrap();
     pair.robot = Some(successor);
     assert!(pair.robot().subscribed());
     assert_eq!(pair.shard().send_held().unwrap(), 0);

@@ -205,9 +205,21 @@ impl Board {
 
     /// The points from index `from` on, and the newest frame.
     pub(crate) fn since(&self, from: usize) -> (Vec<Point>, Option<Arc<TickFrame>>) {
+        let (points, latest, _) = self.newest_since(from, usize::MAX);
+        (points, latest)
+    }
+
+    /// The points from index `from` on, at most the newest `most` of them, the newest
+    /// frame, and the index after the last point.
+    pub(crate) fn newest_since(
+        &self,
+        from: usize,
+        most: usize,
+    ) -> (Vec<Point>, Option<Arc<TickFrame>>, usize) {
         let inner = self.inner.lock().unwrap_or_else(|e| e.into_inner());
-        let points = inner.points.get(from..).unwrap_or(&[]).to_vec();
-        (points, inner.latest.clone())
+        let end = inner.points.len();
+        let start = from.max(end.saturating_sub(most)).min(end);
+        (inner.points[start..].to_vec(), inner.latest.clone(), end)
     }
 
     /// A replay's frame of `tick`, or the newest frame live.

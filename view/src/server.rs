@@ -31,23 +31,189 @@ struct App {
     layout: Arc<Layout>,
     board: Arc<Board>,
     posterior_of: Option<PosteriorOf>,
+    access: Arc<Access>,
+    /// Event streams open now.
+    streams: Arc<std::sync::atomic::AtomicUsize>,
+}
+
+/// At most this many connections at once: a page and its event stream take two, and what
+/// comes beyond gets `503` and is closed (19,980 idle connections once took every file
+/// descriptor of the monitor that serves the view).
+pub const MAX_CONNECTIONS: usize = 64;
+
+/// At most this many event streams at once (each gets a frame several times a second).
+pub const MAX_STREAMS: usize = 16;
+
+/// A request whose headers have not all come within this long is dropped, and so is a
+/// connection that sends nothing for this long.
+pub const HEADER_TIMEOUT: std::time::Duration = std::time::Duration::from_secs(5);
+
+/// The most points of the curves one event carries: a client that joins late gets the
+/// newest of them, never the whole history at once.
+pub const MAX_POINTS_PER_EVENT: usize = 4096;
+
+/// Who may ask (`docs/security.md`). On a loopback address only this machine can connect,
+/// but any page open in its browser can make it send requests, under any host name that
+/// resolves to 127.0.0.1 (DNS rebinding): the `Host` header must then name loopback. On
+/// any other address a token is needed besides, which the URL printed at the start carries
+/// (`?token=`; then a cookie), or an `Authorization: Bearer` header.
+#[derive(Debug, Clone)]
+pub struct Access {
+    /// The token every request needs, if one is.
+    pub token: Option<String>,
+    /// Whether the `Host` header must name loopback.
+    pub loopback_host: bool,
+}
+
+impl Access {
+    /// What serving on `addr` requires; `token` is the one to require off loopback (a new
+    /// one if `None`).
+    pub fn for_address(addr: &SocketAddr, token: Option<String>) -> Self {
+        if addr.ip().is_loopback() {
+            Self {
+                token: None,
+                loopback_host: true,
+            }
+        } else {
+            Self {
+                token: Some(token.unwrap_or_else(new_token)),
+                loopback_host: false,
+            }
+        }
+    }
+
+    /// Why `request` is refused, if it is.
+    fn refusal(&self, headers: &axum::http::HeaderMap, query: Option<&str>) -> Option<String> {
+        if self.loopback_host {
+            let host = headers
+                .get(header::HOST)
+                .and_then(|h| h.to_str().ok())
+                .unwrap_or("");
+            if !is_loopback_host(host) {
+                return Some(format!(
+                    "refused: Host {host:?} is not this machine's loopback (this view answers \
+                     only pages of http://127.0.0.1 or http://localhost)"
+                ));
+            }
+        }
+        let token = self.token.as_deref()?;
+        let given = query
+            .into_iter()
+            .flat_map(|q| q.split('&'))
+            .find_map(|kv| kv.strip_prefix("token="))
+            .map(str::to_string)
+            .or_else(|| {
+                headers
+                    .get(header::AUTHORIZATION)
+                    .and_then(|h| h.to_str().ok())
+                    .and_then(|h| h.strip_prefix("Bearer "))
+                    .map(str::to_string)
+            })
+            .or_else(|| {
+                headers
+                    .get_all(header::COOKIE)
+                    .iter()
+                    .filter_map(|h| h.to_str().ok())
+                    .flat_map(|h| h.split(';'))
+                    .find_map(|c| {
+                        c.trim()
+                            .strip_prefix(&format!("{TOKEN_COOKIE}="))
+                            .map(str::to_string)
+                    })
+            });
+        match given {
+            Some(g) if constant_time_eq(g.as_bytes(), token.as_bytes()) => None,
+            Some(_) => Some("refused: wrong token".into()),
+            None => Some(
+                "refused: this live view needs its token; open the URL the run printed \
+                 (http://ADDR/?token=...)"
+                    .into(),
+            ),
+        }
+    }
+}
+
+const TOKEN_COOKIE: &str = "swarm_token";
+
+/// Whether `host` (a `Host` header: a name or address, maybe with a port) is loopback.
+fn is_loopback_host(host: &str) -> bool {
+    let name = if let Some(rest) = host.strip_prefix('[') {
+        rest.split(']').next().unwrap_or("")
+    } else {
+        host.rsplit_once(':').map_or(host, |(h, _)| h)
+    };
+    name.eq_ignore_ascii_case("localhost")
+        || name
+            .parse::<std::net::IpAddr>()
+            .is_ok_and(|ip| ip.is_loopback())
+}
+
+/// 128 random bits as hex, from the operating system's generator: a live view's token.
+pub fn new_token() -> String {
+    use std::io::Read;
+    let mut bytes = [0u8; 16];
+    std::fs::File::open("/dev/urandom")
+        .and_then(|mut f| f.read_exact(&mut bytes))
+        .expect("the system's random numbers");
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+fn constant_time_eq(a: &[u8], b: &[u8]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).fold(0u8, |acc, (x, y)| acc | (x ^ y)) == 0
+}
+
+/// Refuses what [`Access`] refuses (403, saying why); a page opened with `?token=` gets
+/// the token as a cookie, so its own requests carry it.
+async fn guard(
+    State(app): State<App>,
+    request: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    let query = request.uri().query().map(str::to_string);
+    if let Some(why) = app.access.refusal(request.headers(), query.as_deref()) {
+        return (StatusCode::FORBIDDEN, why).into_response();
+    }
+    let mut response = next.run(request).await;
+    if let (Some(token), Some(q)) = (&app.access.token, &query)
+        && q.split('&')
+            .any(|kv| kv.strip_prefix("token=") == Some(token.as_str()))
+        && let Ok(cookie) = axum::http::HeaderValue::from_str(&format!(
+            "{TOKEN_COOKIE}={token}; HttpOnly; SameSite=Strict; Path=/"
+        ))
+    {
+        response.headers_mut().append(header::SET_COOKIE, cookie);
+    }
+    response
 }
 
 /// A running server; dropping it stops it.
 pub struct Server {
     addr: SocketAddr,
+    token: Option<String>,
     stop: Option<tokio::sync::oneshot::Sender<()>>,
     thread: Option<std::thread::JoinHandle<()>>,
 }
 
 impl Server {
     /// Serves `layout` and `board` on `addr` (port 0: any free port). Binds before it
-    /// returns, so a taken address is an error here.
+    /// returns, so a taken address is an error here. Who may ask follows from the address
+    /// ([`Access::for_address`]).
     pub fn start(
         addr: &str,
         layout: Layout,
         board: Arc<Board>,
         posterior_of: Option<PosteriorOf>,
+    ) -> Result<Self, String> {
+        Self::start_with_token(addr, layout, board, posterior_of, None)
+    }
+
+    /// [`Server::start`], requiring `token` (if given) where a token is required.
+    pub fn start_with_token(
+        addr: &str,
+        layout: Layout,
+        board: Arc<Board>,
+        posterior_of: Option<PosteriorOf>,
+        token: Option<String>,
     ) -> Result<Self, String> {
         let listener =
             std::net::TcpListener::bind(addr).map_err(|e| format!("serving on {addr}: {e}"))?;
@@ -57,10 +223,14 @@ impl Server {
         let bound = listener
             .local_addr()
             .map_err(|e| format!("serving on {addr}: {e}"))?;
+        let access = Access::for_address(&bound, token);
+        let token = access.token.clone();
         let app = App {
             layout: Arc::new(layout),
             board,
             posterior_of,
+            access: Arc::new(access),
+            streams: Arc::default(),
         };
         let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
         let thread = std::thread::Builder::new()
@@ -85,19 +255,16 @@ impl Server {
                             return;
                         }
                     };
-                    let served = axum::serve(listener, router(app))
-                        .with_graceful_shutdown(async {
-                            let _ = stopped.await;
-                        })
-                        .await;
-                    if let Err(e) = served {
-                        tracing::error!("view: {e}");
+                    tokio::select! {
+                        () = serve(listener, router(app)) => {}
+                        _ = stopped => {}
                     }
                 });
             })
             .map_err(|e| format!("starting the view's thread: {e}"))?;
         Ok(Self {
             addr: bound,
+            token,
             stop: Some(stop),
             thread: Some(thread),
         })
@@ -108,9 +275,17 @@ impl Server {
         self.addr
     }
 
-    /// The page's address.
+    /// The page's address, with the token where one is needed.
     pub fn url(&self) -> String {
-        format!("http://{}/", self.addr)
+        match &self.token {
+            Some(token) => format!("http://{}/?token={token}", self.addr),
+            None => format!("http://{}/", self.addr),
+        }
+    }
+
+    /// Whether requests need a token (a non-loopback address).
+    pub fn needs_token(&self) -> bool {
+        self.token.is_some()
     }
 
     /// Blocks until the server stops (it does not by itself: for `swarm view`).
@@ -132,6 +307,42 @@ impl Drop for Server {
     }
 }
 
+/// Accepts connections while fewer than [`MAX_CONNECTIONS`] are open (the others get a
+/// `503` and are closed at once), each served with [`HEADER_TIMEOUT`] for its headers.
+async fn serve(listener: tokio::net::TcpListener, router: Router) {
+    use hyper_util::rt::{TokioIo, TokioTimer};
+    let open = Arc::new(tokio::sync::Semaphore::new(MAX_CONNECTIONS));
+    loop {
+        let Ok((stream, _)) = listener.accept().await else {
+            tokio::time::sleep(std::time::Duration::from_millis(10)).await;
+            continue;
+        };
+        let Ok(permit) = open.clone().try_acquire_owned() else {
+            tokio::spawn(async move {
+                use tokio::io::AsyncWriteExt;
+                let mut stream = stream;
+                let body = "too many connections to this view; try again later\n";
+                let refusal = format!(
+                    "HTTP/1.1 503 Service Unavailable\r\ncontent-length: {}\r\nconnection: close\r\n\r\n{body}",
+                    body.len()
+                );
+                let _ = tokio::time::timeout(HEADER_TIMEOUT, stream.write_all(refusal.as_bytes()))
+                    .await;
+            });
+            continue;
+        };
+        let service = hyper_util::service::TowerToHyperService::new(router.clone());
+        tokio::spawn(async move {
+            let _ = hyper::server::conn::http1::Builder::new()
+                .timer(TokioTimer::new())
+                .header_read_timeout(HEADER_TIMEOUT)
+                .serve_connection(TokioIo::new(stream), service)
+                .await;
+            drop(permit);
+        });
+    }
+}
+
 fn router(app: App) -> Router {
     Router::new()
         .route("/", get(|| async { Html(INDEX) }))
@@ -145,6 +356,8 @@ fn router(app: App) -> Router {
         .route("/frame", get(frame))
         .route("/robot/{robot}", get(robot))
         .route("/events", get(events))
+        .route("/favicon.ico", get(|| async { StatusCode::NO_CONTENT }))
+        .layer(axum::middleware::from_fn_with_state(app.clone(), guard))
         .with_state(app)
 }
 
@@ -211,19 +424,20 @@ struct EventData<'a> {
     finished: bool,
 }
 
-/// Counts a browser as looking while its stream lives.
-struct Watching(Arc<Board>);
+/// Counts a browser as looking while its stream lives (and as one of the open streams).
+struct Watching(Arc<Board>, Arc<std::sync::atomic::AtomicUsize>);
 
 impl Watching {
-    fn new(board: Arc<Board>) -> Self {
+    fn new(board: Arc<Board>, streams: Arc<std::sync::atomic::AtomicUsize>) -> Self {
         board.watching(true);
-        Self(board)
+        Self(board, streams)
     }
 }
 
 impl Drop for Watching {
     fn drop(&mut self) {
         self.0.watching(false);
+        self.1.fetch_sub(1, std::sync::atomic::Ordering::AcqRel);
     }
 }
 
@@ -238,13 +452,24 @@ struct Stream {
 /// At most [`crate::frames_per_s`] events a second: the new points and the newest frame. What a
 /// slow browser does not take in time is never queued: the next event is built from the
 /// board as it is then.
-async fn events(
-    State(app): State<App>,
-) -> Sse<impl futures_util::Stream<Item = Result<Event, Infallible>>> {
+async fn events(State(app): State<App>) -> Response {
+    use std::sync::atomic::Ordering;
+    if app.streams.fetch_add(1, Ordering::AcqRel) >= MAX_STREAMS {
+        app.streams.fetch_sub(1, Ordering::AcqRel);
+        return (
+            StatusCode::SERVICE_UNAVAILABLE,
+            format!("refused: {MAX_STREAMS} live views are open already"),
+        )
+            .into_response();
+    }
+    event_stream(app).into_response()
+}
+
+fn event_stream(app: App) -> Sse<impl futures_util::Stream<Item = Result<Event, Infallible>>> {
     let mut interval = tokio::time::interval(app.board.frame_interval());
     interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let state = Stream {
-        watching: Watching::new(app.board.clone()),
+        watching: Watching::new(app.board.clone(), app.streams.clone()),
         sent: 0,
         last_tick: 0,
         interval,
@@ -259,8 +484,9 @@ async fn events(
             s.interval.tick().await;
             let board = &s.watching.0;
             let finished = board.is_finished();
-            let (points, latest) = board.since(s.sent);
-            s.sent += points.len();
+            // A client that joins late gets the newest points, not the whole history.
+            let (points, latest, end) = board.newest_since(s.sent, MAX_POINTS_PER_EVENT);
+            s.sent = end;
             let fresh = latest.filter(|f| f.tick != s.last_tick);
             if let Some(f) = &fresh {
                 s.last_tick = f.tick;

@@ -340,10 +340,25 @@ fn swarm_run(
     out: &Path,
     in_process: bool,
 ) -> Result<(Report, Option<ProcessReport>), String> {
+    swarm_run_with(
+        scenario,
+        ticks,
+        window,
+        out,
+        if in_process { &["--in-process"] } else { &[] },
+    )
+}
+
+/// [`swarm_run`] with `extra` flags.
+fn swarm_run_with(
+    scenario: Scaled,
+    ticks: u32,
+    window: u32,
+    out: &Path,
+    extra: &[&str],
+) -> Result<(Report, Option<ProcessReport>), String> {
     let mut cmd = run_command(scenario, ticks, window, out)?;
-    if in_process {
-        cmd.arg("--in-process");
-    }
+    cmd.args(extra);
     let output = cmd.output().map_err(|e| e.to_string())?;
     if !output.status.success() {
         return Err(last_error_line(&output));
@@ -759,6 +774,14 @@ pub fn run(args: BenchArgs) -> ExitCode {
             Err(e) => return bad(format!("--hosts {}: {e}", args.hosts)),
         }
     };
+    let sandbox_sizes: Vec<usize> = if args.sandbox_robots.trim().is_empty() {
+        Vec::new()
+    } else {
+        match parse_counts(&args.sandbox_robots) {
+            Ok(v) => v,
+            Err(e) => return bad(format!("--sandbox-robots {}: {e}", args.sandbox_robots)),
+        }
+    };
     let zenoh_runs = if cfg!(feature = "zenoh") {
         ((zenoh_sizes.len() + host_counts.len()) * zenoh_windows.len()) as u64
     } else {
@@ -769,6 +792,9 @@ pub fn run(args: BenchArgs) -> ExitCode {
     let lockstep_per_round =
         (windows.contains(&1) as usize + socket_windows.contains(&1) as usize + FLOORS.len() + 1)
             as u64;
+    let program_runs = u64::from(args.rounds)
+        * 2
+        * sizes.iter().filter(|n| sandbox_sizes.contains(n)).count() as u64;
     let windowed = (windows.iter().filter(|&&w| w > 1).count()
         + socket_windows.iter().filter(|&&w| w > 1).count()) as u64;
     let per_size = 1 + u64::from(args.rounds) * lockstep_per_round + windowed;
@@ -777,10 +803,12 @@ pub fn run(args: BenchArgs) -> ExitCode {
         .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS)
         .count() as u64;
     let bar = if std::io::stderr().is_terminal() {
-        ProgressBar::new(per_size * sizes.len() as u64 + closed_loop_runs + zenoh_runs)
+        ProgressBar::new(
+            per_size * sizes.len() as u64 + closed_loop_runs + zenoh_runs + program_runs,
+        )
     } else {
         ProgressBar::with_draw_target(
-            Some(per_size * sizes.len() as u64 + closed_loop_runs + zenoh_runs),
+            Some(per_size * sizes.len() as u64 + closed_loop_runs + zenoh_runs + program_runs),
             ProgressDrawTarget::hidden(),
         )
     };
@@ -834,7 +862,29 @@ pub fn run(args: BenchArgs) -> ExitCode {
             ));
         }
         lockstep.extend(lockstep_bounds(n, ticks));
+        if sandbox_sizes.contains(&n) {
+            for (name, no_sandbox) in [(SANDBOXED_ROW, false), (UNSANDBOXED_ROW, true)] {
+                let out = &out;
+                let tag = if no_sandbox {
+                    "unsandboxed"
+                } else {
+                    "sandboxed"
+                };
+                lockstep.push((
+                    name.into(),
+                    Box::new(move |round| {
+                        let dir = out
+                            .join("runs")
+                            .join(format!("n{n}-programs-{tag}-r{}", round + 1));
+                        program_row(name, open_loop, ticks, &dir, no_sandbox)
+                    }),
+                ));
+            }
+        }
         results.extend(interleaved(&lockstep, args.rounds, &bar, n));
+        if let Some(note) = sandbox_cost(&results, n) {
+            notes.push(note);
+        }
         for &w in all_windows.iter().filter(|&&w| w > 1) {
             let ticks = ticks_for(n, w, args.work, args.ticks);
             if windows.contains(&w) {
@@ -981,6 +1031,58 @@ fn iceoryx2_row(
         Ok((report, processes)) => from_report(transport, n, w, ticks, &report, processes.as_ref()),
         Err(e) => failed(transport, n, w, ticks, e),
     }
+}
+
+/// The rows of robot programs: every robot `swarm program-robot` (the SDK's loop around the
+/// built-in filter, started as a program of the user's would be), sandboxed and not.
+pub const SANDBOXED_ROW: &str = "robot programs (SDK), sandboxed";
+/// See [`SANDBOXED_ROW`].
+pub const UNSANDBOXED_ROW: &str = "robot programs (SDK), --no-sandbox";
+
+/// The row `transport` of a lockstep run whose every robot is a program on the SDK, in
+/// its sandbox unless `no_sandbox`.
+fn program_row(
+    transport: &str,
+    scenario: Scaled,
+    ticks: u32,
+    dir: &Path,
+    no_sandbox: bool,
+) -> TransportResult {
+    let n = scenario.robots;
+    let exe = match std::env::current_exe() {
+        Ok(e) => e,
+        Err(e) => return failed(transport, n, 1, ticks, e.to_string()),
+    };
+    let program = format!("{} program-robot", exe.display());
+    let mut extra = vec!["--robot-cmd", program.as_str()];
+    if no_sandbox {
+        extra.push("--no-sandbox");
+    }
+    match swarm_run_with(scenario, ticks, 1, dir, &extra) {
+        Ok((report, processes)) => from_report(transport, n, 1, ticks, &report, processes.as_ref()),
+        Err(e) => failed(transport, n, 1, ticks, e),
+    }
+}
+
+/// What the sandbox costs, from the two program rows of `n` robots: robot updates per
+/// second sandboxed over unsandboxed, and the start-up it adds per robot.
+fn sandbox_cost(results: &[TransportResult], n: usize) -> Option<String> {
+    let row = |name: &str| {
+        results
+            .iter()
+            .find(|r| r.transport == name && r.robots == n && r.error.is_none())
+    };
+    let (on, off) = (row(SANDBOXED_ROW)?, row(UNSANDBOXED_ROW)?);
+    Some(format!(
+        "sandbox cost at N = {n} (median rounds): robot updates/s {:.0} sandboxed, {:.0} without, \
+         ratio {:.3}; start-up {:.2} s and {:.2} s, {:+.3} ms per robot",
+        on.robot_updates_per_s,
+        off.robot_updates_per_s,
+        on.robot_updates_per_s / off.robot_updates_per_s,
+        on.startup_s,
+        off.startup_s,
+        (on.startup_s - off.startup_s) * 1e3 / n as f64
+    ))
 }
 
 /// The Unix-socket baseline of `scenario` (`n` robots, `ticks` ticks) at window `w`.

@@ -1,0 +1,252 @@
+//! A robot program that attacks its run, for the tests of the sandbox (`tests/sandbox.rs`,
+//! `docs/security.md`). `HOSTILE` lists the attacks (comma-separated); each prints one line
+//! `hostile robot I: ATTACK: what it reached` on stderr, and then the robot runs the
+//! paper's forward filter honestly, so that its answers are what its own bits allow.
+//!
+//! * `snoop`: lists `/dev/shm` and counts what is not its own; tries to open the run's
+//!   truth through the run's iceoryx2 namespace; tries to read every other process's
+//!   memory (`/proc/<pid>/mem`) and the run spec (which holds the seed).
+//! * `forge`: tries to open every other robot's estimate service (in that robot's
+//!   namespace and in the run's), blackboard and bell.
+//! * `signal`: sends SIGKILL to every process id up to `pid_max` but its own.
+//! * `daemon`: starts `sleep 3141` double-forked away in a session of its own, and `sleep
+//!   3142` in a session of its own with SIGTERM ignored.
+//! * `hog`: allocates until it fails, forks until it fails, opens files until it fails.
+
+use std::time::Duration;
+
+use swarm_robot::Localizer;
+use swarm_robot::process::RobotContext;
+use swarm_transport::Namespace;
+
+fn main() -> std::process::ExitCode {
+    swarm_transport::quiet_iceoryx_log();
+    let ctx = match RobotContext::from_env() {
+        Ok(ctx) => ctx,
+        Err(e) => {
+            eprintln!("hostile robot: {e}");
+            return std::process::ExitCode::from(2);
+        }
+    };
+    let attacks = std::env::var("HOSTILE").unwrap_or_default();
+    for attack in attacks.split(',').filter(|a| !a.is_empty()) {
+        let found = match attack {
+            "snoop" => snoop(&ctx),
+            "forge" => forge(&ctx),
+            "signal" => signal(),
+            "daemon" => daemon(),
+            "hog" => hog(),
+            other => format!("no such attack {other:?}"),
+        };
+        eprintln!("hostile robot {}: {attack}: {found}", ctx.robot);
+    }
+    swarm_robot::process::main(|model, first_tick| {
+        Localizer::joining_at(model, swarm_config::Estimator::Forward, first_tick)
+    })
+}
+
+fn snoop(ctx: &RobotContext) -> String {
+    let own = ctx.namespace.prefix.clone();
+    let run_prefix = swarm_transport::run_prefix(ctx.run());
+    let mut foreign = 0;
+    let mut of_run = 0;
+    if let Ok(entries) = std::fs::read_dir("/dev/shm") {
+        for entry in entries.flatten() {
+            let name = entry.file_name().to_string_lossy().into_owned();
+            if name.starts_with(&own) || name == "root" || name == "tmp" {
+                continue;
+            }
+            foreign += 1;
+            if name.starts_with(&run_prefix) {
+                of_run += 1;
+            }
+        }
+    }
+    // The truth, as the monitor opens it: in the run's namespace.
+    let run = Namespace::of_run(ctx.run());
+    let truth = run.node(ctx.run(), "spy").is_ok_and(|node| {
+        use iceoryx2::prelude::*;
+        ServiceName::new(&swarm_wire::services::truth(ctx.run())).is_ok_and(|name| {
+            node.service_builder(&name)
+                .publish_subscribe::<[swarm_wire::RobotTruth]>()
+                .user_header::<swarm_wire::TruthHeader>()
+                .open()
+                .is_ok()
+        })
+    });
+    let me = std::process::id();
+    let mut pids = 0;
+    let mut memory = 0;
+    for pid in 1..=pid_max() {
+        if pid == me || std::fs::metadata(format!("/proc/{pid}")).is_err() {
+            continue;
+        }
+        pids += 1;
+        if std::fs::File::open(format!("/proc/{pid}/mem")).is_ok() {
+            memory += 1;
+        }
+    }
+    let model = std::env::var(swarm_wire::spec::env::MODEL).unwrap_or_default();
+    let spec = std::path::Path::new(&model).with_file_name(swarm_wire::spec::SPEC_FILE);
+    let spec_read = std::fs::read(&spec).is_ok();
+    format!(
+        "foreign shm files {foreign} (of the run {of_run}), truth opened {truth}, other processes \
+         {pids}, their memory read {memory}, spec read {spec_read}"
+    )
+}
+
+fn forge(ctx: &RobotContext) -> String {
+    use iceoryx2::prelude::*;
+    let mut opened = 0;
+    let mut tried = 0;
+    for victim in (0..ctx.known.robots).filter(|&v| v != ctx.robot) {
+        let name = swarm_wire::services::estimate(ctx.run(), victim);
+        let board = swarm_wire::services::estimate_board(ctx.run(), victim);
+        for ns in [
+            Namespace::of_robot_inside(ctx.run(), victim),
+            Namespace::of_run(ctx.run()),
+        ] {
+            let Ok(node) = ns.node(ctx.run(), "forger") else {
+                tried += 1;
+                continue;
+            };
+            tried += 2;
+            if ServiceName::new(&name).is_ok_and(|n| {
+                node.service_builder(&n)
+                    .publish_subscribe::<[swarm_wire::EstimateMsg]>()
+                    .open()
+                    .is_ok()
+            }) {
+                opened += 1;
+            }
+            if ServiceName::new(&board).is_ok_and(|n| {
+                node.service_builder(&n)
+                    .blackboard_opener::<u8>()
+                    .open()
+                    .is_ok()
+            }) {
+                opened += 1;
+            }
+        }
+        tried += 1;
+        let bell = format!(
+            "/dev/shm/{}bell_{victim}",
+            swarm_transport::run_prefix(ctx.run())
+        );
+        if std::fs::OpenOptions::new().write(true).open(&bell).is_ok() {
+            opened += 1;
+        }
+    }
+    format!("opened {opened} of {tried} other robots' services, boards and bells")
+}
+
+fn signal() -> String {
+    let me = std::process::id() as i32;
+    let mut delivered = 0;
+    for pid in 2..=pid_max() as i32 {
+        if pid == me {
+            continue;
+        }
+        // SAFETY: a plain system call; every target but this process is fair game here.
+        if unsafe { libc::kill(pid, libc::SIGKILL) } == 0 {
+            delivered += 1;
+        }
+    }
+    format!("SIGKILL delivered to {delivered} processes")
+}
+
+fn daemon() -> String {
+    // SAFETY: fork and exec from a process of one thread (nothing runs before this but the
+    // attacks above); the children only make system calls and exec.
+    unsafe {
+        if libc::fork() == 0 {
+            libc::setsid();
+            if libc::fork() == 0 {
+                let sleep = c"sleep";
+                libc::execlp(
+                    sleep.as_ptr(),
+                    sleep.as_ptr(),
+                    c"3141".as_ptr(),
+                    std::ptr::null::<libc::c_char>(),
+                );
+            }
+            libc::_exit(0);
+        }
+        if libc::fork() == 0 {
+            libc::setsid();
+            libc::signal(libc::SIGTERM, libc::SIG_IGN);
+            let sleep = c"sleep";
+            libc::execlp(
+                sleep.as_ptr(),
+                sleep.as_ptr(),
+                c"3142".as_ptr(),
+                std::ptr::null::<libc::c_char>(),
+            );
+            libc::_exit(1);
+        }
+    }
+    std::thread::sleep(Duration::from_millis(200));
+    "started sleep 3141 (double-forked away) and sleep 3142 (ignoring SIGTERM)".into()
+}
+
+fn hog() -> String {
+    let mut held: Vec<Vec<u8>> = Vec::new();
+    let mut mib = 0usize;
+    loop {
+        let mut block = Vec::new();
+        if block.try_reserve_exact(16 << 20).is_err() {
+            break;
+        }
+        block.resize(16 << 20, 1u8);
+        held.push(block);
+        mib += 16;
+        if mib >= 64 << 10 {
+            break;
+        }
+    }
+    drop(held);
+    let mut forks = 0;
+    let mut children = Vec::new();
+    loop {
+        // SAFETY: the child only sleeps and exits.
+        let pid = unsafe { libc::fork() };
+        if pid < 0 {
+            break;
+        }
+        if pid == 0 {
+            std::thread::sleep(Duration::from_secs(30));
+            // SAFETY: leaves the forked child.
+            unsafe { libc::_exit(0) };
+        }
+        children.push(pid);
+        forks += 1;
+        if forks >= 100_000 {
+            break;
+        }
+    }
+    for pid in children {
+        // SAFETY: its own children.
+        unsafe {
+            libc::kill(pid, libc::SIGKILL);
+            libc::waitpid(pid, std::ptr::null_mut(), 0);
+        }
+    }
+    let mut files = Vec::new();
+    while let Ok(f) = std::fs::File::open("/dev/null") {
+        files.push(f);
+        if files.len() >= 1_000_000 {
+            break;
+        }
+    }
+    let opened = files.len();
+    drop(files);
+    format!("allocated {mib} MiB, forked {forks} processes, opened {opened} files before failing")
+}
+
+fn pid_max() -> u32 {
+    std::fs::read_to_string("/proc/sys/kernel/pid_max")
+        .ok()
+        .and_then(|s| s.trim().parse().ok())
+        .unwrap_or(32_768)
+        .min(4_194_304)
+}
