@@ -343,6 +343,15 @@ mod tests {
         let first = claim_out_dir(&dir).unwrap();
         assert!(claim_out_dir(&dir).unwrap_err().contains("another run"));
         drop(first);
-        assert!(claim_out_dir(&dir).is_ok());
+        // Another test of this binary may fork while the lock is open (the spawner's do),
+        // and its child holds the lock until it exits, a moment later: wait for that.
+        let until = std::time::Instant::now() + std::time::Duration::from_secs(10);
+        while claim_out_dir(&dir).is_err() {
+            assert!(
+                std::time::Instant::now() < until,
+                "the released claim was never free again"
+            );
+            std::thread::sleep(std::time::Duration::from_millis(10));
+        }
     }
 }

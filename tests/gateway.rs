@@ -74,6 +74,126 @@ fn half_the_robots_on_another_host_give_the_all_local_trace_and_lose_nothing() {
     );
 }
 
+#[test]
+fn garbage_and_forged_batches_from_a_peer_on_the_link_are_rejected_counted_and_never_scored() {
+    use swarm_wire::{EstimateBatchHeader, EstimateMsg, keys};
+    let tmp = tempfile::tempdir().unwrap();
+    let (local, linked) = (out_dir(&tmp, "local"), out_dir(&tmp, "linked"));
+    run_ok(&[
+        "run",
+        "--quiet",
+        "--ticks",
+        "20000",
+        "--out",
+        local.to_str().unwrap(),
+    ]);
+    let endpoint = free_endpoint();
+    let mut main = spawn(&[
+        "run",
+        "--quiet",
+        "--ticks",
+        "20000",
+        "--listen",
+        &endpoint,
+        "--remote-robots",
+        "23..44",
+        "--out",
+        linked.to_str().unwrap(),
+    ]);
+    let host = spawn_host(&endpoint, "lab2");
+    wait_for_trace(&linked, 20_000);
+    let spec: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(linked.join("spec.json")).unwrap()).unwrap();
+    let run = spec["run"].as_str().unwrap().to_string();
+    let shard = spec["gateway"]["hosts"][0]["shards"]["first"]
+        .as_u64()
+        .unwrap() as u32;
+    let size = spec["shard_size"].as_u64().unwrap() as u32;
+    let key = keys::estimates(&run, shard);
+    let batch = |tick: u32, first_robot: u32| {
+        let estimates: Vec<EstimateMsg> = (first_robot..(first_robot + size).min(45))
+            .map(|r| {
+                let mut m = EstimateMsg::hello(r, 1);
+                m.tick = tick;
+                m.cells = 10;
+                m.entropy = 1.0;
+                m.posterior = swarm_wire::wire_posterior(&[0.1; 10]);
+                m
+            })
+            .collect();
+        let mut out = Vec::new();
+        swarm_wire::bytes::encode_batch(
+            &EstimateBatchHeader::new(tick, shard, estimates.len() as u32),
+            &estimates,
+            &mut out,
+        );
+        out
+    };
+    let first = shard * size;
+    let forged: [(&str, Vec<u8>); 4] = [
+        ("nine bytes of garbage", vec![7; 9]),
+        ("robot 100000", batch(5, 100_000)),
+        ("a tick far ahead", batch(1_000_000, first)),
+        ("tick 1 again", batch(1, first)),
+    ];
+    let payloads: Vec<Vec<u8>> = forged.iter().map(|(_, p)| p.clone()).collect();
+    swarm_transport::gateway::publish_raw(&endpoint, &key, &payloads)
+        .unwrap_or_else(|e| panic!("{:?}: {e}", forged.map(|(what, _)| what)));
+    assert!(
+        main.try_wait().unwrap().is_none(),
+        "the run ended before the forged batches went out"
+    );
+    let (host_code, host_err) = finish(host, Duration::from_secs(120), "swarm host");
+    let (main_code, main_err) = finish(main, Duration::from_secs(120), "swarm run");
+    assert_eq!(main_code, Some(0), "{main_err}");
+    assert_eq!(host_code, Some(0), "{host_err}");
+    let r = report(&linked);
+    assert_eq!(r["complete"], true);
+    assert_eq!(r["lost"], 0, "{r}");
+    let rejected = &r["remote_hosts"][0]["rejected"];
+    assert_eq!(rejected["malformed-batch"], 2, "{rejected}");
+    assert_eq!(rejected["never-sent-tick"], 1, "{rejected}");
+    assert_eq!(rejected["duplicate"], 1, "{rejected}");
+    // Nothing forged was scored: the trace is the all-local run's.
+    assert!(
+        std::fs::read(local.join("trace.csv")).unwrap()
+            == std::fs::read(linked.join("trace.csv")).unwrap(),
+        "the forged batches changed the trace"
+    );
+}
+
+#[test]
+fn a_second_host_under_a_name_in_use_is_refused_with_exit_2_and_the_run_goes_on() {
+    let tmp = tempfile::tempdir().unwrap();
+    let linked = out_dir(&tmp, "linked");
+    let endpoint = free_endpoint();
+    let main = spawn(&[
+        "run",
+        "--quiet",
+        "--ticks",
+        "5000",
+        "--listen",
+        &endpoint,
+        "--remote-robots",
+        "23..44",
+        "--out",
+        linked.to_str().unwrap(),
+    ]);
+    let host = spawn_host(&endpoint, "lab2");
+    wait_for_trace(&linked, 20_000);
+    let impostor = spawn_host(&endpoint, "lab2");
+    let (code, stderr) = finish(impostor, Duration::from_secs(60), "the second swarm host");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("host name lab2 is in use"), "{stderr}");
+    let (host_code, host_err) = finish(host, Duration::from_secs(120), "swarm host");
+    let (main_code, main_err) = finish(main, Duration::from_secs(120), "swarm run");
+    assert_eq!(main_code, Some(0), "{main_err}");
+    assert_eq!(host_code, Some(0), "{host_err}");
+    let r = report(&linked);
+    assert_eq!(r["lost"], 0, "{r}");
+    assert_eq!(r["duplicates"], 0, "{r}");
+}
+
 /// Starts a 3000-tick ring10 with robots 23..44 on host `name`, kills that host's gateway
 /// once ticks flow, and returns the run's exit code, stderr and output directory.
 fn run_and_lose_the_host(

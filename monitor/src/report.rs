@@ -16,6 +16,9 @@ pub struct RemoteHost {
     pub joined: bool,
     /// First tick its robots' estimates were missing, if it was lost.
     pub lost_from_tick: Option<u32>,
+    /// What the run's gateway rejected of what it sent, by reason (never scored).
+    #[serde(default)]
+    pub rejected: std::collections::BTreeMap<String, u64>,
 }
 
 /// Message counts. `lost` counts `(tick, robot)` pairs whose estimate never arrived.

@@ -28,6 +28,11 @@ pub fn run(args: HostArgs) -> ExitCode {
     let claim = swarm_wire::spec::HostClaim {
         name: args.name.clone(),
         robots: args.robots,
+        // Tells this process from another under the same name.
+        instance: u64::from(std::process::id()) << 32
+            ^ std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.as_nanos() as u64),
     };
     let served = match fetch_spec(&args.connect, &claim, timeout) {
         Ok(s) => s,

@@ -87,6 +87,12 @@ pub enum Action {
         reason: swarm_wire::checks::Rejection,
         count: u64,
     },
+    /// The gateway rejected `count` messages of the robots' host of share `share`.
+    HostRejected {
+        share: u32,
+        reason: String,
+        count: u64,
+    },
 }
 
 /// How a run ended.
@@ -409,7 +415,9 @@ impl Lifecycle {
             Status::Done if role == self.lead && !self.lead_done() => {
                 self.phase = Phase::Finishing { since: now };
             }
-            status @ Status::Rejected { .. } => actions.extend(rejected(role, status)),
+            status @ (Status::Rejected { .. } | Status::HostRejected { .. }) => {
+                actions.extend(rejected(role, status))
+            }
             // A process that stalls is alive but holds up the run: the run ends with exit 1
             // and a partial report naming it.
             Status::Stalled {
@@ -427,11 +435,24 @@ impl Lifecycle {
     }
 }
 
-/// What a shard's `rejected` line (sent as it ends, so possibly while the run stops) asks.
+/// What a shard's or the gateway's `rejected` line (sent as it ends, so possibly while the
+/// run stops) asks.
 fn rejected(role: Role, status: Status) -> Option<Action> {
     match (role, status) {
         (
-            Role::Shard(_),
+            Role::Gateway,
+            Status::HostRejected {
+                share,
+                reason,
+                count,
+            },
+        ) => Some(Action::HostRejected {
+            share,
+            reason,
+            count,
+        }),
+        (
+            Role::Shard(_) | Role::Gateway,
             Status::Rejected {
                 robot,
                 reason,

@@ -939,6 +939,15 @@ impl Supervisor {
                 reason: reason.to_string(),
                 count,
             }),
+            Action::HostRejected {
+                share,
+                reason,
+                count,
+            } => {
+                if let Some(host) = self.remote_hosts.get_mut(share as usize) {
+                    *host.rejected.entry(reason).or_default() += count;
+                }
+            }
         }
     }
 
@@ -1132,6 +1141,7 @@ fn remote_hosts(spec: &RunSpec, site: &Site) -> Vec<RemoteHost> {
                 robots: share.robots.to_string(),
                 joined: false,
                 lost_from_tick: None,
+                rejected: Default::default(),
             })
             .collect(),
         _ => Vec::new(),

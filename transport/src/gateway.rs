@@ -135,7 +135,7 @@ fn run_side(
     let run = spec.run.clone();
     let limits: Limits = spec.limits();
     let ticks = spec.ticks();
-    let mut answers = Answers::new(gateway);
+    let mut answers = Answers::new(gateway, limits, spec.scenario.model.cells());
     let remote = answers.remote.clone();
     let session = open_session(endpoint, true, link_lease(spec))?;
     let _alive = session
@@ -145,7 +145,15 @@ fn run_side(
         .map_err(zerr("liveliness token"))?;
     let claims = Arc::new(Mutex::new(Claims::new(gateway)));
     let _plan = {
-        let (plan, claims, gateway) = (spec.to_json(), claims.clone(), gateway.clone());
+        // A robots' host runs shards and robots: it needs no seed (from which the run's
+        // truth follows) and no output directory.
+        let plan = RunSpec {
+            seed: 0,
+            out: None,
+            ..spec.clone()
+        }
+        .to_json();
+        let (claims, gateway) = (claims.clone(), gateway.clone());
         session
             .declare_queryable(keys::plan(&run))
             .callback(move |query| {
@@ -211,10 +219,12 @@ fn run_side(
                 let mut error = None;
                 ports.drain_bits(|header, bits| {
                     bytes::encode_bits(header, bits, &mut buf);
+                    // Counted as sent before it goes: the answer can come back before `put`
+                    // returns, and an answer to a tick not sent is refused.
+                    slot.store(header.tick, Ordering::Release);
                     if let Err(e) = publisher.put(std::mem::take(&mut buf)).wait() {
                         error = Some(e);
                     }
-                    slot.store(header.tick, Ordering::Release);
                 })?;
                 if let Some(e) = error {
                     return Err(format!("bits of shard {shard} onto the link: {e}").into());
@@ -270,7 +280,13 @@ fn run_side(
                     // What the host sent before it left is still queued: take it first. A
                     // host that has answered every tick finished; it is not lost.
                     while let Ok(Some(sample)) = estimates.try_recv() {
-                        answers.take(&sample.payload().to_bytes(), &mut batch, &batches)?;
+                        answers.take(
+                            sample.key_expr().as_str(),
+                            &sample.payload().to_bytes(),
+                            &sent,
+                            &mut batch,
+                            &batches,
+                        )?;
                     }
                     if answers.share_done(share, ticks) {
                         tracing::info!("robots' host {name} (robots {robots}) finished");
@@ -296,7 +312,13 @@ fn run_side(
             Duration::from_millis(50)
         };
         match estimates.recv_timeout(wait) {
-            Ok(Some(sample)) => answers.take(&sample.payload().to_bytes(), &mut batch, &batches)?,
+            Ok(Some(sample)) => answers.take(
+                sample.key_expr().as_str(),
+                &sample.payload().to_bytes(),
+                &sent,
+                &mut batch,
+                &batches,
+            )?,
             Ok(None) => {}
             Err(e) => break Err(format!("estimates from the link: {e}").into()),
         }
@@ -305,7 +327,43 @@ fn run_side(
     for handle in down {
         let _ = handle.join();
     }
+    answers.report_rejected(status);
     result
+}
+
+/// Why the run's gateway refused a batch from a robots' host.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum BatchRejection {
+    /// It does not decode, or does not hold exactly its shard's robots of one tick.
+    Malformed,
+    /// Its header names another shard than the key it came on.
+    NotItsShard,
+    /// A tick already answered (or a second hello).
+    Duplicate,
+    /// A tick whose bits have not gone out yet.
+    NeverSentTick,
+    /// A tick after one not answered yet.
+    OutOfOrder,
+}
+
+impl BatchRejection {
+    fn name(self) -> &'static str {
+        match self {
+            BatchRejection::Malformed => "malformed-batch",
+            BatchRejection::NotItsShard => "not-its-shard",
+            BatchRejection::Duplicate => "duplicate",
+            BatchRejection::NeverSentTick => "never-sent-tick",
+            BatchRejection::OutOfOrder => "out-of-order",
+        }
+    }
+}
+
+/// The shard `k` of key `swarm/<run>/shard/<k>/estimates`.
+fn shard_of_key(key: &str) -> Option<u32> {
+    let mut parts = key.rsplit('/');
+    (parts.next()? == "estimates").then_some(())?;
+    let k = parts.next()?.parse().ok()?;
+    (parts.next()? == "shard").then_some(k)
 }
 
 /// What the run's gateway knows of each remote shard's answers (index `i` of
@@ -319,11 +377,20 @@ struct Answers {
     helloed: Vec<bool>,
     /// Per share: its host is gone and its robots are stood in for.
     lost: Vec<bool>,
+    limits: Limits,
+    cells: usize,
+    /// Batches refused, per share and reason.
+    rejected: std::collections::BTreeMap<(usize, BatchRejection), u64>,
+    /// Estimates of accepted batches replaced by stand-ins, per robot and reason.
+    robot_rejected: std::collections::BTreeMap<(u32, swarm_wire::checks::Rejection), u64>,
+    /// Messages whose key named no remote shard.
+    unattributed: u64,
 }
 
 impl Answers {
-    /// Nothing answered yet for the remote shards of `gateway`.
-    fn new(gateway: &GatewaySpec) -> Self {
+    /// Nothing answered yet for the remote shards of `gateway`, in a run of `limits` whose
+    /// model has `cells` cells.
+    fn new(gateway: &GatewaySpec, limits: Limits, cells: usize) -> Self {
         let (remote, share_of): (Vec<u32>, Vec<usize>) =
             gateway.remote_shards().into_iter().unzip();
         Self {
@@ -332,6 +399,11 @@ impl Answers {
             lost: vec![false; gateway.hosts.len()],
             remote,
             share_of,
+            limits,
+            cells,
+            rejected: Default::default(),
+            robot_rejected: Default::default(),
+            unattributed: 0,
         }
     }
 
@@ -367,30 +439,138 @@ impl Answers {
         Ok(())
     }
 
-    /// Hands the monitor one batch from the link, unless its host is counted lost (its
-    /// robots are stood in for already).
+    /// Hands the monitor one batch from the link, published on key `key`, unless its host
+    /// is counted lost (its robots are stood in for already), or the batch is refused
+    /// ([`Answers::check`]): a robots' host is untrusted, and nothing it sends may crash,
+    /// stall or run ahead the run.
     fn take(
         &mut self,
+        key: &str,
         payload: &[u8],
+        sent: &[AtomicU32],
         batch: &mut Vec<EstimateMsg>,
         batches: &StandInBatches,
     ) -> Result<(), Error> {
-        let h = bytes::decode_batch(payload, batch)?;
-        let i = self
-            .remote
-            .iter()
-            .position(|k| *k == h.shard)
-            .ok_or_else(|| format!("a batch of shard {}, which is not remote", h.shard))?;
-        if self.lost[self.share_of[i]] {
+        let Some(i) = shard_of_key(key).and_then(|k| self.remote.iter().position(|r| *r == k))
+        else {
+            self.unattributed += 1;
+            return Ok(());
+        };
+        let share = self.share_of[i];
+        if self.lost[share] {
             return Ok(());
         }
-        batches.publish(h, batch)?;
-        if h.tick == HELLO_TICK {
-            self.helloed[i] = true;
-        } else {
-            self.answered[i] = h.tick;
+        let through = sent[i].load(Ordering::Acquire);
+        match self.check(i, payload, through, batch) {
+            Ok(h) => {
+                batches.publish(h, batch)?;
+                if h.tick == HELLO_TICK {
+                    self.helloed[i] = true;
+                } else {
+                    self.answered[i] = h.tick;
+                }
+            }
+            Err(reason) => {
+                let n = self.rejected.entry((share, reason)).or_default();
+                if *n == 0 {
+                    tracing::warn!(
+                        "robots' host of share {share} sent a batch for shard {} rejected as \
+                         {}; it is counted in the report and never scored",
+                        self.remote[i],
+                        reason.name()
+                    );
+                }
+                *n += 1;
+            }
         }
         Ok(())
+    }
+
+    /// Decodes `payload`, a batch for remote shard `i` (by the key it came on), into
+    /// `batch` and checks it as a robot's answers are checked: the shard its key names,
+    /// exactly that shard's robots in order, the next tick not yet answered and already
+    /// sent (`through`), every estimate in range (one that is not is replaced by a stand-in
+    /// and counted per robot).
+    fn check(
+        &mut self,
+        i: usize,
+        payload: &[u8],
+        through: u32,
+        batch: &mut Vec<EstimateMsg>,
+    ) -> Result<EstimateBatchHeader, BatchRejection> {
+        let shard = self.remote[i];
+        let h = bytes::decode_batch(payload, batch).map_err(|_| BatchRejection::Malformed)?;
+        if h.shard != shard {
+            return Err(BatchRejection::NotItsShard);
+        }
+        let robots = self.limits.shard_robots(shard);
+        let in_order = batch.len() == robots.len()
+            && batch
+                .iter()
+                .zip(robots.clone())
+                .all(|(m, r)| m.robot == r && m.tick == h.tick)
+            && h.delivered as usize <= robots.len();
+        if !in_order {
+            return Err(BatchRejection::Malformed);
+        }
+        if h.tick == HELLO_TICK {
+            return if self.helloed[i] {
+                Err(BatchRejection::Duplicate)
+            } else {
+                Ok(h)
+            };
+        }
+        if h.tick <= self.answered[i] {
+            return Err(BatchRejection::Duplicate);
+        }
+        if h.tick > through {
+            return Err(BatchRejection::NeverSentTick);
+        }
+        if h.tick != self.answered[i] + 1 {
+            return Err(BatchRejection::OutOfOrder);
+        }
+        for m in batch.iter_mut() {
+            // The host's shards stand in for their late, lost and rejected robots.
+            let verdict = if m.stand_in != 0 {
+                if (1..=3).contains(&m.stand_in) {
+                    Ok(())
+                } else {
+                    Err(swarm_wire::checks::Rejection::ForgedStandIn)
+                }
+            } else {
+                swarm_wire::checks::check_content(m, self.cells)
+            };
+            if let Err(reason) = verdict {
+                *self.robot_rejected.entry((m.robot, reason)).or_default() += 1;
+                *m = EstimateMsg::rejected(m.robot, h.tick);
+            }
+        }
+        Ok(h)
+    }
+
+    /// Tells the launcher what was rejected, one status line per host and reason and per
+    /// robot and reason.
+    fn report_rejected(&self, status: &mut dyn FnMut(Status)) {
+        for (&(share, reason), &count) in &self.rejected {
+            status(Status::HostRejected {
+                share: share as u32,
+                reason: reason.name().into(),
+                count,
+            });
+        }
+        for (&(robot, reason), &count) in &self.robot_rejected {
+            status(Status::Rejected {
+                robot,
+                reason,
+                count,
+            });
+        }
+        if self.unattributed > 0 {
+            tracing::warn!(
+                "{} messages on the link named no remote shard of this run; they were dropped",
+                self.unattributed
+            );
+        }
     }
 
     fn shards_of(&self, share: usize) -> impl Iterator<Item = usize> + '_ {
@@ -570,6 +750,11 @@ mod tests {
             answered: vec![300, 299, 300],
             helloed: vec![true; 3],
             lost: vec![false; 2],
+            limits: test_limits(),
+            cells: 10,
+            rejected: Default::default(),
+            robot_rejected: Default::default(),
+            unattributed: 0,
         };
         assert!(!answers.share_done(0, 300));
         assert_eq!(answers.first_unanswered(0), 300);
@@ -578,10 +763,132 @@ mod tests {
         assert!(answers.share_done(0, 300));
     }
 
+    /// 45 robots in shards of 15: shards 1 and 2 on one host, nothing else remote.
+    fn test_limits() -> Limits {
+        Limits {
+            robots: 45,
+            window: 1,
+            shard_size: 15,
+            robots_act: false,
+        }
+    }
+
+    fn one_share() -> Answers {
+        let gateway = GatewaySpec {
+            hosts: vec![swarm_wire::spec::RemoteShare {
+                robots: "15..44".parse().unwrap(),
+                shards: "1..2".parse().unwrap(),
+            }],
+            side: GatewaySide::Listen {
+                endpoint: "tcp/127.0.0.1:7447".into(),
+            },
+        };
+        Answers::new(&gateway, test_limits(), 10)
+    }
+
+    /// The bytes of a batch of `shard` for `tick`, each robot answering `cell` (its
+    /// robots are 15 per shard, from `15 * shard`).
+    fn batch_bytes(shard: u32, tick: u32, cell: u16) -> Vec<u8> {
+        let estimates: Vec<EstimateMsg> = (shard * 15..shard * 15 + 15)
+            .map(|r| {
+                let mut m = EstimateMsg::hello(r, 100 + r);
+                m.tick = tick;
+                m.estimate = cell;
+                m.cells = 10;
+                m.posterior = swarm_wire::wire_posterior(&[0.1; 10]);
+                m.entropy = 1.0;
+                m
+            })
+            .collect();
+        let mut out = Vec::new();
+        bytes::encode_batch(
+            &EstimateBatchHeader::new(tick, shard, 15),
+            &estimates,
+            &mut out,
+        );
+        out
+    }
+
+    #[test]
+    fn a_hosts_batches_are_taken_only_in_order_for_its_shards_and_sent_ticks() {
+        let mut a = one_share();
+        let mut batch = Vec::new();
+        let hello = batch_bytes(1, HELLO_TICK, 0);
+        assert!(a.check(0, &hello, 0, &mut batch).is_ok());
+        a.helloed[0] = true;
+        assert_eq!(
+            a.check(0, &hello, 0, &mut batch),
+            Err(BatchRejection::Duplicate)
+        );
+        // Nine bytes of garbage, a batch of the other shard on this one's key, one robot
+        // too few, a robot not the shard's.
+        assert_eq!(
+            a.check(0, &[7; 9], 5, &mut batch),
+            Err(BatchRejection::Malformed)
+        );
+        assert_eq!(
+            a.check(0, &batch_bytes(2, 1, 0), 5, &mut batch),
+            Err(BatchRejection::NotItsShard)
+        );
+        let short = batch_bytes(1, 1, 0);
+        let cut = &short[..short.len() - 176];
+        assert_eq!(
+            a.check(0, cut, 5, &mut batch),
+            Err(BatchRejection::Malformed)
+        );
+        // Ticks: not sent yet, skipping one, the next, then again.
+        assert_eq!(
+            a.check(0, &batch_bytes(1, 1_001, 0), 5, &mut batch),
+            Err(BatchRejection::NeverSentTick)
+        );
+        assert_eq!(
+            a.check(0, &batch_bytes(1, 2, 0), 5, &mut batch),
+            Err(BatchRejection::OutOfOrder)
+        );
+        assert!(a.check(0, &batch_bytes(1, 1, 0), 5, &mut batch).is_ok());
+        a.answered[0] = 1;
+        assert_eq!(
+            a.check(0, &batch_bytes(1, 1, 0), 5, &mut batch),
+            Err(BatchRejection::Duplicate)
+        );
+        // An estimate out of range is stood in for and counted against its robot.
+        let h = a.check(0, &batch_bytes(1, 2, 12), 5, &mut batch).unwrap();
+        assert_eq!(h.tick, 2);
+        assert!(batch.iter().all(|m| m.stand_in == 3), "rejected stand-ins");
+        assert_eq!(a.robot_rejected.values().sum::<u64>(), 15);
+    }
+
+    #[test]
+    fn a_batchs_shard_comes_from_the_key_it_was_published_on() {
+        assert_eq!(shard_of_key(&keys::estimates("abc", 7)), Some(7));
+        assert_eq!(shard_of_key("swarm/abc/shard/x/estimates"), None);
+        assert_eq!(shard_of_key("swarm/abc/shard/7/bits"), None);
+        assert_eq!(shard_of_key("garbage"), None);
+    }
+
     #[test]
     fn a_hosts_name_comes_from_its_liveliness_key() {
         assert_eq!(host_name(&keys::host("abc", "lab-2")), "lab-2");
     }
+}
+
+/// Publishes `payloads` on `key`, in order, over a session of its own connected to
+/// `endpoint`, once the link is up: what a peer on the link can do with no part in the run
+/// (the tests of the run's gateway play such a peer).
+pub fn publish_raw(endpoint: &str, key: &str, payloads: &[Vec<u8>]) -> Result<(), Error> {
+    let session = open_session(endpoint, false, Duration::from_secs(10))?;
+    // A put before the link has exchanged its declarations reaches no one.
+    std::thread::sleep(Duration::from_millis(500));
+    for payload in payloads {
+        session
+            .put(key.to_string(), payload.clone())
+            .congestion_control(CongestionControl::Block)
+            .wait()
+            .map_err(zerr("publishing"))?;
+    }
+    std::thread::sleep(Duration::from_millis(200));
+    session.close().wait().map_err(zerr("closing"))?;
+    Ok(())
 }
 
 /// Why `swarm host` could not get its part of a run.

@@ -47,6 +47,17 @@ pub enum Status {
         /// How many.
         count: u64,
     },
+    /// (gateway, as it ends) messages from the robots' host of share `share` it rejected
+    /// for `reason` (a batch that does not decode, names a shard or robot not the host's,
+    /// a tick not sent or already answered).
+    HostRejected {
+        /// The host's share of the swarm.
+        share: u32,
+        /// Why, in words of one kind (`malformed-batch`, `not-its-shard`, ...).
+        reason: String,
+        /// How many.
+        count: u64,
+    },
     /// Another process of the run stopped answering within its deadline (see
     /// [`crate::deadline`]): `world`, `monitor` or `shard K`.
     Stalled {

@@ -294,12 +294,17 @@ pub struct HostClaim {
     pub name: String,
     /// The robots it asks for (`swarm host --robots`).
     pub robots: IndexRange,
+    /// A number the `swarm host` process draws once: the same process asking again (its
+    /// first answer lost) gets the same answer, another process under a name in use is
+    /// refused.
+    #[serde(default)]
+    pub instance: u64,
 }
 
 /// Which robots' host has taken each share of a run: what the run's gateway admits by.
 #[derive(Debug, Clone, Default)]
 pub struct Claims {
-    taken: Vec<Option<String>>,
+    taken: Vec<Option<(String, u64)>>,
 }
 
 impl Claims {
@@ -312,12 +317,16 @@ impl Claims {
 
     /// The host that took share `share`, if one did.
     pub fn host(&self, share: usize) -> Option<&str> {
-        self.taken.get(share).and_then(|t| t.as_deref())
+        self.taken
+            .get(share)
+            .and_then(|t| t.as_ref().map(|(name, _)| name.as_str()))
     }
 
     /// The share host `name` took.
     pub fn share_of(&self, name: &str) -> Option<usize> {
-        self.taken.iter().position(|t| t.as_deref() == Some(name))
+        self.taken
+            .iter()
+            .position(|t| t.as_ref().is_some_and(|(n, _)| n == name))
     }
 
     /// Admits `claim` to the share whose robots it names exactly, and returns that share;
@@ -344,12 +353,16 @@ impl Claims {
             ));
         }
         match &self.taken[share] {
-            Some(holder) if *holder != claim.name => Err(format!(
+            Some((holder, _)) if *holder != claim.name => Err(format!(
                 "robots {asked} are already host {holder}'s (free shares: {})",
                 self.free(gateway)
             )),
+            Some((holder, instance)) if *instance != claim.instance => Err(format!(
+                "host name {holder} is in use: a robots' host of that name already runs \
+                 robots {asked}; a second one cannot take its place"
+            )),
             _ => {
-                self.taken[share] = Some(claim.name.clone());
+                self.taken[share] = Some((claim.name.clone(), claim.instance));
                 Ok(share)
             }
         }
@@ -623,7 +636,22 @@ mod tests {
         HostClaim {
             name: name.into(),
             robots: range(first, last),
+            instance: 1,
         }
+    }
+
+    #[test]
+    fn a_second_host_under_a_name_in_use_is_refused_while_the_same_host_asking_again_is_not() {
+        let g = three_shares();
+        let mut claims = Claims::new(&g);
+        assert_eq!(claims.admit(&g, &claim("lab2", 30, 44)), Ok(1));
+        let impostor = HostClaim {
+            instance: 2,
+            ..claim("lab2", 30, 44)
+        };
+        let refused = claims.admit(&g, &impostor).unwrap_err();
+        assert!(refused.contains("host name lab2 is in use"), "{refused}");
+        assert_eq!(claims.admit(&g, &claim("lab2", 30, 44)), Ok(1));
     }
 
     #[test]
