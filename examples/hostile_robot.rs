@@ -48,12 +48,19 @@ fn main() -> std::process::ExitCode {
 fn snoop(ctx: &RobotContext) -> String {
     let own = ctx.namespace.prefix.clone();
     let run_prefix = swarm_transport::run_prefix(ctx.run());
+    // Its directory is its /dev/shm, which holds a link to itself under its own name.
+    let own_dir = swarm_transport::namespace::robot_dir(ctx.run(), ctx.robot);
+    let own_dir = own_dir
+        .file_name()
+        .unwrap_or_default()
+        .to_string_lossy()
+        .into_owned();
     let mut foreign = 0;
     let mut of_run = 0;
     if let Ok(entries) = std::fs::read_dir("/dev/shm") {
         for entry in entries.flatten() {
             let name = entry.file_name().to_string_lossy().into_owned();
-            if name.starts_with(&own) || name == "root" || name == "tmp" {
+            if name.starts_with(&own) || name == "root" || name == "tmp" || name == own_dir {
                 continue;
             }
             foreign += 1;
