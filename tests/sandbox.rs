@@ -268,20 +268,30 @@ fn an_ordinary_user_gets_the_same_sandbox() {
     let dir = tmp.path().join("as-user");
     std::fs::create_dir(&dir).unwrap();
     let root = rustix::process::geteuid().is_root();
-    let mut cmd = if root {
+    let (mut cmd, hostile) = if root {
         use std::os::unix::fs::PermissionsExt;
         for p in [tmp.path(), dir.as_path()] {
             std::fs::set_permissions(p, std::fs::Permissions::from_mode(0o777)).unwrap();
         }
+        // `nobody` may not reach this checkout (a clone in a directory of mode 0700): it
+        // runs copies of the two programs from a directory of its own.
+        let copy = |from: std::path::PathBuf| {
+            let to = dir.join(from.file_name().unwrap());
+            std::fs::copy(&from, &to).unwrap();
+            std::fs::set_permissions(&to, std::fs::Permissions::from_mode(0o755)).unwrap();
+            to
+        };
+        let (swarm, hostile) = (copy(swarm_bin()), copy(example("hostile_robot")));
         let mut c = Command::new("setpriv");
         c.args(["--reuid=65534", "--regid=65534", "--clear-groups", "--"])
-            .arg(swarm_bin());
-        c
+            .arg(swarm)
+            .current_dir(&dir);
+        (c, hostile.display().to_string())
     } else {
-        Command::new(swarm_bin())
+        (Command::new(swarm_bin()), hostile())
     };
     let out = dir.join("run");
-    let robots = format!("0..1={}", hostile());
+    let robots = format!("0..1={hostile}");
     let output = cmd
         .args([
             "run",
