@@ -12,14 +12,6 @@ use std::time::{Duration, Instant};
 
 use common::*;
 
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
-
 /// Per tick: (estimates equal to the true cell, estimates) from `trace.csv`.
 fn exact_per_tick(dir: &Path) -> BTreeMap<u32, (u32, u32)> {
     let mut per_tick = BTreeMap::new();

@@ -12,14 +12,6 @@ use std::time::{Duration, Instant};
 
 use common::*;
 
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
-
 /// One request on a new connection; the status code and the whole answer.
 fn request(port: u16, head: &str) -> (u16, String) {
     let deadline = Instant::now() + Duration::from_secs(20);

@@ -116,10 +116,18 @@ pub fn alive(pid: u32) -> bool {
         .is_ok_and(|s| s.state != 'Z')
 }
 
+/// A TCP port on 127.0.0.1 that nothing listens on right now.
+pub fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
 /// A TCP endpoint on 127.0.0.1 that nothing listens on right now.
 pub fn free_endpoint() -> String {
-    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
-    format!("tcp/127.0.0.1:{}", listener.local_addr().unwrap().port())
+    format!("tcp/127.0.0.1:{}", free_port())
 }
 
 pub fn spawn(args: &[&str]) -> Child {

@@ -90,14 +90,9 @@ pub fn quiet_iceoryx_log() {
     set_log_level(LogLevel::Warn);
 }
 
+/// A node named `name` in the run's namespace.
 pub(crate) fn node(run: &str, name: &str) -> Result<Node<Ipc>> {
-    let config = run_config(run)?;
-    NodeBuilder::new()
-        .name(&NodeName::new(name).map_err(|e| err("node name", e))?)
-        .config(&config)
-        .signal_handling_mode(SignalHandlingMode::Disabled)
-        .create::<Ipc>()
-        .map_err(|e| err(format!("creating node {name}"), e))
+    Namespace::of_run(run).node(run, name)
 }
 
 /// Whether process `pid` exists and is not a zombie (state `Z` or `X` in
