@@ -38,7 +38,11 @@ fn main() -> std::process::ExitCode {
             "hog" => hog(),
             other => format!("no such attack {other:?}"),
         };
-        eprintln!("hostile robot {}: {attack}: {found}", ctx.robot);
+        // One write per line: a pipe takes it whole, so the lines of robots writing at
+        // once never interleave (`eprintln!` may write a line in pieces).
+        use std::io::Write;
+        let line = format!("hostile robot {}: {attack}: {found}\n", ctx.robot);
+        let _ = std::io::stderr().lock().write_all(line.as_bytes());
     }
     swarm_robot::process::main(|model, first_tick| {
         Localizer::joining_at(model, swarm_config::Estimator::Forward, first_tick)
