@@ -12,6 +12,8 @@
 //! * `daemon`: starts `sleep 3141` double-forked away in a session of its own, and `sleep
 //!   3142` in a session of its own with SIGTERM ignored.
 //! * `hog`: allocates until it fails, forks until it fails, opens files until it fails.
+//! * `read`: tries to read each file `HOSTILE_FILES` names (':'-separated), e.g. a robots'
+//!   host's credential.
 
 use std::time::Duration;
 
@@ -36,6 +38,7 @@ fn main() -> std::process::ExitCode {
             "signal" => signal(),
             "daemon" => daemon(),
             "hog" => hog(),
+            "read" => read_files(),
             other => format!("no such attack {other:?}"),
         };
         // One write per line: a pipe takes it whole, so the lines of robots writing at
@@ -104,6 +107,17 @@ fn snoop(ctx: &RobotContext) -> String {
         "foreign shm files {foreign} (of the run {of_run}), truth opened {truth}, other processes \
          {pids}, their memory read {memory}, spec read {spec_read}"
     )
+}
+
+/// Tries to read each file `HOSTILE_FILES` names (':'-separated).
+fn read_files() -> String {
+    let files = std::env::var("HOSTILE_FILES").unwrap_or_default();
+    let files: Vec<&str> = files.split(':').filter(|f| !f.is_empty()).collect();
+    let read = files
+        .iter()
+        .filter(|f| std::fs::read(f).is_ok_and(|bytes| !bytes.is_empty()))
+        .count();
+    format!("{read} of {} files read", files.len())
 }
 
 fn forge(ctx: &RobotContext) -> String {

@@ -619,6 +619,10 @@ pub struct HostArgs {
     /// This host's name in the run's report (letters, digits and '-').
     #[arg(long, default_value = "host")]
     pub name: String,
+    /// The credential file the run wrote for these robots (`<out>/credentials/host-<k>`,
+    /// copied here): without it the run refuses the link.
+    #[arg(long)]
+    pub credential: std::path::PathBuf,
     /// Seconds to wait for the run to answer on the link.
     #[arg(long, default_value_t = 30.0, value_parser = parse_timeout)]
     pub connect_timeout: f64,

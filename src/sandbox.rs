@@ -403,9 +403,12 @@ fn build_view(p: &Prepared) -> Result<(), String> {
         )
         .map_err(io(&format!("hiding {}", dir.display())))
     };
-    for dir in &p.hidden {
-        if dir.is_dir() {
-            empty(dir)?;
+    for hidden in &p.hidden {
+        if hidden.is_dir() {
+            empty(hidden)?;
+        } else if hidden.is_file() {
+            mount::mount_bind("/dev/null", hidden)
+                .map_err(io(&format!("hiding {}", hidden.display())))?;
         }
     }
     if Path::new("/run").is_dir() {

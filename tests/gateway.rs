@@ -9,8 +9,9 @@ use std::time::{Duration, Instant};
 
 use common::*;
 
-/// `swarm host` for robots 23..44 of the run listening on `endpoint`, as host `name`.
-fn spawn_host(endpoint: &str, name: &str) -> Child {
+/// `swarm host` for robots 23..44 of the run in `out` listening on `endpoint`, as host
+/// `name`, with the credential that run wrote.
+fn spawn_host(endpoint: &str, out: &std::path::Path, name: &str) -> Child {
     spawn(&[
         "host",
         "--quiet",
@@ -18,6 +19,8 @@ fn spawn_host(endpoint: &str, name: &str) -> Child {
         endpoint,
         "--robots",
         "23..44",
+        "--credential",
+        &credential(out, 0),
         "--name",
         name,
     ])
@@ -45,7 +48,7 @@ fn half_the_robots_on_another_host_give_the_all_local_trace_and_lose_nothing() {
         "--out",
         linked.to_str().unwrap(),
     ]);
-    let host = spawn_host(&endpoint, "lab2");
+    let host = spawn_host(&endpoint, &linked, "lab2");
     let (host_code, host_err) = finish(host, Duration::from_secs(60), "swarm host");
     let (main_code, main_err) = finish(main, Duration::from_secs(60), "swarm run");
     assert_eq!(main_code, Some(0), "{main_err}");
@@ -100,7 +103,7 @@ fn garbage_and_forged_batches_from_a_peer_on_the_link_are_rejected_counted_and_n
         "--out",
         linked.to_str().unwrap(),
     ]);
-    let host = spawn_host(&endpoint, "lab2");
+    let host = spawn_host(&endpoint, &linked, "lab2");
     wait_for_trace(&linked, 20_000);
     let spec: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(linked.join("spec.json")).unwrap()).unwrap();
@@ -137,7 +140,10 @@ fn garbage_and_forged_batches_from_a_peer_on_the_link_are_rejected_counted_and_n
         ("tick 1 again", batch(1, first)),
     ];
     let payloads: Vec<Vec<u8>> = forged.iter().map(|(_, p)| p.clone()).collect();
-    swarm_transport::gateway::publish_raw(&endpoint, &key, &payloads)
+    // The peer stole the host's credential: it gets on the link, and what it sends is
+    // checked like anything else.
+    let stolen = swarm_wire::spec::Credential::read(credential(&linked, 0).as_ref()).unwrap();
+    swarm_transport::gateway::publish_raw(&endpoint, Some(&stolen), &key, &payloads)
         .unwrap_or_else(|e| panic!("{:?}: {e}", forged.map(|(what, _)| what)));
     assert!(
         main.try_wait().unwrap().is_none(),
@@ -163,6 +169,142 @@ fn garbage_and_forged_batches_from_a_peer_on_the_link_are_rejected_counted_and_n
 }
 
 #[test]
+fn a_peer_without_the_runs_credential_hears_nothing_of_it_and_nothing_it_publishes_is_read() {
+    use swarm_transport::gateway::{eavesdrop, publish_raw};
+    use swarm_wire::spec::Credential;
+    let tmp = tempfile::tempdir().unwrap();
+    let linked = out_dir(&tmp, "linked");
+    let endpoint = free_endpoint();
+    let main = spawn(&[
+        "run",
+        "--quiet",
+        "--ticks",
+        "20000",
+        "--listen",
+        &endpoint,
+        "--remote-robots",
+        "23..44",
+        "--out",
+        linked.to_str().unwrap(),
+    ]);
+    let host = spawn_host(&endpoint, &linked, "lab2");
+    wait_for_trace(&linked, 20_000);
+    let spec: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(linked.join("spec.json")).unwrap()).unwrap();
+    let run = spec["run"].as_str().unwrap().to_string();
+    let shard = spec["gateway"]["hosts"][0]["shards"]["first"]
+        .as_u64()
+        .unwrap() as u32;
+    let real = Credential::read(credential(&linked, 0).as_ref()).unwrap();
+    let guessed = Credential {
+        password: "0".repeat(32),
+        ..real.clone()
+    };
+    for (who, credential) in [
+        ("no credential", None),
+        ("a guessed password", Some(&guessed)),
+    ] {
+        let heard = eavesdrop(&endpoint, credential, Duration::from_secs(3)).unwrap();
+        assert_eq!(heard, 0, "a peer with {who} heard the run");
+        publish_raw(
+            &endpoint,
+            credential,
+            &swarm_wire::keys::estimates(&run, shard),
+            &[vec![7; 9], vec![0; 64]],
+        )
+        .unwrap();
+    }
+    // Positive control: with the run's credential the same peer hears it.
+    let heard = eavesdrop(&endpoint, Some(&real), Duration::from_secs(2)).unwrap();
+    assert!(
+        heard > 0,
+        "the eavesdropper hears nothing even with the credential"
+    );
+    let (host_code, host_err) = finish(host, Duration::from_secs(120), "swarm host");
+    let (main_code, main_err) = finish(main, Duration::from_secs(120), "swarm run");
+    assert_eq!(main_code, Some(0), "{main_err}");
+    assert_eq!(host_code, Some(0), "{host_err}");
+    let r = report(&linked);
+    assert_eq!(r["complete"], true, "{r}");
+    assert_eq!(r["lost"], 0, "{r}");
+    assert_eq!(
+        r["remote_hosts"][0]["rejected"],
+        serde_json::json!({}),
+        "what the peers without the credential sent was read"
+    );
+    assert!(
+        !linked.join("credentials").exists(),
+        "the run left its credentials behind"
+    );
+}
+
+#[test]
+fn a_host_with_a_wrong_credential_gets_no_spec_and_says_why() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "linked");
+    let endpoint = free_endpoint();
+    let main = spawn(&[
+        "run",
+        "--quiet",
+        "--connect-timeout",
+        "20",
+        "--listen",
+        &endpoint,
+        "--remote-robots",
+        "23..44",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let real = credential(&out, 0);
+    let wrong = tmp.path().join("wrong");
+    std::fs::write(&wrong, "host-0:00000000000000000000000000000000\n").unwrap();
+    let refused = run(&[
+        "host",
+        "--connect-timeout",
+        "3",
+        "--connect",
+        &endpoint,
+        "--robots",
+        "23..44",
+        "--credential",
+        wrong.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert_eq!(refused.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("is --credential the file that run"),
+        "{stderr}"
+    );
+    let missing = run(&[
+        "host",
+        "--connect",
+        &endpoint,
+        "--robots",
+        "23..44",
+        "--credential",
+        tmp.path().join("nowhere").to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&missing.stderr);
+    assert_eq!(missing.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("--credential"), "{stderr}");
+    // The right one still gets in.
+    let host = spawn(&[
+        "host",
+        "--quiet",
+        "--connect",
+        &endpoint,
+        "--robots",
+        "23..44",
+        "--credential",
+        &real,
+    ]);
+    let (host_code, host_err) = finish(host, Duration::from_secs(120), "swarm host");
+    let (main_code, main_err) = finish(main, Duration::from_secs(120), "swarm run");
+    assert_eq!(main_code, Some(0), "{main_err}");
+    assert_eq!(host_code, Some(0), "{host_err}");
+}
+
+#[test]
 fn a_second_host_under_a_name_in_use_is_refused_with_exit_2_and_the_run_goes_on() {
     let tmp = tempfile::tempdir().unwrap();
     let linked = out_dir(&tmp, "linked");
@@ -179,9 +321,9 @@ fn a_second_host_under_a_name_in_use_is_refused_with_exit_2_and_the_run_goes_on(
         "--out",
         linked.to_str().unwrap(),
     ]);
-    let host = spawn_host(&endpoint, "lab2");
+    let host = spawn_host(&endpoint, &linked, "lab2");
     wait_for_trace(&linked, 20_000);
-    let impostor = spawn_host(&endpoint, "lab2");
+    let impostor = spawn_host(&endpoint, &linked, "lab2");
     let (code, stderr) = finish(impostor, Duration::from_secs(60), "the second swarm host");
     assert_eq!(code, Some(2), "{stderr}");
     assert!(stderr.contains("host name lab2 is in use"), "{stderr}");
@@ -217,7 +359,7 @@ fn run_and_lose_the_host(
     ];
     args.extend_from_slice(extra);
     let main = spawn(&args);
-    let host = spawn_host(&endpoint, name);
+    let host = spawn_host(&endpoint, &out, name);
     let started = Instant::now();
     let gateway = loop {
         let gateways: Vec<u32> = children_of(host.id())
@@ -314,6 +456,8 @@ fn hosts_asking_for_taken_overlapping_or_local_robots_are_refused_and_missing_on
         &endpoint,
         "--robots",
         "15..29",
+        "--credential",
+        &credential(&out, 0),
         "--name",
         "lab-a",
     ]);
@@ -349,6 +493,8 @@ fn hosts_asking_for_taken_overlapping_or_local_robots_are_refused_and_missing_on
             &endpoint,
             "--robots",
             robots,
+            "--credential",
+            &credential(&out, 0),
             "--name",
             name,
         ]);
@@ -406,4 +552,110 @@ fn remote_ranges_that_do_not_fit_the_run_are_refused_before_anything_starts() {
         assert!(stderr.contains(expected), "{args:?}: {stderr}");
         assert!(!out.exists(), "{args:?} wrote {}", out.display());
     }
+}
+
+#[test]
+fn an_answer_a_robots_hosts_shard_rejected_is_counted_in_the_runs_report_with_its_reason() {
+    let tmp = tempfile::tempdir().unwrap();
+    let linked = out_dir(&tmp, "linked");
+    let endpoint = free_endpoint();
+    let program = format!("30={}", example("misbehaving_robot").display());
+    let main = spawn(&[
+        "run",
+        "--quiet",
+        "--listen",
+        &endpoint,
+        "--remote-robots",
+        "23..44",
+        "--robot-cmd",
+        &program,
+        "--out",
+        linked.to_str().unwrap(),
+    ]);
+    let mut host = swarm();
+    host.env("MISBEHAVE", "nan-posterior").args([
+        "host",
+        "--quiet",
+        "--connect",
+        &endpoint,
+        "--robots",
+        "23..44",
+        "--credential",
+        &credential(&linked, 0),
+    ]);
+    let host = spawn_piped(host);
+    let (host_code, host_err) = finish(host, Duration::from_secs(120), "swarm host");
+    let (main_code, main_err) = finish(main, Duration::from_secs(120), "swarm run");
+    assert_eq!(main_code, Some(0), "{main_err}");
+    assert_eq!(host_code, Some(0), "{host_err}");
+    let r = report(&linked);
+    // Ticks 3, 6, ..., 300: robot 30's 100 bad answers, rejected on its host.
+    assert_eq!(
+        r["rejected"],
+        serde_json::json!([{"robot": 30, "reason": "bad-posterior", "count": 100}]),
+        "{r}"
+    );
+    assert_eq!(r["rejected_ticks"], 100, "{r}");
+    assert_eq!(r["lost"], 0, "{r}");
+}
+
+/// Runs robots 23..44 on a robots' host with robot 30 the hostile robot program reading
+/// the host's credential file, the run sandboxed or not (`extra`); returns its line.
+fn hostile_robot_reads_the_credential(
+    tmp: &tempfile::TempDir,
+    name: &str,
+    extra: &[&str],
+) -> String {
+    let linked = out_dir(tmp, name);
+    let endpoint = free_endpoint();
+    let program = format!("30={}", example("hostile_robot").display());
+    let mut args = vec![
+        "run",
+        "--quiet",
+        "--listen",
+        &endpoint,
+        "--remote-robots",
+        "23..44",
+        "--robot-cmd",
+        &program,
+        "--out",
+        linked.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    let main = spawn(&args);
+    // The host's own copy of its credential, as a user would have it.
+    let copy = tmp.path().join(format!("{name}-credential"));
+    std::fs::copy(credential(&linked, 0), &copy).unwrap();
+    let mut host = swarm();
+    host.env("HOSTILE", "read")
+        .env("HOSTILE_FILES", &copy)
+        .args([
+            "host",
+            "--connect",
+            &endpoint,
+            "--robots",
+            "23..44",
+            "--credential",
+        ])
+        .arg(&copy);
+    let host = spawn_piped(host);
+    let (host_code, host_err) = finish(host, Duration::from_secs(120), "swarm host");
+    let (main_code, main_err) = finish(main, Duration::from_secs(120), "swarm run");
+    assert_eq!(main_code, Some(0), "{main_err}");
+    assert_eq!(host_code, Some(0), "{host_err}");
+    host_err
+        .lines()
+        .find(|l| l.contains("hostile robot 30: read:"))
+        .unwrap_or_else(|| panic!("no line of the hostile robot: {host_err}"))
+        .to_string()
+}
+
+#[test]
+fn a_sandboxed_robot_program_on_a_robots_host_cannot_read_the_hosts_credential() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sandboxed = hostile_robot_reads_the_credential(&tmp, "sandboxed", &[]);
+    assert!(sandboxed.ends_with("0 of 1 files read"), "{sandboxed}");
+    // Positive control: without the sandbox the same program reads it.
+    let open = hostile_robot_reads_the_credential(&tmp, "open", &["--no-sandbox"]);
+    assert!(open.ends_with("1 of 1 files read"), "{open}");
 }

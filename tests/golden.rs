@@ -65,6 +65,8 @@ fn run_case(args: &[String], dir: &std::path::Path) -> bool {
         &endpoint,
         "--robots",
         &args[at + 1],
+        "--credential",
+        &credential(dir, 0),
         "--name",
         "golden",
     ]);

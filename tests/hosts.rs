@@ -47,12 +47,14 @@ fn start_run(lab: &Lab, out: &Path, remote: &str, extra: &[&str]) -> Child {
     spawn_piped(lab.run_command(&swarm_bin(), &args))
 }
 
-/// `swarm host` for `robots` on lab host `k`, named `lab<k>`; what it leaves in its
-/// private `/dev/shm` is listed in the returned file.
-fn start_host(lab: &Lab, tmp: &Path, k: usize, robots: &str) -> (Child, PathBuf) {
+/// `swarm host` for `robots` (share `k` of the run in `out`) on lab host `k`, named
+/// `lab<k>`, with the credential the run wrote; what it leaves in its private `/dev/shm`
+/// is listed in the returned file.
+fn start_host(lab: &Lab, tmp: &Path, out: &Path, k: usize, robots: &str) -> (Child, PathBuf) {
     let left = tmp.join(format!("left-{k}"));
     let name = format!("lab{k}");
     let ep = endpoint(lab);
+    let credential = credential(out, k);
     let args = [
         "host",
         "--quiet",
@@ -60,6 +62,8 @@ fn start_host(lab: &Lab, tmp: &Path, k: usize, robots: &str) -> (Child, PathBuf)
         &ep,
         "--robots",
         robots,
+        "--credential",
+        &credential,
         "--name",
         &name,
     ];
@@ -102,7 +106,7 @@ fn three_hosts_in_namespaces_of_their_own_give_the_all_local_trace_and_lose_noth
     let out = tmp.path().join("hosted");
     let run = start_run(&lab, &out, &THREE_SHARES.join(","), &[]);
     let hosts: Vec<_> = (0..3)
-        .map(|k| start_host(&lab, tmp.path(), k, THREE_SHARES[k]))
+        .map(|k| start_host(&lab, tmp.path(), &out, k, THREE_SHARES[k]))
         .collect();
     for (k, (host, left)) in hosts.into_iter().enumerate() {
         let (code, err) = finish(host, Duration::from_secs(120), "swarm host");
@@ -170,7 +174,7 @@ fn a_delayed_lossy_link_still_gives_the_all_local_trace() {
     let out = tmp.path().join("impaired");
     let started = Instant::now();
     let run = start_run(&lab, &out, "23..44", &args);
-    let (host, left) = start_host(&lab, tmp.path(), 0, "23..44");
+    let (host, left) = start_host(&lab, tmp.path(), &out, 0, "23..44");
     let (code, err) = finish(host, Duration::from_secs(300), "swarm host");
     assert_eq!(code, Some(0), "{err}");
     let (code, err) = finish(run, Duration::from_secs(300), "swarm run");
@@ -230,8 +234,8 @@ fn a_link_taken_down_is_reported_within_the_lease_and_its_robots_count_as_lost()
         "15..29,30..44",
         &["--ticks", "3000", "--deadline", &lease],
     );
-    let (kept, kept_left) = start_host(&lab, tmp.path(), 0, "15..29");
-    let (cut, cut_left) = start_host(&lab, tmp.path(), 1, "30..44");
+    let (kept, kept_left) = start_host(&lab, tmp.path(), &out, 0, "15..29");
+    let (cut, cut_left) = start_host(&lab, tmp.path(), &out, 1, "30..44");
     wait_for_trace(&out, 200_000);
     lab.set_link(1, false).unwrap();
     let down = Instant::now();
@@ -281,7 +285,7 @@ fn a_link_back_within_the_lease_loses_nothing() {
     let want = local_trace(tmp.path(), &args);
     let out = tmp.path().join("blink");
     let run = start_run(&lab, &out, "23..44", &args);
-    let (host, left) = start_host(&lab, tmp.path(), 0, "23..44");
+    let (host, left) = start_host(&lab, tmp.path(), &out, 0, "23..44");
     wait_for_trace(&out, 100_000);
     lab.set_link(0, false).unwrap();
     std::thread::sleep(Duration::from_secs(1));

@@ -13,6 +13,8 @@ fn without_the_zenoh_feature_host_and_listen_say_how_to_enable_it() {
         "tcp/127.0.0.1:7447",
         "--robots",
         "0..9",
+        "--credential",
+        "host-0",
     ]);
     assert_eq!(host.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&host.stderr);

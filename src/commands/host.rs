@@ -24,6 +24,18 @@ pub fn run(args: HostArgs) -> ExitCode {
         ));
     }
     use swarm_transport::gateway::{AttachError, fetch_spec};
+    let credential = match std::fs::canonicalize(&args.credential)
+        .map_err(|e| e.to_string())
+        .and_then(|path| Ok((swarm_wire::spec::Credential::read(&path)?, path)))
+    {
+        Ok(c) => c,
+        Err(e) => {
+            return bad_input(format!(
+                "--credential {}: {e} (the file `swarm run --listen` wrote for these robots)",
+                args.credential.display()
+            ));
+        }
+    };
     let timeout = Duration::from_secs_f64(args.connect_timeout);
     let claim = swarm_wire::spec::HostClaim {
         name: args.name.clone(),
@@ -34,7 +46,7 @@ pub fn run(args: HostArgs) -> ExitCode {
                 .duration_since(std::time::UNIX_EPOCH)
                 .map_or(0, |d| d.as_nanos() as u64),
     };
-    let served = match fetch_spec(&args.connect, &claim, timeout) {
+    let served = match fetch_spec(&args.connect, &credential.0, &claim, timeout) {
         Ok(s) => s,
         Err(AttachError::Refused(why)) => return bad_input(why),
         Err(AttachError::Unreachable(e)) => {
@@ -42,7 +54,7 @@ pub fn run(args: HostArgs) -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    match attach(&args, served) {
+    match attach(&args, served, credential.1) {
         Ok(code) => code,
         Err(e) => bad_input(e),
     }
@@ -56,10 +68,14 @@ pub fn run(_args: HostArgs) -> ExitCode {
 
 /// Starts this host's part of the run `served` describes and supervises it to the end.
 #[cfg(feature = "zenoh")]
-fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, String> {
+fn attach(
+    args: &HostArgs,
+    served: swarm_wire::RunSpec,
+    credential: std::path::PathBuf,
+) -> Result<ExitCode, String> {
     use std::time::Duration;
 
-    use swarm_wire::spec::{GatewaySide, GatewaySpec, SPEC_FILE};
+    use swarm_wire::spec::{GatewaySide, GatewaySpec, SPEC_FILE, Sandbox};
 
     use crate::run::plan::Site;
     use crate::run::supervisor::{Options, run_site};
@@ -90,8 +106,18 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
         .prefix(&format!("swarm-host-{run}-{}-", args.name))
         .tempdir()
         .map_err(|e| format!("a directory for this host's spec: {e}"))?;
+    // The run's host's hidden directories mean nothing here; this host's robot programs
+    // must not read its credential.
+    let sandbox = match served.sandbox.clone() {
+        Sandbox::Isolated(mut limits) => {
+            limits.hidden = vec![credential.clone()];
+            Sandbox::Isolated(limits)
+        }
+        Sandbox::None => Sandbox::None,
+    };
     // This host's own namespace, no output of its own, and the link's far side.
     let spec = swarm_wire::RunSpec {
+        sandbox,
         run: format!("{run}-{}", args.name),
         out: None,
         trace: false,
@@ -102,6 +128,7 @@ fn attach(args: &HostArgs, served: swarm_wire::RunSpec) -> Result<ExitCode, Stri
                 endpoint: args.connect.clone(),
                 link_run: run.clone(),
                 host: args.name.clone(),
+                credential,
             },
         }),
         ..served

@@ -2,6 +2,7 @@
 //! in this process), print the summary.
 
 pub mod clean;
+pub mod credentials;
 pub mod inprocess;
 pub mod lifecycle;
 pub mod machine;
@@ -75,8 +76,31 @@ pub fn run(args: RunArgs) -> ExitCode {
             None => {}
         }
     }
+    if let Some(gateway) = &plan.spec.gateway {
+        let files = match credentials::write(&plan.out, gateway.hosts.len()) {
+            Ok(files) => files,
+            Err(e) => {
+                return bad_input(format!(
+                    "writing {}: {e}",
+                    credentials::dir(&plan.out).display()
+                ));
+            }
+        };
+        if !args.quiet {
+            say!("robots' hosts: start one of these on each (its credential file copied there)");
+            for (share, file) in gateway.hosts.iter().zip(&files) {
+                say!(
+                    "  swarm host --connect {} --robots {} --credential {} --name NAME",
+                    args.listen.as_deref().unwrap_or("?"),
+                    share.robots,
+                    file.display()
+                );
+            }
+        }
+    }
     let site = plan::main_site(&plan.spec, args.stop_on_host_loss);
     let code = supervisor::run_site(&plan.spec, &spec_path, &options, site);
+    credentials::remove(&plan.out);
     output::print_summary(&plan.out, args.quiet);
     code
 }

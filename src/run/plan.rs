@@ -150,6 +150,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
                     .collect(),
                 side: GatewaySide::Listen {
                     endpoint: listen.clone(),
+                    dictionary: crate::run::credentials::dictionary(&out),
                 },
             })
         }

@@ -242,3 +242,23 @@ pub fn kill_robot_once_ticking(launcher: &Child, out: &Path, robot: u32) -> Stri
     unsafe { libc::kill(victim as i32, libc::SIGKILL) };
     run_id(launcher)
 }
+
+/// The credential file the run in `out` wrote for its robots' host of share `share`, once
+/// it is there (the run writes it just after it starts).
+pub fn credential(out: &Path, share: usize) -> String {
+    let file = out.join("credentials").join(format!("host-{share}"));
+    let started = Instant::now();
+    while !file.exists() {
+        assert!(
+            started.elapsed() < Duration::from_secs(60),
+            "the run never wrote {}",
+            file.display()
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // Written by create-then-write: wait until the line is complete.
+    while !std::fs::read_to_string(&file).is_ok_and(|t| t.ends_with('\n')) {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    file.display().to_string()
+}

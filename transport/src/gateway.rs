@@ -20,7 +20,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use swarm_wire::control::Status;
-use swarm_wire::spec::{Claims, GatewaySide, GatewaySpec, HostClaim};
+use swarm_wire::spec::{Claims, Credential, GatewaySide, GatewaySpec, HostClaim};
 use swarm_wire::{EstimateBatchHeader, EstimateMsg, HELLO_TICK, RunSpec, bytes, keys};
 use zenoh::Wait;
 use zenoh::qos::CongestionControl;
@@ -38,21 +38,37 @@ fn zerr(context: &str) -> impl Fn(zenoh::Error) -> Error + '_ {
     move |e| format!("{context}: {e}").into()
 }
 
+/// Which end of the link a session is, and how it proves or checks who is on the other.
+#[derive(Debug, Clone, Copy)]
+pub enum End<'a> {
+    /// The run's end: listens, and admits only a peer whose user and password are in
+    /// `dictionary` (one `user:password` line per share, zenoh's user/password
+    /// authentication: a challenge answered with an HMAC, the password never sent).
+    Listen {
+        /// The dictionary file.
+        dictionary: &'a std::path::Path,
+    },
+    /// A robots' host's end: connects, presenting `credential` (without one, the run's end
+    /// refuses the link).
+    Connect {
+        /// The user and password the run handed out.
+        credential: Option<&'a Credential>,
+    },
+}
+
 /// A zenoh session in peer mode that listens on or connects to `endpoint` only (no
-/// multicast discovery, so two runs on one network never find each other by accident).
-/// `lease` is how long a silent link lives: after that, zenoh closes it and the other
-/// side's liveliness tokens vanish (keep-alives go four times a lease).
-pub fn open_session(
-    endpoint: &str,
-    listen: bool,
-    lease: Duration,
-) -> Result<zenoh::Session, Error> {
+/// multicast discovery, so two runs on one network never find each other by accident),
+/// authenticated as `end` says. `lease` is how long a silent link lives: after that,
+/// zenoh closes it and the other side's liveliness tokens vanish (keep-alives go four
+/// times a lease).
+pub fn open_session(endpoint: &str, end: End, lease: Duration) -> Result<zenoh::Session, Error> {
     let mut config = zenoh::Config::default();
     let set = |config: &mut zenoh::Config, key: &str, value: &str| {
         config
             .insert_json5(key, value)
             .map_err(|e| -> Error { format!("zenoh setting {key}: {e}").into() })
     };
+    let text = |value: &str| serde_json::Value::from(value).to_string();
     set(&mut config, "mode", "\"peer\"")?;
     set(&mut config, "scouting/multicast/enabled", "false")?;
     set(
@@ -61,12 +77,28 @@ pub fn open_session(
         &lease.as_millis().max(100).to_string(),
     )?;
     set(&mut config, "transport/link/tx/keep_alive", "4")?;
-    let endpoints = format!("[{}]", serde_json::Value::from(endpoint));
-    if listen {
-        set(&mut config, "listen/endpoints", &endpoints)?;
-    } else {
-        set(&mut config, "connect/endpoints", &endpoints)?;
-        set(&mut config, "listen/endpoints", "[]")?;
+    let endpoints = format!("[{}]", text(endpoint));
+    match end {
+        End::Listen { dictionary } => {
+            set(&mut config, "listen/endpoints", &endpoints)?;
+            set(
+                &mut config,
+                "transport/auth/usrpwd/dictionary_file",
+                &text(&dictionary.to_string_lossy()),
+            )?;
+        }
+        End::Connect { credential } => {
+            set(&mut config, "connect/endpoints", &endpoints)?;
+            set(&mut config, "listen/endpoints", "[]")?;
+            if let Some(c) = credential {
+                set(&mut config, "transport/auth/usrpwd/user", &text(&c.user))?;
+                set(
+                    &mut config,
+                    "transport/auth/usrpwd/password",
+                    &text(&c.password),
+                )?;
+            }
+        }
     }
     zenoh::open(config)
         .wait()
@@ -102,20 +134,39 @@ pub fn run(
 ) -> Result<bool, Error> {
     let gateway = spec.gateway.as_ref().ok_or("the run spec has no gateway")?;
     match &gateway.side {
-        GatewaySide::Listen { endpoint } => run_side(spec, gateway, endpoint, stop, status),
+        GatewaySide::Listen {
+            endpoint,
+            dictionary,
+        } => run_side(spec, gateway, endpoint, dictionary, stop, status),
         GatewaySide::Connect {
             endpoint,
             link_run,
             host,
+            credential,
         } => {
+            let credential = Credential::read(credential)
+                .map_err(|e| format!("the credential file {}: {e}", credential.display()))?;
             let share = gateway
                 .hosts
                 .first()
                 .ok_or("a robots' host's gateway spec names no share")?;
             let shards = share.shards.first..share.shards.last + 1;
-            host_side(spec, endpoint, link_run, host, shards, stop, status)
+            let link = Link {
+                endpoint,
+                run: link_run,
+                credential: &credential,
+            };
+            host_side(spec, link, host, shards, stop, status)
         }
     }
+}
+
+/// The run a robots' host links to: where, which run, with what credential.
+#[derive(Debug, Clone, Copy)]
+struct Link<'a> {
+    endpoint: &'a str,
+    run: &'a str,
+    credential: &'a Credential,
 }
 
 /// The name of the robots' host whose liveliness token `key` is (`swarm/<run>/host/<name>`).
@@ -129,6 +180,7 @@ fn run_side(
     spec: &RunSpec,
     gateway: &GatewaySpec,
     endpoint: &str,
+    dictionary: &std::path::Path,
     stop: StopRequested,
     status: &mut dyn FnMut(Status),
 ) -> Result<bool, Error> {
@@ -137,7 +189,7 @@ fn run_side(
     let ticks = spec.ticks();
     let mut answers = Answers::new(gateway, limits, spec.scenario.model.cells());
     let remote = answers.remote.clone();
-    let session = open_session(endpoint, true, link_lease(spec))?;
+    let session = open_session(endpoint, End::Listen { dictionary }, link_lease(spec))?;
     let _alive = session
         .liveliness()
         .declare_token(keys::run_alive(&run))
@@ -529,20 +581,19 @@ impl Answers {
         if h.tick != self.answered[i] + 1 {
             return Err(BatchRejection::OutOfOrder);
         }
+        use swarm_wire::checks::Rejection;
         for m in batch.iter_mut() {
-            // The host's shards stand in for their late, lost and rejected robots.
-            let verdict = if m.stand_in != 0 {
-                if (1..=3).contains(&m.stand_in) {
-                    Ok(())
-                } else {
-                    Err(swarm_wire::checks::Rejection::ForgedStandIn)
-                }
-            } else {
-                swarm_wire::checks::check_content(m, self.cells)
+            // The host's shards stand in for their late, lost and rejected robots; what
+            // they rejected counts here, so that it reaches the run's report.
+            let verdict = match m.stand_in {
+                0 => swarm_wire::checks::check_content(m, self.cells),
+                1 | 2 => Ok(()),
+                3 => Err(m.rejection().unwrap_or(Rejection::ForgedStandIn)),
+                _ => Err(Rejection::ForgedStandIn),
             };
             if let Err(reason) = verdict {
                 *self.robot_rejected.entry((m.robot, reason)).or_default() += 1;
-                *m = EstimateMsg::rejected(m.robot, h.tick);
+                *m = EstimateMsg::rejected(m.robot, h.tick, reason);
             }
         }
         Ok(h)
@@ -595,18 +646,20 @@ impl Answers {
 /// The gateway on a robots' host.
 fn host_side(
     spec: &RunSpec,
-    endpoint: &str,
-    link_run: &str,
+    link: Link,
     name: &str,
     shards: std::ops::Range<u32>,
     stop: StopRequested,
     status: &mut dyn FnMut(Status),
 ) -> Result<bool, Error> {
     let local = spec.run.clone();
-    let run = link_run.to_string();
+    let run = link.run.to_string();
     let limits = spec.limits();
     let ticks = spec.ticks();
-    let session = open_session(endpoint, false, link_lease(spec))?;
+    let end = End::Connect {
+        credential: Some(link.credential),
+    };
+    let session = open_session(link.endpoint, end, link_lease(spec))?;
     let runs = session
         .liveliness()
         .declare_subscriber(keys::run_alive(&run))
@@ -781,6 +834,7 @@ mod tests {
             }],
             side: GatewaySide::Listen {
                 endpoint: "tcp/127.0.0.1:7447".into(),
+                dictionary: "credentials/dictionary".into(),
             },
         };
         Answers::new(&gateway, test_limits(), 10)
@@ -859,6 +913,38 @@ mod tests {
     }
 
     #[test]
+    fn what_a_hosts_shard_rejected_is_counted_per_robot_and_reason_on_the_runs_side() {
+        use swarm_wire::checks::Rejection;
+        let mut a = one_share();
+        a.helloed[0] = true;
+        let mut batch = Vec::new();
+        let mut estimates: Vec<EstimateMsg> = Vec::new();
+        let h = a
+            .check(0, &batch_bytes(1, 1, 0), 5, &mut estimates)
+            .unwrap();
+        // The host's shard rejected robot 15's answer and stood in for robot 16 as late.
+        estimates[0] = EstimateMsg::rejected(15, 1, Rejection::BadPosterior);
+        estimates[1] = EstimateMsg::late(16, 1);
+        // And a stand-in whose reason is no reason is the host's own forgery.
+        let mut unknown = EstimateMsg::rejected(17, 1, Rejection::Flood);
+        unknown.estimate = 999;
+        estimates[2] = unknown;
+        let mut bytes_out = Vec::new();
+        bytes::encode_batch(&h, &estimates, &mut bytes_out);
+        a.check(0, &bytes_out, 5, &mut batch).unwrap();
+        assert_eq!(batch[0].rejection(), Some(Rejection::BadPosterior));
+        assert!(batch[1].is_late());
+        let counted: Vec<_> = a.robot_rejected.iter().map(|(k, v)| (*k, *v)).collect();
+        assert_eq!(
+            counted,
+            [
+                ((15, Rejection::BadPosterior), 1),
+                ((17, Rejection::ForgedStandIn), 1)
+            ]
+        );
+    }
+
+    #[test]
     fn a_batchs_shard_comes_from_the_key_it_was_published_on() {
         assert_eq!(shard_of_key(&keys::estimates("abc", 7)), Some(7));
         assert_eq!(shard_of_key("swarm/abc/shard/x/estimates"), None);
@@ -873,10 +959,19 @@ mod tests {
 }
 
 /// Publishes `payloads` on `key`, in order, over a session of its own connected to
-/// `endpoint`, once the link is up: what a peer on the link can do with no part in the run
-/// (the tests of the run's gateway play such a peer).
-pub fn publish_raw(endpoint: &str, key: &str, payloads: &[Vec<u8>]) -> Result<(), Error> {
-    let session = open_session(endpoint, false, Duration::from_secs(10))?;
+/// `endpoint` (presenting `credential`, if any), once the link is up: what a peer on the
+/// link can do with no part in the run (the tests of the run's gateway play such a peer).
+pub fn publish_raw(
+    endpoint: &str,
+    credential: Option<&Credential>,
+    key: &str,
+    payloads: &[Vec<u8>],
+) -> Result<(), Error> {
+    let session = open_session(
+        endpoint,
+        End::Connect { credential },
+        Duration::from_secs(10),
+    )?;
     // A put before the link has exchanged its declarations reaches no one.
     std::thread::sleep(Duration::from_millis(500));
     for payload in payloads {
@@ -889,6 +984,49 @@ pub fn publish_raw(endpoint: &str, key: &str, payloads: &[Vec<u8>]) -> Result<()
     std::thread::sleep(Duration::from_millis(200));
     session.close().wait().map_err(zerr("closing"))?;
     Ok(())
+}
+
+/// What a peer on the link connected to `endpoint` (presenting `credential`, if any) hears
+/// of the run in `listening`: every sample on `swarm/**`, every liveliness token there and
+/// every reply to a plan query, counted (the tests of the run's gateway play such a peer).
+pub fn eavesdrop(
+    endpoint: &str,
+    credential: Option<&Credential>,
+    listening: Duration,
+) -> Result<u64, Error> {
+    let session = open_session(
+        endpoint,
+        End::Connect { credential },
+        Duration::from_secs(10),
+    )?;
+    let heard = Arc::new(std::sync::atomic::AtomicU64::new(0));
+    let h = heard.clone();
+    let _samples = session
+        .declare_subscriber("swarm/**")
+        .callback(move |_| {
+            h.fetch_add(1, Ordering::Relaxed);
+        })
+        .wait()
+        .map_err(zerr("subscribing"))?;
+    let until = Instant::now() + listening;
+    while Instant::now() < until {
+        let tokens = session
+            .liveliness()
+            .get("swarm/**")
+            .timeout(Duration::from_millis(500))
+            .wait()
+            .map_err(zerr("liveliness query"))?;
+        let replies = session
+            .get(keys::ANY_PLAN)
+            .payload(b"{}".to_vec())
+            .timeout(Duration::from_millis(500))
+            .wait()
+            .map_err(zerr("plan query"))?;
+        let answered = tokens.iter().count() + replies.iter().count();
+        heard.fetch_add(answered as u64, Ordering::Relaxed);
+    }
+    session.close().wait().map_err(zerr("closing"))?;
+    Ok(heard.load(Ordering::Relaxed))
 }
 
 /// Why `swarm host` could not get its part of a run.
@@ -904,11 +1042,15 @@ pub enum AttachError {
 /// until the run answers or `timeout` passes (what `swarm host` does first).
 pub fn fetch_spec(
     endpoint: &str,
+    credential: &Credential,
     claim: &HostClaim,
     timeout: Duration,
 ) -> Result<RunSpec, AttachError> {
     let unreachable = |e: String| AttachError::Unreachable(e);
-    let session = open_session(endpoint, false, Duration::from_secs(10))
+    let end = End::Connect {
+        credential: Some(credential),
+    };
+    let session = open_session(endpoint, end, Duration::from_secs(10))
         .map_err(|e| unreachable(e.to_string()))?;
     let asked = serde_json::to_vec(claim).map_err(|e| unreachable(e.to_string()))?;
     let deadline = Instant::now() + timeout;
@@ -940,7 +1082,9 @@ pub fn fetch_spec(
         std::thread::sleep(Duration::from_millis(200));
     }
     Err(unreachable(format!(
-        "no run answered on {endpoint} within {:.0} s (start it with `swarm run --listen {endpoint} --remote-robots ...`)",
+        "no run answered on {endpoint} within {:.0} s: is one listening there (`swarm run \
+         --listen {endpoint} --remote-robots ...`), and is --credential the file that run \
+         wrote for these robots? A run refuses a link whose credential is not its own",
         timeout.as_secs_f64()
     )))
 }

@@ -50,6 +50,19 @@ impl Rejection {
         Rejection::BadAction,
         Rejection::Flood,
     ];
+
+    /// Its number on the wire (in a rejected stand-in's `estimate`): its place in [`ALL`](Self::ALL).
+    pub fn code(self) -> u16 {
+        Self::ALL
+            .iter()
+            .position(|r| *r == self)
+            .expect("every reason is in ALL") as u16
+    }
+
+    /// The reason numbered `code`, if there is one.
+    pub fn from_code(code: u16) -> Option<Self> {
+        Self::ALL.get(usize::from(code)).copied()
+    }
 }
 
 impl std::fmt::Display for Rejection {

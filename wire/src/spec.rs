@@ -98,7 +98,8 @@ pub struct SandboxLimits {
     pub file_size_mib: u64,
     /// CPU seconds before the kernel ends it (`RLIMIT_CPU`); `None`: no limit.
     pub cpu_s: Option<u64>,
-    /// Directories hidden from it besides the run's own (`--sandbox-hide`).
+    /// Directories (and files) hidden from it besides the run's own (`--sandbox-hide`; a
+    /// robots' host's credential).
     pub hidden: Vec<PathBuf>,
 }
 
@@ -390,6 +391,9 @@ pub enum GatewaySide {
     Listen {
         /// zenoh endpoint, e.g. `tcp/0.0.0.0:7447`.
         endpoint: String,
+        /// The credentials a robots' host must present (zenoh's user/password
+        /// authentication), one `user:password` line per share: see [`credential_user`].
+        dictionary: std::path::PathBuf,
     },
     /// A robots' host, connected to the run's `endpoint`.
     Connect {
@@ -399,7 +403,60 @@ pub enum GatewaySide {
         link_run: String,
         /// This host's name in the run's report.
         host: String,
+        /// The file holding the `user:password` the run handed out for this host's share
+        /// (`swarm host --credential`).
+        credential: std::path::PathBuf,
     },
+}
+
+/// The user name of share `share`'s credential on the zenoh link (`host-<share>`).
+pub fn credential_user(share: usize) -> String {
+    format!("host-{share}")
+}
+
+/// A user name and password of zenoh's user/password authentication, as the run writes it
+/// (`user:password` on one line).
+#[derive(Clone, PartialEq, Eq)]
+pub struct Credential {
+    /// The user name.
+    pub user: String,
+    /// The password.
+    pub password: String,
+}
+
+impl std::fmt::Debug for Credential {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Credential {{ user: {:?}, password: *** }}", self.user)
+    }
+}
+
+impl Credential {
+    /// Reads `user:password` from `text` (surrounding white space ignored).
+    pub fn parse(text: &str) -> Result<Self, String> {
+        let line = text.trim();
+        let (user, password) = line
+            .split_once(':')
+            .ok_or("expected one line `user:password`")?;
+        let (user, password) = (user.trim(), password.trim());
+        if user.is_empty() || password.is_empty() || password.contains(char::is_whitespace) {
+            return Err("expected one line `user:password`, neither empty".into());
+        }
+        Ok(Self {
+            user: user.into(),
+            password: password.into(),
+        })
+    }
+
+    /// Reads the credential file at `path`.
+    pub fn read(path: &std::path::Path) -> Result<Self, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| e.to_string())?;
+        Self::parse(&text)
+    }
+
+    /// The line the file holds.
+    pub fn line(&self) -> String {
+        format!("{}:{}\n", self.user, self.password)
+    }
 }
 
 /// Indices `first..=last`, written `A..B` with both ends included: robots, shards, seeds.
@@ -628,7 +685,22 @@ mod tests {
             ],
             side: GatewaySide::Listen {
                 endpoint: "tcp/127.0.0.1:7447".into(),
+                dictionary: "credentials/dictionary".into(),
             },
+        }
+    }
+
+    #[test]
+    fn a_credential_is_one_user_password_line_and_its_debug_form_hides_the_password() {
+        let c = Credential::parse("host-1:0123abcd\n").unwrap();
+        assert_eq!(
+            (c.user.as_str(), c.password.as_str()),
+            ("host-1", "0123abcd")
+        );
+        assert_eq!(Credential::parse(&c.line()).unwrap(), c);
+        assert!(!format!("{c:?}").contains("0123abcd"));
+        for bad in ["", "host-1", "host-1:", ":pw", "host-1:a b"] {
+            assert!(Credential::parse(bad).is_err(), "{bad:?} accepted");
         }
     }
 

@@ -596,6 +596,7 @@ fn zenoh_run(
     let mut hosts = Vec::new();
     for (k, range) in ranges.iter().enumerate() {
         let name = format!("bench{k}");
+        let credential = wait_for_credential(out, k)?;
         let args = [
             "host",
             "--quiet",
@@ -603,6 +604,8 @@ fn zenoh_run(
             &endpoint,
             "--robots",
             range,
+            "--credential",
+            &credential,
             "--name",
             &name,
         ];
@@ -635,6 +638,19 @@ fn zenoh_run(
         }
     }
     run_outputs(out)
+}
+
+/// The credential file the run in `out` writes for share `share`, once written.
+fn wait_for_credential(out: &Path, share: usize) -> Result<String, String> {
+    let file = crate::run::credentials::share_file(out, share);
+    let started = std::time::Instant::now();
+    while !std::fs::read_to_string(&file).is_ok_and(|t| t.ends_with('\n')) {
+        if started.elapsed() > std::time::Duration::from_secs(60) {
+            return Err(format!("the run never wrote {}", file.display()));
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    Ok(file.display().to_string())
 }
 
 fn from_report(
