@@ -46,8 +46,18 @@ fn exact(dir: &Path) -> f64 {
 fn a_swarm_of_python_robots_estimates_what_the_built_in_forward_filter_estimates() {
     let tmp = tempfile::tempdir().unwrap();
     let cmd = robot_cmd("");
-    for seed in ["1", "2", "3"] {
-        for window in ["1", "16"] {
+    // Every window from lockstep to 16 that makes a sample hold a different number of
+    // observations (a binding that counts bytes read past 1 of them, not at 16 alone).
+    for (seed, window) in [
+        ("1", "1"),
+        ("2", "2"),
+        ("3", "3"),
+        ("1", "4"),
+        ("2", "5"),
+        ("3", "8"),
+        ("1", "16"),
+    ] {
+        {
             let built_in = out_dir(&tmp, &format!("rust-{seed}-{window}"));
             let python = out_dir(&tmp, &format!("python-{seed}-{window}"));
             let common = [

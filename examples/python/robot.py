@@ -26,6 +26,17 @@ MAX_CELLS = 32
 MAX_PER_SAMPLE = 64
 
 
+def observations_in(payload):
+    """How many observations a received slice holds. iceoryx2 0.10.0's Python binding
+    reports a slice's length in bytes, not elements (`docs/robot-protocol.md`, "Python"):
+    reading `number_of_elements` entries reads past what the shard sent, into stale
+    observations of earlier samples."""
+    size = ctypes.sizeof(Observation)
+    if payload.number_of_elements % size:
+        raise RuntimeError(f"a collision sample of {payload.number_of_elements} bytes is no whole number of observations")
+    return payload.number_of_elements // size
+
+
 class Observation(ctypes.Structure):
     """swarm::v4::Observation: the robot's own bit of one tick."""
 
@@ -301,7 +312,7 @@ def main() -> int:
             seen.append((newest + 1, carried[0][0], 0))
         while (sample := collision.receive()) is not None:
             obs = sample.payload()
-            seen += [(o.tick, o.collided, o.published_ns) for o in (obs[k] for k in range(obs.number_of_elements))]
+            seen += [(o.tick, o.collided, o.published_ns) for o in (obs[k] for k in range(observations_in(obs)))]
             del obs
             sample.delete()  # hand the sample back to the shard now, not when collected
         if seen:
