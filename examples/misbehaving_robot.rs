@@ -2,7 +2,8 @@
 //! it runs the forward filter, and on every third tick misbehaves in the way `MISBEHAVE`
 //! names. Kinds that replace the tick's answer: `estimate-out-of-range`, `nan-posterior`,
 //! `negative-posterior`, `unnormalised-posterior`, `wrong-cell-count`, `bad-entropy`,
-//! `forged-stand-in`. Kinds that come on top of a correct answer: `wrong-robot`,
+//! `forged-stand-in`, `wrong-robot-instead` (another robot's index in place of its own).
+//! Kinds that come on top of a correct answer: `wrong-robot`,
 //! `never-sent-tick`, `duplicate`, `flood` (the answer sent 1,000 times: the service's
 //! buffer takes a few). `silent` says hello and never answers. `chatty` answers every
 //! tick correctly and writes a line about it to stderr.
@@ -70,7 +71,9 @@ fn main() -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
                     "wrong-cell-count" => bad.cells += 1,
                     "bad-entropy" => bad.entropy = f64::NAN,
                     "forged-stand-in" => bad.stand_in = 1,
-                    "wrong-robot" => bad.robot = (robot + 1) % ctx.known.robots,
+                    "wrong-robot" | "wrong-robot-instead" => {
+                        bad.robot = (robot + 1) % ctx.known.robots
+                    }
                     "never-sent-tick" => bad.tick += 1_000_000,
                     "duplicate" | "flood" => {}
                     other => return Err(format!("MISBEHAVE={other:?}: no such kind").into()),

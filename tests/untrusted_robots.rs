@@ -39,6 +39,9 @@ fn each_kind_of_bad_estimate_is_rejected_counted_and_leaves_the_other_robots_alo
         ("wrong-cell-count", "wrong-cell-count", true),
         ("bad-entropy", "bad-entropy", true),
         ("forged-stand-in", "forged-stand-in", true),
+        // On its own service under another's index: it answers its tick, rejected, so
+        // the shard does not wait the deadline out for it (`late` stays 0 below).
+        ("wrong-robot-instead", "wrong-robot", true),
         ("wrong-robot", "wrong-robot", false),
         ("never-sent-tick", "never-sent-tick", false),
         ("duplicate", "duplicate", false),

@@ -331,19 +331,24 @@ fn run(
                 if dead[local] {
                     continue;
                 }
-                // Who it is from and which tick: what fails here answers no tick.
-                let sent = check_sender(m, robot).and_then(|()| {
-                    if m.tick > newest_sent {
-                        Err(Rejection::NeverSentTick)
-                    } else if m.tick <= answered[local] {
-                        Err(Rejection::Duplicate)
-                    } else {
-                        Ok(())
+                // Which tick: what fails here answers no tick.
+                let open = if m.tick > newest_sent {
+                    Err(Rejection::NeverSentTick)
+                } else if m.tick <= answered[local] {
+                    Err(Rejection::Duplicate)
+                } else {
+                    Ok(())
+                };
+                // Who it is from: a message on robot i's own service that names another
+                // robot still answers i's open tick, with a stand-in, so that the tick is
+                // not waited for until the deadline.
+                let sender = check_sender(m, robot);
+                match (sender, open) {
+                    (Err(reason), Err(_)) | (Ok(()), Err(reason)) => {
+                        tally.add(robot, reason, 1, m.tick, args.shard);
+                        continue;
                     }
-                });
-                if let Err(reason) = sent {
-                    tally.add(robot, reason, 1, m.tick, args.shard);
-                    continue;
+                    _ => {}
                 }
                 answered[local] = m.tick;
                 if known_pid[local] == Some(m.pid) {
@@ -355,7 +360,7 @@ fn run(
                     .and_then(|i| pending.get_mut(i as usize))
                     .filter(|slot| slot.estimates[local].is_none());
                 // A tick answered badly is answered, by a stand-in the monitor does not score.
-                let mut answer = match check_content(m, cells) {
+                let mut answer = match sender.and_then(|()| check_content(m, cells)) {
                     Ok(()) => *m,
                     Err(reason) => {
                         tally.add(robot, reason, 1, m.tick, args.shard);
