@@ -5,7 +5,8 @@
 //! `forged-stand-in`, `wrong-robot-instead` (another robot's index in place of its own).
 //! Kinds that come on top of a correct answer: `wrong-robot`,
 //! `never-sent-tick`, `duplicate`, `flood` (the answer sent 1,000 times: the service's
-//! buffer takes a few). `silent` says hello and never answers. `chatty` answers every
+//! buffer takes a few). `silent` says hello and never answers; `exit-after-hello` says
+//! hello and exits 0. `chatty` answers every
 //! tick correctly and writes a line about it to stderr.
 
 use std::time::Duration;
@@ -26,6 +27,12 @@ fn main() -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
         std::thread::sleep(Duration::from_millis(10));
     }
     ports.wake_shard()?;
+    if kind == "exit-after-hello" {
+        if let Ok(ms) = std::env::var("MISBEHAVE_AFTER_MS") {
+            std::thread::sleep(Duration::from_millis(ms.parse()?));
+        }
+        return Ok(());
+    }
     let (mut observations, mut out) = (Vec::new(), Vec::new());
     while filter.last_tick() < ctx.known.ticks {
         ports.wait(Duration::from_millis(100))?;

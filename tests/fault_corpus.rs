@@ -892,3 +892,34 @@ fn a_stopped_launcher_does_not_stall_its_run() {
     assert_eq!(report(&out)["complete"], true);
     assert!(shm_files_of(&run).is_empty());
 }
+
+#[test]
+fn ctrl_c_of_an_in_process_run_leaves_a_partial_report_naming_the_signal() {
+    let tmp = tempfile::tempdir().unwrap();
+    for (signal, name) in [(libc::SIGINT, "int"), (libc::SIGTERM, "term")] {
+        let out = out_dir(&tmp, name);
+        let launcher = launch(
+            &["run", "--in-process", "--ticks", "2000000", "--no-trace"],
+            &out,
+        );
+        wait_for(&out.join("spec.json"));
+        std::thread::sleep(Duration::from_millis(500));
+        // SAFETY: signalling a child process of the test.
+        unsafe { libc::kill(launcher.id() as i32, signal) };
+        let (code, stderr) = finish(launcher, Duration::from_secs(60), "swarm run --in-process");
+        assert_eq!(code, Some(128 + signal), "{stderr}");
+        let r = report(&out);
+        assert_eq!(r["complete"], false, "{r}");
+        let failure = r["failure"].as_str().unwrap();
+        assert!(
+            failure.contains(&format!("interrupted by signal {signal}")),
+            "{failure}"
+        );
+        let done = r["ticks_completed"].as_u64().unwrap();
+        assert!(done > 0 && done < 2_000_000, "{done} ticks");
+        assert!(
+            failure.contains(&format!("after tick {done} of 2000000")),
+            "{failure}"
+        );
+    }
+}

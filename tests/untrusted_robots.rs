@@ -117,3 +117,36 @@ fn a_flooding_or_silent_robot_holds_up_no_one_beyond_its_deadline() {
         }
     }
 }
+
+#[test]
+fn a_robot_program_that_exits_0_after_its_hello_is_lost_from_its_first_unanswered_tick() {
+    let tmp = tempfile::tempdir().unwrap();
+    // At once, and once the run is ticking (it waits for robot 7's first answer).
+    for after_ms in ["0", "300"] {
+        let out = out_dir(&tmp, &format!("exit-{after_ms}"));
+        let result = swarm()
+            .env("MISBEHAVE", "exit-after-hello")
+            .env("MISBEHAVE_AFTER_MS", after_ms)
+            .args(["run", "--quiet", "--out"])
+            .arg(&out)
+            .arg("--robot-cmd")
+            .arg(format!("7={}", example("misbehaving_robot").display()))
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&result.stderr);
+        assert!(result.status.success(), "{after_ms} ms: {stderr}");
+        let r = report(&out);
+        assert_eq!(
+            (r["lost"].as_u64(), r["late"].as_u64()),
+            (Some(300), Some(0)),
+            "{after_ms} ms: {r}"
+        );
+        assert_eq!(
+            r["missing_robots"],
+            serde_json::json!([{"robot": 7, "first_missing_tick": 1}]),
+            "{after_ms} ms"
+        );
+        assert!(stderr.contains("robot 7 is gone from tick 1"), "{stderr}");
+        assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
+    }
+}

@@ -320,7 +320,7 @@ fn compare(plan: &Plan, args: &CompareArgs) -> Result<Comparison, String> {
         seeds
             .iter()
             .map(|&seed| {
-                let (report, _) = simulate::<std::io::Sink>(&scenario, seed, None)?;
+                let (report, _) = simulate::<std::io::Sink>(&scenario, seed, None, &|| false)?;
                 bar.inc(1);
                 Ok(report)
             })
@@ -487,7 +487,7 @@ impl MultiProcessRun<'_> {
                 stderr.lines().last().unwrap_or("failed")
             ));
         }
-        let (_, agg) = simulate(scenario, seed, Some(Vec::new()))?;
+        let (_, agg) = simulate(scenario, seed, Some(Vec::new()), &|| false)?;
         let expected = agg
             .into_trace()
             .map_err(|e| e.to_string())?

@@ -110,8 +110,8 @@ fn compare(args: &CompareArgs, seeds: &[u64], out: &Path) -> Result<ControlCompa
             None => curves.push((label.to_string(), values.to_vec())),
         };
     for &seed in seeds {
-        let (with_controlled, _) = simulate::<std::io::Sink>(&controlled, seed, None)?;
-        let (with_open_loop, _) = simulate::<std::io::Sink>(&open_loop, seed, None)?;
+        let (with_controlled, _) = simulate::<std::io::Sink>(&controlled, seed, None, &|| false)?;
+        let (with_open_loop, _) = simulate::<std::io::Sink>(&open_loop, seed, None, &|| false)?;
         fn pick(r: &Report, c: Controller) -> Result<&HomeStats, String> {
             second_half(r, c).ok_or_else(|| "a run without control".to_string())
         }

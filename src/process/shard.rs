@@ -160,39 +160,13 @@ fn run(
     let mut watch = Watch::new(spec);
     let control = control_lines();
     while next_tick <= last_tick {
-        // The launcher names robots whose process died: stop sending to them and stand in
-        // for their estimates, so the run goes on and the monitor counts them as lost.
-        while let Ok(message) = control.try_recv() {
-            let Control::RobotDead { robot, pid } = message;
-            if !robots.contains(&robot) {
-                continue;
-            }
-            let local = (robot - first) as usize;
-            ports.accept_samples_from(robot)?;
-            // A restarted process may have said hello before this notice arrived: then the
-            // robot stays alive; only the ticks the dead process left open are stood in for.
-            let replaced = known_pid[local].is_some_and(|known| known != pid);
-            if !dead[local] {
-                dead[local] = !replaced;
-                if dead[local] {
-                    late[local] = None;
-                }
-                if gone.give() {
-                    tracing::warn!(
-                        "shard {}: robot {robot} is gone from tick {next_tick} on",
-                        args.shard
-                    );
-                }
-                if hello[local].is_none() {
-                    hello[local] = Some(EstimateMsg::missing(robot, HELLO_TICK));
-                    hellos += 1;
-                }
-                for p in pending.iter_mut() {
-                    if p.estimates[local].is_none() {
-                        p.estimates[local] = Some(EstimateMsg::missing(robot, p.tick));
-                        p.received += 1;
-                    }
-                }
+        // The launcher names robots whose process ended; what they sent before they ended
+        // is read first (below, from every robot), then they are stood in for.
+        let ended: Vec<Control> = control.try_iter().collect();
+        for Control::RobotDead { robot, .. } in &ended {
+            if robots.contains(robot) {
+                // Before a restarted process can answer (it may answer with samples).
+                ports.accept_samples_from(*robot)?;
             }
         }
         if stop.is_set() {
@@ -201,7 +175,7 @@ fn run(
         ports.wait(POLL, &mut woke)?;
         // A timeout names no one: then look at every input (a safety net, never a path
         // the data depends on).
-        let everything = woke.timed_out;
+        let everything = woke.timed_out || !ended.is_empty();
 
         // Every tick the world sent since the last look, tick-major: all of them go to
         // each robot in one sample (up to the sample size), so a robot is woken once per
@@ -395,6 +369,41 @@ fn run(
                 args.shard,
                 next_tick + pending.len() as u32 - 1
             );
+        }
+        // Robots whose process ended: stop sending to them and stand in for their estimates,
+        // so the run goes on and the monitor counts them as lost. One that had answered
+        // every tick (it left without waiting for the end) is no news.
+        for message in ended {
+            let Control::RobotDead { robot, pid } = message;
+            if !robots.contains(&robot) {
+                continue;
+            }
+            let local = (robot - first) as usize;
+            // A restarted process may have said hello before this notice arrived: then the
+            // robot stays alive; only the ticks the dead process left open are stood in for.
+            let replaced = known_pid[local].is_some_and(|known| known != pid);
+            if !dead[local] {
+                dead[local] = !replaced;
+                if dead[local] {
+                    late[local] = None;
+                }
+                if answered[local] < last_tick && gone.give() {
+                    tracing::warn!(
+                        "shard {}: robot {robot} is gone from tick {next_tick} on",
+                        args.shard
+                    );
+                }
+                if hello[local].is_none() {
+                    hello[local] = Some(EstimateMsg::missing(robot, HELLO_TICK));
+                    hellos += 1;
+                }
+                for p in pending.iter_mut() {
+                    if p.estimates[local].is_none() {
+                        p.estimates[local] = Some(EstimateMsg::missing(robot, p.tick));
+                        p.received += 1;
+                    }
+                }
+            }
         }
         if !hello_sent && hellos == size {
             ports.connect_robots()?;

@@ -14,16 +14,24 @@ use swarm_world::control::Actuation;
 
 use crate::output;
 use crate::run::plan::Plan;
-use crate::signals::monotonic_ns;
+use crate::signals::{StopFlag, monotonic_ns};
 
 /// `swarm run --in-process`: the planned run in this process; prints the summary unless
-/// `quiet`.
+/// `quiet`. Ctrl-C (SIGINT, SIGTERM, SIGHUP) ends it after the tick at hand, with a partial
+/// report as a multi-process run leaves.
 pub fn run(plan: &Plan, quiet: bool) -> ExitCode {
-    match run_inner(plan, plan.spec.trace) {
-        Ok(()) => {
-            output::print_summary(&plan.out, quiet);
-            ExitCode::SUCCESS
-        }
+    let stop = StopFlag::install();
+    match run_inner(plan, plan.spec.trace, &stop) {
+        Ok(()) => match stop.signal() {
+            Some(sig) => {
+                tracing::warn!("interrupted by signal {sig}; the report is partial");
+                crate::exit::interrupted_by(sig)
+            }
+            None => {
+                output::print_summary(&plan.out, quiet);
+                ExitCode::SUCCESS
+            }
+        },
         Err(e) => {
             tracing::error!("{e}");
             ExitCode::FAILURE
@@ -31,7 +39,7 @@ pub fn run(plan: &Plan, quiet: bool) -> ExitCode {
     }
 }
 
-fn run_inner(plan: &Plan, keep_trace: bool) -> Result<(), String> {
+fn run_inner(plan: &Plan, keep_trace: bool, stop: &StopFlag) -> Result<(), String> {
     // What ran, as for a multi-process run: `swarm view` reads the scenario from it.
     let spec_path = plan.out.join(swarm_wire::spec::SPEC_FILE);
     output::write_atomic(&spec_path, plan.spec.to_json().as_bytes())
@@ -43,16 +51,23 @@ fn run_inner(plan: &Plan, keep_trace: bool) -> Result<(), String> {
     } else {
         None
     };
-    let (report, agg) = simulate(&plan.spec.scenario, plan.spec.seed, trace)?;
+    let (mut report, agg) = simulate(&plan.spec.scenario, plan.spec.seed, trace, &|| {
+        stop.is_set()
+    })?;
+    if let (Some(sig), Some(failure)) = (stop.signal(), report.failure.as_mut()) {
+        *failure = format!("{failure}: interrupted by signal {sig}");
+    }
     agg.finish(&plan.out, &report)
 }
 
-/// Runs `scenario` with `seed` to the end in this process and returns its report and the
-/// aggregator (whose trace, if any, went to `trace`).
+/// Runs `scenario` with `seed` in this process to the end, or until `stop` says so after a
+/// tick (then the report is partial: `complete` false, the failure named), and returns
+/// its report and the aggregator (whose trace, if any, went to `trace`).
 pub fn simulate<W: Write>(
     scenario: &Scenario,
     seed: u64,
     trace: Option<W>,
+    stop: &dyn Fn() -> bool,
 ) -> Result<(Report, Aggregator<W>), String> {
     let model = &scenario.model;
     let io = |e: std::io::Error| format!("writing trace: {e}");
@@ -66,7 +81,12 @@ pub fn simulate<W: Write>(
     let mut cells = vec![0u16; model.robots];
 
     let start = Instant::now();
+    let mut stopped_after = None;
     for tick in 1..=scenario.ticks {
+        if stop() {
+            stopped_after = Some(tick - 1);
+            break;
+        }
         let state = world.step_acting(actuation.actions_for(tick, &cells));
         cells.copy_from_slice(state.cells);
         let tick = state.tick;
@@ -96,8 +116,15 @@ pub fn simulate<W: Write>(
         }
     }
     let info = RunInfo::in_process(scenario, seed, start.elapsed().as_secs_f64());
+    if stopped_after.is_some() {
+        agg.flush(agg.completed_tick()).map_err(io)?;
+    }
     let mut report = agg.report(&info, model, scenario.ticks);
     report.robot_processes = 0;
+    if let Some(tick) = stopped_after {
+        report.complete = false;
+        report.failure = Some(format!("stopped after tick {tick} of {}", scenario.ticks));
+    }
     if let Some(control) = report.control.as_mut() {
         control.references = crate::run::references::of(scenario, seed);
     }

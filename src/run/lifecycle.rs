@@ -302,8 +302,7 @@ impl Lifecycle {
             return actions;
         }
         match event {
-            // A robot that ends before it said hello never will: it counts as dead. (After
-            // that, a robot exits 0 once it has answered the last tick.)
+            // A robot that ends before the run starts will not answer: it counts as dead.
             Event::Exited {
                 success: true,
                 role: Role::Robot(robot),
@@ -311,9 +310,17 @@ impl Lifecycle {
                 ..
             } if self.phase == Phase::Connecting => {
                 actions.push(Action::ReportDeadRobot { robot, pid });
-                let how = format!("robot {robot} ended before it said hello");
+                let how = format!("robot {robot} ended (exit 0) before the run started");
                 self.robot_gone(robot, how, &mut actions);
             }
+            // Later, a robot exits 0 once it has answered the last tick, or too early: its
+            // shard knows which (and stands in for the ticks it left, counted lost).
+            Event::Exited {
+                success: true,
+                role: Role::Robot(robot),
+                pid,
+                ..
+            } if !self.lead_done() => actions.push(Action::ReportDeadRobot { robot, pid }),
             Event::Exited { success: true, .. } => {}
             // After the lead is done (every tick in, the report written) no process's end
             // matters: shards and robots stay only to leave after the last tick.
@@ -505,21 +512,24 @@ mod tests {
     }
 
     #[test]
-    fn a_robot_that_ends_before_its_hello_is_dead_but_one_that_ends_after_the_start_is_done() {
+    fn a_robot_that_ends_with_code_0_before_the_run_starts_is_dead_and_said_so() {
         let mut l = life(false);
-        let exited = |robot| Event::Exited {
-            role: Role::Robot(robot),
-            pid: 9,
-            success: true,
-            how: "exited with code 0".into(),
-        };
-        let actions = l.on(exited(3), secs(1));
-        assert_eq!(actions[0], Action::ReportDeadRobot { robot: 3, pid: 9 });
-        l.on(
-            Event::Status(Role::Monitor, Status::Connected { robots: 3 }),
-            secs(2),
+        let actions = l.on(
+            Event::Exited {
+                role: Role::Robot(3),
+                pid: 9,
+                success: true,
+                how: "exited with code 0".into(),
+            },
+            secs(1),
         );
-        assert!(l.on(exited(4), secs(3)).is_empty());
+        assert_eq!(actions[0], Action::ReportDeadRobot { robot: 3, pid: 9 });
+        assert!(
+            actions
+                .iter()
+                .any(|a| matches!(a, Action::Warn(w) if w.contains("before the run started"))),
+            "{actions:?}"
+        );
         assert_eq!(l.outcome(), None);
     }
 
@@ -550,6 +560,28 @@ mod tests {
         assert_eq!((dead, warned), (45, 10));
         assert_eq!(l.unnamed_robot_warnings(), 35);
         assert!(l.outcome().is_none(), "dead robots do not end the run");
+    }
+
+    #[test]
+    fn a_robot_ending_with_code_0_while_the_run_ticks_is_named_to_its_shard_without_a_warning() {
+        let mut l = life(false).with_every_robot_here(3);
+        l.on(
+            Event::Status(Role::Monitor, Status::Connected { robots: 3 }),
+            secs(1),
+        );
+        let exit_0 = |robot| Event::Exited {
+            role: Role::Robot(robot),
+            pid: 40 + robot as i32,
+            success: true,
+            how: "exited with code 0".into(),
+        };
+        // Its shard knows whether it left ticks unanswered (then they count as lost).
+        let actions = l.on(exit_0(1), secs(2));
+        assert_eq!(actions, [Action::ReportDeadRobot { robot: 1, pid: 41 }]);
+        // Once the monitor is done, robots leave as they should: no news.
+        l.on(Event::Status(Role::Monitor, Status::Done), secs(3));
+        assert!(l.on(exit_0(2), secs(3)).is_empty());
+        assert_eq!(l.outcome(), None);
     }
 
     #[test]
