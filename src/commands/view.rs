@@ -19,11 +19,37 @@ pub fn run(args: ViewArgs) -> ExitCode {
         Ok(s) => s,
         Err(e) => return bad_input(format!("{}: not a run directory: {e}", dir.display())),
     };
-    let Some(ReportFile::Monitor(report)) = ReportFile::read(dir) else {
+    // The spec's own size must be one a run could have had: the replay is as big.
+    if let Err(e) = crate::run::machine::check_run_size(spec.robots(), spec.ticks()) {
         return bad_input(format!(
-            "{}: no report.json of a monitor (the run never finished a tick)",
-            dir.display()
+            "{}: {e}",
+            dir.join(swarm_wire::spec::SPEC_FILE).display()
         ));
+    }
+    let report_path = dir.join(crate::output::REPORT);
+    let report = match ReportFile::read(dir) {
+        Some(ReportFile::Monitor(report)) => report,
+        Some(ReportFile::Launcher(_)) => {
+            return bad_input(format!(
+                "{}: written by the launcher, not the monitor (the run never finished a tick)",
+                report_path.display()
+            ));
+        }
+        None if report_path.exists() => {
+            let why = std::fs::read_to_string(&report_path)
+                .map_err(|e| e.to_string())
+                .and_then(|t| {
+                    serde_json::from_str::<serde_json::Value>(&t).map_err(|e| e.to_string())
+                })
+                .map_or_else(|e| e, |_| "JSON, but not a report of this swarm".into());
+            return bad_input(format!("{}: corrupt: {why}", report_path.display()));
+        }
+        None => {
+            return bad_input(format!(
+                "{}: no report.json (the run never finished a tick)",
+                dir.display()
+            ));
+        }
     };
     if !dir.join(crate::output::TRACE).is_file() {
         return bad_input(format!(

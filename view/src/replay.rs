@@ -52,7 +52,8 @@ pub fn read_positions(path: &Path) -> Result<Vec<PositionsRecord>, String> {
         };
         let (tick, robots) = (u32::from_le_bytes(t), u32::from_le_bytes(n) as usize);
         at += 8;
-        let mut positions = Vec::with_capacity(robots);
+        // No more than the bytes left can hold, whatever the record claims.
+        let mut positions = Vec::with_capacity(robots.min((bytes.len() - at) / 8));
         for _ in 0..robots {
             let (Some(x), Some(y)) = (word(at), word(at + 4)) else {
                 return Err(format!(
@@ -66,6 +67,36 @@ pub fn read_positions(path: &Path) -> Result<Vec<PositionsRecord>, String> {
         out.push((tick, positions));
     }
     Ok(out)
+}
+
+/// [`read_positions`] of a file that must fit the run: no bigger than its ticks of its
+/// robots can fill, each record of a tick of the run and of every robot.
+fn read_checked_positions(path: &Path, bounds: Bounds) -> Result<Vec<PositionsRecord>, String> {
+    let limit = u64::from(bounds.ticks) * (8 + 8 * bounds.robots as u64);
+    let size = std::fs::metadata(path)
+        .map_err(|e| format!("{}: {e}", path.display()))?
+        .len();
+    if size > limit {
+        return Err(format!(
+            "{}: {size} bytes, more than {} ticks of {} robots fill ({limit})",
+            path.display(),
+            bounds.ticks,
+            bounds.robots
+        ));
+    }
+    let records = read_positions(path)?;
+    for (k, (tick, positions)) in records.iter().enumerate() {
+        if *tick == 0 || *tick > bounds.ticks || positions.len() != bounds.robots {
+            return Err(format!(
+                "{}: record {k} is of tick {tick} with {} robots; the run has ticks 1..={} and {} robots",
+                path.display(),
+                positions.len(),
+                bounds.ticks,
+                bounds.robots
+            ));
+        }
+    }
+    Ok(records)
 }
 
 /// Appends one record to `out` in the layout [`read_positions`] reads.
@@ -82,22 +113,51 @@ fn non_empty(s: &str) -> Option<&str> {
     (!s.is_empty()).then_some(s)
 }
 
-fn parse_trace(path: &Path) -> Result<Vec<Row>, String> {
+/// The longest row a trace can hold: tick, robot, truth, estimate, bit and an entropy
+/// written in full (`f64`'s longest shortest form), with the commas.
+const LONGEST_ROW: u64 = 10 + 1 + 10 + 1 + 5 + 1 + 5 + 1 + 1 + 1 + 24 + 1;
+
+/// What a run of the spec's size can have written, which a trace is checked against: it
+/// is a file anyone could have written, and a crafted one must not take the machine.
+#[derive(Debug, Clone, Copy)]
+struct Bounds {
+    ticks: u32,
+    robots: usize,
+    cells: usize,
+}
+
+fn parse_trace(path: &Path, bounds: Bounds) -> Result<Vec<Row>, String> {
+    let limit = 64 + u64::from(bounds.ticks) * bounds.robots as u64 * LONGEST_ROW;
+    let size = std::fs::metadata(path)
+        .map_err(|e| format!("{}: {e}", path.display()))?
+        .len();
+    if size > limit {
+        return Err(format!(
+            "{}: {size} bytes, more than a run of {} ticks and {} robots can write ({limit}): \
+             not this run's trace",
+            path.display(),
+            bounds.ticks,
+            bounds.robots
+        ));
+    }
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut rows = Vec::new();
+    let most_entropy = (bounds.cells as f64).ln() + 1e-6;
+    let mut rows: Vec<Row> = Vec::new();
+    let mut in_tick = 0usize;
     for (n, line) in text.lines().enumerate().skip(1) {
         let f: Vec<&str> = line.split(',').collect();
-        let bad = || {
+        let at = || format!("{}: line {}", path.display(), n + 1);
+        let bad = || format!("{}: not a trace row: {line:?}", at());
+        let out_of = |field: &str, value: String, range: String| {
             format!(
-                "{}: line {}: not a trace row: {line:?}",
-                path.display(),
-                n + 1
+                "{}: {field} {value} is not in {range} (the run's spec.json)",
+                at()
             )
         };
         if f.len() != 6 {
             return Err(bad());
         }
-        rows.push(Row {
+        let row = Row {
             tick: f[0].parse().map_err(|_| bad())?,
             robot: f[1].parse().map_err(|_| bad())?,
             truth: f[2].parse().map_err(|_| bad())?,
@@ -105,12 +165,59 @@ fn parse_trace(path: &Path) -> Result<Vec<Row>, String> {
                 .map(str::parse)
                 .transpose()
                 .map_err(|_| bad())?,
-            collided: f[4] == "1",
+            collided: match f[4] {
+                "0" => false,
+                "1" => true,
+                _ => return Err(bad()),
+            },
             entropy: non_empty(f[5])
                 .map(str::parse)
                 .transpose()
                 .map_err(|_| bad())?,
-        });
+        };
+        if row.tick == 0 || row.tick > bounds.ticks {
+            let ticks = format!("1..={}", bounds.ticks);
+            return Err(out_of("tick", row.tick.to_string(), ticks));
+        }
+        if row.robot >= bounds.robots {
+            let robots = format!("0..{}", bounds.robots);
+            return Err(out_of("robot", row.robot.to_string(), robots));
+        }
+        let cells = format!("0..{}", bounds.cells);
+        if usize::from(row.truth) >= bounds.cells {
+            return Err(out_of("true cell", row.truth.to_string(), cells));
+        }
+        if let Some(e) = row.estimate.filter(|&e| usize::from(e) >= bounds.cells) {
+            return Err(out_of("estimate", e.to_string(), cells));
+        }
+        if let Some(h) = row.entropy.filter(|h| !(0.0..=most_entropy).contains(h)) {
+            return Err(out_of(
+                "entropy",
+                h.to_string(),
+                format!("0..=ln {}", bounds.cells),
+            ));
+        }
+        match rows.last() {
+            Some(last) if row.tick < last.tick => {
+                return Err(format!(
+                    "{}: tick {} after tick {}: rows out of order",
+                    at(),
+                    row.tick,
+                    last.tick
+                ));
+            }
+            Some(last) if row.tick == last.tick => in_tick += 1,
+            _ => in_tick = 1,
+        }
+        if in_tick > bounds.robots {
+            return Err(format!(
+                "{}: more than {} rows for tick {}",
+                at(),
+                bounds.robots,
+                row.tick
+            ));
+        }
+        rows.push(row);
     }
     Ok(rows)
 }
@@ -126,9 +233,14 @@ impl Replay {
     ) -> Result<Self, String> {
         let model = scenario.model.clone();
         let (n, m) = (model.robots, model.cells());
-        let rows = parse_trace(&dir.join("trace.csv"))?;
+        let bounds = Bounds {
+            ticks: scenario.ticks,
+            robots: n,
+            cells: m,
+        };
+        let rows = parse_trace(&dir.join("trace.csv"), bounds)?;
         let positions = match dir.join(POSITIONS_FILE) {
-            p if p.exists() => read_positions(&p)?,
+            p if p.exists() => read_checked_positions(&p, bounds)?,
             _ => Vec::new(),
         };
         let ticks = rows.iter().map(|r| r.tick).max().unwrap_or(0);
