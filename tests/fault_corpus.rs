@@ -923,3 +923,59 @@ fn ctrl_c_of_an_in_process_run_leaves_a_partial_report_naming_the_signal() {
         );
     }
 }
+
+#[test]
+fn a_robot_late_while_dev_shm_is_full_is_counted_and_the_run_goes_on() {
+    let _serial = one_at_a_time();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "full_shm");
+    // In a mount namespace of its own with an 8 MiB /dev/shm: fill it once the run ticks,
+    // then stop robot 2 for 4 s; it comes back needing a collision service (a lockstep
+    // robot in step gets its bits with its wake-up) that cannot be made.
+    let script = format!(
+        "mount -t tmpfs -o size=8m tmpfs /dev/shm || exit 97
+         \"$0\" run --quiet --ticks 30000 --deadline 0.5 --out {out} &
+         launcher=$!
+         while [ ! -s {out}/trace.csv ]; do sleep 0.05; done
+         sleep 0.5
+         dd if=/dev/zero of=/dev/shm/filler bs=64k 2>/dev/null
+         robot=$(pgrep -f -- '--spec {out}/spec.json --robot 2$')
+         kill -STOP $robot; sleep 4; kill -CONT $robot
+         wait $launcher",
+        out = out.display()
+    );
+    let allowed = std::process::Command::new("unshare")
+        .args(["-m", "true"])
+        .status()
+        .is_ok_and(|s| s.success());
+    if !allowed {
+        eprintln!("SKIPPED: unshare -m is not allowed here");
+        return;
+    }
+    let run = std::process::Command::new("unshare")
+        .args(["-m", "sh", "-c", &script])
+        .arg(swarm_bin())
+        .env_remove("RUST_LOG")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(0), "{stderr}");
+    assert!(
+        stderr.contains("robot 2 gets no observations while its collision service cannot be made"),
+        "{stderr}"
+    );
+    let r = report(&out);
+    assert_eq!(r["complete"], true, "{r}");
+    let late: Vec<u64> = r["late_robots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l["robot"].as_u64().unwrap())
+        .collect();
+    assert_eq!(late, [2], "{r}");
+    assert!(r["late"].as_u64().unwrap() > 0, "{r}");
+    // Only robot 2 misses estimates (late, then lost when it gives up on its shard).
+    for m in r["missing_robots"].as_array().unwrap() {
+        assert_eq!(m["robot"], 2, "{r}");
+    }
+}

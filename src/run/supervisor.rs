@@ -826,7 +826,13 @@ impl Supervisor {
         if let Some(stdin) = self.shard_control.get_mut(&shard)
             && let Err(e) = writeln!(stdin, "{line}").and_then(|_| stdin.flush())
         {
-            tracing::warn!("telling shard {shard} that robot {robot} is gone: {e}");
+            // A shard that has ended (every tick in; or dead, which the launcher sees
+            // for itself) has no one left to stand in for.
+            if e.kind() == std::io::ErrorKind::BrokenPipe {
+                self.shard_control.remove(&shard);
+            } else {
+                tracing::warn!("telling shard {shard} that robot {robot} is gone: {e}");
+            }
         }
     }
 

@@ -68,6 +68,8 @@ pub struct ShardPorts {
     wake: Listener<Ipc>,
     /// Per robot, its collision service and publisher, once made.
     collision: Vec<RefCell<Option<Downstream>>>,
+    /// Per robot, whether its collision service could not be made when it was needed.
+    unserved: Vec<Cell<bool>>,
     /// Per robot, observations held until it has subscribed, oldest first: at most
     /// `hold_at_most`, the newest.
     held: Vec<RefCell<Vec<Observation>>>,
@@ -171,6 +173,7 @@ impl ShardPorts {
             bits,
             wake,
             held: (0..collision.len()).map(|_| RefCell::default()).collect(),
+            unserved: (0..collision.len()).map(|_| Cell::new(false)).collect(),
             holding: Cell::new(0),
             hold_at_most: limits.downstream_channel().buffer * limits.observations_per_sample(),
             collision,
@@ -202,13 +205,30 @@ impl ShardPorts {
         let mut collision = self.collision[i].borrow_mut();
         let down = match collision.as_mut() {
             Some(down) => down,
-            None => collision.insert(Downstream::new(
-                self.node_of(i),
-                &self.run,
-                robot,
-                self.limits,
-                false,
-            )?),
+            None => match shm_has_room().and_then(|()| {
+                Downstream::new(self.node_of(i), &self.run, robot, self.limits, false)
+            }) {
+                Ok(down) => {
+                    if self.unserved[i].take() {
+                        tracing::warn!("robot {robot} has its collision service after all");
+                    }
+                    collision.insert(down)
+                }
+                // Made when first needed (a built-in robot in lockstep gets its bits with
+                // its wake-up): one that cannot be made now (a full /dev/shm) leaves this
+                // robot without observations, counted late by its shard, not the run
+                // failed; it is tried again with the next ticks.
+                Err(e) => {
+                    if !self.unserved[i].replace(true) {
+                        tracing::warn!(
+                            "robot {robot} gets no observations while its collision service \
+                             cannot be made ({e}: is /dev/shm full?); it counts as late until \
+                             it can"
+                        );
+                    }
+                    return Ok(false);
+                }
+            },
         };
         let mut held = self.held[i].borrow_mut();
         if held.is_empty() && down.subscribed() {
@@ -317,6 +337,12 @@ impl ShardPorts {
         }
         let i = (robot - self.first_robot) as usize;
         if self.estimates[i].samples.is_none() {
+            if let Err(e) = shm_has_room() {
+                tracing::warn!(
+                    "robot {robot}: a process of it started again can answer only on its board: {e}"
+                );
+                return Ok(());
+            }
             let subscriber = estimate_subscriber(self.node_of(i), &self.run, robot, self.limits)?;
             self.estimates[i].samples = Some(subscriber);
         }
@@ -534,6 +560,23 @@ fn wake_set(
         }
     }
     Ok(Some(set))
+}
+
+/// Free space `/dev/shm` must have before a shard makes a segment while the run goes on.
+const ROOM_FOR_A_SEGMENT: u64 = 1 << 20;
+
+/// Whether `/dev/shm` has room for another of a robot's segments. iceoryx2 sizes its
+/// segments with `ftruncate`, and the pages come when first touched: on a full tmpfs that
+/// touch is a SIGBUS, not an error, so a shard looks before it makes one mid-run.
+fn shm_has_room() -> Result<()> {
+    match rustix::fs::statvfs("/dev/shm") {
+        Ok(fs) if fs.f_bavail.saturating_mul(fs.f_frsize) < ROOM_FOR_A_SEGMENT => Err(format!(
+            "/dev/shm is full ({} KiB free)",
+            fs.f_bavail.saturating_mul(fs.f_frsize) / 1024
+        )
+        .into()),
+        _ => Ok(()),
+    }
 }
 
 /// A robot's collision service and the shard's publisher on it.
