@@ -211,7 +211,7 @@ pub struct RunArgs {
     pub no_trace: bool,
     /// Serve robots of other hosts over zenoh on this endpoint (e.g. tcp/0.0.0.0:7447);
     /// with --remote-robots.
-    #[arg(long)]
+    #[arg(long, value_parser = parse_endpoint)]
     pub listen: Option<String>,
     /// Robots that run on other hosts, one range `A..B` (inclusive) per robots' host:
     /// `15..29,30..44` is two hosts, each attached with `swarm host --robots A..B`.
@@ -603,6 +603,31 @@ pub fn parse_counts(text: &str) -> Result<Vec<usize>, String> {
     Ok(values.into_iter().map(|v| v as usize).collect())
 }
 
+/// A zenoh endpoint of the one transport this swarm has: `tcp/HOST:PORT`, HOST an
+/// address or a name that resolves, PORT 1 to 65535.
+pub fn parse_endpoint(s: &str) -> Result<String, String> {
+    use std::net::ToSocketAddrs;
+    let Some(address) = s.strip_prefix("tcp/") else {
+        return Err(format!(
+            "{s:?}: write tcp/HOST:PORT (the gateway speaks TCP only), e.g. tcp/10.0.0.5:7447"
+        ));
+    };
+    let port_ok = address
+        .rsplit_once(':')
+        .and_then(|(_, port)| port.parse::<u16>().ok())
+        .is_some_and(|p| p > 0);
+    if !port_ok {
+        return Err(format!(
+            "{s:?}: no port 1..65535 after HOST: (tcp/HOST:PORT)"
+        ));
+    }
+    match address.to_socket_addrs().map(|mut addrs| addrs.next()) {
+        Ok(Some(_)) => Ok(s.to_string()),
+        Ok(None) => Err(format!("{s:?}: {address} is no address")),
+        Err(e) => Err(format!("{s:?}: {address}: {e}")),
+    }
+}
+
 /// Parses `A..B` (both included) for clap.
 pub fn parse_range(s: &str) -> Result<IndexRange, String> {
     s.parse()
@@ -611,7 +636,7 @@ pub fn parse_range(s: &str) -> Result<IndexRange, String> {
 #[derive(Debug, Args, Clone)]
 pub struct HostArgs {
     /// The zenoh endpoint the run listens on (`swarm run --listen`), e.g. tcp/10.0.0.5:7447.
-    #[arg(long)]
+    #[arg(long, value_parser = parse_endpoint)]
     pub connect: String,
     /// The robots to run here, `A..B` as given to `swarm run --remote-robots`.
     #[arg(long, value_parser = parse_range)]

@@ -659,3 +659,27 @@ fn a_sandboxed_robot_program_on_a_robots_host_cannot_read_the_hosts_credential()
     let open = hostile_robot_reads_the_credential(&tmp, "open", &["--no-sandbox"]);
     assert!(open.ends_with("1 of 1 files read"), "{open}");
 }
+
+#[test]
+fn listening_on_a_port_in_use_is_refused_before_anything_starts() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "in-use");
+    let taken = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let endpoint = format!("tcp/{}", taken.local_addr().unwrap());
+    let refused = run(&[
+        "run",
+        "--listen",
+        &endpoint,
+        "--remote-robots",
+        "23..44",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert_eq!(refused.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains(&format!("--listen {endpoint}: cannot listen there")),
+        "{stderr}"
+    );
+    assert!(!out.exists(), "a refused run wrote its --out");
+}

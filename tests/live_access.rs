@@ -224,3 +224,26 @@ fn a_flood_of_idle_connections_and_event_streams_is_refused_past_its_bounds_and_
     assert_eq!(code, Some(0), "{stderr}");
     assert_eq!(report(&out)["complete"], true);
 }
+
+#[test]
+fn with_quiet_the_live_views_address_is_still_printed() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "quiet");
+    let port = free_port();
+    let done = run_ok(&[
+        "run",
+        "--ticks",
+        "50",
+        "--live",
+        &format!("127.0.0.1:{port}"),
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&done.stdout);
+    assert_eq!(
+        stdout.trim(),
+        format!("live view: http://127.0.0.1:{port}/"),
+        "--quiet prints the page's address and nothing else"
+    );
+}

@@ -621,6 +621,20 @@ fn control(
     let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
     let file = match (file, overrides.controller) {
         (Some(file), _) => file,
+        // Flags of acting robots in a run whose robots do not act would change nothing.
+        (None, None) if overrides.actuation_delay.is_some() || overrides.occupancy.is_some() => {
+            let flag = if overrides.actuation_delay.is_some() {
+                "--actuation-delay"
+            } else {
+                "--occupancy"
+            };
+            return Err(err(
+                flag,
+                "only robots that act have one; add --controller home (or a [control] table \
+                 to the scenario)"
+                    .into(),
+            ));
+        }
         (None, None) => return Ok(None),
         // A controller from the command line alone aims robot i at cell i mod M.
         (None, Some(_)) => ControlFile {

@@ -72,8 +72,8 @@ pub fn run(args: RunArgs) -> ExitCode {
                 );
                 say!("live view: http://{addr}/?token={token}");
             }
-            None if !args.quiet => say!("live view: http://{addr}/"),
-            None => {}
+            // Asked for, so shown even with --quiet.
+            None => say!("live view: http://{addr}/"),
         }
     }
     if let Some(gateway) = &plan.spec.gateway {

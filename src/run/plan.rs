@@ -120,6 +120,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
             );
         }
         (Some(listen), ranges) => {
+            check_listen_port(listen)?;
             check_remote_ranges(ranges, robots)?;
             if !ranges.iter().all(|r| aligns(*r, robots, shard_size)) {
                 shard_size = match (
@@ -242,6 +243,15 @@ fn positions_every(motion: &swarm_config::Motion, ticks: u32) -> u32 {
         swarm_config::Motion::Walk(_) => ticks.div_ceil(MAX_POSITION_RECORDS).max(1),
         swarm_config::Motion::Markov => 0,
     }
+}
+
+/// `--listen tcp/HOST:PORT` must be free to listen on now, before anything is started
+/// (zenoh listens on it only once the gateway runs).
+fn check_listen_port(endpoint: &str) -> Result<(), String> {
+    let address = endpoint.strip_prefix("tcp/").unwrap_or(endpoint);
+    std::net::TcpListener::bind(address)
+        .map(drop)
+        .map_err(|e| format!("--listen {endpoint}: cannot listen there: {e}"))
 }
 
 /// `--live ADDR`: a socket address; port 0 is replaced by a free port now, so the URL can

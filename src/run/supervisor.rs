@@ -774,8 +774,9 @@ impl Supervisor {
             return;
         }
         tracing::warn!(
-            "{} processes that robot programs started outside the run's process group are \
-             still running; stopping them",
+            "{} processes that robot programs started are still running after the robot that \
+             started them (one that ignores SIGTERM, a daemon, a session of its own); stopping \
+             them",
             left.len()
         );
         let started = Instant::now();
