@@ -6,7 +6,7 @@
 //! Kinds that come on top of a correct answer: `wrong-robot`,
 //! `never-sent-tick`, `duplicate`, `flood` (the answer sent 1,000 times: the service's
 //! buffer takes a few). `silent` says hello and never answers; `exit-after-hello` says
-//! hello and exits 0. `chatty` answers every
+//! hello and exits 0; `late-hello` waits `MISBEHAVE_AFTER_MS` (10 s) before its hello. `chatty` answers every
 //! tick correctly and writes a line about it to stderr.
 
 use std::time::Duration;
@@ -22,6 +22,10 @@ fn main() -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
     swarm_transport::quiet_iceoryx_log();
     let ports = ctx.open_ports()?;
     let mut filter = Localizer::new(ctx.model(), swarm_config::Estimator::Forward);
+    if kind == "late-hello" {
+        let ms = std::env::var("MISBEHAVE_AFTER_MS").unwrap_or_else(|_| "10000".into());
+        std::thread::sleep(Duration::from_millis(ms.parse()?));
+    }
     let hello = EstimateMsg::hello(robot, ctx.pid);
     while !ports.publish(&[hello])? {
         std::thread::sleep(Duration::from_millis(10));

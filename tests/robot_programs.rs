@@ -232,3 +232,29 @@ fn robot_programs_that_log_to_stderr_run_on_when_the_launchers_stderr_is_closed(
     assert_eq!(r["robot_processes"], 45);
     assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
 }
+
+#[test]
+fn a_script_without_a_shebang_line_is_named_as_one_exec_cannot_start() {
+    let tmp = tempfile::tempdir().unwrap();
+    let script = tmp.path().join("robot.sh");
+    std::fs::write(&script, "echo 'I am a robot'\n").unwrap();
+    std::fs::set_permissions(&script, std::os::unix::fs::PermissionsExt::from_mode(0o755)).unwrap();
+    let out = out_dir(&tmp, "noshebang");
+    let done = run(&[
+        "run",
+        "--ticks",
+        "20",
+        "--robot-cmd",
+        &format!("7={}", script.display()),
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert_eq!(done.status.code(), Some(0), "{stderr}");
+    assert!(
+        stderr.contains("Exec format error") && stderr.contains("a script needs a `#!` line"),
+        "{stderr}"
+    );
+    assert_eq!(report(&out)["missing_robots"][0]["robot"], 7);
+}

@@ -150,3 +150,32 @@ fn a_robot_program_that_exits_0_after_its_hello_is_lost_from_its_first_unanswere
         assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
     }
 }
+
+#[test]
+fn robots_that_never_say_hello_in_time_are_named_when_the_run_gives_up() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "late-hello");
+    let result = swarm()
+        .env("MISBEHAVE", "late-hello")
+        .env("MISBEHAVE_AFTER_MS", "20000")
+        .args(["run", "--quiet", "--connect-timeout", "3", "--out"])
+        .arg(&out)
+        .arg("--robot-cmd")
+        .arg(format!("7={}", example("misbehaving_robot").display()))
+        .arg("--robot-cmd")
+        .arg(format!("30={}", example("misbehaving_robot").display()))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert_eq!(result.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("not every robot connected within 3 s: robots 7, 30 said no hello"),
+        "{stderr}"
+    );
+    let r = report(&out);
+    assert!(
+        r["failure"].as_str().unwrap().contains("robots 7, 30"),
+        "{r}"
+    );
+    assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
+}

@@ -14,6 +14,9 @@ use swarm_wire::{
 };
 
 use super::{POLL, Watch, emit, load};
+
+/// How often a shard whose robots are connecting says which have not yet.
+const WAITING_EVERY: std::time::Duration = std::time::Duration::from_secs(1);
 use crate::cli::ShardArgs;
 use crate::exit::{self, fail};
 use crate::repeated::RepeatedWarning;
@@ -132,6 +135,9 @@ fn run(
     let last_tick = spec.ticks();
     let mut hello: Vec<Option<EstimateMsg>> = vec![None; size];
     let mut hellos = 0;
+    // When the launcher last heard which robots have not said hello.
+    let mut waiting_told = std::time::Instant::now();
+    let mut waiting_told_once = false;
     let mut hello_sent = false;
     // Ticks from `next_tick` on, in order; at most `window` of them are ever open.
     let mut pending: VecDeque<PendingTick> = VecDeque::new();
@@ -405,12 +411,35 @@ fn run(
                 }
             }
         }
+        if !hello_sent && hellos < size && waiting_told.elapsed() >= WAITING_EVERY {
+            waiting_told = std::time::Instant::now();
+            waiting_told_once = true;
+            let silent: Vec<u32> = robots
+                .clone()
+                .zip(&hello)
+                .filter(|(_, h)| h.is_none())
+                .map(|(robot, _)| robot)
+                .collect();
+            let named = silent.len().min(Status::SILENT_NAMED);
+            emit(&Status::Waiting {
+                shard: args.shard,
+                silent: silent[..named].to_vec(),
+                more: (silent.len() - named) as u32,
+            });
+        }
         if !hello_sent && hellos == size {
             ports.connect_robots()?;
             batch.clear();
             batch.extend(hello.iter().map(|h| h.expect("every robot said hello")));
             ports.publish_batch(EstimateBatchHeader::new(HELLO_TICK, args.shard, 0), &batch)?;
             hello_sent = true;
+            if waiting_told_once {
+                emit(&Status::Waiting {
+                    shard: args.shard,
+                    silent: Vec::new(),
+                    more: 0,
+                });
+            }
         }
         let deadline = watch.deadlines().robot();
         let now = watch.now();

@@ -147,6 +147,9 @@ pub struct Lifecycle {
     gone: HashSet<u32>,
     /// How the first of them ended.
     first_gone: Option<String>,
+    /// Per shard still connecting, the robots it last said have not said hello (the first
+    /// ones) and how many more.
+    silent: std::collections::BTreeMap<u32, (Vec<u32>, u32)>,
 }
 
 impl Lifecycle {
@@ -181,7 +184,27 @@ impl Lifecycle {
             every_robot_here: None,
             gone: HashSet::new(),
             first_gone: None,
+            silent: Default::default(),
         }
+    }
+
+    /// "robots 3, 7 and 12 more": those the shards last named as without a hello.
+    fn silent_robots(&self) -> Option<String> {
+        let named: Vec<String> = self
+            .silent
+            .values()
+            .flat_map(|(robots, _)| robots.iter().map(u32::to_string))
+            .collect();
+        let more: u32 = self.silent.values().map(|(_, more)| more).sum();
+        if named.is_empty() {
+            return None;
+        }
+        let more = if more > 0 {
+            format!(" and {more} more")
+        } else {
+            String::new()
+        };
+        Some(format!("robots {}{more}", named.join(", ")))
     }
 
     /// This launcher starts all `robots` robots of the run (none is on another host): once
@@ -363,8 +386,15 @@ impl Lifecycle {
                     .filter(|(_, name)| name.is_none())
                     .map(|(robots, _)| robots.as_str())
                     .collect();
+                let silent = self.silent_robots();
                 self.outcome.get_or_insert(if missing.is_empty() {
-                    Outcome::Failed(format!("not every robot connected within {waited:.0} s"))
+                    Outcome::Failed(match silent {
+                        Some(robots) => format!(
+                            "not every robot connected within {waited:.0} s: {robots} said no \
+                             hello (raise --connect-timeout for robots that start slowly)"
+                        ),
+                        None => format!("not every robot connected within {waited:.0} s"),
+                    })
                 } else {
                     Outcome::HostsMissing(format!(
                         "no robots' host joined within {waited:.0} s for robots {} (start \
@@ -409,6 +439,17 @@ impl Lifecycle {
                     actions.push(Action::Warn(format!(
                         "{what}; the run goes on and their estimates count as lost"
                     )));
+                }
+            }
+            Status::Waiting {
+                shard,
+                silent,
+                more,
+            } => {
+                if silent.is_empty() {
+                    self.silent.remove(&shard);
+                } else {
+                    self.silent.insert(shard, (silent, more));
                 }
             }
             Status::Progress { tick } if role == self.lead => {

@@ -4,6 +4,11 @@
 
 use serde::{Deserialize, Serialize, de::DeserializeOwned};
 
+impl Status {
+    /// How many silent robots a [`Status::Waiting`] names.
+    pub const SILENT_NAMED: usize = 10;
+}
+
 /// What a process tells its launcher.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case", tag = "status")]
@@ -14,6 +19,17 @@ pub enum Status {
     Connected {
         /// Robots connected.
         robots: u32,
+    },
+    /// (shard, while its robots connect, about once a second) the robots of shard `shard`
+    /// that have not said hello yet: the first [`Status::SILENT_NAMED`] of them, and how
+    /// many more.
+    Waiting {
+        /// The shard.
+        shard: u32,
+        /// Robots without a hello, the first ones.
+        silent: Vec<u32>,
+        /// How many more there are.
+        more: u32,
     },
     /// (monitor, or a robots' host's gateway) every tick up to this one is complete.
     Progress {
