@@ -137,6 +137,15 @@ fn launcher_sigkill_leaves_no_orphan_and_clean_removes_its_shared_memory() {
         shm_files_of(&run_of_launcher).is_empty(),
         "swarm clean left files of run {run_of_launcher}"
     );
+    // The monitor, ending with it, says why in the report.
+    let r = report(&out);
+    assert_eq!(r["complete"], false);
+    assert!(
+        r["failure"]
+            .as_str()
+            .is_some_and(|f| f.contains("the launcher is gone")),
+        "{r}"
+    );
 }
 
 #[test]

@@ -20,6 +20,7 @@ use crate::signals::{StopFlag, monotonic_ns};
 /// `swarm monitor --spec FILE`.
 pub fn main(args: ProcessArgs) -> ExitCode {
     let stop = StopFlag::install();
+    let launcher = rustix::process::getppid();
     let spec = match load(&args) {
         Ok(s) => s,
         Err(code) => return code,
@@ -74,6 +75,16 @@ pub fn main(args: ProcessArgs) -> ExitCode {
     }
     let mut report = agg.report(&info, &scenario.model, ticks);
     report.complete &= !interrupted;
+    // The launcher puts its own reason here when it ends the run; a launcher that was
+    // killed cannot, so the monitor says what it knows.
+    if interrupted && report.failure.is_none() {
+        let launcher_gone = rustix::process::getppid() != launcher;
+        report.failure = Some(match (stop.signal(), launcher_gone) {
+            (_, true) => "the launcher is gone (killed?): the run ended without it".into(),
+            (Some(sig), false) => format!("interrupted by signal {sig}"),
+            (None, false) => "stopped before its last tick".into(),
+        });
+    }
     report.sandbox = (!spec.robot_programs.is_empty()).then(|| spec.sandbox.name().to_string());
     if let Some(control) = report.control.as_mut() {
         control.references = crate::run::references::of(scenario, spec.seed);
