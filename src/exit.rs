@@ -24,6 +24,24 @@ pub fn bad_input(message: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(BAD_INPUT)
 }
 
+/// Writing `what` failed with `e`: a file system that is full or failing is no bad input
+/// (exit 1, and says so); anything else (no permission, not a directory) is (exit 2).
+pub fn write_failed(what: impl std::fmt::Display, e: &std::io::Error) -> ExitCode {
+    let full = e.kind() == std::io::ErrorKind::StorageFull
+        || matches!(
+            e.raw_os_error(),
+            Some(libc::ENOSPC | libc::EDQUOT | libc::EIO)
+        );
+    if full {
+        say_err!(
+            "error: writing {what}: {e} (the file system is full or failing; nothing was started)"
+        );
+        ExitCode::FAILURE
+    } else {
+        bad_input(format!("writing {what}: {e}"))
+    }
+}
+
 /// Logs a fatal error of `role` and returns failure (1).
 pub fn fail(role: &str, error: impl std::fmt::Display) -> ExitCode {
     tracing::error!("{role}: {error}");

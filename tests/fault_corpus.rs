@@ -558,6 +558,17 @@ fn a_full_disk_costs_the_figures_first_and_leaves_no_torn_file() {
             }
             let _ = std::fs::remove_dir_all(&out);
         }
+        // A disk with no room left even for the spec: a failure (exit 1), not bad input.
+        let out = disk.join("full");
+        std::fs::create_dir(&out).unwrap();
+        let mut filler = std::fs::File::create(disk.join("filler")).unwrap();
+        while std::io::Write::write_all(&mut filler, &[0u8; 4096]).is_ok() {}
+        drop(filler);
+        let launcher = launch(&["run"], &out);
+        let (code, stderr) = finish(launcher, Duration::from_secs(60), "swarm run");
+        assert_eq!(code, Some(1), "{stderr}");
+        assert!(stderr.contains("the file system is full"), "{stderr}");
+        assert!(!out.join("spec.json").exists(), "a torn spec was left");
     });
     unmount(&disk);
     if let Err(panic) = result {

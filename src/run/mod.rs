@@ -45,7 +45,7 @@ pub fn run(args: RunArgs) -> ExitCode {
     if let Err(e) = output::write_atomic(&spec_path, plan.spec.to_json().as_bytes())
         .and_then(|_| write_model_file(&plan.spec, &plan.out))
     {
-        return bad_input(format!("writing {}: {e}", spec_path.display()));
+        return crate::exit::write_failed(spec_path.display(), &e);
     }
     // Off loopback, the live view needs a token: made here, printed in its URL, and
     // handed to the monitor in its environment alone.
@@ -79,12 +79,7 @@ pub fn run(args: RunArgs) -> ExitCode {
     if let Some(gateway) = &plan.spec.gateway {
         let files = match credentials::write(&plan.out, gateway.hosts.len()) {
             Ok(files) => files,
-            Err(e) => {
-                return bad_input(format!(
-                    "writing {}: {e}",
-                    credentials::dir(&plan.out).display()
-                ));
-            }
+            Err(e) => return crate::exit::write_failed(credentials::dir(&plan.out).display(), &e),
         };
         if !args.quiet {
             say!("robots' hosts: start one of these on each (its credential file copied there)");
