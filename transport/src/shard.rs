@@ -476,8 +476,10 @@ impl ShardPorts {
             woke.timed_out = woken == 0;
             return Ok(());
         };
-        // Sandboxed robots wake the shard on listeners of their own: wait on all at once.
-        let mut ready = Vec::with_capacity(16);
+        // Sandboxed robots wake the shard on listeners of their own: wait on all at once,
+        // with room for every one of them to be ready (a smaller buffer costs a wait for
+        // each bufferful of robots that answered).
+        let mut ready = Vec::with_capacity(robots + 1);
         let timeout = rustix::time::Timespec::try_from(timeout).unwrap_or(rustix::time::Timespec {
             tv_sec: 1,
             tv_nsec: 0,
