@@ -268,6 +268,7 @@ def main() -> int:
         .open()
         .publisher_builder()
         .initial_max_slice_len(per_sample)
+        .backpressure_strategy(iox2.BackpressureStrategy.DiscardData)  # drop, never block
         .create()
     )
     shard_wake = service("wake", "shard", robot // shard_size).event().open().notifier_builder().create()
