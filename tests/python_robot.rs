@@ -88,9 +88,11 @@ fn a_swarm_of_python_robots_estimates_what_the_built_in_forward_filter_estimates
                 exact(&python),
                 exact(&built_in)
             );
-            assert!(
-                fraction >= 0.999,
-                "seed {seed}, window {window}: {fraction}"
+            assert_eq!(
+                agree,
+                a.len(),
+                "seed {seed}, window {window}: the Python robots disagree on {} rows",
+                a.len() - agree
             );
             assert_eq!(
                 format!("{:.3}", exact(&python)),
@@ -252,4 +254,43 @@ fn the_python_observer_prints_the_traces_accuracy_while_a_run_goes() {
         "{printed}"
     );
     println!("the observer printed {lines} ticks, each equal to the trace's");
+}
+
+#[test]
+fn a_particle_filter_robot_of_sixty_lines_runs_and_is_scored_as_a_program() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "particles");
+    let cmd = format!(
+        "23..44={} {ROOT}/examples/python/particle_robot.py",
+        python().display()
+    );
+    run_ok(&[
+        "run",
+        "--robot-cmd",
+        &cmd,
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let r = report(&out);
+    assert_eq!((r["lost"].as_u64(), r["late"].as_u64()), (Some(0), Some(0)));
+    assert_eq!(r["rejected_ticks"], 0, "{r}");
+    let program = &r["programs"][1];
+    assert!(
+        program["program"]
+            .as_str()
+            .unwrap()
+            .ends_with("particle_robot.py"),
+        "{program}"
+    );
+    assert_eq!(program["accuracy"]["scored"], 22 * 300);
+    // Its own estimator, well above chance (0.1) on ring10.
+    let exact = program["accuracy"]["exact"].as_f64().unwrap();
+    println!("particle filter robots: exact {exact:.3}");
+    assert!(exact > 0.2, "{program}");
+    let lines = std::fs::read_to_string(format!("{ROOT}/examples/python/particle_robot.py"))
+        .unwrap()
+        .lines()
+        .count();
+    assert!(lines <= 60, "{lines} lines");
 }

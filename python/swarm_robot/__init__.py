@@ -1,0 +1,54 @@
+"""Write a robot of the `swarm` runtime in Python.
+
+    from swarm_robot import Robot, ForwardFilter, main
+
+    class Paper(Robot):
+        def on_start(self, model, robot, first_tick):
+            self.filter = ForwardFilter(model, first_tick, robot)
+
+        def step(self, tick, collided):
+            return self.filter.observe(tick, collided)
+
+    main(Paper)
+
+and run it with `swarm run --robot-cmd 'python my_robot.py'`. The package speaks the robot
+protocol (docs/robot-protocol.md); you write only what the robot decides.
+"""
+
+from .filters import ForwardFilter, Home
+from .model import Emission, Model
+from .observer import Observer
+from .robot import Answer, Robot
+from .runtime import main, run
+from .wire import (
+    ACTION_DEFAULT,
+    ACTION_HEADING,
+    ACTION_MOVE,
+    ACTION_STAY,
+    PROTOCOL_VERSION,
+    Estimate,
+    LiveFrame,
+    Observation,
+    observations_in,
+)
+
+__all__ = [
+    "ACTION_DEFAULT",
+    "ACTION_HEADING",
+    "ACTION_MOVE",
+    "ACTION_STAY",
+    "PROTOCOL_VERSION",
+    "Answer",
+    "Emission",
+    "Estimate",
+    "ForwardFilter",
+    "Home",
+    "LiveFrame",
+    "Model",
+    "Observation",
+    "Observer",
+    "Robot",
+    "main",
+    "observations_in",
+    "run",
+]

@@ -1,0 +1,103 @@
+"""The paper's forward filter and the `home` controller, operation by operation as the
+built-in robot computes them (the same bits give the same numbers and actions)."""
+
+import math
+from typing import Optional
+
+from .model import Emission, Model
+from .robot import Answer
+from .wire import ACTION_DEFAULT, ACTION_MOVE, ACTION_STAY
+
+
+class Home:
+    """The `home` controller: stay while the belief says the robot is at its target."""
+
+    def __init__(self, control: dict, robot: int):
+        self.target = control["targets"][robot]
+        rule = control["stay"]
+        self.at_least = rule["posterior-at-least"] if isinstance(rule, dict) else None
+        self.delay = control["actuation_delay"]
+        self.chosen = {}  # tick -> action code, the last delay + 1 of them
+
+    def decide(self, tick: int, posterior: list) -> int:
+        """The action of `tick` from the posterior after its bit."""
+        if self.at_least is None:
+            best = 0
+            for j in range(1, len(posterior)):
+                if posterior[j] > posterior[best]:
+                    best = j
+            stays = best == self.target
+        else:
+            stays = posterior[self.target] >= self.at_least
+        self.record(tick, ACTION_STAY if stays else ACTION_MOVE)
+        return self.chosen[tick]
+
+    def record(self, tick: int, action: int) -> None:
+        self.chosen[tick] = action
+        self.chosen.pop(tick - self.delay - 1, None)
+
+    def stays_after(self, tick: int) -> bool:
+        """Whether the move after `tick` keeps the robot in place: the action of tick - d."""
+        return self.chosen.get(tick - self.delay, ACTION_DEFAULT) == ACTION_STAY
+
+
+class ForwardFilter:
+    """delta_k = (P delta_(k-1)) .* L_k / sum, the estimate argmax delta_k (lowest on ties).
+
+    Starts at `first_tick` from the prediction P^(first_tick - 1) mu_bar. In a run whose
+    robots act it decides with `Home` and predicts with what it chose. Plain floats in the
+    built-in filter's order of operations: P's non-zero entries column by column, a running
+    sum, a multiplication by its reciprocal."""
+
+    def __init__(self, model: Model, first_tick: int, robot: int):
+        self.emission = Emission(model)
+        self.emission.advance_to(first_tick)
+        p = model.transition.tolist()
+        cells = len(p)
+        self.entries = [(i, j, p[i][j]) for j in range(cells) for i in range(cells) if p[i][j] != 0.0]
+        self.prediction = [float(x) for x in self.emission.mu]
+        self.posterior = list(self.prediction)
+        self.last_tick = first_tick - 1
+        self.home: Optional[Home] = Home(model.control, robot) if model.robots_act else None
+
+    def _predict(self, tick: int) -> None:
+        if self.home is not None and self.home.stays_after(tick):
+            self.prediction = list(self.posterior)
+            return
+        out = [0.0] * len(self.posterior)
+        for i, j, p in self.entries:
+            out[i] += p * self.posterior[j]
+        self.prediction = out
+
+    def observe(self, tick: int, collided: bool) -> Optional[Answer]:
+        """The answer after the bit of `tick` (ticks skipped since the last one are
+        predicted through); None for a tick already seen."""
+        if tick <= self.last_tick:
+            return None
+        for skipped in range(self.last_tick + 1, tick):
+            self.posterior = list(self.prediction)
+            if self.home is not None:
+                self.home.record(skipped, ACTION_DEFAULT)
+            self._predict(skipped)
+        self.last_tick = tick
+        self.emission.advance_to(tick)
+        phi = self.emission.phi
+        post = [0.0] * len(phi)
+        total = 0.0
+        for j, (pred, f) in enumerate(zip(self.prediction, phi)):
+            post[j] = pred * (f if collided else 1.0 - f)
+            total += post[j]
+        if total > 0.0 and math.isfinite(total):
+            scale = 1.0 / total
+            self.posterior = [x * scale for x in post]
+        else:
+            self.posterior = list(self.prediction)
+        action = ACTION_DEFAULT if self.home is None else self.home.decide(tick, self.posterior)
+        self._predict(tick)
+        best, entropy = 0, 0.0
+        for j, x in enumerate(self.posterior):
+            if x > self.posterior[best]:
+                best = j
+            if x > 0.0:
+                entropy -= x * math.log(x)
+        return Answer(estimate=best, posterior=self.posterior, entropy=entropy, action=action)
