@@ -294,3 +294,75 @@ fn a_particle_filter_robot_of_sixty_lines_runs_and_is_scored_as_a_program() {
         .count();
     assert!(lines <= 60, "{lines} lines");
 }
+
+#[test]
+fn read_run_gives_the_trace_and_per_tick_statistics_marking_lost_and_late_rows() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "faulty");
+    let misbehaving = example("misbehaving_robot");
+    // Robot 7 says hello and never answers (late); robot 30 exits after its hello (lost).
+    let silent = format!("7=env MISBEHAVE=silent {}", misbehaving.display());
+    let gone = format!(
+        "30=env MISBEHAVE=exit-after-hello MISBEHAVE_AFTER_MS=300 {}",
+        misbehaving.display()
+    );
+    run_ok(&[
+        "run",
+        "--deadline",
+        "0.5",
+        "--robot-cmd",
+        &silent,
+        "--robot-cmd",
+        &gone,
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let script = r#"
+import json, sys
+from swarm_robot import read_run
+run = read_run(sys.argv[1])
+t = run.trace
+missing = t[t["estimate"].isna()]
+scored = t[t["estimate"].notna()]
+print(json.dumps({
+    "rows": len(t),
+    "missing": len(missing),
+    "missing_robots": sorted(int(r) for r in missing["robot"].unique()),
+    "exact": float((scored["error"] == 0).mean()),
+    "per_tick_missing": int(run.per_tick["missing"].sum()),
+    "per_tick_ticks": len(run.per_tick),
+    "report_exact": run.report.exact,
+    "lost": run.report.lost,
+    "late": run.report.late,
+}))
+"#;
+    let done = Command::new(python())
+        .args(["-c", script])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    let got: serde_json::Value = serde_json::from_slice(&done.stdout).unwrap();
+    let r = report(&out);
+    assert_eq!(got["rows"], 45 * 300);
+    assert_eq!(
+        (r["lost"].as_u64(), r["late"].as_u64()),
+        (Some(300), Some(300)),
+        "{r}"
+    );
+    assert_eq!(got["missing"], 600, "{got}");
+    assert_eq!(got["missing_robots"], serde_json::json!([7, 30]));
+    assert_eq!(got["per_tick_missing"], 600);
+    assert_eq!(got["per_tick_ticks"], 300);
+    assert_eq!(got["lost"], 300);
+    let (exact, report_exact) = (
+        got["exact"].as_f64().unwrap(),
+        got["report_exact"].as_f64().unwrap(),
+    );
+    assert!((exact - report_exact).abs() < 1e-12, "{got}");
+}

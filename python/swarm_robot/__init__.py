@@ -1,4 +1,4 @@
-"""Write a robot of the `swarm` runtime in Python.
+"""Write a robot of the `swarm` runtime in Python, and read a run's results as data.
 
     from swarm_robot import Robot, ForwardFilter, main
 
@@ -18,6 +18,7 @@ protocol (docs/robot-protocol.md); you write only what the robot decides.
 from .filters import ForwardFilter, Home
 from .model import Emission, Model
 from .observer import Observer
+from .results import Report, Run, read_run
 from .robot import Answer, Robot
 from .runtime import main, run
 from .wire import (
@@ -47,6 +48,9 @@ __all__ = [
     "Model",
     "Observation",
     "Observer",
+    "Report",
+    "Run",
+    "read_run",
     "Robot",
     "main",
     "observations_in",
