@@ -118,7 +118,7 @@ fn what_an_unsandboxed_robot_program_leaves_running_outside_the_run_group_is_sto
     let out = out_dir(&tmp, "daemons");
     let running = format!("0..4=sh {}", script.display());
     let exiting = format!("5..9=sh {} exit", script.display());
-    run_ok(&[
+    let done = run_ok(&[
         "run",
         "--no-sandbox",
         "--robot-cmd",
@@ -144,6 +144,12 @@ fn what_an_unsandboxed_robot_program_leaves_running_outside_the_run_group_is_sto
         unsafe { libc::kill(p as i32, libc::SIGKILL) };
     }
     assert!(left.is_empty(), "daemons outlived the run: {left:?}");
+    // The warning says what it knows: they outlived their robots (not where they were).
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert!(
+        stderr.contains("10 processes that robot programs started are still running after the robot that started them"),
+        "{stderr}"
+    );
 }
 
 #[test]
