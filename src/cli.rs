@@ -225,6 +225,10 @@ pub struct RunArgs {
     /// 127.0.0.1 and a free port; the URL is printed when the run starts).
     #[arg(long, value_name = "ADDR", num_args = 0..=1, default_missing_value = "127.0.0.1:0")]
     pub live: Option<String>,
+    /// Publish at most this many ticks per second (e.g. 20 to watch with --live); the
+    /// trace is the same as without. At least one tick per --deadline.
+    #[arg(long, value_name = "HZ", value_parser = parse_tick_rate)]
+    pub tick_rate: Option<f64>,
     /// Print nothing but errors.
     #[arg(long, short)]
     pub quiet: bool,
@@ -257,6 +261,7 @@ impl Default for RunArgs {
             remote_robots: Vec::new(),
             stop_on_host_loss: false,
             live: None,
+            tick_rate: None,
             quiet: false,
             log_level: None,
         }
@@ -540,6 +545,16 @@ fn seconds_in(s: &str, min: f64, max: f64) -> Result<f64, String> {
         Ok(v) if v.is_finite() && v >= min && v <= max => Ok(v),
         _ => Err(format!(
             "{s:?} is not a number of seconds from {min} to {max}"
+        )),
+    }
+}
+
+/// Ticks per second: a positive, finite number up to a million.
+fn parse_tick_rate(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 && v <= 1e6 => Ok(v),
+        _ => Err(format!(
+            "{s:?} is not a number of ticks per second above 0, up to 1e6"
         )),
     }
 }

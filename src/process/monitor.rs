@@ -20,7 +20,11 @@ use crate::signals::{StopFlag, monotonic_ns};
 /// `swarm monitor --spec FILE`.
 pub fn main(args: ProcessArgs) -> ExitCode {
     let stop = StopFlag::install();
-    let launcher = rustix::process::getppid();
+    // The launcher, watched through a pidfd: the death signal comes when the launcher's
+    // thread that started this process ends, which may be before the launcher has.
+    let launcher = rustix::process::getppid().and_then(|pid| {
+        rustix::process::pidfd_open(pid, rustix::process::PidfdFlags::empty()).ok()
+    });
     let spec = match load(&args) {
         Ok(s) => s,
         Err(code) => return code,
@@ -78,7 +82,10 @@ pub fn main(args: ProcessArgs) -> ExitCode {
     // The launcher puts its own reason here when it ends the run; a launcher that was
     // killed cannot, so the monitor says what it knows.
     if interrupted && report.failure.is_none() {
-        let launcher_gone = rustix::process::getppid() != launcher;
+        // SIGHUP is the death signal the launcher gave the monitor (or a closed terminal's,
+        // after which the launcher, alive, puts its own reason here).
+        let launcher_gone =
+            stop.signal() == Some(libc::SIGHUP) || launcher_ended(launcher.as_ref());
         report.failure = Some(match (stop.signal(), launcher_gone) {
             (_, true) => "the launcher is gone (killed?): the run ended without it".into(),
             (Some(sig), false) => format!("interrupted by signal {sig}"),
@@ -349,4 +356,20 @@ impl StallWatch {
             waited_ms: waited.as_millis() as u64,
         })
     }
+}
+
+/// Whether the launcher (its pidfd) has ended, or ends within a moment: a killed one goes
+/// at once; one that is stopping the run goes on, and then puts its own reason in the
+/// report.
+fn launcher_ended(launcher: Option<&std::os::fd::OwnedFd>) -> bool {
+    use rustix::event::{PollFd, PollFlags, Timespec, poll};
+    let Some(fd) = launcher else {
+        return false;
+    };
+    let mut fds = [PollFd::new(fd, PollFlags::IN)];
+    let moment = Timespec {
+        tv_sec: 0,
+        tv_nsec: 300_000_000,
+    };
+    poll(&mut fds, Some(&moment)).is_ok_and(|ready| ready > 0)
 }

@@ -64,6 +64,7 @@ fn run(
         _ => Some(ports.positions_out(&spec.run, robots as usize)?),
     };
     let mut positions = Vec::new();
+    let mut pace = Pace::new(spec.tick_rate);
 
     for tick in 1..=ticks {
         loop {
@@ -99,6 +100,13 @@ fn run(
             } && actuation.ready_for(tick);
             if ready {
                 refilling = false;
+                // Paced: the robots get what they were sent while the world waits its turn.
+                if pace.waits() && unwoken {
+                    wake_all(ports, limits)?;
+                }
+                if !pace.wait_turn(stop) {
+                    return Ok(false);
+                }
                 break;
             }
             refilling = true;
@@ -232,4 +240,52 @@ fn wake_all(ports: &WorldPorts, limits: Limits) -> Result<(), swarm_transport::E
         ports.wake_shard(shard)?;
     }
     Ok(())
+}
+
+/// `--tick-rate`: the world publishes a tick at most every `1 / rate` seconds. A world
+/// that fell behind (slow robots, a suspended run) starts the cadence again from now
+/// instead of catching up in a burst.
+struct Pace {
+    interval: Option<std::time::Duration>,
+    next: Option<std::time::Instant>,
+}
+
+impl Pace {
+    fn new(rate: Option<f64>) -> Self {
+        Self {
+            interval: rate.map(|r| std::time::Duration::from_secs_f64(1.0 / r)),
+            next: None,
+        }
+    }
+
+    /// Whether the next tick is not due yet.
+    fn waits(&self) -> bool {
+        self.next.is_some_and(|n| std::time::Instant::now() < n)
+    }
+
+    /// Sleeps until the next tick is due (looking at `stop` every 50 ms) and books the one
+    /// after; `false` if stopped.
+    fn wait_turn(&mut self, stop: &StopFlag) -> bool {
+        let Some(interval) = self.interval else {
+            return true;
+        };
+        if let Some(next) = self.next {
+            loop {
+                let now = std::time::Instant::now();
+                if now >= next {
+                    break;
+                }
+                if stop.is_set() {
+                    return false;
+                }
+                std::thread::sleep((next - now).min(std::time::Duration::from_millis(50)));
+            }
+        }
+        let now = std::time::Instant::now();
+        self.next = Some(match self.next {
+            Some(next) if next + interval > now => next + interval,
+            _ => now + interval,
+        });
+        true
+    }
 }

@@ -183,6 +183,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         connect_timeout_s: args.connect_timeout,
         robot_programs: robot_programs(&args.robot_cmd, robots)?,
         live: args.live.as_deref().map(live_address).transpose()?,
+        tick_rate: check_tick_rate(args)?,
         positions_every: positions_every(&scenario_motion, ticks),
         sandbox: sandbox_of(args)?,
     };
@@ -243,6 +244,29 @@ fn positions_every(motion: &swarm_config::Motion, ticks: u32) -> u32 {
         swarm_config::Motion::Walk(_) => ticks.div_ceil(MAX_POSITION_RECORDS).max(1),
         swarm_config::Motion::Markov => 0,
     }
+}
+
+/// `--tick-rate HZ`: a tick at least every `--deadline` (the run's watchers wait that long
+/// for the world), and a world to pace.
+fn check_tick_rate(args: &RunArgs) -> Result<Option<f64>, String> {
+    let Some(rate) = args.tick_rate else {
+        return Ok(None);
+    };
+    if args.in_process {
+        return Err(
+            "--tick-rate: an --in-process run has no world process to pace; drop --in-process"
+                .into(),
+        );
+    }
+    if 1.0 / rate > args.deadline {
+        return Err(format!(
+            "--tick-rate {rate}: a tick every {:.1} s is slower than --deadline {} s allows; \
+             raise the rate or the deadline",
+            1.0 / rate,
+            args.deadline
+        ));
+    }
+    Ok(Some(rate))
 }
 
 /// `--listen tcp/HOST:PORT` must be free to listen on now, before anything is started

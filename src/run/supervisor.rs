@@ -473,10 +473,12 @@ impl Supervisor {
             }
         };
         // A program of the user's may ignore SIGTERM: it dies with the launcher by SIGKILL.
-        let death_signal = if program.is_some() {
-            Signal::KILL
-        } else {
-            Signal::TERM
+        // The monitor learns of the launcher's death by a signal the launcher never sends
+        // it (SIGHUP), so that its report can say the run ended without its launcher.
+        let death_signal = match (&program, role) {
+            (Some(_), _) => Signal::KILL,
+            (None, Role::Monitor) => Signal::HUP,
+            (None, _) => Signal::TERM,
         };
         cmd
             // A shard reads the names of dead robots of its group on its stdin.

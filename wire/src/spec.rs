@@ -48,6 +48,11 @@ pub struct RunSpec {
     /// Address the monitor serves the live view on (`--live`), if any.
     #[serde(default)]
     pub live: Option<String>,
+    /// Ticks per second the world publishes at most (`--tick-rate`), to watch a run at a
+    /// human speed; `None`: as fast as the robots answer. Pacing changes when ticks
+    /// happen, never what they hold.
+    #[serde(default)]
+    pub tick_rate: Option<f64>,
     /// Walk worlds: the world publishes every robot's position every this many ticks
     /// (0: never), and the monitor records them in `positions.bin`.
     #[serde(default)]
@@ -662,6 +667,7 @@ mod tests {
             connect_timeout_s: 60.0,
             robot_programs: Vec::new(),
             live: None,
+            tick_rate: None,
             positions_every: 0,
             sandbox: Sandbox::default(),
         }
