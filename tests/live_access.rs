@@ -156,10 +156,14 @@ fn a_flood_of_idle_connections_and_event_streams_is_refused_past_its_bounds_and_
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "flood");
     let port = free_port();
+    // Paced, so that the run outlasts the flood and the wait after it on any machine
+    // (3,000 ticks at 100 a second: 30 s at least).
     let launcher = spawn(&[
         "run",
         "--ticks",
-        "30000",
+        "3000",
+        "--tick-rate",
+        "100",
         "--live",
         &format!("127.0.0.1:{port}"),
         "--quiet",
