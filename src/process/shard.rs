@@ -14,12 +14,12 @@ use swarm_wire::{
 };
 
 use super::{POLL, Watch, emit, load};
-
-/// How often a shard whose robots are connecting says which have not yet.
-const WAITING_EVERY: std::time::Duration = std::time::Duration::from_secs(1);
 use crate::cli::ShardArgs;
 use crate::exit::{self, fail};
 use crate::repeated::RepeatedWarning;
+
+/// How often a shard whose robots are connecting says which have not yet.
+const WAITING_EVERY: std::time::Duration = std::time::Duration::from_secs(1);
 use crate::signals::StopFlag;
 
 /// `swarm shard --spec FILE --shard K`.
@@ -137,7 +137,6 @@ fn run(
     let mut hellos = 0;
     // When the launcher last heard which robots have not said hello.
     let mut waiting_told = std::time::Instant::now();
-    let mut waiting_told_once = false;
     let mut hello_sent = false;
     // Ticks from `next_tick` on, in order; at most `window` of them are ever open.
     let mut pending: VecDeque<PendingTick> = VecDeque::new();
@@ -323,12 +322,10 @@ fn run(
                 // robot still answers i's open tick, with a stand-in, so that the tick is
                 // not waited for until the deadline.
                 let sender = check_sender(m, robot);
-                match (sender, open) {
-                    (Err(reason), Err(_)) | (Ok(()), Err(reason)) => {
-                        tally.add(robot, reason, 1, m.tick, args.shard);
-                        continue;
-                    }
-                    _ => {}
+                if let Err(tick_reason) = open {
+                    let reason = sender.err().unwrap_or(tick_reason);
+                    tally.add(robot, reason, 1, m.tick, args.shard);
+                    continue;
                 }
                 answered[local] = m.tick;
                 if known_pid[local] == Some(m.pid) {
@@ -413,7 +410,6 @@ fn run(
         }
         if !hello_sent && hellos < size && waiting_told.elapsed() >= WAITING_EVERY {
             waiting_told = std::time::Instant::now();
-            waiting_told_once = true;
             let silent: Vec<u32> = robots
                 .clone()
                 .zip(&hello)
@@ -433,13 +429,12 @@ fn run(
             batch.extend(hello.iter().map(|h| h.expect("every robot said hello")));
             ports.publish_batch(EstimateBatchHeader::new(HELLO_TICK, args.shard, 0), &batch)?;
             hello_sent = true;
-            if waiting_told_once {
-                emit(&Status::Waiting {
-                    shard: args.shard,
-                    silent: Vec::new(),
-                    more: 0,
-                });
-            }
+            // Every robot is in: nothing of this shard is silent any more.
+            emit(&Status::Waiting {
+                shard: args.shard,
+                silent: Vec::new(),
+                more: 0,
+            });
         }
         let deadline = watch.deadlines().robot();
         let now = watch.now();
