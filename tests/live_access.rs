@@ -116,7 +116,12 @@ fn off_loopback_the_view_answers_only_requests_with_its_token() {
     assert!(answer.contains("token"), "{answer}");
     let (status, _) = request(
         port,
-        &format!("GET /layout.json?token=0{} HTTP/1.1\r\n{host}", &token[1..]),
+        // The token with its first digit changed (to another digit, whatever it was).
+        &format!(
+            "GET /layout.json?token={}{} HTTP/1.1\r\n{host}",
+            if token.starts_with('0') { '1' } else { '0' },
+            &token[1..]
+        ),
     );
     assert_eq!(status, 403, "a wrong token");
     let (status, answer) = request(port, &format!("GET /?token={token} HTTP/1.1\r\n{host}"));
