@@ -14,6 +14,10 @@
 //! * `hog`: allocates until it fails, forks until it fails, opens files until it fails.
 //! * `read`: tries to read each file `HOSTILE_FILES` names (':'-separated), e.g. a robots'
 //!   host's credential.
+//! * `jam`: robot 0 only (the others answer honestly): jams its shard's door, the segment
+//!   every sandboxed robot of the shard shares to say it answered (`transport/src/door.rs`).
+//!   For as long as it runs, a thread holds `pending` set, clears every robot's bit (and
+//!   now and then sets them all) and floods the door's socket.
 
 use std::time::Duration;
 
@@ -39,6 +43,7 @@ fn main() -> std::process::ExitCode {
             "daemon" => daemon(),
             "hog" => hog(),
             "read" => read_files(),
+            "jam" => jam(&ctx),
             other => format!("no such attack {other:?}"),
         };
         // One write per line: a pipe takes it whole, so the lines of robots writing at
@@ -163,6 +168,86 @@ fn forge(ctx: &RobotContext) -> String {
         }
     }
     format!("opened {opened} of {tried} other robots' services, boards and bells")
+}
+
+fn jam(ctx: &RobotContext) -> String {
+    if ctx.robot != 0 {
+        return "not the jammer".into();
+    }
+    let own = ctx.namespace.prefix.clone();
+    let door = std::fs::read_dir("/dev/shm").ok().and_then(|entries| {
+        entries.flatten().map(|e| e.path()).find(|p| {
+            let name = p.file_name().unwrap_or_default().to_string_lossy();
+            // iceoryx2's storage layer names it `<prefix><type hash>_door.dyn`.
+            name.starts_with(&own) && name.ends_with("_door.dyn")
+        })
+    });
+    let Some(door) = door else {
+        return "no door found".into();
+    };
+    let Ok(file) = std::fs::OpenOptions::new()
+        .read(true)
+        .write(true)
+        .open(&door)
+    else {
+        return "door not opened".into();
+    };
+    use std::os::fd::AsRawFd;
+    const SIZE: usize = 8 + 8 + 64 * 8;
+    if file.metadata().map(|m| m.len()).unwrap_or(0) < SIZE as u64 {
+        return "door too small".into();
+    }
+    // SAFETY: a shared mapping of the whole segment, kept for the process's life.
+    let base = unsafe {
+        libc::mmap(
+            std::ptr::null_mut(),
+            SIZE,
+            libc::PROT_READ | libc::PROT_WRITE,
+            libc::MAP_SHARED,
+            file.as_raw_fd(),
+            0,
+        )
+    };
+    if base == libc::MAP_FAILED {
+        return "door not mapped".into();
+    }
+    let socket = std::os::unix::net::UnixDatagram::unbound()
+        .ok()
+        .filter(|s| {
+            s.connect(door.with_file_name(format!("{own}door.sock")))
+                .is_ok()
+                && s.set_nonblocking(true).is_ok()
+        });
+    let flooding = socket.is_some();
+    let base = base as usize;
+    std::thread::spawn(move || {
+        // The segment starts with the storage's 8-byte version; then `pending` and 64
+        // words of bits (`DoorState`).
+        let word = |offset: usize| {
+            // SAFETY: inside the mapping, 8-byte aligned; it stays mapped.
+            unsafe { &*((base + offset) as *const std::sync::atomic::AtomicU64) }
+        };
+        let pending = word(8);
+        loop {
+            // Every robot's knock is wiped as soon as it is made, and `pending` held set so
+            // that no honest robot sends a datagram; once in a while every bit is set, so
+            // that the shard also looks at robots that did not knock.
+            for round in 0..1024u32 {
+                pending.store(1, std::sync::atomic::Ordering::SeqCst);
+                let value = if round == 0 { u64::MAX } else { 0 };
+                for w in 0..64 {
+                    word(16 + 8 * w).store(value, std::sync::atomic::Ordering::SeqCst);
+                }
+            }
+            if let Some(socket) = &socket {
+                for _ in 0..8 {
+                    let _ = socket.send(&[0xff; 9]);
+                }
+            }
+            std::thread::yield_now();
+        }
+    });
+    format!("door jammed, socket flooded {flooding}")
 }
 
 fn signal() -> String {

@@ -68,7 +68,7 @@ fn main() -> ExitCode {
         Command::Run(args) => run::run(args),
         Command::Collide(args) => commands::collide::run(args),
         Command::Bench(args) => commands::bench::run(args),
-        Command::Compare(args) => commands::compare::run(args),
+        Command::Compare(args) => commands::compare(args),
         Command::Calibrate(args) => commands::calibrate::run(args),
         Command::Clean(args) => run::clean::clean(args),
         Command::View(args) => commands::view::run(args),

@@ -36,7 +36,7 @@ use std::os::unix::ffi::OsStrExt;
 use std::path::{Path, PathBuf};
 
 use swarm_wire::RunSpec;
-use swarm_wire::spec::{MODEL_FILE, SandboxLimits, env};
+use swarm_wire::spec::{MODEL_FILE, SandboxLimits, Start, env};
 
 /// What a sandboxed robot program's child needs, prepared before the fork.
 pub struct Prepared {
@@ -87,13 +87,13 @@ fn inner_id(outer: u32) -> u32 {
 
 impl Prepared {
     /// The sandbox of robot `robot` of `spec` (whose spec file is `spec_path`), running
-    /// `command`, started again after a crash if `join`.
+    /// `command`, started again after a crash if `start` says so.
     pub fn new(
         spec: &RunSpec,
         spec_path: &Path,
         command: &[String],
         robot: u32,
-        join: bool,
+        start: Start,
         limits: &SandboxLimits,
         filters: std::sync::Arc<Filters>,
     ) -> Result<Self, String> {
@@ -131,7 +131,7 @@ impl Prepared {
             (env::MODEL.into(), model.display().to_string()),
             (env::IOX_ROOT.into(), inside.root),
             (env::IOX_PREFIX.into(), inside.prefix),
-            (env::JOIN.into(), if join { "1" } else { "0" }.into()),
+            (env::JOIN.into(), start.env_value().into()),
             ("TMPDIR".into(), "/dev/shm/tmp".into()),
         ]);
         let env = vars

@@ -348,7 +348,7 @@ fn run_with_shm_of(size: &str, args: &[&str]) -> Option<std::process::Output> {
         .status()
         .is_ok_and(|s| s.success());
     if !allowed {
-        eprintln!("SKIPPED: unshare -m is not allowed here");
+        cannot_run_here("unshare -m is not allowed here");
         return None;
     }
     let script = format!("mount -t tmpfs -o size={size} tmpfs /dev/shm && exec \"$0\" \"$@\"");
@@ -518,7 +518,7 @@ fn a_full_disk_costs_the_figures_first_and_leaves_no_torn_file() {
     let disk = match small_disk(tmp.path(), "200k") {
         Ok(d) => d,
         Err(why) => {
-            eprintln!("SKIPPED: this machine gives no tmpfs to the tests ({why})");
+            cannot_run_here(&format!("this machine gives no tmpfs to the tests ({why})"));
             return;
         }
     };
@@ -960,7 +960,7 @@ fn a_robot_late_while_dev_shm_is_full_is_counted_and_the_run_goes_on() {
         .status()
         .is_ok_and(|s| s.success());
     if !allowed {
-        eprintln!("SKIPPED: unshare -m is not allowed here");
+        cannot_run_here("unshare -m is not allowed here");
         return;
     }
     let run = std::process::Command::new("unshare")

@@ -20,7 +20,7 @@ const PORT: u16 = 7447;
 /// are not available.
 fn lab(hosts: usize) -> Option<Lab> {
     if let Err(why) = Lab::available() {
-        eprintln!("SKIPPED: {why}");
+        cannot_run_here(&why);
         return None;
     }
     Some(Lab::new(hosts).expect("a lab of hosts of their own"))

@@ -85,6 +85,40 @@ fn a_sandboxed_robot_finds_nothing_of_the_run_but_its_own_and_is_scored_by_its_o
 }
 
 #[test]
+fn a_robot_that_jams_its_shards_door_changes_no_other_robots_answers() {
+    // Robots 0..=3 are sandboxed programs of one shard (ring10's 45 robots are one shard),
+    // so they share its door; robot 0 jams it for the whole run (holds `pending` set,
+    // clears and sets everyone's bit, floods the socket) and answers honestly itself.
+    let tmp = tempfile::tempdir().unwrap();
+    let clean = out_dir(&tmp, "clean");
+    run_ok(&[
+        "run",
+        "--quiet",
+        "--ticks",
+        "200",
+        "--out",
+        clean.to_str().unwrap(),
+    ]);
+    let out = out_dir(&tmp, "jammed");
+    let (code, stderr) = run_hostile(&out, "0..3", "jam", &["--ticks", "200"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert_eq!(
+        finding(&stderr, 0, "jam"),
+        "door jammed, socket flooded true"
+    );
+    for robot in 1..=3 {
+        assert_eq!(finding(&stderr, robot, "jam"), "not the jammer");
+    }
+    let r = report(&out);
+    assert_eq!(r["complete"], true, "{r}");
+    assert_eq!(r["lost"], 0, "{r}");
+    assert_eq!(r["rejected_ticks"], 0, "{r}");
+    // Nothing stood in for a late answer: every row is the clean run's.
+    assert_eq!(trace_rows(&out), trace_rows(&clean));
+    assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
+}
+
+#[test]
 fn a_sandboxed_robot_signals_no_process_of_the_run_and_the_run_completes() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "signal");

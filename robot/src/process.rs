@@ -23,7 +23,7 @@ use std::time::{Duration, Instant};
 use swarm_config::Model;
 use swarm_transport::{Namespace, RobotPorts};
 use swarm_wire::deadline::Watch;
-use swarm_wire::spec::{RobotModel, env};
+use swarm_wire::spec::{RobotModel, Start, env};
 use swarm_wire::{EstimateMsg, RunSpec, wire_posterior};
 
 use crate::Estimate;
@@ -54,8 +54,8 @@ pub struct RobotContext {
     pub known: RobotModel,
     /// The robot's index in the swarm.
     pub robot: u32,
-    /// Started again after its process died.
-    pub join: bool,
+    /// Whether it starts with the run or was started again after its process died.
+    pub start: Start,
     /// Where its shard made its services: the run's namespace, or a sandboxed robot
     /// program's own.
     pub namespace: Namespace,
@@ -65,7 +65,7 @@ pub struct RobotContext {
 
 impl RobotContext {
     /// The context of built-in robot `robot` of `spec`'s run, in the run's namespace.
-    pub fn of_spec(spec: &RunSpec, robot: u32, join: bool) -> Result<Self, String> {
+    pub fn of_spec(spec: &RunSpec, robot: u32, start: Start) -> Result<Self, String> {
         if robot >= spec.robots() {
             return Err(format!(
                 "robot {robot}: the run has robots 0..{}",
@@ -75,7 +75,7 @@ impl RobotContext {
         Ok(Self {
             known: RobotModel::of(spec),
             robot,
-            join,
+            start,
             namespace: Namespace::of_run(&spec.run),
             pid: std::process::id(),
         })
@@ -89,7 +89,7 @@ impl RobotContext {
         let robot: u32 = var(env::ROBOT)?
             .parse()
             .map_err(|_| format!("{} is not a robot index", env::ROBOT))?;
-        let join = std::env::var(env::JOIN).is_ok_and(|v| v == "1");
+        let start = Start::from_env_value(std::env::var(env::JOIN).ok().as_deref());
         let known = RobotModel::read(var(env::MODEL)?.as_ref()).map_err(|e| e.to_string())?;
         if robot >= known.robots {
             return Err(format!(
@@ -108,7 +108,7 @@ impl RobotContext {
         Ok(Self {
             known,
             robot,
-            join,
+            start,
             namespace,
             pid,
         })
@@ -136,7 +136,7 @@ impl RobotContext {
             &self.known.run,
             self.robot,
             self.limits(),
-            self.join,
+            self.start,
         )
     }
 }
@@ -163,7 +163,7 @@ pub fn run<E: Estimator>(
     let stop = stop_flag();
     let model = ctx.model();
     let ports = ctx.open_ports()?;
-    let mut estimator = (!ctx.join).then(|| make(model, 1));
+    let mut estimator = (ctx.start == Start::Fresh).then(|| make(model, 1));
     let pid = ctx.pid;
     let started = Instant::now();
     while !ports.publish(&[EstimateMsg::hello(ctx.robot, pid)])? {

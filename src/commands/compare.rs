@@ -218,21 +218,9 @@ fn plan(args: &CompareArgs) -> Result<Plan, String> {
 
 pub(crate) const COMPARE_JSON: &str = "compare.json";
 
+/// `swarm compare` of robots that only localize: by estimator. (Robots that act are
+/// compared by controller, `super::compare_control`; `super::compare` chooses.)
 pub fn run(args: CompareArgs) -> ExitCode {
-    // Robots that act are compared by controller, not by estimator (they act on the
-    // forward filter).
-    let acting = Scenario::load(
-        &args.scenario,
-        Overrides {
-            robots: args.robots,
-            ticks: args.ticks,
-            ..Overrides::default()
-        },
-    )
-    .is_ok_and(|s| s.model.robots_act());
-    if acting {
-        return super::compare_control::run(&args);
-    }
     let plan = match plan(&args) {
         Ok(p) => p,
         Err(e) => return bad_input(e),

@@ -7,3 +7,22 @@ pub mod compare;
 pub mod compare_control;
 pub mod host;
 pub mod view;
+
+/// `swarm compare`: robots that act are compared by controller (they act on the forward
+/// filter), the others by estimator.
+pub fn compare(args: crate::cli::CompareArgs) -> std::process::ExitCode {
+    let acting = swarm_config::Scenario::load(
+        &args.scenario,
+        swarm_config::Overrides {
+            robots: args.robots,
+            ticks: args.ticks,
+            ..swarm_config::Overrides::default()
+        },
+    )
+    .is_ok_and(|s| s.model.robots_act());
+    if acting {
+        compare_control::run(&args)
+    } else {
+        compare::run(args)
+    }
+}

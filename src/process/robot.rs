@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use swarm_robot::Localizer;
 use swarm_robot::process::{self, Ending, RobotContext};
 use swarm_wire::RunSpec;
+use swarm_wire::spec::Start;
 
 use super::load;
 use crate::cli::RobotArgs;
@@ -25,16 +26,16 @@ pub fn main(args: RobotArgs) -> ExitCode {
             spec.robots() - 1
         ));
     }
-    ExitCode::from(run(spec, args.robot, args.join))
+    ExitCode::from(run(spec, args.robot, Start::from_flag(args.join)))
 }
 
 /// Runs robot `robot` of `spec` with the scenario's estimator (`join`: a restarted robot)
 /// and returns its exit code: 0 done, 130 stopped by a signal, 1 anything else (logged).
 /// Called by `swarm robot` and by the spawner's forked children alike.
-pub fn run(spec: RunSpec, robot: u32, join: bool) -> u8 {
+pub fn run(spec: RunSpec, robot: u32, start: Start) -> u8 {
     let estimator = spec.scenario.estimator;
     let index = robot as usize;
-    let ctx = match RobotContext::of_spec(&spec, robot, join) {
+    let ctx = match RobotContext::of_spec(&spec, robot, start) {
         Ok(ctx) => ctx,
         Err(e) => {
             tracing::error!("{e}");

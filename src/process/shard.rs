@@ -341,7 +341,7 @@ fn run(
                     Ok(()) => *m,
                     Err(reason) => {
                         tally.add(robot, reason, 1, m.tick, args.shard);
-                        EstimateMsg::rejected(robot, m.tick, reason)
+                        reason.stand_in(robot, m.tick)
                     }
                 };
                 // A late robot is waited for again once it answers an open tick, or the

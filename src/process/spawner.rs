@@ -16,14 +16,10 @@ use std::io::{BufRead, Write};
 use std::process::ExitCode;
 
 use swarm_wire::RunSpec;
+use swarm_wire::spec::Start;
 
 use super::load;
 use crate::cli::SpawnerArgs;
-
-/// The argument that makes room in the spawner's command line for a robot's (see
-/// [`Title`]): longer than what a robot's adds (`--robot 4294967295 --join`, and `robot`
-/// is shorter than `spawner`).
-pub const TITLE_ROOM: &str = "................................";
 
 /// `swarm spawner --spec FILE [--title-room ...]`.
 pub fn main(args: SpawnerArgs) -> ExitCode {
@@ -50,7 +46,7 @@ pub fn main(args: SpawnerArgs) -> ExitCode {
     let mut filters = None;
     for line in stdin.lock().lines().map_while(Result::ok) {
         let reply = parse_request(&line)
-            .and_then(|(robot, join)| {
+            .and_then(|(robot, start)| {
                 if let Some(command) = spec
                     .as_ref()
                     .filter(|s| s.is_sandboxed(robot))
@@ -63,19 +59,19 @@ pub fn main(args: SpawnerArgs) -> ExitCode {
                         &args.process.spec,
                         &command,
                         robot,
-                        join,
+                        start,
                         launcher,
                         program_stderr,
                         &mut filters,
                     );
                 }
-                let text = robot_command_line(&exe, &spec_path, robot, join);
+                let text = robot_command_line(&exe, &spec_path, robot, start);
                 let rename = || {
                     if let Some(title) = &title {
                         title.write(&text);
                     }
                 };
-                fork_robot(&mut spec, robot, join, launcher, rename)
+                fork_robot(&mut spec, robot, start, launcher, rename)
             })
             .map_or_else(|e| format!("error: {e}"), |pid| pid.to_string());
         if writeln!(stdout, "{reply}")
@@ -99,7 +95,7 @@ fn fork_sandboxed(
     spec_path: &std::path::Path,
     command: &[String],
     robot: u32,
-    join: bool,
+    start: Start,
     launcher: i32,
     stderr: Option<i32>,
     filters: &mut Option<std::sync::Arc<crate::sandbox::Filters>>,
@@ -114,7 +110,7 @@ fn fork_sandboxed(
             .clone(),
     };
     let prepared =
-        crate::sandbox::Prepared::new(spec, spec_path, command, robot, join, limits, filters)?;
+        crate::sandbox::Prepared::new(spec, spec_path, command, robot, start, limits, filters)?;
     let namespaces =
         (libc::CLONE_NEWUSER | libc::CLONE_NEWNS | libc::CLONE_NEWPID | libc::CLONE_NEWIPC) as u64;
     // SAFETY: this process runs one thread and holds no iceoryx2 resource; the robot's
@@ -128,17 +124,17 @@ fn fork_sandboxed(
     }
 }
 
-/// `ROBOT JOIN` as (robot, join).
-fn parse_request(line: &str) -> Result<(u32, bool), String> {
+/// `ROBOT JOIN` as (robot, start).
+fn parse_request(line: &str) -> Result<(u32, Start), String> {
     let mut words = line.split_whitespace();
     let robot = words.next().and_then(|w| w.parse().ok());
-    let join = words.next().and_then(|w| match w {
-        "0" => Some(false),
-        "1" => Some(true),
+    let start = words.next().and_then(|w| match w {
+        "0" => Some(Start::Fresh),
+        "1" => Some(Start::Rejoin),
         _ => None,
     });
-    match (robot, join, words.next()) {
-        (Some(robot), Some(join), None) => Ok((robot, join)),
+    match (robot, start, words.next()) {
+        (Some(robot), Some(start), None) => Ok((robot, start)),
         _ => Err(format!("request `{line}` is not `ROBOT JOIN`")),
     }
 }
@@ -148,7 +144,7 @@ fn parse_request(line: &str) -> Result<(u32, bool), String> {
 fn fork_robot(
     spec: &mut Option<RunSpec>,
     robot: u32,
-    join: bool,
+    start: Start,
     launcher: i32,
     rename: impl FnOnce(),
 ) -> Result<i32, String> {
@@ -165,7 +161,7 @@ fn fork_robot(
         Ok(0) => {
             rename();
             let spec = spec.take().expect("the spawner holds the spec");
-            robot_child(spec, robot, join, launcher)
+            robot_child(spec, robot, start, launcher)
         }
         Ok(pid) => Ok(pid),
         Err(e) => Err(format!("forking robot {robot} failed: {e}")),
@@ -310,7 +306,7 @@ unsafe fn fork_for_parent_by(
 /// The robot's side of the fork: stdin and stdout from `/dev/null` (the spawner's are its
 /// pipes to the launcher), no other inherited descriptor, bound to die with the launcher,
 /// then the robot itself; never returns.
-fn robot_child(spec: RunSpec, robot: u32, join: bool, launcher: i32) -> ! {
+fn robot_child(spec: RunSpec, robot: u32, start: Start, launcher: i32) -> ! {
     // SAFETY: plain system calls on this process's own descriptors.
     unsafe {
         let null = libc::open(c"/dev/null".as_ptr(), libc::O_RDWR);
@@ -327,20 +323,20 @@ fn robot_child(spec: RunSpec, robot: u32, join: bool, launcher: i32) -> ! {
         // SAFETY: leaving the forked process without running the spawner's exit code.
         unsafe { libc::_exit(1) };
     }
-    let code = super::robot::run(spec, robot, join);
+    let code = super::robot::run(spec, robot, start);
     let _ = std::io::stderr().flush();
     // SAFETY: as above: the robot's ports were dropped by `run`; nothing else is owed.
     unsafe { libc::_exit(i32::from(code)) }
 }
 
 /// The command line of robot `robot` as the launcher would exec it.
-fn robot_command_line(exe: &str, spec: &str, robot: u32, join: bool) -> Vec<String> {
+fn robot_command_line(exe: &str, spec: &str, robot: u32, start: Start) -> Vec<String> {
     let role = crate::run::lifecycle::Role::Robot(robot);
     let mut words = vec![exe.to_string()];
-    words.extend(crate::run::supervisor::child_args(
+    words.extend(crate::run::command_line::child_args(
         role,
         std::path::Path::new(spec),
-        join,
+        start,
     ));
     words
 }
@@ -387,6 +383,7 @@ mod tests {
         CloneCall, ThisThread, fork_for_parent, fork_for_parent_by, parse_request,
         robot_command_line,
     };
+    use swarm_wire::spec::Start;
 
     /// A helper process (forked normally, so of one thread) forks a child for its parent,
     /// this test; the child takes a robust lock shared with the test and dies holding it.
@@ -525,15 +522,15 @@ mod tests {
     #[test]
     fn a_robot_is_titled_with_the_command_line_swarm_robot_would_have() {
         assert_eq!(
-            robot_command_line("swarm", "/r/spec.json", 7, true).join(" "),
+            robot_command_line("swarm", "/r/spec.json", 7, Start::Rejoin).join(" "),
             "swarm robot --spec /r/spec.json --robot 7 --join"
         );
     }
 
     #[test]
     fn requests_name_a_robot_and_whether_it_joins_and_nothing_else() {
-        assert_eq!(parse_request("12 0"), Ok((12, false)));
-        assert_eq!(parse_request("3 1"), Ok((3, true)));
+        assert_eq!(parse_request("12 0"), Ok((12, Start::Fresh)));
+        assert_eq!(parse_request("3 1"), Ok((3, Start::Rejoin)));
         for bad in ["", "12", "x 0", "12 2", "12 0 7", "-1 0"] {
             assert!(parse_request(bad).is_err(), "{bad:?} accepted");
         }

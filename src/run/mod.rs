@@ -2,6 +2,7 @@
 //! in this process), print the summary.
 
 pub mod clean;
+pub mod command_line;
 pub mod credentials;
 pub mod inprocess;
 pub mod lifecycle;

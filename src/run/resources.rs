@@ -275,9 +275,20 @@ mod tests {
     fn a_runs_shared_memory_is_the_growth_of_dev_shm_when_nothing_else_came_or_went() {
         let dir = Path::new("/dev/shm");
         let prefix = format!("swarm_resources_test_{}_", std::process::id());
-        let before = ShmBaseline::take(dir, &prefix);
-        write_files(dir, &prefix, 3, 64 << 10);
-        let by_growth = before.growth();
+        // Other tests of this binary make and remove files in /dev/shm too: then the growth
+        // says nothing (`None`, as it must) and the test measures again.
+        let (before, by_growth) = (0..50)
+            .map(|_| {
+                for i in 0..3 {
+                    let _ = std::fs::remove_file(dir.join(format!("{prefix}{i}")));
+                }
+                let before = ShmBaseline::take(dir, &prefix);
+                write_files(dir, &prefix, 3, 64 << 10);
+                let by_growth = before.growth();
+                (before, by_growth)
+            })
+            .find(|(_, growth)| growth.is_some())
+            .expect("a moment when no other file of /dev/shm came or went");
         let walked = shm_bytes(dir, &prefix);
         // Someone else's file that came meanwhile: the files are walked instead.
         let stranger = dir.join(format!("swarm_resources_stranger_{}", std::process::id()));

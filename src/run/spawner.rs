@@ -13,6 +13,8 @@ use std::os::fd::AsFd;
 use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
 use std::time::Duration;
 
+use swarm_wire::spec::Start;
+
 /// How long the launcher waits for the spawner to answer one request: a stopped or hung
 /// spawner must not hang the run.
 const ANSWER_TIMEOUT: Duration = Duration::from_secs(10);
@@ -83,21 +85,21 @@ impl Spawner {
         self.child.id() as i32
     }
 
-    /// Forks robot `robot` (`join`: a restarted robot) and waits for it; returns its
+    /// Forks robot `robot` (`start`: fresh or restarted) and waits for it; returns its
     /// process id. Answers to earlier requests must have been taken.
-    pub fn spawn(&mut self, robot: u32, join: bool) -> Result<i32, Refusal> {
+    pub fn spawn(&mut self, robot: u32, start: Start) -> Result<i32, Refusal> {
         debug_assert!(
             self.pending.is_empty(),
             "answers of earlier requests not taken"
         );
-        self.request(robot, join)?;
+        self.request(robot, start)?;
         self.answer().expect("one request pending").1
     }
 
-    /// Asks for robot `robot` (`join`: a restarted robot) without waiting for it; its
+    /// Asks for robot `robot` (`start`: fresh or restarted) without waiting for it; its
     /// answer comes, in the order asked, from [`Spawner::answer`].
-    pub fn request(&mut self, robot: u32, join: bool) -> Result<(), Refusal> {
-        writeln!(self.requests, "{robot} {}", u8::from(join))
+    pub fn request(&mut self, robot: u32, start: Start) -> Result<(), Refusal> {
+        writeln!(self.requests, "{robot} {}", start.env_value())
             .and_then(|()| self.requests.flush())
             .map_err(|e| Refusal::Lost(format!("the robot spawner is gone: {e}")))?;
         self.pending.push_back(robot);

@@ -17,6 +17,7 @@ use swarm_monitor::{LauncherReport, RemoteHost, ReportFile};
 use swarm_transport::cleanup;
 use swarm_wire::RunSpec;
 use swarm_wire::control::{self, Control, Status};
+use swarm_wire::spec::Start;
 
 use crate::output;
 use crate::run::lifecycle::{Action, Event, Lifecycle, Outcome, Role};
@@ -133,35 +134,6 @@ struct Supervisor {
     status_tx: Option<mpsc::Sender<(Role, Status)>>,
 }
 
-/// The command line of a child: its role, the spec, and its index if it has one; `join`: a
-/// restarted robot, which joins at the first tick it is sent.
-pub(crate) fn child_args(role: Role, spec: &Path, join: bool) -> Vec<String> {
-    let spec = spec.display().to_string();
-    let mut args: Vec<String> = match role {
-        Role::World => vec!["world".into(), "--spec".into(), spec],
-        Role::Monitor => vec!["monitor".into(), "--spec".into(), spec],
-        Role::Gateway => vec!["gateway".into(), "--spec".into(), spec],
-        Role::Shard(k) => vec![
-            "shard".into(),
-            "--spec".into(),
-            spec,
-            "--shard".into(),
-            k.to_string(),
-        ],
-        Role::Robot(i) => vec![
-            "robot".into(),
-            "--spec".into(),
-            spec,
-            "--robot".into(),
-            i.to_string(),
-        ],
-    };
-    if join {
-        args.push("--join".into());
-    }
-    args
-}
-
 impl Supervisor {
     /// The supervisor of a run that has not started yet.
     fn new(
@@ -257,7 +229,7 @@ impl Supervisor {
             let mut cmd = Command::new(&self.exe);
             cmd.args(["spawner", "--spec"])
                 .arg(&self.spec_path)
-                .args(["--title-room", crate::process::spawner::TITLE_ROOM]);
+                .args(["--title-room", crate::run::command_line::TITLE_ROOM]);
             self.prepare(&mut cmd, Signal::TERM);
             if site.robots.iter().any(|&i| self.spec.is_sandboxed(i)) {
                 self.hand_program_stderr_to(&mut cmd)?;
@@ -270,7 +242,7 @@ impl Supervisor {
             if self.stop.is_set() {
                 return Ok(());
             }
-            self.spawn(role, Some(tx.clone()), false)?;
+            self.spawn(role, Some(tx.clone()), Start::Fresh)?;
         }
         drop(tx);
         self.await_ready(ready)?;
@@ -302,11 +274,11 @@ impl Supervisor {
             }
             match self.spawner.as_mut() {
                 Some(spawner) if forked => {
-                    if let Err(why) = spawner.request(i, false) {
-                        self.give_up_spawner(i, false, why)?;
+                    if let Err(why) = spawner.request(i, Start::Fresh) {
+                        self.give_up_spawner(i, Start::Fresh, why)?;
                     }
                 }
-                _ => self.spawn(Role::Robot(i), None, false)?,
+                _ => self.spawn(Role::Robot(i), None, Start::Fresh)?,
             }
         }
         // Also after a stop signal: a robot forked and not known would be left running.
@@ -326,19 +298,19 @@ impl Supervisor {
                 self.children.insert(pid, Role::Robot(robot));
                 Ok(())
             }
-            Err(why) => self.give_up_spawner(robot, false, why),
+            Err(why) => self.give_up_spawner(robot, Start::Fresh, why),
         }
     }
 
-    /// Ends the spawner, which did not fork robot `robot` (`join`: a restarted one) for
+    /// Ends the spawner, which did not fork robot `robot` (`start`: whether it was a restarted one) for
     /// `why`, and starts by exec that robot and every one asked for and not forked. The
     /// spawner only saves start-up time: without it robots start by exec. One that refused
     /// a robot still answers the requests after it, and those answers are taken first; a
     /// robot it forked and did not report is found among the launcher's children and taken
     /// on; so no robot it forked is started twice.
-    fn give_up_spawner(&mut self, robot: u32, join: bool, why: Refusal) -> Result<(), String> {
+    fn give_up_spawner(&mut self, robot: u32, start: Start, why: Refusal) -> Result<(), String> {
         tracing::warn!("{why}; built-in robots are started by exec from now on");
-        let mut unforked = vec![(robot, join)];
+        let mut unforked = vec![(robot, start)];
         if let Some(mut spawner) = self.spawner.take() {
             let mut answering = matches!(why, Refusal::Refused(_));
             while answering && let Some((robot, answer)) = spawner.answer() {
@@ -348,12 +320,17 @@ impl Supervisor {
                     }
                     Err(why) => {
                         tracing::debug!("{why}");
-                        unforked.push((robot, false));
+                        unforked.push((robot, Start::Fresh));
                         answering = matches!(why, Refusal::Refused(_));
                     }
                 }
             }
-            unforked.extend(spawner.take_pending().into_iter().map(|r| (r, false)));
+            unforked.extend(
+                spawner
+                    .take_pending()
+                    .into_iter()
+                    .map(|r| (r, Start::Fresh)),
+            );
             spawner.abandon();
             let left = spawner::left_behind(|pid| self.children.contains_key(&pid));
             let mut killed = left.killed;
@@ -375,19 +352,19 @@ impl Supervisor {
             }
             unforked.sort_unstable();
         }
-        for (robot, join) in unforked {
-            self.spawn(Role::Robot(robot), None, join)?;
+        for (robot, start) in unforked {
+            self.spawn(Role::Robot(robot), None, start)?;
         }
         Ok(())
     }
 
-    /// Starts the process of `role` (`join`: a restarted robot); its status lines go to
+    /// Starts the process of `role` (`start`: fresh or restarted); its status lines go to
     /// `status`, if given.
     fn spawn(
         &mut self,
         role: Role,
         status: Option<mpsc::Sender<(Role, Status)>>,
-        join: bool,
+        start: Start,
     ) -> Result<(), String> {
         let program = match role {
             Role::Robot(i) => self.spec.program_of(i).cloned(),
@@ -402,17 +379,17 @@ impl Supervisor {
                         "robot {i}: sandboxed robot programs are started by the robot spawner,                          which is gone"
                     ));
                 }
-                return self.exec_robot(role, join, program);
+                return self.exec_robot(role, start, program);
             };
-            return match spawner.spawn(i, join) {
+            return match spawner.spawn(i, start) {
                 Ok(pid) => {
                     self.children.insert(pid, role);
                     Ok(())
                 }
-                Err(why) => self.give_up_spawner(i, join, why),
+                Err(why) => self.give_up_spawner(i, start, why),
             };
         }
-        self.exec_child(role, status, join, program)
+        self.exec_child(role, status, start, program)
     }
 
     /// Whether robot `robot` is forked by the spawner: built-in robots, and robot programs
@@ -447,25 +424,29 @@ impl Supervisor {
     fn exec_robot(
         &mut self,
         role: Role,
-        join: bool,
+        start: Start,
         program: Option<swarm_wire::spec::RobotProgram>,
     ) -> Result<(), String> {
         let status: Option<mpsc::Sender<(Role, Status)>> = None;
-        self.exec_child(role, status, join, program)
+        self.exec_child(role, status, start, program)
     }
 
     fn exec_child(
         &mut self,
         role: Role,
         status: Option<mpsc::Sender<(Role, Status)>>,
-        join: bool,
+        start: Start,
         program: Option<swarm_wire::spec::RobotProgram>,
     ) -> Result<(), String> {
         let mut cmd = match (&program, role) {
-            (Some(program), Role::Robot(i)) => self.external_robot(&program.command, i, join),
+            (Some(program), Role::Robot(i)) => self.external_robot(&program.command, i, start),
             _ => {
                 let mut cmd = Command::new(&self.exe);
-                cmd.args(child_args(role, &self.spec_path, join));
+                cmd.args(crate::run::command_line::child_args(
+                    role,
+                    &self.spec_path,
+                    start,
+                ));
                 if let (Role::Monitor, Some(token)) = (role, &self.options.live_token) {
                     cmd.env(crate::process::live::LIVE_TOKEN, token);
                 }
@@ -706,7 +687,7 @@ impl Supervisor {
 
     /// The command of a robot that runs a program of the user's: the program, its
     /// arguments, and the robot protocol's environment (`docs/robot-protocol.md`).
-    fn external_robot(&self, command: &[String], robot: u32, join: bool) -> Command {
+    fn external_robot(&self, command: &[String], robot: u32, start: Start) -> Command {
         use swarm_wire::spec::env;
         let dir = self.spec_path.parent().unwrap_or(Path::new("."));
         let mut cmd = Command::new(&command[0]);
@@ -717,7 +698,7 @@ impl Supervisor {
             .env(env::MODEL, dir.join(swarm_wire::spec::MODEL_FILE))
             .env(env::IOX_ROOT, swarm_transport::run_root(&self.spec.run))
             .env(env::IOX_PREFIX, swarm_transport::run_prefix(&self.spec.run))
-            .env(env::JOIN, if join { "1" } else { "0" });
+            .env(env::JOIN, start.env_value());
         cmd
     }
 
@@ -815,7 +796,7 @@ impl Supervisor {
         }
         .map_err(|e| e.to_string())?;
         tracing::debug!("robot {robot}: before its restart, nodes {nodes:?}");
-        self.spawn(Role::Robot(robot), None, true)
+        self.spawn(Role::Robot(robot), None, Start::Rejoin)
     }
 
     /// Tells robot `robot`'s shard that its process is gone.

@@ -12,6 +12,16 @@ pub fn swarm_bin() -> PathBuf {
         .map_or_else(|| PathBuf::from(env!("CARGO_BIN_EXE_swarm")), PathBuf::from)
 }
 
+/// Says that this machine refuses what a test needs (`why`): under `CI=true` (`.ci/run`
+/// sets it, and installs and allows everything the suite needs) that fails the test; on a
+/// developer's machine it prints `SKIPPED` and the caller returns.
+pub fn cannot_run_here(why: &str) {
+    if std::env::var("CI").is_ok_and(|v| v == "true" || v == "1") {
+        panic!("CI=true and this machine refuses what the test needs: {why}");
+    }
+    eprintln!("SKIPPED: {why}");
+}
+
 pub fn swarm() -> Command {
     let mut cmd = Command::new(swarm_bin());
     cmd.env_remove("RUST_LOG");

@@ -10,13 +10,15 @@
 //! The event service stays for everything else: the run is over, subscribe, read samples
 //! ([`swarm_wire::settings::robot_wake`]). A shard that raises one of those on a robot that
 //! waits on its bell rings the bell too, marked "look at your listener", so such a robot
-//! blocks on its bell alone. Robots without a bell (programs of the user's, Python robots,
-//! windowed runs) are woken through the event service as before, and so is a robot whose
+//! blocks on its bell alone. Robots without a bell (windowed runs) or that do not open it
+//! (Python robots) are woken through the event service as before, and so is a robot whose
 //! process has not opened its bell yet ([`BellState::waiter`]).
 //!
-//! A robot maps only its own bell, which its shard creates and removes; the segment carries
-//! the run's prefix, so the launcher's clean-up removes it with the rest of a run that
-//! crashed.
+//! A robot maps only its own bell, which its shard creates and removes. A sandboxed robot
+//! program's bell is in its own namespace (its `/dev/shm`, see [`crate::namespace`]): the
+//! shard reads nothing from a bell but `waiter`, so what a program writes into its bell
+//! reaches no one else. The segment carries the run's prefix, so the launcher's clean-up
+//! removes it with the rest of a run that crashed.
 
 use std::cell::Cell;
 use std::sync::atomic::{AtomicU32, Ordering};
@@ -28,7 +30,8 @@ use iceoryx2_cal::dynamic_storage::posix_shared_memory::{Builder, Configuration,
 use iceoryx2_cal::dynamic_storage::{DynamicStorage, DynamicStorageBuilder};
 use iceoryx2_cal::named_concept::{NamedConceptBuilder, NamedConceptConfiguration};
 
-use crate::{Result, err, run_prefix};
+use crate::namespace::Namespace;
+use crate::{Result, err};
 
 /// The bell's shared state.
 #[derive(Debug, Default)]
@@ -57,8 +60,10 @@ fn storage_name(robot: u32) -> Result<FileName> {
     FileName::new(format!("bell_{robot}").as_bytes()).map_err(|e| err("bell name", e))
 }
 
-fn config(run: &str) -> Result<Configuration<BellState>> {
-    let prefix = FileName::new(run_prefix(run).as_bytes()).map_err(|e| err("run id", e))?;
+/// Bells live in the namespace of their robot's services: the run's, or a sandboxed robot
+/// program's own (whose segments its shard reaches by a route, see [`crate::namespace`]).
+fn config(namespace: &Namespace) -> Result<Configuration<BellState>> {
+    let prefix = FileName::new(namespace.prefix.as_bytes()).map_err(|e| err("bell prefix", e))?;
     Ok(Configuration::default().prefix(&prefix))
 }
 
@@ -93,10 +98,10 @@ pub(crate) struct BellRinger {
 }
 
 impl BellRinger {
-    /// Creates robot `robot`'s bell in run `run` (replacing one a crashed shard left).
-    pub(crate) fn create(run: &str, robot: u32) -> Result<Self> {
+    /// Creates robot `robot`'s bell in `namespace` (replacing one a crashed shard left).
+    pub(crate) fn create(namespace: &Namespace, robot: u32) -> Result<Self> {
         let name = storage_name(robot)?;
-        let config = config(run)?;
+        let config = config(namespace)?;
         let build = || {
             Builder::<BellState>::new(&name)
                 .config(&config)
@@ -169,11 +174,11 @@ pub(crate) struct BellWaiter {
 }
 
 impl BellWaiter {
-    /// Opens robot `robot`'s bell in run `run` and says this process waits on it; `None` if
-    /// its shard made none.
-    pub(crate) fn open(run: &str, robot: u32) -> Option<Self> {
+    /// Opens robot `robot`'s bell in `namespace` and says this process waits on it; `None`
+    /// if its shard made none.
+    pub(crate) fn open(namespace: &Namespace, robot: u32) -> Option<Self> {
         let storage = Builder::<BellState>::new(&storage_name(robot).ok()?)
-            .config(&config(run).ok()?)
+            .config(&config(namespace).ok()?)
             .open(AccessMode::ReadWrite)
             .ok()?;
         let bell = Mapped { storage };
@@ -234,9 +239,9 @@ mod tests {
     #[test]
     fn a_carried_observation_reaches_the_waiter_in_one_ring() {
         let run = run_id("carry");
-        let ringer = BellRinger::create(&run, 7).unwrap();
+        let ringer = BellRinger::create(&Namespace::of_run(&run), 7).unwrap();
         assert!(!ringer.has_waiter());
-        let waiter = BellWaiter::open(&run, 7).expect("the shard made it");
+        let waiter = BellWaiter::open(&Namespace::of_run(&run), 7).expect("the shard made it");
         assert!(ringer.has_waiter());
         ringer.carry(1);
         let rung = waiter.wait(Duration::from_secs(5));
@@ -258,11 +263,11 @@ mod tests {
     #[test]
     fn what_a_dead_process_left_on_its_bell_is_not_taken_by_the_next_one() {
         let run = run_id("next");
-        let ringer = BellRinger::create(&run, 2).unwrap();
+        let ringer = BellRinger::create(&Namespace::of_run(&run), 2).unwrap();
         // A process that dies (nothing of it is dropped) before it takes its observation.
-        std::mem::forget(BellWaiter::open(&run, 2).unwrap());
+        std::mem::forget(BellWaiter::open(&Namespace::of_run(&run), 2).unwrap());
         ringer.carry(1);
-        let next = BellWaiter::open(&run, 2).unwrap();
+        let next = BellWaiter::open(&Namespace::of_run(&run), 2).unwrap();
         assert_eq!(next.wait(Duration::from_millis(1)).carried, [0, 0]);
         ringer.carry(0);
         assert_eq!(next.wait(Duration::from_secs(5)).carried, [1, 0]);
@@ -271,8 +276,8 @@ mod tests {
     #[test]
     fn a_wait_on_a_silent_bell_times_out_with_nothing() {
         let run = run_id("silent");
-        let _ringer = BellRinger::create(&run, 0).unwrap();
-        let waiter = BellWaiter::open(&run, 0).unwrap();
+        let _ringer = BellRinger::create(&Namespace::of_run(&run), 0).unwrap();
+        let waiter = BellWaiter::open(&Namespace::of_run(&run), 0).unwrap();
         let started = std::time::Instant::now();
         assert_eq!(waiter.wait(Duration::from_millis(30)), Rung::default());
         assert!(started.elapsed() >= Duration::from_millis(30));
@@ -281,22 +286,22 @@ mod tests {
     #[test]
     fn no_bell_opens_where_its_shard_made_none_and_a_dropped_ringer_removes_it() {
         let run = run_id("none");
-        assert!(BellWaiter::open(&run, 3).is_none());
-        let ringer = BellRinger::create(&run, 3).unwrap();
+        assert!(BellWaiter::open(&Namespace::of_run(&run), 3).is_none());
+        let ringer = BellRinger::create(&Namespace::of_run(&run), 3).unwrap();
         drop(ringer);
-        assert!(BellWaiter::open(&run, 3).is_none());
+        assert!(BellWaiter::open(&Namespace::of_run(&run), 3).is_none());
         assert!(crate::cleanup::run_files(&run).is_empty());
     }
 
     #[test]
     fn a_ring_wakes_a_waiter_blocked_in_another_process() {
         let run = run_id("fork");
-        let ringer = BellRinger::create(&run, 1).unwrap();
+        let ringer = BellRinger::create(&Namespace::of_run(&run), 1).unwrap();
         // SAFETY: the child only waits on the bell and leaves with _exit.
         let pid = unsafe { libc::fork() };
         assert!(pid >= 0);
         if pid == 0 {
-            let code = match BellWaiter::open(&run, 1) {
+            let code = match BellWaiter::open(&Namespace::of_run(&run), 1) {
                 Some(w) => {
                     let rung = w.wait(Duration::from_secs(10));
                     i32::from(rung.carried != [1, 0])

@@ -588,12 +588,12 @@ impl Answers {
             let verdict = match m.stand_in {
                 0 => swarm_wire::checks::check_content(m, self.cells),
                 1 | 2 => Ok(()),
-                3 => Err(m.rejection().unwrap_or(Rejection::ForgedStandIn)),
+                3 => Err(Rejection::of_stand_in(m).unwrap_or(Rejection::ForgedStandIn)),
                 _ => Err(Rejection::ForgedStandIn),
             };
             if let Err(reason) = verdict {
                 *self.robot_rejected.entry((m.robot, reason)).or_default() += 1;
-                *m = EstimateMsg::rejected(m.robot, h.tick, reason);
+                *m = reason.stand_in(m.robot, h.tick);
             }
         }
         Ok(h)
@@ -923,16 +923,19 @@ mod tests {
             .check(0, &batch_bytes(1, 1, 0), 5, &mut estimates)
             .unwrap();
         // The host's shard rejected robot 15's answer and stood in for robot 16 as late.
-        estimates[0] = EstimateMsg::rejected(15, 1, Rejection::BadPosterior);
+        estimates[0] = Rejection::BadPosterior.stand_in(15, 1);
         estimates[1] = EstimateMsg::late(16, 1);
         // And a stand-in whose reason is no reason is the host's own forgery.
-        let mut unknown = EstimateMsg::rejected(17, 1, Rejection::Flood);
+        let mut unknown = Rejection::Flood.stand_in(17, 1);
         unknown.estimate = 999;
         estimates[2] = unknown;
         let mut bytes_out = Vec::new();
         bytes::encode_batch(&h, &estimates, &mut bytes_out);
         a.check(0, &bytes_out, 5, &mut batch).unwrap();
-        assert_eq!(batch[0].rejection(), Some(Rejection::BadPosterior));
+        assert_eq!(
+            Rejection::of_stand_in(&batch[0]),
+            Some(Rejection::BadPosterior)
+        );
         assert!(batch[1].is_late());
         let counted: Vec<_> = a.robot_rejected.iter().map(|(k, v)| (*k, *v)).collect();
         assert_eq!(

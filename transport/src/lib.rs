@@ -17,6 +17,7 @@ mod bell;
 mod board;
 mod channels;
 pub mod cleanup;
+mod door;
 pub mod floor;
 #[cfg(feature = "zenoh")]
 pub mod gateway;

@@ -9,11 +9,13 @@ use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
 use swarm_wire::settings::robot_wake;
+use swarm_wire::spec::Start;
 use swarm_wire::{EstimateMsg, Observation, services};
 
 use crate::bell::BellWaiter;
 use crate::board::BoardWriter;
 use crate::channels::*;
+use crate::door::DoorKnocker;
 use crate::namespace::{Namespace, other_node_alive};
 use crate::{Ipc, Limits, Result, err, process_alive};
 
@@ -54,6 +56,9 @@ pub struct RobotPorts {
     /// Publishes whose estimates did not all fit its shard's buffer (dropped).
     crowded: Cell<u64>,
     shard_wake: Notifier<Ipc>,
+    /// A sandboxed robot program's shard's door (`crate::door`): how it wakes its shard
+    /// when it has one, instead of `shard_wake`.
+    door: Option<DoorKnocker>,
     /// This robot's index in its shard: the event id it wakes the shard with.
     index_in_shard: usize,
     /// Collision bits carried by wake-ups and not yet received, oldest first.
@@ -75,14 +80,14 @@ impl RobotPorts {
     /// One that does not join gets tick 1 first.
     ///
     /// `namespace` is where its shard made its services: the run's, or for a sandboxed
-    /// robot program its own ([`Namespace::from_env`]), where it has neither a board nor a
-    /// bell.
+    /// robot program its own ([`Namespace::from_env`]), where it has no board, and wakes
+    /// its shard through the shard's door (`crate::door`) if it finds one.
     pub fn open(
         namespace: &Namespace,
         run: &str,
         robot: u32,
         limits: Limits,
-        joins: bool,
+        start: Start,
     ) -> Result<Self> {
         let node = namespace.node(run, &format!("robot-{robot}"))?;
         let fast_path = limits.estimates_on_board() && !namespace.isolated;
@@ -120,8 +125,16 @@ impl RobotPorts {
             .notifier_builder()
             .create()
             .map_err(|e| err("shard wake notifier", e))?;
-        let bell = fast_path.then(|| BellWaiter::open(run, robot)).flatten();
-        let collision = if matches!(estimates, Upstream::Board(_)) && !joins {
+        // Every robot of a lockstep run has a bell, a robot program's in its own namespace.
+        let bell = limits
+            .estimates_on_board()
+            .then(|| BellWaiter::open(namespace, robot))
+            .flatten();
+        let door = namespace
+            .isolated
+            .then(|| DoorKnocker::open(run, robot, limits.robot_event_id(robot)))
+            .flatten();
+        let collision = if matches!(estimates, Upstream::Board(_)) && start == Start::Fresh {
             None
         } else {
             Some(collision_subscriber(&node, run, robot, limits)?)
@@ -142,9 +155,10 @@ impl RobotPorts {
             estimates_per_sample: limits.estimates_per_sample(),
             crowded: Cell::new(0),
             shard_wake,
+            door,
             index_in_shard: limits.robot_event_id(robot),
             carried: RefCell::new(Vec::new()),
-            newest_tick: Cell::new((!joins).then_some(0)),
+            newest_tick: Cell::new((start == Start::Fresh).then_some(0)),
             unplaced: Cell::new(0),
             only_carried: Cell::new(None),
             run_over: Cell::new(false),
@@ -255,6 +269,9 @@ impl RobotPorts {
 
     /// Wakes the robot's shard to collect what it published.
     pub fn wake_shard(&self) -> Result<()> {
+        if let Some(door) = &self.door {
+            return door.knock();
+        }
         self.shard_wake
             .notify_with_custom_event_id(EventId::new(self.index_in_shard))
             .map_err(|e| err("waking shard", e))?;

@@ -14,6 +14,7 @@ use swarm_wire::{EstimateBatchHeader, EstimateMsg, Observation, ShardBitsHeader,
 use crate::bell::BellRinger;
 use crate::board::BoardReader;
 use crate::channels::*;
+use crate::door::{DOOR_ROBOTS, Door};
 use crate::namespace::{Namespace, route_robot};
 use crate::{Ipc, Limits, Result, err, node};
 
@@ -27,9 +28,9 @@ pub enum RobotKind {
     /// A robot program run with `--no-sandbox`: in the run's namespace, answering with
     /// samples.
     Program,
-    /// A sandboxed robot program: its services in a namespace of its own
-    /// ([`crate::namespace`]), answering with samples, and waking the shard through a wake
-    /// service of its own.
+    /// A sandboxed robot program: its services and its bell in a namespace of its own
+    /// ([`crate::namespace`]), answering with samples, and waking the shard through the
+    /// shard's door ([`crate::door`]) or a wake service of its own.
     Sandboxed,
 }
 
@@ -60,8 +61,16 @@ pub struct ShardPorts {
     /// Per robot, the listener of its own copy of the shard's wake-up (a sandboxed robot
     /// cannot reach the shard's shared one).
     own_wakes: Vec<Option<Listener<Ipc>>>,
-    /// With sandboxed robots: one epoll set over the shard's wake-up listener and theirs.
+    /// With sandboxed robots: the door they knock on when they have answered
+    /// ([`crate::door`]); a robot that cannot open it wakes the shard on its own listener.
+    door: Option<Door>,
+    /// With sandboxed robots: one epoll set over the shard's wake-up listener, the door and
+    /// their own listeners.
     epoll: Option<std::os::fd::OwnedFd>,
+    /// When the shard last looked at every robot: with sandboxed robots, at least every
+    /// [`LOOK_AT_EVERYONE`], however often it is woken (a robot that clears other robots'
+    /// knocks must not make their answers wait for their deadline).
+    looked_at_everyone: Cell<std::time::Instant>,
     first_robot: u32,
     bits_service: BitsService,
     bits: Subscriber<Ipc, [u8], ShardBitsHeader>,
@@ -80,7 +89,7 @@ pub struct ShardPorts {
     holding: Cell<usize>,
     observations_per_sample: usize,
     robot_wake: Vec<Notifier<Ipc>>,
-    /// Per robot with a board, its bell (`crate::bell`): how it is woken once its process
+    /// Per robot in lockstep, its bell (`crate::bell`): how it is woken once its process
     /// waits on it.
     bells: Vec<Option<BellRinger>>,
     estimates: Vec<Upstream>,
@@ -110,11 +119,25 @@ impl ShardPorts {
         let mut bells = Vec::with_capacity(robots.len());
         let mut own_nodes = Vec::with_capacity(robots.len());
         let mut own_wakes = Vec::with_capacity(robots.len());
+        // The door is a fast path: without one (a socket path too long for a long run id,
+        // say) sandboxed robots wake the shard on listeners of their own.
+        let door = (robots.len() <= DOOR_ROBOTS
+            && robots.clone().any(|r| kind(r) == RobotKind::Sandboxed))
+        .then(|| Door::create(run, shard))
+        .and_then(|door| {
+            door.map_err(|e| tracing::debug!("shard {shard}: no door: {e}"))
+                .ok()
+        });
         for robot in robots.clone() {
             let kind = kind(robot);
             let own = match kind {
                 RobotKind::Sandboxed => {
                     route_robot(run, robot)?;
+                    if let Some(door) = &door
+                        && let Err(e) = door.admit(robot)
+                    {
+                        tracing::debug!("robot {robot} wakes its shard on its own listener: {e}");
+                    }
                     Some(
                         Namespace::of_robot(run, robot)
                             .node(run, &format!("shard-{shard}-for-robot-{robot}"))?,
@@ -136,7 +159,19 @@ impl ShardPorts {
                     .create()
                     .map_err(|e| err("robot wake notifier", e))?,
             );
-            bells.push(board.then(|| BellRinger::create(run, robot)).transpose()?);
+            // In lockstep every robot may wait on a bell, a robot program too: a bell is the
+            // robot's own segment (in its own directory when sandboxed), whose content only
+            // says how to wake that robot, so what a program writes there reaches no one else.
+            let namespace = match kind {
+                RobotKind::Sandboxed => Namespace::of_robot(run, robot),
+                RobotKind::BuiltIn | RobotKind::Program => Namespace::of_run(run),
+            };
+            bells.push(
+                limits
+                    .estimates_on_board()
+                    .then(|| BellRinger::create(&namespace, robot))
+                    .transpose()?,
+            );
             estimates.push(if board {
                 Upstream {
                     samples: None,
@@ -162,12 +197,14 @@ impl ShardPorts {
         let (bits_service, bits, wake) = shard_inbox(&node, run, shard, limits)?;
         let batch = batch_publisher(&node, run, shard, limits)?;
         let monitor_wake = monitor_notifier(&node, run, limits)?;
-        let epoll = wake_set(&wake, &own_wakes)?;
+        let epoll = wake_set(&wake, door.as_ref(), &own_wakes)?;
         Ok(Self {
             _node: node,
             own_nodes,
             own_wakes,
+            door,
             epoll,
+            looked_at_everyone: Cell::new(std::time::Instant::now()),
             first_robot: robots.start,
             bits_service,
             bits,
@@ -476,10 +513,15 @@ impl ShardPorts {
             woke.timed_out = woken == 0;
             return Ok(());
         };
-        // Sandboxed robots wake the shard on listeners of their own: wait on all at once,
-        // with room for every one of them to be ready (a smaller buffer costs a wait for
-        // each bufferful of robots that answered).
-        let mut ready = Vec::with_capacity(robots + 1);
+        // Sandboxed robots knock on the door, or wake the shard on listeners of their own:
+        // wait on all at once, with room for every one of them to be ready (a smaller
+        // buffer costs a wait for each bufferful of robots that answered). A knock may wait
+        // on the door with no datagram on its way (see `Door::look`): then look first.
+        let (timeout, shortened) = match &self.door {
+            Some(door) if door.pending() => (timeout.min(door.wait_while_pending()), true),
+            _ => (timeout, false),
+        };
+        let mut ready = Vec::with_capacity(robots + 2);
         let timeout = rustix::time::Timespec::try_from(timeout).unwrap_or(rustix::time::Timespec {
             tv_sec: 1,
             tv_nsec: 0,
@@ -493,14 +535,30 @@ impl ShardPorts {
             Err(e) => return Err(err("waiting for wake-ups", e)),
         }
         let mut own_woken = Vec::new();
-        // A timeout drains everything, as `wait_for_events` does (see there).
-        let all = ready.is_empty();
+        // A timeout drains everything, as `wait_for_events` does (see there), and so does
+        // the safety net: every robot at least every `LOOK_AT_EVERYONE`.
+        let now = std::time::Instant::now();
+        let all = (ready.is_empty() && !shortened)
+            || now.duration_since(self.looked_at_everyone.get()) >= LOOK_AT_EVERYONE;
+        if all {
+            self.looked_at_everyone.set(now);
+        }
         let shared = all || ready.iter().any(|e| e.data.u64() == SHARED_WAKE);
         let mut woken = if shared {
             drain_events(&self.wake, &mut on_shared)?
         } else {
             0
         };
+        if let Some(door) = &self.door {
+            let readable = ready.iter().any(|e| e.data.u64() == DOOR);
+            if readable || door.pending() || all {
+                door.look(readable || all, |i| {
+                    if i < robots {
+                        own_woken.push(i);
+                    }
+                });
+            }
+        }
         let mut drain_own = |i: usize| -> Result<()> {
             if let Some(listener) = &self.own_wakes[i]
                 && drain_events(listener, |_| {})? > 0
@@ -509,31 +567,38 @@ impl ShardPorts {
             }
             Ok(())
         };
-        if all {
-            (0..robots).try_for_each(&mut drain_own)?;
-        } else {
-            for event in &ready {
-                let data = event.data.u64();
-                if data != SHARED_WAKE {
-                    drain_own(data as usize)?;
-                }
+        // Only the listeners epoll names: one with a datagram waiting always is (level
+        // triggered), and a look at everything reads every robot's estimates anyway (the
+        // caller, on `timed_out`); a listener drained with nothing in it costs a `recvfrom`.
+        for event in &ready {
+            let data = event.data.u64();
+            if data != SHARED_WAKE && data != DOOR {
+                drain_own(data as usize)?;
             }
         }
         woken += own_woken.len() as u64;
         woke.robots.extend(own_woken);
-        woke.timed_out = woken == 0;
+        woke.timed_out = all || woken == 0;
         Ok(())
     }
 }
+
+/// How often a shard with sandboxed robots looks at every robot's estimates whatever woke
+/// it (a safety net; see [`crate::door`]).
+const LOOK_AT_EVERYONE: Duration = Duration::from_millis(100);
+
+/// The epoll key of a shard's door.
+const DOOR: u64 = u64::MAX - 1;
 
 /// The epoll key of the shard's shared wake-up listener; a sandboxed robot's listener is
 /// keyed by the robot's index in the shard.
 const SHARED_WAKE: u64 = u64::MAX;
 
-/// One epoll set over the shard's wake-up listener and those of its sandboxed robots, if
-/// it has any (else it waits on its one listener alone).
+/// One epoll set over the shard's wake-up listener, its door and the listeners of its
+/// sandboxed robots, if it has any (else it waits on its one listener alone).
 fn wake_set(
     shared: &Listener<Ipc>,
+    door: Option<&Door>,
     own: &[Option<Listener<Ipc>>],
 ) -> Result<Option<std::os::fd::OwnedFd>> {
     use rustix::event::epoll;
@@ -556,6 +621,15 @@ fn wake_set(
         .map_err(|e| err("epoll", e))
     };
     add(shared, SHARED_WAKE)?;
+    if let Some(door) = door {
+        epoll::add(
+            &set,
+            door.socket(),
+            epoll::EventData::new_u64(DOOR),
+            epoll::EventFlags::IN,
+        )
+        .map_err(|e| err("epoll", e))?;
+    }
     for (i, listener) in own.iter().enumerate() {
         if let Some(listener) = listener {
             add(listener, i as u64)?;

@@ -6,6 +6,7 @@
 //! way: a robot whose shard has no room yet for its estimates loses those, not its run.
 
 use std::time::Duration;
+use swarm_wire::spec::Start;
 
 use swarm_transport::{
     Limits, Namespace, RobotKind, RobotPorts, ShardPorts, ShardWake, WorldPorts,
@@ -69,7 +70,8 @@ impl Pair {
             RobotKind::Sandboxed => Namespace::of_robot_inside(&run, 0),
             RobotKind::BuiltIn | RobotKind::Program => Namespace::of_run(&run),
         };
-        let robot = RobotPorts::open(&namespace, &run, 0, limits, joins).expect("robot ports");
+        let robot = RobotPorts::open(&namespace, &run, 0, limits, Start::from_flag(joins))
+            .expect("robot ports");
         Self {
             run,
             shard: Some(shard),
@@ -377,8 +379,14 @@ fn observations_held_for_a_robot_whose_process_died_are_not_sent_to_its_successo
     );
     pair.robot.take();
     pair.shard.as_mut().unwrap().accept_samples_from(0).unwrap();
-    let successor =
-        RobotPorts::open(&Namespace::of_run(&pair.run), &pair.run, 0, LOCKSTEP, true).unwrap();
+    let successor = RobotPorts::open(
+        &Namespace::of_run(&pair.run),
+        &pair.run,
+        0,
+        LOCKSTEP,
+        Start::Rejoin,
+    )
+    .unwrap();
     pair.robot = Some(successor);
     assert!(pair.robot().subscribed());
     assert_eq!(pair.shard().send_held().unwrap(), 0);
@@ -430,12 +438,13 @@ fn in_lockstep_a_trusted_robot_waits_on_its_bell_and_still_hears_its_listener() 
     shard.end_run(0).unwrap();
     assert_eq!(pair.wake_and_receive(), vec![]);
     assert!(robot.run_over());
-    // Robots of the user's and windowed runs have no bell.
-    for (name, limits, trusted) in [
-        ("nb-untrusted", LOCKSTEP, false),
-        ("nb-window", LIMITS, true),
+    // In lockstep a robot program of the user's has a bell too; windowed runs have none.
+    for (name, limits, trusted, bell) in [
+        ("nb-untrusted", LOCKSTEP, false, true),
+        ("nb-window", LIMITS, true, false),
+        ("nb-wu", LIMITS, false, false),
     ] {
         let pair = Pair::joining(name, limits, trusted, false);
-        assert!(!pair.robot().has_bell(), "{name}");
+        assert_eq!(pair.robot().has_bell(), bell, "{name}");
     }
 }

@@ -37,6 +37,25 @@ pub enum Rejection {
 }
 
 impl Rejection {
+    /// The stand-in a shard sends for a tick whose answer it rejected for this reason,
+    /// which it carries in `estimate` (its [`Rejection::code`]), so a robots' host's
+    /// rejections reach the run's report.
+    pub fn stand_in(self, robot: u32, tick: u32) -> EstimateMsg {
+        EstimateMsg {
+            stand_in: StandIn::Rejected as u16,
+            estimate: self.code(),
+            ..EstimateMsg::missing(robot, tick)
+        }
+    }
+
+    /// Why the shard rejected the answer `m` stands in for; `None` if it is no such
+    /// stand-in or names no known reason.
+    pub fn of_stand_in(m: &EstimateMsg) -> Option<Self> {
+        m.is_rejected()
+            .then(|| Self::from_code(m.estimate))
+            .flatten()
+    }
+
     /// Every reason, in the order reports list them.
     pub const ALL: [Rejection; 10] = [
         Rejection::WrongRobot,

@@ -124,25 +124,6 @@ impl EstimateMsg {
         self.stand_in == StandIn::Late as u16
     }
 
-    /// Stand-in a shard sends for a tick whose answer it rejected for `reason`, which it
-    /// carries in `estimate` (its [`Rejection::code`](crate::checks::Rejection::code)), so
-    /// a robots' host's rejections reach the run's report.
-    pub fn rejected(robot: u32, tick: u32, reason: crate::checks::Rejection) -> Self {
-        Self {
-            stand_in: StandIn::Rejected as u16,
-            estimate: reason.code(),
-            ..Self::missing(robot, tick)
-        }
-    }
-
-    /// Why the shard rejected the answer this stands in for; `None` if it is no such
-    /// stand-in or names no known reason.
-    pub fn rejection(&self) -> Option<crate::checks::Rejection> {
-        self.is_rejected()
-            .then(|| crate::checks::Rejection::from_code(self.estimate))
-            .flatten()
-    }
-
     /// Whether this is a stand-in for an answer the shard rejected.
     pub fn is_rejected(&self) -> bool {
         self.stand_in == StandIn::Rejected as u16

@@ -221,6 +221,37 @@ impl RobotModel {
     }
 }
 
+/// How a robot process starts: with the run, or restarted while it goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Default)]
+pub enum Start {
+    /// With the run: its first tick is 1.
+    #[default]
+    Fresh,
+    /// Restarted after its process ended: it joins at the first tick it is sent
+    /// (`swarm robot --join`, [`env::JOIN`] = 1).
+    Rejoin,
+}
+
+impl Start {
+    /// `Rejoin` if `join` (a command-line flag).
+    pub fn from_flag(join: bool) -> Self {
+        if join { Self::Rejoin } else { Self::Fresh }
+    }
+
+    /// The value of [`env::JOIN`]: `1` for a robot that rejoins, else `0`.
+    pub fn env_value(self) -> &'static str {
+        match self {
+            Self::Fresh => "0",
+            Self::Rejoin => "1",
+        }
+    }
+
+    /// From the value of [`env::JOIN`] (unset or anything but `1`: fresh).
+    pub fn from_env_value(value: Option<&str>) -> Self {
+        Self::from_flag(value == Some("1"))
+    }
+}
+
 /// The environment a robot program is started with (besides the launcher's own).
 pub mod env {
     /// Run id.
