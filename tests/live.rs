@@ -79,6 +79,7 @@ fn the_live_event_stream_gives_the_traces_accuracy_at_every_tick_it_sends() {
     let response = ureq::get(&url).call().expect("the event stream");
     let mut reader = BufReader::new(response.into_body().into_reader());
     let (mut points, mut frames) = (Vec::new(), 0);
+    let mut last_frame = None;
     let mut line = String::new();
     while reader.read_line(&mut line).unwrap_or(0) > 0 {
         if let Some(data) = line.strip_prefix("data: ") {
@@ -87,6 +88,7 @@ fn the_live_event_stream_gives_the_traces_accuracy_at_every_tick_it_sends() {
             if let Some(frame) = event["frame"].as_object() {
                 assert_eq!(frame["robots"].as_array().unwrap().len(), 45);
                 frames += 1;
+                last_frame = Some(frame.clone());
             }
             if event["finished"] == true {
                 break;
@@ -97,6 +99,24 @@ fn the_live_event_stream_gives_the_traces_accuracy_at_every_tick_it_sends() {
     let (code, _) = finish(launcher, Duration::from_secs(60), "the live run");
     assert_eq!(code, Some(0));
     assert!(frames >= 3, "{frames} frames");
+    // The page's last frame is the run's last tick (it was a tick or two short), and its
+    // robots are the trace's at that tick.
+    let last = last_frame.expect("a frame");
+    assert_eq!(last["tick"], 3000, "the last frame shown");
+    let mut trace = csv::Reader::from_path(out.join("trace.csv")).unwrap();
+    let at_last: Vec<[i64; 2]> = trace
+        .records()
+        .map(|r| r.unwrap())
+        .filter(|r| &r[0] == "3000")
+        .map(|r| [r[2].parse().unwrap(), r[3].parse().unwrap()])
+        .collect();
+    let shown: Vec<[i64; 2]> = last["robots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| [r[0].as_i64().unwrap(), r[1].as_i64().unwrap()])
+        .collect();
+    assert_eq!(shown, at_last, "robots (true cell, estimate) at tick 3000");
     let checked = assert_points_match_trace(&points, &out);
     println!("{frames} frames, {checked} ticks of accuracy checked against the trace");
     assert!(checked >= 1000, "only {checked} ticks had an accuracy");

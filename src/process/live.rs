@@ -167,7 +167,8 @@ impl Sink {
         let Some(board) = &self.board else {
             return;
         };
-        let whole = board.wants_frames();
+        // The last tick always whole: it is the frame a page shows once the run is over.
+        let whole = board.wants_frames() || t.tick == self.ticks;
         board.push(TickFrame {
             tick: t.tick,
             truth: t.truth.iter().map(|c| c.unwrap_or(0)).collect(),
