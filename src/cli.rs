@@ -28,7 +28,7 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Run a scenario: a world, a monitor and one process per robot (or all in one process).
-    Run(RunArgs),
+    Run(Box<RunArgs>),
     /// Fig. 3: Monte Carlo collision rate against the Poisson model.
     Collide(CollideArgs),
     /// Stress test: N robot processes over iceoryx2 against in-process, Unix sockets and
@@ -127,7 +127,7 @@ pub struct EventFloorArgs {
 
 impl Default for Command {
     fn default() -> Self {
-        Command::Run(RunArgs::default())
+        Command::Run(Box::default())
     }
 }
 
@@ -225,6 +225,11 @@ pub struct RunArgs {
     /// 127.0.0.1 and a free port; the URL is printed when the run starts).
     #[arg(long, value_name = "ADDR", num_args = 0..=1, default_missing_value = "127.0.0.1:0")]
     pub live: Option<String>,
+    /// Once a --live run is over, serve its replay on the same address for this many
+    /// seconds (0: not at all). Default: until Ctrl-C when the terminal is interactive,
+    /// else 0.
+    #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
+    pub live_linger: Option<f64>,
     /// Publish at most this many ticks per second (e.g. 20 to watch with --live); the
     /// trace is the same as without. At least one tick per --deadline.
     #[arg(long, value_name = "HZ", value_parser = parse_tick_rate)]
@@ -261,6 +266,7 @@ impl Default for RunArgs {
             remote_robots: Vec::new(),
             stop_on_host_loss: false,
             live: None,
+            live_linger: None,
             tick_rate: None,
             quiet: false,
             log_level: None,

@@ -65,7 +65,7 @@ fn main() -> ExitCode {
     }
     swarm_transport::quiet_iceoryx_log();
     match command {
-        Command::Run(args) => run::run(args),
+        Command::Run(args) => run::run(*args),
         Command::Collide(args) => commands::collide::run(args),
         Command::Bench(args) => commands::bench::run(args),
         Command::Compare(args) => commands::compare(args),

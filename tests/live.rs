@@ -225,3 +225,79 @@ fn swarm_view_replays_a_walk_run_as_its_trace_has_it_and_recomputes_posteriors()
     let _ = view.kill();
     let _ = view.wait();
 }
+
+#[test]
+fn once_a_live_run_is_over_its_replay_stays_on_the_same_address_until_interrupted() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "linger");
+    let port = free_port();
+    let addr = format!("127.0.0.1:{port}");
+    let launcher = swarm()
+        .args([
+            "run",
+            "--ticks",
+            "300",
+            "--live",
+            &addr,
+            "--live-linger",
+            "60",
+            "--out",
+        ])
+        .arg(&out)
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The live view first, then (once the run is over and its files are written) the
+    // replay on the same address.
+    let deadline = Instant::now() + Duration::from_secs(60);
+    let layout = loop {
+        let layout = get_json(&format!("http://{addr}/layout.json"));
+        if layout["mode"] == "replay" || Instant::now() > deadline {
+            break layout;
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    assert_eq!(layout["mode"], "replay", "{layout}");
+    assert!(out.join("report.json").is_file());
+    // The replay's last tick is the trace's.
+    let frame = get_json(&format!("http://{addr}/frame?tick=300"));
+    assert_eq!(frame["tick"], 300);
+    let (right, scored) = exact_per_tick(&out)[&300];
+    let shown_right = frame["robots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r[2] == 0)
+        .count() as u32;
+    let shown_scored = frame["robots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r[2].as_i64().unwrap() <= 2)
+        .count() as u32;
+    assert_eq!((shown_right, shown_scored), (right, scored));
+    // Still there a while later; Ctrl-C ends it, and the run's exit code is kept.
+    std::thread::sleep(Duration::from_millis(500));
+    assert_eq!(
+        get_json(&format!("http://{addr}/layout.json"))["mode"],
+        "replay"
+    );
+    // SAFETY: signals our own child.
+    unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+    let deadline = Instant::now() + Duration::from_secs(20);
+    let mut launcher = launcher;
+    while launcher.try_wait().unwrap().is_none() {
+        assert!(
+            Instant::now() < deadline,
+            "the lingering launcher did not stop"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let output = launcher.wait_with_output().unwrap();
+    let said = String::from_utf8_lossy(&output.stdout);
+    assert_eq!(output.status.code(), Some(0), "{said}");
+    assert!(
+        said.contains("its replay stays at") && said.contains("swarm view"),
+        "{said}"
+    );
+}

@@ -14,7 +14,21 @@ use crate::exit::bad_input;
 use crate::signals::StopFlag;
 
 pub fn run(args: ViewArgs) -> ExitCode {
-    let dir = &args.run_dir;
+    serve(&args.run_dir, &args.addr, None, args.for_seconds, |url| {
+        say!("view of {}: {url}", args.run_dir.display())
+    })
+}
+
+/// Serves the replay of the finished run in `dir` on `addr` (requiring `token` where a
+/// token is required; a new one if `None`) for `for_seconds`, or until interrupted;
+/// `announce` is given its URL once it listens.
+pub fn serve(
+    dir: &std::path::Path,
+    addr: &str,
+    token: Option<String>,
+    for_seconds: Option<f64>,
+    announce: impl FnOnce(&str),
+) -> ExitCode {
     let spec = match RunSpec::read(&dir.join(swarm_wire::spec::SPEC_FILE)) {
         Ok(s) => s,
         Err(e) => return bad_input(format!("{}: not a run directory: {e}", dir.display())),
@@ -67,17 +81,21 @@ pub fn run(args: ViewArgs) -> ExitCode {
         Err(e) => return bad_input(e),
     };
     let layout = Layout::of(&spec.scenario, spec.seed, "replay");
-    let server = match Server::start(&args.addr, layout, replay.board, Some(replay.posterior_of)) {
+    let server = match Server::start_with_token(
+        addr,
+        layout,
+        replay.board,
+        Some(replay.posterior_of),
+        token,
+    ) {
         Ok(s) => s,
         Err(e) => return bad_input(format!("--addr {e}")),
     };
-    say!("view of {}: {}", dir.display(), server.url());
+    announce(&server.url());
     let stop = StopFlag::install();
     let started = Instant::now();
     while !stop.is_set()
-        && args
-            .for_seconds
-            .is_none_or(|s| started.elapsed() < Duration::from_secs_f64(s))
+        && for_seconds.is_none_or(|s| started.elapsed() < Duration::from_secs_f64(s))
     {
         std::thread::sleep(Duration::from_millis(100));
     }

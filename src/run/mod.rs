@@ -26,6 +26,11 @@ pub fn run(args: RunArgs) -> ExitCode {
     if args.in_process && !args.robot_cmd.is_empty() {
         return bad_input("--robot-cmd: robot programs need robot processes; drop --in-process");
     }
+    if args.live_linger.is_some() && args.live.is_none() {
+        return bad_input(
+            "--live-linger: needs --live (it keeps serving a live run's replay once the run is over)",
+        );
+    }
     if args.in_process && args.live.is_some() {
         return bad_input(
             "--live: an --in-process run is over before a browser connects; use `swarm view` on its directory",
@@ -98,7 +103,38 @@ pub fn run(args: RunArgs) -> ExitCode {
     let code = supervisor::run_site(&plan.spec, &spec_path, &options, site);
     credentials::remove(&plan.out);
     output::print_summary(&plan.out, args.quiet);
+    if let Some(addr) = &plan.spec.live
+        && code == ExitCode::SUCCESS
+    {
+        linger(&plan, addr, live_token, args.live_linger, args.quiet);
+    }
     code
+}
+
+/// After a --live run that ended on its own: serves its replay on the same address for
+/// `linger` seconds (default: until Ctrl-C on an interactive terminal, else not at all),
+/// so that the page switches to it instead of losing its server.
+fn linger(plan: &plan::Plan, addr: &str, token: Option<String>, linger: Option<f64>, quiet: bool) {
+    use std::io::IsTerminal;
+    let later = format!("swarm view {}", plan.out.display());
+    let interactive = std::io::stdin().is_terminal() && std::io::stderr().is_terminal();
+    // None: no lingering; Some(None): until Ctrl-C; Some(Some(s)): for s seconds.
+    let lingering = match linger {
+        Some(s) if s > 0.0 => Some(Some(s)),
+        Some(_) => None,
+        None if interactive => Some(None),
+        None => None,
+    };
+    let (Some(seconds), true) = (lingering, plan.out.join(crate::output::TRACE).is_file()) else {
+        if !quiet {
+            say!("replay it: {later}");
+        }
+        return;
+    };
+    let _ = crate::commands::view::serve(&plan.out, addr, token, seconds, |url| {
+        let until = seconds.map_or("until Ctrl-C".to_string(), |s| format!("for {s} s"));
+        say!("the run is over: its replay stays at {url} {until} (later: {later})");
+    });
 }
 
 /// Writes `model.json` (what a robot program may know) into `dir`.

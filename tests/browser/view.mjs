@@ -4,7 +4,8 @@
 // Live: a ring10 run with --live; waits until the page's tick counter passes 100, checks
 // the accuracy shown against trace.csv at that tick, clicks a robot and checks its
 // posterior panel, saves a screenshot. Replay: `swarm view` of a finished track4 run, the
-// same checks at a tick chosen with the slider, then play.
+// same checks at a tick chosen with the slider, then play. Between them, a live run the
+// page follows into its replay on the same address (--live-linger).
 import { chromium } from "playwright-core";
 import { spawn } from "node:child_process";
 import fs from "node:fs";
@@ -95,6 +96,25 @@ try {
   await runExit;
   const expected = traceExact(liveDir, shown.tick);
   check("live: accuracy shown", Math.abs(shown.exact - expected) < 1e-9, `tick ${shown.tick}: page ${shown.exact}, trace ${expected}`);
+
+  // A live run the page follows to its end and then to its replay on the same address
+  // (--live-linger), showing the last tick first.
+  const lingerDir = path.join(work, "linger-ring10");
+  const lingerPort = await freePort();
+  const lingering = spawn(swarm, ["run", "--ticks", "300", "--tick-rate", "100", "--live", `127.0.0.1:${lingerPort}`, "--live-linger", "60", "--quiet", "--out", lingerDir], { stdio: "inherit" });
+  const lingerExit = exited(lingering);
+  const after = await browser.newPage({ viewport: { width: 1000, height: 1100 } });
+  for (let i = 0; ; i++) {
+    try { await after.goto(`http://127.0.0.1:${lingerPort}/`); break; } catch (e) { if (i > 100) throw e; await new Promise((r) => setTimeout(r, 100)); }
+  }
+  await after.waitForFunction(() => document.getElementById("state").textContent === "live", null, { timeout: 30000 });
+  await after.waitForFunction(() => document.getElementById("state").textContent === "replay" && document.getElementById("tick").textContent === "300", null, { timeout: 60000 });
+  const last = await after.evaluate(() => Number(document.getElementById("exact").dataset.value));
+  const lastExpected = traceExact(lingerDir, 300);
+  check("live to replay: the last tick first, as the trace has it", Math.abs(last - lastExpected) < 1e-9, `tick 300: page ${last}, trace ${lastExpected}`);
+  lingering.kill("SIGINT");
+  const lingerCode = (await lingerExit).code;
+  check("live to replay: Ctrl-C ends the lingering launcher, exit 0", lingerCode === 0, `exit ${lingerCode}`);
 
   // Replay of a finished walk run.
   const viewDir = path.join(work, "replay-track4");

@@ -26,9 +26,9 @@ async function start() {
       state.points.push(...msg.points);
       if (msg.frame) show(msg.frame);
       $("state").textContent = msg.finished ? "run finished" : "live";
-      if (msg.finished && !msg.frame && msg.points.length === 0) events.close();
+      if (msg.finished && !msg.frame && msg.points.length === 0) { events.close(); awaitReplay(); }
     };
-    events.onerror = () => { $("state").textContent = "run ended"; events.close(); };
+    events.onerror = () => { $("state").textContent = "run ended"; events.close(); awaitReplay(); };
   } else {
     const all = await (await fetch("points")).json();
     state.points = all.points;
@@ -42,7 +42,28 @@ async function start() {
       $("play").textContent = state.playing ? "pause" : "play";
       if (state.playing) step();
     };
-    await load(1);
+    // Switched to from the live view of the same run: its last tick first.
+    const first = location.hash === "#end" ? state.points.length : 1;
+    slider.value = first;
+    await load(first);
+  }
+}
+
+// A live run's server goes when the run is over; the launcher may serve the run's replay
+// on the same address next (`--live-linger`). Looks for it for a minute, then switches.
+async function awaitReplay() {
+  if (state.awaiting) return;
+  state.awaiting = true;
+  for (let i = 0; i < 120; i++) {
+    await new Promise((r) => setTimeout(r, 500));
+    try {
+      const layout = await (await fetch("layout.json", { cache: "no-store" })).json();
+      if (layout.mode === "replay") {
+        location.hash = "end";
+        location.reload();
+        return;
+      }
+    } catch (e) { /* not up yet */ }
   }
 }
 
