@@ -63,6 +63,16 @@ async function clickRobot(page, robot) {
   }));
 }
 
+// Sets a replay's slider to tick 150.
+async function go150(page) {
+  await page.evaluate(() => {
+    const s = document.getElementById("slider");
+    s.value = 150;
+    s.dispatchEvent(new Event("input"));
+  });
+  await page.waitForFunction(() => document.getElementById("tick").textContent === "150");
+}
+
 function check(what, ok, detail) {
   console.log(`${ok ? "ok  " : "FAIL"} ${what}: ${detail}`);
   if (!ok) process.exitCode = 1;
@@ -138,9 +148,38 @@ try {
   check("replay: accuracy shown", Math.abs(replayed - replayExpected) < 1e-9, `tick 150: page ${replayed}, trace ${replayExpected}`);
   const walker = await clickRobot(replay, 3);
   check("replay: posterior panel", walker.cells === 4 && walker.info.includes("true cell"), JSON.stringify(walker));
+  // Replay controls: step forward and back (buttons and arrow keys), type a tick, deselect.
+  const tickNow = () => replay.evaluate(() => Number(document.getElementById("tick").textContent));
+  await replay.click("#forward");
+  await replay.waitForFunction(() => document.getElementById("tick").textContent === "151");
+  await replay.keyboard.press("ArrowRight");
+  await replay.keyboard.press("ArrowRight");
+  await replay.waitForFunction(() => document.getElementById("tick").textContent === "153");
+  await replay.click("#back");
+  await replay.waitForFunction(() => document.getElementById("tick").textContent === "152");
+  check("replay: one tick forward, two by keys, one back", (await tickNow()) === 152, `tick ${await tickNow()}`);
+  await replay.fill("#goto", "42");
+  await replay.press("#goto", "Enter");
+  await replay.waitForFunction(() => document.getElementById("tick").textContent === "42");
+  const at42 = await replay.evaluate(() => Number(document.getElementById("exact").dataset.value));
+  check("replay: a typed tick, as the trace has it", Math.abs(at42 - traceExact(viewDir, 42)) < 1e-9, `tick 42: page ${at42}, trace ${traceExact(viewDir, 42)}`);
+  await replay.click("#deselect");
+  const cleared = await replay.evaluate(() => ({ id: document.getElementById("robot-id").textContent, selected: window.swarmView.selected, hidden: document.getElementById("deselect").hidden }));
+  check("replay: deselect", cleared.id === "–" && cleared.selected === null && cleared.hidden, JSON.stringify(cleared));
+  // At 1,000 ticks a second a step skips ticks (the page draws at most ~60 frames a
+  // second): the rest of the run is far fewer frames than ticks.
+  await replay.selectOption("#speed", "1000");
+  await replay.evaluate(() => { window.swarmView.shown = []; });
+  await replay.click("#play");
+  await replay.waitForFunction(() => document.getElementById("tick").textContent === "300", null, { timeout: 60000 });
+  const drawn = await replay.evaluate(() => window.swarmView.shown.length);
+  check("replay: 1,000 ticks/s plays to the end in strides", drawn > 0 && drawn < 40, `ticks 42..300 in ${drawn} frames`);
+  await replay.selectOption("#speed", "10");
+  await go150(replay);
   await replay.click("#play");
   await replay.waitForFunction(() => Number(document.getElementById("tick").textContent) >= 170, null, { timeout: 30000 });
   await replay.click("#play");
+  await clickRobot(replay, 3);
   await replay.screenshot({ path: path.join(shots, "view-track4.png"), fullPage: true });
   view.kill("SIGINT");
   await exited(view);

@@ -4,7 +4,7 @@
 
 const COLORS = ["#2a9d3a", "#f0a020", "#d03030", "#aaaaaa", "#000000"];
 const LINES = { exact: "#d03030", within: "#2060c0", prediction: "#999999", entropy: "#8a2be2", target: "#2a9d3a" };
-const state = { layout: null, points: [], frame: null, selected: null, playing: false, live: true, dots: [] };
+const state = { layout: null, points: [], frame: null, selected: null, playing: false, live: true, dots: [], shown: [] };
 window.swarmView = state; // for the browser tests
 
 const $ = (id) => document.getElementById(id);
@@ -19,6 +19,8 @@ async function start() {
   $("target-box").hidden = !L.targets;
   fitWorld();
   $("world").addEventListener("click", pick);
+  $("deselect").onclick = deselect;
+  document.addEventListener("keydown", (e) => { if (e.key === "Escape") deselect(); });
   if (state.live) {
     const events = new EventSource("events");
     events.onmessage = (e) => {
@@ -36,16 +38,26 @@ async function start() {
     $("state").textContent = "replay";
     const slider = $("slider");
     slider.max = Math.max(1, state.points.length);
-    slider.oninput = () => load(Number(slider.value));
-    $("play").onclick = () => {
-      state.playing = !state.playing;
-      $("play").textContent = state.playing ? "pause" : "play";
-      if (state.playing) step();
-    };
+    $("goto").max = slider.max;
+    slider.oninput = () => go(Number(slider.value));
+    $("play").onclick = togglePlay;
+    $("back").onclick = () => go(Number(slider.value) - 1);
+    $("forward").onclick = () => go(Number(slider.value) + 1);
+    $("goto").onchange = () => go(Number($("goto").value));
+    document.addEventListener("keydown", (e) => {
+      if (e.target.tagName === "INPUT" || e.target.tagName === "SELECT") return;
+      const keys = {
+        " ": togglePlay,
+        ArrowLeft: () => go(Number(slider.value) - 1),
+        ArrowRight: () => go(Number(slider.value) + 1),
+        "+": () => faster(1),
+        "-": () => faster(-1),
+      };
+      if (keys[e.key]) { e.preventDefault(); keys[e.key](); }
+    });
     // Switched to from the live view of the same run: its last tick first.
     const first = location.hash === "#end" ? state.points.length : 1;
-    slider.value = first;
-    await load(first);
+    await go(first);
   }
 }
 
@@ -72,21 +84,50 @@ async function load(tick) {
   if (r.ok) show(await r.json());
 }
 
+// Shows tick `tick` of a replay (clamped to the run), from the slider, the buttons, the
+// keys or the tick box.
+function go(tick) {
+  const slider = $("slider");
+  const t = Math.max(1, Math.min(Number(slider.max), Math.round(tick) || 1));
+  slider.value = t;
+  $("goto").value = t;
+  return load(t);
+}
+
+function togglePlay() {
+  state.playing = !state.playing;
+  $("play").textContent = state.playing ? "pause" : "play";
+  if (state.playing) step();
+}
+
+// One step of the speed list up (+1) or down (−1).
+function faster(by) {
+  const s = $("speed");
+  s.selectedIndex = Math.max(0, Math.min(s.options.length - 1, s.selectedIndex + by));
+}
+
+// Plays at the chosen ticks per second: at high speeds a step skips ticks rather than
+// asking for frames faster than the page can draw them (one per ~16 ms).
 function step() {
   if (!state.playing) return;
   const slider = $("slider");
-  const next = Number(slider.value) + 1;
-  if (next > Number(slider.max)) {
+  const rate = Number($("speed").value);
+  const every = Math.max(16, 1000 / rate);
+  const stride = Math.max(1, Math.round((rate * every) / 1000));
+  const next = Number(slider.value) + stride;
+  if (Number(slider.value) >= Number(slider.max)) {
     state.playing = false;
     $("play").textContent = "play";
     return;
   }
-  slider.value = next;
-  load(next).then(() => setTimeout(step, 100));
+  const started = performance.now();
+  go(next).then(() => setTimeout(step, Math.max(0, every - (performance.now() - started))));
 }
 
 function show(frame) {
   state.frame = frame;
+  state.shown.push(frame.tick); // for the browser tests: which ticks were drawn
+  if (state.shown.length > 1000) state.shown.shift();
   const p = state.points.find((q) => q.tick === frame.tick);
   $("tick").textContent = frame.tick;
   $("exact").textContent = pct(p && p.exact);
@@ -203,12 +244,25 @@ function pick(event) {
   }
 }
 
+function deselect() {
+  state.selected = null;
+  $("robot-id").textContent = "–";
+  $("robot-info").textContent = "click a robot";
+  $("posterior").dataset.cells = 0;
+  $("deselect").hidden = true;
+  const c = $("posterior");
+  c.getContext("2d").clearRect(0, 0, c.width, c.height);
+  drawWorld();
+}
+
 async function showRobot(robot) {
   const tick = state.frame.tick;
   const r = await fetch(`robot/${robot}?tick=${tick}`);
   if (!r.ok) return;
   const info = await r.json();
+  if (state.selected !== robot) return; // deselected meanwhile
   $("robot-id").textContent = robot;
+  $("deselect").hidden = false;
   const est = info.estimate === null ? "none" : info.estimate;
   const target = info.target === null ? "" : `, target ${info.target}`;
   $("robot-info").textContent = `tick ${info.tick}: true cell ${info.truth}, estimate ${est}${target}`;
