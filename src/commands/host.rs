@@ -95,7 +95,12 @@ fn attach(
     // anything is started, rather than failing half-way.
     let robots_here = share.robots.len();
     crate::run::machine::raise_open_file_limit();
-    crate::run::machine::check_open_files(served.shard_size)?;
+    let kind = if share.robots.indices().any(|r| served.is_sandboxed(r)) {
+        crate::run::machine::ShardRobots::Sandboxed
+    } else {
+        crate::run::machine::ShardRobots::InRunNamespace
+    };
+    crate::run::machine::check_open_files(served.shard_size, kind)?;
     crate::run::machine::check_machine_limits(robots_here, served.shard_size)?;
     crate::run::machine::check_shm(
         &format!("--robots {}", args.robots),

@@ -6,6 +6,39 @@
 /// static, port-tag and dynamic files open, plus a connection or socket per port).
 pub const FDS_PER_ROBOT_IN_SHARD: u64 = 16;
 
+/// Open files a shard holds per sandboxed robot program: its services live in a namespace
+/// of the robot's own, which the shard joins with a node of its own there, and the
+/// robot's own wake-up listener (12,530 at 500 robots, measured 2026-12-24).
+pub const FDS_PER_SANDBOXED_ROBOT_IN_SHARD: u64 = 26;
+
+/// What a shard's robots are, as far as its open files go.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShardRobots {
+    /// Built-in robots or unsandboxed robot programs: in the run's namespace.
+    InRunNamespace,
+    /// Sandboxed robot programs (some or all): each in a namespace of its own.
+    Sandboxed,
+}
+
+impl ShardRobots {
+    /// Those of a run with robot programs `programs`, sandboxed unless `no_sandbox`.
+    pub fn of_run(programs: bool, no_sandbox: bool) -> Self {
+        if programs && !no_sandbox {
+            Self::Sandboxed
+        } else {
+            Self::InRunNamespace
+        }
+    }
+
+    /// Open files a shard holds per robot.
+    pub fn fds_per_robot(self) -> u64 {
+        match self {
+            Self::InRunNamespace => FDS_PER_ROBOT_IN_SHARD,
+            Self::Sandboxed => FDS_PER_SANDBOXED_ROBOT_IN_SHARD,
+        }
+    }
+}
+
 /// Memory maps a shard holds per robot (each shared segment and connection is a map).
 pub const MAPS_PER_ROBOT_IN_SHARD: u64 = 10;
 
@@ -57,14 +90,14 @@ pub fn raise_open_file_limit() {
     }
 }
 
-/// The most robots one shard can serve within the open-file limit.
-pub fn robots_per_shard_that_fit(open_files: u64) -> u32 {
-    (open_files.saturating_sub(FDS_OF_A_SHARD) / FDS_PER_ROBOT_IN_SHARD).max(1) as u32
+/// The most robots (of `kind`) one shard can serve within the open-file limit.
+pub fn robots_per_shard_that_fit(open_files: u64, kind: ShardRobots) -> u32 {
+    (open_files.saturating_sub(FDS_OF_A_SHARD) / kind.fds_per_robot()).max(1) as u32
 }
 
 /// The default shard size: as many robots as fit, at most [`MAX_DEFAULT_SHARD`].
-pub fn default_shard_size(open_files: u64) -> u32 {
-    robots_per_shard_that_fit(open_files).min(MAX_DEFAULT_SHARD)
+pub fn default_shard_size(open_files: u64, kind: ShardRobots) -> u32 {
+    robots_per_shard_that_fit(open_files, kind).min(MAX_DEFAULT_SHARD)
 }
 
 /// The default shard size for `robots` robots when a shard may serve at most `most`: as few
@@ -77,8 +110,8 @@ pub fn even_shard_size(robots: u32, most: u32) -> u32 {
 
 /// The shard size a run of `robots` robots gets without `--shard-size`: the default split
 /// evenly ([`even_shard_size`] of [`default_shard_size`]).
-pub fn default_shard_size_for(robots: u32, open_files: u64) -> u32 {
-    even_shard_size(robots, default_shard_size(open_files))
+pub fn default_shard_size_for(robots: u32, open_files: u64, kind: ShardRobots) -> u32 {
+    even_shard_size(robots, default_shard_size(open_files, kind))
 }
 
 /// Checks that `robots` robots in shards of `shard_size` fit this machine's limits; the
@@ -204,9 +237,9 @@ fn tasks_of_user(uid: u32) -> u64 {
 
 /// Checks that a shard of `shard_size` robots fits the open-file limit; the error says
 /// what to raise.
-pub fn check_open_files(shard_size: u32) -> Result<(), String> {
+pub fn check_open_files(shard_size: u32, kind: ShardRobots) -> Result<(), String> {
     let limit = open_file_limit();
-    let needed = FDS_OF_A_SHARD + u64::from(shard_size) * FDS_PER_ROBOT_IN_SHARD;
+    let needed = FDS_OF_A_SHARD + u64::from(shard_size) * kind.fds_per_robot();
     if needed > limit {
         return Err(format!(
             "the open-file limit RLIMIT_NOFILE = {limit} is too low: a shard process of \
@@ -253,12 +286,34 @@ mod tests {
     #[test]
     fn shards_are_sized_to_the_open_file_limit_and_capped() {
         // 20,000 files: (20,000 - 256) / 16 = 1,234 robots fit, the default stops at 500.
-        assert_eq!(robots_per_shard_that_fit(20_000), 1234);
-        assert_eq!(default_shard_size(20_000), MAX_DEFAULT_SHARD);
+        assert_eq!(
+            robots_per_shard_that_fit(20_000, ShardRobots::InRunNamespace),
+            1234
+        );
+        assert_eq!(
+            default_shard_size(20_000, ShardRobots::InRunNamespace),
+            MAX_DEFAULT_SHARD
+        );
+        // Sandboxed robot programs cost a shard 26 files each: (20,000 - 256) / 26 = 759
+        // (a shard of 1,234 of them would need 32,340 and fail half-way).
+        assert_eq!(
+            robots_per_shard_that_fit(20_000, ShardRobots::Sandboxed),
+            759
+        );
+        assert_eq!(
+            default_shard_size(1024, ShardRobots::Sandboxed),
+            (1024 - 256) / 26
+        );
+        assert_eq!(ShardRobots::of_run(true, false), ShardRobots::Sandboxed);
+        assert_eq!(ShardRobots::of_run(true, true), ShardRobots::InRunNamespace);
+        assert_eq!(
+            ShardRobots::of_run(false, false),
+            ShardRobots::InRunNamespace
+        );
         // 1,024 files: 48 robots.
-        assert_eq!(default_shard_size(1024), 48);
+        assert_eq!(default_shard_size(1024, ShardRobots::InRunNamespace), 48);
         // Never zero, however low the limit.
-        assert_eq!(default_shard_size(64), 1);
+        assert_eq!(default_shard_size(64, ShardRobots::InRunNamespace), 1);
     }
 
     #[test]

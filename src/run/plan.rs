@@ -92,7 +92,8 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         .unwrap_or_else(|| output::default_out_dir(&scenario.name, seed));
     output::check_out_dir(&out)?;
     let open_files = machine::open_file_limit();
-    let fit = machine::robots_per_shard_that_fit(open_files);
+    let kind = machine::ShardRobots::of_run(!args.robot_cmd.is_empty(), args.no_sandbox);
+    let fit = machine::robots_per_shard_that_fit(open_files, kind);
     let robots = scenario.model.robots as u32;
     let mut shard_size = match args.shard_size {
         Some(s) if s > fit => {
@@ -101,11 +102,11 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
                  the hard limit RLIMIT_NOFILE = {open_files} allows (at most {fit} robots per \
                  shard; raise the limit with `ulimit -Hn` as root or in \
                  /etc/security/limits.conf)",
-                u64::from(s) * machine::FDS_PER_ROBOT_IN_SHARD,
+                u64::from(s) * kind.fds_per_robot(),
             ));
         }
         Some(s) => s,
-        None => machine::default_shard_size_for(robots, open_files),
+        None => machine::default_shard_size_for(robots, open_files, kind),
     };
     let gateway = match (&args.listen, args.remote_robots.as_slice()) {
         (None, []) => None,
@@ -125,7 +126,11 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
             if !ranges.iter().all(|r| aligns(*r, robots, shard_size)) {
                 shard_size = match (
                     args.shard_size,
-                    aligned_shard_size(ranges, robots, machine::default_shard_size(open_files)),
+                    aligned_shard_size(
+                        ranges,
+                        robots,
+                        machine::default_shard_size(open_files, kind),
+                    ),
                 ) {
                     (None, Some(s)) => s,
                     _ => {
@@ -158,7 +163,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
     };
     machine::check_run_size(robots, scenario.ticks)?;
     if !args.in_process {
-        machine::check_open_files(shard_size)?;
+        machine::check_open_files(shard_size, kind)?;
         machine::check_machine_limits(robots, shard_size)?;
         let remote: u32 = args.remote_robots.iter().map(IndexRange::len).sum();
         machine::check_shm(

@@ -127,6 +127,7 @@ fn lockstep_bounds<'a>(n: usize, ticks: u32) -> Vec<LockstepRow<'a>> {
     let shard_size = crate::run::machine::default_shard_size_for(
         n as u32,
         crate::run::machine::open_file_limit(),
+        crate::run::machine::ShardRobots::InRunNamespace,
     );
     let mut rows: Vec<LockstepRow> = FLOORS
         .iter()
@@ -741,6 +742,7 @@ pub fn run(args: BenchArgs) -> ExitCode {
                 let shard_size = crate::run::machine::default_shard_size_for(
                     n,
                     crate::run::machine::open_file_limit(),
+                    crate::run::machine::ShardRobots::InRunNamespace,
                 );
                 crate::run::machine::check_run_size(n, ticks)?;
                 crate::run::machine::check_machine_limits(n, shard_size)?;
