@@ -326,13 +326,14 @@ fn an_event_floor_stopped_by_ctrl_c_or_sigterm_ends_every_process_and_leaves_not
     for (signal, group) in [(libc::SIGINT, true), (libc::SIGTERM, false)] {
         let run = floor_run_id(&format!("stopped {signal}"));
         let (floor, shards) = ticking_floor(&run);
-        let target = if group {
-            -(floor.id() as i32)
+        // The floor's process group, or its first process.
+        let pid = rustix::process::Pid::from_raw(floor.id() as i32).unwrap();
+        let sig = rustix::process::Signal::from_named_raw(signal).unwrap();
+        if group {
+            rustix::process::kill_process_group(pid, sig).unwrap();
         } else {
-            floor.id() as i32
-        };
-        // SAFETY: signals the floor's process group, or its first process.
-        assert_eq!(unsafe { libc::kill(target, signal) }, 0);
+            rustix::process::kill_process(pid, sig).unwrap();
+        }
         let (code, stderr) = finish(floor, std::time::Duration::from_secs(60), "the floor");
         assert_eq!(code, Some(130), "signal {signal}: {stderr}");
         assert!(stderr.contains("stopped by a signal"), "{stderr}");

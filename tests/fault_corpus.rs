@@ -74,7 +74,7 @@ struct KillOnDrop(u32);
 impl Drop for KillOnDrop {
     fn drop(&mut self) {
         if alive(self.0) {
-            unsafe { libc::kill(self.0 as i32, libc::SIGKILL) };
+            send_signal(self.0, libc::SIGKILL);
         }
     }
 }
@@ -262,7 +262,7 @@ fn clean_removes_and_counts_every_file_of_a_run_whose_every_process_was_sigkille
     // before its own SIGKILL arrives.
     for signal in [libc::SIGSTOP, libc::SIGKILL] {
         for pid in &everyone {
-            unsafe { libc::kill(*pid as i32, signal) };
+            send_signal(*pid, signal);
         }
     }
     launcher.wait().unwrap();
@@ -312,7 +312,7 @@ fn sighup_from_a_closed_terminal_ends_a_run_like_sigterm() {
     let tmp = tempfile::tempdir().unwrap();
     let run = ticking_run(&tmp, "hup");
     assert!(run.children.len() >= 45);
-    unsafe { libc::kill(run.launcher.id() as i32, libc::SIGHUP) };
+    send_signal(run.launcher.id(), libc::SIGHUP);
     let out = run.out.clone();
     assert_ended_by_signal(run, libc::SIGHUP);
     assert!(out.join("processes.json").exists());
@@ -329,9 +329,9 @@ fn sigterm_to_every_process_of_a_run_at_once_ends_it_as_interrupted_with_no_robo
         run.children.len() >= 49,
         "world, monitor, shard, spawner and 45 robots"
     );
-    unsafe { libc::kill(run.launcher.id() as i32, libc::SIGTERM) };
+    send_signal(run.launcher.id(), libc::SIGTERM);
     for pid in &run.children {
-        unsafe { libc::kill(*pid as i32, libc::SIGTERM) };
+        send_signal(*pid, libc::SIGTERM);
     }
     let stderr = assert_ended_by_signal(run, libc::SIGTERM);
     assert!(
@@ -452,7 +452,7 @@ fn ctrl_c_while_robots_are_being_started_ends_the_run_as_interrupted() {
     wait_for(&out.join("spec.json"));
     let run = run_id_of(&out);
     std::thread::sleep(Duration::from_millis(150));
-    unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+    send_signal(launcher.id(), libc::SIGINT);
     let (code, stderr) = finish(launcher, Duration::from_secs(60), "swarm run");
     assert_eq!(code, Some(130), "{stderr}");
     assert!(
@@ -728,7 +728,7 @@ fn a_stopped_robot_is_stood_in_for_counted_late_and_the_run_completes() {
         wait_until_ticking(&out);
         let run = run_id_of(&out);
         let robot = process_of_run(&out, &["--robot", "3"]);
-        unsafe { libc::kill(robot as i32, libc::SIGSTOP) };
+        send_signal(robot, libc::SIGSTOP);
         // The run goes on without it: the trace grows by hundreds of ticks while the robot
         // is stopped (before this fix it stopped growing until SIGCONT).
         let stopped_at = trace_len(&out);
@@ -740,7 +740,7 @@ fn a_stopped_robot_is_stood_in_for_counted_late_and_the_run_completes() {
             );
             std::thread::sleep(Duration::from_millis(20));
         }
-        unsafe { libc::kill(robot as i32, libc::SIGCONT) };
+        send_signal(robot, libc::SIGCONT);
         let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
         assert_eq!(code, Some(0), "window {window}: {stderr}");
         assert!(
@@ -807,7 +807,7 @@ fn a_stopped_world_monitor_or_shard_ends_the_run_with_exit_1_naming_it() {
         let run = run_id_of(&out);
         let children = processes_of_run(&out);
         let stalled = process_of_run(&out, role);
-        unsafe { libc::kill(stalled as i32, libc::SIGSTOP) };
+        send_signal(stalled, libc::SIGSTOP);
         // Never continued: the run must end by itself.
         let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
         assert_eq!(code, Some(1), "{name}: {stderr}");
@@ -843,7 +843,7 @@ fn ctrl_z_suspends_the_whole_run_and_fg_continues_it_without_a_missed_deadline()
     let _reap_launcher = KillOnDrop(launcher.id());
     wait_until_ticking(&out);
     let children = processes_of_run(&out);
-    unsafe { libc::kill(launcher.id() as i32, libc::SIGTSTP) };
+    send_signal(launcher.id(), libc::SIGTSTP);
     let start = Instant::now();
     // The launcher stops its children first, then itself.
     let run_and_launcher: Vec<_> = children.iter().copied().chain([launcher.id()]).collect();
@@ -866,7 +866,7 @@ fn ctrl_z_suspends_the_whole_run_and_fg_continues_it_without_a_missed_deadline()
         paused_at,
         "the run went on while suspended"
     );
-    unsafe { libc::kill(launcher.id() as i32, libc::SIGCONT) };
+    send_signal(launcher.id(), libc::SIGCONT);
     let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
     assert_eq!(code, Some(0), "{stderr}");
     let r = report(&out);
@@ -888,7 +888,7 @@ fn a_stopped_launcher_does_not_stall_its_run() {
     let _reap_launcher = KillOnDrop(launcher.id());
     wait_until_ticking(&out);
     let run = run_id_of(&out);
-    unsafe { libc::kill(launcher.id() as i32, libc::SIGSTOP) };
+    send_signal(launcher.id(), libc::SIGSTOP);
     let start = Instant::now();
     while trace_len(&out) < 8000 * 45 * 10 {
         assert!(
@@ -897,7 +897,7 @@ fn a_stopped_launcher_does_not_stall_its_run() {
         );
         std::thread::sleep(Duration::from_millis(20));
     }
-    unsafe { libc::kill(launcher.id() as i32, libc::SIGCONT) };
+    send_signal(launcher.id(), libc::SIGCONT);
     let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
     assert_eq!(code, Some(0), "{stderr}");
     assert_eq!(report(&out)["complete"], true);
@@ -915,8 +915,7 @@ fn ctrl_c_of_an_in_process_run_leaves_a_partial_report_naming_the_signal() {
         );
         wait_for(&out.join("spec.json"));
         std::thread::sleep(Duration::from_millis(500));
-        // SAFETY: signalling a child process of the test.
-        unsafe { libc::kill(launcher.id() as i32, signal) };
+        send_signal(launcher.id(), signal);
         let (code, stderr) = finish(launcher, Duration::from_secs(60), "swarm run --in-process");
         assert_eq!(code, Some(128 + signal), "{stderr}");
         let r = report(&out);

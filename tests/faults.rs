@@ -69,7 +69,7 @@ fn killing_a_core_process_ends_the_run_cleanly(role: &str) {
         .map(|(p, _)| p)
         .collect();
     let victim = role_pid(&launcher, role);
-    unsafe { libc::kill(victim as i32, libc::SIGKILL) };
+    send_signal(victim, libc::SIGKILL);
     let (code, _) = wait_exit(launcher, Duration::from_secs(30));
     assert_eq!(
         code,
@@ -186,10 +186,10 @@ fn a_second_sigint_ends_the_launcher_at_once() {
         .map(|(p, _)| p)
         .collect();
     // Stop the world so the graceful path has to wait for it.
-    unsafe { libc::kill(role_pid(&launcher, "world") as i32, libc::SIGSTOP) };
-    unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+    send_signal(role_pid(&launcher, "world"), libc::SIGSTOP);
+    send_signal(launcher.id(), libc::SIGINT);
     std::thread::sleep(Duration::from_millis(200));
-    unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+    send_signal(launcher.id(), libc::SIGINT);
     let (code, _) = wait_exit(launcher, Duration::from_secs(30));
     assert_eq!(code, Some(130));
     for pid in children {
@@ -353,7 +353,7 @@ fn robots_are_forked_as_the_launchers_children_and_without_the_spawner_start_by_
     assert_eq!(robots, (0..45).collect::<Vec<u32>>());
 
     // Without its spawner the run goes on, and a robot that dies is started again by exec.
-    unsafe { libc::kill(spawners[0] as i32, libc::SIGKILL) };
+    send_signal(spawners[0], libc::SIGKILL);
     std::thread::sleep(Duration::from_millis(200));
     let run = kill_robot_once_ticking(&launcher, &out, 7);
     let output = launcher.wait_with_output().unwrap();
@@ -378,7 +378,7 @@ fn a_stopped_spawner_is_given_up_within_10_s_and_a_dead_robot_restarts_by_exec()
         .find(|(_, a)| a.get(1).map(String::as_str) == Some("spawner"))
         .expect("a spawner")
         .0;
-    unsafe { libc::kill(spawner as i32, libc::SIGSTOP) };
+    send_signal(spawner, libc::SIGSTOP);
     let run = kill_robot_once_ticking(&launcher, &out, 7);
     let killed = Instant::now();
     // Robot 7 comes back as an exec'd `swarm robot --join`, the launcher's child.
@@ -402,7 +402,7 @@ fn a_stopped_spawner_is_given_up_within_10_s_and_a_dead_robot_restarts_by_exec()
     );
     assert!(!alive(spawner), "the stopped spawner was not ended");
     assert!(alive(restarted));
-    unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+    send_signal(launcher.id(), libc::SIGINT);
     let output = launcher.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert_eq!(output.status.code(), Some(130), "{stderr}");
@@ -423,7 +423,7 @@ impl Drop for InterruptOnPanic {
         if let Some(pid) = self.0
             && std::thread::panicking()
         {
-            unsafe { libc::kill(pid as i32, libc::SIGINT) };
+            send_signal(pid, libc::SIGINT);
         }
     }
 }
@@ -464,7 +464,7 @@ fn hit_the_spawner_while_it_starts_the_swarm(signal: i32, after: &[usize]) -> us
             }
             assert!(started.elapsed() < Duration::from_secs(60), "no robots");
         };
-        unsafe { libc::kill(spawner as i32, signal) };
+        send_signal(spawner, signal);
         std::thread::sleep(Duration::from_millis(200));
         let before: HashMap<u32, u32> =
             robots_of(&children_of(launcher.id())).into_iter().collect();
@@ -487,7 +487,7 @@ fn hit_the_spawner_while_it_starts_the_swarm(signal: i32, after: &[usize]) -> us
                 );
             }
         }
-        unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+        send_signal(launcher.id(), libc::SIGINT);
         let output = launcher.wait_with_output().unwrap();
         interrupt_if_failed.0 = None;
         let stderr = String::from_utf8_lossy(&output.stderr);
@@ -533,7 +533,7 @@ fn an_interrupted_run_reports_no_error_from_processes_whose_peers_stopped_first(
             .arg(&out);
         let launcher = spawn_piped(cmd);
         wait_for_trace(&out, 500_000);
-        unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+        send_signal(launcher.id(), libc::SIGINT);
         let (code, stderr) = finish(launcher, Duration::from_secs(60), "swarm run");
         assert_eq!(code, Some(130), "{stderr}");
         let complaints: Vec<&str> = stderr

@@ -383,8 +383,7 @@ fn run_and_lose_the_host(
     let run = spec_run_id(&children_of(main.id())[0].1);
     assert_shm_present(&run);
     assert_shm_present(&format!("{run}-{name}"));
-    // SAFETY: signalling a child process of the test.
-    unsafe { libc::kill(gateway as i32, libc::SIGKILL) };
+    send_signal(gateway, libc::SIGKILL);
     let (host_code, _) = finish(host, Duration::from_secs(10), "swarm host");
     assert_ne!(host_code, Some(0), "the host notices its gateway died");
     let (code, stderr) = finish(main, Duration::from_secs(60), "swarm run");

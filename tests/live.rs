@@ -282,8 +282,7 @@ fn once_a_live_run_is_over_its_replay_stays_on_the_same_address_until_interrupte
         get_json(&format!("http://{addr}/layout.json"))["mode"],
         "replay"
     );
-    // SAFETY: signals our own child.
-    unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+    send_signal(launcher.id(), libc::SIGINT);
     let deadline = Instant::now() + Duration::from_secs(20);
     let mut launcher = launcher;
     while launcher.try_wait().unwrap().is_none() {

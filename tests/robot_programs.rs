@@ -71,7 +71,7 @@ fn a_killed_external_robot_is_lost_like_a_built_in_one_and_rejoins_when_restarte
             .into_iter()
             .find(|(_, cmd)| cmd[0].ends_with("own_robot"))
             .expect("an external robot process");
-        unsafe { libc::kill(victim.0 as i32, libc::SIGKILL) };
+        send_signal(victim.0, libc::SIGKILL);
         let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
         assert_eq!(code, Some(0), "{stderr}");
         let r = report(&out);
@@ -141,7 +141,7 @@ fn what_an_unsandboxed_robot_program_leaves_running_outside_the_run_group_is_sto
     assert_eq!(daemons.len(), 10, "every robot program started its daemon");
     let left: Vec<u32> = daemons.into_iter().filter(|&p| alive(p)).collect();
     for &p in &left {
-        unsafe { libc::kill(p as i32, libc::SIGKILL) };
+        send_signal(p, libc::SIGKILL);
     }
     assert!(left.is_empty(), "daemons outlived the run: {left:?}");
     // The warning says what it knows: they outlived their robots (not where they were).

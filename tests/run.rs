@@ -134,12 +134,12 @@ fn robot_processes_use_no_cpu_while_the_world_is_paused() {
         .collect();
     assert_eq!(robots.len(), 20);
 
-    unsafe { libc::kill(world as i32, libc::SIGSTOP) };
+    send_signal(world, libc::SIGSTOP);
     std::thread::sleep(Duration::from_millis(300));
     let before: Vec<u64> = robots.iter().map(|p| cpu_ticks(*p).unwrap()).collect();
     std::thread::sleep(Duration::from_secs(2));
     let after: Vec<u64> = robots.iter().map(|p| cpu_ticks(*p).unwrap()).collect();
-    unsafe { libc::kill(world as i32, libc::SIGCONT) };
+    send_signal(world, libc::SIGCONT);
 
     // A busy-polling robot would burn ~200 clock ticks in 2 s; a blocked one none
     // (it wakes every 100 ms to look at its stop flag, a few microseconds each).
@@ -151,7 +151,7 @@ fn robot_processes_use_no_cpu_while_the_world_is_paused() {
         );
     }
 
-    unsafe { libc::kill(launcher.id() as i32, libc::SIGINT) };
+    send_signal(launcher.id(), libc::SIGINT);
     let status = launcher.wait().unwrap();
     assert_eq!(status.code(), Some(130));
     let r = report(&out);

@@ -170,7 +170,7 @@ fn nothing_a_sandboxed_robot_starts_outlives_the_run_or_a_killed_launcher() {
         }
         if kill_launcher {
             wait_for_trace(&out, 10_000);
-            unsafe { libc::kill(launcher.id() as i32, libc::SIGKILL) };
+            send_signal(launcher.id(), libc::SIGKILL);
         }
         let (code, stderr) = finish(launcher, Duration::from_secs(120), "swarm run");
         if !kill_launcher {
@@ -188,7 +188,7 @@ fn nothing_a_sandboxed_robot_starts_outlives_the_run_or_a_killed_launcher() {
             }
             if gone.elapsed() > Duration::from_secs(10) {
                 for p in &left {
-                    unsafe { libc::kill(*p as i32, libc::SIGKILL) };
+                    send_signal(*p, libc::SIGKILL);
                 }
                 panic!("daemons outlived the run (launcher killed: {kill_launcher}): {left:?}");
             }

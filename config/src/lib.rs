@@ -1,5 +1,7 @@
 //! The scenario schema and its validation, and the model a robot knows. Knows nothing of
 //! processes or IPC (the wire contract is `swarm-wire`).
+
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod calibration;

@@ -1,5 +1,7 @@
 //! The monitor: joins the world's truth with the robots' estimates, keeps the error
 //! statistics and writes the trace and the report. Knows nothing of processes or IPC.
+
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod aggregate;

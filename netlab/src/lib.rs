@@ -13,6 +13,8 @@
 //! why not where it is missing. Link faults use `tc` (netem where the kernel has it).
 //! Dropping a [`Lab`] kills what is left in its namespaces and deletes them.
 
+#![forbid(unsafe_code)]
+
 use std::ffi::OsStr;
 use std::path::Path;
 use std::process::{Command, Stdio};

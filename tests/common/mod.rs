@@ -12,6 +12,17 @@ pub fn swarm_bin() -> PathBuf {
         .map_or_else(|| PathBuf::from(env!("CARGO_BIN_EXE_swarm")), PathBuf::from)
 }
 
+/// Sends `signal` (`libc::SIGINT`, …) to process `pid`, without `unsafe`; whether it
+/// was delivered (a process that is gone is not an error of the test's).
+pub fn send_signal(pid: impl TryInto<i32>, signal: i32) -> bool {
+    let pid = pid.try_into().ok().and_then(rustix::process::Pid::from_raw);
+    let signal = rustix::process::Signal::from_named_raw(signal);
+    match (pid, signal) {
+        (Some(pid), Some(signal)) => rustix::process::kill_process(pid, signal).is_ok(),
+        _ => false,
+    }
+}
+
 /// Says that this machine refuses what a test needs (`why`): under `CI=true` (`.ci/run`
 /// sets it, and installs and allows everything the suite needs) that fails the test; on a
 /// developer's machine it prints `SKIPPED` and the caller returns.
@@ -249,7 +260,7 @@ pub fn kill_robot_once_ticking(launcher: &Child, out: &Path, robot: u32) -> Stri
         })
         .unwrap_or_else(|| panic!("no process of robot {robot}"))
         .0;
-    unsafe { libc::kill(victim as i32, libc::SIGKILL) };
+    send_signal(victim, libc::SIGKILL);
     run_id(launcher)
 }
 

@@ -8,6 +8,8 @@
 //! server reads the board at most [`FRAMES_PER_S`] times a second per browser and never
 //! makes the producer wait: a slow browser gets fewer frames, nothing queues. Knows nothing
 //! of IPC.
+
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod board;

@@ -1,5 +1,7 @@
 //! The true world: where every robot really is, how it moves and when it collides.
 //! Knows nothing of processes or IPC: it steps and returns bits.
+
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod calibrate;
