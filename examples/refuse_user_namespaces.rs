@@ -52,8 +52,8 @@ fn main() {
         libc::EPERM,
     );
     let unknown = filter(vec![(libc::SYS_clone3, Vec::new())], libc::ENOSYS);
-    // SAFETY: sets this process's own flag.
     assert_eq!(
+        // SAFETY: sets this process's own flag.
         unsafe { libc::prctl(libc::PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) },
         0
     );

@@ -301,7 +301,7 @@ mod tests {
             ForwardFilter::new(model.transition_matrix().clone(), model.initial_vector());
         let mut g = DVector::zeros(3);
         for k in 0..2_000u32 {
-            let bit = (k * 2_654_435_761u32).rotate_left(7) % 5 == 0;
+            let bit = (k * 2_654_435_761u32).rotate_left(7).is_multiple_of(5);
             emission.likelihood(bit, &mut g);
             forward.observe(&g);
             counted.observe(bit);

@@ -404,7 +404,7 @@ mod tests {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
-            let est = loc.observe(k, state % 3 == 0).unwrap();
+            let est = loc.observe(k, state.is_multiple_of(3)).unwrap();
             let post = loc.posterior();
             let sum: f64 = post.iter().sum();
             assert!(post.iter().all(|p| p.is_finite() && *p >= 0.0), "tick {k}");

@@ -188,6 +188,7 @@ unsafe fn fork_for_parent(namespaces: u64) -> std::io::Result<i32> {
     let thread = ThisThread::get()?;
     // SAFETY: as the caller promised.
     match unsafe { fork_for_parent_by(CloneCall::Clone3, &thread, namespaces) } {
+        // SAFETY: as the caller promised.
         Err(e) if e.raw_os_error() == Some(libc::ENOSYS) => unsafe {
             fork_for_parent_by(CloneCall::Clone, &thread, namespaces)
         },
@@ -265,6 +266,7 @@ unsafe fn fork_for_parent_by(
             let mut args: libc::clone_args = unsafe { std::mem::zeroed() };
             args.flags = flags;
             args.child_tid = thread.tid_word as u64;
+            // SAFETY: as above; `args` lives across the call, whose size is given.
             unsafe {
                 libc::syscall(
                     libc::SYS_clone3,
@@ -274,6 +276,7 @@ unsafe fn fork_for_parent_by(
             }
         }
         #[cfg(target_arch = "x86_64")]
+        // SAFETY: as above: a fork-like clone with no new stack.
         CloneCall::Clone => unsafe {
             libc::syscall(
                 libc::SYS_clone,

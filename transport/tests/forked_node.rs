@@ -48,9 +48,11 @@ fn fork_answering(then: Then, f: impl FnOnce() -> [i32; 2]) -> (i32, [i32; 2]) {
         let answer = f();
         let bytes: Vec<u8> = answer.iter().flat_map(|v| v.to_ne_bytes()).collect();
         let _ = to_parent.write_all(&bytes);
-        while then == Then::WaitToBeKilled {
-            // SAFETY: waits for the parent's SIGKILL.
-            unsafe { libc::pause() };
+        if then == Then::WaitToBeKilled {
+            loop {
+                // SAFETY: waits for the parent's SIGKILL.
+                unsafe { libc::pause() };
+            }
         }
         // SAFETY: leaving the forked child without the harness's exit code.
         unsafe { libc::_exit(0) };

@@ -227,7 +227,7 @@ fn estimates_a_busy_shard_has_no_room_for_are_dropped_and_the_robot_goes_on() {
     };
     // With W = 4 the shard holds W + 2 of a robot's samples (one estimate each here,
     // `estimates_per_sample` = 4 is only the most): more before it reads are dropped.
-    let room = LIMITS.window as u32 + 2;
+    let room = LIMITS.window + 2;
     for tick in 1..=room {
         assert!(pair.robot().publish(&[estimate(tick)]).unwrap());
     }

@@ -163,7 +163,8 @@ mod tests {
     #[test]
     fn a_well_formed_estimate_passes_and_each_kind_of_bad_field_is_named() {
         assert_eq!(check_fields(&good(), 7, 4), Ok(()));
-        let cases: [(fn(&mut EstimateMsg), Rejection); 13] = [
+        type Spoil = fn(&mut EstimateMsg);
+        let cases: [(Spoil, Rejection); 13] = [
             (|m| m.robot = 8, Rejection::WrongRobot),
             (|m| m.stand_in = 2, Rejection::ForgedStandIn),
             (|m| m.pid = 0, Rejection::ForgedStandIn),

@@ -65,6 +65,7 @@ pub fn run(robots: usize, ticks: u32) -> Result<f64, String> {
                 }
                 seen = now;
                 if now == STOP {
+                    // SAFETY: a forked child that owes nothing leaves without unwinding.
                     unsafe { libc::_exit(0) };
                 }
                 if done.fetch_add(1, Ordering::AcqRel) + 1 == robots as u32 {

@@ -83,6 +83,7 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
             drop(parents);
             drop(parent);
             robot_loop(child.as_raw_fd(), i as u32, scenario);
+            // SAFETY: the forked child is done and owes nothing: it leaves without unwinding.
             unsafe { libc::_exit(0) };
         }
         drop(child);
@@ -98,6 +99,7 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
             events: libc::EPOLLIN as u32,
             u64: i as u64,
         };
+        // SAFETY: `epoll` and `fd` are open descriptors of this process; `ev` outlives the call.
         unsafe { libc::epoll_ctl(epoll, libc::EPOLL_CTL_ADD, fd.as_raw_fd(), &mut ev) };
     }
 
@@ -153,8 +155,10 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
         send(fd.as_raw_fd(), &encode_observation(u32::MAX, false, 0));
     }
     for pid in pids {
+        // SAFETY: reaps our own child; no status is asked for.
         unsafe { libc::waitpid(pid, std::ptr::null_mut(), 0) };
     }
+    // SAFETY: the epoll descriptor was made above and is closed once.
     unsafe { libc::close(epoll) };
     let robots_cpu = cpu_s(libc::RUSAGE_CHILDREN) - children_cpu_before;
     let expected = robots as u64 * u64::from(ticks);
