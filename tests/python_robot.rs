@@ -366,3 +366,74 @@ print(json.dumps({
     );
     assert!((exact - report_exact).abs() < 1e-12, "{got}");
 }
+
+#[test]
+fn the_analysis_example_draws_accuracy_against_density_from_a_robots_sweep() {
+    let tmp = tempfile::tempdir().unwrap();
+    let ticks = 400u32;
+    let mut dirs = Vec::new();
+    for robots in [10, 20, 45] {
+        let out = out_dir(&tmp, &format!("sweep-{robots}"));
+        run_ok(&[
+            "run",
+            "--robots",
+            &robots.to_string(),
+            "--ticks",
+            &ticks.to_string(),
+            "--in-process",
+            "--quiet",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        dirs.push(out);
+    }
+    let figure = tmp.path().join("accuracy-vs-density.png");
+    let done = Command::new(python())
+        .arg(Path::new(ROOT).join("examples/python/analysis.py"))
+        .args(&dirs)
+        .arg("--out")
+        .arg(&figure)
+        .output()
+        .unwrap();
+    let printed = String::from_utf8_lossy(&done.stdout);
+    assert!(
+        done.status.success(),
+        "{printed}{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    // One line per run, sparsest first, whose accuracy is the trace's over the second half.
+    let lines: Vec<Vec<&str>> = printed
+        .lines()
+        .skip(1)
+        .take(3)
+        .map(|l| l.split(' ').collect())
+        .collect();
+    for (line, (robots, dir)) in lines.iter().zip([10, 20, 45].iter().zip(&dirs)) {
+        assert_eq!(line[0], robots.to_string(), "{printed}");
+        let mut per_tick = std::collections::BTreeMap::<u32, (u32, u32)>::new();
+        for row in trace_rows(dir) {
+            let tick: u32 = row[0].parse().unwrap();
+            if tick > ticks / 2 && !row[3].is_empty() {
+                let e = per_tick.entry(tick).or_default();
+                e.0 += u32::from(row[2] == row[3]);
+                e.1 += 1;
+            }
+        }
+        let settled = per_tick
+            .values()
+            .map(|&(right, scored)| f64::from(right) / f64::from(scored))
+            .sum::<f64>()
+            / per_tick.len() as f64;
+        let shown: f64 = line[2].parse().unwrap();
+        assert!(
+            (shown - settled).abs() < 1e-4,
+            "{robots} robots: {shown} against {settled}"
+        );
+    }
+    let png = std::fs::read(&figure).expect("the figure");
+    assert!(
+        png.starts_with(b"\x89PNG") && png.len() > 10_000,
+        "{} bytes",
+        png.len()
+    );
+}
