@@ -244,7 +244,9 @@ fn jam(ctx: &RobotContext) -> String {
                     let _ = socket.send(&[0xff; 9]);
                 }
             }
-            std::thread::yield_now();
+            // Not a CPU hog (that is `hog`'s attack): a short pause between bursts still
+            // wipes every knock long before the shard's next look at everyone.
+            std::thread::sleep(Duration::from_micros(50));
         }
     });
     format!("door jammed, socket flooded {flooding}")

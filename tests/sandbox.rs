@@ -18,8 +18,18 @@ fn hostile() -> String {
 /// flags; returns (exit code, stderr).
 fn run_hostile(out: &Path, robots: &str, attacks: &str, extra: &[&str]) -> (Option<i32>, String) {
     let cmd = format!("{robots}={}", hostile());
+    // The attacks take a while before a hostile robot's hello (`snoop` walks every
+    // process id): more than the default minute on a machine busy with other tests.
     let output = swarm()
-        .args(["run", "--robot-cmd", &cmd, "--quiet", "--out"])
+        .args([
+            "run",
+            "--robot-cmd",
+            &cmd,
+            "--connect-timeout",
+            "300",
+            "--quiet",
+            "--out",
+        ])
         .arg(out)
         .args(extra)
         .env("HOSTILE", attacks)
