@@ -102,28 +102,8 @@ impl BellRinger {
     pub(crate) fn create(namespace: &Namespace, robot: u32) -> Result<Self> {
         let name = storage_name(robot)?;
         let config = config(namespace)?;
-        let build = || {
-            Builder::<BellState>::new(&name)
-                .config(&config)
-                .has_ownership(true)
-                .initializer(|state, _| {
-                    state.write(BellState::default());
-                    true
-                })
-                .create()
-        };
-        let storage = match build() {
-            Ok(s) => s,
-            Err(_) => {
-                // SAFETY: the name is this run's robot's bell, which only its shard makes.
-                let _ = unsafe {
-                    <Storage<BellState> as iceoryx2_cal::named_concept::NamedConceptMgmt>::remove_cfg(
-                        &name, &config,
-                    )
-                };
-                build().map_err(|e| err(format!("bell of robot {robot}"), e))?
-            }
-        };
+        let storage =
+            crate::segment::create_replacing(&name, &config, &format!("bell of robot {robot}"))?;
         Ok(Self {
             bell: Mapped { storage },
         })

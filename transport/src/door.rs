@@ -129,28 +129,8 @@ impl Door {
     pub(crate) fn create(run: &str, shard: u32) -> Result<Self> {
         let name = shard_name(shard)?;
         let config = shard_config(run)?;
-        let build = || {
-            Builder::<DoorState>::new(&name)
-                .config(&config)
-                .has_ownership(true)
-                .initializer(|state, _| {
-                    state.write(DoorState::default());
-                    true
-                })
-                .create()
-        };
-        let storage = match build() {
-            Ok(s) => s,
-            Err(_) => {
-                // SAFETY: the name is this run's shard's door, which only that shard makes.
-                let _ = unsafe {
-                    <Storage<DoorState> as iceoryx2_cal::named_concept::NamedConceptMgmt>::remove_cfg(
-                        &name, &config,
-                    )
-                };
-                build().map_err(|e| err(format!("door of shard {shard}"), e))?
-            }
-        };
+        let storage =
+            crate::segment::create_replacing(&name, &config, &format!("door of shard {shard}"))?;
         let socket_path = PathBuf::from(format!("/dev/shm/{}door_{shard}.sock", run_prefix(run)));
         let _ = std::fs::remove_file(&socket_path);
         let socket = UnixDatagram::bind(&socket_path)

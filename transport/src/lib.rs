@@ -24,6 +24,7 @@ pub mod gateway;
 mod monitor;
 pub mod namespace;
 mod robot;
+mod segment;
 mod shard;
 mod standin;
 mod view;
