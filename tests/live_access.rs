@@ -155,6 +155,85 @@ fn rss_kib(pid: u32) -> u64 {
         .unwrap_or(0)
 }
 
+/// The descriptors process `pid` holds.
+fn open_files(pid: u32) -> usize {
+    std::fs::read_dir(format!("/proc/{pid}/fd")).map_or(0, |d| d.count())
+}
+
+/// What one `view_flood` process got (its one line of counts).
+#[derive(Debug, Default)]
+struct Flood {
+    idle_connected: usize,
+    idle_failed: usize,
+    streams_open: usize,
+    streams_refused: usize,
+    streams_failed: usize,
+}
+
+impl Flood {
+    fn parse(line: &str) -> Flood {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        let count = |name: &str| -> usize {
+            let at = words.iter().position(|w| *w == name);
+            at.and_then(|i| words.get(i + 1))
+                .and_then(|n| n.parse().ok())
+                .unwrap_or_else(|| panic!("no {name} in {line:?}"))
+        };
+        Flood {
+            idle_connected: count("idle_connected"),
+            idle_failed: count("idle_failed"),
+            streams_open: count("streams_open"),
+            streams_refused: count("streams_refused"),
+            streams_failed: count("streams_failed"),
+        }
+    }
+
+    fn add(&mut self, other: &Flood) {
+        self.idle_connected += other.idle_connected;
+        self.idle_failed += other.idle_failed;
+        self.streams_open += other.streams_open;
+        self.streams_refused += other.streams_refused;
+        self.streams_failed += other.streams_failed;
+    }
+}
+
+/// Connections that send nothing, and requests for event streams, from several
+/// processes (one process may hold at most 20,000 descriptors).
+const FLOOD_PROCESSES: usize = 5;
+const IDLE_CONNECTIONS: usize = 20_000;
+const EVENT_STREAMS: usize = 500;
+/// What the monitor may hold under the flood (stated in docs/security.md).
+const MONITOR_MEMORY_BOUND_KIB: u64 = 64 * 1024;
+
+/// Starts [`FLOOD_PROCESSES`] `view_flood` processes that share `idle` connections and
+/// `streams` requests for event streams; returns each with what it got.
+fn flood(port: u16, idle: usize, streams: usize) -> Vec<(std::process::Child, Flood)> {
+    let children: Vec<std::process::Child> = (0..FLOOD_PROCESSES)
+        .map(|_| {
+            std::process::Command::new(example("view_flood"))
+                .args([
+                    format!("127.0.0.1:{port}"),
+                    (idle / FLOOD_PROCESSES).to_string(),
+                    (streams / FLOOD_PROCESSES).to_string(),
+                ])
+                .stdin(std::process::Stdio::piped())
+                .stdout(std::process::Stdio::piped())
+                .spawn()
+                .expect("view_flood starts")
+        })
+        .collect();
+    children
+        .into_iter()
+        .map(|mut child| {
+            let mut line = String::new();
+            BufReader::new(child.stdout.take().unwrap())
+                .read_line(&mut line)
+                .unwrap();
+            (child, Flood::parse(&line))
+        })
+        .collect()
+}
+
 #[test]
 fn a_flood_of_idle_connections_and_event_streams_is_refused_past_its_bounds_and_the_run_completes()
 {
@@ -162,11 +241,11 @@ fn a_flood_of_idle_connections_and_event_streams_is_refused_past_its_bounds_and_
     let out = out_dir(&tmp, "flood");
     let port = free_port();
     // Paced, so that the run outlasts the flood and the wait after it on any machine
-    // (3,000 ticks at 100 a second: 30 s at least).
+    // (4,000 ticks at 100 a second: 40 s at least).
     let launcher = spawn(&[
         "run",
         "--ticks",
-        "3000",
+        "4000",
         "--tick-rate",
         "100",
         "--live",
@@ -181,57 +260,84 @@ fn a_flood_of_idle_connections_and_event_streams_is_refused_past_its_bounds_and_
         .find(|(_, a)| a.get(1).map(String::as_str) == Some("monitor"))
         .expect("the monitor")
         .0;
-    // 3,000 connections that send nothing, and 100 event streams.
-    let idle: Vec<TcpStream> = (0..3000)
-        .filter_map(|_| TcpStream::connect(("127.0.0.1", port)).ok())
-        .collect();
-    let mut streams = Vec::new();
-    let mut refused = 0;
-    for _ in 0..100 {
-        let Ok(mut s) = TcpStream::connect(("127.0.0.1", port)) else {
-            refused += 1;
-            continue;
-        };
-        s.set_read_timeout(Some(Duration::from_secs(2))).unwrap();
-        let _ = s.write_all(
-            format!("GET /events HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n\r\n").as_bytes(),
-        );
-        let mut head = [0u8; 16];
-        let n = s.read(&mut head).unwrap_or(0);
-        let status = String::from_utf8_lossy(&head[..n]).to_string();
-        if status.starts_with("HTTP/1.1 200") {
-            streams.push(s);
-        } else {
-            refused += 1;
+    let files_before = open_files(monitor);
+
+    // The monitor's memory, sampled every 50 ms from the first connection to the last.
+    let sampling = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true));
+    let sampler = {
+        let sampling = sampling.clone();
+        std::thread::spawn(move || {
+            let (mut rss, mut files) = (0, 0);
+            while sampling.load(std::sync::atomic::Ordering::Acquire) {
+                rss = rss.max(rss_kib(monitor));
+                files = files.max(open_files(monitor));
+                std::thread::sleep(Duration::from_millis(50));
+            }
+            (rss, files)
+        })
+    };
+    // First the idle connections, all held; once those the view let in are overdue and
+    // dropped, the requests for event streams.
+    let mut flooders = flood(port, IDLE_CONNECTIONS, 0);
+    std::thread::sleep(swarm_view::server::HEADER_TIMEOUT + Duration::from_secs(1));
+    flooders.extend(flood(port, 0, EVENT_STREAMS));
+    // Every flooder holds all it got; the view is at its bounds.
+    std::thread::sleep(Duration::from_secs(1));
+    sampling.store(false, std::sync::atomic::Ordering::Release);
+    let (rss, files) = sampler.join().unwrap();
+    let mut total = Flood::default();
+    for (_, flood) in &flooders {
+        total.add(flood);
+    }
+    eprintln!(
+        "flood: {total:?}; the monitor held at most {rss} KiB and {files} descriptors \
+         ({files_before} before)"
+    );
+    assert_eq!(
+        (total.idle_connected, total.idle_failed),
+        (IDLE_CONNECTIONS, 0),
+        "every idle connection reaches the view: {total:?}"
+    );
+    assert_eq!(
+        total.streams_open,
+        swarm_view::server::MAX_STREAMS,
+        "as many event streams as the bound are let in: {total:?}"
+    );
+    assert_eq!(
+        total.streams_open + total.streams_refused,
+        EVENT_STREAMS,
+        "every event stream past the bounds gets a refusal: {total:?}"
+    );
+    assert!(
+        rss < MONITOR_MEMORY_BOUND_KIB,
+        "the monitor held {rss} KiB under the flood"
+    );
+    assert!(
+        files <= files_before + swarm_view::server::MAX_CONNECTIONS + 8,
+        "the monitor held {files} descriptors ({files_before} before the flood)"
+    );
+    // The event streams close; the view answers again while the idle connections are
+    // still held.
+    for (child, flood) in &mut flooders {
+        if flood.streams_open > 0 {
+            drop(child.stdin.take());
+            let _ = child.wait();
         }
     }
-    assert!(
-        streams.len() <= swarm_view::server::MAX_STREAMS,
-        "{} event streams open",
-        streams.len()
-    );
-    assert!(
-        refused >= 100 - swarm_view::server::MAX_STREAMS,
-        "{refused} refused"
-    );
-    let rss = rss_kib(monitor);
-    assert!(
-        rss < 200 * 1024,
-        "the monitor holds {rss} KiB under the flood"
-    );
-    drop(streams);
-    // The idle ones that were let in are dropped once their headers are overdue; the view
-    // answers again.
-    std::thread::sleep(swarm_view::server::HEADER_TIMEOUT + Duration::from_secs(1));
     let (status, answer) = request(
         port,
         &format!("GET /layout.json HTTP/1.1\r\nHost: 127.0.0.1:{port}"),
     );
     assert_eq!(status, 200, "{answer}");
-    drop(idle);
+    for (child, _) in &mut flooders {
+        drop(child.stdin.take());
+        let _ = child.wait();
+    }
     let (code, stderr) = finish(launcher, Duration::from_secs(300), "swarm run");
     assert_eq!(code, Some(0), "{stderr}");
-    assert_eq!(report(&out)["complete"], true);
+    let report = report(&out);
+    assert_eq!(report["complete"], true);
+    assert_eq!(report["lost"], 0, "{report}");
 }
 
 #[test]

@@ -307,6 +307,9 @@ impl Drop for Server {
     }
 }
 
+/// The answer to a connection over [`MAX_CONNECTIONS`].
+const REFUSAL: &str = "HTTP/1.1 503 Service Unavailable\r\ncontent-length: 51\r\nconnection: close\r\n\r\ntoo many connections to this view; try again later\n";
+
 /// Accepts connections while fewer than [`MAX_CONNECTIONS`] are open (the others get a
 /// `503` and are closed at once), each served with [`HEADER_TIMEOUT`] for its headers.
 async fn serve(listener: tokio::net::TcpListener, router: Router) {
@@ -318,17 +321,11 @@ async fn serve(listener: tokio::net::TcpListener, router: Router) {
             continue;
         };
         let Ok(permit) = open.clone().try_acquire_owned() else {
-            tokio::spawn(async move {
-                use tokio::io::AsyncWriteExt;
-                let mut stream = stream;
-                let body = "too many connections to this view; try again later\n";
-                let refusal = format!(
-                    "HTTP/1.1 503 Service Unavailable\r\ncontent-length: {}\r\nconnection: close\r\n\r\n{body}",
-                    body.len()
-                );
-                let _ = tokio::time::timeout(HEADER_TIMEOUT, stream.write_all(refusal.as_bytes()))
-                    .await;
-            });
+            // Refused here and now, without a task: a new socket's send buffer is empty,
+            // so the whole refusal fits, and the descriptor is closed before the next
+            // accept (a flood cannot pile up refused connections in this process).
+            let _ = stream.try_write(REFUSAL.as_bytes());
+            drop(stream);
             continue;
         };
         let service = hyper_util::service::TowerToHyperService::new(router.clone());
@@ -502,4 +499,20 @@ fn event_stream(app: App) -> Sse<impl futures_util::Stream<Item = Result<Event, 
         }
     });
     Sse::new(stream).keep_alive(KeepAlive::default())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::REFUSAL;
+
+    #[test]
+    fn the_refusal_past_the_connection_bound_is_a_whole_http_answer() {
+        let (head, body) = REFUSAL.split_once("\r\n\r\n").expect("a head and a body");
+        assert!(head.starts_with("HTTP/1.1 503 "));
+        let length = head
+            .lines()
+            .find_map(|l| l.strip_prefix("content-length: "))
+            .and_then(|n| n.parse::<usize>().ok());
+        assert_eq!(length, Some(body.len()));
+    }
 }
