@@ -553,10 +553,13 @@ fn remote_ranges_that_do_not_fit_the_run_are_refused_before_anything_starts() {
     }
 }
 
-#[test]
-fn an_answer_a_robots_hosts_shard_rejected_is_counted_in_the_runs_report_with_its_reason() {
-    let tmp = tempfile::tempdir().unwrap();
-    let linked = out_dir(&tmp, "linked");
+/// Runs robots 23..44 on a robots' host with robot 30 the misbehaving robot program
+/// (`MISBEHAVE=kind`, every third tick); returns the run's report.
+fn run_with_a_misbehaving_robot_on_a_host(
+    tmp: &tempfile::TempDir,
+    kind: &str,
+) -> serde_json::Value {
+    let linked = out_dir(tmp, kind);
     let endpoint = free_endpoint();
     let program = format!("30={}", example("misbehaving_robot").display());
     let main = spawn(&[
@@ -572,7 +575,7 @@ fn an_answer_a_robots_hosts_shard_rejected_is_counted_in_the_runs_report_with_it
         linked.to_str().unwrap(),
     ]);
     let mut host = swarm();
-    host.env("MISBEHAVE", "nan-posterior").args([
+    host.env("MISBEHAVE", kind).args([
         "host",
         "--quiet",
         "--connect",
@@ -585,9 +588,17 @@ fn an_answer_a_robots_hosts_shard_rejected_is_counted_in_the_runs_report_with_it
     let host = spawn_piped(host);
     let (host_code, host_err) = finish(host, Duration::from_secs(120), "swarm host");
     let (main_code, main_err) = finish(main, Duration::from_secs(120), "swarm run");
-    assert_eq!(main_code, Some(0), "{main_err}");
-    assert_eq!(host_code, Some(0), "{host_err}");
+    assert_eq!(main_code, Some(0), "{kind}: {main_err}");
+    assert_eq!(host_code, Some(0), "{kind}: {host_err}");
     let r = report(&linked);
+    assert_eq!(r["lost"], 0, "{r}");
+    r
+}
+
+#[test]
+fn an_answer_a_robots_hosts_shard_rejected_is_counted_in_the_runs_report_with_its_reason() {
+    let tmp = tempfile::tempdir().unwrap();
+    let r = run_with_a_misbehaving_robot_on_a_host(&tmp, "nan-posterior");
     // Ticks 3, 6, ..., 300: robot 30's 100 bad answers, rejected on its host.
     assert_eq!(
         r["rejected"],
@@ -595,7 +606,33 @@ fn an_answer_a_robots_hosts_shard_rejected_is_counted_in_the_runs_report_with_it
         "{r}"
     );
     assert_eq!(r["rejected_ticks"], 100, "{r}");
-    assert_eq!(r["lost"], 0, "{r}");
+    assert_eq!(
+        r["remote_hosts"][0]["robots_rejected"],
+        serde_json::json!({}),
+        "{r}"
+    );
+}
+
+#[test]
+fn messages_a_robots_hosts_shard_rejected_that_answer_no_tick_are_counted_in_the_runs_report() {
+    let tmp = tempfile::tempdir().unwrap();
+    // On top of its answers, robot 30 sends a second copy, or a tick never sent, on ticks
+    // 3, 6, ..., 300: 100 messages that answer nothing, rejected on its host, each counted
+    // in the host's entry of the run's report; no answer is rejected, none is lost.
+    for (kind, reason) in [
+        ("duplicate", "duplicate"),
+        ("never-sent-tick", "never-sent-tick"),
+    ] {
+        let r = run_with_a_misbehaving_robot_on_a_host(&tmp, kind);
+        let host = &r["remote_hosts"][0];
+        assert_eq!(
+            host["robots_rejected"],
+            serde_json::json!({ reason: 100 }),
+            "{kind}: {r}"
+        );
+        assert_eq!(host["rejected"], serde_json::json!({}), "{kind}: {r}");
+        assert_eq!(r["rejected_ticks"], 0, "{kind}: {r}");
+    }
 }
 
 /// Runs robots 23..44 on a robots' host with robot 30 the hostile robot program reading

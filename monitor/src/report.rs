@@ -19,6 +19,11 @@ pub struct RemoteHost {
     /// What the run's gateway rejected of what it sent, by reason (never scored).
     #[serde(default)]
     pub rejected: std::collections::BTreeMap<String, u64>,
+    /// Messages of its robots that its own shards rejected and that answered no tick (a
+    /// duplicate, a tick never sent, another robot's index, a flood), by reason (those
+    /// that answered a tick badly are in the run's `rejected`, per robot).
+    #[serde(default)]
+    pub robots_rejected: std::collections::BTreeMap<String, u64>,
 }
 
 /// Message counts. `lost` counts `(tick, robot)` pairs whose estimate never arrived.

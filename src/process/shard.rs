@@ -276,12 +276,20 @@ fn run(
             // bigger sample is not even read.
             let (read, flood) = sample.split_at(sample.len().min(per_sample));
             if !flood.is_empty() {
-                tally.add(robot, Rejection::Flood, flood.len() as u64, 0, args.shard);
+                tally.add_answering_nothing(
+                    robot,
+                    Rejection::Flood,
+                    flood.len() as u64,
+                    0,
+                    args.shard,
+                );
             }
             for m in read {
                 if m.tick == HELLO_TICK {
                     match check_hello(m, robot) {
-                        Err(reason) => tally.add(robot, reason, 1, 0, args.shard),
+                        Err(reason) => {
+                            tally.add_answering_nothing(robot, reason, 1, 0, args.shard)
+                        }
                         // A restarted robot says hello once its ports are up: from the next
                         // tick on it gets observations again (open ticks stay stood in for).
                         Ok(()) if dead[local] => {
@@ -303,7 +311,13 @@ fn run(
                             in_step[local] = 0;
                             answered[local] = newest_sent;
                         }
-                        Ok(()) => tally.add(robot, Rejection::Duplicate, 1, 0, args.shard),
+                        Ok(()) => tally.add_answering_nothing(
+                            robot,
+                            Rejection::Duplicate,
+                            1,
+                            0,
+                            args.shard,
+                        ),
                     }
                     continue;
                 }
@@ -324,7 +338,7 @@ fn run(
                 let sender = check_sender(m, robot);
                 if let Err(tick_reason) = open {
                     let reason = sender.err().unwrap_or(tick_reason);
-                    tally.add(robot, reason, 1, m.tick, args.shard);
+                    tally.add_answering_nothing(robot, reason, 1, m.tick, args.shard);
                     continue;
                 }
                 answered[local] = m.tick;
@@ -427,7 +441,7 @@ fn run(
             ports.connect_robots()?;
             batch.clear();
             batch.extend(hello.iter().map(|h| h.expect("every robot said hello")));
-            ports.publish_batch(EstimateBatchHeader::new(HELLO_TICK, args.shard, 0), &batch)?;
+            ports.publish_batch(tally.header(HELLO_TICK, args.shard, 0), &batch)?;
             hello_sent = true;
             // Every robot is in: nothing of this shard is silent any more.
             emit(&Status::Waiting {
@@ -446,10 +460,7 @@ fn run(
             let done = pending.pop_front().expect("a complete tick");
             batch.clear();
             batch.extend(done.estimates.iter().map(|e| e.expect("complete")));
-            ports.publish_batch(
-                EstimateBatchHeader::new(done.tick, args.shard, done.delivered),
-                &batch,
-            )?;
+            ports.publish_batch(tally.header(done.tick, args.shard, done.delivered), &batch)?;
             next_tick = done.tick + 1;
         }
     }
@@ -497,11 +508,18 @@ fn run(
 
 /// What a shard rejected, per robot and reason; each kind is warned about once per robot.
 #[derive(Default)]
-pub struct Tally(std::collections::BTreeMap<(u32, Rejection), u64>);
+pub struct Tally {
+    /// Every rejection, per robot and reason.
+    per_robot: std::collections::BTreeMap<(u32, Rejection), u64>,
+    /// Those since the last batch that answered no tick, per reason code: the next
+    /// batch's header carries them (so a robots' host's reach the run's report).
+    answered_nothing: [u32; swarm_wire::messages::REJECTION_REASONS],
+}
 
 impl Tally {
+    /// Counts `count` messages of `robot` rejected for `reason`, the first with a warning.
     fn add(&mut self, robot: u32, reason: Rejection, count: u64, tick: u32, shard: u32) {
-        let n = self.0.entry((robot, reason)).or_default();
+        let n = self.per_robot.entry((robot, reason)).or_default();
         if *n == 0 {
             tracing::warn!(
                 "shard {shard}: robot {robot} sent an estimate rejected as {reason} (tick {tick}); \
@@ -511,9 +529,32 @@ impl Tally {
         *n += count;
     }
 
+    /// Counts rejected messages that answered no tick (no stand-in carries them).
+    fn add_answering_nothing(
+        &mut self,
+        robot: u32,
+        reason: Rejection,
+        count: u64,
+        tick: u32,
+        shard: u32,
+    ) {
+        self.add(robot, reason, count, tick, shard);
+        let n = &mut self.answered_nothing[usize::from(reason.code())];
+        *n = n.saturating_add(u32::try_from(count).unwrap_or(u32::MAX));
+    }
+
+    /// The header of the shard's next batch, which carries (and clears) what answered
+    /// nothing since the last one.
+    fn header(&mut self, tick: u32, shard: u32, delivered: u32) -> EstimateBatchHeader {
+        EstimateBatchHeader {
+            answered_nothing: std::mem::take(&mut self.answered_nothing),
+            ..EstimateBatchHeader::new(tick, shard, delivered)
+        }
+    }
+
     /// Tells the launcher, one status line per robot and reason.
     pub fn emit(&self) {
-        for (&(robot, reason), &count) in &self.0 {
+        for (&(robot, reason), &count) in &self.per_robot {
             emit(&Status::Rejected {
                 robot,
                 reason,

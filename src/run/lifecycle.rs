@@ -93,6 +93,13 @@ pub enum Action {
         reason: String,
         count: u64,
     },
+    /// The shards of the robots' host of share `share` rejected `count` messages of its
+    /// robots that answered no tick.
+    HostRobotsRejected {
+        share: u32,
+        reason: swarm_wire::checks::Rejection,
+        count: u64,
+    },
 }
 
 /// How a run ended.
@@ -463,9 +470,9 @@ impl Lifecycle {
             Status::Done if role == self.lead && !self.lead_done() => {
                 self.phase = Phase::Finishing { since: now };
             }
-            status @ (Status::Rejected { .. } | Status::HostRejected { .. }) => {
-                actions.extend(rejected(role, status))
-            }
+            status @ (Status::Rejected { .. }
+            | Status::HostRejected { .. }
+            | Status::HostRobotsRejected { .. }) => actions.extend(rejected(role, status)),
             // A process that stalls is alive but holds up the run: the run ends with exit 1
             // and a partial report naming it.
             Status::Stalled {
@@ -495,6 +502,18 @@ fn rejected(role: Role, status: Status) -> Option<Action> {
                 count,
             },
         ) => Some(Action::HostRejected {
+            share,
+            reason,
+            count,
+        }),
+        (
+            Role::Gateway,
+            Status::HostRobotsRejected {
+                share,
+                reason,
+                count,
+            },
+        ) => Some(Action::HostRobotsRejected {
             share,
             reason,
             count,

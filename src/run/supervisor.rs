@@ -938,6 +938,15 @@ impl Supervisor {
                     *host.rejected.entry(reason).or_default() += count;
                 }
             }
+            Action::HostRobotsRejected {
+                share,
+                reason,
+                count,
+            } => {
+                if let Some(host) = self.remote_hosts.get_mut(share as usize) {
+                    *host.robots_rejected.entry(reason.to_string()).or_default() += count;
+                }
+            }
         }
     }
 
@@ -1132,6 +1141,7 @@ fn remote_hosts(spec: &RunSpec, site: &Site) -> Vec<RemoteHost> {
                 joined: false,
                 lost_from_tick: None,
                 rejected: Default::default(),
+                robots_rejected: Default::default(),
             })
             .collect(),
         _ => Vec::new(),

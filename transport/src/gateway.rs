@@ -435,6 +435,9 @@ struct Answers {
     rejected: std::collections::BTreeMap<(usize, BatchRejection), u64>,
     /// Estimates of accepted batches replaced by stand-ins, per robot and reason.
     robot_rejected: std::collections::BTreeMap<(u32, swarm_wire::checks::Rejection), u64>,
+    /// Messages of a share's robots its host's shards rejected that answered no tick (as
+    /// the batches' headers count them), per share and reason.
+    answered_nothing: std::collections::BTreeMap<(usize, swarm_wire::checks::Rejection), u64>,
     /// Messages whose key named no remote shard.
     unattributed: u64,
 }
@@ -455,6 +458,7 @@ impl Answers {
             cells,
             rejected: Default::default(),
             robot_rejected: Default::default(),
+            answered_nothing: Default::default(),
             unattributed: 0,
         }
     }
@@ -515,6 +519,15 @@ impl Answers {
         let through = sent[i].load(Ordering::Acquire);
         match self.check(i, payload, through, batch) {
             Ok(h) => {
+                for (reason, &count) in swarm_wire::checks::Rejection::ALL
+                    .iter()
+                    .zip(&h.answered_nothing)
+                {
+                    if count > 0 {
+                        *self.answered_nothing.entry((share, *reason)).or_default() +=
+                            u64::from(count);
+                    }
+                }
                 batches.publish(h, batch)?;
                 if h.tick == HELLO_TICK {
                     self.helloed[i] = true;
@@ -606,6 +619,13 @@ impl Answers {
             status(Status::HostRejected {
                 share: share as u32,
                 reason: reason.name().into(),
+                count,
+            });
+        }
+        for (&(share, reason), &count) in &self.answered_nothing {
+            status(Status::HostRobotsRejected {
+                share: share as u32,
+                reason,
                 count,
             });
         }
@@ -807,6 +827,7 @@ mod tests {
             cells: 10,
             rejected: Default::default(),
             robot_rejected: Default::default(),
+            answered_nothing: Default::default(),
             unattributed: 0,
         };
         assert!(!answers.share_done(0, 300));

@@ -2,12 +2,14 @@
 //! shard's bits of one tick, and a shard's batch of estimates. Little-endian, field by
 //! field, so the hosts need not share a compiler's struct layout.
 
-use crate::messages::{EstimateBatchHeader, EstimateMsg, MAX_CELLS, ShardBitsHeader};
+use crate::messages::{
+    EstimateBatchHeader, EstimateMsg, MAX_CELLS, REJECTION_REASONS, ShardBitsHeader,
+};
 
 /// Bytes of one encoded [`EstimateMsg`].
 pub const ESTIMATE_LEN: usize = 4 * 3 + 2 * 2 + 4 * 2 + 2 * 2 + 4 + 8 * 2 + 4 * MAX_CELLS;
 const BITS_HEADER_LEN: usize = 16;
-const BATCH_HEADER_LEN: usize = 16;
+const BATCH_HEADER_LEN: usize = 12 + 4 * REJECTION_REASONS;
 
 /// Why bytes from the network could not be read.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -73,12 +75,10 @@ pub fn decode_bits(bytes: &[u8]) -> Result<(ShardBitsHeader, &[u8]), DecodeError
 pub fn encode_batch(header: &EstimateBatchHeader, batch: &[EstimateMsg], out: &mut Vec<u8>) {
     out.clear();
     out.reserve(BATCH_HEADER_LEN + batch.len() * ESTIMATE_LEN);
-    for v in [
-        header.tick,
-        header.shard,
-        header.delivered,
-        header._reserved,
-    ] {
+    for v in [header.tick, header.shard, header.delivered]
+        .iter()
+        .chain(&header.answered_nothing)
+    {
         out.extend_from_slice(&v.to_le_bytes());
     }
     for m in batch {
@@ -117,7 +117,7 @@ pub fn decode_batch(
         tick: r.u32(),
         shard: r.u32(),
         delivered: r.u32(),
-        _reserved: r.u32(),
+        answered_nothing: std::array::from_fn(|_| r.u32()),
     };
     batch.clear();
     while r.at < bytes.len() {
@@ -172,7 +172,9 @@ mod tests {
         m.observation_published_ns = 42;
         m.posterior[3] = 0.75;
         (m.action, m.heading) = (3, -1.5);
-        let bh = EstimateBatchHeader::new(7, 1, 22);
+        let mut bh = EstimateBatchHeader::new(7, 1, 22);
+        bh.answered_nothing[2] = 5;
+        bh.answered_nothing[REJECTION_REASONS - 1] = 70_000;
         encode_batch(
             &bh,
             &[m, EstimateMsg::missing(25, 7), EstimateMsg::late(26, 7)],
@@ -180,7 +182,7 @@ mod tests {
         );
         let mut batch = Vec::new();
         let got = decode_batch(&buf, &mut batch).unwrap();
-        assert_eq!((got.tick, got.shard, got.delivered), (7, 1, 22));
+        assert_eq!(got, bh);
         assert_eq!(batch.len(), 3);
         let back = batch[0];
         assert_eq!(
@@ -200,7 +202,7 @@ mod tests {
         );
         assert_eq!(back.posterior, m.posterior);
         assert_eq!((back.action, back.heading), (3, -1.5));
-        assert_eq!(buf.len(), 16 + 3 * std::mem::size_of::<EstimateMsg>());
+        assert_eq!(buf.len(), 52 + 3 * std::mem::size_of::<EstimateMsg>());
         assert!(batch[1].is_missing() && !batch[1].is_late());
         assert!(batch[2].is_missing() && batch[2].is_late());
         assert_eq!(batch[2].robot, 26);

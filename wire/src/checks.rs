@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::messages::{EstimateMsg, MAX_CELLS, StandIn};
+use crate::messages::{EstimateMsg, MAX_CELLS, REJECTION_REASONS, StandIn};
 
 /// How far a posterior's sum may be from 1 (it travels as `f32`).
 pub const SUM_TOLERANCE: f32 = 1e-3;
@@ -57,7 +57,7 @@ impl Rejection {
     }
 
     /// Every reason, in the order reports list them.
-    pub const ALL: [Rejection; 10] = [
+    pub const ALL: [Rejection; REJECTION_REASONS] = [
         Rejection::WrongRobot,
         Rejection::NeverSentTick,
         Rejection::Duplicate,

@@ -74,6 +74,17 @@ pub enum Status {
         /// How many.
         count: u64,
     },
+    /// (gateway, as it ends) messages of the robots of share `share` that its host's shards
+    /// rejected for `reason` and that answered no tick (a duplicate, a tick never sent,
+    /// another robot's index, a flood), as the host's batches counted them.
+    HostRobotsRejected {
+        /// The host's share of the swarm.
+        share: u32,
+        /// Why.
+        reason: crate::checks::Rejection,
+        /// How many.
+        count: u64,
+    },
     /// Another process of the run stopped answering within its deadline (see
     /// [`crate::deadline`]): `world`, `monitor` or `shard K`.
     Stalled {

@@ -17,6 +17,10 @@ pub use swarm_config::fixed_size_posterior as wire_posterior;
 /// `tick` of the hello message a robot sends once its ports are up, before any observation.
 pub const HELLO_TICK: u32 = 0;
 
+/// How many reasons a shard has to reject a robot's message
+/// ([`crate::checks::Rejection::ALL`]).
+pub const REJECTION_REASONS: usize = 10;
+
 /// Shard → robot `i`: robot `i`'s own collision bit for one tick, and nothing else. A
 /// sample carries a slice of them: every tick that arrived since the robot's last batch.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
@@ -176,8 +180,12 @@ pub struct EstimateBatchHeader {
     pub shard: u32,
     /// Observations of this tick that reached a robot of the shard.
     pub delivered: u32,
-    /// Zero.
-    pub _reserved: u32,
+    /// Messages of the shard's robots rejected since its previous batch that answered no
+    /// tick (a duplicate, a tick never sent, another robot's index, a flood), so that no
+    /// stand-in in a batch carries them: how many for each reason, at the reason's code
+    /// ([`crate::checks::Rejection::code`]). The run's gateway counts a robots' host's in
+    /// the report; a local shard's reach the launcher directly.
+    pub answered_nothing: [u32; REJECTION_REASONS],
 }
 
 impl EstimateBatchHeader {
@@ -188,7 +196,7 @@ impl EstimateBatchHeader {
             tick,
             shard,
             delivered,
-            _reserved: 0,
+            answered_nothing: [0; REJECTION_REASONS],
         }
     }
 }
@@ -312,7 +320,7 @@ mod tests {
         assert_eq!(std::mem::size_of::<Observation>(), 16);
         assert_eq!(std::mem::size_of::<EstimateMsg>(), 48 + 4 * MAX_CELLS);
         assert_eq!(std::mem::size_of::<ShardBitsHeader>(), 16);
-        assert_eq!(std::mem::size_of::<EstimateBatchHeader>(), 16);
+        assert_eq!(std::mem::size_of::<EstimateBatchHeader>(), 52);
         assert_eq!(std::mem::size_of::<TruthHeader>(), 16);
         assert_eq!(std::mem::size_of::<RobotTruth>(), 4);
         assert_eq!(std::mem::size_of::<Progress>(), 8);
@@ -494,7 +502,12 @@ pub fn layouts() -> Vec<MessageLayout> {
                     u32,
                     "observations of the tick that reached a robot"
                 ),
-                (_reserved, "u32", u32, "zero"),
+                (
+                    answered_nothing,
+                    "[u32; 10]",
+                    [u32; REJECTION_REASONS],
+                    "messages rejected since the previous batch that answered no tick, per reason code"
+                ),
             ]
         ),
         layout!(
