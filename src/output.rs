@@ -140,59 +140,7 @@ pub fn summary(report: &ReportFile, dir: &Path) -> String {
     let mut table = Table::new();
     table.load_style(UTF8_BORDERS_ONLY);
     let (rows, hosts): (Vec<(&str, String)>, &[RemoteHost]) = match report {
-        ReportFile::Monitor(r) => (
-            vec![
-                (
-                    "scenario",
-                    format!("{} (seed {}, {})", r.scenario, r.seed, r.mode),
-                ),
-                (
-                    "robots / robot processes",
-                    format!("{} / {}", r.robots, r.robot_processes),
-                ),
-                ("ticks", format!("{} of {}", r.ticks_completed, r.ticks)),
-                ("complete", yes_no(r.complete)),
-                (
-                    "observations sent / estimates received / lost / late",
-                    format!(
-                        "{} / {} / {} / {}",
-                        r.observations_sent, r.estimates_received, r.lost, r.late
-                    ),
-                ),
-                ("exact", pct(r.accuracy.exact)),
-                ("within one cell", pct(r.accuracy.within_one)),
-                (
-                    "prediction only / chance",
-                    format!(
-                        "{} / {}",
-                        pct(r.baselines.prediction_only_exact),
-                        pct(r.baselines.uniform_exact)
-                    ),
-                ),
-                (
-                    "entropy first / last tick (max)",
-                    format!(
-                        "{:.3} / {:.3} nats ({:.3})",
-                        r.entropy.first_tick, r.entropy.last_tick, r.entropy.maximum
-                    ),
-                ),
-                (
-                    "wall time / robot updates per s",
-                    format!(
-                        "{:.2} s / {:.0}",
-                        r.timing.wall_s, r.timing.robot_updates_per_s
-                    ),
-                ),
-                (
-                    "latency p50 / p99",
-                    format!(
-                        "{:.0} / {:.0} µs",
-                        r.timing.latency_us_p50, r.timing.latency_us_p99
-                    ),
-                ),
-            ],
-            &r.remote_hosts,
-        ),
+        ReportFile::Monitor(r) => (monitor_rows(r), &r.remote_hosts[..]),
         ReportFile::Launcher(r) => (
             vec![
                 ("scenario", format!("{} (seed {})", r.scenario, r.seed)),
@@ -220,28 +168,7 @@ pub fn summary(report: &ReportFile, dir: &Path) -> String {
         ]);
     }
     let programs = match report {
-        ReportFile::Monitor(r) if r.programs.len() > 1 => {
-            let mut t = Table::new();
-            t.load_style(UTF8_BORDERS_ONLY).set_header(vec![
-                "program",
-                "robots",
-                "exact",
-                "within one",
-                "lost",
-                "late",
-            ]);
-            for p in &r.programs {
-                t.add_row(vec![
-                    p.program.clone(),
-                    p.robots.clone(),
-                    pct(p.accuracy.exact),
-                    pct(p.accuracy.within_one),
-                    p.lost.to_string(),
-                    p.late.to_string(),
-                ]);
-            }
-            format!("{t}\n")
-        }
+        ReportFile::Monitor(r) if r.programs.len() > 1 => programs_table(&r.programs),
         _ => String::new(),
     };
     let control = match report {
@@ -259,6 +186,84 @@ pub fn summary(report: &ReportFile, dir: &Path) -> String {
         "{table}\n{programs}{control}report: {}\n{trace}",
         dir.join(REPORT).display()
     )
+}
+
+/// The summary's rows of a finished monitor's report.
+fn monitor_rows(r: &swarm_monitor::Report) -> Vec<(&'static str, String)> {
+    vec![
+        (
+            "scenario",
+            format!("{} (seed {}, {})", r.scenario, r.seed, r.mode),
+        ),
+        (
+            "robots / robot processes",
+            format!("{} / {}", r.robots, r.robot_processes),
+        ),
+        ("ticks", format!("{} of {}", r.ticks_completed, r.ticks)),
+        ("complete", yes_no(r.complete)),
+        (
+            "observations sent / estimates received / lost / late",
+            format!(
+                "{} / {} / {} / {}",
+                r.observations_sent, r.estimates_received, r.lost, r.late
+            ),
+        ),
+        ("exact", pct(r.accuracy.exact)),
+        ("within one cell", pct(r.accuracy.within_one)),
+        (
+            "prediction only / chance",
+            format!(
+                "{} / {}",
+                pct(r.baselines.prediction_only_exact),
+                pct(r.baselines.uniform_exact)
+            ),
+        ),
+        (
+            "entropy first / last tick (max)",
+            format!(
+                "{:.3} / {:.3} nats ({:.3})",
+                r.entropy.first_tick, r.entropy.last_tick, r.entropy.maximum
+            ),
+        ),
+        (
+            "wall time / robot updates per s",
+            format!(
+                "{:.2} s / {:.0}",
+                r.timing.wall_s, r.timing.robot_updates_per_s
+            ),
+        ),
+        (
+            "latency p50 / p99",
+            format!(
+                "{:.0} / {:.0} µs",
+                r.timing.latency_us_p50, r.timing.latency_us_p99
+            ),
+        ),
+    ]
+}
+
+/// Accuracy, lost and late per robot program, in a run with more than one.
+fn programs_table(programs: &[swarm_monitor::ProgramStats]) -> String {
+    let mut t = Table::new();
+    t.load_style(UTF8_BORDERS_ONLY).set_header(vec![
+        "program",
+        "robots",
+        "exact",
+        "within one",
+        "lost",
+        "late",
+    ]);
+    for p in programs {
+        t.add_row(vec![
+            p.program.clone(),
+            p.robots.clone(),
+            pct(p.accuracy.exact),
+            pct(p.accuracy.within_one),
+            p.lost.to_string(),
+            p.late.to_string(),
+        ]);
+    }
+    format!("{t}\n")
 }
 
 /// The robots at their target under this run's controller and under the references on

@@ -4,6 +4,95 @@ mod common;
 
 use common::*;
 
+/// The lockstep rows ran three times each, interleaved, and report their median round;
+/// the windowed rows and the closed loop ran once.
+fn assert_lockstep_rows_report_their_median_round(results: &[serde_json::Value]) {
+    for r in results {
+        let lockstep = r["window"] == 1
+            && r["transport"] != "in-process"
+            && r["transport"] != "iceoryx2 closed loop (home)"
+            && !r["transport"].as_str().unwrap().contains("zenoh");
+        match r.get("rounds_updates_per_s").map(numbers) {
+            Some(mut rates) => {
+                assert!(lockstep, "{r}");
+                assert_eq!(rates.len(), 3, "{r}");
+                rates.sort_by(f64::total_cmp);
+                assert_eq!(r["robot_updates_per_s"].as_f64().unwrap(), rates[1], "{r}");
+            }
+            None => assert!(!lockstep, "{r}"),
+        }
+    }
+}
+
+/// No row failed or lost anything; the rates are what the rows' counts say.
+fn assert_every_row_is_whole(results: &[serde_json::Value]) {
+    for r in results {
+        assert!(r["error"].is_null(), "{r}");
+        if r["transport"] == "iceoryx2" || r["transport"] == "in-process" {
+            // The rate is the run's estimates over its wall time.
+            let updates = r["robots"].as_f64().unwrap() * r["ticks"].as_f64().unwrap();
+            let expected = updates / r["wall_s"].as_f64().unwrap();
+            let rate = r["robot_updates_per_s"].as_f64().unwrap();
+            assert!((rate / expected - 1.0).abs() < 1e-6, "{r}");
+        }
+        if r["transport"] != "futex-limit" {
+            assert_eq!(r["lost"], 0, "{r}");
+        }
+        if r["transport"] == "iceoryx2" {
+            assert!(r["pss_kib_per_robot"].as_f64().unwrap() > 0.0);
+            assert!(r["world_fds"].as_u64().unwrap() > 0);
+            assert!(r["startup_s"].as_f64().unwrap() > 0.0);
+            assert!(r["startup_cpu_s"].as_f64().unwrap() > 0.0);
+        }
+    }
+}
+
+/// Every lockstep row against every bound of its N (sockets, the three floors, futex) but
+/// itself, round by round.
+fn assert_paired_ratios_come_from_the_rounds(
+    json: &serde_json::Value,
+    results: &[serde_json::Value],
+) {
+    let rounds_of = |robots: &serde_json::Value, transport: &str| -> Vec<f64> {
+        let row = results
+            .iter()
+            .find(|r| &r["robots"] == robots && r["transport"] == transport && r["window"] == 1)
+            .unwrap();
+        numbers(&row["rounds_updates_per_s"])
+    };
+    let paired = json["paired_ratios"].as_array().unwrap();
+    assert_eq!(paired.len(), 2 * (5 + 5 * 4), "{paired:?}");
+    for p in paired {
+        let (rates, bounds) = (
+            rounds_of(&p["robots"], p["transport"].as_str().unwrap()),
+            rounds_of(&p["robots"], p["of"].as_str().unwrap()),
+        );
+        let rounds = numbers(&p["rounds"]);
+        let expected: Vec<f64> = rates.iter().zip(&bounds).map(|(a, b)| a / b).collect();
+        assert_eq!(rounds, expected, "{p}");
+        let mut sorted = expected.clone();
+        sorted.sort_by(f64::total_cmp);
+        assert_eq!(p["median"].as_f64().unwrap(), sorted[1], "{p}");
+    }
+}
+
+/// The rows over two hosts in namespaces of their own, where the machine allows them.
+fn assert_the_rows_across_hosts_are_whole(
+    results: &[serde_json::Value],
+    hosts: usize,
+    namespaces: Result<(), String>,
+) {
+    let split: Vec<_> = (results.iter())
+        .filter(|r| r["transport"] == "iceoryx2+zenoh, 2 hosts (netns)")
+        .collect();
+    if hosts > 0 {
+        assert_eq!(split.len(), 2);
+        assert!(split.iter().all(|r| r["robots"] == 20 && r["lost"] == 0));
+    } else if let Err(why) = namespaces {
+        eprintln!("no bench rows across namespaces here: {why}");
+    }
+}
+
 #[test]
 fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     let tmp = tempfile::tempdir().unwrap();
@@ -72,13 +161,7 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
                 && r["startup_cpu_s"].as_f64().unwrap() > 0.0
         }));
     }
-    if hosts > 0 {
-        let split = rows_of("iceoryx2+zenoh, 2 hosts (netns)");
-        assert_eq!(split.len(), 2);
-        assert!(split.iter().all(|r| r["robots"] == 20 && r["lost"] == 0));
-    } else if let Err(why) = namespaces {
-        eprintln!("no bench rows across namespaces here: {why}");
-    }
+    assert_the_rows_across_hosts_are_whole(results, hosts, namespaces);
     let closed = rows_of("iceoryx2 closed loop (home)");
     assert_eq!(closed.len(), 2);
     assert!(closed.iter().all(|r| r["window"] == 1 && r["lost"] == 0));
@@ -94,65 +177,9 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
                 .contains("--features zenoh")
         );
     }
-    // The lockstep rows ran three times each, interleaved, and report their median round;
-    // the windowed rows and the closed loop ran once.
-    for r in results {
-        let lockstep = r["window"] == 1
-            && r["transport"] != "in-process"
-            && r["transport"] != "iceoryx2 closed loop (home)"
-            && !r["transport"].as_str().unwrap().contains("zenoh");
-        match r.get("rounds_updates_per_s").map(numbers) {
-            Some(mut rates) => {
-                assert!(lockstep, "{r}");
-                assert_eq!(rates.len(), 3, "{r}");
-                rates.sort_by(f64::total_cmp);
-                assert_eq!(r["robot_updates_per_s"].as_f64().unwrap(), rates[1], "{r}");
-            }
-            None => assert!(!lockstep, "{r}"),
-        }
-    }
-    for r in results {
-        assert!(r["error"].is_null(), "{r}");
-        if r["transport"] == "iceoryx2" || r["transport"] == "in-process" {
-            // The rate is the run's estimates over its wall time.
-            let updates = r["robots"].as_f64().unwrap() * r["ticks"].as_f64().unwrap();
-            let expected = updates / r["wall_s"].as_f64().unwrap();
-            let rate = r["robot_updates_per_s"].as_f64().unwrap();
-            assert!((rate / expected - 1.0).abs() < 1e-6, "{r}");
-        }
-        if r["transport"] != "futex-limit" {
-            assert_eq!(r["lost"], 0, "{r}");
-        }
-        if r["transport"] == "iceoryx2" {
-            assert!(r["pss_kib_per_robot"].as_f64().unwrap() > 0.0);
-            assert!(r["world_fds"].as_u64().unwrap() > 0);
-            assert!(r["startup_s"].as_f64().unwrap() > 0.0);
-            assert!(r["startup_cpu_s"].as_f64().unwrap() > 0.0);
-        }
-    }
-    // Every lockstep row against every bound of its N (sockets, the three floors, futex)
-    // but itself, round by round.
-    let rounds_of = |robots: &serde_json::Value, transport: &str| -> Vec<f64> {
-        let row = results
-            .iter()
-            .find(|r| &r["robots"] == robots && r["transport"] == transport && r["window"] == 1)
-            .unwrap();
-        numbers(&row["rounds_updates_per_s"])
-    };
-    let paired = json["paired_ratios"].as_array().unwrap();
-    assert_eq!(paired.len(), 2 * (5 + 5 * 4), "{paired:?}");
-    for p in paired {
-        let (rates, bounds) = (
-            rounds_of(&p["robots"], p["transport"].as_str().unwrap()),
-            rounds_of(&p["robots"], p["of"].as_str().unwrap()),
-        );
-        let rounds = numbers(&p["rounds"]);
-        let expected: Vec<f64> = rates.iter().zip(&bounds).map(|(a, b)| a / b).collect();
-        assert_eq!(rounds, expected, "{p}");
-        let mut sorted = expected.clone();
-        sorted.sort_by(f64::total_cmp);
-        assert_eq!(p["median"].as_f64().unwrap(), sorted[1], "{p}");
-    }
+    assert_lockstep_rows_report_their_median_round(results);
+    assert_every_row_is_whole(results);
+    assert_paired_ratios_come_from_the_rounds(&json, results);
     let table = std::fs::read_to_string(out.join("bench.md")).unwrap();
     assert!(table.contains("Lockstep rows paired by round"), "{table}");
     let row_of =

@@ -234,6 +234,40 @@ fn flood(port: u16, idle: usize, streams: usize) -> Vec<(std::process::Child, Fl
         .collect()
 }
 
+/// What the flood got and what the monitor held under it: every connection answered,
+/// exactly as many streams as the bound let in and the rest refused, memory and
+/// descriptors bounded.
+fn assert_the_view_stayed_within_its_bounds(
+    total: &Flood,
+    rss: u64,
+    files: usize,
+    files_before: usize,
+) {
+    assert_eq!(
+        (total.idle_connected, total.idle_failed),
+        (IDLE_CONNECTIONS, 0),
+        "every idle connection reaches the view: {total:?}"
+    );
+    assert_eq!(
+        total.streams_open,
+        swarm_view::server::MAX_STREAMS,
+        "as many event streams as the bound are let in: {total:?}"
+    );
+    assert_eq!(
+        total.streams_open + total.streams_refused,
+        EVENT_STREAMS,
+        "every event stream past the bounds gets a refusal: {total:?}"
+    );
+    assert!(
+        rss < MONITOR_MEMORY_BOUND_KIB,
+        "the monitor held {rss} KiB under the flood"
+    );
+    assert!(
+        files <= files_before + swarm_view::server::MAX_CONNECTIONS + 8,
+        "the monitor held {files} descriptors ({files_before} before the flood)"
+    );
+}
+
 #[test]
 fn a_flood_of_idle_connections_and_event_streams_is_refused_past_its_bounds_and_the_run_completes()
 {
@@ -293,29 +327,7 @@ fn a_flood_of_idle_connections_and_event_streams_is_refused_past_its_bounds_and_
         "flood: {total:?}; the monitor held at most {rss} KiB and {files} descriptors \
          ({files_before} before)"
     );
-    assert_eq!(
-        (total.idle_connected, total.idle_failed),
-        (IDLE_CONNECTIONS, 0),
-        "every idle connection reaches the view: {total:?}"
-    );
-    assert_eq!(
-        total.streams_open,
-        swarm_view::server::MAX_STREAMS,
-        "as many event streams as the bound are let in: {total:?}"
-    );
-    assert_eq!(
-        total.streams_open + total.streams_refused,
-        EVENT_STREAMS,
-        "every event stream past the bounds gets a refusal: {total:?}"
-    );
-    assert!(
-        rss < MONITOR_MEMORY_BOUND_KIB,
-        "the monitor held {rss} KiB under the flood"
-    );
-    assert!(
-        files <= files_before + swarm_view::server::MAX_CONNECTIONS + 8,
-        "the monitor held {files} descriptors ({files_before} before the flood)"
-    );
+    assert_the_view_stayed_within_its_bounds(&total, rss, files, files_before);
     // The event streams close; the view answers again while the idle connections are
     // still held.
     for (child, flood) in &mut flooders {

@@ -80,67 +80,17 @@ pub(crate) fn build(
     let geometry = geometry(file.geometry, file.radius, path)?;
     let geometry = keep_density(geometry, &overrides, file_robots, robots, path)?;
     let areas = geometry.cell_areas();
-    let disc = std::f64::consts::PI * file.radius * file.radius;
-    let total_area: f64 = areas.iter().sum();
-    if f64::from(robots) * disc > total_area {
-        let hint = match (&geometry, overrides.robots) {
-            (Geometry::Rectangles { .. }, Some(_)) if !overrides.keep_density => {
-                "; add --keep-density to deepen the cells with the swarm (the same density)"
-            }
-            _ => "; fewer robots, a smaller radius or larger cells",
-        };
-        return Err(err(
-            "robots",
-            format!(
-                "{robots} robots of radius {} m cover {:.3} m², more than the {:.3} m² of all cells{hint}",
-                file.radius,
-                f64::from(robots) * disc,
-                total_area
-            ),
-        ));
-    }
-    let motion = match file.motion {
-        MotionFile::Markov {
-            transition,
-            initial,
-            emission,
-        } => markov(
-            transition,
-            initial,
-            overrides.emission.or(emission),
-            &geometry,
-            file.radius,
-            path,
-        )?,
-        MotionFile::Walk {
-            speed,
-            interval,
-            substep,
-            heading,
-            calibration,
-            emission,
-        } => {
-            let walk = walk(
-                speed,
-                interval,
-                substep,
-                heading,
-                emission,
-                &geometry,
-                file.radius,
-                path,
-            )?;
-            walk_model(
-                walk,
-                calibration,
-                &areas,
-                &source,
-                overrides.emission,
-                calibrated,
-                path,
-            )?
-        }
-    };
+    swarm_fits(&geometry, &areas, robots, file.radius, &overrides, path)?;
+    let motion = motion(
+        file.motion,
+        &geometry,
+        &areas,
+        file.radius,
+        &source,
+        overrides.emission,
+        calibrated,
+        path,
+    )?;
     check_distribution(&motion.initial, areas.len()).map_err(|(f, p)| err(&f, p))?;
     let estimator = estimator(
         file.estimator.as_deref(),
@@ -188,6 +138,87 @@ pub(crate) fn build(
         sensor,
         source,
         calibration_file: motion.calibration_file,
+    })
+}
+
+/// Whether `robots` discs of radius `radius` fit in the cells at all.
+fn swarm_fits(
+    geometry: &Geometry,
+    areas: &[f64],
+    robots: u32,
+    radius: f64,
+    overrides: &Overrides,
+    path: &Path,
+) -> Result<(), ConfigError> {
+    let disc = std::f64::consts::PI * radius * radius;
+    let total_area: f64 = areas.iter().sum();
+    if f64::from(robots) * disc <= total_area {
+        return Ok(());
+    }
+    let hint = match (geometry, overrides.robots) {
+        (Geometry::Rectangles { .. }, Some(_)) if !overrides.keep_density => {
+            "; add --keep-density to deepen the cells with the swarm (the same density)"
+        }
+        _ => "; fewer robots, a smaller radius or larger cells",
+    };
+    Err(ConfigError::new(
+        path,
+        "robots",
+        format!(
+            "{robots} robots of radius {radius} m cover {:.3} m², more than the {:.3} m² of all cells{hint}",
+            f64::from(robots) * disc,
+            total_area
+        ),
+    ))
+}
+
+/// The `[motion]` table, checked: a Markov chain as given, or a walk with the model
+/// calibrated for it (`emission`: the command line's, over the file's).
+#[allow(clippy::too_many_arguments)]
+fn motion(
+    file: MotionFile,
+    geometry: &Geometry,
+    areas: &[f64],
+    radius: f64,
+    source: &ScenarioSource,
+    emission_override: Option<EmissionFile>,
+    calibrated: bool,
+    path: &Path,
+) -> Result<MotionModel, ConfigError> {
+    Ok(match file {
+        MotionFile::Markov {
+            transition,
+            initial,
+            emission,
+        } => markov(
+            transition,
+            initial,
+            emission_override.or(emission),
+            geometry,
+            radius,
+            path,
+        )?,
+        MotionFile::Walk {
+            speed,
+            interval,
+            substep,
+            heading,
+            calibration,
+            emission,
+        } => {
+            let walk = walk(
+                speed, interval, substep, heading, emission, geometry, radius, path,
+            )?;
+            walk_model(
+                walk,
+                calibration,
+                areas,
+                source,
+                emission_override,
+                calibrated,
+                path,
+            )?
+        }
     })
 }
 
@@ -650,51 +681,7 @@ fn control(
         (None, Some(text)) => text.parse().map_err(|p| err("control.controller", p))?,
         (None, None) => Controller::Home,
     };
-    let (targets, targets_rule) = match file.targets {
-        TargetsFile::Rule(rule) => {
-            let m = control::parse_index_mod(&rule).ok_or_else(|| {
-                err(
-                    "control.targets",
-                    format!("{rule:?} is no target rule; write \"index mod M\" or a list of cells"),
-                )
-            })?;
-            if m == 0 || m as usize > cells {
-                return Err(err(
-                    "control.targets",
-                    format!("\"index mod {m}\": M must be from 1 to the {cells} cells"),
-                ));
-            }
-            let targets = (0..robots).map(|i| (i % m as usize) as u16).collect();
-            (targets, format!("index mod {m}"))
-        }
-        TargetsFile::List(list) => {
-            if list.len() != robots {
-                return Err(err(
-                    "control.targets",
-                    format!(
-                        "{} targets for {robots} robots; give one cell per robot or \"index mod M\"",
-                        list.len()
-                    ),
-                ));
-            }
-            let targets = list
-                .iter()
-                .enumerate()
-                .map(|(i, &t)| {
-                    u16::try_from(t)
-                        .ok()
-                        .filter(|t| usize::from(*t) < cells)
-                        .ok_or_else(|| {
-                            err(
-                                &format!("control.targets[{i}]"),
-                                format!("{t} is no cell (cells are 0..{})", cells - 1),
-                            )
-                        })
-                })
-                .collect::<Result<Vec<u16>, _>>()?;
-            (targets, "list".to_string())
-        }
-    };
+    let (targets, targets_rule) = targets(file.targets, robots, cells, path)?;
     let stay = match file.stay_when {
         None | Some(StayFile::Argmax) => StayRule::Argmax,
         Some(StayFile::PosteriorAtLeast(p)) if p > 0.0 && p <= 1.0 => StayRule::PosteriorAtLeast(p),
@@ -739,6 +726,62 @@ fn control(
         occupancy,
         controlled: None,
     }))
+}
+
+/// `control.targets`: `"index mod M"` (robot i aims at cell i mod M) or one cell per robot;
+/// the targets and the rule as the report names it.
+fn targets(
+    file: TargetsFile,
+    robots: usize,
+    cells: usize,
+    path: &Path,
+) -> Result<(Vec<u16>, String), ConfigError> {
+    let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
+    Ok(match file {
+        TargetsFile::Rule(rule) => {
+            let m = control::parse_index_mod(&rule).ok_or_else(|| {
+                err(
+                    "control.targets",
+                    format!("{rule:?} is no target rule; write \"index mod M\" or a list of cells"),
+                )
+            })?;
+            if m == 0 || m as usize > cells {
+                return Err(err(
+                    "control.targets",
+                    format!("\"index mod {m}\": M must be from 1 to the {cells} cells"),
+                ));
+            }
+            let targets = (0..robots).map(|i| (i % m as usize) as u16).collect();
+            (targets, format!("index mod {m}"))
+        }
+        TargetsFile::List(list) => {
+            if list.len() != robots {
+                return Err(err(
+                    "control.targets",
+                    format!(
+                        "{} targets for {robots} robots; give one cell per robot or \"index mod M\"",
+                        list.len()
+                    ),
+                ));
+            }
+            let targets = list
+                .iter()
+                .enumerate()
+                .map(|(i, &t)| {
+                    u16::try_from(t)
+                        .ok()
+                        .filter(|t| usize::from(*t) < cells)
+                        .ok_or_else(|| {
+                            err(
+                                &format!("control.targets[{i}]"),
+                                format!("{t} is no cell (cells are 0..{})", cells - 1),
+                            )
+                        })
+                })
+                .collect::<Result<Vec<u16>, _>>()?;
+            (targets, "list".to_string())
+        }
+    })
 }
 
 /// `[sensor]` (or `--miss`, `--false-alarm`, `--noise-unaware`): the noise the world applies

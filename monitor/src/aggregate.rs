@@ -436,52 +436,14 @@ impl<W: Write> Aggregator<W> {
                     }
                 }
             } else {
-                let program = self.program_of.get(robot).map(|g| *g as usize);
-                match slot.missing[robot] {
-                    Missing::Rejected => self.liveness.rejected_ticks += 1,
-                    Missing::Late => {
-                        self.liveness.add_late(robot as u32, about);
-                        if let Some(g) = program {
-                            self.programs[g].late += 1;
-                        }
-                    }
-                    Missing::Lost => {
-                        self.liveness.add_missing(robot as u32, about);
-                        if let Some(g) = program {
-                            self.programs[g].lost += 1;
-                        }
-                    }
-                }
+                self.count_missing(robot, about, slot.missing[robot]);
             }
         }
         let mean_entropy = entropy_sum / entropy_count.max(1) as f64;
         self.rejoins.add_tick(about, &scored, mean_entropy);
         if self.on_tick.is_some() {
-            let truth: Vec<Option<u16>> = (0..self.robots)
-                .map(|r| self.history.truth(about, r).map(|t| t.cell))
-                .collect();
-            let dead: Vec<u32> = (0..self.robots)
-                .filter(|&r| scored[r].is_none() && slot.missing[r] == Missing::Lost)
-                .map(|r| r as u32)
-                .collect();
-            let counts = self.counts();
-            let finished = FinishedTick {
-                tick: about,
-                truth: &truth,
-                estimates: &scored,
-                posteriors: &slot.posteriors,
-                dead: &dead,
-                prediction_cell,
-                mean_entropy: if entropy_count > 0 {
-                    mean_entropy
-                } else {
-                    f64::NAN
-                },
-                counts,
-            };
-            if let Some(f) = self.on_tick.as_mut() {
-                f(&finished);
-            }
+            let mean = (entropy_count > 0).then_some(mean_entropy);
+            self.tell_on_tick(about, slot, &scored, prediction_cell, mean);
         }
         self.scored_estimates = scored;
         self.entropy_per_tick.push(if entropy_count > 0 {
@@ -490,6 +452,58 @@ impl<W: Write> Aggregator<W> {
             f64::NAN
         });
         Ok(())
+    }
+
+    /// Counts robot `robot`'s estimate about tick `about`, missing for `why`.
+    fn count_missing(&mut self, robot: usize, about: u32, why: Missing) {
+        let program = self.program_of.get(robot).map(|g| *g as usize);
+        match why {
+            Missing::Rejected => self.liveness.rejected_ticks += 1,
+            Missing::Late => {
+                self.liveness.add_late(robot as u32, about);
+                if let Some(g) = program {
+                    self.programs[g].late += 1;
+                }
+            }
+            Missing::Lost => {
+                self.liveness.add_missing(robot as u32, about);
+                if let Some(g) = program {
+                    self.programs[g].lost += 1;
+                }
+            }
+        }
+    }
+
+    /// Hands the finished tick `about` to the `on_tick` callback (the live view).
+    fn tell_on_tick(
+        &mut self,
+        about: u32,
+        slot: &PendingTick,
+        scored: &[Option<(u16, f64)>],
+        prediction_cell: usize,
+        mean_entropy: Option<f64>,
+    ) {
+        let truth: Vec<Option<u16>> = (0..self.robots)
+            .map(|r| self.history.truth(about, r).map(|t| t.cell))
+            .collect();
+        let dead: Vec<u32> = (0..self.robots)
+            .filter(|&r| scored[r].is_none() && slot.missing[r] == Missing::Lost)
+            .map(|r| r as u32)
+            .collect();
+        let counts = self.counts();
+        let finished = FinishedTick {
+            tick: about,
+            truth: &truth,
+            estimates: scored,
+            posteriors: &slot.posteriors,
+            dead: &dead,
+            prediction_cell,
+            mean_entropy: mean_entropy.unwrap_or(f64::NAN),
+            counts,
+        };
+        if let Some(f) = self.on_tick.as_mut() {
+            f(&finished);
+        }
     }
 
     /// The report's `control` section, in a run with control (references not yet added).

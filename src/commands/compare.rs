@@ -292,15 +292,7 @@ fn compare(plan: &Plan, args: &CompareArgs) -> Result<Comparison, String> {
         plan.estimators.len()
     };
     let total = (plan.estimators.len() + noise_cases) * seeds.len() + processes;
-    let bar = if args.quiet || !std::io::stderr().is_terminal() {
-        ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::hidden())
-    } else {
-        ProgressBar::new(total as u64)
-    };
-    bar.set_style(
-        ProgressStyle::with_template("{msg:<28} [{bar:40}] {pos}/{len} runs  eta {eta}")
-            .expect("valid template"),
-    );
+    let bar = progress_bar(args.quiet, total);
 
     let sweep = |overrides: Overrides, label: String| -> Result<Vec<Report>, String> {
         bar.set_message(label);
@@ -343,32 +335,7 @@ fn compare(plan: &Plan, args: &CompareArgs) -> Result<Comparison, String> {
         uniform_exact: reference[0].baselines.uniform_exact,
     };
 
-    let mut noise = Vec::new();
-    for &miss in &plan.noise {
-        for &false_alarm in &plan.noise {
-            for robots_told in [true, false] {
-                let reports = sweep(
-                    Overrides {
-                        miss: Some(miss),
-                        false_alarm: Some(false_alarm),
-                        noise_unaware: !robots_told,
-                        ..plan.base
-                    },
-                    format!(
-                        "noise {miss}/{false_alarm} {}",
-                        if robots_told { "told" } else { "untold" }
-                    ),
-                )?;
-                noise.push(NoiseRow {
-                    miss,
-                    false_alarm,
-                    robots_told,
-                    metrics: Metrics::of(&reports),
-                });
-            }
-        }
-    }
-
+    let noise = noise_rows(plan, &sweep)?;
     std::fs::create_dir_all(&plan.out).map_err(|e| format!("{}: {e}", plan.out.display()))?;
     let mut multi_process = Vec::new();
     if !args.no_multi_process {
@@ -395,6 +362,55 @@ fn compare(plan: &Plan, args: &CompareArgs) -> Result<Comparison, String> {
     };
     write_outputs(&plan.out, &comparison)?;
     Ok(comparison)
+}
+
+/// A progress bar of `total` runs on stderr (hidden with `--quiet` or off a terminal).
+pub(crate) fn progress_bar(quiet: bool, total: usize) -> ProgressBar {
+    let bar = if quiet || !std::io::stderr().is_terminal() {
+        ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::hidden())
+    } else {
+        ProgressBar::new(total as u64)
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{msg:<28} [{bar:40}] {pos}/{len} runs  eta {eta}")
+            .expect("valid template"),
+    );
+    bar
+}
+
+/// The forward filter under every pair of miss and false-alarm rates of the plan, with the
+/// robots told the noise and not; `sweep` runs one setting over every seed.
+fn noise_rows(
+    plan: &Plan,
+    sweep: &dyn Fn(Overrides, String) -> Result<Vec<Report>, String>,
+) -> Result<Vec<NoiseRow>, String> {
+    let mut noise = Vec::new();
+    for &miss in &plan.noise {
+        for &false_alarm in &plan.noise {
+            for robots_told in [true, false] {
+                let reports = sweep(
+                    Overrides {
+                        miss: Some(miss),
+                        false_alarm: Some(false_alarm),
+                        noise_unaware: !robots_told,
+                        ..plan.base
+                    },
+                    format!(
+                        "noise {miss}/{false_alarm} {}",
+                        if robots_told { "told" } else { "untold" }
+                    ),
+                )?;
+                noise.push(NoiseRow {
+                    miss,
+                    false_alarm,
+                    robots_told,
+                    metrics: Metrics::of(&reports),
+                });
+            }
+        }
+    }
+
+    Ok(noise)
 }
 
 /// Runs `estimator` at `seed` with robot processes and compares its trace with the
@@ -537,6 +553,39 @@ fn write_outputs(dir: &Path, c: &Comparison) -> Result<(), String> {
     crate::output::write_atomic(&dir.join(COMPARE_JSON), json.as_bytes()).map_err(io)
 }
 
+/// The table of the forward filter under sensor noise, as markdown.
+fn noise_markdown(c: &Comparison) -> String {
+    use crate::output::markdown_table;
+    let mut s = format!(
+        "\nSensor noise, {} estimator, robots told the true noise or none:\n\n",
+        c.noise_estimator
+    );
+    s += &markdown_table(
+        &[
+            "miss",
+            "false alarm",
+            "robots told",
+            "exact",
+            "within one",
+            "mean entropy (nats)",
+            "calibration error",
+        ],
+        c.noise.iter().map(|r| {
+            let m = &r.metrics;
+            vec![
+                r.miss.to_string(),
+                r.false_alarm.to_string(),
+                if r.robots_told { "yes" } else { "no" }.into(),
+                m.exact.cell(),
+                m.within_one.cell(),
+                m.mean_entropy.cell(),
+                m.calibration_error.cell(),
+            ]
+        }),
+    );
+    s
+}
+
 /// The tables, as markdown.
 pub fn markdown(c: &Comparison) -> String {
     use crate::output::markdown_table;
@@ -599,33 +648,7 @@ pub fn markdown(c: &Comparison) -> String {
         rows,
     );
     if !c.noise.is_empty() {
-        s += &format!(
-            "\nSensor noise, {} estimator, robots told the true noise or none:\n\n",
-            c.noise_estimator
-        );
-        s += &markdown_table(
-            &[
-                "miss",
-                "false alarm",
-                "robots told",
-                "exact",
-                "within one",
-                "mean entropy (nats)",
-                "calibration error",
-            ],
-            c.noise.iter().map(|r| {
-                let m = &r.metrics;
-                vec![
-                    r.miss.to_string(),
-                    r.false_alarm.to_string(),
-                    if r.robots_told { "yes" } else { "no" }.into(),
-                    m.exact.cell(),
-                    m.within_one.cell(),
-                    m.mean_entropy.cell(),
-                    m.calibration_error.cell(),
-                ]
-            }),
-        );
+        s += &noise_markdown(c);
     }
     if let Some(first) = c.multi_process.first() {
         s += &format!(

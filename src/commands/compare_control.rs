@@ -109,9 +109,12 @@ fn compare(args: &CompareArgs, seeds: &[u64], out: &Path) -> Result<ControlCompa
             Some((_, sum)) => sum.iter_mut().zip(values).for_each(|(s, v)| *s += v),
             None => curves.push((label.to_string(), values.to_vec())),
         };
+    let bar = super::compare::progress_bar(args.quiet, seeds.len());
+    bar.set_message("seeds, in process");
     for &seed in seeds {
         let (with_controlled, _) = simulate::<std::io::Sink>(&controlled, seed, None, &|| false)?;
         let (with_open_loop, _) = simulate::<std::io::Sink>(&open_loop, seed, None, &|| false)?;
+        bar.inc(1);
         fn pick(r: &Report, c: Controller) -> Result<&HomeStats, String> {
             second_half(r, c).ok_or_else(|| "a run without control".to_string())
         }
@@ -138,25 +141,13 @@ fn compare(args: &CompareArgs, seeds: &[u64], out: &Path) -> Result<ControlCompa
         });
     }
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let mut multi_process = Vec::new();
-    if !args.no_multi_process {
-        let delay = controlled
-            .model
-            .control
-            .as_ref()
-            .map_or(0, |c| c.actuation_delay);
-        let cases = [
-            (Occupancy::Controlled, &controlled, 1),
-            (Occupancy::Controlled, &controlled, delay + 1),
-            (Occupancy::OpenLoop, &open_loop, 1),
-        ];
-        for (occupancy, scenario, window) in cases {
-            multi_process.push(check_processes(
-                args, out, scenario, occupancy, window, seeds[0],
-            )?);
-        }
-        multi_process.dedup_by(|a, b| a.occupancy == b.occupancy && a.window == b.window);
-    }
+    let multi_process = if args.no_multi_process {
+        Vec::new()
+    } else {
+        bar.set_message("multi-process checks");
+        check_every_case(args, out, &controlled, &open_loop, seeds[0])?
+    };
+    bar.finish_and_clear();
     let n = seeds.len() as f64;
     for (_, sum) in curves.iter_mut() {
         sum.iter_mut().for_each(|v| *v /= n);
@@ -176,16 +167,56 @@ fn compare(args: &CompareArgs, seeds: &[u64], out: &Path) -> Result<ControlCompa
         seeds: rows,
         multi_process,
     };
+    write_outputs(out, &c, &curves)?;
+    Ok(c)
+}
+
+/// The multi-process checks: `home` with robot processes under the controlled occupancy
+/// in lockstep and at the window `d + 1`, and under the open-loop one, each against the
+/// in-process trace.
+fn check_every_case(
+    args: &CompareArgs,
+    out: &Path,
+    controlled: &Scenario,
+    open_loop: &Scenario,
+    seed: u64,
+) -> Result<Vec<ProcessCheck>, String> {
+    let delay = controlled
+        .model
+        .control
+        .as_ref()
+        .map_or(0, |c| c.actuation_delay);
+    let cases = [
+        (Occupancy::Controlled, controlled, 1),
+        (Occupancy::Controlled, controlled, delay + 1),
+        (Occupancy::OpenLoop, open_loop, 1),
+    ];
+    let mut multi_process = Vec::new();
+    for (occupancy, scenario, window) in cases {
+        multi_process.push(check_processes(
+            args, out, scenario, occupancy, window, seed,
+        )?);
+    }
+    multi_process.dedup_by(|a, b| a.occupancy == b.occupancy && a.window == b.window);
+    Ok(multi_process)
+}
+
+/// Writes the comparison's plot, `compare.md` and `compare.json` into `out`.
+fn write_outputs(
+    out: &Path,
+    c: &ControlComparison,
+    curves: &[(String, Vec<f64>)],
+) -> Result<(), String> {
     swarm_monitor::plots::write_fraction_plot(
         out,
         swarm_monitor::plots::AT_TARGET_PLOT,
         &format!(
             "{}: robots at their target (mean of {} seeds)",
             c.scenario,
-            seeds.len()
+            c.seeds.len()
         ),
         "fraction of robots at their target",
-        &curves,
+        curves,
     )?;
     let io = |e: std::io::Error| format!("{}: {e}", out.display());
     std::fs::write(
@@ -193,14 +224,14 @@ fn compare(args: &CompareArgs, seeds: &[u64], out: &Path) -> Result<ControlCompa
         format!(
             "# {} over {} seeds\n\n{}",
             c.scenario,
-            seeds.len(),
-            markdown(&c)
+            c.seeds.len(),
+            markdown(c)
         ),
     )
     .map_err(io)?;
     let json = serde_json::to_string_pretty(&c).expect("comparison serialises") + "\n";
     crate::output::write_atomic(&out.join(COMPARE_JSON), json.as_bytes()).map_err(io)?;
-    Ok(c)
+    Ok(())
 }
 
 /// Runs `home` with robot processes and compares its trace with the in-process one.

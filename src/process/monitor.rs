@@ -119,34 +119,9 @@ fn run(
     stop: &StopFlag,
 ) -> Result<(bool, f64), swarm_transport::Error> {
     let robots = spec.robots();
-    let mut connected = 0u32;
-    let mut early = 0usize;
     let mut heartbeat = Heartbeat::default();
-    while connected < robots {
-        if stop.is_set() {
-            return Ok((false, 0.0));
-        }
-        heartbeat.beat(
-            ports,
-            Progress {
-                completed_tick: 0,
-                connected,
-            },
-        )?;
-        ports.wait(POLL)?;
-        ports.drain_batches(|header, batch| {
-            if header.tick == HELLO_TICK {
-                connected += batch.len() as u32;
-                for m in batch.iter().filter(|m| !m.is_missing()) {
-                    agg.add_robot_process(m.pid);
-                }
-            } else {
-                early += batch.len();
-            }
-        })?;
-    }
-    if early > 0 {
-        return Err(format!("{early} estimates arrived before the run started").into());
+    if !wait_for_hellos(ports, agg, robots, stop, &mut heartbeat)? {
+        return Ok((false, 0.0));
     }
     emit(&Status::Connected { robots });
     let start = Instant::now();
@@ -190,37 +165,7 @@ fn run(
             stall.batch_arrived(header.shard, header.tick);
             agg.add_observations_sent(u64::from(header.delivered));
             for m in batch {
-                if m.is_rejected() {
-                    if let Err(e) = agg.add_rejected(m.robot, m.tick) {
-                        io_error = Some(e);
-                    }
-                    continue;
-                }
-                if m.is_late() {
-                    if let Err(e) = agg.add_late(m.robot, m.tick) {
-                        io_error = Some(e);
-                    }
-                    continue;
-                }
-                if m.is_missing() {
-                    if let Err(e) = agg.add_missing(m.robot, m.tick) {
-                        io_error = Some(e);
-                    }
-                    continue;
-                }
-                let record = EstimateRecord {
-                    robot: m.robot,
-                    tick: m.tick,
-                    about: m.about,
-                    cell: m.estimate,
-                    entropy: m.entropy,
-                    pid: m.pid,
-                    gap: m.gap,
-                    latency_ns: now.saturating_sub(m.observation_published_ns),
-                    posterior: m.posterior,
-                    action: m.action().unwrap_or_default(),
-                };
-                if let Err(e) = agg.add_estimate(record) {
+                if let Err(e) = take_estimate(agg, m, now) {
                     io_error = Some(e);
                 }
             }
@@ -256,6 +201,76 @@ fn run(
         }
     }
     Ok((true, start.elapsed().as_secs_f64()))
+}
+
+/// Waits until every robot's hello (or its shard's stand-in for it) has come, telling the
+/// world how many are connected meanwhile. `Ok(false)`: stopped first.
+fn wait_for_hellos(
+    ports: &MonitorPorts,
+    agg: &mut Aggregator<BufWriter<File>>,
+    robots: u32,
+    stop: &StopFlag,
+    heartbeat: &mut Heartbeat,
+) -> Result<bool, swarm_transport::Error> {
+    let mut connected = 0u32;
+    let mut early = 0usize;
+    while connected < robots {
+        if stop.is_set() {
+            return Ok(false);
+        }
+        heartbeat.beat(
+            ports,
+            Progress {
+                completed_tick: 0,
+                connected,
+            },
+        )?;
+        ports.wait(POLL)?;
+        ports.drain_batches(|header, batch| {
+            if header.tick == HELLO_TICK {
+                connected += batch.len() as u32;
+                for m in batch.iter().filter(|m| !m.is_missing()) {
+                    agg.add_robot_process(m.pid);
+                }
+            } else {
+                early += batch.len();
+            }
+        })?;
+    }
+    if early > 0 {
+        return Err(format!("{early} estimates arrived before the run started").into());
+    }
+    Ok(true)
+}
+
+/// One estimate of a shard's batch, or the shard's stand-in for it (rejected, late,
+/// missing), into the aggregate; `now` is when the batch was read.
+fn take_estimate(
+    agg: &mut Aggregator<BufWriter<File>>,
+    m: &swarm_wire::EstimateMsg,
+    now: u64,
+) -> std::io::Result<()> {
+    if m.is_rejected() {
+        return agg.add_rejected(m.robot, m.tick);
+    }
+    if m.is_late() {
+        return agg.add_late(m.robot, m.tick);
+    }
+    if m.is_missing() {
+        return agg.add_missing(m.robot, m.tick);
+    }
+    agg.add_estimate(EstimateRecord {
+        robot: m.robot,
+        tick: m.tick,
+        about: m.about,
+        cell: m.estimate,
+        entropy: m.entropy,
+        pid: m.pid,
+        gap: m.gap,
+        latency_ns: now.saturating_sub(m.observation_published_ns),
+        posterior: m.posterior,
+        action: m.action().unwrap_or_default(),
+    })
 }
 
 /// Progress for the world, at least every [`POLL`] even when nothing changed: the world

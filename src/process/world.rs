@@ -52,37 +52,17 @@ fn run(
     let ticks = spec.ticks();
     // `None` until the monitor says every robot is connected.
     let mut completed: Option<u32> = None;
-    let mut truth = vec![RobotTruth::default(); robots as usize];
-    let mut bits = vec![0u8; robots as usize];
     let mut unwoken = false;
     let mut refilling = false;
     let mut monitor = MonitorWatch::new(spec);
     let mut actuation = Actuation::new(&spec.scenario);
-    let mut cells = vec![0u16; robots as usize];
-    let positions_out = match spec.positions_every {
-        0 => None,
-        _ => Some(ports.positions_out(&spec.run, robots as usize)?),
-    };
-    let mut positions = Vec::new();
+    let mut outbox = Outbox::new(ports, spec)?;
     let mut pace = Pace::new(spec.tick_rate);
 
     for tick in 1..=ticks {
         loop {
             if actuation.robots_act() {
-                ports.drain_actions(|header, batch| {
-                    if header.tick == HELLO_TICK {
-                        return;
-                    }
-                    for m in batch {
-                        // A stand-in (lost, late, rejected) carries no action: the default.
-                        let action = if m.is_missing() {
-                            Action::Default
-                        } else {
-                            m.action().unwrap_or_default()
-                        };
-                        actuation.take_in(header.tick, m.robot as usize, action);
-                    }
-                })?;
+                take_actions(ports, &mut actuation)?;
             }
             let progress = ports.latest_progress()?;
             monitor.heard(progress.is_some(), completed.unwrap_or(0));
@@ -120,58 +100,11 @@ fn run(
             }
             ports.wait(super::POLL)?;
         }
-
-        let state = world.step_acting(actuation.actions_for(tick, &cells));
-        cells.copy_from_slice(state.cells);
-        let published_ns = monotonic_ns();
-        for (b, c) in bits.iter_mut().zip(state.collided) {
-            *b = u8::from(*c);
-        }
-        for shard in 0..limits.shards() {
-            let range = limits.shard_robots(shard);
-            let header = ShardBitsHeader {
-                tick,
-                first_robot: range.start,
-                published_ns,
-            };
-            let slice = &bits[range.start as usize..range.end as usize];
-            if !ports.send_bits(shard, header, slice)? {
-                // A run being stopped ends its shards too, often before the world stops.
-                if stop.is_set() {
-                    return Ok(false);
-                }
-                return Err(
-                    format!("tick {tick}: the bits reached no process of shard {shard}").into(),
-                );
-            }
-        }
-        for (i, t) in truth.iter_mut().enumerate() {
-            *t = RobotTruth {
-                cell: state.cells[i],
-                collided: bits[i],
-                _reserved: 0,
-            };
+        let actions = actuation.actions_for(tick, &outbox.cells);
+        if !outbox.step(ports, spec, tick, world, actions, stop)? {
+            return Ok(false);
         }
         unwoken = true;
-        if let Some(out) = &positions_out
-            && tick % spec.positions_every == 0
-            && let Some(p) = world.positions()
-        {
-            positions.clear();
-            positions.extend(p.iter().map(|[x, y]| RobotPosition {
-                x: *x as f32,
-                y: *y as f32,
-            }));
-            out.send(tick, &positions)?;
-        }
-        ports.publish_truth(
-            TruthHeader {
-                tick,
-                _reserved: 0,
-                published_ns,
-            },
-            &truth,
-        )?;
     }
     if unwoken {
         wake_all(ports, limits)?;
@@ -189,6 +122,120 @@ fn run(
         ports.wait(POLL)?;
     }
     Ok(true)
+}
+
+/// The robots' actions the monitor passed on since the last look, into `actuation`.
+fn take_actions(
+    ports: &WorldPorts,
+    actuation: &mut Actuation,
+) -> Result<(), swarm_transport::Error> {
+    ports.drain_actions(|header, batch| {
+        if header.tick == HELLO_TICK {
+            return;
+        }
+        for m in batch {
+            // A stand-in (lost, late, rejected) carries no action: the default.
+            let action = if m.is_missing() {
+                Action::Default
+            } else {
+                m.action().unwrap_or_default()
+            };
+            actuation.take_in(header.tick, m.robot as usize, action);
+        }
+    })?;
+    Ok(())
+}
+
+/// What the world sends each tick, with its buffers kept from tick to tick.
+struct Outbox {
+    /// Each robot's cell at the last tick (the actions' input).
+    cells: Vec<u16>,
+    bits: Vec<u8>,
+    truth: Vec<RobotTruth>,
+    positions_out: Option<swarm_transport::PositionsOut>,
+    positions: Vec<RobotPosition>,
+}
+
+impl Outbox {
+    fn new(ports: &WorldPorts, spec: &RunSpec) -> Result<Self, swarm_transport::Error> {
+        let robots = spec.limits().robots as usize;
+        Ok(Self {
+            cells: vec![0; robots],
+            bits: vec![0; robots],
+            truth: vec![RobotTruth::default(); robots],
+            positions_out: match spec.positions_every {
+                0 => None,
+                _ => Some(ports.positions_out(&spec.run, robots)?),
+            },
+            positions: Vec::new(),
+        })
+    }
+
+    /// Steps the world to tick `tick` under the robots' `actions` and sends it: each shard
+    /// its robots' bits, the monitor the truth, the view the positions when due.
+    /// `Ok(false)`: the run is being stopped.
+    fn step(
+        &mut self,
+        ports: &WorldPorts,
+        spec: &RunSpec,
+        tick: u32,
+        world: &mut World,
+        actions: &[Action],
+        stop: &StopFlag,
+    ) -> Result<bool, swarm_transport::Error> {
+        let limits = spec.limits();
+        let state = world.step_acting(actions);
+        self.cells.copy_from_slice(state.cells);
+        let published_ns = monotonic_ns();
+        for (b, c) in self.bits.iter_mut().zip(state.collided) {
+            *b = u8::from(*c);
+        }
+        for shard in 0..limits.shards() {
+            let range = limits.shard_robots(shard);
+            let header = ShardBitsHeader {
+                tick,
+                first_robot: range.start,
+                published_ns,
+            };
+            let slice = &self.bits[range.start as usize..range.end as usize];
+            if !ports.send_bits(shard, header, slice)? {
+                // A run being stopped ends its shards too, often before the world stops.
+                if stop.is_set() {
+                    return Ok(false);
+                }
+                return Err(
+                    format!("tick {tick}: the bits reached no process of shard {shard}").into(),
+                );
+            }
+        }
+        for (i, t) in self.truth.iter_mut().enumerate() {
+            *t = RobotTruth {
+                cell: state.cells[i],
+                collided: self.bits[i],
+                _reserved: 0,
+            };
+        }
+        if let Some(out) = &self.positions_out
+            && tick.is_multiple_of(spec.positions_every)
+            && let Some(p) = world.positions()
+        {
+            self.positions.clear();
+            self.positions.extend(p.iter().map(|[x, y]| RobotPosition {
+                x: *x as f32,
+                y: *y as f32,
+            }));
+            out.send(tick, &self.positions)?;
+        }
+        ports.publish_truth(
+            TruthHeader {
+                tick,
+                _reserved: 0,
+                published_ns,
+            },
+            &self.truth,
+        )?;
+        Ok(true)
+    }
 }
 
 /// The monitor's heartbeat as the world hears it: progress at least every poll while the

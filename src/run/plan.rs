@@ -108,59 +108,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         Some(s) => s,
         None => machine::default_shard_size_for(robots, open_files, kind),
     };
-    let gateway = match (&args.listen, args.remote_robots.as_slice()) {
-        (None, []) => None,
-        (Some(_), []) => return Err("--listen needs --remote-robots A..B[,C..D...]".into()),
-        (None, _) => return Err("--remote-robots needs --listen <zenoh endpoint>".into()),
-        (Some(_), _) if !cfg!(feature = "zenoh") => {
-            return Err(NO_ZENOH.replace("{flag}", "--listen"));
-        }
-        (Some(_), _) if args.in_process => {
-            return Err(
-                "--remote-robots: an --in-process run has no robot processes to place".into(),
-            );
-        }
-        (Some(listen), ranges) => {
-            check_listen_port(listen)?;
-            check_remote_ranges(ranges, robots)?;
-            if !ranges.iter().all(|r| aligns(*r, robots, shard_size)) {
-                shard_size = match (
-                    args.shard_size,
-                    aligned_shard_size(
-                        ranges,
-                        robots,
-                        machine::default_shard_size(open_files, kind),
-                    ),
-                ) {
-                    (None, Some(s)) => s,
-                    _ => {
-                        return Err(format!(
-                            "--remote-robots {}: each host's robots must fill whole shards of \
-                             --shard-size {shard_size} (start at a multiple of it and end at one \
-                             or at the last robot); without --shard-size the launcher picks one",
-                            IndexRange::join(ranges)
-                        ));
-                    }
-                };
-            }
-            Some(GatewaySpec {
-                hosts: ranges
-                    .iter()
-                    .map(|range| RemoteShare {
-                        robots: *range,
-                        shards: IndexRange {
-                            first: range.first / shard_size,
-                            last: range.last / shard_size,
-                        },
-                    })
-                    .collect(),
-                side: GatewaySide::Listen {
-                    endpoint: listen.clone(),
-                    dictionary: crate::run::credentials::dictionary(&out),
-                },
-            })
-        }
-    };
+    let gateway = gateway_of(args, robots, &mut shard_size, open_files, kind, &out)?;
     machine::check_run_size(robots, scenario.ticks)?;
     if !args.in_process {
         machine::check_open_files(shard_size, kind)?;
@@ -199,6 +147,72 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         crate::sandbox::check_available(limits)?;
     }
     Ok(Plan { spec, out })
+}
+
+/// `--listen` and `--remote-robots`: the gateway's plan, the robots' hosts' shares in
+/// whole shards (`shard_size` is changed to one that fits them when the user left it to
+/// the launcher).
+fn gateway_of(
+    args: &RunArgs,
+    robots: u32,
+    shard_size: &mut u32,
+    open_files: u64,
+    kind: machine::ShardRobots,
+    out: &std::path::Path,
+) -> Result<Option<GatewaySpec>, String> {
+    Ok(match (&args.listen, args.remote_robots.as_slice()) {
+        (None, []) => None,
+        (Some(_), []) => return Err("--listen needs --remote-robots A..B[,C..D...]".into()),
+        (None, _) => return Err("--remote-robots needs --listen <zenoh endpoint>".into()),
+        (Some(_), _) if !cfg!(feature = "zenoh") => {
+            return Err(NO_ZENOH.replace("{flag}", "--listen"));
+        }
+        (Some(_), _) if args.in_process => {
+            return Err(
+                "--remote-robots: an --in-process run has no robot processes to place".into(),
+            );
+        }
+        (Some(listen), ranges) => {
+            check_listen_port(listen)?;
+            check_remote_ranges(ranges, robots)?;
+            if !ranges.iter().all(|r| aligns(*r, robots, *shard_size)) {
+                *shard_size = match (
+                    args.shard_size,
+                    aligned_shard_size(
+                        ranges,
+                        robots,
+                        machine::default_shard_size(open_files, kind),
+                    ),
+                ) {
+                    (None, Some(s)) => s,
+                    _ => {
+                        return Err(format!(
+                            "--remote-robots {}: each host's robots must fill whole shards of \
+                             --shard-size {shard_size} (start at a multiple of it and end at one \
+                             or at the last robot); without --shard-size the launcher picks one",
+                            IndexRange::join(ranges)
+                        ));
+                    }
+                };
+            }
+            Some(GatewaySpec {
+                hosts: ranges
+                    .iter()
+                    .map(|range| RemoteShare {
+                        robots: *range,
+                        shards: IndexRange {
+                            first: range.first / *shard_size,
+                            last: range.last / *shard_size,
+                        },
+                    })
+                    .collect(),
+                side: GatewaySide::Listen {
+                    endpoint: listen.clone(),
+                    dictionary: crate::run::credentials::dictionary(out),
+                },
+            })
+        }
+    })
 }
 
 /// `--no-sandbox` and the `--sandbox-*` limits; every hidden directory must exist.

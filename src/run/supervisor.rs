@@ -953,7 +953,6 @@ impl Supervisor {
     /// Watches the run until it ends (`startup_failure`: it could not even start), then
     /// stops every process, cleans up and says how it went.
     fn supervise(&mut self, startup_failure: Option<String>) -> ExitCode {
-        let started = Instant::now();
         let mut life = Lifecycle::new(
             self.site.main,
             self.spec.ticks(),
@@ -972,6 +971,25 @@ impl Supervisor {
         if let Some(why) = startup_failure {
             life.fail(why);
         }
+        self.watch(&mut life);
+        let mut outcome = life.outcome().cloned().unwrap_or(Outcome::Completed);
+        // Looked at before the run's files are removed, which frees the room again.
+        if let (Outcome::Failed(why), Some(note)) =
+            (&mut outcome, crate::run::machine::shm_full_note())
+        {
+            why.push_str(&note);
+        }
+        let last_tick = life.last_tick();
+        self.end_processes(&mut life, &outcome);
+        let lead_done = life.lead_done();
+        self.clean_up();
+        self.conclude(outcome, lead_done, last_tick)
+    }
+
+    /// Feeds the lifecycle what happens (signals, exits, status lines, time) and carries
+    /// out what it asks, until it names an outcome or every process has exited.
+    fn watch(&mut self, life: &mut Lifecycle) {
+        let started = Instant::now();
         let suspend = crate::signals::SuspendFlag::install();
         while life.outcome().is_none() {
             if suspend.take() {
@@ -1025,14 +1043,10 @@ impl Supervisor {
                 }
             }
         }
-        let mut outcome = life.outcome().cloned().unwrap_or(Outcome::Completed);
-        // Looked at before the run's files are removed, which frees the room again.
-        if let (Outcome::Failed(why), Some(note)) =
-            (&mut outcome, crate::run::machine::shm_full_note())
-        {
-            why.push_str(&note);
-        }
-        let last_tick = life.last_tick();
+    }
+
+    /// Stops what is left of the run's processes and takes in their last words.
+    fn end_processes(&mut self, life: &mut Lifecycle, outcome: &Outcome) {
         self.bar.finish_and_clear();
         self.shut_down();
         if let Some(spawner) = self.spawner.take() {
@@ -1063,7 +1077,7 @@ impl Supervisor {
         if unnamed > 0 {
             // A complete report has every robot lost; a partial one only those of the
             // ticks it completed.
-            let listed = if outcome == Outcome::Completed {
+            let listed = if *outcome == Outcome::Completed {
                 "; report.json lists every robot lost"
             } else {
                 ""
@@ -1074,7 +1088,10 @@ impl Supervisor {
                 crate::repeated::NAMED
             );
         }
-        let lead_done = life.lead_done();
+    }
+
+    /// Removes the run's shared memory and task groups and writes `processes.json`.
+    fn clean_up(&mut self) {
         let run = &self.spec.run;
         if let Err(e) = cleanup::remove_run(run) {
             tracing::warn!("cleaning shared memory of run {run}: {e}");
@@ -1095,7 +1112,10 @@ impl Supervisor {
                 self.spec.run
             );
         }
+    }
 
+    /// Completes the report and says how the run ended.
+    fn conclude(&mut self, outcome: Outcome, lead_done: bool, last_tick: u32) -> ExitCode {
         if self.spec.gateway.is_some() && self.site.main {
             self.note_remote_host();
         }

@@ -196,44 +196,7 @@ fn run_side(
         .wait()
         .map_err(zerr("liveliness token"))?;
     let claims = Arc::new(Mutex::new(Claims::new(gateway)));
-    let _plan = {
-        // A robots' host runs shards and robots: it needs no seed (from which the run's
-        // truth follows) and no output directory.
-        let plan = RunSpec {
-            seed: 0,
-            out: None,
-            ..spec.clone()
-        }
-        .to_json();
-        let (claims, gateway) = (claims.clone(), gateway.clone());
-        session
-            .declare_queryable(keys::plan(&run))
-            .callback(move |query| {
-                let claim = query
-                    .payload()
-                    .and_then(|p| serde_json::from_slice::<HostClaim>(&p.to_bytes()).ok());
-                let answer = match claim {
-                    None => Err(
-                        "a robots' host must say its name and robots (a `swarm host` \
-                                 of another version?)"
-                            .to_string(),
-                    ),
-                    Some(claim) => {
-                        let mut claims = claims.lock().unwrap_or_else(|p| p.into_inner());
-                        claims.admit(&gateway, &claim).map_err(|why| {
-                            tracing::warn!("refused robots' host {}: {why}", claim.name);
-                            why
-                        })
-                    }
-                };
-                let _ = match answer {
-                    Ok(_) => query.reply(query.key_expr().clone(), plan.clone()).wait(),
-                    Err(why) => query.reply_err(why).wait(),
-                };
-            })
-            .wait()
-            .map_err(zerr("plan queryable"))?
-    };
+    let _plan = serve_the_plan(&session, spec, gateway, claims.clone())?;
     let hosts = session
         .liveliness()
         .declare_subscriber(keys::all_hosts(&run))
@@ -245,20 +208,139 @@ fn run_side(
         .wait()
         .map_err(zerr("estimates subscriber"))?;
     let batches = StandInBatches::create(&run, &remote, limits)?;
-    // Per remote shard, the highest tick whose bits went onto the link.
-    let sent: Arc<Vec<AtomicU32>> = Arc::new(remote.iter().map(|_| AtomicU32::new(0)).collect());
-    let done = Arc::new(AtomicBool::new(false));
+    let relay = BitsRelay {
+        session: session.clone(),
+        run: run.clone(),
+        limits,
+        ticks,
+        // Per remote shard, the highest tick whose bits went onto the link.
+        sent: Arc::new(remote.iter().map(|_| AtomicU32::new(0)).collect()),
+        done: Arc::new(AtomicBool::new(false)),
+        stop: stop.clone(),
+    };
+    let mut down: Vec<_> = (remote.iter().copied().enumerate())
+        .map(|(i, shard)| relay.spawn(i, shard))
+        .collect();
+    status(Status::Ready);
 
-    let mut down = Vec::new();
-    for (i, shard) in remote.iter().copied().enumerate() {
+    let link = RunSideLink {
+        gateway,
+        claims: &claims,
+        estimates: &estimates,
+        sent: &relay.sent,
+        batches: &batches,
+        ticks,
+    };
+    let mut batch = Vec::new();
+    let result = loop {
+        if stop() {
+            break Ok(false);
+        }
+        if answers.answered.iter().all(|t| *t >= ticks) {
+            break Ok(true);
+        }
+        if let Some(t) = down.iter().position(|d| d.is_finished()) {
+            let handle = down.swap_remove(t);
+            match handle.join() {
+                Ok(Ok(())) => {}
+                Ok(Err(e)) => break Err(e),
+                Err(_) => break Err("a bits thread panicked".into()),
+            }
+        }
+        while let Ok(Some(sample)) = hosts.try_recv() {
+            link.host_changed(&mut answers, &sample, &mut batch, status)?;
+        }
+        answers.stand_in_for_lost(&relay.sent, limits, &mut batch, &batches)?;
+        let wait = if answers.lost.iter().any(|l| *l) {
+            Duration::from_millis(1)
+        } else {
+            Duration::from_millis(50)
+        };
+        match estimates.recv_timeout(wait) {
+            Ok(Some(sample)) => link.take(&mut answers, &sample, &mut batch)?,
+            Ok(None) => {}
+            Err(e) => break Err(format!("estimates from the link: {e}").into()),
+        }
+    };
+    relay.done.store(true, Ordering::Release);
+    for handle in down {
+        let _ = handle.join();
+    }
+    answers.report_rejected(status);
+    result
+}
+
+/// Answers robots' hosts' queries for the run's plan: a host whose claim (name, robots)
+/// [`Claims::admit`] admits gets the spec without its seed, any other an error saying why.
+fn serve_the_plan(
+    session: &zenoh::Session,
+    spec: &RunSpec,
+    gateway: &GatewaySpec,
+    claims: Arc<Mutex<Claims>>,
+) -> Result<zenoh::query::Queryable<()>, Error> {
+    // A robots' host runs shards and robots: it needs no seed (from which the run's
+    // truth follows) and no output directory.
+    let plan = RunSpec {
+        seed: 0,
+        out: None,
+        ..spec.clone()
+    }
+    .to_json();
+    let gateway = gateway.clone();
+    session
+        .declare_queryable(keys::plan(&spec.run))
+        .callback(move |query| {
+            let claim = query
+                .payload()
+                .and_then(|p| serde_json::from_slice::<HostClaim>(&p.to_bytes()).ok());
+            let answer = match claim {
+                None => Err(
+                    "a robots' host must say its name and robots (a `swarm host` \
+                             of another version?)"
+                        .to_string(),
+                ),
+                Some(claim) => {
+                    let mut claims = claims.lock().unwrap_or_else(|p| p.into_inner());
+                    claims.admit(&gateway, &claim).map_err(|why| {
+                        tracing::warn!("refused robots' host {}: {why}", claim.name);
+                        why
+                    })
+                }
+            };
+            let _ = match answer {
+                Ok(_) => query.reply(query.key_expr().clone(), plan.clone()).wait(),
+                Err(why) => query.reply_err(why).wait(),
+            };
+        })
+        .wait()
+        .map_err(zerr("plan queryable"))
+}
+
+/// What a thread that carries one remote shard's bits from the world onto the link needs.
+struct BitsRelay {
+    session: zenoh::Session,
+    run: String,
+    limits: Limits,
+    ticks: u32,
+    /// Per remote shard, the highest tick whose bits went onto the link.
+    sent: Arc<Vec<AtomicU32>>,
+    /// The run side is done: the threads end.
+    done: Arc<AtomicBool>,
+    stop: StopRequested,
+}
+
+impl BitsRelay {
+    /// Starts the thread of remote shard `shard` (index `i` of the remote shards).
+    fn spawn(&self, i: usize, shard: u32) -> std::thread::JoinHandle<Result<(), Error>> {
         let (session, run, sent, done, stop) = (
-            session.clone(),
-            run.clone(),
-            sent.clone(),
-            done.clone(),
-            stop.clone(),
+            self.session.clone(),
+            self.run.clone(),
+            self.sent.clone(),
+            self.done.clone(),
+            self.stop.clone(),
         );
-        down.push(std::thread::spawn(move || -> Result<(), Error> {
+        let (limits, ticks) = (self.limits, self.ticks);
+        std::thread::spawn(move || -> Result<(), Error> {
             let ports = StandInBits::create(&run, shard, limits)?;
             let publisher = reliable_publisher(&session, keys::bits(&run, shard))?;
             let mut buf = Vec::new();
@@ -283,104 +365,94 @@ fn run_side(
                 }
             }
             Ok(())
-        }));
+        })
     }
-    status(Status::Ready);
+}
 
-    let mut batch = Vec::new();
-    let result = loop {
-        if stop() {
-            break Ok(false);
-        }
-        if answers.answered.iter().all(|t| *t >= ticks) {
-            break Ok(true);
-        }
-        if let Some(t) = down.iter().position(|d| d.is_finished()) {
-            let handle = down.swap_remove(t);
-            match handle.join() {
-                Ok(Ok(())) => {}
-                Ok(Err(e)) => break Err(e),
-                Err(_) => break Err("a bits thread panicked".into()),
-            }
-        }
-        while let Ok(Some(sample)) = hosts.try_recv() {
-            let name = host_name(sample.key_expr().as_str());
-            let share = claims
-                .lock()
-                .unwrap_or_else(|p| p.into_inner())
-                .share_of(&name);
-            let Some(share) = share else {
-                tracing::warn!(
-                    "robots' host {name} is on the link but was not admitted to this run"
-                );
-                continue;
-            };
-            let robots = gateway.hosts[share].robots;
-            match sample.kind() {
-                SampleKind::Put if answers.lost[share] => tracing::warn!(
-                    "robots' host {name} (robots {robots}) is back after it was counted lost; \
-                     its robots stay lost"
-                ),
-                SampleKind::Put => {
-                    tracing::info!("robots' host {name} (robots {robots}) joined");
-                    status(Status::HostJoined {
-                        name,
-                        share: share as u32,
-                    });
-                }
-                SampleKind::Delete if !answers.lost[share] => {
-                    // What the host sent before it left is still queued: take it first. A
-                    // host that has answered every tick finished; it is not lost.
-                    while let Ok(Some(sample)) = estimates.try_recv() {
-                        answers.take(
-                            sample.key_expr().as_str(),
-                            &sample.payload().to_bytes(),
-                            &sent,
-                            &mut batch,
-                            &batches,
-                        )?;
-                    }
-                    if answers.share_done(share, ticks) {
-                        tracing::info!("robots' host {name} (robots {robots}) finished");
-                        continue;
-                    }
-                    answers.lost[share] = true;
-                    let from = answers.first_unanswered(share);
-                    tracing::warn!(
-                        "robots' host {name} (robots {robots}) is gone from tick {from} on"
-                    );
-                    status(Status::HostLost {
-                        share: share as u32,
-                        tick: from,
-                    });
-                }
-                SampleKind::Delete => {}
-            }
-        }
-        answers.stand_in_for_lost(&sent, limits, &mut batch, &batches)?;
-        let wait = if answers.lost.iter().any(|l| *l) {
-            Duration::from_millis(1)
-        } else {
-            Duration::from_millis(50)
-        };
-        match estimates.recv_timeout(wait) {
-            Ok(Some(sample)) => answers.take(
-                sample.key_expr().as_str(),
-                &sample.payload().to_bytes(),
-                &sent,
-                &mut batch,
-                &batches,
-            )?,
-            Ok(None) => {}
-            Err(e) => break Err(format!("estimates from the link: {e}").into()),
-        }
-    };
-    done.store(true, Ordering::Release);
-    for handle in down {
-        let _ = handle.join();
+type SampleQueue =
+    zenoh::pubsub::Subscriber<zenoh::handlers::FifoChannelHandler<zenoh::sample::Sample>>;
+
+/// What the run side's loop reads and hands on.
+struct RunSideLink<'a> {
+    gateway: &'a GatewaySpec,
+    claims: &'a Mutex<Claims>,
+    estimates: &'a SampleQueue,
+    sent: &'a [AtomicU32],
+    batches: &'a StandInBatches,
+    ticks: u32,
+}
+
+impl RunSideLink<'_> {
+    /// A batch from the link, checked and handed to the monitor ([`Answers::take`]).
+    fn take(
+        &self,
+        answers: &mut Answers,
+        sample: &zenoh::sample::Sample,
+        batch: &mut Vec<EstimateMsg>,
+    ) -> Result<(), Error> {
+        answers.take(
+            sample.key_expr().as_str(),
+            &sample.payload().to_bytes(),
+            self.sent,
+            batch,
+            self.batches,
+        )
     }
-    answers.report_rejected(status);
-    result
+
+    /// A robots' host's liveliness token came or went: it joined, or it left (finished,
+    /// or lost: then its robots are stood in for from the first tick they never answered).
+    fn host_changed(
+        &self,
+        answers: &mut Answers,
+        sample: &zenoh::sample::Sample,
+        batch: &mut Vec<EstimateMsg>,
+        status: &mut dyn FnMut(Status),
+    ) -> Result<(), Error> {
+        let name = host_name(sample.key_expr().as_str());
+        let share = self
+            .claims
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .share_of(&name);
+        let Some(share) = share else {
+            tracing::warn!("robots' host {name} is on the link but was not admitted to this run");
+            return Ok(());
+        };
+        let robots = self.gateway.hosts[share].robots;
+        match sample.kind() {
+            SampleKind::Put if answers.lost[share] => tracing::warn!(
+                "robots' host {name} (robots {robots}) is back after it was counted lost; \
+                 its robots stay lost"
+            ),
+            SampleKind::Put => {
+                tracing::info!("robots' host {name} (robots {robots}) joined");
+                status(Status::HostJoined {
+                    name,
+                    share: share as u32,
+                });
+            }
+            SampleKind::Delete if !answers.lost[share] => {
+                // What the host sent before it left is still queued: take it first. A host
+                // that has answered every tick finished; it is not lost.
+                while let Ok(Some(sample)) = self.estimates.try_recv() {
+                    self.take(answers, &sample, batch)?;
+                }
+                if answers.share_done(share, self.ticks) {
+                    tracing::info!("robots' host {name} (robots {robots}) finished");
+                    return Ok(());
+                }
+                answers.lost[share] = true;
+                let from = answers.first_unanswered(share);
+                tracing::warn!("robots' host {name} (robots {robots}) is gone from tick {from} on");
+                status(Status::HostLost {
+                    share: share as u32,
+                    tick: from,
+                });
+            }
+            SampleKind::Delete => {}
+        }
+        Ok(())
+    }
 }
 
 /// Why the run's gateway refused a batch from a robots' host.
@@ -686,50 +758,13 @@ fn host_side(
         .history(true)
         .wait()
         .map_err(zerr("run liveliness"))?;
-    // Only this host's shards' bits cross to it, each shard's in order, into one queue.
-    let (bits_tx, bits_rx) = std::sync::mpsc::channel();
-    let mut bits_in = Vec::new();
-    for shard in shards.clone() {
-        let tx = bits_tx.clone();
-        bits_in.push(
-            session
-                .declare_subscriber(keys::bits(&run, shard))
-                .callback(move |sample| {
-                    let _ = tx.send((shard, sample));
-                })
-                .wait()
-                .map_err(zerr("bits subscriber"))?,
-        );
-    }
-    drop(bits_tx);
-    let mut publishers = Vec::new();
-    for shard in shards.clone() {
-        publishers.push(reliable_publisher(&session, keys::estimates(&run, shard))?);
-    }
+    let (_bits_in, bits_rx) = subscribe_to_bits(&session, &run, shards.clone())?;
+    let publishers = (shards.clone())
+        .map(|shard| reliable_publisher(&session, keys::estimates(&run, shard)))
+        .collect::<Result<Vec<_>, _>>()?;
     let batches = HostBatches::create(&local, shards.clone(), limits)?;
     let done = Arc::new(AtomicBool::new(false));
-    let down = {
-        let (done, stop, local, shards) =
-            (done.clone(), stop.clone(), local.clone(), shards.clone());
-        std::thread::spawn(move || -> Result<(), Error> {
-            let ports = HostBits::create(&local, shards.clone(), limits)?;
-            while !done.load(Ordering::Acquire) && !stop() {
-                let (shard, sample) = match bits_rx.recv_timeout(POLL) {
-                    Ok(bits) => bits,
-                    Err(std::sync::mpsc::RecvTimeoutError::Timeout) => continue,
-                    Err(e) => return Err(format!("bits from the link: {e}").into()),
-                };
-                let payload = sample.payload().to_bytes();
-                let (h, bits) = bytes::decode_bits(&payload)?;
-                if !ports.send(shard, h, bits)? {
-                    return Err(
-                        format!("tick {}: no local shard {shard} took its bits", h.tick).into(),
-                    );
-                }
-            }
-            Ok(())
-        })
-    };
+    let down = hand_bits_to_shards(&local, shards.clone(), limits, bits_rx, &done, &stop);
     // Announce this host only once its ports are up, so the run's host never sends into
     // the void.
     let _token = session
@@ -749,13 +784,7 @@ fn host_side(
         if stop() {
             break Ok(false);
         }
-        let mut run_gone = false;
-        while let Ok(Some(sample)) = runs.try_recv() {
-            match sample.kind() {
-                SampleKind::Put => run_seen = true,
-                SampleKind::Delete => run_gone = true,
-            }
-        }
+        let run_gone = run_news(&runs, &mut run_seen);
         if forwarded.iter().all(|t| *t >= ticks) {
             // Every batch is on its way: stay on the link until the run, which leaves once
             // it has them all, is gone (or a lease has passed), so that closing this
@@ -781,19 +810,14 @@ fn host_side(
             break Err(format!("no run {run} on the link").into());
         }
         batches.wait(POLL)?;
-        let mut error = None;
-        batches.drain(|h, batch| {
-            bytes::encode_batch(h, batch, &mut buf);
-            let i = (h.shard - shards.start) as usize;
-            if let Err(e) = publishers[i].put(std::mem::take(&mut buf)).wait() {
-                error = Some(e);
-            }
-            if h.tick != HELLO_TICK {
-                forwarded[i] = h.tick;
-            }
-        })?;
-        if let Some(e) = error {
-            break Err(format!("estimates onto the link: {e}").into());
+        if let Err(e) = forward(
+            &batches,
+            &publishers,
+            shards.start,
+            &mut forwarded,
+            &mut buf,
+        ) {
+            break Err(e);
         }
         let progress = forwarded.iter().min().copied().unwrap_or(0);
         if progress > reported {
@@ -803,11 +827,106 @@ fn host_side(
     };
     done.store(true, Ordering::Release);
     match down.join() {
-        Ok(Err(e)) if result.is_ok() => return Err(e),
-        Err(_) => return Err("the bits thread panicked".into()),
-        _ => {}
+        Ok(Err(e)) if result.is_ok() => Err(e),
+        Err(_) => Err("the bits thread panicked".into()),
+        _ => result,
     }
-    result
+}
+
+/// What the run's liveliness token did since the last look: whether it is gone (and
+/// `seen` once it was there).
+fn run_news(runs: &SampleQueue, seen: &mut bool) -> bool {
+    let mut gone = false;
+    while let Ok(Some(sample)) = runs.try_recv() {
+        match sample.kind() {
+            SampleKind::Put => *seen = true,
+            SampleKind::Delete => gone = true,
+        }
+    }
+    gone
+}
+
+/// Publishes every batch the host's shards handed on since the last look onto the link;
+/// `forwarded[i]` is the newest tick of shard `first + i` on its way.
+fn forward(
+    batches: &HostBatches,
+    publishers: &[zenoh::pubsub::Publisher<'_>],
+    first: u32,
+    forwarded: &mut [u32],
+    buf: &mut Vec<u8>,
+) -> Result<(), Error> {
+    let mut error = None;
+    batches.drain(|h, batch| {
+        bytes::encode_batch(h, batch, buf);
+        let i = (h.shard - first) as usize;
+        if let Err(e) = publishers[i].put(std::mem::take(buf)).wait() {
+            error = Some(e);
+        }
+        if h.tick != HELLO_TICK {
+            forwarded[i] = h.tick;
+        }
+    })?;
+    match error {
+        Some(e) => Err(format!("estimates onto the link: {e}").into()),
+        None => Ok(()),
+    }
+}
+
+type BitsQueue = std::sync::mpsc::Receiver<(u32, zenoh::sample::Sample)>;
+
+/// Subscribes to the bits of this host's `shards` only, each shard's in order, into one
+/// queue; the subscribers must live as long as the queue is read.
+fn subscribe_to_bits(
+    session: &zenoh::Session,
+    run: &str,
+    shards: std::ops::Range<u32>,
+) -> Result<(Vec<zenoh::pubsub::Subscriber<()>>, BitsQueue), Error> {
+    let (bits_tx, bits_rx) = std::sync::mpsc::channel();
+    let mut bits_in = Vec::new();
+    for shard in shards {
+        let tx = bits_tx.clone();
+        bits_in.push(
+            session
+                .declare_subscriber(keys::bits(run, shard))
+                .callback(move |sample| {
+                    let _ = tx.send((shard, sample));
+                })
+                .wait()
+                .map_err(zerr("bits subscriber"))?,
+        );
+    }
+    Ok((bits_in, bits_rx))
+}
+
+/// A thread that hands the bits from the link to this host's shards (in run `local`'s
+/// namespace) until `done` or `stop`.
+fn hand_bits_to_shards(
+    local: &str,
+    shards: std::ops::Range<u32>,
+    limits: Limits,
+    bits_rx: BitsQueue,
+    done: &Arc<AtomicBool>,
+    stop: &StopRequested,
+) -> std::thread::JoinHandle<Result<(), Error>> {
+    let (done, stop, local) = (done.clone(), stop.clone(), local.to_string());
+    std::thread::spawn(move || -> Result<(), Error> {
+        let ports = HostBits::create(&local, shards, limits)?;
+        while !done.load(Ordering::Acquire) && !stop() {
+            let (shard, sample) = match bits_rx.recv_timeout(POLL) {
+                Ok(bits) => bits,
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) => continue,
+                Err(e) => return Err(format!("bits from the link: {e}").into()),
+            };
+            let payload = sample.payload().to_bytes();
+            let (h, bits) = bytes::decode_bits(&payload)?;
+            if !ports.send(shard, h, bits)? {
+                return Err(
+                    format!("tick {}: no local shard {shard} took its bits", h.tick).into(),
+                );
+            }
+        }
+        Ok(())
+    })
 }
 
 #[cfg(test)]

@@ -101,6 +101,97 @@ pub struct ShardPorts {
     monitor_wake: Notifier<Ipc>,
 }
 
+/// The ports of one robot of a shard, made in turn by [`ShardPorts::create`].
+struct OneRobot {
+    collision: Option<Downstream>,
+    robot_wake: Notifier<Ipc>,
+    bell: Option<BellRinger>,
+    estimates: Upstream,
+    own_wake: Option<Listener<Ipc>>,
+    own_node: Option<Node<Ipc>>,
+}
+
+impl OneRobot {
+    /// Robot `robot`'s ports, on the shard's `node` or, sandboxed, on a node in the
+    /// robot's own namespace (admitted to the shard's `door` if it has one).
+    fn create(
+        node: &Node<Ipc>,
+        run: &str,
+        shard: u32,
+        robot: u32,
+        kind: RobotKind,
+        limits: Limits,
+        door: &Option<Door>,
+    ) -> Result<Self> {
+        let own = match kind {
+            RobotKind::Sandboxed => {
+                route_robot(run, robot)?;
+                if let Some(door) = door
+                    && let Err(e) = door.admit(robot)
+                {
+                    tracing::debug!("robot {robot} wakes its shard on its own listener: {e}");
+                }
+                Some(
+                    Namespace::of_robot(run, robot)
+                        .node(run, &format!("shard-{shard}-for-robot-{robot}"))?,
+                )
+            }
+            RobotKind::BuiltIn | RobotKind::Program => None,
+        };
+        let at = own.as_ref().unwrap_or(node);
+        let board = limits.estimates_on_board() && kind == RobotKind::BuiltIn;
+        // Any other robot subscribes before its hello, and nothing is sent to it before.
+        let collision = if board {
+            None
+        } else {
+            Some(Downstream::new(at, run, robot, limits, true)?)
+        };
+        let robot_wake = event_service(at, &services::robot_wake(run, robot), limits.robot_wake())?
+            .notifier_builder()
+            .create()
+            .map_err(|e| err("robot wake notifier", e))?;
+        // In lockstep every robot may wait on a bell, a robot program too: a bell is the
+        // robot's own segment (in its own directory when sandboxed), whose content only says
+        // how to wake that robot, so what a program writes there reaches no one else.
+        let namespace = match kind {
+            RobotKind::Sandboxed => Namespace::of_robot(run, robot),
+            RobotKind::BuiltIn | RobotKind::Program => Namespace::of_run(run),
+        };
+        let bell = limits
+            .estimates_on_board()
+            .then(|| BellRinger::create(&namespace, robot))
+            .transpose()?;
+        let estimates = if board {
+            Upstream {
+                samples: None,
+                board: Some(BoardReader::new(create_board(at, run, robot, limits)?)?),
+            }
+        } else {
+            Upstream {
+                samples: Some(estimate_subscriber(at, run, robot, limits)?),
+                board: None,
+            }
+        };
+        let own_wake = match &own {
+            Some(own) => Some(
+                shard_wake_service(own, run, shard, limits)?
+                    .listener_builder()
+                    .create()
+                    .map_err(|e| err(format!("wake listener of robot {robot}"), e))?,
+            ),
+            None => None,
+        };
+        Ok(Self {
+            collision,
+            robot_wake,
+            bell,
+            estimates,
+            own_wake,
+            own_node: own,
+        })
+    }
+}
+
 impl ShardPorts {
     /// Creates shard `shard`'s ports in run `run`. In lockstep, the robots `trusted` to run
     /// this project's own code answer on estimate blackboards the shard makes for them
@@ -129,70 +220,13 @@ impl ShardPorts {
                 .ok()
         });
         for robot in robots.clone() {
-            let kind = kind(robot);
-            let own = match kind {
-                RobotKind::Sandboxed => {
-                    route_robot(run, robot)?;
-                    if let Some(door) = &door
-                        && let Err(e) = door.admit(robot)
-                    {
-                        tracing::debug!("robot {robot} wakes its shard on its own listener: {e}");
-                    }
-                    Some(
-                        Namespace::of_robot(run, robot)
-                            .node(run, &format!("shard-{shard}-for-robot-{robot}"))?,
-                    )
-                }
-                RobotKind::BuiltIn | RobotKind::Program => None,
-            };
-            let at = own.as_ref().unwrap_or(&node);
-            let board = limits.estimates_on_board() && kind == RobotKind::BuiltIn;
-            // Any other robot subscribes before its hello, and nothing is sent to it before.
-            collision.push(RefCell::new(if board {
-                None
-            } else {
-                Some(Downstream::new(at, run, robot, limits, true)?)
-            }));
-            robot_wake.push(
-                event_service(at, &services::robot_wake(run, robot), limits.robot_wake())?
-                    .notifier_builder()
-                    .create()
-                    .map_err(|e| err("robot wake notifier", e))?,
-            );
-            // In lockstep every robot may wait on a bell, a robot program too: a bell is the
-            // robot's own segment (in its own directory when sandboxed), whose content only
-            // says how to wake that robot, so what a program writes there reaches no one else.
-            let namespace = match kind {
-                RobotKind::Sandboxed => Namespace::of_robot(run, robot),
-                RobotKind::BuiltIn | RobotKind::Program => Namespace::of_run(run),
-            };
-            bells.push(
-                limits
-                    .estimates_on_board()
-                    .then(|| BellRinger::create(&namespace, robot))
-                    .transpose()?,
-            );
-            estimates.push(if board {
-                Upstream {
-                    samples: None,
-                    board: Some(BoardReader::new(create_board(at, run, robot, limits)?)?),
-                }
-            } else {
-                Upstream {
-                    samples: Some(estimate_subscriber(at, run, robot, limits)?),
-                    board: None,
-                }
-            });
-            own_wakes.push(match &own {
-                Some(own) => Some(
-                    shard_wake_service(own, run, shard, limits)?
-                        .listener_builder()
-                        .create()
-                        .map_err(|e| err(format!("wake listener of robot {robot}"), e))?,
-                ),
-                None => None,
-            });
-            own_nodes.push(own);
+            let one = OneRobot::create(&node, run, shard, robot, kind(robot), limits, &door)?;
+            collision.push(RefCell::new(one.collision));
+            robot_wake.push(one.robot_wake);
+            bells.push(one.bell);
+            estimates.push(one.estimates);
+            own_wakes.push(one.own_wake);
+            own_nodes.push(one.own_node);
         }
         let (bits_service, bits, wake) = shard_inbox(&node, run, shard, limits)?;
         let batch = batch_publisher(&node, run, shard, limits)?;

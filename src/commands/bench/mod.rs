@@ -8,7 +8,7 @@ mod futex;
 mod sockets;
 
 use std::io::IsTerminal;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -710,244 +710,295 @@ fn from_report(
 }
 
 pub fn run(args: BenchArgs) -> ExitCode {
-    let bad = |m: String| crate::exit::bad_input(m);
-    let sizes = match parse_counts(&args.robots) {
-        Ok(v) => v,
-        Err(e) => return bad(format!("--robots {}: {e}", args.robots)),
+    let plan = match BenchPlan::of(&args) {
+        Ok(plan) => plan,
+        Err(e) => return crate::exit::bad_input(e),
     };
-    let parse_windows = |flag: &str, list: &str| match parse_counts(list) {
-        Ok(v) if v.iter().all(|w| *w <= MAX_WINDOW as usize) => {
-            Ok(v.into_iter().map(|w| w as u32).collect::<Vec<u32>>())
-        }
-        Ok(_) => Err(format!("{flag} {list}: at most {MAX_WINDOW}")),
-        Err(e) => Err(format!("{flag} {list}: {e}")),
-    };
-    let (windows, socket_windows) = match (
-        parse_windows("--window", &args.window),
-        parse_windows("--socket-window", &args.socket_window),
-    ) {
-        (Ok(w), Ok(s)) => (w, s),
-        (Err(e), _) | (_, Err(e)) => return bad(e),
-    };
-    // Both sweeps in one pass, each window once, in order.
-    let mut all_windows: Vec<u32> = windows.iter().chain(&socket_windows).copied().collect();
-    all_windows.sort_unstable();
-    all_windows.dedup();
-    // Every size must fit the machine before anything runs (as `swarm run` checks).
-    for &n in &sizes {
-        let fits = u32::try_from(n)
-            .map_err(|_| format!("at most {} robots", u32::MAX))
-            .and_then(|n| {
-                let ticks = ticks_for(n as usize, 1, args.work * 10, args.ticks);
-                let shard_size = crate::run::machine::default_shard_size_for(
-                    n,
-                    crate::run::machine::open_file_limit(),
-                    crate::run::machine::ShardRobots::InRunNamespace,
-                );
-                crate::run::machine::check_run_size(n, ticks)?;
-                crate::run::machine::check_machine_limits(n, shard_size)?;
-                let window = windows.iter().copied().max().unwrap_or(1);
-                crate::run::machine::check_shm(&format!("--window {window}"), n, window)
-            });
-        if let Err(e) = fits {
-            return bad(format!("--robots {}: N = {n}: {e}", args.robots));
-        }
-    }
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| crate::output::default_out_dir("bench", 1));
-    if out.join("bench.json").exists() {
-        return bad(format!("--out {}: holds an earlier bench", out.display()));
-    }
-    if let Err(e) = crate::output::check_out_dir(&out)
-        .and_then(|_| std::fs::create_dir_all(out.join("runs")).map_err(|e| e.to_string()))
-    {
-        return bad(e);
-    }
     crate::run::machine::raise_open_file_limit();
-
-    let zenoh_sizes: Vec<usize> = if args.zenoh_robots.trim().is_empty() {
-        Vec::new()
-    } else {
-        match parse_counts(&args.zenoh_robots) {
-            Ok(v) => v,
-            Err(e) => return bad(format!("--zenoh-robots {}: {e}", args.zenoh_robots)),
-        }
-    };
-    // W = 1 and the largest window, where batching shows.
-    let mut zenoh_windows = vec![1];
-    zenoh_windows.extend(windows.iter().copied().filter(|w| *w > 1).max());
-    let host_counts: Vec<usize> = if args.hosts.trim().is_empty() {
-        Vec::new()
-    } else {
-        match parse_counts(&args.hosts) {
-            Ok(v) if v.iter().all(|k| (1..=args.hosts_robots).contains(k)) => v,
-            Ok(_) => {
-                return bad(format!(
-                    "--hosts {}: between 1 and --hosts-robots ({}) hosts",
-                    args.hosts, args.hosts_robots
-                ));
-            }
-            Err(e) => return bad(format!("--hosts {}: {e}", args.hosts)),
-        }
-    };
-    let sandbox_sizes: Vec<usize> = if args.sandbox_robots.trim().is_empty() {
-        Vec::new()
-    } else {
-        match parse_counts(&args.sandbox_robots) {
-            Ok(v) => v,
-            Err(e) => return bad(format!("--sandbox-robots {}: {e}", args.sandbox_robots)),
-        }
-    };
-    let zenoh_runs = if cfg!(feature = "zenoh") {
-        ((zenoh_sizes.len() + host_counts.len()) * zenoh_windows.len()) as u64
-    } else {
-        0
-    };
-    // In-process; the lockstep rows (the transports at W = 1, the floors and the futex
-    // limit), each once per round; then the other windows of each transport.
-    let lockstep_per_round =
-        (windows.contains(&1) as usize + socket_windows.contains(&1) as usize + FLOORS.len() + 1)
-            as u64;
-    let program_runs = u64::from(args.rounds)
-        * 2
-        * sizes.iter().filter(|n| sandbox_sizes.contains(n)).count() as u64;
-    let windowed = (windows.iter().filter(|&&w| w > 1).count()
-        + socket_windows.iter().filter(|&&w| w > 1).count()) as u64;
-    let per_size = 1 + u64::from(args.rounds) * lockstep_per_round + windowed;
-    let closed_loop_runs = sizes
-        .iter()
-        .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS)
-        .count() as u64;
-    let bar = if std::io::stderr().is_terminal() {
-        ProgressBar::new(
-            per_size * sizes.len() as u64 + closed_loop_runs + zenoh_runs + program_runs,
-        )
-    } else {
-        ProgressBar::with_draw_target(
-            Some(per_size * sizes.len() as u64 + closed_loop_runs + zenoh_runs + program_runs),
-            ProgressDrawTarget::hidden(),
-        )
-    };
-    bar.set_style(
-        ProgressStyle::with_template("{spinner} bench [{bar:30}] {pos}/{len}  {msg}")
-            .expect("template")
-            .progress_chars("=> "),
-    );
+    let bar = progress_bar(&plan, &args);
     let mut results = Vec::new();
     let mut notes = Vec::new();
-    for &n in &sizes {
-        let ticks = ticks_for(n, 1, args.work, args.ticks);
-        let open_loop = Scaled {
-            name: OPEN_LOOP,
-            robots: n,
-        };
-        let scenario = match open_loop.load(ticks) {
-            Ok(s) => s,
-            Err(e) => return bad(e),
-        };
-        bar.set_message(format!("N = {n}: in-process"));
-        let dir = out.join("runs").join(format!("n{n}-in-process"));
-        // Ten times the work: at millions of updates per second the others' amount is
-        // over in tens of milliseconds, too short to time on a shared machine.
-        let in_process_ticks = ticks_for(n, 1, args.work * 10, args.ticks);
-        results.push(
-            match swarm_run(open_loop, in_process_ticks, 1, &dir, true) {
-                Ok((report, _)) => from_report("in-process", n, 1, in_process_ticks, &report, None),
-                Err(e) => failed("in-process", n, 1, in_process_ticks, e),
-            },
-        );
-        bar.inc(1);
-        let mut lockstep: Vec<LockstepRow> = Vec::new();
-        if windows.contains(&1) {
-            let out = &out;
-            lockstep.push((
-                "iceoryx2, window 1".into(),
-                Box::new(move |round| {
-                    let dir = out
-                        .join("runs")
-                        .join(format!("n{n}-iceoryx2-w1-r{}", round + 1));
-                    iceoryx2_row("iceoryx2", open_loop, 1, ticks, &dir)
-                }),
-            ));
-        }
-        if socket_windows.contains(&1) {
-            let scenario = &scenario;
-            lockstep.push((
-                "unix sockets, window 1".into(),
-                Box::new(move |_| socket_row(scenario, n, 1, ticks)),
-            ));
-        }
-        lockstep.extend(lockstep_bounds(n, ticks));
-        if sandbox_sizes.contains(&n) {
-            for (name, no_sandbox) in [(SANDBOXED_ROW, false), (UNSANDBOXED_ROW, true)] {
-                let out = &out;
-                let tag = if no_sandbox {
-                    "unsandboxed"
-                } else {
-                    "sandboxed"
-                };
-                lockstep.push((
-                    name.into(),
-                    Box::new(move |round| {
-                        let dir = out
-                            .join("runs")
-                            .join(format!("n{n}-programs-{tag}-r{}", round + 1));
-                        program_row(name, open_loop, ticks, &dir, no_sandbox)
-                    }),
-                ));
-            }
-        }
-        results.extend(interleaved(&lockstep, args.rounds, &bar, n));
-        if let Some(note) = sandbox_cost(&results, n) {
-            notes.push(note);
-        }
-        for &w in all_windows.iter().filter(|&&w| w > 1) {
-            let ticks = ticks_for(n, w, args.work, args.ticks);
-            if windows.contains(&w) {
-                bar.set_message(format!("N = {n}: iceoryx2, window {w}"));
-                let dir = out.join("runs").join(format!("n{n}-iceoryx2-w{w}"));
-                results.push(iceoryx2_row("iceoryx2", open_loop, w, ticks, &dir));
-                bar.inc(1);
-            }
-            if !socket_windows.contains(&w) {
-                continue;
-            }
-            bar.set_message(format!("N = {n}: unix sockets, window {w}"));
-            results.push(socket_row(&scenario, n, w, ticks));
-            bar.inc(1);
-        }
-        // Robots that act: the world waits for every robot's action (delay 1), lockstep.
-        // Up to N = 1,000, so that the default bench stays within its time.
-        if n <= CLOSED_LOOP_MAX_ROBOTS {
-            let ticks = ticks_for(n, 1, args.work, args.ticks);
-            bar.set_message(format!("N = {n}: iceoryx2 closed loop, lockstep"));
-            let dir = out.join("runs").join(format!("n{n}-closed-loop-w1"));
-            let closed_loop = Scaled {
-                name: CLOSED_LOOP,
-                robots: n,
-            };
-            results.push(iceoryx2_row(CLOSED_LOOP_ROW, closed_loop, 1, ticks, &dir));
-            bar.inc(1);
+    for &n in &plan.sizes {
+        if let Err(e) = bench_size(&plan, &args, n, &bar, &mut results, &mut notes) {
+            return crate::exit::bad_input(e);
         }
     }
-    if !cfg!(feature = "zenoh") && !zenoh_sizes.is_empty() {
+    if !cfg!(feature = "zenoh") && !plan.zenoh_sizes.is_empty() {
         notes.push(
             "no zenoh hop: this swarm was built without the `zenoh` feature \
              (cargo build --release --features zenoh)"
                 .to_string(),
         );
     }
+    bench_links(&plan, &args, &bar, &mut results, &mut notes);
+    bar.finish_and_clear();
+    write_results(&plan, &args, &results, notes)
+}
+
+/// What `swarm bench` is to run, from its flags, checked before anything runs.
+struct BenchPlan {
+    sizes: Vec<usize>,
+    windows: Vec<u32>,
+    socket_windows: Vec<u32>,
+    /// Both sweeps' windows, each once, in order.
+    all_windows: Vec<u32>,
+    zenoh_sizes: Vec<usize>,
+    /// W = 1 and the largest window, where batching shows.
+    zenoh_windows: Vec<u32>,
+    host_counts: Vec<usize>,
+    sandbox_sizes: Vec<usize>,
+    out: PathBuf,
+}
+
+/// A list of counts (`1000,5000`), empty if `list` is blank.
+fn counts_or_none(flag: &str, list: &str) -> Result<Vec<usize>, String> {
+    if list.trim().is_empty() {
+        return Ok(Vec::new());
+    }
+    parse_counts(list).map_err(|e| format!("{flag} {list}: {e}"))
+}
+
+/// A list of windows, each at most [`MAX_WINDOW`].
+fn windows_of(flag: &str, list: &str) -> Result<Vec<u32>, String> {
+    match parse_counts(list) {
+        Ok(v) if v.iter().all(|w| *w <= MAX_WINDOW as usize) => {
+            Ok(v.into_iter().map(|w| w as u32).collect())
+        }
+        Ok(_) => Err(format!("{flag} {list}: at most {MAX_WINDOW}")),
+        Err(e) => Err(format!("{flag} {list}: {e}")),
+    }
+}
+
+impl BenchPlan {
+    fn of(args: &BenchArgs) -> Result<Self, String> {
+        let sizes =
+            parse_counts(&args.robots).map_err(|e| format!("--robots {}: {e}", args.robots))?;
+        let windows = windows_of("--window", &args.window)?;
+        let socket_windows = windows_of("--socket-window", &args.socket_window)?;
+        let mut all_windows: Vec<u32> = windows.iter().chain(&socket_windows).copied().collect();
+        all_windows.sort_unstable();
+        all_windows.dedup();
+        // Every size must fit the machine before anything runs (as `swarm run` checks).
+        let largest_window = windows.iter().copied().max().unwrap_or(1);
+        for &n in &sizes {
+            fits(n, largest_window, args)
+                .map_err(|e| format!("--robots {}: N = {n}: {e}", args.robots))?;
+        }
+        let out = args
+            .out
+            .clone()
+            .unwrap_or_else(|| crate::output::default_out_dir("bench", 1));
+        if out.join("bench.json").exists() {
+            return Err(format!("--out {}: holds an earlier bench", out.display()));
+        }
+        crate::output::check_out_dir(&out)?;
+        std::fs::create_dir_all(out.join("runs")).map_err(|e| e.to_string())?;
+        let zenoh_sizes = counts_or_none("--zenoh-robots", &args.zenoh_robots)?;
+        let mut zenoh_windows = vec![1];
+        zenoh_windows.extend(windows.iter().copied().filter(|w| *w > 1).max());
+        let host_counts = counts_or_none("--hosts", &args.hosts)?;
+        if !host_counts
+            .iter()
+            .all(|k| (1..=args.hosts_robots).contains(k))
+        {
+            return Err(format!(
+                "--hosts {}: between 1 and --hosts-robots ({}) hosts",
+                args.hosts, args.hosts_robots
+            ));
+        }
+        let sandbox_sizes = counts_or_none("--sandbox-robots", &args.sandbox_robots)?;
+        Ok(Self {
+            sizes,
+            windows,
+            socket_windows,
+            all_windows,
+            zenoh_sizes,
+            zenoh_windows,
+            host_counts,
+            sandbox_sizes,
+            out,
+        })
+    }
+}
+
+/// Whether a run of `n` robots fits this machine (as `swarm run` checks it).
+fn fits(n: usize, window: u32, args: &BenchArgs) -> Result<(), String> {
+    let n = u32::try_from(n).map_err(|_| format!("at most {} robots", u32::MAX))?;
+    let ticks = ticks_for(n as usize, 1, args.work * 10, args.ticks);
+    let shard_size = crate::run::machine::default_shard_size_for(
+        n,
+        crate::run::machine::open_file_limit(),
+        crate::run::machine::ShardRobots::InRunNamespace,
+    );
+    crate::run::machine::check_run_size(n, ticks)?;
+    crate::run::machine::check_machine_limits(n, shard_size)?;
+    crate::run::machine::check_shm(&format!("--window {window}"), n, window)
+}
+
+/// A progress bar over every run of the plan (hidden off a terminal).
+fn progress_bar(plan: &BenchPlan, args: &BenchArgs) -> ProgressBar {
+    let zenoh_runs = if cfg!(feature = "zenoh") {
+        ((plan.zenoh_sizes.len() + plan.host_counts.len()) * plan.zenoh_windows.len()) as u64
+    } else {
+        0
+    };
+    // In-process; the lockstep rows (the transports at W = 1, the floors and the futex
+    // limit), each once per round; then the other windows of each transport.
+    let lockstep_per_round = (plan.windows.contains(&1) as usize
+        + plan.socket_windows.contains(&1) as usize
+        + FLOORS.len()
+        + 1) as u64;
+    let program_runs = u64::from(args.rounds)
+        * 2
+        * (plan.sizes.iter())
+            .filter(|n| plan.sandbox_sizes.contains(n))
+            .count() as u64;
+    let windowed = (plan.windows.iter().filter(|&&w| w > 1).count()
+        + plan.socket_windows.iter().filter(|&&w| w > 1).count()) as u64;
+    let per_size = 1 + u64::from(args.rounds) * lockstep_per_round + windowed;
+    let closed_loop_runs = (plan.sizes.iter())
+        .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS)
+        .count() as u64;
+    let total = per_size * plan.sizes.len() as u64 + closed_loop_runs + zenoh_runs + program_runs;
+    let bar = if std::io::stderr().is_terminal() {
+        ProgressBar::new(total)
+    } else {
+        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden())
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} bench [{bar:30}] {pos}/{len}  {msg}")
+            .expect("template")
+            .progress_chars("=> "),
+    );
+    bar
+}
+
+/// Every row of swarm size `n` on this host: in-process, the lockstep rows by rounds, the
+/// other windows, robots that act.
+fn bench_size(
+    plan: &BenchPlan,
+    args: &BenchArgs,
+    n: usize,
+    bar: &ProgressBar,
+    results: &mut Vec<TransportResult>,
+    notes: &mut Vec<String>,
+) -> Result<(), String> {
+    let ticks = ticks_for(n, 1, args.work, args.ticks);
+    let open_loop = Scaled {
+        name: OPEN_LOOP,
+        robots: n,
+    };
+    let scenario = open_loop.load(ticks)?;
+    bar.set_message(format!("N = {n}: in-process"));
+    let dir = plan.out.join("runs").join(format!("n{n}-in-process"));
+    // Ten times the work: at millions of updates per second the others' amount is
+    // over in tens of milliseconds, too short to time on a shared machine.
+    let in_process_ticks = ticks_for(n, 1, args.work * 10, args.ticks);
+    results.push(
+        match swarm_run(open_loop, in_process_ticks, 1, &dir, true) {
+            Ok((report, _)) => from_report("in-process", n, 1, in_process_ticks, &report, None),
+            Err(e) => failed("in-process", n, 1, in_process_ticks, e),
+        },
+    );
+    bar.inc(1);
+    let mut lockstep: Vec<LockstepRow> = Vec::new();
+    if plan.windows.contains(&1) {
+        let out = &plan.out;
+        lockstep.push((
+            "iceoryx2, window 1".into(),
+            Box::new(move |round| {
+                let dir = out
+                    .join("runs")
+                    .join(format!("n{n}-iceoryx2-w1-r{}", round + 1));
+                iceoryx2_row("iceoryx2", open_loop, 1, ticks, &dir)
+            }),
+        ));
+    }
+    if plan.socket_windows.contains(&1) {
+        let scenario = &scenario;
+        lockstep.push((
+            "unix sockets, window 1".into(),
+            Box::new(move |_| socket_row(scenario, n, 1, ticks)),
+        ));
+    }
+    lockstep.extend(lockstep_bounds(n, ticks));
+    if plan.sandbox_sizes.contains(&n) {
+        for (name, no_sandbox) in [(SANDBOXED_ROW, false), (UNSANDBOXED_ROW, true)] {
+            let out = &plan.out;
+            let tag = if no_sandbox {
+                "unsandboxed"
+            } else {
+                "sandboxed"
+            };
+            lockstep.push((
+                name.into(),
+                Box::new(move |round| {
+                    let dir = out
+                        .join("runs")
+                        .join(format!("n{n}-programs-{tag}-r{}", round + 1));
+                    program_row(name, open_loop, ticks, &dir, no_sandbox)
+                }),
+            ));
+        }
+    }
+    results.extend(interleaved(&lockstep, args.rounds, bar, n));
+    if let Some(note) = sandbox_cost(results, n) {
+        notes.push(note);
+    }
+    for &w in plan.all_windows.iter().filter(|&&w| w > 1) {
+        let ticks = ticks_for(n, w, args.work, args.ticks);
+        if plan.windows.contains(&w) {
+            bar.set_message(format!("N = {n}: iceoryx2, window {w}"));
+            let dir = plan.out.join("runs").join(format!("n{n}-iceoryx2-w{w}"));
+            results.push(iceoryx2_row("iceoryx2", open_loop, w, ticks, &dir));
+            bar.inc(1);
+        }
+        if !plan.socket_windows.contains(&w) {
+            continue;
+        }
+        bar.set_message(format!("N = {n}: unix sockets, window {w}"));
+        results.push(socket_row(&scenario, n, w, ticks));
+        bar.inc(1);
+    }
+    // Robots that act: the world waits for every robot's action (delay 1), lockstep.
+    // Up to N = 1,000, so that the default bench stays within its time.
+    if n <= CLOSED_LOOP_MAX_ROBOTS {
+        let ticks = ticks_for(n, 1, args.work, args.ticks);
+        bar.set_message(format!("N = {n}: iceoryx2 closed loop, lockstep"));
+        let dir = plan.out.join("runs").join(format!("n{n}-closed-loop-w1"));
+        let closed_loop = Scaled {
+            name: CLOSED_LOOP,
+            robots: n,
+        };
+        results.push(iceoryx2_row(CLOSED_LOOP_ROW, closed_loop, 1, ticks, &dir));
+        bar.inc(1);
+    }
+    Ok(())
+}
+
+/// The rows over the zenoh link: a second "host" on loopback, then hosts in network
+/// namespaces of their own.
+fn bench_links(
+    plan: &BenchPlan,
+    args: &BenchArgs,
+    bar: &ProgressBar,
+    results: &mut Vec<TransportResult>,
+    notes: &mut Vec<String>,
+) {
     // Loopback rows (a second "host" on 127.0.0.1), then rows across namespaces.
-    let mut placements: Vec<(usize, Option<usize>)> = zenoh_sizes
+    let mut placements: Vec<(usize, Option<usize>)> = plan
+        .zenoh_sizes
         .iter()
         .filter(|_| cfg!(feature = "zenoh"))
         .map(|n| (*n, None))
         .collect();
-    if cfg!(feature = "zenoh") && !host_counts.is_empty() {
+    if cfg!(feature = "zenoh") && !plan.host_counts.is_empty() {
         match swarm_netlab::Lab::available() {
-            Ok(()) => placements.extend(host_counts.iter().map(|k| (args.hosts_robots, Some(*k)))),
+            Ok(()) => placements.extend(
+                plan.host_counts
+                    .iter()
+                    .map(|k| (args.hosts_robots, Some(*k))),
+            ),
             Err(why) => notes.push(format!("no rows across namespaces: {why}")),
         }
     }
@@ -961,10 +1012,10 @@ pub fn run(args: BenchArgs) -> ExitCode {
             Some(1) => "iceoryx2+zenoh, 1 host (netns)".to_string(),
             Some(k) => format!("iceoryx2+zenoh, {k} hosts (netns)"),
         };
-        for &w in &zenoh_windows {
+        for &w in &plan.zenoh_windows {
             let ticks = ticks_for(n, w, args.work, args.ticks);
             bar.set_message(format!("N = {n}: {transport}, window {w}"));
-            let dir = out.join("runs").join(match hosts {
+            let dir = plan.out.join("runs").join(match hosts {
                 None => format!("n{n}-zenoh-w{w}"),
                 Some(k) => format!("n{n}-zenoh-{k}hosts-w{w}"),
             });
@@ -996,10 +1047,17 @@ pub fn run(args: BenchArgs) -> ExitCode {
             bar.inc(1);
         }
     }
-    bar.finish_and_clear();
+}
 
-    let paired = paired_ratios(&results);
-    let mut table = markdown(&results);
+/// Writes `bench.json`, `bench.md` and the plot, and prints the table.
+fn write_results(
+    plan: &BenchPlan,
+    args: &BenchArgs,
+    results: &[TransportResult],
+    notes: Vec<String>,
+) -> ExitCode {
+    let paired = paired_ratios(results);
+    let mut table = markdown(results);
     if !paired.is_empty() {
         table.push_str(&format!(
             "\n{PAIRED_HEADING}\n\n{}",
@@ -1014,18 +1072,18 @@ pub fn run(args: BenchArgs) -> ExitCode {
         "notes": notes,
     });
     let written = std::fs::write(
-        out.join("bench.json"),
+        plan.out.join("bench.json"),
         serde_json::to_string_pretty(&json).expect("json") + "\n",
     )
-    .and_then(|_| std::fs::write(out.join("bench.md"), &table))
+    .and_then(|_| std::fs::write(plan.out.join("bench.md"), &table))
     .map_err(|e| e.to_string())
-    .and_then(|_| plot(&out, &results));
+    .and_then(|_| plot(&plan.out, results));
     if let Err(e) = written {
         say_err!("error: writing results: {e}");
         return ExitCode::FAILURE;
     }
     say!("{table}");
-    say!("files: {}/bench.{{json,md,svg,png}}", out.display());
+    say!("files: {}/bench.{{json,md,svg,png}}", plan.out.display());
     if results
         .iter()
         .any(|r| r.error.is_some() || (r.lost != 0 && r.lost != u64::MAX))

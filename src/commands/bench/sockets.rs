@@ -70,39 +70,9 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
     let ticks = scenario.ticks;
     let children_cpu_before = cpu_s(libc::RUSAGE_CHILDREN);
     let spawn_start = Instant::now();
-    let mut parents = Vec::with_capacity(robots);
-    let mut pids = Vec::with_capacity(robots);
-    for i in 0..robots {
-        let (parent, child) = socket_pair()?;
-        // SAFETY: the child runs the filter loop on its socket and exits with _exit.
-        let pid = unsafe { libc::fork() };
-        if pid < 0 {
-            return Err(format!("fork failed after {i} robots"));
-        }
-        if pid == 0 {
-            drop(parents);
-            drop(parent);
-            robot_loop(child.as_raw_fd(), i as u32, scenario);
-            // SAFETY: the forked child is done and owes nothing: it leaves without unwinding.
-            unsafe { libc::_exit(0) };
-        }
-        drop(child);
-        parents.push(parent);
-        pids.push(pid);
-    }
+    let (parents, pids) = spawn_robots(scenario)?;
     let startup_s = spawn_start.elapsed().as_secs_f64();
-
-    // SAFETY: epoll over the parent ends, to wait for any robot's reply.
-    let epoll = unsafe { libc::epoll_create1(libc::EPOLL_CLOEXEC) };
-    for (i, fd) in parents.iter().enumerate() {
-        let mut ev = libc::epoll_event {
-            events: libc::EPOLLIN as u32,
-            u64: i as u64,
-        };
-        // SAFETY: `epoll` and `fd` are open descriptors of this process; `ev` outlives the call.
-        unsafe { libc::epoll_ctl(epoll, libc::EPOLL_CTL_ADD, fd.as_raw_fd(), &mut ev) };
-    }
-
+    let epoll = epoll_over(&parents);
     let mut world = World::new(scenario, seed);
     let mut latency = Histogram::<u64>::new_with_bounds(1, 3_600_000_000_000, 3).expect("bounds");
     let mut replies = vec![0u32; ticks as usize + 2];
@@ -176,6 +146,49 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
         cpu_us_per_update_robots: per_update(robots_cpu),
         ..TransportResult::default()
     })
+}
+
+/// Forks one robot process per robot, each with its end of a socket pair; the parent's
+/// ends and the children's pids.
+fn spawn_robots(scenario: &Scenario) -> Result<(Vec<OwnedFd>, Vec<libc::pid_t>), String> {
+    let robots = scenario.model.robots;
+    let mut parents = Vec::with_capacity(robots);
+    let mut pids = Vec::with_capacity(robots);
+    for i in 0..robots {
+        let (parent, child) = socket_pair()?;
+        // SAFETY: the child runs the filter loop on its socket and exits with _exit.
+        let pid = unsafe { libc::fork() };
+        if pid < 0 {
+            return Err(format!("fork failed after {i} robots"));
+        }
+        if pid == 0 {
+            drop(parents);
+            drop(parent);
+            robot_loop(child.as_raw_fd(), i as u32, scenario);
+            // SAFETY: the forked child is done and owes nothing: it leaves without unwinding.
+            unsafe { libc::_exit(0) };
+        }
+        drop(child);
+        parents.push(parent);
+        pids.push(pid);
+    }
+    Ok((parents, pids))
+}
+
+/// An epoll descriptor over the parent ends, to wait for any robot's reply (event data:
+/// the robot's index).
+fn epoll_over(parents: &[OwnedFd]) -> i32 {
+    // SAFETY: epoll over the parent ends, to wait for any robot's reply.
+    let epoll = unsafe { libc::epoll_create1(libc::EPOLL_CLOEXEC) };
+    for (i, fd) in parents.iter().enumerate() {
+        let mut ev = libc::epoll_event {
+            events: libc::EPOLLIN as u32,
+            u64: i as u64,
+        };
+        // SAFETY: `epoll` and `fd` are open descriptors of this process; `ev` outlives the call.
+        unsafe { libc::epoll_ctl(epoll, libc::EPOLL_CTL_ADD, fd.as_raw_fd(), &mut ev) };
+    }
+    epoll
 }
 
 fn robot_loop(fd: i32, robot: u32, scenario: &Scenario) {

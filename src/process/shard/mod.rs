@@ -126,7 +126,6 @@ fn run(
     delivery: &mut Delivery,
 ) -> Result<bool, swarm_transport::Error> {
     let robots = spec.limits().shard_robots(args.shard);
-    let first = robots.start;
     // When the launcher last heard which robots have not said hello.
     let mut waiting_told = std::time::Instant::now();
     let mut batch = Vec::with_capacity(robots.len());
@@ -177,51 +176,68 @@ fn run(
                 state.on_dead(robot, pid);
             }
         }
-        if state.waiting_for_hellos() && waiting_told.elapsed() >= WAITING_EVERY {
-            waiting_told = std::time::Instant::now();
-            let silent = state.silent();
-            let named = silent.len().min(Status::SILENT_NAMED);
-            emit(&Status::Waiting {
-                shard: args.shard,
-                silent: silent[..named].to_vec(),
-                more: (silent.len() - named) as u32,
-            });
-        }
-        if let Some(header) = state.hello_batch(&mut batch) {
-            ports.connect_robots()?;
-            ports.publish_batch(header, &batch)?;
-            // Every robot is in: nothing of this shard is silent any more.
-            emit(&Status::Waiting {
-                shard: args.shard,
-                silent: Vec::new(),
-                more: 0,
-            });
-        }
+        hand_on_hellos(ports, state, &mut waiting_told, &mut batch)?;
         let (now, deadline) = (watch.now(), watch.deadlines().robot());
         while let Some(header) = state.next_batch(now, deadline, &mut batch) {
             ports.publish_batch(header, &batch)?;
         }
     }
     let world_left = wait_for_the_world_to_leave(ports, stop, &mut watch, &mut woke)?;
-    // Every tick is in: a robot that cannot be told leaves on its own once this shard is
-    // gone, so no failure here is the run's.
+    tell_the_robots_the_run_is_over(ports, state, world_left);
+    Ok(true)
+}
+
+/// Tells the launcher which robots have not said hello (every [`WAITING_EVERY`] while
+/// some have not), and once all have, hands their hellos on.
+fn hand_on_hellos(
+    ports: &mut ShardPorts,
+    state: &mut ShardState,
+    waiting_told: &mut std::time::Instant,
+    batch: &mut Vec<swarm_wire::EstimateMsg>,
+) -> Result<(), swarm_transport::Error> {
+    if state.waiting_for_hellos() && waiting_told.elapsed() >= WAITING_EVERY {
+        *waiting_told = std::time::Instant::now();
+        let silent = state.silent();
+        let named = silent.len().min(Status::SILENT_NAMED);
+        emit(&Status::Waiting {
+            shard: state.shard(),
+            silent: silent[..named].to_vec(),
+            more: (silent.len() - named) as u32,
+        });
+    }
+    if let Some(header) = state.hello_batch(batch) {
+        ports.connect_robots()?;
+        ports.publish_batch(header, batch)?;
+        // Every robot is in: nothing of this shard is silent any more.
+        emit(&Status::Waiting {
+            shard: state.shard(),
+            silent: Vec::new(),
+            more: 0,
+        });
+    }
+    Ok(())
+}
+
+/// Every tick is in: tells each robot whose process is alive that the run is over. A robot
+/// that cannot be told leaves on its own once this shard is gone, so no failure here is
+/// the run's.
+fn tell_the_robots_the_run_is_over(ports: &ShardPorts, state: &ShardState, world_left: bool) {
     let mut told = 0;
     for i in state.alive() {
-        match ports.end_run(first + i as u32) {
+        match ports.end_run(state.first() + i as u32) {
             Ok(()) => told += 1,
-            Err(e) => tracing::debug!("shard {}: {e}", args.shard),
+            Err(e) => tracing::debug!("shard {}: {e}", state.shard()),
         }
     }
     tracing::debug!(
         "shard {}: {}; {told} robots told the run is over",
-        args.shard,
+        state.shard(),
         if world_left {
             "the world has left"
         } else {
             "stopped waiting for the world to leave"
         }
     );
-    Ok(true)
 }
 
 /// Every tick the world sent since the last look, into `round`.
