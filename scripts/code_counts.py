@@ -8,7 +8,7 @@ import sys
 
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
 dirs = ["src", "transport/src", "wire/src", "config/src", "world/src", "robot/src",
-        "monitor/src", "view/src", "netlab/src", "tests", "examples"]
+        "monitor/src", "view/src", "netlab/src", "bench/src", "tests", "examples"]
 fn_start = re.compile(r"^\s*(pub(\([a-z]+\))?\s+)?(const\s+)?(async\s+)?(unsafe\s+)?fn\s+(\w+)")
 
 

@@ -739,10 +739,13 @@ pub fn probe_main() -> std::process::ExitCode {
         // SAFETY: the child leaves without running the probe's exit code.
         unsafe { libc::_exit(if step.is_ok() { 0 } else { 2 }) };
     }
-    let mut status = 0;
-    // SAFETY: waits for the child just made.
-    unsafe { libc::waitpid(pid as i32, &mut status, 0) };
-    let ok = libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0;
+    let status = rustix::process::Pid::from_raw(pid as i32)
+        .and_then(|pid| {
+            rustix::process::waitpid(Some(pid), rustix::process::WaitOptions::empty()).ok()
+        })
+        .flatten()
+        .map(|(_, status)| status);
+    let ok = status.and_then(|s| s.exit_status()) == Some(0);
     std::process::ExitCode::from(if ok { 0 } else { 2 })
 }
 

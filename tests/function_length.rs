@@ -18,6 +18,7 @@ const DIRS: &[&str] = &[
     "transport/src",
     "view/src",
     "netlab/src",
+    "bench/src",
     "tests",
     "examples",
     "benches",

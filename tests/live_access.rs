@@ -275,11 +275,11 @@ fn a_flood_of_idle_connections_and_event_streams_is_refused_past_its_bounds_and_
     let out = out_dir(&tmp, "flood");
     let port = free_port();
     // Paced, so that the run outlasts the flood and the wait after it on any machine
-    // (4,000 ticks at 100 a second: 40 s at least).
+    // (9,000 ticks at 100 a second: 90 s at least; the flood took 50 s on a busy machine).
     let launcher = spawn(&[
         "run",
         "--ticks",
-        "4000",
+        "9000",
         "--tick-rate",
         "100",
         "--live",

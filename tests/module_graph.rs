@@ -20,6 +20,7 @@ const CRATES: &[&str] = &[
     "transport/src",
     "view/src",
     "netlab/src",
+    "bench/src",
 ];
 
 type Module = Vec<String>;

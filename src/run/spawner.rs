@@ -22,14 +22,9 @@ const ANSWER_TIMEOUT: Duration = Duration::from_secs(10);
 /// Makes this process the child subreaper of its descendants: a process whose parent exits
 /// is re-parented here, not to init. The spawner's robots rely on it.
 pub fn become_subreaper() -> Result<(), String> {
-    // SAFETY: prctl with integer arguments only.
-    if unsafe { libc::prctl(libc::PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0) } != 0 {
-        return Err(format!(
-            "becoming the robots' subreaper: {}",
-            std::io::Error::last_os_error()
-        ));
-    }
-    Ok(())
+    // rustix takes a process id for the flag: any one that is not 0 sets it.
+    rustix::process::set_child_subreaper(Some(rustix::process::getpid()))
+        .map_err(|e| format!("becoming the robots' subreaper: {e}"))
 }
 
 /// Why the spawner did not fork a robot.

@@ -14,14 +14,14 @@ use swarm_wire::EstimateMsg;
 use crate::{Ipc, Result, err};
 
 /// An estimate blackboard service.
-pub(crate) type Board = iceoryx2::service::port_factory::blackboard::PortFactory<Ipc, u8>;
+pub type Board = iceoryx2::service::port_factory::blackboard::PortFactory<Ipc, u8>;
 
 /// The one key of an estimate blackboard.
 const KEY: u8 = 0;
 
 /// Creates blackboard `name` for one reader and up to `nodes` nodes, its entry at
 /// `initial`, or opens it if it is there already.
-pub(crate) fn create(
+pub fn create(
     node: &Node<Ipc>,
     name: &ServiceName,
     nodes: usize,
@@ -41,7 +41,7 @@ pub(crate) fn create(
 }
 
 /// Opens blackboard `name`; fails if nobody made it.
-pub(crate) fn open(node: &Node<Ipc>, name: &ServiceName, nodes: usize) -> Result<Board> {
+pub fn open(node: &Node<Ipc>, name: &ServiceName, nodes: usize) -> Result<Board> {
     node.service_builder(name)
         .blackboard_opener::<u8>()
         .max_readers(1)
@@ -52,7 +52,7 @@ pub(crate) fn open(node: &Node<Ipc>, name: &ServiceName, nodes: usize) -> Result
 
 /// The writer's side of a board (the entry first: it is dropped before the writer and the
 /// service it writes to).
-pub(crate) struct BoardWriter {
+pub struct BoardWriter {
     entry: EntryHandleMut<Ipc, u8, EstimateMsg>,
     _writer: Writer<Ipc, u8>,
     service: Board,
@@ -62,7 +62,7 @@ impl BoardWriter {
     /// The writer of board `service`. It fails if the board has had a writer: a restarted
     /// robot's old process, whose entry handle iceoryx2 0.10 keeps even once the dead
     /// process is cleaned up (`HandleAlreadyExists`).
-    pub(crate) fn new(service: Board) -> Result<Self> {
+    pub fn new(service: Board) -> Result<Self> {
         let writer = service
             .writer_builder()
             .create()
@@ -78,19 +78,19 @@ impl BoardWriter {
     }
 
     /// Replaces the board's estimate.
-    pub(crate) fn write(&self, estimate: EstimateMsg) {
+    pub fn write(&self, estimate: EstimateMsg) {
         self.entry.update_with_copy(estimate);
     }
 
     /// Whether anybody reads the board.
-    pub(crate) fn has_reader(&self) -> bool {
+    pub fn has_reader(&self) -> bool {
         self.service.dynamic_config().number_of_readers() > 0
     }
 }
 
 /// The reader's side of a board (the entry first: it is dropped before the reader and the
 /// service it reads from).
-pub(crate) struct BoardReader {
+pub struct BoardReader {
     entry: EntryHandle<Ipc, u8, EstimateMsg>,
     _reader: Reader<Ipc, u8>,
     _service: Board,
@@ -102,7 +102,7 @@ pub(crate) struct BoardReader {
 
 impl BoardReader {
     /// The reader of board `service`.
-    pub(crate) fn new(service: Board) -> Result<Self> {
+    pub fn new(service: Board) -> Result<Self> {
         let reader = service
             .reader_builder()
             .create()
@@ -120,12 +120,12 @@ impl BoardReader {
     }
 
     /// The board's estimate now, read or not.
-    pub(crate) fn peek(&self) -> EstimateMsg {
+    pub fn peek(&self) -> EstimateMsg {
         *self.entry.get()
     }
 
     /// The board's estimate if it was not read before.
-    pub(crate) fn take_new(&self) -> Option<EstimateMsg> {
+    pub fn take_new(&self) -> Option<EstimateMsg> {
         let estimate = self.peek();
         let key = (estimate.tick, estimate.pid);
         (key != self.last.get()).then(|| {

@@ -18,11 +18,11 @@ use swarm_wire::{
 use crate::{Ipc, Limits, Result, err, service_name};
 
 /// A publish-subscribe service of the run with payload `T` and user header `H`.
-pub(crate) type Channel<T, H = ()> =
+pub type Channel<T, H = ()> =
     iceoryx2::service::port_factory::publish_subscribe::PortFactory<Ipc, T, H>;
 
 /// A publish-subscribe builder with `settings` (from the wire contract).
-pub(crate) fn with_settings<
+pub fn with_settings<
     P: std::fmt::Debug + IceoryxSend + ?Sized,
     H: std::fmt::Debug + ZeroCopySend,
 >(
@@ -141,7 +141,7 @@ pub(crate) fn wait_on(listener: &Listener<Ipc>, timeout: Duration) -> Result<boo
 /// first; here the drain after a timeout clears it, so such a race costs one timeout, not
 /// the rest of the run (a robot stopped between its send and its mark, as Ctrl-Z does,
 /// left a shard woken by timeouts alone, 100 ms a tick).
-pub(crate) fn wait_for_events(
+pub fn wait_for_events(
     listener: &Listener<Ipc>,
     timeout: Duration,
     f: impl FnMut(EventActivation),

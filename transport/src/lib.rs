@@ -18,7 +18,6 @@ mod board;
 mod channels;
 pub mod cleanup;
 mod door;
-pub mod floor;
 #[cfg(feature = "zenoh")]
 pub mod gateway;
 mod monitor;
@@ -38,14 +37,27 @@ pub use standin::{HostBatches, HostBits, StandInBatches, StandInBits};
 pub use view::{LiveOut, PositionsIn, PositionsOut};
 pub use world::WorldPorts;
 
+/// The pieces the ports above are made of, for harnesses that measure the transport piece
+/// by piece (`swarm-bench`'s floors). A run needs none of them.
+pub mod parts {
+    pub use crate::board::{Board, BoardReader, BoardWriter};
+    /// A robot's blackboard of its newest estimate.
+    pub mod board {
+        pub use crate::board::{create, open};
+    }
+    pub use crate::channels::{Channel, wait_for_events, with_settings};
+}
+
 /// The iceoryx2 service type of every port of a run.
 pub type Ipc = ipc::Service;
 
 /// What can go wrong in the transport, with what it was doing.
 pub type Error = Box<dyn std::error::Error + Send + Sync>;
-pub(crate) type Result<T> = std::result::Result<T, Error>;
+/// A transport result.
+pub type Result<T> = std::result::Result<T, Error>;
 
-pub(crate) fn err(context: impl std::fmt::Display, e: impl std::fmt::Debug) -> Error {
+/// An [`Error`] saying what the transport was doing (`context`) when `e` happened.
+pub fn err(context: impl std::fmt::Display, e: impl std::fmt::Debug) -> Error {
     format!("{context}: {e:?}").into()
 }
 
@@ -116,7 +128,8 @@ pub fn cpu_s(pid: i32) -> Option<f64> {
     Some(stat.sum_exec_runtime as f64 * 1e-9)
 }
 
-pub(crate) fn service_name(name: &str) -> Result<ServiceName> {
+/// The iceoryx2 service name `name`, checked.
+pub fn service_name(name: &str) -> Result<ServiceName> {
     ServiceName::new(name).map_err(|e| err(format!("service name {name}"), e))
 }
 

@@ -4,21 +4,19 @@
 //! work three other ways: in one process (no IPC), over plain Unix sockets (same window),
 //! and a bare futex wake-up loop (the machine's limit for one wake-up per robot per tick).
 
-mod futex;
-mod sockets;
-
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
+use swarm_bench::floor::{self, FloorRun};
+use swarm_bench::{TransportResult, futex, sockets};
 use swarm_config::{Overrides, Scenario};
 use swarm_monitor::{Report, ReportFile};
 use swarm_robot::Localizer;
 use swarm_robot::process::INTERRUPTED;
 use swarm_robot::process::put_estimate;
-use swarm_transport::floor::FloorRun;
 use swarm_wire::EstimateMsg;
 
 use crate::cli::BenchArgs;
@@ -31,44 +29,6 @@ const CLOSED_LOOP_ROW: &str = "iceoryx2 closed loop (home)";
 
 /// Largest swarm with a closed-loop row.
 const CLOSED_LOOP_MAX_ROBOTS: usize = 1000;
-
-/// What one transport measured at one N and window.
-#[derive(Debug, Clone, Default, Serialize)]
-pub struct TransportResult {
-    pub transport: String,
-    pub robots: usize,
-    pub window: u32,
-    pub ticks: u32,
-    pub startup_s: f64,
-    /// CPU seconds every process of the run spent in its start-up.
-    pub startup_cpu_s: Option<f64>,
-    pub wall_s: f64,
-    pub ticks_per_s: f64,
-    pub robot_updates_per_s: f64,
-    pub latency_us_p50: f64,
-    pub latency_us_p99: f64,
-    pub lost: u64,
-    pub cpu_s_world: Option<f64>,
-    pub cpu_s_monitor: Option<f64>,
-    pub cpu_s_shards: Option<f64>,
-    pub cpu_s_robots: Option<f64>,
-    /// CPU microseconds per robot update, start-up left out: of the processes that fan the
-    /// ticks out and collect the estimates (iceoryx2: world, monitor and shards; sockets:
-    /// the one parent process), and of the robot processes.
-    pub cpu_us_per_update_fanout: Option<f64>,
-    pub cpu_us_per_update_robots: Option<f64>,
-    pub pss_kib_per_robot: Option<f64>,
-    pub pss_kib_total: Option<u64>,
-    /// A lockstep row's rate in each of its rounds, in the order they ran; the row is its
-    /// median round ([`interleaved`]). Empty for rows run once.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub rounds_updates_per_s: Vec<f64>,
-    pub world_fds: Option<usize>,
-    pub world_maps: Option<usize>,
-    pub shard_fds_max: Option<usize>,
-    pub shm_bytes: Option<u64>,
-    pub error: Option<String>,
-}
 
 /// Ticks for a run of `robots` at `window`: about `work` robot updates, and at least 30
 /// full windows up to 2 M updates (never fewer than 10 windows). The first windows run a
@@ -87,7 +47,7 @@ struct Scaled {
     robots: usize,
 }
 
-/// The row of the iceoryx2 event floor ([`swarm_transport::floor`]).
+/// The row of the iceoryx2 event floor ([`swarm_bench::floor`]).
 const EVENT_FLOOR_ROW: &str = "iceoryx2 events only (floor)";
 /// The row of the event floor whose robots hold a runtime robot's three lockstep ports (its
 /// wake-up listener, its shard's notifier, and the estimate written on a blackboard of its
@@ -386,7 +346,7 @@ fn run_outputs(out: &Path) -> Result<(Report, Option<ProcessReport>), String> {
     Ok((report, processes))
 }
 
-/// `swarm event-floor`: [`swarm_transport::floor`] in a fresh, single-threaded process (it
+/// `swarm event-floor`: [`swarm_bench::floor`] in a fresh, single-threaded process (it
 /// forks the robots), in a run namespace of its own that is removed afterwards; prints
 /// robot updates per second, start-up seconds and start-up CPU seconds on one line.
 pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
@@ -423,18 +383,18 @@ pub fn event_floor(args: crate::cli::EventFloorArgs) -> ExitCode {
         }
     });
     let run = args.run.unwrap_or_else(crate::run::plan::new_run_id);
-    let result = swarm_transport::floor::events_only_lockstep(
+    let result = floor::events_only_lockstep(
         &run,
         args.robots,
         args.ticks,
-        swarm_transport::floor::Legs {
+        floor::Legs {
             observation_samples: args.observation_samples,
             estimate_samples: args.estimate_samples,
             observation_port: args.observation_port,
             estimate_blackboard: args.estimate_blackboard,
             batches: args.batches,
         },
-        filter.as_ref().map(|f| f as swarm_transport::floor::Work),
+        filter.as_ref().map(|f| f as floor::Work),
         args.shard_size,
         stop.flag(),
     );

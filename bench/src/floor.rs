@@ -48,9 +48,10 @@ use iceoryx2::prelude::*;
 use swarm_wire::settings::{ChannelSettings, robot_wake};
 use swarm_wire::{EstimateMsg, Observation};
 
-use crate::board::{self, Board, BoardReader, BoardWriter};
-use crate::channels::{Channel, wait_for_events, with_settings};
-use crate::{Ipc, Result, err, run_config, service_name};
+use swarm_transport::parts::{
+    Board, BoardReader, BoardWriter, Channel, board, wait_for_events, with_settings,
+};
+use swarm_transport::{Ipc, Result, err, run_config, service_name};
 
 /// Which publish-subscribe legs a floor tick carries besides its two events.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -103,9 +104,9 @@ pub struct FloorRun {
     pub startup_cpu_s: f64,
 }
 
-/// CPU seconds process `pid` has used ([`crate::cpu_s`]); 0 if it cannot be read.
+/// CPU seconds process `pid` has used ([`swarm_transport::cpu_s`]); 0 if it cannot be read.
 fn cpu_s(pid: i32) -> f64 {
-    crate::cpu_s(pid).unwrap_or(0.0)
+    swarm_transport::cpu_s(pid).unwrap_or(0.0)
 }
 
 /// CPU seconds this process has used.

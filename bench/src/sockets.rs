@@ -12,7 +12,7 @@ use swarm_config::Scenario;
 use swarm_robot::Localizer;
 use swarm_world::World;
 
-use super::TransportResult;
+use crate::TransportResult;
 
 fn socket_pair() -> Result<(OwnedFd, OwnedFd), String> {
     let mut fds = [0; 2];
@@ -53,7 +53,8 @@ fn cpu_s(who: libc::c_int) -> f64 {
 }
 
 fn now_ns() -> u64 {
-    crate::signals::monotonic_ns()
+    let ts = rustix::time::clock_gettime(rustix::time::ClockId::Monotonic);
+    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
 }
 
 /// Observation: tick u32, bit u8, 3 spare, publish time u64 (16 bytes, as on iceoryx2).
