@@ -42,8 +42,16 @@ impl ShardRobots {
 /// Memory maps a shard holds per robot (each shared segment and connection is a map).
 pub const MAPS_PER_ROBOT_IN_SHARD: u64 = 10;
 
-/// Memory a robot costs the machine: its own PSS plus its share of its shard's segments.
-pub const BYTES_PER_ROBOT: u64 = 3 << 20;
+/// Memory a robot costs the machine, counted with room to spare: its PSS, which includes
+/// its share of the shared-memory segments of its ports (the bench measured 340–363 KiB in
+/// lockstep and 435–562 KiB with a window of 4 to 256, at N = 1,000 to 5,000:
+/// docs/bench/runs/2026-12-18-1931, 2026-12-22-1007), its shard's share for it (a shard of
+/// 500 robots is a few MiB), and what the kernel holds for a process outside its PSS (page
+/// tables, kernel stack, task: about 100 KiB).
+pub const BYTES_PER_ROBOT: u64 = 1 << 20;
+
+/// Memory the world, the monitor, the launcher and the spawner take besides the robots.
+pub const BYTES_OF_A_RUN: u64 = 256 << 20;
 
 /// Shared memory a robot's services take in `/dev/shm` at least, whatever the window:
 /// 36.5–39.5 KiB were measured per robot of lockstep runs of 45 to 5,000 robots, so a run
@@ -154,15 +162,24 @@ pub fn check_machine_limits(robots: u32, shard_size: u32) -> Result<(), String> 
             ));
         }
     }
-    if let Some(bytes) = available_memory() {
-        let needed = u64::from(robots) * BYTES_PER_ROBOT;
-        if needed > bytes {
-            return Err(format!(
-                "--robots {robots}: the run needs about {} MiB of memory, {} MiB are available",
-                needed >> 20,
-                bytes >> 20
-            ));
-        }
+    match available_memory() {
+        Some(bytes) => check_memory(robots, bytes),
+        None => Ok(()),
+    }
+}
+
+/// Whether `robots` robot processes fit in `available` bytes of memory
+/// ([`BYTES_PER_ROBOT`] each, and [`BYTES_OF_A_RUN`]).
+pub fn check_memory(robots: u32, available: u64) -> Result<(), String> {
+    let needed = u64::from(robots) * BYTES_PER_ROBOT + BYTES_OF_A_RUN;
+    if needed > available {
+        return Err(format!(
+            "--robots {robots}: the run needs about {} MiB of memory ({} MiB per robot \
+             process), {} MiB are available",
+            needed >> 20,
+            BYTES_PER_ROBOT >> 20,
+            available >> 20
+        ));
     }
     Ok(())
 }
@@ -282,6 +299,19 @@ pub fn check_run_size(robots: u32, ticks: u32) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ten_thousand_robots_fit_in_the_memory_this_machine_has_and_thirty_thousand_do_not() {
+        // 23,577 MiB available: what this machine had when 10,000 robots were refused with
+        // 3 MiB counted per robot.
+        let available = 23_577u64 << 20;
+        assert!(check_memory(10_000, available).is_ok());
+        let refused = check_memory(30_000, available).unwrap_err();
+        assert!(refused.contains("--robots 30000"), "{refused}");
+        assert!(refused.contains("23577 MiB are available"), "{refused}");
+        // The run's own processes are counted too: no room for them, no run.
+        assert!(check_memory(1, BYTES_OF_A_RUN).is_err());
+    }
 
     #[test]
     fn shards_are_sized_to_the_open_file_limit_and_capped() {
