@@ -592,7 +592,7 @@ fn gather(
             heard += event.count as u32;
             ids.push(event.id.as_value());
         })
-        .map_err(|e| err(format!("waiting for {what}"), e))?;
+        .map_err(|e| -> swarm_transport::Error { format!("waiting for {what}: {e}").into() })?;
         for &id in &ids {
             each(id)?;
         }

@@ -56,9 +56,36 @@ pub type Error = Box<dyn std::error::Error + Send + Sync>;
 /// A transport result.
 pub type Result<T> = std::result::Result<T, Error>;
 
-/// An [`Error`] saying what the transport was doing (`context`) when `e` happened.
-pub fn err(context: impl std::fmt::Display, e: impl std::fmt::Debug) -> Error {
-    format!("{context}: {e:?}").into()
+/// A failure of the layer below (iceoryx2, the operating system) with what the transport was
+/// doing: its message is `context: cause`, and the cause stays reachable as its `source`.
+#[derive(Debug)]
+pub struct Failure {
+    context: String,
+    cause: Box<dyn std::error::Error + Send + Sync>,
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.context, self.cause)
+    }
+}
+
+impl std::error::Error for Failure {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        Some(&*self.cause)
+    }
+}
+
+/// An [`Error`] saying what the transport was doing (`context`) when `e` happened; `e` is
+/// kept as the error's source.
+pub fn err(
+    context: impl std::fmt::Display,
+    e: impl std::error::Error + Send + Sync + 'static,
+) -> Error {
+    Box::new(Failure {
+        context: context.to_string(),
+        cause: Box::new(e),
+    })
 }
 
 /// iceoryx2 file-name prefix of a run: every shared-memory segment and file of the run
@@ -158,5 +185,20 @@ mod tests {
         assert!(!process_alive(pid));
         child.wait().expect("reap");
         assert!(!process_alive(pid));
+    }
+
+    #[test]
+    fn a_transport_error_says_what_it_was_doing_and_keeps_its_cause() {
+        let cause = std::io::Error::new(std::io::ErrorKind::StorageFull, "no room in /dev/shm");
+        let e = super::err("creating the board of robot 7", cause);
+        assert_eq!(
+            e.to_string(),
+            "creating the board of robot 7: no room in /dev/shm"
+        );
+        let source = std::error::Error::source(&*e).expect("the cause");
+        let io = source
+            .downcast_ref::<std::io::Error>()
+            .expect("the cause as it was");
+        assert_eq!(io.kind(), std::io::ErrorKind::StorageFull);
     }
 }
