@@ -100,6 +100,9 @@ try {
   }));
   const robot = await clickRobot(page, 7);
   check("live: posterior panel", robot.cells === 10 && robot.info.includes("true cell"), JSON.stringify(robot));
+  // ring10's robots do not act: no "at target" anywhere on the page.
+  const targetShown = await page.evaluate(() => getComputedStyle(document.getElementById("target-box")).display);
+  check("live: no at-target figure in a run without targets", targetShown === "none", `display ${targetShown}`);
   await page.waitForTimeout(500);
   await page.screenshot({ path: path.join(shots, "live-ring10.png"), fullPage: true });
   run.kill("SIGINT");

@@ -208,25 +208,99 @@ function drawWorld() {
   });
 }
 
-function bars(canvas, groups, colors, labels) {
+const FONT = "13px system-ui, sans-serif";
+
+// A colour key along the top of a chart: [[colour, label, outlined], ...].
+function key(g, entries, from) {
+  let at = from;
+  g.font = FONT;
+  for (const [color, label, outlined] of entries) {
+    if (outlined) {
+      g.strokeStyle = color;
+      g.lineWidth = 2;
+      g.strokeRect(at + 1, 7, 12, 10);
+      g.lineWidth = 1;
+    } else {
+      g.fillStyle = color;
+      g.fillRect(at, 6, 14, 12);
+    }
+    g.fillStyle = "#333";
+    g.fillText(label, at + 19, 16);
+    at += 32 + g.measureText(label).width;
+  }
+}
+
+// A value axis on the left: gridlines and labels at 0, a half and the top (`top` in the
+// chart's units, `fmt` to write one).
+function valueAxis(g, left, right, bottom, height, top, fmt) {
+  g.font = FONT;
+  g.textAlign = "right";
+  for (const f of [0, 0.5, 1]) {
+    const y = bottom - height * f;
+    g.strokeStyle = f === 0 ? "#888" : "#e4e4e4";
+    g.beginPath();
+    g.moveTo(left, y);
+    g.lineTo(right, y);
+    g.stroke();
+    g.fillStyle = "#555";
+    g.fillText(fmt(top * f), left - 4, y + 4);
+  }
+  g.textAlign = "left";
+}
+
+// Bars per cell, one group per series; `opts.key` the colour key, `opts.mark` a cell to
+// outline (the estimate), `opts.top` the axis's top (else the largest value), `opts.fmt`
+// how to write a value, `opts.title` the value's name.
+function bars(canvas, groups, colors, labels, opts = {}) {
   const g = canvas.getContext("2d");
   g.clearRect(0, 0, canvas.width, canvas.height);
-  const m = groups[0].length, pad = 24, w = (canvas.width - 2 * pad) / m;
-  const most = Math.max(1e-9, ...groups.flat());
+  const m = groups[0].length, left = 44, right = 8, top = 30, bottom = 36;
+  const w = (canvas.width - left - right) / m, h = canvas.height - top - bottom;
+  const most = opts.top || Math.max(1e-9, ...groups.flat());
+  const base = canvas.height - bottom;
+  valueAxis(g, left, canvas.width - right, base, h, most, opts.fmt || ((v) => v.toFixed(0)));
   groups.forEach((values, k) => {
     values.forEach((v, j) => {
-      const h = (canvas.height - 2 * pad) * v / most;
+      const bh = h * v / most;
+      const x = left + j * w + k * w / groups.length + 1, bw = w / groups.length - 2;
       g.fillStyle = colors[k](j);
-      g.fillRect(pad + j * w + k * w / groups.length + 1, canvas.height - pad - h, w / groups.length - 2, h);
+      g.fillRect(x, base - bh, bw, bh);
+      if (opts.mark === j) {
+        g.strokeStyle = "#000";
+        g.lineWidth = 2;
+        g.strokeRect(x - 1, base - Math.max(bh, 2) - 1, bw + 2, Math.max(bh, 2) + 2);
+        g.lineWidth = 1;
+      }
     });
   });
+  g.font = FONT;
   g.fillStyle = "#333";
-  for (let j = 0; j < m; j++) g.fillText(labels(j), pad + j * w + w / 2 - 3, canvas.height - 8);
+  g.textAlign = "center";
+  // Cell labels: every one when they fit, else every k-th.
+  const every = Math.max(1, Math.ceil(28 / w));
+  for (let j = 0; j < m; j += every) g.fillText(labels(j), left + j * w + w / 2, base + 15);
+  g.fillText("cell", left + (canvas.width - left - right) / 2, canvas.height - 4);
+  g.textAlign = "left";
+  if (opts.key) key(g, opts.key, left);
+  if (opts.title) {
+    g.save();
+    g.translate(12, top + h / 2);
+    g.rotate(-Math.PI / 2);
+    g.textAlign = "center";
+    g.fillText(opts.title, 0, 0);
+    g.restore();
+  }
 }
 
 function drawOccupancy() {
   const f = state.frame;
-  bars($("occupancy"), [f.true_counts, f.estimated_counts], [() => "#2860c8", () => "#e08a20"], (j) => String(j));
+  // Counts: the axis tops at an even number, so that its middle line is a whole robot.
+  const top = 2 * Math.ceil(Math.max(1, ...f.true_counts, ...f.estimated_counts) / 2);
+  bars($("occupancy"), [f.true_counts, f.estimated_counts], [() => "#2860c8", () => "#e08a20"], (j) => String(j), {
+    key: [["#2860c8", "true"], ["#e08a20", "estimated"]],
+    top,
+    title: "robots",
+  });
 }
 
 function pick(event) {
@@ -269,19 +343,41 @@ async function showRobot(robot) {
   $("robot-info").dataset.truth = info.truth;
   const post = info.posterior || [];
   $("posterior").dataset.cells = post.length;
-  if (post.length) bars($("posterior"), [post], [(j) => (j === info.truth ? "#2a9d3a" : "#7a7a7a")], (j) => String(j));
+  if (post.length) {
+    bars($("posterior"), [post], [(j) => (j === info.truth ? "#2a9d3a" : "#7a7a7a")], (j) => String(j), {
+      key: [["#2a9d3a", "true cell"], ["#7a7a7a", "other cells"], ["#000", "estimate", true]],
+      mark: info.estimate === null ? undefined : info.estimate,
+      fmt: (v) => v.toFixed(2),
+      title: "probability",
+    });
+  }
 }
 
 function drawCurves() {
   const c = $("curves"), g = c.getContext("2d"), L = state.layout;
   g.clearRect(0, 0, c.width, c.height);
-  const pad = 28, upto = state.frame.tick;
+  const pad = 28, left = 44, bottom = 40, upto = state.frame.tick;
   // Live: the run so far fills the width; a replay shows the whole run.
   const span = state.live ? Math.max(100, upto) : L.ticks;
-  const x = (k) => pad + (c.width - 2 * pad) * (k - 1) / Math.max(1, span - 1);
-  const y = (v) => c.height - pad - (c.height - 2 * pad) * v;
-  g.strokeStyle = "#ccc";
-  g.strokeRect(pad, pad, c.width - 2 * pad, c.height - 2 * pad);
+  const width = c.width - left - pad, height = c.height - pad - bottom;
+  const x = (k) => left + width * (k - 1) / Math.max(1, span - 1);
+  const y = (v) => c.height - bottom - height * v;
+  valueAxis(g, left, c.width - pad, c.height - bottom, height, 1, (v) => v.toFixed(1));
+  // Ticks along the bottom: at most eight, at round numbers.
+  const stepOf = (n) => {
+    const p = 10 ** Math.max(0, Math.floor(Math.log10(n)) - 1);
+    return [1, 2, 5, 10, 20, 50].map((f) => f * p).find((s) => n / s <= 8);
+  };
+  const stride = stepOf(Math.max(1, span));
+  g.font = FONT;
+  g.fillStyle = "#555";
+  g.textAlign = "center";
+  for (let k = stride; k <= span; k += stride) {
+    g.fillRect(x(k), c.height - bottom, 1, 4);
+    g.fillText(String(k), x(k), c.height - bottom + 16);
+  }
+  g.fillText("tick", left + width / 2, c.height - 6);
+  g.textAlign = "left";
   const lnM = Math.log(L.cells.length);
   const series = [
     ["exact", (p) => p.exact],
@@ -315,19 +411,10 @@ function drawCurves() {
     g.strokeStyle = LINES[name];
     g.stroke();
   }
-  g.fillStyle = "#333";
-  g.fillText("1", pad - 12, y(1) + 4);
-  g.fillText("0", pad - 12, y(0) + 4);
-  g.fillText(`tick ${span}`, c.width - pad - 50, c.height - 8);
-  let at = pad;
-  for (const [name, label] of [["exact", "exact"], ["within", "within one"], ["prediction", "prediction only"], ["entropy", "entropy / ln M"], ["target", "at target"]]) {
-    if (name === "target" && !L.targets) continue;
-    g.fillStyle = LINES[name];
-    g.fillRect(at, 8, 14, 4);
-    g.fillStyle = "#333";
-    g.fillText(label, at + 18, 14);
-    at += 30 + g.measureText(label).width;
-  }
+  const entries = [["exact", "exact"], ["within", "within one"], ["prediction", "prediction only"], ["entropy", "entropy / ln M"], ["target", "at target"]]
+    .filter(([name]) => name !== "target" || L.targets)
+    .map(([name, label]) => [LINES[name], label]);
+  key(g, entries, left);
 }
 
 start();
