@@ -3,43 +3,19 @@
 //! the wire). Lengths are counted as `scripts/code_counts.py` counts them: from the `fn`
 //! line to the brace that closes its body, comments after `//` ignored.
 
-use std::path::{Path, PathBuf};
+mod source;
+
+use std::path::Path;
+
+use source::{CRATES, rust_files};
 
 const LIMIT: usize = 100;
 
-/// Where the project's own Rust lives (not `vendor/`, not `target/`).
-const DIRS: &[&str] = &[
-    "src",
-    "config/src",
-    "wire/src",
-    "world/src",
-    "robot/src",
-    "monitor/src",
-    "transport/src",
-    "view/src",
-    "netlab/src",
-    "bench/src",
-    "tests",
-    "examples",
-    "benches",
-];
+/// Where the project's own Rust lives besides the crates (not `vendor/`, not `target/`).
+const OTHER_DIRS: &[&str] = &["tests", "examples", "benches"];
 
 /// Functions allowed over the limit: tables generated from types, one line per entry.
 const GENERATED: &[&str] = &["wire/src/messages.rs:layouts"];
-
-fn rust_files(dir: &Path, into: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for entry in entries.flatten() {
-        let path = entry.path();
-        if path.is_dir() {
-            rust_files(&path, into);
-        } else if path.extension().is_some_and(|e| e == "rs") {
-            into.push(path);
-        }
-    }
-}
 
 /// The name of the function a line starts, if it does.
 fn function_name(line: &str) -> Option<&str> {
@@ -100,7 +76,7 @@ fn the_length_rule_counts_a_function_from_its_line_to_its_closing_brace() {
 fn no_function_is_over_a_hundred_lines() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut files = Vec::new();
-    for dir in DIRS {
+    for dir in CRATES.iter().chain(OTHER_DIRS) {
         rust_files(&root.join(dir), &mut files);
     }
     assert!(files.len() > 50, "found only {} files", files.len());

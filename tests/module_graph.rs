@@ -7,34 +7,13 @@
 //! not read either (a parent dispatching to its children is the one direction allowed).
 
 use std::collections::{BTreeMap, BTreeSet};
+mod source;
+
 use std::path::{Path, PathBuf};
 
-/// Every crate of the workspace, by its source directory.
-const CRATES: &[&str] = &[
-    "src",
-    "config/src",
-    "wire/src",
-    "world/src",
-    "robot/src",
-    "monitor/src",
-    "transport/src",
-    "view/src",
-    "netlab/src",
-    "bench/src",
-];
+use source::{CRATES, rust_files};
 
 type Module = Vec<String>;
-
-fn rust_files(dir: &Path, into: &mut Vec<PathBuf>) {
-    for entry in std::fs::read_dir(dir).unwrap().flatten() {
-        let path = entry.path();
-        if path.is_dir() {
-            rust_files(&path, into);
-        } else if path.extension().is_some_and(|e| e == "rs") {
-            into.push(path);
-        }
-    }
-}
 
 /// The module a file is: `src/run/mod.rs` is `run`, `src/run/plan.rs` is `run::plan`.
 fn module_of(root: &Path, file: &Path) -> Module {

@@ -148,6 +148,7 @@ fn take_actions(
 
 /// What the world sends each tick, with its buffers kept from tick to tick.
 struct Outbox {
+    limits: Limits,
     /// Each robot's cell at the last tick (the actions' input).
     cells: Vec<u16>,
     bits: Vec<u8>,
@@ -158,8 +159,10 @@ struct Outbox {
 
 impl Outbox {
     fn new(ports: &WorldPorts, spec: &RunSpec) -> Result<Self, swarm_transport::Error> {
-        let robots = spec.limits().robots as usize;
+        let limits = spec.limits();
+        let robots = limits.robots as usize;
         Ok(Self {
+            limits,
             cells: vec![0; robots],
             bits: vec![0; robots],
             truth: vec![RobotTruth::default(); robots],
@@ -183,7 +186,7 @@ impl Outbox {
         actions: &[Action],
         stop: &StopFlag,
     ) -> Result<bool, swarm_transport::Error> {
-        let limits = spec.limits();
+        let limits = self.limits;
         let state = world.step_acting(actions);
         self.cells.copy_from_slice(state.cells);
         let published_ns = monotonic_ns();

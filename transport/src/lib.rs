@@ -58,22 +58,12 @@ pub type Result<T> = std::result::Result<T, Error>;
 
 /// A failure of the layer below (iceoryx2, the operating system) with what the transport was
 /// doing: its message is `context: cause`, and the cause stays reachable as its `source`.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
+#[error("{context}: {cause}")]
 pub struct Failure {
     context: String,
+    #[source]
     cause: Box<dyn std::error::Error + Send + Sync>,
-}
-
-impl std::fmt::Display for Failure {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: {}", self.context, self.cause)
-    }
-}
-
-impl std::error::Error for Failure {
-    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        Some(&*self.cause)
-    }
 }
 
 /// An [`Error`] saying what the transport was doing (`context`) when `e` happened; `e` is

@@ -272,8 +272,7 @@ fn deliver(
     watch: &mut Watch,
     delivery: &mut Delivery,
 ) -> Result<(), swarm_transport::Error> {
-    let size = round.bits.len() / round.ticks.len();
-    let first = state.first();
+    let (size, first) = (state.size(), state.first());
     let mut delivered = 0;
     for i in 0..size {
         let robot = first + i as u32;

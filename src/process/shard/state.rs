@@ -136,7 +136,8 @@ impl ShardState {
         self.first
     }
 
-    fn size(&self) -> usize {
+    /// How many robots the shard has.
+    pub fn size(&self) -> usize {
         self.robots.len()
     }
 
