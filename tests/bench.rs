@@ -374,3 +374,56 @@ fn an_event_floor_stopped_by_ctrl_c_or_sigterm_ends_every_process_and_leaves_not
         assert!(shm_files_of(&run).is_empty(), "{:?}", shm_files_of(&run));
     }
 }
+
+#[test]
+fn bench_measures_a_robot_programs_rate_and_start_up_with_and_without_the_sandbox() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "sandbox-cost");
+    run_ok(&[
+        "bench",
+        "--robots",
+        "20",
+        "--window",
+        "1",
+        "--socket-window",
+        "1",
+        "--sandbox-robots",
+        "20",
+        "--ticks",
+        "40",
+        "--rounds",
+        "1",
+        "--zenoh-robots",
+        "",
+        "--hosts",
+        "",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap();
+    let row = |transport: &str| {
+        json["results"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["transport"] == transport)
+            .unwrap_or_else(|| panic!("no row {transport}: {json}"))
+            .clone()
+    };
+    for transport in [
+        "robot programs (SDK), sandboxed",
+        "robot programs (SDK), --no-sandbox",
+    ] {
+        let r = row(transport);
+        assert!(r["error"].is_null() && r["lost"] == 0, "{r}");
+        assert!(r["robot_updates_per_s"].as_f64().unwrap() > 0.0, "{r}");
+        assert!(r["startup_s"].as_f64().unwrap() > 0.0, "{r}");
+    }
+    // The note gives the ratio and the start-up per robot the sandbox costs.
+    let notes = json["notes"].to_string();
+    assert!(
+        notes.contains("sandbox cost at N = 20") && notes.contains("ms per robot"),
+        "{notes}"
+    );
+}
