@@ -132,19 +132,26 @@ impl Default for Command {
 }
 
 impl Command {
+    /// Whether this is one of a run's processes, as the launcher spawns them (not a user's
+    /// command).
     pub fn is_process(&self) -> bool {
-        matches!(
-            self,
-            Command::World(_)
-                | Command::Robot(_)
-                | Command::Monitor(_)
-                | Command::Shard(_)
-                | Command::Gateway(_)
-                | Command::Spawner(_)
-                | Command::SandboxProbe
-                | Command::ProgramRobot
-                | Command::EventFloor(_)
-        )
+        self.role().is_some()
+    }
+
+    /// The name a process of a run logs its errors under; `None` for a user's command.
+    pub fn role(&self) -> Option<String> {
+        Some(match self {
+            Command::World(_) => "world".into(),
+            Command::Robot(a) => format!("robot {}", a.robot),
+            Command::Monitor(_) => "monitor".into(),
+            Command::Shard(a) => format!("shard {}", a.shard),
+            Command::Gateway(_) => "gateway".into(),
+            Command::Spawner(_) => "spawner".into(),
+            Command::SandboxProbe => "sandbox probe".into(),
+            Command::ProgramRobot => "robot program".into(),
+            Command::EventFloor(_) => "event floor".into(),
+            _ => return None,
+        })
     }
 }
 

@@ -8,7 +8,8 @@
 //!
 //! Layout: [`cli`] (the flags), [`run`] (planning, machine limits, the supervisor, clean-up,
 //! the in-process mode), [`commands`] (every other subcommand), [`process`] (the thin shells
-//! of the spawned processes), [`exit`] (exit codes), [`output`] (the run directory).
+//! of the spawned processes), [`error`] (how a command fails, and its exit code), [`exit`]
+//! (exit codes), [`output`] (the run directory).
 
 /// `println!` that ignores a closed or full stdout (a pipe to `head`, a full disk): output
 /// is for the user, and failing to show it must not abort a run or change its exit code.
@@ -29,6 +30,7 @@ macro_rules! say_err {
 
 pub mod cli;
 mod commands;
+pub mod error;
 pub mod exit;
 pub mod output;
 mod process;
@@ -67,26 +69,38 @@ pub fn main() -> ExitCode {
         init_logging(cli.log_level.as_deref(), quiet);
     }
     swarm_transport::quiet_iceoryx_log();
+    let role = command.role();
+    match dispatch(command) {
+        Ok(code) => code,
+        Err(e) => e.report(role.as_deref()),
+    }
+}
+
+/// Runs `command`; its exit code when it ends as it should.
+fn dispatch(command: Command) -> error::Result<ExitCode> {
+    let done = |()| ExitCode::SUCCESS;
     match command {
-        Command::Run(args) => run::run(*args),
-        Command::Collide(args) => commands::collide::run(args),
-        Command::Bench(args) => commands::bench::run(args),
-        Command::Compare(args) => commands::compare(args),
-        Command::Calibrate(args) => commands::calibrate::run(args),
-        Command::Clean(args) => run::clean::clean(args),
-        Command::View(args) => commands::view::run(args),
-        Command::Host(args) => commands::host::run(args),
-        Command::World(args) => process::world::main(args),
-        Command::Robot(args) => process::robot::main(args),
-        Command::Monitor(args) => process::monitor::main(args),
-        Command::Shard(args) => process::shard::main(args),
-        Command::Gateway(args) => process::gateway::main(args),
-        Command::Spawner(args) => process::spawner::main(args),
-        Command::SandboxProbe => sandbox::probe_main(),
-        Command::ProgramRobot => swarm_robot::process::main(|model, first_tick| {
+        Command::Run(args) => run::run(*args).map(done),
+        Command::Collide(args) => commands::collide::run(args).map(done),
+        Command::Bench(args) => commands::bench::run(args).map(done),
+        Command::Compare(args) => commands::compare(args).map(done),
+        Command::Calibrate(args) => commands::calibrate::run(args).map(done),
+        Command::Clean(args) => run::clean::clean(args).map(done),
+        Command::View(args) => commands::view::run(args).map(done),
+        Command::Host(args) => commands::host::run(args).map(done),
+        Command::World(args) => process::world::main(args).map(done),
+        Command::Robot(args) => process::robot::main(args).map(done),
+        Command::Monitor(args) => process::monitor::main(args).map(done),
+        Command::Shard(args) => process::shard::main(args).map(done),
+        Command::Gateway(args) => process::gateway::main(args).map(done),
+        Command::Spawner(args) => process::spawner::main(args).map(done),
+        // These three answer their caller in their exit code (and the event floor on its
+        // stderr, having no logging) alone.
+        Command::SandboxProbe => Ok(sandbox::probe_main()),
+        Command::ProgramRobot => Ok(swarm_robot::process::main(|model, first_tick| {
             swarm_robot::Localizer::joining_at(model, swarm_config::Estimator::Forward, first_tick)
-        }),
-        Command::EventFloor(args) => commands::bench::event_floor(args),
+        })),
+        Command::EventFloor(args) => Ok(commands::bench::event_floor(args)),
     }
 }
 

@@ -36,7 +36,9 @@
 //!
 //! Measurement only; the runtime itself is `world`, `shard` and `robot`.
 
+use std::cell::Cell;
 use std::ops::Range;
+use std::os::fd::{AsFd, BorrowedFd, OwnedFd};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
@@ -52,6 +54,10 @@ use swarm_transport::parts::{
     Board, BoardReader, BoardWriter, Channel, board, wait_for_events, with_settings,
 };
 use swarm_transport::{Ipc, Result, err, run_config, service_name};
+
+use rustix::process::Pid;
+
+use crate::children::{Reap, fork_each, one_exited, reap};
 
 /// Which publish-subscribe legs a floor tick carries besides its two events.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -446,68 +452,6 @@ fn wait_for_starts(listener: &Listener<Ipc>, last_id: &mut usize) -> Result<Opti
     Ok((!stop).then_some(count))
 }
 
-/// Forks a child that runs `main` and leaves with its exit code; it dies with this process.
-/// Call it only while this process runs one thread and holds no iceoryx2 resource.
-fn fork_child(main: impl FnOnce() -> Result<()>) -> Result<i32> {
-    // SAFETY: getpid has no preconditions.
-    let parent = unsafe { libc::getpid() };
-    // SAFETY: the caller guarantees one thread and no iceoryx2 resource; the child never
-    // returns here (it leaves with `_exit`).
-    let pid = unsafe { libc::fork() };
-    if pid < 0 {
-        return Err(format!("fork failed: {}", std::io::Error::last_os_error()).into());
-    }
-    if pid == 0 {
-        // SAFETY: prctl with integer arguments; a child whose parent is already gone
-        // leaves at once.
-        unsafe {
-            libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL);
-            if libc::getppid() != parent {
-                libc::_exit(1);
-            }
-        }
-        let code = match main() {
-            Ok(()) => 0,
-            Err(e) => {
-                eprintln!("floor process {}: {e}", std::process::id());
-                1
-            }
-        };
-        // SAFETY: ends the forked child without running the parent's exit handlers.
-        unsafe { libc::_exit(code) };
-    }
-    Ok(pid)
-}
-
-/// A pipe: its reading and its writing end.
-fn pipe() -> Result<[i32; 2]> {
-    let mut ends = [0; 2];
-    // SAFETY: pipe fills two fds on success.
-    if unsafe { libc::pipe(ends.as_mut_ptr()) } != 0 {
-        return Err(format!("pipe failed: {}", std::io::Error::last_os_error()).into());
-    }
-    Ok(ends)
-}
-
-/// Forks one child per item, each running `main(item)`; if a fork fails, those forked
-/// already are killed and reaped.
-fn fork_each<T>(
-    items: impl Iterator<Item = T>,
-    main: impl Fn(T) -> Result<()>,
-) -> Result<Vec<i32>> {
-    let mut children = Vec::new();
-    for item in items {
-        match fork_child(|| main(item)) {
-            Ok(pid) => children.push(pid),
-            Err(e) => {
-                reap(&children, true);
-                return Err(e);
-            }
-        }
-    }
-    Ok(children)
-}
-
 /// Forks the robots `robots`; each waits until the returned pipe end is closed, which
 /// [`Fanout::create`] does once their services exist.
 fn fork_robots(
@@ -515,58 +459,18 @@ fn fork_robots(
     robots: Range<u32>,
     legs: Legs,
     work: Option<Work>,
-) -> Result<(Vec<i32>, i32)> {
-    let go = pipe()?;
+) -> Result<(Vec<Pid>, OwnedFd)> {
+    let (read, write) = rustix::pipe::pipe().map_err(|e| err("the robots' start pipe", e))?;
+    // Each child drops its copy of the writing end (taken from its own copy of the cell),
+    // so that its read returns once the parent closes the parent's.
+    let write = Cell::new(Some(write));
     let first = robots.start;
     let children = fork_each(robots, |robot| {
-        let mut byte = 0u8;
-        // SAFETY: closing our copy of the writing end, then a blocking read into a valid
-        // byte: returns 0 once the parent closes its end.
-        unsafe {
-            libc::close(go[1]);
-            libc::read(go[0], (&raw mut byte).cast(), 1);
-            libc::close(go[0]);
-        }
-        robot_main(run, robot, first, legs, work)
-    });
-    // SAFETY: our copy of the reading end is not needed.
-    unsafe { libc::close(go[0]) };
-    match children {
-        Ok(children) => Ok((children, go[1])),
-        Err(e) => {
-            // SAFETY: closing our own fd.
-            unsafe { libc::close(go[1]) };
-            Err(e)
-        }
-    }
-}
-
-/// Waits for `children` to exit, killing them first if `kill`; how many of those reaped
-/// here failed (exited other than 0, or by a signal).
-fn reap(children: &[i32], kill: bool) -> usize {
-    let mut failed = 0;
-    for &pid in children {
-        let mut status = 0;
-        // SAFETY: ends and reaps our own children (a no-op for those already gone).
-        let reaped = unsafe {
-            if kill {
-                libc::kill(pid, libc::SIGKILL);
-            }
-            libc::waitpid(pid, &mut status, 0)
-        };
-        if reaped == pid && !(libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0) {
-            failed += 1;
-        }
-    }
-    failed
-}
-
-/// Whether one of `children` has exited (it is reaped then).
-fn one_exited(children: &[i32]) -> bool {
-    children.iter().any(|&pid| {
-        // SAFETY: polls our own child without blocking.
-        unsafe { libc::waitpid(pid, std::ptr::null_mut(), libc::WNOHANG) == pid }
-    })
+        drop(write.take());
+        let _ = rustix::io::read(&read, &mut [0u8; 1]);
+        robot_main(run, robot, first, legs, work).map_err(|e| e.to_string())
+    })?;
+    Ok((children, write.take().expect("the parent's writing end")))
 }
 
 /// Blocks until `expected` events have come on `listener`, handing each event id to
@@ -575,7 +479,7 @@ fn one_exited(children: &[i32]) -> bool {
 fn gather(
     listener: &Listener<Ipc>,
     expected: u32,
-    children: &[i32],
+    children: &[Pid],
     what: std::fmt::Arguments,
     stop: &AtomicBool,
     mut each: impl FnMut(usize) -> Result<()>,
@@ -622,7 +526,7 @@ struct RobotLink {
 struct Fanout<'a> {
     answers: Listener<Ipc>,
     robots: Vec<RobotLink>,
-    children: Vec<i32>,
+    children: Vec<Pid>,
     /// The stream its robots' bits come from without a coordinator's ([`next_bit`]).
     bits: u64,
     /// Whether a tick sends each robot its observation as a sample (the publisher may
@@ -641,10 +545,10 @@ impl<'a> Fanout<'a> {
     fn create(
         run: &str,
         robots: Range<u32>,
-        children: Vec<i32>,
+        children: Vec<Pid>,
         legs: Legs,
         stop: &'a AtomicBool,
-        go: i32,
+        go: OwnedFd,
     ) -> Result<Self> {
         let node = floor_node(run)?;
         let count = robots.len();
@@ -679,8 +583,8 @@ impl<'a> Fanout<'a> {
                 _service: service,
             });
         }
-        // SAFETY: closing our own fd: every robot's read returns.
-        unsafe { libc::close(go) };
+        // Every robot's read returns.
+        drop(go);
         Ok(Self {
             node,
             answers,
@@ -767,7 +671,12 @@ impl<'a> Fanout<'a> {
 
     /// CPU seconds of this process and its robots so far.
     fn cpu_s(&self) -> f64 {
-        own_cpu_s() + self.children.iter().map(|&pid| cpu_s(pid)).sum::<f64>()
+        own_cpu_s()
+            + self
+                .children
+                .iter()
+                .map(|&pid| cpu_s(pid.as_raw_nonzero().get()))
+                .sum::<f64>()
     }
 
     /// Tells every robot to exit and reaps them; fails if one of them failed.
@@ -777,7 +686,7 @@ impl<'a> Fanout<'a> {
                 .notifier
                 .notify_with_custom_event_id(EventId::new(STOP));
         }
-        match reap(&self.children, false) {
+        match reap(&self.children, Reap::Wait) {
             0 => Ok(()),
             failed => Err(format!("{failed} of {} robots failed", self.children.len()).into()),
         }
@@ -816,7 +725,7 @@ pub fn events_only_lockstep(
         let mut fanout = match Fanout::create(run, 0..robots, children.clone(), legs, stop, go) {
             Ok(fanout) => fanout,
             Err(e) => {
-                reap(&children, true);
+                reap(&children, Reap::Kill);
                 return Err(e);
             }
         };
@@ -846,33 +755,22 @@ pub fn events_only_lockstep(
         return match result {
             Ok(run) => fanout.stop().map(|()| run),
             Err(e) => {
-                reap(&children, true);
+                reap(&children, Reap::Kill);
                 Err(e)
             }
         };
     }
     let shards = robots.div_ceil(shard_size);
     // Each shard writes the CPU seconds of its start-up here, as 8 bytes (atomic in a pipe).
-    let report = pipe()?;
+    let (read, write) = rustix::pipe::pipe().map_err(|e| err("the shards' report pipe", e))?;
+    let read = Cell::new(Some(read));
     let children = fork_each(0..shards, |shard| {
-        // SAFETY: closing our copy of the reading end.
-        unsafe { libc::close(report[0]) };
+        drop(read.take());
         let group = shard_group(shard, shard_size, robots);
-        shard_main(run, shard, group, legs, work, report[1], stop)
-    });
-    let children = match children {
-        Ok(children) => children,
-        Err(e) => {
-            // SAFETY: closing our own fds.
-            unsafe {
-                libc::close(report[0]);
-                libc::close(report[1]);
-            }
-            return Err(e);
-        }
-    };
-    // SAFETY: our copy of the writing end is not needed.
-    unsafe { libc::close(report[1]) };
+        shard_main(run, shard, group, legs, work, write.as_fd(), stop).map_err(|e| e.to_string())
+    })?;
+    drop(write);
+    let read = read.take().expect("the parent's reading end");
     let result = coordinate(
         run,
         Plan {
@@ -882,13 +780,19 @@ pub fn events_only_lockstep(
             batches: legs.batches,
         },
         &children,
-        report[0],
+        read.as_fd(),
         (started, cpu_before),
         stop,
     );
-    let failed = reap(&children, result.is_err());
-    // SAFETY: closing our own fd.
-    unsafe { libc::close(report[0]) };
+    let failed = reap(
+        &children,
+        if result.is_err() {
+            Reap::Kill
+        } else {
+            Reap::Wait
+        },
+    );
+    drop(read);
     match result {
         Ok(_) if failed > 0 => Err(format!("{failed} of {shards} shards failed").into()),
         result => result,
@@ -903,7 +807,7 @@ fn shard_main(
     group: Range<u32>,
     legs: Legs,
     work: Option<Work>,
-    report: i32,
+    report: BorrowedFd,
     stop: &AtomicBool,
 ) -> Result<()> {
     let (children, go) = fork_robots(run, group.clone(), legs, work)?;
@@ -911,8 +815,7 @@ fn shard_main(
         let mut fanout = Fanout::create(run, group, children.clone(), legs, stop, go)?;
         fanout.gather(0, format_args!("every robot's ready"))?;
         let cpu = fanout.cpu_s().to_ne_bytes();
-        // SAFETY: writes 8 valid bytes to our own pipe end.
-        if unsafe { libc::write(report, cpu.as_ptr().cast(), cpu.len()) } != cpu.len() as isize {
+        if rustix::io::write(report, &cpu) != Ok(cpu.len()) {
             return Err("reporting the start-up".into());
         }
         let ticks = open_event(&fanout.node, &shard_service(run, shard))?
@@ -984,7 +887,7 @@ fn shard_main(
         }
     })();
     if result.is_err() {
-        reap(&children, true);
+        reap(&children, Reap::Kill);
     }
     result
 }
@@ -1012,8 +915,8 @@ fn coordinate(
         ticks,
         batches,
     }: Plan,
-    shards: &[i32],
-    report: i32,
+    shards: &[Pid],
+    report: BorrowedFd,
     (started, cpu_before): (Instant, f64),
     stop: &AtomicBool,
 ) -> Result<FloorRun> {
@@ -1057,8 +960,7 @@ fn coordinate(
     let mut startup_cpu_s = own_cpu_s() - cpu_before;
     for _ in 0..count {
         let mut bytes = [0u8; 8];
-        // SAFETY: reads 8 bytes into a valid buffer from our own pipe end.
-        if unsafe { libc::read(report, bytes.as_mut_ptr().cast(), bytes.len()) } != 8 {
+        if rustix::io::read(report, &mut bytes) != Ok(8) {
             return Err("a shard did not report its start-up".into());
         }
         startup_cpu_s += f64::from_ne_bytes(bytes);

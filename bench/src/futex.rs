@@ -5,26 +5,19 @@
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::Instant;
 
+use rustix::thread::futex;
+
+use crate::children::{self, Reap};
+
 const STOP: u32 = u32::MAX;
 
 fn futex_wait(word: &AtomicU32, expected: u32) {
-    // SAFETY: futex on a valid, shared, 4-byte aligned word.
-    unsafe {
-        libc::syscall(
-            libc::SYS_futex,
-            word.as_ptr(),
-            libc::FUTEX_WAIT,
-            expected,
-            std::ptr::null::<libc::timespec>(),
-        );
-    }
+    // Woken, interrupted or already changed: the caller looks at the word again either way.
+    let _ = futex::wait(word, futex::Flags::empty(), expected, None);
 }
 
 fn futex_wake(word: &AtomicU32) {
-    // SAFETY: as above.
-    unsafe {
-        libc::syscall(libc::SYS_futex, word.as_ptr(), libc::FUTEX_WAKE, i32::MAX);
-    }
+    let _ = futex::wake(word, futex::Flags::empty(), i32::MAX as u32);
 }
 
 /// Runs `ticks` lockstep rounds with `robots` processes; returns robot wake-ups per second.
@@ -48,33 +41,23 @@ pub fn run(robots: usize, ticks: u32) -> Result<f64, String> {
     // SAFETY: the mapping holds `words` zeroed u32s for the lifetime of this function.
     let shared: &[AtomicU32] = unsafe { std::slice::from_raw_parts(base.cast(), words) };
     let done = &shared[robots];
-    let mut pids = Vec::with_capacity(robots);
-    for (i, mine) in shared[..robots].iter().enumerate() {
-        // SAFETY: the child only touches the shared mapping and exits with _exit.
-        let pid = unsafe { libc::fork() };
-        if pid < 0 {
-            return Err(format!("fork failed after {i} robots"));
-        }
-        if pid == 0 {
-            let mut seen = 0;
-            loop {
-                let now = mine.load(Ordering::Acquire);
-                if now == seen {
-                    futex_wait(mine, seen);
-                    continue;
-                }
-                seen = now;
-                if now == STOP {
-                    // SAFETY: a forked child that owes nothing leaves without unwinding.
-                    unsafe { libc::_exit(0) };
-                }
-                if done.fetch_add(1, Ordering::AcqRel) + 1 == robots as u32 {
-                    futex_wake(done);
-                }
+    let pids = children::fork_each(shared[..robots].iter(), |mine| {
+        let mut seen = 0;
+        loop {
+            let now = mine.load(Ordering::Acquire);
+            if now == seen {
+                futex_wait(mine, seen);
+                continue;
+            }
+            seen = now;
+            if now == STOP {
+                return Ok(());
+            }
+            if done.fetch_add(1, Ordering::AcqRel) + 1 == robots as u32 {
+                futex_wake(done);
             }
         }
-        pids.push(pid);
-    }
+    })?;
     let start = Instant::now();
     for tick in 1..=ticks {
         done.store(0, Ordering::Release);
@@ -95,10 +78,7 @@ pub fn run(robots: usize, ticks: u32) -> Result<f64, String> {
         word.store(STOP, Ordering::Release);
         futex_wake(word);
     }
-    for pid in pids {
-        // SAFETY: reaping our own children.
-        unsafe { libc::waitpid(pid, std::ptr::null_mut(), 0) };
-    }
+    children::reap(&pids, Reap::Wait);
     // SAFETY: unmapping what we mapped; no reference outlives this point.
     unsafe { libc::munmap(base, bytes) };
     Ok(robots as f64 * f64::from(ticks) / elapsed)

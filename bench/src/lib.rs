@@ -11,6 +11,7 @@
 //! Nothing of a run uses this crate; `swarm bench` (in the launcher) runs these and
 //! `swarm run` side by side and writes the table.
 
+pub mod children;
 pub mod floor;
 pub mod futex;
 pub mod sockets;
@@ -32,7 +33,8 @@ pub struct TransportResult {
     pub robot_updates_per_s: f64,
     pub latency_us_p50: f64,
     pub latency_us_p99: f64,
-    pub lost: u64,
+    /// Estimates that never came; `None` for a row that failed before it could count.
+    pub lost: Option<u64>,
     pub cpu_s_world: Option<f64>,
     pub cpu_s_monitor: Option<f64>,
     pub cpu_s_shards: Option<f64>,

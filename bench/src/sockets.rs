@@ -4,42 +4,39 @@
 //! shared memory. World and monitor share the parent process here; robots are forked.
 //! This transport exists for measurement only.
 
-use std::os::fd::{AsRawFd, FromRawFd, OwnedFd};
+use std::cell::Cell;
+use std::os::fd::{AsFd, BorrowedFd, OwnedFd};
 use std::time::Instant;
 
 use hdrhistogram::Histogram;
+use rustix::buffer::spare_capacity;
+use rustix::event::epoll;
+use rustix::net;
+use rustix::process::Pid;
 use swarm_config::Scenario;
 use swarm_robot::Localizer;
 use swarm_world::World;
 
 use crate::TransportResult;
+use crate::children::{self, Reap};
 
 fn socket_pair() -> Result<(OwnedFd, OwnedFd), String> {
-    let mut fds = [0; 2];
-    // SAFETY: socketpair fills two fds on success.
-    if unsafe {
-        libc::socketpair(
-            libc::AF_UNIX,
-            libc::SOCK_SEQPACKET | libc::SOCK_CLOEXEC,
-            0,
-            fds.as_mut_ptr(),
-        )
-    } != 0
-    {
-        return Err(format!("socketpair: {}", std::io::Error::last_os_error()));
-    }
-    // SAFETY: fresh fds we own.
-    Ok(unsafe { (OwnedFd::from_raw_fd(fds[0]), OwnedFd::from_raw_fd(fds[1])) })
+    net::socketpair(
+        net::AddressFamily::UNIX,
+        net::SocketType::SEQPACKET,
+        net::SocketFlags::CLOEXEC,
+        None,
+    )
+    .map_err(|e| format!("socketpair: {e}"))
 }
 
-fn send(fd: i32, bytes: &[u8]) -> bool {
-    // SAFETY: valid buffer and fd.
-    unsafe { libc::send(fd, bytes.as_ptr().cast(), bytes.len(), 0) == bytes.len() as isize }
+fn send(fd: BorrowedFd, bytes: &[u8]) -> bool {
+    net::send(fd, bytes, net::SendFlags::empty()) == Ok(bytes.len())
 }
 
-fn recv(fd: i32, buf: &mut [u8]) -> isize {
-    // SAFETY: valid buffer and fd.
-    unsafe { libc::recv(fd, buf.as_mut_ptr().cast(), buf.len(), 0) }
+/// How many bytes came (0 at the end or on an error); without blocking if `dont_wait`.
+fn recv(fd: BorrowedFd, buf: &mut [u8], flags: net::RecvFlags) -> usize {
+    net::recv(fd, buf, flags).map_or(0, |(got, _)| got)
 }
 
 /// CPU seconds (user + system) of this process (`RUSAGE_SELF`) or of its reaped children.
@@ -73,13 +70,13 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
     let spawn_start = Instant::now();
     let (parents, pids) = spawn_robots(scenario)?;
     let startup_s = spawn_start.elapsed().as_secs_f64();
-    let epoll = epoll_over(&parents);
+    let epoll = epoll_over(&parents)?;
     let mut world = World::new(scenario, seed);
     let mut latency = Histogram::<u64>::new_with_bounds(1, 3_600_000_000_000, 3).expect("bounds");
     let mut replies = vec![0u32; ticks as usize + 2];
     let mut completed = 0u32;
     let mut published = vec![0u64; ticks as usize + 2];
-    let mut events = vec![libc::epoll_event { events: 0, u64: 0 }; 256];
+    let mut events = Vec::with_capacity(256);
     let mut buf = [0u8; 64];
     let mut received = 0u64;
     let start = Instant::now();
@@ -91,22 +88,23 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
             let ns = now_ns();
             published[next as usize] = ns;
             for (fd, bit) in parents.iter().zip(state.collided) {
-                if !send(fd.as_raw_fd(), &encode_observation(next, *bit, ns)) {
+                if !send(fd.as_fd(), &encode_observation(next, *bit, ns)) {
                     return Err(format!("send: {}", std::io::Error::last_os_error()));
                 }
             }
             next += 1;
         }
-        // SAFETY: valid epoll fd and buffer.
-        let n = unsafe { libc::epoll_wait(epoll, events.as_mut_ptr(), events.len() as i32, 1000) };
-        for ev in &events[..n.max(0) as usize] {
-            let fd = parents[ev.u64 as usize].as_raw_fd();
+        events.clear();
+        let second = rustix::time::Timespec {
+            tv_sec: 1,
+            tv_nsec: 0,
+        };
+        let _ = epoll::wait(&epoll, spare_capacity(&mut events), Some(&second));
+        for ev in &events {
+            let fd = parents[ev.data.u64() as usize].as_fd();
             // Drain this robot's replies without blocking.
             loop {
-                // SAFETY: valid buffer and fd.
-                let got = unsafe {
-                    libc::recv(fd, buf.as_mut_ptr().cast(), buf.len(), libc::MSG_DONTWAIT)
-                };
+                let got = recv(fd, &mut buf, net::RecvFlags::DONTWAIT);
                 if got < 8 {
                     break;
                 }
@@ -123,14 +121,10 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
     let wall_s = start.elapsed().as_secs_f64();
     let parent_cpu = cpu_s(libc::RUSAGE_SELF) - parent_cpu_before;
     for fd in &parents {
-        send(fd.as_raw_fd(), &encode_observation(u32::MAX, false, 0));
+        send(fd.as_fd(), &encode_observation(u32::MAX, false, 0));
     }
-    for pid in pids {
-        // SAFETY: reaps our own child; no status is asked for.
-        unsafe { libc::waitpid(pid, std::ptr::null_mut(), 0) };
-    }
-    // SAFETY: the epoll descriptor was made above and is closed once.
-    unsafe { libc::close(epoll) };
+    children::reap(&pids, Reap::Wait);
+    drop(epoll);
     let robots_cpu = cpu_s(libc::RUSAGE_CHILDREN) - children_cpu_before;
     let expected = robots as u64 * u64::from(ticks);
     let per_update = |cpu: f64| Some(cpu * 1e6 / expected.max(1) as f64);
@@ -140,7 +134,7 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
         robot_updates_per_s: received as f64 / wall_s,
         latency_us_p50: latency.value_at_quantile(0.5) as f64 / 1000.0,
         latency_us_p99: latency.value_at_quantile(0.99) as f64 / 1000.0,
-        lost: expected.saturating_sub(received),
+        lost: Some(expected.saturating_sub(received)),
         cpu_s_world: Some(parent_cpu),
         cpu_s_robots: Some(robots_cpu),
         cpu_us_per_update_fanout: per_update(parent_cpu),
@@ -151,52 +145,62 @@ pub fn run(scenario: &Scenario, window: u32, seed: u64) -> Result<TransportResul
 
 /// Forks one robot process per robot, each with its end of a socket pair; the parent's
 /// ends and the children's pids.
-fn spawn_robots(scenario: &Scenario) -> Result<(Vec<OwnedFd>, Vec<libc::pid_t>), String> {
+fn spawn_robots(scenario: &Scenario) -> Result<(Vec<OwnedFd>, Vec<Pid>), String> {
     let robots = scenario.model.robots;
     let mut parents = Vec::with_capacity(robots);
     let mut pids = Vec::with_capacity(robots);
     for i in 0..robots {
-        let (parent, child) = socket_pair()?;
-        // SAFETY: the child runs the filter loop on its socket and exits with _exit.
-        let pid = unsafe { libc::fork() };
-        if pid < 0 {
-            return Err(format!("fork failed after {i} robots"));
+        // Each end is taken from its cell by the process it belongs to: the robot its own
+        // copy of the child's end (dropping the parent's), the parent the other.
+        let (parent, child) = match socket_pair() {
+            Ok((p, c)) => (Cell::new(Some(p)), Cell::new(Some(c))),
+            Err(e) => {
+                children::reap(&pids, Reap::Kill);
+                return Err(e);
+            }
+        };
+        let forked = children::fork(|| {
+            drop(std::mem::take(&mut parents));
+            drop(parent.take());
+            let end = child.take().expect("the robot's end");
+            robot_loop(end.as_fd(), i as u32, scenario);
+            Ok(())
+        });
+        match forked {
+            Ok(pid) => pids.push(pid),
+            Err(e) => {
+                children::reap(&pids, Reap::Kill);
+                return Err(format!("{e} after {i} robots"));
+            }
         }
-        if pid == 0 {
-            drop(parents);
-            drop(parent);
-            robot_loop(child.as_raw_fd(), i as u32, scenario);
-            // SAFETY: the forked child is done and owes nothing: it leaves without unwinding.
-            unsafe { libc::_exit(0) };
-        }
-        drop(child);
-        parents.push(parent);
-        pids.push(pid);
+        drop(child.take());
+        parents.extend(parent.take());
     }
     Ok((parents, pids))
 }
 
 /// An epoll descriptor over the parent ends, to wait for any robot's reply (event data:
 /// the robot's index).
-fn epoll_over(parents: &[OwnedFd]) -> i32 {
-    // SAFETY: epoll over the parent ends, to wait for any robot's reply.
-    let epoll = unsafe { libc::epoll_create1(libc::EPOLL_CLOEXEC) };
+fn epoll_over(parents: &[OwnedFd]) -> Result<OwnedFd, String> {
+    let e = |e: rustix::io::Errno| format!("epoll: {e}");
+    let epoll = epoll::create(epoll::CreateFlags::CLOEXEC).map_err(e)?;
     for (i, fd) in parents.iter().enumerate() {
-        let mut ev = libc::epoll_event {
-            events: libc::EPOLLIN as u32,
-            u64: i as u64,
-        };
-        // SAFETY: `epoll` and `fd` are open descriptors of this process; `ev` outlives the call.
-        unsafe { libc::epoll_ctl(epoll, libc::EPOLL_CTL_ADD, fd.as_raw_fd(), &mut ev) };
+        epoll::add(
+            &epoll,
+            fd,
+            epoll::EventData::new_u64(i as u64),
+            epoll::EventFlags::IN,
+        )
+        .map_err(e)?;
     }
-    epoll
+    Ok(epoll)
 }
 
-fn robot_loop(fd: i32, robot: u32, scenario: &Scenario) {
+fn robot_loop(fd: BorrowedFd, robot: u32, scenario: &Scenario) {
     let mut localizer = Localizer::new(&scenario.model, scenario.estimator);
     let mut buf = [0u8; 16];
     loop {
-        if recv(fd, &mut buf) < 16 {
+        if recv(fd, &mut buf, net::RecvFlags::empty()) < 16 {
             return;
         }
         let tick = u32::from_le_bytes(buf[..4].try_into().expect("4 bytes"));

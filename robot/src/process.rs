@@ -141,14 +141,8 @@ impl RobotContext {
     }
 }
 
-/// How a robot's run ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Ending {
-    /// It answered the last tick.
-    Completed,
-    /// SIGINT, SIGTERM or SIGHUP.
-    Interrupted,
-}
+/// How a robot's run ended: it answered the last tick, or a stop signal came first.
+pub use swarm_wire::control::Ending;
 
 /// What can stop a robot early.
 pub type Error = Box<dyn std::error::Error + Send + Sync>;

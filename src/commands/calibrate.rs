@@ -2,27 +2,26 @@
 //! in-process runs and writes the model file the scenario references.
 
 use std::io::IsTerminal;
-use std::process::ExitCode;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use swarm_config::{Motion, Overrides, Scenario};
 use swarm_world::calibrate::calibrate;
 
-use crate::cli::CalibrateArgs;
+use anyhow::Context as _;
 
-pub fn run(args: CalibrateArgs) -> ExitCode {
-    let scenario = match Scenario::load_uncalibrated(&args.scenario, Overrides::default()) {
-        Ok(s) => s,
-        Err(e) => {
-            return crate::exit::bad_input(e);
-        }
-    };
+use crate::cli::CalibrateArgs;
+use crate::error::{Error, Result};
+
+/// `swarm calibrate`.
+pub fn run(args: CalibrateArgs) -> Result<()> {
+    let scenario = Scenario::load_uncalibrated(&args.scenario, Overrides::default())
+        .map_err(Error::bad_input)?;
     if !matches!(scenario.motion, Motion::Walk(_)) {
-        return crate::exit::bad_input(format!(
+        return Err(Error::bad_input(format!(
             "{}: field `motion.mode`: calibration measures walk scenarios; markov \
              scenarios state P themselves",
             args.scenario
-        ));
+        )));
     }
     let out = args
         .out
@@ -32,11 +31,11 @@ pub fn run(args: CalibrateArgs) -> ExitCode {
     if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty())
         && !parent.is_dir()
     {
-        return crate::exit::bad_input(format!(
+        return Err(Error::bad_input(format!(
             "--out {}: {} is not a directory",
             out.display(),
             parent.display()
-        ));
+        )));
     }
 
     let bar = if std::io::stderr().is_terminal() {
@@ -54,10 +53,8 @@ pub fn run(args: CalibrateArgs) -> ExitCode {
     });
     bar.finish_and_clear();
 
-    if let Err(e) = crate::output::write_atomic(&out, cal.to_toml().as_bytes()) {
-        say_err!("error: writing {}: {e}", out.display());
-        return ExitCode::FAILURE;
-    }
+    crate::output::write_atomic(&out, cal.to_toml().as_bytes())
+        .with_context(|| format!("writing {}", out.display()))?;
     say!(
         "{}: {} runs x {} ticks x {} robots",
         scenario.name,
@@ -79,5 +76,5 @@ pub fn run(args: CalibrateArgs) -> ExitCode {
         1000.0 * cal.mutual_information_bits
     );
     say!("wrote {}", out.display());
-    ExitCode::SUCCESS
+    Ok(())
 }

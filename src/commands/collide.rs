@@ -1,12 +1,11 @@
 //! `swarm collide`: the paper's Fig. 3, Monte Carlo collision rate against the Poisson model.
 
-use std::process::ExitCode;
-
 use comfy_table::{Table, presets::UTF8_BORDERS_ONLY};
 use swarm_monitor::plots::{CollideRow, write_collide_plot};
 use swarm_world::collide::{monte_carlo_collision_probability, poisson_collision_probability};
 
 use crate::cli::CollideArgs;
+use crate::error::{Error, Result};
 
 /// Most robots one drop may hold (positions and a grid of them are kept in memory).
 const MAX_ROBOTS: usize = 1_000_000;
@@ -14,46 +13,43 @@ const MAX_ROBOTS: usize = 1_000_000;
 /// Most drops per robot count.
 const MAX_TRIALS: u64 = 100_000_000;
 
-pub fn run(args: CollideArgs) -> ExitCode {
-    let robots = match crate::cli::parse_counts(&args.robots) {
-        Ok(r) => r,
-        Err(e) => {
-            return crate::exit::bad_input(format!("--robots {}: {e}", args.robots));
-        }
-    };
+/// `swarm collide`.
+pub fn run(args: CollideArgs) -> Result<()> {
+    let robots = crate::cli::parse_counts(&args.robots)
+        .map_err(|e| Error::bad_input(format!("--robots {}: {e}", args.robots)))?;
     for (name, v) in [("--radius", args.radius), ("--side", args.side)] {
         if !(v.is_finite() && v > 0.0) {
-            return crate::exit::bad_input(format!(
+            return Err(Error::bad_input(format!(
                 "{name}: must be a positive number of metres, got {v}"
-            ));
+            )));
         }
     }
     if args.radius * 2.0 >= args.side {
-        return crate::exit::bad_input(format!(
+        return Err(Error::bad_input(format!(
             "--radius {}: a robot must fit in the {} m square (radius below {})",
             args.radius,
             args.side,
             args.side / 2.0
-        ));
+        )));
     }
     if let Some(n) = robots.iter().find(|n| **n > MAX_ROBOTS) {
-        return crate::exit::bad_input(format!(
+        return Err(Error::bad_input(format!(
             "--robots {}: {n} robots, at most {MAX_ROBOTS} per drop",
             args.robots
-        ));
+        )));
     }
     if args.trials > MAX_TRIALS {
-        return crate::exit::bad_input(format!(
+        return Err(Error::bad_input(format!(
             "--trials {}: at most {MAX_TRIALS} drops per robot count",
             args.trials
-        ));
+        )));
     }
     let out = args
         .out
         .clone()
         .unwrap_or_else(|| crate::output::default_out_dir("collide", args.seed));
     if let Err(e) = crate::output::check_out_dir(&out) {
-        return crate::exit::bad_input(e);
+        return Err(Error::bad_input(e));
     }
 
     let rows: Vec<CollideRow> = robots
@@ -75,10 +71,7 @@ pub fn run(args: CollideArgs) -> ExitCode {
         .map(|r| (r.monte_carlo - r.poisson).abs())
         .fold(0.0, f64::max);
 
-    if let Err(e) = write(&out, &rows, &args, max_diff) {
-        say_err!("error: {e}");
-        return ExitCode::FAILURE;
-    }
+    write(&out, &rows, &args, max_diff).map_err(Error::failed)?;
     let mut table = Table::new();
     table.load_style(UTF8_BORDERS_ONLY);
     table.set_header(vec!["N", "Monte Carlo", "Poisson", "difference"]);
@@ -100,7 +93,7 @@ pub fn run(args: CollideArgs) -> ExitCode {
     say!("{table}");
     say!("max |Monte Carlo - Poisson| = {max_diff:.4}");
     say!("files: {}/collide.{{csv,json,svg,png}}", out.display());
-    ExitCode::SUCCESS
+    Ok(())
 }
 
 fn write(

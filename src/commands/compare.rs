@@ -5,7 +5,7 @@
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode, Stdio};
+use std::process::{Command, Stdio};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
@@ -13,7 +13,7 @@ use swarm_config::{Estimator, Motion, Overrides, Scenario};
 use swarm_monitor::Report;
 
 use crate::cli::CompareArgs;
-use crate::exit::bad_input;
+use crate::error::{Error, Result};
 use crate::run::inprocess::simulate;
 
 /// Mean and spread of one metric over the seeds.
@@ -220,11 +220,8 @@ pub(crate) const COMPARE_JSON: &str = "compare.json";
 
 /// `swarm compare` of robots that only localize: by estimator. (Robots that act are
 /// compared by controller, `super::compare_control`; `super::compare` chooses.)
-pub fn run(args: CompareArgs) -> ExitCode {
-    let plan = match plan(&args) {
-        Ok(p) => p,
-        Err(e) => return bad_input(e),
-    };
+pub fn run(args: CompareArgs) -> Result<()> {
+    let plan = plan(&args).map_err(Error::BadInput)?;
     let result = compare(&plan, &args).map(|c| {
         let identical = c.multi_process.iter().all(|p| p.identical);
         (markdown(&c), identical)
@@ -258,25 +255,18 @@ pub(crate) fn conclude(
     result: Result<(String, bool), String>,
     out: &Path,
     quiet: bool,
-) -> ExitCode {
-    match result {
-        Ok((tables, identical)) => {
-            if !quiet {
-                say!("{}", tables.trim_end());
-                say!("wrote {}", out.display());
-            }
-            if identical {
-                ExitCode::SUCCESS
-            } else {
-                say_err!("error: a multi-process trace differs from the in-process one");
-                ExitCode::FAILURE
-            }
-        }
-        Err(e) => {
-            say_err!("error: {e}");
-            ExitCode::FAILURE
-        }
+) -> Result<()> {
+    let (tables, identical) = result.map_err(Error::failed)?;
+    if !quiet {
+        say!("{}", tables.trim_end());
+        say!("wrote {}", out.display());
     }
+    if !identical {
+        return Err(Error::failed(
+            "a multi-process trace differs from the in-process one",
+        ));
+    }
+    Ok(())
 }
 
 fn load(plan: &Plan, overrides: Overrides) -> Result<Scenario, String> {
@@ -300,7 +290,8 @@ fn compare(plan: &Plan, args: &CompareArgs) -> Result<Comparison, String> {
         seeds
             .iter()
             .map(|&seed| {
-                let (report, _) = simulate::<std::io::Sink>(&scenario, seed, None, &|| false)?;
+                let (report, _) = simulate::<std::io::Sink>(&scenario, seed, None, &|| false)
+                    .map_err(|e| e.to_string())?;
                 bar.inc(1);
                 Ok(report)
             })
@@ -491,7 +482,8 @@ impl MultiProcessRun<'_> {
                 stderr.lines().last().unwrap_or("failed")
             ));
         }
-        let (_, agg) = simulate(scenario, seed, Some(Vec::new()), &|| false)?;
+        let (_, agg) =
+            simulate(scenario, seed, Some(Vec::new()), &|| false).map_err(|e| e.to_string())?;
         let expected = agg
             .into_trace()
             .map_err(|e| e.to_string())?

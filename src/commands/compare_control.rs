@@ -5,7 +5,6 @@
 //! the largest window the delay allows) to show the traces equal the in-process ones.
 
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 
 use serde::Serialize;
 use swarm_config::{Controller, Occupancy, Overrides, Scenario};
@@ -14,7 +13,7 @@ use swarm_monitor::control::HomeStats;
 
 use super::compare::{COMPARE_JSON, MultiProcessRun, Spread, conclude, out_dir};
 use crate::cli::CompareArgs;
-use crate::exit::bad_input;
+use crate::error::{Error, Result};
 use crate::run::inprocess::simulate;
 use crate::run::plan::load_scenario;
 
@@ -60,11 +59,8 @@ pub struct ControlComparison {
     pub multi_process: Vec<ProcessCheck>,
 }
 
-pub fn run(args: &CompareArgs) -> ExitCode {
-    let (seeds, out) = match plan(args) {
-        Ok(p) => p,
-        Err(e) => return bad_input(e),
-    };
+pub fn run(args: &CompareArgs) -> Result<()> {
+    let (seeds, out) = plan(args).map_err(Error::BadInput)?;
     let result = compare(args, &seeds, &out).map(|c| {
         let identical = c.multi_process.iter().all(|p| p.identical);
         (markdown(&c), identical)
@@ -112,8 +108,10 @@ fn compare(args: &CompareArgs, seeds: &[u64], out: &Path) -> Result<ControlCompa
     let bar = super::compare::progress_bar(args.quiet, seeds.len());
     bar.set_message("seeds, in process");
     for &seed in seeds {
-        let (with_controlled, _) = simulate::<std::io::Sink>(&controlled, seed, None, &|| false)?;
-        let (with_open_loop, _) = simulate::<std::io::Sink>(&open_loop, seed, None, &|| false)?;
+        let (with_controlled, _) = simulate::<std::io::Sink>(&controlled, seed, None, &|| false)
+            .map_err(|e| e.to_string())?;
+        let (with_open_loop, _) = simulate::<std::io::Sink>(&open_loop, seed, None, &|| false)
+            .map_err(|e| e.to_string())?;
         bar.inc(1);
         fn pick(r: &Report, c: Controller) -> Result<&HomeStats, String> {
             second_half(r, c).ok_or_else(|| "a run without control".to_string())

@@ -3,14 +3,12 @@
 //! namespace, the shards and robot processes of its range and a gateway that links them
 //! to the run. The robots are the same processes as in a local run.
 
-use std::process::ExitCode;
-
 use crate::cli::HostArgs;
-use crate::exit::bad_input;
+use crate::error::{Error, Result};
 
 /// `swarm host --connect EP --robots A..B [--name NAME]`.
 #[cfg(feature = "zenoh")]
-pub fn run(args: HostArgs) -> ExitCode {
+pub fn run(args: HostArgs) -> Result<()> {
     use std::time::Duration;
     if args.name.is_empty()
         || !args
@@ -18,24 +16,21 @@ pub fn run(args: HostArgs) -> ExitCode {
             .chars()
             .all(|c| c.is_ascii_alphanumeric() || c == '-')
     {
-        return bad_input(format!(
+        return Err(Error::bad_input(format!(
             "--name {:?}: use letters, digits and '-' only",
             args.name
-        ));
+        )));
     }
     use swarm_transport::gateway::{AttachError, fetch_spec};
-    let credential = match std::fs::canonicalize(&args.credential)
+    let credential = std::fs::canonicalize(&args.credential)
         .map_err(|e| e.to_string())
         .and_then(|path| Ok((swarm_wire::spec::Credential::read(&path)?, path)))
-    {
-        Ok(c) => c,
-        Err(e) => {
-            return bad_input(format!(
+        .map_err(|e| {
+            Error::bad_input(format!(
                 "--credential {}: {e} (the file `swarm run --listen` wrote for these robots)",
                 args.credential.display()
-            ));
-        }
-    };
+            ))
+        })?;
     let timeout = Duration::from_secs_f64(args.connect_timeout);
     let claim = swarm_wire::spec::HostClaim {
         name: args.name.clone(),
@@ -48,22 +43,16 @@ pub fn run(args: HostArgs) -> ExitCode {
     };
     let served = match fetch_spec(&args.connect, &credential.0, &claim, timeout) {
         Ok(s) => s,
-        Err(AttachError::Refused(why)) => return bad_input(why),
-        Err(AttachError::Unreachable(e)) => {
-            say_err!("error: {e}");
-            return ExitCode::FAILURE;
-        }
+        Err(AttachError::Refused(why)) => return Err(Error::BadInput(why)),
+        Err(AttachError::Unreachable(e)) => return Err(Error::failed(e)),
     };
-    match attach(&args, served, credential.1) {
-        Ok(code) => code,
-        Err(e) => bad_input(e),
-    }
+    attach(&args, served, credential.1)
 }
 
 /// Without the feature there is no link to attach over.
 #[cfg(not(feature = "zenoh"))]
-pub fn run(_args: HostArgs) -> ExitCode {
-    bad_input(crate::exit::NO_ZENOH.replace("{flag}", "swarm host"))
+pub fn run(_args: HostArgs) -> Result<()> {
+    Err(Error::no_zenoh("swarm host"))
 }
 
 /// Starts this host's part of the run `served` describes and supervises it to the end.
@@ -72,7 +61,7 @@ fn attach(
     args: &HostArgs,
     served: swarm_wire::RunSpec,
     credential: std::path::PathBuf,
-) -> Result<ExitCode, String> {
+) -> Result<()> {
     use std::time::Duration;
 
     use swarm_wire::spec::{GatewaySide, GatewaySpec, SPEC_FILE, Sandbox};
@@ -86,10 +75,10 @@ fn attach(
         .as_ref()
         .and_then(|g| g.hosts.iter().find(|h| h.robots == args.robots).copied())
         .ok_or_else(|| {
-            format!(
+            Error::bad_input(format!(
                 "--robots {}: the run on {} has no such remote share",
                 args.robots, args.connect
-            )
+            ))
         })?;
     // The same checks as a local run's, for this host's share: refused here, before
     // anything is started, rather than failing half-way.
@@ -100,17 +89,19 @@ fn attach(
     } else {
         crate::run::machine::ShardRobots::InRunNamespace
     };
-    crate::run::machine::check_open_files(served.shard_size, kind)?;
-    crate::run::machine::check_machine_limits(robots_here, served.shard_size)?;
+    crate::run::machine::check_open_files(served.shard_size, kind).map_err(Error::BadInput)?;
+    crate::run::machine::check_machine_limits(robots_here, served.shard_size)
+        .map_err(Error::BadInput)?;
     crate::run::machine::check_shm(
         &format!("--robots {}", args.robots),
         robots_here,
         served.window,
-    )?;
+    )
+    .map_err(Error::BadInput)?;
     let dir = tempfile::Builder::new()
         .prefix(&format!("swarm-host-{run}-{}-", args.name))
         .tempdir()
-        .map_err(|e| format!("a directory for this host's spec: {e}"))?;
+        .map_err(|e| Error::write("a directory for this host's spec", e))?;
     // The run's host's hidden directories mean nothing here; this host's robot programs
     // must not read its credential.
     let sandbox = match served.sandbox.clone() {
@@ -141,7 +132,7 @@ fn attach(
     let spec_path = dir.path().join(SPEC_FILE);
     crate::output::write_atomic(&spec_path, spec.to_json().as_bytes())
         .and_then(|_| crate::run::write_model_file(&spec, dir.path()))
-        .map_err(|e| format!("{}: {e}", spec_path.display()))?;
+        .map_err(|e| Error::write(spec_path.display(), e))?;
     let site = Site {
         main: false,
         shards: share.shards.indices().collect(),
@@ -163,5 +154,5 @@ fn attach(
         quiet: args.quiet,
         live_token: None,
     };
-    Ok(run_site(&spec, &spec_path, &options, site))
+    run_site(&spec, &spec_path, &options, site)
 }

@@ -1,4 +1,5 @@
-//! The subcommands besides `swarm run`: each a module with a `run(args) -> ExitCode`.
+//! The subcommands besides `swarm run`: each a module with a `run(args) ->
+//! crate::error::Result`.
 
 pub mod bench;
 pub mod calibrate;
@@ -10,7 +11,7 @@ pub mod view;
 
 /// `swarm compare`: robots that act are compared by controller (they act on the forward
 /// filter), the others by estimator.
-pub fn compare(args: crate::cli::CompareArgs) -> std::process::ExitCode {
+pub fn compare(args: crate::cli::CompareArgs) -> crate::error::Result<()> {
     let acting = swarm_config::Scenario::load(
         &args.scenario,
         swarm_config::Overrides {

@@ -1,7 +1,6 @@
 //! `swarm view RUN_DIR`: the live view's page over a finished run's files, with a tick
 //! slider and play/pause.
 
-use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 use swarm_monitor::ReportFile;
@@ -10,10 +9,11 @@ use swarm_view::{Layout, server::Server};
 use swarm_wire::RunSpec;
 
 use crate::cli::ViewArgs;
-use crate::exit::bad_input;
+use crate::error::{Error, Result};
 use crate::signals::StopFlag;
 
-pub fn run(args: ViewArgs) -> ExitCode {
+/// `swarm view RUN_DIR`.
+pub fn run(args: ViewArgs) -> Result<()> {
     serve(&args.run_dir, &args.addr, None, args.for_seconds, |url| {
         say!("view of {}: {url}", args.run_dir.display())
     })
@@ -28,26 +28,31 @@ pub fn serve(
     token: Option<String>,
     for_seconds: Option<f64>,
     announce: impl FnOnce(&str),
-) -> ExitCode {
+) -> Result<()> {
     let spec = match RunSpec::read(&dir.join(swarm_wire::spec::SPEC_FILE)) {
         Ok(s) => s,
-        Err(e) => return bad_input(format!("{}: not a run directory: {e}", dir.display())),
+        Err(e) => {
+            return Err(Error::bad_input(format!(
+                "{}: not a run directory: {e}",
+                dir.display()
+            )));
+        }
     };
     // The spec's own size must be one a run could have had: the replay is as big.
     if let Err(e) = crate::run::machine::check_run_size(spec.robots(), spec.ticks()) {
-        return bad_input(format!(
+        return Err(Error::bad_input(format!(
             "{}: {e}",
             dir.join(swarm_wire::spec::SPEC_FILE).display()
-        ));
+        )));
     }
     let report_path = dir.join(crate::output::REPORT);
     let report = match ReportFile::read(dir) {
         Some(ReportFile::Monitor(report)) => report,
         Some(ReportFile::Launcher(_)) => {
-            return bad_input(format!(
+            return Err(Error::bad_input(format!(
                 "{}: written by the launcher, not the monitor (the run never finished a tick)",
                 report_path.display()
-            ));
+            )));
         }
         None if report_path.exists() => {
             let why = std::fs::read_to_string(&report_path)
@@ -56,20 +61,23 @@ pub fn serve(
                     serde_json::from_str::<serde_json::Value>(&t).map_err(|e| e.to_string())
                 })
                 .map_or_else(|e| e, |_| "JSON, but not a report of this swarm".into());
-            return bad_input(format!("{}: corrupt: {why}", report_path.display()));
+            return Err(Error::bad_input(format!(
+                "{}: corrupt: {why}",
+                report_path.display()
+            )));
         }
         None => {
-            return bad_input(format!(
+            return Err(Error::bad_input(format!(
                 "{}: no report.json (the run never finished a tick)",
                 dir.display()
-            ));
+            )));
         }
     };
     if !dir.join(crate::output::TRACE).is_file() {
-        return bad_input(format!(
+        return Err(Error::bad_input(format!(
             "{}: no trace.csv (a run with --no-trace cannot be replayed)",
             dir.display()
-        ));
+        )));
     }
     let first_missing: Vec<(u32, u32)> = report
         .missing_robots
@@ -78,7 +86,7 @@ pub fn serve(
         .collect();
     let replay = match Replay::read(dir, &spec.scenario, report.estimator, &first_missing) {
         Ok(r) => r,
-        Err(e) => return bad_input(e),
+        Err(e) => return Err(Error::bad_input(e)),
     };
     let layout = Layout::of(&spec.scenario, spec.seed, "replay");
     let server = match Server::start_with_token(
@@ -89,7 +97,7 @@ pub fn serve(
         token,
     ) {
         Ok(s) => s,
-        Err(e) => return bad_input(format!("--addr {e}")),
+        Err(e) => return Err(Error::bad_input(format!("--addr {e}"))),
     };
     announce(&server.url());
     let stop = StopFlag::install();
@@ -100,5 +108,5 @@ pub fn serve(
         std::thread::sleep(Duration::from_millis(100));
     }
     drop(server);
-    ExitCode::SUCCESS
+    Ok(())
 }

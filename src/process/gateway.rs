@@ -1,35 +1,34 @@
 //! The gateway process (feature `zenoh`): `swarm_transport::gateway` for this host's part of
 //! the run, with the launcher's stop signals and status lines.
 
-use std::process::ExitCode;
-
 use crate::cli::ProcessArgs;
-use crate::exit;
+use crate::error::{Error, Result};
 
 /// `swarm gateway --spec FILE`.
 #[cfg(feature = "zenoh")]
-pub fn main(args: ProcessArgs) -> ExitCode {
+pub fn main(args: ProcessArgs) -> Result<()> {
+    use crate::error::BoxedContext as _;
+    use swarm_wire::control::{Ending, Status};
+
     use super::{emit, load};
     use crate::signals::StopFlag;
 
     let stop = StopFlag::install();
-    let spec = match load(&args) {
-        Ok(s) => s,
-        Err(code) => return code,
-    };
+    let spec = load(&args)?;
     let stopped = std::sync::Arc::new(move || stop.is_set());
-    match swarm_transport::gateway::run(&spec, stopped, &mut |s| emit(&s)) {
-        Ok(true) => {
-            emit(&swarm_wire::control::Status::Done);
-            ExitCode::SUCCESS
+    match swarm_transport::gateway::run(&spec, stopped, &mut |s| emit(&s))
+        .context("relaying between hosts")?
+    {
+        Ending::Completed => {
+            emit(&Status::Done);
+            Ok(())
         }
-        Ok(false) => ExitCode::from(exit::INTERRUPTED),
-        Err(e) => exit::fail("gateway", e),
+        Ending::Interrupted => Err(Error::Stopped),
     }
 }
 
 /// Without the feature there is no gateway to run.
 #[cfg(not(feature = "zenoh"))]
-pub fn main(_args: ProcessArgs) -> ExitCode {
-    exit::bad_input(exit::NO_ZENOH.replace("{flag}", "swarm gateway"))
+pub fn main(_args: ProcessArgs) -> Result<()> {
+    Err(Error::no_zenoh("swarm gateway"))
 }

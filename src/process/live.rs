@@ -11,6 +11,9 @@ use std::rc::Rc;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
+use crate::error::BoxedContext as _;
+use anyhow::Context as _;
+
 use swarm_monitor::{Aggregator, FinishedTick};
 use swarm_transport::{LiveOut, MonitorPorts, PositionsIn};
 use swarm_view::board::cell_distance;
@@ -43,20 +46,24 @@ impl Live {
         spec: &RunSpec,
         ports: &MonitorPorts,
         agg: &mut Aggregator<BufWriter<File>>,
-    ) -> Result<Self, String> {
+    ) -> anyhow::Result<Self> {
         let scenario = &spec.scenario;
         let model = &scenario.model;
         let live_out = ports
             .live_out(&spec.run, MAX_OBSERVERS)
-            .map_err(|e| e.to_string())?;
+            .context("opening the live service")?;
         let (positions_in, recording) = match (spec.positions_every, &spec.out) {
             (0, _) | (_, None) => (None, None),
             (_, Some(out)) => {
                 let path = out.join(POSITIONS_FILE);
                 let file =
-                    File::create(&path).map_err(|e| format!("creating {}: {e}", path.display()))?;
+                    File::create(&path).with_context(|| format!("creating {}", path.display()))?;
                 (
-                    Some(ports.positions_in(&spec.run).map_err(|e| e.to_string())?),
+                    Some(
+                        ports
+                            .positions_in(&spec.run)
+                            .context("opening the positions")?,
+                    ),
                     Some(BufWriter::new(file)),
                 )
             }
@@ -72,7 +79,8 @@ impl Live {
                 );
                 let layout = Layout::of(scenario, spec.seed, "live");
                 let token = std::env::var(LIVE_TOKEN).ok();
-                let server = Server::start_with_token(addr, layout, board.clone(), None, token)?;
+                let server = Server::start_with_token(addr, layout, board.clone(), None, token)
+                    .map_err(anyhow::Error::msg)?;
                 (Some(board), Some(server))
             }
         };
@@ -99,7 +107,7 @@ impl Live {
     }
 
     /// Takes in the positions the world sent since the last call.
-    pub fn poll(&mut self) -> Result<(), String> {
+    pub fn poll(&mut self) -> anyhow::Result<()> {
         let Some(input) = &self.positions_in else {
             return Ok(());
         };
@@ -112,12 +120,12 @@ impl Live {
                 encode_positions(tick, &p, buf);
                 newest = Some(p);
             })
-            .map_err(|e| e.to_string())?;
+            .context("reading the positions")?;
         if let Some(file) = self.recording.as_mut()
             && !buf.is_empty()
         {
             file.write_all(buf)
-                .map_err(|e| format!("writing {POSITIONS_FILE}: {e}"))?;
+                .with_context(|| format!("writing {POSITIONS_FILE}"))?;
         }
         if newest.is_some() {
             *self.latest_positions.borrow_mut() = newest;
@@ -127,14 +135,14 @@ impl Live {
 
     /// The run is over: the page is told, the recording flushed. A browser gets a last
     /// round of frames before the server goes.
-    pub fn finish(mut self) -> Result<(), String> {
+    pub fn finish(mut self) -> anyhow::Result<()> {
         let _ = self.poll();
         if let Some(board) = &self.board {
             board.finish();
         }
         if let Some(mut file) = self.recording.take() {
             file.flush()
-                .map_err(|e| format!("writing {POSITIONS_FILE}: {e}"))?;
+                .with_context(|| format!("writing {POSITIONS_FILE}"))?;
         }
         if let (Some(_), Some(board)) = (&self.server, &self.board) {
             std::thread::sleep(3 * board.frame_interval());

@@ -7,12 +7,12 @@
 pub mod gateway;
 pub mod live;
 pub mod monitor;
+pub mod pacing;
 pub mod robot;
 pub mod shard;
 pub mod spawner;
 pub mod world;
 
-use std::process::ExitCode;
 use std::time::Duration;
 
 use swarm_wire::RunSpec;
@@ -68,7 +68,7 @@ pub fn emit(status: &Status) {
 }
 
 /// Reads the run spec a process was started with and sets up its logging.
-pub fn load(args: &ProcessArgs) -> Result<RunSpec, ExitCode> {
+pub fn load(args: &ProcessArgs) -> crate::error::Result<RunSpec> {
     match RunSpec::read(&args.spec) {
         Ok(spec) => {
             crate::init_logging(spec.log_level.as_deref(), true);
@@ -76,7 +76,7 @@ pub fn load(args: &ProcessArgs) -> Result<RunSpec, ExitCode> {
         }
         Err(e) => {
             crate::init_logging(None, true);
-            Err(crate::exit::bad_input(e))
+            Err(crate::error::Error::bad_input(e))
         }
     }
 }

@@ -3,62 +3,56 @@
 
 use std::fs::File;
 use std::io::BufWriter;
-use std::process::ExitCode;
 use std::time::{Duration, Instant};
+
+use crate::error::BoxedContext as _;
+use anyhow::Context as _;
 
 use swarm_monitor::{Aggregator, EstimateRecord, RunInfo, TruthRecord};
 use swarm_transport::MonitorPorts;
-use swarm_wire::control::Status;
+use swarm_wire::control::{Ending, Status};
 use swarm_wire::{HELLO_TICK, Progress, RunSpec};
 
 use super::{POLL, Watch, emit, load};
 use crate::cli::ProcessArgs;
-use crate::exit::{self, fail};
+use crate::error::{Error, Result};
 use crate::output;
 use crate::signals::{StopFlag, monotonic_ns};
 
 /// `swarm monitor --spec FILE`.
-pub fn main(args: ProcessArgs) -> ExitCode {
+pub fn main(args: ProcessArgs) -> Result<()> {
     let stop = StopFlag::install();
     // The launcher, watched through a pidfd: the death signal comes when the launcher's
     // thread that started this process ends, which may be before the launcher has.
     let launcher = rustix::process::getppid().and_then(|pid| {
         rustix::process::pidfd_open(pid, rustix::process::PidfdFlags::empty()).ok()
     });
-    let spec = match load(&args) {
-        Ok(s) => s,
-        Err(code) => return code,
-    };
+    let spec = load(&args)?;
     let Some(out) = spec.out.clone() else {
-        return exit::bad_input("the run spec names no output directory for the monitor");
+        return Err(Error::bad_input(
+            "the run spec names no output directory for the monitor",
+        ));
     };
     let scenario = &spec.scenario;
     let ticks = spec.ticks();
-    let ports = match MonitorPorts::create(&spec.run, spec.limits()) {
-        Ok(p) => p,
-        Err(e) => return fail("monitor", e),
-    };
+    let ports = MonitorPorts::create(&spec.run, spec.limits())
+        .context("creating the monitor's services")?;
     let trace = if !spec.trace {
         None
     } else {
-        match File::create(out.join(output::TRACE)) {
-            Ok(f) => Some(BufWriter::new(f)),
-            Err(e) => return fail("monitor", format!("creating trace: {e}")),
-        }
+        let path = out.join(output::TRACE);
+        let file = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
+        Some(BufWriter::new(file))
     };
-    let mut agg = match Aggregator::new(&scenario.model, ticks, scenario.estimator.lag(), trace) {
-        Ok(a) => a,
-        Err(e) => return fail("monitor", e),
-    };
+    let mut agg = Aggregator::new(&scenario.model, ticks, scenario.estimator.lag(), trace)
+        .context("writing the trace's header")?;
     agg.set_programs(
         &(0..spec.robots())
             .map(|i| spec.program_label(i))
             .collect::<Vec<_>>(),
     );
-    let mut live = match super::live::Live::start(&spec, &ports, &mut agg) {
-        Ok(l) => l,
-        Err(e) => return fail("monitor", e),
-    };
+    let mut live =
+        super::live::Live::start(&spec, &ports, &mut agg).context("starting the live view")?;
     emit(&Status::Ready);
 
     let result = run(&ports, &mut agg, &mut live, &spec, &stop);
@@ -73,7 +67,7 @@ pub fn main(args: ProcessArgs) -> ExitCode {
         estimator: scenario.estimator,
         sensor: scenario.sensor,
     };
-    let interrupted = !matches!(result, Ok((true, _)));
+    let interrupted = !matches!(result, Ok((Ending::Completed, _)));
     if interrupted {
         let _ = agg.flush(agg.completed_tick());
     }
@@ -97,52 +91,54 @@ pub fn main(args: ProcessArgs) -> ExitCode {
         control.references = crate::run::references::of(scenario, spec.seed);
     }
     let recorded = live.finish();
-    if let Err(e) = agg.finish(&out, &report).and(recorded) {
-        return fail("monitor", e);
-    }
-    match result {
-        Ok((true, _)) => {
+    agg.finish(&out, &report)
+        .map_err(anyhow::Error::msg)
+        .and(recorded)
+        .context("writing the report")?;
+    match result.context("gathering estimates")?.0 {
+        Ending::Completed => {
             emit(&Status::Done);
-            ExitCode::SUCCESS
+            Ok(())
         }
-        Ok((false, _)) => ExitCode::from(exit::INTERRUPTED),
-        Err(e) => fail("monitor", e),
+        Ending::Interrupted => Err(Error::Stopped),
     }
 }
 
-/// Returns whether the run completed and the wall time from "go" to the last tick.
+/// Returns how the run ended and the wall time from "go" to the last tick.
 fn run(
     ports: &MonitorPorts,
     agg: &mut Aggregator<BufWriter<File>>,
     live: &mut super::live::Live,
     spec: &RunSpec,
     stop: &StopFlag,
-) -> Result<(bool, f64), swarm_transport::Error> {
+) -> Result<(Ending, f64), swarm_transport::Error> {
     let robots = spec.robots();
     let mut heartbeat = Heartbeat::default();
-    if !wait_for_hellos(ports, agg, robots, stop, &mut heartbeat)? {
-        return Ok((false, 0.0));
+    if wait_for_hellos(ports, agg, robots, stop, &mut heartbeat)? == Ending::Interrupted {
+        return Ok((Ending::Interrupted, 0.0));
     }
     emit(&Status::Connected { robots });
     let start = Instant::now();
     ports.publish_progress(Progress {
         completed_tick: 0,
         connected: robots,
+        ..Progress::default()
     })?;
 
     let mut reported = 0;
     let mut io_error = None;
     let mut watch = Watch::new(spec);
-    let mut stall = StallWatch::new(spec, watch.now());
+    let mut stall = StallWatch::new(spec.limits().shards(), spec.gateway.clone(), watch.now());
     while !agg.is_complete() {
         if stop.is_set() {
-            return Ok((false, start.elapsed().as_secs_f64()));
+            return Ok((Ending::Interrupted, start.elapsed().as_secs_f64()));
         }
         heartbeat.beat(
             ports,
             Progress {
                 completed_tick: reported,
                 connected: robots,
+                ..Progress::default()
             },
         )?;
         ports.wait(POLL)?;
@@ -171,7 +167,7 @@ fn run(
             }
         })?;
         if let Some(e) = io_error.take() {
-            return Err(format!("writing trace: {e}").into());
+            return Err(anyhow::Error::new(e).context("writing the trace").into());
         }
         let completed = agg.completed_tick();
         if completed > reported {
@@ -180,6 +176,7 @@ fn run(
                 Progress {
                     completed_tick: completed,
                     connected: robots,
+                    ..Progress::default()
                 },
             )?;
             emit(&Status::Progress { tick: completed });
@@ -200,29 +197,30 @@ fn run(
             emit(&status);
         }
     }
-    Ok((true, start.elapsed().as_secs_f64()))
+    Ok((Ending::Completed, start.elapsed().as_secs_f64()))
 }
 
 /// Waits until every robot's hello (or its shard's stand-in for it) has come, telling the
-/// world how many are connected meanwhile. `Ok(false)`: stopped first.
+/// world how many are connected meanwhile. `Interrupted`: stopped first.
 fn wait_for_hellos(
     ports: &MonitorPorts,
     agg: &mut Aggregator<BufWriter<File>>,
     robots: u32,
     stop: &StopFlag,
     heartbeat: &mut Heartbeat,
-) -> Result<bool, swarm_transport::Error> {
+) -> Result<Ending, swarm_transport::Error> {
     let mut connected = 0u32;
     let mut early = 0usize;
     while connected < robots {
         if stop.is_set() {
-            return Ok(false);
+            return Ok(Ending::Interrupted);
         }
         heartbeat.beat(
             ports,
             Progress {
                 completed_tick: 0,
                 connected,
+                ..Progress::default()
             },
         )?;
         ports.wait(POLL)?;
@@ -240,7 +238,7 @@ fn wait_for_hellos(
     if early > 0 {
         return Err(format!("{early} estimates arrived before the run started").into());
     }
-    Ok(true)
+    Ok(Ending::Completed)
 }
 
 /// One estimate of a shard's batch, or the shard's stand-in for it (rejected, late,
@@ -315,11 +313,12 @@ struct StallWatch {
 }
 
 impl StallWatch {
-    fn new(spec: &RunSpec, now: Duration) -> Self {
+    /// Watching a run of `shards` shards (`remote`: those on robots' hosts) from `now`.
+    fn new(shards: u32, remote: Option<swarm_wire::spec::GatewaySpec>, now: Duration) -> Self {
         Self {
             truth_tick: 0,
-            shard_tick: vec![0; spec.limits().shards() as usize],
-            remote: spec.gateway.clone(),
+            shard_tick: vec![0; shards as usize],
+            remote,
             waiting_since: now,
             last_seen: (0, 0),
             named: false,
@@ -332,6 +331,8 @@ impl StallWatch {
         }
     }
 
+    /// At `now`, with every tick up to `completed` gathered: the stall to tell the
+    /// launcher when the next has been awaited for longer than `deadline`, once.
     fn check(&mut self, completed: u32, now: Duration, deadline: Duration) -> Option<Status> {
         if (completed, self.truth_tick) != self.last_seen {
             self.last_seen = (completed, self.truth_tick);
@@ -387,4 +388,54 @@ fn launcher_ended(launcher: Option<&std::os::fd::OwnedFd>) -> bool {
         tv_nsec: 300_000_000,
     };
     poll(&mut fds, Some(&moment)).is_ok_and(|ready| ready > 0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SECOND: Duration = Duration::from_secs(1);
+
+    fn stalled_role(status: Option<Status>) -> Option<String> {
+        match status {
+            Some(Status::Stalled { role, .. }) => Some(role),
+            _ => None,
+        }
+    }
+
+    #[test]
+    fn a_world_that_sends_no_truth_is_named_once_after_the_deadline() {
+        let mut watch = StallWatch::new(2, None, Duration::ZERO);
+        assert_eq!(watch.check(0, SECOND, 2 * SECOND), None);
+        assert_eq!(
+            stalled_role(watch.check(0, 3 * SECOND, 2 * SECOND)).as_deref(),
+            Some("world")
+        );
+        assert_eq!(watch.check(0, 9 * SECOND, 2 * SECOND), None);
+    }
+
+    #[test]
+    fn only_the_shards_late_with_the_next_tick_are_named() {
+        let mut watch = StallWatch::new(3, None, Duration::ZERO);
+        watch.truth_tick = 1;
+        watch.batch_arrived(1, 1);
+        assert_eq!(watch.check(0, SECOND, 2 * SECOND), None);
+        assert_eq!(
+            stalled_role(watch.check(0, 4 * SECOND, 2 * SECOND)).as_deref(),
+            Some("shard 0, shard 2")
+        );
+    }
+
+    #[test]
+    fn progress_restarts_the_wait() {
+        let mut watch = StallWatch::new(1, None, Duration::ZERO);
+        watch.truth_tick = 1;
+        assert_eq!(watch.check(0, SECOND, 2 * SECOND), None);
+        watch.batch_arrived(0, 1);
+        watch.truth_tick = 2;
+        // Tick 1 complete at 2 s: the wait for tick 2 starts then.
+        assert_eq!(watch.check(1, 2 * SECOND, 2 * SECOND), None);
+        assert_eq!(watch.check(1, 4 * SECOND, 2 * SECOND), None);
+        assert!(watch.check(1, 5 * SECOND, 2 * SECOND).is_some());
+    }
 }

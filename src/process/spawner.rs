@@ -13,7 +13,6 @@
 //! process id, or `error: REASON`. End of input ends the spawner.
 
 use std::io::{BufRead, Write};
-use std::process::ExitCode;
 
 use swarm_wire::RunSpec;
 use swarm_wire::spec::Start;
@@ -22,11 +21,8 @@ use super::load;
 use crate::cli::SpawnerArgs;
 
 /// `swarm spawner --spec FILE [--title-room ...]`.
-pub fn main(args: SpawnerArgs) -> ExitCode {
-    let mut spec = match load(&args.process) {
-        Ok(s) => Some(s),
-        Err(code) => return code,
-    };
+pub fn main(args: SpawnerArgs) -> crate::error::Result<()> {
+    let mut spec = Some(load(&args.process)?);
     let title = Title::of_this_process();
     // Looked up once here, so that no forked robot reads cgroup files for it again.
     let _ = swarm_wire::deadline::machine_load_factor();
@@ -81,7 +77,7 @@ pub fn main(args: SpawnerArgs) -> ExitCode {
             break;
         }
     }
-    ExitCode::SUCCESS
+    Ok(())
 }
 
 /// Where the spawner finds the robot programs' stderr.
@@ -326,7 +322,13 @@ fn robot_child(spec: RunSpec, robot: u32, start: Start, launcher: i32) -> ! {
         // SAFETY: leaving the forked process without running the spawner's exit code.
         unsafe { libc::_exit(1) };
     }
-    let code = super::robot::run(spec, robot, start);
+    let code = match super::robot::run(spec, robot, start) {
+        Ok(()) => 0,
+        Err(e) => {
+            let _ = e.report(Some(&format!("robot {robot}")));
+            e.code()
+        }
+    };
     let _ = std::io::stderr().flush();
     // SAFETY: as above: the robot's ports were dropped by `run`; nothing else is owed.
     unsafe { libc::_exit(i32::from(code)) }

@@ -2,107 +2,99 @@
 //! (which the shard hands to each robot alone), paced by the monitor's progress so that no
 //! robot is ever more than `window` ticks behind.
 
-use std::process::ExitCode;
+use crate::error::BoxedContext as _;
+use std::time::Duration;
 
 use swarm_config::Action;
 use swarm_transport::{Limits, WorldPorts};
-use swarm_wire::control::Status;
+use swarm_wire::control::{Ending, Status};
 use swarm_wire::{HELLO_TICK, RobotPosition, RobotTruth, RunSpec, ShardBitsHeader, TruthHeader};
 use swarm_world::World;
 use swarm_world::control::Actuation;
 
+use super::pacing::{Cadence, MonitorWatch, Window};
 use super::{POLL, Watch, emit, load};
 use crate::cli::ProcessArgs;
-use crate::exit::{self, fail};
+use crate::error::{Error, Result};
 use crate::signals::{StopFlag, monotonic_ns};
 
 /// `swarm world --spec FILE`.
-pub fn main(args: ProcessArgs) -> ExitCode {
+pub fn main(args: ProcessArgs) -> Result<()> {
     let stop = StopFlag::install();
-    let spec = match load(&args) {
-        Ok(s) => s,
-        Err(code) => return code,
-    };
-    let ports = match WorldPorts::create(&spec.run, spec.limits()) {
-        Ok(p) => p,
-        Err(e) => return fail("world", e),
-    };
+    let spec = load(&args)?;
+    let ports =
+        WorldPorts::create(&spec.run, spec.limits()).context("creating the world's services")?;
     emit(&Status::Ready);
     let mut world = World::new(&spec.scenario, spec.seed);
-    match run(&ports, &mut world, &spec, &stop) {
-        Ok(true) => {
+    match run(&ports, &mut world, &spec, &stop).context("stepping the world")? {
+        Ending::Completed => {
             emit(&Status::Done);
-            ExitCode::SUCCESS
+            Ok(())
         }
-        Ok(false) => ExitCode::from(exit::INTERRUPTED),
-        Err(e) => fail("world", e),
+        Ending::Interrupted => Err(Error::Stopped),
     }
 }
 
-/// Returns `Ok(false)` when stopped by a signal.
+/// Steps the world to the last tick, or until a stop signal.
 fn run(
     ports: &WorldPorts,
     world: &mut World,
     spec: &RunSpec,
     stop: &StopFlag,
-) -> Result<bool, swarm_transport::Error> {
+) -> Result<Ending, swarm_transport::Error> {
     let limits = spec.limits();
-    let robots = limits.robots;
-    let window = limits.window;
     let ticks = spec.ticks();
-    // `None` until the monitor says every robot is connected.
-    let mut completed: Option<u32> = None;
+    let mut window = Window::new(limits.window, limits.robots);
     let mut unwoken = false;
-    let mut refilling = false;
-    let mut monitor = MonitorWatch::new(spec);
+    let mut clock = Watch::new(spec);
+    let mut monitor = MonitorWatch::new(clock.now());
     let mut actuation = Actuation::new(&spec.scenario);
     let mut outbox = Outbox::new(ports, spec)?;
-    let mut pace = Pace::new(spec.tick_rate);
+    let mut cadence = Cadence::new(spec.tick_rate);
+    let mut hear = |window: &mut Window, clock: &mut Watch| -> Result<(), swarm_transport::Error> {
+        let progress = ports.latest_progress()?;
+        let (now, deadline) = (clock.now(), clock.deadlines().role());
+        if let Some(stall) = monitor.heard(progress.is_some(), window.completed(), now, deadline) {
+            tracing::error!("world: the monitor has not answered in time; the run stops");
+            emit(&stall);
+        }
+        if let Some(p) = progress {
+            window.progress(p);
+        }
+        Ok(())
+    };
 
     for tick in 1..=ticks {
         loop {
             if actuation.robots_act() {
                 take_actions(ports, &mut actuation)?;
             }
-            let progress = ports.latest_progress()?;
-            monitor.heard(progress.is_some(), completed.unwrap_or(0));
-            if let Some(p) = progress
-                && p.connected == robots
-            {
-                completed = Some(completed.unwrap_or(0).max(p.completed_tick));
-            }
-            // Refill the window only once it has drained: every robot then gets a whole
-            // batch of `window` ticks per wake-up instead of one tick per progress step.
-            let ready = match completed {
-                Some(done) if refilling => done + 1 >= tick,
-                Some(done) => tick <= done + window,
-                None => false,
-            } && actuation.ready_for(tick);
-            if ready {
-                refilling = false;
+            hear(&mut window, &mut clock)?;
+            if window.admits(tick) && actuation.ready_for(tick) {
+                window.sent();
                 // Paced: the robots get what they were sent while the world waits its turn.
-                if pace.waits() && unwoken {
+                if unwoken && cadence.wait_at(clock.now()) > Duration::ZERO {
                     wake_all(ports, limits)?;
                 }
-                if !pace.wait_turn(stop) {
-                    return Ok(false);
+                if wait_turn(&mut cadence, &mut clock, stop) == Ending::Interrupted {
+                    return Ok(Ending::Interrupted);
                 }
                 break;
             }
-            refilling = true;
+            window.held();
             // About to block: first wake the robots for what they have been sent.
             if unwoken {
                 wake_all(ports, limits)?;
                 unwoken = false;
             }
             if stop.is_set() {
-                return Ok(false);
+                return Ok(Ending::Interrupted);
             }
             ports.wait(super::POLL)?;
         }
         let actions = actuation.actions_for(tick, &outbox.cells);
-        if !outbox.step(ports, spec, tick, world, actions, stop)? {
-            return Ok(false);
+        if outbox.step(ports, spec, tick, world, actions, stop)? == Ending::Interrupted {
+            return Ok(Ending::Interrupted);
         }
         unwoken = true;
     }
@@ -110,18 +102,31 @@ fn run(
         wake_all(ports, limits)?;
     }
     // Stay until the monitor has everything, so the services stay up for the last reads.
-    while completed.unwrap_or(0) < ticks {
+    while window.completed() < ticks {
         if stop.is_set() {
-            return Ok(false);
+            return Ok(Ending::Interrupted);
         }
-        let progress = ports.latest_progress()?;
-        monitor.heard(progress.is_some(), completed.unwrap_or(0));
-        if let Some(p) = progress {
-            completed = Some(completed.unwrap_or(0).max(p.completed_tick));
-        }
+        hear(&mut window, &mut clock)?;
         ports.wait(POLL)?;
     }
-    Ok(true)
+    Ok(Ending::Completed)
+}
+
+/// Sleeps until `cadence` lets the next tick out (looking at `stop` every 50 ms), then
+/// books the one after.
+fn wait_turn(cadence: &mut Cadence, clock: &mut Watch, stop: &StopFlag) -> Ending {
+    loop {
+        let wait = cadence.wait_at(clock.now());
+        if wait == Duration::ZERO {
+            break;
+        }
+        if stop.is_set() {
+            return Ending::Interrupted;
+        }
+        std::thread::sleep(wait.min(Duration::from_millis(50)));
+    }
+    cadence.went_out(clock.now());
+    Ending::Completed
 }
 
 /// The robots' actions the monitor passed on since the last look, into `actuation`.
@@ -176,7 +181,7 @@ impl Outbox {
 
     /// Steps the world to tick `tick` under the robots' `actions` and sends it: each shard
     /// its robots' bits, the monitor the truth, the view the positions when due.
-    /// `Ok(false)`: the run is being stopped.
+    /// `Interrupted`: the run is being stopped.
     fn step(
         &mut self,
         ports: &WorldPorts,
@@ -185,7 +190,7 @@ impl Outbox {
         world: &mut World,
         actions: &[Action],
         stop: &StopFlag,
-    ) -> Result<bool, swarm_transport::Error> {
+    ) -> Result<Ending, swarm_transport::Error> {
         let limits = self.limits;
         let state = world.step_acting(actions);
         self.cells.copy_from_slice(state.cells);
@@ -204,7 +209,7 @@ impl Outbox {
             if !ports.send_bits(shard, header, slice)? {
                 // A run being stopped ends its shards too, often before the world stops.
                 if stop.is_set() {
-                    return Ok(false);
+                    return Ok(Ending::Interrupted);
                 }
                 return Err(
                     format!("tick {tick}: the bits reached no process of shard {shard}").into(),
@@ -237,51 +242,7 @@ impl Outbox {
             },
             &self.truth,
         )?;
-        Ok(true)
-    }
-}
-
-/// The monitor's heartbeat as the world hears it: progress at least every poll while the
-/// monitor runs. Silence for the role deadline names the monitor, once.
-struct MonitorWatch {
-    watch: Watch,
-    last_heard: std::time::Duration,
-    named: bool,
-}
-
-impl MonitorWatch {
-    fn new(spec: &RunSpec) -> Self {
-        let mut watch = Watch::new(spec);
-        let last_heard = watch.now();
-        Self {
-            watch,
-            last_heard,
-            named: false,
-        }
-    }
-
-    /// Takes in whether progress arrived since the last look (`completed`: the last
-    /// complete tick known).
-    fn heard(&mut self, arrived: bool, completed: u32) {
-        let now = self.watch.now();
-        if arrived {
-            self.last_heard = now;
-            return;
-        }
-        let deadline = self.watch.deadlines().role();
-        let silent = now.saturating_sub(self.last_heard);
-        if !self.named && silent > deadline {
-            self.named = true;
-            tracing::error!(
-                "world: the monitor has not answered for {:.1} s; the run stops",
-                silent.as_secs_f64()
-            );
-            emit(&Status::Stalled {
-                role: "monitor".into(),
-                tick: completed + 1,
-                waited_ms: silent.as_millis() as u64,
-            });
-        }
+        Ok(Ending::Completed)
     }
 }
 
@@ -290,52 +251,4 @@ fn wake_all(ports: &WorldPorts, limits: Limits) -> Result<(), swarm_transport::E
         ports.wake_shard(shard)?;
     }
     Ok(())
-}
-
-/// `--tick-rate`: the world publishes a tick at most every `1 / rate` seconds. A world
-/// that fell behind (slow robots, a suspended run) starts the cadence again from now
-/// instead of catching up in a burst.
-struct Pace {
-    interval: Option<std::time::Duration>,
-    next: Option<std::time::Instant>,
-}
-
-impl Pace {
-    fn new(rate: Option<f64>) -> Self {
-        Self {
-            interval: rate.map(|r| std::time::Duration::from_secs_f64(1.0 / r)),
-            next: None,
-        }
-    }
-
-    /// Whether the next tick is not due yet.
-    fn waits(&self) -> bool {
-        self.next.is_some_and(|n| std::time::Instant::now() < n)
-    }
-
-    /// Sleeps until the next tick is due (looking at `stop` every 50 ms) and books the one
-    /// after; `false` if stopped.
-    fn wait_turn(&mut self, stop: &StopFlag) -> bool {
-        let Some(interval) = self.interval else {
-            return true;
-        };
-        if let Some(next) = self.next {
-            loop {
-                let now = std::time::Instant::now();
-                if now >= next {
-                    break;
-                }
-                if stop.is_set() {
-                    return false;
-                }
-                std::thread::sleep((next - now).min(std::time::Duration::from_millis(50)));
-            }
-        }
-        let now = std::time::Instant::now();
-        self.next = Some(match self.next {
-            Some(next) if next + interval > now => next + interval,
-            _ => now + interval,
-        });
-        true
-    }
 }

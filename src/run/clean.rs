@@ -1,7 +1,6 @@
 //! `swarm clean`, and the clean-up a starting launcher does: the shared memory of runs none
 //! of whose processes is alive.
 
-use std::process::ExitCode;
 use std::time::Duration;
 
 use swarm_transport::cleanup;
@@ -40,7 +39,7 @@ pub fn remove_stale_runs(settled: bool) -> (Vec<(String, usize)>, usize) {
 }
 
 /// `swarm clean [--dry-run]`.
-pub fn clean(args: CleanArgs) -> ExitCode {
+pub fn clean(args: CleanArgs) -> crate::error::Result<()> {
     if args.dry_run {
         for run in &cleanup::runs_with_files() {
             let nodes = cleanup::count_nodes(run).unwrap_or_default();
@@ -56,7 +55,7 @@ pub fn clean(args: CleanArgs) -> ExitCode {
                 nodes.dead
             );
         }
-        return ExitCode::SUCCESS;
+        return Ok(());
     }
     let (removed, kept) = remove_stale_runs(false);
     for (run, n) in &removed {
@@ -67,5 +66,5 @@ pub fn clean(args: CleanArgs) -> ExitCode {
         removed.iter().map(|(_, n)| n).sum::<usize>(),
         removed.len(),
     );
-    ExitCode::SUCCESS
+    Ok(())
 }

@@ -3,15 +3,16 @@
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
-use std::process::ExitCode;
 use std::time::Instant;
 
+use anyhow::Context as _;
 use swarm_config::Scenario;
 use swarm_monitor::{Aggregator, EstimateRecord, Report, RunInfo, TruthRecord};
 use swarm_robot::SwarmFilters;
 use swarm_world::World;
 use swarm_world::control::Actuation;
 
+use crate::error::{Error, Result};
 use crate::output;
 use crate::run::plan::Plan;
 use crate::signals::{StopFlag, monotonic_ns};
@@ -19,45 +20,36 @@ use crate::signals::{StopFlag, monotonic_ns};
 /// `swarm run --in-process`: the planned run in this process; prints the summary unless
 /// `quiet`. Ctrl-C (SIGINT, SIGTERM, SIGHUP) ends it after the tick at hand, with a partial
 /// report as a multi-process run leaves.
-pub fn run(plan: &Plan, quiet: bool) -> ExitCode {
+pub fn run(plan: &Plan, quiet: bool) -> Result<()> {
     let stop = StopFlag::install();
-    match run_inner(plan, plan.spec.trace, &stop) {
-        Ok(()) => match stop.signal() {
-            Some(sig) => {
-                tracing::warn!("interrupted by signal {sig}; the report is partial");
-                crate::exit::interrupted_by(sig)
-            }
-            None => {
-                output::print_summary(&plan.out, quiet);
-                ExitCode::SUCCESS
-            }
-        },
-        Err(e) => {
-            tracing::error!("{e}");
-            ExitCode::FAILURE
-        }
+    run_inner(plan, plan.spec.trace, &stop)?;
+    if let Some(sig) = stop.signal() {
+        return Err(Error::Interrupted(sig));
     }
+    output::print_summary(&plan.out, quiet);
+    Ok(())
 }
 
-fn run_inner(plan: &Plan, keep_trace: bool, stop: &StopFlag) -> Result<(), String> {
+fn run_inner(plan: &Plan, keep_trace: bool, stop: &StopFlag) -> anyhow::Result<()> {
     // What ran, as for a multi-process run: `swarm view` reads the scenario from it.
     let spec_path = plan.out.join(swarm_wire::spec::SPEC_FILE);
     output::write_atomic(&spec_path, plan.spec.to_json().as_bytes())
-        .map_err(|e| format!("writing {}: {e}", spec_path.display()))?;
+        .with_context(|| format!("writing {}", spec_path.display()))?;
     let trace = if keep_trace {
-        let file = File::create(plan.out.join(output::TRACE))
-            .map_err(|e| format!("creating trace: {e}"))?;
+        let path = plan.out.join(output::TRACE);
+        let file = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
         Some(BufWriter::new(file))
     } else {
         None
     };
     let (mut report, agg) = simulate(&plan.spec.scenario, plan.spec.seed, trace, &|| {
         stop.is_set()
-    })?;
+    })
+    .context("writing the trace")?;
     if let (Some(sig), Some(failure)) = (stop.signal(), report.failure.as_mut()) {
         *failure = format!("{failure}: interrupted by signal {sig}");
     }
-    agg.finish(&plan.out, &report)
+    agg.finish(&plan.out, &report).map_err(anyhow::Error::msg)
 }
 
 /// Runs `scenario` with `seed` in this process to the end, or until `stop` says so after a
@@ -68,11 +60,9 @@ pub fn simulate<W: Write>(
     seed: u64,
     trace: Option<W>,
     stop: &dyn Fn() -> bool,
-) -> Result<(Report, Aggregator<W>), String> {
+) -> std::io::Result<(Report, Aggregator<W>)> {
     let model = &scenario.model;
-    let io = |e: std::io::Error| format!("writing trace: {e}");
-    let mut agg =
-        Aggregator::new(model, scenario.ticks, scenario.estimator.lag(), trace).map_err(io)?;
+    let mut agg = Aggregator::new(model, scenario.ticks, scenario.estimator.lag(), trace)?;
     let mut world = World::new(scenario, seed);
     let mut filters = SwarmFilters::new(model, scenario.estimator);
     let mut bits = Vec::with_capacity(model.robots);
@@ -102,7 +92,7 @@ pub fn simulate<W: Write>(
         estimates.clear();
         filters.observe(tick, &bits, |_, estimate, _| estimates.push(estimate));
         let latency_ns = monotonic_ns() - published;
-        agg.add_truth(tick, truth).map_err(io)?;
+        agg.add_truth(tick, truth)?;
         agg.add_observations_sent(model.robots as u64);
         for (robot, estimate) in estimates.iter().enumerate() {
             if actuation.robots_act() {
@@ -111,13 +101,12 @@ pub fn simulate<W: Write>(
             let posterior = filters.posterior(robot);
             agg.add_estimate(EstimateRecord::in_process(
                 robot, estimate, posterior, latency_ns,
-            ))
-            .map_err(io)?;
+            ))?;
         }
     }
     let info = RunInfo::in_process(scenario, seed, start.elapsed().as_secs_f64());
     if stopped_after.is_some() {
-        agg.flush(agg.completed_tick()).map_err(io)?;
+        agg.flush(agg.completed_tick())?;
     }
     let mut report = agg.report(&info, model, scenario.ticks);
     report.robot_processes = 0;

@@ -14,45 +14,38 @@ pub mod resources;
 pub mod spawner;
 pub mod supervisor;
 
-use std::process::ExitCode;
 use std::time::Duration;
 
 use crate::cli::RunArgs;
-use crate::exit::bad_input;
+use crate::error::{Error, Result};
 use crate::output;
 
 /// `swarm run`.
-pub fn run(args: RunArgs) -> ExitCode {
+pub fn run(args: RunArgs) -> Result<()> {
     if args.in_process && !args.robot_cmd.is_empty() {
-        return bad_input("--robot-cmd: robot programs need robot processes; drop --in-process");
+        return Err(Error::bad_input(
+            "--robot-cmd: robot programs need robot processes; drop --in-process",
+        ));
     }
     if args.live_linger.is_some() && args.live.is_none() {
-        return bad_input(
+        return Err(Error::bad_input(
             "--live-linger: needs --live (it keeps serving a live run's replay once the run is over)",
-        );
+        ));
     }
     if args.in_process && args.live.is_some() {
-        return bad_input(
+        return Err(Error::bad_input(
             "--live: an --in-process run is over before a browser connects; use `swarm view` on its directory",
-        );
+        ));
     }
-    let plan = match plan::plan(&args) {
-        Ok(p) => p,
-        Err(e) => return bad_input(e),
-    };
-    let _claim = match output::claim_out_dir(&plan.out) {
-        Ok(claim) => claim,
-        Err(e) => return bad_input(e),
-    };
+    let plan = plan::plan(&args).map_err(Error::bad_input)?;
+    let _claim = output::claim_out_dir(&plan.out).map_err(Error::bad_input)?;
     if args.in_process {
         return inprocess::run(&plan, args.quiet);
     }
     let spec_path = plan.out.join(swarm_wire::spec::SPEC_FILE);
-    if let Err(e) = output::write_atomic(&spec_path, plan.spec.to_json().as_bytes())
+    output::write_atomic(&spec_path, plan.spec.to_json().as_bytes())
         .and_then(|_| write_model_file(&plan.spec, &plan.out))
-    {
-        return crate::exit::write_failed(spec_path.display(), &e);
-    }
+        .map_err(|e| Error::write(spec_path.display(), e))?;
     // Off loopback, the live view needs a token: made here, printed in its URL, and
     // handed to the monitor in its environment alone.
     let live_token = plan
@@ -83,10 +76,8 @@ pub fn run(args: RunArgs) -> ExitCode {
         }
     }
     if let Some(gateway) = &plan.spec.gateway {
-        let files = match credentials::write(&plan.out, gateway.hosts.len()) {
-            Ok(files) => files,
-            Err(e) => return crate::exit::write_failed(credentials::dir(&plan.out).display(), &e),
-        };
+        let files = credentials::write(&plan.out, gateway.hosts.len())
+            .map_err(|e| Error::write(credentials::dir(&plan.out).display(), e))?;
         if !args.quiet {
             say!("robots' hosts: start one of these on each (its credential file copied there)");
             for (share, file) in gateway.hosts.iter().zip(&files) {
@@ -100,15 +91,15 @@ pub fn run(args: RunArgs) -> ExitCode {
         }
     }
     let site = plan::main_site(&plan.spec, args.stop_on_host_loss);
-    let code = supervisor::run_site(&plan.spec, &spec_path, &options, site);
+    let ended = supervisor::run_site(&plan.spec, &spec_path, &options, site);
     credentials::remove(&plan.out);
     output::print_summary(&plan.out, args.quiet);
     if let Some(addr) = &plan.spec.live
-        && code == ExitCode::SUCCESS
+        && ended.is_ok()
     {
         linger(&plan, addr, live_token, args.live_linger, args.quiet);
     }
-    code
+    ended
 }
 
 /// After a --live run that ended on its own: serves its replay on the same address for

@@ -6,7 +6,7 @@ use std::collections::HashMap;
 use std::io::{BufRead, BufReader, IsTerminal};
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode, ExitStatus, Stdio};
+use std::process::{Command, ExitStatus, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, mpsc};
 use std::time::{Duration, Instant};
@@ -19,6 +19,7 @@ use swarm_wire::RunSpec;
 use swarm_wire::control::{self, Control, Status};
 use swarm_wire::spec::Start;
 
+use crate::error::{Error, Result};
 use crate::output;
 use crate::run::lifecycle::{Action, Event, Lifecycle, Outcome, Role};
 use crate::run::plan::Site;
@@ -69,23 +70,14 @@ fn describe(status: ExitStatus) -> String {
 }
 
 /// Starts and supervises what `site` runs on this host, until it ends.
-pub fn run_site(spec: &RunSpec, spec_path: &Path, options: &Options, site: Site) -> ExitCode {
+pub fn run_site(spec: &RunSpec, spec_path: &Path, options: &Options, site: Site) -> Result<()> {
     crate::run::machine::raise_open_file_limit();
-    if let Err(e) = spawner::become_subreaper() {
-        tracing::error!("{e}");
-        return ExitCode::FAILURE;
-    }
+    spawner::become_subreaper().map_err(Error::failed)?;
     for (run, n) in crate::run::clean::remove_stale_runs(true).0 {
         tracing::info!("removed {n} stale shared-memory files of run {run}");
     }
     let stop = StopFlag::install();
-    let mut s = match Supervisor::new(spec, spec_path, options, site, &stop) {
-        Ok(s) => s,
-        Err(e) => {
-            tracing::error!("{e}");
-            return ExitCode::FAILURE;
-        }
-    };
+    let mut s = Supervisor::new(spec, spec_path, options, site, &stop).map_err(Error::failed)?;
     // A start-up that fails half-way still goes through the end of a run: what was started
     // is stopped, the shared memory removed and the report says why.
     let started = s.launch();
@@ -952,7 +944,7 @@ impl Supervisor {
 
     /// Watches the run until it ends (`startup_failure`: it could not even start), then
     /// stops every process, cleans up and says how it went.
-    fn supervise(&mut self, startup_failure: Option<String>) -> ExitCode {
+    fn supervise(&mut self, startup_failure: Option<String>) -> Result<()> {
         let mut life = Lifecycle::new(
             self.site.main,
             self.spec.ticks(),
@@ -1115,7 +1107,7 @@ impl Supervisor {
     }
 
     /// Completes the report and says how the run ended.
-    fn conclude(&mut self, outcome: Outcome, lead_done: bool, last_tick: u32) -> ExitCode {
+    fn conclude(&mut self, outcome: Outcome, lead_done: bool, last_tick: u32) -> Result<()> {
         if self.spec.gateway.is_some() && self.site.main {
             self.note_remote_host();
         }
@@ -1124,28 +1116,27 @@ impl Supervisor {
         }
         match outcome {
             Outcome::Interrupted(sig) => {
-                tracing::warn!("interrupted by signal {sig}; the report is partial");
                 self.ensure_report(&format!("interrupted by signal {sig}"), last_tick);
-                return crate::exit::interrupted_by(sig);
+                return Err(Error::Interrupted(sig));
             }
             Outcome::Failed(f) => {
-                tracing::error!("run failed: {f}");
                 self.ensure_report(&f, last_tick);
-                return ExitCode::FAILURE;
+                return Err(Error::RunFailed(f));
             }
             Outcome::HostsMissing(f) => {
-                tracing::error!("run failed: {f}");
+                // The hosts the run was told to wait for never came: the input's fault.
                 self.ensure_report(&f, last_tick);
-                return ExitCode::from(crate::exit::BAD_INPUT);
+                return Err(Error::bad_input(format!("run failed: {f}")));
             }
             Outcome::Completed if !lead_done => {
-                tracing::error!("the monitor ended without finishing its report");
-                return ExitCode::FAILURE;
+                return Err(Error::RunFailed(
+                    "the monitor ended without finishing its report".into(),
+                ));
             }
             Outcome::Completed => {}
         }
         tracing::info!("output in {}", self.out.display());
-        ExitCode::SUCCESS
+        Ok(())
     }
 }
 

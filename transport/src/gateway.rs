@@ -19,7 +19,7 @@ use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use swarm_wire::control::Status;
+use swarm_wire::control::{Ending, Status};
 use swarm_wire::spec::{Claims, Credential, GatewaySide, GatewaySpec, HostClaim};
 use swarm_wire::{EstimateBatchHeader, EstimateMsg, HELLO_TICK, RunSpec, bytes, keys};
 use zenoh::Wait;
@@ -124,14 +124,14 @@ fn reliable_publisher(
         .map_err(|e| format!("publisher on {key}: {e}").into())
 }
 
-/// Runs the gateway of `spec` (which must have one) until the run ends: `Ok(true)` when
-/// every tick crossed, `Ok(false)` when `stop` asked it to end. `status` hears what the
+/// Runs the gateway of `spec` (which must have one) until the run ends: `Completed` when
+/// every tick crossed, `Interrupted` when `stop` asked it to end. `status` hears what the
 /// launcher must know (ready, a robots' host joined or was lost, progress).
 pub fn run(
     spec: &RunSpec,
     stop: StopRequested,
     status: &mut dyn FnMut(Status),
-) -> Result<bool, Error> {
+) -> Result<Ending, Error> {
     let gateway = spec.gateway.as_ref().ok_or("the run spec has no gateway")?;
     match &gateway.side {
         GatewaySide::Listen {
@@ -183,7 +183,7 @@ fn run_side(
     dictionary: &std::path::Path,
     stop: StopRequested,
     status: &mut dyn FnMut(Status),
-) -> Result<bool, Error> {
+) -> Result<Ending, Error> {
     let run = spec.run.clone();
     let limits: Limits = spec.limits();
     let ticks = spec.ticks();
@@ -234,10 +234,10 @@ fn run_side(
     let mut batch = Vec::new();
     let result = loop {
         if stop() {
-            break Ok(false);
+            break Ok(Ending::Interrupted);
         }
         if answers.answered.iter().all(|t| *t >= ticks) {
-            break Ok(true);
+            break Ok(Ending::Completed);
         }
         if let Some(t) = down.iter().position(|d| d.is_finished()) {
             let handle = down.swap_remove(t);
@@ -743,7 +743,7 @@ fn host_side(
     shards: std::ops::Range<u32>,
     stop: StopRequested,
     status: &mut dyn FnMut(Status),
-) -> Result<bool, Error> {
+) -> Result<Ending, Error> {
     let local = spec.run.clone();
     let run = link.run.to_string();
     let limits = spec.limits();
@@ -782,7 +782,7 @@ fn host_side(
     let started = Instant::now();
     let result = loop {
         if stop() {
-            break Ok(false);
+            break Ok(Ending::Interrupted);
         }
         let run_gone = run_news(&runs, &mut run_seen);
         if forwarded.iter().all(|t| *t >= ticks) {
@@ -791,7 +791,7 @@ fn host_side(
             // session cannot cut off the last of them.
             let finished = *finished_at.get_or_insert_with(Instant::now);
             if run_gone || finished.elapsed() > link_lease(spec) {
-                break Ok(true);
+                break Ok(Ending::Completed);
             }
             std::thread::sleep(Duration::from_millis(5));
             continue;

@@ -9,6 +9,15 @@ impl Status {
     pub const SILENT_NAMED: usize = 10;
 }
 
+/// How a process's run loop ended when nothing failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ending {
+    /// It did its part of the run to the last tick.
+    Completed,
+    /// A stop signal (SIGINT, SIGTERM or SIGHUP) ended it first.
+    Interrupted,
+}
+
 /// What a process tells its launcher.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case", tag = "status")]

@@ -228,7 +228,9 @@ pub struct RobotTruth {
     pub _reserved: u8,
 }
 
-/// Monitor → world: how far the swarm has got, which paces the world.
+/// Monitor → world: how far the swarm has got, which paces the world, and the pace the
+/// live view asks for (pause, single steps, tick rate). Pacing changes when ticks happen,
+/// never what they hold.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ZeroCopySend)]
 #[type_name("swarm::v4::Progress")]
 #[repr(C)]
@@ -238,6 +240,16 @@ pub struct Progress {
     pub completed_tick: u32,
     /// Robots that have said hello.
     pub connected: u32,
+    /// 1: the world publishes no tick but the single steps asked for; 0: it runs.
+    pub paused: u8,
+    /// Zero.
+    pub _reserved: [u8; 3],
+    /// Single steps asked for since the run began: a paused world lets out one tick per
+    /// step it has not taken yet (a count, so that no step is lost between two looks).
+    pub steps: u32,
+    /// Ticks per second asked for, in thousandths; 0: the run's own `--tick-rate` (or as
+    /// fast as the robots go, without one).
+    pub tick_rate_millihertz: u32,
 }
 
 /// Header of the world → monitor positions sample (walk worlds); the payload is one
@@ -323,7 +335,7 @@ mod tests {
         assert_eq!(std::mem::size_of::<EstimateBatchHeader>(), 52);
         assert_eq!(std::mem::size_of::<TruthHeader>(), 16);
         assert_eq!(std::mem::size_of::<RobotTruth>(), 4);
-        assert_eq!(std::mem::size_of::<Progress>(), 8);
+        assert_eq!(std::mem::size_of::<Progress>(), 20);
     }
 
     #[test]
@@ -541,6 +553,25 @@ pub fn layouts() -> Vec<MessageLayout> {
                     "every estimate up to this tick has reached the monitor"
                 ),
                 (connected, "u32", u32, "robots that said hello"),
+                (
+                    paused,
+                    "u8",
+                    u8,
+                    "1: no tick goes out but the single steps asked for"
+                ),
+                (_reserved, "[u8; 3]", [u8; 3], "zero"),
+                (
+                    steps,
+                    "u32",
+                    u32,
+                    "single steps asked for since the run began"
+                ),
+                (
+                    tick_rate_millihertz,
+                    "u32",
+                    u32,
+                    "ticks per second asked for, in thousandths (0: the run's own)"
+                ),
             ]
         ),
         layout!(

@@ -21,6 +21,7 @@ use swarm_wire::EstimateMsg;
 
 use crate::cli::BenchArgs;
 use crate::cli::parse_counts;
+use crate::error::{Error, Result};
 use crate::run::resources::{GroupUsage, ProcessReport};
 use swarm_wire::settings::MAX_WINDOW;
 
@@ -501,6 +502,8 @@ fn lockstep_rate(
             ticks,
             robot_updates_per_s: rate,
             ticks_per_s: rate / robots as f64,
+            // A lockstep tick ends only once every robot has answered it.
+            lost: Some(0),
             ..TransportResult::default()
         },
         Err(e) => failed(transport, robots, 1, ticks, e),
@@ -633,7 +636,7 @@ fn from_report(
         robot_updates_per_s: t.robot_updates_per_s,
         latency_us_p50: t.latency_us_p50,
         latency_us_p99: t.latency_us_p99,
-        lost: report.lost,
+        lost: Some(report.lost),
         ..TransportResult::default()
     };
     if let Some(p) = processes {
@@ -669,19 +672,15 @@ fn from_report(
     r
 }
 
-pub fn run(args: BenchArgs) -> ExitCode {
-    let plan = match BenchPlan::of(&args) {
-        Ok(plan) => plan,
-        Err(e) => return crate::exit::bad_input(e),
-    };
+/// `swarm bench`.
+pub fn run(args: BenchArgs) -> Result<()> {
+    let plan = BenchPlan::of(&args).map_err(Error::BadInput)?;
     crate::run::machine::raise_open_file_limit();
     let bar = progress_bar(&plan, &args);
     let mut results = Vec::new();
     let mut notes = Vec::new();
     for &n in &plan.sizes {
-        if let Err(e) = bench_size(&plan, &args, n, &bar, &mut results, &mut notes) {
-            return crate::exit::bad_input(e);
-        }
+        bench_size(&plan, &args, n, &bar, &mut results, &mut notes).map_err(Error::BadInput)?;
     }
     if !cfg!(feature = "zenoh") && !plan.zenoh_sizes.is_empty() {
         notes.push(
@@ -1015,7 +1014,7 @@ fn write_results(
     args: &BenchArgs,
     results: &[TransportResult],
     notes: Vec<String>,
-) -> ExitCode {
+) -> Result<()> {
     let paired = paired_ratios(results);
     let mut table = markdown(results);
     if !paired.is_empty() {
@@ -1038,20 +1037,18 @@ fn write_results(
     .and_then(|_| std::fs::write(plan.out.join("bench.md"), &table))
     .map_err(|e| e.to_string())
     .and_then(|_| plot(&plan.out, results));
-    if let Err(e) = written {
-        say_err!("error: writing results: {e}");
-        return ExitCode::FAILURE;
-    }
+    written.map_err(|e| Error::failed(format!("writing results: {e}")))?;
     say!("{table}");
     say!("files: {}/bench.{{json,md,svg,png}}", plan.out.display());
     if results
         .iter()
-        .any(|r| r.error.is_some() || (r.lost != 0 && r.lost != u64::MAX))
+        .any(|r| r.error.is_some() || r.lost.is_some_and(|lost| lost != 0))
     {
-        say_err!("error: some runs failed or lost messages (see the table)");
-        return ExitCode::FAILURE;
+        return Err(Error::failed(
+            "some runs failed or lost messages (see the table)",
+        ));
     }
-    ExitCode::SUCCESS
+    Ok(())
 }
 
 /// The row `transport` of `swarm run` of `scenario` over iceoryx2 at window `w`, in `dir`.
@@ -1240,11 +1237,7 @@ fn markdown(results: &[TransportResult]) -> String {
             },
             opt(r.shard_fds_max),
             f1(r.shm_bytes.map(|b| b as f64 / (1024.0 * 1024.0))),
-            if r.lost == u64::MAX {
-                "–".into()
-            } else {
-                r.lost.to_string()
-            },
+            opt(r.lost),
         ]);
         line
     });

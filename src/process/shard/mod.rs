@@ -5,15 +5,14 @@
 
 mod state;
 
-use std::process::ExitCode;
-
+use crate::error::BoxedContext as _;
 use swarm_transport::{RobotKind, ShardPorts, ShardWake};
-use swarm_wire::control::{self, Control, Status};
+use swarm_wire::control::{self, Control, Ending, Status};
 use swarm_wire::{Observation, RunSpec, ShardBitsHeader};
 
 use super::{POLL, Watch, emit, load};
 use crate::cli::ShardArgs;
-use crate::exit::{self, fail};
+use crate::error::{Error, Result};
 use state::{Route, ShardShape, ShardState};
 
 /// How often a shard whose robots are connecting says which have not yet.
@@ -21,29 +20,23 @@ const WAITING_EVERY: std::time::Duration = std::time::Duration::from_secs(1);
 use crate::signals::StopFlag;
 
 /// `swarm shard --spec FILE --shard K`.
-pub fn main(args: ShardArgs) -> ExitCode {
+pub fn main(args: ShardArgs) -> Result<()> {
     let stop = StopFlag::install();
-    let role = format!("shard {}", args.shard);
-    let spec = match load(&args.process) {
-        Ok(s) => s,
-        Err(code) => return code,
-    };
+    let spec = load(&args.process)?;
     if args.shard >= spec.limits().shards() {
-        return exit::bad_input(format!(
+        return Err(Error::bad_input(format!(
             "--shard {}: the run has {} shards",
             args.shard,
             spec.limits().shards()
-        ));
+        )));
     }
     let kind = |robot| match spec.program_of(robot) {
         None => RobotKind::BuiltIn,
         Some(_) if spec.is_sandboxed(robot) => RobotKind::Sandboxed,
         Some(_) => RobotKind::Program,
     };
-    let mut ports = match ShardPorts::create(&spec.run, args.shard, spec.limits(), kind) {
-        Ok(p) => p,
-        Err(e) => return fail(&role, e),
-    };
+    let mut ports = ShardPorts::create(&spec.run, args.shard, spec.limits(), kind)
+        .context("creating the shard's services")?;
     emit(&Status::Ready);
     let robots = spec.limits().shard_robots(args.shard);
     let mut state = ShardState::new(
@@ -91,10 +84,9 @@ pub fn main(args: ShardArgs) -> ExitCode {
         ports.collision_publishers(),
         spec.limits().shard_robots(args.shard).len()
     );
-    match result {
-        Ok(true) => ExitCode::SUCCESS,
-        Ok(false) => ExitCode::from(exit::INTERRUPTED),
-        Err(e) => fail(&role, e),
+    match result.context("relaying")? {
+        Ending::Completed => Ok(()),
+        Ending::Interrupted => Err(Error::Stopped),
     }
 }
 
@@ -116,7 +108,7 @@ struct Round {
 }
 
 /// The shard's loop: bits down, estimates up, until every tick is handed on; then it
-/// waits for the world to leave and tells its robots the run is over. `Ok(false)`: stopped.
+/// waits for the world to leave and tells its robots the run is over. `Ok(Ending::Interrupted)`: stopped.
 fn run(
     ports: &mut ShardPorts,
     args: &ShardArgs,
@@ -124,7 +116,7 @@ fn run(
     stop: &StopFlag,
     state: &mut ShardState,
     delivery: &mut Delivery,
-) -> Result<bool, swarm_transport::Error> {
+) -> Result<Ending, swarm_transport::Error> {
     let robots = spec.limits().shard_robots(args.shard);
     // When the launcher last heard which robots have not said hello.
     let mut waiting_told = std::time::Instant::now();
@@ -144,7 +136,7 @@ fn run(
             }
         }
         if stop.is_set() {
-            return Ok(false);
+            return Ok(Ending::Interrupted);
         }
         ports.wait(POLL, &mut woke)?;
         // A timeout names no one: then look at every input (a safety net, never a path
@@ -184,7 +176,7 @@ fn run(
     }
     let world_left = wait_for_the_world_to_leave(ports, stop, &mut watch, &mut woke)?;
     tell_the_robots_the_run_is_over(ports, state, world_left);
-    Ok(true)
+    Ok(Ending::Completed)
 }
 
 /// Tells the launcher which robots have not said hello (every [`WAITING_EVERY`] while
