@@ -1,16 +1,25 @@
-//! `--tick-rate`: a run paced to a human speed holds exactly what an unpaced run holds;
-//! only when its ticks happen changes.
+//! `--tick-rate` and the live page's pause, steps and rate: a run paced to a human speed,
+//! or held and stepped, holds exactly what an unpaced run holds; only when its ticks happen
+//! changes.
 
 mod common;
 
+use std::time::{Duration, Instant};
+
 use common::*;
 
-fn trace_of(tmp: &tempfile::TempDir, name: &str, extra: &[&str]) -> (Vec<u8>, serde_json::Value) {
+/// The trace and report of a run of `ticks` ticks with `extra` flags.
+fn trace_of(
+    tmp: &tempfile::TempDir,
+    name: &str,
+    ticks: &str,
+    extra: &[&str],
+) -> (Vec<u8>, serde_json::Value) {
     let out = out_dir(tmp, name);
     let mut args = vec![
         "run",
         "--ticks",
-        "40",
+        ticks,
         "--quiet",
         "--out",
         out.to_str().unwrap(),
@@ -23,11 +32,12 @@ fn trace_of(tmp: &tempfile::TempDir, name: &str, extra: &[&str]) -> (Vec<u8>, se
 #[test]
 fn a_paced_run_gives_the_unpaced_trace_and_takes_at_least_its_ticks_over_the_rate() {
     let tmp = tempfile::tempdir().unwrap();
-    let (unpaced, _) = trace_of(&tmp, "unpaced", &[]);
+    let (unpaced, _) = trace_of(&tmp, "unpaced", "40", &[]);
     for window in ["1", "4"] {
         let (paced, r) = trace_of(
             &tmp,
             &format!("paced-{window}"),
+            "40",
             &["--tick-rate", "20", "--window", window],
         );
         assert!(
@@ -43,4 +53,126 @@ fn a_paced_run_gives_the_unpaced_trace_and_takes_at_least_its_ticks_over_the_rat
         assert_eq!(r["lost"], 0);
         assert_eq!(r["late"], 0);
     }
+}
+
+/// The last tick the live view at `base` has (its curves' last point).
+fn live_tick(base: &str) -> Option<u64> {
+    let mut r = ureq::get(&format!("{base}/points")).call().ok()?;
+    let all: serde_json::Value = serde_json::from_str(&r.body_mut().read_to_string().ok()?).ok()?;
+    all["points"].as_array()?.last()?["tick"].as_u64()
+}
+
+/// Posts `body` to the view's `/pace` (with `origin`, if any): the status and the answer.
+fn post_pace(base: &str, body: &str, origin: Option<&str>) -> (u16, String) {
+    let mut request = ureq::post(&format!("{base}/pace"))
+        .config()
+        .http_status_as_error(false)
+        .build()
+        .header("content-type", "application/json");
+    if let Some(origin) = origin {
+        request = request.header("origin", origin);
+    }
+    let mut r = request.send(body).expect("the view answers");
+    (r.status().as_u16(), r.body_mut().read_to_string().unwrap())
+}
+
+/// Waits until the view's tick stops moving for `calm` (at most 10 s); that tick.
+fn settled_tick(base: &str, calm: Duration) -> u64 {
+    let deadline = Instant::now() + Duration::from_secs(10);
+    let mut last = (live_tick(base), Instant::now());
+    loop {
+        std::thread::sleep(Duration::from_millis(100));
+        let now = live_tick(base);
+        if now != last.0 {
+            last = (now, Instant::now());
+        } else if let Some(tick) = now
+            && last.1.elapsed() >= calm
+        {
+            return tick;
+        }
+        assert!(Instant::now() < deadline, "the view's tick never settled");
+    }
+}
+
+/// CPU clock ticks of every process of the run (the launcher's children).
+fn run_cpu(launcher: u32) -> u64 {
+    children_of(launcher)
+        .iter()
+        .filter_map(|(pid, _)| cpu_ticks(*pid))
+        .sum()
+}
+
+#[test]
+fn the_live_page_pauses_steps_and_resumes_a_run_that_then_holds_the_unpaced_trace() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "held");
+    let addr = format!("127.0.0.1:{}", free_port());
+    let base = format!("http://{addr}");
+    let launcher = spawn(&[
+        "run",
+        "--ticks",
+        "300",
+        "--tick-rate",
+        "50",
+        "--live",
+        &addr,
+        "--live-linger",
+        "0",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while live_tick(&base).is_none_or(|t| t < 5) {
+        assert!(
+            Instant::now() < deadline,
+            "the live run never reached tick 5"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+
+    let (status, answer) = post_pace(&base, r#"{"action":"pause"}"#, None);
+    assert_eq!(status, 200, "{answer}");
+    assert!(answer.contains(r#""paused":true"#), "{answer}");
+    let held = settled_tick(&base, Duration::from_millis(800));
+    assert!(held < 300, "the run ended before the pause held");
+
+    // Held, the run's processes block: robots, shards and world take next to no CPU (1
+    // clock tick of all of them together in 1.5 s where measured; the same run going at 50
+    // ticks a second took 7).
+    let before = run_cpu(launcher.id());
+    std::thread::sleep(Duration::from_millis(1500));
+    let spent = run_cpu(launcher.id()) - before;
+    assert_eq!(live_tick(&base), Some(held), "a paused run moved on");
+    assert!(
+        spent <= 5,
+        "a paused run spent {spent} clock ticks of CPU in 1.5 s"
+    );
+
+    // Another page may not resume it; this page's steps let out one tick each.
+    let (status, _) = post_pace(&base, r#"{"action":"resume"}"#, Some("http://evil.example"));
+    assert_eq!(status, 403);
+    let (status, _) = post_pace(&base, "resume", None);
+    assert_eq!(status, 400, "a body that is no JSON command");
+    for _ in 0..3 {
+        assert_eq!(post_pace(&base, r#"{"action":"step"}"#, None).0, 200);
+    }
+    assert_eq!(settled_tick(&base, Duration::from_millis(800)), held + 3);
+
+    let (status, _) = post_pace(&base, r#"{"action":"rate","ticks_per_s":1000}"#, None);
+    assert_eq!(status, 200);
+    assert_eq!(post_pace(&base, r#"{"action":"resume"}"#, None).0, 200);
+    let (code, stderr) = finish(launcher, Duration::from_secs(60), "the resumed run");
+    assert_eq!(code, Some(0), "{stderr}");
+
+    let held_trace = std::fs::read(out.join("trace.csv")).unwrap();
+    let (unpaced, _) = trace_of(&tmp, "unheld", "300", &[]);
+    assert!(
+        held_trace == unpaced,
+        "pausing and stepping changed the trace"
+    );
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    assert_eq!(r["lost"], 0);
+    assert_eq!(r["late"], 0);
 }

@@ -17,6 +17,7 @@ use anyhow::Context as _;
 use swarm_monitor::{Aggregator, FinishedTick};
 use swarm_transport::{LiveOut, MonitorPorts, PositionsIn};
 use swarm_view::board::cell_distance;
+use swarm_view::pace::{PaceControl, PaceState};
 
 /// The environment variable that hands the monitor its live view's token (never the
 /// spec, which robots' hosts receive).
@@ -36,6 +37,9 @@ pub struct Live {
     latest_positions: Rc<RefCell<Option<Vec<[f32; 2]>>>>,
     board: Option<Arc<Board>>,
     server: Option<Server>,
+    /// The pace the page asks for (`--live` only).
+    pace: Option<Arc<PaceControl>>,
+    held_back: HeldBack,
     record_buf: Vec<u8>,
 }
 
@@ -68,8 +72,8 @@ impl Live {
                 )
             }
         };
-        let (board, server) = match &spec.live {
-            None => (None, None),
+        let (board, server, pace) = match &spec.live {
+            None => (None, None, None),
             Some(addr) => {
                 let board = Board::live(
                     model.robots,
@@ -79,12 +83,14 @@ impl Live {
                 );
                 let layout = Layout::of(scenario, spec.seed, "live");
                 let token = std::env::var(LIVE_TOKEN).ok();
-                let server = Server::start_with_token(addr, layout, board.clone(), None, token)
+                let pace = Arc::new(PaceControl::default());
+                let server = Server::start_live(addr, layout, board.clone(), token, pace.clone())
                     .map_err(anyhow::Error::msg)?;
-                (Some(board), Some(server))
+                (Some(board), Some(server), Some(pace))
             }
         };
         let latest_positions = Rc::new(RefCell::new(None));
+        let held_back = HeldBack::default();
         let mut sink = Sink {
             live_out,
             board: board.clone(),
@@ -94,6 +100,7 @@ impl Live {
             ticks: spec.ticks(),
             targets: model.control.as_ref().map(|c| c.targets.clone()),
             last_sent: None,
+            held_back: held_back.clone(),
         };
         agg.on_tick(move |t| sink.take(t));
         Ok(Self {
@@ -102,12 +109,29 @@ impl Live {
             latest_positions,
             board,
             server,
+            pace,
+            held_back,
             record_buf: Vec::new(),
         })
     }
 
+    /// The pace the page asks for now (without a live view: run as the spec says).
+    pub fn pace(&self) -> PaceState {
+        self.pace.as_ref().map(|p| p.state()).unwrap_or_default()
+    }
+
     /// Takes in the positions the world sent since the last call.
     pub fn poll(&mut self) -> anyhow::Result<()> {
+        if let Some(board) = &self.board {
+            let mut held = self.held_back.borrow_mut();
+            if held
+                .as_ref()
+                .is_some_and(|(at, _)| at.elapsed() >= board.frame_interval())
+                && let Some((_, frame)) = held.take()
+            {
+                board.show_whole(frame);
+            }
+        }
         let Some(input) = &self.positions_in else {
             return Ok(());
         };
@@ -161,7 +185,13 @@ struct Sink {
     ticks: u32,
     targets: Option<Vec<u16>>,
     last_sent: Option<Instant>,
+    /// The last tick whole when the board took it thin, and when: the page is shown it
+    /// once no tick has followed for a frame's time (a held run, slow robots).
+    held_back: HeldBack,
 }
+
+/// A tick the board took without its posteriors, whole, and when it came.
+type HeldBack = Rc<RefCell<Option<(Instant, TickFrame)>>>;
 
 impl Sink {
     fn take(&mut self, t: &FinishedTick) {
@@ -177,28 +207,31 @@ impl Sink {
         };
         // The last tick always whole: it is the frame a page shows once the run is over.
         let whole = board.wants_frames() || t.tick == self.ticks;
-        board.push(TickFrame {
+        let mut frame = TickFrame {
             tick: t.tick,
             truth: t.truth.iter().map(|c| c.unwrap_or(0)).collect(),
             estimate: t.estimates.iter().map(|e| e.map(|(c, _)| c)).collect(),
             mean_entropy: t.mean_entropy,
             prediction_cell: t.prediction_cell as u16,
-            posteriors: if whole {
-                t.posteriors.to_vec()
-            } else {
-                Vec::new()
-            },
-            positions: if whole {
-                self.positions.borrow().clone()
-            } else {
-                None
-            },
+            posteriors: t.posteriors.to_vec(),
+            positions: self.positions.borrow().clone(),
             dead: t.dead.to_vec(),
             lost: t.counts.lost,
             late: t.counts.late,
             rejected: t.counts.rejected_ticks,
             gaps: t.counts.gaps,
-        });
+        };
+        if whole {
+            *self.held_back.borrow_mut() = None;
+            board.push(frame);
+        } else {
+            let posteriors = std::mem::take(&mut frame.posteriors);
+            let positions = frame.positions.take();
+            board.push(frame.clone());
+            frame.posteriors = posteriors;
+            frame.positions = positions;
+            *self.held_back.borrow_mut() = Some((Instant::now(), frame));
+        }
     }
 
     fn live_frame(&self, t: &FinishedTick) -> LiveFrame {

@@ -10,6 +10,7 @@ use anyhow::Context as _;
 
 use swarm_monitor::{Aggregator, EstimateRecord, RunInfo, TruthRecord};
 use swarm_transport::MonitorPorts;
+use swarm_view::pace::PaceState;
 use swarm_wire::control::{Ending, Status};
 use swarm_wire::{HELLO_TICK, Progress, RunSpec};
 
@@ -119,11 +120,7 @@ fn run(
     }
     emit(&Status::Connected { robots });
     let start = Instant::now();
-    ports.publish_progress(Progress {
-        completed_tick: 0,
-        connected: robots,
-        ..Progress::default()
-    })?;
+    heartbeat.publish(ports, progress(0, robots, live.pace(), spec.deadline_s))?;
 
     let mut reported = 0;
     let mut io_error = None;
@@ -133,14 +130,8 @@ fn run(
         if stop.is_set() {
             return Ok((Ending::Interrupted, start.elapsed().as_secs_f64()));
         }
-        heartbeat.beat(
-            ports,
-            Progress {
-                completed_tick: reported,
-                connected: robots,
-                ..Progress::default()
-            },
-        )?;
+        let pace = live.pace();
+        heartbeat.beat(ports, progress(reported, robots, pace, spec.deadline_s))?;
         ports.wait(POLL)?;
         live.poll()?;
         ports.drain_truth(|header, truth| {
@@ -171,19 +162,16 @@ fn run(
         }
         let completed = agg.completed_tick();
         if completed > reported {
-            heartbeat.publish(
-                ports,
-                Progress {
-                    completed_tick: completed,
-                    connected: robots,
-                    ..Progress::default()
-                },
-            )?;
+            heartbeat.publish(ports, progress(completed, robots, pace, spec.deadline_s))?;
             emit(&Status::Progress { tick: completed });
             reported = completed;
         }
         let now = watch.now();
         let deadline = watch.deadlines().role();
+        // A held world owes no tick: the wait for the next starts when it lets one out.
+        if pace.paused {
+            stall.hold(now);
+        }
         if let Some(status) = stall.check(completed, now, deadline) {
             tracing::error!(
                 "monitor: {} has not answered tick {} for {:.1} s; the run stops",
@@ -215,14 +203,7 @@ fn wait_for_hellos(
         if stop.is_set() {
             return Ok(Ending::Interrupted);
         }
-        heartbeat.beat(
-            ports,
-            Progress {
-                completed_tick: 0,
-                connected,
-                ..Progress::default()
-            },
-        )?;
+        heartbeat.beat(ports, progress(0, connected, PaceState::default(), 1.0))?;
         ports.wait(POLL)?;
         ports.drain_batches(|header, batch| {
             if header.tick == HELLO_TICK {
@@ -271,11 +252,29 @@ fn take_estimate(
     })
 }
 
-/// Progress for the world, at least every [`POLL`] even when nothing changed: the world
-/// knows the monitor is alive from it.
+/// The progress the world hears: how far the swarm has got, and the pace the live view
+/// asks for (a rate of at least one tick per robot deadline of `deadline_s`, which the
+/// run's watchers wait at most between two ticks).
+fn progress(completed_tick: u32, connected: u32, pace: PaceState, deadline_s: f64) -> Progress {
+    let slowest = (1000.0 / deadline_s).ceil() as u32;
+    Progress {
+        completed_tick,
+        connected,
+        paused: u8::from(pace.paused),
+        steps: pace.steps,
+        tick_rate_millihertz: match pace.tick_rate_millihertz {
+            0 => 0,
+            asked => asked.max(slowest),
+        },
+        ..Progress::default()
+    }
+}
+
+/// Progress for the world at once when it changed (a new tick, a pause), and at least
+/// every [`POLL`] when nothing did: the world knows the monitor is alive from it.
 #[derive(Default)]
 struct Heartbeat {
-    last: Option<Instant>,
+    last: Option<(Instant, Progress)>,
 }
 
 impl Heartbeat {
@@ -284,7 +283,7 @@ impl Heartbeat {
         ports: &MonitorPorts,
         progress: Progress,
     ) -> Result<(), swarm_transport::Error> {
-        self.last = Some(Instant::now());
+        self.last = Some((Instant::now(), progress));
         ports.publish_progress(progress)
     }
 
@@ -293,7 +292,10 @@ impl Heartbeat {
         ports: &MonitorPorts,
         progress: Progress,
     ) -> Result<(), swarm_transport::Error> {
-        if self.last.is_none_or(|t| t.elapsed() >= POLL) {
+        if self
+            .last
+            .is_none_or(|(t, last)| t.elapsed() >= POLL || last != progress)
+        {
             self.publish(ports, progress)?;
         }
         Ok(())
@@ -323,6 +325,11 @@ impl StallWatch {
             last_seen: (0, 0),
             named: false,
         }
+    }
+
+    /// Nothing is owed at `now` (the world is held): the wait starts again.
+    fn hold(&mut self, now: Duration) {
+        self.waiting_since = now;
     }
 
     fn batch_arrived(&mut self, shard: u32, tick: u32) {

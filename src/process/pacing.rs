@@ -4,7 +4,8 @@
 //!
 //! - [`Window`]: no robot is ever more than `window` ticks behind;
 //! - [`MonitorWatch`]: a monitor silent for longer than the role deadline is named, once;
-//! - [`Cadence`]: `--tick-rate`, at most one tick every `1 / rate` seconds.
+//! - [`Cadence`]: `--tick-rate`, at most one tick every `1 / rate` seconds;
+//! - [`Hold`]: the live view's pause and single steps.
 
 use std::time::Duration;
 
@@ -131,6 +132,15 @@ impl Cadence {
         }
     }
 
+    /// At most `rate` ticks per second from now on (`None`: as fast as the robots go);
+    /// the tick already booked keeps its time.
+    pub fn set_rate(&mut self, rate: Option<f64>) {
+        self.interval = rate.map(|r| Duration::from_secs_f64(1.0 / r));
+        if self.interval.is_none() {
+            self.next = None;
+        }
+    }
+
     /// How long the next tick must still wait at `now` (zero when it is due).
     pub fn wait_at(&self, now: Duration) -> Duration {
         self.next.map_or(Duration::ZERO, |n| n.saturating_sub(now))
@@ -145,6 +155,39 @@ impl Cadence {
             Some(next) if next + interval > now => next + interval,
             _ => now + interval,
         });
+    }
+}
+
+/// The live view's pause and single steps, as the monitor's progress carries them: a held
+/// world lets out one tick per step asked for and not yet taken, and none else.
+#[derive(Debug, Default)]
+pub struct Hold {
+    paused: bool,
+    asked: u32,
+    taken: u32,
+}
+
+impl Hold {
+    /// Takes in the pause and the steps `progress` asks for. Steps asked while running
+    /// are not saved up for a later pause.
+    pub fn progress(&mut self, progress: &Progress) {
+        self.paused = progress.paused != 0;
+        self.asked = self.asked.max(progress.steps);
+        if !self.paused {
+            self.taken = self.asked;
+        }
+    }
+
+    /// Whether the next tick must wait.
+    pub fn holds(&self) -> bool {
+        self.paused && self.taken >= self.asked
+    }
+
+    /// A tick went out.
+    pub fn sent(&mut self) {
+        if self.paused {
+            self.taken = (self.taken + 1).min(self.asked);
+        }
     }
 }
 
@@ -238,5 +281,54 @@ mod tests {
         let mut c = Cadence::new(None);
         c.went_out(Duration::from_secs(1));
         assert_eq!(c.wait_at(Duration::from_secs(1)), Duration::ZERO);
+    }
+
+    fn asking(paused: bool, steps: u32) -> Progress {
+        Progress {
+            paused: u8::from(paused),
+            steps,
+            ..Progress::default()
+        }
+    }
+
+    #[test]
+    fn a_held_world_lets_out_one_tick_per_step_and_no_more() {
+        let mut hold = Hold::default();
+        assert!(!hold.holds());
+        hold.progress(&asking(true, 0));
+        assert!(hold.holds());
+        hold.progress(&asking(true, 2));
+        assert!(!hold.holds());
+        hold.sent();
+        assert!(!hold.holds());
+        hold.sent();
+        assert!(hold.holds());
+        // The same request heard again (a heartbeat) lets nothing more out.
+        hold.progress(&asking(true, 2));
+        assert!(hold.holds());
+        hold.progress(&asking(false, 2));
+        assert!(!hold.holds());
+    }
+
+    #[test]
+    fn steps_asked_while_running_are_not_saved_for_a_pause() {
+        let mut hold = Hold::default();
+        hold.progress(&asking(false, 5));
+        hold.sent();
+        hold.progress(&asking(true, 5));
+        assert!(hold.holds());
+    }
+
+    #[test]
+    fn a_new_rate_takes_the_next_interval() {
+        let ms = Duration::from_millis;
+        let mut c = Cadence::new(Some(10.0));
+        c.went_out(ms(0));
+        c.set_rate(Some(2.0));
+        assert_eq!(c.wait_at(ms(0)), ms(100));
+        c.went_out(ms(100));
+        assert_eq!(c.wait_at(ms(100)), ms(500));
+        c.set_rate(None);
+        assert_eq!(c.wait_at(ms(100)), Duration::ZERO);
     }
 }

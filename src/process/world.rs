@@ -12,7 +12,7 @@ use swarm_wire::{HELLO_TICK, RobotPosition, RobotTruth, RunSpec, ShardBitsHeader
 use swarm_world::World;
 use swarm_world::control::Actuation;
 
-use super::pacing::{Cadence, MonitorWatch, Window};
+use super::pacing::{Cadence, Hold, MonitorWatch, Window};
 use super::{POLL, Watch, emit, load};
 use crate::cli::ProcessArgs;
 use crate::error::{Error, Result};
@@ -51,7 +51,13 @@ fn run(
     let mut actuation = Actuation::new(&spec.scenario);
     let mut outbox = Outbox::new(ports, spec)?;
     let mut cadence = Cadence::new(spec.tick_rate);
-    let mut hear = |window: &mut Window, clock: &mut Watch| -> Result<(), swarm_transport::Error> {
+    let mut hold = Hold::default();
+    let mut rate_asked = 0;
+    let mut hear = |window: &mut Window,
+                    hold: &mut Hold,
+                    cadence: &mut Cadence,
+                    clock: &mut Watch|
+     -> Result<(), swarm_transport::Error> {
         let progress = ports.latest_progress()?;
         let (now, deadline) = (clock.now(), clock.deadlines().role());
         if let Some(stall) = monitor.heard(progress.is_some(), window.completed(), now, deadline) {
@@ -60,6 +66,14 @@ fn run(
         }
         if let Some(p) = progress {
             window.progress(p);
+            hold.progress(&p);
+            if p.tick_rate_millihertz != rate_asked {
+                rate_asked = p.tick_rate_millihertz;
+                cadence.set_rate(match rate_asked {
+                    0 => spec.tick_rate,
+                    millihertz => Some(f64::from(millihertz) / 1000.0),
+                });
+            }
         }
         Ok(())
     };
@@ -69,9 +83,10 @@ fn run(
             if actuation.robots_act() {
                 take_actions(ports, &mut actuation)?;
             }
-            hear(&mut window, &mut clock)?;
-            if window.admits(tick) && actuation.ready_for(tick) {
+            hear(&mut window, &mut hold, &mut cadence, &mut clock)?;
+            if window.admits(tick) && actuation.ready_for(tick) && !hold.holds() {
                 window.sent();
+                hold.sent();
                 // Paced: the robots get what they were sent while the world waits its turn.
                 if unwoken && cadence.wait_at(clock.now()) > Duration::ZERO {
                     wake_all(ports, limits)?;
@@ -106,7 +121,7 @@ fn run(
         if stop.is_set() {
             return Ok(Ending::Interrupted);
         }
-        hear(&mut window, &mut clock)?;
+        hear(&mut window, &mut hold, &mut cadence, &mut clock)?;
         ports.wait(POLL)?;
     }
     Ok(Ending::Completed)

@@ -5,7 +5,8 @@
 // the accuracy shown against trace.csv at that tick, clicks a robot and checks its
 // posterior panel, saves a screenshot. Replay: `swarm view` of a finished track4 run, the
 // same checks at a tick chosen with the slider, then play. Between them, a live run the
-// page follows into its replay on the same address (--live-linger).
+// page pauses and steps from the keyboard and then follows into its replay on the same
+// address (--live-linger).
 import { chromium } from "playwright-core";
 import { spawn } from "node:child_process";
 import fs from "node:fs";
@@ -73,6 +74,18 @@ async function go150(page) {
   await page.waitForFunction(() => document.getElementById("tick").textContent === "150");
 }
 
+// The page's tick once it has not changed for 800 ms (at most 10 s).
+async function settledTick(page) {
+  let last = -1;
+  let since = Date.now();
+  for (const end = Date.now() + 10000; Date.now() < end; ) {
+    const now = await page.evaluate(() => Number(document.getElementById("tick").textContent));
+    if (now !== last) { last = now; since = Date.now(); } else if (Date.now() - since >= 800) return now;
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  throw new Error("the page's tick never settled");
+}
+
 function check(what, ok, detail) {
   console.log(`${ok ? "ok  " : "FAIL"} ${what}: ${detail}`);
   if (!ok) process.exitCode = 1;
@@ -114,13 +127,25 @@ try {
   // (--live-linger), showing the last tick first.
   const lingerDir = path.join(work, "linger-ring10");
   const lingerPort = await freePort();
-  const lingering = spawn(swarm, ["run", "--ticks", "300", "--tick-rate", "100", "--live", `127.0.0.1:${lingerPort}`, "--live-linger", "60", "--quiet", "--out", lingerDir], { stdio: "inherit" });
+  const lingering = spawn(swarm, ["run", "--ticks", "300", "--tick-rate", "50", "--live", `127.0.0.1:${lingerPort}`, "--live-linger", "60", "--quiet", "--out", lingerDir], { stdio: "inherit" });
   const lingerExit = exited(lingering);
   const after = await browser.newPage({ viewport: { width: 1000, height: 1100 } });
   for (let i = 0; ; i++) {
     try { await after.goto(`http://127.0.0.1:${lingerPort}/`); break; } catch (e) { if (i > 100) throw e; await new Promise((r) => setTimeout(r, 100)); }
   }
   await after.waitForFunction(() => document.getElementById("state").textContent === "live", null, { timeout: 30000 });
+  // Held from the page: space pauses, → lets out one tick each, space resumes.
+  await after.keyboard.press("Space");
+  await after.waitForFunction(() => document.getElementById("state").textContent === "paused", null, { timeout: 10000 });
+  const held = await settledTick(after);
+  await after.keyboard.press("ArrowRight");
+  await after.waitForFunction((t) => Number(document.getElementById("tick").textContent) === t + 1, held, { timeout: 10000 });
+  await after.keyboard.press("ArrowRight");
+  await after.waitForFunction((t) => Number(document.getElementById("tick").textContent) === t + 2, held, { timeout: 10000 });
+  const stepped = await settledTick(after);
+  check("live: space pauses the run and → steps it one tick at a time", held < 300 && stepped === held + 2, `held at ${held}, after two steps ${stepped}`);
+  await after.keyboard.press("Space");
+  await after.waitForFunction(() => document.getElementById("state").textContent !== "paused", null, { timeout: 10000 });
   await after.waitForFunction(() => document.getElementById("state").textContent === "replay" && document.getElementById("tick").textContent === "300", null, { timeout: 60000 });
   const last = await after.evaluate(() => Number(document.getElementById("exact").dataset.value));
   const lastExpected = traceExact(lingerDir, 300);

@@ -22,12 +22,15 @@ async function start() {
   $("deselect").onclick = deselect;
   document.addEventListener("keydown", (e) => { if (e.key === "Escape") deselect(); });
   if (state.live) {
+    setUpPacing();
     const events = new EventSource("events");
     events.onmessage = (e) => {
       const msg = JSON.parse(e.data);
       state.points.push(...msg.points);
       if (msg.frame) show(msg.frame);
-      $("state").textContent = msg.finished ? "run finished" : "live";
+      if (msg.pace) showPace(msg.pace);
+      if (msg.finished) $("pacing").hidden = true;
+      $("state").textContent = msg.finished ? "run finished" : state.pace && state.pace.paused ? "paused" : "live";
       if (msg.finished && !msg.frame && msg.points.length === 0) { events.close(); awaitReplay(); }
     };
     events.onerror = () => { $("state").textContent = "run ended"; events.close(); awaitReplay(); };
@@ -59,6 +62,60 @@ async function start() {
     const first = location.hash === "#end" ? state.points.length : 1;
     await go(first);
   }
+}
+
+// A live run's pace: pause, resume, one tick at a time, a rate; the world holds its next
+// tick while paused (what the ticks hold does not change). Keys: space, →, + and −.
+function setUpPacing() {
+  $("pacing").hidden = false;
+  $("hold").onclick = () => pace({ action: state.pace && state.pace.paused ? "resume" : "pause" });
+  $("next").onclick = () => pace({ action: "step" });
+  $("rate").onchange = () => {
+    const v = $("rate").value;
+    pace({ action: "rate", ticks_per_s: v === "" ? null : Number(v) });
+  };
+  document.addEventListener("keydown", (e) => {
+    if (e.target.tagName === "INPUT" || e.target.tagName === "SELECT") return;
+    const keys = {
+      " ": () => $("hold").click(),
+      ArrowRight: () => { if (state.pace && state.pace.paused) pace({ action: "step" }); },
+      "+": () => stepRate(1),
+      "-": () => stepRate(-1),
+    };
+    if (keys[e.key]) { e.preventDefault(); keys[e.key](); }
+  });
+}
+
+async function pace(command) {
+  try {
+    const r = await fetch("pace", {
+      method: "POST",
+      headers: { "content-type": "application/json" },
+      body: JSON.stringify(command),
+    });
+    if (r.ok) showPace(await r.json());
+    else $("pace-note").textContent = await r.text();
+  } catch (e) { /* the run is over */ }
+}
+
+function showPace(p) {
+  state.pace = p;
+  $("hold").textContent = p.paused ? "resume" : "pause";
+  $("next").disabled = !p.paused;
+  $("pace-note").textContent = p.paused ? "paused: the world holds its next tick" : "";
+  if (!state.live) return;
+  if ($("state").textContent === "live" || $("state").textContent === "paused") {
+    $("state").textContent = p.paused ? "paused" : "live";
+  }
+}
+
+// One step of the rate list up (+1, faster) or down (−1); from "run's own", a step from
+// 10 ticks/s.
+function stepRate(by) {
+  const s = $("rate");
+  const from = s.selectedIndex === 0 ? 4 : s.selectedIndex;
+  const i = Math.max(1, Math.min(s.options.length - 1, from + by));
+  if (i !== s.selectedIndex) { s.selectedIndex = i; s.onchange(); }
 }
 
 // A live run's server goes when the run is over; the launcher may serve the run's replay

@@ -184,6 +184,16 @@ impl Board {
         }
     }
 
+    /// Makes `frame`, a tick already pushed without its posteriors, the one the page
+    /// shows: for the last tick before the run holds or slows down, which would otherwise
+    /// stay a thin frame behind the newest whole one. Its point is not added again.
+    pub fn show_whole(&self, frame: TickFrame) {
+        let mut inner = self.inner.lock().unwrap_or_else(|e| e.into_inner());
+        if inner.latest.as_ref().is_none_or(|l| l.tick < frame.tick) {
+            inner.latest = Some(Arc::new(frame));
+        }
+    }
+
     /// The run is over (the page stops waiting for ticks).
     pub fn finish(&self) {
         self.finished.store(true, Ordering::Relaxed);

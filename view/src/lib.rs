@@ -14,6 +14,7 @@
 
 pub mod board;
 pub mod layout;
+pub mod pace;
 pub mod replay;
 pub mod server;
 

@@ -1,5 +1,6 @@
 //! The HTTP side: the embedded page, the run's layout, the event stream of frames, one
-//! robot's posterior, and (replays) any tick on request. axum on a tokio runtime of one
+//! robot's posterior, (replays) any tick on request, and (live runs) the run's pace,
+//! which the page may hold. axum on a tokio runtime of one
 //! thread of its own, so the producer never runs async code and never waits for it.
 
 use std::convert::Infallible;
@@ -16,6 +17,7 @@ use serde::Deserialize;
 
 use crate::board::{Board, frame_json, frame_view};
 use crate::layout::Layout;
+use crate::pace::{PaceCommand, PaceControl};
 
 /// The page and its script and style, compiled into the binary.
 const INDEX: &str = include_str!("../assets/index.html");
@@ -34,6 +36,8 @@ struct App {
     access: Arc<Access>,
     /// Event streams open now.
     streams: Arc<std::sync::atomic::AtomicUsize>,
+    /// A live run's pace, which the page may hold; `None` for a replay.
+    pace: Option<Arc<PaceControl>>,
 }
 
 /// At most this many connections at once: a page and its event stream take two, and what
@@ -215,6 +219,29 @@ impl Server {
         posterior_of: Option<PosteriorOf>,
         token: Option<String>,
     ) -> Result<Self, String> {
+        Self::serve_app(addr, layout, board, posterior_of, token, None)
+    }
+
+    /// The live view of a running run: [`Server::start_with_token`], and the page may
+    /// pause, step and pace the run through `pace` (`POST /pace`).
+    pub fn start_live(
+        addr: &str,
+        layout: Layout,
+        board: Arc<Board>,
+        token: Option<String>,
+        pace: Arc<PaceControl>,
+    ) -> Result<Self, String> {
+        Self::serve_app(addr, layout, board, None, token, Some(pace))
+    }
+
+    fn serve_app(
+        addr: &str,
+        layout: Layout,
+        board: Arc<Board>,
+        posterior_of: Option<PosteriorOf>,
+        token: Option<String>,
+        pace: Option<Arc<PaceControl>>,
+    ) -> Result<Self, String> {
         let listener =
             std::net::TcpListener::bind(addr).map_err(|e| format!("serving on {addr}: {e}"))?;
         listener
@@ -231,6 +258,7 @@ impl Server {
             posterior_of,
             access: Arc::new(access),
             streams: Arc::default(),
+            pace,
         };
         let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
         let thread = std::thread::Builder::new()
@@ -353,6 +381,7 @@ fn router(app: App) -> Router {
         .route("/frame", get(frame))
         .route("/robot/{robot}", get(robot))
         .route("/events", get(events))
+        .route("/pace", get(pace_state).post(pace_command))
         .route("/favicon.ico", get(|| async { StatusCode::NO_CONTENT }))
         .layer(axum::middleware::from_fn_with_state(app.clone(), guard))
         .with_state(app)
@@ -413,12 +442,57 @@ async fn robot(
     .into_response()
 }
 
+/// The pace the page asked for; 404 where there is none to hold (a replay).
+async fn pace_state(State(app): State<App>) -> Response {
+    match &app.pace {
+        Some(pace) => Json(pace.state()).into_response(),
+        None => (StatusCode::NOT_FOUND, "a replay has no pace to hold").into_response(),
+    }
+}
+
+/// Takes in a [`PaceCommand`] from the page. Only a page of this view may send one: a
+/// request with another `Origin` is refused, and the JSON body (`Content-Type:
+/// application/json`, else 415) means a browser asks first whether another page may post
+/// it, which this server never allows.
+async fn pace_command(
+    State(app): State<App>,
+    headers: axum::http::HeaderMap,
+    body: Result<Json<PaceCommand>, axum::extract::rejection::JsonRejection>,
+) -> Response {
+    let Some(pace) = &app.pace else {
+        return (StatusCode::NOT_FOUND, "a replay has no pace to hold").into_response();
+    };
+    if let Some(origin) = headers.get(header::ORIGIN) {
+        let host = headers
+            .get(header::HOST)
+            .and_then(|h| h.to_str().ok())
+            .unwrap_or("");
+        if origin.to_str().ok() != Some(format!("http://{host}").as_str()) {
+            return (
+                StatusCode::FORBIDDEN,
+                "refused: the pace is set from this view's own page only",
+            )
+                .into_response();
+        }
+    }
+    let command = match body {
+        Ok(Json(command)) => command,
+        Err(rejection) => return rejection.into_response(),
+    };
+    match pace.apply(command) {
+        Ok(()) => Json(pace.state()).into_response(),
+        Err(why) => (StatusCode::UNPROCESSABLE_ENTITY, why).into_response(),
+    }
+}
+
 /// One event of the stream.
 #[derive(serde::Serialize)]
 struct EventData<'a> {
     points: &'a [crate::board::Point],
     frame: Option<crate::board::FrameView<'a>>,
     finished: bool,
+    /// The pace the page asked for (a live run only).
+    pace: Option<crate::pace::PaceState>,
 }
 
 /// Counts a browser as looking while its stream lives (and as one of the open streams).
@@ -474,6 +548,7 @@ fn event_stream(app: App) -> Sse<impl futures_util::Stream<Item = Result<Event, 
     };
     let stream = futures_util::stream::unfold(state, move |mut s| {
         let (cells, ring) = (app.board.cells(), app.board.ring());
+        let pace = app.pace.clone();
         async move {
             if s.done {
                 return None;
@@ -493,6 +568,7 @@ fn event_stream(app: App) -> Sse<impl futures_util::Stream<Item = Result<Event, 
                 points: &points,
                 frame: fresh.as_deref().map(|f| frame_view(f, cells, ring)),
                 finished,
+                pace: pace.as_ref().map(|p| p.state()),
             })
             .expect("an event serialises");
             Some((Ok(Event::default().data(data)), s))
