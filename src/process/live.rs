@@ -85,7 +85,7 @@ impl Live {
                 let token = std::env::var(LIVE_TOKEN).ok();
                 let pace = Arc::new(PaceControl::default());
                 let server = Server::start_live(addr, layout, board.clone(), token, pace.clone())
-                    .map_err(anyhow::Error::msg)?;
+                    .context("starting the live view")?;
                 (Some(board), Some(server), Some(pace))
             }
         };

@@ -117,7 +117,16 @@ try {
   const targetShown = await page.evaluate(() => getComputedStyle(document.getElementById("target-box")).display);
   check("live: no at-target figure in a run without targets", targetShown === "none", `display ${targetShown}`);
   await page.waitForTimeout(500);
-  await page.screenshot({ path: path.join(shots, "live-ring10.png"), fullPage: true });
+  // The screenshots of the guides: a laptop's screen and a phone's.
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await page.waitForTimeout(300);
+  await page.screenshot({ path: path.join(shots, "live-ring10.png") });
+  const phone = await browser.newPage({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2 });
+  await phone.goto(`http://127.0.0.1:${port}/`);
+  await phone.waitForFunction(() => Number(document.getElementById("tick").textContent) > 0, null, { timeout: 30000 });
+  await phone.waitForTimeout(500);
+  await phone.screenshot({ path: path.join(shots, "live-ring10-phone.png") });
+  await phone.close();
   run.kill("SIGINT");
   await runExit;
   const expected = traceExact(liveDir, shown.tick);

@@ -29,6 +29,7 @@ use iceoryx2_bb_posix::file::AccessMode;
 use iceoryx2_cal::dynamic_storage::posix_shared_memory::{Builder, Configuration, Storage};
 use iceoryx2_cal::dynamic_storage::{DynamicStorage, DynamicStorageBuilder};
 use iceoryx2_cal::named_concept::{NamedConceptBuilder, NamedConceptConfiguration};
+use rustix::thread::futex;
 
 use crate::namespace::Namespace;
 use crate::{Result, err};
@@ -79,18 +80,6 @@ impl Mapped {
     }
 }
 
-/// `futex(2)` on a word of a shared mapping (not `FUTEX_PRIVATE`: the other side is another
-/// process).
-fn futex(word: &AtomicU32, op: libc::c_int, value: u32, timeout: Option<&libc::timespec>) {
-    let timeout = timeout.map_or(std::ptr::null(), |t| t as *const libc::timespec);
-    // SAFETY: `word` is a live, aligned u32 in a mapping that outlives the call; the kernel
-    // only reads `timeout`. Every result (woken, timed out, interrupted, value changed) is
-    // handled by the caller's look at the word afterwards.
-    unsafe {
-        libc::syscall(libc::SYS_futex, word.as_ptr(), op, value, timeout);
-    }
-}
-
 /// The shard's side of a robot's bell: it creates the segment and removes it when dropped.
 #[derive(Debug)]
 pub(crate) struct BellRinger {
@@ -130,7 +119,8 @@ impl BellRinger {
     fn ring(&self) {
         let rings = &self.bell.state().rings;
         rings.fetch_add(1, Ordering::AcqRel);
-        futex(rings, libc::FUTEX_WAKE, u32::MAX, None);
+        // Not `FUTEX_PRIVATE`: the one waiter, the robot, is another process.
+        let _ = futex::wake(rings, futex::Flags::empty(), 1);
     }
 }
 
@@ -180,11 +170,13 @@ impl BellWaiter {
         let state = self.bell.state();
         let seen = self.seen.get();
         if state.rings.load(Ordering::Acquire) == seen {
-            let timeout = libc::timespec {
-                tv_sec: timeout.as_secs().min(i32::MAX as u64) as libc::time_t,
-                tv_nsec: timeout.subsec_nanos() as libc::c_long,
+            let timeout = rustix::time::Timespec {
+                tv_sec: timeout.as_secs().min(i32::MAX as u64) as i64,
+                tv_nsec: i64::from(timeout.subsec_nanos()),
             };
-            futex(&state.rings, libc::FUTEX_WAIT, seen, Some(&timeout));
+            // Woken, timed out, interrupted or already rung: the look at the word below
+            // tells which.
+            let _ = futex::wait(&state.rings, futex::Flags::empty(), seen, Some(&timeout));
         }
         let now = state.rings.load(Ordering::Acquire);
         self.seen.set(now);

@@ -13,6 +13,11 @@ pub const MIN_TICKS_PER_S: f64 = 1.0;
 /// The fastest rate the page may ask for, ticks per second.
 pub const MAX_TICKS_PER_S: f64 = 10_000.0;
 
+/// A rate the page may not ask for.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("ticks_per_s: {0} is not within {MIN_TICKS_PER_S}..={MAX_TICKS_PER_S}")]
+pub struct RateOutOfRange(pub f64);
+
 /// What the page may ask of the run's pace (the JSON body of `POST /pace`).
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(tag = "action", rename_all = "lowercase")]
@@ -50,8 +55,8 @@ pub struct PaceControl {
 }
 
 impl PaceControl {
-    /// Takes in `command`; a rate out of range is refused with what is allowed.
-    pub fn apply(&self, command: PaceCommand) -> Result<(), String> {
+    /// Takes in `command`; a rate out of range is refused.
+    pub fn apply(&self, command: PaceCommand) -> Result<(), RateOutOfRange> {
         match command {
             PaceCommand::Pause => self.paused.store(true, Ordering::Release),
             PaceCommand::Resume => self.paused.store(false, Ordering::Release),
@@ -67,9 +72,7 @@ impl PaceControl {
                 ticks_per_s: Some(rate),
             } => {
                 if !(MIN_TICKS_PER_S..=MAX_TICKS_PER_S).contains(&rate) {
-                    return Err(format!(
-                        "ticks_per_s: {rate} is not within {MIN_TICKS_PER_S}..={MAX_TICKS_PER_S}"
-                    ));
+                    return Err(RateOutOfRange(rate));
                 }
                 let millihertz = (rate * 1000.0).round() as u32;
                 self.tick_rate_millihertz
@@ -126,7 +129,7 @@ mod tests {
         let refused = pace.apply(PaceCommand::Rate {
             ticks_per_s: Some(0.0),
         });
-        assert!(refused.unwrap_err().contains("ticks_per_s"));
+        assert!(refused.unwrap_err().to_string().contains("ticks_per_s"));
         assert!(
             pace.apply(PaceCommand::Rate {
                 ticks_per_s: Some(f64::NAN)

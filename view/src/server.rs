@@ -190,6 +190,23 @@ async fn guard(
     response
 }
 
+/// Why a view could not start serving.
+#[derive(Debug, thiserror::Error)]
+pub enum ServeError {
+    /// Its address could not be listened on (taken, not this machine's, no permission).
+    #[error("serving on {addr}: {source}")]
+    Bind {
+        /// The address asked for.
+        addr: String,
+        /// What the system said.
+        #[source]
+        source: std::io::Error,
+    },
+    /// Its thread could not be started.
+    #[error("starting the view's thread: {0}")]
+    Thread(#[source] std::io::Error),
+}
+
 /// A running server; dropping it stops it.
 pub struct Server {
     addr: SocketAddr,
@@ -207,7 +224,7 @@ impl Server {
         layout: Layout,
         board: Arc<Board>,
         posterior_of: Option<PosteriorOf>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, ServeError> {
         Self::start_with_token(addr, layout, board, posterior_of, None)
     }
 
@@ -218,7 +235,7 @@ impl Server {
         board: Arc<Board>,
         posterior_of: Option<PosteriorOf>,
         token: Option<String>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, ServeError> {
         Self::serve_app(addr, layout, board, posterior_of, token, None)
     }
 
@@ -230,7 +247,7 @@ impl Server {
         board: Arc<Board>,
         token: Option<String>,
         pace: Arc<PaceControl>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, ServeError> {
         Self::serve_app(addr, layout, board, None, token, Some(pace))
     }
 
@@ -241,15 +258,14 @@ impl Server {
         posterior_of: Option<PosteriorOf>,
         token: Option<String>,
         pace: Option<Arc<PaceControl>>,
-    ) -> Result<Self, String> {
-        let listener =
-            std::net::TcpListener::bind(addr).map_err(|e| format!("serving on {addr}: {e}"))?;
-        listener
-            .set_nonblocking(true)
-            .map_err(|e| format!("serving on {addr}: {e}"))?;
-        let bound = listener
-            .local_addr()
-            .map_err(|e| format!("serving on {addr}: {e}"))?;
+    ) -> Result<Self, ServeError> {
+        let bind = |source| ServeError::Bind {
+            addr: addr.to_string(),
+            source,
+        };
+        let listener = std::net::TcpListener::bind(addr).map_err(bind)?;
+        listener.set_nonblocking(true).map_err(bind)?;
+        let bound = listener.local_addr().map_err(bind)?;
         let access = Access::for_address(&bound, token);
         let token = access.token.clone();
         let app = App {
@@ -289,7 +305,7 @@ impl Server {
                     }
                 });
             })
-            .map_err(|e| format!("starting the view's thread: {e}"))?;
+            .map_err(ServeError::Thread)?;
         Ok(Self {
             addr: bound,
             token,
@@ -481,7 +497,7 @@ async fn pace_command(
     };
     match pace.apply(command) {
         Ok(()) => Json(pace.state()).into_response(),
-        Err(why) => (StatusCode::UNPROCESSABLE_ENTITY, why).into_response(),
+        Err(why) => (StatusCode::UNPROCESSABLE_ENTITY, why.to_string()).into_response(),
     }
 }
 
