@@ -94,11 +94,12 @@ fn settled_tick(base: &str, calm: Duration) -> u64 {
     }
 }
 
-/// CPU clock ticks of every process of the run (the launcher's children).
+/// CPU clock ticks of every process of the run: the launcher and its children.
 fn run_cpu(launcher: u32) -> u64 {
     children_of(launcher)
         .iter()
         .filter_map(|(pid, _)| cpu_ticks(*pid))
+        .chain(cpu_ticks(launcher))
         .sum()
 }
 
@@ -113,7 +114,7 @@ fn the_live_page_pauses_steps_and_resumes_a_run_that_then_holds_the_unpaced_trac
         "--ticks",
         "300",
         "--tick-rate",
-        "50",
+        "20",
         "--live",
         &addr,
         "--live-linger",
@@ -137,16 +138,16 @@ fn the_live_page_pauses_steps_and_resumes_a_run_that_then_holds_the_unpaced_trac
     let held = settled_tick(&base, Duration::from_millis(800));
     assert!(held < 300, "the run ended before the pause held");
 
-    // Held, the run's processes block: robots, shards and world take next to no CPU (1
-    // clock tick of all of them together in 1.5 s where measured; the same run going at 50
-    // ticks a second took 7).
+    // Held, the run's processes block: launcher, robots, shards and world take next to no
+    // CPU, so nothing spins while it waits (1 clock tick of all of them together in 2 s
+    // where measured, on a busy machine; one process spinning would take 200).
     let before = run_cpu(launcher.id());
-    std::thread::sleep(Duration::from_millis(1500));
+    std::thread::sleep(Duration::from_secs(2));
     let spent = run_cpu(launcher.id()) - before;
     assert_eq!(live_tick(&base), Some(held), "a paused run moved on");
     assert!(
         spent <= 5,
-        "a paused run spent {spent} clock ticks of CPU in 1.5 s"
+        "a paused run spent {spent} clock ticks of CPU in 2 s"
     );
 
     // Another page may not resume it; this page's steps let out one tick each.

@@ -115,6 +115,13 @@ impl Live {
         })
     }
 
+    /// `robots` have said hello so far: the page shows it while the run starts.
+    pub fn connected(&self, robots: u32) {
+        if let Some(board) = &self.board {
+            board.set_connected(robots);
+        }
+    }
+
     /// The pace the page asks for now (without a live view: run as the spec says).
     pub fn pace(&self) -> PaceState {
         self.pace.as_ref().map(|p| p.state()).unwrap_or_default()

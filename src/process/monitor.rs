@@ -115,7 +115,7 @@ fn run(
 ) -> Result<(Ending, f64), swarm_transport::Error> {
     let robots = spec.robots();
     let mut heartbeat = Heartbeat::default();
-    if wait_for_hellos(ports, agg, robots, stop, &mut heartbeat)? == Ending::Interrupted {
+    if wait_for_hellos(ports, agg, live, robots, stop, &mut heartbeat)? == Ending::Interrupted {
         return Ok((Ending::Interrupted, 0.0));
     }
     emit(&Status::Connected { robots });
@@ -193,6 +193,7 @@ fn run(
 fn wait_for_hellos(
     ports: &MonitorPorts,
     agg: &mut Aggregator<BufWriter<File>>,
+    live: &super::live::Live,
     robots: u32,
     stop: &StopFlag,
     heartbeat: &mut Heartbeat,
@@ -215,6 +216,7 @@ fn wait_for_hellos(
                 early += batch.len();
             }
         })?;
+        live.connected(connected);
     }
     if early > 0 {
         return Err(format!("{early} estimates arrived before the run started").into());

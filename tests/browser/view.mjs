@@ -111,6 +111,8 @@ try {
     tick: Number(document.getElementById("tick").textContent),
     exact: Number(document.getElementById("exact").dataset.value),
   }));
+  const connected = await page.evaluate(() => window.swarmView.connected);
+  check("live: the start-up count, every robot connected once the ticks come", connected === 45, `${connected} of 45`);
   const robot = await clickRobot(page, 7);
   check("live: posterior panel", robot.cells === 10 && robot.info.includes("true cell"), JSON.stringify(robot));
   // ring10's robots do not act: no "at target" anywhere on the page.
@@ -151,8 +153,10 @@ try {
   await after.waitForFunction((t) => Number(document.getElementById("tick").textContent) === t + 1, held, { timeout: 10000 });
   await after.keyboard.press("ArrowRight");
   await after.waitForFunction((t) => Number(document.getElementById("tick").textContent) === t + 2, held, { timeout: 10000 });
+  await after.keyboard.press("ArrowRight");
+  await after.waitForFunction((t) => Number(document.getElementById("tick").textContent) === t + 3, held, { timeout: 10000 });
   const stepped = await settledTick(after);
-  check("live: space pauses the run and → steps it one tick at a time", held < 300 && stepped === held + 2, `held at ${held}, after two steps ${stepped}`);
+  check("live: space pauses the run and → steps it one tick at a time", held < 300 && stepped === held + 3, `held at ${held}, after three steps ${stepped}`);
   await after.keyboard.press("Space");
   await after.waitForFunction(() => document.getElementById("state").textContent !== "paused", null, { timeout: 10000 });
   await after.waitForFunction(() => document.getElementById("state").textContent === "replay" && document.getElementById("tick").textContent === "300", null, { timeout: 60000 });
@@ -200,6 +204,18 @@ try {
   await replay.waitForFunction(() => document.getElementById("tick").textContent === "42");
   const at42 = await replay.evaluate(() => Number(document.getElementById("exact").dataset.value));
   check("replay: a typed tick, as the trace has it", Math.abs(at42 - traceExact(viewDir, 42)) < 1e-9, `tick 42: page ${at42}, trace ${traceExact(viewDir, 42)}`);
+  // Export of the frame on screen: one SVG drawn by the page's own code (one dot per
+  // robot, every panel, the tick), and one PNG of the panels' pixels.
+  const [svgDownload] = await Promise.all([replay.waitForEvent("download"), replay.click("#svg")]);
+  const svg = fs.readFileSync(await svgDownload.path(), "utf8");
+  fs.writeFileSync(path.join(shots, "view-track4-frame.svg"), svg);
+  const robots = await replay.evaluate(() => window.swarmView.layout.robots);
+  const dots = (svg.match(/<path d="M[^"]*a[^"]*" fill="(?!none)/g) || []).length;
+  const panels = (svg.match(/data-panel="/g) || []).length;
+  check("replay: the frame as SVG, one dot per robot and every panel", svg.startsWith("<svg") && dots === robots && panels === 4 && svg.includes("tick 42</title>") && svgDownload.suggestedFilename().endsWith("tick42.svg"), `${dots} dots of ${robots} robots, ${panels} panels, ${svgDownload.suggestedFilename()}`);
+  const [pngDownload] = await Promise.all([replay.waitForEvent("download"), replay.click("#png")]);
+  const png = fs.readFileSync(await pngDownload.path());
+  check("replay: the frame as PNG", png.subarray(1, 4).toString() === "PNG" && png.length > 10000, `${png.length} bytes, ${pngDownload.suggestedFilename()}`);
   await replay.click("#deselect");
   const cleared = await replay.evaluate(() => ({ id: document.getElementById("robot-id").textContent, selected: window.swarmView.selected, hidden: document.getElementById("deselect").hidden }));
   check("replay: deselect", cleared.id === "–" && cleared.selected === null && cleared.hidden, JSON.stringify(cleared));

@@ -20,6 +20,8 @@ async function start() {
   fitWorld();
   $("world").addEventListener("click", pick);
   $("deselect").onclick = deselect;
+  $("png").onclick = exportPng;
+  $("svg").onclick = exportSvg;
   document.addEventListener("keydown", (e) => { if (e.key === "Escape") deselect(); });
   if (state.live) {
     setUpPacing();
@@ -29,6 +31,11 @@ async function start() {
       state.points.push(...msg.points);
       if (msg.frame) show(msg.frame);
       if (msg.pace) showPace(msg.pace);
+      state.connected = msg.connected;
+      if (!state.frame && !msg.finished) {
+        $("state").textContent = `starting: ${msg.connected} of ${L.robots} robots connected`;
+        return;
+      }
       if (msg.finished) $("pacing").hidden = true;
       $("state").textContent = msg.finished ? "run finished" : state.pace && state.pace.paused ? "paused" : "live";
       if (msg.finished && !msg.frame && msg.points.length === 0) { events.close(); awaitReplay(); }
@@ -376,6 +383,7 @@ function pick(event) {
 }
 
 function deselect() {
+  state.drawPosterior = null;
   state.selected = null;
   $("robot-id").textContent = "–";
   $("robot-info").textContent = "click a robot";
@@ -401,12 +409,13 @@ async function showRobot(robot) {
   const post = info.posterior || [];
   $("posterior").dataset.cells = post.length;
   if (post.length) {
-    bars($("posterior"), [post], [(j) => (j === info.truth ? "#2a9d3a" : "#7a7a7a")], (j) => String(j), {
+    state.drawPosterior = () => bars($("posterior"), [post], [(j) => (j === info.truth ? "#2a9d3a" : "#7a7a7a")], (j) => String(j), {
       key: [["#2a9d3a", "true cell"], ["#7a7a7a", "other cells"], ["#000", "estimate", true]],
       mark: info.estimate === null ? undefined : info.estimate,
       fmt: (v) => v.toFixed(2),
       title: "probability",
     });
+    state.drawPosterior();
   }
 }
 
@@ -475,3 +484,108 @@ function drawCurves() {
 }
 
 start();
+
+// Export: the frame on screen as one PNG (the panels' pixels) or one SVG (the same
+// drawing code, replayed into SVG elements by a stand-in for the canvas's 2-D context).
+const PANELS = [["world", 0, 0], ["occupancy", 0, 1], ["posterior", 1, 1], ["curves", 0, 2]];
+
+function panelPlaces() {
+  const gap = 12;
+  const w = (id) => $(id).width, h = (id) => $(id).height;
+  const rows = [h("world"), Math.max(h("occupancy"), h("posterior")), h("curves")];
+  const y = [0, rows[0] + gap, rows[0] + rows[1] + 2 * gap];
+  const width = Math.max(w("world"), w("occupancy") + gap + w("posterior"), w("curves"));
+  const places = PANELS.map(([id, col, row]) => [id, col ? w("occupancy") + gap : 0, y[row]]);
+  return { places, width, height: y[2] + rows[2] };
+}
+
+function download(blob, name) {
+  const a = document.createElement("a");
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  document.body.appendChild(a);
+  a.click();
+  setTimeout(() => { URL.revokeObjectURL(a.href); a.remove(); }, 1000);
+}
+
+function exportName(ext) {
+  const L = state.layout;
+  return `swarm-${L.scenario}-seed${L.seed}-tick${state.frame ? state.frame.tick : 0}.${ext}`;
+}
+
+function exportPng() {
+  const { places, width, height } = panelPlaces();
+  const out = document.createElement("canvas");
+  out.width = width;
+  out.height = height;
+  const g = out.getContext("2d");
+  g.fillStyle = "#fff";
+  g.fillRect(0, 0, width, height);
+  for (const [id, x, y] of places) g.drawImage($(id), x, y);
+  out.toBlob((blob) => download(blob, exportName("png")), "image/png");
+}
+
+const esc = (t) => String(t).replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;").replace(/"/g, "&quot;");
+const num = (v) => Math.round(v * 100) / 100;
+
+// The subset of CanvasRenderingContext2D the page draws with, writing SVG.
+class SvgContext {
+  constructor(width, height) {
+    this.width = width;
+    this.height = height;
+    this.parts = [];
+    this.path = "";
+    this.fillStyle = "#000";
+    this.strokeStyle = "#000";
+    this.lineWidth = 1;
+    this.font = FONT;
+    this.textAlign = "start";
+    this.transform = "";
+    this.stack = [];
+    this.measurer = document.createElement("canvas").getContext("2d");
+  }
+  at() { return this.transform ? ` transform="${this.transform.trim()}"` : ""; }
+  clearRect() {}
+  beginPath() { this.path = ""; }
+  moveTo(x, y) { this.path += `M${num(x)} ${num(y)}`; }
+  lineTo(x, y) { this.path += `L${num(x)} ${num(y)}`; }
+  closePath() { this.path += "Z"; }
+  arc(x, y, r) { this.path += `M${num(x - r)} ${num(y)}a${num(r)} ${num(r)} 0 1 0 ${num(2 * r)} 0a${num(r)} ${num(r)} 0 1 0 ${num(-2 * r)} 0`; }
+  fill() { this.parts.push(`<path d="${this.path}" fill="${esc(this.fillStyle)}"${this.at()}/>`); }
+  stroke() { this.parts.push(`<path d="${this.path}" fill="none" stroke="${esc(this.strokeStyle)}" stroke-width="${this.lineWidth}"${this.at()}/>`); }
+  fillRect(x, y, w, h) { this.parts.push(`<rect x="${num(x)}" y="${num(y)}" width="${num(w)}" height="${num(h)}" fill="${esc(this.fillStyle)}"${this.at()}/>`); }
+  strokeRect(x, y, w, h) { this.parts.push(`<rect x="${num(x)}" y="${num(y)}" width="${num(w)}" height="${num(h)}" fill="none" stroke="${esc(this.strokeStyle)}" stroke-width="${this.lineWidth}"${this.at()}/>`); }
+  fillText(text, x, y) {
+    const anchor = { center: "middle", right: "end", end: "end" }[this.textAlign] || "start";
+    const size = (/(\d+)px/.exec(this.font) || [0, 13])[1];
+    this.parts.push(`<text x="${num(x)}" y="${num(y)}" font-size="${size}" font-family="sans-serif" text-anchor="${anchor}" fill="${esc(this.fillStyle)}"${this.at()}>${esc(text)}</text>`);
+  }
+  measureText(text) { this.measurer.font = this.font; return this.measurer.measureText(text); }
+  save() { this.stack.push([this.fillStyle, this.strokeStyle, this.lineWidth, this.font, this.textAlign, this.transform]); }
+  restore() { [this.fillStyle, this.strokeStyle, this.lineWidth, this.font, this.textAlign, this.transform] = this.stack.pop(); }
+  translate(x, y) { this.transform += ` translate(${num(x)} ${num(y)})`; }
+  rotate(a) { this.transform += ` rotate(${num((a * 180) / Math.PI)})`; }
+}
+
+// Runs `draw` with the canvas `id` drawing into `ctx` instead of its own pixels.
+function drawInto(id, ctx, draw) {
+  const c = $(id);
+  c.getContext = () => ctx;
+  try { draw(); } finally { delete c.getContext; }
+}
+
+function exportSvg() {
+  if (!state.frame) return;
+  const { places, width, height } = panelPlaces();
+  const redraw = { world: drawWorld, occupancy: drawOccupancy, posterior: state.drawPosterior, curves: drawCurves };
+  const groups = [];
+  for (const [id, x, y] of places) {
+    if (!redraw[id]) continue;
+    const ctx = new SvgContext($(id).width, $(id).height);
+    drawInto(id, ctx, redraw[id]);
+    groups.push(`<g transform="translate(${x} ${y})" data-panel="${id}"><rect width="${ctx.width}" height="${ctx.height}" fill="#fff" stroke="#ddd"/>${ctx.parts.join("")}</g>`);
+  }
+  const svg = `<svg xmlns="http://www.w3.org/2000/svg" width="${width}" height="${height}" viewBox="0 0 ${width} ${height}"><title>${esc($("title").textContent)}, tick ${state.frame.tick}</title><rect width="100%" height="100%" fill="#fff"/>${groups.join("")}</svg>`;
+  download(new Blob([svg], { type: "image/svg+xml" }), exportName("svg"));
+}
+

@@ -116,6 +116,8 @@ pub struct Board {
     inner: Mutex<Inner>,
     watchers: AtomicUsize,
     finished: AtomicBool,
+    /// Robots that have said hello, while the run starts.
+    connected: std::sync::atomic::AtomicU32,
     /// When the last whole frame was kept (live boards keep at most
     /// [`crate::frames_per_s`] a second: a browser is never sent more).
     kept_at: Mutex<Option<std::time::Instant>>,
@@ -144,6 +146,7 @@ impl Board {
             inner: Mutex::new(Inner::default()),
             watchers: AtomicUsize::new(0),
             finished: AtomicBool::new(false),
+            connected: std::sync::atomic::AtomicU32::new(0),
             kept_at: Mutex::new(None),
         }
     }
@@ -192,6 +195,16 @@ impl Board {
         if inner.latest.as_ref().is_none_or(|l| l.tick < frame.tick) {
             inner.latest = Some(Arc::new(frame));
         }
+    }
+
+    /// `robots` have said hello so far (the page shows the start-up).
+    pub fn set_connected(&self, robots: u32) {
+        self.connected.store(robots, Ordering::Relaxed);
+    }
+
+    /// Robots that have said hello so far.
+    pub fn connected(&self) -> u32 {
+        self.connected.load(Ordering::Relaxed)
     }
 
     /// The run is over (the page stops waiting for ticks).

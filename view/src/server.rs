@@ -507,6 +507,8 @@ struct EventData<'a> {
     points: &'a [crate::board::Point],
     frame: Option<crate::board::FrameView<'a>>,
     finished: bool,
+    /// Robots that have said hello (the start-up, before the first tick).
+    connected: u32,
     /// The pace the page asked for (a live run only).
     pace: Option<crate::pace::PaceState>,
 }
@@ -584,6 +586,7 @@ fn event_stream(app: App) -> Sse<impl futures_util::Stream<Item = Result<Event, 
                 points: &points,
                 frame: fresh.as_deref().map(|f| frame_view(f, cells, ring)),
                 finished,
+                connected: board.connected(),
                 pace: pace.as_ref().map(|p| p.state()),
             })
             .expect("an event serialises");
