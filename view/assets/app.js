@@ -477,6 +477,9 @@ function drawCurves() {
     g.strokeStyle = LINES[name];
     g.stroke();
   }
+  // The cursor: the tick on show.
+  g.fillStyle = "rgba(0, 0, 0, 0.45)";
+  g.fillRect(Math.round(x(upto)), pad, 1, height);
   const entries = [["exact", "exact"], ["within", "within one"], ["prediction", "prediction only"], ["entropy", "entropy / ln M"], ["target", "at target"]]
     .filter(([name]) => name !== "target" || L.targets)
     .map(([name, label]) => [LINES[name], label]);
