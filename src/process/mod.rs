@@ -29,9 +29,9 @@ pub const POLL: Duration = Duration::from_millis(100);
 const STATUS_PATIENCE: Duration = Duration::from_secs(30);
 
 /// Tells the launcher `status`, one line on stdout. When stdout is a pipe it is written
-/// without blocking: a progress line that does not fit is dropped (the next one says
-/// more), any other line is retried for [`STATUS_PATIENCE`]; so a launcher that is stopped
-/// never stalls its run. A closed pipe is ignored.
+/// without blocking: a progress line or a connection count that does not fit is dropped
+/// (the next one says more), any other line is retried for [`STATUS_PATIENCE`]; so a
+/// launcher that is stopped never stalls its run. A closed pipe is ignored.
 pub fn emit(status: &Status) {
     use std::sync::Once;
     static NONBLOCKING: Once = Once::new();
@@ -44,7 +44,7 @@ pub fn emit(status: &Status) {
         }
     });
     let line = control::line(status) + "\n";
-    let droppable = matches!(status, Status::Progress { .. });
+    let droppable = matches!(status, Status::Progress { .. } | Status::Connecting { .. });
     // Straight to the file descriptor, past std's line buffer, so that "would block" is
     // seen here and not hidden in a buffer.
     let out = std::io::stdout().lock();

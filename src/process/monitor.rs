@@ -199,6 +199,7 @@ fn wait_for_hellos(
     heartbeat: &mut Heartbeat,
 ) -> Result<Ending, swarm_transport::Error> {
     let mut connected = 0u32;
+    let mut told = 0u32;
     let mut early = 0usize;
     while connected < robots {
         if stop.is_set() {
@@ -216,7 +217,14 @@ fn wait_for_hellos(
                 early += batch.len();
             }
         })?;
-        live.connected(connected);
+        if connected != told {
+            told = connected;
+            live.connected(connected);
+            emit(&Status::Connecting {
+                robots: connected,
+                of: robots,
+            });
+        }
     }
     if early > 0 {
         return Err(format!("{early} estimates arrived before the run started").into());

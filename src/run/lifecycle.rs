@@ -69,6 +69,8 @@ pub enum Action {
     ReportDeadRobot { robot: u32, pid: i32 },
     /// Start robot `robot` again (restart number `restart`).
     RestartRobot { robot: u32, restart: u32 },
+    /// `robots` have said hello so far, of `of`.
+    Connecting { robots: u32, of: u32 },
     /// Every robot said hello.
     Connected { robots: u32 },
     /// Every tick up to `tick` is complete.
@@ -421,6 +423,11 @@ impl Lifecycle {
 
     fn on_status(&mut self, role: Role, status: Status, now: Duration, actions: &mut Vec<Action>) {
         match status {
+            Status::Connecting { robots, of }
+                if role == Role::Monitor && self.phase == Phase::Connecting =>
+            {
+                actions.push(Action::Connecting { robots, of });
+            }
             Status::Connected { robots } if role == Role::Monitor => {
                 if self.phase == Phase::Connecting {
                     self.phase = Phase::Running;
@@ -810,6 +817,25 @@ mod tests {
         );
         l.on(Event::Idle, secs(600));
         assert_eq!(l.outcome(), None);
+    }
+
+    #[test]
+    fn the_monitors_connection_count_is_shown_only_while_the_run_connects() {
+        let mut l = life(false);
+        let a = l.on(
+            Event::Status(Role::Monitor, Status::Connecting { robots: 20, of: 45 }),
+            secs(0),
+        );
+        assert_eq!(a, vec![Action::Connecting { robots: 20, of: 45 }]);
+        l.on(
+            Event::Status(Role::Monitor, Status::Connected { robots: 45 }),
+            secs(1),
+        );
+        let late = l.on(
+            Event::Status(Role::Monitor, Status::Connecting { robots: 44, of: 45 }),
+            secs(2),
+        );
+        assert!(late.is_empty(), "{late:?}");
     }
 
     #[test]

@@ -251,9 +251,13 @@ impl Supervisor {
     /// up to [`SPAWN_AHEAD`] asked for before the answer to the first of them is taken; the
     /// others, and every robot once the spawner has failed, by exec.
     fn spawn_robots(&mut self, robots: &[u32]) -> Result<(), String> {
-        for &i in robots {
+        for (k, &i) in robots.iter().enumerate() {
             if self.stop.is_set() {
                 break;
+            }
+            if k % 100 == 0 {
+                self.bar
+                    .set_message(format!("starting robots {k}/{}", robots.len()));
             }
             let forked = self.forked(i);
             if forked
@@ -887,6 +891,9 @@ impl Supervisor {
                 if let Err(e) = self.restart_robot(robot) {
                     tracing::error!("restarting robot {robot}: {e}");
                 }
+            }
+            Action::Connecting { robots, of } => {
+                self.bar.set_message(format!("connecting {robots}/{of}"));
             }
             Action::Connected { robots } => {
                 self.bar.set_message("running");

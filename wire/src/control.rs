@@ -24,6 +24,14 @@ pub enum Ending {
 pub enum Status {
     /// Ports are up.
     Ready,
+    /// (monitor, while the robots connect, when the count grows) robots that have said
+    /// hello so far.
+    Connecting {
+        /// Robots connected so far.
+        robots: u32,
+        /// Robots of the run.
+        of: u32,
+    },
     /// (monitor) every robot said hello.
     Connected {
         /// Robots connected.
@@ -139,6 +147,7 @@ mod tests {
     fn status_and_control_lines_round_trip_and_strays_are_ignored() {
         for s in [
             Status::Ready,
+            Status::Connecting { robots: 20, of: 45 },
             Status::Connected { robots: 45 },
             Status::Progress { tick: 300 },
             Status::Done,
