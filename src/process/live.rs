@@ -214,21 +214,32 @@ impl Sink {
         };
         // The last tick always whole: it is the frame a page shows once the run is over.
         let whole = board.wants_frames() || t.tick == self.ticks;
+        // A tick is copied whole only where a page may be shown it: now, or as the last
+        // tick held back for a page that is looking. Unwatched, the run pays for points.
+        let copied_whole = whole || board.is_watched();
         let mut frame = TickFrame {
             tick: t.tick,
             truth: t.truth.iter().map(|c| c.unwrap_or(0)).collect(),
             estimate: t.estimates.iter().map(|e| e.map(|(c, _)| c)).collect(),
             mean_entropy: t.mean_entropy,
             prediction_cell: t.prediction_cell as u16,
-            posteriors: t.posteriors.to_vec(),
-            positions: self.positions.borrow().clone(),
+            posteriors: if copied_whole {
+                t.posteriors.to_vec()
+            } else {
+                Vec::new()
+            },
+            positions: if copied_whole {
+                self.positions.borrow().clone()
+            } else {
+                None
+            },
             dead: t.dead.to_vec(),
             lost: t.counts.lost,
             late: t.counts.late,
             rejected: t.counts.rejected_ticks,
             gaps: t.counts.gaps,
         };
-        if whole {
+        if whole || !copied_whole {
             *self.held_back.borrow_mut() = None;
             board.push(frame);
         } else {

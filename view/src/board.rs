@@ -170,6 +170,11 @@ impl Board {
         due
     }
 
+    /// Whether a browser is looking now (a replay counts as always looked at).
+    pub fn is_watched(&self) -> bool {
+        self.replay || self.watchers.load(Ordering::Relaxed) > 0
+    }
+
     /// Takes in a finished tick. A live board keeps it whole only if it carries posteriors
     /// (the producer fills them in when [`Board::wants_frames`] says so, at most ten times a
     /// second); otherwise only its point.
