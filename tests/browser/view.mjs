@@ -86,6 +86,38 @@ async function settledTick(page) {
   throw new Error("the page's tick never settled");
 }
 
+// Robots drawn in an exported SVG: the page fills its dots one path per colour, each dot
+// two half-circle arcs, the first of them with a positive sweep.
+function svgDots(svg) {
+  let n = 0;
+  for (const [, d] of svg.matchAll(/<path d="([^"]*)" fill="(?!none)/g)) n += (d.match(/a[\d.]+ [\d.]+ 0 1 0 [\d.]+ 0/g) || []).length;
+  return n;
+}
+
+// Per cell at `tick` of a run's trace: robots there, robots estimating they are there, and
+// robots there whose estimate is right.
+function traceCells(dir, tick, cells) {
+  const out = Array.from({ length: cells }, () => ({ here: 0, believe: 0, right: 0 }));
+  const truths = [];
+  for (const line of fs.readFileSync(path.join(dir, "trace.csv"), "utf8").trim().split("\n").slice(1)) {
+    const [t, robot, truth, estimate] = line.split(",");
+    if (Number(t) !== tick) continue;
+    truths[Number(robot)] = Number(truth);
+    out[Number(truth)].here += 1;
+    if (estimate !== "") {
+      out[Number(estimate)].believe += 1;
+      if (estimate === truth) out[Number(truth)].right += 1;
+    }
+  }
+  return { cells: out, truths };
+}
+
+// Quantiles of a list of milliseconds, as text.
+function spread(ms) {
+  const s = [...ms].sort((a, b) => a - b), q = (f) => s[Math.min(s.length - 1, Math.floor(f * s.length))];
+  return `median ${q(0.5).toFixed(1)} ms, 95th percentile ${q(0.95).toFixed(1)} ms, max ${s[s.length - 1].toFixed(1)} ms over ${s.length} redraws`;
+}
+
 function check(what, ok, detail) {
   console.log(`${ok ? "ok  " : "FAIL"} ${what}: ${detail}`);
   if (!ok) process.exitCode = 1;
@@ -210,7 +242,7 @@ try {
   const svg = fs.readFileSync(await svgDownload.path(), "utf8");
   fs.writeFileSync(path.join(shots, "view-track4-frame.svg"), svg);
   const robots = await replay.evaluate(() => window.swarmView.layout.robots);
-  const dots = (svg.match(/<path d="M[^"]*a[^"]*" fill="(?!none)/g) || []).length;
+  const dots = svgDots(svg);
   const panels = (svg.match(/data-panel="/g) || []).length;
   check("replay: the frame as SVG, one dot per robot and every panel", svg.startsWith("<svg") && dots === robots && panels === 4 && svg.includes("tick 42</title>") && svgDownload.suggestedFilename().endsWith("tick42.svg"), `${dots} dots of ${robots} robots, ${panels} panels, ${svgDownload.suggestedFilename()}`);
   const [pngDownload] = await Promise.all([replay.waitForEvent("download"), replay.click("#png")]);
@@ -236,6 +268,93 @@ try {
   await replay.screenshot({ path: path.join(shots, "view-track4.png"), fullPage: true });
   view.kill("SIGINT");
   await exited(view);
+
+  // 5,000 robots (ring10 at its density, one process: the view reads the same trace): the
+  // cells show their aggregates, robots appear where zooming makes room for them, a robot
+  // is picked by index, and every redraw is timed (measured here, not asserted).
+  const bigDir = path.join(work, "replay-5000");
+  const big = spawn(swarm, ["run", "--robots", "5000", "--keep-density", "--ticks", "40", "--in-process", "--quiet", "--out", bigDir], { stdio: "inherit" });
+  check("5,000-robot run", (await exited(big)).code === 0, "exit 0");
+  const bigPort = await freePort();
+  const bigView = spawn(swarm, ["view", bigDir, "--addr", `127.0.0.1:${bigPort}`, "--for-seconds", "120"], { stdio: ["ignore", "ignore", "inherit"] });
+  const crowd = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  for (let i = 0; ; i++) {
+    try { await crowd.goto(`http://127.0.0.1:${bigPort}/`); break; } catch (e) { if (i > 100) throw e; await new Promise((r) => setTimeout(r, 100)); }
+  }
+  await crowd.waitForFunction(() => Number(document.getElementById("slider").max) === 40);
+  await crowd.fill("#goto", "40");
+  await crowd.press("#goto", "Enter");
+  await crowd.waitForFunction(() => document.getElementById("tick").textContent === "40");
+  const shownCells = await crowd.evaluate(() => window.swarmView.aggregate);
+  const { cells: trueCells, truths } = traceCells(bigDir, 40, 10);
+  const agree = shownCells.every((c, j) => c.here === trueCells[j].here && c.believe === trueCells[j].believe && c.status[0] === trueCells[j].right && c.status.reduce((a, b) => a + b) === c.here);
+  check("5,000 robots: every cell's aggregate at the last tick as the trace has it", agree, shownCells.map((c, j) => `${j}: ${c.here} here, ${c.believe} estimated, ${c.status[0]} right`).join("; "));
+  const whole = await crowd.evaluate(() => ({ ...window.swarmView.drawn, how: document.getElementById("world-how").textContent }));
+  check("5,000 robots: at full view every cell is its aggregate and the page says a jump world's dots are made up", whole.dots === 0 && whole.summarised === 10 && whole.how.includes("made up"), JSON.stringify(whole));
+  const [bigSvg] = await Promise.all([crowd.waitForEvent("download"), crowd.click("#svg")]);
+  const bigText = fs.readFileSync(await bigSvg.path(), "utf8");
+  const worldPart = bigText.slice(bigText.indexOf('data-panel="world"'), bigText.indexOf('data-panel="occupancy"'));
+  const worldElements = (worldPart.match(/<(path|rect|text)/g) || []).length;
+  check("5,000 robots: the world panel is drawn with a few elements per cell, not one per robot", worldElements > 10 && worldElements <= 20 * 10, `${worldElements} SVG elements for 10 cells`);
+  await crowd.screenshot({ path: path.join(shots, "view-5000.png") });
+  const fullTimes = await crowd.evaluate(() => {
+    const v = window.swarmView;
+    v.drawTimes.length = 0;
+    for (let i = 0; i < 60; i++) v.redraw();
+    return [...v.drawTimes];
+  });
+  // Zoom in with the wheel on cell 7's middle until its robots are dots.
+  const middle = await crowd.evaluate(() => {
+    const c = document.getElementById("world"), r = c.getBoundingClientRect();
+    const poly = window.swarmView.layout.cells[7], [x0, y0, x1, y1] = window.swarmView.layout.bounds;
+    const cx = (poly[0][0] + poly[1][0]) / 2, cy = (poly[0][1] + poly[2][1]) / 2;
+    const s = Math.min((c.width - 32) / (x1 - x0), (c.height - 32) / (y1 - y0));
+    return [r.left + (16 + (cx - x0) * s) * r.width / c.width, r.top + (c.height - 16 - (cy - y0) * s) * r.height / c.height];
+  });
+  await crowd.mouse.move(middle[0], middle[1]);
+  for (let i = 0; i < 6; i++) { await crowd.mouse.wheel(0, -100); await crowd.waitForTimeout(50); }
+  await crowd.waitForFunction(() => window.swarmView.drawn.dots > 0);
+  const zoomed = await crowd.evaluate(() => {
+    const v = window.swarmView, c = document.getElementById("world");
+    const inView = v.dots.every(([x, y]) => x >= -8 && y >= -8 && x <= c.width + 8 && y <= c.height + 8);
+    const cellsOf = [...new Set(v.dots.map(([, , i]) => v.frame.robots[i][0]))];
+    return { zoom: v.view.zoom, dots: v.dots.length, inView, cellsOf };
+  });
+  check("5,000 robots: zoomed in on cell 7 its robots are dots, and only robots in view are drawn", zoomed.zoom > 2 && zoomed.dots > 0 && zoomed.dots < 5000 && zoomed.inView && zoomed.cellsOf.includes(7), JSON.stringify(zoomed));
+  await crowd.screenshot({ path: path.join(shots, "view-5000-zoomed.png") });
+  const zoomTimes = await crowd.evaluate(() => {
+    const v = window.swarmView;
+    v.drawTimes.length = 0;
+    for (let i = 0; i < 60; i++) { v.view.dx += i % 2 ? 3 : -3; v.redraw(); }
+    return v.drawTimes;
+  });
+  const clicked = await clickRobot(crowd, zoomed.cellsOf.includes(7) ? (await crowd.evaluate(() => window.swarmView.dots.find(([, , i]) => window.swarmView.frame.robots[i][0] === 7)[2])) : 0);
+  check("5,000 robots: a robot clicked when zoomed in shows its posterior", clicked.cells === 10 && clicked.info.includes(`true cell ${truths[clicked.robot]}`), JSON.stringify(clicked));
+  await crowd.fill("#pick", "4321");
+  await crowd.press("#pick", "Enter");
+  await crowd.waitForFunction(() => document.getElementById("robot-id").textContent === "4321");
+  await crowd.waitForFunction(() => document.getElementById("robot-info").textContent.startsWith("tick 40"));
+  const typed = await crowd.evaluate(() => document.getElementById("robot-info").textContent);
+  check("5,000 robots: a robot picked by its index, its true cell as the trace has it", typed.includes(`true cell ${truths[4321]},`), typed);
+  // Every tick of the run in turn, each frame drawn whole (world, occupancy, curves and
+  // the picked robot's panel), zoomed out.
+  await crowd.click("#zoom-fit");
+  const frameTimes = await crowd.evaluate(async () => {
+    const v = window.swarmView;
+    v.frameTimes.length = 0;
+    for (let t = 1; t <= 40; t++) {
+      const s = document.getElementById("goto");
+      s.value = t;
+      s.dispatchEvent(new Event("change"));
+      await new Promise((r) => setTimeout(r, 30));
+    }
+    return [...v.frameTimes];
+  });
+  console.log(`info 5,000 robots, a whole frame (every panel): ${spread(frameTimes)}`);
+  console.log(`info 5,000 robots, world redraw at full view: ${spread(fullTimes)}`);
+  console.log(`info 5,000 robots, world redraw zoomed in: ${spread(zoomTimes)}`);
+  bigView.kill("SIGINT");
+  await exited(bigView);
 } finally {
   await browser.close();
 }

@@ -19,6 +19,12 @@ async function start() {
   $("target-box").hidden = !L.targets;
   fitWorld();
   $("world").addEventListener("click", pick);
+  setUpZoom();
+  $("pick").onchange = () => { if ($("pick").value !== "") select(Number($("pick").value)); };
+  $("pick").max = L.robots - 1;
+  $("world-how").textContent = L.drawn === "to-scale"
+    ? "cells to scale, robots at their simulated positions"
+    : "a jump world: cells keep their areas, stretched to fill the panel, and a dot's place in its cell is made up";
   $("deselect").onclick = deselect;
   $("png").onclick = exportPng;
   $("svg").onclick = exportSvg;
@@ -189,6 +195,7 @@ function step() {
 }
 
 function show(frame) {
+  const started = performance.now();
   state.frame = frame;
   state.shown.push(frame.tick); // for the browser tests: which ticks were drawn
   if (state.shown.length > 1000) state.shown.shift();
@@ -206,41 +213,121 @@ function show(frame) {
   drawOccupancy();
   drawCurves();
   if (state.selected !== null) showRobot(state.selected);
+  state.frameTimes.push(performance.now() - started);
+  if (state.frameTimes.length > 500) state.frameTimes.shift();
 }
+state.frameTimes = []; // ms per frame shown (every panel drawn), the newest last
 
-// The world canvas takes the cells' aspect: 900 px wide, at most 520 high.
+// The world canvas takes the cells' aspect: 900 px wide, at most 520 high (the page
+// stretches a jump world's cells to that).
+// On a phone's screen, 560 px wide (its text then stays legible when the canvas shrinks).
 function fitWorld() {
   const [x0, y0, x1, y1] = state.layout.bounds, c = $("world");
   const aspect = (y1 - y0) / Math.max(1e-9, x1 - x0);
-  c.height = Math.max(140, Math.min(520, Math.round(868 * aspect) + 32));
-  c.width = aspect * 868 + 32 > 520 ? Math.round((520 - 32) / aspect) + 32 : 900;
+  const [wide, high] = window.innerWidth < 600 ? [560, 360] : [900, 520];
+  c.height = Math.max(140, Math.min(high, Math.round((wide - 32) * aspect) + 32));
+  c.width = aspect * (wide - 32) + 32 > high ? Math.round((high - 32) / aspect) + 32 : wide;
+  // Per cell, once: its bounding box and its area (the layout's units).
+  state.boxes = state.layout.cells.map((poly) => {
+    const xs = poly.map((p) => p[0]), ys = poly.map((p) => p[1]);
+    let area = 0;
+    poly.forEach(([x, y], i) => {
+      const [u, v] = poly[(i + 1) % poly.length];
+      area += x * v - u * y;
+    });
+    return { minx: Math.min(...xs), maxx: Math.max(...xs), miny: Math.min(...ys), maxy: Math.max(...ys), area: Math.abs(area) / 2 };
+  });
 }
 
-function transform(canvas) {
+// The world canvas's zoom (1 = every cell in view, up to 64) and pan (canvas pixels).
+state.view = { zoom: 1, dx: 0, dy: 0 };
+
+function transform(canvas, view = { zoom: 1, dx: 0, dy: 0 }) {
   const [x0, y0, x1, y1] = state.layout.bounds;
   const pad = 16;
-  const s = Math.min((canvas.width - 2 * pad) / (x1 - x0), (canvas.height - 2 * pad) / (y1 - y0));
+  const fit = Math.min((canvas.width - 2 * pad) / (x1 - x0), (canvas.height - 2 * pad) / (y1 - y0));
   return {
-    s,
-    x: (x) => pad + (x - x0) * s,
-    y: (y) => canvas.height - pad - (y - y0) * s,
+    s: fit * view.zoom, // pixels per unit, zoom included
+    x: (x) => (pad + (x - x0) * fit) * view.zoom + view.dx,
+    y: (y) => (canvas.height - pad - (y - y0) * fit) * view.zoom + view.dy,
   };
 }
 
-// A robot's spot inside its cell for jump worlds: fixed per robot, spread over the cell.
-function spot(robot, cell) {
-  const poly = state.layout.cells[cell];
-  const xs = poly.map((p) => p[0]), ys = poly.map((p) => p[1]);
-  const h1 = ((robot * 2654435761) >>> 0) / 4294967296, h2 = ((robot * 40503 + 12345) % 997) / 997;
-  const [minx, maxx, miny, maxy] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
-  return [minx + (0.1 + 0.8 * h1) * (maxx - minx), miny + (0.1 + 0.8 * h2) * (maxy - miny)];
+// Zooms the world by `factor` about the canvas point (cx, cy); at zoom 1 the pan resets.
+function zoomAt(factor, cx, cy) {
+  const v = state.view, z = Math.max(1, Math.min(64, v.zoom * factor));
+  if (z === 1) Object.assign(v, { zoom: 1, dx: 0, dy: 0 });
+  else Object.assign(v, { dx: cx - ((cx - v.dx) / v.zoom) * z, dy: cy - ((cy - v.dy) / v.zoom) * z, zoom: z });
+  $("world").style.touchAction = v.zoom === 1 ? "" : "none"; // a zoomed world pans by touch
+  $("zoom-level").textContent = v.zoom === 1 ? "" : `×${v.zoom < 10 ? v.zoom.toFixed(1) : Math.round(v.zoom)}`;
+  if (state.frame) drawWorld();
 }
 
+// Wheel zooms about the pointer, dragging pans, a double click zooms in; buttons for
+// screens without a wheel.
+function setUpZoom() {
+  const c = $("world");
+  const at = (e) => {
+    const r = c.getBoundingClientRect();
+    return [(e.clientX - r.left) * (c.width / r.width), (e.clientY - r.top) * (c.height / r.height)];
+  };
+  c.addEventListener("wheel", (e) => {
+    e.preventDefault();
+    zoomAt(e.deltaY < 0 ? 1.25 : 0.8, ...at(e));
+  }, { passive: false });
+  c.addEventListener("dblclick", (e) => zoomAt(2, ...at(e)));
+  let drag = null;
+  c.addEventListener("pointerdown", (e) => { drag = { from: at(e), moved: false }; });
+  c.addEventListener("pointermove", (e) => {
+    if (!drag || state.view.zoom === 1) return;
+    const [x, y] = at(e);
+    const [dx, dy] = [x - drag.from[0], y - drag.from[1]];
+    if (!drag.moved && dx * dx + dy * dy < 16) return;
+    drag.moved = true;
+    state.view.dx += dx;
+    state.view.dy += dy;
+    drag.from = [x, y];
+    if (state.frame) drawWorld();
+  });
+  c.addEventListener("pointerup", () => { state.dragged = drag && drag.moved; drag = null; });
+  $("zoom-in").onclick = () => zoomAt(2, c.width / 2, c.height / 2);
+  $("zoom-out").onclick = () => zoomAt(0.5, c.width / 2, c.height / 2);
+  $("zoom-fit").onclick = () => zoomAt(0, 0, 0);
+}
+
+// A robot's spot inside its cell for jump worlds: fixed per robot, spread over the cell's
+// bounding box (a jump world has no positions; the page makes these up).
+function spot(robot, cell) {
+  const b = state.boxes[cell];
+  const h1 = ((robot * 2654435761) >>> 0) / 4294967296, h2 = ((robot * 40503 + 12345) % 997) / 997;
+  return [b.minx + (0.1 + 0.8 * h1) * (b.maxx - b.minx), b.miny + (0.1 + 0.8 * h2) * (b.maxy - b.miny)];
+}
+
+// Per cell: robots truly there by how their estimate stands (status 0 right, 1 one cell
+// off, 2 wrong, 3 none, 4 dead), and how many robots believe they are there.
+function aggregate(frame) {
+  const cells = frame.true_counts.map((here, j) => ({ here, believe: frame.estimated_counts[j], status: [0, 0, 0, 0, 0] }));
+  for (const [truth, , status] of frame.robots) cells[truth].status[status] += 1;
+  return cells;
+}
+
+// Whether cell `j`'s robots fit as dots of `radius` px at scale `s` (px per unit): each
+// dot wants a square of its diameter plus a pixel, the cell gives half its area.
+const fits = (j, here, radius, s) => here * (2 * radius + 2) ** 2 <= 0.5 * state.boxes[j].area * s * s;
+
+// The world: cells shaded by their true occupancy; robots as dots where they fit at this
+// zoom, else the cell's aggregate (a bar of right / one off / wrong / none / dead and its
+// counts). One fill per colour, not per robot: 5,000 dots are five paths.
 function drawWorld() {
-  const c = $("world"), g = c.getContext("2d"), t = transform(c), L = state.layout;
+  const started = performance.now();
+  const c = $("world"), g = c.getContext("2d"), L = state.layout, t = transform(c, state.view);
   g.clearRect(0, 0, c.width, c.height);
   const f = state.frame;
+  const cells = (state.aggregate = aggregate(f));
   const most = Math.max(1, ...f.true_counts);
+  const radius = L.walk ? Math.max(2, L.radius * t.s) : 4;
+  const dotted = cells.map((a, j) => fits(j, a.here, radius, t.s));
+  g.font = FONT;
   L.cells.forEach((poly, j) => {
     g.beginPath();
     poly.forEach(([x, y], i) => (i ? g.lineTo(t.x(x), t.y(y)) : g.moveTo(t.x(x), t.y(y))));
@@ -249,48 +336,97 @@ function drawWorld() {
     g.fill();
     g.strokeStyle = "#555";
     g.stroke();
-    const xs = poly.map((p) => p[0]), ys = poly.map((p) => p[1]);
+    const b = state.boxes[j];
     g.fillStyle = "#333";
-    g.fillText(String(j), t.x(xs.reduce((a, b) => a + b) / xs.length) - 3, t.y(Math.max(...ys)) - 3);
+    g.textAlign = "center";
+    g.fillText(String(j), t.x((b.minx + b.maxx) / 2), t.y(b.maxy) - 3);
+    if (!dotted[j]) cellSummary(g, cells[j], t.x(b.minx), t.x(b.maxx), t.y((b.miny + b.maxy) / 2));
   });
+  g.textAlign = "left";
   state.dots = [];
-  const radius = L.walk ? Math.max(3, L.radius * t.s) : 4;
-  f.robots.forEach(([truth, estimate, status], i) => {
+  const batches = COLORS.map(() => []);
+  const w = c.width, h = c.height;
+  f.robots.forEach(([truth, , status], i) => {
+    if (!dotted[truth] && i !== state.selected) return;
     const [x, y] = L.walk && f.positions ? f.positions[i] : spot(i, truth);
     const px = t.x(x), py = t.y(y);
+    if (px < -radius || py < -radius || px > w + radius || py > h + radius) return;
     state.dots.push([px, py, i]);
+    batches[status].push(px, py);
+  });
+  batches.forEach((xy, status) => {
+    if (!xy.length) return;
     g.beginPath();
-    g.arc(px, py, radius, 0, 2 * Math.PI);
+    for (let k = 0; k < xy.length; k += 2) {
+      g.moveTo(xy[k] + radius, xy[k + 1]);
+      g.arc(xy[k], xy[k + 1], radius, 0, 2 * Math.PI);
+    }
     g.fillStyle = COLORS[status];
     g.fill();
-    if (i === state.selected) {
-      g.lineWidth = 2;
-      g.strokeStyle = "#000";
-      g.stroke();
-      g.lineWidth = 1;
-    }
   });
+  const chosen = state.dots.find((d) => d[2] === state.selected);
+  if (chosen) {
+    g.beginPath();
+    g.arc(chosen[0], chosen[1], radius + 2, 0, 2 * Math.PI);
+    g.lineWidth = 2;
+    g.strokeStyle = "#000";
+    g.stroke();
+    g.lineWidth = 1;
+  }
+  state.drawn = { dots: state.dots.length, summarised: dotted.filter((d) => !d).length };
+  const crowded = state.drawn.summarised > 0;
+  if (crowded !== state.crowded) {
+    state.crowded = crowded;
+    $("world-note").textContent = crowded ? "a crowded cell shows its counts and a bar of its robots' estimates: zoom in to see them" : "";
+  }
+  state.drawTimes.push(performance.now() - started);
+  if (state.drawTimes.length > 500) state.drawTimes.shift();
+}
+state.drawTimes = []; // ms per world redraw, the newest last: the frame budget's measure
+state.redraw = () => { if (state.frame) drawWorld(); }; // for the browser tests' timing
+
+// One cell's aggregate, centred at y between x0 and x1: a bar split by how the estimates
+// of the robots there stand, and (where there is room) how many are there and how many
+// believe they are.
+function cellSummary(g, cell, x0, x1, y) {
+  const width = Math.min(160, 0.8 * (x1 - x0));
+  if (width < 8 || cell.here === 0) return;
+  const left = (x0 + x1 - width) / 2;
+  let at = left;
+  cell.status.forEach((n, status) => {
+    g.fillStyle = COLORS[status];
+    g.fillRect(at, y - 5, (width * n) / cell.here, 10);
+    at += (width * n) / cell.here;
+  });
+  g.fillStyle = "#222";
+  const wide = width >= 60;
+  if (width >= 20) g.fillText(wide ? `${cell.here} here` : String(cell.here), (x0 + x1) / 2, y - 10);
+  if (wide) g.fillText(`${cell.believe} estimated`, (x0 + x1) / 2, y + 22);
 }
 
 const FONT = "13px system-ui, sans-serif";
 
-// A colour key along the top of a chart: [[colour, label, outlined], ...].
+// A colour key along the top of a chart: [[colour, label, outlined], ...]; a second row
+// when one does not fit the canvas.
 function key(g, entries, from) {
-  let at = from;
+  let at = from, row = 0;
   g.font = FONT;
   for (const [color, label, outlined] of entries) {
+    const width = 26 + g.measureText(label).width;
+    if (at > from && at + width > g.canvas.width) [at, row] = [from, row + 1];
+    const y = 6 + 15 * row;
     if (outlined) {
       g.strokeStyle = color;
       g.lineWidth = 2;
-      g.strokeRect(at + 1, 7, 12, 10);
+      g.strokeRect(at + 1, y + 1, 12, 10);
       g.lineWidth = 1;
     } else {
       g.fillStyle = color;
-      g.fillRect(at, 6, 14, 12);
+      g.fillRect(at, y, 14, 12);
     }
     g.fillStyle = "#333";
-    g.fillText(label, at + 19, 16);
-    at += 32 + g.measureText(label).width;
+    g.fillText(label, at + 18, y + 10);
+    at += width;
   }
 }
 
@@ -312,17 +448,44 @@ function valueAxis(g, left, right, bottom, height, top, fmt) {
   g.textAlign = "left";
 }
 
+// The frame of a per-cell chart: its value axis up to `most`, the cells along the bottom,
+// the colour key and the value's name. Returns where the bars go.
+function cellChart(canvas, m, most, opts) {
+  const g = canvas.getContext("2d");
+  g.clearRect(0, 0, canvas.width, canvas.height);
+  const fmt = opts.fmt || ((v) => v.toFixed(0));
+  g.font = FONT;
+  // Room on the left for the axis's widest number and the value's name.
+  const left = Math.max(44, 26 + Math.ceil(g.measureText(fmt(most)).width)), right = 8, top = 30, bottom = 36;
+  const w = (canvas.width - left - right) / m, h = canvas.height - top - bottom;
+  const base = canvas.height - bottom;
+  valueAxis(g, left, canvas.width - right, base, h, most, fmt);
+  g.font = FONT;
+  g.fillStyle = "#333";
+  g.textAlign = "center";
+  // Cell labels: every one when they fit, else every k-th.
+  const every = Math.max(1, Math.ceil(28 / w));
+  for (let j = 0; j < m; j += every) g.fillText(String(j), left + j * w + w / 2, base + 15);
+  g.fillText("cell", left + (canvas.width - left - right) / 2, canvas.height - 4);
+  g.textAlign = "left";
+  if (opts.key) key(g, opts.key, left);
+  if (opts.title) {
+    g.save();
+    g.translate(12, top + h / 2);
+    g.rotate(-Math.PI / 2);
+    g.textAlign = "center";
+    g.fillText(opts.title, 0, 0);
+    g.restore();
+  }
+  return { g, left, w, h, base };
+}
+
 // Bars per cell, one group per series; `opts.key` the colour key, `opts.mark` a cell to
 // outline (the estimate), `opts.top` the axis's top (else the largest value), `opts.fmt`
 // how to write a value, `opts.title` the value's name.
-function bars(canvas, groups, colors, labels, opts = {}) {
-  const g = canvas.getContext("2d");
-  g.clearRect(0, 0, canvas.width, canvas.height);
-  const m = groups[0].length, left = 44, right = 8, top = 30, bottom = 36;
-  const w = (canvas.width - left - right) / m, h = canvas.height - top - bottom;
+function bars(canvas, groups, colors, opts = {}) {
   const most = opts.top || Math.max(1e-9, ...groups.flat());
-  const base = canvas.height - bottom;
-  valueAxis(g, left, canvas.width - right, base, h, most, opts.fmt || ((v) => v.toFixed(0)));
+  const { g, left, w, h, base } = cellChart(canvas, groups[0].length, most, opts);
   groups.forEach((values, k) => {
     values.forEach((v, j) => {
       const bh = h * v / most;
@@ -337,37 +500,38 @@ function bars(canvas, groups, colors, labels, opts = {}) {
       }
     });
   });
-  g.font = FONT;
-  g.fillStyle = "#333";
-  g.textAlign = "center";
-  // Cell labels: every one when they fit, else every k-th.
-  const every = Math.max(1, Math.ceil(28 / w));
-  for (let j = 0; j < m; j += every) g.fillText(labels(j), left + j * w + w / 2, base + 15);
-  g.fillText("cell", left + (canvas.width - left - right) / 2, canvas.height - 4);
-  g.textAlign = "left";
-  if (opts.key) key(g, opts.key, left);
-  if (opts.title) {
-    g.save();
-    g.translate(12, top + h / 2);
-    g.rotate(-Math.PI / 2);
-    g.textAlign = "center";
-    g.fillText(opts.title, 0, 0);
-    g.restore();
-  }
 }
 
+// Per cell two bars: the robots truly there, stacked by how their estimates stand, and
+// the robots that estimate they are there. One element per cell and series, whatever N.
 function drawOccupancy() {
-  const f = state.frame;
-  // Counts: the axis tops at an even number, so that its middle line is a whole robot.
-  const top = 2 * Math.ceil(Math.max(1, ...f.true_counts, ...f.estimated_counts) / 2);
-  bars($("occupancy"), [f.true_counts, f.estimated_counts], [() => "#2860c8", () => "#e08a20"], (j) => String(j), {
-    key: [["#2860c8", "true"], ["#e08a20", "estimated"]],
-    top,
-    title: "robots",
+  const f = state.frame, cells = state.aggregate || aggregate(f);
+  // The axis tops at an even number, so that its middle line is a whole robot.
+  const most = 2 * Math.ceil(Math.max(1, ...f.true_counts, ...f.estimated_counts) / 2);
+  const names = ["right", "one off", "wrong", "none", "dead"];
+  const shown = [0, 1, 2, 3, 4].filter((s) => s < 3 || cells.some((c) => c.status[s] > 0));
+  const entries = shown.map((s) => [COLORS[s], names[s]]).concat([[ESTIMATED, "estimated"]]);
+  const { g, left, w, h, base } = cellChart($("occupancy"), cells.length, most, { key: entries, title: "robots" });
+  const bw = w / 2 - 2;
+  cells.forEach((cell, j) => {
+    let y = base;
+    cell.status.forEach((n, s) => {
+      const bh = h * n / most;
+      g.fillStyle = COLORS[s];
+      g.fillRect(left + j * w + 1, y - bh, bw, bh);
+      y -= bh;
+    });
+    const eh = h * cell.believe / most;
+    g.fillStyle = ESTIMATED;
+    g.fillRect(left + j * w + w / 2 + 1, base - eh, bw, eh);
   });
 }
+const ESTIMATED = "#2860c8";
 
+// A click picks the nearest robot drawn within 12 px; in a cell drawn as its aggregate it
+// says how to reach one (zoom, or type an index).
 function pick(event) {
+  if (state.dragged) { state.dragged = false; return; }
   const c = $("world"), r = c.getBoundingClientRect();
   const x = (event.clientX - r.left) * (c.width / r.width), y = (event.clientY - r.top) * (c.height / r.height);
   let best = null, dist = 12 * 12;
@@ -375,10 +539,23 @@ function pick(event) {
     const d = (px - x) ** 2 + (py - y) ** 2;
     if (d < dist) [best, dist] = [i, d];
   }
-  if (best !== null) {
-    state.selected = best;
+  if (best !== null) select(best);
+  else if (state.drawn && state.drawn.summarised > 0) {
+    $("world-note").textContent = "too many robots here to draw: zoom in (wheel, double click or +) to see them, or type a robot's index";
+  }
+}
+
+// Selects robot `robot` (from a click or the index box) and shows its panel.
+function select(robot) {
+  if (!Number.isInteger(robot) || robot < 0 || robot >= state.layout.robots) {
+    $("robot-info").textContent = `no robot ${robot}: the indices are 0 to ${state.layout.robots - 1}`;
+    return;
+  }
+  state.selected = robot;
+  $("pick").value = robot;
+  if (state.frame) {
     drawWorld();
-    showRobot(best);
+    showRobot(robot);
   }
 }
 
@@ -387,6 +564,7 @@ function deselect() {
   state.selected = null;
   $("robot-id").textContent = "–";
   $("robot-info").textContent = "click a robot";
+  $("pick").value = "";
   $("posterior").dataset.cells = 0;
   $("deselect").hidden = true;
   const c = $("posterior");
@@ -409,7 +587,7 @@ async function showRobot(robot) {
   const post = info.posterior || [];
   $("posterior").dataset.cells = post.length;
   if (post.length) {
-    state.drawPosterior = () => bars($("posterior"), [post], [(j) => (j === info.truth ? "#2a9d3a" : "#7a7a7a")], (j) => String(j), {
+    state.drawPosterior = () => bars($("posterior"), [post], [(j) => (j === info.truth ? "#2a9d3a" : "#7a7a7a")], {
       key: [["#2a9d3a", "true cell"], ["#7a7a7a", "other cells"], ["#000", "estimate", true]],
       mark: info.estimate === null ? undefined : info.estimate,
       fmt: (v) => v.toFixed(2),
@@ -545,6 +723,7 @@ class SvgContext {
     this.textAlign = "start";
     this.transform = "";
     this.stack = [];
+    this.canvas = { width, height };
     this.measurer = document.createElement("canvas").getContext("2d");
   }
   at() { return this.transform ? ` transform="${this.transform.trim()}"` : ""; }

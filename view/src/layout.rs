@@ -7,6 +7,22 @@ use swarm_config::{Geometry, Motion, Scenario};
 /// Gap between two rectangle cells drawn side by side, as a fraction of the widest cell.
 const GAP: f64 = 0.06;
 
+/// Width over height of the box a jump world's rectangles are reshaped into: the page's
+/// world canvas, 868 × 488 px inside its margins.
+const PAGE_ASPECT: f64 = 868.0 / 488.0;
+
+/// How the cells' polygons relate to the world's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Drawn {
+    /// Shapes and sizes as the world has them (walk worlds: positions are drawn in them).
+    ToScale,
+    /// Areas as the world has them, shapes stretched to fill the page (jump worlds, which
+    /// simulate only each robot's cell: a strip of cells 100 times longer than wide would
+    /// leave the page a line).
+    AreasToScale,
+}
+
 /// What the page needs once: the cells, the swarm, the run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Layout {
@@ -26,6 +42,8 @@ pub struct Layout {
     pub ring: bool,
     /// Every cell as a polygon `[[x, y], ...]` in metres, y up.
     pub cells: Vec<Vec<[f64; 2]>>,
+    /// Whether `cells` are the world's shapes or only its areas.
+    pub drawn: Drawn,
     /// `[x0, y0, x1, y1]` around every cell.
     pub bounds: [f64; 4],
     /// Robot `i`'s target cell, in a run with control.
@@ -37,7 +55,14 @@ pub struct Layout {
 impl Layout {
     /// The layout of `scenario` run with `seed`, for a `mode` page.
     pub fn of(scenario: &Scenario, seed: u64, mode: &str) -> Self {
-        let cells = cell_polygons(&scenario.geometry);
+        let walk = matches!(scenario.motion, Motion::Walk(_));
+        let (geometry, drawn) = match &scenario.geometry {
+            Geometry::Rectangles { widths, length } if !walk => {
+                (fill_page(widths, *length), Drawn::AreasToScale)
+            }
+            geometry => (geometry.clone(), Drawn::ToScale),
+        };
+        let cells = cell_polygons(&geometry);
         let mut bounds = [
             f64::INFINITY,
             f64::INFINITY,
@@ -58,13 +83,26 @@ impl Layout {
             robots: scenario.model.robots,
             ticks: scenario.ticks,
             seed,
-            walk: matches!(scenario.motion, Motion::Walk(_)),
+            walk,
             ring: scenario.model.ring,
             cells,
+            drawn,
             bounds,
             targets: scenario.model.control.as_ref().map(|c| c.targets.clone()),
             radius: scenario.model.radius,
         }
+    }
+}
+
+/// Rectangles of the same areas as `widths` × `length`, side by side, stretched so that
+/// the row (gaps included) has the page's aspect.
+fn fill_page(widths: &[f64], length: f64) -> Geometry {
+    let widest = widths.iter().copied().fold(0.0, f64::max);
+    let row = widths.iter().sum::<f64>() + GAP * widest * (widths.len().max(1) - 1) as f64;
+    let stretch = (PAGE_ASPECT * length / row).sqrt();
+    Geometry::Rectangles {
+        widths: widths.iter().map(|w| w * stretch).collect(),
+        length: length / stretch,
     }
 }
 
@@ -108,12 +146,24 @@ mod tests {
         let layout = Layout::of(&ring, 1, "live");
         assert_eq!(layout.cells.len(), 10);
         let width = |c: &Vec<[f64; 2]>| c[1][0] - c[0][0];
-        assert!((width(&layout.cells[4]) - 0.09).abs() < 1e-12);
         assert!(!layout.walk);
+        assert_eq!(layout.drawn, Drawn::AreasToScale);
+        // Stretched to the page's aspect, every cell keeps its area.
+        let [x0, y0, x1, y1] = layout.bounds;
+        assert!(((x1 - x0) / (y1 - y0) - PAGE_ASPECT).abs() < 1e-9);
+        let Geometry::Rectangles { widths, length } = &ring.geometry else {
+            panic!("ring10 is rectangles")
+        };
+        assert!((widths[4] - 0.09).abs() < 1e-12);
+        for (cell, w) in layout.cells.iter().zip(widths) {
+            let area = width(cell) * (cell[2][1] - cell[1][1]);
+            assert!((area - w * length).abs() < 1e-12, "{area} vs {}", w * length);
+        }
         let track = Scenario::load_uncalibrated("track4", Overrides::default()).unwrap();
         let layout = Layout::of(&track, 1, "replay");
         assert_eq!(layout.cells.len(), 4);
         assert!(layout.walk);
+        assert_eq!(layout.drawn, Drawn::ToScale);
         // The four sides tile the arena minus the block: their areas are the model's.
         for (cell, area) in layout.cells.iter().zip(&track.model.areas) {
             let shoelace: f64 = (0..cell.len())
