@@ -16,8 +16,8 @@ pub mod stats;
 pub use aggregate::{Aggregator, FinishedTick};
 pub use records::{EstimateRecord, TruthRecord};
 pub use report::{
-    CellFidelity, Counts, LateRobot, LauncherReport, MissingRobot, ProgramStats, RejectedEstimates,
-    Rejoin, RemoteHost, Report, ReportFile, Timing,
+    CellFidelity, Counts, Injected, LateRobot, LauncherReport, MissingRobot, ProgramStats,
+    RejectedEstimates, Rejoin, RemoteHost, Report, ReportFile, Timing,
 };
 
 use std::io::Write;
@@ -120,6 +120,7 @@ impl<W: Write> Aggregator<W> {
             model: model.clone(),
             failure: None,
             remote_hosts: Vec::new(),
+            injected: Vec::new(),
         }
     }
 }

@@ -5,6 +5,28 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 use swarm_config::Model;
 
+/// A fault injected from the live page, as the launcher did it (added by the launcher).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Injected {
+    /// In words: `kill robot 7`, `stop robot 3 for 2 s`.
+    pub what: String,
+    /// `kill` or `stop`.
+    pub kind: String,
+    /// The robot.
+    pub robot: u32,
+    /// How long it was stopped, seconds (a stop only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stop_s: Option<f64>,
+    /// The last complete tick when the launcher signalled the robot.
+    pub tick: u32,
+    /// Seconds since the launcher began supervising.
+    pub at_s: f64,
+    /// The robot's process signalled, if it had one here.
+    pub pid: Option<i32>,
+    /// `signalled`, or why nothing was done.
+    pub outcome: String,
+}
+
 /// A robots' host of the run (behind the zenoh gateway), as the launcher saw it.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct RemoteHost {
@@ -333,6 +355,9 @@ pub struct Report {
     /// The robots' hosts, when some robots ran on another host (added by the launcher).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub remote_hosts: Vec<RemoteHost>,
+    /// Faults injected from the live page, the first first (added by the launcher).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub injected: Vec<Injected>,
 }
 
 /// What the launcher writes when the monitor left no report (it died before writing one):
@@ -363,6 +388,9 @@ pub struct LauncherReport {
     /// Estimates the shards rejected, per robot and reason.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub rejected: Vec<RejectedEstimates>,
+    /// Faults injected from the live page.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub injected: Vec<Injected>,
 }
 
 /// `report.json` as it may be found: the monitor's report, or the launcher's stand-in.
@@ -408,6 +436,14 @@ impl ReportFile {
         match self {
             ReportFile::Monitor(r) => r.rejected = rejected,
             ReportFile::Launcher(r) => r.rejected = rejected,
+        }
+    }
+
+    /// Records the faults injected from the live page.
+    pub fn set_injected(&mut self, injected: Vec<Injected>) {
+        match self {
+            ReportFile::Monitor(r) => r.injected = injected,
+            ReportFile::Launcher(r) => r.injected = injected,
         }
     }
 

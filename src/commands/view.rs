@@ -88,7 +88,16 @@ pub fn serve(
         Ok(r) => r,
         Err(e) => return Err(Error::bad_input(e)),
     };
-    let layout = Layout::of(&spec.scenario, spec.seed, "replay");
+    let mut layout = Layout::of(&spec.scenario, spec.seed, "replay");
+    layout.injected = report
+        .injected
+        .iter()
+        .filter(|i| i.outcome == "signalled")
+        .map(|i| swarm_view::layout::Mark {
+            tick: i.tick,
+            what: i.what.clone(),
+        })
+        .collect();
     let server = match Server::start_with_token(
         addr,
         layout,

@@ -17,14 +17,16 @@ use anyhow::Context as _;
 use swarm_monitor::{Aggregator, FinishedTick};
 use swarm_transport::{LiveOut, MonitorPorts, PositionsIn};
 use swarm_view::board::cell_distance;
+use swarm_view::faults::FaultDesk;
 use swarm_view::pace::{PaceControl, PaceState};
 
 /// The environment variable that hands the monitor its live view's token (never the
 /// spec, which robots' hosts receive).
 pub const LIVE_TOKEN: &str = "SWARM_LIVE_TOKEN";
 use swarm_view::replay::{POSITIONS_FILE, encode_positions};
-use swarm_view::server::Server;
+use swarm_view::server::{Server, Steering};
 use swarm_view::{Board, FRAMES_PER_S, Layout, TickFrame};
+use swarm_wire::control::Fault;
 use swarm_wire::{LiveFrame, RunSpec};
 
 /// iceoryx2 observers the `live` service takes at once.
@@ -37,8 +39,8 @@ pub struct Live {
     latest_positions: Rc<RefCell<Option<Vec<[f32; 2]>>>>,
     board: Option<Arc<Board>>,
     server: Option<Server>,
-    /// The pace the page asks for (`--live` only).
-    pace: Option<Arc<PaceControl>>,
+    /// The pace the page asks for and the faults it injects (`--live` only).
+    steering: Option<Steering>,
     held_back: HeldBack,
     record_buf: Vec<u8>,
 }
@@ -72,7 +74,7 @@ impl Live {
                 )
             }
         };
-        let (board, server, pace) = match &spec.live {
+        let (board, server, steering) = match &spec.live {
             None => (None, None, None),
             Some(addr) => {
                 let board = Board::live(
@@ -83,10 +85,14 @@ impl Live {
                 );
                 let layout = Layout::of(scenario, spec.seed, "live");
                 let token = std::env::var(LIVE_TOKEN).ok();
-                let pace = Arc::new(PaceControl::default());
-                let server = Server::start_live(addr, layout, board.clone(), token, pace.clone())
-                    .context("starting the live view")?;
-                (Some(board), Some(server), Some(pace))
+                let steering = Steering {
+                    pace: Arc::new(PaceControl::default()),
+                    faults: Arc::new(FaultDesk::new(model.robots as u32)),
+                };
+                let server =
+                    Server::start_live(addr, layout, board.clone(), token, steering.clone())
+                        .context("starting the live view")?;
+                (Some(board), Some(server), Some(steering))
             }
         };
         let latest_positions = Rc::new(RefCell::new(None));
@@ -109,7 +115,7 @@ impl Live {
             latest_positions,
             board,
             server,
-            pace,
+            steering,
             held_back,
             record_buf: Vec::new(),
         })
@@ -124,7 +130,18 @@ impl Live {
 
     /// The pace the page asks for now (without a live view: run as the spec says).
     pub fn pace(&self) -> PaceState {
-        self.pace.as_ref().map(|p| p.state()).unwrap_or_default()
+        self.steering
+            .as_ref()
+            .map(|s| s.pace.state())
+            .unwrap_or_default()
+    }
+
+    /// The faults the page asked for since the last call, handed on at `tick`.
+    pub fn faults(&self, tick: u32) -> Vec<Fault> {
+        self.steering
+            .as_ref()
+            .map(|s| s.faults.take(tick))
+            .unwrap_or_default()
     }
 
     /// Takes in the positions the world sent since the last call.

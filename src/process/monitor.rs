@@ -160,6 +160,13 @@ fn run(
         if let Some(e) = io_error.take() {
             return Err(anyhow::Error::new(e).context("writing the trace").into());
         }
+        // Faults from the live page go to the launcher, which signals the robot.
+        for fault in live.faults(reported) {
+            emit(&Status::Inject {
+                fault,
+                tick: reported,
+            });
+        }
         let completed = agg.completed_tick();
         if completed > reported {
             heartbeat.publish(ports, progress(completed, robots, pace, spec.deadline_s))?;

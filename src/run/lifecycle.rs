@@ -5,7 +5,7 @@
 use std::collections::{HashMap, HashSet};
 use std::time::Duration;
 
-use swarm_wire::control::Status;
+use swarm_wire::control::{Fault, Status};
 
 use crate::repeated::RepeatedWarning;
 
@@ -81,6 +81,11 @@ pub enum Action {
     HostJoined { name: String, share: u32 },
     /// The robots' host of share `share` was lost from tick `tick` on.
     HostLost { share: u32, tick: u32 },
+    /// Do `fault` (from the live page) to its robot's process; `tick` is the last
+    /// complete one.
+    Inject { fault: Fault, tick: u32 },
+    /// A robot stopped by an injected fault has slept its time: SIGCONT it.
+    Continue { robot: u32 },
     /// Log a warning.
     Warn(String),
     /// A shard rejected `count` estimates of robot `robot` for `reason`.
@@ -159,6 +164,8 @@ pub struct Lifecycle {
     /// Per shard still connecting, the robots it last said have not said hello (the first
     /// ones) and how many more.
     silent: std::collections::BTreeMap<u32, (Vec<u32>, u32)>,
+    /// Robots stopped by an injected fault, and when to let each go on.
+    stopped: Vec<(Duration, u32)>,
 }
 
 impl Lifecycle {
@@ -194,6 +201,7 @@ impl Lifecycle {
             gone: HashSet::new(),
             first_gone: None,
             silent: Default::default(),
+            stopped: Vec::new(),
         }
     }
 
@@ -418,7 +426,35 @@ impl Lifecycle {
             }
             _ => {}
         }
+        // Stopped robots whose time is up go on (and all of them once the run ends).
+        let ended = self.outcome.is_some();
+        self.stopped.retain(|&(due, robot)| {
+            let go = ended || now >= due;
+            if go {
+                actions.push(Action::Continue { robot });
+            }
+            !go
+        });
         actions
+    }
+
+    /// A fault from the live page: done only while the run runs (not while robots connect,
+    /// nor once the monitor is done).
+    fn inject(&mut self, fault: Fault, now: Duration, actions: &mut Vec<Action>) {
+        if self.phase != Phase::Running {
+            actions.push(Action::Warn(format!(
+                "{fault}: asked while the run was not running; not done"
+            )));
+            return;
+        }
+        actions.push(Action::Inject {
+            fault,
+            tick: self.last_tick,
+        });
+        if let Fault::Stop { robot, ms } = fault {
+            self.stopped
+                .push((now + Duration::from_millis(u64::from(ms)), robot));
+        }
     }
 
     fn on_status(&mut self, role: Role, status: Status, now: Duration, actions: &mut Vec<Action>) {
@@ -476,6 +512,9 @@ impl Lifecycle {
             }
             Status::Done if role == self.lead && !self.lead_done() => {
                 self.phase = Phase::Finishing { since: now };
+            }
+            Status::Inject { fault, .. } if role == Role::Monitor => {
+                self.inject(fault, now, actions);
             }
             status @ (Status::Rejected { .. }
             | Status::HostRejected { .. }
@@ -560,6 +599,75 @@ mod tests {
             success: false,
             how: "was killed by signal 9".into(),
         }
+    }
+
+    fn inject(fault: Fault) -> Event {
+        Event::Status(Role::Monitor, Status::Inject { fault, tick: 0 })
+    }
+
+    #[test]
+    fn a_fault_from_the_page_is_done_only_while_running_and_a_stop_ends_on_time() {
+        let mut l = life(false);
+        // While the robots connect: refused, said why.
+        let early = l.on(inject(Fault::Kill { robot: 1 }), secs(1));
+        assert!(
+            matches!(&early[..], [Action::Warn(w)] if w.contains("not running")),
+            "{early:?}"
+        );
+        l.on(
+            Event::Status(Role::Monitor, Status::Connected { robots: 45 }),
+            secs(2),
+        );
+        l.on(
+            Event::Status(Role::Monitor, Status::Progress { tick: 9 }),
+            secs(3),
+        );
+        // A kill at the last complete tick; a stop of 2.5 s, let go 2.5 s later.
+        assert_eq!(
+            l.on(inject(Fault::Kill { robot: 1 }), secs(4)),
+            vec![Action::Inject {
+                fault: Fault::Kill { robot: 1 },
+                tick: 9
+            }]
+        );
+        let stop = Fault::Stop { robot: 2, ms: 2500 };
+        assert_eq!(
+            l.on(inject(stop), secs(5)),
+            vec![Action::Inject {
+                fault: stop,
+                tick: 9
+            }]
+        );
+        assert!(l.on(Event::Idle, Duration::from_millis(7400)).is_empty());
+        assert_eq!(
+            l.on(Event::Idle, Duration::from_millis(7500)),
+            vec![Action::Continue { robot: 2 }]
+        );
+        assert!(l.on(Event::Idle, secs(9)).is_empty(), "let go once");
+        // A robot still stopped when the run ends is let go with it.
+        l.on(
+            inject(Fault::Stop {
+                robot: 3,
+                ms: 60_000,
+            }),
+            secs(10),
+        );
+        let end = l.on(Event::Signal(15), secs(11));
+        assert_eq!(end, vec![Action::Continue { robot: 3 }]);
+        // Only the monitor's line counts: another process cannot ask for one.
+        let mut l = life(false);
+        l.on(
+            Event::Status(Role::Monitor, Status::Connected { robots: 45 }),
+            secs(2),
+        );
+        let forged = Event::Status(
+            Role::World,
+            Status::Inject {
+                fault: Fault::Kill { robot: 1 },
+                tick: 0,
+            },
+        );
+        assert!(l.on(forged, secs(3)).is_empty());
     }
 
     #[test]

@@ -16,7 +16,7 @@ use rustix::process::{self, Pid, Signal};
 use swarm_monitor::{LauncherReport, RemoteHost, ReportFile};
 use swarm_transport::cleanup;
 use swarm_wire::RunSpec;
-use swarm_wire::control::{self, Control, Status};
+use swarm_wire::control::{self, Control, Fault, Status};
 use swarm_wire::spec::Start;
 
 use crate::error::{Error, Result};
@@ -121,6 +121,12 @@ struct Supervisor {
     remote_hosts: Vec<RemoteHost>,
     /// What the shards rejected, as they told it when they ended.
     rejected: Vec<swarm_monitor::RejectedEstimates>,
+    /// Faults injected from the live page, as done.
+    injected: Vec<swarm_monitor::Injected>,
+    /// Robots an injected fault stopped: the process stopped.
+    stopped: HashMap<u32, i32>,
+    /// When supervision began (the `at_s` of an injected fault).
+    began: Instant,
     /// Hands the status lines of the processes spawned first to `status`; dropped once they
     /// are all started, so the channel ends when their readers do.
     status_tx: Option<mpsc::Sender<(Role, Status)>>,
@@ -198,6 +204,9 @@ impl Supervisor {
             remote_hosts: remote_hosts(spec, &site),
             site,
             rejected: Vec::new(),
+            injected: Vec::new(),
+            stopped: HashMap::new(),
+            began: Instant::now(),
             status_tx: Some(tx),
         })
     }
@@ -848,6 +857,7 @@ impl Supervisor {
                 written_by: "launcher (the monitor left no report)".into(),
                 ticks_completed: last_tick,
                 remote_hosts: Vec::new(),
+                injected: self.injected.clone(),
                 rejected: Vec::new(),
             }),
         };
@@ -878,6 +888,56 @@ impl Supervisor {
             return;
         };
         report.set_remote_hosts(self.remote_hosts.clone());
+        if let Err(e) = report.write(&self.out) {
+            tracing::error!("writing {}: {e}", self.out.join(output::REPORT).display());
+        }
+    }
+
+    /// Does `fault` from the live page to its robot's process, with the signal a shell
+    /// would send (`kill -KILL`, `kill -STOP`): what follows is counted as it would be.
+    fn inject(&mut self, fault: Fault, tick: u32) {
+        let robot = fault.robot();
+        let pid = self
+            .children
+            .iter()
+            .find(|(_, role)| **role == Role::Robot(robot))
+            .map(|(pid, _)| *pid);
+        let (signal, kind, stop_s) = match fault {
+            Fault::Kill { .. } => (Signal::KILL, "kill", None),
+            Fault::Stop { ms, .. } => (Signal::STOP, "stop", Some(f64::from(ms) / 1000.0)),
+        };
+        let outcome = match pid.and_then(Pid::from_raw) {
+            None => "not done: the robot has no process of this launcher (it ended, or runs                      on a robots' host)"
+                .to_string(),
+            Some(p) => match process::kill_process(p, signal) {
+                Ok(()) => {
+                    if let Fault::Stop { .. } = fault {
+                        self.stopped.insert(robot, p.as_raw_nonzero().get());
+                    }
+                    "signalled".to_string()
+                }
+                Err(e) => format!("not done: {e}"),
+            },
+        };
+        tracing::warn!("injected from the live page at tick {tick}: {fault} ({outcome})");
+        self.injected.push(swarm_monitor::Injected {
+            what: fault.to_string(),
+            kind: kind.into(),
+            robot,
+            stop_s,
+            tick,
+            at_s: self.began.elapsed().as_secs_f64(),
+            pid,
+            outcome,
+        });
+    }
+
+    /// Adds `injected` to the report: the faults done from the live page.
+    fn note_injected(&mut self) {
+        let Some(mut report) = ReportFile::read(&self.out) else {
+            return;
+        };
+        report.set_injected(self.injected.clone());
         if let Err(e) = report.write(&self.out) {
             tracing::error!("writing {}: {e}", self.out.join(output::REPORT).display());
         }
@@ -916,6 +976,16 @@ impl Supervisor {
             Action::HostLost { share, tick } => {
                 if let Some(host) = self.remote_hosts.get_mut(share as usize) {
                     host.lost_from_tick = Some(tick);
+                }
+            }
+            Action::Inject { fault, tick } => self.inject(fault, tick),
+            Action::Continue { robot } => {
+                if let Some(pid) = self.stopped.remove(&robot)
+                    && self.children.contains_key(&pid)
+                    && let Some(pid) = Pid::from_raw(pid)
+                {
+                    let _ = process::kill_process(pid, Signal::CONT);
+                    tracing::info!("robot {robot}: continued after its injected stop");
                 }
             }
             Action::Warn(message) => tracing::warn!("{message}"),
@@ -1120,6 +1190,9 @@ impl Supervisor {
         }
         if !self.rejected.is_empty() && self.site.main {
             self.note_rejected();
+        }
+        if !self.injected.is_empty() {
+            self.note_injected();
         }
         match outcome {
             Outcome::Interrupted(sig) => {

@@ -147,6 +147,12 @@ try {
   check("live: the start-up count, every robot connected once the ticks come", connected === 45, `${connected} of 45`);
   const robot = await clickRobot(page, 7);
   check("live: posterior panel", robot.cells === 10 && robot.info.includes("true cell"), JSON.stringify(robot));
+  // A fault from the page: kill the selected robot; the run counts it dead, the curves
+  // mark it, and the report lists it (checked once the run is over).
+  await page.click("#kill");
+  await page.waitForFunction(() => document.getElementById("dead").textContent === "1", null, { timeout: 30000 });
+  const marked = await page.evaluate(() => ({ marks: window.swarmView.marks, note: document.getElementById("fault-note").textContent }));
+  check("live: kill from the page, the robot dead and marked on the timeline", marked.marks.length === 1 && marked.marks[0].what === `kill robot ${robot.robot}` && marked.note.includes(`kill robot ${robot.robot}`), JSON.stringify(marked));
   // ring10's robots do not act: no "at target" anywhere on the page.
   const targetShown = await page.evaluate(() => getComputedStyle(document.getElementById("target-box")).display);
   check("live: no at-target figure in a run without targets", targetShown === "none", `display ${targetShown}`);
@@ -163,6 +169,8 @@ try {
   await phone.close();
   run.kill("SIGINT");
   await runExit;
+  const injected = JSON.parse(fs.readFileSync(path.join(liveDir, "report.json"), "utf8")).injected || [];
+  check("live: the report lists the fault injected from the page", injected.length === 1 && injected[0].what === `kill robot ${robot.robot}` && injected[0].outcome === "signalled", JSON.stringify(injected));
   const expected = traceExact(liveDir, shown.tick);
   check("live: accuracy shown", Math.abs(shown.exact - expected) < 1e-9, `tick ${shown.tick}: page ${shown.exact}, trace ${expected}`);
 

@@ -4,6 +4,7 @@
 
 const COLORS = ["#2a9d3a", "#f0a020", "#d03030", "#aaaaaa", "#000000"];
 const LINES = { exact: "#d03030", within: "#2060c0", prediction: "#999999", entropy: "#8a2be2", target: "#2a9d3a" };
+const MARK = "#b000b0"; // an injected fault on the timeline
 const state = { layout: null, points: [], frame: null, selected: null, playing: false, live: true, dots: [], shown: [] };
 window.swarmView = state; // for the browser tests
 
@@ -29,20 +30,23 @@ async function start() {
   $("png").onclick = exportPng;
   $("svg").onclick = exportSvg;
   document.addEventListener("keydown", (e) => { if (e.key === "Escape") deselect(); });
+  state.marks = L.injected || [];
   if (state.live) {
     setUpPacing();
+    setUpFaults();
     const events = new EventSource("events");
     events.onmessage = (e) => {
       const msg = JSON.parse(e.data);
       state.points.push(...msg.points);
       if (msg.frame) show(msg.frame);
       if (msg.pace) showPace(msg.pace);
+      if (msg.injected) state.marks = msg.injected;
       state.connected = msg.connected;
       if (!state.frame && !msg.finished) {
         $("state").textContent = `starting: ${msg.connected} of ${L.robots} robots connected`;
         return;
       }
-      if (msg.finished) $("pacing").hidden = true;
+      if (msg.finished) { $("pacing").hidden = true; $("faults").hidden = true; state.finished = true; }
       $("state").textContent = msg.finished ? "run finished" : state.pace && state.pace.paused ? "paused" : "live";
       if (msg.finished && !msg.frame && msg.points.length === 0) { events.close(); awaitReplay(); }
     };
@@ -97,6 +101,20 @@ function setUpPacing() {
     };
     if (keys[e.key]) { e.preventDefault(); keys[e.key](); }
   });
+}
+
+// Faults from the page, on the selected robot: the run's launcher signals its process
+// (kill, or stop for some seconds) as a shell would; each is marked on the curves.
+function setUpFaults() {
+  const ask = async (body) => {
+    try {
+      const r = await fetch("fault", { method: "POST", headers: { "content-type": "application/json" }, body: JSON.stringify(body) });
+      const text = await r.text();
+      $("fault-note").textContent = r.ok ? `asked: ${JSON.parse(text).queued}` : text;
+    } catch (e) { $("fault-note").textContent = "the run is over"; }
+  };
+  $("kill").onclick = () => ask({ fault: "kill", robot: state.selected });
+  $("stop").onclick = () => ask({ fault: "stop", robot: state.selected, seconds: Number($("stop-s").value) });
 }
 
 async function pace(command) {
@@ -565,6 +583,8 @@ function deselect() {
   $("robot-id").textContent = "–";
   $("robot-info").textContent = "click a robot";
   $("pick").value = "";
+  $("faults").hidden = true;
+  $("fault-note").textContent = "";
   $("posterior").dataset.cells = 0;
   $("deselect").hidden = true;
   const c = $("posterior");
@@ -580,6 +600,7 @@ async function showRobot(robot) {
   if (state.selected !== robot) return; // deselected meanwhile
   $("robot-id").textContent = robot;
   $("deselect").hidden = false;
+  $("faults").hidden = !state.live || state.finished;
   const est = info.estimate === null ? "none" : info.estimate;
   const target = info.target === null ? "" : `, target ${info.target}`;
   $("robot-info").textContent = `tick ${info.tick}: true cell ${info.truth}, estimate ${est}${target}`;
@@ -655,12 +676,16 @@ function drawCurves() {
     g.strokeStyle = LINES[name];
     g.stroke();
   }
+  // Injected faults: a line at the tick each was done.
+  g.fillStyle = MARK;
+  for (const m of state.marks) if (m.tick <= span) g.fillRect(Math.round(x(Math.max(1, m.tick))), pad, 2, height);
   // The cursor: the tick on show.
   g.fillStyle = "rgba(0, 0, 0, 0.45)";
   g.fillRect(Math.round(x(upto)), pad, 1, height);
   const entries = [["exact", "exact"], ["within", "within one"], ["prediction", "prediction only"], ["entropy", "entropy / ln M"], ["target", "at target"]]
     .filter(([name]) => name !== "target" || L.targets)
-    .map(([name, label]) => [LINES[name], label]);
+    .map(([name, label]) => [LINES[name], label])
+    .concat(state.marks.length ? [[MARK, `injected fault (${state.marks.map((m) => m.what).join(", ").slice(0, 60)})`]] : []);
   key(g, entries, left);
 }
 

@@ -50,6 +50,18 @@ pub struct Layout {
     pub targets: Option<Vec<u16>>,
     /// Robot disc radius, m (walk worlds draw the discs to scale).
     pub radius: f64,
+    /// Faults injected from the live page, for the timeline (a replay's, from its
+    /// report; a live page learns them from its event stream).
+    pub injected: Vec<Mark>,
+}
+
+/// A mark on the page's timeline: what happened at which tick.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mark {
+    /// The last complete tick when it happened.
+    pub tick: u32,
+    /// In words.
+    pub what: String,
 }
 
 impl Layout {
@@ -90,6 +102,7 @@ impl Layout {
             bounds,
             targets: scenario.model.control.as_ref().map(|c| c.targets.clone()),
             radius: scenario.model.radius,
+            injected: Vec::new(),
         }
     }
 }
@@ -157,7 +170,11 @@ mod tests {
         assert!((widths[4] - 0.09).abs() < 1e-12);
         for (cell, w) in layout.cells.iter().zip(widths) {
             let area = width(cell) * (cell[2][1] - cell[1][1]);
-            assert!((area - w * length).abs() < 1e-12, "{area} vs {}", w * length);
+            assert!(
+                (area - w * length).abs() < 1e-12,
+                "{area} vs {}",
+                w * length
+            );
         }
         let track = Scenario::load_uncalibrated("track4", Overrides::default()).unwrap();
         let layout = Layout::of(&track, 1, "replay");

@@ -13,6 +13,7 @@
 #![warn(missing_docs)]
 
 pub mod board;
+pub mod faults;
 pub mod layout;
 pub mod pace;
 pub mod replay;

@@ -12,10 +12,11 @@ use axum::extract::{Path, Query, State};
 use axum::http::{StatusCode, header};
 use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{Html, IntoResponse, Json, Response};
-use axum::routing::get;
+use axum::routing::{get, post};
 use serde::Deserialize;
 
 use crate::board::{Board, frame_json, frame_view};
+use crate::faults::{FaultDesk, FaultRequest};
 use crate::layout::Layout;
 use crate::pace::{PaceCommand, PaceControl};
 
@@ -36,8 +37,17 @@ struct App {
     access: Arc<Access>,
     /// Event streams open now.
     streams: Arc<std::sync::atomic::AtomicUsize>,
-    /// A live run's pace, which the page may hold; `None` for a replay.
-    pace: Option<Arc<PaceControl>>,
+    /// A live run's pace and faults, which the page may steer; `None` for a replay.
+    steering: Option<Steering>,
+}
+
+/// What a live page may do to its run: hold its pace, inject faults.
+#[derive(Clone)]
+pub struct Steering {
+    /// The pace (`POST /pace`).
+    pub pace: Arc<PaceControl>,
+    /// Faults for the launcher (`POST /fault`).
+    pub faults: Arc<FaultDesk>,
 }
 
 /// At most this many connections at once: a page and its event stream take two, and what
@@ -240,15 +250,16 @@ impl Server {
     }
 
     /// The live view of a running run: [`Server::start_with_token`], and the page may
-    /// pause, step and pace the run through `pace` (`POST /pace`).
+    /// pause, step and pace the run (`POST /pace`) and inject faults (`POST /fault`)
+    /// through `steering`.
     pub fn start_live(
         addr: &str,
         layout: Layout,
         board: Arc<Board>,
         token: Option<String>,
-        pace: Arc<PaceControl>,
+        steering: Steering,
     ) -> Result<Self, ServeError> {
-        Self::serve_app(addr, layout, board, None, token, Some(pace))
+        Self::serve_app(addr, layout, board, None, token, Some(steering))
     }
 
     fn serve_app(
@@ -257,7 +268,7 @@ impl Server {
         board: Arc<Board>,
         posterior_of: Option<PosteriorOf>,
         token: Option<String>,
-        pace: Option<Arc<PaceControl>>,
+        steering: Option<Steering>,
     ) -> Result<Self, ServeError> {
         let bind = |source| ServeError::Bind {
             addr: addr.to_string(),
@@ -274,7 +285,7 @@ impl Server {
             posterior_of,
             access: Arc::new(access),
             streams: Arc::default(),
-            pace,
+            steering,
         };
         let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
         let thread = std::thread::Builder::new()
@@ -398,6 +409,7 @@ fn router(app: App) -> Router {
         .route("/robot/{robot}", get(robot))
         .route("/events", get(events))
         .route("/pace", get(pace_state).post(pace_command))
+        .route("/fault", post(fault_command))
         .route("/favicon.ico", get(|| async { StatusCode::NO_CONTENT }))
         .layer(axum::middleware::from_fn_with_state(app.clone(), guard))
         .with_state(app)
@@ -460,44 +472,81 @@ async fn robot(
 
 /// The pace the page asked for; 404 where there is none to hold (a replay).
 async fn pace_state(State(app): State<App>) -> Response {
-    match &app.pace {
-        Some(pace) => Json(pace.state()).into_response(),
+    match &app.steering {
+        Some(steering) => Json(steering.pace.state()).into_response(),
         None => (StatusCode::NOT_FOUND, "a replay has no pace to hold").into_response(),
     }
 }
 
-/// Takes in a [`PaceCommand`] from the page. Only a page of this view may send one: a
-/// request with another `Origin` is refused, and the JSON body (`Content-Type:
-/// application/json`, else 415) means a browser asks first whether another page may post
-/// it, which this server never allows.
+/// Refuses a request another page sent: its `Origin` names another site than the `Host`
+/// it was sent to. Together with a JSON body (`Content-Type: application/json`, else
+/// 415), which a browser asks first whether another page may post and this server never
+/// allows, only a page of this view can steer its run.
+fn foreign_origin(headers: &axum::http::HeaderMap, what: &str) -> Option<Response> {
+    let origin = headers.get(header::ORIGIN)?;
+    let host = headers
+        .get(header::HOST)
+        .and_then(|h| h.to_str().ok())
+        .unwrap_or("");
+    (origin.to_str().ok() != Some(format!("http://{host}").as_str())).then(|| {
+        (
+            StatusCode::FORBIDDEN,
+            format!("refused: {what} from this view's own page only"),
+        )
+            .into_response()
+    })
+}
+
+/// Takes in a [`PaceCommand`] from the page (see [`foreign_origin`]).
 async fn pace_command(
     State(app): State<App>,
     headers: axum::http::HeaderMap,
     body: Result<Json<PaceCommand>, axum::extract::rejection::JsonRejection>,
 ) -> Response {
-    let Some(pace) = &app.pace else {
+    let Some(steering) = &app.steering else {
         return (StatusCode::NOT_FOUND, "a replay has no pace to hold").into_response();
     };
-    if let Some(origin) = headers.get(header::ORIGIN) {
-        let host = headers
-            .get(header::HOST)
-            .and_then(|h| h.to_str().ok())
-            .unwrap_or("");
-        if origin.to_str().ok() != Some(format!("http://{host}").as_str()) {
-            return (
-                StatusCode::FORBIDDEN,
-                "refused: the pace is set from this view's own page only",
-            )
-                .into_response();
-        }
+    if let Some(refused) = foreign_origin(&headers, "the pace is set") {
+        return refused;
     }
     let command = match body {
         Ok(Json(command)) => command,
         Err(rejection) => return rejection.into_response(),
     };
-    match pace.apply(command) {
-        Ok(()) => Json(pace.state()).into_response(),
+    match steering.pace.apply(command) {
+        Ok(()) => Json(steering.pace.state()).into_response(),
         Err(why) => (StatusCode::UNPROCESSABLE_ENTITY, why.to_string()).into_response(),
+    }
+}
+
+/// Takes in a [`FaultRequest`] from the page (see [`foreign_origin`]); `202` once it is
+/// queued for the run's launcher, `422` naming the field it gets wrong.
+async fn fault_command(
+    State(app): State<App>,
+    headers: axum::http::HeaderMap,
+    body: Result<Json<FaultRequest>, axum::extract::rejection::JsonRejection>,
+) -> Response {
+    let Some(steering) = &app.steering else {
+        return (
+            StatusCode::NOT_FOUND,
+            "a replay has no run to inject faults into",
+        )
+            .into_response();
+    };
+    if let Some(refused) = foreign_origin(&headers, "faults are injected") {
+        return refused;
+    }
+    let request = match body {
+        Ok(Json(request)) => request,
+        Err(rejection) => return rejection.into_response(),
+    };
+    match steering.faults.ask(request) {
+        Ok(fault) => (
+            StatusCode::ACCEPTED,
+            Json(serde_json::json!({ "queued": fault.to_string() })),
+        )
+            .into_response(),
+        Err(why) => (StatusCode::UNPROCESSABLE_ENTITY, why).into_response(),
     }
 }
 
@@ -511,6 +560,8 @@ struct EventData<'a> {
     connected: u32,
     /// The pace the page asked for (a live run only).
     pace: Option<crate::pace::PaceState>,
+    /// Faults handed on to the launcher so far (a live run only).
+    injected: Option<Vec<crate::faults::Asked>>,
 }
 
 /// Counts a browser as looking while its stream lives (and as one of the open streams).
@@ -566,7 +617,7 @@ fn event_stream(app: App) -> Sse<impl futures_util::Stream<Item = Result<Event, 
     };
     let stream = futures_util::stream::unfold(state, move |mut s| {
         let (cells, ring) = (app.board.cells(), app.board.ring());
-        let pace = app.pace.clone();
+        let steering = app.steering.clone();
         async move {
             if s.done {
                 return None;
@@ -587,7 +638,8 @@ fn event_stream(app: App) -> Sse<impl futures_util::Stream<Item = Result<Event, 
                 frame: fresh.as_deref().map(|f| frame_view(f, cells, ring)),
                 finished,
                 connected: board.connected(),
-                pace: pace.as_ref().map(|p| p.state()),
+                pace: steering.as_ref().map(|s| s.pace.state()),
+                injected: steering.as_ref().map(|s| s.faults.asked()),
             })
             .expect("an event serialises");
             Some((Ok(Event::default().data(data)), s))

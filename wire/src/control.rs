@@ -102,6 +102,15 @@ pub enum Status {
         /// How many.
         count: u64,
     },
+    /// (monitor, from its live page) a fault to inject: the launcher does it as a shell
+    /// would (a signal to the robot's process), and the run counts what follows as it
+    /// counts any such fault.
+    Inject {
+        /// What to do.
+        fault: Fault,
+        /// The last complete tick when the page asked.
+        tick: u32,
+    },
     /// Another process of the run stopped answering within its deadline (see
     /// [`crate::deadline`]): `world`, `monitor` or `shard K`.
     Stalled {
@@ -112,6 +121,73 @@ pub enum Status {
         /// Milliseconds waited for it (active time).
         waited_ms: u64,
     },
+}
+
+/// A fault a live page may inject into a running run (through the monitor's status line
+/// to the launcher, which signals the robot's process).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case", tag = "fault")]
+pub enum Fault {
+    /// SIGKILL to robot `robot`'s process: it is dead, and restarted where the run says.
+    Kill {
+        /// The robot's index in the swarm.
+        robot: u32,
+    },
+    /// SIGSTOP to robot `robot`'s process, and SIGCONT `ms` milliseconds later: it misses
+    /// the ticks it sleeps through, as a hung robot would.
+    Stop {
+        /// The robot's index in the swarm.
+        robot: u32,
+        /// How long it stays stopped, 100 ms to [`Fault::MAX_STOP_MS`].
+        ms: u32,
+    },
+}
+
+impl Fault {
+    /// The shortest stop, milliseconds.
+    pub const MIN_STOP_MS: u32 = 100;
+    /// The longest stop, milliseconds (ten minutes).
+    pub const MAX_STOP_MS: u32 = 600_000;
+
+    /// The robot it is done to.
+    pub fn robot(&self) -> u32 {
+        match self {
+            Fault::Kill { robot } | Fault::Stop { robot, .. } => *robot,
+        }
+    }
+
+    /// What is wrong with it for a swarm of `robots`, naming the field.
+    pub fn check(&self, robots: u32) -> Result<(), String> {
+        if self.robot() >= robots {
+            return Err(format!(
+                "robot: {} is not a robot of this run (0 to {})",
+                self.robot(),
+                robots.saturating_sub(1)
+            ));
+        }
+        match self {
+            Fault::Stop { ms, .. } if !(Self::MIN_STOP_MS..=Self::MAX_STOP_MS).contains(ms) => {
+                Err(format!(
+                    "seconds: {} is not within {}..={}",
+                    f64::from(*ms) / 1000.0,
+                    f64::from(Self::MIN_STOP_MS) / 1000.0,
+                    f64::from(Self::MAX_STOP_MS) / 1000.0
+                ))
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
+impl std::fmt::Display for Fault {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Fault::Kill { robot } => write!(f, "kill robot {robot}"),
+            Fault::Stop { robot, ms } => {
+                write!(f, "stop robot {robot} for {} s", f64::from(*ms) / 1000.0)
+            }
+        }
+    }
 }
 
 /// What a launcher tells a shard.
@@ -161,6 +237,14 @@ mod tests {
                 tick: 9,
                 waited_ms: 15_000,
             },
+            Status::Inject {
+                fault: Fault::Kill { robot: 7 },
+                tick: 40,
+            },
+            Status::Inject {
+                fault: Fault::Stop { robot: 2, ms: 2500 },
+                tick: 41,
+            },
         ] {
             assert_eq!(parse::<Status>(&line(&s)), Some(s));
         }
@@ -169,5 +253,32 @@ mod tests {
         assert_eq!(parse::<Status>("progress 7"), None);
         assert_eq!(parse::<Status>(r#"{"status":"progress","tick":"x"}"#), None);
         assert_eq!(parse::<Control>(&line(&Status::Done)), None);
+    }
+
+    #[test]
+    fn a_fault_names_the_field_it_gets_wrong() {
+        assert_eq!(Fault::Kill { robot: 44 }.check(45), Ok(()));
+        let e = Fault::Kill { robot: 45 }.check(45).unwrap_err();
+        assert!(
+            e.starts_with("robot: 45 is not a robot of this run (0 to 44)"),
+            "{e}"
+        );
+        let e = Fault::Stop { robot: 1, ms: 50 }.check(45).unwrap_err();
+        assert!(
+            e.starts_with("seconds: 0.05 is not within 0.1..=600"),
+            "{e}"
+        );
+        assert!(
+            Fault::Stop {
+                robot: 1,
+                ms: 600_001
+            }
+            .check(45)
+            .is_err()
+        );
+        assert_eq!(
+            Fault::Stop { robot: 1, ms: 2500 }.to_string(),
+            "stop robot 1 for 2.5 s"
+        );
     }
 }
