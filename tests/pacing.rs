@@ -55,25 +55,9 @@ fn a_paced_run_gives_the_unpaced_trace_and_takes_at_least_its_ticks_over_the_rat
     }
 }
 
-/// The last tick the live view at `base` has (its curves' last point).
-fn live_tick(base: &str) -> Option<u64> {
-    let mut r = ureq::get(&format!("{base}/points")).call().ok()?;
-    let all: serde_json::Value = serde_json::from_str(&r.body_mut().read_to_string().ok()?).ok()?;
-    all["points"].as_array()?.last()?["tick"].as_u64()
-}
-
 /// Posts `body` to the view's `/pace` (with `origin`, if any): the status and the answer.
 fn post_pace(base: &str, body: &str, origin: Option<&str>) -> (u16, String) {
-    let mut request = ureq::post(&format!("{base}/pace"))
-        .config()
-        .http_status_as_error(false)
-        .build()
-        .header("content-type", "application/json");
-    if let Some(origin) = origin {
-        request = request.header("origin", origin);
-    }
-    let mut r = request.send(body).expect("the view answers");
-    (r.status().as_u16(), r.body_mut().read_to_string().unwrap())
+    post_to_view(base, "/pace", body, "application/json", origin)
 }
 
 /// Waits until the view's tick stops moving for `calm` (at most 10 s); that tick.

@@ -11,37 +11,9 @@ use std::time::{Duration, Instant};
 
 use common::*;
 
-/// The last tick the live view at `base` has.
-fn live_tick(base: &str) -> Option<u64> {
-    let mut r = ureq::get(&format!("{base}/points")).call().ok()?;
-    let all: serde_json::Value = serde_json::from_str(&r.body_mut().read_to_string().ok()?).ok()?;
-    all["points"].as_array()?.last()?["tick"].as_u64()
-}
-
-/// Waits until the live view at `base` has passed tick `tick`.
-fn wait_for_tick(base: &str, tick: u64) {
-    let deadline = Instant::now() + Duration::from_secs(60);
-    while live_tick(base).is_none_or(|t| t < tick) {
-        assert!(
-            Instant::now() < deadline,
-            "the live view never reached tick {tick}"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
-}
-
 /// Posts `body` (as `content_type`, with `origin` if any) to the view's `/fault`.
 fn post_fault(base: &str, body: &str, content_type: &str, origin: Option<&str>) -> (u16, String) {
-    let mut request = ureq::post(&format!("{base}/fault"))
-        .config()
-        .http_status_as_error(false)
-        .build()
-        .header("content-type", content_type);
-    if let Some(origin) = origin {
-        request = request.header("origin", origin);
-    }
-    let mut r = request.send(body).expect("the view answers");
-    (r.status().as_u16(), r.body_mut().read_to_string().unwrap())
+    post_to_view(base, "/fault", body, content_type, origin)
 }
 
 /// A ring10 run of `ticks` ticks at 100 ticks a second with a live view; its address.
@@ -90,7 +62,7 @@ fn a_robot_killed_from_the_live_page_is_counted_exactly_as_one_killed_from_a_she
     let ticks = 600;
     let out = out_dir(&tmp, "page");
     let (launcher, base) = live_run(&out, ticks, &[]);
-    wait_for_tick(&base, 30);
+    wait_for_live_tick(&base, 30);
     // Not from another site's page, not a form, not a robot the run does not have.
     let kill = r#"{"fault":"kill","robot":7}"#;
     assert_eq!(
@@ -193,7 +165,7 @@ fn a_robot_stopped_from_the_live_page_sleeps_its_time_and_answers_again() {
     let ticks = 500;
     let out = out_dir(&tmp, "stopped");
     let (launcher, base) = live_run(&out, ticks, &["--deadline", "1"]);
-    wait_for_tick(&base, 30);
+    wait_for_live_tick(&base, 30);
     let (status, answer) = post_fault(
         &base,
         r#"{"fault":"stop","robot":5,"seconds":2.5}"#,
@@ -284,4 +256,89 @@ fn robot_5_late_then_back(r: &serde_json::Value, out: &Path, ticks: u64) -> u64 
         "robot 5 answers again after its stop: {last:?}"
     );
     late[0]["first_late_tick"].as_u64().unwrap()
+}
+
+#[cfg(feature = "zenoh")]
+#[test]
+fn a_hosts_link_cut_from_the_live_page_counts_its_robots_lost_as_a_link_gone_down_does() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "cut");
+    let ticks = 600u64;
+    let endpoint = free_endpoint();
+    let (launcher, base) = live_run(
+        &out,
+        ticks,
+        &["--listen", &endpoint, "--remote-robots", "23..44"],
+    );
+    let host = spawn(&[
+        "host",
+        "--quiet",
+        "--connect",
+        &endpoint,
+        "--robots",
+        "23..44",
+        "--credential",
+        &credential(&out, 0),
+        "--name",
+        "lab2",
+    ]);
+    wait_for_live_tick(&base, 30);
+    let (status, why) = post_fault(
+        &base,
+        r#"{"fault":"cut-host","share":1}"#,
+        "application/json",
+        None,
+    );
+    assert_eq!(status, 422);
+    assert!(
+        why.starts_with("share: 1 is not a robots' host of this run (0 to 0)"),
+        "{why}"
+    );
+    let (status, answer) = post_fault(
+        &base,
+        r#"{"fault":"cut-host","share":0}"#,
+        "application/json",
+        None,
+    );
+    assert_eq!(status, 202, "{answer}");
+    let (code, stderr) = finish(
+        launcher,
+        Duration::from_secs(120),
+        "the run whose host was cut",
+    );
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(
+        stderr.contains("robots' host lab2 (robots 23..44) was lost at tick"),
+        "the run names the host as for a link gone down: {stderr}"
+    );
+    let (host_code, host_err) = finish(host, Duration::from_secs(60), "the cut-off swarm host");
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    let from = r["remote_hosts"][0]["lost_from_tick"]
+        .as_u64()
+        .expect("the host counted lost");
+    assert_eq!(
+        r["lost"].as_u64().unwrap(),
+        22 * (ticks - from + 1),
+        "exactly its robots' ticks from then"
+    );
+    let done = &r["injected"][0];
+    assert_eq!(done["kind"], "cut-host", "{}", r["injected"]);
+    assert_eq!(done["share"], 0);
+    assert_eq!(done["outcome"], "signalled");
+    let at = done["tick"].as_u64().unwrap();
+    assert!(
+        from > at && from <= at + 10,
+        "cut at tick {at}, lost from {from}"
+    );
+    let run = r["run"].as_str().unwrap();
+    assert!(shm_files_of(run).is_empty(), "run's shared memory left");
+    assert!(
+        shm_files_of(&format!("{run}-lab2")).is_empty(),
+        "host's shared memory left ({host_code:?}: {host_err})"
+    );
+    eprintln!(
+        "the cut-off host exited {host_code:?}: {}",
+        host_err.lines().last().unwrap_or("")
+    );
 }

@@ -8,6 +8,7 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
+use std::time::Duration;
 
 use common::*;
 
@@ -211,7 +212,7 @@ fn the_python_observer_prints_the_traces_accuracy_while_a_run_goes() {
         .arg(&out)
         .output()
         .expect("the observer runs");
-    let (code, _) = finish(run, std::time::Duration::from_secs(120), "the watched run");
+    let (code, _) = finish(run, Duration::from_secs(120), "the watched run");
     assert_eq!(code, Some(0));
     let printed = String::from_utf8_lossy(&observer.stdout);
     assert!(
@@ -435,5 +436,70 @@ fn the_analysis_example_draws_accuracy_against_density_from_a_robots_sweep() {
         png.starts_with(b"\x89PNG") && png.len() > 10_000,
         "{} bytes",
         png.len()
+    );
+}
+
+#[test]
+fn a_run_held_three_times_the_python_robots_silence_deadline_loses_none_of_its_robots() {
+    // With --deadline 0.5 a Python robot gives up a shard it has not heard from for 10 D,
+    // 5 s of real time; the page holds this run for 15 s. The shards say they are still
+    // here meanwhile (event id 5), and every robot — Python, the Rust SDK's example and
+    // the built-in ones — restarts its silence clock on it.
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "held-long");
+    let addr = format!("127.0.0.1:{}", free_port());
+    let base = format!("http://{addr}");
+    let python = robot_cmd("0..5=");
+    let rust = format!("5..10={}", example("own_robot").display());
+    let launcher = spawn(&[
+        "run",
+        "--ticks",
+        "200",
+        "--tick-rate",
+        "20",
+        "--deadline",
+        "0.5",
+        "--live",
+        &addr,
+        "--robot-cmd",
+        &python,
+        "--robot-cmd",
+        &rust,
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    wait_for_live_tick(&base, 5);
+    let pause = post_to_view(
+        &base,
+        "/pace",
+        r#"{"action":"pause"}"#,
+        "application/json",
+        None,
+    );
+    assert_eq!(pause.0, 200, "{}", pause.1);
+    std::thread::sleep(Duration::from_secs(2));
+    let held = live_tick(&base);
+    std::thread::sleep(Duration::from_secs(13));
+    assert_eq!(live_tick(&base), held, "a paused run moved on");
+    let resume = post_to_view(
+        &base,
+        "/pace",
+        r#"{"action":"resume"}"#,
+        "application/json",
+        None,
+    );
+    assert_eq!(resume.0, 200, "{}", resume.1);
+    let (code, stderr) = finish(launcher, Duration::from_secs(60), "the long-held run");
+    assert_eq!(code, Some(0), "{stderr}");
+    let r = report(&out);
+    assert_eq!(r["complete"], true);
+    assert_eq!(r["lost"], 0, "{}", r["missing_robots"]);
+    assert_eq!(r["late"], 0, "{}", r["late_robots"]);
+    assert_eq!(
+        r["programs"].as_array().unwrap().len(),
+        3,
+        "{}",
+        r["programs"]
     );
 }

@@ -10,10 +10,14 @@ use swarm_config::Model;
 pub struct Injected {
     /// In words: `kill robot 7`, `stop robot 3 for 2 s`.
     pub what: String,
-    /// `kill` or `stop`.
+    /// `kill`, `stop` or `cut-host`.
     pub kind: String,
-    /// The robot.
-    pub robot: u32,
+    /// The robot (a kill or a stop).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot: Option<u32>,
+    /// The robots' host's share (a cut link).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub share: Option<u32>,
     /// How long it was stopped, seconds (a stop only).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stop_s: Option<f64>,
@@ -21,7 +25,8 @@ pub struct Injected {
     pub tick: u32,
     /// Seconds since the launcher began supervising.
     pub at_s: f64,
-    /// The robot's process signalled, if it had one here.
+    /// The robot's process signalled, if one was.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pid: Option<i32>,
     /// `signalled`, or why nothing was done.
     pub outcome: String,

@@ -16,6 +16,7 @@ from .wire import (
     NEXT_TICK_CONTACT,
     NEXT_TICK_NO_CONTACT,
     RUN_OVER,
+    STILL_HERE,
     Estimate,
     Observation,
     observations_in,
@@ -80,7 +81,8 @@ class Ports:
 
     def wait(self, newest):
         """Waits up to 0.1 s: the observations of one wake-up as (tick, collided,
-        published_ns), and whether the shard said the run is over."""
+        published_ns), whether the shard said the run is over, and whether it said it is
+        still here (with nothing to hand on)."""
         woken = self.wake.timed_wait(iox2.Duration.from_millis(100))
         seen = []
         # Event id 1 or 2 is itself the observation of the tick after the newest one this
@@ -93,7 +95,8 @@ class Ports:
             seen += [(o.tick, o.collided, o.published_ns) for o in (obs[k] for k in range(observations_in(obs)))]
             del obs
             sample.delete()  # hand the sample back to the shard now, not when collected
-        return seen, any(a.id.as_value == RUN_OVER for a in woken)
+        ids = {a.id.as_value for a in woken}
+        return seen, RUN_OVER in ids, STILL_HERE in ids
 
 
 def _estimate(answer: Answer, tick: int, robot: int, pid: int, cells: int, gap: int, published_ns: int) -> Estimate:
@@ -139,7 +142,9 @@ def run(robot: Union[Robot, Callable[[], Robot]]) -> int:
     while last is None or last < model.ticks:
         if stop:
             return 130
-        seen, _ = ports.wait(newest)
+        seen, _, still_here = ports.wait(newest)
+        if still_here:
+            heard = time.monotonic()
         if seen:
             newest = max(newest or 0, max(tick for tick, _, _ in seen))
         answers = []
@@ -166,8 +171,11 @@ def run(robot: Union[Robot, Callable[[], Robot]]) -> int:
     # on a signal or once the shard has been silent too long.
     heard = time.monotonic()
     while not stop and time.monotonic() - heard < silence:
-        if ports.wait(newest)[1]:
+        _, over, still_here = ports.wait(newest)
+        if over:
             return 0
+        if still_here:
+            heard = time.monotonic()
     why = "stopped" if stop else f"no word from its shard for {silence:.0f} s"
     print(f"robot {index}: {why} before its shard said the run is over", file=sys.stderr)
     return 0

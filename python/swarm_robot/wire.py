@@ -10,8 +10,9 @@ MAX_PER_SAMPLE = 64
 # Action codes of an Estimate's `action`.
 ACTION_DEFAULT, ACTION_MOVE, ACTION_STAY, ACTION_HEADING = 0, 1, 2, 3
 
-# Event ids a shard raises on a robot's wake-up service.
-READ_SAMPLES, NEXT_TICK_NO_CONTACT, NEXT_TICK_CONTACT, RUN_OVER = 0, 1, 2, 3
+# Event ids a shard raises on a robot's wake-up service (STILL_HERE: nothing to hand on,
+# but the shard is here, e.g. while a page holds the run).
+READ_SAMPLES, NEXT_TICK_NO_CONTACT, NEXT_TICK_CONTACT, RUN_OVER, STILL_HERE = 0, 1, 2, 3, 5
 
 
 class Observation(ctypes.Structure):

@@ -200,7 +200,7 @@ pub fn run<E: Estimator>(
             );
         }
         let now = watch.now();
-        if !observations.is_empty() {
+        if !observations.is_empty() || ports.take_still_here() {
             heard = now;
             checked = now;
         } else if let Some(why) = given_up(&ports, &mut watch, now, heard, &mut checked) {

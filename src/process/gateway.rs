@@ -16,7 +16,18 @@ pub fn main(args: ProcessArgs) -> Result<()> {
     let stop = StopFlag::install();
     let spec = load(&args)?;
     let stopped = std::sync::Arc::new(move || stop.is_set());
-    match swarm_transport::gateway::run(&spec, stopped, &mut |s| emit(&s))
+    // The launcher's control lines: hosts whose link to cut (a fault from the live page).
+    let control = super::control_lines();
+    let cuts = Box::new(move || {
+        control
+            .try_iter()
+            .filter_map(|c| match c {
+                swarm_wire::control::Control::CutHost { share } => Some(share),
+                _ => None,
+            })
+            .collect()
+    });
+    match swarm_transport::gateway::run(&spec, stopped, cuts, &mut |s| emit(&s))
         .context("relaying between hosts")?
     {
         Ending::Completed => {

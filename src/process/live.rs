@@ -83,11 +83,17 @@ impl Live {
                     model.ring,
                     model.control.as_ref().map(|c| c.targets.clone()),
                 );
-                let layout = Layout::of(scenario, spec.seed, "live");
+                let mut layout = Layout::of(scenario, spec.seed, "live");
+                layout.hosts = spec.gateway.as_ref().map_or_else(Vec::new, |g| {
+                    g.hosts.iter().map(|h| h.robots.to_string()).collect()
+                });
                 let token = std::env::var(LIVE_TOKEN).ok();
                 let steering = Steering {
                     pace: Arc::new(PaceControl::default()),
-                    faults: Arc::new(FaultDesk::new(model.robots as u32)),
+                    faults: Arc::new(FaultDesk::new(
+                        model.robots as u32,
+                        layout.hosts.len() as u32,
+                    )),
                 };
                 let server =
                     Server::start_live(addr, layout, board.clone(), token, steering.clone())

@@ -16,7 +16,7 @@ pub mod world;
 use std::time::Duration;
 
 use swarm_wire::RunSpec;
-use swarm_wire::control::{self, Status};
+use swarm_wire::control::{self, Control, Status};
 pub use swarm_wire::deadline::Watch;
 
 use crate::cli::ProcessArgs;
@@ -79,4 +79,21 @@ pub fn load(args: &ProcessArgs) -> crate::error::Result<RunSpec> {
             Err(crate::error::Error::bad_input(e))
         }
     }
+}
+
+/// What the launcher writes to a process's stdin (a shard's, the gateway's), read on a thread of their own; lines that
+/// are no [`Control`] are ignored.
+pub fn control_lines() -> std::sync::mpsc::Receiver<Control> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        use std::io::BufRead;
+        for line in std::io::stdin().lock().lines().map_while(Result::ok) {
+            if let Some(message) = control::parse::<Control>(&line)
+                && tx.send(message).is_err()
+            {
+                break;
+            }
+        }
+    });
+    rx
 }

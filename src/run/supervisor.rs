@@ -112,6 +112,8 @@ struct Supervisor {
     last_reap: Instant,
     /// Each shard's stdin, on which it learns which of its robots died.
     shard_control: HashMap<u32, std::process::ChildStdin>,
+    /// The gateway's stdin, on which it learns which host's link to cut.
+    gateway_control: Option<std::process::ChildStdin>,
     exe: PathBuf,
     /// The run spec every child reads.
     spec_path: PathBuf,
@@ -131,6 +133,9 @@ struct Supervisor {
     /// are all started, so the channel ends when their readers do.
     status_tx: Option<mpsc::Sender<(Role, Status)>>,
 }
+
+/// The `outcome` of an injected fault that was done.
+pub const SIGNALLED: &str = "signalled";
 
 impl Supervisor {
     /// The supervisor of a run that has not started yet.
@@ -199,6 +204,7 @@ impl Supervisor {
             child_exits: child_exit_flag(),
             last_reap: Instant::now(),
             shard_control: HashMap::new(),
+            gateway_control: None,
             exe,
             spec_path: spec_path.to_path_buf(),
             remote_hosts: remote_hosts(spec, &site),
@@ -467,8 +473,9 @@ impl Supervisor {
             (None, _) => Signal::TERM,
         };
         cmd
-            // A shard reads the names of dead robots of its group on its stdin.
-            .stdin(if matches!(role, Role::Shard(_)) {
+            // A shard reads the names of dead robots of its group on its stdin, the
+            // gateway which host's link to cut.
+            .stdin(if matches!(role, Role::Shard(_) | Role::Gateway) {
                 Stdio::piped()
             } else {
                 Stdio::null()
@@ -489,8 +496,12 @@ impl Supervisor {
         })?;
         let pid = child.id() as i32;
         self.join_group(pid);
-        if let (Role::Shard(k), Some(stdin)) = (role, child.stdin.take()) {
-            self.shard_control.insert(k, stdin);
+        match (role, child.stdin.take()) {
+            (Role::Shard(k), Some(stdin)) => {
+                self.shard_control.insert(k, stdin);
+            }
+            (Role::Gateway, Some(stdin)) => self.gateway_control = Some(stdin),
+            _ => {}
         }
         if let (Some(tx), Some(stdout)) = (status, child.stdout.take()) {
             self.readers.push(std::thread::spawn(move || {
@@ -893,43 +904,72 @@ impl Supervisor {
         }
     }
 
-    /// Does `fault` from the live page to its robot's process, with the signal a shell
-    /// would send (`kill -KILL`, `kill -STOP`): what follows is counted as it would be.
+    /// Does `fault` from the live page: to a robot's process the signal a shell would send
+    /// (`kill -KILL`, `kill -STOP`), to a robots' host's link a cut by the run's gateway;
+    /// what follows is counted as it would be.
     fn inject(&mut self, fault: Fault, tick: u32) {
-        let robot = fault.robot();
-        let pid = self
-            .children
-            .iter()
-            .find(|(_, role)| **role == Role::Robot(robot))
-            .map(|(pid, _)| *pid);
-        let (signal, kind, stop_s) = match fault {
-            Fault::Kill { .. } => (Signal::KILL, "kill", None),
-            Fault::Stop { ms, .. } => (Signal::STOP, "stop", Some(f64::from(ms) / 1000.0)),
-        };
-        let outcome = match pid.and_then(Pid::from_raw) {
-            None => "not done: the robot has no process of this launcher (it ended, or runs                      on a robots' host)"
-                .to_string(),
-            Some(p) => match process::kill_process(p, signal) {
-                Ok(()) => {
-                    if let Fault::Stop { .. } = fault {
-                        self.stopped.insert(robot, p.as_raw_nonzero().get());
-                    }
-                    "signalled".to_string()
-                }
-                Err(e) => format!("not done: {e}"),
-            },
+        let (pid, outcome) = match fault {
+            Fault::Kill { robot } | Fault::Stop { robot, .. } => self.signal_robot(fault, robot),
+            Fault::CutHost { share } => (None, self.cut_host(share)),
         };
         tracing::warn!("injected from the live page at tick {tick}: {fault} ({outcome})");
+        let (kind, stop_s, share) = match fault {
+            Fault::Kill { .. } => ("kill", None, None),
+            Fault::Stop { ms, .. } => ("stop", Some(f64::from(ms) / 1000.0), None),
+            Fault::CutHost { share } => ("cut-host", None, Some(share)),
+        };
         self.injected.push(swarm_monitor::Injected {
             what: fault.to_string(),
             kind: kind.into(),
-            robot,
+            robot: fault.robot(),
+            share,
             stop_s,
             tick,
             at_s: self.began.elapsed().as_secs_f64(),
             pid,
             outcome,
         });
+    }
+
+    /// Sends robot `robot`'s process the signal of `fault`: the process, and what came of it.
+    fn signal_robot(&mut self, fault: Fault, robot: u32) -> (Option<i32>, String) {
+        let pid = self
+            .children
+            .iter()
+            .find(|(_, role)| **role == Role::Robot(robot))
+            .map(|(pid, _)| *pid);
+        let signal = match fault {
+            Fault::Stop { .. } => Signal::STOP,
+            _ => Signal::KILL,
+        };
+        let outcome = match pid.and_then(Pid::from_raw) {
+            None => "not done: the robot has no process of this launcher (it ended, or runs \
+                     on a robots' host)"
+                .to_string(),
+            Some(p) => match process::kill_process(p, signal) {
+                Ok(()) => {
+                    if signal == Signal::STOP {
+                        self.stopped.insert(robot, p.as_raw_nonzero().get());
+                    }
+                    SIGNALLED.to_string()
+                }
+                Err(e) => format!("not done: {e}"),
+            },
+        };
+        (pid, outcome)
+    }
+
+    /// Tells the run's gateway to cut the link of the robots' host of share `share`.
+    fn cut_host(&mut self, share: u32) -> String {
+        use std::io::Write;
+        let Some(stdin) = self.gateway_control.as_mut() else {
+            return "not done: this run has no gateway of its own".into();
+        };
+        let line = control::line(&Control::CutHost { share });
+        match writeln!(stdin, "{line}").and_then(|_| stdin.flush()) {
+            Ok(()) => SIGNALLED.to_string(),
+            Err(e) => format!("not done: the gateway did not take it: {e}"),
+        }
     }
 
     /// Adds `injected` to the report: the faults done from the live page.

@@ -197,6 +197,8 @@ try {
   await after.waitForFunction((t) => Number(document.getElementById("tick").textContent) === t + 3, held, { timeout: 10000 });
   const stepped = await settledTick(after);
   check("live: space pauses the run and → steps it one tick at a time", held < 300 && stepped === held + 3, `held at ${held}, after three steps ${stepped}`);
+  const heldRobot = await clickRobot(after, 5);
+  check("live: the robot panel is of the tick the header shows", heldRobot.info.startsWith(`tick ${stepped}:`), `header ${stepped}, panel "${heldRobot.info}"`);
   await after.keyboard.press("Space");
   await after.waitForFunction(() => document.getElementById("state").textContent !== "paused", null, { timeout: 10000 });
   await after.waitForFunction(() => document.getElementById("state").textContent === "replay" && document.getElementById("tick").textContent === "300", null, { timeout: 60000 });

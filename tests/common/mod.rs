@@ -283,3 +283,43 @@ pub fn credential(out: &Path, share: usize) -> String {
     }
     file.display().to_string()
 }
+
+/// The last tick the live view at `base` (`http://ADDR`) has: its curves' last point.
+pub fn live_tick(base: &str) -> Option<u64> {
+    let mut r = ureq::get(&format!("{base}/points")).call().ok()?;
+    let all: serde_json::Value = serde_json::from_str(&r.body_mut().read_to_string().ok()?).ok()?;
+    all["points"].as_array()?.last()?["tick"].as_u64()
+}
+
+/// Waits (at most a minute) until the live view at `base` has passed tick `tick`.
+pub fn wait_for_live_tick(base: &str, tick: u64) {
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while live_tick(base).is_none_or(|t| t < tick) {
+        assert!(
+            Instant::now() < deadline,
+            "the live view never reached tick {tick}"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+/// Posts `body` as `content_type` (with `origin`, if any) to `path` of the view at `base`:
+/// the status and the answer.
+pub fn post_to_view(
+    base: &str,
+    path: &str,
+    body: &str,
+    content_type: &str,
+    origin: Option<&str>,
+) -> (u16, String) {
+    let mut request = ureq::post(&format!("{base}{path}"))
+        .config()
+        .http_status_as_error(false)
+        .build()
+        .header("content-type", content_type);
+    if let Some(origin) = origin {
+        request = request.header("origin", origin);
+    }
+    let mut r = request.send(body).expect("the view answers");
+    (r.status().as_u16(), r.body_mut().read_to_string().unwrap())
+}

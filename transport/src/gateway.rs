@@ -34,6 +34,10 @@ const POLL: Duration = Duration::from_millis(100);
 /// Tells the gateway to stop (a signal arrived); polled between waits.
 pub type StopRequested = Arc<dyn Fn() -> bool + Send + Sync>;
 
+/// The robots' hosts (by share) whose link the launcher asked the run's gateway to cut
+/// since the last call (a fault injected from the live page).
+pub type CutsAsked = Box<dyn FnMut() -> Vec<u32>>;
+
 fn zerr(context: &str) -> impl Fn(zenoh::Error) -> Error + '_ {
     move |e| format!("{context}: {e}").into()
 }
@@ -130,6 +134,7 @@ fn reliable_publisher(
 pub fn run(
     spec: &RunSpec,
     stop: StopRequested,
+    cuts: CutsAsked,
     status: &mut dyn FnMut(Status),
 ) -> Result<Ending, Error> {
     let gateway = spec.gateway.as_ref().ok_or("the run spec has no gateway")?;
@@ -137,7 +142,7 @@ pub fn run(
         GatewaySide::Listen {
             endpoint,
             dictionary,
-        } => run_side(spec, gateway, endpoint, dictionary, stop, status),
+        } => run_side(spec, gateway, endpoint, dictionary, stop, cuts, status),
         GatewaySide::Connect {
             endpoint,
             link_run,
@@ -182,6 +187,7 @@ fn run_side(
     endpoint: &str,
     dictionary: &std::path::Path,
     stop: StopRequested,
+    mut cuts: CutsAsked,
     status: &mut dyn FnMut(Status),
 ) -> Result<Ending, Error> {
     let run = spec.run.clone();
@@ -215,6 +221,7 @@ fn run_side(
         ticks,
         // Per remote shard, the highest tick whose bits went onto the link.
         sent: Arc::new(remote.iter().map(|_| AtomicU32::new(0)).collect()),
+        cut: Arc::new(remote.iter().map(|_| AtomicBool::new(false)).collect()),
         done: Arc::new(AtomicBool::new(false)),
         stop: stop.clone(),
     };
@@ -249,6 +256,9 @@ fn run_side(
         }
         while let Ok(Some(sample)) = hosts.try_recv() {
             link.host_changed(&mut answers, &sample, &mut batch, status)?;
+        }
+        for share in cuts() {
+            answers.cut(share as usize, &relay.cut, status);
         }
         answers.stand_in_for_lost(&relay.sent, limits, &mut batch, &batches)?;
         let wait = if answers.lost.iter().any(|l| *l) {
@@ -324,6 +334,9 @@ struct BitsRelay {
     ticks: u32,
     /// Per remote shard, the highest tick whose bits went onto the link.
     sent: Arc<Vec<AtomicU32>>,
+    /// Per remote shard, whether its host's link was cut: its bits are taken from the
+    /// world (and counted as sent, so that they are stood in for) but go nowhere.
+    cut: Arc<Vec<AtomicBool>>,
     /// The run side is done: the threads end.
     done: Arc<AtomicBool>,
     stop: StopRequested,
@@ -332,10 +345,11 @@ struct BitsRelay {
 impl BitsRelay {
     /// Starts the thread of remote shard `shard` (index `i` of the remote shards).
     fn spawn(&self, i: usize, shard: u32) -> std::thread::JoinHandle<Result<(), Error>> {
-        let (session, run, sent, done, stop) = (
+        let (session, run, sent, cut, done, stop) = (
             self.session.clone(),
             self.run.clone(),
             self.sent.clone(),
+            self.cut.clone(),
             self.done.clone(),
             self.stop.clone(),
         );
@@ -356,6 +370,9 @@ impl BitsRelay {
                     // Counted as sent before it goes: the answer can come back before `put`
                     // returns, and an answer to a tick not sent is refused.
                     slot.store(header.tick, Ordering::Release);
+                    if cut[i].load(Ordering::Acquire) {
+                        return;
+                    }
                     if let Err(e) = publisher.put(std::mem::take(&mut buf)).wait() {
                         error = Some(e);
                     }
@@ -714,6 +731,27 @@ impl Answers {
                 self.unattributed
             );
         }
+    }
+
+    /// Cuts the link of the robots' host of share `share` (the launcher asked): its bits
+    /// go nowhere from now on, nothing it sends is taken, and its robots are stood in for
+    /// from the first tick they did not answer, as for a host whose link went down.
+    fn cut(&mut self, share: usize, cut: &[AtomicBool], status: &mut dyn FnMut(Status)) {
+        if share >= self.lost.len() || self.lost[share] {
+            return;
+        }
+        for i in self.shards_of(share).collect::<Vec<_>>() {
+            cut[i].store(true, Ordering::Release);
+        }
+        self.lost[share] = true;
+        let from = self.first_unanswered(share);
+        tracing::warn!(
+            "the link of robots' host {share} was cut; its robots count as lost from tick {from} on"
+        );
+        status(Status::HostLost {
+            share: share as u32,
+            tick: from,
+        });
     }
 
     fn shards_of(&self, share: usize) -> impl Iterator<Item = usize> + '_ {

@@ -72,6 +72,9 @@ pub struct RobotPorts {
     only_carried: Cell<Option<bool>>,
     /// Its shard said the run is over ([`robot_wake::RUN_OVER`]).
     run_over: Cell<bool>,
+    /// Set when its shard said it is here with nothing to hand on; taken by
+    /// [`RobotPorts::take_still_here`].
+    still_here: Cell<bool>,
 }
 
 impl RobotPorts {
@@ -162,6 +165,7 @@ impl RobotPorts {
             unplaced: Cell::new(0),
             only_carried: Cell::new(None),
             run_over: Cell::new(false),
+            still_here: Cell::new(false),
         })
     }
 
@@ -307,6 +311,11 @@ impl RobotPorts {
         self.run_over.get()
     }
 
+    /// Whether its shard said it is here (with nothing to hand on) since the last call.
+    pub fn take_still_here(&self) -> bool {
+        self.still_here.take()
+    }
+
     /// Blocks in the OS until its shard wakes this robot or `timeout` passes; `Ok(true)` if
     /// it was woken. Observations the wake-up carries wait for [`RobotPorts::receive`].
     pub fn wait(&self, timeout: Duration) -> Result<bool> {
@@ -317,6 +326,7 @@ impl RobotPorts {
             match robot_wake::carried(id) {
                 Some(collided) => carried[collided as usize] += event.count,
                 None if id == robot_wake::RUN_OVER => self.run_over.set(true),
+                None if id == robot_wake::STILL_HERE => self.still_here.set(true),
                 None if id == robot_wake::SUBSCRIBE => {
                     self.subscribe_asked.set(true);
                     other = true;

@@ -457,6 +457,13 @@ impl ShardPorts {
         Ok(())
     }
 
+    /// Tells robot `robot` that its shard is here though it has nothing to hand on
+    /// ([`robot_wake::STILL_HERE`]).
+    pub fn still_here(&self, robot: u32) -> Result<()> {
+        self.notify_robot(robot, robot_wake::STILL_HERE)?;
+        Ok(())
+    }
+
     /// Process ids of what publishes this shard's bits: the world (or, on a robots' host,
     /// the gateway standing in for it). Empty once it has removed its publisher; a process
     /// that died keeps its entry until its resources are cleaned up (see

@@ -115,6 +115,17 @@ function setUpFaults() {
   };
   $("kill").onclick = () => ask({ fault: "kill", robot: state.selected });
   $("stop").onclick = () => ask({ fault: "stop", robot: state.selected, seconds: Number($("stop-s").value) });
+  // A run with robots' hosts: a button per host cuts its link.
+  const hosts = state.layout.hosts || [];
+  $("hosts").hidden = hosts.length === 0;
+  hosts.forEach((robots, share) => {
+    const b = document.createElement("button");
+    b.textContent = `cut host ${share} (robots ${robots})`;
+    b.title = "the run's gateway sends this host nothing more and takes nothing more from it: its robots count as lost";
+    b.dataset.share = share;
+    b.onclick = () => ask({ fault: "cut-host", share }).then(() => { $("pace-note").textContent = $("fault-note").textContent; });
+    $("host-buttons").appendChild(b);
+  });
 }
 
 async function pace(command) {

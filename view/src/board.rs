@@ -96,10 +96,17 @@ pub fn cell_distance(estimate: u16, truth: u16, cells: usize, ring: bool) -> usi
         .unsigned_abs() as usize
 }
 
+/// Whole frames a live board keeps besides the newest: a page that asks for a robot of
+/// the frame it shows gets that frame's tick, not a newer one (at most ten frames a
+/// second are kept, so this is most of a second).
+pub const RECENT_FRAMES: usize = 8;
+
 #[derive(Debug, Default)]
 struct Inner {
     points: Vec<Point>,
     latest: Option<Arc<TickFrame>>,
+    /// A live board's last [`RECENT_FRAMES`] whole frames, the newest last.
+    recent: std::collections::VecDeque<Arc<TickFrame>>,
     /// A replay's every tick.
     all: Vec<Arc<TickFrame>>,
 }
@@ -187,6 +194,11 @@ impl Board {
             let frame = Arc::new(frame);
             if self.replay {
                 inner.all.push(frame.clone());
+            } else {
+                if inner.recent.len() == RECENT_FRAMES {
+                    inner.recent.pop_front();
+                }
+                inner.recent.push_back(frame.clone());
             }
             inner.latest = Some(frame);
         }
@@ -198,7 +210,12 @@ impl Board {
     pub fn show_whole(&self, frame: TickFrame) {
         let mut inner = self.inner.lock().unwrap_or_else(|e| e.into_inner());
         if inner.latest.as_ref().is_none_or(|l| l.tick < frame.tick) {
-            inner.latest = Some(Arc::new(frame));
+            let frame = Arc::new(frame);
+            if inner.recent.len() == RECENT_FRAMES {
+                inner.recent.pop_front();
+            }
+            inner.recent.push_back(frame.clone());
+            inner.latest = Some(frame);
         }
     }
 
@@ -250,7 +267,8 @@ impl Board {
         (inner.points[start..].to_vec(), inner.latest.clone(), end)
     }
 
-    /// A replay's frame of `tick`, or the newest frame live.
+    /// A replay's frame of `tick`; live, that frame if it is one of the recent ones, else
+    /// the newest.
     pub(crate) fn frame(&self, tick: Option<u32>) -> Option<Arc<TickFrame>> {
         let inner = self.inner.lock().unwrap_or_else(|e| e.into_inner());
         match tick {
@@ -258,7 +276,14 @@ impl Board {
                 .checked_sub(1)
                 .and_then(|i| inner.all.get(i as usize))
                 .cloned(),
-            _ => inner.latest.clone(),
+            Some(t) => inner
+                .recent
+                .iter()
+                .rev()
+                .find(|f| f.tick == t)
+                .or(inner.latest.as_ref())
+                .cloned(),
+            None => inner.latest.clone(),
         }
     }
 
@@ -390,5 +415,24 @@ mod tests {
         assert_eq!(json["true_counts"][9], 1);
         assert_eq!(json["estimated_counts"][0], 2);
         assert_eq!(json["robots"][2], serde_json::json!([2, -1, 3]));
+    }
+
+    #[test]
+    fn a_live_board_answers_for_a_recent_tick_with_that_tick_not_the_newest() {
+        let board = Board::live(4, 10, true, None);
+        for tick in 1..=20 {
+            board.push(TickFrame {
+                tick,
+                posteriors: vec![0.1; 40],
+                ..frame()
+            });
+        }
+        let newest = 20;
+        assert_eq!(board.frame(None).unwrap().tick, newest);
+        let oldest_kept = newest - RECENT_FRAMES as u32 + 1;
+        assert_eq!(board.frame(Some(oldest_kept)).unwrap().tick, oldest_kept);
+        assert_eq!(board.frame(Some(17)).unwrap().tick, 17);
+        // Older than what is kept: the newest, as before.
+        assert_eq!(board.frame(Some(oldest_kept - 1)).unwrap().tick, newest);
     }
 }

@@ -10,7 +10,7 @@ use swarm_wire::control::Fault;
 
 /// What the page may ask for (the JSON body of `POST /fault`).
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(tag = "fault", rename_all = "lowercase", deny_unknown_fields)]
+#[serde(tag = "fault", rename_all = "kebab-case", deny_unknown_fields)]
 pub enum FaultRequest {
     /// SIGKILL to the robot's process.
     Kill {
@@ -24,12 +24,17 @@ pub enum FaultRequest {
         /// How long it stays stopped.
         seconds: f64,
     },
+    /// Cut the link to a robots' host.
+    CutHost {
+        /// The host's share of the swarm (its index among the run's robots' hosts).
+        share: u32,
+    },
 }
 
 impl FaultRequest {
-    /// The fault asked for in a swarm of `robots`, or what is wrong with it (naming the
-    /// field).
-    pub fn fault(self, robots: u32) -> Result<Fault, String> {
+    /// The fault asked for in a swarm of `robots` with `hosts` robots' hosts, or what is
+    /// wrong with it (naming the field).
+    pub fn fault(self, robots: u32, hosts: u32) -> Result<Fault, String> {
         let fault = match self {
             FaultRequest::Kill { robot } => Fault::Kill { robot },
             FaultRequest::Stop { robot, seconds } => {
@@ -39,8 +44,9 @@ impl FaultRequest {
                 let ms = (seconds * 1000.0).round().min(f64::from(u32::MAX)) as u32;
                 Fault::Stop { robot, ms }
             }
+            FaultRequest::CutHost { share } => Fault::CutHost { share },
         };
-        fault.check(robots)?;
+        fault.check(robots, hosts)?;
         Ok(fault)
     }
 }
@@ -66,6 +72,7 @@ struct Desk {
 #[derive(Debug)]
 pub struct FaultDesk {
     robots: u32,
+    hosts: u32,
     desk: Mutex<Desk>,
 }
 
@@ -73,17 +80,18 @@ pub struct FaultDesk {
 pub const MAX_QUEUED: usize = 64;
 
 impl FaultDesk {
-    /// A desk for a swarm of `robots`.
-    pub fn new(robots: u32) -> Self {
+    /// A desk for a swarm of `robots` with `hosts` robots' hosts.
+    pub fn new(robots: u32, hosts: u32) -> Self {
         Self {
             robots,
+            hosts,
             desk: Mutex::new(Desk::default()),
         }
     }
 
     /// Queues `request` for the monitor, or says what is wrong with it.
     pub fn ask(&self, request: FaultRequest) -> Result<Fault, String> {
-        let fault = request.fault(self.robots)?;
+        let fault = request.fault(self.robots, self.hosts)?;
         let mut desk = self.desk.lock().expect("the fault desk is never poisoned");
         if desk.queued.len() >= MAX_QUEUED {
             return Err(format!(
@@ -122,7 +130,7 @@ mod tests {
 
     #[test]
     fn a_fault_asked_by_the_page_is_taken_once_and_remembered_with_its_tick() {
-        let desk = FaultDesk::new(45);
+        let desk = FaultDesk::new(45, 1);
         assert_eq!(
             desk.ask(FaultRequest::Kill { robot: 7 }),
             Ok(Fault::Kill { robot: 7 })
@@ -132,10 +140,14 @@ mod tests {
             seconds: 2.5,
         };
         assert_eq!(desk.ask(stop), Ok(Fault::Stop { robot: 3, ms: 2500 }));
-        assert_eq!(desk.take(12).len(), 2);
+        assert_eq!(
+            desk.ask(FaultRequest::CutHost { share: 0 }),
+            Ok(Fault::CutHost { share: 0 })
+        );
+        assert_eq!(desk.take(12).len(), 3);
         assert!(desk.take(13).is_empty());
         let asked = desk.asked();
-        assert_eq!(asked.len(), 2);
+        assert_eq!(asked.len(), 3);
         assert_eq!(
             (asked[0].tick, asked[0].what.as_str()),
             (12, "kill robot 7")
@@ -144,9 +156,11 @@ mod tests {
 
     #[test]
     fn a_bad_fault_is_refused_naming_its_field_and_a_flood_is_bounded() {
-        let desk = FaultDesk::new(45);
+        let desk = FaultDesk::new(45, 0);
         let e = desk.ask(FaultRequest::Kill { robot: 45 }).unwrap_err();
         assert!(e.starts_with("robot: "), "{e}");
+        let e = desk.ask(FaultRequest::CutHost { share: 0 }).unwrap_err();
+        assert!(e.starts_with("share: "), "{e}");
         for seconds in [0.0, -1.0, f64::NAN, 0.05, 601.0] {
             let e = desk
                 .ask(FaultRequest::Stop { robot: 1, seconds })

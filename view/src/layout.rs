@@ -50,6 +50,9 @@ pub struct Layout {
     pub targets: Option<Vec<u16>>,
     /// Robot disc radius, m (walk worlds draw the discs to scale).
     pub radius: f64,
+    /// The robots of each robots' host of the run (`A..B`), by share: a live page may cut
+    /// a host's link.
+    pub hosts: Vec<String>,
     /// Faults injected from the live page, for the timeline (a replay's, from its
     /// report; a live page learns them from its event stream).
     pub injected: Vec<Mark>,
@@ -102,6 +105,7 @@ impl Layout {
             bounds,
             targets: scenario.model.control.as_ref().map(|c| c.targets.clone()),
             radius: scenario.model.radius,
+            hosts: Vec::new(),
             injected: Vec::new(),
         }
     }

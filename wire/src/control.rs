@@ -141,6 +141,13 @@ pub enum Fault {
         /// How long it stays stopped, 100 ms to [`Fault::MAX_STOP_MS`].
         ms: u32,
     },
+    /// Cut the link to the robots' host of share `share` (an index into the gateway
+    /// spec's `hosts`): the run's gateway sends it nothing more and takes nothing more
+    /// from it, and counts it lost at once, as it does a host whose link went down.
+    CutHost {
+        /// The host's share of the swarm.
+        share: u32,
+    },
 }
 
 impl Fault {
@@ -149,23 +156,22 @@ impl Fault {
     /// The longest stop, milliseconds (ten minutes).
     pub const MAX_STOP_MS: u32 = 600_000;
 
-    /// The robot it is done to.
-    pub fn robot(&self) -> u32 {
+    /// The robot it is done to (none for a host's link).
+    pub fn robot(&self) -> Option<u32> {
         match self {
-            Fault::Kill { robot } | Fault::Stop { robot, .. } => *robot,
+            Fault::Kill { robot } | Fault::Stop { robot, .. } => Some(*robot),
+            Fault::CutHost { .. } => None,
         }
     }
 
-    /// What is wrong with it for a swarm of `robots`, naming the field.
-    pub fn check(&self, robots: u32) -> Result<(), String> {
-        if self.robot() >= robots {
-            return Err(format!(
-                "robot: {} is not a robot of this run (0 to {})",
-                self.robot(),
-                robots.saturating_sub(1)
-            ));
-        }
+    /// What is wrong with it for a swarm of `robots` with `hosts` robots' hosts, naming
+    /// the field.
+    pub fn check(&self, robots: u32, hosts: u32) -> Result<(), String> {
         match self {
+            Fault::Kill { robot } | Fault::Stop { robot, .. } if *robot >= robots => Err(format!(
+                "robot: {robot} is not a robot of this run (0 to {})",
+                robots.saturating_sub(1)
+            )),
             Fault::Stop { ms, .. } if !(Self::MIN_STOP_MS..=Self::MAX_STOP_MS).contains(ms) => {
                 Err(format!(
                     "seconds: {} is not within {}..={}",
@@ -174,6 +180,14 @@ impl Fault {
                     f64::from(Self::MAX_STOP_MS) / 1000.0
                 ))
             }
+            Fault::CutHost { share } if *share >= hosts => Err(if hosts == 0 {
+                format!("share: {share}: this run has no robots' hosts")
+            } else {
+                format!(
+                    "share: {share} is not a robots' host of this run (0 to {})",
+                    hosts - 1
+                )
+            }),
             _ => Ok(()),
         }
     }
@@ -186,14 +200,20 @@ impl std::fmt::Display for Fault {
             Fault::Stop { robot, ms } => {
                 write!(f, "stop robot {robot} for {} s", f64::from(*ms) / 1000.0)
             }
+            Fault::CutHost { share } => write!(f, "cut the link of robots' host {share}"),
         }
     }
 }
 
-/// What a launcher tells a shard.
+/// What a launcher tells a shard (or the run's gateway: [`Control::CutHost`]).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case", tag = "control")]
 pub enum Control {
+    /// (gateway) cut the link to the robots' host of share `share` ([`Fault::CutHost`]).
+    CutHost {
+        /// The host's share of the swarm.
+        share: u32,
+    },
     /// The process `pid` of robot `robot` is gone: stand in for it from now on (unless a
     /// newer process of the robot has already said hello).
     RobotDead {
@@ -250,6 +270,8 @@ mod tests {
         }
         let c = Control::RobotDead { robot: 3, pid: 99 };
         assert_eq!(parse::<Control>(&line(&c)), Some(c));
+        let c = Control::CutHost { share: 1 };
+        assert_eq!(parse::<Control>(&line(&c)), Some(c));
         assert_eq!(parse::<Status>("progress 7"), None);
         assert_eq!(parse::<Status>(r#"{"status":"progress","tick":"x"}"#), None);
         assert_eq!(parse::<Control>(&line(&Status::Done)), None);
@@ -257,13 +279,13 @@ mod tests {
 
     #[test]
     fn a_fault_names_the_field_it_gets_wrong() {
-        assert_eq!(Fault::Kill { robot: 44 }.check(45), Ok(()));
-        let e = Fault::Kill { robot: 45 }.check(45).unwrap_err();
+        assert_eq!(Fault::Kill { robot: 44 }.check(45, 0), Ok(()));
+        let e = Fault::Kill { robot: 45 }.check(45, 0).unwrap_err();
         assert!(
             e.starts_with("robot: 45 is not a robot of this run (0 to 44)"),
             "{e}"
         );
-        let e = Fault::Stop { robot: 1, ms: 50 }.check(45).unwrap_err();
+        let e = Fault::Stop { robot: 1, ms: 50 }.check(45, 0).unwrap_err();
         assert!(
             e.starts_with("seconds: 0.05 is not within 0.1..=600"),
             "{e}"
@@ -273,12 +295,23 @@ mod tests {
                 robot: 1,
                 ms: 600_001
             }
-            .check(45)
+            .check(45, 0)
             .is_err()
         );
         assert_eq!(
             Fault::Stop { robot: 1, ms: 2500 }.to_string(),
             "stop robot 1 for 2.5 s"
+        );
+        assert_eq!(Fault::CutHost { share: 1 }.check(45, 2), Ok(()));
+        let e = Fault::CutHost { share: 2 }.check(45, 2).unwrap_err();
+        assert!(
+            e.starts_with("share: 2 is not a robots' host of this run (0 to 1)"),
+            "{e}"
+        );
+        let e = Fault::CutHost { share: 0 }.check(45, 0).unwrap_err();
+        assert!(
+            e.starts_with("share: 0: this run has no robots' hosts"),
+            "{e}"
         );
     }
 }

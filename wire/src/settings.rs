@@ -128,8 +128,14 @@ pub mod robot_wake {
     /// was a fifth of a swarm's start-up. A shard raises it when such a robot fell behind
     /// (or joined late) and sends the samples once the subscriber is there.
     pub const SUBSCRIBE: usize = 4;
+    /// Nothing to hand on, but the shard is here: the world has sent no tick for a robot
+    /// deadline (a page holds the run, or the world waits for other shards). A robot
+    /// counts it as word from its shard, so a run held for longer than the robot's silence
+    /// deadline loses no robot, while a shard that hangs still sends nothing. Sent at most
+    /// once a robot deadline, and never before every robot of the shard said hello.
+    pub const STILL_HERE: usize = 5;
     /// The largest of these ids, the largest `robot/<i>/wake` supports.
-    pub const LARGEST: usize = SUBSCRIBE;
+    pub const LARGEST: usize = STILL_HERE;
 
     /// The event id that carries the next tick's observation `collided` (0 or 1).
     pub const fn next_tick(collided: u8) -> usize {

@@ -4,16 +4,18 @@
 //! one batch per tick. It holds the per-robot resources of its group only.
 
 mod state;
+mod still_here;
 
 use crate::error::BoxedContext as _;
 use swarm_transport::{RobotKind, ShardPorts, ShardWake};
-use swarm_wire::control::{self, Control, Ending, Status};
+use swarm_wire::control::{Control, Ending, Status};
 use swarm_wire::{Observation, RunSpec, ShardBitsHeader};
 
-use super::{POLL, Watch, emit, load};
+use super::{POLL, Watch, control_lines, emit, load};
 use crate::cli::ShardArgs;
 use crate::error::{Error, Result};
 use state::{Route, ShardShape, ShardState};
+use still_here::StillHere;
 
 /// How often a shard whose robots are connecting says which have not yet.
 const WAITING_EVERY: std::time::Duration = std::time::Duration::from_secs(1);
@@ -124,12 +126,19 @@ fn run(
     let mut woke = ShardWake::default();
     let mut round = Round::default();
     let mut watch = Watch::new(spec);
+    let mut still_here = StillHere::default();
     let control = control_lines();
     while !state.done() {
         // The launcher names robots whose process ended; what they sent before they ended
         // is read first (below, from every robot), then they are stood in for.
-        let ended: Vec<Control> = control.try_iter().collect();
-        for Control::RobotDead { robot, .. } in &ended {
+        let ended: Vec<(u32, u32)> = control
+            .try_iter()
+            .filter_map(|c| match c {
+                Control::RobotDead { robot, pid } => Some((robot, pid)),
+                _ => None,
+            })
+            .collect();
+        for (robot, _) in &ended {
             if robots.contains(robot) {
                 // Before a restarted process can answer (it may answer with samples).
                 ports.accept_samples_from(*robot)?;
@@ -148,6 +157,7 @@ fn run(
             read_bits(ports, robots.len(), &mut round)?;
         }
         if !round.ticks.is_empty() {
+            still_here.world_ticked(watch.now());
             deliver(ports, state, &mut round, stop, &mut watch, delivery)?;
         }
         let mut revived = Vec::new();
@@ -163,13 +173,24 @@ fn run(
                 state.newest_sent()
             );
         }
-        for Control::RobotDead { robot, pid } in ended {
+        for (robot, pid) in ended {
             if robots.contains(&robot) {
                 state.on_dead(robot, pid);
             }
         }
         hand_on_hellos(ports, state, &mut waiting_told, &mut batch)?;
         let (now, deadline) = (watch.now(), watch.deadlines().robot());
+        let running = !state.waiting_for_hellos() && state.newest_sent() > 0;
+        if still_here.due(now, deadline, running) {
+            // The world is quiet (held by a page, or waiting on others): say so, or the
+            // robots would take the silence for a shard that hangs.
+            for i in state.alive() {
+                let robot = state.first() + i as u32;
+                if let Err(e) = ports.still_here(robot) {
+                    tracing::debug!("shard {}: robot {robot}: {e}", args.shard);
+                }
+            }
+        }
         while let Some(header) = state.next_batch(now, deadline, &mut batch) {
             ports.publish_batch(header, &batch)?;
         }
@@ -338,21 +359,4 @@ fn wait_for_the_world_to_leave(
         }
         ports.wait(POLL, woke)?;
     }
-}
-
-/// What the launcher writes to the shard's stdin, read on a thread of their own; lines that
-/// are no [`Control`] are ignored.
-fn control_lines() -> std::sync::mpsc::Receiver<Control> {
-    let (tx, rx) = std::sync::mpsc::channel();
-    std::thread::spawn(move || {
-        use std::io::BufRead;
-        for line in std::io::stdin().lock().lines().map_while(Result::ok) {
-            if let Some(message) = control::parse::<Control>(&line)
-                && tx.send(message).is_err()
-            {
-                break;
-            }
-        }
-    });
-    rx
 }
