@@ -426,7 +426,13 @@ impl Lifecycle {
             }
             _ => {}
         }
-        // Stopped robots whose time is up go on (and all of them once the run ends).
+        self.let_go(now, &mut actions);
+        actions
+    }
+
+    /// Robots stopped by an injected fault whose time is up go on (all of them once the
+    /// run has an outcome).
+    fn let_go(&mut self, now: Duration, actions: &mut Vec<Action>) {
         let ended = self.outcome.is_some();
         self.stopped.retain(|&(due, robot)| {
             let go = ended || now >= due;
@@ -435,7 +441,6 @@ impl Lifecycle {
             }
             !go
         });
-        actions
     }
 
     /// A fault from the live page: done only while the run runs (not while robots connect,
