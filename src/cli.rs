@@ -213,9 +213,14 @@ pub struct RunArgs {
     /// prediction-only prior (at most 3 restarts per robot).
     #[arg(long)]
     pub restart_robots: bool,
-    /// Write no trace.csv (for benchmarks: the report and figures are still written).
+    /// Write no trace (for benchmarks: the report and figures are still written).
     #[arg(long)]
     pub no_trace: bool,
+    /// The trace's format: csv (trace.csv, the default) or parquet (trace.parquet: the same
+    /// columns in a third of the size, read several times faster; for big swarms and long
+    /// runs).
+    #[arg(long, value_enum, default_value_t = TraceFormatArg::Csv)]
+    pub trace_format: TraceFormatArg,
     /// Serve robots of other hosts over zenoh on this endpoint (e.g. tcp/0.0.0.0:7447);
     /// with --remote-robots.
     #[arg(long, value_parser = parse_endpoint)]
@@ -269,6 +274,7 @@ impl Default for RunArgs {
             sandbox: SandboxArgs::default(),
             restart_robots: false,
             no_trace: false,
+            trace_format: TraceFormatArg::Csv,
             listen: None,
             remote_robots: Vec::new(),
             stop_on_host_loss: false,
@@ -769,6 +775,24 @@ mod tests {
         match Command::default() {
             Command::Run(args) => assert_eq!(args.scenario, "ring10"),
             _ => panic!("the default command is run"),
+        }
+    }
+}
+
+/// `--trace-format`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum TraceFormatArg {
+    /// trace.csv
+    Csv,
+    /// trace.parquet
+    Parquet,
+}
+
+impl From<TraceFormatArg> for swarm_config::TraceFormat {
+    fn from(f: TraceFormatArg) -> Self {
+        match f {
+            TraceFormatArg::Csv => swarm_config::TraceFormat::Csv,
+            TraceFormatArg::Parquet => swarm_config::TraceFormat::Parquet,
         }
     }
 }

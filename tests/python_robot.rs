@@ -503,3 +503,71 @@ fn a_run_held_three_times_the_python_robots_silence_deadline_loses_none_of_its_r
         r["programs"]
     );
 }
+
+#[test]
+fn read_run_gives_the_same_frames_from_a_parquet_trace_and_with_polars_as_with_pandas() {
+    let tmp = tempfile::tempdir().unwrap();
+    let misbehaving = example("misbehaving_robot");
+    let silent = format!("7=env MISBEHAVE=silent {}", misbehaving.display());
+    let mut dirs = Vec::new();
+    for format in ["csv", "parquet"] {
+        let out = out_dir(&tmp, format);
+        run_ok(&[
+            "run",
+            "--ticks",
+            "100",
+            "--deadline",
+            "0.5",
+            "--robot-cmd",
+            &silent,
+            "--trace-format",
+            format,
+            "--quiet",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        dirs.push(out);
+    }
+    let script = r#"
+import json, math, sys
+from swarm_robot import read_run
+csv, parquet = sys.argv[1], sys.argv[2]
+a, b = read_run(csv, "pandas"), read_run(parquet, "pandas")
+c, d = read_run(csv, "polars"), read_run(parquet, "polars")
+def same(x, y):
+    return all((math.isnan(p) and math.isnan(q)) or p == q for p, q in zip(x, y)) and len(x) == len(y)
+cols = ["scored", "exact", "within_one", "missing", "mean_entropy"]
+print(json.dumps({
+    "pandas_traces_equal": bool(a.trace.equals(b.trace)),
+    "pandas_per_tick_equal": bool(a.per_tick.equals(b.per_tick)),
+    "polars_traces_equal": c.trace.equals(d.trace),
+    "polars_like_pandas": all(same([float(v) for v in a.per_tick[k]], [float("nan") if v is None else float(v) for v in c.per_tick[k].to_list()]) for k in cols),
+    "polars_missing": int(c.trace["estimate"].null_count()),
+    "rows": len(b.trace),
+}))
+"#;
+    let done = Command::new(python())
+        .args(["-c", script])
+        .args(&dirs)
+        .output()
+        .unwrap();
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    let got: serde_json::Value = serde_json::from_slice(&done.stdout).unwrap();
+    assert_eq!(got["rows"], 45 * 100, "{got}");
+    assert_eq!(
+        got["polars_missing"], 100,
+        "robot 7's rows have no estimate: {got}"
+    );
+    for key in [
+        "pandas_traces_equal",
+        "pandas_per_tick_equal",
+        "polars_traces_equal",
+        "polars_like_pandas",
+    ] {
+        assert_eq!(got[key], true, "{key}: {got}");
+    }
+}

@@ -14,6 +14,7 @@ pub mod model;
 pub mod overlap;
 pub mod scenario;
 pub mod sensor;
+pub mod trace_format;
 mod validate;
 
 pub use calibration::Calibration;
@@ -26,3 +27,4 @@ pub use scenario::{
     ScenarioSource, Walk,
 };
 pub use sensor::SensorNoise;
+pub use trace_format::TraceFormat;

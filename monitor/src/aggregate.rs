@@ -12,7 +12,7 @@ use crate::control::ControlTally;
 use crate::plots::RunSeries;
 use crate::records::{EstimateRecord, TruthRecord};
 use crate::report::{Accuracy, Baselines, CellFidelity, Counts, EntropyStats, Latency, Rejoin};
-use crate::stats::{Fidelity, History, Liveness, Rejoins, Scores, Trace};
+use crate::stats::{Fidelity, History, Liveness, Rejoins, Scores, TraceOut};
 
 #[derive(Debug)]
 struct PendingTick {
@@ -73,7 +73,7 @@ impl PendingTick {
 ///
 /// A tick is finalised (its rows written, its statistics counted) once its truth and an
 /// estimate from every robot have arrived, or when [`Aggregator::flush`] gives up on it.
-pub struct Aggregator<W: Write> {
+pub struct Aggregator<W: Write + Send> {
     model: Model,
     robots: usize,
     ticks: u32,
@@ -88,7 +88,7 @@ pub struct Aggregator<W: Write> {
     scored_estimates: Vec<Option<(u16, f64)>>,
     next_tick: u32,
     /// `None` when the run keeps no trace (benchmarks).
-    trace: Option<Trace<W>>,
+    trace: Option<TraceOut<W>>,
     latency: Histogram<u64>,
     pids: BTreeSet<u32>,
     /// Each robot's last process id, so the set above is touched only when one changes.
@@ -159,17 +159,25 @@ struct FocusSeries {
     entropy: Vec<Option<f64>>,
 }
 
-impl<W: Write> Aggregator<W> {
+impl<W: Write + Send> Aggregator<W> {
     /// An aggregator for a run of `ticks` ticks whose estimates are `lag` ticks late
-    /// (`fixed-lag:L`; 0 otherwise); the trace CSV goes to `trace` (none if `None`).
+    /// (`fixed-lag:L`; 0 otherwise); the trace goes to `trace` as CSV (none if `None`;
+    /// [`Aggregator::with_trace`] for another format).
     ///
     /// A tick `k` is complete when every robot has answered its bit; the estimates that
     /// answer it are about tick `k - lag` and are scored against that tick's truth. The
     /// first `lag` ticks are answered by no estimate, and the last `lag` ticks are never
     /// estimated: they are neither scored nor counted as lost.
     pub fn new(model: &Model, ticks: u32, lag: u32, trace: Option<W>) -> std::io::Result<Self> {
-        let trace = trace.map(Trace::new).transpose()?;
-        Ok(Self {
+        let trace = trace
+            .map(|w| TraceOut::new(swarm_config::TraceFormat::Csv, w))
+            .transpose()?;
+        Ok(Self::with_trace(model, ticks, lag, trace))
+    }
+
+    /// [`Aggregator::new`] with the trace written by `trace`, in its format.
+    pub fn with_trace(model: &Model, ticks: u32, lag: u32, trace: Option<TraceOut<W>>) -> Self {
+        Self {
             model: model.clone(),
             robots: model.robots,
             ticks,
@@ -197,7 +205,7 @@ impl<W: Write> Aggregator<W> {
             programs: Vec::new(),
             control: model.control.as_ref().map(|c| ControlTally::new(c, ticks)),
             on_tick: None,
-        })
+        }
     }
 
     fn slot(&mut self, tick: u32) -> Option<&mut PendingTick> {
@@ -626,9 +634,16 @@ impl<W: Write> Aggregator<W> {
         }
     }
 
+    /// The trace's format (CSV when there is none).
+    pub fn trace_format(&self) -> swarm_config::TraceFormat {
+        self.trace
+            .as_ref()
+            .map_or_else(Default::default, TraceOut::format)
+    }
+
     /// Flushes and returns the trace writer, if there is one.
     pub fn into_trace(self) -> std::io::Result<Option<W>> {
-        self.trace.map(Trace::into_inner).transpose()
+        self.trace.map(TraceOut::into_inner).transpose()
     }
 }
 

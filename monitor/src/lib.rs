@@ -8,6 +8,7 @@ pub mod aggregate;
 pub mod calibration;
 pub mod control;
 mod nan;
+pub mod parquet_trace;
 pub mod plots;
 pub mod records;
 pub mod report;
@@ -59,7 +60,7 @@ impl RunInfo {
     }
 }
 
-impl<W: Write> Aggregator<W> {
+impl<W: Write + Send> Aggregator<W> {
     /// The report of what has been aggregated so far.
     pub fn report(&self, info: &RunInfo, model: &swarm_config::Model, ticks: u32) -> Report {
         let counts = self.counts();
@@ -125,7 +126,8 @@ impl<W: Write> Aggregator<W> {
     }
 }
 
-/// Files a finished (or stopped) run leaves in its directory.
+/// Files a finished (or stopped) run leaves in its directory: the trace as CSV (the
+/// default; `trace.parquet` with [`swarm_config::TraceFormat::Parquet`]).
 pub const TRACE_FILE: &str = "trace.csv";
 /// Name of the report file in a run's directory.
 pub const REPORT_FILE: &str = "report.json";
@@ -138,7 +140,8 @@ impl Aggregator<std::io::BufWriter<std::fs::File>> {
     /// be written is.
     pub fn finish(self, dir: &std::path::Path, report: &Report) -> Result<(), String> {
         let series = self.series(&report.scenario);
-        let trace_path = dir.join(TRACE_FILE);
+        let format = self.trace_format();
+        let trace_path = dir.join(format.file_name());
         let trace = self
             .into_trace()
             .and_then(|w| match w {
@@ -150,15 +153,19 @@ impl Aggregator<std::io::BufWriter<std::fs::File>> {
             })
             .map_err(|e| format!("writing {}: {e}", trace_path.display()));
         let mut report = report.clone();
+        // A CSV trace keeps its whole rows; a Parquet trace without its footer is unreadable.
+        let csv = format == swarm_config::TraceFormat::Csv;
         if let Err(e) = &trace {
-            let _ = truncate_to_last_row(&trace_path);
+            if csv {
+                let _ = truncate_to_last_row(&trace_path);
+            }
             report.complete = false;
             report.failure = Some(format!("{e}; the trace is incomplete"));
         }
         let path = dir.join(REPORT_FILE);
         let text = report.to_json() + "\n";
         let mut written = write_atomic(&path, text.as_bytes());
-        if written.is_err() && trace.is_err() {
+        if written.is_err() && trace.is_err() && csv {
             // The disk the trace filled: the report matters more than the trace's last rows.
             let room = text.len() as u64 + 4096;
             if shorten_by_rows(&trace_path, room).is_ok() {

@@ -354,6 +354,64 @@ impl<W: Write> Trace<W> {
     }
 }
 
+/// A run's trace in the format it asked for ([`swarm_config::TraceFormat`]).
+pub enum TraceOut<W: Write + Send> {
+    /// `trace.csv`.
+    Csv(Trace<W>),
+    /// `trace.parquet`.
+    Parquet(crate::parquet_trace::ParquetTrace<W>),
+}
+
+impl<W: Write + Send> TraceOut<W> {
+    /// A trace of `format` into `out`.
+    pub fn new(format: swarm_config::TraceFormat, out: W) -> std::io::Result<Self> {
+        Ok(match format {
+            swarm_config::TraceFormat::Csv => TraceOut::Csv(Trace::new(out)?),
+            swarm_config::TraceFormat::Parquet => {
+                TraceOut::Parquet(crate::parquet_trace::ParquetTrace::new(out)?)
+            }
+        })
+    }
+
+    /// Its format.
+    pub fn format(&self) -> swarm_config::TraceFormat {
+        match self {
+            TraceOut::Csv(_) => swarm_config::TraceFormat::Csv,
+            TraceOut::Parquet(_) => swarm_config::TraceFormat::Parquet,
+        }
+    }
+
+    /// One row; a missing truth or estimate leaves its fields empty (null).
+    pub fn row(
+        &mut self,
+        tick: u32,
+        robot: usize,
+        truth: Option<TruthRecord>,
+        estimate: Option<(u16, f64)>,
+    ) -> std::io::Result<()> {
+        match self {
+            TraceOut::Csv(t) => t.row(tick, robot, truth, estimate),
+            TraceOut::Parquet(t) => t.row(tick, robot, truth, estimate),
+        }
+    }
+
+    /// Flushes what can be (a CSV's buffer; a Parquet trace writes whole row groups only).
+    pub fn flush(&mut self) -> std::io::Result<()> {
+        match self {
+            TraceOut::Csv(t) => t.flush(),
+            TraceOut::Parquet(t) => t.flush(),
+        }
+    }
+
+    /// Writes the rest (a Parquet trace's last row group and footer) and returns the writer.
+    pub fn into_inner(self) -> std::io::Result<W> {
+        match self {
+            TraceOut::Csv(t) => t.into_inner(),
+            TraceOut::Parquet(t) => t.into_inner(),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -73,9 +73,9 @@ pub fn serve(
             )));
         }
     };
-    if !dir.join(crate::output::TRACE).is_file() {
+    if swarm_config::TraceFormat::found_in(dir).is_none() {
         return Err(Error::bad_input(format!(
-            "{}: no trace.csv (a run with --no-trace cannot be replayed)",
+            "{}: no trace.csv or trace.parquet (a run with --no-trace cannot be replayed)",
             dir.display()
         )));
     }

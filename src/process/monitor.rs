@@ -8,6 +8,7 @@ use std::time::{Duration, Instant};
 use crate::error::BoxedContext as _;
 use anyhow::Context as _;
 
+use swarm_monitor::stats::TraceOut;
 use swarm_monitor::{Aggregator, EstimateRecord, RunInfo, TruthRecord};
 use swarm_transport::MonitorPorts;
 use swarm_view::pace::PaceState;
@@ -17,7 +18,6 @@ use swarm_wire::{HELLO_TICK, Progress, RunSpec};
 use super::{POLL, Watch, emit, load};
 use crate::cli::ProcessArgs;
 use crate::error::{Error, Result};
-use crate::output;
 use crate::signals::{StopFlag, monotonic_ns};
 
 /// `swarm monitor --spec FILE`.
@@ -41,12 +41,13 @@ pub fn main(args: ProcessArgs) -> Result<()> {
     let trace = if !spec.trace {
         None
     } else {
-        let path = out.join(output::TRACE);
+        let path = out.join(spec.trace_format.file_name());
         let file = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
-        Some(BufWriter::new(file))
+        let out = TraceOut::new(spec.trace_format, BufWriter::new(file))
+            .context("writing the trace's header")?;
+        Some(out)
     };
-    let mut agg = Aggregator::new(&scenario.model, ticks, scenario.estimator.lag(), trace)
-        .context("writing the trace's header")?;
+    let mut agg = Aggregator::with_trace(&scenario.model, ticks, scenario.estimator.lag(), trace);
     agg.set_programs(
         &(0..spec.robots())
             .map(|i| spec.program_label(i))

@@ -7,6 +7,7 @@ use std::time::Instant;
 
 use anyhow::Context as _;
 use swarm_config::Scenario;
+use swarm_monitor::stats::TraceOut;
 use swarm_monitor::{Aggregator, EstimateRecord, Report, RunInfo, TruthRecord};
 use swarm_robot::SwarmFilters;
 use swarm_world::World;
@@ -35,14 +36,15 @@ fn run_inner(plan: &Plan, keep_trace: bool, stop: &StopFlag) -> anyhow::Result<(
     let spec_path = plan.out.join(swarm_wire::spec::SPEC_FILE);
     output::write_atomic(&spec_path, plan.spec.to_json().as_bytes())
         .with_context(|| format!("writing {}", spec_path.display()))?;
+    let format = plan.spec.trace_format;
     let trace = if keep_trace {
-        let path = plan.out.join(output::TRACE);
+        let path = plan.out.join(format.file_name());
         let file = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
-        Some(BufWriter::new(file))
+        Some(TraceOut::new(format, BufWriter::new(file)).context("writing the trace's header")?)
     } else {
         None
     };
-    let (mut report, agg) = simulate(&plan.spec.scenario, plan.spec.seed, trace, &|| {
+    let (mut report, agg) = simulate_into(&plan.spec.scenario, plan.spec.seed, trace, &|| {
         stop.is_set()
     })
     .context("writing the trace")?;
@@ -55,14 +57,27 @@ fn run_inner(plan: &Plan, keep_trace: bool, stop: &StopFlag) -> anyhow::Result<(
 /// Runs `scenario` with `seed` in this process to the end, or until `stop` says so after a
 /// tick (then the report is partial: `complete` false, the failure named), and returns
 /// its report and the aggregator (whose trace, if any, went to `trace`).
-pub fn simulate<W: Write>(
+pub fn simulate<W: Write + Send>(
     scenario: &Scenario,
     seed: u64,
     trace: Option<W>,
     stop: &dyn Fn() -> bool,
 ) -> std::io::Result<(Report, Aggregator<W>)> {
+    let trace = trace
+        .map(|w| TraceOut::new(swarm_config::TraceFormat::Csv, w))
+        .transpose()?;
+    simulate_into(scenario, seed, trace, stop)
+}
+
+/// [`simulate`] with the trace written by `trace` (in its format).
+pub fn simulate_into<W: Write + Send>(
+    scenario: &Scenario,
+    seed: u64,
+    trace: Option<TraceOut<W>>,
+    stop: &dyn Fn() -> bool,
+) -> std::io::Result<(Report, Aggregator<W>)> {
     let model = &scenario.model;
-    let mut agg = Aggregator::new(model, scenario.ticks, scenario.estimator.lag(), trace)?;
+    let mut agg = Aggregator::with_trace(model, scenario.ticks, scenario.estimator.lag(), trace);
     let mut world = World::new(scenario, seed);
     let mut filters = SwarmFilters::new(model, scenario.estimator);
     let mut bits = Vec::with_capacity(model.robots);

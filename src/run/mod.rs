@@ -116,7 +116,8 @@ fn linger(plan: &plan::Plan, addr: &str, token: Option<String>, linger: Option<f
         None if interactive => Some(None),
         None => None,
     };
-    let (Some(seconds), true) = (lingering, plan.out.join(crate::output::TRACE).is_file()) else {
+    let traced = swarm_config::TraceFormat::found_in(&plan.out).is_some();
+    let (Some(seconds), true) = (lingering, traced) else {
         if !quiet {
             say!("replay it: {later}");
         }

@@ -130,6 +130,7 @@ pub fn plan(args: &RunArgs) -> Result<Plan, String> {
         shard_size,
         out: Some(out.clone()),
         trace: !args.no_trace,
+        trace_format: args.trace_format.into(),
         log_level: args.log_level.clone(),
         gateway,
         deadline_s: args.deadline,

@@ -1,11 +1,12 @@
-//! A finished run from its files: every tick rebuilt from `trace.csv` (and `positions.bin`
-//! for a walk), posteriors recomputed on request from the robot's own bits with the
-//! built-in estimator (deterministic: the same numbers the robot had, for built-in robots).
+//! A finished run from its files: every tick rebuilt from its trace (`trace.csv` or
+//! `trace.parquet`, and `positions.bin` for a walk), posteriors recomputed on request
+//! from the robot's own bits with the built-in estimator (deterministic: the same numbers
+//! the robot had, for built-in robots).
 
 use std::path::Path;
 use std::sync::Arc;
 
-use swarm_config::{Estimator, Model, Scenario};
+use swarm_config::{Estimator, Model, Scenario, TraceFormat};
 use swarm_robot::{EmissionModel, Localizer, argmax_lowest};
 
 use crate::board::{Board, TickFrame};
@@ -126,9 +127,15 @@ struct Bounds {
     cells: usize,
 }
 
-fn parse_trace(path: &Path, bounds: Bounds) -> Result<Vec<Row>, String> {
+/// The trace of a run directory, CSV or Parquet (whichever is there), checked against
+/// the run's size: every row's fields in range, ticks in order, at most one row per robot
+/// and tick.
+fn read_trace(dir: &Path, bounds: Bounds) -> Result<Vec<Row>, String> {
+    let format = TraceFormat::found_in(dir)
+        .ok_or_else(|| format!("{}: no trace.csv or trace.parquet", dir.display()))?;
+    let path = dir.join(format.file_name());
     let limit = 64 + u64::from(bounds.ticks) * bounds.robots as u64 * LONGEST_ROW;
-    let size = std::fs::metadata(path)
+    let size = std::fs::metadata(&path)
         .map_err(|e| format!("{}: {e}", path.display()))?
         .len();
     if size > limit {
@@ -140,40 +147,149 @@ fn parse_trace(path: &Path, bounds: Bounds) -> Result<Vec<Row>, String> {
             bounds.robots
         ));
     }
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let most_entropy = (bounds.cells as f64).ln() + 1e-6;
-    let mut rows: Vec<Row> = Vec::new();
-    let mut in_tick = 0usize;
-    for (n, line) in text.lines().enumerate().skip(1) {
-        let f: Vec<&str> = line.split(',').collect();
-        let at = || format!("{}: line {}", path.display(), n + 1);
-        let bad = || format!("{}: not a trace row: {line:?}", at());
+    let mut checked = Checked::new(&path, bounds);
+    match format {
+        TraceFormat::Csv => {
+            let text =
+                std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            for (n, line) in text.lines().enumerate().skip(1) {
+                checked.push(
+                    n + 1,
+                    csv_row(line).ok_or_else(|| {
+                        format!(
+                            "{}: line {}: not a trace row: {line:?}",
+                            path.display(),
+                            n + 1
+                        )
+                    })?,
+                )?;
+            }
+        }
+        TraceFormat::Parquet => parquet_rows(&path, bounds, &mut checked)?,
+    }
+    Ok(checked.rows)
+}
+
+/// A CSV trace line as a row, if it is one.
+fn csv_row(line: &str) -> Option<Row> {
+    let f: Vec<&str> = line.split(',').collect();
+    if f.len() != 6 {
+        return None;
+    }
+    Some(Row {
+        tick: f[0].parse().ok()?,
+        robot: f[1].parse().ok()?,
+        truth: f[2].parse().ok()?,
+        estimate: non_empty(f[3]).map(str::parse).transpose().ok()?,
+        collided: match f[4] {
+            "0" => false,
+            "1" => true,
+            _ => return None,
+        },
+        entropy: non_empty(f[5]).map(str::parse).transpose().ok()?,
+    })
+}
+
+/// Every row of a Parquet trace into `checked`; a file of another shape, or with more
+/// rows than the run can have, is refused.
+fn parquet_rows(path: &Path, bounds: Bounds, checked: &mut Checked) -> Result<(), String> {
+    use parquet::file::reader::{FileReader, SerializedFileReader};
+    use parquet::record::Field;
+    let at = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let file = std::fs::File::open(path).map_err(|e| at(&e))?;
+    let reader = SerializedFileReader::new(file).map_err(|e| at(&e))?;
+    let meta = reader.metadata().file_metadata();
+    let names: Vec<&str> = meta
+        .schema_descr()
+        .columns()
+        .iter()
+        .map(|c| c.name())
+        .collect();
+    if names
+        != [
+            "tick",
+            "robot",
+            "true_cell",
+            "estimate",
+            "collided",
+            "entropy",
+        ]
+    {
+        return Err(at(&format!("columns {names:?} are not a trace's")));
+    }
+    let most = u64::from(bounds.ticks) * bounds.robots as u64;
+    if meta.num_rows() < 0 || meta.num_rows() as u64 > most {
+        return Err(at(&format!(
+            "{} rows, more than the run's {most}",
+            meta.num_rows()
+        )));
+    }
+    let int = |f: &Field| match f {
+        Field::Int(v) => u32::try_from(*v).ok(),
+        _ => None,
+    };
+    for (n, row) in reader.get_row_iter(None).map_err(|e| at(&e))?.enumerate() {
+        let row = row.map_err(|e| at(&e))?;
+        let f: Vec<&Field> = row.get_column_iter().map(|(_, f)| f).collect();
+        let bad = || format!("{}: row {}: not a trace row", path.display(), n + 1);
+        let parsed = Row {
+            tick: int(f[0]).ok_or_else(bad)?,
+            robot: int(f[1]).ok_or_else(bad)? as usize,
+            truth: int(f[2])
+                .and_then(|v| u16::try_from(v).ok())
+                .ok_or_else(bad)?,
+            estimate: match f[3] {
+                Field::Null => None,
+                other => Some(
+                    int(other)
+                        .and_then(|v| u16::try_from(v).ok())
+                        .ok_or_else(bad)?,
+                ),
+            },
+            collided: match f[4] {
+                Field::Bool(b) => *b,
+                _ => return Err(bad()),
+            },
+            entropy: match f[5] {
+                Field::Null => None,
+                Field::Double(h) => Some(*h),
+                _ => return Err(bad()),
+            },
+        };
+        checked.push(n + 1, parsed)?;
+    }
+    Ok(())
+}
+
+/// Rows taken in only if they fit the run ([`Bounds`]) and come in order.
+struct Checked<'a> {
+    path: &'a Path,
+    bounds: Bounds,
+    most_entropy: f64,
+    rows: Vec<Row>,
+    in_tick: usize,
+}
+
+impl<'a> Checked<'a> {
+    fn new(path: &'a Path, bounds: Bounds) -> Self {
+        Self {
+            path,
+            bounds,
+            most_entropy: (bounds.cells as f64).ln() + 1e-6,
+            rows: Vec::new(),
+            in_tick: 0,
+        }
+    }
+
+    /// Takes in `row`, number `n` of the file (a CSV line, a Parquet row), or says why not.
+    fn push(&mut self, n: usize, row: Row) -> Result<(), String> {
+        let bounds = self.bounds;
+        let at = || format!("{}: line {n}", self.path.display());
         let out_of = |field: &str, value: String, range: String| {
             format!(
                 "{}: {field} {value} is not in {range} (the run's spec.json)",
                 at()
             )
-        };
-        if f.len() != 6 {
-            return Err(bad());
-        }
-        let row = Row {
-            tick: f[0].parse().map_err(|_| bad())?,
-            robot: f[1].parse().map_err(|_| bad())?,
-            truth: f[2].parse().map_err(|_| bad())?,
-            estimate: non_empty(f[3])
-                .map(str::parse)
-                .transpose()
-                .map_err(|_| bad())?,
-            collided: match f[4] {
-                "0" => false,
-                "1" => true,
-                _ => return Err(bad()),
-            },
-            entropy: non_empty(f[5])
-                .map(str::parse)
-                .transpose()
-                .map_err(|_| bad())?,
         };
         if row.tick == 0 || row.tick > bounds.ticks {
             let ticks = format!("1..={}", bounds.ticks);
@@ -190,14 +306,17 @@ fn parse_trace(path: &Path, bounds: Bounds) -> Result<Vec<Row>, String> {
         if let Some(e) = row.estimate.filter(|&e| usize::from(e) >= bounds.cells) {
             return Err(out_of("estimate", e.to_string(), cells));
         }
-        if let Some(h) = row.entropy.filter(|h| !(0.0..=most_entropy).contains(h)) {
+        if let Some(h) = row
+            .entropy
+            .filter(|h| !(0.0..=self.most_entropy).contains(h))
+        {
             return Err(out_of(
                 "entropy",
                 h.to_string(),
                 format!("0..=ln {}", bounds.cells),
             ));
         }
-        match rows.last() {
+        match self.rows.last() {
             Some(last) if row.tick < last.tick => {
                 return Err(format!(
                     "{}: tick {} after tick {}: rows out of order",
@@ -206,10 +325,10 @@ fn parse_trace(path: &Path, bounds: Bounds) -> Result<Vec<Row>, String> {
                     last.tick
                 ));
             }
-            Some(last) if row.tick == last.tick => in_tick += 1,
-            _ => in_tick = 1,
+            Some(last) if row.tick == last.tick => self.in_tick += 1,
+            _ => self.in_tick = 1,
         }
-        if in_tick > bounds.robots {
+        if self.in_tick > bounds.robots {
             return Err(format!(
                 "{}: more than {} rows for tick {}",
                 at(),
@@ -217,9 +336,9 @@ fn parse_trace(path: &Path, bounds: Bounds) -> Result<Vec<Row>, String> {
                 row.tick
             ));
         }
-        rows.push(row);
+        self.rows.push(row);
+        Ok(())
     }
-    Ok(rows)
 }
 
 impl Replay {
@@ -238,7 +357,7 @@ impl Replay {
             robots: n,
             cells: m,
         };
-        let rows = parse_trace(&dir.join("trace.csv"), bounds)?;
+        let rows = read_trace(dir, bounds)?;
         let positions = match dir.join(POSITIONS_FILE) {
             p if p.exists() => read_checked_positions(&p, bounds)?,
             _ => Vec::new(),

@@ -30,8 +30,11 @@ pub struct RunSpec {
     pub shard_size: u32,
     /// Directory the monitor writes the trace and report to (`None` on a robots' host).
     pub out: Option<PathBuf>,
-    /// Whether the monitor writes `trace.csv`.
+    /// Whether the monitor writes a trace.
     pub trace: bool,
+    /// The trace's file format (`trace.csv` or `trace.parquet`).
+    #[serde(default)]
+    pub trace_format: swarm_config::TraceFormat,
     /// Log filter of every process (`info`, `swarm=debug`, ...), if the user gave one.
     pub log_level: Option<String>,
     /// The zenoh gateway of this host, if some robots live on another one.
@@ -692,6 +695,7 @@ mod tests {
             shard_size: 20,
             out: Some("/tmp/x".into()),
             trace: true,
+            trace_format: Default::default(),
             log_level: None,
             gateway: None,
             deadline_s: 5.0,
