@@ -61,7 +61,9 @@ fn assert_paired_ratios_come_from_the_rounds(
         numbers(&row["rounds_updates_per_s"])
     };
     let paired = json["paired_ratios"].as_array().unwrap();
-    assert_eq!(paired.len(), 2 * (5 + 5 * 4), "{paired:?}");
+    // Per N: iceoryx2 and the two trace rows against all five bounds, each bound against
+    // the four others.
+    assert_eq!(paired.len(), 2 * (3 * 5 + 5 * 4), "{paired:?}");
     for p in paired {
         let (rates, bounds) = (
             rounds_of(&p["robots"], p["transport"].as_str().unwrap()),
@@ -74,6 +76,36 @@ fn assert_paired_ratios_come_from_the_rounds(
         sorted.sort_by(f64::total_cmp);
         assert_eq!(p["median"].as_f64().unwrap(), sorted[1], "{p}");
     }
+}
+
+/// The trace rows at both sizes: the monitor's CPU measured, and its cost per row in the
+/// notes.
+fn assert_the_trace_rows_measure_the_monitor(json: &serde_json::Value) {
+    let results = json["results"].as_array().unwrap();
+    for format in ["trace.csv", "trace.parquet"] {
+        let transport = format!("iceoryx2, window 1, {format}");
+        let rows: Vec<_> = results
+            .iter()
+            .filter(|r| r["transport"] == *transport)
+            .collect();
+        assert_eq!(rows.len(), 2, "{format}");
+        assert!(
+            rows.iter()
+                .all(|r| r["cpu_s_monitor"].as_f64().unwrap() > 0.0 && r["lost"] == 0)
+        );
+    }
+    let notes: Vec<&str> = json["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|n| n.as_str())
+        .collect();
+    assert!(
+        notes
+            .iter()
+            .any(|n| n.starts_with("the trace's cost to the monitor at N = 30")),
+        "{notes:?}"
+    );
 }
 
 /// The rows over two hosts in namespaces of their own, where the machine allows them.
@@ -129,8 +161,9 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     };
     // Per N: in-process, iceoryx2 at two windows and sockets at one, the closed loop
     // (lockstep), the event floor without and with boards and the filter and with the
-    // batches too, futex; with the gateway built in, 20 robots behind it at windows 1 and
-    // 4, on 127.0.0.1 and split over two hosts in namespaces of their own.
+    // batches too, futex, iceoryx2 lockstep writing trace.csv and trace.parquet; with the
+    // gateway built in, 20 robots behind it at windows 1 and 4, on 127.0.0.1 and split
+    // over two hosts in namespaces of their own.
     let zenoh = if cfg!(feature = "zenoh") { 2 } else { 0 };
     let namespaces = swarm_netlab::Lab::available();
     let hosts = if cfg!(feature = "zenoh") && namespaces.is_ok() {
@@ -138,7 +171,11 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     } else {
         0
     };
-    assert_eq!(results.len(), 2 * (1 + 2 + 1 + 1 + 3 + 1) + zenoh + hosts);
+    assert_eq!(
+        results.len(),
+        2 * (1 + 2 + 1 + 1 + 3 + 1 + 2) + zenoh + hosts
+    );
+    assert_the_trace_rows_measure_the_monitor(&json);
     let windows_of = |transport: &str| -> Vec<u64> {
         rows_of(transport)
             .iter()

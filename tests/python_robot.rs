@@ -47,17 +47,14 @@ fn exact(dir: &Path) -> f64 {
 fn a_swarm_of_python_robots_estimates_what_the_built_in_forward_filter_estimates() {
     let tmp = tempfile::tempdir().unwrap();
     let cmd = robot_cmd("");
-    // Every window from lockstep to 16 that makes a sample hold a different number of
-    // observations (a binding that counts bytes read past 1 of them, not at 16 alone).
-    for (seed, window) in [
-        ("1", "1"),
-        ("2", "2"),
-        ("3", "3"),
-        ("1", "4"),
-        ("2", "5"),
-        ("3", "8"),
-        ("1", "16"),
-    ] {
+    // Seeds 1 to 3, each at every window from lockstep to 16 that makes a sample hold a
+    // different number of observations (a binding that counts bytes read past 1 of them,
+    // not at 16 alone).
+    let windows = ["1", "2", "3", "4", "5", "8", "16"];
+    for (seed, window) in ["1", "2", "3"]
+        .into_iter()
+        .flat_map(|s| windows.into_iter().map(move |w| (s, w)))
+    {
         {
             let built_in = out_dir(&tmp, &format!("rust-{seed}-{window}"));
             let python = out_dir(&tmp, &format!("python-{seed}-{window}"));

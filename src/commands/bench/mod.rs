@@ -274,11 +274,12 @@ impl Scaled {
     }
 }
 
-/// `swarm run` of the bench: quiet, no trace, seed 1, stderr kept for the error message.
+/// `swarm run` of the bench: quiet, no trace (but in the trace rows, [`TRACE_ROWS`]), seed
+/// 1, stderr kept for the error message.
 fn run_command(scenario: Scaled, ticks: u32, window: u32, out: &Path) -> Result<Command, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let mut cmd = Command::new(exe);
-    cmd.args(["run", "--quiet", "--no-trace", "--seed", "1"])
+    cmd.args(["run", "--quiet", "--seed", "1"])
         .args(["--scenario", scenario.name, "--keep-density"])
         .args(["--robots", &scenario.robots.to_string()])
         .args([
@@ -307,11 +308,15 @@ fn swarm_run(
         ticks,
         window,
         out,
-        if in_process { &["--in-process"] } else { &[] },
+        if in_process {
+            &["--in-process", "--no-trace"]
+        } else {
+            &["--no-trace"]
+        },
     )
 }
 
-/// [`swarm_run`] with `extra` flags.
+/// [`run_command`] with `extra` flags (`--no-trace`, or a `--trace-format`, among them).
 fn swarm_run_with(
     scenario: Scaled,
     ticks: u32,
@@ -549,7 +554,13 @@ fn zenoh_run(
     let ranges = split_evenly(scenario.robots, lab.map_or(1, |l| l.hosts()));
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let mut main = run_command(scenario, ticks, window, out)?;
-    main.args(["--listen", &endpoint, "--remote-robots", &ranges.join(",")]);
+    main.args([
+        "--no-trace",
+        "--listen",
+        &endpoint,
+        "--remote-robots",
+        &ranges.join(","),
+    ]);
     if let Some(lab) = lab {
         main = lab.run_command(&exe, main.get_args());
         main.stdin(Stdio::null())
@@ -807,6 +818,11 @@ fn progress_bar(plan: &BenchPlan, args: &BenchArgs) -> ProgressBar {
         + plan.socket_windows.contains(&1) as usize
         + FLOORS.len()
         + 1) as u64;
+    let trace_runs = u64::from(args.rounds)
+        * TRACE_ROWS.len() as u64
+        * (plan.sizes.iter())
+            .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS && plan.windows.contains(&1))
+            .count() as u64;
     let program_runs = u64::from(args.rounds)
         * 2
         * (plan.sizes.iter())
@@ -818,7 +834,11 @@ fn progress_bar(plan: &BenchPlan, args: &BenchArgs) -> ProgressBar {
     let closed_loop_runs = (plan.sizes.iter())
         .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS)
         .count() as u64;
-    let total = per_size * plan.sizes.len() as u64 + closed_loop_runs + zenoh_runs + program_runs;
+    let total = per_size * plan.sizes.len() as u64
+        + closed_loop_runs
+        + zenoh_runs
+        + program_runs
+        + trace_runs;
     let bar = if std::io::stderr().is_terminal() {
         ProgressBar::new(total)
     } else {
@@ -900,8 +920,14 @@ fn bench_size(
             ));
         }
     }
+    if n <= CLOSED_LOOP_MAX_ROBOTS && plan.windows.contains(&1) {
+        lockstep.extend(trace_rows(&plan.out, open_loop, ticks));
+    }
     results.extend(interleaved(&lockstep, args.rounds, bar, n));
     if let Some(note) = sandbox_cost(results, n) {
+        notes.push(note);
+    }
+    if let Some(note) = trace_cost(results, n) {
         notes.push(note);
     }
     for &w in plan.all_windows.iter().filter(|&&w| w > 1) {
@@ -1087,7 +1113,7 @@ fn program_row(
         Err(e) => return failed(transport, n, 1, ticks, e.to_string()),
     };
     let program = format!("{} program-robot", exe.display());
-    let mut extra = vec!["--robot-cmd", program.as_str()];
+    let mut extra = vec!["--no-trace", "--robot-cmd", program.as_str()];
     if no_sandbox {
         extra.push("--no-sandbox");
     }
@@ -1095,6 +1121,65 @@ fn program_row(
         Ok((report, processes)) => from_report(transport, n, 1, ticks, &report, processes.as_ref()),
         Err(e) => failed(transport, n, 1, ticks, e),
     }
+}
+
+/// The rows with the trace on (lockstep, iceoryx2, up to N = 1,000), by format: what
+/// writing it costs the monitor per row, against the window-1 row without a trace.
+pub const TRACE_ROWS: [(&str, &str); 2] = [
+    ("iceoryx2, window 1, trace.csv", "csv"),
+    ("iceoryx2, window 1, trace.parquet", "parquet"),
+];
+
+/// The [`TRACE_ROWS`] of `scenario`, to run in rounds with the other lockstep rows.
+fn trace_rows(out: &Path, scenario: Scaled, ticks: u32) -> Vec<LockstepRow<'_>> {
+    let n = scenario.robots;
+    TRACE_ROWS
+        .into_iter()
+        .map(|(name, format)| -> LockstepRow<'_> {
+            (
+                name.into(),
+                Box::new(move |round| {
+                    let dir = out
+                        .join("runs")
+                        .join(format!("n{n}-trace-{format}-r{}", round + 1));
+                    traced_row(name, scenario, ticks, &dir, format)
+                }),
+            )
+        })
+        .collect()
+}
+
+/// The row `transport`: a lockstep run writing its trace as `format`.
+fn traced_row(
+    transport: &str,
+    scenario: Scaled,
+    ticks: u32,
+    dir: &Path,
+    format: &str,
+) -> TransportResult {
+    let n = scenario.robots;
+    match swarm_run_with(scenario, ticks, 1, dir, &["--trace-format", format]) {
+        Ok((report, processes)) => from_report(transport, n, 1, ticks, &report, processes.as_ref()),
+        Err(e) => failed(transport, n, 1, ticks, e),
+    }
+}
+
+/// The monitor's CPU per trace row at `n` robots, from the trace rows and the window-1
+/// row without a trace (median rounds).
+fn trace_cost(results: &[TransportResult], n: usize) -> Option<String> {
+    let per_row = |name: &str| {
+        let r = results
+            .iter()
+            .find(|r| r.transport == name && r.robots == n && r.window == 1 && r.error.is_none())?;
+        Some(r.cpu_s_monitor? * 1e6 / (n as f64 * f64::from(r.ticks)))
+    };
+    let none = per_row("iceoryx2")?;
+    let csv = per_row(TRACE_ROWS[0].0)?;
+    let parquet = per_row(TRACE_ROWS[1].0)?;
+    Some(format!(
+        "the trace's cost to the monitor at N = {n} (median rounds): {none:.3} µs of CPU per \
+         robot-tick without a trace, {csv:.3} with trace.csv, {parquet:.3} with trace.parquet"
+    ))
 }
 
 /// What the sandbox costs, from the two program rows of `n` robots: robot updates per
