@@ -78,6 +78,24 @@ fn assert_paired_ratios_come_from_the_rounds(
     }
 }
 
+/// Each floor at both sizes times its own start-up: wall time and the CPU of all its
+/// processes.
+fn assert_each_floor_times_its_start_up(results: &[serde_json::Value]) {
+    for floor in [
+        "iceoryx2 events only (floor)",
+        "iceoryx2 events + board + filter",
+        "iceoryx2 events + board + filter + batches",
+    ] {
+        let rows: Vec<_> = results.iter().filter(|r| r["transport"] == floor).collect();
+        assert_eq!(rows.len(), 2, "{floor}");
+        assert!(rows.iter().all(|r| {
+            r["robot_updates_per_s"].as_f64().unwrap() > 0.0
+                && r["startup_s"].as_f64().unwrap() > 0.0
+                && r["startup_cpu_s"].as_f64().unwrap() > 0.0
+        }));
+    }
+}
+
 /// The trace rows at both sizes: the monitor's CPU measured, and its cost per row in the
 /// notes.
 fn assert_the_trace_rows_measure_the_monitor(json: &serde_json::Value) {
@@ -184,20 +202,7 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
     };
     assert_eq!(windows_of("iceoryx2"), [1, 4, 1, 4]);
     assert_eq!(windows_of("unix-sockets"), [1, 1]);
-    for floor in [
-        "iceoryx2 events only (floor)",
-        "iceoryx2 events + board + filter",
-        "iceoryx2 events + board + filter + batches",
-    ] {
-        let rows = rows_of(floor);
-        assert_eq!(rows.len(), 2, "{floor}");
-        // Each floor times its own start-up: wall time and the CPU of all its processes.
-        assert!(rows.iter().all(|r| {
-            r["robot_updates_per_s"].as_f64().unwrap() > 0.0
-                && r["startup_s"].as_f64().unwrap() > 0.0
-                && r["startup_cpu_s"].as_f64().unwrap() > 0.0
-        }));
-    }
+    assert_each_floor_times_its_start_up(results);
     assert_the_rows_across_hosts_are_whole(results, hosts, namespaces);
     let closed = rows_of("iceoryx2 closed loop (home)");
     assert_eq!(closed.len(), 2);

@@ -948,17 +948,22 @@ fn bench_size(
     // Robots that act: the world waits for every robot's action (delay 1), lockstep.
     // Up to N = 1,000, so that the default bench stays within its time.
     if n <= CLOSED_LOOP_MAX_ROBOTS {
-        let ticks = ticks_for(n, 1, args.work, args.ticks);
         bar.set_message(format!("N = {n}: iceoryx2 closed loop, lockstep"));
-        let dir = plan.out.join("runs").join(format!("n{n}-closed-loop-w1"));
-        let closed_loop = Scaled {
-            name: CLOSED_LOOP,
-            robots: n,
-        };
-        results.push(iceoryx2_row(CLOSED_LOOP_ROW, closed_loop, 1, ticks, &dir));
+        results.push(closed_loop_row(plan, args, n));
         bar.inc(1);
     }
     Ok(())
+}
+
+/// The closed-loop row of `n` robots: ring10-home, lockstep.
+fn closed_loop_row(plan: &BenchPlan, args: &BenchArgs, n: usize) -> TransportResult {
+    let ticks = ticks_for(n, 1, args.work, args.ticks);
+    let dir = plan.out.join("runs").join(format!("n{n}-closed-loop-w1"));
+    let closed_loop = Scaled {
+        name: CLOSED_LOOP,
+        robots: n,
+    };
+    iceoryx2_row(CLOSED_LOOP_ROW, closed_loop, 1, ticks, &dir)
 }
 
 /// The rows over the zenoh link: a second "host" on loopback, then hosts in network
