@@ -79,9 +79,10 @@ pub fn check_out_dir(dir: &Path) -> Result<(), String> {
                 dir.display()
             ));
         }
-        if dir.join(REPORT).exists() || dir.join(TRACE).exists() {
+        if dir.join(REPORT).exists() || swarm_config::TraceFormat::found_in(dir).is_some() {
             return Err(format!(
-                "--out {}: holds an earlier run ({REPORT} or {TRACE}); choose another directory",
+                "--out {}: holds an earlier run ({REPORT}, {TRACE} or trace.parquet); choose \
+                 another directory",
                 dir.display()
             ));
         }

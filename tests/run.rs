@@ -187,6 +187,18 @@ fn unknown_scenario_exits_2_naming_it_and_writes_nothing() {
 }
 
 #[test]
+fn a_directory_holding_only_a_parquet_trace_is_refused_as_an_earlier_run() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "crashed");
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(out.join("trace.parquet"), "PAR1").unwrap();
+    let result = run(&["run", "--in-process", "--out", out.to_str().unwrap()]);
+    assert_eq!(result.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&result.stderr).contains("earlier run"));
+    assert_eq!(std::fs::read(out.join("trace.parquet")).unwrap(), b"PAR1");
+}
+
+#[test]
 fn an_earlier_run_directory_is_refused() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "done");

@@ -518,6 +518,13 @@ mod tests {
                 libc::EOWNERDEAD,
                 "{fork:?}"
             );
+            // The lock is now this thread's, on its robust list: given back before its
+            // memory goes, or the next robust lock this thread takes links to unmapped
+            // memory (glibc writes into the list's head entry). The first test takes two
+            // in one thread: it crashed the harness about once in thirty runs, whenever
+            // another test's mapping had taken the first one's address.
+            assert_eq!(libc::pthread_mutex_consistent(mutex), 0);
+            assert_eq!(libc::pthread_mutex_unlock(mutex), 0);
             libc::close(pipe[0]);
             libc::close(pipe[1]);
             libc::munmap(shared, size);

@@ -284,7 +284,12 @@ impl<'a> Checked<'a> {
     /// Takes in `row`, number `n` of the file (a CSV line, a Parquet row), or says why not.
     fn push(&mut self, n: usize, row: Row) -> Result<(), String> {
         let bounds = self.bounds;
-        let at = || format!("{}: line {n}", self.path.display());
+        let unit = if self.path.extension().is_some_and(|e| e == "parquet") {
+            "row"
+        } else {
+            "line"
+        };
+        let at = || format!("{}: {unit} {n}", self.path.display());
         let out_of = |field: &str, value: String, range: String| {
             format!(
                 "{}: {field} {value} is not in {range} (the run's spec.json)",
