@@ -4,27 +4,9 @@
 
 mod common;
 
-use std::process::Child;
 use std::time::{Duration, Instant};
 
 use common::*;
-
-/// `swarm host` for robots 23..44 of the run in `out` listening on `endpoint`, as host
-/// `name`, with the credential that run wrote.
-fn spawn_host(endpoint: &str, out: &std::path::Path, name: &str) -> Child {
-    spawn(&[
-        "host",
-        "--quiet",
-        "--connect",
-        endpoint,
-        "--robots",
-        "23..44",
-        "--credential",
-        &credential(out, 0),
-        "--name",
-        name,
-    ])
-}
 
 fn run_id(r: &serde_json::Value) -> String {
     r["run"].as_str().unwrap().to_string()

@@ -116,26 +116,7 @@ fn a_robot_killed_from_the_live_page_is_counted_exactly_as_one_killed_from_a_she
     );
 
     // The replay marks it on its timeline, at the same tick.
-    let port = free_port();
-    let addr = format!("127.0.0.1:{port}");
-    let mut view = spawn(&[
-        "view",
-        out.to_str().unwrap(),
-        "--addr",
-        &addr,
-        "--for-seconds",
-        "60",
-    ]);
-    let deadline = Instant::now() + Duration::from_secs(30);
-    let layout: serde_json::Value = loop {
-        if let Ok(mut r) = ureq::get(&format!("http://{addr}/layout.json")).call() {
-            break serde_json::from_str(&r.body_mut().read_to_string().unwrap()).unwrap();
-        }
-        assert!(Instant::now() < deadline, "swarm view never answered");
-        std::thread::sleep(Duration::from_millis(50));
-    };
-    view.kill().unwrap();
-    view.wait().unwrap();
+    let layout = replayed_json(&out, "/layout.json");
     assert_eq!(
         layout["injected"][0]["what"], "kill robot 7",
         "{}",
@@ -270,18 +251,7 @@ fn a_hosts_link_cut_from_the_live_page_counts_its_robots_lost_as_a_link_gone_dow
         ticks,
         &["--listen", &endpoint, "--remote-robots", "23..44"],
     );
-    let host = spawn(&[
-        "host",
-        "--quiet",
-        "--connect",
-        &endpoint,
-        "--robots",
-        "23..44",
-        "--credential",
-        &credential(&out, 0),
-        "--name",
-        "lab2",
-    ]);
+    let host = spawn_host(&endpoint, &out, "lab2");
     wait_for_live_tick(&base, 30);
     let (status, why) = post_fault(
         &base,

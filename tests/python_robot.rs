@@ -32,6 +32,21 @@ fn python() -> &'static Path {
     })
 }
 
+/// What the venv's Python prints as JSON running `script` on `dirs` (its argv[1..]).
+fn python_json(script: &str, dirs: &[&Path]) -> serde_json::Value {
+    let done = Command::new(python())
+        .args(["-c", script])
+        .args(dirs)
+        .output()
+        .unwrap();
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    serde_json::from_slice(&done.stdout).unwrap()
+}
+
 fn robot_cmd(range: &str) -> String {
     format!(
         "{range}{} {ROOT}/examples/python/robot.py",
@@ -335,17 +350,7 @@ print(json.dumps({
     "late": run.report.late,
 }))
 "#;
-    let done = Command::new(python())
-        .args(["-c", script])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        done.status.success(),
-        "{}",
-        String::from_utf8_lossy(&done.stderr)
-    );
-    let got: serde_json::Value = serde_json::from_slice(&done.stdout).unwrap();
+    let got = python_json(script, &[out.as_path()]);
     let r = report(&out);
     assert_eq!(got["rows"], 45 * 300);
     assert_eq!(
@@ -543,17 +548,10 @@ print(json.dumps({
     "rows": len(b.trace),
 }))
 "#;
-    let done = Command::new(python())
-        .args(["-c", script])
-        .args(&dirs)
-        .output()
-        .unwrap();
-    assert!(
-        done.status.success(),
-        "{}",
-        String::from_utf8_lossy(&done.stderr)
+    let got = python_json(
+        script,
+        &dirs.iter().map(PathBuf::as_path).collect::<Vec<_>>(),
     );
-    let got: serde_json::Value = serde_json::from_slice(&done.stdout).unwrap();
     assert_eq!(got["rows"], 45 * 100, "{got}");
     assert_eq!(
         got["polars_missing"], 100,

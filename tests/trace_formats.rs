@@ -5,7 +5,6 @@
 mod common;
 
 use std::path::Path;
-use std::time::{Duration, Instant};
 
 use common::*;
 use parquet::file::reader::{FileReader, SerializedFileReader};
@@ -118,30 +117,6 @@ fn a_parquet_trace_holds_the_csv_traces_rows_value_for_value_missing_estimates_i
     assert_eq!((&ra["lost"], &ra["late"]), (&rb["lost"], &rb["late"]));
 }
 
-/// Every point of the curves `swarm view` serves for the run in `dir`.
-fn replayed_points(dir: &Path) -> serde_json::Value {
-    let addr = format!("127.0.0.1:{}", free_port());
-    let mut view = spawn(&[
-        "view",
-        dir.to_str().unwrap(),
-        "--addr",
-        &addr,
-        "--for-seconds",
-        "60",
-    ]);
-    let deadline = Instant::now() + Duration::from_secs(30);
-    let points = loop {
-        if let Ok(mut r) = ureq::get(&format!("http://{addr}/points")).call() {
-            break serde_json::from_str(&r.body_mut().read_to_string().unwrap()).unwrap();
-        }
-        assert!(Instant::now() < deadline, "swarm view never answered");
-        std::thread::sleep(Duration::from_millis(50));
-    };
-    view.kill().unwrap();
-    view.wait().unwrap();
-    points
-}
-
 #[test]
 fn swarm_view_replays_a_parquet_trace_as_it_does_the_csv_one() {
     let tmp = tempfile::tempdir().unwrap();
@@ -158,7 +133,10 @@ fn swarm_view_replays_a_parquet_trace_as_it_does_the_csv_one() {
             dir.to_str().unwrap(),
         ]);
     }
-    let (a, b) = (replayed_points(&csv), replayed_points(&parquet));
+    let (a, b) = (
+        replayed_json(&csv, "/points"),
+        replayed_json(&parquet, "/points"),
+    );
     assert_eq!(a["points"].as_array().unwrap().len(), 80);
     assert_eq!(a, b);
     // A trace.parquet that is not one: refused, naming the file, exit 2.

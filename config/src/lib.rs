@@ -27,4 +27,4 @@ pub use scenario::{
     ScenarioSource, Walk,
 };
 pub use sensor::SensorNoise;
-pub use trace_format::TraceFormat;
+pub use trace_format::{TRACE_COLUMNS, TraceFormat};

@@ -2,6 +2,16 @@
 
 use serde::{Deserialize, Serialize};
 
+/// The trace's columns, in order, in either format: one row per `(tick, robot)`.
+pub const TRACE_COLUMNS: [&str; 6] = [
+    "tick",
+    "robot",
+    "true_cell",
+    "estimate",
+    "collided",
+    "entropy",
+];
+
 /// How a run writes its trace (`swarm run --trace-format`).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -20,7 +30,7 @@ impl TraceFormat {
     pub const ALL: [TraceFormat; 2] = [TraceFormat::Csv, TraceFormat::Parquet];
 
     /// The trace's file name in a run's directory.
-    pub fn file_name(self) -> &'static str {
+    pub const fn file_name(self) -> &'static str {
         match self {
             TraceFormat::Csv => "trace.csv",
             TraceFormat::Parquet => "trace.parquet",

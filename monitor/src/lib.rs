@@ -128,7 +128,7 @@ impl<W: Write + Send> Aggregator<W> {
 
 /// Files a finished (or stopped) run leaves in its directory: the trace as CSV (the
 /// default; `trace.parquet` with [`swarm_config::TraceFormat::Parquet`]).
-pub const TRACE_FILE: &str = "trace.csv";
+pub const TRACE_FILE: &str = swarm_config::TraceFormat::Csv.file_name();
 /// Name of the report file in a run's directory.
 pub const REPORT_FILE: &str = "report.json";
 

@@ -16,7 +16,8 @@ use crate::records::TruthRecord;
 /// Rows per row group: about 7 MiB of buffered columns.
 pub const ROW_GROUP_ROWS: usize = 1 << 18;
 
-/// The columns, in the CSV's order; a missing truth or estimate is a null.
+/// The columns ([`swarm_config::TRACE_COLUMNS`], the CSV's); a missing truth or estimate
+/// is a null.
 pub const SCHEMA: &str = "message trace {
     required int32 tick;
     required int32 robot;

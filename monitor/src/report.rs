@@ -28,8 +28,18 @@ pub struct Injected {
     /// The robot's process signalled, if one was.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pid: Option<i32>,
-    /// `signalled`, or why nothing was done.
+    /// [`Injected::SIGNALLED`], or why nothing was done.
     pub outcome: String,
+}
+
+impl Injected {
+    /// The `outcome` of a fault that was done.
+    pub const SIGNALLED: &'static str = "signalled";
+
+    /// Whether the launcher did it (a process signalled, a link cut).
+    pub fn was_done(&self) -> bool {
+        self.outcome == Self::SIGNALLED
+    }
 }
 
 /// A robots' host of the run (behind the zenoh gateway), as the launcher saw it.

@@ -296,14 +296,7 @@ impl<W: Write> Trace<W> {
     /// A trace into `out`, header written.
     pub fn new(out: W) -> std::io::Result<Self> {
         let mut writer = csv::Writer::from_writer(out);
-        writer.write_record([
-            "tick",
-            "robot",
-            "true_cell",
-            "estimate",
-            "collided",
-            "entropy",
-        ])?;
+        writer.write_record(swarm_config::TRACE_COLUMNS)?;
         Ok(Self {
             writer,
             field: String::new(),
@@ -360,6 +353,20 @@ pub enum TraceOut<W: Write + Send> {
     Csv(Trace<W>),
     /// `trace.parquet`.
     Parquet(crate::parquet_trace::ParquetTrace<W>),
+}
+
+impl TraceOut<std::io::BufWriter<std::fs::File>> {
+    /// A trace of `format` in run directory `dir`, under the format's file name, its
+    /// header written; an error names the file.
+    pub fn create(
+        format: swarm_config::TraceFormat,
+        dir: &std::path::Path,
+    ) -> Result<Self, String> {
+        let path = dir.join(format.file_name());
+        std::fs::File::create(&path)
+            .and_then(|f| Self::new(format, std::io::BufWriter::new(f)))
+            .map_err(|e| format!("creating {}: {e}", path.display()))
+    }
 }
 
 impl<W: Write + Send> TraceOut<W> {

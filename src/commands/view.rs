@@ -92,7 +92,7 @@ pub fn serve(
     layout.injected = report
         .injected
         .iter()
-        .filter(|i| i.outcome == "signalled")
+        .filter(|i| i.was_done())
         .map(|i| swarm_view::layout::Mark {
             tick: i.tick,
             what: i.what.clone(),

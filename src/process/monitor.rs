@@ -38,15 +38,11 @@ pub fn main(args: ProcessArgs) -> Result<()> {
     let ticks = spec.ticks();
     let ports = MonitorPorts::create(&spec.run, spec.limits())
         .context("creating the monitor's services")?;
-    let trace = if !spec.trace {
-        None
-    } else {
-        let path = out.join(spec.trace_format.file_name());
-        let file = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
-        let out = TraceOut::new(spec.trace_format, BufWriter::new(file))
-            .context("writing the trace's header")?;
-        Some(out)
-    };
+    let trace = spec
+        .trace
+        .then(|| TraceOut::create(spec.trace_format, &out))
+        .transpose()
+        .map_err(anyhow::Error::msg)?;
     let mut agg = Aggregator::with_trace(&scenario.model, ticks, scenario.estimator.lag(), trace);
     agg.set_programs(
         &(0..spec.robots())

@@ -1,8 +1,7 @@
 //! `swarm run --in-process`: the same world, filters and monitor as the multi-process run,
 //! in one process and one loop, without IPC. Produces the same trace for the same seed.
 
-use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::time::Instant;
 
 use anyhow::Context as _;
@@ -36,14 +35,10 @@ fn run_inner(plan: &Plan, keep_trace: bool, stop: &StopFlag) -> anyhow::Result<(
     let spec_path = plan.out.join(swarm_wire::spec::SPEC_FILE);
     output::write_atomic(&spec_path, plan.spec.to_json().as_bytes())
         .with_context(|| format!("writing {}", spec_path.display()))?;
-    let format = plan.spec.trace_format;
-    let trace = if keep_trace {
-        let path = plan.out.join(format.file_name());
-        let file = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
-        Some(TraceOut::new(format, BufWriter::new(file)).context("writing the trace's header")?)
-    } else {
-        None
-    };
+    let trace = keep_trace
+        .then(|| TraceOut::create(plan.spec.trace_format, &plan.out))
+        .transpose()
+        .map_err(anyhow::Error::msg)?;
     let (mut report, agg) = simulate_into(&plan.spec.scenario, plan.spec.seed, trace, &|| {
         stop.is_set()
     })

@@ -13,7 +13,7 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rustix::process::{self, Pid, Signal};
-use swarm_monitor::{LauncherReport, RemoteHost, ReportFile};
+use swarm_monitor::{Injected, LauncherReport, RemoteHost, ReportFile};
 use swarm_transport::cleanup;
 use swarm_wire::RunSpec;
 use swarm_wire::control::{self, Control, Fault, Status};
@@ -134,8 +134,11 @@ struct Supervisor {
     status_tx: Option<mpsc::Sender<(Role, Status)>>,
 }
 
-/// The `outcome` of an injected fault that was done.
-pub const SIGNALLED: &str = "signalled";
+/// Writes `message` on a child's stdin (a shard's, the gateway's), one line, flushed.
+fn tell(stdin: &mut std::process::ChildStdin, message: &Control) -> std::io::Result<()> {
+    use std::io::Write;
+    writeln!(stdin, "{}", control::line(message)).and_then(|()| stdin.flush())
+}
 
 impl Supervisor {
     /// The supervisor of a run that has not started yet.
@@ -817,14 +820,13 @@ impl Supervisor {
 
     /// Tells robot `robot`'s shard that its process is gone.
     fn report_dead_robot(&mut self, robot: u32, pid: i32) {
-        use std::io::Write;
         let shard = self.spec.limits().shard_of(robot);
-        let line = control::line(&Control::RobotDead {
+        let dead = Control::RobotDead {
             robot,
             pid: pid as u32,
-        });
+        };
         if let Some(stdin) = self.shard_control.get_mut(&shard)
-            && let Err(e) = writeln!(stdin, "{line}").and_then(|_| stdin.flush())
+            && let Err(e) = tell(stdin, &dead)
         {
             // A shard that has ended (every tick in; or dead, which the launcher sees
             // for itself) has no one left to stand in for.
@@ -878,30 +880,30 @@ impl Supervisor {
         }
     }
 
-    /// Adds `rejected` to the report: every estimate the shards rejected, per robot and
-    /// reason.
-    fn note_rejected(&mut self) {
+    /// Reads the report the monitor left, lets `amend` add what the launcher knows, and
+    /// writes it back (nothing if there is no report to amend).
+    fn amend_report(&self, amend: impl FnOnce(&mut ReportFile)) {
         let Some(mut report) = ReportFile::read(&self.out) else {
             return;
         };
-        self.rejected
-            .sort_by(|a, b| (a.robot, &a.reason).cmp(&(b.robot, &b.reason)));
-        report.set_rejected(std::mem::take(&mut self.rejected));
+        amend(&mut report);
         if let Err(e) = report.write(&self.out) {
             tracing::error!("writing {}: {e}", self.out.join(output::REPORT).display());
         }
     }
 
+    /// Adds `rejected` to the report: every estimate the shards rejected, per robot and
+    /// reason.
+    fn note_rejected(&mut self) {
+        let mut rejected = std::mem::take(&mut self.rejected);
+        rejected.sort_by(|a, b| (a.robot, &a.reason).cmp(&(b.robot, &b.reason)));
+        self.amend_report(|r| r.set_rejected(rejected));
+    }
+
     /// Adds `remote_hosts` to the report: the robots' host, whether it joined, and the tick
     /// from which it was lost.
     fn note_remote_host(&self) {
-        let Some(mut report) = ReportFile::read(&self.out) else {
-            return;
-        };
-        report.set_remote_hosts(self.remote_hosts.clone());
-        if let Err(e) = report.write(&self.out) {
-            tracing::error!("writing {}: {e}", self.out.join(output::REPORT).display());
-        }
+        self.amend_report(|r| r.set_remote_hosts(self.remote_hosts.clone()));
     }
 
     /// Does `fault` from the live page: to a robot's process the signal a shell would send
@@ -909,7 +911,8 @@ impl Supervisor {
     /// what follows is counted as it would be.
     fn inject(&mut self, fault: Fault, tick: u32) {
         let (pid, outcome) = match fault {
-            Fault::Kill { robot } | Fault::Stop { robot, .. } => self.signal_robot(fault, robot),
+            Fault::Kill { robot } => self.signal_robot(robot, Signal::KILL),
+            Fault::Stop { robot, .. } => self.signal_robot(robot, Signal::STOP),
             Fault::CutHost { share } => (None, self.cut_host(share)),
         };
         tracing::warn!("injected from the live page at tick {tick}: {fault} ({outcome})");
@@ -918,7 +921,7 @@ impl Supervisor {
             Fault::Stop { ms, .. } => ("stop", Some(f64::from(ms) / 1000.0), None),
             Fault::CutHost { share } => ("cut-host", None, Some(share)),
         };
-        self.injected.push(swarm_monitor::Injected {
+        self.injected.push(Injected {
             what: fault.to_string(),
             kind: kind.into(),
             robot: fault.robot(),
@@ -931,17 +934,13 @@ impl Supervisor {
         });
     }
 
-    /// Sends robot `robot`'s process the signal of `fault`: the process, and what came of it.
-    fn signal_robot(&mut self, fault: Fault, robot: u32) -> (Option<i32>, String) {
+    /// Sends robot `robot`'s process `signal`: the process, and what came of it.
+    fn signal_robot(&mut self, robot: u32, signal: Signal) -> (Option<i32>, String) {
         let pid = self
             .children
             .iter()
             .find(|(_, role)| **role == Role::Robot(robot))
             .map(|(pid, _)| *pid);
-        let signal = match fault {
-            Fault::Stop { .. } => Signal::STOP,
-            _ => Signal::KILL,
-        };
         let outcome = match pid.and_then(Pid::from_raw) {
             None => "not done: the robot has no process of this launcher (it ended, or runs \
                      on a robots' host)"
@@ -951,7 +950,7 @@ impl Supervisor {
                     if signal == Signal::STOP {
                         self.stopped.insert(robot, p.as_raw_nonzero().get());
                     }
-                    SIGNALLED.to_string()
+                    Injected::SIGNALLED.to_string()
                 }
                 Err(e) => format!("not done: {e}"),
             },
@@ -961,26 +960,18 @@ impl Supervisor {
 
     /// Tells the run's gateway to cut the link of the robots' host of share `share`.
     fn cut_host(&mut self, share: u32) -> String {
-        use std::io::Write;
         let Some(stdin) = self.gateway_control.as_mut() else {
             return "not done: this run has no gateway of its own".into();
         };
-        let line = control::line(&Control::CutHost { share });
-        match writeln!(stdin, "{line}").and_then(|_| stdin.flush()) {
-            Ok(()) => SIGNALLED.to_string(),
+        match tell(stdin, &Control::CutHost { share }) {
+            Ok(()) => Injected::SIGNALLED.to_string(),
             Err(e) => format!("not done: the gateway did not take it: {e}"),
         }
     }
 
     /// Adds `injected` to the report: the faults done from the live page.
-    fn note_injected(&mut self) {
-        let Some(mut report) = ReportFile::read(&self.out) else {
-            return;
-        };
-        report.set_injected(self.injected.clone());
-        if let Err(e) = report.write(&self.out) {
-            tracing::error!("writing {}: {e}", self.out.join(output::REPORT).display());
-        }
+    fn note_injected(&self) {
+        self.amend_report(|r| r.set_injected(self.injected.clone()));
     }
 
     /// Does what the lifecycle decided.

@@ -323,3 +323,45 @@ pub fn post_to_view(
     let mut r = request.send(body).expect("the view answers");
     (r.status().as_u16(), r.body_mut().read_to_string().unwrap())
 }
+
+/// `path` of `swarm view DIR` (`/layout.json`, `/points`) as JSON: starts the view on a
+/// free port, asks until it answers (at most 30 s), and stops it.
+pub fn replayed_json(dir: &Path, path: &str) -> serde_json::Value {
+    let addr = format!("127.0.0.1:{}", free_port());
+    let mut view = spawn(&[
+        "view",
+        dir.to_str().unwrap(),
+        "--addr",
+        &addr,
+        "--for-seconds",
+        "60",
+    ]);
+    let deadline = Instant::now() + Duration::from_secs(30);
+    let answer = loop {
+        if let Ok(mut r) = ureq::get(&format!("http://{addr}{path}")).call() {
+            break serde_json::from_str(&r.body_mut().read_to_string().unwrap()).unwrap();
+        }
+        assert!(Instant::now() < deadline, "swarm view never answered");
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    view.kill().unwrap();
+    view.wait().unwrap();
+    answer
+}
+
+/// `swarm host` for robots 23..44 of the run in `out` listening on `endpoint`, as host
+/// `name`, with the credential that run wrote.
+pub fn spawn_host(endpoint: &str, out: &Path, name: &str) -> Child {
+    spawn(&[
+        "host",
+        "--quiet",
+        "--connect",
+        endpoint,
+        "--robots",
+        "23..44",
+        "--credential",
+        &credential(out, 0),
+        "--name",
+        name,
+    ])
+}

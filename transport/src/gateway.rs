@@ -458,8 +458,7 @@ impl RunSideLink<'_> {
                     tracing::info!("robots' host {name} (robots {robots}) finished");
                     return Ok(());
                 }
-                answers.lost[share] = true;
-                let from = answers.first_unanswered(share);
+                let from = answers.lose(share);
                 tracing::warn!("robots' host {name} (robots {robots}) is gone from tick {from} on");
                 status(Status::HostLost {
                     share: share as u32,
@@ -740,11 +739,10 @@ impl Answers {
         if share >= self.lost.len() || self.lost[share] {
             return;
         }
-        for i in self.shards_of(share).collect::<Vec<_>>() {
+        for i in self.shards_of(share) {
             cut[i].store(true, Ordering::Release);
         }
-        self.lost[share] = true;
-        let from = self.first_unanswered(share);
+        let from = self.lose(share);
         tracing::warn!(
             "the link of robots' host {share} was cut; its robots count as lost from tick {from} on"
         );
@@ -752,6 +750,13 @@ impl Answers {
             share: share as u32,
             tick: from,
         });
+    }
+
+    /// Counts the host of share `share` lost: its robots are stood in for from the first
+    /// tick they did not answer, which it returns.
+    fn lose(&mut self, share: usize) -> u32 {
+        self.lost[share] = true;
+        self.first_unanswered(share)
     }
 
     fn shards_of(&self, share: usize) -> impl Iterator<Item = usize> + '_ {

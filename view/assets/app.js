@@ -226,6 +226,7 @@ function step() {
 function show(frame) {
   const started = performance.now();
   state.frame = frame;
+  state.aggregate = aggregate(frame); // once per frame; a zoom or pan redraws without it
   state.shown.push(frame.tick); // for the browser tests: which ticks were drawn
   if (state.shown.length > 1000) state.shown.shift();
   const p = state.points.find((q) => q.tick === frame.tick);
@@ -352,7 +353,7 @@ function drawWorld() {
   const c = $("world"), g = c.getContext("2d"), L = state.layout, t = transform(c, state.view);
   g.clearRect(0, 0, c.width, c.height);
   const f = state.frame;
-  const cells = (state.aggregate = aggregate(f));
+  const cells = state.aggregate;
   const most = Math.max(1, ...f.true_counts);
   const radius = L.walk ? Math.max(2, L.radius * t.s) : 4;
   const dotted = cells.map((a, j) => fits(j, a.here, radius, t.s));
@@ -534,7 +535,7 @@ function bars(canvas, groups, colors, opts = {}) {
 // Per cell two bars: the robots truly there, stacked by how their estimates stand, and
 // the robots that estimate they are there. One element per cell and series, whatever N.
 function drawOccupancy() {
-  const f = state.frame, cells = state.aggregate || aggregate(f);
+  const f = state.frame, cells = state.aggregate;
   // The axis tops at an even number, so that its middle line is a whole robot.
   const most = 2 * Math.ceil(Math.max(1, ...f.true_counts, ...f.estimated_counts) / 2);
   const names = ["right", "one off", "wrong", "none", "dead"];

@@ -104,11 +104,25 @@ pub const RECENT_FRAMES: usize = 8;
 #[derive(Debug, Default)]
 struct Inner {
     points: Vec<Point>,
-    latest: Option<Arc<TickFrame>>,
     /// A live board's last [`RECENT_FRAMES`] whole frames, the newest last.
     recent: std::collections::VecDeque<Arc<TickFrame>>,
     /// A replay's every tick.
     all: Vec<Arc<TickFrame>>,
+}
+
+impl Inner {
+    /// The newest whole frame (a live board's, or a replay's last).
+    fn latest(&self) -> Option<&Arc<TickFrame>> {
+        self.recent.back().or(self.all.last())
+    }
+
+    /// Keeps `frame` as the newest of a live board's recent frames.
+    fn keep_recent(&mut self, frame: Arc<TickFrame>) {
+        if self.recent.len() == RECENT_FRAMES {
+            self.recent.pop_front();
+        }
+        self.recent.push_back(frame);
+    }
 }
 
 /// Shared between the producer and the server.
@@ -193,14 +207,10 @@ impl Board {
         if keep {
             let frame = Arc::new(frame);
             if self.replay {
-                inner.all.push(frame.clone());
+                inner.all.push(frame);
             } else {
-                if inner.recent.len() == RECENT_FRAMES {
-                    inner.recent.pop_front();
-                }
-                inner.recent.push_back(frame.clone());
+                inner.keep_recent(frame);
             }
-            inner.latest = Some(frame);
         }
     }
 
@@ -209,13 +219,8 @@ impl Board {
     /// stay a thin frame behind the newest whole one. Its point is not added again.
     pub fn show_whole(&self, frame: TickFrame) {
         let mut inner = self.inner.lock().unwrap_or_else(|e| e.into_inner());
-        if inner.latest.as_ref().is_none_or(|l| l.tick < frame.tick) {
-            let frame = Arc::new(frame);
-            if inner.recent.len() == RECENT_FRAMES {
-                inner.recent.pop_front();
-            }
-            inner.recent.push_back(frame.clone());
-            inner.latest = Some(frame);
+        if inner.latest().is_none_or(|l| l.tick < frame.tick) {
+            inner.keep_recent(Arc::new(frame));
         }
     }
 
@@ -264,7 +269,7 @@ impl Board {
         let inner = self.inner.lock().unwrap_or_else(|e| e.into_inner());
         let end = inner.points.len();
         let start = from.max(end.saturating_sub(most)).min(end);
-        (inner.points[start..].to_vec(), inner.latest.clone(), end)
+        (inner.points[start..].to_vec(), inner.latest().cloned(), end)
     }
 
     /// A replay's frame of `tick`; live, that frame if it is one of the recent ones, else
@@ -281,9 +286,9 @@ impl Board {
                 .iter()
                 .rev()
                 .find(|f| f.tick == t)
-                .or(inner.latest.as_ref())
+                .or(inner.latest())
                 .cloned(),
-            None => inner.latest.clone(),
+            None => inner.latest().cloned(),
         }
     }
 

@@ -4,6 +4,7 @@
 //! also keeps what was asked and when, for the page's timeline.
 
 use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use serde::{Deserialize, Serialize};
 use swarm_wire::control::Fault;
@@ -73,6 +74,9 @@ struct Desk {
 pub struct FaultDesk {
     robots: u32,
     hosts: u32,
+    /// Whether a fault waits: the monitor looks at this every pass of its loop, and takes
+    /// the lock only when it says so.
+    queued: AtomicBool,
     desk: Mutex<Desk>,
 }
 
@@ -85,6 +89,7 @@ impl FaultDesk {
         Self {
             robots,
             hosts,
+            queued: AtomicBool::new(false),
             desk: Mutex::new(Desk::default()),
         }
     }
@@ -99,11 +104,15 @@ impl FaultDesk {
             ));
         }
         desk.queued.push(fault);
+        self.queued.store(true, Ordering::Release);
         Ok(fault)
     }
 
     /// (monitor) the faults queued since the last call, recorded as handed on at `tick`.
     pub fn take(&self, tick: u32) -> Vec<Fault> {
+        if !self.queued.swap(false, Ordering::AcqRel) {
+            return Vec::new();
+        }
         let mut desk = self.desk.lock().expect("the fault desk is never poisoned");
         let taken = std::mem::take(&mut desk.queued);
         desk.asked.extend(taken.iter().map(|f| Asked {

@@ -205,16 +205,7 @@ fn parquet_rows(path: &Path, bounds: Bounds, checked: &mut Checked) -> Result<()
         .iter()
         .map(|c| c.name())
         .collect();
-    if names
-        != [
-            "tick",
-            "robot",
-            "true_cell",
-            "estimate",
-            "collided",
-            "entropy",
-        ]
-    {
+    if names != swarm_config::TRACE_COLUMNS {
         return Err(at(&format!("columns {names:?} are not a trace's")));
     }
     let most = u64::from(bounds.ticks) * bounds.robots as u64;
