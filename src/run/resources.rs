@@ -275,10 +275,18 @@ mod tests {
     fn a_runs_shared_memory_is_the_growth_of_dev_shm_when_nothing_else_came_or_went() {
         let dir = Path::new("/dev/shm");
         let prefix = format!("swarm_resources_test_{}_", std::process::id());
-        // Other tests of this binary make and remove files in /dev/shm too: then the growth
-        // says nothing (`None`, as it must) and the test measures again.
-        let (before, by_growth) = (0..50)
-            .map(|_| {
+        // A /dev/shm that is no mount of its own, or a tmpfs without a size, has no growth
+        // to read: then every reading must be the walk of the run's files.
+        let countable = mount_used(dir).is_some();
+        // Other tests of this binary, and other programs of the machine, make and remove
+        // files in /dev/shm too: then the growth says nothing (`None`, as it must) and the
+        // test measures again, a little later.
+        let tries = if countable { 400 } else { 1 };
+        let (before, by_growth) = (0..tries)
+            .map(|attempt| {
+                if attempt > 0 {
+                    std::thread::sleep(std::time::Duration::from_millis(5));
+                }
                 for i in 0..3 {
                     let _ = std::fs::remove_file(dir.join(format!("{prefix}{i}")));
                 }
@@ -287,9 +295,10 @@ mod tests {
                 let by_growth = before.growth();
                 (before, by_growth)
             })
-            .find(|(_, growth)| growth.is_some())
+            .find(|(_, growth)| growth.is_some() || !countable)
             .expect("a moment when no other file of /dev/shm came or went");
         let walked = shm_bytes(dir, &prefix);
+        let expected_growth = countable.then_some(walked);
         // Someone else's file that came meanwhile: the files are walked instead.
         let stranger = dir.join(format!("swarm_resources_stranger_{}", std::process::id()));
         std::fs::write(&stranger, vec![1u8; 8 << 10]).unwrap();
@@ -305,7 +314,7 @@ mod tests {
             std::fs::remove_file(dir.join(format!("{prefix}{i}"))).unwrap();
         }
         assert_eq!(walked, 3 * (64 << 10));
-        assert_eq!(by_growth, Some(walked), "read by the growth of /dev/shm");
+        assert_eq!(by_growth, expected_growth, "read by the growth of /dev/shm");
         assert_eq!(with_stranger, walked);
         assert_eq!(with_root, walked + (16 << 10));
     }
