@@ -349,7 +349,7 @@ pub struct CollideArgs {
 #[derive(Debug, Args, Clone)]
 pub struct BenchArgs {
     /// Swarm sizes: a list `100,1000` or a range `A..B:STEP`.
-    #[arg(long, default_value = "100,1000,2000,5000")]
+    #[arg(long, default_value = "100,1000,5000")]
     pub robots: String,
     /// Windows (ticks the world may run ahead) to sweep over iceoryx2.
     #[arg(long, default_value = "1,4,16,64,256")]
@@ -389,6 +389,17 @@ pub struct BenchArgs {
     /// the sandbox costs. '' skips them.
     #[arg(long, default_value = "1000")]
     pub sandbox_robots: String,
+    /// Swarm sizes (of `--robots`) at which every robot also runs as a Python robot on the
+    /// `swarm_robot` package (`--python-robot`), sandboxed, interleaved with the lockstep
+    /// rows. '' skips them.
+    #[arg(long, default_value = "100")]
+    pub python_robots: String,
+    /// The Python robot of those rows: a command line, run as `--robot-cmd` is.
+    #[arg(
+        long,
+        default_value = "target/python/bin/python examples/python/robot.py"
+    )]
+    pub python_robot: String,
     /// Output directory (default runs/bench-seed1-<time>).
     #[arg(long)]
     pub out: Option<PathBuf>,

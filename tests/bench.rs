@@ -469,3 +469,69 @@ fn bench_measures_a_robot_programs_rate_and_start_up_with_and_without_the_sandbo
         "{notes}"
     );
 }
+
+#[test]
+fn bench_measures_the_python_robots_rate_and_says_when_it_has_no_python() {
+    let tmp = tempfile::tempdir().unwrap();
+    let bench = |name: &str, python_robot: &str| -> serde_json::Value {
+        let out = out_dir(&tmp, name);
+        run_ok(&[
+            "bench",
+            "--robots",
+            "12",
+            "--window",
+            "1",
+            "--socket-window",
+            "1",
+            "--python-robots",
+            "12",
+            "--python-robot",
+            python_robot,
+            "--sandbox-robots",
+            "",
+            "--ticks",
+            "40",
+            "--rounds",
+            "1",
+            "--zenoh-robots",
+            "",
+            "--hosts",
+            "",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap()
+    };
+    let root = env!("CARGO_MANIFEST_DIR");
+    let robot = format!(
+        "{} {root}/examples/python/robot.py",
+        venv_python().display()
+    );
+    let json = bench("python", &robot);
+    let rows: Vec<&serde_json::Value> = json["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["transport"] == "robot programs (Python), sandboxed")
+        .collect();
+    assert_eq!(rows.len(), 1, "{json}");
+    let r = rows[0];
+    assert!(r["error"].is_null() && r["lost"] == 0, "{r}");
+    assert!(r["robot_updates_per_s"].as_f64().unwrap() > 0.0, "{r}");
+    assert!(r["startup_s"].as_f64().unwrap() > 0.0, "{r}");
+    // Without the interpreter, no row and a note that says what is missing.
+    let json = bench("no-python", "/nonexistent/venv/bin/python robot.py");
+    assert!(
+        json["results"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|r| r["transport"] != "robot programs (Python), sandboxed"),
+        "{json}"
+    );
+    let notes = json["notes"].to_string();
+    assert!(
+        notes.contains("no Python rows") && notes.contains("/nonexistent/venv/bin/python"),
+        "{notes}"
+    );
+}

@@ -7,34 +7,15 @@ mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::sync::OnceLock;
 use std::time::Duration;
 
 use common::*;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
-/// The venv's python, made once per test binary (and under a file lock across binaries).
-fn python() -> &'static Path {
-    static PYTHON: OnceLock<PathBuf> = OnceLock::new();
-    PYTHON.get_or_init(|| {
-        let lock = std::fs::File::create(Path::new(ROOT).join("target/python.lock")).unwrap();
-        rustix::fs::flock(&lock, rustix::fs::FlockOperation::LockExclusive).unwrap();
-        let out = Command::new(Path::new(ROOT).join("scripts/python-venv.sh"))
-            .output()
-            .expect("scripts/python-venv.sh runs");
-        assert!(
-            out.status.success(),
-            "making the Python robot's venv (python3 -m venv, pip install) failed: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        PathBuf::from(String::from_utf8(out.stdout).unwrap().trim())
-    })
-}
-
 /// What the venv's Python prints as JSON running `script` on `dirs` (its argv[1..]).
 fn python_json(script: &str, dirs: &[&Path]) -> serde_json::Value {
-    let done = Command::new(python())
+    let done = Command::new(venv_python())
         .args(["-c", script])
         .args(dirs)
         .output()
@@ -50,7 +31,7 @@ fn python_json(script: &str, dirs: &[&Path]) -> serde_json::Value {
 fn robot_cmd(range: &str) -> String {
     format!(
         "{range}{} {ROOT}/examples/python/robot.py",
-        python().display()
+        venv_python().display()
     )
 }
 
@@ -219,7 +200,7 @@ fn the_python_observer_prints_the_traces_accuracy_while_a_run_goes() {
         .arg(&out)
         .spawn()
         .unwrap();
-    let observer = Command::new(python())
+    let observer = Command::new(venv_python())
         .arg(Path::new(ROOT).join("examples/python/observer.py"))
         .arg(&out)
         .output()
@@ -275,7 +256,7 @@ fn a_particle_filter_robot_of_sixty_lines_runs_and_is_scored_as_a_program() {
     let out = out_dir(&tmp, "particles");
     let cmd = format!(
         "23..44={} {ROOT}/examples/python/particle_robot.py",
-        python().display()
+        venv_python().display()
     );
     run_ok(&[
         "run",
@@ -391,7 +372,7 @@ fn the_analysis_example_draws_accuracy_against_density_from_a_robots_sweep() {
         dirs.push(out);
     }
     let figure = tmp.path().join("accuracy-vs-density.png");
-    let done = Command::new(python())
+    let done = Command::new(venv_python())
         .arg(Path::new(ROOT).join("examples/python/analysis.py"))
         .args(&dirs)
         .arg("--out")

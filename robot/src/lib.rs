@@ -10,6 +10,8 @@ pub mod emission;
 pub mod estimator;
 pub mod filter;
 pub mod fixed_lag;
+#[cfg(feature = "process")]
+pub mod idle_memory;
 pub mod localizer;
 pub mod mean_field;
 #[cfg(feature = "process")]

@@ -170,6 +170,9 @@ pub fn run<E: Estimator>(
         std::thread::sleep(Duration::from_millis(10));
     }
     ports.wake_shard()?;
+    // Set up: what that took of stack and heap is not needed again.
+    let given_back = crate::idle_memory::give_back();
+    tracing::trace!("robot {}: gave back {given_back} bytes of stack", ctx.robot);
 
     let last = ctx.known.ticks;
     let mut answered = 0;

@@ -365,3 +365,24 @@ pub fn spawn_host(endpoint: &str, out: &Path, name: &str) -> Child {
         name,
     ])
 }
+
+/// The venv's python, made once per test binary (and under a file lock across binaries).
+pub fn venv_python() -> &'static Path {
+    static PYTHON: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    PYTHON.get_or_init(|| {
+        let lock =
+            std::fs::File::create(Path::new(env!("CARGO_MANIFEST_DIR")).join("target/python.lock"))
+                .unwrap();
+        rustix::fs::flock(&lock, rustix::fs::FlockOperation::LockExclusive).unwrap();
+        let out =
+            Command::new(Path::new(env!("CARGO_MANIFEST_DIR")).join("scripts/python-venv.sh"))
+                .output()
+                .expect("scripts/python-venv.sh runs");
+        assert!(
+            out.status.success(),
+            "making the Python robot's venv (python3 -m venv, pip install) failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        PathBuf::from(String::from_utf8(out.stdout).unwrap().trim())
+    })
+}

@@ -685,11 +685,19 @@ fn from_report(
 
 /// `swarm bench`.
 pub fn run(args: BenchArgs) -> Result<()> {
-    let plan = BenchPlan::of(&args).map_err(Error::BadInput)?;
+    let mut plan = BenchPlan::of(&args).map_err(Error::BadInput)?;
     crate::run::machine::raise_open_file_limit();
+    let mut notes = Vec::new();
+    let python_rows = plan.sizes.iter().any(|n| plan.python_sizes.contains(n));
+    if let Some(missing) = python_rows
+        .then(|| python_missing(&args.python_robot))
+        .flatten()
+    {
+        notes.push(format!("no Python rows: {missing}"));
+        plan.python_sizes.clear();
+    }
     let bar = progress_bar(&plan, &args);
     let mut results = Vec::new();
-    let mut notes = Vec::new();
     for &n in &plan.sizes {
         bench_size(&plan, &args, n, &bar, &mut results, &mut notes).map_err(Error::BadInput)?;
     }
@@ -717,6 +725,8 @@ struct BenchPlan {
     zenoh_windows: Vec<u32>,
     host_counts: Vec<usize>,
     sandbox_sizes: Vec<usize>,
+    /// Sizes with a Python row, empty if its interpreter or script is missing.
+    python_sizes: Vec<usize>,
     out: PathBuf,
 }
 
@@ -777,6 +787,7 @@ impl BenchPlan {
             ));
         }
         let sandbox_sizes = counts_or_none("--sandbox-robots", &args.sandbox_robots)?;
+        let python_sizes = counts_or_none("--python-robots", &args.python_robots)?;
         Ok(Self {
             sizes,
             windows,
@@ -786,6 +797,7 @@ impl BenchPlan {
             zenoh_windows,
             host_counts,
             sandbox_sizes,
+            python_sizes,
             out,
         })
     }
@@ -824,10 +836,11 @@ fn progress_bar(plan: &BenchPlan, args: &BenchArgs) -> ProgressBar {
             .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS && plan.windows.contains(&1))
             .count() as u64;
     let program_runs = u64::from(args.rounds)
-        * 2
         * (plan.sizes.iter())
-            .filter(|n| plan.sandbox_sizes.contains(n))
-            .count() as u64;
+            .map(|n| {
+                2 * plan.sandbox_sizes.contains(n) as usize + plan.python_sizes.contains(n) as usize
+            })
+            .sum::<usize>() as u64;
     let windowed = (plan.windows.iter().filter(|&&w| w > 1).count()
         + plan.socket_windows.iter().filter(|&&w| w > 1).count()) as u64;
     let per_size = 1 + u64::from(args.rounds) * lockstep_per_round + windowed;
@@ -901,25 +914,7 @@ fn bench_size(
         ));
     }
     lockstep.extend(lockstep_bounds(n, ticks));
-    if plan.sandbox_sizes.contains(&n) {
-        for (name, no_sandbox) in [(SANDBOXED_ROW, false), (UNSANDBOXED_ROW, true)] {
-            let out = &plan.out;
-            let tag = if no_sandbox {
-                "unsandboxed"
-            } else {
-                "sandboxed"
-            };
-            lockstep.push((
-                name.into(),
-                Box::new(move |round| {
-                    let dir = out
-                        .join("runs")
-                        .join(format!("n{n}-programs-{tag}-r{}", round + 1));
-                    program_row(name, open_loop, ticks, &dir, no_sandbox)
-                }),
-            ));
-        }
-    }
+    lockstep.extend(program_rows(plan, args, open_loop, ticks));
     if n <= CLOSED_LOOP_MAX_ROBOTS && plan.windows.contains(&1) {
         lockstep.extend(trace_rows(&plan.out, open_loop, ticks));
     }
@@ -953,6 +948,50 @@ fn bench_size(
         bar.inc(1);
     }
     Ok(())
+}
+
+/// The lockstep rows of robot programs at `scenario`'s size: the SDK's, sandboxed and not
+/// (at the sizes of `--sandbox-robots`), and the Python robot (`--python-robots`).
+fn program_rows<'a>(
+    plan: &'a BenchPlan,
+    args: &'a BenchArgs,
+    open_loop: Scaled,
+    ticks: u32,
+) -> Vec<LockstepRow<'a>> {
+    let n = open_loop.robots;
+    let mut rows: Vec<LockstepRow<'a>> = Vec::new();
+    if plan.sandbox_sizes.contains(&n) {
+        for (name, no_sandbox) in [(SANDBOXED_ROW, false), (UNSANDBOXED_ROW, true)] {
+            let out = &plan.out;
+            let tag = if no_sandbox {
+                "unsandboxed"
+            } else {
+                "sandboxed"
+            };
+            rows.push((
+                name.into(),
+                Box::new(move |round| {
+                    let dir = out
+                        .join("runs")
+                        .join(format!("n{n}-programs-{tag}-r{}", round + 1));
+                    let program = RobotProgram::Sdk { no_sandbox };
+                    program_row(name, open_loop, ticks, &dir, &program)
+                }),
+            ));
+        }
+    }
+    if plan.python_sizes.contains(&n) {
+        let out = &plan.out;
+        rows.push((
+            PYTHON_ROW.into(),
+            Box::new(move |round| {
+                let dir = out.join("runs").join(format!("n{n}-python-r{}", round + 1));
+                let program = RobotProgram::Python(&args.python_robot);
+                program_row(PYTHON_ROW, open_loop, ticks, &dir, &program)
+            }),
+        ));
+    }
+    rows
 }
 
 /// The closed-loop row of `n` robots: ring10-home, lockstep.
@@ -1103,22 +1142,68 @@ pub const SANDBOXED_ROW: &str = "robot programs (SDK), sandboxed";
 /// See [`SANDBOXED_ROW`].
 pub const UNSANDBOXED_ROW: &str = "robot programs (SDK), --no-sandbox";
 
-/// The row `transport` of a lockstep run whose every robot is a program on the SDK, in
-/// its sandbox unless `no_sandbox`.
+/// Why the Python robot `command` cannot run here, if it cannot: a path in it (the
+/// interpreter, the script) that is not there.
+fn python_missing(command: &str) -> Option<String> {
+    let words = shell_words::split(command).ok()?;
+    words
+        .iter()
+        .take(2)
+        .filter(|w| w.contains('/'))
+        .find(|w| !Path::new(w).exists())
+        .map(|w| {
+            format!(
+                "{w} is not there (scripts/python-venv.sh makes the venv; --python-robots '' skips the rows)"
+            )
+        })
+}
+
+/// `command` with its relative paths (words with a `/`) made absolute, so that it runs the
+/// same from a robot's sandbox.
+fn absolute_paths(command: &str) -> String {
+    let Ok(words) = shell_words::split(command) else {
+        return command.to_string();
+    };
+    let cwd = std::env::current_dir().unwrap_or_default();
+    let words: Vec<String> = words
+        .into_iter()
+        .map(|w| match w.contains('/') && !w.starts_with('/') {
+            true => cwd.join(&w).display().to_string(),
+            false => w,
+        })
+        .collect();
+    shell_words::join(words)
+}
+
+/// The row of Python robots: every robot `--python-robot` (by default the 40-line example
+/// on the `swarm_robot` package), sandboxed.
+pub const PYTHON_ROW: &str = "robot programs (Python), sandboxed";
+
+/// Which robot program a row runs.
+enum RobotProgram<'a> {
+    /// `swarm program-robot`, in its sandbox unless `no_sandbox`.
+    Sdk { no_sandbox: bool },
+    /// This Python command line, sandboxed.
+    Python(&'a str),
+}
+
+/// The row `transport` of a lockstep run whose every robot is `program`.
 fn program_row(
     transport: &str,
     scenario: Scaled,
     ticks: u32,
     dir: &Path,
-    no_sandbox: bool,
+    program: &RobotProgram,
 ) -> TransportResult {
     let n = scenario.robots;
-    let exe = match std::env::current_exe() {
-        Ok(e) => e,
-        Err(e) => return failed(transport, n, 1, ticks, e.to_string()),
+    let (command, no_sandbox) = match program {
+        RobotProgram::Sdk { no_sandbox } => match std::env::current_exe() {
+            Ok(exe) => (format!("{} program-robot", exe.display()), *no_sandbox),
+            Err(e) => return failed(transport, n, 1, ticks, e.to_string()),
+        },
+        RobotProgram::Python(command) => (absolute_paths(command), false),
     };
-    let program = format!("{} program-robot", exe.display());
-    let mut extra = vec!["--no-trace", "--robot-cmd", program.as_str()];
+    let mut extra = vec!["--no-trace", "--robot-cmd", command.as_str()];
     if no_sandbox {
         extra.push("--no-sandbox");
     }
