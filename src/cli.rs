@@ -346,19 +346,28 @@ pub struct CollideArgs {
     pub out: Option<PathBuf>,
 }
 
+/// Which event floors `swarm bench` runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FloorSet {
+    /// The floor of iceoryx2 wake-ups alone.
+    Events,
+    /// Every floor: wake-ups, then with boards and filter, then with batches.
+    All,
+}
+
 #[derive(Debug, Args, Clone)]
 pub struct BenchArgs {
     /// Swarm sizes: a list `100,1000` or a range `A..B:STEP`.
     #[arg(long, default_value = "100,1000,5000")]
     pub robots: String,
     /// Windows (ticks the world may run ahead) to sweep over iceoryx2.
-    #[arg(long, default_value = "1,4,16,64,256")]
+    #[arg(long, default_value = "1,16,256")]
     pub window: String,
     /// Windows to sweep over the Unix-socket baseline. It sends one message per robot and
     /// tick whatever the window, so its rate hardly moves with W, while a run at a large
     /// window is long (at least 30 windows: at W = 64 and N = 5,000, 40 s); every row is
     /// compared with its W = 1.
-    #[arg(long, default_value = "1,4")]
+    #[arg(long, default_value = "1")]
     pub socket_window: String,
     /// Ticks per run (default: about `--work` robot updates per run, at least 20 ticks).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
@@ -366,6 +375,11 @@ pub struct BenchArgs {
     /// Robot updates per run when `--ticks` is not given.
     #[arg(long, default_value_t = 200_000)]
     pub work: u64,
+    /// The iceoryx2 event floors to run beside the futex limit: `events` (wake-ups alone)
+    /// or `all` (also with the boards and the filter, and with the batches: what each leg
+    /// of the runtime's data path costs).
+    #[arg(long, value_enum, default_value_t = FloorSet::Events)]
+    pub floors: FloorSet,
     /// Rounds of the lockstep rows (the transports at window 1, the event floors and the
     /// futex limit): each runs this many times, interleaved with the others round by round,
     /// and is reported by its median round.
@@ -379,7 +393,7 @@ pub struct BenchArgs {
     /// Numbers of robots' hosts, each in its own network and mount namespace (needs root),
     /// with `--hosts-robots` robots split evenly over them, at window 1 and the largest
     /// window; '' skips them. Needs the `zenoh` feature.
-    #[arg(long, default_value = "1,2,4")]
+    #[arg(long, default_value = "1,4")]
     pub hosts: String,
     /// Robots of the runs across namespaces.
     #[arg(long, default_value_t = 1000)]

@@ -159,6 +159,8 @@ fn bench_runs_every_transport_and_writes_its_table_and_plot() {
         "40",
         "--rounds",
         "3",
+        "--floors",
+        "all",
         "--zenoh-robots",
         "20",
         "--hosts",

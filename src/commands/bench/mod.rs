@@ -19,8 +19,8 @@ use swarm_robot::process::INTERRUPTED;
 use swarm_robot::process::put_estimate;
 use swarm_wire::EstimateMsg;
 
-use crate::cli::BenchArgs;
 use crate::cli::parse_counts;
+use crate::cli::{BenchArgs, FloorSet};
 use crate::error::{Error, Result};
 use crate::run::resources::{GroupUsage, ProcessReport};
 use swarm_wire::settings::MAX_WINDOW;
@@ -28,8 +28,8 @@ use swarm_wire::settings::MAX_WINDOW;
 /// The transport label of the closed-loop rows.
 const CLOSED_LOOP_ROW: &str = "iceoryx2 closed loop (home)";
 
-/// Largest swarm with a closed-loop row.
-const CLOSED_LOOP_MAX_ROBOTS: usize = 1000;
+/// Largest swarm with the trace rows.
+const TRACE_MAX_ROBOTS: usize = 1000;
 
 /// Ticks for a run of `robots` at `window`: about `work` robot updates, and at least 30
 /// full windows up to 2 M updates (never fewer than 10 windows). The first windows run a
@@ -77,20 +77,28 @@ const FLOORS: [(&str, &[&str]); 3] = [
     ),
 ];
 
+/// How many of [`FLOORS`] `floors` runs (the first ones).
+fn floor_count(floors: FloorSet) -> usize {
+    match floors {
+        FloorSet::Events => 1,
+        FloorSet::All => FLOORS.len(),
+    }
+}
+
 /// One lockstep row of the bench: what the progress bar calls it, and its run in a given
 /// round (from 0).
 type LockstepRow<'a> = (String, Box<dyn Fn(u32) -> TransportResult + 'a>);
 
 /// The bounds of the lockstep rows at `n` robots over `ticks`: the event floors and the
 /// futex limit.
-fn lockstep_bounds<'a>(n: usize, ticks: u32) -> Vec<LockstepRow<'a>> {
+fn lockstep_bounds<'a>(n: usize, ticks: u32, floors: FloorSet) -> Vec<LockstepRow<'a>> {
     // The floors split their robots into shards as the runtime does by default.
     let shard_size = crate::run::machine::default_shard_size_for(
         n as u32,
         crate::run::machine::open_file_limit(),
         crate::run::machine::ShardRobots::InRunNamespace,
     );
-    let mut rows: Vec<LockstepRow> = FLOORS
+    let mut rows: Vec<LockstepRow> = FLOORS[..floor_count(floors)]
         .iter()
         .map(|&(row, legs)| -> LockstepRow {
             (
@@ -828,12 +836,12 @@ fn progress_bar(plan: &BenchPlan, args: &BenchArgs) -> ProgressBar {
     // limit), each once per round; then the other windows of each transport.
     let lockstep_per_round = (plan.windows.contains(&1) as usize
         + plan.socket_windows.contains(&1) as usize
-        + FLOORS.len()
+        + floor_count(args.floors)
         + 1) as u64;
     let trace_runs = u64::from(args.rounds)
         * TRACE_ROWS.len() as u64
         * (plan.sizes.iter())
-            .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS && plan.windows.contains(&1))
+            .filter(|n| **n <= TRACE_MAX_ROBOTS && plan.windows.contains(&1))
             .count() as u64;
     let program_runs = u64::from(args.rounds)
         * (plan.sizes.iter())
@@ -844,9 +852,7 @@ fn progress_bar(plan: &BenchPlan, args: &BenchArgs) -> ProgressBar {
     let windowed = (plan.windows.iter().filter(|&&w| w > 1).count()
         + plan.socket_windows.iter().filter(|&&w| w > 1).count()) as u64;
     let per_size = 1 + u64::from(args.rounds) * lockstep_per_round + windowed;
-    let closed_loop_runs = (plan.sizes.iter())
-        .filter(|n| **n <= CLOSED_LOOP_MAX_ROBOTS)
-        .count() as u64;
+    let closed_loop_runs = plan.sizes.len() as u64;
     let total = per_size * plan.sizes.len() as u64
         + closed_loop_runs
         + zenoh_runs
@@ -913,9 +919,9 @@ fn bench_size(
             Box::new(move |_| socket_row(scenario, n, 1, ticks)),
         ));
     }
-    lockstep.extend(lockstep_bounds(n, ticks));
+    lockstep.extend(lockstep_bounds(n, ticks, args.floors));
     lockstep.extend(program_rows(plan, args, open_loop, ticks));
-    if n <= CLOSED_LOOP_MAX_ROBOTS && plan.windows.contains(&1) {
+    if n <= TRACE_MAX_ROBOTS && plan.windows.contains(&1) {
         lockstep.extend(trace_rows(&plan.out, open_loop, ticks));
     }
     results.extend(interleaved(&lockstep, args.rounds, bar, n));
@@ -941,12 +947,9 @@ fn bench_size(
         bar.inc(1);
     }
     // Robots that act: the world waits for every robot's action (delay 1), lockstep.
-    // Up to N = 1,000, so that the default bench stays within its time.
-    if n <= CLOSED_LOOP_MAX_ROBOTS {
-        bar.set_message(format!("N = {n}: iceoryx2 closed loop, lockstep"));
-        results.push(closed_loop_row(plan, args, n));
-        bar.inc(1);
-    }
+    bar.set_message(format!("N = {n}: iceoryx2 closed loop, lockstep"));
+    results.push(closed_loop_row(plan, args, n));
+    bar.inc(1);
     Ok(())
 }
 
@@ -982,12 +985,16 @@ fn program_rows<'a>(
     }
     if plan.python_sizes.contains(&n) {
         let out = &plan.out;
+        // A tenth of the work: a Python robot updates about ten times slower, and its
+        // start-up (about 0.1 s per robot) would otherwise lengthen the default bench by
+        // minutes.
+        let python_ticks = ticks_for(n, 1, args.work / 10, args.ticks);
         rows.push((
             PYTHON_ROW.into(),
             Box::new(move |round| {
                 let dir = out.join("runs").join(format!("n{n}-python-r{}", round + 1));
                 let program = RobotProgram::Python(&args.python_robot);
-                program_row(PYTHON_ROW, open_loop, ticks, &dir, &program)
+                program_row(PYTHON_ROW, open_loop, python_ticks, &dir, &program)
             }),
         ));
     }
@@ -1179,6 +1186,10 @@ fn absolute_paths(command: &str) -> String {
 /// on the `swarm_robot` package), sandboxed.
 pub const PYTHON_ROW: &str = "robot programs (Python), sandboxed";
 
+/// How long the Python rows' runs wait for every robot to connect, in seconds (`swarm
+/// run` waits 60 by default).
+const PYTHON_CONNECT_TIMEOUT_S: &str = "900";
+
 /// Which robot program a row runs.
 enum RobotProgram<'a> {
     /// `swarm program-robot`, in its sandbox unless `no_sandbox`.
@@ -1206,6 +1217,11 @@ fn program_row(
     let mut extra = vec!["--no-trace", "--robot-cmd", command.as_str()];
     if no_sandbox {
         extra.push("--no-sandbox");
+    }
+    if let RobotProgram::Python(_) = program {
+        // A thousand Python robots take about two minutes to start on two cores (each
+        // imports numpy and iceoryx2): the row measures their rate once they are in.
+        extra.extend(["--connect-timeout", PYTHON_CONNECT_TIMEOUT_S]);
     }
     match swarm_run_with(scenario, ticks, 1, dir, &extra) {
         Ok((report, processes)) => from_report(transport, n, 1, ticks, &report, processes.as_ref()),
