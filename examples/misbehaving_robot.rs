@@ -101,5 +101,12 @@ fn main() -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
         }
         ports.wake_shard()?;
     }
+    // As a robot on the SDK does, stay until the shard says the run is over: a silent
+    // robot that left at once after the last observation would race its shard standing
+    // in for that tick (counted late) with the shard seeing it gone (counted lost).
+    let until = std::time::Instant::now() + Duration::from_secs(30);
+    while !ports.run_over() && ports.shard_alive() && std::time::Instant::now() < until {
+        ports.wait(Duration::from_millis(100))?;
+    }
     Ok(())
 }
