@@ -143,13 +143,15 @@ fn a_robot_killed_from_the_live_page_is_counted_exactly_as_one_killed_from_a_she
 #[test]
 fn a_robot_stopped_from_the_live_page_sleeps_its_time_and_answers_again() {
     let tmp = tempfile::tempdir().unwrap();
-    let ticks = 500;
+    // Deadlines grow with the machine's load (`load1 / cores`): a stop 8 deadlines long is
+    // still late on a machine loaded 8 times over its cores, as a fresh-clone check's is.
+    let ticks = 800;
     let out = out_dir(&tmp, "stopped");
-    let (launcher, base) = live_run(&out, ticks, &["--deadline", "1"]);
+    let (launcher, base) = live_run(&out, ticks, &["--deadline", "0.5"]);
     wait_for_live_tick(&base, 30);
     let (status, answer) = post_fault(
         &base,
-        r#"{"fault":"stop","robot":5,"seconds":2.5}"#,
+        r#"{"fault":"stop","robot":5,"seconds":4}"#,
         "application/json",
         None,
     );
@@ -161,11 +163,11 @@ fn a_robot_stopped_from_the_live_page_sleeps_its_time_and_answers_again() {
         "the stopped robot's run",
     );
     assert_eq!(code, Some(0), "{stderr}");
-    assert!(asked.elapsed() >= Duration::from_millis(2500));
+    assert!(asked.elapsed() >= Duration::from_millis(4000));
     let r = report(&out);
     let done = &r["injected"][0];
-    assert_eq!(done["what"], "stop robot 5 for 2.5 s", "{}", r["injected"]);
-    assert_eq!(done["stop_s"], 2.5);
+    assert_eq!(done["what"], "stop robot 5 for 4 s", "{}", r["injected"]);
+    assert_eq!(done["stop_s"], 4.0);
     assert_eq!(done["outcome"], "signalled");
     let first_late = robot_5_late_then_back(&r, &out, ticks);
     assert!(
@@ -174,7 +176,7 @@ fn a_robot_stopped_from_the_live_page_sleeps_its_time_and_answers_again() {
         r["late_robots"]
     );
 
-    // The same stop from a shell (SIGSTOP, and SIGCONT 2.5 s later): counted the same way.
+    // The same stop from a shell (SIGSTOP, and SIGCONT 4 s later): counted the same way.
     let out = out_dir(&tmp, "shell-stopped");
     let launcher = swarm()
         .args([
@@ -184,7 +186,7 @@ fn a_robot_stopped_from_the_live_page_sleeps_its_time_and_answers_again() {
             "--tick-rate",
             "100",
             "--deadline",
-            "1",
+            "0.5",
         ])
         .args(["--quiet", "--out"])
         .arg(&out)
@@ -200,7 +202,7 @@ fn a_robot_stopped_from_the_live_page_sleeps_its_time_and_answers_again() {
         .expect("robot 5's process")
         .0;
     send_signal(robot_5, libc::SIGSTOP);
-    std::thread::sleep(Duration::from_millis(2500));
+    std::thread::sleep(Duration::from_millis(4000));
     send_signal(robot_5, libc::SIGCONT);
     let (code, stderr) = finish(
         launcher,
