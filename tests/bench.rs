@@ -419,20 +419,15 @@ fn an_event_floor_stopped_by_ctrl_c_or_sigterm_ends_every_process_and_leaves_not
     }
 }
 
-#[test]
-fn bench_measures_a_robot_programs_rate_and_start_up_with_and_without_the_sandbox() {
-    let tmp = tempfile::tempdir().unwrap();
-    let out = out_dir(&tmp, "sandbox-cost");
-    run_ok(&[
+/// `bench.json` of a one-round lockstep bench into `out` (40 ticks, sockets at W = 1, no
+/// zenoh or hosts rows) with `extra` flags (at least `--robots`).
+fn lockstep_bench(out: &std::path::Path, extra: &[&str]) -> serde_json::Value {
+    let mut args = vec![
         "bench",
-        "--robots",
-        "20",
         "--window",
         "1",
         "--socket-window",
         "1",
-        "--sandbox-robots",
-        "20",
         "--ticks",
         "40",
         "--rounds",
@@ -443,9 +438,19 @@ fn bench_measures_a_robot_programs_rate_and_start_up_with_and_without_the_sandbo
         "",
         "--out",
         out.to_str().unwrap(),
-    ]);
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap();
+    ];
+    args.extend_from_slice(extra);
+    run_ok(&args);
+    serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn bench_measures_a_robot_programs_rate_and_start_up_with_and_without_the_sandbox() {
+    let tmp = tempfile::tempdir().unwrap();
+    let json = lockstep_bench(
+        &out_dir(&tmp, "sandbox-cost"),
+        &["--robots", "20", "--sandbox-robots", "20"],
+    );
     let row = |transport: &str| {
         json["results"]
             .as_array()
@@ -475,34 +480,20 @@ fn bench_measures_a_robot_programs_rate_and_start_up_with_and_without_the_sandbo
 #[test]
 fn bench_measures_the_python_robots_rate_and_says_when_it_has_no_python() {
     let tmp = tempfile::tempdir().unwrap();
-    let bench = |name: &str, python_robot: &str| -> serde_json::Value {
-        let out = out_dir(&tmp, name);
-        run_ok(&[
-            "bench",
-            "--robots",
-            "12",
-            "--window",
-            "1",
-            "--socket-window",
-            "1",
-            "--python-robots",
-            "12",
-            "--python-robot",
-            python_robot,
-            "--sandbox-robots",
-            "",
-            "--ticks",
-            "40",
-            "--rounds",
-            "1",
-            "--zenoh-robots",
-            "",
-            "--hosts",
-            "",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap()
+    let bench = |name: &str, python_robot: &str| {
+        lockstep_bench(
+            &out_dir(&tmp, name),
+            &[
+                "--robots",
+                "12",
+                "--python-robots",
+                "12",
+                "--python-robot",
+                python_robot,
+                "--sandbox-robots",
+                "",
+            ],
+        )
     };
     let root = env!("CARGO_MANIFEST_DIR");
     let robot = format!(
