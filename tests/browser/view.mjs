@@ -64,6 +64,19 @@ async function clickRobot(page, robot) {
   }));
 }
 
+// A phone's screenshot (390 x 844, twice the pixels) of a replay at `tick`.
+async function phoneShot(browser, url, tick, file) {
+  const phone = await browser.newPage({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2 });
+  await phone.goto(url);
+  await phone.waitForFunction(() => !document.getElementById("replay").hidden);
+  await phone.fill("#goto", tick);
+  await phone.press("#goto", "Enter");
+  await phone.waitForFunction((t) => document.getElementById("tick").textContent === t, tick);
+  await phone.waitForTimeout(300);
+  await phone.screenshot({ path: file });
+  await phone.close();
+}
+
 // Sets a replay's slider to tick 150.
 async function go150(page) {
   await page.evaluate(() => {
@@ -275,7 +288,10 @@ try {
   await replay.waitForFunction(() => Number(document.getElementById("tick").textContent) >= 170, null, { timeout: 30000 });
   await replay.click("#play");
   await clickRobot(replay, 3);
-  await replay.screenshot({ path: path.join(shots, "view-track4.png"), fullPage: true });
+  await replay.setViewportSize({ width: 1280, height: 800 });
+  await replay.waitForTimeout(300);
+  await replay.screenshot({ path: path.join(shots, "view-track4.png") });
+  await phoneShot(browser, `http://127.0.0.1:${viewPort}/`, "170", path.join(shots, "view-track4-phone.png"));
   view.kill("SIGINT");
   await exited(view);
 
@@ -307,6 +323,7 @@ try {
   const worldElements = (worldPart.match(/<(path|rect|text)/g) || []).length;
   check("5,000 robots: the world panel is drawn with a few elements per cell, not one per robot", worldElements > 10 && worldElements <= 20 * 10, `${worldElements} SVG elements for 10 cells`);
   await crowd.screenshot({ path: path.join(shots, "view-5000.png") });
+  await phoneShot(browser, `http://127.0.0.1:${bigPort}/`, "40", path.join(shots, "view-5000-phone.png"));
   const fullTimes = await crowd.evaluate(() => {
     const v = window.swarmView;
     v.drawTimes.length = 0;
