@@ -22,7 +22,7 @@ fn run(scenario: &Scenario, seed: u64, mode: &str) -> f64 {
     let mut predictions = model.initial.repeat(n);
     let mut posteriors = predictions.clone();
     let mut pending = vec![PendingActions::new(control.actuation_delay); n];
-    let home: Vec<HomeController> = (0..n).map(|r| HomeController::of(&control, r)).collect();
+    let mut home: Vec<HomeController> = (0..n).map(|r| HomeController::of(&control, r)).collect();
     let mut world = swarm_world::World::new(scenario, seed);
     let mut actuation = Actuation::new(scenario);
     let mut open_loop = EmissionModel::new(&plain);

@@ -147,11 +147,22 @@ pub enum StayRule {
     Argmax,
     /// The posterior of the target is at least this probability.
     PosteriorAtLeast(f64),
+    /// The posterior of the target is at least `enter` to start staying, and at least
+    /// `keep` (no more than `enter`) to go on staying once the robot chose to stay at its
+    /// last decision: a robot that parked at its target is not driven off by a short run
+    /// of bits that fit another cell better.
+    Hysteresis {
+        /// The target's posterior a moving robot needs to stop.
+        enter: f64,
+        /// The target's posterior a staying robot needs to stay.
+        keep: f64,
+    },
 }
 
 impl StayRule {
-    /// Whether a robot whose posterior is `posterior` stays at `target`.
-    pub fn stays(self, posterior: &[f64], target: usize) -> bool {
+    /// Whether a robot whose posterior is `posterior` stays at `target`; `staying` says
+    /// whether its last decision was to stay (only [`StayRule::Hysteresis`] looks at it).
+    pub fn stays(self, posterior: &[f64], target: usize, staying: bool) -> bool {
         match self {
             StayRule::Argmax => {
                 let mut best = 0;
@@ -163,6 +174,10 @@ impl StayRule {
                 best == target
             }
             StayRule::PosteriorAtLeast(p) => posterior.get(target).is_some_and(|q| *q >= p),
+            StayRule::Hysteresis { enter, keep } => {
+                let needed = if staying { keep } else { enter };
+                posterior.get(target).is_some_and(|q| *q >= needed)
+            }
         }
     }
 }
@@ -172,6 +187,9 @@ impl fmt::Display for StayRule {
         match self {
             StayRule::Argmax => f.write_str("argmax = target"),
             StayRule::PosteriorAtLeast(p) => write!(f, "posterior(target) >= {p}"),
+            StayRule::Hysteresis { enter, keep } => {
+                write!(f, "posterior(target) >= {enter} to stop, >= {keep} to stay")
+            }
         }
     }
 }
@@ -315,14 +333,37 @@ mod tests {
     #[test]
     fn stay_rules_decide_from_the_posterior() {
         let p = [0.2, 0.5, 0.3];
-        assert!(StayRule::Argmax.stays(&p, 1));
-        assert!(!StayRule::Argmax.stays(&p, 2));
+        assert!(StayRule::Argmax.stays(&p, 1, false));
+        assert!(!StayRule::Argmax.stays(&p, 2, true));
         assert!(
-            StayRule::Argmax.stays(&[0.5, 0.5], 0),
+            StayRule::Argmax.stays(&[0.5, 0.5], 0, false),
             "ties go to the lowest"
         );
-        assert!(StayRule::PosteriorAtLeast(0.3).stays(&p, 2));
-        assert!(!StayRule::PosteriorAtLeast(0.31).stays(&p, 2));
+        assert!(StayRule::PosteriorAtLeast(0.3).stays(&p, 2, false));
+        assert!(!StayRule::PosteriorAtLeast(0.31).stays(&p, 2, true));
+    }
+
+    #[test]
+    fn a_hysteresis_rule_needs_more_to_stop_than_to_stay() {
+        let rule = StayRule::Hysteresis {
+            enter: 0.4,
+            keep: 0.1,
+        };
+        let p = [0.2, 0.5, 0.3];
+        assert!(rule.stays(&p, 1, false), "0.5 >= enter");
+        assert!(
+            !rule.stays(&p, 2, false),
+            "a moving robot at 0.3 < enter moves on"
+        );
+        assert!(
+            rule.stays(&p, 2, true),
+            "a staying robot at 0.3 >= keep stays"
+        );
+        assert!(rule.stays(&p, 0, true), "0.2 >= keep");
+        assert!(
+            !rule.stays(&[0.95, 0.05], 1, true),
+            "0.05 < keep: it leaves"
+        );
     }
 
     #[test]

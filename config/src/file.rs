@@ -79,6 +79,18 @@ pub enum StayFile {
     Argmax,
     /// The target's posterior is at least this.
     PosteriorAtLeast(f64),
+    /// At least `enter` to stop, at least `keep` to go on staying.
+    Hysteresis(HysteresisFile),
+}
+
+/// `stay_when = { hysteresis = { enter = 0.3, keep = 0.05 } }`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HysteresisFile {
+    /// The target's posterior a moving robot needs to stop.
+    pub enter: f64,
+    /// The target's posterior a staying robot needs to stay.
+    pub keep: f64,
 }
 
 /// `[sensor]`: how the one-bit contact sensor errs, and what the robots are told of it.

@@ -691,6 +691,7 @@ fn control(
                 format!("{p} is no probability in (0, 1]"),
             ));
         }
+        Some(StayFile::Hysteresis(h)) => hysteresis(h).map_err(|(field, why)| err(field, why))?,
     };
     let (delay, delay_field) = match (overrides.actuation_delay, file.actuation_delay) {
         (Some(d), _) => (i64::from(d), "--actuation-delay"),
@@ -941,4 +942,35 @@ fn check_distribution(mu: &[f64], cells: usize) -> Result<(), (String, String)> 
         ));
     }
     Ok(())
+}
+
+/// `stay_when = { hysteresis = { enter, keep } }`: both probabilities in (0, 1], `keep` no
+/// more than `enter`.
+fn hysteresis(h: crate::file::HysteresisFile) -> Result<StayRule, (&'static str, String)> {
+    let in_range = |p: f64| p > 0.0 && p <= 1.0;
+    if !in_range(h.enter) {
+        return Err((
+            "control.stay_when.hysteresis.enter",
+            format!("{} is no probability in (0, 1]", h.enter),
+        ));
+    }
+    if !in_range(h.keep) {
+        return Err((
+            "control.stay_when.hysteresis.keep",
+            format!("{} is no probability in (0, 1]", h.keep),
+        ));
+    }
+    if h.keep > h.enter {
+        return Err((
+            "control.stay_when.hysteresis.keep",
+            format!(
+                "{} is above enter ({}): a staying robot would need more than a moving one",
+                h.keep, h.enter
+            ),
+        ));
+    }
+    Ok(StayRule::Hysteresis {
+        enter: h.enter,
+        keep: h.keep,
+    })
 }

@@ -15,12 +15,19 @@ class Home:
     def __init__(self, control: dict, robot: int):
         self.target = control["targets"][robot]
         rule = control["stay"]
-        self.at_least = rule["posterior-at-least"] if isinstance(rule, dict) else None
+        # argmax: None; posterior-at-least p: (p, p); hysteresis: (enter, keep).
+        self.at_least: Optional[tuple] = None
+        if isinstance(rule, dict) and "posterior-at-least" in rule:
+            self.at_least = (rule["posterior-at-least"], rule["posterior-at-least"])
+        elif isinstance(rule, dict) and "hysteresis" in rule:
+            self.at_least = (rule["hysteresis"]["enter"], rule["hysteresis"]["keep"])
+        self.staying = False  # the last decision was to stay
         self.delay = control["actuation_delay"]
         self.chosen = {}  # tick -> action code, the last delay + 1 of them
 
     def decide(self, tick: int, posterior: list) -> int:
-        """The action of `tick` from the posterior after its bit."""
+        """The action of `tick` from the posterior after its bit (one call per tick
+        observed, in tick order: a hysteresis rule looks at the last decision)."""
         if self.at_least is None:
             best = 0
             for j in range(1, len(posterior)):
@@ -28,7 +35,9 @@ class Home:
                     best = j
             stays = best == self.target
         else:
-            stays = posterior[self.target] >= self.at_least
+            enter, keep = self.at_least
+            stays = posterior[self.target] >= (keep if self.staying else enter)
+        self.staying = stays
         self.record(tick, ACTION_STAY if stays else ACTION_MOVE)
         return self.chosen[tick]
 

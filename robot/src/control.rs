@@ -12,6 +12,8 @@ pub struct HomeController {
     pub target: usize,
     /// When the robot believes it is there.
     pub stay: StayRule,
+    /// Whether its last decision was to stay (a robot starts moving).
+    pub staying: bool,
 }
 
 impl HomeController {
@@ -20,12 +22,15 @@ impl HomeController {
         Self {
             target: control.target(robot),
             stay: control.stay,
+            staying: false,
         }
     }
 
-    /// The action for a robot whose posterior is `posterior`.
-    pub fn decide(&self, posterior: &[f64]) -> Action {
-        if self.stay.stays(posterior, self.target) {
+    /// The action for a robot whose posterior is `posterior`, one decision per tick in
+    /// tick order (the stay rule may look at the last one).
+    pub fn decide(&mut self, posterior: &[f64]) -> Action {
+        self.staying = self.stay.stays(posterior, self.target, self.staying);
+        if self.staying {
             Action::Stay
         } else {
             Action::Move
@@ -96,11 +101,37 @@ mod tests {
 
     #[test]
     fn home_stays_where_it_believes_its_target_is() {
-        let home = HomeController {
+        let mut home = HomeController {
             target: 2,
             stay: StayRule::Argmax,
+            staying: false,
         };
         assert_eq!(home.decide(&[0.1, 0.2, 0.7]), Action::Stay);
         assert_eq!(home.decide(&[0.5, 0.2, 0.3]), Action::Move);
+    }
+
+    #[test]
+    fn home_with_hysteresis_stays_on_below_the_posterior_it_needed_to_stop() {
+        let mut home = HomeController {
+            target: 1,
+            stay: StayRule::Hysteresis {
+                enter: 0.4,
+                keep: 0.1,
+            },
+            staying: false,
+        };
+        assert_eq!(home.decide(&[0.7, 0.2, 0.1]), Action::Move, "0.2 < enter");
+        assert_eq!(
+            home.decide(&[0.5, 0.45, 0.05]),
+            Action::Stay,
+            "0.45 >= enter"
+        );
+        assert_eq!(home.decide(&[0.7, 0.2, 0.1]), Action::Stay, "0.2 >= keep");
+        assert_eq!(home.decide(&[0.9, 0.05, 0.05]), Action::Move, "0.05 < keep");
+        assert_eq!(
+            home.decide(&[0.7, 0.2, 0.1]),
+            Action::Move,
+            "moving again: enter"
+        );
     }
 }

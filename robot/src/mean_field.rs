@@ -62,7 +62,7 @@ pub fn controlled_occupancy(model: &Model, ticks: u32) -> ControlledOccupancy {
                 .collect()
         })
         .collect();
-    let controllers: Vec<HomeController> =
+    let mut controllers: Vec<HomeController> =
         (0..s).map(|r| HomeController::of(control, r % n)).collect();
     let mut cells: Vec<usize> = (0..s).map(|_| draw(&mut rng, &model.initial)).collect();
     let mut predictions: Vec<f64> = model.initial.repeat(s);
