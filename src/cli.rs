@@ -530,9 +530,11 @@ pub struct ModelArgs {
     #[arg(long)]
     pub noise_unaware: bool,
     /// Who decides whether a robot stays or moves: none (the world's own law), home (each
-    /// robot, from its belief: stay while it believes it is at its target), or the
-    /// references the world decides from the truth, oracle (stay iff truly at the target)
-    /// and blind (always move). Overrides the scenario's `[control] controller`; without a
+    /// robot, from its belief: stay while it believes it is at its target), spread (each
+    /// robot, in a scenario with a target occupancy: move with the probability its believed
+    /// cell needs), or the references the world decides from the truth, oracle (home: stay
+    /// iff truly at the target; spread: move with the true cell's probability) and blind
+    /// (always move). Overrides the scenario's `[control] controller`; without a
     /// `[control]` table robot i's target is cell i mod M.
     #[arg(long, value_parser = parse_controller)]
     pub controller: Option<swarm_config::Controller>,

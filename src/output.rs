@@ -270,6 +270,9 @@ fn programs_table(programs: &[swarm_monitor::ProgramStats]) -> String {
 /// The robots at their target under this run's controller and under the references on
 /// the same seed.
 fn control_table(control: &swarm_monitor::control::ControlReport) -> String {
+    if control.target_occupancy.is_some() {
+        return spread_table(control);
+    }
     let mut t = Table::new();
     t.load_style(UTF8_BORDERS_ONLY).set_header(vec![
         "controller".to_string(),
@@ -309,6 +312,51 @@ fn control_table(control: &swarm_monitor::control::ControlReport) -> String {
         String::new()
     };
     format!("{t}\n{defaults}")
+}
+
+/// The spread task: the distance of the true occupancy to the target under this run's
+/// controller, the references on the same seed and the mean field's prediction.
+fn spread_table(control: &swarm_monitor::control::ControlReport) -> String {
+    let mut t = Table::new();
+    t.load_style(UTF8_BORDERS_ONLY).set_header(vec![
+        "controller".to_string(),
+        format!(
+            "distance to the target, ticks {}..",
+            control.run.second_half_from_tick
+        ),
+        "at the end".to_string(),
+    ]);
+    let three = |v: f64| format!("{v:.3}");
+    let mut row = |s: &swarm_monitor::control::HomeStats, what: String| {
+        t.add_row(vec![
+            what,
+            s.mean_distance_second_half.map_or("-".into(), three),
+            s.distance.last().map_or("-".into(), |v| three(*v)),
+        ]);
+    };
+    row(
+        &control.run,
+        format!(
+            "{} (this run; {} occupancy, delay {})",
+            control.run.controller, control.occupancy, control.actuation_delay
+        ),
+    );
+    for r in &control.references {
+        row(r, format!("{} (reference, same seed)", r.controller));
+    }
+    if let Some(p) = &control.predicted_distance {
+        t.add_row(vec![
+            "mean field's prediction (N robots around it / its own occupancy)".to_string(),
+            format!("{} / {}", three(p.sampled), three(p.mean_field)),
+            String::new(),
+        ]);
+    }
+    format!(
+        "{t}
+actions: {} stay, {} filled in by the default (missing or none)
+",
+        control.stay_actions, control.default_actions
+    )
 }
 
 /// A markdown table (comfy-table's markdown preset) with `header` and `rows`.

@@ -73,14 +73,89 @@ fn home_robots_on_ring10_home_spend_at_least_two_and_a_half_times_blind_at_their
 }
 
 #[test]
+fn spread_robots_on_ring10_spread_end_closer_to_the_oracle_than_to_blind_as_the_mean_field_predicts()
+ {
+    let tmp = tempfile::tempdir().unwrap();
+    let (mut measured, mut predicted) = (Vec::new(), Vec::new());
+    for seed in 1..=5 {
+        let out = out_dir(&tmp, &format!("seed{seed}"));
+        let seed = seed.to_string();
+        run_ok(&[
+            "run",
+            "--scenario",
+            "ring10-spread",
+            "--seed",
+            &seed,
+            "--quiet",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let r = report(&out);
+        assert_eq!(r["robot_processes"], 45);
+        assert_eq!((r["lost"].as_u64(), r["late"].as_u64()), (Some(0), Some(0)));
+        let c = control(&out);
+        assert_eq!(c["run"]["controller"], "spread");
+        assert_eq!(c["default_actions"], 0, "every robot sent its action");
+        let distance = |s: &serde_json::Value| s["mean_distance_second_half"].as_f64().unwrap();
+        let pick = |name: &str| {
+            c["references"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|r| r["controller"] == name)
+                .map(distance)
+                .unwrap()
+        };
+        let (spread, blind, oracle) = (distance(&c["run"]), pick("blind"), pick("oracle"));
+        println!("seed {seed}: spread {spread:.3}, blind {blind:.3}, oracle {oracle:.3}");
+        assert!(
+            oracle < blind,
+            "the oracle spreads the swarm: {oracle} against {blind}"
+        );
+        assert!(
+            spread < (blind + oracle) / 2.0,
+            "seed {seed}: spread {spread} is not closer to the oracle ({oracle}) than to blind ({blind})"
+        );
+        assert_eq!(c["run"]["distance"].as_array().unwrap().len(), 300);
+        assert_eq!(c["target_occupancy"].as_array().unwrap().len(), 10);
+        measured.push(spread);
+        predicted.push(c["predicted_distance"]["sampled"].as_f64().unwrap());
+    }
+    // The mean field's prediction (N robots drawn around its occupancy) is the same for
+    // every seed, and the measured mean lies near it.
+    assert!(predicted.windows(2).all(|w| w[0] == w[1]));
+    let mean = measured.iter().sum::<f64>() / measured.len() as f64;
+    println!(
+        "spread: measured {mean:.3} on seeds 1-5, predicted {:.3}",
+        predicted[0]
+    );
+    assert!(
+        (mean - predicted[0]).abs() < 0.03,
+        "measured {mean} against the mean field's {}",
+        predicted[0]
+    );
+}
+
+#[test]
 fn a_controlled_run_gives_the_same_trace_twice_in_process_and_at_every_window_the_delay_allows() {
+    same_trace_whatever_runs_it("ring10-home");
+}
+
+#[test]
+fn a_spread_run_gives_the_same_trace_twice_in_process_and_at_every_window_the_delay_allows() {
+    same_trace_whatever_runs_it("ring10-spread");
+}
+
+/// Two multi-process runs, one in-process and windows 2 to `d + 1` (`d` = 3) of
+/// `scenario` give the same trace; a window beyond is refused; no control is another trace.
+fn same_trace_whatever_runs_it(scenario: &str) {
     let tmp = tempfile::tempdir().unwrap();
     let trace = |name: &str, extra: &[&str]| -> Vec<u8> {
         let out = out_dir(&tmp, name);
         let mut args = vec![
             "run",
             "--scenario",
-            "ring10-home",
+            scenario,
             "--seed",
             "4",
             "--ticks",
@@ -110,7 +185,7 @@ fn a_controlled_run_gives_the_same_trace_twice_in_process_and_at_every_window_th
     let refused = run(&[
         "run",
         "--scenario",
-        "ring10-home",
+        scenario,
         "--actuation-delay",
         "3",
         "--window",

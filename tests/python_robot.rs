@@ -157,10 +157,37 @@ fn built_in_and_python_robots_share_a_run_with_nothing_lost() {
 
 #[test]
 fn python_home_robots_give_the_built_in_controllers_trace_on_ring10_home() {
+    python_robots_give_the_built_in_controllers_trace_on("ring10-home", &["--seed", "1"]);
+}
+
+#[test]
+fn python_spread_robots_give_the_built_in_controllers_trace_on_ring10_spread() {
+    python_robots_give_the_built_in_controllers_trace_on("ring10-spread", &["--seed", "1"]);
+    // The other way to pick a move probability, another seed, and a window the delay
+    // allows.
     let tmp = tempfile::tempdir().unwrap();
-    let built_in = out_dir(&tmp, "rust-home");
-    let python = out_dir(&tmp, "python-home");
-    let common = ["run", "--scenario", "ring10-home", "--seed", "1", "--quiet"];
+    let text = std::fs::read_to_string(Path::new(ROOT).join("config/scenarios/ring10-spread.toml"))
+        .unwrap()
+        .replace(
+            "occupancy = \"controlled\"",
+            "occupancy = \"controlled\"\nspread_by = \"posterior\"",
+        );
+    let file = tmp.path().join("ring10-spread-posterior.toml");
+    std::fs::write(&file, text).unwrap();
+    python_robots_give_the_built_in_controllers_trace_on(
+        file.to_str().unwrap(),
+        &["--seed", "2", "--window", "2"],
+    );
+}
+
+/// Built-in and Python robots (the 24-line example on `swarm_robot`, `home` or `spread`
+/// as the scenario says) give the same trace byte for byte.
+fn python_robots_give_the_built_in_controllers_trace_on(scenario: &str, extra: &[&str]) {
+    let tmp = tempfile::tempdir().unwrap();
+    let built_in = out_dir(&tmp, "rust-acting");
+    let python = out_dir(&tmp, "python-acting");
+    let mut common = vec!["run", "--scenario", scenario, "--quiet"];
+    common.extend(extra);
     let mut args = common.to_vec();
     args.extend(["--out", built_in.to_str().unwrap()]);
     run_ok(&args);
@@ -185,7 +212,7 @@ fn python_home_robots_give_the_built_in_controllers_trace_on_ring10_home() {
         "the Python robots' trace differs from the built-in one"
     );
     println!(
-        "ring10-home seed 1: Python and built-in home robots give the same trace ({} bytes), {} stay actions",
+        "{scenario} {extra:?}: Python and built-in robots give the same trace ({} bytes), {} stay actions",
         a.len(),
         r["control"]["stay_actions"]
     );

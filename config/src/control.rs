@@ -30,12 +30,16 @@ pub enum Controller {
     /// Reference decided by the world: every robot always moves (the open-loop chain),
     /// the mark a controller must beat.
     Blind,
+    /// Each robot, from its own belief, in a run whose task is a target occupancy
+    /// ([`SpreadTask`]): it moves with the probability its believed cell needs for the
+    /// swarm to settle at the target, weighted by its posterior.
+    Spread,
 }
 
 impl Controller {
     /// Whether the robots' own actions steer the world (then the world waits for them).
     pub fn robots_act(self) -> bool {
-        self == Controller::Home
+        matches!(self, Controller::Home | Controller::Spread)
     }
 
     /// Whether the run has targets to measure.
@@ -44,7 +48,7 @@ impl Controller {
     }
 
     /// Every value, as the command line spells it.
-    pub const NAMES: &'static str = "none, home, oracle, blind";
+    pub const NAMES: &'static str = "none, home, spread, oracle, blind";
 }
 
 impl fmt::Display for Controller {
@@ -54,6 +58,7 @@ impl fmt::Display for Controller {
             Controller::Home => "home",
             Controller::Oracle => "oracle",
             Controller::Blind => "blind",
+            Controller::Spread => "spread",
         })
     }
 }
@@ -67,6 +72,7 @@ impl FromStr for Controller {
             "home" => Ok(Controller::Home),
             "oracle" => Ok(Controller::Oracle),
             "blind" => Ok(Controller::Blind),
+            "spread" => Ok(Controller::Spread),
             _ => Err(format!(
                 "unknown controller {s:?}; expected one of {}",
                 Controller::NAMES
@@ -194,6 +200,141 @@ impl fmt::Display for StayRule {
     }
 }
 
+/// The spread task: the swarm should settle at a target occupancy, judged by the total
+/// variation distance between the true occupancy and the target.
+///
+/// A robot in cell `j` that moves with probability `m_j` (by the scenario's column of `P`)
+/// and stays otherwise makes the swarm a lazy chain whose stationary distribution `x`
+/// satisfies `m_j x_j ∝ s_j`, `s` the stationary distribution of `P`. So
+/// `m_j = c s_j / t_j` with `c = min_j t_j / s_j` (the largest `m_j` is 1) settles the
+/// swarm at the target `t`, in the mean. Cells the target leaves empty get `m_j = 1`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SpreadTask {
+    /// The target occupancy, one fraction per cell, summing to 1.
+    pub target: Vec<f64>,
+    /// How it was given (for reports): `"area"` or `"list"`.
+    pub rule: String,
+    /// `m_j`: the probability that a robot in cell `j` moves.
+    pub move_probability: Vec<f64>,
+    /// Which cell's `m_j` a robot uses.
+    #[serde(default)]
+    pub belief: SpreadBelief,
+}
+
+/// How a `spread` robot turns its posterior into a move probability.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpreadBelief {
+    /// `m` of its PMAP estimate (ties to the lowest cell).
+    #[default]
+    Argmax,
+    /// `sum_j posterior_j m_j`.
+    Posterior,
+}
+
+impl FromStr for SpreadBelief {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "argmax" => Ok(Self::Argmax),
+            "posterior" => Ok(Self::Posterior),
+            _ => Err(format!(
+                "unknown spread rule {s:?}; expected argmax or posterior"
+            )),
+        }
+    }
+}
+
+impl fmt::Display for SpreadBelief {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::Argmax => "moves with probability m of its estimated cell",
+            Self::Posterior => "moves with probability sum_j posterior_j m_j",
+        })
+    }
+}
+
+impl SpreadTask {
+    /// The task of settling at `target` in a world whose `P` has stationary distribution
+    /// `stationary` (positive wherever the target is).
+    pub fn new(target: Vec<f64>, rule: String, stationary: &[f64], belief: SpreadBelief) -> Self {
+        let c = target
+            .iter()
+            .zip(stationary)
+            .filter(|(t, _)| **t > 0.0)
+            .map(|(t, s)| t / s)
+            .fold(f64::INFINITY, f64::min);
+        let move_probability = target
+            .iter()
+            .zip(stationary)
+            .map(|(t, s)| if *t > 0.0 { (c * s / t).min(1.0) } else { 1.0 })
+            .collect();
+        Self {
+            target,
+            rule,
+            move_probability,
+            belief,
+        }
+    }
+
+    /// The probability that a robot whose posterior is `posterior` moves: `m` of its
+    /// argmax, or `sum_j posterior_j m_j` ([`SpreadBelief`]).
+    pub fn move_probability_of(&self, posterior: &[f64]) -> f64 {
+        match self.belief {
+            SpreadBelief::Argmax => {
+                let mut best = 0;
+                for (i, p) in posterior.iter().enumerate().skip(1) {
+                    if *p > posterior[best] {
+                        best = i;
+                    }
+                }
+                self.move_probability.get(best).copied().unwrap_or(1.0)
+            }
+            SpreadBelief::Posterior => posterior
+                .iter()
+                .zip(&self.move_probability)
+                .map(|(p, m)| p * m)
+                .sum(),
+        }
+    }
+
+    /// Total variation distance between the occupancy of `cells` (one true cell per
+    /// robot) and the target: `1/2 sum_j |n_j / N - t_j|`.
+    pub fn distance(&self, cells: &[u16]) -> f64 {
+        let mut counts = vec![0u32; self.target.len()];
+        for c in cells {
+            if let Some(n) = counts.get_mut(usize::from(*c)) {
+                *n += 1;
+            }
+        }
+        let robots = cells.len().max(1) as f64;
+        0.5 * counts
+            .iter()
+            .zip(&self.target)
+            .map(|(n, t)| (f64::from(*n) / robots - t).abs())
+            .sum::<f64>()
+    }
+
+    /// Whether robot `robot` moves at `tick` when its move probability is `moves`: the
+    /// robot's [`coin`] for that tick falls below it.
+    pub fn moves(moves: f64, robot: usize, tick: u32) -> bool {
+        coin(robot, tick) < moves
+    }
+}
+
+/// A robot's own random number in `[0, 1)` for `tick`: the splitmix64 finaliser of
+/// `robot * 2^32 + tick`, its top 53 bits over `2^53`. A fixed function of the robot and
+/// the tick, so a decision drawn from it is the same in any process, window or language
+/// (the Python SDK computes the same numbers), and the oracle of the world draws the same.
+pub fn coin(robot: usize, tick: u32) -> f64 {
+    let mut z = ((robot as u64) << 32 | u64::from(tick)).wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 53) as f64
+}
+
 /// Which occupancy a robot's emission model assumes.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -283,6 +424,11 @@ pub struct Control {
     /// model alone; `None` until then or with `occupancy = "open-loop"`).
     #[serde(default)]
     pub controlled: Option<Arc<ControlledOccupancy>>,
+    /// The spread task (`target_occupancy`): then the run is judged by the distance to
+    /// the target occupancy, its robots run `spread`, and `oracle` moves a robot with its
+    /// true cell's probability. `None`: the home task (`targets`).
+    #[serde(default)]
+    pub spread: Option<SpreadTask>,
 }
 
 impl Control {
@@ -364,6 +510,86 @@ mod tests {
             !rule.stays(&[0.95, 0.05], 1, true),
             "0.05 < keep: it leaves"
         );
+    }
+
+    #[test]
+    fn spread_move_probabilities_make_the_target_the_lazy_chains_stationary_distribution() {
+        // A 3-cell ring: P(j -> j) = 0.5, 0.2, 0.8, else on to the next cell.
+        let stay = [0.5, 0.2, 0.8];
+        let mut p = [[0.0; 3]; 3];
+        for j in 0..3 {
+            p[j][j] = stay[j];
+            p[(j + 1) % 3][j] = 1.0 - stay[j];
+        }
+        // Its stationary distribution is proportional to 1 / (1 - stay).
+        let raw: Vec<f64> = stay.iter().map(|s| 1.0 / (1.0 - s)).collect();
+        let total: f64 = raw.iter().sum();
+        let stationary: Vec<f64> = raw.iter().map(|r| r / total).collect();
+        let target = vec![0.5, 0.3, 0.2];
+        let task = SpreadTask::new(
+            target.clone(),
+            "list".into(),
+            &stationary,
+            SpreadBelief::Posterior,
+        );
+        assert!(
+            task.move_probability
+                .iter()
+                .all(|m| (0.0..=1.0).contains(m))
+        );
+        assert!(
+            task.move_probability
+                .iter()
+                .any(|m| (m - 1.0).abs() < 1e-12)
+        );
+        // One step of the lazy chain from the target gives the target back.
+        let mut next = [0.0; 3];
+        for j in 0..3 {
+            let m = task.move_probability[j];
+            next[j] += (1.0 - m) * target[j];
+            for (i, row) in p.iter().enumerate() {
+                next[i] += m * row[j] * target[j];
+            }
+        }
+        for (n, t) in next.iter().zip(&target) {
+            assert!((n - t).abs() < 1e-12, "{next:?} against {target:?}");
+        }
+        // Hand-computed: m_j = c s_j / t_j with c = min t_j / s_j.
+        let c = (0..3)
+            .map(|j| target[j] / stationary[j])
+            .fold(f64::INFINITY, f64::min);
+        assert!((task.move_probability[1] - c * stationary[1] / 0.3).abs() < 1e-12);
+        assert!(
+            (task.move_probability_of(&[0.0, 1.0, 0.0]) - task.move_probability[1]).abs() < 1e-15
+        );
+    }
+
+    #[test]
+    fn the_distance_to_the_target_is_the_total_variation_of_the_occupancy() {
+        let task = SpreadTask {
+            target: vec![0.5, 0.5, 0.0],
+            rule: "list".into(),
+            move_probability: vec![1.0; 3],
+            belief: SpreadBelief::Argmax,
+        };
+        assert_eq!(task.distance(&[0, 1, 0, 1]), 0.0);
+        assert!((task.distance(&[0, 0, 0, 2]) - 0.5).abs() < 1e-15);
+        assert!((task.distance(&[2, 2]) - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_robots_coin_is_a_fixed_uniform_number_of_its_index_and_the_tick() {
+        assert_eq!(coin(3, 17), coin(3, 17));
+        assert_ne!(coin(3, 17), coin(4, 17));
+        assert_ne!(coin(3, 17), coin(3, 18));
+        // The values the Python SDK must give too (python/swarm_robot/filters.py).
+        assert_eq!(coin(0, 1), 0.5665615751722809);
+        let draws: Vec<f64> = (0..10_000).map(|t| coin(7, t)).collect();
+        assert!(draws.iter().all(|u| (0.0..1.0).contains(u)));
+        let mean = draws.iter().sum::<f64>() / draws.len() as f64;
+        assert!((mean - 0.5).abs() < 0.01, "{mean}");
+        let below = draws.iter().filter(|u| **u < 0.3).count();
+        assert!((2800..3200).contains(&below), "{below}");
     }
 
     #[test]

@@ -47,8 +47,17 @@ pub struct ControlFile {
     /// `none`, `home` (default), `oracle` or `blind`.
     #[serde(default)]
     pub controller: Option<String>,
-    /// Every robot's target cell: `"index mod M"` or one cell per robot.
-    pub targets: TargetsFile,
+    /// Every robot's target cell: `"index mod M"` or one cell per robot (the home task).
+    #[serde(default)]
+    pub targets: Option<TargetsFile>,
+    /// The spread task's target occupancy: `"area"` (in proportion to the cells' areas) or
+    /// one fraction per cell.
+    #[serde(default)]
+    pub target_occupancy: Option<TargetOccupancyFile>,
+    /// How a `spread` robot picks its move probability: `"argmax"` (default, that of its
+    /// estimated cell) or `"posterior"` (averaged over its posterior).
+    #[serde(default)]
+    pub spread_by: Option<String>,
     /// When a `home` robot stays: `"argmax"` (default) or `{ posterior-at-least = p }`.
     #[serde(default)]
     pub stay_when: Option<StayFile>,
@@ -69,6 +78,16 @@ pub enum TargetsFile {
     Rule(String),
     /// Robot `i`'s target is entry `i`.
     List(Vec<i64>),
+}
+
+/// `target_occupancy`: a rule or a list.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum TargetOccupancyFile {
+    /// `"area"`.
+    Rule(String),
+    /// The fraction of the robots cell `j` should hold.
+    List(Vec<f64>),
 }
 
 /// `stay_when`.

@@ -18,7 +18,10 @@ pub mod trace_format;
 mod validate;
 
 pub use calibration::Calibration;
-pub use control::{Action, Control, ControlledOccupancy, Controller, Occupancy, StayRule};
+pub use control::{
+    Action, Control, ControlledOccupancy, Controller, Occupancy, SpreadBelief, SpreadTask,
+    StayRule, coin,
+};
 pub use error::ConfigError;
 pub use estimator::Estimator;
 pub use model::{Emission, Model, fixed_size_posterior};

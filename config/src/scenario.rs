@@ -17,6 +17,10 @@ use crate::sensor::SensorNoise;
 pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
     ("ring10", include_str!("../scenarios/ring10.toml")),
     ("ring10-home", include_str!("../scenarios/ring10-home.toml")),
+    (
+        "ring10-spread",
+        include_str!("../scenarios/ring10-spread.toml"),
+    ),
     ("static10", include_str!("../scenarios/static10.toml")),
     ("track4", include_str!("../scenarios/track4.toml")),
     (

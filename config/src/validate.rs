@@ -5,12 +5,14 @@
 use std::path::Path;
 
 use crate::calibration::Calibration;
-use crate::control::{self, Control, Controller, MAX_ACTUATION_DELAY, Occupancy, StayRule};
+use crate::control::{
+    self, Control, Controller, MAX_ACTUATION_DELAY, Occupancy, SpreadBelief, SpreadTask, StayRule,
+};
 use crate::error::ConfigError;
 use crate::estimator::Estimator;
 use crate::file::{
     ControlFile, EmissionFile, GeometryFile, HeadingFile, InitialFile, MotionFile, ScenarioFile,
-    SensorFile, StayFile, TargetsFile, TransitionFile,
+    SensorFile, StayFile, TargetOccupancyFile, TargetsFile, TransitionFile,
 };
 use crate::model::{Emission, Model, stationary_distribution};
 use crate::scenario::{
@@ -117,14 +119,16 @@ pub(crate) fn build(
     if let Some(sizes) = rectangle_sizes(&geometry) {
         model = model.with_cell_sizes(sizes);
     }
-    let control = control(
-        file.control,
-        &overrides,
-        robots as usize,
-        model.cells(),
-        estimator,
-        path,
-    )?;
+    let control = control(file.control, &overrides, &model, estimator, path)?;
+    if control.as_ref().is_some_and(|c| c.spread.is_some())
+        && !matches!(motion.motion, Motion::Markov)
+    {
+        return Err(ConfigError::new(
+            path,
+            "control.target_occupancy",
+            "the spread task needs a markov world (robots there stay or move by P)".to_string(),
+        ));
+    }
     model = model.with_control(control);
     Ok(Scenario {
         name: file.name,
@@ -644,11 +648,11 @@ fn estimator(
 fn control(
     file: Option<ControlFile>,
     overrides: &Overrides,
-    robots: usize,
-    cells: usize,
+    model: &Model,
     estimator: Estimator,
     path: &Path,
 ) -> Result<Option<Control>, ConfigError> {
+    let (robots, cells) = (model.robots, model.cells());
     let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
     let file = match (file, overrides.controller) {
         (Some(file), _) => file,
@@ -670,29 +674,20 @@ fn control(
         // A controller from the command line alone aims robot i at cell i mod M.
         (None, Some(_)) => ControlFile {
             controller: None,
-            targets: TargetsFile::Rule(format!("index mod {cells}")),
+            targets: None,
+            target_occupancy: None,
+            spread_by: None,
             stay_when: None,
             actuation_delay: None,
             occupancy: None,
         },
     };
-    let controller = match (overrides.controller, file.controller.as_deref()) {
-        (Some(c), _) => c,
-        (None, Some(text)) => text.parse().map_err(|p| err("control.controller", p))?,
-        (None, None) => Controller::Home,
-    };
-    let (targets, targets_rule) = targets(file.targets, robots, cells, path)?;
-    let stay = match file.stay_when {
-        None | Some(StayFile::Argmax) => StayRule::Argmax,
-        Some(StayFile::PosteriorAtLeast(p)) if p > 0.0 && p <= 1.0 => StayRule::PosteriorAtLeast(p),
-        Some(StayFile::PosteriorAtLeast(p)) => {
-            return Err(err(
-                "control.stay_when.posterior-at-least",
-                format!("{p} is no probability in (0, 1]"),
-            ));
-        }
-        Some(StayFile::Hysteresis(h)) => hysteresis(h).map_err(|(field, why)| err(field, why))?,
-    };
+    let (controller, spread) = controller_and_task(&file, overrides, model, path)?;
+    let targets_file = file
+        .targets
+        .unwrap_or_else(|| TargetsFile::Rule(format!("index mod {cells}")));
+    let (targets, targets_rule) = targets(targets_file, robots, cells, path)?;
+    let stay = stay_rule(file.stay_when, path)?;
     let (delay, delay_field) = match (overrides.actuation_delay, file.actuation_delay) {
         (Some(d), _) => (i64::from(d), "--actuation-delay"),
         (None, Some(d)) => (d, "control.actuation_delay"),
@@ -726,7 +721,133 @@ fn control(
         actuation_delay: delay as u32,
         occupancy,
         controlled: None,
+        spread,
     }))
+}
+
+/// `control.controller` (or `--controller`) and the task: a spread task where
+/// `control.target_occupancy` is given (the controller then `spread` by default, never
+/// `home`), the home task otherwise (never `spread`).
+fn controller_and_task(
+    file: &ControlFile,
+    overrides: &Overrides,
+    model: &Model,
+    path: &Path,
+) -> Result<(Controller, Option<SpreadTask>), ConfigError> {
+    let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
+    let belief = match file.spread_by.as_deref() {
+        None => SpreadBelief::default(),
+        Some(text) => text.parse().map_err(|p| err("control.spread_by", p))?,
+    };
+    let spread = match file.target_occupancy.clone() {
+        None if file.spread_by.is_some() => {
+            return Err(err(
+                "control.spread_by",
+                "only the spread task (control.target_occupancy) has one".into(),
+            ));
+        }
+        None => None,
+        Some(t) => {
+            Some(spread_task(t, model, belief).map_err(|p| err("control.target_occupancy", p))?)
+        }
+    };
+    let controller = match (overrides.controller, file.controller.as_deref()) {
+        (Some(c), _) => c,
+        (None, Some(text)) => text.parse().map_err(|p| err("control.controller", p))?,
+        (None, None) if spread.is_some() => Controller::Spread,
+        (None, None) => Controller::Home,
+    };
+    let controller_field = if overrides.controller.is_some() {
+        "--controller"
+    } else {
+        "control.controller"
+    };
+    match (controller, &spread) {
+        (Controller::Spread, None) => {
+            return Err(err(
+                "control.target_occupancy",
+                "controller spread needs a target occupancy (\"area\" or one fraction per \
+                 cell)"
+                    .into(),
+            ));
+        }
+        (Controller::Home, Some(_)) => {
+            return Err(err(
+                controller_field,
+                "home sends each robot to its own target cell; a run with target_occupancy \
+                 runs spread (or the references oracle and blind)"
+                    .into(),
+            ));
+        }
+        _ => {}
+    }
+    Ok((controller, spread))
+}
+
+/// `control.stay_when`: argmax (default), a posterior threshold or a hysteresis.
+fn stay_rule(file: Option<StayFile>, path: &Path) -> Result<StayRule, ConfigError> {
+    let err = |field: &str, problem: String| ConfigError::new(path, field, problem);
+    Ok(match file {
+        None | Some(StayFile::Argmax) => StayRule::Argmax,
+        Some(StayFile::PosteriorAtLeast(p)) if p > 0.0 && p <= 1.0 => StayRule::PosteriorAtLeast(p),
+        Some(StayFile::PosteriorAtLeast(p)) => {
+            return Err(err(
+                "control.stay_when.posterior-at-least",
+                format!("{p} is no probability in (0, 1]"),
+            ));
+        }
+        Some(StayFile::Hysteresis(h)) => hysteresis(h).map_err(|(field, why)| err(field, why))?,
+    })
+}
+
+/// `control.target_occupancy`: `"area"` or one fraction per cell (non-negative, summing to
+/// 1), where the world's own stationary distribution is positive.
+fn spread_task(
+    file: TargetOccupancyFile,
+    model: &Model,
+    belief: SpreadBelief,
+) -> Result<SpreadTask, String> {
+    let cells = model.cells();
+    let (target, rule) = match file {
+        TargetOccupancyFile::Rule(rule) if rule == "area" => {
+            let total: f64 = model.areas.iter().sum();
+            (model.areas.iter().map(|a| a / total).collect(), rule)
+        }
+        TargetOccupancyFile::Rule(rule) => {
+            return Err(format!(
+                "{rule:?} is no target occupancy; write \"area\" or one fraction per cell"
+            ));
+        }
+        TargetOccupancyFile::List(list) => {
+            if list.len() != cells {
+                return Err(format!(
+                    "has {} entries, the geometry has {cells} cells",
+                    list.len()
+                ));
+            }
+            if let Some((j, v)) = list
+                .iter()
+                .enumerate()
+                .find(|(_, v)| !(v.is_finite() && **v >= 0.0))
+            {
+                return Err(format!("entry {j} is {v}; fractions are at least 0"));
+            }
+            let sum: f64 = list.iter().sum();
+            if (sum - 1.0).abs() > SUM_TOLERANCE {
+                return Err(format!("sums to {sum}, not 1"));
+            }
+            (list, "list".to_string())
+        }
+    };
+    let stationary = stationary_distribution(&model.transition)
+        .ok_or("the world's P has no unique stationary distribution to steer from")?;
+    if let Some(j) = (0..cells).find(|&j| target[j] > 0.0 && stationary[j] <= 1e-12) {
+        return Err(format!(
+            "cell {j} should hold {} of the robots, but P never keeps any there",
+            target[j]
+        ));
+    }
+    Ok(SpreadTask::new(target, rule, &stationary, belief))
 }
 
 /// `control.targets`: `"index mod M"` (robot i aims at cell i mod M) or one cell per robot;

@@ -1,8 +1,9 @@
 //! How a controlled run did: the robots at their target tick by tick, when each first got
-//! there, and which actions the world had to fill in.
+//! there, the distance of the occupancy to a spread task's target, and which actions the
+//! world had to fill in.
 
 use serde::{Deserialize, Serialize};
-use swarm_config::{Action, Control, Controller};
+use swarm_config::{Action, Control, Controller, SpreadTask};
 
 /// Robots at their target, tick by tick, and each robot's first arrival.
 #[derive(Debug, Clone)]
@@ -10,32 +11,49 @@ pub struct HomeTally {
     targets: Vec<u16>,
     at_target: Vec<u32>,
     first_arrival: Vec<Option<u32>>,
+    spread: Option<SpreadTask>,
+    distance: Vec<f64>,
+    cells: Vec<u16>,
 }
 
 impl HomeTally {
-    /// A tally for robots aiming at `targets`.
-    pub fn new(targets: &[u16]) -> Self {
+    /// A tally for robots aiming at `targets`, and for the distance to `spread`'s target
+    /// occupancy if the run has that task.
+    pub fn new(targets: &[u16], spread: Option<&SpreadTask>) -> Self {
         Self {
             targets: targets.to_vec(),
             at_target: Vec::new(),
             first_arrival: vec![None; targets.len()],
+            spread: spread.cloned(),
+            distance: Vec::new(),
+            cells: Vec::with_capacity(targets.len()),
         }
+    }
+
+    /// A tally for the run of `control`.
+    pub fn of(control: &Control) -> Self {
+        Self::new(&control.targets, control.spread.as_ref())
     }
 
     /// Takes in the true cells of `tick` (ticks in order from 1).
     pub fn add_tick(&mut self, tick: u32, cells: impl IntoIterator<Item = u16>) {
         let mut at = 0;
+        self.cells.clear();
         for ((cell, target), first) in cells
             .into_iter()
             .zip(&self.targets)
             .zip(&mut self.first_arrival)
         {
+            self.cells.push(cell);
             if cell == *target {
                 at += 1;
                 first.get_or_insert(tick);
             }
         }
         self.at_target.push(at);
+        if let Some(task) = &self.spread {
+            self.distance.push(task.distance(&self.cells));
+        }
     }
 
     /// The statistics of what was taken in, labelled `controller`.
@@ -68,8 +86,21 @@ impl HomeTally {
                 arrivals.iter().map(|&t| f64::from(t)).sum::<f64>() / arrivals.len() as f64
             }),
             first_arrival_median: median,
+            mean_distance_second_half: self
+                .spread
+                .as_ref()
+                .map(|_| mean(&self.distance[self.distance.len() / 2..])),
+            distance: self.distance.clone(),
             at_target,
         }
+    }
+}
+
+fn mean(values: &[f64]) -> f64 {
+    if values.is_empty() {
+        f64::NAN
+    } else {
+        values.iter().sum::<f64>() / values.len() as f64
     }
 }
 
@@ -91,6 +122,23 @@ pub struct HomeStats {
     pub first_arrival_median: Option<f64>,
     /// Fraction of the robots at their target, per tick from tick 1.
     pub at_target: Vec<f64>,
+    /// The spread task: mean over the second half of the distance to the target.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mean_distance_second_half: Option<f64>,
+    /// The spread task: total variation distance between the true occupancy and the
+    /// target, per tick from tick 1.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub distance: Vec<f64>,
+}
+
+/// What the mean field predicts of the spread task's distance over the second half.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PredictedDistance {
+    /// The distance of the mean-field occupancy itself (a swarm of infinitely many robots).
+    pub mean_field: f64,
+    /// The expected distance of `N` robots drawn independently from the mean-field
+    /// occupancy of each tick (what a swarm of this size would see around that mean).
+    pub sampled: f64,
 }
 
 /// The report's `control` section.
@@ -114,6 +162,13 @@ pub struct ControlReport {
     /// The world-decided references on the same seed (`blind`, `oracle`), added by the
     /// process that has the world (the monitor process, or the in-process run).
     pub references: Vec<HomeStats>,
+    /// The spread task's target occupancy.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub target_occupancy: Option<Vec<f64>>,
+    /// The spread task: the mean field's prediction of the distance (added with the
+    /// references).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub predicted_distance: Option<PredictedDistance>,
 }
 
 /// The monitor's view of control: the tally of this run and the actions it saw.
@@ -130,7 +185,7 @@ impl ControlTally {
     /// The tally of a run of `ticks` ticks with `control`.
     pub fn new(control: &Control, ticks: u32) -> Self {
         Self {
-            home: HomeTally::new(&control.targets),
+            home: HomeTally::of(control),
             control: Control {
                 controlled: None,
                 ..control.clone()
@@ -166,14 +221,22 @@ impl ControlTally {
             swarm_config::Occupancy::OpenLoop.to_string()
         };
         ControlReport {
-            targets: self.control.targets_rule.clone(),
-            stay_when: self.control.stay.to_string(),
+            targets: match &self.control.spread {
+                Some(task) => format!("occupancy {}", task.rule),
+                None => self.control.targets_rule.clone(),
+            },
+            stay_when: match &self.control.spread {
+                Some(task) => task.belief.to_string(),
+                None => self.control.stay.to_string(),
+            },
             actuation_delay: self.control.actuation_delay,
             occupancy,
             run: self.home.stats(self.control.controller),
             default_actions: self.default_actions,
             stay_actions: self.stay_actions,
             references: Vec::new(),
+            target_occupancy: self.control.spread.as_ref().map(|t| t.target.clone()),
+            predicted_distance: None,
         }
     }
 }
@@ -184,7 +247,7 @@ mod tests {
 
     #[test]
     fn the_tally_counts_robots_at_target_and_first_arrivals() {
-        let mut tally = HomeTally::new(&[0, 1, 2]);
+        let mut tally = HomeTally::new(&[0, 1, 2], None);
         tally.add_tick(1, [0, 0, 0]);
         tally.add_tick(2, [1, 1, 0]);
         tally.add_tick(3, [0, 1, 1]);
@@ -197,5 +260,24 @@ mod tests {
         // First arrivals 1, 2, 4: mean 7/3, median 2.
         assert!((s.first_arrival_mean.unwrap() - 7.0 / 3.0).abs() < 1e-12);
         assert_eq!(s.first_arrival_median, Some(2.0));
+        assert!(s.distance.is_empty() && s.mean_distance_second_half.is_none());
+    }
+
+    #[test]
+    fn a_spread_tally_gives_the_distance_to_the_target_per_tick_and_over_the_second_half() {
+        let task = SpreadTask {
+            target: vec![0.5, 0.5],
+            rule: "list".into(),
+            move_probability: vec![1.0, 1.0],
+            belief: swarm_config::SpreadBelief::Argmax,
+        };
+        let mut tally = HomeTally::new(&[0, 0], Some(&task));
+        tally.add_tick(1, [0, 0]);
+        tally.add_tick(2, [1, 1]);
+        tally.add_tick(3, [0, 1]);
+        tally.add_tick(4, [1, 1]);
+        let s = tally.stats(Controller::Spread);
+        assert_eq!(s.distance, vec![0.5, 0.5, 0.0, 0.5]);
+        assert_eq!(s.mean_distance_second_half, Some(0.25));
     }
 }

@@ -15,7 +15,7 @@ and run it with `swarm run --robot-cmd 'python my_robot.py'`. The package speaks
 protocol (docs/robot-protocol.md); you write only what the robot decides.
 """
 
-from .filters import ForwardFilter, Home
+from .filters import ForwardFilter, Home, Spread, coin
 from .model import Emission, Model
 from .observer import Observer
 from .results import Report, Run, read_run
@@ -44,6 +44,8 @@ __all__ = [
     "Estimate",
     "ForwardFilter",
     "Home",
+    "Spread",
+    "coin",
     "LiveFrame",
     "Model",
     "Observation",

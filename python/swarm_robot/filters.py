@@ -1,5 +1,6 @@
-"""The paper's forward filter and the `home` controller, operation by operation as the
-built-in robot computes them (the same bits give the same numbers and actions)."""
+"""The paper's forward filter and the `home` and `spread` controllers, operation by
+operation as the built-in robot computes them (the same bits give the same numbers and
+actions)."""
 
 import math
 from typing import Optional
@@ -50,11 +51,52 @@ class Home:
         return self.chosen.get(tick - self.delay, ACTION_DEFAULT) == ACTION_STAY
 
 
+_MASK = (1 << 64) - 1
+
+
+def coin(robot: int, tick: int) -> float:
+    """A robot's own random number in [0, 1) for `tick`, the very number the built-in
+    robots and the world's oracle draw (`swarm_config::coin`: splitmix64's finaliser of
+    robot * 2^32 + tick, its top 53 bits)."""
+    z = (((robot << 32) | tick) + 0x9E3779B97F4A7C15) & _MASK
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & _MASK
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & _MASK
+    z ^= z >> 31
+    return (z >> 11) / float(1 << 53)
+
+
+class Spread(Home):
+    """The `spread` controller: move with the probability m of the estimated cell (or
+    sum_j posterior_j m_j with `spread_by = "posterior"`), drawn with the robot's coin."""
+
+    def __init__(self, control: dict, robot: int):
+        super().__init__(control, robot)
+        task = control["spread"]
+        self.robot = robot
+        self.move_probability = task["move_probability"]
+        self.by_posterior = task.get("belief", "argmax") == "posterior"
+
+    def decide(self, tick: int, posterior: list) -> int:
+        """The action of `tick` from the posterior after its bit."""
+        if self.by_posterior:
+            moves = 0.0
+            for p, m in zip(posterior, self.move_probability):
+                moves += p * m
+        else:
+            best = 0
+            for j in range(1, len(posterior)):
+                if posterior[j] > posterior[best]:
+                    best = j
+            moves = self.move_probability[best]
+        self.record(tick, ACTION_MOVE if coin(self.robot, tick) < moves else ACTION_STAY)
+        return self.chosen[tick]
+
+
 class ForwardFilter:
     """delta_k = (P delta_(k-1)) .* L_k / sum, the estimate argmax delta_k (lowest on ties).
 
     Starts at `first_tick` from the prediction P^(first_tick - 1) mu_bar. In a run whose
-    robots act it decides with `Home` and predicts with what it chose. Plain floats in the
+    robots act it decides with `Home` (or `Spread`) and predicts with what it chose. Plain floats in the
     built-in filter's order of operations: P's non-zero entries column by column, a running
     sum, a multiplication by its reciprocal."""
 
@@ -67,7 +109,10 @@ class ForwardFilter:
         self.prediction = [float(x) for x in self.emission.mu]
         self.posterior = list(self.prediction)
         self.last_tick = first_tick - 1
-        self.home: Optional[Home] = Home(model.control, robot) if model.robots_act else None
+        self.home: Optional[Home] = None
+        if model.robots_act:
+            spread = model.control.get("controller") == "spread"
+            self.home = (Spread if spread else Home)(model.control, robot)
 
     def _predict(self, tick: int) -> None:
         if self.home is not None and self.home.stays_after(tick):

@@ -37,7 +37,8 @@ class Model:
     false_alarm: float
     cell_sizes: Optional[list]
     control: Optional[dict]
-    """None in an open-loop run; otherwise targets, stay rule, delay, occupancy."""
+    """None in an open-loop run; otherwise targets, stay rule, delay, occupancy, and for the
+    spread task `spread` (target, move_probability, belief)."""
     raw: dict
     """The file as read, for fields this class does not name."""
 
@@ -49,7 +50,7 @@ class Model:
     @property
     def robots_act(self) -> bool:
         """Whether the world moves this run's robots by the actions they send."""
-        return bool(self.control) and self.control.get("controller") == "home"
+        return bool(self.control) and self.control.get("controller") in ("home", "spread")
 
     @staticmethod
     def read(path: str) -> "Model":

@@ -1,9 +1,10 @@
-//! A robot that acts: the `home` controller, which turns the robot's own posterior into
-//! stay or move, and the robot's memory of the actions still on their way to the wheels.
+//! A robot that acts: the `home` and `spread` controllers, which turn the robot's own
+//! posterior into stay or move, and the robot's memory of the actions still on their way
+//! to the wheels.
 
 use std::collections::VecDeque;
 
-use swarm_config::{Action, Control, StayRule};
+use swarm_config::{Action, Control, Controller, SpreadTask, StayRule};
 
 /// `home`: stay while the posterior says the robot is at its target cell, move otherwise.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,6 +35,60 @@ impl HomeController {
             Action::Stay
         } else {
             Action::Move
+        }
+    }
+}
+
+/// `spread`: a robot moves with the probability its posterior gives (`m` of its estimated
+/// cell, or `sum_j posterior_j m_j`: [`SpreadTask`]), drawn with its own coin for the tick
+/// ([`swarm_config::coin`]), and stays otherwise.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpreadController {
+    /// The task: `m_j` per cell and how the posterior picks one.
+    pub task: SpreadTask,
+    /// The robot's index (its coin).
+    pub robot: usize,
+}
+
+impl SpreadController {
+    /// The action of `tick` for a robot whose posterior is `posterior`.
+    pub fn decide(&self, tick: u32, posterior: &[f64]) -> Action {
+        let moves = self.task.move_probability_of(posterior);
+        if SpreadTask::moves(moves, self.robot, tick) {
+            Action::Move
+        } else {
+            Action::Stay
+        }
+    }
+}
+
+/// What a robot that acts decides with: the controller of its run.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RobotController {
+    /// The home task.
+    Home(HomeController),
+    /// The spread task.
+    Spread(SpreadController),
+}
+
+impl RobotController {
+    /// Robot `robot`'s controller in a run with `control` whose robots act; the coin of a
+    /// spread robot is that of `coin_robot` (its own index, or a simulated robot's).
+    pub fn of(control: &Control, robot: usize, coin_robot: usize) -> Self {
+        match (&control.spread, control.controller) {
+            (Some(task), Controller::Spread) => Self::Spread(SpreadController {
+                task: task.clone(),
+                robot: coin_robot,
+            }),
+            _ => Self::Home(HomeController::of(control, robot)),
+        }
+    }
+
+    /// The action of `tick` (one decision per tick, in tick order).
+    pub fn decide(&mut self, tick: u32, posterior: &[f64]) -> Action {
+        match self {
+            Self::Home(home) => home.decide(posterior),
+            Self::Spread(spread) => spread.decide(tick, posterior),
         }
     }
 }
@@ -108,6 +163,36 @@ mod tests {
         };
         assert_eq!(home.decide(&[0.1, 0.2, 0.7]), Action::Stay);
         assert_eq!(home.decide(&[0.5, 0.2, 0.3]), Action::Move);
+    }
+
+    #[test]
+    fn spread_moves_when_its_coin_falls_below_the_posteriors_move_probability() {
+        let spread = SpreadController {
+            task: SpreadTask {
+                target: vec![0.5, 0.5],
+                rule: "list".into(),
+                move_probability: vec![1.0, 0.2],
+                belief: swarm_config::SpreadBelief::Posterior,
+            },
+            robot: 0,
+        };
+        // Robot 0's coin at tick 1 is 0.5666 (swarm_config::coin).
+        assert_eq!(spread.decide(1, &[1.0, 0.0]), Action::Move, "m = 1");
+        assert_eq!(
+            spread.decide(1, &[0.0, 1.0]),
+            Action::Stay,
+            "m = 0.2 < 0.5666"
+        );
+        assert_eq!(
+            spread.decide(1, &[0.5, 0.5]),
+            Action::Move,
+            "m = 0.6 > 0.5666"
+        );
+        assert_eq!(
+            spread.decide(1, &[0.4, 0.6]),
+            Action::Stay,
+            "m = 0.52 < 0.5666"
+        );
     }
 
     #[test]

@@ -18,7 +18,7 @@ pub mod mean_field;
 pub mod process;
 pub mod smoother;
 
-pub use control::{HomeController, PendingActions};
+pub use control::{HomeController, PendingActions, RobotController, SpreadController};
 pub use count_aware::{CountAwareFilter, CountModel};
 pub use emission::EmissionModel;
 pub use estimator::Estimator;

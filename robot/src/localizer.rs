@@ -5,7 +5,7 @@
 use nalgebra::DVector;
 use swarm_config::{Action, Estimator, Model};
 
-use crate::control::{HomeController, PendingActions};
+use crate::control::{PendingActions, RobotController};
 use crate::count_aware::{CountAwareFilter, CountModel};
 use crate::emission::EmissionModel;
 use crate::filter::{
@@ -53,7 +53,7 @@ pub struct Localizer {
     /// Tick the current posterior is about (0: none yet).
     about: u32,
     /// A robot that acts: its controller and the actions on their way to the wheels.
-    acting: Option<(HomeController, PendingActions)>,
+    acting: Option<(RobotController, PendingActions)>,
 }
 
 impl Localizer {
@@ -112,7 +112,7 @@ impl Localizer {
                 "robots act on the forward filter"
             );
             self.acting = Some((
-                HomeController::of(control, robot),
+                RobotController::of(control, robot, robot),
                 PendingActions::new(control.actuation_delay),
             ));
         }
@@ -157,7 +157,7 @@ impl Localizer {
                     None => f.observe(&self.likelihood),
                     Some((controller, pending)) => {
                         f.update(&self.likelihood);
-                        action = controller.decide(f.posterior().as_slice());
+                        action = controller.decide(tick, f.posterior().as_slice());
                         pending.record(tick, action);
                         f.predict(pending.applying_after(tick).stays());
                     }
@@ -534,6 +534,7 @@ mod tests {
             actuation_delay: 0,
             occupancy: swarm_config::Occupancy::OpenLoop,
             controlled: None,
+            spread: None,
         });
         let mut acting = Localizer::new(&model, Estimator::Forward).acting_as(&model, 0);
         let first = acting.observe(1, true).unwrap();

@@ -26,7 +26,7 @@ use rand_chacha::ChaCha8Rng;
 use swarm_config::control::MAX_OCCUPANCY_TICKS;
 use swarm_config::{Action, ControlledOccupancy, Model};
 
-use crate::control::{HomeController, PendingActions};
+use crate::control::{PendingActions, RobotController};
 use crate::filter::{SparseTransition, forward_update, predict};
 
 /// Fewest robots simulated: the swarm is repeated until there are at least this many, so
@@ -62,8 +62,10 @@ pub fn controlled_occupancy(model: &Model, ticks: u32) -> ControlledOccupancy {
                 .collect()
         })
         .collect();
-    let mut controllers: Vec<HomeController> =
-        (0..s).map(|r| HomeController::of(control, r % n)).collect();
+    // A simulated robot's coin is its own (index r), so no run's robot shares it.
+    let mut controllers: Vec<RobotController> = (0..s)
+        .map(|r| RobotController::of(control, r % n, n + r))
+        .collect();
     let mut cells: Vec<usize> = (0..s).map(|_| draw(&mut rng, &model.initial)).collect();
     let mut predictions: Vec<f64> = model.initial.repeat(s);
     let mut posteriors = predictions.clone();
@@ -91,7 +93,7 @@ pub fn controlled_occupancy(model: &Model, ticks: u32) -> ControlledOccupancy {
                 &mut predictions[r * m..(r + 1) * m],
             );
             forward_update(pred, post, given[usize::from(bit)].as_slice());
-            pending[r].record(tick, controllers[r].decide(post));
+            pending[r].record(tick, controllers[r].decide(tick, post));
             let action = pending[r].applying_after(tick);
             predict(&transition, post, pred, action.stays());
             if action != Action::Stay {
@@ -134,6 +136,58 @@ pub fn with_controlled_occupancy(mut model: Model, ticks: u32) -> Model {
 }
 
 /// A cell drawn from `weights` (summing to one).
+/// Draws per tick in [`predicted_distance`]'s sampled figure.
+const SAMPLED_SWARMS: usize = 200;
+
+/// The spread task's distance over the second half as the mean field predicts it:
+/// `(mean_field, sampled)`, the distance of the controlled occupancy `mu(k)` itself, and the
+/// expected distance of `N` robots drawn independently from `mu(k)` (the fluctuation a
+/// swarm of the run's size shows around that mean), both averaged over ticks
+/// `ticks / 2 + 1..=ticks`. `None` without a spread task. From the model alone, with a
+/// seed of its own, like the controlled occupancy.
+pub fn predicted_distance(model: &Model, ticks: u32) -> Option<(f64, f64)> {
+    let control = model.control.as_ref()?;
+    let task = control.spread.as_ref()?;
+    let mut acting = model.clone();
+    if let Some(c) = acting.control.as_mut() {
+        c.controller = swarm_config::Controller::Spread;
+    }
+    let occupancy = controlled_occupancy(&acting, ticks);
+    let at = |tick: u32| -> &[f64] {
+        let k = (tick as usize).min(occupancy.occupancy.len()) - 1;
+        if (tick as usize) <= occupancy.occupancy.len() {
+            &occupancy.occupancy[k]
+        } else {
+            &occupancy.tail_occupancy
+        }
+    };
+    let tv = |mu: &[f64]| -> f64 {
+        0.5 * mu
+            .iter()
+            .zip(&task.target)
+            .map(|(m, t)| (m - t).abs())
+            .sum::<f64>()
+    };
+    let mut rng = ChaCha8Rng::seed_from_u64(SEED ^ 0x7370_7265_6164); // "spread"
+    let (mut exact, mut sampled) = (0.0, 0.0);
+    let second_half: Vec<u32> = (ticks / 2 + 1..=ticks).collect();
+    let mut cells = vec![0u16; model.robots];
+    for &tick in &second_half {
+        let mu = at(tick);
+        exact += tv(mu);
+        let mut total = 0.0;
+        for _ in 0..SAMPLED_SWARMS {
+            cells
+                .iter_mut()
+                .for_each(|c| *c = draw(&mut rng, mu) as u16);
+            total += task.distance(&cells);
+        }
+        sampled += total / SAMPLED_SWARMS as f64;
+    }
+    let n = second_half.len().max(1) as f64;
+    Some((exact / n, sampled / n))
+}
+
 fn draw(rng: &mut ChaCha8Rng, weights: &[f64]) -> usize {
     let u = rng.random::<f64>();
     let mut total = 0.0;

@@ -1,8 +1,11 @@
 //! `swarm compare` on a scenario whose robots act: the controllers side by side on the
-//! same worlds. Per seed, `home` with each emission occupancy (controlled, open-loop) runs
-//! in this process; the world-decided references `blind` and `oracle` come with every run
-//! on the same seed. Then `home` runs once more with robot processes per occupancy (and at
-//! the largest window the delay allows) to show the traces equal the in-process ones.
+//! same worlds. Per seed, the task's own controller (`home`, or `spread` for a target
+//! occupancy) with each emission occupancy (controlled, open-loop) runs in this process;
+//! the world-decided references `blind` and `oracle` come with every run on the same seed.
+//! Then it runs once more with robot processes per occupancy (and at the largest window
+//! the delay allows) to show the traces equal the in-process ones. The home task is judged
+//! by the fraction of robots at their target, the spread task by the distance of the
+//! occupancy to its target (with the mean field's prediction beside it).
 
 use std::path::{Path, PathBuf};
 
@@ -17,13 +20,14 @@ use crate::error::{Error, Result};
 use crate::run::inprocess::simulate;
 use crate::run::plan::load_scenario;
 
-/// One seed: the mean fraction at target over the second half, per controller.
+/// One seed: the task's figure over the second half (the mean fraction at target, or the
+/// mean distance to the target occupancy), per controller.
 #[derive(Debug, Clone, Serialize)]
 pub struct SeedRow {
     pub seed: u64,
     pub blind: f64,
-    pub home_open_loop: f64,
-    pub home_controlled: f64,
+    pub robots_open_loop: f64,
+    pub robots_controlled: f64,
     pub oracle: f64,
     /// Exact localization of the `home` robots (controlled occupancy).
     pub exact_controlled: f64,
@@ -48,15 +52,38 @@ pub struct ControlComparison {
     pub robots: usize,
     pub ticks: u32,
     pub actuation_delay: u32,
+    /// The robots' controller: `home` or `spread`.
+    pub controller: Controller,
     pub stay_when: String,
     /// First tick of the second half the means are over.
     pub second_half_from_tick: u32,
     pub seeds: Vec<SeedRow>,
     pub blind: Spread,
-    pub home_open_loop: Spread,
-    pub home_controlled: Spread,
+    pub robots_open_loop: Spread,
+    pub robots_controlled: Spread,
     pub oracle: Spread,
+    /// The spread task: the mean field's prediction of the distance, `N` robots drawn
+    /// around its occupancy (the same for every seed).
+    pub predicted_sampled: Option<f64>,
+    /// The spread task: the distance of the mean-field occupancy itself.
+    pub predicted_mean_field: Option<f64>,
     pub multi_process: Vec<ProcessCheck>,
+}
+
+/// The scenario's task: home (per-robot target cells) or spread (a target occupancy).
+fn task_controller(scenario: &Scenario) -> Controller {
+    match scenario.model.control.as_ref() {
+        Some(c) if c.spread.is_some() => Controller::Spread,
+        _ => Controller::Home,
+    }
+}
+
+/// The task's figure of one controller's statistics, and its curve.
+fn figure(stats: &HomeStats) -> (f64, &[f64]) {
+    match stats.mean_distance_second_half {
+        Some(d) => (d, &stats.distance),
+        None => (stats.mean_at_target_second_half, &stats.at_target),
+    }
 }
 
 pub fn run(args: &CompareArgs) -> Result<()> {
@@ -72,7 +99,6 @@ fn overrides(args: &CompareArgs, occupancy: Occupancy) -> Overrides {
     Overrides {
         robots: args.robots,
         ticks: args.ticks,
-        controller: Some(Controller::Home),
         occupancy: Some(occupancy),
         ..Overrides::default()
     }
@@ -97,6 +123,8 @@ fn second_half(report: &Report, controller: Controller) -> Option<&HomeStats> {
 fn compare(args: &CompareArgs, seeds: &[u64], out: &Path) -> Result<ControlComparison, String> {
     let controlled = load_scenario(&args.scenario, overrides(args, Occupancy::Controlled))?;
     let open_loop = load_scenario(&args.scenario, overrides(args, Occupancy::OpenLoop))?;
+    let acting = task_controller(&controlled);
+    let predicted = crate::run::references::predicted_distance(&controlled);
     let mut rows = Vec::new();
     // Per controller, the sum over seeds of the fraction at target per tick.
     let mut curves: Vec<(String, Vec<f64>)> = Vec::new();
@@ -116,24 +144,24 @@ fn compare(args: &CompareArgs, seeds: &[u64], out: &Path) -> Result<ControlCompa
         fn pick(r: &Report, c: Controller) -> Result<&HomeStats, String> {
             second_half(r, c).ok_or_else(|| "a run without control".to_string())
         }
-        let (home_c, home_o) = (
-            pick(&with_controlled, Controller::Home)?,
-            pick(&with_open_loop, Controller::Home)?,
+        let (robots_c, robots_o) = (
+            figure(pick(&with_controlled, acting)?),
+            figure(pick(&with_open_loop, acting)?),
         );
         let (blind, oracle) = (
-            pick(&with_controlled, Controller::Blind)?,
-            pick(&with_controlled, Controller::Oracle)?,
+            figure(pick(&with_controlled, Controller::Blind)?),
+            figure(pick(&with_controlled, Controller::Oracle)?),
         );
-        add_curve("home, controlled occupancy", &home_c.at_target);
-        add_curve("home, open-loop occupancy", &home_o.at_target);
-        add_curve("blind (reference)", &blind.at_target);
-        add_curve("oracle (reference)", &oracle.at_target);
+        add_curve(&format!("{acting}, controlled occupancy"), robots_c.1);
+        add_curve(&format!("{acting}, open-loop occupancy"), robots_o.1);
+        add_curve("blind (reference)", blind.1);
+        add_curve("oracle (reference)", oracle.1);
         rows.push(SeedRow {
             seed,
-            blind: blind.mean_at_target_second_half,
-            home_open_loop: home_o.mean_at_target_second_half,
-            home_controlled: home_c.mean_at_target_second_half,
-            oracle: oracle.mean_at_target_second_half,
+            blind: blind.0,
+            robots_open_loop: robots_o.0,
+            robots_controlled: robots_c.0,
+            oracle: oracle.0,
             exact_controlled: with_controlled.accuracy.exact,
             exact_open_loop: with_open_loop.accuracy.exact,
         });
@@ -156,12 +184,18 @@ fn compare(args: &CompareArgs, seeds: &[u64], out: &Path) -> Result<ControlCompa
         robots: controlled.model.robots,
         ticks: controlled.ticks,
         actuation_delay: control.actuation_delay,
-        stay_when: control.stay.to_string(),
+        controller: acting,
+        stay_when: match &control.spread {
+            Some(task) => task.belief.to_string(),
+            None => control.stay.to_string(),
+        },
         second_half_from_tick: controlled.ticks / 2 + 1,
         blind: Spread::of(rows.iter().map(|r| r.blind).collect()),
-        home_open_loop: Spread::of(rows.iter().map(|r| r.home_open_loop).collect()),
-        home_controlled: Spread::of(rows.iter().map(|r| r.home_controlled).collect()),
+        robots_open_loop: Spread::of(rows.iter().map(|r| r.robots_open_loop).collect()),
+        robots_controlled: Spread::of(rows.iter().map(|r| r.robots_controlled).collect()),
         oracle: Spread::of(rows.iter().map(|r| r.oracle).collect()),
+        predicted_sampled: predicted.as_ref().map(|p| p.sampled),
+        predicted_mean_field: predicted.as_ref().map(|p| p.mean_field),
         seeds: rows,
         multi_process,
     };
@@ -205,15 +239,21 @@ fn write_outputs(
     c: &ControlComparison,
     curves: &[(String, Vec<f64>)],
 ) -> Result<(), String> {
+    let (title, axis) = match c.controller {
+        Controller::Spread => (
+            "distance of the occupancy to its target",
+            "total variation distance to the target occupancy",
+        ),
+        _ => (
+            "robots at their target",
+            "fraction of robots at their target",
+        ),
+    };
     swarm_monitor::plots::write_fraction_plot(
         out,
         swarm_monitor::plots::AT_TARGET_PLOT,
-        &format!(
-            "{}: robots at their target (mean of {} seeds)",
-            c.scenario,
-            c.seeds.len()
-        ),
-        "fraction of robots at their target",
+        &format!("{}: {title} (mean of {} seeds)", c.scenario, c.seeds.len()),
+        axis,
         curves,
     )?;
     let io = |e: std::io::Error| format!("{}: {e}", out.display());
@@ -232,7 +272,8 @@ fn write_outputs(
     Ok(())
 }
 
-/// Runs `home` with robot processes and compares its trace with the in-process one.
+/// Runs the task's controller with robot processes and compares its trace with the
+/// in-process one.
 fn check_processes(
     args: &CompareArgs,
     out: &Path,
@@ -244,9 +285,10 @@ fn check_processes(
     let dir = out
         .join("multi-process")
         .join(format!("{occupancy}-window{window}"));
+    let acting = task_controller(scenario).to_string();
     let extra: Vec<String> = [
         "--controller",
-        "home",
+        &acting,
         "--occupancy",
         &occupancy.to_string(),
         "--window",
@@ -259,7 +301,7 @@ fn check_processes(
         robots: args.robots,
         ticks: args.ticks,
         extra: &extra,
-        what: &format!("home ({occupancy}, window {window})"),
+        what: &format!("{acting} ({occupancy}, window {window})"),
     };
     let (identical, _, report) = run.matches(scenario, seed, &dir)?;
     Ok(ProcessCheck {
@@ -274,56 +316,16 @@ fn check_processes(
 
 /// The tables, as markdown.
 pub fn markdown(c: &ControlComparison) -> String {
-    use crate::output::markdown_table;
-    let f = |v: f64| format!("{v:.3}");
-    let ratio = |a: f64, b: f64| format!("{:.1}x", a / b);
-    let mut s = format!(
-        "Mean fraction of robots at their target over ticks {}..{}, {} robots, actuation \
-         delay {}, `home` stays while {}:\n\n",
-        c.second_half_from_tick, c.ticks, c.robots, c.actuation_delay, c.stay_when
-    );
-    let mut rows: Vec<Vec<String>> = c
-        .seeds
-        .iter()
-        .map(|r| {
-            vec![
-                r.seed.to_string(),
-                f(r.blind),
-                f(r.home_open_loop),
-                f(r.home_controlled),
-                f(r.oracle),
-                ratio(r.home_controlled, r.blind),
-                format!("{:.3} / {:.3}", r.exact_open_loop, r.exact_controlled),
-            ]
-        })
-        .collect();
-    rows.push(vec![
-        "mean ± sd".into(),
-        c.blind.cell(),
-        c.home_open_loop.cell(),
-        c.home_controlled.cell(),
-        c.oracle.cell(),
-        ratio(c.home_controlled.mean, c.blind.mean),
-        String::new(),
-    ]);
-    s += &markdown_table(
-        &[
-            "seed",
-            "blind",
-            "home, open-loop emission",
-            "home, controlled emission",
-            "oracle",
-            "controlled / blind",
-            "exact localization (open-loop / controlled)",
-        ],
-        rows,
-    );
+    let mut s = match c.controller {
+        Controller::Spread => spread_markdown(c),
+        _ => home_markdown(c),
+    };
     if let Some(first) = c.multi_process.first() {
         s += &format!(
-            "\nMulti-process check (`home`, one robot process each, seed {}):\n\n",
-            first.seed
+            "\nMulti-process check (`{}`, one robot process each, seed {}):\n\n",
+            c.controller, first.seed
         );
-        s += &markdown_table(
+        s += &crate::output::markdown_table(
             &[
                 "occupancy",
                 "window",
@@ -340,6 +342,117 @@ pub fn markdown(c: &ControlComparison) -> String {
                     if p.identical { "yes" } else { "NO" }.into(),
                 ]
             }),
+        );
+    }
+    s
+}
+
+/// The home task's table: the fraction at target per seed and controller.
+fn home_markdown(c: &ControlComparison) -> String {
+    let f = |v: f64| format!("{v:.3}");
+    let ratio = |a: f64, b: f64| format!("{:.1}x", a / b);
+    let s = format!(
+        "Mean fraction of robots at their target over ticks {}..{}, {} robots, actuation \
+         delay {}, `home` stays while {}:\n\n",
+        c.second_half_from_tick, c.ticks, c.robots, c.actuation_delay, c.stay_when
+    );
+    let mut rows: Vec<Vec<String>> = c
+        .seeds
+        .iter()
+        .map(|r| {
+            vec![
+                r.seed.to_string(),
+                f(r.blind),
+                f(r.robots_open_loop),
+                f(r.robots_controlled),
+                f(r.oracle),
+                ratio(r.robots_controlled, r.blind),
+                format!("{:.3} / {:.3}", r.exact_open_loop, r.exact_controlled),
+            ]
+        })
+        .collect();
+    rows.push(vec![
+        "mean ± sd".into(),
+        c.blind.cell(),
+        c.robots_open_loop.cell(),
+        c.robots_controlled.cell(),
+        c.oracle.cell(),
+        ratio(c.robots_controlled.mean, c.blind.mean),
+        String::new(),
+    ]);
+    s + &crate::output::markdown_table(
+        &[
+            "seed",
+            "blind",
+            "home, open-loop emission",
+            "home, controlled emission",
+            "oracle",
+            "controlled / blind",
+            "exact localization (open-loop / controlled)",
+        ],
+        rows,
+    )
+}
+
+/// The spread task's table: the distance to the target occupancy per seed and controller,
+/// where the robots stand between blind (0) and the oracle (1), and the mean field's
+/// prediction.
+fn spread_markdown(c: &ControlComparison) -> String {
+    let f = |v: f64| format!("{v:.3}");
+    // How far from blind towards the oracle: 0 = blind, 1 = the oracle.
+    let towards = |robots: f64, blind: f64, oracle: f64| {
+        format!("{:.2}", (blind - robots) / (blind - oracle))
+    };
+    let mut s = format!(
+        "Mean total variation distance between the true occupancy and the target over ticks \
+         {}..{} (lower is better), {} robots, actuation delay {}, a `spread` robot {}:\n\n",
+        c.second_half_from_tick, c.ticks, c.robots, c.actuation_delay, c.stay_when
+    );
+    let mut rows: Vec<Vec<String>> = c
+        .seeds
+        .iter()
+        .map(|r| {
+            vec![
+                r.seed.to_string(),
+                f(r.blind),
+                f(r.robots_open_loop),
+                f(r.robots_controlled),
+                f(r.oracle),
+                towards(r.robots_controlled, r.blind, r.oracle),
+                format!("{:.3} / {:.3}", r.exact_open_loop, r.exact_controlled),
+            ]
+        })
+        .collect();
+    rows.push(vec![
+        "mean ± sd".into(),
+        c.blind.cell(),
+        c.robots_open_loop.cell(),
+        c.robots_controlled.cell(),
+        c.oracle.cell(),
+        towards(c.robots_controlled.mean, c.blind.mean, c.oracle.mean),
+        String::new(),
+    ]);
+    s += &crate::output::markdown_table(
+        &[
+            "seed",
+            "blind",
+            "spread, open-loop emission",
+            "spread, controlled emission",
+            "oracle",
+            "blind → oracle (controlled)",
+            "exact localization (open-loop / controlled)",
+        ],
+        rows,
+    );
+    if let (Some(sampled), Some(mean_field)) = (c.predicted_sampled, c.predicted_mean_field) {
+        s += &format!(
+            "\nThe mean field's prediction for `spread` (controlled emission): {} for {} robots \
+             drawn around its occupancy, {} for the occupancy itself (infinitely many \
+             robots); measured {}.\n",
+            f(sampled),
+            c.robots,
+            f(mean_field),
+            c.robots_controlled.cell()
         );
     }
     s

@@ -81,7 +81,7 @@ impl Live {
                     model.robots,
                     model.cells(),
                     model.ring,
-                    model.control.as_ref().map(|c| c.targets.clone()),
+                    swarm_view::board::Goal::of(model.control.as_ref()),
                 );
                 let mut layout = Layout::of(scenario, spec.seed, "live");
                 layout.hosts = spec.gateway.as_ref().map_or_else(Vec::new, |g| {
@@ -110,7 +110,11 @@ impl Live {
             cells: model.cells(),
             ring: model.ring,
             ticks: spec.ticks(),
-            targets: model.control.as_ref().map(|c| c.targets.clone()),
+            targets: model
+                .control
+                .as_ref()
+                .filter(|c| c.spread.is_none())
+                .map(|c| c.targets.clone()),
             last_sent: None,
             held_back: held_back.clone(),
         };

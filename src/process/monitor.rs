@@ -87,6 +87,7 @@ pub fn main(args: ProcessArgs) -> Result<()> {
     report.sandbox = (!spec.robot_programs.is_empty()).then(|| spec.sandbox.name().to_string());
     if let Some(control) = report.control.as_mut() {
         control.references = crate::run::references::of(scenario, spec.seed);
+        control.predicted_distance = crate::run::references::predicted_distance(scenario);
     }
     let recorded = live.finish();
     agg.finish(&out, &report)

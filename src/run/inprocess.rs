@@ -126,6 +126,7 @@ pub fn simulate_into<W: Write + Send>(
     }
     if let Some(control) = report.control.as_mut() {
         control.references = crate::run::references::of(scenario, seed);
+        control.predicted_distance = crate::run::references::predicted_distance(scenario);
     }
     Ok((report, agg))
 }

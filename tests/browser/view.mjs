@@ -295,6 +295,36 @@ try {
   view.kill("SIGINT");
   await exited(view);
 
+  // A swarm that spreads: the page shows the distance of the occupancy to its target, as
+  // the trace has it, and no at-target figure.
+  const spreadDir = path.join(work, "replay-spread");
+  const spreading = spawn(swarm, ["run", "--scenario", "ring10-spread", "--ticks", "60", "--quiet", "--out", spreadDir], { stdio: "inherit" });
+  check("ring10-spread run", (await exited(spreading)).code === 0, "exit 0");
+  const spreadPort = await freePort();
+  const spreadView = spawn(swarm, ["view", spreadDir, "--addr", `127.0.0.1:${spreadPort}`, "--for-seconds", "120"], { stdio: ["ignore", "ignore", "inherit"] });
+  const spreadPage = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  for (let i = 0; ; i++) {
+    try { await spreadPage.goto(`http://127.0.0.1:${spreadPort}/`); break; } catch (e) { if (i > 100) throw e; await new Promise((r) => setTimeout(r, 100)); }
+  }
+  await spreadPage.waitForFunction(() => Number(document.getElementById("slider").max) === 60);
+  const target = JSON.parse(fs.readFileSync(path.join(spreadDir, "report.json"), "utf8")).control.target_occupancy;
+  for (const tick of [17, 60]) {
+    await spreadPage.fill("#goto", String(tick));
+    await spreadPage.press("#goto", "Enter");
+    await spreadPage.waitForFunction((t) => document.getElementById("tick").textContent === String(t), tick);
+    const shown = await spreadPage.evaluate(() => ({
+      distance: Number(document.getElementById("distance").dataset.value),
+      distanceBox: getComputedStyle(document.getElementById("distance-box")).display,
+      targetBox: getComputedStyle(document.getElementById("target-box")).display,
+    }));
+    const { cells: here } = traceCells(spreadDir, tick, 10);
+    const robots = here.reduce((a, c) => a + c.here, 0);
+    const expected = 0.5 * here.reduce((a, c, j) => a + Math.abs(c.here / robots - target[j]), 0);
+    check(`spread: the distance to the target occupancy at tick ${tick}, as the trace has it`, Math.abs(shown.distance - expected) < 1e-9 && shown.distanceBox !== "none" && shown.targetBox === "none", `page ${shown.distance}, trace ${expected}, boxes ${shown.distanceBox}/${shown.targetBox}`);
+  }
+  spreadView.kill("SIGINT");
+  await exited(spreadView);
+
   // 5,000 robots (ring10 at its density, one process: the view reads the same trace): the
   // cells show their aggregates, robots appear where zooming makes room for them, a robot
   // is picked by index, and every redraw is timed (measured here, not asserted).

@@ -3,7 +3,7 @@
 "use strict";
 
 const COLORS = ["#2a9d3a", "#f0a020", "#d03030", "#aaaaaa", "#000000"];
-const LINES = { exact: "#d03030", within: "#2060c0", prediction: "#999999", entropy: "#8a2be2", target: "#2a9d3a" };
+const LINES = { exact: "#d03030", within: "#2060c0", prediction: "#999999", entropy: "#8a2be2", target: "#2a9d3a", distance: "#c07a00" };
 const MARK = "#b000b0"; // an injected fault on the timeline
 const state = { layout: null, points: [], frame: null, selected: null, playing: false, live: true, dots: [], shown: [] };
 window.swarmView = state; // for the browser tests
@@ -18,6 +18,7 @@ async function start() {
   $("title").textContent = `${L.scenario} · seed ${L.seed} · ${L.robots} robots · ${L.mode}`;
   $("ticks").textContent = L.ticks;
   $("target-box").hidden = !L.targets;
+  $("distance-box").hidden = !L.target_occupancy;
   fitWorld();
   $("world").addEventListener("click", pick);
   setUpZoom();
@@ -237,6 +238,8 @@ function show(frame) {
   $("prediction").textContent = pct(p && p.prediction_only);
   $("entropy").textContent = p && p.mean_entropy !== null ? p.mean_entropy.toFixed(3) : "–";
   $("target").textContent = pct(p && p.at_target);
+  $("distance").textContent = p && p.distance !== null && p.distance !== undefined ? p.distance.toFixed(3) : "–";
+  $("distance").dataset.value = p && p.distance !== null && p.distance !== undefined ? String(p.distance) : "";
   for (const k of ["lost", "late", "rejected", "gaps"]) $(k).textContent = frame[k];
   $("dead").textContent = frame.dead.length;
   drawWorld();
@@ -662,6 +665,7 @@ function drawCurves() {
     ["prediction", (p) => p.prediction_only],
     ["entropy", (p) => (p.mean_entropy === null ? null : p.mean_entropy / lnM)],
     ["target", (p) => p.at_target],
+    ["distance", (p) => p.distance],
   ];
   // At most one point per pixel column: the mean of the ticks that fall in it.
   const columns = Math.max(1, c.width - 2 * pad);
@@ -694,8 +698,8 @@ function drawCurves() {
   // The cursor: the tick on show.
   g.fillStyle = "rgba(0, 0, 0, 0.45)";
   g.fillRect(Math.round(x(upto)), pad, 1, height);
-  const entries = [["exact", "exact"], ["within", "within one"], ["prediction", "prediction only"], ["entropy", "entropy / ln M"], ["target", "at target"]]
-    .filter(([name]) => name !== "target" || L.targets)
+  const entries = [["exact", "exact"], ["within", "within one"], ["prediction", "prediction only"], ["entropy", "entropy / ln M"], ["target", "at target"], ["distance", "distance to the target occupancy"]]
+    .filter(([name]) => (name !== "target" || L.targets) && (name !== "distance" || L.target_occupancy))
     .map(([name, label]) => [LINES[name], label])
     .concat(state.marks.length ? [[MARK, `injected fault (${state.marks.map((m) => m.what).join(", ").slice(0, 60)})`]] : []);
   key(g, entries, left);

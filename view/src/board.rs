@@ -49,13 +49,37 @@ pub struct Point {
     pub prediction_only: f64,
     /// Mean posterior entropy, nats.
     pub mean_entropy: Option<f64>,
-    /// Fraction of the robots at their target, in a run with control.
+    /// Fraction of the robots at their target, in a run of the home task.
     pub at_target: Option<f64>,
+    /// Total variation distance of the true occupancy to the target, in a run of the
+    /// spread task.
+    pub distance: Option<f64>,
+}
+
+/// What a run with control aims at: a target cell per robot (home) or a target occupancy
+/// (spread).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Goal {
+    /// Robot `i`'s target cell.
+    Cells(Vec<u16>),
+    /// The fraction of the robots each cell should hold.
+    Occupancy(swarm_config::SpreadTask),
+}
+
+impl Goal {
+    /// The goal of a run with `control` (`None` without).
+    pub fn of(control: Option<&swarm_config::Control>) -> Option<Self> {
+        let control = control?;
+        Some(match &control.spread {
+            Some(task) => Goal::Occupancy(task.clone()),
+            None => Goal::Cells(control.targets.clone()),
+        })
+    }
 }
 
 impl Point {
-    /// The numbers of `frame` (cells `cells`, on a ring or not, robots aiming at `targets`).
-    pub fn of(frame: &TickFrame, cells: usize, ring: bool, targets: Option<&[u16]>) -> Self {
+    /// The numbers of `frame` (cells `cells`, on a ring or not, aiming at `goal`).
+    pub fn of(frame: &TickFrame, cells: usize, ring: bool, goal: Option<&Goal>) -> Self {
         let (mut scored, mut right, mut near) = (0usize, 0usize, 0usize);
         for (truth, estimate) in frame.truth.iter().zip(&frame.estimate) {
             let Some(e) = estimate else { continue };
@@ -77,15 +101,24 @@ impl Point {
                 .count() as f64
                 / robots,
             mean_entropy: (scored > 0).then_some(frame.mean_entropy),
-            at_target: targets.map(|targets| {
-                frame
-                    .truth
-                    .iter()
-                    .zip(targets)
-                    .filter(|(c, t)| c == t)
-                    .count() as f64
-                    / robots
-            }),
+            at_target: match goal {
+                Some(Goal::Cells(targets)) => Some(
+                    frame
+                        .truth
+                        .iter()
+                        .zip(targets)
+                        .filter(|(c, t)| c == t)
+                        .count() as f64
+                        / robots,
+                ),
+                _ => None,
+            },
+            distance: match goal {
+                Some(Goal::Occupancy(task)) if !frame.truth.is_empty() => {
+                    Some(task.distance(&frame.truth))
+                }
+                _ => None,
+            },
         }
     }
 }
@@ -130,7 +163,7 @@ impl Inner {
 pub struct Board {
     cells: usize,
     ring: bool,
-    targets: Option<Vec<u16>>,
+    goal: Option<Goal>,
     replay: bool,
     /// Time between two whole frames.
     every: std::time::Duration,
@@ -146,22 +179,22 @@ pub struct Board {
 
 impl Board {
     /// A live board for a run of `robots` robots and `cells` cells.
-    pub fn live(robots: usize, cells: usize, ring: bool, targets: Option<Vec<u16>>) -> Arc<Self> {
-        let mut board = Self::new(cells, ring, targets, false);
+    pub fn live(robots: usize, cells: usize, ring: bool, goal: Option<Goal>) -> Arc<Self> {
+        let mut board = Self::new(cells, ring, goal, false);
         board.every = crate::frame_interval(robots);
         Arc::new(board)
     }
 
     /// A replay board: every tick is kept.
-    pub fn replay(cells: usize, ring: bool, targets: Option<Vec<u16>>) -> Arc<Self> {
-        Arc::new(Self::new(cells, ring, targets, true))
+    pub fn replay(cells: usize, ring: bool, goal: Option<Goal>) -> Arc<Self> {
+        Arc::new(Self::new(cells, ring, goal, true))
     }
 
-    fn new(cells: usize, ring: bool, targets: Option<Vec<u16>>, replay: bool) -> Self {
+    fn new(cells: usize, ring: bool, goal: Option<Goal>, replay: bool) -> Self {
         Self {
             cells,
             ring,
-            targets,
+            goal,
             replay,
             every: crate::frame_interval(1),
             inner: Mutex::new(Inner::default()),
@@ -200,7 +233,7 @@ impl Board {
     /// (the producer fills them in when [`Board::wants_frames`] says so, at most ten times a
     /// second); otherwise only its point.
     pub fn push(&self, frame: TickFrame) {
-        let point = Point::of(&frame, self.cells, self.ring, self.targets.as_deref());
+        let point = Point::of(&frame, self.cells, self.ring, self.goal.as_ref());
         let keep = !frame.truth.is_empty() && (self.replay || !frame.posteriors.is_empty());
         let mut inner = self.inner.lock().unwrap_or_else(|e| e.into_inner());
         inner.points.push(point);
@@ -390,12 +423,25 @@ mod tests {
 
     #[test]
     fn a_point_scores_the_estimates_of_its_tick_with_wrapped_errors() {
-        let p = Point::of(&frame(), 10, true, Some(&[0, 0, 2, 9]));
+        let p = Point::of(&frame(), 10, true, Some(&Goal::Cells(vec![0, 0, 2, 9])));
         // Three estimates: right (0/0), one off (2/1), one off across the wrap (0/9).
         assert_eq!(p.exact, Some(1.0 / 3.0));
         assert_eq!(p.within_one, Some(1.0));
         assert_eq!(p.prediction_only, 0.25);
         assert_eq!(p.at_target, Some(0.75));
+        assert_eq!(p.distance, None);
+        let mut target = vec![0.0; 10];
+        target[0] = 1.0;
+        let spread = Goal::Occupancy(swarm_config::SpreadTask {
+            target,
+            rule: "list".into(),
+            move_probability: vec![1.0; 10],
+            belief: swarm_config::SpreadBelief::Argmax,
+        });
+        let d = Point::of(&frame(), 10, true, Some(&spread));
+        let truth = &frame().truth;
+        let away = truth.iter().filter(|c| **c != 0).count() as f64 / truth.len() as f64;
+        assert_eq!((d.at_target, d.distance), (None, Some(away)));
         let flat = Point::of(&frame(), 10, false, None);
         assert_eq!(flat.within_one, Some(2.0 / 3.0));
     }

@@ -46,8 +46,10 @@ pub struct Layout {
     pub drawn: Drawn,
     /// `[x0, y0, x1, y1]` around every cell.
     pub bounds: [f64; 4],
-    /// Robot `i`'s target cell, in a run with control.
+    /// Robot `i`'s target cell, in a run of the home task.
     pub targets: Option<Vec<u16>>,
+    /// The target occupancy, in a run of the spread task.
+    pub target_occupancy: Option<Vec<f64>>,
     /// Robot disc radius, m (walk worlds draw the discs to scale).
     pub radius: f64,
     /// The robots of each robots' host of the run (`A..B`), by share: a live page may cut
@@ -103,7 +105,18 @@ impl Layout {
             cells,
             drawn,
             bounds,
-            targets: scenario.model.control.as_ref().map(|c| c.targets.clone()),
+            targets: scenario
+                .model
+                .control
+                .as_ref()
+                .filter(|c| c.spread.is_none())
+                .map(|c| c.targets.clone()),
+            target_occupancy: scenario
+                .model
+                .control
+                .as_ref()
+                .and_then(|c| c.spread.as_ref())
+                .map(|t| t.target.clone()),
             radius: scenario.model.radius,
             hosts: Vec::new(),
             injected: Vec::new(),

@@ -9,7 +9,7 @@ use std::sync::Arc;
 use swarm_config::{Estimator, Model, Scenario, TraceFormat};
 use swarm_robot::{EmissionModel, Localizer, argmax_lowest};
 
-use crate::board::{Board, TickFrame};
+use crate::board::{Board, Goal, TickFrame};
 use crate::server::PosteriorOf;
 
 /// File name of the recorded positions in a run directory.
@@ -359,11 +359,7 @@ impl Replay {
             _ => Vec::new(),
         };
         let ticks = rows.iter().map(|r| r.tick).max().unwrap_or(0);
-        let board = Board::replay(
-            m,
-            model.ring,
-            model.control.as_ref().map(|c| c.targets.clone()),
-        );
+        let board = Board::replay(m, model.ring, Goal::of(model.control.as_ref()));
         let mut bits = vec![vec![false; ticks as usize]; n];
         let mut frame = TickFrame::default();
         let mut emission = EmissionModel::new(&model);

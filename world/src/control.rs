@@ -1,9 +1,11 @@
 //! Which action the world applies to each robot's move: the robots' own (delayed by the
 //! actuation delay), or a reference the world decides from the truth (`oracle`, `blind`).
+//! The oracle of the home task keeps a robot at its target; that of the spread task moves
+//! a robot with its true cell's move probability, drawn with the robot's own coin.
 
 use std::collections::VecDeque;
 
-use swarm_config::{Action, Controller, Scenario};
+use swarm_config::{Action, Controller, Scenario, SpreadTask};
 
 /// The actions of one tick, as they come in.
 #[derive(Debug, Clone)]
@@ -21,6 +23,7 @@ struct Chosen {
 pub struct Actuation {
     controller: Controller,
     targets: Vec<u16>,
+    spread: Option<SpreadTask>,
     delay: u32,
     robots: usize,
     /// Robot actions by the tick they were chosen at, oldest first.
@@ -36,6 +39,7 @@ impl Actuation {
         Self {
             controller: control.map_or(Controller::None, |c| c.controller),
             targets: control.map(|c| c.targets.clone()).unwrap_or_default(),
+            spread: control.and_then(|c| c.spread.clone()),
             delay: control.map_or(0, |c| c.actuation_delay),
             robots,
             chosen: VecDeque::new(),
@@ -93,6 +97,19 @@ impl Actuation {
     pub fn actions_for(&mut self, tick: u32, cells: &[u16]) -> &[Action] {
         match self.controller {
             Controller::None | Controller::Blind => &[],
+            Controller::Oracle if self.spread.is_some() => {
+                let task = self.spread.as_ref().expect("checked");
+                for (robot, (a, cell)) in self.applied.iter_mut().zip(cells).enumerate() {
+                    let moves = task.move_probability[usize::from(*cell)];
+                    // The coin of the tick a robot would have decided at (`tick - 1`).
+                    *a = if SpreadTask::moves(moves, robot, tick.saturating_sub(1)) {
+                        Action::Move
+                    } else {
+                        Action::Stay
+                    };
+                }
+                &self.applied
+            }
             Controller::Oracle => {
                 for ((a, cell), target) in self.applied.iter_mut().zip(cells).zip(&self.targets) {
                     *a = if cell == target {
@@ -103,7 +120,7 @@ impl Actuation {
                 }
                 &self.applied
             }
-            Controller::Home => {
+            Controller::Home | Controller::Spread => {
                 let Some(k) = self.needs(tick) else {
                     return &[];
                 };
