@@ -27,29 +27,36 @@ fn reference(control: &serde_json::Value, name: &str) -> f64 {
     )
 }
 
+/// The report's `control` of `scenario` on `seed` with one robot process each, once the
+/// run has shown it lost nothing and every robot acted.
+fn acting_run(tmp: &tempfile::TempDir, scenario: &str, seed: u32) -> serde_json::Value {
+    let out = out_dir(tmp, &format!("{scenario}-seed{seed}"));
+    let seed = seed.to_string();
+    run_ok(&[
+        "run",
+        "--scenario",
+        scenario,
+        "--seed",
+        &seed,
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let r = report(&out);
+    assert_eq!(r["robot_processes"], 45);
+    assert_eq!((r["lost"].as_u64(), r["late"].as_u64()), (Some(0), Some(0)));
+    let c = control(&out);
+    assert_eq!(c["default_actions"], 0, "every robot sent its action");
+    c
+}
+
 #[test]
 fn home_robots_on_ring10_home_spend_at_least_two_and_a_half_times_blind_at_their_target() {
     let tmp = tempfile::tempdir().unwrap();
     let mut ratios = Vec::new();
     for seed in 1..=10 {
-        let out = out_dir(&tmp, &format!("seed{seed}"));
-        let seed = seed.to_string();
-        run_ok(&[
-            "run",
-            "--scenario",
-            "ring10-home",
-            "--seed",
-            &seed,
-            "--quiet",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        let r = report(&out);
-        assert_eq!(r["robot_processes"], 45);
-        assert_eq!((r["lost"].as_u64(), r["late"].as_u64()), (Some(0), Some(0)));
-        let c = control(&out);
+        let c = acting_run(&tmp, "ring10-home", seed);
         assert_eq!(c["run"]["controller"], "home");
-        assert_eq!(c["default_actions"], 0, "every robot sent its action");
         let (home, blind, oracle) = (
             second_half(&c["run"]),
             reference(&c, "blind"),
@@ -78,24 +85,8 @@ fn spread_robots_on_ring10_spread_end_closer_to_the_oracle_than_to_blind_as_the_
     let tmp = tempfile::tempdir().unwrap();
     let (mut measured, mut predicted) = (Vec::new(), Vec::new());
     for seed in 1..=5 {
-        let out = out_dir(&tmp, &format!("seed{seed}"));
-        let seed = seed.to_string();
-        run_ok(&[
-            "run",
-            "--scenario",
-            "ring10-spread",
-            "--seed",
-            &seed,
-            "--quiet",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        let r = report(&out);
-        assert_eq!(r["robot_processes"], 45);
-        assert_eq!((r["lost"].as_u64(), r["late"].as_u64()), (Some(0), Some(0)));
-        let c = control(&out);
+        let c = acting_run(&tmp, "ring10-spread", seed);
         assert_eq!(c["run"]["controller"], "spread");
-        assert_eq!(c["default_actions"], 0, "every robot sent its action");
         let distance = |s: &serde_json::Value| s["mean_distance_second_half"].as_f64().unwrap();
         let pick = |name: &str| {
             c["references"]

@@ -349,37 +349,17 @@ pub fn markdown(c: &ControlComparison) -> String {
 
 /// The home task's table: the fraction at target per seed and controller.
 fn home_markdown(c: &ControlComparison) -> String {
-    let f = |v: f64| format!("{v:.3}");
     let ratio = |a: f64, b: f64| format!("{:.1}x", a / b);
     let s = format!(
         "Mean fraction of robots at their target over ticks {}..{}, {} robots, actuation \
          delay {}, `home` stays while {}:\n\n",
         c.second_half_from_tick, c.ticks, c.robots, c.actuation_delay, c.stay_when
     );
-    let mut rows: Vec<Vec<String>> = c
-        .seeds
-        .iter()
-        .map(|r| {
-            vec![
-                r.seed.to_string(),
-                f(r.blind),
-                f(r.robots_open_loop),
-                f(r.robots_controlled),
-                f(r.oracle),
-                ratio(r.robots_controlled, r.blind),
-                format!("{:.3} / {:.3}", r.exact_open_loop, r.exact_controlled),
-            ]
-        })
-        .collect();
-    rows.push(vec![
-        "mean ± sd".into(),
-        c.blind.cell(),
-        c.robots_open_loop.cell(),
-        c.robots_controlled.cell(),
-        c.oracle.cell(),
+    let rows = seed_rows(
+        c,
+        |r| ratio(r.robots_controlled, r.blind),
         ratio(c.robots_controlled.mean, c.blind.mean),
-        String::new(),
-    ]);
+    );
     s + &crate::output::markdown_table(
         &[
             "seed",
@@ -408,30 +388,11 @@ fn spread_markdown(c: &ControlComparison) -> String {
          {}..{} (lower is better), {} robots, actuation delay {}, a `spread` robot {}:\n\n",
         c.second_half_from_tick, c.ticks, c.robots, c.actuation_delay, c.stay_when
     );
-    let mut rows: Vec<Vec<String>> = c
-        .seeds
-        .iter()
-        .map(|r| {
-            vec![
-                r.seed.to_string(),
-                f(r.blind),
-                f(r.robots_open_loop),
-                f(r.robots_controlled),
-                f(r.oracle),
-                towards(r.robots_controlled, r.blind, r.oracle),
-                format!("{:.3} / {:.3}", r.exact_open_loop, r.exact_controlled),
-            ]
-        })
-        .collect();
-    rows.push(vec![
-        "mean ± sd".into(),
-        c.blind.cell(),
-        c.robots_open_loop.cell(),
-        c.robots_controlled.cell(),
-        c.oracle.cell(),
+    let rows = seed_rows(
+        c,
+        |r| towards(r.robots_controlled, r.blind, r.oracle),
         towards(c.robots_controlled.mean, c.blind.mean, c.oracle.mean),
-        String::new(),
-    ]);
+    );
     s += &crate::output::markdown_table(
         &[
             "seed",
@@ -456,4 +417,39 @@ fn spread_markdown(c: &ControlComparison) -> String {
         );
     }
     s
+}
+
+/// One row per seed and the mean ± sd row: blind, the robots with each emission, the
+/// oracle, `relative` (the robots against the references) and the robots' localization.
+fn seed_rows(
+    c: &ControlComparison,
+    relative: impl Fn(&SeedRow) -> String,
+    relative_of_means: String,
+) -> Vec<Vec<String>> {
+    let f = |v: f64| format!("{v:.3}");
+    let mut rows: Vec<Vec<String>> = c
+        .seeds
+        .iter()
+        .map(|r| {
+            vec![
+                r.seed.to_string(),
+                f(r.blind),
+                f(r.robots_open_loop),
+                f(r.robots_controlled),
+                f(r.oracle),
+                relative(r),
+                format!("{:.3} / {:.3}", r.exact_open_loop, r.exact_controlled),
+            ]
+        })
+        .collect();
+    rows.push(vec![
+        "mean ± sd".into(),
+        c.blind.cell(),
+        c.robots_open_loop.cell(),
+        c.robots_controlled.cell(),
+        c.oracle.cell(),
+        relative_of_means,
+        String::new(),
+    ]);
+    rows
 }
