@@ -7,7 +7,8 @@
 //! (default ring10-home, seeds 1 to 10). Environment: `ONLY=a|b` runs the rows whose label
 //! contains `a` or `b`; `ENTER`, `KEEP` set the hysteresis the crowding rows use (0.25,
 //! 0.15); `LOOKAHEAD=1` decides on the belief of the cell the action will act on, after
-//! the moves already chosen (the mean field still simulates the plain rule).
+//! the moves already chosen (the mean field still simulates the plain rule); `TEMPER=a`
+//! weighs the bit of a robot that did not move since its last one by the power `a`.
 
 use nalgebra::DVector;
 use swarm_config::{Occupancy, Overrides, Scenario, StayRule};
@@ -122,6 +123,7 @@ impl CrowdingFilter {
 /// Mean fraction at target over the second half.
 fn run(scenario: &Scenario, seed: u64, stay: StayRule, estimator: Estimator) -> f64 {
     let lookahead = std::env::var("LOOKAHEAD").is_ok();
+    let temper: f64 = std::env::var("TEMPER").map_or(1.0, |v| v.parse().unwrap());
     let mut model = scenario.model.clone();
     if let Some(c) = model.control.as_mut() {
         c.stay = stay;
@@ -157,9 +159,15 @@ fn run(scenario: &Scenario, seed: u64, stay: StayRule, estimator: Estimator) -> 
         for r in 0..n {
             let post: &[f64] = match estimator {
                 Estimator::Forward => {
+                    // TEMPER=a: a robot that did not move since its last bit weighs the
+                    // new one by the power a (its bits are correlated through its cell's
+                    // persistent crowd).
+                    let parked = tick > 1 && pending[r].applying_after(tick - 1).stays();
+                    let alpha = if parked { temper } else { 1.0 };
                     let likelihood: Vec<f64> = phi
                         .iter()
                         .map(|p| if bits[r] { *p } else { 1.0 - p })
+                        .map(|l| if alpha == 1.0 { l } else { l.powf(alpha) })
                         .collect();
                     forward_update(
                         &predictions[r * m..(r + 1) * m],
