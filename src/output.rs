@@ -280,7 +280,7 @@ fn control_table(control: &swarm_monitor::control::ControlReport) -> String {
         "at target at the end".to_string(),
         "arrived / first arrival (median)".to_string(),
     ]);
-    let mut label = |s: &swarm_monitor::control::HomeStats, what: String| {
+    each_controller(control, |s, what| {
         t.add_row(vec![
             what,
             pct(s.mean_at_target_second_half),
@@ -292,8 +292,16 @@ fn control_table(control: &swarm_monitor::control::ControlReport) -> String {
                     .map_or("-".into(), |m| format!("tick {m}"))
             ),
         ]);
-    };
-    label(
+    });
+    format!("{t}\n{}", actions_line(control))
+}
+
+/// `row` for this run's controller and then each reference, with the label of its row.
+fn each_controller(
+    control: &swarm_monitor::control::ControlReport,
+    mut row: impl FnMut(&swarm_monitor::control::HomeStats, String),
+) {
+    row(
         &control.run,
         format!(
             "{} (this run; {} occupancy, delay {})",
@@ -301,17 +309,21 @@ fn control_table(control: &swarm_monitor::control::ControlReport) -> String {
         ),
     );
     for r in &control.references {
-        label(r, format!("{} (reference, same seed)", r.controller));
+        row(r, format!("{} (reference, same seed)", r.controller));
     }
-    let defaults = if control.run.controller.robots_act() {
+}
+
+/// How many actions were stays and how many the world filled in, when robots act (an
+/// empty line otherwise).
+fn actions_line(control: &swarm_monitor::control::ControlReport) -> String {
+    if control.run.controller.robots_act() {
         format!(
             "actions: {} stay, {} filled in by the default (missing or none)\n",
             control.stay_actions, control.default_actions
         )
     } else {
         String::new()
-    };
-    format!("{t}\n{defaults}")
+    }
 }
 
 /// The spread task: the distance of the true occupancy to the target under this run's
@@ -327,23 +339,13 @@ fn spread_table(control: &swarm_monitor::control::ControlReport) -> String {
         "at the end".to_string(),
     ]);
     let three = |v: f64| format!("{v:.3}");
-    let mut row = |s: &swarm_monitor::control::HomeStats, what: String| {
+    each_controller(control, |s, what| {
         t.add_row(vec![
             what,
             s.mean_distance_second_half.map_or("-".into(), three),
             s.distance.last().map_or("-".into(), |v| three(*v)),
         ]);
-    };
-    row(
-        &control.run,
-        format!(
-            "{} (this run; {} occupancy, delay {})",
-            control.run.controller, control.occupancy, control.actuation_delay
-        ),
-    );
-    for r in &control.references {
-        row(r, format!("{} (reference, same seed)", r.controller));
-    }
+    });
     if let Some(p) = &control.predicted_distance {
         t.add_row(vec![
             "mean field's prediction (N robots around it / its own occupancy)".to_string(),
@@ -351,12 +353,7 @@ fn spread_table(control: &swarm_monitor::control::ControlReport) -> String {
             String::new(),
         ]);
     }
-    format!(
-        "{t}
-actions: {} stay, {} filled in by the default (missing or none)
-",
-        control.stay_actions, control.default_actions
-    )
+    format!("{t}\n{}", actions_line(control))
 }
 
 /// A markdown table (comfy-table's markdown preset) with `header` and `rows`.

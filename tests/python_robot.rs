@@ -574,3 +574,48 @@ print(json.dumps({
         assert_eq!(got[key], true, "{key}: {got}");
     }
 }
+
+/// The Python robots stretch their silence deadline by the load factor the shard stretches
+/// its still-here word by: unstretched, a Python robot on a loaded machine gave up a live
+/// shard held by a page (the shard said it was still here every `D × load`, later than the
+/// robot's `10 D`).
+#[test]
+fn the_python_robots_load_factor_is_the_shards() {
+    let cases = [
+        ("0.52 0.58 0.59 3/912 12345", 2),
+        ("7.00 3.10 1.00 9/912 12345", 2),
+        ("31.5 20.0 9.0 40/912 1", 4),
+        ("", 2),
+        ("busy", 2),
+        ("nan 1 1 1/1 1", 1),
+    ];
+    let texts: Vec<String> = cases.iter().map(|(t, c)| format!("({t:?}, {c})")).collect();
+    let script = format!(
+        "from swarm_robot.deadline import load_factor\n\
+         for text, cores in [{}]:\n    print(repr(load_factor(text, cores)))",
+        texts.join(", ")
+    );
+    let out = Command::new(venv_python())
+        .args(["-c", &script])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let python: Vec<f64> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| l.parse().unwrap())
+        .collect();
+    let rust: Vec<f64> = cases
+        .iter()
+        .map(|(t, c)| swarm_wire::deadline::load_factor(t, *c))
+        .collect();
+    assert_eq!(python, rust);
+    assert_eq!(
+        rust[1], 3.5,
+        "a load of 7 on two cores stretches deadlines 3.5 times"
+    );
+}

@@ -170,15 +170,7 @@ impl StayRule {
     /// whether its last decision was to stay (only [`StayRule::Hysteresis`] looks at it).
     pub fn stays(self, posterior: &[f64], target: usize, staying: bool) -> bool {
         match self {
-            StayRule::Argmax => {
-                let mut best = 0;
-                for (i, p) in posterior.iter().enumerate().skip(1) {
-                    if *p > posterior[best] {
-                        best = i;
-                    }
-                }
-                best == target
-            }
+            StayRule::Argmax => argmax_lowest(posterior) == target,
             StayRule::PosteriorAtLeast(p) => posterior.get(target).is_some_and(|q| *q >= p),
             StayRule::Hysteresis { enter, keep } => {
                 let needed = if staying { keep } else { enter };
@@ -282,15 +274,11 @@ impl SpreadTask {
     /// argmax, or `sum_j posterior_j m_j` ([`SpreadBelief`]).
     pub fn move_probability_of(&self, posterior: &[f64]) -> f64 {
         match self.belief {
-            SpreadBelief::Argmax => {
-                let mut best = 0;
-                for (i, p) in posterior.iter().enumerate().skip(1) {
-                    if *p > posterior[best] {
-                        best = i;
-                    }
-                }
-                self.move_probability.get(best).copied().unwrap_or(1.0)
-            }
+            SpreadBelief::Argmax => self
+                .move_probability
+                .get(argmax_lowest(posterior))
+                .copied()
+                .unwrap_or(1.0),
             SpreadBelief::Posterior => posterior
                 .iter()
                 .zip(&self.move_probability)
@@ -309,10 +297,16 @@ impl SpreadTask {
             }
         }
         let robots = cells.len().max(1) as f64;
-        0.5 * counts
-            .iter()
+        self.distance_of(counts.iter().map(|n| f64::from(*n) / robots))
+    }
+
+    /// Total variation distance between an occupancy (a fraction per cell, in cell order)
+    /// and the target: `1/2 sum_j |occupancy_j - t_j|`.
+    pub fn distance_of(&self, occupancy: impl IntoIterator<Item = f64>) -> f64 {
+        0.5 * occupancy
+            .into_iter()
             .zip(&self.target)
-            .map(|(n, t)| (f64::from(*n) / robots - t).abs())
+            .map(|(o, t)| (o - t).abs())
             .sum::<f64>()
     }
 
@@ -321,6 +315,18 @@ impl SpreadTask {
     pub fn moves(moves: f64, robot: usize, tick: u32) -> bool {
         coin(robot, tick) < moves
     }
+}
+
+/// Index of the largest value; ties go to the lowest index (the robots' estimate of
+/// their cell, and the cell the stay and spread rules read).
+pub fn argmax_lowest(values: &[f64]) -> usize {
+    let mut best = 0;
+    for (i, v) in values.iter().enumerate().skip(1) {
+        if *v > values[best] {
+            best = i;
+        }
+    }
+    best
 }
 
 /// A robot's own random number in `[0, 1)` for `tick`: the splitmix64 finaliser of
@@ -438,6 +444,12 @@ impl Control {
             Occupancy::Controlled if self.controller.robots_act() => self.controlled.as_deref(),
             _ => None,
         }
+    }
+
+    /// Every robot's target cell in the home task; `None` in the spread task (whose
+    /// robots have no cell of their own to reach).
+    pub fn home_targets(&self) -> Option<&[u16]> {
+        self.spread.is_none().then_some(self.targets.as_slice())
     }
 
     /// Robot `robot`'s target cell.

@@ -20,7 +20,7 @@ mod validate;
 pub use calibration::Calibration;
 pub use control::{
     Action, Control, ControlledOccupancy, Controller, Occupancy, SpreadBelief, SpreadTask,
-    StayRule, coin,
+    StayRule, argmax_lowest, coin,
 };
 pub use error::ConfigError;
 pub use estimator::Estimator;

@@ -13,7 +13,8 @@ pub struct HomeTally {
     first_arrival: Vec<Option<u32>>,
     spread: Option<SpreadTask>,
     distance: Vec<f64>,
-    cells: Vec<u16>,
+    /// Robots per cell this tick (the spread task only).
+    counts: Vec<u32>,
 }
 
 impl HomeTally {
@@ -26,7 +27,7 @@ impl HomeTally {
             first_arrival: vec![None; targets.len()],
             spread: spread.cloned(),
             distance: Vec::new(),
-            cells: Vec::with_capacity(targets.len()),
+            counts: vec![0; spread.map_or(0, |task| task.target.len())],
         }
     }
 
@@ -37,14 +38,17 @@ impl HomeTally {
 
     /// Takes in the true cells of `tick` (ticks in order from 1).
     pub fn add_tick(&mut self, tick: u32, cells: impl IntoIterator<Item = u16>) {
-        let mut at = 0;
-        self.cells.clear();
+        let (mut at, mut robots) = (0, 0u32);
+        self.counts.fill(0);
         for ((cell, target), first) in cells
             .into_iter()
             .zip(&self.targets)
             .zip(&mut self.first_arrival)
         {
-            self.cells.push(cell);
+            robots += 1;
+            if let Some(n) = self.counts.get_mut(usize::from(cell)) {
+                *n += 1;
+            }
             if cell == *target {
                 at += 1;
                 first.get_or_insert(tick);
@@ -52,7 +56,9 @@ impl HomeTally {
         }
         self.at_target.push(at);
         if let Some(task) = &self.spread {
-            self.distance.push(task.distance(&self.cells));
+            let robots = f64::from(robots.max(1));
+            let occupancy = self.counts.iter().map(|n| f64::from(*n) / robots);
+            self.distance.push(task.distance_of(occupancy));
         }
     }
 

@@ -10,6 +10,15 @@ from .robot import Answer
 from .wire import ACTION_DEFAULT, ACTION_MOVE, ACTION_STAY
 
 
+def argmax(values: list) -> int:
+    """Index of the largest value, the lowest on ties (`swarm_config::argmax_lowest`)."""
+    best = 0
+    for j in range(1, len(values)):
+        if values[j] > values[best]:
+            best = j
+    return best
+
+
 class Home:
     """The `home` controller: stay while the belief says the robot is at its target."""
 
@@ -30,11 +39,7 @@ class Home:
         """The action of `tick` from the posterior after its bit (one call per tick
         observed, in tick order: a hysteresis rule looks at the last decision)."""
         if self.at_least is None:
-            best = 0
-            for j in range(1, len(posterior)):
-                if posterior[j] > posterior[best]:
-                    best = j
-            stays = best == self.target
+            stays = argmax(posterior) == self.target
         else:
             enter, keep = self.at_least
             stays = posterior[self.target] >= (keep if self.staying else enter)
@@ -83,11 +88,7 @@ class Spread(Home):
             for p, m in zip(posterior, self.move_probability):
                 moves += p * m
         else:
-            best = 0
-            for j in range(1, len(posterior)):
-                if posterior[j] > posterior[best]:
-                    best = j
-            moves = self.move_probability[best]
+            moves = self.move_probability[argmax(posterior)]
         self.record(tick, ACTION_MOVE if coin(self.robot, tick) < moves else ACTION_STAY)
         return self.chosen[tick]
 
@@ -148,10 +149,10 @@ class ForwardFilter:
             self.posterior = list(self.prediction)
         action = ACTION_DEFAULT if self.home is None else self.home.decide(tick, self.posterior)
         self._predict(tick)
-        best, entropy = 0, 0.0
-        for j, x in enumerate(self.posterior):
-            if x > self.posterior[best]:
-                best = j
+        entropy = 0.0
+        for x in self.posterior:
             if x > 0.0:
                 entropy -= x * math.log(x)
-        return Answer(estimate=best, posterior=self.posterior, entropy=entropy, action=action)
+        return Answer(
+            estimate=argmax(self.posterior), posterior=self.posterior, entropy=entropy, action=action
+        )

@@ -9,6 +9,7 @@ from typing import Callable, Union
 
 import iceoryx2 as iox2
 
+from .deadline import Watch
 from .model import Model
 from .robot import Answer, Robot
 from .wire import (
@@ -137,14 +138,14 @@ def run(robot: Union[Robot, Callable[[], Robot]]) -> int:
         me.on_start(model, index, 1)
         last = 0
     newest = None  # the newest tick this robot was given
-    heard = time.monotonic() + model.connect_timeout_s
-    silence = 10.0 * model.deadline_s
+    watch = Watch(model.deadline_s)
+    heard = watch.now() + model.connect_timeout_s
     while last is None or last < model.ticks:
         if stop:
             return 130
         seen, _, still_here = ports.wait(newest)
         if still_here:
-            heard = time.monotonic()
+            heard = watch.now()
         if seen:
             newest = max(newest or 0, max(tick for tick, _, _ in seen))
         answers = []
@@ -159,24 +160,25 @@ def run(robot: Union[Robot, Callable[[], Robot]]) -> int:
             if answer is not None:
                 answers.append(_estimate(answer, tick, index, pid, model.cells, gap, published_ns))
         if answers:
-            heard = time.monotonic()
+            heard = watch.now()
             if ports.publish(answers) == 0:
                 print(f"robot {index}: estimates reached no shard", file=sys.stderr)
                 return 1
-        elif time.monotonic() - heard > silence:
-            print(f"robot {index}: no observation for {silence:.0f} s", file=sys.stderr)
+        elif watch.now() - heard > watch.silence():
+            silent = watch.now() - heard
+            print(f"robot {index}: no observation for {silent:.1f} s", file=sys.stderr)
             return 1
     # Every tick is answered. Stay until the shard says the run is over, so that this
     # process's exit takes no CPU from robots still answering the last ticks; leave anyway
     # on a signal or once the shard has been silent too long.
-    heard = time.monotonic()
-    while not stop and time.monotonic() - heard < silence:
+    heard = watch.now()
+    while not stop and watch.now() - heard < watch.silence():
         _, over, still_here = ports.wait(newest)
         if over:
             return 0
         if still_here:
-            heard = time.monotonic()
-    why = "stopped" if stop else f"no word from its shard for {silence:.0f} s"
+            heard = watch.now()
+    why = "stopped" if stop else f"no word from its shard for {watch.now() - heard:.1f} s"
     print(f"robot {index}: {why} before its shard said the run is over", file=sys.stderr)
     return 0
 

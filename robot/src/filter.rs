@@ -219,15 +219,7 @@ pub fn estimate_and_entropy(p: &[f64]) -> (usize, f64) {
 }
 
 /// Index of the largest value; ties go to the lowest index.
-pub fn argmax_lowest(values: &[f64]) -> usize {
-    let mut best = 0;
-    for (i, v) in values.iter().enumerate().skip(1) {
-        if *v > values[best] {
-            best = i;
-        }
-    }
-    best
-}
+pub use swarm_config::argmax_lowest;
 
 /// Shannon entropy in nats of a distribution, with `0 ln 0 = 0`.
 pub fn entropy(p: &[f64]) -> f64 {

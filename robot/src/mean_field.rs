@@ -135,7 +135,6 @@ pub fn with_controlled_occupancy(mut model: Model, ticks: u32) -> Model {
     model
 }
 
-/// A cell drawn from `weights` (summing to one).
 /// Draws per tick in [`predicted_distance`]'s sampled figure.
 const SAMPLED_SWARMS: usize = 200;
 
@@ -144,37 +143,32 @@ const SAMPLED_SWARMS: usize = 200;
 /// expected distance of `N` robots drawn independently from `mu(k)` (the fluctuation a
 /// swarm of the run's size shows around that mean), both averaged over ticks
 /// `ticks / 2 + 1..=ticks`. `None` without a spread task. From the model alone, with a
-/// seed of its own, like the controlled occupancy.
+/// seed of its own, like the controlled occupancy (a spread run whose robots assume it
+/// already carries it; any other run with the task, blind or oracle, simulates it here).
 pub fn predicted_distance(model: &Model, ticks: u32) -> Option<(f64, f64)> {
     let control = model.control.as_ref()?;
     let task = control.spread.as_ref()?;
-    let mut acting = model.clone();
-    if let Some(c) = acting.control.as_mut() {
-        c.controller = swarm_config::Controller::Spread;
-    }
-    let occupancy = controlled_occupancy(&acting, ticks);
-    let at = |tick: u32| -> &[f64] {
-        let k = (tick as usize).min(occupancy.occupancy.len()) - 1;
-        if (tick as usize) <= occupancy.occupancy.len() {
-            &occupancy.occupancy[k]
-        } else {
-            &occupancy.tail_occupancy
+    let carried = control
+        .controlled
+        .as_ref()
+        .filter(|_| control.controller == swarm_config::Controller::Spread);
+    let occupancy = match carried {
+        Some(occupancy) => Arc::clone(occupancy),
+        None => {
+            let mut acting = model.clone();
+            if let Some(c) = acting.control.as_mut() {
+                c.controller = swarm_config::Controller::Spread;
+            }
+            Arc::new(controlled_occupancy(&acting, ticks))
         }
-    };
-    let tv = |mu: &[f64]| -> f64 {
-        0.5 * mu
-            .iter()
-            .zip(&task.target)
-            .map(|(m, t)| (m - t).abs())
-            .sum::<f64>()
     };
     let mut rng = ChaCha8Rng::seed_from_u64(SEED ^ 0x7370_7265_6164); // "spread"
     let (mut exact, mut sampled) = (0.0, 0.0);
     let second_half: Vec<u32> = (ticks / 2 + 1..=ticks).collect();
     let mut cells = vec![0u16; model.robots];
     for &tick in &second_half {
-        let mu = at(tick);
-        exact += tv(mu);
+        let (mu, _) = occupancy.at(tick);
+        exact += task.distance_of(mu.iter().copied());
         let mut total = 0.0;
         for _ in 0..SAMPLED_SWARMS {
             cells
@@ -188,6 +182,7 @@ pub fn predicted_distance(model: &Model, ticks: u32) -> Option<(f64, f64)> {
     Some((exact / n, sampled / n))
 }
 
+/// A cell drawn from `weights` (summing to one).
 fn draw(rng: &mut ChaCha8Rng, weights: &[f64]) -> usize {
     let u = rng.random::<f64>();
     let mut total = 0.0;

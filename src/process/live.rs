@@ -113,8 +113,8 @@ impl Live {
             targets: model
                 .control
                 .as_ref()
-                .filter(|c| c.spread.is_none())
-                .map(|c| c.targets.clone()),
+                .and_then(|c| c.home_targets())
+                .map(<[u16]>::to_vec),
             last_sent: None,
             held_back: held_back.clone(),
         };

@@ -109,8 +109,8 @@ impl Layout {
                 .model
                 .control
                 .as_ref()
-                .filter(|c| c.spread.is_none())
-                .map(|c| c.targets.clone()),
+                .and_then(|c| c.home_targets())
+                .map(<[u16]>::to_vec),
             target_occupancy: scenario
                 .model
                 .control

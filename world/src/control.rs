@@ -95,10 +95,9 @@ impl Actuation {
     /// given every robot's true cell before the move. Forgets robot actions no later step
     /// needs.
     pub fn actions_for(&mut self, tick: u32, cells: &[u16]) -> &[Action] {
-        match self.controller {
-            Controller::None | Controller::Blind => &[],
-            Controller::Oracle if self.spread.is_some() => {
-                let task = self.spread.as_ref().expect("checked");
+        match (self.controller, &self.spread) {
+            (Controller::None | Controller::Blind, _) => &[],
+            (Controller::Oracle, Some(task)) => {
                 for (robot, (a, cell)) in self.applied.iter_mut().zip(cells).enumerate() {
                     let moves = task.move_probability[usize::from(*cell)];
                     // The coin of the tick a robot would have decided at (`tick - 1`).
@@ -110,7 +109,7 @@ impl Actuation {
                 }
                 &self.applied
             }
-            Controller::Oracle => {
+            (Controller::Oracle, None) => {
                 for ((a, cell), target) in self.applied.iter_mut().zip(cells).zip(&self.targets) {
                     *a = if cell == target {
                         Action::Stay
@@ -120,7 +119,7 @@ impl Actuation {
                 }
                 &self.applied
             }
-            Controller::Home | Controller::Spread => {
+            (Controller::Home | Controller::Spread, _) => {
                 let Some(k) = self.needs(tick) else {
                     return &[];
                 };
