@@ -361,7 +361,7 @@ pub struct BenchArgs {
     #[arg(long, default_value = "100,1000,5000")]
     pub robots: String,
     /// Windows (ticks the world may run ahead) to sweep over iceoryx2.
-    #[arg(long, default_value = "1,16,256")]
+    #[arg(long, default_value = "1,16,256,1024")]
     pub window: String,
     /// Windows to sweep over the Unix-socket baseline. It sends one message per robot and
     /// tick whatever the window, so its rate hardly moves with W, while a run at a large

@@ -58,7 +58,12 @@ pub enum Route {
 /// One tick's estimates of the shard's robots, as they arrive.
 struct PendingTick {
     tick: u32,
-    estimates: Vec<Option<EstimateMsg>>,
+    /// One per robot, valid where `filled` says so (the rest is whatever a recycled buffer
+    /// held): the monitor's batch of the tick once complete, handed on without a copy.
+    estimates: Vec<EstimateMsg>,
+    /// Which robots' entries are in, a byte each: a deadline's scan reads these, not the
+    /// estimates' cache lines.
+    filled: Vec<bool>,
     received: usize,
     delivered: u32,
     /// Active time at which its observations went out: the robots' deadline counts from it.
@@ -80,6 +85,9 @@ pub struct ShardState {
     hellos: usize,
     hello_sent: bool,
     pending: VecDeque<PendingTick>,
+    /// Buffers of handed-on batches, for the next open ticks (a tick's estimates of 500
+    /// robots are 88 KB: allocating one per tick cost page faults in every shard).
+    spare: Vec<Vec<EstimateMsg>>,
     next_tick: u32,
     tally: Tally,
     gone: RepeatedWarning,
@@ -120,6 +128,7 @@ impl ShardState {
             hellos: 0,
             hello_sent: false,
             pending: VecDeque::new(),
+            spare: Vec::new(),
             next_tick: 1,
             tally: Tally::default(),
             gone: RepeatedWarning::default(),
@@ -191,13 +200,27 @@ impl ShardState {
             while self.pending.len() <= index {
                 let tick = self.next_tick + self.pending.len() as u32;
                 let first = self.first;
-                let estimates: Vec<Option<EstimateMsg>> = (self.robots.iter().enumerate())
-                    .map(|(i, r)| r.dead.then(|| EstimateMsg::missing(first + i as u32, tick)))
-                    .collect();
+                let size = self.robots.len();
+                let mut estimates = match self.spare.pop() {
+                    Some(buffer) if buffer.len() == size => buffer,
+                    _ => (0..size)
+                        .map(|i| EstimateMsg::missing(first + i as u32, tick))
+                        .collect(),
+                };
+                let mut filled = vec![false; size];
+                let mut received = 0;
+                for (i, r) in self.robots.iter().enumerate() {
+                    if r.dead {
+                        estimates[i] = EstimateMsg::missing(first + i as u32, tick);
+                        filled[i] = true;
+                        received += 1;
+                    }
+                }
                 self.pending.push_back(PendingTick {
                     tick,
-                    received: estimates.iter().filter(|e| e.is_some()).count(),
+                    received,
                     estimates,
+                    filled,
                     delivered: 0,
                     opened: now,
                     published_ns: header.published_ns,
@@ -305,7 +328,7 @@ impl ShardState {
             .tick
             .checked_sub(self.next_tick)
             .and_then(|i| self.pending.get_mut(i as usize))
-            .filter(|slot| slot.estimates[local].is_none());
+            .filter(|slot| !slot.filled[local]);
         // A late robot is waited for again once it answers an open tick, or the newest
         // tick sent even if that was already stood in for (it has caught up).
         if (slot.is_some() || m.tick == newest_sent)
@@ -321,7 +344,8 @@ impl ShardState {
         }
         if let Some(slot) = slot {
             answer.observation_published_ns = slot.published_ns;
-            slot.estimates[local] = Some(answer);
+            slot.estimates[local] = answer;
+            slot.filled[local] = true;
             slot.received += 1;
         }
     }
@@ -360,8 +384,9 @@ impl ShardState {
             self.hellos += 1;
         }
         for p in self.pending.iter_mut() {
-            if p.estimates[local].is_none() {
-                p.estimates[local] = Some(EstimateMsg::missing(robot, p.tick));
+            if !p.filled[local] {
+                p.estimates[local] = EstimateMsg::missing(robot, p.tick);
+                p.filled[local] = true;
                 p.received += 1;
             }
         }
@@ -417,9 +442,12 @@ impl ShardState {
         if front.received < front.estimates.len() {
             return None;
         }
-        let done = self.pending.pop_front().expect("a complete tick");
-        batch.clear();
-        batch.extend(done.estimates.iter().map(|e| e.expect("complete")));
+        let mut done = self.pending.pop_front().expect("a complete tick");
+        // The tick's estimates become the batch; the batch's last buffer serves a later tick.
+        std::mem::swap(batch, &mut done.estimates);
+        if done.estimates.len() == self.robots.len() {
+            self.spare.push(done.estimates);
+        }
         self.next_tick = done.tick + 1;
         Some(self.tally.header(done.tick, self.shard, done.delivered))
     }
@@ -454,18 +482,17 @@ fn stand_in_for_late(
     first: u32,
     shard: u32,
 ) {
-    let size = front.estimates.len();
+    let size = front.filled.len();
     if front.received == size {
         return;
     }
     let expired = now.saturating_sub(front.opened) > deadline;
-    let only_late_left =
-        (0..size).all(|i| front.estimates[i].is_some() || robots[i].late.is_some());
+    let only_late_left = (0..size).all(|i| front.filled[i] || robots[i].late.is_some());
     if !expired && !only_late_left {
         return;
     }
     for (i, slot) in front.estimates.iter_mut().enumerate() {
-        if slot.is_some() {
+        if front.filled[i] {
             continue;
         }
         let robot = first + i as u32;
@@ -482,7 +509,8 @@ fn stand_in_for_late(
             }
         });
         spell.ticks += 1;
-        *slot = Some(EstimateMsg::late(robot, front.tick));
+        *slot = EstimateMsg::late(robot, front.tick);
+        front.filled[i] = true;
         front.received += 1;
     }
 }
