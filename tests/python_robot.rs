@@ -591,24 +591,11 @@ fn the_python_robots_load_factor_is_the_shards() {
     ];
     let texts: Vec<String> = cases.iter().map(|(t, c)| format!("({t:?}, {c})")).collect();
     let script = format!(
-        "from swarm_robot.deadline import load_factor\n\
-         for text, cores in [{}]:\n    print(repr(load_factor(text, cores)))",
+        "import json\nfrom swarm_robot.deadline import load_factor\n\
+         print(json.dumps([load_factor(text, cores) for text, cores in [{}]]))",
         texts.join(", ")
     );
-    let out = Command::new(venv_python())
-        .args(["-c", &script])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let python: Vec<f64> = String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
-        .map(|l| l.parse().unwrap())
-        .collect();
+    let python: Vec<f64> = serde_json::from_value(python_json(&script, &[])).unwrap();
     let rust: Vec<f64> = cases
         .iter()
         .map(|(t, c)| swarm_wire::deadline::load_factor(t, *c))

@@ -296,7 +296,13 @@ impl SpreadTask {
                 *n += 1;
             }
         }
-        let robots = cells.len().max(1) as f64;
+        self.distance_of_counts(&counts, cells.len())
+    }
+
+    /// Total variation distance between the occupancy of `robots` robots of which
+    /// `counts[j]` are in cell `j`, and the target.
+    pub fn distance_of_counts(&self, counts: &[u32], robots: usize) -> f64 {
+        let robots = robots.max(1) as f64;
         self.distance_of(counts.iter().map(|n| f64::from(*n) / robots))
     }
 

@@ -38,7 +38,7 @@ impl HomeTally {
 
     /// Takes in the true cells of `tick` (ticks in order from 1).
     pub fn add_tick(&mut self, tick: u32, cells: impl IntoIterator<Item = u16>) {
-        let (mut at, mut robots) = (0, 0u32);
+        let (mut at, mut robots) = (0, 0);
         self.counts.fill(0);
         for ((cell, target), first) in cells
             .into_iter()
@@ -56,9 +56,8 @@ impl HomeTally {
         }
         self.at_target.push(at);
         if let Some(task) = &self.spread {
-            let robots = f64::from(robots.max(1));
-            let occupancy = self.counts.iter().map(|n| f64::from(*n) / robots);
-            self.distance.push(task.distance_of(occupancy));
+            self.distance
+                .push(task.distance_of_counts(&self.counts, robots));
         }
     }
 

@@ -164,8 +164,7 @@ def run(robot: Union[Robot, Callable[[], Robot]]) -> int:
             if ports.publish(answers) == 0:
                 print(f"robot {index}: estimates reached no shard", file=sys.stderr)
                 return 1
-        elif watch.now() - heard > watch.silence():
-            silent = watch.now() - heard
+        elif (silent := watch.now() - heard) > watch.silence():
             print(f"robot {index}: no observation for {silent:.1f} s", file=sys.stderr)
             return 1
     # Every tick is answered. Stay until the shard says the run is over, so that this

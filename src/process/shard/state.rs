@@ -85,9 +85,10 @@ pub struct ShardState {
     hellos: usize,
     hello_sent: bool,
     pending: VecDeque<PendingTick>,
-    /// Buffers of handed-on batches, for the next open ticks (a tick's estimates of 500
-    /// robots are 88 KB: allocating one per tick cost page faults in every shard).
-    spare: Vec<Vec<EstimateMsg>>,
+    /// Buffers of handed-on batches and their ticks' `filled` bytes, for the next open
+    /// ticks (a tick's estimates of 500 robots are 88 KB: allocating one per tick cost page
+    /// faults in every shard).
+    spare: Vec<(Vec<EstimateMsg>, Vec<bool>)>,
     next_tick: u32,
     tally: Tally,
     gone: RepeatedWarning,
@@ -201,13 +202,18 @@ impl ShardState {
                 let tick = self.next_tick + self.pending.len() as u32;
                 let first = self.first;
                 let size = self.robots.len();
-                let mut estimates = match self.spare.pop() {
-                    Some(buffer) if buffer.len() == size => buffer,
-                    _ => (0..size)
-                        .map(|i| EstimateMsg::missing(first + i as u32, tick))
-                        .collect(),
+                let (mut estimates, mut filled) = match self.spare.pop() {
+                    Some((buffer, mut filled)) => {
+                        filled.fill(false);
+                        (buffer, filled)
+                    }
+                    None => (
+                        (0..size)
+                            .map(|i| EstimateMsg::missing(first + i as u32, tick))
+                            .collect(),
+                        vec![false; size],
+                    ),
                 };
-                let mut filled = vec![false; size];
                 let mut received = 0;
                 for (i, r) in self.robots.iter().enumerate() {
                     if r.dead {
@@ -446,7 +452,7 @@ impl ShardState {
         // The tick's estimates become the batch; the batch's last buffer serves a later tick.
         std::mem::swap(batch, &mut done.estimates);
         if done.estimates.len() == self.robots.len() {
-            self.spare.push(done.estimates);
+            self.spare.push((done.estimates, done.filled));
         }
         self.next_tick = done.tick + 1;
         Some(self.tally.header(done.tick, self.shard, done.delivered))
