@@ -271,19 +271,21 @@ mod tests {
         }
     }
 
-    #[test]
-    fn a_runs_shared_memory_is_the_growth_of_dev_shm_when_nothing_else_came_or_went() {
-        let dir = Path::new("/dev/shm");
+    /// Reads a run's three files in `dir` (a mount's root) by the mount's growth and by a
+    /// walk, with someone else's file and the run's own directory coming meanwhile; returns
+    /// whether the growth could be read at all.
+    fn check_run_bytes(dir: &Path) -> bool {
         let prefix = format!("swarm_resources_test_{}_", std::process::id());
-        // A /dev/shm that is no mount of its own, or a tmpfs without a size, has no growth
-        // to read: then every reading must be the walk of the run's files.
-        let countable = mount_used(dir).is_some();
         // Other tests of this binary, and other programs of the machine, make and remove
         // files in /dev/shm too: then the growth says nothing (`None`, as it must) and the
-        // test measures again, a little later.
-        let tries = if countable { 400 } else { 1 };
-        let (before, by_growth) = (0..tries)
-            .map(|attempt| {
+        // test measures again, a little later, for up to a minute. A /dev/shm that is no
+        // mount of its own, a tmpfs without a size, or one holding a directory of someone
+        // else's (whose contents a listing does not see) has no growth to read at all:
+        // then the reading must be the walk of the run's files.
+        let give_up = std::time::Instant::now() + std::time::Duration::from_secs(60);
+        let (before, by_growth, countable) = std::iter::repeat(())
+            .enumerate()
+            .map(|(attempt, ())| {
                 if attempt > 0 {
                     std::thread::sleep(std::time::Duration::from_millis(5));
                 }
@@ -293,10 +295,25 @@ mod tests {
                 let before = ShmBaseline::take(dir, &prefix);
                 write_files(dir, &prefix, 3, 64 << 10);
                 let by_growth = before.growth();
-                (before, by_growth)
+                let countable = before.used.is_some();
+                (before, by_growth, countable)
             })
-            .find(|(_, growth)| growth.is_some() || !countable)
-            .expect("a moment when no other file of /dev/shm came or went");
+            .find(|(_, growth, countable)| {
+                growth.is_some() || !countable || std::time::Instant::now() > give_up
+            })
+            .expect("an endless iterator");
+        assert!(
+            by_growth.is_some() || !countable,
+            "no moment in a minute when no other file of /dev/shm came or went"
+        );
+        eprintln!(
+            "/dev/shm read by {}",
+            if countable {
+                "its growth"
+            } else {
+                "a walk of the run's files"
+            }
+        );
         let walked = shm_bytes(dir, &prefix);
         let expected_growth = countable.then_some(walked);
         // Someone else's file that came meanwhile: the files are walked instead.
@@ -317,6 +334,44 @@ mod tests {
         assert_eq!(by_growth, expected_growth, "read by the growth of /dev/shm");
         assert_eq!(with_stranger, walked);
         assert_eq!(with_root, walked + (16 << 10));
+        countable
+    }
+
+    #[test]
+    fn a_runs_shared_memory_is_the_growth_of_dev_shm_when_nothing_else_came_or_went() {
+        check_run_bytes(Path::new("/dev/shm"));
+    }
+
+    /// Set to a tmpfs of the test's own by [`on_a_tmpfs_of_its_own_a_runs_shared_memory_is_the_mounts_growth`].
+    const OWN_TMPFS: &str = "SWARM_RESOURCES_TEST_TMPFS";
+
+    /// Whatever the machine's /dev/shm holds, the growth is read: on a tmpfs mounted in a
+    /// mount namespace of the test's own, in which this test binary runs itself again.
+    #[test]
+    fn on_a_tmpfs_of_its_own_a_runs_shared_memory_is_the_mounts_growth() {
+        if let Some(dir) = std::env::var_os(OWN_TMPFS) {
+            assert!(
+                check_run_bytes(Path::new(&dir)),
+                "{dir:?}: no growth to read"
+            );
+            return;
+        }
+        let mount_point = tempfile::tempdir().unwrap();
+        let out = std::process::Command::new("unshare")
+            .args(["--user", "--map-root-user", "--mount", "sh", "-c"])
+            .arg(r#"mount -t tmpfs -o size=4m swarm-test "$0" && exec "$1" --exact "$2" --nocapture"#)
+            .arg(mount_point.path())
+            .arg(std::env::current_exe().unwrap())
+            .arg("run::resources::tests::on_a_tmpfs_of_its_own_a_runs_shared_memory_is_the_mounts_growth")
+            .env(OWN_TMPFS, mount_point.path())
+            .output()
+            .expect("unshare(1), from util-linux");
+        let said = String::from_utf8_lossy(&out.stdout) + String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{said}");
+        assert!(
+            said.contains("1 passed") && said.contains("read by its growth"),
+            "{said}"
+        );
     }
 
     #[test]
