@@ -70,11 +70,6 @@ pub enum Command {
     /// run` before it starts robot programs).
     #[command(hide = true)]
     SandboxProbe,
-    /// [program] A robot program on the robot SDK with the built-in forward filter, started
-    /// with the robot protocol's environment like any `--robot-cmd` (the bench's robot
-    /// programs).
-    #[command(hide = true)]
-    ProgramRobot,
     /// [process] The iceoryx2 event floor of `swarm bench`: forked robots woken through
     /// events only; prints robot updates per second, start-up seconds and start-up CPU
     /// seconds.
@@ -148,7 +143,6 @@ impl Command {
             Command::Gateway(_) => "gateway".into(),
             Command::Spawner(_) => "spawner".into(),
             Command::SandboxProbe => "sandbox probe".into(),
-            Command::ProgramRobot => "robot program".into(),
             Command::EventFloor(_) => "event floor".into(),
             _ => return None,
         })

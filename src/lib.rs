@@ -94,12 +94,9 @@ fn dispatch(command: Command) -> error::Result<ExitCode> {
         Command::Shard(args) => process::shard::main(args).map(done),
         Command::Gateway(args) => process::gateway::main(args).map(done),
         Command::Spawner(args) => process::spawner::main(args).map(done),
-        // These three answer their caller in their exit code (and the event floor on its
+        // These two answer their caller in their exit code (and the event floor on its
         // stderr, having no logging) alone.
         Command::SandboxProbe => Ok(sandbox::probe_main()),
-        Command::ProgramRobot => Ok(swarm_robot::process::main(|model, first_tick| {
-            swarm_robot::Localizer::joining_at(model, swarm_config::Estimator::Forward, first_tick)
-        })),
         Command::EventFloor(args) => Ok(commands::bench::event_floor(args)),
     }
 }

@@ -264,3 +264,50 @@ fn a_script_without_a_shebang_line_is_named_as_one_exec_cannot_start() {
     );
     assert_eq!(report(&out)["missing_robots"][0]["robot"], 7);
 }
+
+/// The robot program of the bench's SDK rows (`src/bin/swarm-sdk-robot.rs`) is an
+/// executable of a fixed address (ELF type `ET_EXEC`, no PIE: a thousand copies share its
+/// relocated data), and a swarm of it, sandboxed, gives the built-in robots' trace.
+#[test]
+fn the_benchs_sdk_robot_is_linked_without_pie_and_gives_the_built_in_robots_trace() {
+    let program = PathBuf::from(env!("CARGO_BIN_EXE_swarm-sdk-robot"));
+    let elf = std::fs::read(&program).unwrap();
+    assert_eq!(&elf[..4], b"\x7fELF");
+    let elf_type = u16::from_le_bytes([elf[16], elf[17]]);
+    assert_eq!(elf_type, 2, "ET_EXEC (no PIE), not {elf_type}");
+    let swarm = std::fs::read(swarm_bin()).unwrap();
+    assert_eq!(
+        u16::from_le_bytes([swarm[16], swarm[17]]),
+        3,
+        "swarm keeps PIE"
+    );
+    let tmp = tempfile::tempdir().unwrap();
+    let (built_in, sdk) = (out_dir(&tmp, "built-in"), out_dir(&tmp, "sdk"));
+    let common = ["run", "--seed", "4", "--ticks", "200", "--quiet", "--out"];
+    let mut args = common.to_vec();
+    args.push(built_in.to_str().unwrap());
+    run_ok(&args);
+    let cmd = program.display().to_string();
+    let mut args = common.to_vec();
+    args.extend([sdk.to_str().unwrap(), "--robot-cmd", &cmd]);
+    run_ok(&args);
+    let r = report(&sdk);
+    let counts = ["lost", "late", "rejected_ticks"].map(|k| r[k].as_u64());
+    assert_eq!(counts, [Some(0); 3], "lost, late, rejected");
+    let programs = r["programs"].as_array().unwrap();
+    assert_eq!(programs.len(), 1, "{programs:?}");
+    assert!(
+        programs[0]["program"]
+            .as_str()
+            .unwrap()
+            .ends_with("swarm-sdk-robot")
+    );
+    let (a, b) = (
+        std::fs::read(built_in.join("trace.csv")).unwrap(),
+        std::fs::read(sdk.join("trace.csv")).unwrap(),
+    );
+    assert!(
+        a == b,
+        "the SDK robots' trace differs from the built-in one"
+    );
+}

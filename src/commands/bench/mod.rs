@@ -1143,8 +1143,8 @@ fn iceoryx2_row(
     }
 }
 
-/// The rows of robot programs: every robot `swarm program-robot` (the SDK's loop around the
-/// built-in filter, started as a program of the user's would be), sandboxed and not.
+/// The rows of robot programs: every robot [`SDK_ROBOT`] (the SDK's loop around the built-in
+/// filter, started as a program of the user's would be), sandboxed and not.
 pub const SANDBOXED_ROW: &str = "robot programs (SDK), sandboxed";
 /// See [`SANDBOXED_ROW`].
 pub const UNSANDBOXED_ROW: &str = "robot programs (SDK), --no-sandbox";
@@ -1182,6 +1182,24 @@ fn absolute_paths(command: &str) -> String {
     shell_words::join(words)
 }
 
+/// The robot program of the SDK rows: `src/bin/swarm-sdk-robot.rs`, linked without PIE as
+/// the own-robot guide advises, built beside the `swarm` binary.
+pub const SDK_ROBOT: &str = "swarm-sdk-robot";
+
+/// Where [`SDK_ROBOT`] is: beside this binary.
+fn sdk_robot() -> Result<PathBuf, String> {
+    let exe = std::env::current_exe().map_err(|e| format!("this binary's path: {e}"))?;
+    let program = exe.with_file_name(SDK_ROBOT);
+    match program.is_file() {
+        true => Ok(program),
+        false => Err(format!(
+            "{} is not there (`cargo build --release` builds it beside {})",
+            program.display(),
+            exe.display()
+        )),
+    }
+}
+
 /// The row of Python robots: every robot `--python-robot` (by default the 40-line example
 /// on the `swarm_robot` package), sandboxed.
 pub const PYTHON_ROW: &str = "robot programs (Python), sandboxed";
@@ -1192,7 +1210,7 @@ const PYTHON_CONNECT_TIMEOUT_S: &str = "900";
 
 /// Which robot program a row runs.
 enum RobotProgram<'a> {
-    /// `swarm program-robot`, in its sandbox unless `no_sandbox`.
+    /// [`SDK_ROBOT`], in its sandbox unless `no_sandbox`.
     Sdk { no_sandbox: bool },
     /// This Python command line, sandboxed.
     Python(&'a str),
@@ -1208,9 +1226,12 @@ fn program_row(
 ) -> TransportResult {
     let n = scenario.robots;
     let (command, no_sandbox) = match program {
-        RobotProgram::Sdk { no_sandbox } => match std::env::current_exe() {
-            Ok(exe) => (format!("{} program-robot", exe.display()), *no_sandbox),
-            Err(e) => return failed(transport, n, 1, ticks, e.to_string()),
+        RobotProgram::Sdk { no_sandbox } => match sdk_robot() {
+            Ok(exe) => (
+                shell_words::quote(&exe.display().to_string()).into_owned(),
+                *no_sandbox,
+            ),
+            Err(e) => return failed(transport, n, 1, ticks, e),
         },
         RobotProgram::Python(command) => (absolute_paths(command), false),
     };
