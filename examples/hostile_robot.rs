@@ -18,6 +18,9 @@
 //!   every sandboxed robot of the shard shares to say it answered (`transport/src/door.rs`).
 //!   For as long as it runs, a thread holds `pending` set, clears every robot's bit (and
 //!   now and then sets them all) and floods the door's socket.
+//! * `scribble`: robot 0 only: scribbles over its own answer slot, the part of its bell
+//!   where it answers its shard in lockstep (`transport/src/answer.rs`), for as long as it
+//!   runs: garbage answers, half-written ones held for a while, and its honest ones torn.
 
 use std::time::Duration;
 
@@ -44,13 +47,10 @@ fn main() -> std::process::ExitCode {
             "hog" => hog(),
             "read" => read_files(),
             "jam" => jam(&ctx),
+            "scribble" => scribble(&ctx),
             other => format!("no such attack {other:?}"),
         };
-        // One write per line: a pipe takes it whole, so the lines of robots writing at
-        // once never interleave (`eprintln!` may write a line in pieces).
-        use std::io::Write;
-        let line = format!("hostile robot {}: {attack}: {found}\n", ctx.robot);
-        let _ = std::io::stderr().lock().write_all(line.as_bytes());
+        say(ctx.robot, attack, &found);
     }
     swarm_robot::process::main(|model, first_tick| {
         Localizer::joining_at(model, swarm_config::Estimator::Forward, first_tick)
@@ -250,6 +250,138 @@ fn jam(ctx: &RobotContext) -> String {
         }
     });
     format!("door jammed, socket flooded {flooding}")
+}
+
+/// Maps the file in its `/dev/shm` whose name starts with its namespace's prefix and ends
+/// with `suffix`, read-write, if it is at least `size` bytes; its base address.
+fn map_own_segment(ctx: &RobotContext, suffix: &str, size: usize) -> Result<usize, String> {
+    let own = ctx.namespace.prefix.clone();
+    let path = std::fs::read_dir("/dev/shm")
+        .ok()
+        .and_then(|entries| {
+            entries.flatten().map(|e| e.path()).find(|p| {
+                let name = p.file_name().unwrap_or_default().to_string_lossy();
+                name.starts_with(&own) && name.ends_with(suffix)
+            })
+        })
+        .ok_or(format!("no {suffix} found"))?;
+    let file = std::fs::OpenOptions::new()
+        .read(true)
+        .write(true)
+        .open(&path)
+        .map_err(|_| format!("{suffix} not opened"))?;
+    if file.metadata().map(|m| m.len()).unwrap_or(0) < size as u64 {
+        return Err(format!("{suffix} too small"));
+    }
+    use std::os::fd::AsRawFd;
+    // SAFETY: a shared mapping of the segment's first `size` bytes, kept for the process's
+    // life.
+    let base = unsafe {
+        libc::mmap(
+            std::ptr::null_mut(),
+            size,
+            libc::PROT_READ | libc::PROT_WRITE,
+            libc::MAP_SHARED,
+            file.as_raw_fd(),
+            0,
+        )
+    };
+    match base == libc::MAP_FAILED {
+        true => Err(format!("{suffix} not mapped")),
+        false => Ok(base as usize),
+    }
+}
+
+fn scribble(ctx: &RobotContext) -> String {
+    if ctx.robot != 0 {
+        return "not the scribbler".into();
+    }
+    // The bell segment: the storage's 8-byte version, then `BellState`: four u32 words
+    // (rings, carried, events, waiter), then the answer slot, its u32 sequence and, at the
+    // next 8 bytes, the answer (an `EstimateMsg`: tick, robot, pid, ...).
+    const SEQUENCE: usize = 8 + 16;
+    const ANSWER: usize = SEQUENCE + 8;
+    let size = ANSWER + std::mem::size_of::<swarm_wire::EstimateMsg>();
+    let base = match map_own_segment(ctx, &format!("_bell_{}.dyn", ctx.robot), size) {
+        Ok(base) => base,
+        Err(why) => return why,
+    };
+    let word = move |offset: usize| {
+        // SAFETY: inside the mapping, 4-byte aligned; it stays mapped.
+        unsafe { &*((base + offset) as *const std::sync::atomic::AtomicU32) }
+    };
+    use std::sync::atomic::Ordering::SeqCst;
+    let (pid, robot) = (ctx.pid, ctx.robot);
+    std::thread::spawn(move || {
+        // Its own pid and a tick past the hello in its slot say that the offsets above are
+        // right and that its shard has it: then the scribbling starts.
+        let started = std::time::Instant::now();
+        while word(ANSWER + 8).load(SeqCst) != pid
+            || word(ANSWER).load(SeqCst) == swarm_wire::HELLO_TICK
+        {
+            if started.elapsed() > Duration::from_secs(60) {
+                return say(robot, "scribble-found", "no answer of its own in its slot");
+            }
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        say(robot, "scribble-found", "its answer slot, scribbling");
+        let mut noise = 0x9e37_79b9_7f4a_7c15u64 ^ u64::from(pid);
+        let mut next = move || {
+            noise ^= noise << 13;
+            noise ^= noise >> 7;
+            noise ^= noise << 17;
+            noise as u32
+        };
+        let for_a_while = |ms: u64, mut step: Box<dyn FnMut() + '_>| {
+            let until = std::time::Instant::now() + Duration::from_millis(ms);
+            while std::time::Instant::now() < until {
+                step();
+                std::thread::sleep(Duration::from_micros(20));
+            }
+        };
+        loop {
+            // Garbage answers, each written whole (an even sequence), for longer than the
+            // shard takes to look at every robot: its checks must reject them.
+            for_a_while(
+                120,
+                Box::new(|| {
+                    word(SEQUENCE).fetch_or(1, SeqCst);
+                    for w in (ANSWER..size).step_by(4) {
+                        word(w).store(next(), SeqCst);
+                    }
+                    word(SEQUENCE).fetch_add(1, SeqCst);
+                }),
+            );
+            // A write broken off half-way, held (whatever the robot's own writes do): the
+            // shard must not wait on it.
+            for_a_while(
+                20,
+                Box::new(|| {
+                    word(SEQUENCE).fetch_or(1, SeqCst);
+                }),
+            );
+            word(SEQUENCE).fetch_or(1, SeqCst);
+            word(SEQUENCE).fetch_add(1, SeqCst);
+            // Its honest answers torn: words of the answer flipped as the robot writes.
+            for_a_while(
+                20,
+                Box::new(|| {
+                    let w = ANSWER + 4 * (next() as usize % ((size - ANSWER) / 4));
+                    word(w).fetch_xor(next(), SeqCst);
+                }),
+            );
+        }
+    });
+    "waiting for its first answer".into()
+}
+
+/// Prints `hostile robot I: ATTACK: found` on stderr in one write (a pipe takes it whole,
+/// so the lines of robots writing at once never interleave; `eprintln!` may write a line
+/// in pieces).
+fn say(robot: u32, attack: &str, found: &str) {
+    use std::io::Write;
+    let line = format!("hostile robot {robot}: {attack}: {found}\n");
+    let _ = std::io::stderr().lock().write_all(line.as_bytes());
 }
 
 fn signal() -> String {

@@ -21,6 +21,10 @@ fn main() -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
     let robot = ctx.robot;
     swarm_transport::quiet_iceoryx_log();
     let ports = ctx.open_ports()?;
+    // Several of its misbehaviours are more than one message for a tick, which only
+    // samples carry (in lockstep an answer slot holds the newest answer alone; what can
+    // be done to a slot, `examples/hostile_robot.rs` does).
+    ports.answer_with_samples();
     let mut filter = Localizer::new(ctx.model(), swarm_config::Estimator::Forward);
     if kind == "late-hello" {
         let ms = std::env::var("MISBEHAVE_AFTER_MS").unwrap_or_else(|_| "10000".into());

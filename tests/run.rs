@@ -221,8 +221,10 @@ struct Delivery {
     publishers: u64,
     /// Observations sent in samples.
     sampled: u64,
-    /// Estimates read from the robots' blackboards (the rest came as samples).
+    /// Estimates read from the robots' blackboards.
     from_boards: u64,
+    /// Estimates read from the answer slots of the robots' bells.
+    from_slots: u64,
 }
 
 /// The numbers of the one line of `stderr` that contains `marker`.
@@ -254,7 +256,7 @@ fn delivery_run(dir: &std::path::Path, window: u32) -> (serde_json::Value, Deliv
     let stderr = String::from_utf8_lossy(&out.stderr);
     // ... shard 0: C observations carried by wake-ups, S in samples
     let observations = numbers_of_line(&stderr, "observations carried by wake-ups");
-    // ... shard 0: B estimates read from robots' boards
+    // ... shard 0: B estimates read from robots' boards, S from their answer slots
     let estimates = numbers_of_line(&stderr, "estimates read from robots' boards");
     let n = observations.len();
     // ... shard 0: P collision publishers made for its R robots
@@ -263,7 +265,8 @@ fn delivery_run(dir: &std::path::Path, window: u32) -> (serde_json::Value, Deliv
         publishers: publishers[publishers.len() - 2],
         carried: observations[n - 2],
         sampled: observations[n - 1],
-        from_boards: estimates[estimates.len() - 1],
+        from_boards: estimates[estimates.len() - 2],
+        from_slots: estimates[estimates.len() - 1],
     };
     (report(dir), delivery)
 }
@@ -327,11 +330,13 @@ fn lockstep_estimates_come_on_the_robots_boards_and_windowed_ones_in_samples() {
         "{} estimates from boards, {late} late",
         delivery.from_boards
     );
+    // Built-in robots answer on boards, not in their bells' answer slots.
+    assert_eq!(delivery.from_slots, 0);
 
     let windowed = out_dir(&tmp, "windowed");
     let (r, delivery) = delivery_run(&windowed, 16);
     assert_eq!(r["lost"], 0);
-    assert_eq!(delivery.from_boards, 0);
+    assert_eq!((delivery.from_boards, delivery.from_slots), (0, 0));
     // The trace does not depend on how the estimates travelled.
     assert_eq!(
         std::fs::read(lockstep.join("trace.csv")).unwrap(),

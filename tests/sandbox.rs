@@ -129,6 +129,66 @@ fn a_robot_that_jams_its_shards_door_changes_no_other_robots_answers() {
 }
 
 #[test]
+fn a_robot_that_scribbles_over_its_answer_slot_changes_only_its_own_rows_and_stalls_no_one() {
+    // Robot 0 writes garbage answers into its answer slot, holds it half-written and tears
+    // its own answers for the whole run (after its first answer); robots 1..=3 are honest
+    // programs of the same shard. Ring10's robots do not act: nothing robot 0 answers moves
+    // the world, so every other robot's row must be the clean run's. A robot whose answers
+    // get through now and then is waited for again each time (lockstep waits up to the
+    // deadline for every robot in step), so the run goes at about one deadline per two
+    // ticks: a short one keeps the test short.
+    let tmp = tempfile::tempdir().unwrap();
+    let clean = out_dir(&tmp, "clean");
+    let ticks = ["--ticks", "100", "--deadline", "0.5"];
+    let mut args = vec!["run", "--quiet", "--out", clean.to_str().unwrap()];
+    args.extend(ticks);
+    run_ok(&args);
+    let out = out_dir(&tmp, "scribbled");
+    let (code, stderr) = run_hostile(&out, "0..3", "scribble", &ticks);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert_eq!(
+        finding(&stderr, 0, "scribble-found"),
+        "its answer slot, scribbling"
+    );
+    for robot in 1..=3 {
+        assert_eq!(finding(&stderr, robot, "scribble"), "not the scribbler");
+    }
+    let r = report(&out);
+    assert_eq!(r["complete"], true, "{r}");
+    assert_eq!(r["lost"], 0, "{r}");
+    let others = |dir: &Path| -> Vec<csv::StringRecord> {
+        trace_rows(dir)
+            .into_iter()
+            .filter(|row| &row[1] != "0")
+            .collect()
+    };
+    assert_eq!(others(&out).len(), 44 * 100);
+    assert_eq!(others(&out), others(&clean));
+    // The scribbling was felt, by robot 0 alone: answers rejected or stood in for.
+    let late: u64 = r["late_robots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| {
+            assert_eq!(l["robot"], 0, "{l}");
+            l["late_ticks"].as_u64().unwrap()
+        })
+        .sum();
+    let rejected: u64 = r["rejected"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| {
+            assert_eq!(e["robot"], 0, "{e}");
+            e["count"].as_u64().unwrap()
+        })
+        .sum();
+    println!("robot 0: {rejected} answers rejected, {late} ticks stood in for");
+    assert!(rejected > 0, "{r}");
+    assert!(shm_files_of(r["run"].as_str().unwrap()).is_empty());
+}
+
+#[test]
 fn a_sandboxed_robot_signals_no_process_of_the_run_and_the_run_completes() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "signal");

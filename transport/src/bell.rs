@@ -15,9 +15,11 @@
 //! process has not opened its bell yet ([`BellState::waiter`]).
 //!
 //! A robot maps only its own bell, which its shard creates and removes. A sandboxed robot
-//! program's bell is in its own namespace (its `/dev/shm`, see [`crate::namespace`]): the
-//! shard reads nothing from a bell but `waiter`, so what a program writes into its bell
-//! reaches no one else. The segment carries the run's prefix, so the launcher's clean-up
+//! program's bell is in its own namespace (its `/dev/shm`, see [`crate::namespace`]). The
+//! shard reads two things from a bell: `waiter`, which only says whether to ring it, and
+//! the robot's answer slot (`crate::answer`), whose reader never waits on what the robot
+//! wrote and whose answers are checked like any other; so what a program writes into its
+//! bell reaches no one else. The segment carries the run's prefix, so the launcher's clean-up
 //! removes it with the rest of a run that crashed.
 
 use std::cell::Cell;
@@ -30,7 +32,9 @@ use iceoryx2_cal::dynamic_storage::posix_shared_memory::{Builder, Configuration,
 use iceoryx2_cal::dynamic_storage::{DynamicStorage, DynamicStorageBuilder};
 use iceoryx2_cal::named_concept::{NamedConceptBuilder, NamedConceptConfiguration};
 use rustix::thread::futex;
+use swarm_wire::EstimateMsg;
 
+use crate::answer::AnswerSlot;
 use crate::namespace::Namespace;
 use crate::{Result, err};
 
@@ -49,9 +53,12 @@ pub struct BellState {
     /// The process id of the robot process that waits on this bell; 0 until one does.
     /// Its shard wakes the robot through its event service until then.
     waiter: AtomicU32,
+    /// The robot's newest answer, if it answers here (`crate::answer`).
+    answer: AnswerSlot,
 }
 
-// SAFETY: four plain atomics, no pointers: valid at any address in any process.
+// SAFETY: four plain atomics and an answer slot (itself `ZeroCopySend`), no pointers:
+// valid at any address in any process.
 unsafe impl ZeroCopySend for BellState {}
 
 /// Carried observations with a contact count in the high half of [`BellState::carried`].
@@ -101,6 +108,11 @@ impl BellRinger {
     /// Whether a robot process waits on this bell (then wake it through the bell).
     pub(crate) fn has_waiter(&self) -> bool {
         self.bell.state().waiter.load(Ordering::Acquire) != 0
+    }
+
+    /// The robot's newest answer in its slot, if one is whole (see `crate::answer`).
+    pub(crate) fn answer(&self) -> Option<EstimateMsg> {
+        self.bell.state().answer.read()
     }
 
     /// Rings with the next tick's observation `collided` (0 or 1).
@@ -164,6 +176,11 @@ impl BellWaiter {
         })
     }
 
+    /// Replaces this robot's answer in its slot (see `crate::answer`).
+    pub(crate) fn answer(&self, answer: &EstimateMsg) {
+        self.bell.state().answer.write(answer);
+    }
+
     /// Blocks until the bell rings or `timeout` passes (or a signal comes), then takes what
     /// it carried.
     pub(crate) fn wait(&self, timeout: Duration) -> Rung {
@@ -206,6 +223,14 @@ mod tests {
 
     fn run_id(name: &str) -> String {
         format!("belltest{}{name}", std::process::id())
+    }
+
+    /// The layout `docs/robot-protocol.md` gives a robot program of another language (and
+    /// `examples/hostile_robot.rs` scribbles on).
+    #[test]
+    fn the_answer_slot_follows_the_four_words_and_its_estimate_is_8_aligned() {
+        assert_eq!(std::mem::offset_of!(BellState, answer), 16);
+        assert_eq!(crate::answer::ESTIMATE_OFFSET, 8);
     }
 
     #[test]

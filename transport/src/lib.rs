@@ -13,6 +13,7 @@
 use iceoryx2::prelude::*;
 pub use swarm_wire::Limits;
 
+mod answer;
 mod bell;
 mod board;
 mod channels;

@@ -52,6 +52,8 @@ pub struct RobotPorts {
     /// first wait looks there too.
     look_at_listener: Cell<bool>,
     estimates: Upstream,
+    /// It answers in the answer slot of its bell (see [`RobotPorts::answers_in_slot`]).
+    answers_in_slot: Cell<bool>,
     estimates_per_sample: usize,
     /// Publishes whose estimates did not all fit its shard's buffer (dropped).
     crowded: Cell<u64>,
@@ -137,6 +139,8 @@ impl RobotPorts {
             .isolated
             .then(|| DoorKnocker::open(run, robot, limits.robot_event_id(robot)))
             .flatten();
+        // In lockstep with no board, a robot answers in its bell's slot (`crate::answer`).
+        let answers_in_slot = bell.is_some() && matches!(estimates, Upstream::Samples { .. });
         let collision = if matches!(estimates, Upstream::Board(_)) && start == Start::Fresh {
             None
         } else {
@@ -154,6 +158,7 @@ impl RobotPorts {
             wake,
             bell,
             look_at_listener: Cell::new(true),
+            answers_in_slot: Cell::new(answers_in_slot),
             estimates,
             estimates_per_sample: limits.estimates_per_sample(),
             crowded: Cell::new(0),
@@ -225,7 +230,8 @@ impl RobotPorts {
     /// answers, as when a robot that was stopped catches up faster than a busy shard reads.
     /// Its shard stands in for the ticks those estimates were for, as for any late robot.
     ///
-    /// On a blackboard ([`RobotPorts::has_board`]: lockstep), only the newest of
+    /// On a blackboard ([`RobotPorts::has_board`]: lockstep) or in the answer slot of its
+    /// bell (lockstep without a board, [`RobotPorts::answers_in_slot`]), only the newest of
     /// `estimates` is written: its shard has stood in for the older ones already.
     pub fn publish(&self, estimates: &[EstimateMsg]) -> Result<bool> {
         use iceoryx2::service::port_factory::PortFactory;
@@ -241,6 +247,12 @@ impl RobotPorts {
             }
             Upstream::Samples { service, publisher } => (service, publisher),
         };
+        if let Some(bell) = self.bell.as_ref().filter(|_| self.answers_in_slot.get()) {
+            if let Some(newest) = estimates.last() {
+                bell.answer(newest);
+            }
+            return Ok(service.dynamic_config().number_of_subscribers() > 0);
+        }
         if send_in_slices(publisher, estimates, self.estimates_per_sample, || {
             "estimates".to_string()
         })? {
@@ -257,6 +269,19 @@ impl RobotPorts {
     /// that made one for it) rather than on its listener alone.
     pub fn has_bell(&self) -> bool {
         self.bell.is_some()
+    }
+
+    /// Whether this robot answers in the answer slot of its bell (`crate::answer`:
+    /// lockstep, a bell, and no board) rather than with samples.
+    pub fn answers_in_slot(&self) -> bool {
+        self.answers_in_slot.get()
+    }
+
+    /// Answers with samples from now on, even where it could answer in its bell's slot:
+    /// for a robot that sends more than one message for a tick (a slot holds the newest
+    /// only), which its shard reads from both.
+    pub fn answer_with_samples(&self) {
+        self.answers_in_slot.set(false);
     }
 
     /// Whether this robot answers on its estimate blackboard (lockstep, and a shard that

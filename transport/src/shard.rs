@@ -95,6 +95,11 @@ pub struct ShardPorts {
     estimates: Vec<Upstream>,
     /// Estimates read from boards so far.
     board_reads: Cell<u64>,
+    /// Per robot, tick and process id of the answer read last from its answer slot
+    /// (`crate::answer`): the slot's answer is new if either differs.
+    slot_last: Vec<Cell<(u32, u32)>>,
+    /// Estimates read from answer slots so far.
+    slot_reads: Cell<u64>,
     run: String,
     limits: Limits,
     batch: Publisher<Ipc, [EstimateMsg], EstimateBatchHeader>,
@@ -250,8 +255,10 @@ impl ShardPorts {
             collision,
             observations_per_sample: limits.observations_per_sample(),
             robot_wake,
+            slot_last: (0..bells.len()).map(|_| Cell::new((0, 0))).collect(),
             bells,
             board_reads: Cell::new(0),
+            slot_reads: Cell::new(0),
             estimates,
             run: run.to_string(),
             limits,
@@ -426,9 +433,27 @@ impl ShardPorts {
         self.own_nodes[i].as_ref().unwrap_or(&self._node)
     }
 
-    /// Estimates read from the robots' blackboards so far (the rest came as samples).
+    /// Estimates read from the robots' blackboards so far (the rest came as samples or in
+    /// answer slots).
     pub fn estimates_from_boards(&self) -> u64 {
         self.board_reads.get()
+    }
+
+    /// Estimates read from the robots' answer slots so far (`crate::answer`).
+    pub fn estimates_from_slots(&self) -> u64 {
+        self.slot_reads.get()
+    }
+
+    /// Robot `i`'s answer in its slot if it is whole and was not read before (a robot
+    /// answers ticks in order; a restarted one starts over with its hello, of another
+    /// process id).
+    fn new_answer_in_slot(&self, i: usize) -> Option<EstimateMsg> {
+        let answer = self.bells[i].as_ref()?.answer()?;
+        let key = (answer.tick, answer.pid);
+        (key != self.slot_last[i].get()).then(|| {
+            self.slot_last[i].set(key);
+            answer
+        })
     }
 
     /// Wakes robot `robot` (a global index) to read its observation samples (unless they
@@ -519,6 +544,11 @@ impl ShardPorts {
             }
             if let Some(estimate) = board.as_ref().and_then(BoardReader::take_new) {
                 self.board_reads.set(self.board_reads.get() + 1);
+                f(i, std::slice::from_ref(&estimate));
+                count += 1;
+            }
+            if let Some(estimate) = self.new_answer_in_slot(i) {
+                self.slot_reads.set(self.slot_reads.get() + 1);
                 f(i, std::slice::from_ref(&estimate));
                 count += 1;
             }
@@ -741,8 +771,11 @@ impl Downstream {
 /// only. That loses nothing in lockstep: the robot is given a tick only once its shard has
 /// read or stood in for the one before, so a robot answering several ticks at once was
 /// late for all but the newest. A board is shared memory its robot may write any bytes
-/// into, so a user's program, which the shard does not trust with that, answers with
-/// samples, which iceoryx2 hands over whole.
+/// into, and its reader retries while a write goes on; a user's program, which the shard
+/// does not trust with that, answers in lockstep in the answer slot of its bell instead
+/// (`crate::answer`: newest only too, read without waiting; the shard looks there for every
+/// robot with a bell), and with samples, which iceoryx2 hands over whole, where it has no
+/// bell (a window, a Python robot).
 struct Upstream {
     samples: Option<Subscriber<Ipc, [EstimateMsg], ()>>,
     board: Option<BoardReader>,

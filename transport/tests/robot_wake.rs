@@ -301,17 +301,37 @@ fn in_lockstep_a_trusted_robot_answers_on_its_board_and_each_estimate_is_read_on
 }
 
 #[test]
-fn a_robot_its_shard_does_not_trust_or_a_window_answers_with_samples() {
-    for (name, limits, trusted) in [("untrusted", LOCKSTEP, false), ("windowed", LIMITS, true)] {
-        let pair = Pair::with(name, limits, trusted);
-        assert!(!pair.robot().has_board(), "{name}");
-        let pid = std::process::id();
-        assert!(pair.robot().publish(&[estimate(1, pid)]).unwrap());
-        assert!(pair.robot().publish(&[estimate(2, pid)]).unwrap());
-        // Every sample arrives, none replaces another.
-        assert_eq!(drained(&pair), vec![vec![1], vec![2]], "{name}");
-        assert_eq!(pair.shard().estimates_from_boards(), 0, "{name}");
-    }
+fn a_robot_its_shard_does_not_trust_answers_in_its_bells_slot_and_a_windowed_one_with_samples() {
+    let pid = std::process::id();
+    // In lockstep the untrusted robot's bell holds its newest answer: read once each.
+    let pair = Pair::with("untrusted", LOCKSTEP, false);
+    assert!(!pair.robot().has_board());
+    assert!(pair.robot().answers_in_slot());
+    assert_eq!(drained(&pair), Vec::<Vec<u32>>::new());
+    assert!(pair.robot().publish(&[estimate(1, pid)]).unwrap());
+    assert_eq!(drained(&pair), vec![vec![1]]);
+    assert_eq!(drained(&pair), Vec::<Vec<u32>>::new());
+    assert!(
+        pair.robot()
+            .publish(&[estimate(2, pid), estimate(3, pid)])
+            .unwrap()
+    );
+    assert_eq!(drained(&pair), vec![vec![3]]);
+    assert_eq!(
+        (
+            pair.shard().estimates_from_boards(),
+            pair.shard().estimates_from_slots()
+        ),
+        (0, 2)
+    );
+    // Windowed: every sample arrives, none replaces another.
+    let pair = Pair::with("windowed", LIMITS, true);
+    assert!(!pair.robot().has_board() && !pair.robot().answers_in_slot());
+    assert!(pair.robot().publish(&[estimate(1, pid)]).unwrap());
+    assert!(pair.robot().publish(&[estimate(2, pid)]).unwrap());
+    assert_eq!(drained(&pair), vec![vec![1], vec![2]]);
+    assert_eq!(pair.shard().estimates_from_boards(), 0);
+    assert_eq!(pair.shard().estimates_from_slots(), 0);
 }
 
 #[test]

@@ -76,9 +76,10 @@ pub fn main(args: ShardArgs) -> Result<()> {
         delivery.sampled
     );
     tracing::debug!(
-        "shard {}: {} estimates read from robots' boards",
+        "shard {}: {} estimates read from robots' boards, {} from their answer slots",
         args.shard,
-        ports.estimates_from_boards()
+        ports.estimates_from_boards(),
+        ports.estimates_from_slots()
     );
     tracing::debug!(
         "shard {}: {} collision publishers made for its {} robots",
