@@ -135,7 +135,8 @@ mod tests {
             let (slot, stop) = (slot.clone(), stop.clone());
             std::thread::spawn(move || {
                 let mut tick = 0u32;
-                while !stop.load(Ordering::Relaxed) {
+                // At least one answer, however late this thread gets a core.
+                while tick == 0 || !stop.load(Ordering::Relaxed) {
                     tick = tick.wrapping_add(1);
                     let mut a = answer(tick);
                     // Every field of a whole answer says the same tick.

@@ -100,6 +100,10 @@ pub struct ShardPorts {
     slot_last: Vec<Cell<(u32, u32)>>,
     /// Estimates read from answer slots so far.
     slot_reads: Cell<u64>,
+    /// Per robot, whether its process said hello in its answer slot: then it answers
+    /// there, and its samples are not looked at (an empty receive is most of what reading
+    /// a robot costs) until its process is replaced ([`ShardPorts::accept_samples_from`]).
+    hello_in_slot: Vec<Cell<bool>>,
     run: String,
     limits: Limits,
     batch: Publisher<Ipc, [EstimateMsg], EstimateBatchHeader>,
@@ -259,6 +263,7 @@ impl ShardPorts {
             bells,
             board_reads: Cell::new(0),
             slot_reads: Cell::new(0),
+            hello_in_slot: (0..robots.len()).map(|_| Cell::new(false)).collect(),
             estimates,
             run: run.to_string(),
             limits,
@@ -414,6 +419,8 @@ impl ShardPorts {
             self.holding.set(self.holding.get() - 1);
         }
         let i = (robot - self.first_robot) as usize;
+        // Its next process says again where it answers.
+        self.hello_in_slot[i].set(false);
         if self.estimates[i].samples.is_none() {
             if let Err(e) = shm_has_room() {
                 tracing::warn!(
@@ -452,6 +459,9 @@ impl ShardPorts {
         let key = (answer.tick, answer.pid);
         (key != self.slot_last[i].get()).then(|| {
             self.slot_last[i].set(key);
+            if answer.tick == swarm_wire::HELLO_TICK {
+                self.hello_in_slot[i].set(true);
+            }
             answer
         })
     }
@@ -528,7 +538,7 @@ impl ShardPorts {
         let mut count = 0;
         let mut drain = |i: usize| -> Result<()> {
             let Upstream { samples, board } = &self.estimates[i];
-            if let Some(subscriber) = samples {
+            if let Some(subscriber) = samples.as_ref().filter(|_| !self.hello_in_slot[i].get()) {
                 while let Some(sample) = subscriber.receive().map_err(|e| {
                     err(
                         format!(

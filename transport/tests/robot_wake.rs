@@ -335,6 +335,21 @@ fn a_robot_its_shard_does_not_trust_answers_in_its_bells_slot_and_a_windowed_one
 }
 
 #[test]
+fn after_a_hello_in_its_slot_a_robots_samples_are_not_read_until_its_process_is_replaced() {
+    let mut pair = Pair::with("hello-slot", LOCKSTEP, false);
+    let pid = std::process::id();
+    assert!(pair.robot().publish(&[estimate(0, pid)]).unwrap());
+    assert_eq!(drained(&pair), vec![vec![0]], "the hello, from the slot");
+    // The same robot now sends a sample: not read, its process answers in its slot.
+    pair.robot().answer_with_samples();
+    assert!(pair.robot().publish(&[estimate(1, pid)]).unwrap());
+    assert_eq!(drained(&pair), Vec::<Vec<u32>>::new());
+    // Its process died: the next one may answer either way, and the waiting sample is read.
+    pair.shard.as_mut().unwrap().accept_samples_from(0).unwrap();
+    assert_eq!(drained(&pair), vec![vec![1]]);
+}
+
+#[test]
 fn a_board_robot_that_starts_with_the_run_gets_tick_1_carried_and_opens_no_subscriber() {
     let pair = Pair::joining("first", LOCKSTEP, true, false);
     assert!(pair.shard().starts_unsubscribed(0));
