@@ -155,7 +155,11 @@ fn a_robot_that_scribbles_over_its_answer_slot_changes_only_its_own_rows_and_sta
     }
     let r = report(&out);
     assert_eq!(r["complete"], true, "{r}");
-    assert_eq!(r["lost"], 0, "{r}");
+    // Robot 0 may lose itself (its answers missing long enough to count it missing);
+    // no other robot is lost.
+    for missing in r["missing_robots"].as_array().unwrap() {
+        assert_eq!(missing["robot"], 0, "{r}");
+    }
     let others = |dir: &Path| -> Vec<csv::StringRecord> {
         trace_rows(dir)
             .into_iter()
@@ -164,7 +168,7 @@ fn a_robot_that_scribbles_over_its_answer_slot_changes_only_its_own_rows_and_sta
     };
     assert_eq!(others(&out).len(), 44 * 100);
     assert_eq!(others(&out), others(&clean));
-    // The scribbling was felt, by robot 0 alone: answers rejected or stood in for.
+    // The scribbling was felt, by robot 0 alone: answers rejected and stood in for.
     let late: u64 = r["late_robots"]
         .as_array()
         .unwrap()
