@@ -175,42 +175,12 @@ fn jam(ctx: &RobotContext) -> String {
         return "not the jammer".into();
     }
     let own = ctx.namespace.prefix.clone();
-    let door = std::fs::read_dir("/dev/shm").ok().and_then(|entries| {
-        entries.flatten().map(|e| e.path()).find(|p| {
-            let name = p.file_name().unwrap_or_default().to_string_lossy();
-            // iceoryx2's storage layer names it `<prefix><type hash>_door.dyn`.
-            name.starts_with(&own) && name.ends_with("_door.dyn")
-        })
-    });
-    let Some(door) = door else {
-        return "no door found".into();
-    };
-    let Ok(file) = std::fs::OpenOptions::new()
-        .read(true)
-        .write(true)
-        .open(&door)
-    else {
-        return "door not opened".into();
-    };
-    use std::os::fd::AsRawFd;
     const SIZE: usize = 8 + 8 + 64 * 8;
-    if file.metadata().map(|m| m.len()).unwrap_or(0) < SIZE as u64 {
-        return "door too small".into();
-    }
-    // SAFETY: a shared mapping of the whole segment, kept for the process's life.
-    let base = unsafe {
-        libc::mmap(
-            std::ptr::null_mut(),
-            SIZE,
-            libc::PROT_READ | libc::PROT_WRITE,
-            libc::MAP_SHARED,
-            file.as_raw_fd(),
-            0,
-        )
+    // iceoryx2's storage layer names it `<prefix><type hash>_door.dyn`.
+    let (door, base) = match map_own_segment(ctx, "door", "_door.dyn", SIZE) {
+        Ok(mapped) => mapped,
+        Err(why) => return why,
     };
-    if base == libc::MAP_FAILED {
-        return "door not mapped".into();
-    }
     let socket = std::os::unix::net::UnixDatagram::unbound()
         .ok()
         .filter(|s| {
@@ -219,7 +189,6 @@ fn jam(ctx: &RobotContext) -> String {
                 && s.set_nonblocking(true).is_ok()
         });
     let flooding = socket.is_some();
-    let base = base as usize;
     std::thread::spawn(move || {
         // The segment starts with the storage's 8-byte version; then `pending` and 64
         // words of bits (`DoorState`).
@@ -252,9 +221,14 @@ fn jam(ctx: &RobotContext) -> String {
     format!("door jammed, socket flooded {flooding}")
 }
 
-/// Maps the file in its `/dev/shm` whose name starts with its namespace's prefix and ends
-/// with `suffix`, read-write, if it is at least `size` bytes; its base address.
-fn map_own_segment(ctx: &RobotContext, suffix: &str, size: usize) -> Result<usize, String> {
+/// Maps the file `what` in its `/dev/shm` whose name starts with its namespace's prefix and
+/// ends with `suffix`, read-write, if it is at least `size` bytes: its path and base address.
+fn map_own_segment(
+    ctx: &RobotContext,
+    what: &str,
+    suffix: &str,
+    size: usize,
+) -> Result<(std::path::PathBuf, usize), String> {
     let own = ctx.namespace.prefix.clone();
     let path = std::fs::read_dir("/dev/shm")
         .ok()
@@ -264,14 +238,14 @@ fn map_own_segment(ctx: &RobotContext, suffix: &str, size: usize) -> Result<usiz
                 name.starts_with(&own) && name.ends_with(suffix)
             })
         })
-        .ok_or(format!("no {suffix} found"))?;
+        .ok_or(format!("no {what} found"))?;
     let file = std::fs::OpenOptions::new()
         .read(true)
         .write(true)
         .open(&path)
-        .map_err(|_| format!("{suffix} not opened"))?;
+        .map_err(|_| format!("{what} not opened"))?;
     if file.metadata().map(|m| m.len()).unwrap_or(0) < size as u64 {
-        return Err(format!("{suffix} too small"));
+        return Err(format!("{what} too small"));
     }
     use std::os::fd::AsRawFd;
     // SAFETY: a shared mapping of the segment's first `size` bytes, kept for the process's
@@ -287,8 +261,8 @@ fn map_own_segment(ctx: &RobotContext, suffix: &str, size: usize) -> Result<usiz
         )
     };
     match base == libc::MAP_FAILED {
-        true => Err(format!("{suffix} not mapped")),
-        false => Ok(base as usize),
+        true => Err(format!("{what} not mapped")),
+        false => Ok((path, base as usize)),
     }
 }
 
@@ -302,8 +276,8 @@ fn scribble(ctx: &RobotContext) -> String {
     const SEQUENCE: usize = 8 + 16;
     const ANSWER: usize = SEQUENCE + 8;
     let size = ANSWER + std::mem::size_of::<swarm_wire::EstimateMsg>();
-    let base = match map_own_segment(ctx, &format!("_bell_{}.dyn", ctx.robot), size) {
-        Ok(base) => base,
+    let base = match map_own_segment(ctx, "bell", &format!("_bell_{}.dyn", ctx.robot), size) {
+        Ok((_, base)) => base,
         Err(why) => return why,
     };
     let word = move |offset: usize| {

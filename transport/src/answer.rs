@@ -40,6 +40,28 @@ unsafe impl iceoryx2::prelude::ZeroCopySend for AnswerSlot {}
 // overlapped is detected by the sequence and discarded.
 unsafe impl Sync for AnswerSlot {}
 
+/// Tick and process id of the estimate a shard took last from one robot's board or slot,
+/// both of which hold the newest estimate only: one is new if either differs (a robot
+/// answers ticks in order; a restarted one starts over with its hello, of another process).
+#[derive(Debug, Default)]
+pub(crate) struct LastTaken(std::cell::Cell<(u32, u32)>);
+
+impl LastTaken {
+    /// Starts from `estimate` as taken.
+    pub(crate) fn at(estimate: &EstimateMsg) -> Self {
+        Self(std::cell::Cell::new((estimate.tick, estimate.pid)))
+    }
+
+    /// `estimate`, if it is not the one taken last (then it is taken).
+    pub(crate) fn take_if_new(&self, estimate: EstimateMsg) -> Option<EstimateMsg> {
+        let key = (estimate.tick, estimate.pid);
+        (key != self.0.get()).then(|| {
+            self.0.set(key);
+            estimate
+        })
+    }
+}
+
 /// Where the estimate starts in a slot (after the sequence, 8-aligned).
 #[cfg(test)]
 pub(crate) const ESTIMATE_OFFSET: usize = std::mem::offset_of!(AnswerSlot, answer);

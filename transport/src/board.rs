@@ -2,8 +2,6 @@
 //! estimate, which the robot writes and its shard reads ([`swarm_wire::services::estimate_board`];
 //! why a single entry loses nothing in lockstep is `ShardPorts`' `Upstream`).
 
-use std::cell::Cell;
-
 use iceoryx2::port::reader::{EntryHandle, Reader};
 use iceoryx2::port::writer::{EntryHandleMut, Writer};
 use iceoryx2::prelude::*;
@@ -11,6 +9,7 @@ use iceoryx2::service::port_factory::PortFactory;
 use iceoryx2::service::service_name::ServiceName;
 use swarm_wire::EstimateMsg;
 
+use crate::answer::LastTaken;
 use crate::{Ipc, Result, err};
 
 /// An estimate blackboard service.
@@ -94,10 +93,8 @@ pub struct BoardReader {
     entry: EntryHandle<Ipc, u8, EstimateMsg>,
     _reader: Reader<Ipc, u8>,
     _service: Board,
-    /// Tick and process id of the estimate read last: the board's one estimate is new if
-    /// either differs (a robot answers ticks in order; a restarted one starts over with its
-    /// hello).
-    last: Cell<(u32, u32)>,
+    /// The estimate read last.
+    last: LastTaken,
 }
 
 impl BoardReader {
@@ -110,12 +107,12 @@ impl BoardReader {
         let entry = reader
             .entry::<EstimateMsg>(&KEY)
             .map_err(|e| err("estimate board entry", e))?;
-        let first = *entry.get();
+        let last = LastTaken::at(&entry.get());
         Ok(Self {
             entry,
             _reader: reader,
             _service: service,
-            last: Cell::new((first.tick, first.pid)),
+            last,
         })
     }
 
@@ -126,11 +123,6 @@ impl BoardReader {
 
     /// The board's estimate if it was not read before.
     pub fn take_new(&self) -> Option<EstimateMsg> {
-        let estimate = self.peek();
-        let key = (estimate.tick, estimate.pid);
-        (key != self.last.get()).then(|| {
-            self.last.set(key);
-            estimate
-        })
+        self.last.take_if_new(self.peek())
     }
 }

@@ -11,6 +11,7 @@ use iceoryx2::prelude::*;
 use swarm_wire::settings::robot_wake;
 use swarm_wire::{EstimateBatchHeader, EstimateMsg, Observation, ShardBitsHeader, services};
 
+use crate::answer::LastTaken;
 use crate::bell::BellRinger;
 use crate::board::BoardReader;
 use crate::channels::*;
@@ -95,9 +96,8 @@ pub struct ShardPorts {
     estimates: Vec<Upstream>,
     /// Estimates read from boards so far.
     board_reads: Cell<u64>,
-    /// Per robot, tick and process id of the answer read last from its answer slot
-    /// (`crate::answer`): the slot's answer is new if either differs.
-    slot_last: Vec<Cell<(u32, u32)>>,
+    /// Per robot, the answer read last from its answer slot (`crate::answer`).
+    slot_last: Vec<LastTaken>,
     /// Estimates read from answer slots so far.
     slot_reads: Cell<u64>,
     /// Per robot, whether its process said hello in its answer slot: then it answers
@@ -259,7 +259,7 @@ impl ShardPorts {
             collision,
             observations_per_sample: limits.observations_per_sample(),
             robot_wake,
-            slot_last: (0..bells.len()).map(|_| Cell::new((0, 0))).collect(),
+            slot_last: (0..bells.len()).map(|_| LastTaken::default()).collect(),
             bells,
             board_reads: Cell::new(0),
             slot_reads: Cell::new(0),
@@ -451,19 +451,13 @@ impl ShardPorts {
         self.slot_reads.get()
     }
 
-    /// Robot `i`'s answer in its slot if it is whole and was not read before (a robot
-    /// answers ticks in order; a restarted one starts over with its hello, of another
-    /// process id).
+    /// Robot `i`'s answer in its slot if it is whole and was not read before.
     fn new_answer_in_slot(&self, i: usize) -> Option<EstimateMsg> {
-        let answer = self.bells[i].as_ref()?.answer()?;
-        let key = (answer.tick, answer.pid);
-        (key != self.slot_last[i].get()).then(|| {
-            self.slot_last[i].set(key);
-            if answer.tick == swarm_wire::HELLO_TICK {
-                self.hello_in_slot[i].set(true);
-            }
-            answer
-        })
+        let answer = self.slot_last[i].take_if_new(self.bells[i].as_ref()?.answer()?)?;
+        if answer.tick == swarm_wire::HELLO_TICK {
+            self.hello_in_slot[i].set(true);
+        }
+        Some(answer)
     }
 
     /// Wakes robot `robot` (a global index) to read its observation samples (unless they
