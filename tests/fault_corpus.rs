@@ -367,17 +367,17 @@ fn a_dev_shm_too_small_for_the_swarm_is_refused_before_anything_starts_and_one_t
  {
     let _serial = one_at_a_time();
     let tmp = tempfile::tempdir().unwrap();
-    // 45 robots take about 1.8 MiB; at least 1.5 MiB by the launcher's bound.
+    // 45 robots take about 0.7 MiB; at least 0.5 MiB by the launcher's bound.
     let out = out_dir(&tmp, "shm_tiny");
     let out_arg = out.to_str().unwrap();
-    let Some(refused) = run_with_shm_of("1M", &["run", "--quiet", "--out", out_arg]) else {
+    let Some(refused) = run_with_shm_of("400K", &["run", "--quiet", "--out", out_arg]) else {
         return;
     };
     let stderr = String::from_utf8_lossy(&refused.stderr);
     assert_eq!(refused.status.code(), Some(2), "{stderr}");
     assert!(
-        stderr.contains("at least 1.5 MiB of /dev/shm")
-            && stderr.contains("1.0 MiB free of 1.0 MiB")
+        stderr.contains("at least 0.5 MiB of /dev/shm")
+            && stderr.contains("0.4 MiB free of 0.4 MiB")
             && stderr.contains("--shm-size"),
         "{stderr}"
     );
@@ -388,7 +388,7 @@ fn a_dev_shm_too_small_for_the_swarm_is_refused_before_anything_starts_and_one_t
     // Room for the bound but not for the swarm: the run fails as it starts and says why.
     let out = out_dir(&tmp, "shm_small");
     let out_arg = out.to_str().unwrap();
-    let failed = run_with_shm_of("1600K", &["run", "--quiet", "--out", out_arg]).unwrap();
+    let failed = run_with_shm_of("560K", &["run", "--quiet", "--out", out_arg]).unwrap();
     let stderr = String::from_utf8_lossy(&failed.stderr);
     assert_eq!(failed.status.code(), Some(1), "{stderr}");
     assert!(stderr.contains("/dev/shm is nearly full"), "{stderr}");
@@ -940,8 +940,10 @@ fn a_robot_late_while_dev_shm_is_full_is_counted_and_the_run_goes_on() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "full_shm");
     // In a mount namespace of its own with an 8 MiB /dev/shm: fill it once the run ticks,
-    // then stop robot 2 for 4 s; it comes back needing a collision service (a lockstep
-    // robot in step gets its bits with its wake-up) that cannot be made.
+    // then stop robot 2 for 4 s, or for twice the deadline in effect and 2 s where the
+    // machine's load has stretched the 0.5 s (`swarm_wire::deadline`); it comes back
+    // needing a collision service (a lockstep robot in step gets its bits with its wake-up)
+    // that cannot be made.
     let script = format!(
         "mount -t tmpfs -o size=8m tmpfs /dev/shm || exit 97
          \"$0\" run --quiet --ticks 30000 --deadline 0.5 --out {out} &
@@ -950,7 +952,8 @@ fn a_robot_late_while_dev_shm_is_full_is_counted_and_the_run_goes_on() {
          sleep 0.5
          dd if=/dev/zero of=/dev/shm/filler bs=64k 2>/dev/null
          robot=$(pgrep -f -- '--spec {out}/spec.json --robot 2$')
-         kill -STOP $robot; sleep 4; kill -CONT $robot
+         stop=$(awk -v cores=$(nproc) '{{f = $1 / cores; if (f < 1) f = 1; s = 2 * 0.5 * f + 2; if (s < 4) s = 4; print s}}' /proc/loadavg)
+         kill -STOP $robot; sleep $stop; kill -CONT $robot
          wait $launcher",
         out = out.display()
     );

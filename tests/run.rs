@@ -221,10 +221,10 @@ struct Delivery {
     publishers: u64,
     /// Observations sent in samples.
     sampled: u64,
-    /// Estimates read from the robots' blackboards.
-    from_boards: u64,
     /// Estimates read from the answer slots of the robots' bells.
     from_slots: u64,
+    /// Robots the shard has an estimate subscriber for (they may answer with samples).
+    answering_with_samples: u64,
 }
 
 /// The numbers of the one line of `stderr` that contains `marker`.
@@ -256,8 +256,8 @@ fn delivery_run(dir: &std::path::Path, window: u32) -> (serde_json::Value, Deliv
     let stderr = String::from_utf8_lossy(&out.stderr);
     // ... shard 0: C observations carried by wake-ups, S in samples
     let observations = numbers_of_line(&stderr, "observations carried by wake-ups");
-    // ... shard 0: B estimates read from robots' boards, S from their answer slots
-    let estimates = numbers_of_line(&stderr, "estimates read from robots' boards");
+    // ... shard 0: S estimates read from robots' answer slots, R robots answering with samples
+    let estimates = numbers_of_line(&stderr, "estimates read from robots' answer slots");
     let n = observations.len();
     // ... shard 0: P collision publishers made for its R robots
     let publishers = numbers_of_line(&stderr, "collision publishers made for its");
@@ -265,8 +265,8 @@ fn delivery_run(dir: &std::path::Path, window: u32) -> (serde_json::Value, Deliv
         publishers: publishers[publishers.len() - 2],
         carried: observations[n - 2],
         sampled: observations[n - 1],
-        from_boards: estimates[estimates.len() - 2],
-        from_slots: estimates[estimates.len() - 1],
+        from_slots: estimates[estimates.len() - 2],
+        answering_with_samples: estimates[estimates.len() - 1],
     };
     (report(dir), delivery)
 }
@@ -317,26 +317,29 @@ fn lockstep_carries_every_observation_in_the_wake_up_and_subscribes_only_robots_
 }
 
 #[test]
-fn lockstep_estimates_come_on_the_robots_boards_and_windowed_ones_in_samples() {
+fn lockstep_estimates_come_in_the_robots_answer_slots_and_windowed_ones_in_samples() {
     let tmp = tempfile::tempdir().unwrap();
     let lockstep = out_dir(&tmp, "lockstep");
     let (r, delivery) = delivery_run(&lockstep, 1);
     assert_eq!(r["lost"], 0);
-    // Every hello and every tick a robot answers goes on its board; a robot catching up
+    // Every hello and every tick a robot answers goes into its slot; a robot catching up
     // after a late tick writes only the newest of the ticks it answers at once.
     let late = r["late"].as_u64().unwrap();
     assert!(
-        (45 * 101 - 2 * late..=45 * 101).contains(&delivery.from_boards),
-        "{} estimates from boards, {late} late",
-        delivery.from_boards
+        (45 * 101 - 2 * late..=45 * 101).contains(&delivery.from_slots),
+        "{} estimates from slots, {late} late",
+        delivery.from_slots
     );
-    // Built-in robots answer on boards, not in their bells' answer slots.
-    assert_eq!(delivery.from_slots, 0);
+    // Built-in robots in lockstep have no estimate service at all.
+    assert_eq!(delivery.answering_with_samples, 0);
 
     let windowed = out_dir(&tmp, "windowed");
     let (r, delivery) = delivery_run(&windowed, 16);
     assert_eq!(r["lost"], 0);
-    assert_eq!((delivery.from_boards, delivery.from_slots), (0, 0));
+    assert_eq!(
+        (delivery.from_slots, delivery.answering_with_samples),
+        (0, 45)
+    );
     // The trace does not depend on how the estimates travelled.
     assert_eq!(
         std::fs::read(lockstep.join("trace.csv")).unwrap(),

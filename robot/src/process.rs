@@ -21,7 +21,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use swarm_config::Model;
-use swarm_transport::{Namespace, RobotPorts};
+use swarm_transport::{Namespace, RobotKind, RobotPorts};
 use swarm_wire::deadline::Watch;
 use swarm_wire::spec::{RobotModel, Start, env};
 use swarm_wire::{EstimateMsg, RunSpec, wire_posterior};
@@ -61,6 +61,9 @@ pub struct RobotContext {
     pub namespace: Namespace,
     /// Its process id as the run's host sees it, for its answers.
     pub pid: u32,
+    /// What its shard takes it for: a built-in robot, or a robot program (sandboxed or
+    /// not); its ports are opened to match.
+    pub kind: RobotKind,
 }
 
 impl RobotContext {
@@ -78,6 +81,7 @@ impl RobotContext {
             start,
             namespace: Namespace::of_run(&spec.run),
             pid: std::process::id(),
+            kind: RobotKind::BuiltIn,
         })
     }
 
@@ -105,12 +109,18 @@ impl RobotContext {
                 .map_err(|_| format!("{} is not a process id", env::PID))?,
             Err(_) => std::process::id(),
         };
+        let kind = if namespace.isolated {
+            RobotKind::Sandboxed
+        } else {
+            RobotKind::Program
+        };
         Ok(Self {
             known,
             robot,
             start,
             namespace,
             pid,
+            kind,
         })
     }
 
@@ -137,6 +147,7 @@ impl RobotContext {
             self.robot,
             self.limits(),
             self.start,
+            self.kind,
         )
     }
 }

@@ -54,12 +54,13 @@ pub const BYTES_PER_ROBOT: u64 = 1 << 20;
 pub const BYTES_OF_A_RUN: u64 = 256 << 20;
 
 /// Shared memory a robot's services take in `/dev/shm` at least, whatever the window:
-/// 36.5–39.5 KiB were measured per robot of lockstep runs of 45 to 5,000 robots, so a run
-/// refused for this could not have started.
-pub const SHM_BYTES_PER_ROBOT: u64 = 34 << 10;
+/// 12.5 KiB were measured per robot of a lockstep run of 1,000 robots and 15.5 of one of 45
+/// (2026-12-25, since a built-in robot in lockstep has its bell alone), so a run refused
+/// for this could not have started.
+pub const SHM_BYTES_PER_ROBOT: u64 = 11 << 10;
 
 /// Shared memory each tick of the window adds per robot at least, up to
-/// [`SHM_WINDOW_TICKS_COUNTED`] (its buffers and the samples in them): measured 79 KiB per
+/// [`SHM_WINDOW_TICKS_COUNTED`] (its buffers and the samples in them): measured 76 KiB per
 /// robot at W = 64, 145 KiB at 256 and 180 KiB at 1,024.
 pub const SHM_BYTES_PER_ROBOT_AND_WINDOW_TICK: u64 = 256;
 
@@ -185,7 +186,7 @@ pub fn check_memory(robots: u32, available: u64) -> Result<(), String> {
 }
 
 /// The least `/dev/shm` a run of `robots` robot processes on this host at window `window`
-/// takes: `robots × (34 KiB + 256 B × min(window, 256))`.
+/// takes: `robots × (11 KiB + 256 B × min(window, 256))`.
 pub fn shm_bytes_at_least(robots: u32, window: u32) -> u64 {
     let window = u64::from(window).min(SHM_WINDOW_TICKS_COUNTED);
     u64::from(robots) * (SHM_BYTES_PER_ROBOT + SHM_BYTES_PER_ROBOT_AND_WINDOW_TICK * window)
@@ -348,14 +349,14 @@ mod tests {
 
     #[test]
     fn shared_memory_needed_grows_with_robots_and_window_and_stays_under_what_was_measured() {
-        // Measured per robot: 37 KiB in lockstep, 79 KiB at W = 64, 145 KiB at 256, 180 KiB
-        // at 1,024; the bound is below each.
+        // Measured per robot: 12.5 KiB in lockstep, 76 KiB at W = 64, 145 KiB at 256, 180
+        // KiB at 1,024; the bound is below each.
         let kib = |w| shm_bytes_at_least(1, w) >> 10;
-        assert_eq!(kib(1), 34);
-        assert_eq!(kib(64), 50);
-        assert_eq!(kib(256), 98);
-        assert_eq!(kib(1024), 98);
-        assert_eq!(shm_bytes_at_least(1000, 1), 1000 * (34 << 10) + 1000 * 256);
+        assert_eq!(kib(1), 11);
+        assert_eq!(kib(64), 27);
+        assert_eq!(kib(256), 75);
+        assert_eq!(kib(1024), 75);
+        assert_eq!(shm_bytes_at_least(1000, 1), 1000 * (11 << 10) + 1000 * 256);
     }
 
     #[test]

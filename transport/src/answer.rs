@@ -47,11 +47,6 @@ unsafe impl Sync for AnswerSlot {}
 pub(crate) struct LastTaken(std::cell::Cell<(u32, u32)>);
 
 impl LastTaken {
-    /// Starts from `estimate` as taken.
-    pub(crate) fn at(estimate: &EstimateMsg) -> Self {
-        Self(std::cell::Cell::new((estimate.tick, estimate.pid)))
-    }
-
     /// `estimate`, if it is not the one taken last (then it is taken).
     pub(crate) fn take_if_new(&self, estimate: EstimateMsg) -> Option<EstimateMsg> {
         let key = (estimate.tick, estimate.pid);

@@ -7,12 +7,14 @@
 //! each side and no buffer. The observation the wake-up carries (event id 1 or 2 on the
 //! event service) is a counter in the same segment.
 //!
-//! The event service stays for everything else: the run is over, subscribe, read samples
-//! ([`swarm_wire::settings::robot_wake`]). A shard that raises one of those on a robot that
-//! waits on its bell rings the bell too, marked "look at your listener", so such a robot
-//! blocks on its bell alone. Robots without a bell (windowed runs) or that do not open it
-//! (Python robots) are woken through the event service as before, and so is a robot whose
-//! process has not opened its bell yet ([`BellState::waiter`]).
+//! The other events (the run is over, subscribe, read samples, still here:
+//! [`swarm_wire::settings::robot_wake`]) are bits of the bell's `events` word, set with a
+//! ring. A robot program also gets them on its event service's listener, and reads the bits
+//! as "look at your listener", so it blocks on its bell alone; robots without a bell
+//! (windowed runs) or that do not open it (Python robots) are woken through the event
+//! service as before, and so is a program whose process has not opened its bell yet
+//! ([`BellState::waiter`]). A built-in robot in lockstep has no event service at all: its
+//! bell is its only wake-up, and the bits wait there for its process whenever it comes.
 //!
 //! A robot maps only its own bell, which its shard creates and removes. A sandboxed robot
 //! program's bell is in its own namespace (its `/dev/shm`, see [`crate::namespace`]). The
@@ -47,8 +49,10 @@ pub struct BellState {
     /// Observations carried and not yet taken: how many with no contact in the low 16 bits,
     /// how many with a contact in the high 16 (in lockstep at most one is ever waiting).
     carried: AtomicU32,
-    /// Non-zero when the shard also raised an event on the robot's listener since the robot
-    /// last looked.
+    /// The events the shard raised since the robot last looked, bit `1 << id` for each id of
+    /// [`swarm_wire::settings::robot_wake`] but the carried observations: non-zero means
+    /// "look at your listener" to a robot that has one, and is the only way those events
+    /// reach a built-in robot in lockstep, which has none.
     events: AtomicU32,
     /// The process id of the robot process that waits on this bell; 0 until one does.
     /// Its shard wakes the robot through its event service until then.
@@ -122,9 +126,9 @@ impl BellRinger {
         self.ring();
     }
 
-    /// Rings to say an event waits on the robot's listener.
-    pub(crate) fn ring_for_events(&self) {
-        self.bell.state().events.store(1, Ordering::Release);
+    /// Rings with event `id` (see [`BellState::events`]).
+    pub(crate) fn raise(&self, id: usize) {
+        self.bell.state().events.fetch_or(1 << id, Ordering::AcqRel);
         self.ring();
     }
 
@@ -143,8 +147,8 @@ pub(crate) struct Rung {
     pub rung: bool,
     /// Observations carried: how many with no contact and how many with one.
     pub carried: [u64; 2],
-    /// Events wait on the robot's listener.
-    pub events: bool,
+    /// The events raised since the last look, bit `1 << id` each (see [`BellState::events`]).
+    pub events: u32,
 }
 
 /// The robot's side of its bell.
@@ -186,7 +190,9 @@ impl BellWaiter {
     pub(crate) fn wait(&self, timeout: Duration) -> Rung {
         let state = self.bell.state();
         let seen = self.seen.get();
-        if state.rings.load(Ordering::Acquire) == seen {
+        // Events raised before this process opened its bell rang no one: they do not wait.
+        if state.rings.load(Ordering::Acquire) == seen && state.events.load(Ordering::Acquire) == 0
+        {
             let timeout = rustix::time::Timespec {
                 tv_sec: timeout.as_secs().min(i32::MAX as u64) as i64,
                 tv_nsec: i64::from(timeout.subsec_nanos()),
@@ -201,7 +207,7 @@ impl BellWaiter {
         Rung {
             rung: now != seen,
             carried: [u64::from(carried % CONTACT), u64::from(carried / CONTACT)],
-            events: state.events.swap(0, Ordering::AcqRel) != 0,
+            events: state.events.swap(0, Ordering::AcqRel),
         }
     }
 }
@@ -247,14 +253,34 @@ mod tests {
             Rung {
                 rung: true,
                 carried: [0, 1],
-                events: false
+                events: 0
             }
         );
         ringer.carry(0);
-        ringer.ring_for_events();
+        ringer.raise(3);
+        ringer.raise(5);
         let rung = waiter.wait(Duration::from_secs(5));
         assert_eq!(rung.carried, [1, 0]);
-        assert!(rung.events);
+        assert_eq!(rung.events, 1 << 3 | 1 << 5, "each event its own bit");
+        assert_eq!(
+            waiter.wait(Duration::from_millis(1)).events,
+            0,
+            "taken once"
+        );
+    }
+
+    #[test]
+    fn events_raised_before_a_process_opens_its_bell_wait_there_for_it() {
+        let run = run_id("early");
+        let ringer = BellRinger::create(&Namespace::of_run(&run), 4).unwrap();
+        ringer.raise(4);
+        let waiter = BellWaiter::open(&Namespace::of_run(&run), 4).unwrap();
+        let started = std::time::Instant::now();
+        assert_eq!(waiter.wait(Duration::from_secs(120)).events, 1 << 4);
+        assert!(
+            started.elapsed() < Duration::from_secs(60),
+            "the wait blocked on an event that was already there"
+        );
     }
 
     #[test]

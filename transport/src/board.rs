@@ -1,15 +1,14 @@
-//! A robot's estimate blackboard: an iceoryx2 blackboard with one entry, the robot's newest
-//! estimate, which the robot writes and its shard reads ([`swarm_wire::services::estimate_board`];
-//! why a single entry loses nothing in lockstep is `ShardPorts`' `Upstream`).
+//! An estimate blackboard: an iceoryx2 blackboard with one entry, a robot's newest
+//! estimate, which the robot writes and its shard reads ([`swarm_wire::services::estimate_board`]).
+//! `swarm bench`'s floors answer on one; a run's robots answer in their bell's answer slot
+//! (`crate::answer`), which needs no service of its own and whose reader never retries.
 
 use iceoryx2::port::reader::{EntryHandle, Reader};
 use iceoryx2::port::writer::{EntryHandleMut, Writer};
 use iceoryx2::prelude::*;
-use iceoryx2::service::port_factory::PortFactory;
 use iceoryx2::service::service_name::ServiceName;
 use swarm_wire::EstimateMsg;
 
-use crate::answer::LastTaken;
 use crate::{Ipc, Result, err};
 
 /// An estimate blackboard service.
@@ -54,7 +53,7 @@ pub fn open(node: &Node<Ipc>, name: &ServiceName, nodes: usize) -> Result<Board>
 pub struct BoardWriter {
     entry: EntryHandleMut<Ipc, u8, EstimateMsg>,
     _writer: Writer<Ipc, u8>,
-    service: Board,
+    _service: Board,
 }
 
 impl BoardWriter {
@@ -72,18 +71,13 @@ impl BoardWriter {
         Ok(Self {
             entry,
             _writer: writer,
-            service,
+            _service: service,
         })
     }
 
     /// Replaces the board's estimate.
     pub fn write(&self, estimate: EstimateMsg) {
         self.entry.update_with_copy(estimate);
-    }
-
-    /// Whether anybody reads the board.
-    pub fn has_reader(&self) -> bool {
-        self.service.dynamic_config().number_of_readers() > 0
     }
 }
 
@@ -93,8 +87,6 @@ pub struct BoardReader {
     entry: EntryHandle<Ipc, u8, EstimateMsg>,
     _reader: Reader<Ipc, u8>,
     _service: Board,
-    /// The estimate read last.
-    last: LastTaken,
 }
 
 impl BoardReader {
@@ -107,22 +99,15 @@ impl BoardReader {
         let entry = reader
             .entry::<EstimateMsg>(&KEY)
             .map_err(|e| err("estimate board entry", e))?;
-        let last = LastTaken::at(&entry.get());
         Ok(Self {
             entry,
             _reader: reader,
             _service: service,
-            last,
         })
     }
 
     /// The board's estimate now, read or not.
     pub fn peek(&self) -> EstimateMsg {
         *self.entry.get()
-    }
-
-    /// The board's estimate if it was not read before.
-    pub fn take_new(&self) -> Option<EstimateMsg> {
-        self.last.take_if_new(self.peek())
     }
 }

@@ -11,8 +11,8 @@ use iceoryx2::prelude::*;
 use iceoryx2::service::builder::publish_subscribe::Builder as PubSubBuilder;
 use swarm_wire::settings::{ChannelSettings, EventSettings};
 use swarm_wire::{
-    EstimateBatchHeader, EstimateMsg, HELLO_TICK, Observation, Progress, RobotTruth,
-    ShardBitsHeader, TruthHeader, services,
+    EstimateBatchHeader, EstimateMsg, Observation, Progress, RobotTruth, ShardBitsHeader,
+    TruthHeader, services,
 };
 
 use crate::{Ipc, Limits, Result, err, service_name};
@@ -66,37 +66,6 @@ pub(crate) fn estimate_service(
     )
     .open_or_create()
     .map_err(|e| err(format!("estimate service of robot {robot}"), e))
-}
-
-/// Robot `robot`'s estimate blackboard ([`services::estimate_board`]), made by its shard
-/// (its entry at first a robot that has not said hello: process id 0), or opened if it is
-/// there already.
-pub(crate) fn create_board(
-    node: &Node<Ipc>,
-    run: &str,
-    robot: u32,
-    limits: Limits,
-) -> Result<crate::board::Board> {
-    crate::board::create(
-        node,
-        &service_name(&services::estimate_board(run, robot))?,
-        limits.upstream_channel().max_nodes,
-        EstimateMsg::missing(robot, HELLO_TICK),
-    )
-}
-
-/// Opens robot `robot`'s estimate blackboard; fails if its shard made none.
-pub(crate) fn open_board(
-    node: &Node<Ipc>,
-    run: &str,
-    robot: u32,
-    limits: Limits,
-) -> Result<crate::board::Board> {
-    crate::board::open(
-        node,
-        &service_name(&services::estimate_board(run, robot))?,
-        limits.upstream_channel().max_nodes,
-    )
 }
 
 pub(crate) fn event_service(
@@ -196,19 +165,32 @@ pub(crate) fn publisher_pids<
     pids
 }
 
-/// Process ids of the nodes with a notifier on event service `service`; as for
+/// The ports of an event service whose processes [`event_port_pids`] lists.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum EventPorts {
+    Notifiers,
+    Listeners,
+}
+
+/// Process ids of the nodes with a port of `ports` on event service `service`; as for
 /// [`publisher_pids`], a dead process keeps its entry until it is cleaned up.
-pub(crate) fn notifier_pids(
+pub(crate) fn event_port_pids(
     service: &iceoryx2::service::port_factory::event::PortFactory<Ipc>,
+    ports: EventPorts,
 ) -> Vec<u32> {
     use iceoryx2::service::port_factory::PortFactory;
     let mut pids = Vec::new();
-    service.dynamic_config().list_notifiers(|details| {
-        if let Ok(pid) = details.node_id.pid::<Ipc>() {
+    let mut add = |node_id: &iceoryx2::identifiers::UniqueNodeId| {
+        if let Ok(pid) = node_id.pid::<Ipc>() {
             pids.push(pid.value() as u32);
         }
         CallbackProgression::Continue
-    });
+    };
+    let config = service.dynamic_config();
+    match ports {
+        EventPorts::Notifiers => config.list_notifiers(|details| add(&details.node_id)),
+        EventPorts::Listeners => config.list_listeners(|details| add(&details.node_id)),
+    }
     pids
 }
 

@@ -13,26 +13,27 @@ use swarm_wire::spec::Start;
 use swarm_wire::{EstimateMsg, Observation, services};
 
 use crate::bell::BellWaiter;
-use crate::board::BoardWriter;
 use crate::channels::*;
 use crate::door::DoorKnocker;
 use crate::namespace::{Namespace, other_node_alive};
+use crate::shard::RobotKind;
 use crate::{Ipc, Limits, Result, err, process_alive};
 
-/// A robot's ports: its own collision subscriber and wake-up listener, its own estimate
-/// publisher (in lockstep its estimate blackboard instead), and a notifier to wake its
-/// shard.
-/// Nothing that reaches another robot.
+/// A robot's ports: its own collision subscriber and wake-up listener, in lockstep its
+/// bell, its own estimate publisher (in lockstep opened only if it answers with samples
+/// after all: it answers in its bell's slot), and a notifier to wake its shard. Nothing
+/// that reaches another robot.
 ///
 /// Observations come two ways (see [`robot_wake`]): as samples, and carried by the wake-up
 /// itself for the tick after the newest one the robot was given. [`RobotPorts::receive`]
 /// hands out both as one stream of [`Observation`]s in tick order; a carried one has
 /// `published_ns` 0 (its shard knows when the tick went out).
 ///
-/// A robot with an estimate blackboard (this project's own, in lockstep) that starts with
-/// the run opens no collision subscriber until its shard asks ([`robot_wake::SUBSCRIBE`]):
-/// its shard carries it every tick it keeps up with, its first one included, so most such
-/// robots never open one, and a swarm starts without a service and two ports per robot.
+/// A built-in robot in lockstep that starts with the run opens no collision subscriber
+/// until its shard asks ([`robot_wake::SUBSCRIBE`]): its shard carries it every tick it
+/// keeps up with, its first one included, so most such robots never open one; with the
+/// estimate service it does not need either, a swarm starts without two services and four
+/// ports per robot.
 pub struct RobotPorts {
     node: Node<Ipc>,
     /// The namespace its ports live in: the run's, or (a sandboxed robot program) its own.
@@ -44,19 +45,23 @@ pub struct RobotPorts {
     collision: RefCell<Option<Subscriber<Ipc, [Observation], ()>>>,
     /// Its shard asked it to open its collision subscriber ([`robot_wake::SUBSCRIBE`]).
     subscribe_asked: Cell<bool>,
-    wake_service: iceoryx2::service::port_factory::event::PortFactory<Ipc>,
-    wake: Listener<Ipc>,
+    /// Its wake-up event service and its listener on it, unless its bell is its only
+    /// wake-up (a built-in robot in lockstep: its shard made no such service).
+    wake: Option<Wake>,
     /// Its bell, if its shard made one (`crate::bell`): then it waits on the bell alone.
     bell: Option<BellWaiter>,
     /// Events raised before this process waited on its bell went to its listener only: the
     /// first wait looks there too.
     look_at_listener: Cell<bool>,
-    estimates: Upstream,
+    /// Its estimate service and publisher, once opened: at once without a bell, else when
+    /// it first answers with samples.
+    samples: RefCell<Option<Samples>>,
     /// It answers in the answer slot of its bell (see [`RobotPorts::answers_in_slot`]).
     answers_in_slot: Cell<bool>,
     estimates_per_sample: usize,
     /// Publishes whose estimates did not all fit its shard's buffer (dropped).
     crowded: Cell<u64>,
+    shard_wake_service: iceoryx2::service::port_factory::event::PortFactory<Ipc>,
     shard_wake: Notifier<Ipc>,
     /// A sandboxed robot program's shard's door (`crate::door`): how it wakes its shard
     /// when it has one, instead of `shard_wake`.
@@ -85,67 +90,55 @@ impl RobotPorts {
     /// One that does not join gets tick 1 first.
     ///
     /// `namespace` is where its shard made its services: the run's, or for a sandboxed
-    /// robot program its own ([`Namespace::from_env`]), where it has no board, and wakes
-    /// its shard through the shard's door (`crate::door`) if it finds one.
+    /// robot program its own ([`Namespace::from_env`]), where it wakes its shard through
+    /// the shard's door (`crate::door`) if it finds one. `kind` is what its shard takes it
+    /// for (a built-in robot in lockstep has no estimate service, and no collision service
+    /// until asked); a process that claims to be what it is not harms only itself.
     pub fn open(
         namespace: &Namespace,
         run: &str,
         robot: u32,
         limits: Limits,
         start: Start,
+        kind: RobotKind,
     ) -> Result<Self> {
         let node = namespace.node(run, &format!("robot-{robot}"))?;
-        let fast_path = limits.estimates_on_board() && !namespace.isolated;
-        let wake_service = event_service(
-            &node,
-            &services::robot_wake(run, robot),
-            limits.robot_wake(),
-        )?;
-        let wake = wake_service
-            .listener_builder()
-            .create()
-            .map_err(|e| err("robot wake listener", e))?;
-        // In lockstep, a shard that trusts this robot has made its board already (shards
-        // are up before their robots start); without one, it reads samples.
-        let board = fast_path
-            .then(|| open_board(&node, run, robot, limits).ok())
-            .flatten()
-            // A restarted robot may not get the writer (see `BoardWriter::new`): it then
-            // answers with samples, which its shard reads from then on
-            // (`ShardPorts::accept_samples_from`).
-            .and_then(|service| {
-                BoardWriter::new(service)
-                    .map_err(|e| tracing::debug!("robot {robot}: answers with samples: {e}"))
-                    .ok()
-            });
-        let estimates = match board {
-            Some(board) => Upstream::Board(Box::new(board)),
-            None => {
-                let service = estimate_service(&node, run, robot, limits)?;
-                let publisher = slice_publisher(&service, limits.estimates_per_sample())?;
-                Upstream::Samples { service, publisher }
-            }
-        };
-        let shard_wake = shard_wake_service(&node, run, limits.shard_of(robot), limits)?
+        let shard_wake_service = shard_wake_service(&node, run, limits.shard_of(robot), limits)?;
+        let shard_wake = shard_wake_service
             .notifier_builder()
             .create()
             .map_err(|e| err("shard wake notifier", e))?;
-        // Every robot of a lockstep run has a bell, a robot program's in its own namespace.
+        // A built-in robot in lockstep has its bell alone; any other robot listens before it
+        // says it waits on its bell, so that no event raised after that misses it.
+        let listens = kind != RobotKind::BuiltIn || !limits.is_lockstep();
+        let mut wake = listens
+            .then(|| Wake::open(&node, run, robot, limits))
+            .transpose()?;
+        // Every robot of a lockstep run has a bell, a robot program's in its own namespace,
+        // and answers in its slot (`crate::answer`); without one, with samples.
         let bell = limits
-            .estimates_on_board()
+            .is_lockstep()
             .then(|| BellWaiter::open(namespace, robot))
             .flatten();
+        if wake.is_none() && bell.is_none() {
+            // No bell where one was due: its listener is its only chance to be woken.
+            wake = Some(Wake::open(&node, run, robot, limits)?);
+        }
+        let built_in_on_bell = wake.is_none();
+        let samples = match bell {
+            Some(_) => None,
+            None => Some(Samples::open(&node, run, robot, limits)?),
+        };
         let door = namespace
             .isolated
             .then(|| DoorKnocker::open(run, robot, limits.robot_event_id(robot)))
             .flatten();
-        // In lockstep with no board, a robot answers in its bell's slot (`crate::answer`).
-        let answers_in_slot = bell.is_some() && matches!(estimates, Upstream::Samples { .. });
-        let collision = if matches!(estimates, Upstream::Board(_)) && start == Start::Fresh {
+        let collision = if built_in_on_bell && start == Start::Fresh {
             None
         } else {
             Some(collision_subscriber(&node, run, robot, limits)?)
         };
+        let answers_in_slot = bell.is_some();
         Ok(Self {
             node,
             namespace: namespace.clone(),
@@ -154,14 +147,14 @@ impl RobotPorts {
             limits,
             collision: RefCell::new(collision),
             subscribe_asked: Cell::new(false),
-            wake_service,
             wake,
             bell,
             look_at_listener: Cell::new(true),
             answers_in_slot: Cell::new(answers_in_slot),
-            estimates,
+            samples: RefCell::new(samples),
             estimates_per_sample: limits.estimates_per_sample(),
             crowded: Cell::new(0),
+            shard_wake_service,
             shard_wake,
             door,
             index_in_shard: limits.robot_event_id(robot),
@@ -230,35 +223,37 @@ impl RobotPorts {
     /// answers, as when a robot that was stopped catches up faster than a busy shard reads.
     /// Its shard stands in for the ticks those estimates were for, as for any late robot.
     ///
-    /// On a blackboard ([`RobotPorts::has_board`]: lockstep) or in the answer slot of its
-    /// bell (lockstep without a board, [`RobotPorts::answers_in_slot`]), only the newest of
-    /// `estimates` is written: its shard has stood in for the older ones already.
+    /// In its bell's answer slot (lockstep, [`RobotPorts::answers_in_slot`]) only the
+    /// newest of `estimates` is written (its shard has stood in for the older ones
+    /// already), and always: the shard that made the bell reads it, and one that has gone
+    /// away is found by [`RobotPorts::shard_alive`].
     pub fn publish(&self, estimates: &[EstimateMsg]) -> Result<bool> {
         use iceoryx2::service::port_factory::PortFactory;
-        let (service, publisher) = match &self.estimates {
-            Upstream::Board(board) => {
-                if !board.has_reader() {
-                    return Ok(false);
-                }
-                if let Some(newest) = estimates.last() {
-                    board.write(*newest);
-                }
-                return Ok(true);
-            }
-            Upstream::Samples { service, publisher } => (service, publisher),
-        };
         if let Some(bell) = self.bell.as_ref().filter(|_| self.answers_in_slot.get()) {
             if let Some(newest) = estimates.last() {
                 bell.answer(newest);
             }
-            return Ok(service.dynamic_config().number_of_subscribers() > 0);
-        }
-        if send_in_slices(publisher, estimates, self.estimates_per_sample, || {
-            "estimates".to_string()
-        })? {
             return Ok(true);
         }
-        if service.dynamic_config().number_of_subscribers() == 0 {
+        let mut samples = self.samples.borrow_mut();
+        let samples = match samples.as_mut() {
+            Some(samples) => samples,
+            None => samples.insert(Samples::open(
+                &self.node,
+                &self.run,
+                self.robot,
+                self.limits,
+            )?),
+        };
+        if send_in_slices(
+            &samples.publisher,
+            estimates,
+            self.estimates_per_sample,
+            || "estimates".to_string(),
+        )? {
+            return Ok(true);
+        }
+        if samples.service.dynamic_config().number_of_subscribers() == 0 {
             return Ok(false);
         }
         self.crowded.set(self.crowded.get() + 1);
@@ -278,16 +273,11 @@ impl RobotPorts {
     }
 
     /// Answers with samples from now on, even where it could answer in its bell's slot:
-    /// for a robot that sends more than one message for a tick (a slot holds the newest
-    /// only), which its shard reads from both.
+    /// for a robot program that sends more than one message for a tick (a slot holds the
+    /// newest only), whose shard reads both. A built-in robot's shard reads its slot alone
+    /// in lockstep: its samples would reach no one.
     pub fn answer_with_samples(&self) {
         self.answers_in_slot.set(false);
-    }
-
-    /// Whether this robot answers on its estimate blackboard (lockstep, and a shard that
-    /// made one for it) rather than with samples.
-    pub fn has_board(&self) -> bool {
-        matches!(self.estimates, Upstream::Board(_))
     }
 
     /// Publishes some of whose estimates found no room at the shard (see
@@ -312,7 +302,12 @@ impl RobotPorts {
     /// keeps its entry until its resources are cleaned up, so the caller checks whether
     /// the process is alive.
     pub fn observation_sources(&self) -> Vec<u32> {
-        notifier_pids(&self.wake_service)
+        match &self.wake {
+            Some(wake) => event_port_pids(&wake.service, EventPorts::Notifiers),
+            // A robot with its bell alone: the shard's process is the one listener of the
+            // shard's wake-up.
+            None => event_port_pids(&self.shard_wake_service, EventPorts::Listeners),
+        }
     }
 
     /// Whether its shard is still there: a live process that wakes it, or, for a robot in
@@ -346,33 +341,49 @@ impl RobotPorts {
     pub fn wait(&self, timeout: Duration) -> Result<bool> {
         let mut carried = [0u64; 2];
         let mut other = false;
-        let on_event = |event: EventActivation| {
-            let id = event.id.as_value();
-            match robot_wake::carried(id) {
-                Some(collided) => carried[collided as usize] += event.count,
-                None if id == robot_wake::RUN_OVER => self.run_over.set(true),
-                None if id == robot_wake::STILL_HERE => self.still_here.set(true),
-                None if id == robot_wake::SUBSCRIBE => {
-                    self.subscribe_asked.set(true);
-                    other = true;
-                }
-                None => other = true,
+        let mut on_event = |id: usize, count: u64| match robot_wake::carried(id) {
+            Some(collided) => carried[collided as usize] += count,
+            None if id == robot_wake::RUN_OVER => self.run_over.set(true),
+            None if id == robot_wake::STILL_HERE => self.still_here.set(true),
+            None if id == robot_wake::SUBSCRIBE => {
+                self.subscribe_asked.set(true);
+                other = true;
             }
+            None => other = true,
         };
-        let woken = match &self.bell {
-            Some(bell) => {
+        let woken = match (&self.bell, &self.wake) {
+            (Some(bell), wake) => {
                 let rung = bell.wait(timeout);
-                // A timeout looks at the listener too, as `wait_for_events` drains after one.
-                let events = if rung.events || !rung.rung || self.look_at_listener.take() {
-                    drain_events(&self.wake, on_event)?
-                } else {
-                    0
+                for (collided, &count) in rung.carried.iter().enumerate() {
+                    if count > 0 {
+                        on_event(robot_wake::next_tick(collided as u8), count);
+                    }
+                }
+                let events = match wake {
+                    // A timeout looks at the listener too, as `wait_for_events` drains after one.
+                    Some(wake)
+                        if rung.events != 0 || !rung.rung || self.look_at_listener.take() =>
+                    {
+                        drain_events(&wake.listener, |e| on_event(e.id.as_value(), e.count))?
+                    }
+                    Some(_) => 0,
+                    // Its bell alone: the events are the bits of the ring.
+                    None => {
+                        let raised =
+                            (0..=robot_wake::LARGEST).filter(|id| rung.events & (1 << id) != 0);
+                        raised.map(|id| on_event(id, 1)).count() as u64
+                    }
                 };
-                carried[0] += rung.carried[0];
-                carried[1] += rung.carried[1];
                 rung.rung || events > 0
             }
-            None => wait_for_events(&self.wake, timeout, on_event)? > 0,
+            (None, Some(wake)) => {
+                wait_for_events(&wake.listener, timeout, |e| {
+                    on_event(e.id.as_value(), e.count)
+                })? > 0
+            }
+            (None, None) => {
+                unreachable!("a robot without a bell has a listener (`RobotPorts::open`)")
+            }
         };
         match carried {
             [0, 0] => {}
@@ -401,14 +412,33 @@ fn collision_subscriber(
         .map_err(|e| err("collision subscriber", e))
 }
 
-/// Where a robot's estimates go (see `ShardPorts`' `Upstream` for why a board suffices in
-/// lockstep).
-enum Upstream {
-    /// Samples on its estimate service.
-    Samples {
-        service: Channel<[EstimateMsg]>,
-        publisher: Publisher<Ipc, [EstimateMsg], ()>,
-    },
-    /// Its estimate blackboard, which its shard made and reads.
-    Board(Box<BoardWriter>),
+/// A robot's wake-up event service and its listener on it.
+struct Wake {
+    service: iceoryx2::service::port_factory::event::PortFactory<Ipc>,
+    listener: Listener<Ipc>,
+}
+
+impl Wake {
+    fn open(node: &Node<Ipc>, run: &str, robot: u32, limits: Limits) -> Result<Self> {
+        let service = event_service(node, &services::robot_wake(run, robot), limits.robot_wake())?;
+        let listener = service
+            .listener_builder()
+            .create()
+            .map_err(|e| err("robot wake listener", e))?;
+        Ok(Self { service, listener })
+    }
+}
+
+/// A robot's estimate service and its publisher on it.
+struct Samples {
+    service: Channel<[EstimateMsg]>,
+    publisher: Publisher<Ipc, [EstimateMsg], ()>,
+}
+
+impl Samples {
+    fn open(node: &Node<Ipc>, run: &str, robot: u32, limits: Limits) -> Result<Self> {
+        let service = estimate_service(node, run, robot, limits)?;
+        let publisher = slice_publisher(&service, limits.estimates_per_sample())?;
+        Ok(Self { service, publisher })
+    }
 }

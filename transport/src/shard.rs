@@ -13,7 +13,6 @@ use swarm_wire::{EstimateBatchHeader, EstimateMsg, Observation, ShardBitsHeader,
 
 use crate::answer::LastTaken;
 use crate::bell::BellRinger;
-use crate::board::BoardReader;
 use crate::channels::*;
 use crate::door::{DOOR_ROBOTS, Door};
 use crate::namespace::{Namespace, route_robot};
@@ -23,14 +22,17 @@ use crate::{Ipc, Limits, Result, err, node};
 /// and how it answers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RobotKind {
-    /// `swarm robot`, this project's own code (trusted): in the run's namespace; in
-    /// lockstep it answers on its estimate blackboard and is woken through its bell.
+    /// `swarm robot`, this project's own code: in the run's namespace; in lockstep it is
+    /// woken through its bell and answers in the bell's answer slot alone, so its shard
+    /// makes it no wake-up event and no estimate service, and its collision service only
+    /// once it has samples for it.
     BuiltIn,
     /// A robot program run with `--no-sandbox`: in the run's namespace, answering with
-    /// samples.
+    /// samples, or in lockstep in its bell's answer slot if it opens its bell (a Python
+    /// robot does not).
     Program,
     /// A sandboxed robot program: its services and its bell in a namespace of its own
-    /// ([`crate::namespace`]), answering with samples, and waking the shard through the
+    /// ([`crate::namespace`]), answering as a program run without one, and waking the shard through the
     /// shard's door ([`crate::door`]) or a wake service of its own.
     Sandboxed,
 }
@@ -47,11 +49,12 @@ pub struct ShardWake {
 }
 
 /// A shard's ports: the bits subscriber from the world and its wake-up listener; per robot
-/// of the shard, the collision publisher, the robot's wake-up notifier and the estimate
-/// subscriber, or in lockstep the reader of its estimate blackboard (see `Upstream`); and
-/// the batch publisher to the monitor with the monitor's wake-up notifier.
+/// of the shard, the collision publisher, in lockstep its bell, and the robot's wake-up
+/// notifier and estimate subscriber unless the robot has its bell alone (see
+/// `on_bell_alone`); and the batch publisher to the monitor with the monitor's wake-up
+/// notifier.
 ///
-/// A robot with a board starts without a collision subscriber (see `RobotPorts`), and its
+/// A built-in robot in lockstep starts without a collision subscriber (see `RobotPorts`), and its
 /// shard makes that robot's collision service and publisher only when it first has samples
 /// for it. It holds them until the robot has subscribed, asking it to
 /// ([`robot_wake::SUBSCRIBE`]), and sends them then ([`ShardPorts::send_held`]).
@@ -89,13 +92,14 @@ pub struct ShardPorts {
     /// How many robots have observations held.
     holding: Cell<usize>,
     observations_per_sample: usize,
-    robot_wake: Vec<Notifier<Ipc>>,
+    /// Per robot, the notifier of its wake-up event, unless its bell is its only wake-up (a
+    /// built-in robot in lockstep: see `on_bell_alone`).
+    robot_wake: Vec<Option<Notifier<Ipc>>>,
     /// Per robot in lockstep, its bell (`crate::bell`): how it is woken once its process
     /// waits on it.
     bells: Vec<Option<BellRinger>>,
-    estimates: Vec<Upstream>,
-    /// Estimates read from boards so far.
-    board_reads: Cell<u64>,
+    /// Per robot, the subscriber to its estimate samples, if it may answer with samples.
+    samples: Vec<Option<Subscriber<Ipc, [EstimateMsg], ()>>>,
     /// Per robot, the answer read last from its answer slot (`crate::answer`).
     slot_last: Vec<LastTaken>,
     /// Estimates read from answer slots so far.
@@ -113,9 +117,9 @@ pub struct ShardPorts {
 /// The ports of one robot of a shard, made in turn by [`ShardPorts::create`].
 struct OneRobot {
     collision: Option<Downstream>,
-    robot_wake: Notifier<Ipc>,
+    robot_wake: Option<Notifier<Ipc>>,
     bell: Option<BellRinger>,
-    estimates: Upstream,
+    samples: Option<Subscriber<Ipc, [EstimateMsg], ()>>,
     own_wake: Option<Listener<Ipc>>,
     own_node: Option<Node<Ipc>>,
 }
@@ -148,17 +152,23 @@ impl OneRobot {
             RobotKind::BuiltIn | RobotKind::Program => None,
         };
         let at = own.as_ref().unwrap_or(node);
-        let board = limits.estimates_on_board() && kind == RobotKind::BuiltIn;
+        let bell_alone = on_bell_alone(kind, limits);
         // Any other robot subscribes before its hello, and nothing is sent to it before.
-        let collision = if board {
+        let collision = if bell_alone {
             None
         } else {
             Some(Downstream::new(at, run, robot, limits, true)?)
         };
-        let robot_wake = event_service(at, &services::robot_wake(run, robot), limits.robot_wake())?
-            .notifier_builder()
-            .create()
-            .map_err(|e| err("robot wake notifier", e))?;
+        let robot_wake = if bell_alone {
+            None
+        } else {
+            Some(
+                event_service(at, &services::robot_wake(run, robot), limits.robot_wake())?
+                    .notifier_builder()
+                    .create()
+                    .map_err(|e| err("robot wake notifier", e))?,
+            )
+        };
         // In lockstep every robot may wait on a bell, a robot program too: a bell is the
         // robot's own segment (in its own directory when sandboxed), whose content only says
         // how to wake that robot, so what a program writes there reaches no one else.
@@ -167,20 +177,12 @@ impl OneRobot {
             RobotKind::BuiltIn | RobotKind::Program => Namespace::of_run(run),
         };
         let bell = limits
-            .estimates_on_board()
+            .is_lockstep()
             .then(|| BellRinger::create(&namespace, robot))
             .transpose()?;
-        let estimates = if board {
-            Upstream {
-                samples: None,
-                board: Some(BoardReader::new(create_board(at, run, robot, limits)?)?),
-            }
-        } else {
-            Upstream {
-                samples: Some(estimate_subscriber(at, run, robot, limits)?),
-                board: None,
-            }
-        };
+        let samples = (!bell_alone)
+            .then(|| estimate_subscriber(at, run, robot, limits))
+            .transpose()?;
         let own_wake = match &own {
             Some(own) => Some(
                 shard_wake_service(own, run, shard, limits)?
@@ -194,7 +196,7 @@ impl OneRobot {
             collision,
             robot_wake,
             bell,
-            estimates,
+            samples,
             own_wake,
             own_node: own,
         })
@@ -202,9 +204,7 @@ impl OneRobot {
 }
 
 impl ShardPorts {
-    /// Creates shard `shard`'s ports in run `run`. In lockstep, the robots `trusted` to run
-    /// this project's own code answer on estimate blackboards the shard makes for them
-    /// (see `Upstream`); every other robot with samples.
+    /// Creates shard `shard`'s ports in run `run`, for robots of the `kind` it gives each.
     pub fn create(
         run: &str,
         shard: u32,
@@ -215,7 +215,7 @@ impl ShardPorts {
         let robots = limits.shard_robots(shard);
         let mut collision = Vec::with_capacity(robots.len());
         let mut robot_wake = Vec::with_capacity(robots.len());
-        let mut estimates = Vec::with_capacity(robots.len());
+        let mut samples = Vec::with_capacity(robots.len());
         let mut bells = Vec::with_capacity(robots.len());
         let mut own_nodes = Vec::with_capacity(robots.len());
         let mut own_wakes = Vec::with_capacity(robots.len());
@@ -233,7 +233,7 @@ impl ShardPorts {
             collision.push(RefCell::new(one.collision));
             robot_wake.push(one.robot_wake);
             bells.push(one.bell);
-            estimates.push(one.estimates);
+            samples.push(one.samples);
             own_wakes.push(one.own_wake);
             own_nodes.push(one.own_node);
         }
@@ -261,10 +261,9 @@ impl ShardPorts {
             robot_wake,
             slot_last: (0..bells.len()).map(|_| LastTaken::default()).collect(),
             bells,
-            board_reads: Cell::new(0),
             slot_reads: Cell::new(0),
             hello_in_slot: (0..robots.len()).map(|_| Cell::new(false)).collect(),
-            estimates,
+            samples,
             run: run.to_string(),
             limits,
             batch,
@@ -381,9 +380,8 @@ impl ShardPorts {
     /// Whether robot `robot` (a global index) starts without a collision subscriber, so
     /// that its first process gets tick 1 carried by its wake-up.
     pub fn starts_unsubscribed(&self, robot: u32) -> bool {
-        self.estimates[(robot - self.first_robot) as usize]
-            .board
-            .is_some()
+        // Exactly the robots that answer in their slot alone have no estimate subscriber.
+        self.samples[(robot - self.first_robot) as usize].is_none()
     }
 
     /// Opens the connections to every robot's collision subscriber and wake-up listener now
@@ -398,21 +396,22 @@ impl ShardPorts {
                     .update_connections()
                     .map_err(|e| err(format!("connecting to robot {robot}"), e))?;
             }
-            notifier
-                .update_connections()
-                .map_err(|e| err(format!("connecting to robot {robot}'s wake-up"), e))?;
+            if let Some(notifier) = notifier {
+                notifier
+                    .update_connections()
+                    .map_err(|e| err(format!("connecting to robot {robot}'s wake-up"), e))?;
+            }
         }
         Ok(())
     }
 
-    /// Reads robot `robot`'s (a global index) estimate samples from now on, besides its
-    /// board: call it when its process died, before a new one can start. A restarted
-    /// process may not get its board's writer (see `RobotPorts`), and then answers with
-    /// samples; which of the two it uses, the shard reads.
+    /// Readies robot `robot` (a global index) for a new process of it: call it when its
+    /// process died, before a new one can start. The shard reads the robot's samples again
+    /// (if it may answer with samples) until the new process says hello in its slot.
     ///
     /// Observations held for the dead process are dropped: its successor starts at the
     /// ticks sent after it said hello.
-    pub fn accept_samples_from(&mut self, robot: u32) -> Result<()> {
+    pub fn accept_samples_from(&mut self, robot: u32) {
         let held = self.held[(robot - self.first_robot) as usize].get_mut();
         if !held.is_empty() {
             held.clear();
@@ -421,17 +420,6 @@ impl ShardPorts {
         let i = (robot - self.first_robot) as usize;
         // Its next process says again where it answers.
         self.hello_in_slot[i].set(false);
-        if self.estimates[i].samples.is_none() {
-            if let Err(e) = shm_has_room() {
-                tracing::warn!(
-                    "robot {robot}: a process of it started again can answer only on its board: {e}"
-                );
-                return Ok(());
-            }
-            let subscriber = estimate_subscriber(self.node_of(i), &self.run, robot, self.limits)?;
-            self.estimates[i].samples = Some(subscriber);
-        }
-        Ok(())
     }
 
     /// The node robot `i` (its index in the shard) is served from: its own namespace's for
@@ -440,10 +428,9 @@ impl ShardPorts {
         self.own_nodes[i].as_ref().unwrap_or(&self._node)
     }
 
-    /// Estimates read from the robots' blackboards so far (the rest came as samples or in
-    /// answer slots).
-    pub fn estimates_from_boards(&self) -> u64 {
-        self.board_reads.get()
+    /// How many of its robots may answer with samples (it has their estimate subscriber).
+    pub fn estimate_subscribers(&self) -> usize {
+        self.samples.iter().filter(|s| s.is_some()).count()
     }
 
     /// Estimates read from the robots' answer slots so far (`crate::answer`).
@@ -501,29 +488,41 @@ impl ShardPorts {
         publisher_pids(&self.bits_service)
     }
 
-    /// Raises event `id` on robot `robot`'s wake-up; how many listeners it reached. A robot
-    /// that waits on its bell gets an observation on the bell alone, and any other event on
-    /// its listener with a ring of the bell that says so.
+    /// Raises event `id` on robot `robot`'s wake-up; how many robot processes it reached. A
+    /// robot that waits on its bell gets an observation on the bell alone, and any other
+    /// event on its listener with a ring of the bell that says so; a robot whose bell is its
+    /// only wake-up gets everything on the bell, where it waits for a process that has not
+    /// opened the bell yet (reached none then).
     fn notify_robot(&self, robot: u32, id: usize) -> Result<usize> {
         let local = (robot - self.first_robot) as usize;
+        let Some(notifier) = &self.robot_wake[local] else {
+            let Some(bell) = &self.bells[local] else {
+                return Ok(0);
+            };
+            match robot_wake::carried(id) {
+                Some(collided) => bell.carry(collided),
+                None => bell.raise(id),
+            }
+            return Ok(usize::from(bell.has_waiter()));
+        };
         let bell = self.bells[local].as_ref().filter(|b| b.has_waiter());
         if let (Some(bell), Some(collided)) = (bell, robot_wake::carried(id)) {
             bell.carry(collided);
             return Ok(1);
         }
-        let reached = self.robot_wake[local]
+        let reached = notifier
             .notify_with_custom_event_id(EventId::new(id))
             .map_err(|e| err(format!("waking robot {robot}"), e))?;
         if let Some(bell) = bell {
-            bell.ring_for_events();
+            bell.raise(id);
         }
         Ok(reached)
     }
 
     /// Calls `f(i, sample)` for every sample waiting from the shard's robots `robots`
-    /// (indices `i` in the shard), or from all of them if `None`; for a robot that answers
-    /// on its blackboard, the estimate there if it is new, as a sample of one. A sample is
-    /// whatever the robot sent: the caller checks it.
+    /// (indices `i` in the shard), or from all of them if `None`; for a robot with a bell,
+    /// the answer in its slot if it is new, as a sample of one. A sample is whatever the
+    /// robot sent: the caller checks it.
     pub fn drain_estimates(
         &self,
         robots: Option<&[usize]>,
@@ -531,8 +530,8 @@ impl ShardPorts {
     ) -> Result<usize> {
         let mut count = 0;
         let mut drain = |i: usize| -> Result<()> {
-            let Upstream { samples, board } = &self.estimates[i];
-            if let Some(subscriber) = samples.as_ref().filter(|_| !self.hello_in_slot[i].get()) {
+            let samples = self.samples[i].as_ref();
+            if let Some(subscriber) = samples.filter(|_| !self.hello_in_slot[i].get()) {
                 while let Some(sample) = subscriber.receive().map_err(|e| {
                     err(
                         format!(
@@ -546,11 +545,6 @@ impl ShardPorts {
                     count += 1;
                 }
             }
-            if let Some(estimate) = board.as_ref().and_then(BoardReader::take_new) {
-                self.board_reads.set(self.board_reads.get() + 1);
-                f(i, std::slice::from_ref(&estimate));
-                count += 1;
-            }
             if let Some(estimate) = self.new_answer_in_slot(i) {
                 self.slot_reads.set(self.slot_reads.get() + 1);
                 f(i, std::slice::from_ref(&estimate));
@@ -560,7 +554,7 @@ impl ShardPorts {
         };
         match robots {
             Some(list) => list.iter().try_for_each(|&i| drain(i))?,
-            None => (0..self.estimates.len()).try_for_each(&mut drain)?,
+            None => (0..self.samples.len()).try_for_each(&mut drain)?,
         }
         Ok(count)
     }
@@ -574,7 +568,7 @@ impl ShardPorts {
     pub fn wait(&self, timeout: Duration, woke: &mut ShardWake) -> Result<()> {
         woke.world = false;
         woke.robots.clear();
-        let robots = self.estimates.len();
+        let robots = self.samples.len();
         let mut on_shared = |activation: EventActivation| {
             let id = activation.id.as_value();
             if id >= robots {
@@ -765,24 +759,21 @@ impl Downstream {
     }
 }
 
-/// Where a shard reads one robot's estimates: samples, its blackboard, or (for a robot that
-/// was restarted) both.
+/// Whether a robot of `kind` has its bell alone: it is woken through its bell only and
+/// answers in the bell's answer slot only, with no wake-up event service and no estimate
+/// service. This project's own robots in lockstep.
 ///
-/// Samples come on the robot's estimate service in windowed runs and from robot programs
-/// of the user's. This project's own robots in lockstep answer on their board instead:
-/// each tick's estimate is written into one entry (no loan, send, receive or release,
-/// which is what a sample adds to each tick's wake-ups), and the entry holds the newest
-/// only. That loses nothing in lockstep: the robot is given a tick only once its shard has
-/// read or stood in for the one before, so a robot answering several ticks at once was
-/// late for all but the newest. A board is shared memory its robot may write any bytes
-/// into, and its reader retries while a write goes on; a user's program, which the shard
-/// does not trust with that, answers in lockstep in the answer slot of its bell instead
-/// (`crate::answer`: newest only too, read without waiting; the shard looks there for every
-/// robot with a bell), and with samples, which iceoryx2 hands over whole, where it has no
-/// bell (a window, a Python robot).
-struct Upstream {
-    samples: Option<Subscriber<Ipc, [EstimateMsg], ()>>,
-    board: Option<BoardReader>,
+/// An iceoryx2 service is files and segments to make for each robot at start-up, and a
+/// port on it more; the bell is one segment. A sample costs each tick a loan, a send, a
+/// receive and a release; a slot is one copy each way (`crate::answer`). The slot holds the
+/// newest answer only, which loses nothing in lockstep: a robot is given a tick only once
+/// its shard has read or stood in for the one before, so a robot answering several ticks
+/// at once was late for all but the newest. A robot program answers in its slot and waits
+/// on its bell too if it opens one, but keeps both services: a Python robot, which does
+/// not open its bell, is woken on its listener and answers with samples, and so is every
+/// robot in a windowed run (no bell), where every answer counts.
+fn on_bell_alone(kind: RobotKind, limits: Limits) -> bool {
+    limits.is_lockstep() && kind == RobotKind::BuiltIn
 }
 
 /// The shard's subscriber to robot `robot`'s estimate samples.

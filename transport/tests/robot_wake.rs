@@ -70,7 +70,7 @@ impl Pair {
             RobotKind::Sandboxed => Namespace::of_robot_inside(&run, 0),
             RobotKind::BuiltIn | RobotKind::Program => Namespace::of_run(&run),
         };
-        let robot = RobotPorts::open(&namespace, &run, 0, limits, Start::from_flag(joins))
+        let robot = RobotPorts::open(&namespace, &run, 0, limits, Start::from_flag(joins), kind)
             .expect("robot ports");
         Self {
             run,
@@ -272,9 +272,11 @@ fn estimate(tick: u32, pid: u32) -> swarm_wire::EstimateMsg {
 }
 
 #[test]
-fn in_lockstep_a_trusted_robot_answers_on_its_board_and_each_estimate_is_read_once() {
-    let mut pair = Pair::with("board", LOCKSTEP, true);
-    assert!(pair.robot().has_board());
+fn in_lockstep_a_built_in_robot_answers_in_its_slot_alone_and_each_estimate_is_read_once() {
+    let pair = Pair::with("slot-alone", LOCKSTEP, true);
+    assert!(pair.robot().answers_in_slot());
+    // Its shard made it no estimate service: nothing of it but its slot is read.
+    assert_eq!(pair.shard().estimate_subscribers(), 0);
     let pid = std::process::id();
     // Nothing written yet: nothing to read.
     assert_eq!(drained(&pair), Vec::<Vec<u32>>::new());
@@ -293,11 +295,12 @@ fn in_lockstep_a_trusted_robot_answers_on_its_board_and_each_estimate_is_read_on
     // A restarted process starts over with its hello, and that is new.
     assert!(pair.robot().publish(&[estimate(0, pid + 1)]).unwrap());
     assert_eq!(drained(&pair), vec![vec![0]]);
-    assert_eq!(pair.shard().estimates_from_boards(), 4);
+    assert_eq!(pair.shard().estimates_from_slots(), 4);
     assert_eq!(pair.robot().crowded_publishes(), 0);
-    // With no shard reading the board, a publish reaches nobody.
-    pair.shard.take();
+    // Samples from it would reach no one: its shard reads its slot alone.
+    pair.robot().answer_with_samples();
     assert!(!pair.robot().publish(&[estimate(4, pid)]).unwrap());
+    assert_eq!(drained(&pair), Vec::<Vec<u32>>::new());
 }
 
 #[test]
@@ -305,8 +308,8 @@ fn a_robot_its_shard_does_not_trust_answers_in_its_bells_slot_and_a_windowed_one
     let pid = std::process::id();
     // In lockstep the untrusted robot's bell holds its newest answer: read once each.
     let pair = Pair::with("untrusted", LOCKSTEP, false);
-    assert!(!pair.robot().has_board());
     assert!(pair.robot().answers_in_slot());
+    assert_eq!(pair.shard().estimate_subscribers(), 1);
     assert_eq!(drained(&pair), Vec::<Vec<u32>>::new());
     assert!(pair.robot().publish(&[estimate(1, pid)]).unwrap());
     assert_eq!(drained(&pair), vec![vec![1]]);
@@ -317,20 +320,13 @@ fn a_robot_its_shard_does_not_trust_answers_in_its_bells_slot_and_a_windowed_one
             .unwrap()
     );
     assert_eq!(drained(&pair), vec![vec![3]]);
-    assert_eq!(
-        (
-            pair.shard().estimates_from_boards(),
-            pair.shard().estimates_from_slots()
-        ),
-        (0, 2)
-    );
+    assert_eq!(pair.shard().estimates_from_slots(), 2);
     // Windowed: every sample arrives, none replaces another.
     let pair = Pair::with("windowed", LIMITS, true);
-    assert!(!pair.robot().has_board() && !pair.robot().answers_in_slot());
+    assert!(!pair.robot().answers_in_slot());
     assert!(pair.robot().publish(&[estimate(1, pid)]).unwrap());
     assert!(pair.robot().publish(&[estimate(2, pid)]).unwrap());
     assert_eq!(drained(&pair), vec![vec![1], vec![2]]);
-    assert_eq!(pair.shard().estimates_from_boards(), 0);
     assert_eq!(pair.shard().estimates_from_slots(), 0);
 }
 
@@ -345,12 +341,12 @@ fn after_a_hello_in_its_slot_a_robots_samples_are_not_read_until_its_process_is_
     assert!(pair.robot().publish(&[estimate(1, pid)]).unwrap());
     assert_eq!(drained(&pair), Vec::<Vec<u32>>::new());
     // Its process died: the next one may answer either way, and the waiting sample is read.
-    pair.shard.as_mut().unwrap().accept_samples_from(0).unwrap();
+    pair.shard.as_mut().unwrap().accept_samples_from(0);
     assert_eq!(drained(&pair), vec![vec![1]]);
 }
 
 #[test]
-fn a_board_robot_that_starts_with_the_run_gets_tick_1_carried_and_opens_no_subscriber() {
+fn a_built_in_robot_that_starts_with_the_run_gets_tick_1_carried_and_opens_no_subscriber() {
     let pair = Pair::joining("first", LOCKSTEP, true, false);
     assert!(pair.shard().starts_unsubscribed(0));
     assert!(!pair.robot().subscribed());
@@ -413,13 +409,14 @@ fn observations_held_for_a_robot_whose_process_died_are_not_sent_to_its_successo
             .unwrap()
     );
     pair.robot.take();
-    pair.shard.as_mut().unwrap().accept_samples_from(0).unwrap();
+    pair.shard.as_mut().unwrap().accept_samples_from(0);
     let successor = RobotPorts::open(
         &Namespace::of_run(&pair.run),
         &pair.run,
         0,
         LOCKSTEP,
         Start::Rejoin,
+        RobotKind::BuiltIn,
     )
     .unwrap();
     pair.robot = Some(successor);

@@ -36,8 +36,8 @@ pub fn estimate(run: &str, robot: u32) -> String {
     format!("swarm/{run}/robot/{robot}/estimate")
 }
 
-/// Robot `i` → its shard, in lockstep: a blackboard with one entry, the robot's newest
-/// estimate ([`crate::settings::Limits::estimates_on_board`]).
+/// A blackboard with one entry, robot `i`'s newest estimate: what `swarm bench`'s floors
+/// answer on. A run's robots answer in lockstep in their bell's answer slot instead.
 pub fn estimate_board(run: &str, robot: u32) -> String {
     format!("swarm/{run}/robot/{robot}/board")
 }

@@ -179,12 +179,11 @@ impl Limits {
         (self.window as usize).min(MAX_OBSERVATIONS_PER_SAMPLE)
     }
 
-    /// Whether this project's own robots answer on an estimate blackboard
-    /// ([`crate::services::estimate_board`]: one entry, the newest estimate) rather than
-    /// with samples: only in lockstep, where a robot is given a tick only once its shard
-    /// has read or stood in for the one before, so an estimate it overwrites was never
-    /// needed.
-    pub fn estimates_on_board(&self) -> bool {
+    /// Whether the run goes in lockstep (a window of one tick): a robot is given a tick
+    /// only once its shard has read or stood in for the one before, so robots are woken
+    /// through a bell and may answer in its slot, which holds the newest answer only (an
+    /// answer it overwrites was never needed).
+    pub fn is_lockstep(&self) -> bool {
         self.window == 1
     }
 

@@ -76,10 +76,10 @@ pub fn main(args: ShardArgs) -> Result<()> {
         delivery.sampled
     );
     tracing::debug!(
-        "shard {}: {} estimates read from robots' boards, {} from their answer slots",
+        "shard {}: {} estimates read from robots' answer slots, {} robots answering with samples",
         args.shard,
-        ports.estimates_from_boards(),
-        ports.estimates_from_slots()
+        ports.estimates_from_slots(),
+        ports.estimate_subscribers()
     );
     tracing::debug!(
         "shard {}: {} collision publishers made for its {} robots",
@@ -142,7 +142,7 @@ fn run(
         for (robot, _) in &ended {
             if robots.contains(robot) {
                 // Before a restarted process can answer (it may answer with samples).
-                ports.accept_samples_from(*robot)?;
+                ports.accept_samples_from(*robot);
             }
         }
         if stop.is_set() {
