@@ -278,7 +278,7 @@ fn clean_removes_and_counts_every_file_of_a_run_whose_every_process_was_sigkille
     let files = shm_file_count(&run);
     assert!(
         files > 100,
-        "a killed swarm of 45 leaves its nodes' files: {files}"
+        "a killed swarm of 45 leaves its segments and its nodes' files: {files}"
     );
     assert!(
         dry.contains(&format!("run {run}: {files} files, 0 live and ")),
@@ -290,9 +290,10 @@ fn clean_removes_and_counts_every_file_of_a_run_whose_every_process_was_sigkille
         .and_then(|rest| rest.split(' ').next())
         .and_then(|n| n.parse().ok())
         .unwrap();
+    // World, monitor and shard; the built-in robots of a lockstep run make no node.
     assert!(
-        dead >= 40,
-        "most of the swarm died without cleaning up: {dry}"
+        dead >= 3,
+        "the swarm's processes died without cleaning up: {dry}"
     );
     let clean = String::from_utf8_lossy(&run_ok(&["clean"]).stdout).into_owned();
     assert!(
@@ -367,17 +368,17 @@ fn a_dev_shm_too_small_for_the_swarm_is_refused_before_anything_starts_and_one_t
  {
     let _serial = one_at_a_time();
     let tmp = tempfile::tempdir().unwrap();
-    // 45 robots take about 0.7 MiB; at least 0.5 MiB by the launcher's bound.
+    // 45 robots take about 0.33 MiB; at least 0.19 MiB by the launcher's bound.
     let out = out_dir(&tmp, "shm_tiny");
     let out_arg = out.to_str().unwrap();
-    let Some(refused) = run_with_shm_of("400K", &["run", "--quiet", "--out", out_arg]) else {
+    let Some(refused) = run_with_shm_of("128K", &["run", "--quiet", "--out", out_arg]) else {
         return;
     };
     let stderr = String::from_utf8_lossy(&refused.stderr);
     assert_eq!(refused.status.code(), Some(2), "{stderr}");
     assert!(
-        stderr.contains("at least 0.5 MiB of /dev/shm")
-            && stderr.contains("0.4 MiB free of 0.4 MiB")
+        stderr.contains("at least 0.2 MiB of /dev/shm")
+            && stderr.contains("0.1 MiB free of 0.1 MiB")
             && stderr.contains("--shm-size"),
         "{stderr}"
     );
@@ -388,7 +389,7 @@ fn a_dev_shm_too_small_for_the_swarm_is_refused_before_anything_starts_and_one_t
     // Room for the bound but not for the swarm: the run fails as it starts and says why.
     let out = out_dir(&tmp, "shm_small");
     let out_arg = out.to_str().unwrap();
-    let failed = run_with_shm_of("560K", &["run", "--quiet", "--out", out_arg]).unwrap();
+    let failed = run_with_shm_of("256K", &["run", "--quiet", "--out", out_arg]).unwrap();
     let stderr = String::from_utf8_lossy(&failed.stderr);
     assert_eq!(failed.status.code(), Some(1), "{stderr}");
     assert!(stderr.contains("/dev/shm is nearly full"), "{stderr}");

@@ -54,10 +54,10 @@ pub const BYTES_PER_ROBOT: u64 = 1 << 20;
 pub const BYTES_OF_A_RUN: u64 = 256 << 20;
 
 /// Shared memory a robot's services take in `/dev/shm` at least, whatever the window:
-/// 12.5 KiB were measured per robot of a lockstep run of 1,000 robots and 15.5 of one of 45
-/// (2026-12-25, since a built-in robot in lockstep has its bell alone), so a run refused
-/// for this could not have started.
-pub const SHM_BYTES_PER_ROBOT: u64 = 11 << 10;
+/// 4.3 KiB were measured per robot of a lockstep run of 1,000 and of 10,000 robots and
+/// 7.5 of one of 45 (2026-12-25, since a built-in robot in lockstep makes no iceoryx2
+/// node), so a run refused for this could not have started.
+pub const SHM_BYTES_PER_ROBOT: u64 = 4 << 10;
 
 /// Shared memory each tick of the window adds per robot at least, up to
 /// [`SHM_WINDOW_TICKS_COUNTED`] (its buffers and the samples in them): measured 76 KiB per
@@ -186,7 +186,7 @@ pub fn check_memory(robots: u32, available: u64) -> Result<(), String> {
 }
 
 /// The least `/dev/shm` a run of `robots` robot processes on this host at window `window`
-/// takes: `robots × (11 KiB + 256 B × min(window, 256))`.
+/// takes: `robots × (4 KiB + 256 B × min(window, 256))`.
 pub fn shm_bytes_at_least(robots: u32, window: u32) -> u64 {
     let window = u64::from(window).min(SHM_WINDOW_TICKS_COUNTED);
     u64::from(robots) * (SHM_BYTES_PER_ROBOT + SHM_BYTES_PER_ROBOT_AND_WINDOW_TICK * window)
@@ -356,7 +356,7 @@ mod tests {
         assert_eq!(kib(64), 27);
         assert_eq!(kib(256), 75);
         assert_eq!(kib(1024), 75);
-        assert_eq!(shm_bytes_at_least(1000, 1), 1000 * (11 << 10) + 1000 * 256);
+        assert_eq!(shm_bytes_at_least(1000, 1), 1000 * (4 << 10) + 1000 * 256);
     }
 
     #[test]

@@ -59,9 +59,14 @@ pub struct BellState {
     waiter: AtomicU32,
     /// The robot's newest answer, if it answers here (`crate::answer`).
     answer: AnswerSlot,
+    /// The process id of the shard that made the bell: how a robot that has nothing else
+    /// of its shard's (a built-in robot in lockstep, `crate::robot`) finds out whether
+    /// its shard is still there. After the answer slot, so that the slot's place in the
+    /// segment is what it was.
+    shard: AtomicU32,
 }
 
-// SAFETY: four plain atomics and an answer slot (itself `ZeroCopySend`), no pointers:
+// SAFETY: five plain atomics and an answer slot (itself `ZeroCopySend`), no pointers:
 // valid at any address in any process.
 unsafe impl ZeroCopySend for BellState {}
 
@@ -104,9 +109,11 @@ impl BellRinger {
         let config = config(namespace)?;
         let storage =
             crate::segment::create_replacing(&name, &config, &format!("bell of robot {robot}"))?;
-        Ok(Self {
-            bell: Mapped { storage },
-        })
+        let bell = Mapped { storage };
+        bell.state()
+            .shard
+            .store(std::process::id(), Ordering::Release);
+        Ok(Self { bell })
     }
 
     /// Whether a robot process waits on this bell (then wake it through the bell).
@@ -180,6 +187,11 @@ impl BellWaiter {
         })
     }
 
+    /// The process id of the shard that made this bell.
+    pub(crate) fn shard(&self) -> u32 {
+        self.bell.state().shard.load(Ordering::Acquire)
+    }
+
     /// Replaces this robot's answer in its slot (see `crate::answer`).
     pub(crate) fn answer(&self, answer: &EstimateMsg) {
         self.bell.state().answer.write(answer);
@@ -237,6 +249,19 @@ mod tests {
     fn the_answer_slot_follows_the_four_words_and_its_estimate_is_8_aligned() {
         assert_eq!(std::mem::offset_of!(BellState, answer), 16);
         assert_eq!(crate::answer::ESTIMATE_OFFSET, 8);
+        assert_eq!(
+            std::mem::offset_of!(BellState, shard),
+            16 + std::mem::size_of::<AnswerSlot>(),
+            "the shard's process id comes after the slot"
+        );
+    }
+
+    #[test]
+    fn a_waiter_learns_which_process_made_its_bell() {
+        let run = run_id("shardpid");
+        let _ringer = BellRinger::create(&Namespace::of_run(&run), 2).unwrap();
+        let waiter = BellWaiter::open(&Namespace::of_run(&run), 2).expect("a bell");
+        assert_eq!(waiter.shard(), std::process::id());
     }
 
     #[test]

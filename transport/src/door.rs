@@ -1,24 +1,27 @@
-//! A shard's door: how sandboxed robot programs wake their shard when they have answered.
+//! A shard's door: how robots wake their shard when they have answered, with no iceoryx2
+//! node or service of theirs.
 //!
-//! Robots of the run's namespace wake their shard on its one wake-up listener, and
-//! iceoryx2 sends a datagram only when the listener has taken the last one: a shard woken
-//! once collects the answers of every robot that answered meanwhile. A sandboxed robot
-//! program cannot reach that listener (its services live in a namespace of its own, see
+//! A robot that wakes its shard through the shard's iceoryx2 event service needs a node
+//! and that service opened, most of its start-up's system calls (a node is a directory,
+//! a details file and three monitor files; a service its static config, a service tag, a
+//! port tag, a segment and a socket). A sandboxed robot program cannot reach the shard's
+//! listener at all (its services live in a namespace of its own, see
 //! [`crate::namespace`]), and a wake-up service of its own costs a datagram, a `sendto` in
 //! the robot and an `epoll` report and a `recvfrom` in the shard, for every robot and
-//! every tick. The door gives sandboxed robots the same coalescing without giving them
-//! anything of the run:
+//! every tick. The door gives both the same coalescing as the shard's listener, where a
+//! shard woken once collects the answers of every robot that answered meanwhile:
 //!
 //! * a segment of 528 bytes holding a `pending` word and one bit per robot of the shard
 //!   (iceoryx2's storage layer, as for the robots' bells), and
 //! * a Unix datagram socket the shard reads,
 //!
-//! both hard-linked into each sandboxed robot's own `/dev/shm` directory. A robot that has
+//! which built-in robots in lockstep open where the shard made them, and which the shard
+//! hard-links into each sandboxed robot's own `/dev/shm` directory. A robot that has
 //! published its answer sets its bit and, if `pending` was clear, sets it and sends one
-//! byte; the shard clears `pending`, takes the bits and reads those robots' estimate
-//! services. The door carries no data: it only says whom to look at. What a robot reads
-//! there is which robots of its shard answered since the shard last looked, which its
-//! own bits do not depend on.
+//! byte; the shard clears `pending`, takes the bits and reads those robots' answers. The
+//! door carries no data: it only says whom to look at. What a robot reads there is which
+//! robots of its shard answered since the shard last looked, which its own bits do not
+//! depend on.
 //!
 //! Every robot of the shard can write the segment, so the shard trusts nothing in it:
 //!
@@ -33,8 +36,9 @@
 //! service, checked as always. `tests/sandbox.rs` runs a robot that jams the door and
 //! asserts that every other robot's trace rows equal a clean run's.
 //!
-//! A robot that finds no door (a Python robot, or a shard that made none) wakes its shard
-//! through a wake-up service of its own, as before.
+//! A robot that finds no door (a Python robot, a robot program run with `--no-sandbox`, a
+//! windowed run, or a shard that made none) wakes its shard through the shard's wake-up
+//! service, or sandboxed, a copy of it in its own namespace.
 
 use std::os::unix::net::UnixDatagram;
 use std::path::{Path, PathBuf};
@@ -111,6 +115,11 @@ fn robot_socket(run: &str, robot: u32) -> PathBuf {
     robot_dir(run, robot).join(format!("{}door.sock", robot_prefix(run, robot)))
 }
 
+/// Where shard `shard` binds its door's socket.
+fn shard_socket(run: &str, shard: u32) -> PathBuf {
+    PathBuf::from(format!("/dev/shm/{}door_{shard}.sock", run_prefix(run)))
+}
+
 /// The shard's side: it makes the segment and the socket, links them into each sandboxed
 /// robot's directory, and removes both when dropped.
 #[derive(Debug)]
@@ -131,7 +140,7 @@ impl Door {
         let config = shard_config(run)?;
         let storage =
             crate::segment::create_replacing(&name, &config, &format!("door of shard {shard}"))?;
-        let socket_path = PathBuf::from(format!("/dev/shm/{}door_{shard}.sock", run_prefix(run)));
+        let socket_path = shard_socket(run, shard);
         let _ = std::fs::remove_file(&socket_path);
         let socket = UnixDatagram::bind(&socket_path)
             .map_err(|e| err(format!("binding {}", socket_path.display()), e))?;
@@ -244,15 +253,41 @@ impl DoorKnocker {
     /// index `index` in its shard; `None` if there is none (then it wakes its shard through
     /// its own wake-up service).
     pub(crate) fn open(run: &str, robot: u32, index: usize) -> Option<Self> {
+        Self::open_at(
+            &robot_name(),
+            &robot_config(run, robot).ok()?,
+            &robot_socket(run, robot),
+            index,
+        )
+    }
+
+    /// Opens shard `shard`'s door where the shard made it, in the run's namespace, for the
+    /// robot with index `index` in the shard: how a built-in robot in lockstep wakes its
+    /// shard (`crate::robot`). `None` if the shard made none.
+    pub(crate) fn open_shard(run: &str, shard: u32, index: usize) -> Option<Self> {
+        Self::open_at(
+            &shard_name(shard).ok()?,
+            &shard_config(run).ok()?,
+            &shard_socket(run, shard),
+            index,
+        )
+    }
+
+    fn open_at(
+        name: &FileName,
+        config: &Configuration<DoorState>,
+        socket_path: &Path,
+        index: usize,
+    ) -> Option<Self> {
         if index >= DOOR_ROBOTS {
             return None;
         }
-        let storage = Builder::<DoorState>::new(&robot_name())
-            .config(&robot_config(run, robot).ok()?)
+        let storage = Builder::<DoorState>::new(name)
+            .config(config)
             .open(AccessMode::ReadWrite)
             .ok()?;
         let socket = UnixDatagram::unbound().ok()?;
-        socket.connect(robot_socket(run, robot)).ok()?;
+        socket.connect(socket_path).ok()?;
         socket.set_nonblocking(true).ok()?;
         Some(Self {
             storage,
@@ -263,14 +298,21 @@ impl DoorKnocker {
     }
 
     /// Says this robot answered: sets its bit, and sends a byte unless a knock is already
-    /// on its way. A full queue means the shard has one to read anyway.
+    /// on its way. A full queue means the shard has one to read anyway; a socket nobody
+    /// reads any more (refused) means the shard has gone, which a knock does not report,
+    /// as a notifier does not: the robot finds out by watching its shard.
     pub(crate) fn knock(&self) -> Result<()> {
+        use std::io::ErrorKind;
         let state = self.storage.get();
         state.knocked[self.word].fetch_or(self.bit, Ordering::SeqCst);
         if state.pending.swap(1, Ordering::SeqCst) == 0 {
             match self.socket.send(&[1]) {
                 Ok(_) => {}
-                Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {}
+                Err(e)
+                    if matches!(
+                        e.kind(),
+                        ErrorKind::WouldBlock | ErrorKind::ConnectionRefused
+                    ) => {}
                 Err(e) => return Err(err("knocking on the shard's door", e)),
             }
         }
@@ -320,6 +362,19 @@ mod tests {
         assert!(door.socket.recv(&mut buf).is_ok());
         assert_eq!(knocked(&door), vec![5]);
         drop((knockers, door));
+        let _ = crate::cleanup::remove_run(&run);
+    }
+
+    #[test]
+    fn a_knock_on_the_door_of_a_shard_that_has_gone_is_no_error() {
+        let run = run_id("gone");
+        let door = Door::create(&run, 0).unwrap();
+        let knocker = DoorKnocker::open_shard(&run, 0, 3).expect("the shard's door");
+        knocker.knock().unwrap();
+        assert_eq!(knocked(&door), vec![3]);
+        drop(door);
+        knocker.knock().unwrap();
+        drop(knocker);
         let _ = crate::cleanup::remove_run(&run);
     }
 

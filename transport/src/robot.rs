@@ -21,8 +21,8 @@ use crate::{Ipc, Limits, Result, err, process_alive};
 
 /// A robot's ports: its own collision subscriber and wake-up listener, in lockstep its
 /// bell, its own estimate publisher (in lockstep opened only if it answers with samples
-/// after all: it answers in its bell's slot), and a notifier to wake its shard. Nothing
-/// that reaches another robot.
+/// after all: it answers in its bell's slot), and its shard's door (`crate::door`) or a
+/// notifier to wake its shard. Nothing that reaches another robot.
 ///
 /// Observations come two ways (see [`robot_wake`]): as samples, and carried by the wake-up
 /// itself for the tick after the newest one the robot was given. [`RobotPorts::receive`]
@@ -31,11 +31,16 @@ use crate::{Ipc, Limits, Result, err, process_alive};
 ///
 /// A built-in robot in lockstep that starts with the run opens no collision subscriber
 /// until its shard asks ([`robot_wake::SUBSCRIBE`]): its shard carries it every tick it
-/// keeps up with, its first one included, so most such robots never open one; with the
-/// estimate service it does not need either, a swarm starts without two services and four
-/// ports per robot.
+/// keeps up with, its first one included, so most such robots never open one. It has no
+/// wake-up or estimate service either, and knocks on its shard's door: most built-in
+/// robots of a lockstep run never make an iceoryx2 node, and start with two segments
+/// mapped and a socket connected, 60 system calls before their first wait (150 with a
+/// node and the shard's wake-up service).
 pub struct RobotPorts {
-    node: Node<Ipc>,
+    /// Its iceoryx2 node, made when a port first needs it: a built-in robot in lockstep
+    /// that keeps up with its shard never makes one (its bell and its shard's door are
+    /// segments of iceoryx2's storage layer and a socket, which need no node).
+    node: LazyNode,
     /// The namespace its ports live in: the run's, or (a sandboxed robot program) its own.
     namespace: Namespace,
     run: String,
@@ -61,10 +66,10 @@ pub struct RobotPorts {
     estimates_per_sample: usize,
     /// Publishes whose estimates did not all fit its shard's buffer (dropped).
     crowded: Cell<u64>,
-    shard_wake_service: iceoryx2::service::port_factory::event::PortFactory<Ipc>,
-    shard_wake: Notifier<Ipc>,
-    /// A sandboxed robot program's shard's door (`crate::door`): how it wakes its shard
-    /// when it has one, instead of `shard_wake`.
+    /// Its shard's wake-up service and its notifier there, where it has no door to knock on.
+    shard_wake: Option<ShardNotifier>,
+    /// Its shard's door (`crate::door`): how a built-in robot in lockstep and a sandboxed
+    /// robot program wake their shard when it made one, instead of `shard_wake`.
     door: Option<DoorKnocker>,
     /// This robot's index in its shard: the event id it wakes the shard with.
     index_in_shard: usize,
@@ -102,17 +107,26 @@ impl RobotPorts {
         start: Start,
         kind: RobotKind,
     ) -> Result<Self> {
-        let node = namespace.node(run, &format!("robot-{robot}"))?;
-        let shard_wake_service = shard_wake_service(&node, run, limits.shard_of(robot), limits)?;
-        let shard_wake = shard_wake_service
-            .notifier_builder()
-            .create()
-            .map_err(|e| err("shard wake notifier", e))?;
-        // A built-in robot in lockstep has its bell alone; any other robot listens before it
-        // says it waits on its bell, so that no event raised after that misses it.
-        let listens = kind != RobotKind::BuiltIn || !limits.is_lockstep();
-        let mut wake = listens
-            .then(|| Wake::open(&node, run, robot, limits))
+        let node = LazyNode::new(namespace, run, robot);
+        let shard = limits.shard_of(robot);
+        let index_in_shard = limits.robot_event_id(robot);
+        // A built-in robot in lockstep has its bell alone and knocks on its shard's door;
+        // any other robot listens before it says it waits on its bell, so that no event
+        // raised after that misses it.
+        let bell_alone = kind == RobotKind::BuiltIn && limits.is_lockstep();
+        let door = if namespace.isolated {
+            DoorKnocker::open(run, robot, index_in_shard)
+        } else if bell_alone {
+            DoorKnocker::open_shard(run, shard, index_in_shard)
+        } else {
+            None
+        };
+        let shard_wake = match door {
+            Some(_) => None,
+            None => Some(ShardNotifier::open(node.get()?, run, shard, limits)?),
+        };
+        let mut wake = (!bell_alone)
+            .then(|| Wake::open(node.get()?, run, robot, limits))
             .transpose()?;
         // Every robot of a lockstep run has a bell, a robot program's in its own namespace,
         // and answers in its slot (`crate::answer`); without one, with samples.
@@ -122,21 +136,17 @@ impl RobotPorts {
             .flatten();
         if wake.is_none() && bell.is_none() {
             // No bell where one was due: its listener is its only chance to be woken.
-            wake = Some(Wake::open(&node, run, robot, limits)?);
+            wake = Some(Wake::open(node.get()?, run, robot, limits)?);
         }
         let built_in_on_bell = wake.is_none();
         let samples = match bell {
             Some(_) => None,
-            None => Some(Samples::open(&node, run, robot, limits)?),
+            None => Some(Samples::open(node.get()?, run, robot, limits)?),
         };
-        let door = namespace
-            .isolated
-            .then(|| DoorKnocker::open(run, robot, limits.robot_event_id(robot)))
-            .flatten();
         let collision = if built_in_on_bell && start == Start::Fresh {
             None
         } else {
-            Some(collision_subscriber(&node, run, robot, limits)?)
+            Some(collision_subscriber(node.get()?, run, robot, limits)?)
         };
         let answers_in_slot = bell.is_some();
         Ok(Self {
@@ -154,10 +164,9 @@ impl RobotPorts {
             samples: RefCell::new(samples),
             estimates_per_sample: limits.estimates_per_sample(),
             crowded: Cell::new(0),
-            shard_wake_service,
             shard_wake,
             door,
-            index_in_shard: limits.robot_event_id(robot),
+            index_in_shard,
             carried: RefCell::new(Vec::new()),
             newest_tick: Cell::new((start == Start::Fresh).then_some(0)),
             unplaced: Cell::new(0),
@@ -186,7 +195,8 @@ impl RobotPorts {
             }
         }
         if self.subscribe_asked.take() && self.collision.borrow().is_none() {
-            let subscriber = collision_subscriber(&self.node, &self.run, self.robot, self.limits)?;
+            let subscriber =
+                collision_subscriber(self.node.get()?, &self.run, self.robot, self.limits)?;
             *self.collision.borrow_mut() = Some(subscriber);
             self.wake_shard()?;
         }
@@ -239,7 +249,7 @@ impl RobotPorts {
         let samples = match samples.as_mut() {
             Some(samples) => samples,
             None => samples.insert(Samples::open(
-                &self.node,
+                self.node.get()?,
                 &self.run,
                 self.robot,
                 self.limits,
@@ -288,13 +298,17 @@ impl RobotPorts {
 
     /// Wakes the robot's shard to collect what it published.
     pub fn wake_shard(&self) -> Result<()> {
-        if let Some(door) = &self.door {
-            return door.knock();
+        match (&self.door, &self.shard_wake) {
+            (Some(door), _) => door.knock(),
+            (None, Some(shard_wake)) => {
+                shard_wake
+                    .notifier
+                    .notify_with_custom_event_id(EventId::new(self.index_in_shard))
+                    .map_err(|e| err("waking shard", e))?;
+                Ok(())
+            }
+            (None, None) => unreachable!("a robot without a door has a notifier (`open`)"),
         }
-        self.shard_wake
-            .notify_with_custom_event_id(EventId::new(self.index_in_shard))
-            .map_err(|e| err("waking shard", e))?;
-        Ok(())
     }
 
     /// Process ids of what sends this robot its observations: its shard's process, which
@@ -302,11 +316,15 @@ impl RobotPorts {
     /// keeps its entry until its resources are cleaned up, so the caller checks whether
     /// the process is alive.
     pub fn observation_sources(&self) -> Vec<u32> {
-        match &self.wake {
-            Some(wake) => event_port_pids(&wake.service, EventPorts::Notifiers),
+        match (&self.wake, &self.shard_wake, &self.bell) {
+            (Some(wake), _, _) => event_port_pids(&wake.service, EventPorts::Notifiers),
             // A robot with its bell alone: the shard's process is the one listener of the
-            // shard's wake-up.
-            None => event_port_pids(&self.shard_wake_service, EventPorts::Listeners),
+            // shard's wake-up, or, knocking on its door, the one that made its bell.
+            (None, Some(shard_wake), _) => {
+                event_port_pids(&shard_wake.service, EventPorts::Listeners)
+            }
+            (None, None, Some(bell)) => vec![bell.shard()],
+            (None, None, None) => unreachable!("a robot without a listener has a bell (`open`)"),
         }
     }
 
@@ -315,7 +333,10 @@ impl RobotPorts {
     /// that namespace besides its own, by iceoryx2's liveness token.
     pub fn shard_alive(&self) -> bool {
         if self.namespace.isolated {
-            other_node_alive(&self.namespace, &self.run, self.node.id())
+            // A sandboxed robot program listens, so it made its node when it opened.
+            self.node
+                .made()
+                .is_none_or(|node| other_node_alive(&self.namespace, &self.run, node.id()))
         } else {
             self.observation_sources().into_iter().any(process_alive)
         }
@@ -410,6 +431,58 @@ fn collision_subscriber(
         .buffer_size(limits.downstream_channel().buffer)
         .create()
         .map_err(|e| err("collision subscriber", e))
+}
+
+/// A robot's iceoryx2 node, made the first time a port needs it.
+struct LazyNode {
+    cell: std::cell::OnceCell<Node<Ipc>>,
+    namespace: Namespace,
+    run: String,
+    robot: u32,
+}
+
+impl LazyNode {
+    fn new(namespace: &Namespace, run: &str, robot: u32) -> Self {
+        Self {
+            cell: std::cell::OnceCell::new(),
+            namespace: namespace.clone(),
+            run: run.to_string(),
+            robot,
+        }
+    }
+
+    /// The node, made now if it was not yet.
+    fn get(&self) -> Result<&Node<Ipc>> {
+        if let Some(node) = self.cell.get() {
+            return Ok(node);
+        }
+        let node = self
+            .namespace
+            .node(&self.run, &format!("robot-{}", self.robot))?;
+        Ok(self.cell.get_or_init(|| node))
+    }
+
+    /// The node if it was made.
+    fn made(&self) -> Option<&Node<Ipc>> {
+        self.cell.get()
+    }
+}
+
+/// Its shard's wake-up event service and a notifier on it.
+struct ShardNotifier {
+    service: iceoryx2::service::port_factory::event::PortFactory<Ipc>,
+    notifier: Notifier<Ipc>,
+}
+
+impl ShardNotifier {
+    fn open(node: &Node<Ipc>, run: &str, shard: u32, limits: Limits) -> Result<Self> {
+        let service = shard_wake_service(node, run, shard, limits)?;
+        let notifier = service
+            .notifier_builder()
+            .create()
+            .map_err(|e| err("shard wake notifier", e))?;
+        Ok(Self { service, notifier })
+    }
 }
 
 /// A robot's wake-up event service and its listener on it.

@@ -65,13 +65,14 @@ pub struct ShardPorts {
     /// Per robot, the listener of its own copy of the shard's wake-up (a sandboxed robot
     /// cannot reach the shard's shared one).
     own_wakes: Vec<Option<Listener<Ipc>>>,
-    /// With sandboxed robots: the door they knock on when they have answered
-    /// ([`crate::door`]); a robot that cannot open it wakes the shard on its own listener.
+    /// With sandboxed robots or built-in robots in lockstep: the door they knock on when
+    /// they have answered ([`crate::door`]); a sandboxed robot that cannot open it wakes
+    /// the shard on its own listener, a built-in one on the shard's.
     door: Option<Door>,
-    /// With sandboxed robots: one epoll set over the shard's wake-up listener, the door and
-    /// their own listeners.
+    /// With a door or sandboxed robots: one epoll set over the shard's wake-up listener,
+    /// the door and the sandboxed robots' own listeners.
     epoll: Option<std::os::fd::OwnedFd>,
-    /// When the shard last looked at every robot: with sandboxed robots, at least every
+    /// When the shard last looked at every robot: with a door, at least every
     /// [`LOOK_AT_EVERYONE`], however often it is woken (a robot that clears other robots'
     /// knocks must not make their answers wait for their deadline).
     looked_at_everyone: Cell<std::time::Instant>,
@@ -220,9 +221,12 @@ impl ShardPorts {
         let mut own_nodes = Vec::with_capacity(robots.len());
         let mut own_wakes = Vec::with_capacity(robots.len());
         // The door is a fast path: without one (a socket path too long for a long run id,
-        // say) sandboxed robots wake the shard on listeners of their own.
+        // say) sandboxed robots wake the shard on listeners of their own, and built-in
+        // robots on the shard's listener.
         let door = (robots.len() <= DOOR_ROBOTS
-            && robots.clone().any(|r| kind(r) == RobotKind::Sandboxed))
+            && robots
+                .clone()
+                .any(|r| kind(r) == RobotKind::Sandboxed || on_bell_alone(kind(r), limits)))
         .then(|| Door::create(run, shard))
         .and_then(|door| {
             door.map_err(|e| tracing::debug!("shard {shard}: no door: {e}"))
@@ -671,7 +675,7 @@ fn wake_set(
     own: &[Option<Listener<Ipc>>],
 ) -> Result<Option<std::os::fd::OwnedFd>> {
     use rustix::event::epoll;
-    if own.iter().all(Option::is_none) {
+    if door.is_none() && own.iter().all(Option::is_none) {
         return Ok(None);
     }
     let set = epoll::create(epoll::CreateFlags::CLOEXEC).map_err(|e| err("epoll", e))?;

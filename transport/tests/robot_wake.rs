@@ -374,6 +374,32 @@ fn a_built_in_robot_that_starts_with_the_run_gets_tick_1_carried_and_opens_no_su
 }
 
 #[test]
+fn a_built_in_robot_in_lockstep_knocks_on_its_shards_door_and_makes_no_node_until_it_subscribes() {
+    let pair = Pair::joining("door", LOCKSTEP, true, false);
+    let (shard, robot) = (pair.shard(), pair.robot());
+    let nodes = || {
+        swarm_transport::cleanup::count_nodes(&pair.run)
+            .expect("listing nodes")
+            .alive
+    };
+    assert_eq!(nodes(), 1, "the shard's node alone");
+    // Its hello in its slot, then a knock: the shard is woken and names it.
+    assert!(robot.publish(&[estimate(0, std::process::id())]).unwrap());
+    robot.wake_shard().unwrap();
+    let mut woke = ShardWake::default();
+    shard.wait(WAIT, &mut woke).unwrap();
+    assert_eq!((woke.robots.clone(), woke.timed_out), (vec![0], false));
+    assert_eq!(drained(&pair), vec![vec![0]]);
+    // Its shard asks it to subscribe (it fell behind): now it makes its node.
+    assert!(shard.send_observations(0, &[observation(1, 0)]).unwrap());
+    assert!(robot.wait(WAIT).unwrap());
+    let mut got = Vec::new();
+    robot.receive(&mut got).unwrap();
+    assert!(robot.subscribed());
+    assert_eq!(nodes(), 2, "the robot's node, made for its subscriber");
+}
+
+#[test]
 fn samples_for_a_robot_without_a_subscriber_are_held_until_it_subscribes_then_come_in_order() {
     let pair = Pair::joining("held", LOCKSTEP, true, false);
     let (shard, robot) = (pair.shard(), pair.robot());
