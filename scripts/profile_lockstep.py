@@ -55,6 +55,9 @@ def role_of(pid):
             args = f.read().split(b"\0")
     except OSError:
         return None
+    # A robot program of the SDK's (`--robot-cmd .../swarm-sdk-robot`) is a robot too.
+    if args[0].endswith(b"swarm-sdk-robot"):
+        return "robot"
     if len(args) < 2 or not args[0].endswith(b"swarm"):
         return None
     role = args[1].decode(errors="replace")

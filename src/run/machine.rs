@@ -349,13 +349,13 @@ mod tests {
 
     #[test]
     fn shared_memory_needed_grows_with_robots_and_window_and_stays_under_what_was_measured() {
-        // Measured per robot: 12.5 KiB in lockstep, 76 KiB at W = 64, 145 KiB at 256, 180
-        // KiB at 1,024; the bound is below each.
+        // Measured per robot: 4.3 KiB in lockstep (2026-12-25, robots with no iceoryx2
+        // node), 76 KiB at W = 64, 145 KiB at 256, 180 KiB at 1,024; the bound is below each.
         let kib = |w| shm_bytes_at_least(1, w) >> 10;
-        assert_eq!(kib(1), 11);
-        assert_eq!(kib(64), 27);
-        assert_eq!(kib(256), 75);
-        assert_eq!(kib(1024), 75);
+        assert_eq!(kib(1), 4);
+        assert_eq!(kib(64), 20);
+        assert_eq!(kib(256), 68);
+        assert_eq!(kib(1024), 68);
         assert_eq!(shm_bytes_at_least(1000, 1), 1000 * (4 << 10) + 1000 * 256);
     }
 
