@@ -265,21 +265,30 @@ fn a_script_without_a_shebang_line_is_named_as_one_exec_cannot_start() {
     assert_eq!(report(&out)["missing_robots"][0]["robot"], 7);
 }
 
-/// The robot program of the bench's SDK rows (`src/bin/swarm-sdk-robot.rs`) is an
-/// executable of a fixed address (ELF type `ET_EXEC`, no PIE: a thousand copies share its
-/// relocated data), and a swarm of it, sandboxed, gives the built-in robots' trace.
+/// The robot program of the bench's SDK rows (`src/bin/swarm-sdk-robot.rs`) is a static
+/// executable of a fixed address (ELF type `ET_EXEC`, no PIE, no program interpreter: a
+/// thousand copies share every page they read per tick, `build.rs`), and a swarm of it,
+/// sandboxed, gives the built-in robots' trace.
 #[test]
-fn the_benchs_sdk_robot_is_linked_without_pie_and_gives_the_built_in_robots_trace() {
+fn the_benchs_sdk_robot_is_a_static_executable_and_gives_the_built_in_robots_trace() {
     let program = PathBuf::from(env!("CARGO_BIN_EXE_swarm-sdk-robot"));
     let elf = std::fs::read(&program).unwrap();
     assert_eq!(&elf[..4], b"\x7fELF");
     let elf_type = u16::from_le_bytes([elf[16], elf[17]]);
     assert_eq!(elf_type, 2, "ET_EXEC (no PIE), not {elf_type}");
+    assert!(
+        !elf_segment_types(&elf).contains(&PT_INTERP),
+        "a program interpreter: swarm-sdk-robot is linked dynamically (see the build's warning)"
+    );
     let swarm = std::fs::read(swarm_bin()).unwrap();
     assert_eq!(
         u16::from_le_bytes([swarm[16], swarm[17]]),
         3,
         "swarm keeps PIE"
+    );
+    assert!(
+        elf_segment_types(&swarm).contains(&PT_INTERP),
+        "swarm stays dynamically linked"
     );
     let tmp = tempfile::tempdir().unwrap();
     let (built_in, sdk) = (out_dir(&tmp, "built-in"), out_dir(&tmp, "sdk"));
@@ -310,4 +319,20 @@ fn the_benchs_sdk_robot_is_linked_without_pie_and_gives_the_built_in_robots_trac
         a == b,
         "the SDK robots' trace differs from the built-in one"
     );
+}
+
+/// The ELF program header type of the dynamic loader's path: a dynamically linked binary has one.
+const PT_INTERP: u32 = 3;
+
+/// The types of the program headers of the 64-bit little-endian ELF file `elf`.
+fn elf_segment_types(elf: &[u8]) -> Vec<u32> {
+    let u16_at = |at: usize| u16::from_le_bytes([elf[at], elf[at + 1]]) as usize;
+    let offset = u64::from_le_bytes(elf[0x20..0x28].try_into().unwrap()) as usize;
+    let (size, count) = (u16_at(0x36), u16_at(0x38));
+    (0..count)
+        .map(|i| {
+            let at = offset + i * size;
+            u32::from_le_bytes(elf[at..at + 4].try_into().unwrap())
+        })
+        .collect()
 }
