@@ -1182,7 +1182,7 @@ fn absolute_paths(command: &str) -> String {
     shell_words::join(words)
 }
 
-/// The robot program of the SDK rows: `src/bin/swarm-sdk-robot.rs`, linked without PIE as
+/// The robot program of the SDK rows: `src/bin/swarm-sdk-robot.rs`, linked statically as
 /// the own-robot guide advises, built beside the `swarm` binary.
 pub const SDK_ROBOT: &str = "swarm-sdk-robot";
 
