@@ -113,7 +113,7 @@ impl RobotPorts {
         // A built-in robot in lockstep has its bell alone and knocks on its shard's door;
         // any other robot listens before it says it waits on its bell, so that no event
         // raised after that misses it.
-        let bell_alone = kind == RobotKind::BuiltIn && limits.is_lockstep();
+        let bell_alone = kind.has_bell_alone(limits);
         let door = if namespace.isolated {
             DoorKnocker::open(run, robot, index_in_shard)
         } else if bell_alone {

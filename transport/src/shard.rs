@@ -37,6 +37,26 @@ pub enum RobotKind {
     Sandboxed,
 }
 
+impl RobotKind {
+    /// Whether a robot of this kind has its bell alone in a run of `limits`: it is woken
+    /// through its bell only and answers in the bell's answer slot only, with no wake-up
+    /// event service and no estimate service. This project's own robots in lockstep; the
+    /// robot's ports (`crate::robot`) and its shard's both ask this.
+    ///
+    /// An iceoryx2 service is files and segments to make for each robot at start-up, and a
+    /// port on it more; the bell is one segment. A sample costs each tick a loan, a send, a
+    /// receive and a release; a slot is one copy each way (`crate::answer`). The slot holds the
+    /// newest answer only, which loses nothing in lockstep: a robot is given a tick only once
+    /// its shard has read or stood in for the one before, so a robot answering several ticks
+    /// at once was late for all but the newest. A robot program answers in its slot and waits
+    /// on its bell too if it opens one, but keeps both services: a Python robot, which does
+    /// not open its bell, is woken on its listener and answers with samples, and so is every
+    /// robot in a windowed run (no bell), where every answer counts.
+    pub fn has_bell_alone(self, limits: Limits) -> bool {
+        limits.is_lockstep() && self == RobotKind::BuiltIn
+    }
+}
+
 /// What woke a shard: the world (new bits), or robots (by index in the shard).
 #[derive(Debug, Default, Clone, PartialEq, Eq)]
 pub struct ShardWake {
@@ -51,8 +71,8 @@ pub struct ShardWake {
 /// A shard's ports: the bits subscriber from the world and its wake-up listener; per robot
 /// of the shard, the collision publisher, in lockstep its bell, and the robot's wake-up
 /// notifier and estimate subscriber unless the robot has its bell alone (see
-/// `on_bell_alone`); and the batch publisher to the monitor with the monitor's wake-up
-/// notifier.
+/// [`RobotKind::has_bell_alone`]); and the batch publisher to the monitor with the
+/// monitor's wake-up notifier.
 ///
 /// A built-in robot in lockstep starts without a collision subscriber (see `RobotPorts`), and its
 /// shard makes that robot's collision service and publisher only when it first has samples
@@ -94,7 +114,7 @@ pub struct ShardPorts {
     holding: Cell<usize>,
     observations_per_sample: usize,
     /// Per robot, the notifier of its wake-up event, unless its bell is its only wake-up (a
-    /// built-in robot in lockstep: see `on_bell_alone`).
+    /// built-in robot in lockstep: see [`RobotKind::has_bell_alone`]).
     robot_wake: Vec<Option<Notifier<Ipc>>>,
     /// Per robot in lockstep, its bell (`crate::bell`): how it is woken once its process
     /// waits on it.
@@ -107,7 +127,7 @@ pub struct ShardPorts {
     slot_reads: Cell<u64>,
     /// Per robot, whether its process said hello in its answer slot: then it answers
     /// there, and its samples are not looked at (an empty receive is most of what reading
-    /// a robot costs) until its process is replaced ([`ShardPorts::accept_samples_from`]).
+    /// a robot costs) until its process is replaced ([`ShardPorts::ready_for_new_process`]).
     hello_in_slot: Vec<Cell<bool>>,
     run: String,
     limits: Limits,
@@ -153,7 +173,7 @@ impl OneRobot {
             RobotKind::BuiltIn | RobotKind::Program => None,
         };
         let at = own.as_ref().unwrap_or(node);
-        let bell_alone = on_bell_alone(kind, limits);
+        let bell_alone = kind.has_bell_alone(limits);
         // Any other robot subscribes before its hello, and nothing is sent to it before.
         let collision = if bell_alone {
             None
@@ -226,7 +246,7 @@ impl ShardPorts {
         let door = (robots.len() <= DOOR_ROBOTS
             && robots
                 .clone()
-                .any(|r| kind(r) == RobotKind::Sandboxed || on_bell_alone(kind(r), limits)))
+                .any(|r| kind(r) == RobotKind::Sandboxed || kind(r).has_bell_alone(limits)))
         .then(|| Door::create(run, shard))
         .and_then(|door| {
             door.map_err(|e| tracing::debug!("shard {shard}: no door: {e}"))
@@ -415,7 +435,7 @@ impl ShardPorts {
     ///
     /// Observations held for the dead process are dropped: its successor starts at the
     /// ticks sent after it said hello.
-    pub fn accept_samples_from(&mut self, robot: u32) {
+    pub fn ready_for_new_process(&mut self, robot: u32) {
         let held = self.held[(robot - self.first_robot) as usize].get_mut();
         if !held.is_empty() {
             held.clear();
@@ -761,23 +781,6 @@ impl Downstream {
             self.subscribed || self.service.dynamic_config().number_of_subscribers() > 0;
         self.subscribed
     }
-}
-
-/// Whether a robot of `kind` has its bell alone: it is woken through its bell only and
-/// answers in the bell's answer slot only, with no wake-up event service and no estimate
-/// service. This project's own robots in lockstep.
-///
-/// An iceoryx2 service is files and segments to make for each robot at start-up, and a
-/// port on it more; the bell is one segment. A sample costs each tick a loan, a send, a
-/// receive and a release; a slot is one copy each way (`crate::answer`). The slot holds the
-/// newest answer only, which loses nothing in lockstep: a robot is given a tick only once
-/// its shard has read or stood in for the one before, so a robot answering several ticks
-/// at once was late for all but the newest. A robot program answers in its slot and waits
-/// on its bell too if it opens one, but keeps both services: a Python robot, which does
-/// not open its bell, is woken on its listener and answers with samples, and so is every
-/// robot in a windowed run (no bell), where every answer counts.
-fn on_bell_alone(kind: RobotKind, limits: Limits) -> bool {
-    limits.is_lockstep() && kind == RobotKind::BuiltIn
 }
 
 /// The shard's subscriber to robot `robot`'s estimate samples.

@@ -341,7 +341,7 @@ fn after_a_hello_in_its_slot_a_robots_samples_are_not_read_until_its_process_is_
     assert!(pair.robot().publish(&[estimate(1, pid)]).unwrap());
     assert_eq!(drained(&pair), Vec::<Vec<u32>>::new());
     // Its process died: the next one may answer either way, and the waiting sample is read.
-    pair.shard.as_mut().unwrap().accept_samples_from(0);
+    pair.shard.as_mut().unwrap().ready_for_new_process(0);
     assert_eq!(drained(&pair), vec![vec![1]]);
 }
 
@@ -435,7 +435,7 @@ fn observations_held_for_a_robot_whose_process_died_are_not_sent_to_its_successo
             .unwrap()
     );
     pair.robot.take();
-    pair.shard.as_mut().unwrap().accept_samples_from(0);
+    pair.shard.as_mut().unwrap().ready_for_new_process(0);
     let successor = RobotPorts::open(
         &Namespace::of_run(&pair.run),
         &pair.run,

@@ -142,7 +142,7 @@ fn run(
         for (robot, _) in &ended {
             if robots.contains(robot) {
                 // Before a restarted process can answer (it may answer with samples).
-                ports.accept_samples_from(*robot);
+                ports.ready_for_new_process(*robot);
             }
         }
         if stop.is_set() {
