@@ -8,7 +8,9 @@
 //! contains `a` or `b`; `ENTER`, `KEEP` set the hysteresis the crowding rows use (0.25,
 //! 0.15); `LOOKAHEAD=1` decides on the belief of the cell the action will act on, after
 //! the moves already chosen (the mean field still simulates the plain rule); `TEMPER=a`
-//! weighs the bit of a robot that did not move since its last one by the power `a`.
+//! weighs the bit of a robot that did not move since its last one by the power `a`;
+//! `GAIN=g` makes a robot that would stay move anyway when a move would raise its
+//! target's probability by a factor of at least `g` (it believes it is just before it).
 
 use nalgebra::DVector;
 use swarm_config::{Occupancy, Overrides, Scenario, StayRule};
@@ -120,10 +122,53 @@ impl CrowdingFilter {
     }
 }
 
+/// `LOOKAHEAD=1`: the belief of the cell the action of `tick` will act on, after the moves
+/// already chosen (those after ticks `tick..tick + delay`).
+fn look_ahead(
+    posterior: &[f64],
+    pending: &PendingActions,
+    tick: u32,
+    delay: u32,
+    transition: &SparseTransition,
+) -> Vec<f64> {
+    let mut look = posterior.to_vec();
+    let mut next = vec![0.0; posterior.len()];
+    for t in tick..tick + delay {
+        if !pending.applying_after(t).stays() {
+            transition.apply_to_slice(&look, &mut next);
+            look.copy_from_slice(&next);
+        }
+    }
+    look
+}
+
+/// `GAIN=g`: a robot that would stay moves anyway when moving makes it more likely to be
+/// at its `target` after the move by a factor of at least `g` (it believes it is just
+/// before its target).
+fn move_on_anyway(
+    g: f64,
+    action: swarm_config::Action,
+    posterior: &[f64],
+    target: usize,
+    transition: &SparseTransition,
+) -> swarm_config::Action {
+    if action != swarm_config::Action::Stay {
+        return action;
+    }
+    let mut next = vec![0.0; posterior.len()];
+    transition.apply_to_slice(posterior, &mut next);
+    if next[target] > g * posterior[target] {
+        swarm_config::Action::Move
+    } else {
+        action
+    }
+}
+
 /// Mean fraction at target over the second half.
 fn run(scenario: &Scenario, seed: u64, stay: StayRule, estimator: Estimator) -> f64 {
     let lookahead = std::env::var("LOOKAHEAD").is_ok();
     let temper: f64 = std::env::var("TEMPER").map_or(1.0, |v| v.parse().unwrap());
+    let gain: Option<f64> = std::env::var("GAIN").ok().map(|v| v.parse().unwrap());
     let mut model = scenario.model.clone();
     if let Some(c) = model.control.as_mut() {
         c.stay = stay;
@@ -181,20 +226,23 @@ fn run(scenario: &Scenario, seed: u64, stay: StayRule, estimator: Estimator) -> 
                     &crowding[r].cells
                 }
             };
-            // Look ahead: the belief of the cell the action will act on, after the moves
-            // already chosen (those after ticks tick..tick + d - 1).
             let action = if lookahead {
-                let mut look = post.to_vec();
-                let mut next = vec![0.0; m];
-                for t in tick..tick + control.actuation_delay {
-                    if !pending[r].applying_after(t).stays() {
-                        transition.apply_to_slice(&look, &mut next);
-                        look.copy_from_slice(&next);
-                    }
-                }
+                let look = look_ahead(
+                    post,
+                    &pending[r],
+                    tick,
+                    control.actuation_delay,
+                    &transition,
+                );
                 home[r].decide(&look)
             } else {
                 home[r].decide(post)
+            };
+            let action = match gain {
+                Some(g) => {
+                    move_on_anyway(g, action, post, control.targets[r] as usize, &transition)
+                }
+                None => action,
             };
             pending[r].record(tick, action);
             actuation.take_in(tick, r, action);

@@ -70,6 +70,10 @@ pub enum Command {
     /// run` before it starts robot programs).
     #[command(hide = true)]
     SandboxProbe,
+    /// [process] What the sandbox's seccomp filters add to a system call (run by `swarm
+    /// bench` beside its robot-program rows): prints nanoseconds without and with them.
+    #[command(hide = true)]
+    SeccompCost,
     /// [process] The iceoryx2 event floor of `swarm bench`: forked robots woken through
     /// events only; prints robot updates per second, start-up seconds and start-up CPU
     /// seconds.
@@ -143,6 +147,7 @@ impl Command {
             Command::Gateway(_) => "gateway".into(),
             Command::Spawner(_) => "spawner".into(),
             Command::SandboxProbe => "sandbox probe".into(),
+            Command::SeccompCost => "seccomp cost".into(),
             Command::EventFloor(_) => "event floor".into(),
             _ => return None,
         })

@@ -94,9 +94,10 @@ fn dispatch(command: Command) -> error::Result<ExitCode> {
         Command::Shard(args) => process::shard::main(args).map(done),
         Command::Gateway(args) => process::gateway::main(args).map(done),
         Command::Spawner(args) => process::spawner::main(args).map(done),
-        // These two answer their caller in their exit code (and the event floor on its
-        // stderr, having no logging) alone.
+        // These answer their caller in their exit code and output alone (the event floor
+        // on its stderr, having no logging).
         Command::SandboxProbe => Ok(sandbox::probe_main()),
+        Command::SeccompCost => Ok(sandbox::seccomp_cost_main()),
         Command::EventFloor(args) => Ok(commands::bench::event_floor(args)),
     }
 }

@@ -77,6 +77,84 @@ impl Filters {
             clone3_unsupported()?,
         ]))
     }
+
+    /// Puts this thread under every filter, for good (`no_new_privs` must be set).
+    fn apply(&self) -> Result<(), String> {
+        (self.0.iter()).try_for_each(|f| seccompiler::apply_filter(f).map_err(|e| e.to_string()))
+    }
+}
+
+/// `swarm seccomp-cost`: what the sandbox's seccomp filters add to a system call that
+/// passes them, the kind a robot makes every tick: the time of a futex wake that wakes
+/// no one, in this thread without the filters and in a second thread under them (seccomp
+/// and `no_new_privs` hold per thread), both on one CPU and round by round in turn, so
+/// that both see the same moments of the machine. Prints both in nanoseconds on one
+/// line; exit 2 if the filters cannot be applied.
+pub fn seccomp_cost_main() -> std::process::ExitCode {
+    let filters = match Filters::build() {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("seccomp filters: {e}");
+            return std::process::ExitCode::from(2);
+        }
+    };
+    // Both threads on one CPU: the two CPUs of a shared machine need not run alike.
+    let mut cpu = rustix::thread::CpuSet::new();
+    cpu.set(rustix::thread::sched_getcpu());
+    let pin = move || rustix::thread::sched_setaffinity(None, &cpu).map_err(|e| e.to_string());
+    if let Err(e) = pin() {
+        eprintln!("pinning to one CPU: {e}");
+        return std::process::ExitCode::from(2);
+    }
+    let (ask, asked) = std::sync::mpsc::channel::<()>();
+    let (answer, answers) = std::sync::mpsc::channel::<Result<f64, String>>();
+    let filtered = std::thread::spawn(move || {
+        let applied = pin()
+            .and_then(|()| rustix::thread::set_no_new_privs(true).map_err(|e| e.to_string()))
+            .and_then(|()| filters.apply());
+        if let Err(e) = applied {
+            let _ = answer.send(Err(e));
+            return;
+        }
+        while asked.recv().is_ok() {
+            let _ = answer.send(Ok(futex_wake_ns()));
+        }
+    });
+    let (mut without, mut with) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..COST_ROUNDS {
+        without = without.min(futex_wake_ns());
+        match ask.send(()).ok().and_then(|()| answers.recv().ok()) {
+            Some(Ok(ns)) => with = with.min(ns),
+            failed => {
+                let e = failed.and_then(Result::err);
+                eprintln!(
+                    "seccomp filters: {}",
+                    e.as_deref().unwrap_or("the filtered thread ended")
+                );
+                return std::process::ExitCode::from(2);
+            }
+        }
+    }
+    drop(ask);
+    let _ = filtered.join();
+    println!("{without:.1} {with:.1}");
+    std::process::ExitCode::SUCCESS
+}
+
+/// Rounds of [`futex_wake_ns`] each thread of [`seccomp_cost_main`] runs; each keeps its
+/// least (the call's own cost; the others add what the machine did beside).
+const COST_ROUNDS: usize = 15;
+
+/// Nanoseconds of a futex wake on a word no one waits on, over 50,000 calls.
+fn futex_wake_ns() -> f64 {
+    use rustix::thread::futex;
+    let word = std::sync::atomic::AtomicU32::new(0);
+    const CALLS: u32 = 50_000;
+    let start = std::time::Instant::now();
+    for _ in 0..CALLS {
+        let _ = futex::wake(&word, futex::Flags::PRIVATE, 1);
+    }
+    start.elapsed().as_secs_f64() * 1e9 / f64::from(CALLS)
 }
 
 /// The user ids inside a sandbox: the user itself, or for root an unprivileged id (an
@@ -250,10 +328,8 @@ pub fn enter_and_exec(p: &Prepared, launcher: i32, stderr: Option<i32>) -> ! {
     if let Err(e) = set_limits(&p.limits) {
         fail("resource limits", e);
     }
-    for filter in &p.filters.0 {
-        if let Err(e) = seccompiler::apply_filter(filter) {
-            fail("seccomp", e.to_string());
-        }
+    if let Err(e) = p.filters.apply() {
+        fail("seccomp", e);
     }
     let pid_var =
         CString::new(format!("{}={host_pid}", env::PID)).expect("a number has no NUL byte");

@@ -47,8 +47,8 @@ fn assert_every_row_is_whole(results: &[serde_json::Value]) {
     }
 }
 
-/// Every lockstep row against every bound of its N (sockets, the three floors, futex) but
-/// itself, round by round.
+/// Every lockstep row against every bound of its N (sockets, the three floors, futex) and
+/// the built-in robots' row, but itself, round by round.
 fn assert_paired_ratios_come_from_the_rounds(
     json: &serde_json::Value,
     results: &[serde_json::Value],
@@ -61,9 +61,9 @@ fn assert_paired_ratios_come_from_the_rounds(
         numbers(&row["rounds_updates_per_s"])
     };
     let paired = json["paired_ratios"].as_array().unwrap();
-    // Per N: iceoryx2 and the two trace rows against all five bounds, each bound against
-    // the four others.
-    assert_eq!(paired.len(), 2 * (3 * 5 + 5 * 4), "{paired:?}");
+    // Per N: iceoryx2 against all five bounds; the two trace rows against them and
+    // iceoryx2; each bound against the four others and iceoryx2.
+    assert_eq!(paired.len(), 2 * (5 + 2 * 6 + 5 * 5), "{paired:?}");
     for p in paired {
         let (rates, bounds) = (
             rounds_of(&p["robots"], p["transport"].as_str().unwrap()),
@@ -469,12 +469,32 @@ fn bench_measures_a_robot_programs_rate_and_start_up_with_and_without_the_sandbo
         assert!(r["robot_updates_per_s"].as_f64().unwrap() > 0.0, "{r}");
         assert!(r["startup_s"].as_f64().unwrap() > 0.0, "{r}");
     }
+    // Each is compared with the built-in robots of its round, which ran right beside it.
+    let paired = json["paired_ratios"].as_array().unwrap();
+    for transport in [
+        "robot programs (SDK), sandboxed",
+        "robot programs (SDK), --no-sandbox",
+    ] {
+        let of_built_in = paired
+            .iter()
+            .find(|p| p["transport"] == transport && p["of"] == "iceoryx2")
+            .unwrap_or_else(|| panic!("{transport} not paired with iceoryx2: {paired:?}"));
+        let ratio = row(transport)["robot_updates_per_s"].as_f64().unwrap()
+            / row("iceoryx2")["robot_updates_per_s"].as_f64().unwrap();
+        assert_eq!(
+            of_built_in["median"].as_f64().unwrap(),
+            ratio,
+            "{of_built_in}"
+        );
+    }
     // The note gives the ratio and the start-up per robot the sandbox costs.
     let notes = json["notes"].to_string();
     assert!(
         notes.contains("sandbox cost at N = 20") && notes.contains("ms per robot"),
         "{notes}"
     );
+    // And what the seccomp filters add to each system call, measured beside the rows.
+    assert!(notes.contains("ns under them"), "{notes}");
 }
 
 #[test]

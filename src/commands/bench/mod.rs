@@ -121,26 +121,56 @@ fn lockstep_bounds<'a>(n: usize, ticks: u32, floors: FloorSet) -> Vec<LockstepRo
 /// (of an even number of rounds, the slower of the two middle ones). The lockstep rows are
 /// compared with each other, on a machine whose speed drifts by a third within a minute:
 /// interleaved, every row sees the same drift, and one round caught in a slow moment does
-/// not decide a ratio. Each round starts one row further along (round `r` with row
-/// `r mod rows`), so that no row always runs right after the same one. A row that failed
-/// in any round is reported failed.
+/// not decide a ratio. `groups` splits the rows (by index, each row in one group) into runs
+/// that follow each other in every round; the groups rotate, each round starting one group
+/// further along (round `r` with group `r mod groups`), so that no group always runs right
+/// after the same one, and a group of several rows runs in its order in even rounds and in
+/// reverse in odd ones. So rows compared with each other most (a robot program and the
+/// built-in robots, [`program_group`]) run seconds apart and neither always first. The
+/// results are in the order of `rows`. A row that failed in any round is reported failed.
 fn interleaved(
     rows: &[LockstepRow],
+    groups: &[Vec<usize>],
     rounds: u32,
     bar: &ProgressBar,
     n: usize,
 ) -> Vec<TransportResult> {
     let mut runs: Vec<Vec<TransportResult>> = vec![Vec::new(); rows.len()];
     for round in 0..rounds {
-        for i in 0..rows.len() {
-            let row = (i + round as usize) % rows.len();
-            let (label, run) = &rows[row];
-            bar.set_message(format!("N = {n}: {label}, round {} of {rounds}", round + 1));
-            runs[row].push(run(round));
-            bar.inc(1);
+        for g in 0..groups.len() {
+            let group = &groups[(g + round as usize) % groups.len()];
+            let order: Vec<usize> = match round % 2 {
+                0 => group.clone(),
+                _ => group.iter().rev().copied().collect(),
+            };
+            for row in order {
+                let (label, run) = &rows[row];
+                bar.set_message(format!("N = {n}: {label}, round {} of {rounds}", round + 1));
+                runs[row].push(run(round));
+                bar.inc(1);
+            }
         }
     }
     runs.into_iter().map(median_round).collect()
+}
+
+/// The groups of [`interleaved`] for `rows` rows: the program rows `programs` with the
+/// built-in row `built_in` amid them (the first program before it, the others after), in
+/// the built-in row's place, so that each program row runs next to it; every other row a
+/// group of its own, in order. Without a built-in row or program rows, every row alone.
+fn program_group(rows: usize, built_in: Option<usize>, programs: &[usize]) -> Vec<Vec<usize>> {
+    let Some(built_in) = built_in.filter(|_| !programs.is_empty()) else {
+        return (0..rows).map(|r| vec![r]).collect();
+    };
+    let mut together = vec![programs[0], built_in];
+    together.extend(&programs[1..]);
+    (0..rows)
+        .filter(|r| !programs.contains(r))
+        .map(|r| match r == built_in {
+            true => together.clone(),
+            false => vec![r],
+        })
+        .collect()
 }
 
 /// The rows every row of the tables is compared with, in their columns' order: the socket
@@ -153,10 +183,35 @@ const BOUNDS: [&str; 5] = [
     "futex-limit",
 ];
 
+/// The rows the paired table ([`paired_markdown`]) compares every lockstep row with, in its
+/// columns' order: the [`BOUNDS`], then the built-in robots in lockstep (the row a robot
+/// program's and the trace rows' cost is read against).
+const PAIRED_WITH: [&str; 6] = [
+    BOUNDS[0],
+    BOUNDS[1],
+    BOUNDS[2],
+    BOUNDS[3],
+    BOUNDS[4],
+    BUILT_IN_ROW,
+];
+
+/// The lockstep row of the runtime's own robots: iceoryx2 at window 1.
+const BUILT_IN_ROW: &str = "iceoryx2";
+
+/// The paired table's headings of the comparisons with [`PAIRED_WITH`].
+const PAIRED_COLUMNS: [&str; 6] = [
+    BOUND_COLUMNS[0],
+    BOUND_COLUMNS[1],
+    BOUND_COLUMNS[2],
+    BOUND_COLUMNS[3],
+    BOUND_COLUMNS[4],
+    "of built-in robots",
+];
+
 /// What the table of [`paired_markdown`] is, above it in `bench.md`.
 const PAIRED_HEADING: &str = "Lockstep rows paired by round: in each round, the row's rate over \
-    the bound's rate of the same round; the median of those ratios, and in parentheses each \
-    round's.";
+    the other row's rate of the same round; the median of those ratios, and in parentheses each \
+    round's. The robot programs run right before or after the built-in robots of their round.";
 
 /// The tables' headings of the comparisons with [`BOUNDS`].
 const BOUND_COLUMNS: [&str; 5] = [
@@ -190,7 +245,7 @@ fn paired_ratios(results: &[TransportResult]) -> Vec<PairedRatio> {
     };
     let mut paired = Vec::new();
     for row in results.iter().filter(in_rounds) {
-        for bound in BOUNDS.iter().filter(|b| **b != row.transport) {
+        for bound in PAIRED_WITH.iter().filter(|b| **b != row.transport) {
             let Some(of) = results.iter().filter(in_rounds).find(|r| {
                 r.robots == row.robots
                     && r.transport == *bound
@@ -226,7 +281,7 @@ fn lower_middle<T>(mut sorted: Vec<T>) -> T {
 /// parentheses, the ratio in each round.
 fn paired_markdown(paired: &[PairedRatio]) -> String {
     let mut header = vec!["N", "transport"];
-    header.extend(BOUND_COLUMNS);
+    header.extend(PAIRED_COLUMNS);
     let mut rows: Vec<(usize, &str)> = paired
         .iter()
         .map(|p| (p.robots, p.transport.as_str()))
@@ -234,7 +289,7 @@ fn paired_markdown(paired: &[PairedRatio]) -> String {
     rows.dedup();
     let lines = rows.into_iter().map(|(robots, transport)| {
         let mut line = vec![robots.to_string(), transport.to_string()];
-        line.extend(BOUNDS.iter().map(|bound| {
+        line.extend(PAIRED_WITH.iter().map(|bound| {
             paired
                 .iter()
                 .find(|p| p.robots == robots && p.transport == transport && p.of == *bound)
@@ -908,7 +963,7 @@ fn bench_size(
                 let dir = out
                     .join("runs")
                     .join(format!("n{n}-iceoryx2-w1-r{}", round + 1));
-                iceoryx2_row("iceoryx2", open_loop, 1, ticks, &dir)
+                iceoryx2_row(BUILT_IN_ROW, open_loop, 1, ticks, &dir)
             }),
         ));
     }
@@ -919,12 +974,16 @@ fn bench_size(
             Box::new(move |_| socket_row(scenario, n, 1, ticks)),
         ));
     }
+    let built_in = plan.windows.contains(&1).then_some(0);
     lockstep.extend(lockstep_bounds(n, ticks, args.floors));
+    let first_program = lockstep.len();
     lockstep.extend(program_rows(plan, args, open_loop, ticks));
+    let programs: Vec<usize> = (first_program..lockstep.len()).collect();
     if n <= TRACE_MAX_ROBOTS && plan.windows.contains(&1) {
         lockstep.extend(trace_rows(&plan.out, open_loop, ticks));
     }
-    results.extend(interleaved(&lockstep, args.rounds, bar, n));
+    let groups = program_group(lockstep.len(), built_in, &programs);
+    results.extend(interleaved(&lockstep, &groups, args.rounds, bar, n));
     if let Some(note) = sandbox_cost(results, n) {
         notes.push(note);
     }
@@ -936,7 +995,7 @@ fn bench_size(
         if plan.windows.contains(&w) {
             bar.set_message(format!("N = {n}: iceoryx2, window {w}"));
             let dir = plan.out.join("runs").join(format!("n{n}-iceoryx2-w{w}"));
-            results.push(iceoryx2_row("iceoryx2", open_loop, w, ticks, &dir));
+            results.push(iceoryx2_row(BUILT_IN_ROW, open_loop, w, ticks, &dir));
             bar.inc(1);
         }
         if !plan.socket_windows.contains(&w) {
@@ -1300,7 +1359,7 @@ fn trace_cost(results: &[TransportResult], n: usize) -> Option<String> {
             .find(|r| r.transport == name && r.robots == n && r.window == 1 && r.error.is_none())?;
         Some(r.cpu_s_monitor? * 1e6 / (n as f64 * f64::from(r.ticks)))
     };
-    let none = per_row("iceoryx2")?;
+    let none = per_row(BUILT_IN_ROW)?;
     let csv = per_row(TRACE_ROWS[0].0)?;
     let parquet = per_row(TRACE_ROWS[1].0)?;
     Some(format!(
@@ -1318,9 +1377,17 @@ fn sandbox_cost(results: &[TransportResult], n: usize) -> Option<String> {
             .find(|r| r.transport == name && r.robots == n && r.error.is_none())
     };
     let (on, off) = (row(SANDBOXED_ROW)?, row(UNSANDBOXED_ROW)?);
+    let per_call = match seccomp_cost() {
+        Ok((without, with)) => format!(
+            "; the seccomp filters add {:.0} ns to a system call that passes them (a futex \
+             wake: {without:.0} ns without, {with:.0} ns under them)",
+            with - without
+        ),
+        Err(e) => format!("; the seccomp filters' cost per system call was not measured: {e}"),
+    };
     Some(format!(
         "sandbox cost at N = {n} (median rounds): robot updates/s {:.0} sandboxed, {:.0} without, \
-         ratio {:.3}; start-up {:.2} s and {:.2} s, {:+.3} ms per robot",
+         ratio {:.3}; start-up {:.2} s and {:.2} s, {:+.3} ms per robot{per_call}",
         on.robot_updates_per_s,
         off.robot_updates_per_s,
         on.robot_updates_per_s / off.robot_updates_per_s,
@@ -1328,6 +1395,26 @@ fn sandbox_cost(results: &[TransportResult], n: usize) -> Option<String> {
         off.startup_s,
         (on.startup_s - off.startup_s) * 1e3 / n as f64
     ))
+}
+
+/// `swarm seccomp-cost` in a process of its own (the filters stay on the process that
+/// applies them): a system call's nanoseconds without and under the sandbox's filters.
+fn seccomp_cost() -> Result<(f64, f64), String> {
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let output = Command::new(exe)
+        .arg("seccomp-cost")
+        .stdin(Stdio::null())
+        .output()
+        .map_err(|e| e.to_string())?;
+    if !output.status.success() {
+        return Err(last_error_line(&output));
+    }
+    let text = String::from_utf8_lossy(&output.stdout);
+    let mut numbers = text.split_whitespace().map(str::parse::<f64>);
+    match (numbers.next(), numbers.next()) {
+        (Some(Ok(without)), Some(Ok(with))) => Ok((without, with)),
+        _ => Err(format!("unexpected output {:?}", text.trim())),
+    }
 }
 
 /// The Unix-socket baseline of `scenario` (`n` robots, `ticks` ticks) at window `w`.
@@ -1512,13 +1599,13 @@ mod tests {
         }
     }
 
-    #[test]
-    fn every_round_starts_one_row_further_along_and_each_row_keeps_its_rounds_in_order() {
-        let order = std::cell::RefCell::new(Vec::new());
-        let rows: Vec<LockstepRow> = ["a", "b", "c"]
+    /// Rows "a" to "e" that record the order they ran in.
+    fn recording_rows<'a>(
+        order: &'a std::cell::RefCell<Vec<(&'static str, u32)>>,
+    ) -> Vec<LockstepRow<'a>> {
+        ["a", "b", "c", "d", "e"]
             .into_iter()
             .map(|name| -> LockstepRow {
-                let order = &order;
                 (
                     name.to_string(),
                     Box::new(move |r| {
@@ -1530,8 +1617,16 @@ mod tests {
                     }),
                 )
             })
-            .collect();
-        let results = interleaved(&rows, 3, &ProgressBar::hidden(), 10);
+            .collect()
+    }
+
+    #[test]
+    fn every_round_starts_one_row_further_along_and_each_row_keeps_its_rounds_in_order() {
+        let order = std::cell::RefCell::new(Vec::new());
+        let rows = recording_rows(&order);
+        let rows = &rows[..3];
+        let groups = program_group(3, Some(0), &[]);
+        let results = interleaved(rows, &groups, 3, &ProgressBar::hidden(), 10);
         assert_eq!(
             *order.borrow(),
             [
@@ -1554,6 +1649,31 @@ mod tests {
     }
 
     #[test]
+    fn program_rows_run_next_to_the_built_in_row_in_every_round_first_and_last_in_turn() {
+        // Rows a (built-in), b, c, then the programs d and e.
+        let groups = program_group(5, Some(0), &[3, 4]);
+        assert_eq!(groups, [vec![3, 0, 4], vec![1], vec![2]]);
+        let order = std::cell::RefCell::new(Vec::new());
+        let rows = recording_rows(&order);
+        let results = interleaved(&rows, &groups, 3, &ProgressBar::hidden(), 10);
+        let names = |round: u32| -> String {
+            (order.borrow().iter())
+                .filter(|(_, r)| *r == round)
+                .map(|(name, _)| *name)
+                .collect()
+        };
+        assert_eq!(names(0), "daebc");
+        assert_eq!(names(1), "bcead");
+        assert_eq!(names(2), "cdaeb");
+        // The tables keep the rows' order.
+        let names: Vec<&str> = results.iter().map(|r| r.transport.as_str()).collect();
+        assert_eq!(names, ["a", "b", "c", "d", "e"]);
+        // With no built-in row or no program rows, every row runs alone.
+        assert_eq!(program_group(2, None, &[1]), [vec![0], vec![1]]);
+        assert_eq!(program_group(2, Some(0), &[]), [vec![0], vec![1]]);
+    }
+
+    #[test]
     fn a_paired_ratio_divides_within_each_round_before_it_takes_the_median() {
         let results = vec![
             lockstep("iceoryx2", 1000, &[98.0, 110.0, 97.0]),
@@ -1562,7 +1682,8 @@ mod tests {
             lockstep(FILTER_FLOOR_ROW, 5000, &[1.0, 1.0, 1.0]),
         ];
         let paired = paired_ratios(&results);
-        assert_eq!(paired.len(), 1, "{paired:?}");
+        // The built-in row against the floor, and the floor against the built-in row.
+        assert_eq!(paired.len(), 2, "{paired:?}");
         let p = &paired[0];
         assert_eq!((p.robots, p.transport.as_str()), (1000, "iceoryx2"));
         assert_eq!(p.of, EVENT_FLOOR_ROW);
@@ -1571,8 +1692,15 @@ mod tests {
         // The ratio of the two rows' median rounds, which ran in different rounds: 98 / 110.
         let medians = results[0].robot_updates_per_s / results[1].robot_updates_per_s;
         assert!((medians - 98.0 / 110.0).abs() < 1e-12);
+        assert_eq!(
+            (paired[1].transport.as_str(), paired[1].of.as_str()),
+            (EVENT_FLOOR_ROW, BUILT_IN_ROW)
+        );
+        assert_eq!(paired[1].median, 100.0 / 97.0);
         let table = paired_markdown(&paired);
         assert!(table.contains("| 0.97x (0.70, 1.00, 0.97) |"), "{table}");
+        assert!(table.contains("| of built-in robots"), "{table}");
+        assert!(table.contains("| 1.03x (1.43, 1.00, 1.03) |"), "{table}");
     }
 
     #[test]
@@ -1592,7 +1720,13 @@ mod tests {
             .iter()
             .map(|p| (p.robots, p.transport.as_str(), p.of.as_str()))
             .collect();
-        assert_eq!(pairs, [(200, "iceoryx2", "futex-limit")]);
+        assert_eq!(
+            pairs,
+            [
+                (200, BUILT_IN_ROW, "futex-limit"),
+                (200, "futex-limit", BUILT_IN_ROW)
+            ]
+        );
         // Of an even number of rounds, the lower middle ratio: 0.25, 1, 3, 0.5.
         assert_eq!(paired[0].median, 0.5);
     }
