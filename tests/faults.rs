@@ -428,13 +428,14 @@ impl Drop for InterruptOnPanic {
     }
 }
 
-/// Starts 300 robots once per entry of `after`, hits the spawner with `signal` once that
-/// many robots run, and checks that each robot ends up with exactly one process, and that a
+/// Starts 600 robots once per entry of `after`, hits the spawner with `signal` once that
+/// many robots run (600, so that the spawner still has robots to fork when the signal
+/// lands on a machine where the test's look at `/proc` is slow against its forks), and checks that each robot ends up with exactly one process, and that a
 /// robot that had a process right after the hit keeps it. Returns in how many attempts the
 /// launcher gave the spawner up while robots were still to start.
 fn hit_the_spawner_while_it_starts_the_swarm(signal: i32, after: &[usize]) -> usize {
     let tmp = tempfile::tempdir().unwrap();
-    let robots = 300usize;
+    let robots = 600usize;
     let mut mid_launch = 0;
     for (attempt, &after) in after.iter().enumerate() {
         let out = out_dir(&tmp, &format!("spawner-hit-{attempt}"));
@@ -515,7 +516,7 @@ fn a_spawner_killed_while_it_starts_the_swarm_leaves_each_robot_started_exactly_
 fn a_spawner_stopped_while_it_starts_the_swarm_leaves_each_robot_started_exactly_once() {
     // Given up after 10 s without an answer. A robot it forked and did not report has said
     // hello by then: a second process of that robot could not take its place in its shard.
-    let mid_launch = hit_the_spawner_while_it_starts_the_swarm(libc::SIGSTOP, &[40, 100]);
+    let mid_launch = hit_the_spawner_while_it_starts_the_swarm(libc::SIGSTOP, &[10, 40, 100]);
     assert!(mid_launch > 0, "the spawner was never stopped mid-launch");
 }
 
