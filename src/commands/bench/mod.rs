@@ -183,30 +183,15 @@ const BOUNDS: [&str; 5] = [
     "futex-limit",
 ];
 
-/// The rows the paired table ([`paired_markdown`]) compares every lockstep row with, in its
-/// columns' order: the [`BOUNDS`], then the built-in robots in lockstep (the row a robot
-/// program's and the trace rows' cost is read against).
-const PAIRED_WITH: [&str; 6] = [
-    BOUNDS[0],
-    BOUNDS[1],
-    BOUNDS[2],
-    BOUNDS[3],
-    BOUNDS[4],
-    BUILT_IN_ROW,
-];
-
 /// The lockstep row of the runtime's own robots: iceoryx2 at window 1.
 const BUILT_IN_ROW: &str = "iceoryx2";
 
-/// The paired table's headings of the comparisons with [`PAIRED_WITH`].
-const PAIRED_COLUMNS: [&str; 6] = [
-    BOUND_COLUMNS[0],
-    BOUND_COLUMNS[1],
-    BOUND_COLUMNS[2],
-    BOUND_COLUMNS[3],
-    BOUND_COLUMNS[4],
-    "of built-in robots",
-];
+/// The rows the paired table ([`paired_markdown`]) compares every lockstep row with, with
+/// their headings, in its columns' order: the [`BOUNDS`], then the built-in robots in
+/// lockstep (the row a robot program's and the trace rows' cost is read against).
+fn paired_with() -> impl Iterator<Item = (&'static str, &'static str)> {
+    (BOUNDS.into_iter().zip(BOUND_COLUMNS)).chain([(BUILT_IN_ROW, "of built-in robots")])
+}
 
 /// What the table of [`paired_markdown`] is, above it in `bench.md`.
 const PAIRED_HEADING: &str = "Lockstep rows paired by round: in each round, the row's rate over \
@@ -245,7 +230,7 @@ fn paired_ratios(results: &[TransportResult]) -> Vec<PairedRatio> {
     };
     let mut paired = Vec::new();
     for row in results.iter().filter(in_rounds) {
-        for bound in PAIRED_WITH.iter().filter(|b| **b != row.transport) {
+        for (bound, _) in paired_with().filter(|(b, _)| *b != row.transport) {
             let Some(of) = results.iter().filter(in_rounds).find(|r| {
                 r.robots == row.robots
                     && r.transport == *bound
@@ -281,7 +266,7 @@ fn lower_middle<T>(mut sorted: Vec<T>) -> T {
 /// parentheses, the ratio in each round.
 fn paired_markdown(paired: &[PairedRatio]) -> String {
     let mut header = vec!["N", "transport"];
-    header.extend(PAIRED_COLUMNS);
+    header.extend(paired_with().map(|(_, column)| column));
     let mut rows: Vec<(usize, &str)> = paired
         .iter()
         .map(|p| (p.robots, p.transport.as_str()))
@@ -289,7 +274,7 @@ fn paired_markdown(paired: &[PairedRatio]) -> String {
     rows.dedup();
     let lines = rows.into_iter().map(|(robots, transport)| {
         let mut line = vec![robots.to_string(), transport.to_string()];
-        line.extend(PAIRED_WITH.iter().map(|bound| {
+        line.extend(paired_with().map(|(bound, _)| {
             paired
                 .iter()
                 .find(|p| p.robots == robots && p.transport == transport && p.of == *bound)
@@ -509,12 +494,28 @@ fn event_floor_run(
     legs: &[&str],
     shard_size: u32,
 ) -> Result<FloorRun, String> {
+    let robots = robots.to_string();
+    let ticks = ticks.to_string();
+    let shard_size = shard_size.to_string();
+    let mut args = vec!["event-floor", "--robots", &robots, "--ticks", &ticks];
+    args.extend(["--shard-size", &shard_size]);
+    args.extend(legs);
+    match own_numbers("event floor", &args)?[..] {
+        [updates_per_s, startup_s, startup_cpu_s] => Ok(FloorRun {
+            updates_per_s,
+            startup_s,
+            startup_cpu_s,
+        }),
+        ref other => Err(format!("event floor printed {other:?}")),
+    }
+}
+
+/// The numbers a subcommand of this binary (`args`) prints on its stdout, in a process of
+/// its own; its last line on stderr if it fails.
+fn own_numbers(what: &str, args: &[&str]) -> Result<Vec<f64>, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let output = Command::new(exe)
-        .args(["event-floor", "--robots", &robots.to_string()])
-        .args(["--ticks", &ticks.to_string()])
-        .args(["--shard-size", &shard_size.to_string()])
-        .args(legs)
+        .args(args)
         .stdin(Stdio::null())
         .output()
         .map_err(|e| e.to_string())?;
@@ -522,19 +523,10 @@ fn event_floor_run(
         return Err(last_error_line(&output));
     }
     let text = String::from_utf8_lossy(&output.stdout);
-    let numbers: Vec<f64> = text
-        .split_whitespace()
+    text.split_whitespace()
         .map(str::parse)
         .collect::<Result<_, _>>()
-        .map_err(|e| format!("event floor: {e} in `{}`", text.trim()))?;
-    match numbers[..] {
-        [updates_per_s, startup_s, startup_cpu_s] => Ok(FloorRun {
-            updates_per_s,
-            startup_s,
-            startup_cpu_s,
-        }),
-        _ => Err(format!("event floor printed `{}`", text.trim())),
-    }
+        .map_err(|e| format!("{what}: {e} in `{}`", text.trim()))
 }
 
 /// The row of an event floor run.
@@ -955,6 +947,7 @@ fn bench_size(
     );
     bar.inc(1);
     let mut lockstep: Vec<LockstepRow> = Vec::new();
+    let built_in = plan.windows.contains(&1).then_some(lockstep.len());
     if plan.windows.contains(&1) {
         let out = &plan.out;
         lockstep.push((
@@ -974,7 +967,6 @@ fn bench_size(
             Box::new(move |_| socket_row(scenario, n, 1, ticks)),
         ));
     }
-    let built_in = plan.windows.contains(&1).then_some(0);
     lockstep.extend(lockstep_bounds(n, ticks, args.floors));
     let first_program = lockstep.len();
     lockstep.extend(program_rows(plan, args, open_loop, ticks));
@@ -984,7 +976,9 @@ fn bench_size(
     }
     let groups = program_group(lockstep.len(), built_in, &programs);
     results.extend(interleaved(&lockstep, &groups, args.rounds, bar, n));
-    if let Some(note) = sandbox_cost(results, n) {
+    // What the filters add to a system call, measured next to the program rows.
+    let seccomp = plan.sandbox_sizes.contains(&n).then(seccomp_cost);
+    if let Some(note) = seccomp.and_then(|per_call| sandbox_cost(results, n, per_call)) {
         notes.push(note);
     }
     if let Some(note) = trace_cost(results, n) {
@@ -1369,15 +1363,20 @@ fn trace_cost(results: &[TransportResult], n: usize) -> Option<String> {
 }
 
 /// What the sandbox costs, from the two program rows of `n` robots: robot updates per
-/// second sandboxed over unsandboxed, and the start-up it adds per robot.
-fn sandbox_cost(results: &[TransportResult], n: usize) -> Option<String> {
+/// second sandboxed over unsandboxed, the start-up it adds per robot, and `seccomp`, what
+/// its filters add to a system call ([`seccomp_cost`]).
+fn sandbox_cost(
+    results: &[TransportResult],
+    n: usize,
+    seccomp: Result<(f64, f64), String>,
+) -> Option<String> {
     let row = |name: &str| {
         results
             .iter()
             .find(|r| r.transport == name && r.robots == n && r.error.is_none())
     };
     let (on, off) = (row(SANDBOXED_ROW)?, row(UNSANDBOXED_ROW)?);
-    let per_call = match seccomp_cost() {
+    let per_call = match seccomp {
         Ok((without, with)) => format!(
             "; the seccomp filters add {:.0} ns to a system call that passes them (a futex \
              wake: {without:.0} ns without, {with:.0} ns under them)",
@@ -1400,20 +1399,9 @@ fn sandbox_cost(results: &[TransportResult], n: usize) -> Option<String> {
 /// `swarm seccomp-cost` in a process of its own (the filters stay on the process that
 /// applies them): a system call's nanoseconds without and under the sandbox's filters.
 fn seccomp_cost() -> Result<(f64, f64), String> {
-    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
-    let output = Command::new(exe)
-        .arg("seccomp-cost")
-        .stdin(Stdio::null())
-        .output()
-        .map_err(|e| e.to_string())?;
-    if !output.status.success() {
-        return Err(last_error_line(&output));
-    }
-    let text = String::from_utf8_lossy(&output.stdout);
-    let mut numbers = text.split_whitespace().map(str::parse::<f64>);
-    match (numbers.next(), numbers.next()) {
-        (Some(Ok(without)), Some(Ok(with))) => Ok((without, with)),
-        _ => Err(format!("unexpected output {:?}", text.trim())),
+    match own_numbers("seccomp cost", &["seccomp-cost"])?[..] {
+        [without, with] => Ok((without, with)),
+        ref other => Err(format!("seccomp cost printed {other:?}")),
     }
 }
 
